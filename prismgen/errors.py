@@ -1,0 +1,43 @@
+"""Exceptions with messages meant for a person, not a traceback."""
+
+from __future__ import annotations
+
+
+class PrismgenError(Exception):
+    """Any error prismgen reports to the user (the CLI prints it and exits 2)."""
+
+
+class TopologyError(PrismgenError):
+    """A topology file is malformed. Names the file, line, column and field path."""
+
+    def __init__(
+        self,
+        message: str,
+        path: str | None = None,
+        line: int | None = None,
+        column: int | None = None,
+        field: str | None = None,
+    ) -> None:
+        self.message = message
+        self.path = path
+        self.line = line
+        self.column = column
+        self.field = field
+        super().__init__(self.__str__())
+
+    def __str__(self) -> str:
+        where = self.path or "<topology>"
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.column is not None:
+                where += f":{self.column}"
+        field = f" [{self.field}]" if self.field else ""
+        return f"{where}:{field} {self.message}"
+
+
+class GeneratedCodeError(PrismgenError):
+    """Generated code is missing, stale or was edited by hand."""
+
+
+class SolverInputError(PrismgenError):
+    """A bad --set override, target or motion file."""
