@@ -1,0 +1,560 @@
+"""Generate one importable NumPy module per topology and formulation.
+
+The module imports only numpy and math. It holds straight-line code (sympy CSE)
+for the kinematics of every point and their first and second derivatives, and a
+fixed vectorized assembly (the chain rule through segment lengths) that turns
+them into the residual and its Jacobians. See docs/formulation.md.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import logging
+import os
+import re
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
+
+import prismgen
+from prismgen.errors import GeneratedCodeError
+from prismgen.symbolic import SymbolicModel, build_model
+from prismgen.topology import Topology
+
+log = logging.getLogger(__name__)
+
+GENERATOR = "prismgen.codegen"
+BODY_MARKER = "# ---- generated body below; its SHA-256 is BODY_SHA256 above ----\n"
+REPO_ROOT = Path(__file__).resolve().parent.parent
+
+
+def codegen_dir() -> Path:
+    """Where generated modules live: $PRISMGEN_CODEGEN_DIR, else the repo's codegen/."""
+    env = os.environ.get("PRISMGEN_CODEGEN_DIR")
+    if env:
+        return Path(env)
+    repo = REPO_ROOT / "codegen"
+    if (REPO_ROOT / "pyproject.toml").exists():
+        return repo
+    return Path.home() / ".cache" / "prismgen" / "codegen"
+
+
+def module_path(topology: Topology, formulation: str = "general", directory: Path | None = None) -> Path:
+    safe = re.sub(r"[^A-Za-z0-9_]", "_", topology.name)
+    return (directory or codegen_dir()) / f"{safe}__{formulation}.py"
+
+
+# --------------------------------------------------------------------------- spec
+
+
+@dataclass
+class KinematicSpec:
+    """The expressions to print and where each value goes (flat array indices)."""
+
+    exprs: list[sp.Expr]
+    n_idx: list[int]  # value index -> flat index into N (n_points*3)
+    j_idx: list[int]
+    h_src: list[int]  # for H scatter: value index (duplicates for the mirrored half)
+    h_idx: list[int]
+    n_n: int
+    n_j: int
+
+
+def kinematic_spec(model: SymbolicModel) -> KinematicSpec:
+    nq = model.n_q
+    exprs: list[sp.Expr] = []
+    n_idx: list[int] = []
+    j_vals: list[tuple[sp.Expr, int]] = []
+    h_vals: list[tuple[sp.Expr, list[int]]] = []
+    for k, point in enumerate(model.points):
+        for i in range(3):
+            e = point.position[i]
+            exprs.append(e)
+            n_idx.append(k * 3 + i)
+            for a_pos, a in enumerate(point.deps):
+                da = sp.diff(e, model.q[a])
+                if da == 0:
+                    continue
+                j_vals.append((da, (k * 3 + i) * nq + a))
+                for b in point.deps[a_pos:]:
+                    dab = sp.diff(da, model.q[b])
+                    if dab == 0:
+                        continue
+                    base = (k * 3 + i) * nq * nq
+                    targets = [base + a * nq + b]
+                    if a != b:
+                        targets.append(base + b * nq + a)
+                    h_vals.append((dab, targets))
+    n_n = len(exprs)
+    j_idx = []
+    for e, idx in j_vals:
+        exprs.append(e)
+        j_idx.append(idx)
+    n_j = len(j_idx)
+    h_src: list[int] = []
+    h_idx: list[int] = []
+    for e, targets in h_vals:
+        exprs.append(e)
+        for t in targets:
+            h_src.append(len(exprs) - 1 - n_n - n_j)
+            h_idx.append(t)
+    return KinematicSpec(exprs, n_idx, j_idx, h_src, h_idx, n_n, n_j)
+
+
+# ------------------------------------------------------------------------ printing
+
+
+class _ScalarPrinter(PythonCodePrinter):
+    def _print_Float(self, expr):  # full precision, plain literal
+        return repr(float(expr))
+
+
+class _BatchPrinter(NumPyPrinter):
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+
+def _cse_body(exprs: list[sp.Expr], printer, indent: str = "    ") -> tuple[list[str], list[str]]:
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c"), optimizations=None)
+    lines = [f"{indent}{sym} = {printer.doprint(val)}" for sym, val in replacements]
+    return lines, [printer.doprint(e) for e in reduced]
+
+
+def _fmt_list(values) -> str:
+    return "(" + ", ".join(repr(v) for v in values) + ("," if len(values) == 1 else "") + ")"
+
+
+ASSEMBLY = '''
+
+NQ = len(COORDINATE_NAMES)
+NB = len(CLOSURE_NAMES)
+NC = len(CABLE_NAMES)
+NP = len(POINT_NAMES)
+NX = len(UNKNOWN_NAMES)
+NI = len(INPUT_NAMES)
+_N_IDX = numpy.array(N_IDX, dtype=numpy.intp)
+_J_IDX = numpy.array(J_IDX, dtype=numpy.intp)
+_H_IDX = numpy.array(H_IDX, dtype=numpy.intp)
+_H_SRC = numpy.array(H_SRC, dtype=numpy.intp) + N_N + N_J
+_SEG_A = numpy.array([s[0] for s in SEGMENTS] + [s[0] for s in CLOSURE_SEGMENTS], dtype=numpy.intp)
+_SEG_B = numpy.array([s[1] for s in SEGMENTS] + [s[1] for s in CLOSURE_SEGMENTS], dtype=numpy.intp)
+_NSC = len(SEGMENTS)
+_SEG_CABLE = numpy.array(SEGMENT_CABLE, dtype=numpy.intp)
+_CABLE_INC = numpy.zeros((NC, _NSC))
+_CABLE_INC[_SEG_CABLE, numpy.arange(_NSC)] = 1.0
+_CLOSURE_LEN = numpy.array(CLOSURE_LENGTHS, dtype=float)
+_SEG_SIGN = numpy.zeros((NP, len(_SEG_A)))
+_SEG_SIGN[_SEG_A, numpy.arange(len(_SEG_A))] += 1.0
+_SEG_SIGN[_SEG_B, numpy.arange(len(_SEG_A))] -= 1.0
+_MASS_MAP = numpy.zeros((NP, NI))
+for _k, _entries in enumerate(POINT_MASS_MAP):
+    for _j, _w in _entries:
+        _MASS_MAP[_k, _j] += _w
+_CP = 3 + len(NODE_NAMES) + NC_MASS_INPUTS  # first per-cable input
+_CABLE_PARAM_IDX = _CP + 7 * numpy.arange(NC)
+_NODE_POINTS = numpy.arange(len(NODE_NAMES))
+_BATCH_CHUNK = 256
+
+
+def _scatter(values, lead):
+    """Dense N, J, H from the flat value array (leading batch shape `lead`)."""
+    n = numpy.zeros(lead + (NP * 3,))
+    j = numpy.zeros(lead + (NP * 3 * NQ,))
+    h = numpy.zeros(lead + (NP * 3 * NQ * NQ,))
+    n[..., _N_IDX] = values[..., :N_N]
+    j[..., _J_IDX] = values[..., N_N : N_N + N_J]
+    h[..., _H_IDX] = values[..., _H_SRC]
+    return (
+        n.reshape(lead + (NP, 3)),
+        j.reshape(lead + (NP, 3, NQ)),
+        h.reshape(lead + (NP, 3, NQ, NQ)),
+    )
+
+
+def kinematics(q):
+    """Point positions N (NP, 3), Jacobians J (NP, 3, NQ), Hessians H (NP, 3, NQ, NQ)."""
+    values = numpy.array(_values(*numpy.asarray(q, dtype=float).tolist()))
+    return _scatter(values, ())
+
+
+def kinematics_batch(q):
+    """kinematics for q of shape (B, NQ): arrays with a leading batch axis."""
+    q = numpy.asarray(q, dtype=float)
+    values = _values_batch(q.T).T
+    return _scatter(values, q.shape[:1])
+
+
+def node_positions(q):
+    """Node positions, shape (len(NODE_NAMES), 3), in m."""
+    values = _positions(*numpy.asarray(q, dtype=float).tolist())
+    return numpy.array(values).reshape(NP, 3)[: len(NODE_NAMES)]
+
+
+def node_positions_batch(q):
+    q = numpy.asarray(q, dtype=float)
+    vals = _positions_batch(q.T).T
+    return vals.reshape(q.shape[:1] + (NP, 3))[:, : len(NODE_NAMES)]
+
+
+def _lengths(points):
+    d = points[..., _SEG_A, :] - points[..., _SEG_B, :]
+    seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
+    return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
+
+
+def cable_lengths(q):
+    """Length of every cable along its route, in m, order CABLE_NAMES."""
+    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
+    return _lengths(pts)[0]
+
+
+def cable_lengths_batch(q):
+    q = numpy.asarray(q, dtype=float)
+    pts = _positions_batch(q.T).T.reshape(q.shape[:1] + (NP, 3))
+    return _lengths(pts)[0]
+
+
+def plate_pose(q):
+    """Per free plate (PLATE_NAMES): x, y, z (m), phi_x, phi_y, phi_z (rad), shape (n, 6)."""
+    q = numpy.asarray(q, dtype=float)
+    return numpy.stack([q[..., i : i + 6] for i in PLATE_COORD_INDEX], axis=-2)
+
+
+plate_pose_batch = plate_pose
+
+
+def _assemble(x, p, kin, jac_x, jac_p):
+    N, J, H = kin
+    lead = x.shape[:-1]
+    lam = x[..., NQ : NQ + NB]
+    t = x[..., NQ + NB :]
+    g = p[..., 0:3]
+    mass = p @ _MASS_MAP.T  # (..., NP) mass lumped at each point
+    cp = p[..., _CP:].reshape(lead + (NC, 7))
+    wt, ws, wl, tt, kk, l0, ll = (cp[..., i] for i in range(7))
+    d = N[..., _SEG_A, :] - N[..., _SEG_B, :]
+    seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
+    e = d / seg[..., None]
+    length = seg[..., :_NSC] @ _CABLE_INC.T
+    gb = seg[..., _NSC:] - _CLOSURE_LEN
+    # per-segment multiplier: the cable tension or the closure multiplier
+    w = numpy.concatenate([t[..., _SEG_CABLE], lam], axis=-1)
+    we = w[..., None] * e
+    # generalized-force coefficients per point: gravity plus signed segment pulls
+    coef = numpy.einsum("ks,...si->...ki", _SEG_SIGN, we) - mass[..., None] * g[..., None, :]
+    rq = numpy.einsum("...ki,...kiq->...q", coef, J)
+    rc = wt * (t - tt) + ws * (t - kk * (length - l0)) + wl * (length - ll)
+    r = numpy.concatenate([rq, gb, rc], axis=-1)
+    if not (jac_x or jac_p):
+        return r
+    G = J[..., _SEG_A, :, :] - J[..., _SEG_B, :, :]
+    grad = numpy.einsum("...si,...siq->...sq", e, G)
+    grad_len = numpy.einsum("cs,...sq->...cq", _CABLE_INC, grad[..., :_NSC, :])
+    grad_clo = grad[..., _NSC:, :]
+    out = [r]
+    if jac_x:
+        pg = G - e[..., :, None] * grad[..., None, :]
+        kqq = numpy.einsum("...s,...sip,...siq->...pq", w / seg, G, pg)
+        kqq = kqq + numpy.einsum("...ki,...kipq->...pq", coef, H)
+        jx = numpy.zeros(lead + (NX, NX))
+        jx[..., :NQ, :NQ] = kqq
+        jx[..., :NQ, NQ : NQ + NB] = numpy.swapaxes(grad_clo, -1, -2)
+        jx[..., :NQ, NQ + NB :] = numpy.swapaxes(grad_len, -1, -2)
+        jx[..., NQ : NQ + NB, :NQ] = grad_clo
+        jx[..., NQ + NB :, :NQ] = (wl - ws * kk)[..., None] * grad_len
+        rows = numpy.arange(NC) + NQ + NB
+        jx[..., rows, rows] = wt + ws
+        out.append(jx)
+    if jac_p:
+        jp = numpy.zeros(lead + (NX, NI))
+        # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
+        jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
+        # mass columns through the lumping map
+        jg = -numpy.einsum("...kiq,...i->...qk", J, g)
+        jp[..., :NQ, :] += jg @ _MASS_MAP
+        rows = numpy.arange(NC) + NQ + NB
+        base = _CABLE_PARAM_IDX
+        jp[..., rows, base + 0] = t - tt
+        jp[..., rows, base + 1] = t - kk * (length - l0)
+        jp[..., rows, base + 2] = length - ll
+        jp[..., rows, base + 3] = -wt
+        jp[..., rows, base + 4] = -ws * (length - l0)
+        jp[..., rows, base + 5] = ws * kk
+        jp[..., rows, base + 6] = -wl
+        out.append(jp)
+    return tuple(out)
+
+
+def residual(x, p):
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC)."""
+    x = numpy.asarray(x, dtype=float)
+    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), False, False)
+
+
+def residual_D_unknowns(x, p):
+    """d residual / d x, shape (NX, NX)."""
+    x = numpy.asarray(x, dtype=float)
+    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), True, False)[1]
+
+
+def residual_D_inputs(x, p):
+    """d residual / d p, shape (NX, NI)."""
+    x = numpy.asarray(x, dtype=float)
+    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), False, True)[1]
+
+
+def residual_and_jacobians(x, p, inputs=False):
+    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls)."""
+    x = numpy.asarray(x, dtype=float)
+    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), True, inputs)
+
+
+def _batched(fn_index, x, p, jac_x, jac_p):
+    x = numpy.atleast_2d(numpy.asarray(x, dtype=float))
+    p = numpy.broadcast_to(numpy.asarray(p, dtype=float), x.shape[:1] + (NI,))
+    parts = []
+    for s in range(0, x.shape[0], _BATCH_CHUNK):
+        xs, ps = x[s : s + _BATCH_CHUNK], p[s : s + _BATCH_CHUNK]
+        res = _assemble(xs, ps, kinematics_batch(xs[:, :NQ]), jac_x, jac_p)
+        parts.append(res if fn_index is None else res[fn_index])
+    return numpy.concatenate(parts, axis=0)
+
+
+def residual_batch(x, p):
+    """residual for x of shape (B, NX); p of shape (NI,) or (B, NI)."""
+    return _batched(None, x, p, False, False)
+
+
+def residual_D_unknowns_batch(x, p):
+    return _batched(1, x, p, True, False)
+
+
+def residual_D_inputs_batch(x, p):
+    return _batched(1, x, p, False, True)
+'''
+
+
+def render_module(topology: Topology, model: SymbolicModel | None = None) -> str:
+    """The full text of the generated module for the general formulation."""
+    model = model or build_model(topology)
+    spec = kinematic_spec(model)
+    qs = ", ".join(str(s) for s in model.q)
+    pos_exprs = spec.exprs[: spec.n_n]
+    scalar_p, batch_p = _ScalarPrinter(), _BatchPrinter()
+
+    def func(name: str, exprs: list[sp.Expr], printer, batch: bool) -> str:
+        lines, outs = _cse_body(exprs, printer)
+        if batch:
+            head = [f"def {name}(q):", "    (" + qs + (",) = q" if len(model.q) == 1 else ") = q")]
+            head = head if model.q else [f"def {name}(q):"]
+            tail = [f"    out = numpy.empty(({len(outs)},) + numpy.shape(q)[1:])"]
+            tail += [f"    out[{i}] = {o}" for i, o in enumerate(outs)]
+            tail.append("    return out")
+        else:
+            head = [f"def {name}({qs}):"]
+            tail = ["    return [", *[f"        {o}," for o in outs], "    ]"]
+        return "\n".join(head + lines + tail) + "\n"
+
+    nodes_n = len(model.node_names)
+    n_mass_inputs = len(topology.bars) + len(model.plate_names)
+    consts = [
+        f"COORDINATE_NAMES = {_fmt_list(model.coordinate_names)}",
+        f"UNKNOWN_NAMES = {_fmt_list(model.unknown_names)}",
+        f"INPUT_NAMES = {_fmt_list(model.input_names)}",
+        f"NODE_NAMES = {_fmt_list(model.node_names)}",
+        f"POINT_NAMES = {_fmt_list([p.name for p in model.points])}",
+        f"CABLE_NAMES = {_fmt_list(model.cable_names)}",
+        f"CLOSURE_NAMES = {_fmt_list(model.closure_names)}",
+        f"PLATE_NAMES = {_fmt_list(model.plate_names)}",
+        f"PLATE_COORD_INDEX = {_fmt_list([model.plate_coordinate_index[p] for p in model.plate_names])}",
+        f"SEGMENTS = {_fmt_list(model.segments)}",
+        f"SEGMENT_CABLE = {_fmt_list(model.segment_cable)}",
+        f"CLOSURE_SEGMENTS = {_fmt_list(model.closure_segments)}",
+        f"CLOSURE_LENGTHS = {_fmt_list(model.closure_lengths)}",
+        f"POINT_MASS_MAP = {_fmt_list([tuple(m) for m in model.point_mass_map])}",
+        f"NC_MASS_INPUTS = {n_mass_inputs}",
+        f"N_N = {spec.n_n}",
+        f"N_J = {spec.n_j}",
+        f"N_IDX = {_fmt_list(spec.n_idx)}",
+        f"J_IDX = {_fmt_list(spec.j_idx)}",
+        f"H_IDX = {_fmt_list(spec.h_idx)}",
+        f"H_SRC = {_fmt_list(spec.h_src)}",
+    ]
+    assert nodes_n == len(model.node_names)
+    doc = _docstring(model)
+    body = "\n".join(
+        [
+            doc,
+            "import math",
+            "",
+            "import numpy",
+            "",
+            "\n".join(consts),
+            "",
+            "",
+            func("_values", spec.exprs, scalar_p, False),
+            "",
+            func("_values_batch", spec.exprs, batch_p, True),
+            "",
+            func("_positions", pos_exprs, scalar_p, False),
+            "",
+            func("_positions_batch", pos_exprs, batch_p, True),
+            ASSEMBLY,
+        ]
+    )
+    return _banner(topology, "general", body) + body
+
+
+def _docstring(model: SymbolicModel) -> str:
+    def block(title: str, names: list[str]) -> str:
+        return f"{title}:\n" + "\n".join(f"    {i:3d}  {n}" for i, n in enumerate(names))
+
+    return (
+        '"""Generated statics of topology "'
+        + model.topology.name
+        + '" (general formulation).\n\n'
+        + "Unknowns x = (coordinates, closure multipliers, cable tensions); inputs p as listed.\n"
+        + "Functions: residual(x, p), residual_D_unknowns(x, p), residual_D_inputs(x, p),\n"
+        + "node_positions(q), cable_lengths(q), plate_pose(q), kinematics(q), and *_batch forms\n"
+        + "taking arrays with a leading axis of configurations.\n\n"
+        + block("Unknowns", model.unknown_names)
+        + "\n\n"
+        + block("Inputs", model.input_names)
+        + "\n\n"
+        + block("Residual rows", [f"force on {n}" for n in model.coordinate_names]
+                + [f"closure {n}" for n in model.closure_names]
+                + [f"law of cable {n}" for n in model.cable_names])
+        + '\n"""\n'
+    )
+
+
+def _banner(topology: Topology, formulation: str, body: str) -> str:
+    body_hash = hashlib.sha256(body.encode()).hexdigest()
+    return (
+        f"# Generated by {GENERATOR} (prismgen {prismgen.__version__}, sympy {sp.__version__}).\n"
+        "# Do NOT edit by hand: edit the topology and run `prismgen generate FILE --force`.\n"
+        f"# topology: {topology.name} from {Path(topology.source_path).name if topology.source_path else '<memory>'}\n"
+        f"TOPOLOGY_SHA256 = {topology.source_sha256!r}\n"
+        f"FORMULATION = {formulation!r}\n"
+        f"PRISMGEN_VERSION = {prismgen.__version__!r}\n"
+        f"SYMPY_VERSION = {sp.__version__!r}\n"
+        f"BODY_SHA256 = {body_hash!r}\n" + BODY_MARKER
+    )
+
+
+# --------------------------------------------------------------------- load/cache
+
+
+def _read_header(text: str) -> dict[str, str]:
+    head, sep, _ = text.partition(BODY_MARKER)
+    if not sep:
+        return {}
+    out = {}
+    for line in head.splitlines():
+        m = re.match(r"^([A-Z_0-9]+) = '(.*)'$", line)
+        if m:
+            out[m.group(1)] = m.group(2)
+    return out
+
+
+def check_module_text(text: str, topology: Topology, formulation: str) -> str | None:
+    """None if the text is a valid, current module for this topology, else why not."""
+    header = _read_header(text)
+    if not header:
+        return "it has no prismgen banner"
+    body = text.partition(BODY_MARKER)[2]
+    if hashlib.sha256(body.encode()).hexdigest() != header.get("BODY_SHA256"):
+        return "it was edited by hand (its body does not match BODY_SHA256)"
+    if header.get("TOPOLOGY_SHA256") != topology.source_sha256:
+        return "it is stale (generated from a different version of the topology file)"
+    if header.get("FORMULATION") != formulation:
+        return f"it is for formulation {header.get('FORMULATION')!r}"
+    if header.get("PRISMGEN_VERSION") != prismgen.__version__:
+        return f"it was generated by prismgen {header.get('PRISMGEN_VERSION')}"
+    return None
+
+
+def _import_file(path: Path, name: str) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(name, path)
+    assert spec and spec.loader
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@dataclass
+class GenerationReport:
+    path: Path
+    sha256: str | None
+    seconds: float
+    regenerated: bool
+    reason: str | None
+
+
+def render(topology: Topology, formulation: str) -> str:
+    if formulation == "general":
+        return render_module(topology)
+    if formulation == "paper":
+        from prismgen import paper_formulation
+
+        return paper_formulation.render_module(topology)
+    raise GeneratedCodeError(f"unknown formulation {formulation!r} (use general or paper)")
+
+
+def generate(
+    topology: Topology, formulation: str = "general", force: bool = False, directory: Path | None = None
+) -> GenerationReport:
+    """Write the module if it is missing, stale, hand-edited or `force`; report what happened."""
+    path = module_path(topology, formulation, directory)
+    reason = None
+    if path.exists() and not force:
+        reason = check_module_text(path.read_text(), topology, formulation)
+        if reason is None:
+            return GenerationReport(path, topology.source_sha256, 0.0, False, None)
+        log.warning("regenerating %s: %s", path, reason)
+    start = time.perf_counter()
+    text = render(topology, formulation)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+    return GenerationReport(
+        path, topology.source_sha256, time.perf_counter() - start, True, reason or "missing"
+    )
+
+
+_LOADED: dict[tuple[str, str], ModuleType] = {}
+
+
+def load_generated(
+    topology: Topology, formulation: str = "general", regenerate: bool = True, directory: Path | None = None
+) -> ModuleType:
+    """Import the generated module for a topology, regenerating it if needed.
+
+    With regenerate=False a missing, stale or edited module raises GeneratedCodeError.
+    """
+    path = module_path(topology, formulation, directory)
+    key = (str(path), topology.source_sha256 or "")
+    cached = _LOADED.get(key)
+    if cached is not None and path.exists():
+        if path.stat().st_mtime_ns == getattr(cached, "_PRISMGEN_MTIME", None):
+            return cached
+    text = path.read_text() if path.exists() else None
+    problem = "it is missing" if text is None else check_module_text(text, topology, formulation)
+    if problem is not None:
+        if not regenerate:
+            raise GeneratedCodeError(f"generated module {path} cannot be used: {problem}")
+        generate(topology, formulation, force=True, directory=directory)
+    name = f"prismgen_generated_{path.stem}"
+    module = _import_file(path, name)
+    module._PRISMGEN_MTIME = path.stat().st_mtime_ns
+    sys.modules.pop(name, None)
+    _LOADED[key] = module
+    return module
