@@ -11,8 +11,8 @@ metadata:
   notes: >-
     Passive wires are modelled as constant 90 N tensions as in the paper (Section 3.2);
     switch them to springs with --set p1.law=spring p1.rest_length=... (k_p = 1800 N/m).
-    The saddle length is not printed in the paper; the value here is the one at which the
-    equilibrium saddle tension equals Table 1's 120 N (see docs/reference.md).
+    The saddle length l_s is not printed in the paper; 1.758 m is the saddle route length of
+    Table 2's simulated posture (n1b read as x = -135 mm); see docs/reference.md.
 gravity: [0.0, 0.0, -9.80665]
 node_masses:
   default: 0.1
@@ -48,7 +48,7 @@ cables:
     route: [n11, n1c, n13, n1b, n12, n1a]
     closed: true
     law: length
-    length: 1.76
+    length: 1.758
     kind: saddle
 inputs: [a1.tension, a2.tension, a3.tension]
 initial_guess:

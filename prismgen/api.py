@@ -1,0 +1,782 @@
+"""The user-facing model: load a topology, solve equilibria, inverse kinematics, motions.
+
+    robot = Robot.load("topologies/paper_triangular_2stage.yaml")
+    res = robot.solve(overrides={"a1.tension": 70})
+    ik = robot.ik(target=(0.0, 0.0, 1.55))
+
+Runs only generated code; sympy is imported only when a module must be (re)generated.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import math
+from collections.abc import Callable, Iterable, Mapping
+from pathlib import Path
+from types import ModuleType
+
+import numpy as np
+
+from prismgen import solver as S
+from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.topology import CABLE_QUANTITIES, LAWS, Topology
+
+LAW_INPUT_QUANTITY = {"tension": "tension", "length": "length", "spring": "rest_length"}
+GEOMETRY_FIELDS = ("length",)
+
+
+def _rot(angles) -> np.ndarray:
+    ax, ay, az = angles
+    cx, sx, cy, sy, cz, sz = (math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay),
+                              math.cos(az), math.sin(az))
+    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+    return rx @ ry @ rz
+
+
+def parse_set(items: Iterable[str]) -> dict[str, str]:
+    """KEY=VALUE strings (the CLI's --set) into a mapping, with clear errors."""
+    out: dict[str, str] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip() or not value.strip():
+            raise SolverInputError(f"--set {item!r}: expected KEY=VALUE, e.g. a1.tension=70")
+        out[key.strip()] = value.strip()
+    return out
+
+
+def _as_float(key: str, value) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise SolverInputError(f"--set {key}={value!r}: not a number") from None
+    if not math.isfinite(v):
+        raise SolverInputError(f"--set {key}={value!r}: not a finite number")
+    return v
+
+
+class Robot:
+    """A topology with its generated code, ready to solve."""
+
+    def __init__(self, topology: Topology, module: ModuleType, formulation: str = "general"):
+        self.topology = topology
+        self.module = module
+        self.formulation = formulation
+        self.options = S.SolverOptions()
+        self._default: S.EquilibriumResult | None = None
+
+    # -- construction ---------------------------------------------------------
+    @classmethod
+    def load(cls, path_or_name: str | Path, formulation: str = "general", regenerate: bool = True) -> Robot:
+        from prismgen.codegen import load_generated
+
+        topology = _load_topology(path_or_name)
+        if formulation != "general":
+            from prismgen import paper_formulation
+
+            return paper_formulation.PaperRobot.from_topology(topology, regenerate=regenerate)
+        return cls(topology, load_generated(topology, "general", regenerate=regenerate), formulation)
+
+    @classmethod
+    def from_topology(cls, topology: Topology, regenerate: bool = True) -> Robot:
+        from prismgen.codegen import load_generated
+
+        return cls(topology, load_generated(topology, "general", regenerate=regenerate))
+
+    # -- inputs -----------------------------------------------------------------
+    def effective_topology(
+        self, overrides: Mapping[str, object] | None, reference: S.EquilibriumResult | None = None
+    ) -> Topology:
+        """The topology with --set overrides applied (laws, values, masses, gravity).
+
+        A law switched without its value takes it from `reference` (or the file's own
+        equilibrium): `a1.law=length` holds a1 at its current length, `p1.law=spring`
+        sets the rest length that reproduces its current tension.
+        """
+        topo = self.topology
+        if not overrides:
+            return topo
+        cables = {c.name: c for c in topo.cables}
+        laws_set: dict[str, str] = {}
+        masses = dict(topo.node_masses)
+        default_mass = topo.default_node_mass_kg
+        gravity = topo.gravity
+        bars = {b.name: b for b in topo.bars}
+        bodies = {b.name: b for b in topo.bodies}
+        nodes = set(topo.node_names())
+        for key, value in overrides.items():
+            if key == "gravity":
+                if isinstance(value, (tuple, list)):
+                    parts = list(value)
+                else:
+                    parts = str(value).split(",")
+                if len(parts) == 1:
+                    mag = _as_float(key, parts[0])
+                    gravity = (0.0, 0.0, -abs(mag)) if mag else (0.0, 0.0, 0.0)
+                elif len(parts) == 3:
+                    gravity = tuple(_as_float(key, v) for v in parts)
+                else:
+                    raise SolverInputError(f"--set gravity={value!r}: give one number or x,y,z")
+                continue
+            name, dot, field = key.rpartition(".")
+            if not dot:
+                raise SolverInputError(
+                    f"--set {key}: unknown key (use CABLE.law, CABLE.tension, NODE.mass, gravity, ...)"
+                )
+            if name in cables:
+                if field == "law":
+                    if str(value) not in LAWS:
+                        raise SolverInputError(f"--set {key}={value}: law must be one of {', '.join(LAWS)}")
+                    laws_set[name] = str(value)
+                elif field in CABLE_QUANTITIES:
+                    v = _as_float(key, value)
+                    if field != "tension" and v <= 0:
+                        raise SolverInputError(f"--set {key}={value}: must be positive")
+                    if field == "tension" and v < 0:
+                        raise SolverInputError(f"--set {key}={value}: a cable cannot push")
+                    cables[name] = cables[name].with_value(field, v)
+                else:
+                    raise SolverInputError(
+                        f"--set {key}: cable {name} has no field {field!r} "
+                        f"(law, {', '.join(CABLE_QUANTITIES)})"
+                    )
+            elif field == "mass" and (name in nodes or name in bars or name in bodies or name == "node_masses"):
+                v = _as_float(key, value)
+                if v < 0:
+                    raise SolverInputError(f"--set {key}={value}: a mass cannot be negative")
+                if name in bars:
+                    bars[name] = dataclasses.replace(bars[name], mass_kg=v)
+                elif name in bodies:
+                    bodies[name] = dataclasses.replace(bodies[name], mass_kg=v)
+                else:
+                    masses[name] = v
+            elif name == "node_masses" and field == "default":
+                default_mass = _as_float(key, value)
+            elif name in bars and field in GEOMETRY_FIELDS:
+                raise SolverInputError(
+                    f"--set {key}: bar lengths are geometry compiled into the generated code; "
+                    "edit the topology file (prismgen regenerates it automatically)"
+                )
+            else:
+                raise SolverInputError(f"--set {key}: no cable, node, bar or plate named {name!r} with field {field!r}")
+        if laws_set:
+            need_ref = any(
+                (law == "length" and cables[c].length_m is None)
+                or (law == "spring" and (cables[c].rest_length_m is None or cables[c].stiffness_n_per_m is None))
+                for c, law in laws_set.items()
+            )
+            # values given explicitly in the same --set win; missing ones come from a posture
+            explicit = {k.rpartition(".")[0] for k in overrides if k.endswith((".length", ".rest_length"))}
+            need_ref = need_ref or any(
+                c not in explicit and law in ("length", "spring") and self.topology.cable(c).law != law
+                for c, law in laws_set.items()
+            )
+            ref = reference
+            if need_ref and ref is None:
+                ref = self.default_equilibrium()
+                if not ref.converged:
+                    raise SolverInputError(
+                        "cannot take the held value of a switched law from the file's own equilibrium: "
+                        f"it did not converge ({ref.reason}); give the value with --set"
+                    )
+            for c, law in laws_set.items():
+                cab = dataclasses.replace(cables[c], law=law)
+                if law == "length" and (c not in explicit and (cab.length_m is None or self.topology.cable(c).law != "length")):
+                    cab = cab.with_value("length", ref.cables[c].length_m)
+                if law == "spring":
+                    if cab.stiffness_n_per_m is None:
+                        raise SolverInputError(f"--set {c}.law=spring needs {c}.stiffness")
+                    if c not in explicit and (cab.rest_length_m is None or self.topology.cable(c).law != "spring"):
+                        st = ref.cables[c]
+                        cab = cab.with_value("rest_length", st.length_m - st.tension_n / cab.stiffness_n_per_m)
+                if law == "tension" and cab.tension_n is None:
+                    if ref is None:
+                        ref = reference or self.default_equilibrium()
+                    cab = cab.with_value("tension", max(ref.cables[c].tension_n, 0.0))
+                cables[c] = cab
+        return dataclasses.replace(
+            topo,
+            cables=tuple(cables[c.name] for c in topo.cables),
+            bars=tuple(bars[b.name] for b in topo.bars),
+            bodies=tuple(bodies[b.name] for b in topo.bodies),
+            node_masses=masses,
+            default_node_mass_kg=default_mass,
+            gravity=gravity,
+        )
+
+    def input_vector(self, topology: Topology | None = None) -> np.ndarray:
+        """The generated module's input vector p for a (possibly overridden) topology."""
+        topo = topology or self.topology
+        mod = self.module
+        values = dict.fromkeys(mod.INPUT_NAMES, 0.0)
+        values["gravity.x"], values["gravity.y"], values["gravity.z"] = topo.gravity
+        for n in mod.NODE_NAMES:
+            values[f"{n}.mass"] = topo.node_mass(n)
+        for bar in topo.bars:
+            values[f"{bar.name}.mass"] = bar.mass_kg
+        for pl in mod.PLATE_NAMES:
+            values[f"{pl}.mass"] = topo.body(pl).mass_kg
+        for cable in topo.cables:
+            for law in LAWS:
+                values[f"{cable.name}.w_{law}"] = 1.0 if cable.law == law else 0.0
+            for qty in CABLE_QUANTITIES:
+                v = cable.value(qty)
+                if v is None and LAW_INPUT_QUANTITY[cable.law] == qty:
+                    raise SolverInputError(f"cable {cable.name}: law {cable.law} needs a value for {qty}")
+                if cable.law == "spring" and qty == "stiffness" and v is None:
+                    raise SolverInputError(f"cable {cable.name}: law spring needs a stiffness")
+                values[f"{cable.name}.{qty}"] = 0.0 if v is None else float(v)
+        return np.array([values[n] for n in mod.INPUT_NAMES])
+
+    def actuated_inputs(self, topology: Topology | None = None) -> list[str]:
+        """Input names of the actuated cables, with the quantity their law controls."""
+        topo = topology or self.topology
+        names = []
+        for item in topo.inputs:
+            cable, _, qty = item.rpartition(".")
+            law = topo.cable(cable).law
+            names.append(f"{cable}.{LAW_INPUT_QUANTITY[law]}" if qty in CABLE_QUANTITIES else item)
+        return names
+
+    # -- guesses ----------------------------------------------------------------
+    def initial_x(self, topology: Topology | None = None) -> np.ndarray:
+        """Unknowns from the topology's initial guess; multipliers by least squares."""
+        topo = topology or self.topology
+        mod = self.module
+        q = np.zeros(mod.NQ)
+        names = list(mod.COORDINATE_NAMES)
+        for key, v in topo.initial_guess.items():
+            if key in names:
+                q[names.index(key)] = v
+        node_index = {n: i for i, n in enumerate(mod.NODE_NAMES)}
+        body_of = topo.body_of_node()
+        for bar in topo.bars:
+            if topo.bar_kind(bar) not in ("rooted", "free"):
+                continue
+            root, tip = bar.ends
+            if tip not in topo.initial_nodes:
+                continue
+            pos = mod.node_positions(q)
+            if topo.bar_kind(bar) == "free" and root in topo.initial_nodes:
+                for i, c in enumerate("xyz"):
+                    q[names.index(f"{bar.name}.{c}")] = topo.initial_nodes[root][i]
+                pos = mod.node_positions(q)
+            d = np.asarray(topo.initial_nodes[tip], dtype=float) - pos[node_index[root]]
+            d /= max(np.linalg.norm(d), 1e-12)
+            body = body_of.get(root)
+            if topo.bar_kind(bar) == "rooted" and body is not None:
+                b = topo.body(body)
+                if b.kind == "free":
+                    ang = [q[names.index(f"{body}.phi_{c}")] for c in "xyz"]
+                else:
+                    ang = b.euler_xyz
+                d = _rot(ang).T @ d
+            v = d if bar.zero_direction == "up" else -d
+            q[names.index(f"{bar.name}.theta_y")] = math.asin(max(-1.0, min(1.0, v[0])))
+            q[names.index(f"{bar.name}.theta_x")] = math.atan2(-v[1], v[2])
+        return self.multipliers_for(q, self.input_vector(topo))
+
+    def multipliers_for(self, q: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """x for coordinates q: given tensions where the law fixes them, the rest by least squares."""
+        mod = self.module
+        x = np.zeros(mod.NX)
+        x[: mod.NQ] = q
+        w = p[mod._CP :].reshape(mod.NC, 7)
+        lengths = mod.cable_lengths(q)
+        t = w[:, 0] * w[:, 3] + w[:, 1] * w[:, 4] * (lengths - w[:, 5])
+        x[mod.NQ + mod.NB :] = t
+        unknown = [mod.NQ + i for i in range(mod.NB)] + [
+            mod.NQ + mod.NB + c for c in range(mod.NC) if w[c, 2] > 0.5
+        ]
+        if unknown:
+            r, jx = mod.residual_and_jacobians(x, p)
+            a = jx[: mod.NQ][:, unknown]
+            sol, *_ = np.linalg.lstsq(a, -r[: mod.NQ], rcond=None)
+            x[unknown] += sol
+        return x
+
+    # -- forward equilibrium ----------------------------------------------------
+    def default_equilibrium(self) -> S.EquilibriumResult:
+        if self._default is None:
+            self._default = self.solve()
+        return self._default
+
+    def solve(
+        self,
+        overrides: Mapping[str, object] | None = None,
+        guess: S.EquilibriumResult | np.ndarray | None = None,
+        topology: Topology | None = None,
+        stability: bool = True,
+    ) -> S.EquilibriumResult:
+        """Forward equilibrium for the file's inputs with `overrides` applied.
+
+        Newton with line search, Levenberg-Marquardt fallback, then continuation in the
+        inputs from `guess` (a previous result) when given. Slack springs are re-solved
+        as slack (zero tension) and listed in `slack`.
+        """
+        topo = topology or self.effective_topology(overrides, guess if isinstance(guess, S.EquilibriumResult) else None)
+        p = self.input_vector(topo)
+        if isinstance(guess, S.EquilibriumResult):
+            x0 = self._warm_x(guess, p)
+        elif guess is not None:
+            x0 = np.asarray(guess, dtype=float)
+        else:
+            x0 = self.initial_x(topo)
+        res = self._solve_p(p, x0)
+        if not res.converged and isinstance(guess, S.EquilibriumResult) and guess.converged:
+            res = self._continuation(guess.x, guess.p, p)
+        # springs below their rest length cannot push: solve them as slack
+        slack_springs: list[str] = []
+        for _ in range(3):
+            if not res.converged:
+                break
+            t = res.x[self.module.NQ + self.module.NB :]
+            w = p[self.module._CP :].reshape(self.module.NC, 7)
+            neg = [c for c in range(self.module.NC) if w[c, 1] > 0.5 and t[c] < -1e-9]
+            if not neg:
+                break
+            for c in neg:
+                base = self.module._CP + 7 * c
+                p[base : base + 3] = (1.0, 0.0, 0.0)
+                p[base + 3] = 0.0
+                slack_springs.append(self.module.CABLE_NAMES[c])
+            res = self._solve_p(p, res.x)
+        return self._result(res, p, topo, stability=stability, extra_slack=slack_springs)
+
+    def _warm_x(self, guess: S.EquilibriumResult, p: np.ndarray) -> np.ndarray:
+        x = guess.x.copy()
+        # tensions fixed by the new law values start at those values
+        mod = self.module
+        w = p[mod._CP :].reshape(mod.NC, 7)
+        t = x[mod.NQ + mod.NB :]
+        fixed = w[:, 0] > 0.5
+        t[fixed] = w[fixed, 3]
+        return x
+
+    def _fun(self, p: np.ndarray) -> Callable:
+        mod = self.module
+
+        def fun(x):
+            return mod.residual_and_jacobians(x, p)
+
+        return fun
+
+    def _solve_p(self, p: np.ndarray, x0: np.ndarray) -> S.NewtonResult:
+        scale = S.row_scale(self.module, p)
+        with np.errstate(all="ignore"):
+            return S.newton(self._fun(p), x0, scale, self.options)
+
+    def _continuation(self, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray) -> S.NewtonResult:
+        """Step the inputs from a solved point to the target, halving steps that fail."""
+        x = x_start.copy()
+        s, step = 0.0, 1.0 / self.options.continuation_steps
+        total_it = 0
+        halvings = 0
+        last = None
+        while s < 1.0 - 1e-12:
+            s_next = min(1.0, s + step)
+            p = p_start + s_next * (p_end - p_start)
+            r = self._solve_p(p, x)
+            total_it += r.iterations
+            if r.converged:
+                x, s = r.x, s_next
+                last = r
+                step = min(step * 1.5, 1.0 - s) if s < 1 else step
+                continue
+            step *= 0.5
+            halvings += 1
+            if halvings > self.options.max_continuation_depth * 4 or step < 1e-6:
+                return S.NewtonResult(
+                    x, False, total_it, r.residual_norm,
+                    f"continuation stalled at {100 * s:.1f}% of the way to the inputs ({r.reason})",
+                    "continuation",
+                )
+        assert last is not None
+        return S.NewtonResult(last.x, True, total_it, last.residual_norm, "converged", "continuation")
+
+    # -- results ----------------------------------------------------------------
+    def _result(
+        self,
+        res: S.NewtonResult,
+        p: np.ndarray,
+        topo: Topology,
+        stability: bool = True,
+        extra_slack: list[str] | None = None,
+        task: str = "solve",
+    ) -> S.EquilibriumResult:
+        mod = self.module
+        x = res.x
+        q = x[: mod.NQ]
+        nodes_arr = mod.node_positions(q)
+        nodes = {n: nodes_arr[i].copy() for i, n in enumerate(mod.NODE_NAMES)}
+        lengths = mod.cable_lengths(q)
+        t = x[mod.NQ + mod.NB :]
+        cables = {
+            c: S.CableState(topo.cable(c).law if c not in (extra_slack or []) else topo.cable(c).law,
+                            float(lengths[i]), float(t[i]))
+            for i, c in enumerate(mod.CABLE_NAMES)
+        }
+        bars = self._bar_forces(nodes, t, x[mod.NQ : mod.NQ + mod.NB], p, topo)
+        stab = None
+        if stability and res.converged:
+            stab = S.stability(mod, x, p)
+        slack = sorted(set((extra_slack or []) + [c for c, st in cables.items() if st.tension_n < -1e-9]))
+        inputs = {}
+        for name in self.actuated_inputs(topo):
+            cable, _, qty = name.rpartition(".")
+            inputs[name] = float(p[mod.INPUT_NAMES.index(name)]) if name in mod.INPUT_NAMES else float("nan")
+            if qty == "length":
+                inputs[name] = float(lengths[mod.CABLE_NAMES.index(cable)])
+        coords = {n: float(v) for n, v in zip(mod.COORDINATE_NAMES, q)}
+        reason = res.reason
+        if res.converged and slack:
+            reason = "converged, but cables " + ", ".join(slack) + " are slack (tension <= 0)"
+        return S.EquilibriumResult(
+            converged=res.converged, iterations=res.iterations, residual_norm=res.residual_norm,
+            reason=reason, x=x.copy(), p=p.copy(), coordinates=coords, nodes=nodes, cables=cables,
+            bars=bars, stability=stab, slack=slack, method=res.method, task=task, inputs=inputs,
+        )
+
+    def _bar_forces(self, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:
+        """Axial force at mid-bar (positive = compression), from node equilibrium."""
+        mod = self.module
+        g = p[0:3]
+        force = {n: topo.node_mass(n) * g for n in mod.NODE_NAMES}
+        for c, cable in enumerate(topo.cables):
+            for a, b in cable.segments():
+                d = nodes[b] - nodes[a]
+                u = d / max(np.linalg.norm(d), 1e-15)
+                force[a] = force[a] + t[c] * u
+                force[b] = force[b] - t[c] * u
+        out: dict[str, S.BarState] = {}
+        closure = {b: i for i, b in enumerate(mod.CLOSURE_NAMES)}
+        children: dict[str, list] = {}
+        for bar in topo.bars:
+            if topo.bar_kind(bar) == "rooted":
+                children.setdefault(bar.ends[0], []).append(bar)
+        load: dict[str, np.ndarray] = {}
+
+        def tip_load(bar) -> np.ndarray:
+            """External force on the bar through its tip node (incl. bars hanging from it)."""
+            if bar.name in load:
+                return load[bar.name]
+            tip = bar.ends[1]
+            f = force[tip].copy()
+            for child in children.get(tip, []):
+                f = f + tip_load(child) + bar_weight(child)
+            load[bar.name] = f
+            return f
+
+        def bar_weight(bar) -> np.ndarray:
+            return bar.mass_kg * g
+
+        for bar in topo.bars:
+            a, b = bar.ends
+            e = nodes[b] - nodes[a]
+            e = e / max(np.linalg.norm(e), 1e-15)
+            if bar.name in closure:
+                f = -float(lam[closure[bar.name]])
+            else:
+                f = -float((tip_load(bar) + 0.5 * bar_weight(bar)) @ e)
+            out[bar.name] = S.BarState((a, b), f)
+        return out
+
+    # -- inverse kinematics -----------------------------------------------------
+    def top_plate(self) -> str:
+        plates = self.module.PLATE_NAMES
+        if not plates:
+            raise SolverInputError(f"{self.topology.name} has no free plate to target")
+        if len(plates) == 1:
+            return plates[0]
+        names = list(self.module.COORDINATE_NAMES)
+        x0 = self.initial_x()
+        return max(plates, key=lambda pl: x0[names.index(f"{pl}.z")])
+
+    def _ik_targets(self, target, plate, orientation) -> dict[str, float]:
+        plate = plate or self.top_plate()
+        if isinstance(target, Mapping):
+            targets = {k if "." in k else f"{plate}.{k}": float(v) for k, v in target.items()}
+        else:
+            vals = list(target)
+            if len(vals) != 3:
+                raise SolverInputError(f"--target needs X,Y,Z (got {len(vals)} numbers)")
+            targets = {f"{plate}.{c}": float(v) for c, v in zip("xyz", vals)}
+        if orientation is not None:
+            for c, v in zip("xyz", orientation):
+                if v is not None:
+                    targets[f"{plate}.phi_{c}"] = float(v)
+        for k in targets:
+            if k not in self.module.COORDINATE_NAMES:
+                raise SolverInputError(f"IK target {k!r} is not a coordinate of {self.topology.name}")
+        return targets
+
+    def ik(
+        self,
+        target,
+        overrides: Mapping[str, object] | None = None,
+        guess: S.EquilibriumResult | None = None,
+        plate: str | None = None,
+        orientation=None,
+        free_inputs: list[str] | None = None,
+    ) -> S.EquilibriumResult:
+        """Inputs and posture that put the plate at `target` (the paper's Eqs. 27-29, nonlinear).
+
+        The result's `ik` dict carries the targets, the free inputs, the singular values of
+        d(targets)/d(inputs) along the equilibrium manifold and whether it is singular.
+        """
+        topo = self.effective_topology(overrides, guess)
+        targets = self._ik_targets(target, plate, orientation)
+        mod = self.module
+        free_inputs = list(free_inputs or self.actuated_inputs(topo))
+        for name in free_inputs:
+            if name not in mod.INPUT_NAMES:
+                raise SolverInputError(f"IK input {name!r} is not an input of {topo.name}")
+        if guess is None:
+            guess = self.solve(topology=topo, stability=False)
+            if not guess.converged:
+                return self._ik_fail(guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}")
+        p = self.input_vector(topo)
+        ii = [mod.INPUT_NAMES.index(n) for n in free_inputs]
+        p[ii] = guess.p[ii] if guess.p.shape == p.shape else p[ii]
+        # inputs that are held lengths: take the guess's current lengths
+        for k, name in enumerate(free_inputs):
+            if name.endswith(".length"):
+                p[ii[k]] = guess.cables[name.rpartition(".")[0]].length_m
+        tidx = [mod.COORDINATE_NAMES.index(k) for k in targets]
+        keep = np.array([i for i in range(mod.NX) if i not in tidx])
+        z0 = np.concatenate([guess.x[keep], p[ii]])
+        tvals = np.array(list(targets.values()))
+
+        def unpack(z):
+            x = np.empty(mod.NX)
+            x[keep] = z[: keep.size]
+            x[tidx] = tvals
+            pp = p.copy()
+            pp[ii] = z[keep.size :]
+            return x, pp
+
+        def fun(z):
+            x, pp = unpack(z)
+            r, jx, jp = mod.residual_and_jacobians(x, pp, True)
+            return r, np.hstack([jx[:, keep], jp[:, ii]])
+
+        scale = S.row_scale(mod, p)
+        n_unknown = keep.size + len(ii)
+        if n_unknown != mod.NX:
+            return self._ik_fail(
+                guess, targets, free_inputs,
+                f"{len(targets)} targets but {len(ii)} free inputs: the inverse problem is not square "
+                "(choose as many free inputs as targeted coordinates)",
+            )
+        # continuation from the guess's own plate pose to the target
+        x_start = guess.x[tidx]
+        z = z0
+        frac, step, it_total, nr = 0.0, 1.0, 0, None
+        while frac < 1.0 - 1e-12:
+            nxt = min(1.0, frac + step)
+            tvals = x_start + nxt * (np.array(list(targets.values())) - x_start)
+            with np.errstate(all="ignore"):
+                nr = S.newton(fun, z, scale, self.options)
+            it_total += nr.iterations
+            if nr.converged:
+                z, frac = nr.x, nxt
+                step = min(2 * step, 1.0)
+            else:
+                step *= 0.5
+                if step < 1.0 / 256:
+                    break
+        x, pp = unpack(z)
+        converged = bool(nr is not None and nr.converged and frac >= 1.0 - 1e-12)
+        if converged:
+            reason = "converged"
+            norm = nr.residual_norm
+        else:
+            norm = nr.residual_norm if nr else math.inf
+            reason = (
+                f"target unreachable from this posture: continuation reached {100 * frac:.0f}% of the way "
+                f"({nr.reason if nr else 'no step'})"
+            )
+        newton = S.NewtonResult(x, converged, it_total, norm, reason)
+        res = self._result(newton, pp, self._topology_with_inputs(topo, pp), task="ik")
+        res.ik = self._ik_report(res, targets, free_inputs)
+        if converged and res.ik["singular"]:
+            res.reason = "converged at a singular configuration: " + res.ik["note"]
+        return res
+
+    def _ik_fail(self, guess, targets, free_inputs, reason) -> S.EquilibriumResult:
+        res = dataclasses.replace(guess, converged=False, reason=reason, task="ik")
+        res.ik = {"targets": targets, "free_inputs": free_inputs, "singular_values": [], "singular": None,
+                  "note": reason}
+        return res
+
+    def _topology_with_inputs(self, topo: Topology, p: np.ndarray) -> Topology:
+        mod = self.module
+        out = topo
+        for cable in topo.cables:
+            for qty in CABLE_QUANTITIES:
+                name = f"{cable.name}.{qty}"
+                v = float(p[mod.INPUT_NAMES.index(name)])
+                if cable.value(qty) is not None or v != 0.0:
+                    out = out.replace_cable(out.cable(cable.name).with_value(qty, v))
+        return out
+
+    def sensitivity(self, result: S.EquilibriumResult, outputs: list[str], inputs: list[str]) -> np.ndarray:
+        """d outputs / d inputs along the equilibrium manifold (Eq. 26 restricted)."""
+        mod = self.module
+        _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
+        ii = [mod.INPUT_NAMES.index(n) for n in inputs]
+        dx = -np.linalg.lstsq(jx, jp[:, ii], rcond=None)[0]
+        oi = [mod.UNKNOWN_NAMES.index(n) for n in outputs]
+        return dx[oi]
+
+    def _ik_report(self, res, targets, free_inputs) -> dict:
+        sens = self.sensitivity(res, list(targets), free_inputs)
+        sv = np.linalg.svd(sens, compute_uv=False) if sens.size else np.array([])
+        singular = bool(sv.size == 0 or sv[-1] < 1e-9 * max(1.0, sv[0]) or sv[-1] == 0)
+        cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
+        note = (
+            "d(targets)/d(inputs) is rank deficient: some target directions cannot be moved by these inputs"
+            if singular else ""
+        )
+        return {
+            "targets": targets,
+            "free_inputs": free_inputs,
+            "achieved": {k: res.coordinates[k] for k in targets},
+            "singular_values": [float(s) for s in sv],
+            "condition_number": cond,
+            "singular": singular,
+            "note": note,
+        }
+
+    def differential_ik(
+        self, result: S.EquilibriumResult, delta_targets: Mapping[str, float] | Iterable[float],
+        free_inputs: list[str] | None = None, plate: str | None = None,
+    ) -> dict[str, float]:
+        """The paper's Eq. 29: Delta-inputs for a Delta plate position, at an equilibrium."""
+        mod = self.module
+        plate = plate or self.top_plate()
+        if not isinstance(delta_targets, Mapping):
+            delta_targets = {f"{plate}.{c}": float(v) for c, v in zip("xyz", delta_targets)}
+        free_inputs = list(free_inputs or self.actuated_inputs())
+        _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
+        tidx = [mod.UNKNOWN_NAMES.index(k) for k in delta_targets]
+        keep = [i for i in range(mod.NX) if i not in tidx]
+        ii = [mod.INPUT_NAMES.index(n) for n in free_inputs]
+        a = np.hstack([jx[:, keep], jp[:, ii]])
+        b = -jx[:, tidx] @ np.array(list(delta_targets.values()))
+        if a.shape[0] != a.shape[1]:
+            raise SolverInputError("Eq. 29 needs as many free inputs as targeted coordinates")
+        sol = np.linalg.solve(a, b)
+        return dict(zip(free_inputs, (float(v) for v in sol[len(keep) :])))
+
+    # -- motions ------------------------------------------------------------------
+    def motion(
+        self,
+        rows: list[dict[str, float]],
+        mode: str,
+        overrides: Mapping[str, object] | None = None,
+        progress: Callable[[int, int], None] | None = None,
+        max_depth: int = 6,
+    ) -> list[S.EquilibriumResult]:
+        """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
+
+        Each step is warm-started from the last; a failed step is split in halves (up to
+        2**max_depth substeps) between the previous and the current row.
+        """
+        topo = self.effective_topology(overrides)
+        results: list[S.EquilibriumResult] = []
+        prev = self.solve(topology=topo, stability=False)
+        if not prev.converged:
+            raise PrismgenError(f"the motion's starting equilibrium did not converge: {prev.reason}")
+        prev_row = None
+        for k, row in enumerate(rows):
+            res = self._motion_step(prev, prev_row, row, mode, topo, max_depth)
+            results.append(res)
+            if res.converged:
+                prev, prev_row = res, row
+            if progress:
+                progress(k + 1, len(rows))
+        return results
+
+    def _motion_step(self, prev, prev_row, row, mode, topo, depth):
+        def run(r, guess):
+            if mode == "forward":
+                return self.solve(overrides=None, guess=guess, topology=self._apply_inputs(topo, r),
+                                  stability=False)
+            return self.ik(target={k: v for k, v in r.items()}, guess=guess, overrides=None)
+
+        res = run(row, prev)
+        if res.converged or prev_row is None or depth == 0:
+            return res
+        mid = {k: 0.5 * (prev_row[k] + row[k]) for k in row}
+        half = self._motion_step(prev, prev_row, mid, mode, topo, depth - 1)
+        if not half.converged:
+            return res
+        return self._motion_step(half, mid, row, mode, topo, depth - 1)
+
+    def _apply_inputs(self, topo: Topology, row: Mapping[str, float]) -> Topology:
+        out = topo
+        for name, v in row.items():
+            cable, _, qty = name.rpartition(".")
+            try:
+                cab = out.cable(cable)
+            except StopIteration:
+                raise SolverInputError(f"motion column {name!r}: no cable {cable!r}") from None
+            if qty not in CABLE_QUANTITIES:
+                raise SolverInputError(f"motion column {name!r}: {qty!r} is not a cable quantity")
+            out = out.replace_cable(cab.with_value(qty, v))
+        return out
+
+    # -- batched equilibria -------------------------------------------------------
+    def solve_batch(
+        self, p_batch: np.ndarray, x0: np.ndarray, tol: float | None = None, max_iter: int = 30
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Newton on many input vectors at once (batched generated code).
+
+        Returns (x of shape (B, NX), converged mask, scaled residual inf-norms).
+        Steps are damped per configuration by halving until the residual decreases.
+        """
+        mod = self.module
+        tol = tol or self.options.tol
+        p_batch = np.atleast_2d(p_batch)
+        b = p_batch.shape[0]
+        x = np.broadcast_to(x0, (b, mod.NX)).copy()
+        scale = np.stack([S.row_scale(mod, pb) for pb in p_batch[:1]])[0]
+        with np.errstate(all="ignore"):
+            r = mod.residual_batch(x, p_batch) * scale
+            norm = np.max(np.abs(r), axis=1)
+            for _ in range(max_iter):
+                active = norm >= tol
+                if not active.any():
+                    break
+                xa, pa = x[active], p_batch[active]
+                jac = mod.residual_D_unknowns_batch(xa, pa)
+                dx = np.linalg.solve(jac, -(r[active] / scale)[..., None])[..., 0]
+                alpha = np.ones(xa.shape[0])
+                merit = np.sum(r[active] ** 2, axis=1)
+                for _h in range(12):
+                    xt = xa + alpha[:, None] * dx
+                    rt = mod.residual_batch(xt, pa) * scale
+                    mt = np.sum(rt**2, axis=1)
+                    ok = np.isfinite(mt) & (mt <= merit * (1 - 1e-4 * alpha))
+                    if ok.all():
+                        break
+                    alpha = np.where(ok, alpha, 0.5 * alpha)
+                x[active] = xt
+                r[active] = rt
+                norm = np.max(np.abs(r), axis=1)
+        return x, norm < tol, norm
+
+
+def _load_topology(path_or_name: str | Path) -> Topology:
+    try:
+        from prismgen.registry import load_any
+    except ImportError:  # pragma: no cover - registry always ships
+        from prismgen.loader import load_topology as load_any
+    return load_any(str(path_or_name))
+
+
+def topology_digest(topology: Topology) -> str:
+    return hashlib.sha256(repr(topology).encode()).hexdigest()

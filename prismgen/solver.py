@@ -1,0 +1,302 @@
+"""One Newton solver for forward equilibrium, inverse kinematics and motions.
+
+Runs only generated code (prismgen.codegen); never imports sympy. The unknown
+vector is x = (q, closure multipliers, cable tensions) of the generated module;
+an IK solve moves chosen inputs into the unknowns and fixes chosen coordinates.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from types import ModuleType
+
+import numpy as np
+
+LENGTH_ROW_SCALE = 1.0e3  # length residuals compared in mm against forces in N
+
+
+@dataclass
+class NewtonResult:
+    x: np.ndarray
+    converged: bool
+    iterations: int
+    residual_norm: float
+    reason: str
+    method: str = "newton"
+
+
+@dataclass
+class SolverOptions:
+    tol: float = 1e-8  # on the scaled residual, infinity norm (N, N m, mm)
+    max_iter: int = 60
+    lm_max_iter: int = 200
+    max_step_halvings: int = 30
+    continuation_steps: int = 8
+    max_continuation_depth: int = 8
+
+
+def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
+    """Scale so that every row reads as a force: closure and held-length rows in mm."""
+    s = np.ones(mod.NX)
+    nq, nb = mod.NQ, mod.NB
+    s[nq : nq + nb] = LENGTH_ROW_SCALE
+    w = p[mod._CP :].reshape(mod.NC, 7)
+    s[nq + nb :] = np.where(w[:, 2] > 0.5, LENGTH_ROW_SCALE, 1.0)
+    return s
+
+
+def newton(
+    fun,
+    x0: np.ndarray,
+    scale: np.ndarray,
+    options: SolverOptions,
+    free: np.ndarray | None = None,
+) -> NewtonResult:
+    """Damped Newton with a backtracking line search, then Levenberg-Marquardt.
+
+    `fun(x) -> (F, J)` with J square in the free unknowns (`free` mask selects
+    the columns solved for; the rest stay at x0).
+    """
+    x = np.array(x0, dtype=float)
+    cols = np.arange(x.size) if free is None else np.flatnonzero(free)
+
+    def evaluate(xv):
+        f, jac = fun(xv)
+        return f * scale, jac[:, cols] * scale[:, None]
+
+    try:
+        f, jac = evaluate(x)
+    except FloatingPointError as exc:  # pragma: no cover - numpy errstate raise
+        return NewtonResult(x, False, 0, math.inf, f"evaluation failed at the guess: {exc}")
+    if not np.all(np.isfinite(f)):
+        return NewtonResult(x, False, 0, math.inf, "residual is not finite at the initial guess")
+    norm = float(np.max(np.abs(f)))
+    merit = 0.5 * float(f @ f)
+    it = 0
+    reason = ""
+    for it in range(1, options.max_iter + 1):
+        if norm < options.tol:
+            return NewtonResult(x, True, it - 1, norm, "converged")
+        try:
+            dx = np.linalg.solve(jac, -f)
+        except np.linalg.LinAlgError:
+            reason = "singular Jacobian in Newton"
+            break
+        if not np.all(np.isfinite(dx)):
+            reason = "singular Jacobian in Newton"
+            break
+        alpha = 1.0
+        accepted = False
+        for _ in range(options.max_step_halvings):
+            xt = x.copy()
+            xt[cols] += alpha * dx
+            ft, jt = evaluate(xt)
+            if np.all(np.isfinite(ft)):
+                mt = 0.5 * float(ft @ ft)
+                if mt <= (1.0 - 1e-4 * alpha) * merit or mt < 0.5 * options.tol**2:
+                    accepted = True
+                    break
+            alpha *= 0.5
+        if not accepted:
+            reason = "line search failed in Newton"
+            break
+        x, f, jac, merit = xt, ft, jt, mt
+        norm = float(np.max(np.abs(f)))
+    else:
+        if norm < options.tol:
+            return NewtonResult(x, True, it, norm, "converged")
+        reason = "Newton reached the iteration limit"
+
+    if norm < options.tol:
+        return NewtonResult(x, True, it, norm, "converged")
+    lm = levenberg_marquardt(evaluate, x, cols, options)
+    lm.iterations += it
+    if not lm.converged:
+        lm.reason = f"{reason}; Levenberg-Marquardt fallback: {lm.reason}"
+    return lm
+
+
+def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonResult:
+    x = x0.copy()
+    f, jac = evaluate(x)
+    merit = 0.5 * float(f @ f)
+    mu = 1e-3
+    for it in range(1, options.lm_max_iter + 1):
+        norm = float(np.max(np.abs(f)))
+        if norm < options.tol:
+            return NewtonResult(x, True, it - 1, norm, "converged", "levenberg-marquardt")
+        jtj = jac.T @ jac
+        g = jac.T @ f
+        d = np.diag(jtj).copy()
+        d[d < 1e-12] = 1e-12
+        improved = False
+        for _ in range(20):
+            try:
+                dx = np.linalg.solve(jtj + mu * np.diag(d), -g)
+            except np.linalg.LinAlgError:
+                mu *= 10
+                continue
+            xt = x.copy()
+            xt[cols] += dx
+            ft, jt = evaluate(xt)
+            if np.all(np.isfinite(ft)):
+                mt = 0.5 * float(ft @ ft)
+                if mt < merit:
+                    x, f, jac, merit = xt, ft, jt, mt
+                    mu = max(mu / 3.0, 1e-12)
+                    improved = True
+                    break
+            mu *= 4.0
+        if not improved:
+            norm = float(np.max(np.abs(f)))
+            return NewtonResult(
+                x,
+                False,
+                it,
+                norm,
+                f"no descent (stalled at scaled residual {norm:.3g}; "
+                "a local minimum of the residual: no equilibrium near the guess)",
+                "levenberg-marquardt",
+            )
+    norm = float(np.max(np.abs(f)))
+    return NewtonResult(
+        x, norm < options.tol, options.lm_max_iter, norm,
+        "converged" if norm < options.tol else "Levenberg-Marquardt reached the iteration limit",
+        "levenberg-marquardt",
+    )
+
+
+# ------------------------------------------------------------------ stability
+
+
+@dataclass
+class Stability:
+    stable: bool
+    min_eigenvalue: float
+    eigenvalues: list[float]
+    dof: int  # dimension of the constraint null space
+    note: str = ""
+
+    def to_json(self) -> dict:
+        return {
+            "stable": self.stable,
+            "min_eigenvalue": self.min_eigenvalue,
+            "eigenvalues": self.eigenvalues,
+            "dof": self.dof,
+            "note": self.note,
+        }
+
+
+def stability(mod: ModuleType, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None) -> Stability:
+    """Reduced Hessian of the Lagrangian on the null space of the active constraints.
+
+    Constraints: closure bars and length-held cables. Springs add k grad L grad L^T
+    (their tension follows the length); tension-controlled cables add only t Hess L.
+    """
+    nq, nb = mod.NQ, mod.NB
+    if jac is None:
+        jac = mod.residual_D_unknowns(x, p)
+    k = jac[:nq, :nq].copy()
+    k = 0.5 * (k + k.T)
+    w = p[mod._CP :].reshape(mod.NC, 7)
+    grad_len = jac[:nq, nq + nb :].T  # (NC, NQ)
+    ws, stiff, wl = w[:, 1], w[:, 4], w[:, 2]
+    k += (grad_len.T * (ws * stiff)) @ grad_len
+    rows = [jac[nq : nq + nb, :nq]] + [grad_len[c : c + 1] for c in range(mod.NC) if wl[c] > 0.5]
+    c_mat = np.vstack(rows) if rows else np.zeros((0, nq))
+    if c_mat.shape[0]:
+        u, s, vt = np.linalg.svd(c_mat)
+        rank = int(np.sum(s > 1e-9 * max(1.0, s.max() if s.size else 1.0)))
+        z = vt[rank:].T
+    else:
+        z = np.eye(nq)
+    if z.shape[1] == 0:
+        return Stability(True, math.inf, [], 0, "fully constrained: no free motion")
+    red = z.T @ k @ z
+    eig = np.linalg.eigvalsh(0.5 * (red + red.T))
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    tol = 1e-9 * scale
+    stable = bool(eig[0] > tol)
+    note = ""
+    if abs(eig[0]) <= tol:
+        note = "a zero eigenvalue: a mechanism (first-order flexible) or a neutral direction"
+    elif not stable:
+        note = "a negative eigenvalue: the equilibrium is unstable"
+    return Stability(stable, float(eig[0]), [float(e) for e in eig], int(z.shape[1]), note)
+
+
+# ------------------------------------------------------------ results objects
+
+
+@dataclass
+class CableState:
+    law: str
+    length_m: float
+    tension_n: float
+
+    def to_json(self) -> dict:
+        return {"law": self.law, "length": self.length_m, "tension": self.tension_n}
+
+
+@dataclass
+class BarState:
+    nodes: tuple[str, str]
+    force_n: float  # axial force, positive = compression
+
+    def to_json(self) -> dict:
+        return {"nodes": list(self.nodes), "force": self.force_n}
+
+
+@dataclass
+class EquilibriumResult:
+    """A solve's answer. `converged` False means the posture is NOT an equilibrium."""
+
+    converged: bool
+    iterations: int
+    residual_norm: float
+    reason: str
+    x: np.ndarray
+    p: np.ndarray
+    coordinates: dict[str, float]
+    nodes: dict[str, np.ndarray]
+    cables: dict[str, CableState]
+    bars: dict[str, BarState]
+    stability: Stability | None
+    slack: list[str]
+    method: str = "newton"
+    task: str = "solve"
+    inputs: dict[str, float] = field(default_factory=dict)
+    ik: dict | None = None
+    clearance: dict | None = None
+
+    @property
+    def valid(self) -> bool:
+        """Converged, no cable pushing, and stable."""
+        return bool(self.converged and not self.slack and self.stability and self.stability.stable)
+
+    def plate_position(self, plate: str) -> np.ndarray:
+        return np.array([self.coordinates[f"{plate}.{c}"] for c in ("x", "y", "z")])
+
+    def to_json(self) -> dict:
+        out = {
+            "task": self.task,
+            "converged": self.converged,
+            "iterations": self.iterations,
+            "residual_norm": self.residual_norm,
+            "reason": self.reason,
+            "method": self.method,
+            "valid": self.valid,
+            "inputs": self.inputs,
+            "coordinates": self.coordinates,
+            "nodes": {k: [float(v) for v in vec] for k, vec in self.nodes.items()},
+            "bars": {k: b.to_json() for k, b in self.bars.items()},
+            "cables": {k: c.to_json() for k, c in self.cables.items()},
+            "stability": self.stability.to_json() if self.stability else None,
+            "slack": self.slack,
+        }
+        if self.ik is not None:
+            out["ik"] = self.ik
+        if self.clearance is not None:
+            out["clearance"] = self.clearance
+        return out
