@@ -149,7 +149,8 @@ class _Reader:
         self.path = path
 
     def err(self, message: str, node: yaml.Node | None, field: str | None) -> TopologyError:
-        return _error(message, self.path, node.start_mark if node is not None else None, field)
+        mark = node.start_mark if node is not None else None
+        return _error(message, self.path, mark, field or None)
 
     # -- structure --------------------------------------------------------
     def check_tag(self, node: yaml.Node, field: str) -> None:
