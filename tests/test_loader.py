@@ -260,8 +260,8 @@ def test_cli_new_and_overwrite(tmp_path, capsys):
     assert load_topology(out).name == "paper_p4_l2"
     assert cli.main(["new", "prism", "--sides", "4", "--stages", "2", "-o", str(out)]) == 2
     assert "--force" in capsys.readouterr().err
-    args = ["new", "prism", "--sides", "6", "--stages", "1", "--pattern", "snelson",
-            "--bar-length", "0.5", "--radius", "0.1", "--name", "s6", "-o", str(out), "--force"]  # fmt: skip
+    args = ["new", "prism", "--sides", "6", "--stages", "1", "--pattern", "snelson"]
+    args += ["--bar-length", "0.5", "--radius", "0.1", "--name", "s6", "-o", str(out), "--force"]
     assert cli.main(args) == 0
     t = load_topology(out)
     assert t.name == "s6" and t.bars[0].length_m == 0.5

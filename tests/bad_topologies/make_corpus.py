@@ -1,3 +1,4 @@
+# ruff: noqa: E501
 """Regenerate (from the repo root: python tests/bad_topologies/make_corpus.py)
 tests/bad_topologies/*.yaml from a base (the paper robot) plus one mistake each.
 
