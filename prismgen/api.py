@@ -24,6 +24,9 @@ from prismgen.topology import CABLE_QUANTITIES, LAWS, Topology
 
 LAW_INPUT_QUANTITY = {"tension": "tension", "length": "length", "spring": "rest_length"}
 GEOMETRY_FIELDS = ("length",)
+# d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
+# direction that moves the plate 10^4 times less than the best one is not controllable.
+SINGULAR_RATIO = 1e-4
 
 
 def _rot(angles) -> np.ndarray:
@@ -66,6 +69,8 @@ class Robot:
         self.formulation = formulation
         self.options = S.SolverOptions()
         self._default: S.EquilibriumResult | None = None
+        self._p0: np.ndarray | None = None
+        self._index: dict[str, int] = {}
 
     # -- construction ---------------------------------------------------------
     @classmethod
@@ -316,8 +321,13 @@ class Robot:
         inputs from `guess` (a previous result) when given. Slack springs are re-solved
         as slack (zero tension) and listed in `slack`.
         """
-        topo = topology or self.effective_topology(overrides, guess if isinstance(guess, S.EquilibriumResult) else None)
-        p = self.input_vector(topo)
+        fast = topology is None and self._fast_inputs(overrides)
+        if fast is not None and fast is not False:
+            topo, p = self.topology, fast
+        else:
+            ref = guess if isinstance(guess, S.EquilibriumResult) else None
+            topo = topology or self.effective_topology(overrides, ref)
+            p = self.input_vector(topo)
         if isinstance(guess, S.EquilibriumResult):
             x0 = self._warm_x(guess, p)
         elif guess is not None:
@@ -345,6 +355,24 @@ class Robot:
             res = self._solve_p(p, res.x)
         return self._result(res, p, topo, stability=stability, extra_slack=slack_springs)
 
+    def _fast_inputs(self, overrides) -> np.ndarray | bool | None:
+        """p for overrides that only change cable values of the file's laws (no copies)."""
+        if self._p0 is None:
+            self._p0 = self.input_vector(self.topology)
+            self._index = {n: i for i, n in enumerate(self.module.INPUT_NAMES)}
+        if not overrides:
+            return self._p0.copy()
+        p = self._p0.copy()
+        for key, value in overrides.items():
+            idx = self._index.get(key)
+            if idx is None or key.endswith(".law") or not key.rpartition(".")[2] in CABLE_QUANTITIES:
+                return False
+            v = _as_float(key, value)
+            if v < 0 or (v == 0 and not key.endswith(".tension")):
+                return False  # let the slow path give the full message
+            p[idx] = v
+        return p
+
     def _warm_x(self, guess: S.EquilibriumResult, p: np.ndarray) -> np.ndarray:
         x = guess.x.copy()
         # tensions fixed by the new law values start at those values
@@ -365,8 +393,20 @@ class Robot:
 
     def _solve_p(self, p: np.ndarray, x0: np.ndarray) -> S.NewtonResult:
         scale = S.row_scale(self.module, p)
+        fun, nq = self._fun(p), self.module.NQ
         with np.errstate(all="ignore"):
-            return S.newton(self._fun(p), x0, scale, self.options)
+            first = S.newton(fun, x0, scale, self.options, n_coordinates=nq, lm_fallback=False)
+            if first.converged:
+                return first
+            hom = S.newton_homotopy(fun, x0, scale, self.options, n_coordinates=nq)
+            if hom.converged:
+                hom.iterations += first.iterations
+                return hom
+            lm = S.newton(fun, x0, scale, self.options, n_coordinates=nq)
+            lm.iterations += first.iterations + hom.iterations
+            if not lm.converged:
+                lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"
+            return lm
 
     def _continuation(self, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray) -> S.NewtonResult:
         """Step the inputs from a solved point to the target, halving steps that fail."""
@@ -413,12 +453,16 @@ class Robot:
         nodes = {n: nodes_arr[i].copy() for i, n in enumerate(mod.NODE_NAMES)}
         lengths = mod.cable_lengths(q)
         t = x[mod.NQ + mod.NB :]
+        laws = self._laws(p)
         cables = {
-            c: S.CableState(topo.cable(c).law if c not in (extra_slack or []) else topo.cable(c).law,
-                            float(lengths[i]), float(t[i]))
-            for i, c in enumerate(mod.CABLE_NAMES)
+            c: S.CableState(laws[i], float(lengths[i]), float(t[i])) for i, c in enumerate(mod.CABLE_NAMES)
         }
-        bars = self._bar_forces(nodes, t, x[mod.NQ : mod.NQ + mod.NB], p, topo)
+        lam = x[mod.NQ : mod.NQ + mod.NB].copy()
+        p_copy = p.copy()
+
+        def bars():
+            return self._bar_forces(nodes, t, lam, p_copy, topo)
+
         stab = None
         if stability and res.converged:
             stab = S.stability(mod, x, p)
@@ -436,14 +480,19 @@ class Robot:
         return S.EquilibriumResult(
             converged=res.converged, iterations=res.iterations, residual_norm=res.residual_norm,
             reason=reason, x=x.copy(), p=p.copy(), coordinates=coords, nodes=nodes, cables=cables,
-            bars=bars, stability=stab, slack=slack, method=res.method, task=task, inputs=inputs,
+            bars_fn=bars, stability=stab, slack=slack, method=res.method, task=task, inputs=inputs,
         )
+
+    def _laws(self, p: np.ndarray) -> list[str]:
+        w = p[self.module._CP :].reshape(self.module.NC, 7)
+        return [LAWS[int(np.argmax(row[:3]))] for row in w]
 
     def _bar_forces(self, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:
         """Axial force at mid-bar (positive = compression), from node equilibrium."""
         mod = self.module
         g = p[0:3]
-        force = {n: topo.node_mass(n) * g for n in mod.NODE_NAMES}
+        masses = dict(zip(mod.INPUT_NAMES, p))
+        force = {n: masses[f"{n}.mass"] * g for n in mod.NODE_NAMES}
         for c, cable in enumerate(topo.cables):
             for a, b in cable.segments():
                 d = nodes[b] - nodes[a]
@@ -470,7 +519,7 @@ class Robot:
             return f
 
         def bar_weight(bar) -> np.ndarray:
-            return bar.mass_kg * g
+            return masses[f"{bar.name}.mass"] * g
 
         for bar in topo.bars:
             a, b = bar.ends
@@ -578,7 +627,7 @@ class Robot:
             nxt = min(1.0, frac + step)
             tvals = x_start + nxt * (np.array(list(targets.values())) - x_start)
             with np.errstate(all="ignore"):
-                nr = S.newton(fun, z, scale, self.options)
+                nr = S.newton(fun, z, scale, self.options, n_coordinates=keep.size - mod.NB - mod.NC)
             it_total += nr.iterations
             if nr.converged:
                 z, frac = nr.x, nxt
@@ -634,7 +683,7 @@ class Robot:
     def _ik_report(self, res, targets, free_inputs) -> dict:
         sens = self.sensitivity(res, list(targets), free_inputs)
         sv = np.linalg.svd(sens, compute_uv=False) if sens.size else np.array([])
-        singular = bool(sv.size == 0 or sv[-1] < 1e-9 * max(1.0, sv[0]) or sv[-1] == 0)
+        singular = bool(sv.size == 0 or sv[-1] <= SINGULAR_RATIO * sv[0])
         cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
         note = (
             "d(targets)/d(inputs) is rank deficient: some target directions cannot be moved by these inputs"

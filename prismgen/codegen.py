@@ -163,32 +163,33 @@ _NODE_POINTS = numpy.arange(len(NODE_NAMES))
 _BATCH_CHUNK = 256
 
 
-def _scatter(values, lead):
-    """Dense N, J, H from the flat value array (leading batch shape `lead`)."""
-    n = numpy.zeros(lead + (NP * 3,))
+def _split(values):
+    """Positions N, dense Jacobians J and the Hessian value list from the flat values."""
+    lead = values.shape[:-1]
+    n = values[..., :N_N].reshape(lead + (NP, 3))
     j = numpy.zeros(lead + (NP * 3 * NQ,))
-    h = numpy.zeros(lead + (NP * 3 * NQ * NQ,))
-    n[..., _N_IDX] = values[..., :N_N]
     j[..., _J_IDX] = values[..., N_N : N_N + N_J]
-    h[..., _H_IDX] = values[..., _H_SRC]
-    return (
-        n.reshape(lead + (NP, 3)),
-        j.reshape(lead + (NP, 3, NQ)),
-        h.reshape(lead + (NP, 3, NQ, NQ)),
-    )
+    return n, j.reshape(lead + (NP, 3, NQ)), values[..., _H_SRC]
+
+
+def _hessians_dense(hv):
+    lead = hv.shape[:-1]
+    h = numpy.zeros(lead + (NP * 3 * NQ * NQ,))
+    h[..., _H_IDX] = hv
+    return h.reshape(lead + (NP, 3, NQ, NQ))
 
 
 def kinematics(q):
     """Point positions N (NP, 3), Jacobians J (NP, 3, NQ), Hessians H (NP, 3, NQ, NQ)."""
-    values = numpy.array(_values(*numpy.asarray(q, dtype=float).tolist()))
-    return _scatter(values, ())
+    n, j, hv = _split(numpy.array(_values(*numpy.asarray(q, dtype=float).tolist())))
+    return n, j, _hessians_dense(hv)
 
 
 def kinematics_batch(q):
     """kinematics for q of shape (B, NQ): arrays with a leading batch axis."""
     q = numpy.asarray(q, dtype=float)
-    values = _values_batch(q.T).T
-    return _scatter(values, q.shape[:1])
+    n, j, hv = _split(_values_batch(q.T).T)
+    return n, j, _hessians_dense(hv)
 
 
 def node_positions(q):
@@ -229,9 +230,14 @@ def plate_pose(q):
 
 plate_pose_batch = plate_pose
 
+_H_ROW = _H_IDX // (NQ * NQ)  # flat point-component index of each Hessian entry
+_H_AB = _H_IDX % (NQ * NQ)  # flat (a, b) index into the NQ x NQ block
 
-def _assemble(x, p, kin, jac_x, jac_p):
-    N, J, H = kin
+
+def _assemble(x, p, values, jac_x, jac_p):
+    """Residual and Jacobians; x, p, values may carry one leading batch axis."""
+    N, J, hv = _split(values)
+    batch = x.ndim == 2
     lead = x.shape[:-1]
     lam = x[..., NQ : NQ + NB]
     t = x[..., NQ + NB :]
@@ -244,12 +250,14 @@ def _assemble(x, p, kin, jac_x, jac_p):
     e = d / seg[..., None]
     length = seg[..., :_NSC] @ _CABLE_INC.T
     gb = seg[..., _NSC:] - _CLOSURE_LEN
-    # per-segment multiplier: the cable tension or the closure multiplier
+    # per-segment multiplier: the cable's tension or the closure bar's multiplier
     w = numpy.concatenate([t[..., _SEG_CABLE], lam], axis=-1)
     we = w[..., None] * e
-    # generalized-force coefficients per point: gravity plus signed segment pulls
+    # generalized-force coefficient per point: signed segment pulls minus weight
     coef = numpy.einsum("ks,...si->...ki", _SEG_SIGN, we) - mass[..., None] * g[..., None, :]
-    rq = numpy.einsum("...ki,...kiq->...q", coef, J)
+    cflat = coef.reshape(lead + (NP * 3,))
+    jflat = J.reshape(lead + (NP * 3, NQ))
+    rq = numpy.einsum("...k,...kq->...q", cflat, jflat)
     rc = wt * (t - tt) + ws * (t - kk * (length - l0)) + wl * (length - ll)
     r = numpy.concatenate([rq, gb, rc], axis=-1)
     if not (jac_x or jac_p):
@@ -259,17 +267,25 @@ def _assemble(x, p, kin, jac_x, jac_p):
     grad_len = numpy.einsum("cs,...sq->...cq", _CABLE_INC, grad[..., :_NSC, :])
     grad_clo = grad[..., _NSC:, :]
     out = [r]
+    rows = numpy.arange(NC) + NQ + NB
     if jac_x:
         pg = G - e[..., :, None] * grad[..., None, :]
-        kqq = numpy.einsum("...s,...sip,...siq->...pq", w / seg, G, pg)
-        kqq = kqq + numpy.einsum("...ki,...kipq->...pq", coef, H)
+        gw = G * (w / seg)[..., None, None]
+        weights = cflat[..., _H_ROW] * hv
+        if batch:
+            kqq = numpy.einsum("bsip,bsiq->bpq", gw, pg)
+            b = x.shape[0]
+            idx = (numpy.arange(b)[:, None] * (NQ * NQ) + _H_AB).ravel()
+            kqq += numpy.bincount(idx, weights.ravel(), b * NQ * NQ).reshape(b, NQ, NQ)
+        else:
+            kqq = numpy.tensordot(gw, pg, axes=([0, 1], [0, 1]))
+            kqq += numpy.bincount(_H_AB, weights, NQ * NQ).reshape(NQ, NQ)
         jx = numpy.zeros(lead + (NX, NX))
         jx[..., :NQ, :NQ] = kqq
         jx[..., :NQ, NQ : NQ + NB] = numpy.swapaxes(grad_clo, -1, -2)
         jx[..., :NQ, NQ + NB :] = numpy.swapaxes(grad_len, -1, -2)
         jx[..., NQ : NQ + NB, :NQ] = grad_clo
         jx[..., NQ + NB :, :NQ] = (wl - ws * kk)[..., None] * grad_len
-        rows = numpy.arange(NC) + NQ + NB
         jx[..., rows, rows] = wt + ws
         out.append(jx)
     if jac_p:
@@ -279,7 +295,6 @@ def _assemble(x, p, kin, jac_x, jac_p):
         # mass columns through the lumping map
         jg = -numpy.einsum("...kiq,...i->...qk", J, g)
         jp[..., :NQ, :] += jg @ _MASS_MAP
-        rows = numpy.arange(NC) + NQ + NB
         base = _CABLE_PARAM_IDX
         jp[..., rows, base + 0] = t - tt
         jp[..., rows, base + 1] = t - kk * (length - l0)
@@ -292,28 +307,32 @@ def _assemble(x, p, kin, jac_x, jac_p):
     return tuple(out)
 
 
+def _scalar_values(x):
+    return numpy.array(_values(*x[:NQ].tolist()))
+
+
 def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC)."""
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), False, False)
+    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, False)
 
 
 def residual_D_unknowns(x, p):
     """d residual / d x, shape (NX, NX)."""
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), True, False)[1]
+    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, False)[1]
 
 
 def residual_D_inputs(x, p):
     """d residual / d p, shape (NX, NI)."""
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), False, True)[1]
+    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, True)[1]
 
 
 def residual_and_jacobians(x, p, inputs=False):
     """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls)."""
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), kinematics(x[:NQ]), True, inputs)
+    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, inputs)
 
 
 def _batched(fn_index, x, p, jac_x, jac_p):
@@ -322,7 +341,7 @@ def _batched(fn_index, x, p, jac_x, jac_p):
     parts = []
     for s in range(0, x.shape[0], _BATCH_CHUNK):
         xs, ps = x[s : s + _BATCH_CHUNK], p[s : s + _BATCH_CHUNK]
-        res = _assemble(xs, ps, kinematics_batch(xs[:, :NQ]), jac_x, jac_p)
+        res = _assemble(xs, ps, _values_batch(xs[:, :NQ].T).T, jac_x, jac_p)
         parts.append(res if fn_index is None else res[fn_index])
     return numpy.concatenate(parts, axis=0)
 

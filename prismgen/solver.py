@@ -8,12 +8,13 @@ an IK solve moves chosen inputs into the unknowns and fixes chosen coordinates.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from types import ModuleType
 
 import numpy as np
 
-LENGTH_ROW_SCALE = 1.0e3  # length residuals compared in mm against forces in N
+LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
 
 
 @dataclass
@@ -34,6 +35,8 @@ class SolverOptions:
     max_step_halvings: int = 30
     continuation_steps: int = 8
     max_continuation_depth: int = 8
+    watchdog_steps: int = 2  # full steps accepted although the merit rose (non-monotone)
+    max_step: float = 0.25  # largest Newton step, infinity norm of dx (rad, m, N are all O(1) here)
 
 
 def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
@@ -52,14 +55,19 @@ def newton(
     scale: np.ndarray,
     options: SolverOptions,
     free: np.ndarray | None = None,
+    n_coordinates: int | None = None,
+    lm_fallback: bool = True,
 ) -> NewtonResult:
     """Damped Newton with a backtracking line search, then Levenberg-Marquardt.
 
     `fun(x) -> (F, J)` with J square in the free unknowns (`free` mask selects
-    the columns solved for; the rest stay at x0).
+    the columns solved for; the rest stay at x0). The step is capped at
+    `options.max_step` in the first `n_coordinates` unknowns (the geometry), so that
+    Newton walks to the equilibrium nearest the guess instead of jumping basins.
     """
     x = np.array(x0, dtype=float)
     cols = np.arange(x.size) if free is None else np.flatnonzero(free)
+    n_geom = x.size if n_coordinates is None else n_coordinates
 
     def evaluate(xv):
         f, jac = fun(xv)
@@ -75,6 +83,7 @@ def newton(
     merit = 0.5 * float(f @ f)
     it = 0
     reason = ""
+    watchdog = options.watchdog_steps
     for it in range(1, options.max_iter + 1):
         if norm < options.tol:
             return NewtonResult(x, True, it - 1, norm, "converged")
@@ -86,7 +95,8 @@ def newton(
         if not np.all(np.isfinite(dx)):
             reason = "singular Jacobian in Newton"
             break
-        alpha = 1.0
+        big = float(np.max(np.abs(dx[: min(dx.size, n_geom)]))) if n_geom else 0.0
+        alpha = min(1.0, options.max_step / big) if big > 0 else 1.0
         accepted = False
         for _ in range(options.max_step_halvings):
             xt = x.copy()
@@ -95,6 +105,10 @@ def newton(
             if np.all(np.isfinite(ft)):
                 mt = 0.5 * float(ft @ ft)
                 if mt <= (1.0 - 1e-4 * alpha) * merit or mt < 0.5 * options.tol**2:
+                    accepted = True
+                    break
+                if alpha == 1.0 and watchdog > 0 and mt < 100.0 * merit:
+                    watchdog -= 1  # a full Newton step may raise the merit once near the answer
                     accepted = True
                     break
             alpha *= 0.5
@@ -110,6 +124,8 @@ def newton(
 
     if norm < options.tol:
         return NewtonResult(x, True, it, norm, "converged")
+    if not lm_fallback:
+        return NewtonResult(x, False, it, norm, reason)
     lm = levenberg_marquardt(evaluate, x, cols, options)
     lm.iterations += it
     if not lm.converged:
@@ -165,6 +181,46 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
         "converged" if norm < options.tol else "Levenberg-Marquardt reached the iteration limit",
         "levenberg-marquardt",
     )
+
+
+def newton_homotopy(
+    fun,
+    x0: np.ndarray,
+    scale: np.ndarray,
+    options: SolverOptions,
+    n_coordinates: int | None = None,
+) -> NewtonResult:
+    """Follow H(x, s) = F(x) - (1 - s) F(x0) from s = 0 (solved by x0) to s = 1.
+
+    The path leaves the guess continuously, so it reaches the equilibrium connected
+    to the guess (keeping its symmetry) rather than whatever a long jump finds.
+    """
+    f0, _ = fun(x0)
+    x = np.array(x0, dtype=float)
+    s, step, total = 0.0, 0.125, 0
+    last = None
+    while s < 1.0 - 1e-12:
+        s_next = min(1.0, s + step)
+        offset = (1.0 - s_next) * f0
+
+        def h(xv, offset=offset):
+            f, jac = fun(xv)
+            return f - offset, jac
+
+        r = newton(h, x, scale, options, n_coordinates=n_coordinates, lm_fallback=False)
+        total += r.iterations
+        if r.converged:
+            x, s, last = r.x, s_next, r
+            step = min(2.0 * step, 0.5)
+        else:
+            step *= 0.5
+            if step < 1.0 / 1024:
+                return NewtonResult(
+                    x, False, total, r.residual_norm,
+                    f"homotopy from the guess stalled at s = {s:.3f} ({r.reason})", "homotopy",
+                )
+    assert last is not None
+    return NewtonResult(last.x, True, total, last.residual_norm, "converged", "homotopy")
 
 
 # ------------------------------------------------------------------ stability
@@ -261,7 +317,7 @@ class EquilibriumResult:
     coordinates: dict[str, float]
     nodes: dict[str, np.ndarray]
     cables: dict[str, CableState]
-    bars: dict[str, BarState]
+    bars_fn: Callable[[], dict[str, BarState]] | None
     stability: Stability | None
     slack: list[str]
     method: str = "newton"
@@ -269,6 +325,15 @@ class EquilibriumResult:
     inputs: dict[str, float] = field(default_factory=dict)
     ik: dict | None = None
     clearance: dict | None = None
+
+    _bars: dict[str, BarState] | None = None
+
+    @property
+    def bars(self) -> dict[str, BarState]:
+        """Axial bar forces (computed on first access; positive = compression)."""
+        if self._bars is None:
+            self._bars = self.bars_fn() if self.bars_fn else {}
+        return self._bars
 
     @property
     def valid(self) -> bool:
