@@ -14,6 +14,7 @@ from prismgen.errors import PrismgenError
 COMMAND_MODULES = (
     "topology",  # validate, new, list
     "codegen",  # generate
+    "solve",  # solve, ik, motion
 )
 
 EXIT_OK = 0

@@ -225,6 +225,8 @@ def cable_lengths_batch(q):
 def plate_pose(q):
     """Per free plate (PLATE_NAMES): x, y, z (m), phi_x, phi_y, phi_z (rad), shape (n, 6)."""
     q = numpy.asarray(q, dtype=float)
+    if not PLATE_COORD_INDEX:
+        return numpy.zeros(q.shape[:-1] + (0, 6))
     return numpy.stack([q[..., i : i + 6] for i in PLATE_COORD_INDEX], axis=-2)
 
 
@@ -532,7 +534,7 @@ def generate(
 ) -> GenerationReport:
     """Write the module if it is missing, stale, hand-edited or `force`; report what happened."""
     path = module_path(topology, formulation, directory)
-    reason = None
+    reason = "forced" if force else None
     if path.exists() and not force:
         reason = check_module_text(path.read_text(), topology, formulation)
         if reason is None:

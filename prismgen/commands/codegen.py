@@ -1,0 +1,33 @@
+"""`prismgen generate FILE [--force]`: write (or check) the generated module."""
+
+from __future__ import annotations
+
+import argparse
+
+from prismgen import codegen
+from prismgen.registry import load_any
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "generate",
+        help="generate the NumPy module for a topology (reuses a current one)",
+        description="Derive the statics with sympy and write the generated module to codegen/.",
+    )
+    p.add_argument("file", metavar="FILE", help="topology YAML file or registered name")
+    p.add_argument("--force", action="store_true", help="regenerate even if the module is current")
+    p.add_argument(
+        "--formulation", choices=("general", "paper"), default="general",
+        help="which equations to generate (paper: CE1-CE6, the paper's robot only)",
+    )
+    p.set_defaults(func=cmd_generate)
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    topology = load_any(args.file)
+    report = codegen.generate(topology, args.formulation, force=args.force)
+    state = f"generated ({report.reason})" if report.regenerated else "up to date"
+    print(f"module:  {report.path}")
+    print(f"sha256:  {report.sha256}")
+    print(f"time:    {report.seconds:.3f} s ({state})")
+    return 0
