@@ -235,13 +235,17 @@ class Robot:
                 values[f"{cable.name}.{qty}"] = 0.0 if v is None else float(v)
         return np.array([values[n] for n in mod.INPUT_NAMES])
 
-    def actuated_inputs(self, topology: Topology | None = None) -> list[str]:
-        """Input names of the actuated cables, with the quantity their law controls."""
+    def actuated_inputs(self, topology: Topology | None = None, p: np.ndarray | None = None) -> list[str]:
+        """Input names of the actuated cables, with the quantity their law controls.
+
+        The law is the topology's, or the one encoded in an input vector `p` (a result's).
+        """
         topo = topology or self.topology
+        laws = dict(zip(self.module.CABLE_NAMES, self._laws(p))) if p is not None else None
         names = []
         for item in topo.inputs:
             cable, _, qty = item.rpartition(".")
-            law = topo.cable(cable).law
+            law = laws[cable] if laws else topo.cable(cable).law
             names.append(f"{cable}.{LAW_INPUT_QUANTITY[law]}" if qty in CABLE_QUANTITIES else item)
         return names
 
@@ -622,7 +626,7 @@ class Robot:
         # continuation from the guess's own plate pose to the target
         x_start = guess.x[tidx]
         z = z0
-        frac, step, it_total, nr = 0.0, 1.0, 0, None
+        frac, step, it_total, nr = 0.0, 0.25, 0, None
         while frac < 1.0 - 1e-12:
             nxt = min(1.0, frac + step)
             tvals = x_start + nxt * (np.array(list(targets.values())) - x_start)
@@ -708,7 +712,7 @@ class Robot:
         plate = plate or self.top_plate()
         if not isinstance(delta_targets, Mapping):
             delta_targets = {f"{plate}.{c}": float(v) for c, v in zip("xyz", delta_targets)}
-        free_inputs = list(free_inputs or self.actuated_inputs())
+        free_inputs = list(free_inputs or self.actuated_inputs(p=result.p))
         _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
         tidx = [mod.UNKNOWN_NAMES.index(k) for k in delta_targets]
         keep = [i for i in range(mod.NX) if i not in tidx]

@@ -1,0 +1,306 @@
+"""Solver checks against closed forms, round trips and honest failures."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+
+from prismgen.api import Robot
+from prismgen.cli import main
+from prismgen.families import prism
+from prismgen.loader import load_topology, load_topology_text
+from prismgen.registry import shipped_topology_paths
+
+PAPER = "topologies/paper_triangular_2stage.yaml"
+RIG = {
+    "a1.law": "length", "a2.law": "length", "a3.law": "length",
+    "p1.law": "spring", "p2.law": "spring", "p3.law": "spring",
+}
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return Robot.load(PAPER)
+
+
+@pytest.fixture(scope="module")
+def paper_eq(paper):
+    res = paper.solve()
+    assert res.converged, res.reason
+    return res
+
+
+def _snelson_twists(res, p):
+    """Angle of tip i relative to the base node its vertical cable goes to (n0{i-1})."""
+    omega = 2 * math.pi / p
+    out = []
+    for i in range(1, p + 1):
+        tip = res.nodes[f"n1{i}" if p <= 9 else f"n1_{i}"]
+        base_angle = (i - 2) * omega
+        a = math.atan2(tip[1], tip[0]) - base_angle
+        out.append((a + math.pi) % (2 * math.pi) - math.pi)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("p", [3, 4, 5, 6, 8])
+def test_snelson_prism_settles_at_kenner_twist(p):
+    topo = prism(p, 1, pattern="snelson")
+    robot = Robot.from_topology(topo)
+    omega = 2 * math.pi / p
+    radius = math.hypot(*topo.body("base").nodes["n01"][:2])
+    for offset in (-0.3, 0.0, 0.25):
+        # start each solve from a symmetric prism with a different bar twist
+        twist = -(math.pi / 2 + math.pi / p) + offset
+        guess = {}
+        for i in range(1, p + 1):
+            a = (i - 1) * omega + twist
+            chord = 2 * radius * abs(math.sin(twist / 2))
+            h = math.sqrt(1.0 - chord**2)
+            guess[f"n1{i}"] = (radius * math.cos(a), radius * math.sin(a), h)
+        t = robot.effective_topology({"gravity": 0})
+        res = robot.solve(topology=dataclasses.replace(t, initial_nodes=guess))
+        assert res.converged, res.reason
+        np.testing.assert_allclose(np.abs(_snelson_twists(res, p)), math.pi / 2 - math.pi / p, atol=1e-8)
+        assert res.stability.stable
+        assert not res.slack
+
+
+SINGLE_BAR = """
+name: single_bar
+gravity: [0.0, 0.0, -9.80665]
+node_masses: {default: 0.1}
+bodies:
+  base:
+    kind: fixed
+    nodes:
+      root: [0.0, 0.0, 0.0]
+      anchor: [0.6, 0.0, 0.0]
+bars:
+  bar: {ends: [root, tip], length: 1.0, mass: 0.18, zero_direction: down}
+cables:
+  c: {route: [tip, anchor], law: length, length: 0.9}
+initial_guess:
+  nodes:
+    tip: [0.3, 0.1, -0.9]
+"""
+
+
+def test_single_bar_on_a_joint_under_gravity():
+    """A bar hanging from a universal joint, its tip held by a fixed-length cable.
+
+    Closed form: the tip lies on the circle |tip| = l, |tip - A| = L_c and gravity puts
+    it at the circle's lowest point; the tension follows from the moment about the joint.
+    """
+    robot = Robot.from_topology(load_topology_text(SINGLE_BAR))
+    res = robot.solve()
+    assert res.converged, res.reason
+    l, lc, a = 1.0, 0.9, 0.6
+    x_t = (l**2 - lc**2 + a**2) / (2 * a)
+    rho = math.sqrt(l**2 - x_t**2)
+    tip = np.array([x_t, 0.0, -rho])
+    np.testing.assert_allclose(res.nodes["tip"], tip, atol=1e-9)
+    g = 9.80665
+    # moment about the joint (y component): gravity at the tip (node) and mid-bar, cable at tip
+    w_tip, w_bar = 0.1 * g, 0.18 * g
+    u = (np.array([a, 0, 0]) - tip) / lc
+    m_grav = tip[2] * 0 - tip[0] * (-w_tip) - 0.5 * tip[0] * (-w_bar)  # r_z F_x - r_x F_z
+    m_cable_per_t = tip[2] * u[0] - tip[0] * u[2]
+    tension = -m_grav / m_cable_per_t
+    assert res.cables["c"].tension_n == pytest.approx(tension, rel=1e-9)
+    assert res.stability.stable
+
+
+def _rot120(v):
+    c, s = math.cos(-2 * math.pi / 3), math.sin(-2 * math.pi / 3)
+    return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]])
+
+
+def test_symmetric_robot_stays_symmetric(paper_eq):
+    # rotation by -120 deg maps the paper robot onto itself with this node permutation
+    perm = {"n01": "n02", "n02": "n03", "n03": "n01", "n11": "n12", "n12": "n13", "n13": "n11",
+            "n21": "n23", "n23": "n22", "n22": "n21", "n1a": "n1b", "n1b": "n1c", "n1c": "n1a"}
+    for a, b in perm.items():
+        np.testing.assert_allclose(_rot120(paper_eq.nodes[a]), paper_eq.nodes[b], atol=1e-8)
+    t = [paper_eq.cables[c].length_m for c in ("a1", "a2", "a3")]
+    assert max(t) - min(t) < 1e-8
+
+
+def test_paper_robot_stability_depends_on_actuation(paper, paper_eq):
+    """Tension-controlled (the paper's model): unstable. Position-held with springs (the rig): stable."""
+    assert not paper_eq.stability.stable
+    assert paper_eq.stability.min_eigenvalue < 0
+    rig = paper.solve(RIG, guess=paper_eq)
+    assert rig.converged
+    np.testing.assert_allclose(rig.nodes["n21"], paper_eq.nodes["n21"], atol=1e-8)
+    assert rig.stability.stable and rig.stability.min_eigenvalue > 0
+
+
+def test_equilibrium_is_stationary_for_the_energy(paper, paper_eq):
+    """Independent check: the Lagrangian, built here from node positions only (tension x
+    length + weight x height, the saddle's tension as its multiplier), is stationary."""
+    mod, topo, res = paper.module, paper.topology, paper_eq
+    g = 9.80665
+    names = list(mod.NODE_NAMES)
+    tension = {c: res.cables[c].tension_n for c in mod.CABLE_NAMES}
+
+    def lagrangian(q):
+        pos = dict(zip(names, mod.node_positions(q)))
+        value = 0.0
+        for cable in topo.cables:
+            length = sum(np.linalg.norm(pos[a] - pos[b]) for a, b in cable.segments())
+            value += tension[cable.name] * length
+        for n in names:
+            value += topo.node_mass(n) * g * pos[n][2]
+        for bar in topo.bars:
+            value += bar.mass_kg * g * 0.5 * (pos[bar.ends[0]][2] + pos[bar.ends[1]][2])
+        plate = topo.body("plate")
+        value += plate.mass_kg * g * q[mod.COORDINATE_NAMES.index("plate.z")]
+        return value
+
+    q = res.x[: mod.NQ]
+    h = 1e-6
+    grad = np.array([(lagrangian(q + h * e) - lagrangian(q - h * e)) / (2 * h) for e in np.eye(mod.NQ)])
+    assert np.max(np.abs(grad)) < 1e-6
+    # and the check has teeth: a perturbed posture is not stationary
+    q2 = q.copy()
+    q2[mod.COORDINATE_NAMES.index("plate.phi_z")] += 0.05
+    grad2 = np.array([(lagrangian(q2 + h * e) - lagrangian(q2 - h * e)) / (2 * h) for e in np.eye(mod.NQ)])
+    assert np.max(np.abs(grad2)) > 1e-2
+
+
+def test_ik_round_trip_recovers_inputs(paper, paper_eq):
+    rig = paper.solve(RIG, guess=paper_eq)
+    moved = paper.solve({**RIG, "a1.length": rig.inputs["a1.length"] - 0.004,
+                         "a2.length": rig.inputs["a2.length"] + 0.002}, guess=rig)
+    assert moved.converged
+    # x, y and the twist: the targets the three actuators control well (see the next tests
+    # for the height, which the held saddle makes nearly uncontrollable)
+    target = {k: moved.coordinates[k] for k in ("plate.x", "plate.y", "plate.phi_z")}
+    ik = paper.ik(target=target, overrides=RIG, guess=rig)
+    assert ik.converged, ik.reason
+    for k in ("a1.length", "a2.length", "a3.length"):
+        assert ik.inputs[k] == pytest.approx(moved.inputs[k], abs=1e-8)
+    assert not ik.ik["singular"]
+
+
+def test_eq29_matches_nonlinear_inverse_to_first_order(paper, paper_eq):
+    rig = paper.solve(RIG, guess=paper_eq)
+    keys = ("plate.x", "plate.y", "plate.phi_z")
+    u0 = np.array([rig.coordinates[k] for k in keys])
+    direction = np.array([1.0, -0.5, 2.0])
+    errs = []
+    for h in (2e-3, 1e-3):
+        lin = paper.differential_ik(rig, dict(zip(keys, h * direction)))
+        ik = paper.ik(target=dict(zip(keys, u0 + h * direction)), overrides=RIG, guess=rig)
+        assert ik.converged, ik.reason
+        nl = {k: ik.inputs[k] - rig.inputs[k] for k in lin}
+        errs.append(max(abs(lin[k] - nl[k]) for k in lin))
+        assert errs[-1] < 0.05 * max(abs(v) for v in nl.values())
+    # the linearization error shrinks quadratically with the step
+    assert errs[1] < 0.35 * errs[0]
+
+
+def test_tension_ik_of_plate_height_is_nearly_singular(paper, paper_eq):
+    """With the saddle held, raising all active tensions mostly adds self-stress."""
+    s = paper.sensitivity(paper_eq, ["plate.x", "plate.y", "plate.z"],
+                          ["a1.tension", "a2.tension", "a3.tension"])
+    sv = np.linalg.svd(s, compute_uv=False)
+    assert sv[-1] < 1e-3 * sv[0]
+
+
+def test_unreachable_target_is_reported(paper, paper_eq):
+    ik = paper.ik(target=(0.0, 0.0, 2.5), overrides=RIG, guess=paper.solve(RIG, guess=paper_eq))
+    assert not ik.converged
+    assert "unreachable" in ik.reason
+
+
+def test_contradictory_inputs_do_not_converge(paper):
+    res = paper.solve({"s.length": 0.3})  # a saddle loop far shorter than the tips allow
+    assert not res.converged
+    assert res.reason
+    assert res.stability is None
+
+
+def test_iteration_limit_is_reported(paper):
+    robot = Robot(paper.topology, paper.module)
+    robot.options = dataclasses.replace(robot.options, max_iter=1, lm_max_iter=1)
+    res = robot.solve()
+    assert not res.converged
+    assert "limit" in res.reason or "stalled" in res.reason or "failed" in res.reason
+
+
+def test_cli_solve_json_and_exit_codes(tmp_path, capsys):
+    out = tmp_path / "r.json"
+    assert main(["solve", PAPER, "--json", str(out)]) == 0
+    data = json.loads(out.read_text())
+    for key in ("converged", "iterations", "residual_norm", "reason", "nodes", "bars", "cables",
+                "coordinates", "stability", "slack", "clearance"):
+        assert key in data
+    assert set(data["stability"]) >= {"stable", "min_eigenvalue", "eigenvalues"}
+    assert data["cables"]["s"]["law"] == "length"
+    assert len(data["nodes"]["n21"]) == 3
+    assert data["bars"]["b11"]["nodes"] == ["n02", "n11"]
+    assert main(["solve", PAPER, "--set", "s.length=0.3"]) == 1
+    assert main(["solve", PAPER, "--set", "a1.tension=abc"]) == 2
+    assert main(["solve", PAPER, "--set", "nosuch.tension=3"]) == 2
+    assert main(["solve", PAPER, "--set", "a1.law=rope"]) == 2
+    err = capsys.readouterr().err
+    assert "a1.law=rope" in err and "nosuch" in err
+
+
+def test_cli_set_examples(tmp_path):
+    out = tmp_path / "r.json"
+    args = ["solve", PAPER, "--json", str(out), "--set", "a1.law=length", "--set", "a1.length=1.67",
+            "--set", "p1.law=spring", "--set", "p1.stiffness=1800", "--set", "p1.rest_length=1.58"]
+    rc = main(args)
+    data = json.loads(out.read_text())
+    assert data["cables"]["a1"]["law"] == "length"
+    assert data["cables"]["a1"]["length"] == pytest.approx(1.67, abs=1e-9) or rc == 1
+    assert data["cables"]["p1"]["law"] == "spring"
+
+
+def test_motion_forward_and_inverse(tmp_path, paper):
+    inputs = tmp_path / "in.csv"
+    rows = ["time,a1.tension,a2.tension,a3.tension"]
+    for k in range(6):
+        t = 0.1 * k
+        rows.append(f"{t},{65 + 0.5 * math.sin(t)},{65 + 0.5 * math.sin(t + 2.1)},{65 + 0.5 * math.sin(t + 4.2)}")
+    inputs.write_text("\n".join(rows) + "\n")
+    out = tmp_path / "out.csv"
+    assert main(["motion", PAPER, "--inputs", str(inputs), "-o", str(out), "--quiet"]) == 0
+    lines = out.read_text().splitlines()
+    header = lines[0].split(",")
+    assert header[:4] == ["time", "a1.tension", "a2.tension", "a3.tension"]
+    assert "plate.x" in header and "n21.z" in header and header[-2] == "converged"
+    assert len(lines) == 7
+    # inverse: the plate positions of the forward run as targets
+    ix = [header.index(f"plate.{c}") for c in "xyz"]
+    targets = tmp_path / "targets.csv"
+    t_rows = ["time,x,y,z"] + [",".join([ln.split(",")[0]] + [ln.split(",")[i] for i in ix]) for ln in lines[1:]]
+    targets.write_text("\n".join(t_rows) + "\n")
+    out2 = tmp_path / "out2.csv"
+    rc = main(["motion", PAPER, "--targets", str(targets), "-o", str(out2), "--quiet",
+               "--set", "a1.law=length", "--set", "a2.law=length", "--set", "a3.law=length"])
+    assert rc == 0
+    assert len(out2.read_text().splitlines()) == 7
+
+
+def test_motion_bad_csv_is_a_clear_error(tmp_path, capsys):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time,a1.tension\n0,65\n0.1,sixty\n")
+    assert main(["motion", PAPER, "--inputs", str(bad), "-o", str(tmp_path / "o.csv")]) == 2
+    assert "bad.csv:3" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("path", shipped_topology_paths(), ids=lambda p: p.stem)
+def test_every_shipped_topology_solves_from_its_default_guess(path):
+    robot = Robot.load(path)
+    res = robot.solve()
+    assert res.converged, res.reason
+    again = robot.solve()
+    np.testing.assert_array_equal(res.x, again.x)  # deterministic
+    assert all(np.all(np.isfinite(v)) for v in res.nodes.values())
