@@ -1,0 +1,484 @@
+"""Closing the loop: safety limits, the tension controller, posture calibration, trajectories.
+
+The motors are position servos, so tension is controlled by moving them: each step reads
+the (averaged) active-wire tensions after the motors have settled and moves the motors by
+    d_theta = relax * J^-1 (T_target - T_measured)      with a tension Jacobian J (N/rad),
+or by gain * (T_target - T_measured) without one, each step clamped to max_step_rad.
+J comes from the statics model (d tension / d length times the spool radius); on the
+paper's robot the three active tensions respond almost equally to any one motor, so a
+diagonal gain converges slowly in the differential directions, and the Jacobian matters.
+
+Safety: every state read and every sample is checked against the limits (tension max,
+active-wire slack, motor current, position range, hardware-error bits, sensor age).
+Any violation, motor/sensor fault or error inside `guarded()` turns torque off and raises
+SafetyStop with the reason.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import logging
+import math
+import os
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from prismgen.hardware.config import ControlConfig, Limits
+from prismgen.hardware.errors import HardwareConfigError, HardwareError, SafetyStop
+from prismgen.hardware.interfaces import MotorBus, MotorState, TensionSample, TensionSensorArray
+
+log = logging.getLogger(__name__)
+
+
+class SafetyMonitor:
+    def __init__(self, limits: Limits, active: tuple[str, ...]) -> None:
+        self.limits = limits
+        self.active = active
+
+    def check_goals(self, goals: Mapping[str, float]) -> None:
+        lim = self.limits
+        for w, g in goals.items():
+            if not (math.isfinite(g) and lim.position_min_rad <= g <= lim.position_max_rad):
+                raise SafetyStop(
+                    f"commanded position of {w} {g:.3f} rad is outside "
+                    f"[{lim.position_min_rad:g}, {lim.position_max_rad:g}] rad"
+                )
+
+    def check_states(self, states: Mapping[str, MotorState]) -> None:
+        lim = self.limits
+        for w, s in states.items():
+            if s.hardware_error:
+                raise SafetyStop(
+                    f"motor {w} (id {s.motor_id}) reports hardware error 0x{s.hardware_error:02x}"
+                )
+            if abs(s.current_a) > lim.current_max_a:
+                raise SafetyStop(
+                    f"motor {w} current {s.current_a:.2f} A exceeds {lim.current_max_a:g} A"
+                )
+            if not lim.position_min_rad <= s.position_rad <= lim.position_max_rad:
+                raise SafetyStop(
+                    f"motor {w} position {s.position_rad:.3f} rad is outside "
+                    f"[{lim.position_min_rad:g}, {lim.position_max_rad:g}] rad"
+                )
+
+    def check_sample(self, sample: TensionSample) -> None:
+        lim = self.limits
+        age = time.monotonic() - sample.t_monotonic
+        if age > lim.sensor_timeout_s:
+            raise SafetyStop(
+                f"tension sensors silent for {age:.2f} s (limit {lim.sensor_timeout_s:g} s)"
+            )
+        for w, t in sample.tensions_n.items():
+            if not math.isfinite(t):
+                raise SafetyStop(
+                    f"tension of {w} is not a number (sensor fault or missing calibration)"
+                )
+            if t > lim.tension_max_n:
+                raise SafetyStop(f"tension of {w} {t:.1f} N exceeds {lim.tension_max_n:g} N")
+            if w in self.active and t < lim.tension_min_n:
+                raise SafetyStop(f"active wire {w} went slack: {t:.1f} N < {lim.tension_min_n:g} N")
+
+
+@contextlib.contextmanager
+def guarded(bus: MotorBus, what: str = "run"):
+    """Torque off and SafetyStop on any error; KeyboardInterrupt also turns torque off."""
+    try:
+        yield
+    except SafetyStop as exc:
+        log.error("%s: %s; turning torque off", what, exc.reason)
+        bus.torque_off_quietly()
+        raise
+    except KeyboardInterrupt:
+        bus.torque_off_quietly()
+        raise
+    except HardwareError as exc:
+        bus.torque_off_quietly()
+        raise SafetyStop(f"{what} stopped by a fault: {exc}", cause=exc) from exc
+
+
+class CsvLog:
+    """A CSV log that writes and flushes every row, so nothing is lost on exit or error."""
+
+    def __init__(self, path: str | Path, columns: list[str], fsync: bool = False) -> None:
+        self.path = Path(path)
+        self.columns = columns
+        self.fsync = fsync
+        self._f = open(self.path, "w", newline="", buffering=1)  # noqa: SIM115
+        self._w = csv.DictWriter(self._f, fieldnames=columns, extrasaction="ignore")
+        self._w.writeheader()
+        self._f.flush()
+        self.rows = 0
+
+    def write(self, row: Mapping[str, object]) -> None:
+        self._w.writerow(row)
+        self._f.flush()
+        if self.fsync:
+            os.fsync(self._f.fileno())
+        self.rows += 1
+
+    def close(self) -> None:
+        if not self._f.closed:
+            self._f.flush()
+            self._f.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+@dataclass
+class ControlResult:
+    converged: bool
+    iterations: int
+    tensions_n: dict[str, float]
+    errors_n: dict[str, float]
+    angles_rad: dict[str, float]
+    reason: str = ""
+    history: list[dict] = field(default_factory=list)
+
+
+class TensionController:
+    """Drives the motors until the measured active-wire tensions reach targets."""
+
+    def __init__(
+        self,
+        bus: MotorBus,
+        sensors: TensionSensorArray,
+        config: ControlConfig,
+        limits: Limits,
+        jacobian_n_per_rad: np.ndarray | None = None,
+        log_to: CsvLog | None = None,
+        fresh_hook=None,
+    ) -> None:
+        self.bus = bus
+        self.sensors = sensors
+        self.config = config
+        self.limits = limits
+        self.active = tuple(bus.wires)
+        self.safety = SafetyMonitor(limits, self.active)
+        self.J = None if jacobian_n_per_rad is None else np.asarray(jacobian_n_per_rad, float)
+        if self.J is not None and self.J.shape != (len(self.active),) * 2:
+            raise HardwareConfigError(
+                f"tension Jacobian must be {len(self.active)}x{len(self.active)}"
+            )
+        self.log = log_to
+        self.fresh_hook = fresh_hook  # the simulated rig's wait_fresh; None on hardware
+        self.goals: dict[str, float] = {}
+
+    # --- pieces ---------------------------------------------------------------------
+    def read_goals(self) -> dict[str, float]:
+        states = self.bus.read_states()
+        self.safety.check_states(states)
+        if not self.goals:
+            self.goals = {
+                w: (s.goal_rad if s.goal_rad is not None else s.position_rad)
+                for w, s in states.items()
+            }
+        return dict(self.goals)
+
+    def wait_settled(self) -> dict[str, MotorState]:
+        cfg = self.config
+        deadline = time.monotonic() + cfg.settle_timeout_s
+        while True:
+            states = self.bus.read_states()
+            self.safety.check_states(states)
+            self.safety.check_sample(self.sensors.latest(max_age_s=None))
+            if all(
+                abs(s.position_rad - self.goals.get(w, s.position_rad)) <= cfg.settle_position_rad
+                for w, s in states.items()
+            ):
+                return states
+            if time.monotonic() > deadline:
+                far = {w: round(s.position_rad - self.goals[w], 4) for w, s in states.items()}
+                raise SafetyStop(
+                    f"motors did not reach their goals within {cfg.settle_timeout_s:g} s "
+                    f"(position errors {far} rad)"
+                )
+            time.sleep(0.01)
+
+    def measure(self) -> tuple[dict[str, float], TensionSample]:
+        """Mean tensions over samples taken after the motors settled (one is skipped)."""
+        n = max(1, self.config.samples_per_step)
+        timeout = self.limits.sensor_timeout_s
+        if self.fresh_hook is not None:
+            self.fresh_hook()
+        last = self.sensors.latest(max_age_s=timeout).seq
+        s = self.sensors.wait_for_sample(last, timeout)  # may have started before settling
+        sums = dict.fromkeys(s.tensions_n, 0.0)
+        for _ in range(n):
+            s = self.sensors.wait_for_sample(s.seq, timeout)
+            self.safety.check_sample(s)
+            for w, t in s.tensions_n.items():
+                sums[w] += t
+        return {w: v / n for w, v in sums.items()}, s
+
+    def step_from(
+        self, targets: Mapping[str, float], tensions: Mapping[str, float]
+    ) -> dict[str, float]:
+        e = np.array([targets[w] - tensions[w] for w in self.active])
+        if self.J is not None:
+            d = self.config.relax * np.linalg.solve(self.J, e)
+        else:
+            d = self.config.gain_rad_per_n * e
+        m = self.config.max_step_rad
+        scale = max(1.0, float(np.max(np.abs(d))) / m) if m > 0 else 1.0
+        d = d / scale  # keep the direction, limit the largest motor step
+        return {w: self.goals[w] + float(d[i]) for i, w in enumerate(self.active)}
+
+    def command(self, goals: Mapping[str, float]) -> None:
+        self.safety.check_goals(goals)
+        self.bus.write_goal_positions(goals)
+        self.goals.update(goals)
+
+    # --- the loop -------------------------------------------------------------------
+    def run(
+        self,
+        targets: Mapping[str, float],
+        tolerance_n: float | None = None,
+        max_iterations: int | None = None,
+        start_goals: Mapping[str, float] | None = None,
+    ) -> ControlResult:
+        cfg = self.config
+        tol = cfg.tolerance_n if tolerance_n is None else tolerance_n
+        iters = cfg.max_iterations if max_iterations is None else max_iterations
+        missing = [w for w in self.active if w not in targets]
+        if missing:
+            raise HardwareConfigError(f"tension targets missing for {missing}")
+        history = []
+        with guarded(self.bus, "tension control"):
+            self.read_goals()
+            if start_goals:
+                self.command(dict(start_goals))
+            t0 = time.monotonic()
+            for k in range(iters + 1):
+                self.wait_settled()
+                tensions, sample = self.measure()
+                err = {w: targets[w] - tensions[w] for w in self.active}
+                row = {
+                    "t": time.monotonic() - t0,
+                    "iteration": k,
+                    "seq": sample.seq,
+                    **{f"goal_{w}": self.goals[w] for w in self.active},
+                    **{f"target_{w}": targets[w] for w in self.active},
+                    **{f"T_{w}": v for w, v in tensions.items()},
+                }
+                history.append(row)
+                if self.log:
+                    self.log.write(row)
+                log.info(
+                    "tension control %d: errors %s N", k, {w: round(v, 2) for w, v in err.items()}
+                )
+                if max(abs(v) for v in err.values()) <= tol:
+                    return ControlResult(
+                        True, k, tensions, err, dict(self.goals), "within tolerance", history
+                    )
+                if k == iters:
+                    break
+                self.command(self.step_from(targets, tensions))
+        return ControlResult(
+            False,
+            iters,
+            tensions,
+            err,
+            dict(self.goals),
+            f"not within {tol:g} N after {iters} iterations",
+            history,
+        )
+
+
+@dataclass
+class PostureResult:
+    converged: bool
+    rounds: int
+    sums_n: dict[str, float]  # s_a_i + s_p_i per pair (Eq. 1)
+    residual_n: float
+    tensions_n: dict[str, float]
+    angles_rad: dict[str, float]
+    reason: str = ""
+
+
+def posture_calibration(controller: TensionController, config: ControlConfig) -> PostureResult:
+    """The paper's initial posture calibration (Section 2), condition 2 / Eq. 1:
+    s_a1 + s_p1 = s_a2 + s_p2 = s_a3 + s_p3, with the active tensions near s_a^init.
+
+    Each round measures the passive tensions p_i, sets the active targets to
+    C - p_i with C = s_a^init + mean(p), and runs the tension controller. The passive
+    wires are springs on the rig, so p_i change as the posture does; rounds repeat until
+    the Eq. 1 sums agree within posture_tolerance_n. Condition 1 (plate level, centre
+    line vertical) is not observable from tensions alone: with equal Eq. 1 sums on a
+    symmetric robot it follows, but check it with a level on the real rig.
+    """
+    pairs = config.posture_pairs
+    missing = [a for a in pairs if a not in controller.active]
+    if missing:
+        raise HardwareConfigError(f"posture_pairs names wires without motors: {missing}")
+    last = None
+    for rnd in range(1, config.posture_max_rounds + 1):
+        controller.read_goals()
+        controller.wait_settled()
+        tensions, _ = controller.measure()
+        p = {a: tensions[pw] for a, pw in pairs.items()}
+        C = config.posture_active_n + sum(p.values()) / len(p)
+        targets = {a: C - p[a] for a in pairs}
+        res = controller.run(targets, tolerance_n=config.posture_tolerance_n / 2)
+        sums = {a: res.tensions_n[a] + res.tensions_n[pairs[a]] for a in pairs}
+        resid = max(sums.values()) - min(sums.values())
+        last = (sums, resid, res)
+        log.info("posture round %d: Eq. 1 sums %s, spread %.2f N", rnd, sums, resid)
+        if res.converged and resid <= config.posture_tolerance_n:
+            return PostureResult(
+                True, rnd, sums, resid, res.tensions_n, res.angles_rad, "Eq. 1 satisfied"
+            )
+    sums, resid, res = last
+    return PostureResult(
+        False,
+        config.posture_max_rounds,
+        sums,
+        resid,
+        res.tensions_n,
+        res.angles_rad,
+        f"Eq. 1 spread {resid:.2f} N after {config.posture_max_rounds} rounds",
+    )
+
+
+@dataclass
+class Trajectory:
+    """Time series of per-wire references: kind "angle" (rad) or "tension" (N)."""
+
+    times: np.ndarray
+    values: dict[str, np.ndarray]
+    kind: str
+
+    @classmethod
+    def load_csv(cls, path: str | Path) -> Trajectory:
+        path = Path(path)
+        try:
+            with open(path, newline="") as f:
+                rows = list(csv.reader(f))
+        except OSError as exc:
+            raise HardwareConfigError(f"{path}: cannot read trajectory: {exc.strerror}") from None
+        rows = [r for r in rows if r and not r[0].lstrip().startswith("#")]
+        if len(rows) < 2 or rows[0][0].strip() != "t":
+            raise HardwareConfigError(
+                f"{path}: trajectory CSV needs a header 't,<wire>.angle,...' "
+                "or 't,<wire>.tension,...' and at least one row"
+            )
+        header = [h.strip() for h in rows[0]]
+        kinds = {h.rpartition(".")[2] for h in header[1:]}
+        if len(kinds) != 1 or not kinds <= {"angle", "tension"}:
+            raise HardwareConfigError(
+                f"{path}: columns must all be <wire>.angle or all <wire>.tension"
+            )
+        try:
+            data = np.array([[float(x) for x in r] for r in rows[1:]])
+        except ValueError as exc:
+            raise HardwareConfigError(f"{path}: {exc}") from None
+        if data.shape[1] != len(header):
+            raise HardwareConfigError(f"{path}: rows must have {len(header)} values")
+        if np.any(np.diff(data[:, 0]) <= 0):
+            raise HardwareConfigError(f"{path}: times must increase")
+        return cls(
+            data[:, 0],
+            {h.rpartition(".")[0]: data[:, i + 1] for i, h in enumerate(header[1:])},
+            kinds.pop(),
+        )
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1])
+
+    def at(self, t: float) -> dict[str, float]:
+        return {w: float(np.interp(t, self.times, v)) for w, v in self.values.items()}
+
+
+def run_trajectory(
+    controller: TensionController,
+    trajectory: Trajectory,
+    log_path: str | Path,
+    offsets_rad: Mapping[str, float] | None = None,
+) -> int:
+    """Follow `trajectory` at the control rate, logging every cycle; returns cycles run.
+
+    Angle trajectories are motor references relative to `offsets_rad` (default: where the
+    motors are at the start). Tension trajectories take one controller step per cycle.
+    The CSV is flushed after every row and closed on any exit; a fault turns torque off
+    and raises SafetyStop after the row of the failing cycle is written.
+    """
+    bus, sensors, cfg = controller.bus, controller.sensors, controller.config
+    active = controller.active
+    unknown = set(trajectory.values) - set(active)
+    if unknown:
+        raise HardwareConfigError(
+            f"trajectory has columns for wires without motors: {sorted(unknown)}"
+        )
+    sensor_wires = list(sensors.wires)
+    cols = (
+        ["t", "cycle", "seq"]
+        + [f"cmd_{w}" for w in active]
+        + [f"pos_{w}" for w in active]
+        + [f"vel_{w}" for w in active]
+        + [f"cur_{w}" for w in active]
+        + [f"hwerr_{w}" for w in active]
+        + [f"T_{w}" for w in sensor_wires]
+        + ["event"]
+    )
+    period = 1.0 / cfg.rate_hz
+    cycles = 0
+    with CsvLog(log_path, cols, fsync=cfg.fsync_log) as out, guarded(bus, "trajectory"):
+        base = controller.read_goals()
+        if offsets_rad:
+            base.update(offsets_rad)
+        bus.set_torque(True)
+        t0 = time.monotonic()
+        next_t = t0
+        row: dict[str, object] = {}
+        try:
+            while True:
+                t = time.monotonic() - t0
+                if t > trajectory.duration:
+                    break
+                ref = trajectory.at(t)
+                sample = sensors.latest(max_age_s=controller.limits.sensor_timeout_s)
+                if trajectory.kind == "angle":
+                    goals = {w: base[w] + ref.get(w, 0.0) for w in active}
+                else:
+                    full = {w: ref.get(w, sample.tensions_n[w]) for w in active}
+                    goals = controller.step_from(full, sample.tensions_n)
+                row = {
+                    "t": round(t, 4),
+                    "cycle": cycles,
+                    "seq": sample.seq,
+                    **{f"cmd_{w}": goals[w] for w in active},
+                    **{f"T_{w}": sample.tensions_n[w] for w in sensor_wires},
+                }
+                controller.command(goals)
+                states = bus.read_states()
+                row.update({f"pos_{w}": s.position_rad for w, s in states.items()})
+                row.update({f"vel_{w}": s.velocity_rad_s for w, s in states.items()})
+                row.update({f"cur_{w}": s.current_a for w, s in states.items()})
+                row.update({f"hwerr_{w}": s.hardware_error for w, s in states.items()})
+                controller.safety.check_states(states)
+                controller.safety.check_sample(sample)
+                out.write(row)
+                row = {}
+                cycles += 1
+                next_t += period
+                delay = next_t - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+                else:
+                    next_t = time.monotonic()  # overrun: do not try to catch up
+        except BaseException as exc:
+            row = dict(row) if row else {"t": round(time.monotonic() - t0, 4), "cycle": cycles}
+            row["event"] = f"stopped: {exc}"[:200]
+            out.write(row)
+            raise
+    return cycles

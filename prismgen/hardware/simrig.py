@@ -1,0 +1,217 @@
+"""The simulated rig: emulated servos and sensor board driven by a statics model.
+
+    motor angles (from the servo emulator) -> wire lengths (SpoolTransmission)
+    -> the model's equilibrium with the active wires held at those lengths
+    -> wire tensions -> counts on the sensor-board emulator (with noise)
+
+The model is injected: any object with `tensions(lengths: dict[str, float]) -> dict[str,
+float]` (N per wire name). `SolverTensionModel` is the real one, on `prismgen.api.Robot`.
+Tensions are computed in the sensor-board thread when a sample is due, from the motor
+positions at that moment, so every sample reflects the present posture.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Mapping, Sequence
+from typing import Protocol
+
+import numpy as np
+
+from prismgen.hardware.errors import HardwareError
+from prismgen.hardware.interfaces import SpoolTransmission
+
+log = logging.getLogger(__name__)
+
+# H54-200-S500-R: 44.7 N m continuous torque at 9.3 A -> about 4.8 N m/A at the output.
+TORQUE_CONSTANT_NM_PER_A = 44.7 / 9.3
+
+
+class TensionModel(Protocol):
+    def tensions(self, lengths: dict[str, float]) -> dict[str, float]: ...
+
+
+class ModelError(HardwareError):
+    """The statics model could not produce tensions for the commanded lengths."""
+
+
+class SolverTensionModel:
+    """Tensions from `prismgen.api.Robot` with the active wires held at given lengths."""
+
+    def __init__(self, topology: str, active: Sequence[str] = ("a1", "a2", "a3")) -> None:
+        from prismgen.api import Robot  # the solver is an optional collaborator here
+
+        self.robot = Robot.load(str(topology))
+        self.active = tuple(active)
+        self._guess = None
+        self.last = None
+
+    def initial_lengths(self) -> dict[str, float]:
+        """Lengths of the active wires in the shipped (tension-law) equilibrium."""
+        res = self.robot.solve()
+        if not res.converged:
+            raise ModelError(f"default equilibrium did not converge: {res.reason}")
+        self._guess = res
+        self.last = res
+        return {a: float(res.cables[a].length_m) for a in self.active}
+
+    def solve_lengths(self, lengths: Mapping[str, float]):
+        ov: dict[str, object] = {}
+        for a, L in lengths.items():
+            ov[f"{a}.law"] = "length"
+            ov[f"{a}.length"] = float(L)
+        res = self.robot.solve(overrides=ov, guess=self._guess)
+        if not res.converged:
+            raise ModelError(
+                f"equilibrium for lengths {dict(lengths)} did not converge: {res.reason}"
+            )
+        self._guess = res
+        self.last = res
+        return res
+
+    def tensions(self, lengths: dict[str, float]) -> dict[str, float]:
+        res = self.solve_lengths(lengths)
+        return {name: float(c.tension_n) for name, c in res.cables.items()}
+
+    def tension_jacobian(self, lengths: Mapping[str, float], step_m: float = 1e-4) -> np.ndarray:
+        """d(active tensions)/d(active lengths), N/m, by central differences."""
+        n = len(self.active)
+        J = np.zeros((n, n))
+        saved = self._guess
+        for j, a in enumerate(self.active):
+            plus = dict(lengths)
+            plus[a] += step_m
+            minus = dict(lengths)
+            minus[a] -= step_m
+            tp = self.tensions(plus)
+            self._guess = saved
+            tm = self.tensions(minus)
+            self._guess = saved
+            for i, b in enumerate(self.active):
+                J[i, j] = (tp[b] - tm[b]) / (2 * step_m)
+        return J
+
+
+class SimulatedRig:
+    """Couples a DynamixelEmulator and a SensorBoardEmulator through a TensionModel.
+
+    A worker thread re-solves the model whenever the motors have moved (so the warm
+    start is always close) and publishes the tensions; the sensor board emits the latest
+    published tensions and never waits for the model. `wait_fresh()` blocks until the
+    published tensions belong to the present motor positions - the simulated rig's one
+    concession to a model that is slower than physics (a real wire responds at once).
+    """
+
+    def __init__(
+        self,
+        model: TensionModel,
+        transmission: SpoolTransmission,
+        motor_ids: Mapping[str, int],
+        sensor_channels: Mapping[str, int],
+        dxl_emulator,
+        sensor_emulator,
+        initial_tensions: Mapping[str, float] | None = None,
+        poll_s: float = 0.005,
+    ) -> None:
+        self.model = model
+        self.transmission = transmission
+        self.motor_ids = dict(motor_ids)
+        self.channels = dict(sensor_channels)
+        self.dxl = dxl_emulator
+        self.board = sensor_emulator
+        self.poll_s = poll_s
+        self._cond = threading.Condition()
+        self._solved_lengths: dict[str, float] | None = None
+        self._tensions: dict[str, float] = dict(initial_tensions or {})
+        self.model_errors = 0
+        self.last_error: str | None = None
+        self.solves = 0
+        self.load_override: dict[str, float] | None = None  # known loads, for calibration
+        self._nch = max(self.channels.values()) + 1
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        sensor_emulator.source = self.channel_tensions
+
+    def start(self) -> SimulatedRig:
+        self.update()  # tensions for the start posture before any sample goes out
+        if self._thread is None:
+            self._thread = threading.Thread(target=self._run, name="simulated-rig", daemon=True)
+            self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=5.0)
+            self._thread = None
+
+    def lengths(self) -> dict[str, float]:
+        pos = self.dxl.positions_rad()
+        return {w: self.transmission.length(w, pos[i]) for w, i in self.motor_ids.items()}
+
+    @staticmethod
+    def _same(a, b, tol=1e-7) -> bool:
+        return a is not None and b is not None and all(abs(a[w] - b[w]) <= tol for w in a)
+
+    def update(self) -> bool:
+        """Solve for the present motor positions if they changed; True if it solved."""
+        lengths = self.lengths()
+        with self._cond:
+            if self._same(lengths, self._solved_lengths):
+                return False
+        try:
+            t = self.model.tensions(dict(lengths))
+        except Exception as exc:  # noqa: BLE001 - keep the rig alive, hold the last values
+            self.model_errors += 1
+            self.last_error = str(exc)
+            log.warning("simulated rig: model failed, holding last tensions: %s", exc)
+            with self._cond:
+                self._solved_lengths = lengths  # do not retry the same lengths forever
+                self._cond.notify_all()
+            return False
+        r = self.transmission.radius_m
+        with self._cond:
+            self.solves += 1
+            self._tensions = {w: max(0.0, v) for w, v in t.items()}  # wires cannot push
+            self._solved_lengths = lengths
+            self._cond.notify_all()
+        self.dxl.set_load_currents(
+            {
+                i: self._tensions.get(w, 0.0) * r / TORQUE_CONSTANT_NM_PER_A
+                for w, i in self.motor_ids.items()
+            }
+        )
+        return True
+
+    def _run(self) -> None:
+        while not self._stop.is_set():
+            if not self.update():
+                self._stop.wait(self.poll_s)
+
+    def wait_fresh(self, timeout_s: float = 30.0) -> None:
+        """Block until the published tensions are for the present motor positions."""
+        deadline = time.monotonic() + timeout_s
+        with self._cond:
+            while True:
+                if self._same(self.lengths(), self._solved_lengths):
+                    return
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise ModelError(
+                        f"simulated rig: no equilibrium for the commanded lengths within "
+                        f"{timeout_s:g} s (last model error: {self.last_error})"
+                    )
+                self._cond.wait(min(left, 0.05))
+
+    def current_tensions(self) -> dict[str, float]:
+        with self._cond:
+            return dict(self._tensions)
+
+    def channel_tensions(self) -> list[float]:
+        t = self.load_override if self.load_override is not None else self.current_tensions()
+        out = [0.0] * self._nch
+        for w, ch in self.channels.items():
+            out[ch] = float(t.get(w, 0.0))
+        return out
