@@ -1,0 +1,193 @@
+"""Plots: each produces a non-empty, non-blank image; the plot and export commands."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from matplotlib.image import imread
+
+from prismgen import viz
+from prismgen.export import body_node_positions, complete_nodes, load_parts
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
+
+TIPS_MM = {
+    "n11": (144, 50, 920),
+    "n12": (-50, -150, 920),
+    "n13": (-130, 110, 910),
+    "n1a": (125, -70, 673),
+    "n1b": (-135, -70, 662),
+    "n1c": (-14, 150, 671),
+}
+
+
+@pytest.fixture(scope="module")
+def paper():
+    from prismgen.loader import load_topology
+
+    return load_topology(str(PAPER))
+
+
+def posture(topology, dz=0.0, dx=0.0):
+    nodes = {k: np.array(v, dtype=float) / 1000 + (dx, 0, dz) for k, v in TIPS_MM.items()}
+    nodes.update(body_node_positions(topology.body("plate"), (dx, 0.0, 1.6 + dz), (0, 0, 0.45)))
+    return complete_nodes(topology, nodes)
+
+
+def assert_real_image(path: Path, min_bytes: int = 20_000) -> np.ndarray:
+    """A PNG of some size that is not one flat colour: enough drawn, varied pixels."""
+    path = Path(path)
+    assert path.exists() and path.stat().st_size > min_bytes, path
+    img = imread(path)[..., :3]
+    assert img.shape[0] > 300 and img.shape[1] > 300
+    background = np.median(img.reshape(-1, 3), axis=0)
+    drawn = np.any(np.abs(img - background) > 0.1, axis=2)
+    assert drawn.mean() > 0.02, f"{path}: only {100 * drawn.mean():.2f}% of pixels drawn"
+    rgb = (img.reshape(-1, 3) * 255).astype(np.uint32)
+    assert len(np.unique(rgb[:, 0] << 16 | rgb[:, 1] << 8 | rgb[:, 2])) > 20
+    return img
+
+
+def test_blank_image_is_rejected(tmp_path):
+    fig = viz.new_figure((5, 5))
+    fig.savefig(tmp_path / "blank.png")
+    with pytest.raises(AssertionError):
+        assert_real_image(tmp_path / "blank.png", min_bytes=0)
+
+
+def test_posture_with_tensions_labels_and_colour_bar(paper, tmp_path):
+    tensions = {c.name: 60.0 + 5 * i for i, c in enumerate(paper.cables)}
+    fig = viz.plot_posture(paper, posture(paper), tensions=tensions, labels=True, note="a note")
+    assert len(fig.axes) == 2  # the 3-D axes and the colour bar
+    ax = fig.axes[0]
+    # equal scale: the three axis ranges are the same
+    spans = [np.ptp(lim) for lim in (ax.get_xlim(), ax.get_ylim(), ax.get_zlim())]
+    assert spans == pytest.approx([spans[0]] * 3)
+    assert any(t.get_text().strip() == "n1a" for t in ax.texts)
+    img = assert_real_image(viz.save(fig, tmp_path / "posture.png"))
+    # the colour bar is drawn in viridis: some pixels are near its yellow end
+    assert np.any(np.all(np.abs(img - (0.99, 0.91, 0.14)) < 0.08, axis=2))
+
+
+def test_posture_without_tensions_has_no_colour_bar(paper, tmp_path):
+    fig = viz.plot_posture(paper, posture(paper))
+    assert len(fig.axes) == 1
+    assert_real_image(viz.save(fig, tmp_path / "p.png"))
+
+
+def test_overlay(paper, tmp_path):
+    model = posture(paper)
+    measured = {n: v + 0.005 for n, v in model.items() if n.startswith("n1")}
+    fig = viz.plot_overlay(paper, model, measured)
+    title = fig.axes[0].get_title()
+    assert "6 nodes" in title and "RMS error 8.7 mm" in title  # 5 mm on each axis
+    assert_real_image(viz.save(fig, tmp_path / "overlay.png"))
+
+
+def test_paths(paper, tmp_path):
+    frames = [posture(paper, dz=0.02 * np.sin(k / 3), dx=0.01 * k) for k in range(8)]
+    fig = viz.plot_paths(paper, frames)
+    assert "8 frames" in fig.axes[0].get_title()
+    assert_real_image(viz.save(fig, tmp_path / "paths.png"))
+    fig = viz.plot_paths(paper, frames, nodes=["n21"], labels=False)
+    assert_real_image(viz.save(fig, tmp_path / "paths1.png"))
+    with pytest.raises(ValueError):
+        viz.plot_paths(paper, [])
+
+
+def test_topology_graph_and_diagram(paper, tmp_path):
+    g = viz.topology_graph(paper)
+    assert set(g.nodes) == set(paper.node_names())
+    bars = [k for _, _, k, d in g.edges(keys=True, data=True) if d["element"] == "bar"]
+    assert sorted(bars) == sorted(b.name for b in paper.bars)
+    n_segments = sum(len(c.segments()) for c in paper.cables)
+    assert g.number_of_edges() == len(paper.bars) + n_segments
+    assert g.has_edge("n02", "n11")  # b11
+    assert_real_image(viz.save(viz.plot_topology(paper), tmp_path / "topology.png"))
+
+
+# ---------------------------------------------------------------- the commands
+
+
+def write_motion_csv(path: Path, topology, frames, converged) -> None:
+    """`prismgen motion`'s layout: time, inputs, plate pose, node columns, converged."""
+    nodes = topology.node_names()
+    header = ["time", "a1.tension"] + [f"{n}.{c}" for n in nodes for c in "xyz"]
+    lines = [",".join(header + ["converged", "residual_norm"])]
+    for k, (frame, ok) in enumerate(zip(frames, converged, strict=True)):
+        row = [0.5 * k, 65 + k] + [float(v) for n in nodes for v in frame[n]] + [int(ok), 1e-10]
+        lines.append(",".join(map(str, row)))
+    path.write_text("\n".join(lines) + "\n")
+
+
+def cli(*argv) -> int:
+    from prismgen.cli import main
+
+    return main([str(a) for a in argv])
+
+
+def test_plot_command_posture_and_topology(tmp_path, capsys):
+    out = tmp_path / "robot.png"
+    assert cli("plot", PAPER, "--set", "a1.tension=70", "--labels", "-o", out) == 0
+    assert_real_image(out)
+    assert str(out) in capsys.readouterr().out
+    out = tmp_path / "topo.png"
+    assert cli("plot", PAPER, "--view", "topology", "-o", out) == 0
+    assert_real_image(out)
+
+
+def test_plot_command_overlay_and_paths(paper, tmp_path):
+    measured = {n: [float(x) + 0.01 for x in v] for n, v in posture(paper).items()}
+    meas = tmp_path / "measured.json"
+    meas.write_text(json.dumps({"nodes": measured}))
+    out = tmp_path / "overlay.png"
+    assert cli("plot", PAPER, "--measured", meas, "-o", out) == 0
+    assert_real_image(out)
+
+    frames = [posture(paper, dz=0.01 * k) for k in range(5)]
+    motion = tmp_path / "motion.csv"
+    write_motion_csv(motion, paper, frames, [True] * 5)
+    out = tmp_path / "paths.png"
+    assert cli("plot", PAPER, "--motion", motion, "--nodes", "n21,n1a", "-o", out) == 0
+    assert_real_image(out)
+    # frames that did not converge are left out, and the exit status says so
+    write_motion_csv(motion, paper, frames, [True, False, True, True, True])
+    assert cli("plot", PAPER, "--motion", motion, "-o", out) == 1
+    assert_real_image(out)
+    # export of the same motion: one file per converged frame
+    assert cli("export", PAPER, "--motion", motion, "--format", "obj", "-o", tmp_path / "m") == 1
+    written = sorted(p.name for p in tmp_path.glob("m_*.obj"))
+    assert written == ["m_0000.obj", "m_0002.obj", "m_0003.obj", "m_0004.obj"]
+
+
+def test_export_command(paper, tmp_path):
+    out = tmp_path / "robot.glb"
+    assert cli("export", PAPER, "--bar-radius", "0.015", "-o", out) == 0
+    parts = load_parts(out)
+    assert len([p for p in parts if p.startswith("bar.")]) == len(paper.bars)
+    assert len(parts) == len(paper.bars) + len(paper.cables) + len(paper.bodies)
+    out = tmp_path / "robot.data"
+    assert cli("export", PAPER, "--format", "ply", "--no-wires", "-o", out) == 0
+    assert len(load_parts_as(out, "ply")) == len(paper.bars) + len(paper.bodies)
+
+
+def load_parts_as(path: Path, fmt: str):
+    target = path.with_suffix(f".{fmt}")
+    target.write_bytes(path.read_bytes())
+    return load_parts(target)
+
+
+def test_command_errors_exit_2(tmp_path, capsys):
+    assert cli("plot", PAPER, "--view", "paths", "-o", tmp_path / "x.png") == 2
+    assert "needs --motion" in capsys.readouterr().err
+    assert cli("export", PAPER, "-o", tmp_path / "x.step") == 2
+    assert "format" in capsys.readouterr().err
+    bad = tmp_path / "measured.json"
+    bad.write_text("[1, 2")
+    assert cli("plot", PAPER, "--measured", bad, "-o", tmp_path / "x.png") == 2
+    assert "measured file" in capsys.readouterr().err
+    assert cli("plot", PAPER, "--motion", tmp_path / "none.csv", "-o", tmp_path / "x.png") == 2
