@@ -15,6 +15,7 @@ COMMAND_MODULES = (
     "topology",  # validate, new, list
     "codegen",  # generate
     "solve",  # solve, ik, motion
+    "viz",  # plot, export
 )
 
 EXIT_OK = 0
