@@ -147,9 +147,13 @@ class TensionSensorArray(abc.ABC):
         except Exception:  # noqa: BLE001
             return False
 
-    def average(self, n: int, timeout_s: float = 2.0) -> tuple[dict[str, float], dict[str, float]]:
-        """Mean raw counts and mean tensions over the next n samples."""
+    def average(
+        self, n: int, timeout_s: float = 2.0, skip: int = 0
+    ) -> tuple[dict[str, float], dict[str, float]]:
+        """Mean raw counts and mean tensions over the next n samples (after `skip` more)."""
         last = self.latest(max_age_s=None).seq if self.has_sample() else -1
+        for _ in range(skip):
+            last = self.wait_for_sample(last, timeout_s).seq
         raw_sum = {w: 0.0 for w in self.wires}
         ten_sum = {w: 0.0 for w in self.wires}
         for _ in range(n):

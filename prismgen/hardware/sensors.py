@@ -337,6 +337,6 @@ class SerialTensionSensors(TensionSensorArray):
 
     def tare(self, n_samples: int = 50) -> dict[str, float]:
         """Average raw counts with the wires unloaded and store them as offsets."""
-        raw, _ = self.average(n_samples, timeout_s=max(1.0, 10.0 / self.config.rate_hz))
+        raw, _ = self.average(n_samples, timeout_s=max(1.0, 10.0 / self.config.rate_hz), skip=2)
         self.calibration.tare(raw)
         return raw
