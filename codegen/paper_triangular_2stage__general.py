@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-BODY_SHA256 = '190ba83ad4b6b1d0ef7d04d9a49eeaad8e511282c58ee2b3160f1b02f693eb11'
+BODY_SHA256 = '6f8fcc1dc0ab86dd767b335f5c0e8225f04b99c87e702dcb63f69236cfac54ca'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).
 
@@ -1817,11 +1817,12 @@ def _assemble(x, p, values, jac_x, jac_p):
         out.append(jx)
     if jac_p:
         jp = numpy.zeros(lead + (NX, NI))
-        # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
-        jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
-        # mass columns through the lumping map
-        jg = -numpy.einsum("...kiq,...i->...qk", J, g)
-        jp[..., :NQ, :] += jg @ _MASS_MAP
+        if jac_p != "cables":
+            # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
+            jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
+            # mass columns through the lumping map
+            jg = -numpy.einsum("...kiq,...i->...qk", J, g)
+            jp[..., :NQ, :] += jg @ _MASS_MAP
         base = _CABLE_PARAM_IDX
         jp[..., rows, base + 0] = t - tt
         jp[..., rows, base + 1] = t - kk * (length - l0)
@@ -1857,7 +1858,10 @@ def residual_D_inputs(x, p):
 
 
 def residual_and_jacobians(x, p, inputs=False):
-    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls)."""
+    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls).
+
+    inputs="cables" fills only the per-cable input columns of d/dp (the rest stay zero).
+    """
     x = numpy.asarray(x, dtype=float)
     return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, inputs)
 

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-BODY_SHA256 = '99bb0ff9be27484be39ee085e0a1aea6594525438b2a84c059b6b114412f9897'
+BODY_SHA256 = 'b296b45acedf96a8f6a8e8c3a2387215998d0f4a9791ec8633824b0d50ccc4d2'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -732,11 +732,12 @@ def _assemble(x, p, values, jac_x, jac_p):
         out.append(jx)
     if jac_p:
         jp = numpy.zeros(lead + (NX, NI))
-        # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
-        jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
-        # mass columns through the lumping map
-        jg = -numpy.einsum("...kiq,...i->...qk", J, g)
-        jp[..., :NQ, :] += jg @ _MASS_MAP
+        if jac_p != "cables":
+            # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
+            jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
+            # mass columns through the lumping map
+            jg = -numpy.einsum("...kiq,...i->...qk", J, g)
+            jp[..., :NQ, :] += jg @ _MASS_MAP
         base = _CABLE_PARAM_IDX
         jp[..., rows, base + 0] = t - tt
         jp[..., rows, base + 1] = t - kk * (length - l0)
@@ -772,7 +773,10 @@ def residual_D_inputs(x, p):
 
 
 def residual_and_jacobians(x, p, inputs=False):
-    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls)."""
+    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls).
+
+    inputs="cables" fills only the per-cable input columns of d/dp (the rest stay zero).
+    """
     x = numpy.asarray(x, dtype=float)
     return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, inputs)
 

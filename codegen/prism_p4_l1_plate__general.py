@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '31745ed11c0c64727041948d7e2ee3cedf8b53b706de23f537fa8c28d8a53
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-BODY_SHA256 = '8e57c3e98662e3b6e7e09ffd861cd92f3c1194699872d4da7eb25fdbecea7c46'
+BODY_SHA256 = '73b02eff81f81e680731a0145414ce35fbca1dff315e2eb63f8b5f9d6ef29f5c'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).
 
@@ -744,11 +744,12 @@ def _assemble(x, p, values, jac_x, jac_p):
         out.append(jx)
     if jac_p:
         jp = numpy.zeros(lead + (NX, NI))
-        # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
-        jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
-        # mass columns through the lumping map
-        jg = -numpy.einsum("...kiq,...i->...qk", J, g)
-        jp[..., :NQ, :] += jg @ _MASS_MAP
+        if jac_p != "cables":
+            # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
+            jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
+            # mass columns through the lumping map
+            jg = -numpy.einsum("...kiq,...i->...qk", J, g)
+            jp[..., :NQ, :] += jg @ _MASS_MAP
         base = _CABLE_PARAM_IDX
         jp[..., rows, base + 0] = t - tt
         jp[..., rows, base + 1] = t - kk * (length - l0)
@@ -784,7 +785,10 @@ def residual_D_inputs(x, p):
 
 
 def residual_and_jacobians(x, p, inputs=False):
-    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls)."""
+    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls).
+
+    inputs="cables" fills only the per-cable input columns of d/dp (the rest stay zero).
+    """
     x = numpy.asarray(x, dtype=float)
     return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, inputs)
 

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-BODY_SHA256 = '7429157dcbdd827a138d4eb0141dd6ca01aa161de33e43b3e0220a8e0ba2afd5'
+BODY_SHA256 = 'ad582654b40dba02b9b46d26c22d88d736d731f078573210ab94fffa1959325b'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -609,11 +609,12 @@ def _assemble(x, p, values, jac_x, jac_p):
         out.append(jx)
     if jac_p:
         jp = numpy.zeros(lead + (NX, NI))
-        # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
-        jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
-        # mass columns through the lumping map
-        jg = -numpy.einsum("...kiq,...i->...qk", J, g)
-        jp[..., :NQ, :] += jg @ _MASS_MAP
+        if jac_p != "cables":
+            # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
+            jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
+            # mass columns through the lumping map
+            jg = -numpy.einsum("...kiq,...i->...qk", J, g)
+            jp[..., :NQ, :] += jg @ _MASS_MAP
         base = _CABLE_PARAM_IDX
         jp[..., rows, base + 0] = t - tt
         jp[..., rows, base + 1] = t - kk * (length - l0)
@@ -649,7 +650,10 @@ def residual_D_inputs(x, p):
 
 
 def residual_and_jacobians(x, p, inputs=False):
-    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls)."""
+    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls).
+
+    inputs="cables" fills only the per-cable input columns of d/dp (the rest stay zero).
+    """
     x = numpy.asarray(x, dtype=float)
     return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, inputs)
 

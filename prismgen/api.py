@@ -378,14 +378,29 @@ class Robot:
         return p
 
     def _warm_x(self, guess: S.EquilibriumResult, p: np.ndarray) -> np.ndarray:
+        """Start from a previous solution, with a chord step when its Jacobian is known."""
         x = guess.x.copy()
-        # tensions fixed by the new law values start at those values
         mod = self.module
+        if guess.jacobian is not None and guess.p.shape == p.shape and np.array_equal(
+            self._laws_mask(guess.p), self._laws_mask(p)
+        ):
+            with np.errstate(all="ignore"):
+                r = mod.residual(x, p)
+                try:
+                    dx = np.linalg.solve(guess.jacobian, -r)
+                except np.linalg.LinAlgError:
+                    dx = None
+            if dx is not None and np.all(np.isfinite(dx)) and np.max(np.abs(dx[: mod.NQ])) < 0.1:
+                return x + dx
+        # tensions fixed by the new law values start at those values
         w = p[mod._CP :].reshape(mod.NC, 7)
         t = x[mod.NQ + mod.NB :]
         fixed = w[:, 0] > 0.5
         t[fixed] = w[fixed, 3]
         return x
+
+    def _laws_mask(self, p: np.ndarray) -> np.ndarray:
+        return p[self.module._CP :].reshape(self.module.NC, 7)[:, :3] > 0.5
 
     def _fun(self, p: np.ndarray) -> Callable:
         mod = self.module
@@ -469,7 +484,7 @@ class Robot:
 
         stab = None
         if stability and res.converged:
-            stab = S.stability(mod, x, p)
+            stab = S.stability(mod, x, p, jac=res.jac)
         slack = sorted(set((extra_slack or []) + [c for c, st in cables.items() if st.tension_n < -1e-9]))
         inputs = {}
         for name in self.actuated_inputs(topo):
@@ -485,6 +500,7 @@ class Robot:
             converged=res.converged, iterations=res.iterations, residual_norm=res.residual_norm,
             reason=reason, x=x.copy(), p=p.copy(), coordinates=coords, nodes=nodes, cables=cables,
             bars_fn=bars, stability=stab, slack=slack, method=res.method, task=task, inputs=inputs,
+            jacobian=res.jac,
         )
 
     def _laws(self, p: np.ndarray) -> list[str]:
@@ -573,107 +589,33 @@ class Robot:
         plate: str | None = None,
         orientation=None,
         free_inputs: list[str] | None = None,
+        first_step: float = 0.25,
     ) -> S.EquilibriumResult:
         """Inputs and posture that put the plate at `target` (the paper's Eqs. 27-29, nonlinear).
 
-        The result's `ik` dict carries the targets, the free inputs, the singular values of
-        d(targets)/d(inputs) along the equilibrium manifold and whether it is singular.
+        The chosen inputs move into the unknowns and the targeted coordinates out; the
+        target is approached by continuation from the guess's pose (first step
+        `first_step` of the way, halving on failure). The result's `ik` dict carries the
+        targets, the free inputs, the singular values of d(targets)/d(inputs) along the
+        equilibrium manifold and whether that map is singular.
         """
         topo = self.effective_topology(overrides, guess)
         targets = self._ik_targets(target, plate, orientation)
-        mod = self.module
         free_inputs = list(free_inputs or self.actuated_inputs(topo))
-        for name in free_inputs:
-            if name not in mod.INPUT_NAMES:
-                raise SolverInputError(f"IK input {name!r} is not an input of {topo.name}")
         if guess is None:
             guess = self.solve(topology=topo, stability=False)
             if not guess.converged:
                 return self._ik_fail(guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}")
-        p = self.input_vector(topo)
-        ii = [mod.INPUT_NAMES.index(n) for n in free_inputs]
-        p[ii] = guess.p[ii] if guess.p.shape == p.shape else p[ii]
-        # inputs that are held lengths: take the guess's current lengths
-        for k, name in enumerate(free_inputs):
-            if name.endswith(".length"):
-                p[ii[k]] = guess.cables[name.rpartition(".")[0]].length_m
-        tidx = [mod.COORDINATE_NAMES.index(k) for k in targets]
-        keep = np.array([i for i in range(mod.NX) if i not in tidx])
-        z0 = np.concatenate([guess.x[keep], p[ii]])
-        tvals = np.array(list(targets.values()))
-
-        def unpack(z):
-            x = np.empty(mod.NX)
-            x[keep] = z[: keep.size]
-            x[tidx] = tvals
-            pp = p.copy()
-            pp[ii] = z[keep.size :]
-            return x, pp
-
-        def fun(z):
-            x, pp = unpack(z)
-            r, jx, jp = mod.residual_and_jacobians(x, pp, True)
-            return r, np.hstack([jx[:, keep], jp[:, ii]])
-
-        scale = S.row_scale(mod, p)
-        n_unknown = keep.size + len(ii)
-        if n_unknown != mod.NX:
-            return self._ik_fail(
-                guess, targets, free_inputs,
-                f"{len(targets)} targets but {len(ii)} free inputs: the inverse problem is not square "
-                "(choose as many free inputs as targeted coordinates)",
-            )
-        # continuation from the guess's own plate pose to the target
-        x_start = guess.x[tidx]
-        z = z0
-        frac, step, it_total, nr = 0.0, 0.25, 0, None
-        while frac < 1.0 - 1e-12:
-            nxt = min(1.0, frac + step)
-            tvals = x_start + nxt * (np.array(list(targets.values())) - x_start)
-            with np.errstate(all="ignore"):
-                nr = S.newton(fun, z, scale, self.options, n_coordinates=keep.size - mod.NB - mod.NC)
-            it_total += nr.iterations
-            if nr.converged:
-                z, frac = nr.x, nxt
-                step = min(2 * step, 1.0)
-            else:
-                step *= 0.5
-                if step < 1.0 / 256:
-                    break
-        x, pp = unpack(z)
-        converged = bool(nr is not None and nr.converged and frac >= 1.0 - 1e-12)
-        if converged:
-            reason = "converged"
-            norm = nr.residual_norm
-        else:
-            norm = nr.residual_norm if nr else math.inf
-            reason = (
-                f"target unreachable from this posture: continuation reached {100 * frac:.0f}% of the way "
-                f"({nr.reason if nr else 'no step'})"
-            )
-        newton = S.NewtonResult(x, converged, it_total, norm, reason)
-        res = self._result(newton, pp, self._topology_with_inputs(topo, pp), task="ik")
-        res.ik = self._ik_report(res, targets, free_inputs)
-        if converged and res.ik["singular"]:
-            res.reason = "converged at a singular configuration: " + res.ik["note"]
-        return res
+        kernel = _IKKernel(self, topo, list(targets), free_inputs)
+        if kernel.error:
+            return self._ik_fail(guess, targets, free_inputs, kernel.error)
+        return kernel.solve(guess, np.array(list(targets.values())), first_step)
 
     def _ik_fail(self, guess, targets, free_inputs, reason) -> S.EquilibriumResult:
         res = dataclasses.replace(guess, converged=False, reason=reason, task="ik")
         res.ik = {"targets": targets, "free_inputs": free_inputs, "singular_values": [], "singular": None,
                   "note": reason}
         return res
-
-    def _topology_with_inputs(self, topo: Topology, p: np.ndarray) -> Topology:
-        mod = self.module
-        out = topo
-        for cable in topo.cables:
-            for qty in CABLE_QUANTITIES:
-                name = f"{cable.name}.{qty}"
-                v = float(p[mod.INPUT_NAMES.index(name)])
-                if cable.value(qty) is not None or v != 0.0:
-                    out = out.replace_cable(out.cable(cable.name).with_value(qty, v))
-        return out
 
     def sensitivity(self, result: S.EquilibriumResult, outputs: list[str], inputs: list[str]) -> np.ndarray:
         """d outputs / d inputs along the equilibrium manifold (Eq. 26 restricted)."""
@@ -684,8 +626,9 @@ class Robot:
         oi = [mod.UNKNOWN_NAMES.index(n) for n in outputs]
         return dx[oi]
 
-    def _ik_report(self, res, targets, free_inputs) -> dict:
-        sens = self.sensitivity(res, list(targets), free_inputs)
+    def _ik_report(self, res, targets, free_inputs, sens: np.ndarray | None = None) -> dict:
+        if sens is None:
+            sens = self.sensitivity(res, list(targets), free_inputs)
         sv = np.linalg.svd(sens, compute_uv=False) if sens.size else np.array([])
         singular = bool(sv.size == 0 or sv[-1] <= SINGULAR_RATIO * sv[0])
         cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
@@ -735,17 +678,44 @@ class Robot:
     ) -> list[S.EquilibriumResult]:
         """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
 
-        Each step is warm-started from the last; a failed step is split in halves (up to
-        2**max_depth substeps) between the previous and the current row.
+        Each step is warm-started from the last solved one; a failed step is split in
+        halves (up to 2**max_depth substeps) between the previous and the current row.
+        A step that still fails is returned with converged False and the motion goes on
+        from the last good posture.
         """
         topo = self.effective_topology(overrides)
-        results: list[S.EquilibriumResult] = []
         prev = self.solve(topology=topo, stability=False)
         if not prev.converged:
             raise PrismgenError(f"the motion's starting equilibrium did not converge: {prev.reason}")
+        if mode == "forward":
+            names = list(rows[0]) if rows else []
+            for name in names:
+                if name not in self.module.INPUT_NAMES:
+                    raise SolverInputError(f"motion column {name!r} is not an input of {topo.name}")
+            idx = [self.module.INPUT_NAMES.index(n) for n in names]
+            base_p = self.input_vector(topo)
+
+            def step(guess, row):
+                p = base_p.copy()
+                p[idx] = [row[n] for n in names]
+                x0 = self._warm_x(guess, p)
+                return self._result(self._solve_p(p, x0), p, topo, stability=False)
+        elif mode == "inverse":
+            keys = list(self._ik_targets(rows[0], None, None)) if rows else []
+            kernel = _IKKernel(self, topo, keys, self.actuated_inputs(topo))
+            if kernel.error:
+                raise SolverInputError(kernel.error)
+
+            def step(guess, row):
+                vals = self._ik_targets(row, None, None)
+                return kernel.solve(guess, np.array([vals[k] for k in keys]), 1.0, stability=False)
+        else:
+            raise SolverInputError(f"motion mode must be forward or inverse, not {mode!r}")
+
+        results: list[S.EquilibriumResult] = []
         prev_row = None
         for k, row in enumerate(rows):
-            res = self._motion_step(prev, prev_row, row, mode, topo, max_depth)
+            res = self._motion_step(step, prev, prev_row, row, max_depth)
             results.append(res)
             if res.converged:
                 prev, prev_row = res, row
@@ -753,21 +723,15 @@ class Robot:
                 progress(k + 1, len(rows))
         return results
 
-    def _motion_step(self, prev, prev_row, row, mode, topo, depth):
-        def run(r, guess):
-            if mode == "forward":
-                return self.solve(overrides=None, guess=guess, topology=self._apply_inputs(topo, r),
-                                  stability=False)
-            return self.ik(target={k: v for k, v in r.items()}, guess=guess, overrides=None)
-
-        res = run(row, prev)
+    def _motion_step(self, step, prev, prev_row, row, depth):
+        res = step(prev, row)
         if res.converged or prev_row is None or depth == 0:
             return res
         mid = {k: 0.5 * (prev_row[k] + row[k]) for k in row}
-        half = self._motion_step(prev, prev_row, mid, mode, topo, depth - 1)
+        half = self._motion_step(step, prev, prev_row, mid, depth - 1)
         if not half.converged:
             return res
-        return self._motion_step(half, mid, row, mode, topo, depth - 1)
+        return self._motion_step(step, half, mid, row, depth - 1)
 
     def _apply_inputs(self, topo: Topology, row: Mapping[str, float]) -> Topology:
         out = topo
@@ -821,6 +785,116 @@ class Robot:
                 r[active] = rt
                 norm = np.max(np.abs(r), axis=1)
         return x, norm < tol, norm
+
+
+class _IKKernel:
+    """The inverse problem for fixed targeted coordinates and free inputs, reused per step."""
+
+    def __init__(self, robot: Robot, topo: Topology, target_keys: list[str], free_inputs: list[str]):
+        mod = robot.module
+        self.robot, self.topo, self.mod = robot, topo, mod
+        self.keys, self.free_inputs = target_keys, free_inputs
+        self.error = ""
+        for name in free_inputs:
+            if name not in mod.INPUT_NAMES:
+                raise SolverInputError(f"IK input {name!r} is not an input of {topo.name}")
+        if len(free_inputs) != len(target_keys):
+            self.error = (
+                f"{len(target_keys)} targets but {len(free_inputs)} free inputs: the inverse problem is "
+                "not square (choose as many free inputs as targeted coordinates)"
+            )
+        self.tidx = np.array([mod.UNKNOWN_NAMES.index(k) for k in target_keys], dtype=int)
+        self.keep = np.array([i for i in range(mod.NX) if i not in set(self.tidx.tolist())], dtype=int)
+        self.ii = np.array([mod.INPUT_NAMES.index(n) for n in free_inputs], dtype=int)
+        self.p_base = robot.input_vector(topo)
+        # only per-cable inputs free: the gravity and mass columns of d/dp are not needed
+        self.jp_mode = "cables" if all(i >= mod._CP for i in self.ii) else True
+        self.scale = S.row_scale(mod, self.p_base)
+        self.n_geom = self.keep.size - mod.NB - mod.NC
+
+    def solve(
+        self, guess: S.EquilibriumResult, target: np.ndarray, first_step: float, stability: bool = True
+    ) -> S.EquilibriumResult:
+        mod, keep, tidx, ii = self.mod, self.keep, self.tidx, self.ii
+        p = self.p_base.copy()
+        if guess.p.shape == p.shape:
+            p[ii] = guess.p[ii]
+        for k, name in enumerate(self.free_inputs):  # held lengths start at the guess's lengths
+            if name.endswith(".length"):
+                p[ii[k]] = guess.cables[name.rpartition(".")[0]].length_m
+        state = {"t": target, "last": None}
+
+        def unpack(z):
+            x = np.empty(mod.NX)
+            x[keep] = z[: keep.size]
+            x[tidx] = state["t"]
+            pp = p.copy()
+            pp[ii] = z[keep.size :]
+            return x, pp
+
+        def fun(z):
+            x, pp = unpack(z)
+            r, jx, jp = mod.residual_and_jacobians(x, pp, self.jp_mode)
+            state["last"] = (jx, jp)
+            return r, np.hstack([jx[:, keep], jp[:, ii]])
+
+        def residual(z):
+            return mod.residual(*unpack(z))
+
+        z = np.concatenate([guess.x[keep], p[ii]])
+        start = guess.x[tidx]
+        if first_step >= 1.0 and guess.ik_jacobians is not None:
+            # predictor: the tangent of the solution path at the guess (Eq. 29 itself)
+            jx, jp = guess.ik_jacobians
+            a = np.hstack([jx[:, keep], jp[:, ii]])
+            try:
+                z = z - np.linalg.solve(a, jx[:, tidx] @ (target - start))
+            except np.linalg.LinAlgError:
+                pass
+        frac, step, it_total, nr = 0.0, first_step, 0, None
+        opts = self.robot.options
+        while frac < 1.0 - 1e-12:
+            nxt = min(1.0, frac + step)
+            state["t"] = start + nxt * (target - start)
+            with np.errstate(all="ignore"):
+                nr = S.newton(fun, z, self.scale, opts, n_coordinates=self.n_geom, residual=residual)
+            it_total += nr.iterations
+            if nr.converged:
+                z, frac = nr.x, nxt
+                step = min(2 * step, 1.0)
+            else:
+                step *= 0.5
+                if step < 1.0 / 256:
+                    break
+        converged = bool(nr is not None and nr.converged and frac >= 1.0 - 1e-12)
+        if converged:
+            state["t"] = target
+            reason, norm = "converged", nr.residual_norm
+        else:
+            state["t"] = start + frac * (target - start)
+            norm = nr.residual_norm if nr else math.inf
+            reason = (
+                f"target unreachable from this posture: continuation reached {100 * frac:.0f}% of the way "
+                f"({nr.reason if nr else 'no step'})"
+            )
+        x, pp = unpack(z)
+        res = self.robot._result(
+            S.NewtonResult(x, converged, it_total, norm, reason), pp, self.topo, task="ik",
+            stability=stability and converged,
+        )
+        sens = None
+        if converged and state["last"] is not None:
+            jx, jp = state["last"]  # Jacobians at the accepted last iterate = the solution
+            try:
+                sens = -np.linalg.solve(jx, jp[:, ii])[tidx]
+            except np.linalg.LinAlgError:
+                sens = None
+        res.ik = self.robot._ik_report(res, dict(zip(self.keys, target.tolist())), self.free_inputs, sens)
+        if converged and state["last"] is not None:
+            res.ik_jacobians = state["last"]
+        if converged and res.ik["singular"]:
+            res.reason = "converged at a singular configuration: " + res.ik["note"]
+        return res
 
 
 def _load_topology(path_or_name: str | Path) -> Topology:

@@ -314,11 +314,12 @@ def _assemble(x, p, values, jac_x, jac_p):
         out.append(jx)
     if jac_p:
         jp = numpy.zeros(lead + (NX, NI))
-        # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
-        jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
-        # mass columns through the lumping map
-        jg = -numpy.einsum("...kiq,...i->...qk", J, g)
-        jp[..., :NQ, :] += jg @ _MASS_MAP
+        if jac_p != "cables":
+            # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
+            jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
+            # mass columns through the lumping map
+            jg = -numpy.einsum("...kiq,...i->...qk", J, g)
+            jp[..., :NQ, :] += jg @ _MASS_MAP
         base = _CABLE_PARAM_IDX
         jp[..., rows, base + 0] = t - tt
         jp[..., rows, base + 1] = t - kk * (length - l0)
@@ -354,7 +355,10 @@ def residual_D_inputs(x, p):
 
 
 def residual_and_jacobians(x, p, inputs=False):
-    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls)."""
+    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls).
+
+    inputs="cables" fills only the per-cable input columns of d/dp (the rest stay zero).
+    """
     x = numpy.asarray(x, dtype=float)
     return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, inputs)
 

@@ -25,6 +25,7 @@ class NewtonResult:
     residual_norm: float
     reason: str
     method: str = "newton"
+    jac: np.ndarray | None = None  # unscaled Jacobian at x, when the last evaluation was there
 
 
 @dataclass
@@ -57,8 +58,12 @@ def newton(
     free: np.ndarray | None = None,
     n_coordinates: int | None = None,
     lm_fallback: bool = True,
+    residual=None,
 ) -> NewtonResult:
     """Damped Newton with a backtracking line search, then Levenberg-Marquardt.
+
+    With `residual(x) -> F` given, trial points are checked with the residual alone and
+    the Jacobian is evaluated only where the iteration continues.
 
     `fun(x) -> (F, J)` with J square in the free unknowns (`free` mask selects
     the columns solved for; the rest stay at x0). The step is capped at
@@ -69,9 +74,16 @@ def newton(
     cols = np.arange(x.size) if free is None else np.flatnonzero(free)
     n_geom = x.size if n_coordinates is None else n_coordinates
 
+    last = {"x": None, "jac": None}
+
     def evaluate(xv):
         f, jac = fun(xv)
+        last["x"], last["jac"] = xv, jac
         return f * scale, jac[:, cols] * scale[:, None]
+
+    def done(xv, iterations, norm):
+        jac = last["jac"] if last["x"] is xv else None
+        return NewtonResult(xv, True, iterations, norm, "converged", jac=jac)
 
     try:
         f, jac = evaluate(x)
@@ -86,7 +98,7 @@ def newton(
     watchdog = options.watchdog_steps
     for it in range(1, options.max_iter + 1):
         if norm < options.tol:
-            return NewtonResult(x, True, it - 1, norm, "converged")
+            return done(x, it - 1, norm)
         try:
             dx = np.linalg.solve(jac, -f)
         except np.linalg.LinAlgError:
@@ -101,7 +113,10 @@ def newton(
         for _ in range(options.max_step_halvings):
             xt = x.copy()
             xt[cols] += alpha * dx
-            ft, jt = evaluate(xt)
+            if residual is not None:
+                ft, jt = residual(xt) * scale, None
+            else:
+                ft, jt = evaluate(xt)
             if np.all(np.isfinite(ft)):
                 mt = 0.5 * float(ft @ ft)
                 if mt <= (1.0 - 1e-4 * alpha) * merit or mt < 0.5 * options.tol**2:
@@ -117,13 +132,17 @@ def newton(
             break
         x, f, jac, merit = xt, ft, jt, mt
         norm = float(np.max(np.abs(f)))
+        if jac is None:
+            if norm < options.tol:
+                return NewtonResult(x, True, it, norm, "converged")
+            f, jac = evaluate(x)
     else:
         if norm < options.tol:
-            return NewtonResult(x, True, it, norm, "converged")
+            return done(x, it, norm)
         reason = "Newton reached the iteration limit"
 
     if norm < options.tol:
-        return NewtonResult(x, True, it, norm, "converged")
+        return done(x, it, norm)
     if not lm_fallback:
         return NewtonResult(x, False, it, norm, reason)
     lm = levenberg_marquardt(evaluate, x, cols, options)
@@ -327,6 +346,8 @@ class EquilibriumResult:
     clearance: dict | None = None
 
     _bars: dict[str, BarState] | None = None
+    ik_jacobians: tuple | None = field(default=None, repr=False)  # (J_x, J_p) at the solution
+    jacobian: np.ndarray | None = field(default=None, repr=False)  # d residual / d x at x
 
     @property
     def bars(self) -> dict[str, BarState]:
