@@ -330,3 +330,17 @@ def test_asymmetric_inputs_agree_with_general_under_its_loads(robot, general, to
     assert printed.converged
     d = max(np.linalg.norm(printed.nodes[n] - gen.nodes[n]) for n in gen.nodes)
     assert 0.03 < d < 0.06  # measured 43 mm: the near-mechanism amplifies the load difference
+
+
+def test_cache_detects_edits_and_stale_topology(topology, tmp_path):
+    import dataclasses
+
+    text = codegen.module_path(topology, "paper").read_text()
+    edited = text.replace("NQ = len(COORDINATE_NAMES)", "NQ = 17", 1)
+    assert "edited by hand" in codegen.check_module_text(edited, topology, "paper")
+    other = dataclasses.replace(topology, source_sha256="0" * 64)
+    assert "stale" in codegen.check_module_text(text, other, "paper")
+    assert "formulation" in codegen.check_module_text(text, topology, "general")
+    codegen.module_path(topology, "paper", tmp_path).write_text(edited)
+    with pytest.raises(PrismgenError, match="edited by hand"):
+        codegen.load_generated(topology, "paper", regenerate=False, directory=tmp_path)
