@@ -221,7 +221,7 @@ def cmd_calibrate(args) -> int:
                     sim.load_override = {args.wire: L}
                 else:
                     input(f"Hang {L:g} N on the {args.wire} sensor, then press Enter... ")
-                raw, _ = rig.sensors.average(args.samples, skip=2)
+                raw, _ = rig.sensors.average(args.samples, skip=5)
                 counts.append(raw[args.wire])
                 print(f"{args.wire}\tload={L:g} N\traw={raw[args.wire]:.1f}")
             has_zero = any(L == 0 for L in loads)

@@ -38,6 +38,7 @@ from prismgen.hardware.errors import (
     HardwareConfigError,
     MotorCommError,
     MotorDeviceError,
+    MotorError,
     MotorHardwareError,
     UnknownModelError,
 )
@@ -260,7 +261,12 @@ class DynamixelBus(MotorBus):
                     self._write(wire, "goal_position", pos)
                     self._goals[wire] = pos * self.tables[wire].rad_per_pulse
                 self._write(wire, "torque_enable", 1 if enabled else 0)
-            except MotorCommError as exc:
+            except MotorHardwareError as exc:
+                if enabled:
+                    raise
+                # the write went through; the servo already holds torque off
+                log.warning("torque off: %s", exc)
+            except MotorError as exc:
                 if enabled:
                     raise
                 errors.append(exc)  # torque off: keep trying the other motors

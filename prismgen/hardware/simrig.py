@@ -215,3 +215,46 @@ class SimulatedRig:
         for w, ch in self.channels.items():
             out[ch] = float(t.get(w, 0.0))
         return out
+
+
+class LinearTensionModel:
+    """A stand-in model without the solver: T = T0 + K (L0 - L) on the active wires.
+
+    Passive wires keep their T0; the saddle follows the mean active change. Useful to
+    exercise the rig and the controller when prismgen.api is not wanted (tests, demos).
+    K defaults to a coupled stiffness like the paper robot's (N/m).
+    """
+
+    def __init__(
+        self,
+        zero_lengths: Mapping[str, float],
+        t0: Mapping[str, float],
+        stiffness: np.ndarray | None = None,
+    ) -> None:
+        self.active = tuple(zero_lengths)
+        self.L0 = dict(zero_lengths)
+        self.t0 = dict(t0)
+        n = len(self.active)
+        self.K = (
+            np.asarray(stiffness, float)
+            if stiffness is not None
+            else (400.0 * np.eye(n) + 380.0 * (np.ones((n, n)) - np.eye(n)))
+        )
+        self.calls = 0
+
+    def initial_lengths(self) -> dict[str, float]:
+        return dict(self.L0)
+
+    def tensions(self, lengths: dict[str, float]) -> dict[str, float]:
+        self.calls += 1
+        d = np.array([self.L0[a] - lengths[a] for a in self.active])
+        dt = self.K @ d
+        out = dict(self.t0)
+        for i, a in enumerate(self.active):
+            out[a] = self.t0[a] + float(dt[i])
+        if "s" in out:
+            out["s"] = self.t0["s"] + float(np.mean(dt))
+        return out
+
+    def tension_jacobian(self, lengths: Mapping[str, float]) -> np.ndarray:
+        return -self.K.copy()
