@@ -411,17 +411,31 @@ class Robot:
         return fun
 
     def _solve_p(self, p: np.ndarray, x0: np.ndarray) -> S.NewtonResult:
+        """Newton; if it fails, Newton homotopy from the guess; then Levenberg-Marquardt.
+
+        All phases share one evaluation budget, so a hopeless case ends in bounded time.
+        """
         scale = S.row_scale(self.module, p)
-        fun, nq = self._fun(p), self.module.NQ
+        fun = S.counted(self._fun(p), self.options.max_evaluations)
+        nq = self.module.NQ
+        first = hom = None
         with np.errstate(all="ignore"):
-            first = S.newton(fun, x0, scale, self.options, n_coordinates=nq, lm_fallback=False)
-            if first.converged:
-                return first
-            hom = S.newton_homotopy(fun, x0, scale, self.options, n_coordinates=nq)
-            if hom.converged:
-                hom.iterations += first.iterations
-                return hom
-            lm = S.newton(fun, x0, scale, self.options, n_coordinates=nq)
+            try:
+                first = S.newton(fun, x0, scale, self.options, n_coordinates=nq, lm_fallback=False)
+                if first.converged:
+                    return first
+                hom = S.newton_homotopy(fun, x0, scale, self.options, n_coordinates=nq)
+                if hom.converged:
+                    hom.iterations += first.iterations
+                    return hom
+                lm = S.newton(fun, x0, scale, self.options, n_coordinates=nq)
+            except S.BudgetExceeded as exc:
+                done = [r for r in (first, hom) if r is not None]
+                best = min(done, key=lambda r: r.residual_norm) if done else None
+                x = best.x if best is not None else x0
+                norm = best.residual_norm if best is not None else math.inf
+                why = "; ".join(r.reason for r in done)
+                return S.NewtonResult(x, False, fun.calls["n"], norm, f"{exc} ({why})" if why else str(exc))
             lm.iterations += first.iterations + hom.iterations
             if not lm.converged:
                 lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"

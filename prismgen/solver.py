@@ -37,6 +37,7 @@ class SolverOptions:
     continuation_steps: int = 8
     max_continuation_depth: int = 8
     watchdog_steps: int = 2  # full steps accepted although the merit rose (non-monotone)
+    max_evaluations: int = 4000  # residual+Jacobian evaluations per solve, all phases together
     max_step: float = 0.25  # largest Newton step, infinity norm of dx (rad, m, N are all O(1) here)
 
 
@@ -240,6 +241,24 @@ def newton_homotopy(
                 )
     assert last is not None
     return NewtonResult(last.x, True, total, last.residual_norm, "converged", "homotopy")
+
+
+class BudgetExceeded(Exception):
+    """Raised by a counted function when a solve used up its evaluation budget."""
+
+
+def counted(fun, budget: int):
+    """Wrap fun so that it raises BudgetExceeded after `budget` calls (keeps solves bounded)."""
+    calls = {"n": 0}
+
+    def wrapped(x):
+        calls["n"] += 1
+        if calls["n"] > budget:
+            raise BudgetExceeded(f"gave up after {budget} evaluations")
+        return fun(x)
+
+    wrapped.calls = calls
+    return wrapped
 
 
 # ------------------------------------------------------------------ stability
