@@ -688,7 +688,7 @@ class Robot:
         mode: str,
         overrides: Mapping[str, object] | None = None,
         progress: Callable[[int, int], None] | None = None,
-        max_depth: int = 6,
+        max_depth: int = 4,
     ) -> list[S.EquilibriumResult]:
         """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
 
@@ -855,6 +855,7 @@ class _IKKernel:
         def residual(z):
             return mod.residual(*unpack(z))
 
+        fun = S.counted(fun, self.robot.options.max_evaluations)  # bounded time for hopeless targets
         z = np.concatenate([guess.x[keep], p[ii]])
         start = guess.x[tidx]
         if first_step >= 1.0 and guess.ik_jacobians is not None:
@@ -870,8 +871,12 @@ class _IKKernel:
         while frac < 1.0 - 1e-12:
             nxt = min(1.0, frac + step)
             state["t"] = start + nxt * (target - start)
-            with np.errstate(all="ignore"):
-                nr = S.newton(fun, z, self.scale, opts, n_coordinates=self.n_geom, residual=residual)
+            try:
+                with np.errstate(all="ignore"):
+                    nr = S.newton(fun, z, self.scale, opts, n_coordinates=self.n_geom, residual=residual)
+            except S.BudgetExceeded as exc:
+                nr = S.NewtonResult(z, False, fun.calls["n"], math.inf, str(exc))
+                break
             it_total += nr.iterations
             if nr.converged:
                 z, frac = nr.x, nxt

@@ -15,6 +15,7 @@ COMMAND_MODULES = (
     "topology",  # validate, new, list
     "codegen",  # generate
     "solve",  # solve, ik, motion
+    "reference",  # reference, calibrate
     "hw",  # hw ping, read, tension, calibrate, run
     "viz",  # plot, export
 )

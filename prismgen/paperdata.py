@@ -1,0 +1,75 @@
+"""The paper's published numbers (Tables 1-3), read from prismgen/data/paper/*.csv.
+
+This is the only place they are read; nothing else in prismgen retypes them.
+"""
+
+from __future__ import annotations
+
+import csv
+import functools
+from dataclasses import dataclass
+from importlib import resources
+
+import numpy as np
+
+NODE_ORDER = ("n01", "n02", "n03", "n11", "n12", "n13", "n1a", "n1b", "n1c", "n21", "n22", "n23")
+
+
+def _rows(name: str) -> list[dict[str, str]]:
+    text = resources.files("prismgen").joinpath("data", "paper", name).read_text()
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.startswith("#")]
+    return list(csv.DictReader(lines))
+
+
+def source(name: str) -> str:
+    """The header comment of a data file (table number, section, caveats)."""
+    text = resources.files("prismgen").joinpath("data", "paper", name).read_text()
+    return " ".join(ln.lstrip("# ").strip() for ln in text.splitlines() if ln.startswith("#"))
+
+
+@functools.cache
+def table1() -> dict[str, float]:
+    """Table 1 parameters in SI: symbol -> value."""
+    return {r["symbol"]: float(r["value"]) for r in _rows("table1.csv")}
+
+
+@dataclass(frozen=True)
+class Table2:
+    simulation: dict[str, np.ndarray]  # node -> xyz in m
+    experiment: dict[str, np.ndarray]
+    groups: dict[str, str]
+
+    def column(self, name: str) -> dict[str, np.ndarray]:
+        return {"simulation": self.simulation, "experiment": self.experiment}[name]
+
+
+@functools.cache
+def table2() -> Table2:
+    """Table 2 node positions in m, both columns, exactly as printed (n1b included)."""
+    sim, exp, groups = {}, {}, {}
+    for r in _rows("table2.csv"):
+        n = r["node"]
+        sim[n] = np.array([float(r[f"sim_{c}"]) for c in "xyz"]) / 1000.0
+        exp[n] = np.array([float(r[f"exp_{c}"]) for c in "xyz"]) / 1000.0
+        groups[n] = r["group"]
+    return Table2(sim, exp, groups)
+
+
+def table2_as_read(column: str = "simulation") -> dict[str, np.ndarray]:
+    """Table 2 with the one reading we change: the simulated n1b x taken as negative.
+
+    The 3-fold symmetry of the robot puts n1b near (-135, -70, 662) mm; the printed +135
+    places it 15 mm from n1a. Only the simulation column is changed (the experiment's n1b
+    is a measurement and is left as printed).
+    """
+    t = table2()
+    nodes = {k: v.copy() for k, v in t.column(column).items()}
+    if column == "simulation":
+        nodes["n1b"][0] = -abs(nodes["n1b"][0])
+    return nodes
+
+
+@functools.cache
+def table3() -> dict[str, float]:
+    """Table 3 average node errors over the motion, in m."""
+    return {r["node"]: float(r["average_error_mm"]) / 1000.0 for r in _rows("table3.csv")}

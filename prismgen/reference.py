@@ -1,0 +1,472 @@
+"""The paper's reference case: reproduce Section 4 against Tables 1-3 and write a report.
+
+`prismgen reference [--out DIR]` runs `run()` and writes report.md, report.json and the
+figures. Every number in the report is computed here from the model and from the paper's
+data files (prismgen.paperdata); none is copied from the paper's text.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import least_squares, lsq_linear
+
+from prismgen import paperdata
+from prismgen.api import Robot
+from prismgen.calibration import calibrate
+from prismgen.registry import shipped_topology_paths
+
+ACTIVE = ("a1", "a2", "a3")
+PASSIVE = ("p1", "p2", "p3")
+CABLES = ACTIVE + PASSIVE + ("s",)
+FREE_NODES = ("n11", "n12", "n13", "n1a", "n1b", "n1c", "n21", "n22", "n23")
+RIG = {**{f"{a}.law": "length" for a in ACTIVE}, **{f"{p}.law": "spring" for p in PASSIVE}}
+
+# The synthetic counterpart of the 35 s experiment (Section 4.2, Figure 7). The figure's
+# numbers are not in the text, so these are choices, stated in the report.
+MOTION_DURATION_S = 35.0
+MOTION_RATE_HZ = 100.0
+MOTION_PERIOD_S = 35.0  # one full revolution of the three phases over the experiment
+MOTION_TENSION_AMPLITUDE_N = 0.5  # tension-driven (the paper's input variable)
+MOTION_LENGTH_AMPLITUDE_M = 0.004  # position-driven (the rig's servos)
+NOISE_M = 0.001  # motion-capture noise on the plate position, per axis (1 sigma)
+NOISE_EVERY = 10  # the noisy inverse run uses every 10th sample (10 Hz) to keep the report < 1 min
+
+
+def paper_topology_path() -> Path:
+    return next(p for p in shipped_topology_paths() if p.stem == "paper_triangular_2stage")
+
+
+# ----------------------------------------------------------------------- helpers
+
+
+def compare_nodes(model: dict[str, np.ndarray], table: dict[str, np.ndarray]) -> dict:
+    """Per-node differences (model - table) in m, their norms, mean and max."""
+    rows = {}
+    for n in paperdata.NODE_ORDER:
+        d = model[n] - table[n]
+        rows[n] = {"model_m": model[n].tolist(), "table_m": table[n].tolist(), "difference_m": d.tolist(),
+                   "distance_m": float(np.linalg.norm(d))}
+    free = [rows[n]["distance_m"] for n in FREE_NODES]
+    return {
+        "nodes": rows,
+        "mean_m": float(np.mean(free)),
+        "max_m": float(np.max(free)),
+        "note": "mean and max over the nine free nodes (the base nodes are fixed by the geometry)",
+    }
+
+
+def n1b_symmetry() -> dict:
+    """Where the 3-fold symmetry puts n1b, from n1a and n1c, against both readings."""
+    def rot(v, ang):
+        c, s = math.cos(ang), math.sin(ang)
+        return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]])
+
+    out = {}
+    for col in ("simulation", "experiment"):
+        t = paperdata.table2().column(col)
+        # rotation by -120 deg maps n1a -> n1b -> n1c (the robot's own symmetry)
+        from_a = rot(t["n1a"], -2 * math.pi / 3)
+        from_c = rot(t["n1c"], 2 * math.pi / 3)
+        pred = 0.5 * (from_a + from_c)
+        printed = t["n1b"]
+        read = printed * np.array([-1.0, 1.0, 1.0])
+        out[col] = {
+            "predicted_from_n1a_m": from_a.tolist(),
+            "predicted_from_n1c_m": from_c.tolist(),
+            "printed_m": printed.tolist(),
+            "as_read_m": read.tolist(),
+            "printed_distance_to_prediction_m": float(np.linalg.norm(printed - pred)),
+            "as_read_distance_to_prediction_m": float(np.linalg.norm(read - pred)),
+            "printed_distance_to_n1a_m": float(np.linalg.norm(printed - t["n1a"])),
+        }
+    return out
+
+
+def fit_geometry(mod, nq: int, table: dict[str, np.ndarray], q0: np.ndarray) -> tuple[np.ndarray, dict]:
+    """Coordinates whose kinematics best reproduce a table posture (free nodes, m)."""
+    names = list(mod.NODE_NAMES)
+    idx = [names.index(n) for n in FREE_NODES]
+    target = np.concatenate([table[n] for n in FREE_NODES])
+
+    def f(q):
+        return mod.node_positions(q)[idx].ravel() - target
+
+    sol = least_squares(f, q0[:nq], xtol=1e-12, ftol=1e-12)
+    r = sol.fun.reshape(-1, 3)
+    return sol.x, {"rms_m": float(np.sqrt(np.mean(sol.fun**2))), "max_m": float(np.max(np.linalg.norm(r, axis=1)))}
+
+
+def table2_equilibrium_general(robot: Robot, table: dict[str, np.ndarray], q0: np.ndarray) -> dict:
+    """Residual of the general model at the table's geometry, and best-balancing tensions."""
+    mod = robot.module
+    q, fit = fit_geometry(mod, mod.NQ, table, q0)
+    p = robot.input_vector()
+    x = robot.multipliers_for(q, p)  # given tensions from Table 1, the saddle's by least squares
+    r = mod.residual(x, p)
+    _, jx, jp = mod.residual_and_jacobians(x, p, True)
+    # the force rows are linear in the tensions: r_q = r_q(t = 0) + G t
+    t_cols = [mod.NQ + mod.NB + mod.CABLE_NAMES.index(c) for c in CABLES]
+    g = jx[: mod.NQ, t_cols]
+    x0 = x.copy()
+    x0[mod.NQ + mod.NB :] = 0.0
+    r0 = mod.residual(x0, p)[: mod.NQ]
+    ls = lsq_linear(g, -r0, bounds=(0.0, np.inf))
+    best = dict(zip(CABLES, (float(v) for v in ls.x)))
+    r_best = r0 + g @ ls.x
+    return {
+        "geometry_fit": fit,
+        "residual_table1": _residual_summary(r[: mod.NQ], mod.COORDINATE_NAMES),
+        "saddle_tension_ls_n": float(x[mod.NQ + mod.NB + mod.CABLE_NAMES.index("s")]),
+        "best_fit_tensions_n": best,
+        "residual_best_fit": _residual_summary(r_best, mod.COORDINATE_NAMES),
+    }
+
+
+def table2_equilibrium_paper(paper_robot, table: dict[str, np.ndarray], q0: np.ndarray) -> dict:
+    """The same for the paper's CE1-CE6 (unknown f21..f23, s_s by least squares)."""
+    mod = paper_robot.module
+    q, fit = fit_geometry(mod, 18, table, q0)
+    p = paper_robot.input_vector()
+    x = np.zeros(mod.NX)
+    x[:18] = q
+    r0 = mod.residual(x, p)
+    _, jx, jp = mod.residual_and_jacobians(x, p, True)
+    mult = [18, 19, 20, 21]  # f21, f22, f23, s_s
+    ls = lsq_linear(jx[:, mult], -r0)
+    x[mult] = ls.x
+    r = mod.residual(x, p)
+    # best fit: the six wire tensions as well (all rows are linear in forces)
+    tin = [list(mod.INPUT_NAMES).index(f"{c}.tension") for c in ACTIVE + PASSIVE]
+    a = np.hstack([jx[:, mult], jp[:, tin]])
+    x_zero = x.copy()
+    x_zero[mult] = 0.0
+    p_zero = p.copy()
+    p_zero[tin] = 0.0
+    rz = mod.residual(x_zero, p_zero)
+    ls2 = lsq_linear(a, -rz, bounds=(np.r_[-np.inf * np.ones(3), 0.0, np.zeros(6)], np.inf))
+    best = {"f21": ls2.x[0], "f22": ls2.x[1], "f23": ls2.x[2], "s": ls2.x[3]}
+    best.update(dict(zip(ACTIVE + PASSIVE, ls2.x[4:])))
+    return {
+        "geometry_fit": fit,
+        "residual_table1": _residual_summary(r, mod.UNKNOWN_NAMES),
+        "multipliers_ls_n": {"f21": float(x[18]), "f22": float(x[19]), "f23": float(x[20]), "s": float(x[21])},
+        "best_fit_tensions_n": {k: float(v) for k, v in best.items()},
+        "residual_best_fit": _residual_summary(rz + a @ ls2.x, mod.UNKNOWN_NAMES),
+    }
+
+
+def _residual_summary(r: np.ndarray, names) -> dict:
+    k = int(np.argmax(np.abs(r)))
+    return {"norm": float(np.linalg.norm(r)), "max_abs": float(np.abs(r[k])), "worst_row": f"row {k}",
+            "rows": [float(v) for v in r]}
+
+
+def stability_study(robot: Robot, base) -> dict:
+    """The same posture under the paper's actuation and under the rig's."""
+    cases = {
+        "tension actives, constant passives (the paper's model)": {},
+        "length-held actives, constant passives": {f"{a}.law": "length" for a in ACTIVE},
+        "tension actives, spring passives": {f"{p}.law": "spring" for p in PASSIVE},
+        "length-held actives, spring passives (the rig)": RIG,
+    }
+    out = {}
+    for name, over in cases.items():
+        res = robot.solve(over, guess=base) if over else base
+        st = res.stability
+        out[name] = {
+            "converged": res.converged,
+            "same_posture_m": float(max(np.linalg.norm(res.nodes[n] - base.nodes[n]) for n in FREE_NODES)),
+            "stable": st.stable if st else None,
+            "eigenvalues": st.eigenvalues[:4] if st else None,
+            "dof": st.dof if st else None,
+        }
+    return out
+
+
+# ------------------------------------------------------------------------ motion
+
+
+def motion_rows(mode: str, base_inputs: dict[str, float]) -> tuple[list[float], list[dict[str, float]]]:
+    n = int(MOTION_DURATION_S * MOTION_RATE_HZ)
+    times = [k / MOTION_RATE_HZ for k in range(n)]
+    amp = MOTION_TENSION_AMPLITUDE_N if mode == "tension" else MOTION_LENGTH_AMPLITUDE_M
+    qty = "tension" if mode == "tension" else "length"
+    rows = []
+    for t in times:
+        row = {}
+        for i, a in enumerate(ACTIVE):
+            phase = 2 * math.pi * t / MOTION_PERIOD_S + 2 * math.pi * i / 3
+            row[f"{a}.{qty}"] = base_inputs[f"{a}.{qty}"] + amp * math.sin(phase)
+        rows.append(row)
+    return times, rows
+
+
+def motion_study(robot: Robot, base, mode: str, rng: np.random.Generator, exact_every: int = 1) -> dict:
+    """Forward motion, then the paper's validation: plate positions -> inverse problem."""
+    over = RIG if mode == "length" else {}
+    start = robot.solve(over, guess=base) if over else base
+    times, rows = motion_rows(mode, start.inputs)
+    t0 = time.perf_counter()
+    forward = robot.motion(rows, "forward", overrides=over)
+    t_fwd = time.perf_counter() - t0
+    ok = [r.converged for r in forward]
+    plate = np.array([r.plate_position("plate") for r in forward])
+    out = {"mode": mode, "steps": len(rows), "forward_converged": int(sum(ok)), "forward_seconds": t_fwd,
+           "plate_path_radius_m": float(np.max(np.linalg.norm(plate[:, :2] - plate[:, :2].mean(0), axis=1))),
+           "plate_z_range_m": float(np.ptp(plate[:, 2]))}
+    for label, noise, every in (("exact", 0.0, exact_every), ("noise_1mm", NOISE_M, NOISE_EVERY)):
+        sel = list(range(0, len(rows), every))
+        targets = plate[sel] + (rng.normal(scale=noise, size=(len(sel), 3)) if noise else 0.0)
+        trows = [{"x": float(u[0]), "y": float(u[1]), "z": float(u[2])} for u in targets]
+        t0 = time.perf_counter()
+        inverse = robot.motion(trows, "inverse", overrides=over, max_depth=4 if not noise else 1)
+        t_inv = time.perf_counter() - t0
+        pairs = [(inv, forward[k]) for inv, k in zip(inverse, sel) if inv.converged and forward[k].converged]
+        dist = {n: [float(np.linalg.norm(a.nodes[n] - b.nodes[n])) for a, b in pairs] for n in paperdata.NODE_ORDER}
+        errs = {n: float(np.mean(v)) if v else float("nan") for n, v in dist.items()}
+        median = {n: float(np.median(v)) if v else float("nan") for n, v in dist.items()}
+        worst = np.max([dist[n] for n in FREE_NODES], axis=0) if pairs else np.array([])
+        inp = list(inverse[0].inputs) if inverse else []
+        in_err = {k: float(np.mean([abs(a.inputs[k] - b.inputs[k]) for a, b in pairs])) for k in inp} if pairs else {}
+        sv = [a.ik["singular_values"] for a, _ in pairs if a.ik]
+        out[label] = {
+            "samples": len(sel),
+            "rate_hz": MOTION_RATE_HZ / every,
+            "converged": len(pairs),
+            "seconds": t_inv,
+            "average_node_error_m": errs,
+            "median_node_error_m": median,
+            "fraction_within_10mm": float(np.mean(worst < 0.01)) if worst.size else float("nan"),
+            "average_input_error": in_err,
+            "min_singular_value": float(np.min([s[-1] for s in sv])) if sv else float("nan"),
+            "max_singular_value": float(np.max([s[0] for s in sv])) if sv else float("nan"),
+        }
+    out["_series"] = {"times": times, "forward": forward}
+    return out
+
+
+# ----------------------------------------------------------------------- figures
+
+
+def figures(outdir: Path, robot: Robot, general, motion: dict) -> dict[str, str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib import pyplot as plt
+
+    from prismgen import viz
+
+    files = {}
+    table = paperdata.table2()
+    fig = viz.plot_overlay(robot.topology, general.nodes, table.simulation,
+                           title="Initial posture: model (Table 1 inputs) vs Table 2 simulation (printed)")
+    files["figure6"] = str(viz.save(fig, outdir / "fig6_initial_posture.png"))
+    plt.close(fig)
+    series = motion["_series"]
+    frames = [r.nodes for r in series["forward"] if r.converged]
+    fig = viz.plot_paths(robot.topology, frames[::10], title="Node paths over the synthetic 35 s motion")
+    files["figure10"] = str(viz.save(fig, outdir / "fig10_node_paths.png"))
+    plt.close(fig)
+    t = np.array([tt for tt, r in zip(series["times"], series["forward"]) if r.converged])
+    n21 = np.array([r.nodes["n21"] for r in series["forward"] if r.converged])
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(t, n21[:, 0] * 1000, label="x (model, forward)")
+    ax.plot(t, n21[:, 1] * 1000, label="y (model, forward)")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("n21 position (mm)")
+    ax.set_title("n21 over the synthetic motion (cf. the paper's Figure 11)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path = outdir / "fig11_n21_xy.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    files["figure11"] = str(path)
+    return files
+
+
+# ------------------------------------------------------------------------ report
+
+
+def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool = True) -> dict:
+    """Run the whole reference case; write report.md, report.json and figures to outdir."""
+    from prismgen.paper_formulation import PaperRobot
+
+    t_start = time.perf_counter()
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    path = paper_topology_path()
+    robot = Robot.load(path)
+    paper_robot = PaperRobot.load(str(path))
+    rng = np.random.default_rng(20230403)
+    t1 = paperdata.table1()
+    table = paperdata.table2()
+    topo = robot.topology
+
+    # the topology must carry Table 1 (checked, not retyped)
+    checks = {
+        "bar_length": all(abs(b.length_m - t1["l_bar"]) < 1e-12 for b in topo.bars),
+        "bar_mass": all(abs(b.mass_kg - t1["m_L"]) < 1e-12 for b in topo.bars),
+        "plate_mass": abs(topo.body("plate").mass_kg - t1["m_tp"]) < 1e-12,
+        "node_mass": abs(topo.default_node_mass_kg - t1["m_n"]) < 1e-12,
+        "active_tension": all(abs(topo.cable(a).tension_n - t1["s_a"]) < 1e-12 for a in ACTIVE),
+        "passive_tension": all(abs(topo.cable(p).tension_n - t1["s_p"]) < 1e-12 for p in PASSIVE),
+        "gravity": abs(topo.gravity[2] - t1["g_z"]) < 1e-12,
+        "triangle_side": all(
+            abs(np.linalg.norm(np.subtract(b.nodes[a], b.nodes[c])) - t1["l_triangle"]) < 1e-6
+            for b in topo.bodies for a, c in zip(list(b.nodes), list(b.nodes)[1:])
+        ),
+    }
+
+    general = robot.solve()
+    paper = paper_robot.solve(guess=general)
+    report: dict = {
+        "topology": str(path.name),
+        "table1_in_topology": checks,
+        "saddle_length": {
+            "value_m": topo.cable("s").length_m,
+            "how": "the saddle route length of Table 2's simulated posture with n1b read as x = -135 mm",
+            "table2_route_length_as_read_m": _route_length(paperdata.table2_as_read("simulation")),
+            "table2_route_length_printed_m": _route_length(table.simulation),
+        },
+        "n1b": n1b_symmetry(),
+        "formulations": {},
+    }
+    q0 = robot.initial_x()[: robot.module.NQ]
+    for name, res in (("general", general), ("paper", paper)):
+        entry = {
+            "converged": res.converged, "iterations": res.iterations, "reason": res.reason,
+            "residual_norm": res.residual_norm,
+            "plate": {k: res.coordinates.get(f"plate.{k}") for k in ("x", "y", "z", "phi_x", "phi_y", "phi_z")}
+            if name == "general" else None,
+            "saddle_tension_n": res.cables["s"].tension_n,
+            "stability": res.stability.to_json() if res.stability else None,
+            "table2": {},
+        }
+        for col in ("simulation", "experiment"):
+            entry["table2"][col] = {
+                "as_printed": compare_nodes(res.nodes, table.column(col)),
+                "as_read": compare_nodes(res.nodes, paperdata.table2_as_read(col)),
+            }
+        report["formulations"][name] = entry
+    if paper.converged:
+        report["formulations"]["paper"]["max_difference_to_general_m"] = float(
+            max(np.linalg.norm(paper.nodes[n] - general.nodes[n]) for n in FREE_NODES))
+    report["formulations"]["general"]["table2_equilibrium"] = table2_equilibrium_general(
+        robot, paperdata.table2_as_read("simulation"), q0)
+    # the same procedure on the model's own equilibrium must give back Table 1's tensions
+    own = table2_equilibrium_general(robot, general.nodes, general.x[: robot.module.NQ])
+    report["formulations"]["general"]["table2_equilibrium"]["self_check_on_model_posture"] = {
+        "best_fit_tensions_n": own["best_fit_tensions_n"],
+        "residual_norm": own["residual_best_fit"]["norm"],
+    }
+    report["formulations"]["paper"]["table2_equilibrium"] = table2_equilibrium_paper(
+        paper_robot, paperdata.table2_as_read("simulation"), q0)
+    report["stability"] = stability_study(robot, general)
+
+    # calibration, to each column (as read), through the general model's solver
+    params = ["s.length"] + [f"{p}.tension" for p in PASSIVE] + [f"{a}.tension" for a in ACTIVE]
+    bounds = {k: (0.0, 400.0) for k in params if k.endswith(".tension")}
+    bounds["s.length"] = (1.0, 2.5)
+    report["calibration"] = {
+        "parameters": params,
+        "bounds": bounds,
+        "note": "tension bounds 0..400 N (beyond the rig's load cells); the active tensions' "
+                "fitted values minus 65 N are the per-wire tension offsets",
+    }
+    for col in ("simulation", "experiment"):
+        cal = calibrate(robot, paperdata.table2_as_read(col), params, general, bounds=bounds,
+                        leave_one_out=calibrate_leave_one_out)
+        entry = cal.to_json()
+        entry["offsets_n"] = {a: cal.values[f"{a}.tension"] - t1["s_a"] for a in ACTIVE}
+        entry["at_bound"] = [k for k in params if min(abs(cal.values[k] - b) for b in bounds[k]) < 1e-6]
+        if cal.result is not None:
+            entry["plate_phi_z"] = cal.result.coordinates["plate.phi_z"]
+            entry["stable"] = None
+        report["calibration"][col] = entry
+
+    # motion: the paper's variable (tension) and the rig's (servo position)
+    motions = {"tension": motion_study(robot, general, "tension", rng, exact_every=NOISE_EVERY),
+               "length": motion_study(robot, general, "length", rng)}
+    # the paper's formulation along the same tension motion (forward), compared with the general one
+    series = motions["tension"]["_series"]
+    diffs = []
+    prev = paper
+    for k in range(0, len(series["forward"]), 50):
+        res_g = series["forward"][k]
+        if not res_g.converged:
+            continue
+        res_p = paper_robot.solve({f"{a}.tension": res_g.inputs[f"{a}.tension"] for a in ACTIVE}, guess=prev)
+        if res_p.converged:
+            prev = res_p
+            diffs.append(max(np.linalg.norm(res_p.nodes[n] - res_g.nodes[n]) for n in FREE_NODES))
+    motions["tension"]["paper_formulation_forward"] = {
+        "samples": len(diffs),
+        "max_node_difference_to_general_m": float(max(diffs)) if diffs else float("nan"),
+    }
+    report["motion"] = {k: {kk: vv for kk, vv in v.items() if kk != "_series"} for k, v in motions.items()}
+    report["motion"]["choices"] = {
+        "duration_s": MOTION_DURATION_S, "rate_hz": MOTION_RATE_HZ, "period_s": MOTION_PERIOD_S,
+        "phases_deg": [0, 120, 240], "tension_amplitude_n": MOTION_TENSION_AMPLITUDE_N,
+        "length_amplitude_m": MOTION_LENGTH_AMPLITUDE_M, "noise_m": NOISE_M,
+    }
+    report["table3_paper_m"] = paperdata.table3()
+    report["figures"] = figures(outdir, robot, general, motions["length"])
+    report["seconds"] = time.perf_counter() - t_start
+    (outdir / "report.json").write_text(json.dumps(_clean(report), indent=2) + "\n")
+    (outdir / "report.md").write_text(render_markdown(report))
+    return report
+
+
+def _route_length(nodes: dict[str, np.ndarray]) -> float:
+    route = ["n11", "n1c", "n13", "n1b", "n12", "n1a"]
+    return float(sum(np.linalg.norm(nodes[route[i]] - nodes[route[(i + 1) % 6]]) for i in range(6)))
+
+
+def _clean(obj):
+    if isinstance(obj, dict):
+        return {str(k): _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    if isinstance(obj, (np.floating, float)):
+        v = float(obj)
+        return v if math.isfinite(v) else None
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    if isinstance(obj, np.ndarray):
+        return _clean(obj.tolist())
+    return obj
+
+
+def _mm(v: float) -> str:
+    return "-" if v is None or (isinstance(v, float) and not math.isfinite(v)) else f"{1000 * v:.1f}"
+
+
+def render_markdown(r: dict) -> str:
+    from prismgen.reference_text import render
+
+    return render(r)
+
+
+def summary(r: dict) -> str:
+    g = r["formulations"]["general"]
+    lines = [
+        f"reference case written in {r['seconds']:.1f} s",
+        f"general formulation: {'converged' if g['converged'] else 'NOT converged'}, plate z "
+        f"{g['plate']['z']:.4f} m, twist {g['plate']['phi_z']:.3f} rad, saddle {g['saddle_tension_n']:.1f} N, "
+        f"{'stable' if g['stability']['stable'] else 'unstable'} under tension control",
+    ]
+    for col in ("simulation", "experiment"):
+        t2 = g["table2"][col]["as_read"]
+        cal = r["calibration"][col]
+        lines.append(f"Table 2 {col} (n1b as read): mean {_mm(t2['mean_m'])} mm, max {_mm(t2['max_m'])} mm; "
+                     f"after calibration rms {_mm(cal['rms_after_m'])} mm")
+    m = r["motion"]["length"]
+    lines.append(f"motion (servo-driven): IK recovers nodes to {_mm(max(m['exact']['average_node_error_m'].values()))} mm "
+                 f"exact, {_mm(max(m['noise_1mm']['average_node_error_m'].values()))} mm with 1 mm noise (worst node)")
+    return "\n".join(lines)
