@@ -205,7 +205,8 @@ def calibrate(
     if leave_one_out:
         for node in nodes:
             rest = [k for k in nodes if k != node]
-            sub = calibrate(robot, measured, params, start, rest, bounds)
+            # start from the full fit: same optimum basin, fewer solves
+            sub = calibrate(robot, measured, params, final if final is not None else start, rest, bounds)
             if sub.result is None:
                 out.leave_one_out[node] = float("nan")
                 continue

@@ -56,16 +56,15 @@ def table2() -> Table2:
 
 
 def table2_as_read(column: str = "simulation") -> dict[str, np.ndarray]:
-    """Table 2 with the one reading we change: the simulated n1b x taken as negative.
+    """Table 2 with the one reading we change: n1b's x taken as negative, in both columns.
 
-    The 3-fold symmetry of the robot puts n1b near (-135, -70, 662) mm; the printed +135
-    places it 15 mm from n1a. Only the simulation column is changed (the experiment's n1b
-    is a measurement and is left as printed).
+    The robot's 3-fold symmetry puts n1b near x = -123 mm (from n1a and n1c, in either
+    column); the printed +135 (simulation) and +122 (experiment) place it 13-15 mm from
+    n1a, and the printed Difference column (13 mm in x) is consistent with both having
+    lost the same sign.
     """
-    t = table2()
-    nodes = {k: v.copy() for k, v in t.column(column).items()}
-    if column == "simulation":
-        nodes["n1b"][0] = -abs(nodes["n1b"][0])
+    nodes = {k: v.copy() for k, v in table2().column(column).items()}
+    nodes["n1b"][0] = -abs(nodes["n1b"][0])
     return nodes
 
 

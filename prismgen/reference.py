@@ -7,6 +7,7 @@ data files (prismgen.paperdata); none is copied from the paper's text.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import time
@@ -34,6 +35,7 @@ MOTION_PERIOD_S = 35.0  # one full revolution of the three phases over the exper
 MOTION_TENSION_AMPLITUDE_N = 0.5  # tension-driven (the paper's input variable)
 MOTION_LENGTH_AMPLITUDE_M = 0.004  # position-driven (the rig's servos)
 NOISE_M = 0.001  # motion-capture noise on the plate position, per axis (1 sigma)
+NOISY_STEP_EVALUATIONS = 150  # evaluation budget per noisy inverse step
 NOISE_EVERY = 10  # the noisy inverse run uses every 10th sample (10 Hz) to keep the report < 1 min
 
 
@@ -219,12 +221,22 @@ def motion_study(robot: Robot, base, mode: str, rng: np.random.Generator, exact_
     out = {"mode": mode, "steps": len(rows), "forward_converged": int(sum(ok)), "forward_seconds": t_fwd,
            "plate_path_radius_m": float(np.max(np.linalg.norm(plate[:, :2] - plate[:, :2].mean(0), axis=1))),
            "plate_z_range_m": float(np.ptp(plate[:, 2]))}
-    for label, noise, every in (("exact", 0.0, exact_every), ("noise_1mm", NOISE_M, NOISE_EVERY)):
+    runs = (("exact", 0.0, exact_every, 3), ("noise_1mm", NOISE_M, NOISE_EVERY, 3),
+            ("noise_1mm_xy_only", NOISE_M, NOISE_EVERY, 2))
+    for label, noise, every, axes in runs:
         sel = list(range(0, len(rows), every))
-        targets = plate[sel] + (rng.normal(scale=noise, size=(len(sel), 3)) if noise else 0.0)
+        jitter = rng.normal(scale=noise, size=(len(sel), 3)) if noise else np.zeros((len(sel), 3))
+        jitter[:, axes:] = 0.0  # axes=2: the height is given exactly
+        targets = plate[sel] + jitter
         trows = [{"x": float(u[0]), "y": float(u[1]), "z": float(u[2])} for u in targets]
         t0 = time.perf_counter()
-        inverse = robot.motion(trows, "inverse", overrides=over, max_depth=4 if not noise else 1)
+        saved = robot.options
+        if noise:  # a noisy target that needs more than this is counted as not converged
+            robot.options = dataclasses.replace(saved, max_evaluations=NOISY_STEP_EVALUATIONS)
+        try:
+            inverse = robot.motion(trows, "inverse", overrides=over, max_depth=4 if not noise else 1)
+        finally:
+            robot.options = saved
         t_inv = time.perf_counter() - t0
         pairs = [(inv, forward[k]) for inv, k in zip(inverse, sel) if inv.converged and forward[k].converged]
         dist = {n: [float(np.linalg.norm(a.nodes[n] - b.nodes[n])) for a, b in pairs] for n in paperdata.NODE_ORDER}
@@ -262,9 +274,9 @@ def figures(outdir: Path, robot: Robot, general, motion: dict) -> dict[str, str]
     from prismgen import viz
 
     files = {}
-    table = paperdata.table2()
-    fig = viz.plot_overlay(robot.topology, general.nodes, table.simulation,
-                           title="Initial posture: model (Table 1 inputs) vs Table 2 simulation (printed)")
+    fig = viz.plot_overlay(robot.topology, general.nodes, paperdata.table2_as_read("simulation"),
+                           tensions=viz.tensions_of(general),
+                           title="Model (Table 1) vs Table 2 simulation (n1b as read)")
     files["figure6"] = str(viz.save(fig, outdir / "fig6_initial_posture.png"))
     plt.close(fig)
     series = motion["_series"]
@@ -414,6 +426,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         "duration_s": MOTION_DURATION_S, "rate_hz": MOTION_RATE_HZ, "period_s": MOTION_PERIOD_S,
         "phases_deg": [0, 120, 240], "tension_amplitude_n": MOTION_TENSION_AMPLITUDE_N,
         "length_amplitude_m": MOTION_LENGTH_AMPLITUDE_M, "noise_m": NOISE_M,
+        "noisy_samples_every": NOISE_EVERY, "noisy_step_evaluation_budget": NOISY_STEP_EVALUATIONS,
     }
     report["table3_paper_m"] = paperdata.table3()
     report["figures"] = figures(outdir, robot, general, motions["length"])

@@ -212,10 +212,11 @@ def render(r: dict) -> str:
               f"({m['noise_1mm']['rate_hz']:g} Hz samples), "
               f"{100 * m['noise_1mm']['fraction_within_10mm']:.0f}% of them with every node within 10 mm.", "",
               "| node | Table 3 (paper, mm) | exact plate path: mean (mm) | 1 mm noise: mean (mm) | "
-              "1 mm noise: median (mm) |", "|---|---|---|---|---|"]
+              "1 mm noise: median (mm) | noise in x, y only: median (mm) |", "|---|---|---|---|---|---|"]
         for n in paperdata.NODE_ORDER:
             L.append(f"| {n} | {_mm(t3[n])} | {_mm(m['exact']['average_node_error_m'][n])} | "
-                     f"{_mm(m['noise_1mm']['average_node_error_m'][n])} | {_mm(m['noise_1mm']['median_node_error_m'][n])} |")
+                     f"{_mm(m['noise_1mm']['average_node_error_m'][n])} | {_mm(m['noise_1mm']['median_node_error_m'][n])} | "
+                     f"{_mm(m['noise_1mm_xy_only']['median_node_error_m'][n])} |")
         L += ["", "Singular values of d(plate position)/d(inputs) along the path: "
               f"{_f(m['exact']['min_singular_value'])} .. {_f(m['exact']['max_singular_value'])}.", ""]
     pf = r["motion"]["tension"].get("paper_formulation_forward", {})
@@ -227,8 +228,12 @@ def render(r: dict) -> str:
           "nearly singular (the held saddle absorbs a common change of the active tensions as self-stress), so "
           "the same plate position is held by many tension sets and the inverse problem wanders between them. "
           "With 1 mm of noise on the plate, the recovered nodes are off by tens to hundreds of millimetres in "
-          "both actuation modes: the plate position alone does not pin the posture down to the accuracy Table 3 "
-          "reports. We cannot reproduce Table 3 from the model and do not know what exactly the paper averaged.",
+          "both actuation modes. The height is the culprit: the three inputs move the plate height hardly at all "
+          "(the smallest singular value above), so the inverse problem turns a millimetre of height error into "
+          "a large change of the inputs and of the plate's twist, which the plate position does not constrain. "
+          "With the noise in x and y only, the errors drop by an order of magnitude (last column). We cannot "
+          "reproduce Table 3's sub-millimetre errors from the model and do not know what exactly the paper "
+          "averaged.",
           ""]
 
     # figures

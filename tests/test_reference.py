@@ -1,0 +1,161 @@
+"""The reference case: pinned numbers (with tolerances), report files, data files, calibration."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from prismgen import paperdata, reference
+from prismgen.api import Robot
+from prismgen.calibration import calibrate, read_nodes_csv
+from prismgen.cli import main
+from prismgen.errors import SolverInputError
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ref")
+    r = reference.run(out, calibrate_leave_one_out=False)
+    return out, r
+
+
+def test_data_files_have_sources_and_the_printed_values():
+    for name in ("table1.csv", "table2.csv", "table3.csv"):
+        assert "Table" in paperdata.source(name) and "Robotics 2023" in paperdata.source(name)
+    t1 = paperdata.table1()
+    assert t1["s_a"] == 65.0 and t1["s_p"] == 90.0 and t1["k_p"] == 1800.0
+    t2 = paperdata.table2()
+    assert len(t2.simulation) == 12 and len(t2.experiment) == 12
+    np.testing.assert_allclose(t2.simulation["n1b"], [0.135, -0.070, 0.662])
+    np.testing.assert_allclose(paperdata.table2_as_read("experiment")["n1b"], [-0.122, -0.068, 0.677])
+    assert paperdata.table3()["n21"] == pytest.approx(0.000156)
+
+
+def test_report_files(report):
+    out, r = report
+    data = json.loads((out / "report.json").read_text())
+    md = (out / "report.md").read_text()
+    for key in ("general", "paper"):
+        f = data["formulations"][key]
+        for col in ("simulation", "experiment"):
+            t2 = f["table2"][col]["as_read"]
+            assert set(t2["nodes"]) == set(paperdata.NODE_ORDER)
+            assert len(t2["nodes"]["n21"]["difference_m"]) == 3
+            assert t2["mean_m"] > 0 and t2["max_m"] >= t2["mean_m"]
+        assert "residual_table1" in f["table2_equilibrium"]
+        assert "best_fit_tensions_n" in f["table2_equilibrium"]
+    for col in ("simulation", "experiment"):
+        cal = data["calibration"][col]
+        assert {"values", "standard_errors", "errors_after_m", "identifiable"} <= set(cal)
+    assert "average_node_error_m" in data["motion"]["length"]["exact"]
+    for fig in data["figures"].values():
+        assert (out / fig.rsplit("/", 1)[-1]).stat().st_size > 20_000
+    assert "## Is Table 2 an equilibrium?" in md and "| n1b |" in md
+    assert all(r["table1_in_topology"].values())
+
+
+def test_initial_posture_pinned(report):
+    _, r = report
+    g = r["formulations"]["general"]
+    assert g["converged"]
+    assert g["plate"]["z"] == pytest.approx(1.5964, abs=5e-4)
+    assert g["plate"]["phi_z"] == pytest.approx(-0.3805, abs=2e-3)
+    assert g["saddle_tension_n"] == pytest.approx(94.29, abs=0.1)
+    assert not g["stability"]["stable"]
+    sim = g["table2"]["simulation"]
+    assert sim["as_read"]["mean_m"] == pytest.approx(0.1084, abs=0.002)
+    assert sim["as_printed"]["mean_m"] == pytest.approx(0.1343, abs=0.002)
+    assert g["table2"]["experiment"]["as_read"]["mean_m"] == pytest.approx(0.1092, abs=0.002)
+    assert g["table2"]["experiment"]["as_printed"]["mean_m"] == pytest.approx(0.1331, abs=0.002)
+    # the paper's equations as printed differ only by Eq. 15's missing bar weight
+    assert r["formulations"]["paper"]["converged"]
+    assert r["formulations"]["paper"]["max_difference_to_general_m"] == pytest.approx(0.00058, abs=2e-4)
+
+
+def test_n1b_reading(report):
+    _, r = report
+    for col in ("simulation", "experiment"):
+        d = r["n1b"][col]
+        assert d["as_read_distance_to_prediction_m"] < 0.025 < 0.2 < d["printed_distance_to_prediction_m"]
+
+
+def test_table2_is_not_an_equilibrium(report):
+    _, r = report
+    te = r["formulations"]["general"]["table2_equilibrium"]
+    assert te["geometry_fit"]["rms_m"] < 0.002  # the kinematics reproduce the table
+    assert te["residual_table1"]["norm"] == pytest.approx(33.2, rel=0.05)
+    assert te["residual_best_fit"]["norm"] > 1.0
+    own = te["self_check_on_model_posture"]
+    assert own["residual_norm"] < 1e-6
+    for a in ("a1", "a2", "a3"):
+        assert own["best_fit_tensions_n"][a] == pytest.approx(65.0, abs=1e-4)
+    assert own["best_fit_tensions_n"]["p1"] == pytest.approx(90.0, abs=1e-4)
+
+
+def test_stability_study(report):
+    _, r = report
+    st = r["stability"]
+    assert st["tension actives, constant passives (the paper's model)"]["stable"] is False
+    rig = st["length-held actives, spring passives (the rig)"]
+    assert rig["stable"] is True and rig["same_posture_m"] < 1e-8
+
+
+def test_calibration_pinned(report):
+    _, r = report
+    sim, exp = r["calibration"]["simulation"], r["calibration"]["experiment"]
+    assert sim["rms_before_m"] == pytest.approx(0.0757, abs=0.002)
+    assert sim["rms_after_m"] == pytest.approx(0.0105, abs=0.002)
+    assert exp["rms_before_m"] == pytest.approx(0.0735, abs=0.002)
+    assert exp["rms_after_m"] == pytest.approx(0.0171, abs=0.003)
+    assert exp["values"]["s.length"] == pytest.approx(1.684, abs=0.01)
+    assert not exp["at_bound"]
+    assert sim["values"]["s.length"] == pytest.approx(1.727, abs=0.01)
+    assert not all(sim["identifiable"].values())
+
+
+def test_motion_table3_analogue_pinned(report):
+    _, r = report
+    m = r["motion"]["length"]
+    assert m["forward_converged"] == m["steps"] == 3500
+    assert max(m["exact"]["average_node_error_m"].values()) < 1e-9  # a round trip
+    noisy = m["noise_1mm"]["median_node_error_m"]
+    assert 0.05 < max(noisy[n] for n in reference.FREE_NODES) < 0.5  # far above Table 3's < 1.1 mm
+    xy = m["noise_1mm_xy_only"]["median_node_error_m"]
+    assert max(xy[n] for n in reference.FREE_NODES) < 0.005  # the height is what the inputs cannot fix
+
+
+def test_calibration_recovers_known_parameters():
+    robot = Robot.load(reference.paper_topology_path())
+    base = robot.solve()
+    rig = robot.solve(reference.RIG, guess=base)
+    truth = {"s.length": 1.752, "p1.rest_length": rig.p[robot.module.INPUT_NAMES.index("p1.rest_length")] + 0.004}
+    measured = robot.solve({**reference.RIG, **truth}, guess=rig)
+    assert measured.converged
+    cal = calibrate(robot, measured.nodes, list(truth), rig,
+                    bounds={"s.length": (1.5, 2.0), "p1.rest_length": (1.0, 2.0)}, leave_one_out=True)
+    for k, v in truth.items():
+        assert cal.values[k] == pytest.approx(v, abs=1e-6)
+        assert cal.identifiable[k]
+    assert cal.rms_after_m < 1e-8 < cal.rms_before_m
+    assert max(cal.leave_one_out.values()) < 1e-6
+
+
+def test_calibrate_cli_and_bad_csv(tmp_path, capsys):
+    good = tmp_path / "posture.csv"
+    t = paperdata.table2_as_read("simulation")
+    good.write_text("node,x,y,z\n" + "".join(f"{n},{v[0]},{v[1]},{v[2]}\n" for n, v in t.items()))
+    assert set(read_nodes_csv(str(good))) == set(t)
+    out = tmp_path / "cal.json"
+    rc = main(["calibrate", str(reference.paper_topology_path()), "--measured", str(good),
+               "--params", "s.length", "--json", str(out)])
+    assert rc == 0
+    assert math.isfinite(json.loads(out.read_text())["values"]["s.length"])
+    bad = tmp_path / "bad.csv"
+    bad.write_text("node,x,y,z\nn11,0.1,abc,0.9\n")
+    with pytest.raises(SolverInputError, match="bad.csv:2"):
+        read_nodes_csv(str(bad))
+    assert main(["calibrate", str(reference.paper_topology_path()), "--measured", str(bad),
+                 "--params", "s.length"]) == 2
