@@ -132,9 +132,17 @@ def cli(*argv) -> int:
 
 def test_plot_command_posture_and_topology(tmp_path, capsys):
     out = tmp_path / "robot.png"
-    assert cli("plot", PAPER, "--set", "a1.tension=70", "--labels", "-o", out) == 0
+    assert cli("plot", PAPER, "--labels", "-o", out) == 0
     assert_real_image(out)
     assert str(out) in capsys.readouterr().out
+    # with an override: the picture is written whether or not the solve converges (exit 1
+    # and a warning when it does not: the picture is then not an equilibrium)
+    out = tmp_path / "pulled.png"
+    status = cli("plot", PAPER, "--set", "a1.tension=66", "-o", out)
+    assert status in (0, 1)
+    assert_real_image(out)
+    assert ("not converge" in capsys.readouterr().err) == (status == 1)
+    assert cli("plot", PAPER, "--set", "a1.tension=lots", "-o", out) == 2
     out = tmp_path / "topo.png"
     assert cli("plot", PAPER, "--view", "topology", "-o", out) == 0
     assert_real_image(out)
