@@ -22,8 +22,14 @@ from common import interleaved, table  # noqa: E402
 from prismgen.api import Robot  # noqa: E402
 
 PAPER = Path(__file__).resolve().parent.parent / "topologies" / "paper_triangular_2stage.yaml"
-RIG = {"a1.law": "length", "a2.law": "length", "a3.law": "length",
-       "p1.law": "spring", "p2.law": "spring", "p3.law": "spring"}
+RIG = {
+    "a1.law": "length",
+    "a2.law": "length",
+    "a3.law": "length",
+    "p1.law": "spring",
+    "p2.law": "spring",
+    "p3.law": "spring",
+}
 
 
 class Reduced:
@@ -65,7 +71,9 @@ def baseline_solve(mod, x0, p):
 
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="fewer repeats and steps (for CI smoke runs)")
+    ap.add_argument(
+        "--quick", action="store_true", help="fewer repeats and steps (for CI smoke runs)"
+    )
     args = ap.parse_args()
     reps = 15 if args.quick else 101
     robot = Robot.load(PAPER)
@@ -80,8 +88,11 @@ def main() -> int:
     ours = robot.solve(over, guess=base, stability=False)
     ref = baseline_solve(mod, base.x, p_new)
     agree = float(np.max(np.abs(ours.x[: mod.NQ] - ref.x[: mod.NQ])))
-    t_ours, t_base = interleaved(lambda: robot.solve(over, guess=base, stability=False),
-                                 lambda: baseline_solve(mod, base.x, p_new), reps)
+    t_ours, t_base = interleaved(
+        lambda: robot.solve(over, guess=base, stability=False),
+        lambda: baseline_solve(mod, base.x, p_new),
+        reps,
+    )
     rows.append(["warm solve (a1 +0.1 N)", t_ours * 1e3, t_base * 1e3, t_base / t_ours, agree])
 
     # warm solve including the stability report
@@ -93,9 +104,12 @@ def main() -> int:
     p0 = robot.input_vector()
     ref = baseline_solve(mod, x0, p0)
     cold = robot.solve()
-    agree = float(np.max(np.abs(cold.x[: mod.NQ] - ref.x[: mod.NQ]))) if ref.success else float("nan")
-    t_ours, t_base = interleaved(lambda: robot.solve(), lambda: baseline_solve(mod, x0, p0),
-                                 max(5, reps // 5))
+    agree = (
+        float(np.max(np.abs(cold.x[: mod.NQ] - ref.x[: mod.NQ]))) if ref.success else float("nan")
+    )
+    t_ours, t_base = interleaved(
+        lambda: robot.solve(), lambda: baseline_solve(mod, x0, p0), max(5, reps // 5)
+    )
     rows.append(["cold solve (Table 2 guess)", t_ours * 1e3, t_base * 1e3, t_base / t_ours, agree])
     print(f"baseline cold solve success={ref.success}: {ref.message}")
     print(f"baseline warm solve success={baseline_solve(mod, base.x, p_new).success}")
@@ -104,8 +118,14 @@ def main() -> int:
     rig = robot.solve(RIG, guess=base)
     u0 = rig.plate_position("plate")
     n_steps = 350 if args.quick else 3500
-    targets = [{"x": u0[0] + 0.01 * math.sin(2 * math.pi * k / 700), "y": u0[1] + 0.01 * (1 - math.cos(2 * math.pi * k / 700)),
-                "z": u0[2]} for k in range(n_steps)]
+    targets = [
+        {
+            "x": u0[0] + 0.01 * math.sin(2 * math.pi * k / 700),
+            "y": u0[1] + 0.01 * (1 - math.cos(2 * math.pi * k / 700)),
+            "z": u0[2],
+        }
+        for k in range(n_steps)
+    ]
     t = time.perf_counter()
     res = robot.motion(targets, "inverse", overrides=RIG)
     t_motion = time.perf_counter() - t
@@ -127,7 +147,7 @@ def main() -> int:
 
         def f(zz, tv=tv):
             pp = p_rig.copy()
-            pp[ii] = zz[len(keep):]
+            pp[ii] = zz[len(keep) :]
             rr = Reduced(mod, pp)
             z_full = np.zeros(mod.NX)
             z_full[keep] = zz[: len(keep)]
@@ -138,9 +158,18 @@ def main() -> int:
         base_ok += bool(sol.success)
         z = sol.x
     t_base_motion = (time.perf_counter() - t) * n_steps / n_base
-    rows.append([f"IK motion {n_steps} steps (total)", t_motion * 1e3, t_base_motion * 1e3,
-                 t_base_motion / t_motion, f"{n_ok}/{n_steps} converged"])
-    print(f"baseline IK motion: {base_ok}/{n_base} steps converged (timed on {n_base}, scaled to {n_steps})")
+    rows.append(
+        [
+            f"IK motion {n_steps} steps (total)",
+            t_motion * 1e3,
+            t_base_motion * 1e3,
+            t_base_motion / t_motion,
+            f"{n_ok}/{n_steps} converged",
+        ]
+    )
+    print(
+        f"baseline IK motion: {base_ok}/{n_base} steps converged (timed on {n_base}, scaled to {n_steps})"
+    )
 
     # 10,000 batched equilibria: a sweep of servo positions (active lengths +-2 mm, rig actuation)
     n_batch = 1000 if args.quick else 10000
@@ -162,10 +191,24 @@ def main() -> int:
     for k in range(n_loop):
         robot._solve_p(p_batch[k], rig.x)
     t_ours_loop = (time.perf_counter() - t) * n_batch / n_loop
-    rows.append([f"{n_batch} batched equilibria", t_batch * 1e3, t_loop * 1e3, t_loop / t_batch,
-                 f"{int(ok.sum())}/{n_batch} converged; baseline agrees on {loop_ok}/{n_loop}"])
-    rows.append([f"{n_batch} equilibria, our scalar loop", t_ours_loop * 1e3, t_loop * 1e3,
-                 t_loop / t_ours_loop, "(extrapolated from 200)"])
+    rows.append(
+        [
+            f"{n_batch} batched equilibria",
+            t_batch * 1e3,
+            t_loop * 1e3,
+            t_loop / t_batch,
+            f"{int(ok.sum())}/{n_batch} converged; baseline agrees on {loop_ok}/{n_loop}",
+        ]
+    )
+    rows.append(
+        [
+            f"{n_batch} equilibria, our scalar loop",
+            t_ours_loop * 1e3,
+            t_loop * 1e3,
+            t_loop / t_ours_loop,
+            "(extrapolated from 200)",
+        ]
+    )
 
     print()
     print(table(rows, ["case", "prismgen ms (median)", "baseline ms", "ratio", "check"]))

@@ -7,7 +7,9 @@ import time
 from collections.abc import Callable
 
 
-def interleaved(ours: Callable[[], object], baseline: Callable[[], object], repeats: int) -> tuple[float, float]:
+def interleaved(
+    ours: Callable[[], object], baseline: Callable[[], object], repeats: int
+) -> tuple[float, float]:
     """Median seconds of each, timed alternately in the same process (noise hits both)."""
     a, b = [], []
     for _ in range(repeats):

@@ -5,6 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
+GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
 BODY_SHA256 = '6f8fcc1dc0ab86dd767b335f5c0e8225f04b99c87e702dcb63f69236cfac54ca'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).

@@ -5,6 +5,7 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
+GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
 BODY_SHA256 = 'b296b45acedf96a8f6a8e8c3a2387215998d0f4a9791ec8633824b0d50ccc4d2'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).

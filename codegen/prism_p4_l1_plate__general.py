@@ -5,6 +5,7 @@ TOPOLOGY_SHA256 = '31745ed11c0c64727041948d7e2ee3cedf8b53b706de23f537fa8c28d8a53
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
+GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
 BODY_SHA256 = '73b02eff81f81e680731a0145414ce35fbca1dff315e2eb63f8b5f9d6ef29f5c'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).

@@ -5,6 +5,7 @@ TOPOLOGY_SHA256 = '9c2202dd88f79b4880fe53dbe0aa4251a9237e5da0c2b6a83d09d8476d6d8
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
+GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
 BODY_SHA256 = 'a12dace1807012988f8b4c7ed7dc23a292bb80ada9bb6afbf65d09d5f79733b8'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).

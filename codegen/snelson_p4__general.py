@@ -5,6 +5,7 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
+GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
 BODY_SHA256 = 'ad582654b40dba02b9b46d26c22d88d736d731f078573210ab94fffa1959325b'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).

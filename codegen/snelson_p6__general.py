@@ -5,6 +5,7 @@ TOPOLOGY_SHA256 = 'ef274abacbaf19452a6360094cf6a9849c324b341c1426d27018566271a9b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
+GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
 BODY_SHA256 = '14e9dc4c98a5b75737329da9524459c3e7c384c6b8429d7c06143d0d36e27cb3'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).

@@ -31,8 +31,14 @@ SINGULAR_RATIO = 1e-4
 
 def _rot(angles) -> np.ndarray:
     ax, ay, az = angles
-    cx, sx, cy, sy, cz, sz = (math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay),
-                              math.cos(az), math.sin(az))
+    cx, sx, cy, sy, cz, sz = (
+        math.cos(ax),
+        math.sin(ax),
+        math.cos(ay),
+        math.sin(ay),
+        math.cos(az),
+        math.sin(az),
+    )
     rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
     ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
     rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
@@ -74,7 +80,9 @@ class Robot:
 
     # -- construction ---------------------------------------------------------
     @classmethod
-    def load(cls, path_or_name: str | Path, formulation: str = "general", regenerate: bool = True) -> Robot:
+    def load(
+        cls, path_or_name: str | Path, formulation: str = "general", regenerate: bool = True
+    ) -> Robot:
         from prismgen.codegen import load_generated
 
         topology = _load_topology(path_or_name)
@@ -82,7 +90,9 @@ class Robot:
             from prismgen import paper_formulation
 
             return paper_formulation.PaperRobot.from_topology(topology, regenerate=regenerate)
-        return cls(topology, load_generated(topology, "general", regenerate=regenerate), formulation)
+        return cls(
+            topology, load_generated(topology, "general", regenerate=regenerate), formulation
+        )
 
     @classmethod
     def from_topology(cls, topology: Topology, regenerate: bool = True) -> Robot:
@@ -133,7 +143,9 @@ class Robot:
             if name in cables:
                 if field == "law":
                     if str(value) not in LAWS:
-                        raise SolverInputError(f"--set {key}={value}: law must be one of {', '.join(LAWS)}")
+                        raise SolverInputError(
+                            f"--set {key}={value}: law must be one of {', '.join(LAWS)}"
+                        )
                     laws_set[name] = str(value)
                 elif field in CABLE_QUANTITIES:
                     v = _as_float(key, value)
@@ -147,7 +159,9 @@ class Robot:
                         f"--set {key}: cable {name} has no field {field!r} "
                         f"(law, {', '.join(CABLE_QUANTITIES)})"
                     )
-            elif field == "mass" and (name in nodes or name in bars or name in bodies or name == "node_masses"):
+            elif field == "mass" and (
+                name in nodes or name in bars or name in bodies or name == "node_masses"
+            ):
                 v = _as_float(key, value)
                 if v < 0:
                     raise SolverInputError(f"--set {key}={value}: a mass cannot be negative")
@@ -165,17 +179,26 @@ class Robot:
                     "edit the topology file (prismgen regenerates it automatically)"
                 )
             else:
-                raise SolverInputError(f"--set {key}: no cable, node, bar or plate named {name!r} with field {field!r}")
+                raise SolverInputError(
+                    f"--set {key}: no cable, node, bar or plate named {name!r} with field {field!r}"
+                )
         if laws_set:
             need_ref = any(
                 (law == "length" and cables[c].length_m is None)
-                or (law == "spring" and (cables[c].rest_length_m is None or cables[c].stiffness_n_per_m is None))
+                or (
+                    law == "spring"
+                    and (cables[c].rest_length_m is None or cables[c].stiffness_n_per_m is None)
+                )
                 for c, law in laws_set.items()
             )
             # values given explicitly in the same --set win; missing ones come from a posture
-            explicit = {k.rpartition(".")[0] for k in overrides if k.endswith((".length", ".rest_length"))}
+            explicit = {
+                k.rpartition(".")[0] for k in overrides if k.endswith((".length", ".rest_length"))
+            }
             need_ref = need_ref or any(
-                c not in explicit and law in ("length", "spring") and self.topology.cable(c).law != law
+                c not in explicit
+                and law in ("length", "spring")
+                and self.topology.cable(c).law != law
                 for c, law in laws_set.items()
             )
             ref = reference
@@ -188,14 +211,21 @@ class Robot:
                     )
             for c, law in laws_set.items():
                 cab = dataclasses.replace(cables[c], law=law)
-                if law == "length" and (c not in explicit and (cab.length_m is None or self.topology.cable(c).law != "length")):
+                if law == "length" and (
+                    c not in explicit
+                    and (cab.length_m is None or self.topology.cable(c).law != "length")
+                ):
                     cab = cab.with_value("length", ref.cables[c].length_m)
                 if law == "spring":
                     if cab.stiffness_n_per_m is None:
                         raise SolverInputError(f"--set {c}.law=spring needs {c}.stiffness")
-                    if c not in explicit and (cab.rest_length_m is None or self.topology.cable(c).law != "spring"):
+                    if c not in explicit and (
+                        cab.rest_length_m is None or self.topology.cable(c).law != "spring"
+                    ):
                         st = ref.cables[c]
-                        cab = cab.with_value("rest_length", st.length_m - st.tension_n / cab.stiffness_n_per_m)
+                        cab = cab.with_value(
+                            "rest_length", st.length_m - st.tension_n / cab.stiffness_n_per_m
+                        )
                 if law == "tension" and cab.tension_n is None:
                     if ref is None:
                         ref = reference or self.default_equilibrium()
@@ -229,13 +259,17 @@ class Robot:
             for qty in CABLE_QUANTITIES:
                 v = cable.value(qty)
                 if v is None and LAW_INPUT_QUANTITY[cable.law] == qty:
-                    raise SolverInputError(f"cable {cable.name}: law {cable.law} needs a value for {qty}")
+                    raise SolverInputError(
+                        f"cable {cable.name}: law {cable.law} needs a value for {qty}"
+                    )
                 if cable.law == "spring" and qty == "stiffness" and v is None:
                     raise SolverInputError(f"cable {cable.name}: law spring needs a stiffness")
                 values[f"{cable.name}.{qty}"] = 0.0 if v is None else float(v)
         return np.array([values[n] for n in mod.INPUT_NAMES])
 
-    def actuated_inputs(self, topology: Topology | None = None, p: np.ndarray | None = None) -> list[str]:
+    def actuated_inputs(
+        self, topology: Topology | None = None, p: np.ndarray | None = None
+    ) -> list[str]:
         """Input names of the actuated cables, with the quantity their law controls.
 
         The law is the topology's, or the one encoded in an input vector `p` (a result's).
@@ -369,7 +403,11 @@ class Robot:
         p = self._p0.copy()
         for key, value in overrides.items():
             idx = self._index.get(key)
-            if idx is None or key.endswith(".law") or not key.rpartition(".")[2] in CABLE_QUANTITIES:
+            if (
+                idx is None
+                or key.endswith(".law")
+                or key.rpartition(".")[2] not in CABLE_QUANTITIES
+            ):
                 return False
             v = _as_float(key, value)
             if v < 0 or (v == 0 and not key.endswith(".tension")):
@@ -381,8 +419,10 @@ class Robot:
         """Start from a previous solution, with a chord step when its Jacobian is known."""
         x = guess.x.copy()
         mod = self.module
-        if guess.jacobian is not None and guess.p.shape == p.shape and np.array_equal(
-            self._laws_mask(guess.p), self._laws_mask(p)
+        if (
+            guess.jacobian is not None
+            and guess.p.shape == p.shape
+            and np.array_equal(self._laws_mask(guess.p), self._laws_mask(p))
         ):
             with np.errstate(all="ignore"):
                 r = mod.residual(x, p)
@@ -435,13 +475,17 @@ class Robot:
                 x = best.x if best is not None else x0
                 norm = best.residual_norm if best is not None else math.inf
                 why = "; ".join(r.reason for r in done)
-                return S.NewtonResult(x, False, fun.calls["n"], norm, f"{exc} ({why})" if why else str(exc))
+                return S.NewtonResult(
+                    x, False, fun.calls["n"], norm, f"{exc} ({why})" if why else str(exc)
+                )
             lm.iterations += first.iterations + hom.iterations
             if not lm.converged:
                 lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"
             return lm
 
-    def _continuation(self, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray) -> S.NewtonResult:
+    def _continuation(
+        self, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
+    ) -> S.NewtonResult:
         """Step the inputs from a solved point to the target, halving steps that fail."""
         x = x_start.copy()
         s, step = 0.0, 1.0 / self.options.continuation_steps
@@ -462,12 +506,17 @@ class Robot:
             halvings += 1
             if halvings > self.options.max_continuation_depth * 4 or step < 1e-6:
                 return S.NewtonResult(
-                    x, False, total_it, r.residual_norm,
+                    x,
+                    False,
+                    total_it,
+                    r.residual_norm,
                     f"continuation stalled at {100 * s:.1f}% of the way to the inputs ({r.reason})",
                     "continuation",
                 )
         assert last is not None
-        return S.NewtonResult(last.x, True, total_it, last.residual_norm, "converged", "continuation")
+        return S.NewtonResult(
+            last.x, True, total_it, last.residual_norm, "converged", "continuation"
+        )
 
     # -- results ----------------------------------------------------------------
     def _result(
@@ -488,7 +537,8 @@ class Robot:
         t = x[mod.NQ + mod.NB :]
         laws = self._laws(p)
         cables = {
-            c: S.CableState(laws[i], float(lengths[i]), float(t[i])) for i, c in enumerate(mod.CABLE_NAMES)
+            c: S.CableState(laws[i], float(lengths[i]), float(t[i]))
+            for i, c in enumerate(mod.CABLE_NAMES)
         }
         lam = x[mod.NQ : mod.NQ + mod.NB].copy()
         p_copy = p.copy()
@@ -499,11 +549,15 @@ class Robot:
         stab = None
         if stability and res.converged:
             stab = S.stability(mod, x, p, jac=res.jac)
-        slack = sorted(set((extra_slack or []) + [c for c, st in cables.items() if st.tension_n < -1e-9]))
+        slack = sorted(
+            set((extra_slack or []) + [c for c, st in cables.items() if st.tension_n < -1e-9])
+        )
         inputs = {}
         for name in self.actuated_inputs(topo):
             cable, _, qty = name.rpartition(".")
-            inputs[name] = float(p[mod.INPUT_NAMES.index(name)]) if name in mod.INPUT_NAMES else float("nan")
+            inputs[name] = (
+                float(p[mod.INPUT_NAMES.index(name)]) if name in mod.INPUT_NAMES else float("nan")
+            )
             if qty == "length":
                 inputs[name] = float(lengths[mod.CABLE_NAMES.index(cable)])
         coords = {n: float(v) for n, v in zip(mod.COORDINATE_NAMES, q)}
@@ -511,9 +565,21 @@ class Robot:
         if res.converged and slack:
             reason = "converged, but cables " + ", ".join(slack) + " are slack (tension <= 0)"
         return S.EquilibriumResult(
-            converged=res.converged, iterations=res.iterations, residual_norm=res.residual_norm,
-            reason=reason, x=x.copy(), p=p.copy(), coordinates=coords, nodes=nodes, cables=cables,
-            bars_fn=bars, stability=stab, slack=slack, method=res.method, task=task, inputs=inputs,
+            converged=res.converged,
+            iterations=res.iterations,
+            residual_norm=res.residual_norm,
+            reason=reason,
+            x=x.copy(),
+            p=p.copy(),
+            coordinates=coords,
+            nodes=nodes,
+            cables=cables,
+            bars_fn=bars,
+            stability=stab,
+            slack=slack,
+            method=res.method,
+            task=task,
+            inputs=inputs,
             jacobian=res.jac,
         )
 
@@ -592,7 +658,9 @@ class Robot:
                     targets[f"{plate}.phi_{c}"] = float(v)
         for k in targets:
             if k not in self.module.COORDINATE_NAMES:
-                raise SolverInputError(f"IK target {k!r} is not a coordinate of {self.topology.name}")
+                raise SolverInputError(
+                    f"IK target {k!r} is not a coordinate of {self.topology.name}"
+                )
         return targets
 
     def ik(
@@ -619,7 +687,9 @@ class Robot:
         if guess is None:
             guess = self.solve(topology=topo, stability=False)
             if not guess.converged:
-                return self._ik_fail(guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}")
+                return self._ik_fail(
+                    guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}"
+                )
         kernel = _IKKernel(self, topo, list(targets), free_inputs)
         if kernel.error:
             return self._ik_fail(guess, targets, free_inputs, kernel.error)
@@ -627,11 +697,18 @@ class Robot:
 
     def _ik_fail(self, guess, targets, free_inputs, reason) -> S.EquilibriumResult:
         res = dataclasses.replace(guess, converged=False, reason=reason, task="ik")
-        res.ik = {"targets": targets, "free_inputs": free_inputs, "singular_values": [], "singular": None,
-                  "note": reason}
+        res.ik = {
+            "targets": targets,
+            "free_inputs": free_inputs,
+            "singular_values": [],
+            "singular": None,
+            "note": reason,
+        }
         return res
 
-    def sensitivity(self, result: S.EquilibriumResult, outputs: list[str], inputs: list[str]) -> np.ndarray:
+    def sensitivity(
+        self, result: S.EquilibriumResult, outputs: list[str], inputs: list[str]
+    ) -> np.ndarray:
         """d outputs / d inputs along the equilibrium manifold (Eq. 26 restricted)."""
         mod = self.module
         _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
@@ -648,7 +725,8 @@ class Robot:
         cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
         note = (
             "d(targets)/d(inputs) is rank deficient: some target directions cannot be moved by these inputs"
-            if singular else ""
+            if singular
+            else ""
         )
         return {
             "targets": targets,
@@ -661,8 +739,11 @@ class Robot:
         }
 
     def differential_ik(
-        self, result: S.EquilibriumResult, delta_targets: Mapping[str, float] | Iterable[float],
-        free_inputs: list[str] | None = None, plate: str | None = None,
+        self,
+        result: S.EquilibriumResult,
+        delta_targets: Mapping[str, float] | Iterable[float],
+        free_inputs: list[str] | None = None,
+        plate: str | None = None,
     ) -> dict[str, float]:
         """The paper's Eq. 29: Delta-inputs for a Delta plate position, at an equilibrium."""
         mod = self.module
@@ -700,7 +781,9 @@ class Robot:
         topo = self.effective_topology(overrides)
         prev = self.solve(topology=topo, stability=False)
         if not prev.converged:
-            raise PrismgenError(f"the motion's starting equilibrium did not converge: {prev.reason}")
+            raise PrismgenError(
+                f"the motion's starting equilibrium did not converge: {prev.reason}"
+            )
         if mode == "forward":
             names = list(rows[0]) if rows else []
             for name in names:
@@ -804,7 +887,9 @@ class Robot:
 class _IKKernel:
     """The inverse problem for fixed targeted coordinates and free inputs, reused per step."""
 
-    def __init__(self, robot: Robot, topo: Topology, target_keys: list[str], free_inputs: list[str]):
+    def __init__(
+        self, robot: Robot, topo: Topology, target_keys: list[str], free_inputs: list[str]
+    ):
         mod = robot.module
         self.robot, self.topo, self.mod = robot, topo, mod
         self.keys, self.free_inputs = target_keys, free_inputs
@@ -818,7 +903,9 @@ class _IKKernel:
                 "not square (choose as many free inputs as targeted coordinates)"
             )
         self.tidx = np.array([mod.UNKNOWN_NAMES.index(k) for k in target_keys], dtype=int)
-        self.keep = np.array([i for i in range(mod.NX) if i not in set(self.tidx.tolist())], dtype=int)
+        self.keep = np.array(
+            [i for i in range(mod.NX) if i not in set(self.tidx.tolist())], dtype=int
+        )
         self.ii = np.array([mod.INPUT_NAMES.index(n) for n in free_inputs], dtype=int)
         self.p_base = robot.input_vector(topo)
         # only per-cable inputs free: the gravity and mass columns of d/dp are not needed
@@ -827,7 +914,11 @@ class _IKKernel:
         self.n_geom = self.keep.size - mod.NB - mod.NC
 
     def solve(
-        self, guess: S.EquilibriumResult, target: np.ndarray, first_step: float, stability: bool = True
+        self,
+        guess: S.EquilibriumResult,
+        target: np.ndarray,
+        first_step: float,
+        stability: bool = True,
     ) -> S.EquilibriumResult:
         mod, keep, tidx, ii = self.mod, self.keep, self.tidx, self.ii
         p = self.p_base.copy()
@@ -855,7 +946,9 @@ class _IKKernel:
         def residual(z):
             return mod.residual(*unpack(z))
 
-        fun = S.counted(fun, self.robot.options.max_evaluations)  # bounded time for hopeless targets
+        fun = S.counted(
+            fun, self.robot.options.max_evaluations
+        )  # bounded time for hopeless targets
         z = np.concatenate([guess.x[keep], p[ii]])
         start = guess.x[tidx]
         if first_step >= 1.0 and guess.ik_jacobians is not None:
@@ -873,7 +966,9 @@ class _IKKernel:
             state["t"] = start + nxt * (target - start)
             try:
                 with np.errstate(all="ignore"):
-                    nr = S.newton(fun, z, self.scale, opts, n_coordinates=self.n_geom, residual=residual)
+                    nr = S.newton(
+                        fun, z, self.scale, opts, n_coordinates=self.n_geom, residual=residual
+                    )
             except S.BudgetExceeded as exc:
                 nr = S.NewtonResult(z, False, fun.calls["n"], math.inf, str(exc))
                 break
@@ -898,7 +993,10 @@ class _IKKernel:
             )
         x, pp = unpack(z)
         res = self.robot._result(
-            S.NewtonResult(x, converged, it_total, norm, reason), pp, self.topo, task="ik",
+            S.NewtonResult(x, converged, it_total, norm, reason),
+            pp,
+            self.topo,
+            task="ik",
             stability=stability and converged,
         )
         sens = None
@@ -908,7 +1006,9 @@ class _IKKernel:
                 sens = -np.linalg.solve(jx, jp[:, ii])[tidx]
             except np.linalg.LinAlgError:
                 sens = None
-        res.ik = self.robot._ik_report(res, dict(zip(self.keys, target.tolist())), self.free_inputs, sens)
+        res.ik = self.robot._ik_report(
+            res, dict(zip(self.keys, target.tolist())), self.free_inputs, sens
+        )
         if converged and state["last"] is not None:
             res.ik_jacobians = state["last"]
         if converged and res.ik["singular"]:

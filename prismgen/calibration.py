@@ -37,7 +37,9 @@ def read_nodes_csv(path: str) -> dict[str, np.ndarray]:
         try:
             xyz = np.array([float(v) for v in row[1:]])
         except ValueError:
-            raise SolverInputError(f"{path}:{ln}: coordinates of {row[0]!r} are not numbers") from None
+            raise SolverInputError(
+                f"{path}:{ln}: coordinates of {row[0]!r} are not numbers"
+            ) from None
         if not np.all(np.isfinite(xyz)):
             raise SolverInputError(f"{path}:{ln}: coordinates of {row[0]!r} are not finite")
         if row[0].strip() in out:
@@ -92,14 +94,22 @@ class CalibrationResult:
 
 
 class _Problem:
-    def __init__(self, robot: Robot, measured: Mapping[str, np.ndarray], params: Sequence[str],
-                 start: EquilibriumResult, nodes: Sequence[str]):
+    def __init__(
+        self,
+        robot: Robot,
+        measured: Mapping[str, np.ndarray],
+        params: Sequence[str],
+        start: EquilibriumResult,
+        nodes: Sequence[str],
+    ):
         mod = robot.module
         self.robot, self.mod = robot, mod
         self.params = list(params)
         for name in self.params:
             if name not in mod.INPUT_NAMES:
-                raise SolverInputError(f"calibration parameter {name!r} is not an input of the model")
+                raise SolverInputError(
+                    f"calibration parameter {name!r} is not an input of the model"
+                )
         self.pidx = [mod.INPUT_NAMES.index(n) for n in self.params]
         self.nodes = list(nodes)
         self.nidx = [mod.NODE_NAMES.index(n) for n in self.nodes]
@@ -160,7 +170,9 @@ def calibrate(
     if unknown:
         raise SolverInputError(f"measured nodes not in the topology: {', '.join(unknown)}")
     if len(nodes) * 3 < len(params):
-        raise SolverInputError(f"{len(nodes)} measured free nodes cannot determine {len(params)} parameters")
+        raise SolverInputError(
+            f"{len(nodes)} measured free nodes cannot determine {len(params)} parameters"
+        )
     prob = _Problem(robot, measured, params, start, nodes)
     theta0 = np.array([start.p[i] for i in prob.pidx])
     lo = np.array([(bounds or {}).get(n, (0.0, np.inf))[0] for n in params])
@@ -168,8 +180,18 @@ def calibrate(
     r0 = prob.residual(theta0)
     before = _per_node(r0, nodes)
     prob.last = start
-    fit = least_squares(prob.residual, theta0, jac=prob.jacobian, bounds=(lo, hi), x_scale="jac",
-                        method="trf", xtol=1e-10, ftol=1e-12, gtol=1e-10, max_nfev=200)
+    fit = least_squares(
+        prob.residual,
+        theta0,
+        jac=prob.jacobian,
+        bounds=(lo, hi),
+        x_scale="jac",
+        method="trf",
+        xtol=1e-10,
+        ftol=1e-12,
+        gtol=1e-10,
+        max_nfev=200,
+    )
     r = prob.residual(fit.x)
     final = prob.last
     j = prob.jacobian(fit.x)
@@ -183,7 +205,9 @@ def calibrate(
     se = np.sqrt(np.maximum(np.diag(cov), 0.0))
     # the weakest direction of the relative sensitivities, if it is 100x weaker than the best
     weak = vt[-1] if sv.size and sv[-1] < 1e-2 * sv[0] else np.zeros(n)
-    ident = {name: bool(se[k] < 0.5 * scale[k] and abs(weak[k]) < 0.5) for k, name in enumerate(params)}
+    ident = {
+        name: bool(se[k] < 0.5 * scale[k] and abs(weak[k]) < 0.5) for k, name in enumerate(params)
+    }
     out = CalibrationResult(
         parameters=list(params),
         nominal={k: float(v) for k, v in zip(params, theta0)},
@@ -206,7 +230,9 @@ def calibrate(
         for node in nodes:
             rest = [k for k in nodes if k != node]
             # start from the full fit: same optimum basin, fewer solves
-            sub = calibrate(robot, measured, params, final if final is not None else start, rest, bounds)
+            sub = calibrate(
+                robot, measured, params, final if final is not None else start, rest, bounds
+            )
             if sub.result is None:
                 out.leave_one_out[node] = float("nan")
                 continue

@@ -51,8 +51,12 @@ def compare_nodes(model: dict[str, np.ndarray], table: dict[str, np.ndarray]) ->
     rows = {}
     for n in paperdata.NODE_ORDER:
         d = model[n] - table[n]
-        rows[n] = {"model_m": model[n].tolist(), "table_m": table[n].tolist(), "difference_m": d.tolist(),
-                   "distance_m": float(np.linalg.norm(d))}
+        rows[n] = {
+            "model_m": model[n].tolist(),
+            "table_m": table[n].tolist(),
+            "difference_m": d.tolist(),
+            "distance_m": float(np.linalg.norm(d)),
+        }
     free = [rows[n]["distance_m"] for n in FREE_NODES]
     return {
         "nodes": rows,
@@ -64,6 +68,7 @@ def compare_nodes(model: dict[str, np.ndarray], table: dict[str, np.ndarray]) ->
 
 def n1b_symmetry() -> dict:
     """Where the 3-fold symmetry puts n1b, from n1a and n1c, against both readings."""
+
     def rot(v, ang):
         c, s = math.cos(ang), math.sin(ang)
         return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]])
@@ -89,7 +94,9 @@ def n1b_symmetry() -> dict:
     return out
 
 
-def fit_geometry(mod, nq: int, table: dict[str, np.ndarray], q0: np.ndarray) -> tuple[np.ndarray, dict]:
+def fit_geometry(
+    mod, nq: int, table: dict[str, np.ndarray], q0: np.ndarray
+) -> tuple[np.ndarray, dict]:
     """Coordinates whose kinematics best reproduce a table posture (free nodes, m)."""
     names = list(mod.NODE_NAMES)
     idx = [names.index(n) for n in FREE_NODES]
@@ -100,7 +107,10 @@ def fit_geometry(mod, nq: int, table: dict[str, np.ndarray], q0: np.ndarray) -> 
 
     sol = least_squares(f, q0[:nq], xtol=1e-12, ftol=1e-12)
     r = sol.fun.reshape(-1, 3)
-    return sol.x, {"rms_m": float(np.sqrt(np.mean(sol.fun**2))), "max_m": float(np.max(np.linalg.norm(r, axis=1)))}
+    return sol.x, {
+        "rms_m": float(np.sqrt(np.mean(sol.fun**2))),
+        "max_m": float(np.max(np.linalg.norm(r, axis=1))),
+    }
 
 
 def table2_equilibrium_general(robot: Robot, table: dict[str, np.ndarray], q0: np.ndarray) -> dict:
@@ -156,7 +166,12 @@ def table2_equilibrium_paper(paper_robot, table: dict[str, np.ndarray], q0: np.n
     return {
         "geometry_fit": fit,
         "residual_table1": _residual_summary(r, mod.UNKNOWN_NAMES),
-        "multipliers_ls_n": {"f21": float(x[18]), "f22": float(x[19]), "f23": float(x[20]), "s": float(x[21])},
+        "multipliers_ls_n": {
+            "f21": float(x[18]),
+            "f22": float(x[19]),
+            "f23": float(x[20]),
+            "s": float(x[21]),
+        },
         "best_fit_tensions_n": {k: float(v) for k, v in best.items()},
         "residual_best_fit": _residual_summary(rz + a @ ls2.x, mod.UNKNOWN_NAMES),
     }
@@ -164,8 +179,12 @@ def table2_equilibrium_paper(paper_robot, table: dict[str, np.ndarray], q0: np.n
 
 def _residual_summary(r: np.ndarray, names) -> dict:
     k = int(np.argmax(np.abs(r)))
-    return {"norm": float(np.linalg.norm(r)), "max_abs": float(np.abs(r[k])), "worst_row": f"row {k}",
-            "rows": [float(v) for v in r]}
+    return {
+        "norm": float(np.linalg.norm(r)),
+        "max_abs": float(np.abs(r[k])),
+        "worst_row": f"row {k}",
+        "rows": [float(v) for v in r],
+    }
 
 
 def stability_study(robot: Robot, base) -> dict:
@@ -182,7 +201,9 @@ def stability_study(robot: Robot, base) -> dict:
         st = res.stability
         out[name] = {
             "converged": res.converged,
-            "same_posture_m": float(max(np.linalg.norm(res.nodes[n] - base.nodes[n]) for n in FREE_NODES)),
+            "same_posture_m": float(
+                max(np.linalg.norm(res.nodes[n] - base.nodes[n]) for n in FREE_NODES)
+            ),
             "stable": st.stable if st else None,
             "eigenvalues": st.eigenvalues[:4] if st else None,
             "dof": st.dof if st else None,
@@ -193,7 +214,9 @@ def stability_study(robot: Robot, base) -> dict:
 # ------------------------------------------------------------------------ motion
 
 
-def motion_rows(mode: str, base_inputs: dict[str, float]) -> tuple[list[float], list[dict[str, float]]]:
+def motion_rows(
+    mode: str, base_inputs: dict[str, float]
+) -> tuple[list[float], list[dict[str, float]]]:
     n = int(MOTION_DURATION_S * MOTION_RATE_HZ)
     times = [k / MOTION_RATE_HZ for k in range(n)]
     amp = MOTION_TENSION_AMPLITUDE_N if mode == "tension" else MOTION_LENGTH_AMPLITUDE_M
@@ -208,7 +231,9 @@ def motion_rows(mode: str, base_inputs: dict[str, float]) -> tuple[list[float], 
     return times, rows
 
 
-def motion_study(robot: Robot, base, mode: str, rng: np.random.Generator, exact_every: int = 1) -> dict:
+def motion_study(
+    robot: Robot, base, mode: str, rng: np.random.Generator, exact_every: int = 1
+) -> dict:
     """Forward motion, then the paper's validation: plate positions -> inverse problem."""
     over = RIG if mode == "length" else {}
     start = robot.solve(over, guess=base) if over else base
@@ -218,11 +243,21 @@ def motion_study(robot: Robot, base, mode: str, rng: np.random.Generator, exact_
     t_fwd = time.perf_counter() - t0
     ok = [r.converged for r in forward]
     plate = np.array([r.plate_position("plate") for r in forward])
-    out = {"mode": mode, "steps": len(rows), "forward_converged": int(sum(ok)), "forward_seconds": t_fwd,
-           "plate_path_radius_m": float(np.max(np.linalg.norm(plate[:, :2] - plate[:, :2].mean(0), axis=1))),
-           "plate_z_range_m": float(np.ptp(plate[:, 2]))}
-    runs = (("exact", 0.0, exact_every, 3), ("noise_1mm", NOISE_M, NOISE_EVERY, 3),
-            ("noise_1mm_xy_only", NOISE_M, NOISE_EVERY, 2))
+    out = {
+        "mode": mode,
+        "steps": len(rows),
+        "forward_converged": int(sum(ok)),
+        "forward_seconds": t_fwd,
+        "plate_path_radius_m": float(
+            np.max(np.linalg.norm(plate[:, :2] - plate[:, :2].mean(0), axis=1))
+        ),
+        "plate_z_range_m": float(np.ptp(plate[:, 2])),
+    }
+    runs = (
+        ("exact", 0.0, exact_every, 3),
+        ("noise_1mm", NOISE_M, NOISE_EVERY, 3),
+        ("noise_1mm_xy_only", NOISE_M, NOISE_EVERY, 2),
+    )
     for label, noise, every, axes in runs:
         sel = list(range(0, len(rows), every))
         jitter = rng.normal(scale=noise, size=(len(sel), 3)) if noise else np.zeros((len(sel), 3))
@@ -234,17 +269,30 @@ def motion_study(robot: Robot, base, mode: str, rng: np.random.Generator, exact_
         if noise:  # a noisy target that needs more than this is counted as not converged
             robot.options = dataclasses.replace(saved, max_evaluations=NOISY_STEP_EVALUATIONS)
         try:
-            inverse = robot.motion(trows, "inverse", overrides=over, max_depth=4 if not noise else 1)
+            inverse = robot.motion(
+                trows, "inverse", overrides=over, max_depth=4 if not noise else 1
+            )
         finally:
             robot.options = saved
         t_inv = time.perf_counter() - t0
-        pairs = [(inv, forward[k]) for inv, k in zip(inverse, sel) if inv.converged and forward[k].converged]
-        dist = {n: [float(np.linalg.norm(a.nodes[n] - b.nodes[n])) for a, b in pairs] for n in paperdata.NODE_ORDER}
+        pairs = [
+            (inv, forward[k])
+            for inv, k in zip(inverse, sel)
+            if inv.converged and forward[k].converged
+        ]
+        dist = {
+            n: [float(np.linalg.norm(a.nodes[n] - b.nodes[n])) for a, b in pairs]
+            for n in paperdata.NODE_ORDER
+        }
         errs = {n: float(np.mean(v)) if v else float("nan") for n, v in dist.items()}
         median = {n: float(np.median(v)) if v else float("nan") for n, v in dist.items()}
         worst = np.max([dist[n] for n in FREE_NODES], axis=0) if pairs else np.array([])
         inp = list(inverse[0].inputs) if inverse else []
-        in_err = {k: float(np.mean([abs(a.inputs[k] - b.inputs[k]) for a, b in pairs])) for k in inp} if pairs else {}
+        in_err = (
+            {k: float(np.mean([abs(a.inputs[k] - b.inputs[k]) for a, b in pairs])) for k in inp}
+            if pairs
+            else {}
+        )
         sv = [a.ik["singular_values"] for a, _ in pairs if a.ik]
         out[label] = {
             "samples": len(sel),
@@ -274,14 +322,20 @@ def figures(outdir: Path, robot: Robot, general, motion: dict) -> dict[str, str]
     from prismgen import viz
 
     files = {}
-    fig = viz.plot_overlay(robot.topology, general.nodes, paperdata.table2_as_read("simulation"),
-                           tensions=viz.tensions_of(general),
-                           title="Model (Table 1) vs Table 2 simulation (n1b as read)")
+    fig = viz.plot_overlay(
+        robot.topology,
+        general.nodes,
+        paperdata.table2_as_read("simulation"),
+        tensions=viz.tensions_of(general),
+        title="Model (Table 1) vs Table 2 simulation (n1b as read)",
+    )
     files["figure6"] = str(viz.save(fig, outdir / "fig6_initial_posture.png"))
     plt.close(fig)
     series = motion["_series"]
     frames = [r.nodes for r in series["forward"] if r.converged]
-    fig = viz.plot_paths(robot.topology, frames[::10], title="Node paths over the synthetic 35 s motion")
+    fig = viz.plot_paths(
+        robot.topology, frames[::10], title="Node paths over the synthetic 35 s motion"
+    )
     files["figure10"] = str(viz.save(fig, outdir / "fig10_node_paths.png"))
     plt.close(fig)
     t = np.array([tt for tt, r in zip(series["times"], series["forward"]) if r.converged])
@@ -331,7 +385,8 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         "gravity": abs(topo.gravity[2] - t1["g_z"]) < 1e-12,
         "triangle_side": all(
             abs(np.linalg.norm(np.subtract(b.nodes[a], b.nodes[c])) - t1["l_triangle"]) < 1e-6
-            for b in topo.bodies for a, c in zip(list(b.nodes), list(b.nodes)[1:])
+            for b in topo.bodies
+            for a, c in zip(list(b.nodes), list(b.nodes)[1:])
         ),
     }
 
@@ -352,10 +407,16 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     q0 = robot.initial_x()[: robot.module.NQ]
     for name, res in (("general", general), ("paper", paper)):
         entry = {
-            "converged": res.converged, "iterations": res.iterations, "reason": res.reason,
+            "converged": res.converged,
+            "iterations": res.iterations,
+            "reason": res.reason,
             "residual_norm": res.residual_norm,
-            "plate": {k: res.coordinates.get(f"plate.{k}") for k in ("x", "y", "z", "phi_x", "phi_y", "phi_z")}
-            if name == "general" else None,
+            "plate": {
+                k: res.coordinates.get(f"plate.{k}")
+                for k in ("x", "y", "z", "phi_x", "phi_y", "phi_z")
+            }
+            if name == "general"
+            else None,
             "saddle_tension_n": res.cables["s"].tension_n,
             "stability": res.stability.to_json() if res.stability else None,
             "table2": {},
@@ -368,9 +429,11 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         report["formulations"][name] = entry
     if paper.converged:
         report["formulations"]["paper"]["max_difference_to_general_m"] = float(
-            max(np.linalg.norm(paper.nodes[n] - general.nodes[n]) for n in FREE_NODES))
+            max(np.linalg.norm(paper.nodes[n] - general.nodes[n]) for n in FREE_NODES)
+        )
     report["formulations"]["general"]["table2_equilibrium"] = table2_equilibrium_general(
-        robot, paperdata.table2_as_read("simulation"), q0)
+        robot, paperdata.table2_as_read("simulation"), q0
+    )
     # the same procedure on the model's own equilibrium must give back Table 1's tensions
     own = table2_equilibrium_general(robot, general.nodes, general.x[: robot.module.NQ])
     report["formulations"]["general"]["table2_equilibrium"]["self_check_on_model_posture"] = {
@@ -378,7 +441,8 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         "residual_norm": own["residual_best_fit"]["norm"],
     }
     report["formulations"]["paper"]["table2_equilibrium"] = table2_equilibrium_paper(
-        paper_robot, paperdata.table2_as_read("simulation"), q0)
+        paper_robot, paperdata.table2_as_read("simulation"), q0
+    )
     report["stability"] = stability_study(robot, general)
 
     # calibration, to each column (as read), through the general model's solver
@@ -389,22 +453,32 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         "parameters": params,
         "bounds": bounds,
         "note": "tension bounds 0..400 N (beyond the rig's load cells); the active tensions' "
-                "fitted values minus 65 N are the per-wire tension offsets",
+        "fitted values minus 65 N are the per-wire tension offsets",
     }
     for col in ("simulation", "experiment"):
-        cal = calibrate(robot, paperdata.table2_as_read(col), params, general, bounds=bounds,
-                        leave_one_out=calibrate_leave_one_out)
+        cal = calibrate(
+            robot,
+            paperdata.table2_as_read(col),
+            params,
+            general,
+            bounds=bounds,
+            leave_one_out=calibrate_leave_one_out,
+        )
         entry = cal.to_json()
         entry["offsets_n"] = {a: cal.values[f"{a}.tension"] - t1["s_a"] for a in ACTIVE}
-        entry["at_bound"] = [k for k in params if min(abs(cal.values[k] - b) for b in bounds[k]) < 1e-6]
+        entry["at_bound"] = [
+            k for k in params if min(abs(cal.values[k] - b) for b in bounds[k]) < 1e-6
+        ]
         if cal.result is not None:
             entry["plate_phi_z"] = cal.result.coordinates["plate.phi_z"]
             entry["stable"] = None
         report["calibration"][col] = entry
 
     # motion: the paper's variable (tension) and the rig's (servo position)
-    motions = {"tension": motion_study(robot, general, "tension", rng, exact_every=NOISE_EVERY),
-               "length": motion_study(robot, general, "length", rng)}
+    motions = {
+        "tension": motion_study(robot, general, "tension", rng, exact_every=NOISE_EVERY),
+        "length": motion_study(robot, general, "length", rng),
+    }
     # the paper's formulation along the same tension motion (forward), compared with the general one
     series = motions["tension"]["_series"]
     diffs = []
@@ -413,7 +487,9 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         res_g = series["forward"][k]
         if not res_g.converged:
             continue
-        res_p = paper_robot.solve({f"{a}.tension": res_g.inputs[f"{a}.tension"] for a in ACTIVE}, guess=prev)
+        res_p = paper_robot.solve(
+            {f"{a}.tension": res_g.inputs[f"{a}.tension"] for a in ACTIVE}, guess=prev
+        )
         if res_p.converged:
             prev = res_p
             diffs.append(max(np.linalg.norm(res_p.nodes[n] - res_g.nodes[n]) for n in FREE_NODES))
@@ -421,12 +497,19 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         "samples": len(diffs),
         "max_node_difference_to_general_m": float(max(diffs)) if diffs else float("nan"),
     }
-    report["motion"] = {k: {kk: vv for kk, vv in v.items() if kk != "_series"} for k, v in motions.items()}
+    report["motion"] = {
+        k: {kk: vv for kk, vv in v.items() if kk != "_series"} for k, v in motions.items()
+    }
     report["motion"]["choices"] = {
-        "duration_s": MOTION_DURATION_S, "rate_hz": MOTION_RATE_HZ, "period_s": MOTION_PERIOD_S,
-        "phases_deg": [0, 120, 240], "tension_amplitude_n": MOTION_TENSION_AMPLITUDE_N,
-        "length_amplitude_m": MOTION_LENGTH_AMPLITUDE_M, "noise_m": NOISE_M,
-        "noisy_samples_every": NOISE_EVERY, "noisy_step_evaluation_budget": NOISY_STEP_EVALUATIONS,
+        "duration_s": MOTION_DURATION_S,
+        "rate_hz": MOTION_RATE_HZ,
+        "period_s": MOTION_PERIOD_S,
+        "phases_deg": [0, 120, 240],
+        "tension_amplitude_n": MOTION_TENSION_AMPLITUDE_N,
+        "length_amplitude_m": MOTION_LENGTH_AMPLITUDE_M,
+        "noise_m": NOISE_M,
+        "noisy_samples_every": NOISE_EVERY,
+        "noisy_step_evaluation_budget": NOISY_STEP_EVALUATIONS,
     }
     report["table3_paper_m"] = paperdata.table3()
     report["figures"] = figures(outdir, robot, general, motions["length"])
@@ -457,7 +540,9 @@ def _clean(obj):
 
 
 def _mm(v: float) -> str:
-    return "-" if v is None or (isinstance(v, float) and not math.isfinite(v)) else f"{1000 * v:.1f}"
+    return (
+        "-" if v is None or (isinstance(v, float) and not math.isfinite(v)) else f"{1000 * v:.1f}"
+    )
 
 
 def render_markdown(r: dict) -> str:
@@ -477,9 +562,13 @@ def summary(r: dict) -> str:
     for col in ("simulation", "experiment"):
         t2 = g["table2"][col]["as_read"]
         cal = r["calibration"][col]
-        lines.append(f"Table 2 {col} (n1b as read): mean {_mm(t2['mean_m'])} mm, max {_mm(t2['max_m'])} mm; "
-                     f"after calibration rms {_mm(cal['rms_after_m'])} mm")
+        lines.append(
+            f"Table 2 {col} (n1b as read): mean {_mm(t2['mean_m'])} mm, max {_mm(t2['max_m'])} mm; "
+            f"after calibration rms {_mm(cal['rms_after_m'])} mm"
+        )
     m = r["motion"]["length"]
-    lines.append(f"motion (servo-driven): IK recovers nodes to {_mm(max(m['exact']['average_node_error_m'].values()))} mm "
-                 f"exact, {_mm(max(m['noise_1mm']['average_node_error_m'].values()))} mm with 1 mm noise (worst node)")
+    lines.append(
+        f"motion (servo-driven): IK recovers nodes to {_mm(max(m['exact']['average_node_error_m'].values()))} mm "
+        f"exact, {_mm(max(m['noise_1mm']['average_node_error_m'].values()))} mm with 1 mm noise (worst node)"
+    )
     return "\n".join(lines)

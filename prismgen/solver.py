@@ -197,7 +197,10 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
             )
     norm = float(np.max(np.abs(f)))
     return NewtonResult(
-        x, norm < options.tol, options.lm_max_iter, norm,
+        x,
+        norm < options.tol,
+        options.lm_max_iter,
+        norm,
         "converged" if norm < options.tol else "Levenberg-Marquardt reached the iteration limit",
         "levenberg-marquardt",
     )
@@ -236,8 +239,12 @@ def newton_homotopy(
             step *= 0.5
             if step < 1.0 / 1024:
                 return NewtonResult(
-                    x, False, total, r.residual_norm,
-                    f"homotopy from the guess stalled at s = {s:.3f} ({r.reason})", "homotopy",
+                    x,
+                    False,
+                    total,
+                    r.residual_norm,
+                    f"homotopy from the guess stalled at s = {s:.3f} ({r.reason})",
+                    "homotopy",
                 )
     assert last is not None
     return NewtonResult(last.x, True, total, last.residual_norm, "converged", "homotopy")
@@ -282,7 +289,9 @@ class Stability:
         }
 
 
-def stability(mod: ModuleType, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None) -> Stability:
+def stability(
+    mod: ModuleType, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None
+) -> Stability:
     """Reduced Hessian of the Lagrangian on the null space of the active constraints.
 
     Constraints: closure bars and length-held cables. Springs add k grad L grad L^T

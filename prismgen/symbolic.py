@@ -27,7 +27,15 @@ import sympy as sp
 from prismgen.errors import PrismgenError
 from prismgen.topology import Bar, Topology
 
-CABLE_PARAMS = ("w_tension", "w_spring", "w_length", "tension", "stiffness", "rest_length", "length")
+CABLE_PARAMS = (
+    "w_tension",
+    "w_spring",
+    "w_length",
+    "tension",
+    "stiffness",
+    "rest_length",
+    "length",
+)
 
 
 def rot_x(a: sp.Expr) -> sp.Matrix:
@@ -130,7 +138,9 @@ class SymbolicModel:
         for c, name in enumerate(self.cable_names):
             base = self.input_index(f"{name}.w_tension")
             wt, ws, wl, tt, k, l0, ll = p[base : base + 7]
-            rows.append(wt * (t[c] - tt) + ws * (t[c] - k * (lengths[c] - l0)) + wl * (lengths[c] - ll))
+            rows.append(
+                wt * (t[c] - tt) + ws * (t[c] - k * (lengths[c] - l0)) + wl * (lengths[c] - ll)
+            )
         return rows
 
 
@@ -167,7 +177,7 @@ def _bar_order(topology: Topology) -> list[Bar]:
 def build_model(topology: Topology) -> SymbolicModel:
     """Build node kinematics and index tables for a topology (fast, no differentiation)."""
     coordinate_names = topology.coordinate_names()
-    q = [sp.Symbol("q%d" % i, real=True) for i in range(len(coordinate_names))]
+    q = [sp.Symbol(f"q{i}", real=True) for i in range(len(coordinate_names))]
     qi = {n: i for i, n in enumerate(coordinate_names)}
 
     pos: dict[str, sp.Matrix] = {}
@@ -181,18 +191,20 @@ def build_model(topology: Topology) -> SymbolicModel:
             rot = euler_xyz([sp.Float(a) for a in body.euler_xyz])
             origin = sp.Matrix([sp.Float(v) for v in body.position])
             dset: set[int] = set()
+            angle_deps: set[int] = set()
         else:
             names = [f"{body.name}.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
             idx = [qi[n] for n in names]
             origin = sp.Matrix([q[i] for i in idx[:3]])
             rot = euler_xyz([q[i] for i in idx[3:]])
             dset = set(idx)
+            angle_deps = set(idx[3:])  # a bar jointed on the plate turns with its angles only
             plate_names.append(body.name)
         for node, r in body.nodes.items():
             pos[node] = origin + rot * sp.Matrix([sp.Float(v) for v in r])
             deps[node] = set(dset)
             frame[node] = rot
-            frame_deps[node] = set(i for i in dset if i not in idx[:3]) if body.kind == "free" else set()
+            frame_deps[node] = angle_deps
         if body.kind == "free":
             com = origin + rot * sp.Matrix([sp.Float(v) for v in body.com])
             plate_com.append(Point(f"{body.name}.com", com, sorted(dset)))

@@ -59,8 +59,12 @@ def test_against_sympy(generated):
         ref = np.array(residual(x, p), dtype=float)
         np.testing.assert_allclose(module.residual(x, p), ref, rtol=1e-10, atol=1e-9)
         pts = np.array(positions(q), dtype=float)
-        np.testing.assert_allclose(module.node_positions(q), pts[: len(module.NODE_NAMES)], atol=1e-12)
-        np.testing.assert_allclose(module.cable_lengths(q), np.array(lengths(q), dtype=float), atol=1e-12)
+        np.testing.assert_allclose(
+            module.node_positions(q), pts[: len(module.NODE_NAMES)], atol=1e-12
+        )
+        np.testing.assert_allclose(
+            module.cable_lengths(q), np.array(lengths(q), dtype=float), atol=1e-12
+        )
         pose = module.plate_pose(q)
         assert pose.shape == (len(module.PLATE_NAMES), 6)
         for k, i in enumerate(module.PLATE_COORD_INDEX):
@@ -73,21 +77,39 @@ def test_jacobians_against_finite_differences(generated):
     x, p = _random_point(module, model, rng)
     h = 1e-6
     jx = module.residual_D_unknowns(x, p)
-    fd = np.array([(module.residual(x + h * e, p) - module.residual(x - h * e, p)) / (2 * h)
-                   for e in np.eye(module.NX)]).T
+    fd = np.array(
+        [
+            (module.residual(x + h * e, p) - module.residual(x - h * e, p)) / (2 * h)
+            for e in np.eye(module.NX)
+        ]
+    ).T
     np.testing.assert_allclose(jx, fd, rtol=1e-6, atol=1e-5 * max(1.0, np.abs(jx).max()) * 1e-2)
     jp = module.residual_D_inputs(x, p)
-    fd = np.array([(module.residual(x, p + h * e) - module.residual(x, p - h * e)) / (2 * h)
-                   for e in np.eye(module.NI)]).T
+    fd = np.array(
+        [
+            (module.residual(x, p + h * e) - module.residual(x, p - h * e)) / (2 * h)
+            for e in np.eye(module.NI)
+        ]
+    ).T
     np.testing.assert_allclose(jp, fd, rtol=1e-6, atol=1e-5 * max(1.0, np.abs(jp).max()) * 1e-2)
     # the kinematic Jacobians too (node positions w.r.t. q)
     n, j, hh = module.kinematics(x[: module.NQ])
     q = x[: module.NQ]
-    fdj = np.stack([(module.kinematics(q + h * e)[0] - module.kinematics(q - h * e)[0]) / (2 * h)
-                    for e in np.eye(module.NQ)], axis=-1)
+    fdj = np.stack(
+        [
+            (module.kinematics(q + h * e)[0] - module.kinematics(q - h * e)[0]) / (2 * h)
+            for e in np.eye(module.NQ)
+        ],
+        axis=-1,
+    )
     np.testing.assert_allclose(j, fdj, atol=1e-7)
-    fdh = np.stack([(module.kinematics(q + h * e)[1] - module.kinematics(q - h * e)[1]) / (2 * h)
-                    for e in np.eye(module.NQ)], axis=-1)
+    fdh = np.stack(
+        [
+            (module.kinematics(q + h * e)[1] - module.kinematics(q - h * e)[1]) / (2 * h)
+            for e in np.eye(module.NQ)
+        ],
+        axis=-1,
+    )
     np.testing.assert_allclose(hh, fdh, atol=1e-6)
 
 
@@ -105,8 +127,12 @@ def test_batched_forms_match_scalar(generated):
         np.testing.assert_allclose(jb[k], module.residual_D_unknowns(x[k], p[k]), atol=1e-9)
         np.testing.assert_allclose(pb[k], module.residual_D_inputs(x[k], p[k]), atol=1e-9)
     q = x[:, : module.NQ]
-    np.testing.assert_allclose(module.node_positions_batch(q)[2], module.node_positions(q[2]), atol=1e-12)
-    np.testing.assert_allclose(module.cable_lengths_batch(q)[4], module.cable_lengths(q[4]), atol=1e-12)
+    np.testing.assert_allclose(
+        module.node_positions_batch(q)[2], module.node_positions(q[2]), atol=1e-12
+    )
+    np.testing.assert_allclose(
+        module.cable_lengths_batch(q)[4], module.cable_lengths(q[4]), atol=1e-12
+    )
 
 
 @pytest.fixture()

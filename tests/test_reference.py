@@ -30,7 +30,9 @@ def test_data_files_have_sources_and_the_printed_values():
     t2 = paperdata.table2()
     assert len(t2.simulation) == 12 and len(t2.experiment) == 12
     np.testing.assert_allclose(t2.simulation["n1b"], [0.135, -0.070, 0.662])
-    np.testing.assert_allclose(paperdata.table2_as_read("experiment")["n1b"], [-0.122, -0.068, 0.677])
+    np.testing.assert_allclose(
+        paperdata.table2_as_read("experiment")["n1b"], [-0.122, -0.068, 0.677]
+    )
     assert paperdata.table3()["n21"] == pytest.approx(0.000156)
 
 
@@ -72,14 +74,21 @@ def test_initial_posture_pinned(report):
     assert g["table2"]["experiment"]["as_printed"]["mean_m"] == pytest.approx(0.1331, abs=0.002)
     # the paper's equations as printed differ only by Eq. 15's missing bar weight
     assert r["formulations"]["paper"]["converged"]
-    assert r["formulations"]["paper"]["max_difference_to_general_m"] == pytest.approx(0.00058, abs=2e-4)
+    assert r["formulations"]["paper"]["max_difference_to_general_m"] == pytest.approx(
+        0.00058, abs=2e-4
+    )
 
 
 def test_n1b_reading(report):
     _, r = report
     for col in ("simulation", "experiment"):
         d = r["n1b"][col]
-        assert d["as_read_distance_to_prediction_m"] < 0.025 < 0.2 < d["printed_distance_to_prediction_m"]
+        assert (
+            d["as_read_distance_to_prediction_m"]
+            < 0.025
+            < 0.2
+            < d["printed_distance_to_prediction_m"]
+        )
 
 
 def test_table2_is_not_an_equilibrium(report):
@@ -124,18 +133,29 @@ def test_motion_table3_analogue_pinned(report):
     noisy = m["noise_1mm"]["median_node_error_m"]
     assert 0.05 < max(noisy[n] for n in reference.FREE_NODES) < 0.5  # far above Table 3's < 1.1 mm
     xy = m["noise_1mm_xy_only"]["median_node_error_m"]
-    assert max(xy[n] for n in reference.FREE_NODES) < 0.005  # the height is what the inputs cannot fix
+    assert (
+        max(xy[n] for n in reference.FREE_NODES) < 0.005
+    )  # the height is what the inputs cannot fix
 
 
 def test_calibration_recovers_known_parameters():
     robot = Robot.load(reference.paper_topology_path())
     base = robot.solve()
     rig = robot.solve(reference.RIG, guess=base)
-    truth = {"s.length": 1.752, "p1.rest_length": rig.p[robot.module.INPUT_NAMES.index("p1.rest_length")] + 0.004}
+    truth = {
+        "s.length": 1.752,
+        "p1.rest_length": rig.p[robot.module.INPUT_NAMES.index("p1.rest_length")] + 0.004,
+    }
     measured = robot.solve({**reference.RIG, **truth}, guess=rig)
     assert measured.converged
-    cal = calibrate(robot, measured.nodes, list(truth), rig,
-                    bounds={"s.length": (1.5, 2.0), "p1.rest_length": (1.0, 2.0)}, leave_one_out=True)
+    cal = calibrate(
+        robot,
+        measured.nodes,
+        list(truth),
+        rig,
+        bounds={"s.length": (1.5, 2.0), "p1.rest_length": (1.0, 2.0)},
+        leave_one_out=True,
+    )
     for k, v in truth.items():
         assert cal.values[k] == pytest.approx(v, abs=1e-6)
         assert cal.identifiable[k]
@@ -149,13 +169,34 @@ def test_calibrate_cli_and_bad_csv(tmp_path, capsys):
     good.write_text("node,x,y,z\n" + "".join(f"{n},{v[0]},{v[1]},{v[2]}\n" for n, v in t.items()))
     assert set(read_nodes_csv(str(good))) == set(t)
     out = tmp_path / "cal.json"
-    rc = main(["calibrate", str(reference.paper_topology_path()), "--measured", str(good),
-               "--params", "s.length", "--json", str(out)])
+    rc = main(
+        [
+            "calibrate",
+            str(reference.paper_topology_path()),
+            "--measured",
+            str(good),
+            "--params",
+            "s.length",
+            "--json",
+            str(out),
+        ]
+    )
     assert rc == 0
     assert math.isfinite(json.loads(out.read_text())["values"]["s.length"])
     bad = tmp_path / "bad.csv"
     bad.write_text("node,x,y,z\nn11,0.1,abc,0.9\n")
     with pytest.raises(SolverInputError, match="bad.csv:2"):
         read_nodes_csv(str(bad))
-    assert main(["calibrate", str(reference.paper_topology_path()), "--measured", str(bad),
-                 "--params", "s.length"]) == 2
+    assert (
+        main(
+            [
+                "calibrate",
+                str(reference.paper_topology_path()),
+                "--measured",
+                str(bad),
+                "--params",
+                "s.length",
+            ]
+        )
+        == 2
+    )

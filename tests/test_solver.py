@@ -12,13 +12,17 @@ import pytest
 from prismgen.api import Robot
 from prismgen.cli import main
 from prismgen.families import prism
-from prismgen.loader import load_topology, load_topology_text
+from prismgen.loader import load_topology_text
 from prismgen.registry import shipped_topology_paths
 
 PAPER = "topologies/paper_triangular_2stage.yaml"
 RIG = {
-    "a1.law": "length", "a2.law": "length", "a3.law": "length",
-    "p1.law": "spring", "p2.law": "spring", "p3.law": "spring",
+    "a1.law": "length",
+    "a2.law": "length",
+    "a3.law": "length",
+    "p1.law": "spring",
+    "p2.law": "spring",
+    "p3.law": "spring",
 }
 
 
@@ -64,7 +68,9 @@ def test_snelson_prism_settles_at_kenner_twist(p):
         t = robot.effective_topology({"gravity": 0})
         res = robot.solve(topology=dataclasses.replace(t, initial_nodes=guess))
         assert res.converged, res.reason
-        np.testing.assert_allclose(np.abs(_snelson_twists(res, p)), math.pi / 2 - math.pi / p, atol=1e-8)
+        np.testing.assert_allclose(
+            np.abs(_snelson_twists(res, p)), math.pi / 2 - math.pi / p, atol=1e-8
+        )
         assert res.stability.stable
         assert not res.slack
 
@@ -121,8 +127,20 @@ def _rot120(v):
 
 def test_symmetric_robot_stays_symmetric(paper_eq):
     # rotation by -120 deg maps the paper robot onto itself with this node permutation
-    perm = {"n01": "n02", "n02": "n03", "n03": "n01", "n11": "n12", "n12": "n13", "n13": "n11",
-            "n21": "n23", "n23": "n22", "n22": "n21", "n1a": "n1b", "n1b": "n1c", "n1c": "n1a"}
+    perm = {
+        "n01": "n02",
+        "n02": "n03",
+        "n03": "n01",
+        "n11": "n12",
+        "n12": "n13",
+        "n13": "n11",
+        "n21": "n23",
+        "n23": "n22",
+        "n22": "n21",
+        "n1a": "n1b",
+        "n1b": "n1c",
+        "n1c": "n1a",
+    }
     for a, b in perm.items():
         np.testing.assert_allclose(_rot120(paper_eq.nodes[a]), paper_eq.nodes[b], atol=1e-8)
     t = [paper_eq.cables[c].length_m for c in ("a1", "a2", "a3")]
@@ -163,19 +181,29 @@ def test_equilibrium_is_stationary_for_the_energy(paper, paper_eq):
 
     q = res.x[: mod.NQ]
     h = 1e-6
-    grad = np.array([(lagrangian(q + h * e) - lagrangian(q - h * e)) / (2 * h) for e in np.eye(mod.NQ)])
+    grad = np.array(
+        [(lagrangian(q + h * e) - lagrangian(q - h * e)) / (2 * h) for e in np.eye(mod.NQ)]
+    )
     assert np.max(np.abs(grad)) < 1e-6
     # and the check has teeth: a perturbed posture is not stationary
     q2 = q.copy()
     q2[mod.COORDINATE_NAMES.index("plate.phi_z")] += 0.05
-    grad2 = np.array([(lagrangian(q2 + h * e) - lagrangian(q2 - h * e)) / (2 * h) for e in np.eye(mod.NQ)])
+    grad2 = np.array(
+        [(lagrangian(q2 + h * e) - lagrangian(q2 - h * e)) / (2 * h) for e in np.eye(mod.NQ)]
+    )
     assert np.max(np.abs(grad2)) > 1e-2
 
 
 def test_ik_round_trip_recovers_inputs(paper, paper_eq):
     rig = paper.solve(RIG, guess=paper_eq)
-    moved = paper.solve({**RIG, "a1.length": rig.inputs["a1.length"] - 0.004,
-                         "a2.length": rig.inputs["a2.length"] + 0.002}, guess=rig)
+    moved = paper.solve(
+        {
+            **RIG,
+            "a1.length": rig.inputs["a1.length"] - 0.004,
+            "a2.length": rig.inputs["a2.length"] + 0.002,
+        },
+        guess=rig,
+    )
     assert moved.converged
     # x, y and the twist: the targets the three actuators control well (see the next tests
     # for the height, which the held saddle makes nearly uncontrollable)
@@ -206,8 +234,9 @@ def test_eq29_matches_nonlinear_inverse_to_first_order(paper, paper_eq):
 
 def test_tension_ik_of_plate_height_is_nearly_singular(paper, paper_eq):
     """With the saddle held, raising all active tensions mostly adds self-stress."""
-    s = paper.sensitivity(paper_eq, ["plate.x", "plate.y", "plate.z"],
-                          ["a1.tension", "a2.tension", "a3.tension"])
+    s = paper.sensitivity(
+        paper_eq, ["plate.x", "plate.y", "plate.z"], ["a1.tension", "a2.tension", "a3.tension"]
+    )
     sv = np.linalg.svd(s, compute_uv=False)
     assert sv[-1] < 1e-3 * sv[0]
 
@@ -237,8 +266,19 @@ def test_cli_solve_json_and_exit_codes(tmp_path, capsys):
     out = tmp_path / "r.json"
     assert main(["solve", PAPER, "--json", str(out)]) == 0
     data = json.loads(out.read_text())
-    for key in ("converged", "iterations", "residual_norm", "reason", "nodes", "bars", "cables",
-                "coordinates", "stability", "slack", "clearance"):
+    for key in (
+        "converged",
+        "iterations",
+        "residual_norm",
+        "reason",
+        "nodes",
+        "bars",
+        "cables",
+        "coordinates",
+        "stability",
+        "slack",
+        "clearance",
+    ):
         assert key in data
     assert set(data["stability"]) >= {"stable", "min_eigenvalue", "eigenvalues"}
     assert data["cables"]["s"]["law"] == "length"
@@ -254,8 +294,22 @@ def test_cli_solve_json_and_exit_codes(tmp_path, capsys):
 
 def test_cli_set_examples(tmp_path):
     out = tmp_path / "r.json"
-    args = ["solve", PAPER, "--json", str(out), "--set", "a1.law=length", "--set", "a1.length=1.67",
-            "--set", "p1.law=spring", "--set", "p1.stiffness=1800", "--set", "p1.rest_length=1.58"]
+    args = [
+        "solve",
+        PAPER,
+        "--json",
+        str(out),
+        "--set",
+        "a1.law=length",
+        "--set",
+        "a1.length=1.67",
+        "--set",
+        "p1.law=spring",
+        "--set",
+        "p1.stiffness=1800",
+        "--set",
+        "p1.rest_length=1.58",
+    ]
     rc = main(args)
     data = json.loads(out.read_text())
     assert data["cables"]["a1"]["law"] == "length"
@@ -268,7 +322,9 @@ def test_motion_forward_and_inverse(tmp_path, paper):
     rows = ["time,a1.tension,a2.tension,a3.tension"]
     for k in range(6):
         t = 0.1 * k
-        rows.append(f"{t},{65 + 0.5 * math.sin(t)},{65 + 0.5 * math.sin(t + 2.1)},{65 + 0.5 * math.sin(t + 4.2)}")
+        rows.append(
+            f"{t},{65 + 0.5 * math.sin(t)},{65 + 0.5 * math.sin(t + 2.1)},{65 + 0.5 * math.sin(t + 4.2)}"
+        )
     inputs.write_text("\n".join(rows) + "\n")
     out = tmp_path / "out.csv"
     assert main(["motion", PAPER, "--inputs", str(inputs), "-o", str(out), "--quiet"]) == 0
@@ -280,11 +336,28 @@ def test_motion_forward_and_inverse(tmp_path, paper):
     # inverse: the plate positions of the forward run as targets
     ix = [header.index(f"plate.{c}") for c in "xyz"]
     targets = tmp_path / "targets.csv"
-    t_rows = ["time,x,y,z"] + [",".join([ln.split(",")[0]] + [ln.split(",")[i] for i in ix]) for ln in lines[1:]]
+    t_rows = ["time,x,y,z"] + [
+        ",".join([ln.split(",")[0]] + [ln.split(",")[i] for i in ix]) for ln in lines[1:]
+    ]
     targets.write_text("\n".join(t_rows) + "\n")
     out2 = tmp_path / "out2.csv"
-    rc = main(["motion", PAPER, "--targets", str(targets), "-o", str(out2), "--quiet",
-               "--set", "a1.law=length", "--set", "a2.law=length", "--set", "a3.law=length"])
+    rc = main(
+        [
+            "motion",
+            PAPER,
+            "--targets",
+            str(targets),
+            "-o",
+            str(out2),
+            "--quiet",
+            "--set",
+            "a1.law=length",
+            "--set",
+            "a2.law=length",
+            "--set",
+            "a3.law=length",
+        ]
+    )
     assert rc == 0
     assert len(out2.read_text().splitlines()) == 7
 

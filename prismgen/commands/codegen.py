@@ -17,7 +17,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("file", metavar="FILE", help="topology YAML file or registered name")
     p.add_argument("--force", action="store_true", help="regenerate even if the module is current")
     p.add_argument(
-        "--formulation", choices=("general", "paper"), default="general",
+        "--formulation",
+        choices=("general", "paper"),
+        default="general",
         help="which equations to generate (paper: CE1-CE6, the paper's robot only)",
     )
     p.set_defaults(func=cmd_generate)

@@ -17,38 +17,66 @@ from prismgen.solver import EquilibriumResult
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE", help="topology YAML file or registered name")
     p.add_argument(
-        "--set", action="append", default=[], metavar="KEY=VALUE", dest="set",
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        dest="set",
         help="override a field for this run: a1.tension=70, a1.law=length, gravity=0 (repeatable)",
     )
     p.add_argument("--json", metavar="OUT", help="write the full result as JSON ('-': stdout)")
-    p.add_argument("--bar-radius", type=float, default=0.01, metavar="M",
-                   help="bar radius for the clearance check (m, default 0.01)")
+    p.add_argument(
+        "--bar-radius",
+        type=float,
+        default=0.01,
+        metavar="M",
+        help="bar radius for the clearance check (m, default 0.01)",
+    )
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser("solve", help="forward equilibrium for the file's inputs",
-                              description="Solve the equilibrium posture; exit 0 only if converged.")
+    p = subparsers.add_parser(
+        "solve",
+        help="forward equilibrium for the file's inputs",
+        description="Solve the equilibrium posture; exit 0 only if converged.",
+    )
     _common(p)
     p.add_argument("--formulation", choices=("general", "paper"), default="general")
     p.set_defaults(func=cmd_solve)
 
-    p = subparsers.add_parser("ik", help="inputs that put the top plate at a target",
-                              description="Inverse kinematics (the paper's Eqs. 27-29, nonlinear).")
+    p = subparsers.add_parser(
+        "ik",
+        help="inputs that put the top plate at a target",
+        description="Inverse kinematics (the paper's Eqs. 27-29, nonlinear).",
+    )
     _common(p)
     p.add_argument("--target", required=True, metavar="X,Y,Z", help="top-plate centre in m")
-    p.add_argument("--orientation", metavar="PX,PY,PZ",
-                   help="also target the plate's Euler angles in rad (use '_' to leave one free)")
+    p.add_argument(
+        "--orientation",
+        metavar="PX,PY,PZ",
+        help="also target the plate's Euler angles in rad (use '_' to leave one free)",
+    )
     p.add_argument("--plate", help="which plate to target (default: the top one)")
-    p.add_argument("--free-inputs", metavar="A,B,C",
-                   help="inputs solved for (default: the file's inputs, e.g. a1.tension,...)")
+    p.add_argument(
+        "--free-inputs",
+        metavar="A,B,C",
+        help="inputs solved for (default: the file's inputs, e.g. a1.tension,...)",
+    )
     p.set_defaults(func=cmd_ik)
 
-    p = subparsers.add_parser("motion", help="a warm-started sequence of solves, to CSV",
-                              description="Solve a motion: rows of inputs (forward) or plate targets (inverse).")
+    p = subparsers.add_parser(
+        "motion",
+        help="a warm-started sequence of solves, to CSV",
+        description="Solve a motion: rows of inputs (forward) or plate targets (inverse).",
+    )
     p.add_argument("file", metavar="FILE")
     g = p.add_mutually_exclusive_group(required=True)
-    g.add_argument("--inputs", metavar="CSV", help="columns: time, then input names (a1.tension, ...)")
-    g.add_argument("--targets", metavar="CSV", help="columns: time, x, y, z (m) or coordinate names")
+    g.add_argument(
+        "--inputs", metavar="CSV", help="columns: time, then input names (a1.tension, ...)"
+    )
+    g.add_argument(
+        "--targets", metavar="CSV", help="columns: time, x, y, z (m) or coordinate names"
+    )
     p.add_argument("-o", "--output", required=True, metavar="OUT.csv")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="set")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -101,33 +129,49 @@ def _emit(robot: Robot, res: EquilibriumResult, args) -> int:
 
 def summary(res: EquilibriumResult, data: dict | None = None) -> str:
     state = "converged" if res.converged else "NOT converged"
-    lines = [f"{res.task}: {state} after {res.iterations} iterations ({res.method}), "
-             f"residual {res.residual_norm:.3g}: {res.reason}"]
+    lines = [
+        f"{res.task}: {state} after {res.iterations} iterations ({res.method}), "
+        f"residual {res.residual_norm:.3g}: {res.reason}"
+    ]
     if res.inputs:
         lines.append("inputs: " + ", ".join(f"{k}={v:.4g}" for k, v in res.inputs.items()))
-    plate = [k for k in res.coordinates if k.endswith(".z") and k.replace(".z", ".phi_z") in res.coordinates]
+    plate = [
+        k
+        for k in res.coordinates
+        if k.endswith(".z") and k.replace(".z", ".phi_z") in res.coordinates
+    ]
     for k in plate:
         pl = k[:-2]
         pos = res.plate_position(pl)
-        lines.append(f"{pl}: x={pos[0]:.4f} y={pos[1]:.4f} z={pos[2]:.4f} m, "
-                     f"phi_z={res.coordinates[pl + '.phi_z']:.4f} rad")
-    lines.append("cables: " + ", ".join(f"{c} {s.tension_n:.2f} N ({s.law})" for c, s in res.cables.items()))
+        lines.append(
+            f"{pl}: x={pos[0]:.4f} y={pos[1]:.4f} z={pos[2]:.4f} m, "
+            f"phi_z={res.coordinates[pl + '.phi_z']:.4f} rad"
+        )
+    lines.append(
+        "cables: " + ", ".join(f"{c} {s.tension_n:.2f} N ({s.law})" for c, s in res.cables.items())
+    )
     if res.stability:
         st = res.stability
-        lines.append(f"stability: {'stable' if st.stable else 'UNSTABLE'} "
-                     f"(smallest eigenvalue {st.min_eigenvalue:.4g}, {st.dof} free directions) {st.note}")
+        lines.append(
+            f"stability: {'stable' if st.stable else 'UNSTABLE'} "
+            f"(smallest eigenvalue {st.min_eigenvalue:.4g}, {st.dof} free directions) {st.note}"
+        )
     if res.slack:
         lines.append("slack cables: " + ", ".join(res.slack))
     if res.ik:
         sv = ", ".join(f"{s:.3g}" for s in res.ik.get("singular_values", []))
-        lines.append(f"ik: singular values of d(targets)/d(inputs): [{sv}]"
-                     + (" SINGULAR" if res.ik.get("singular") else ""))
+        lines.append(
+            f"ik: singular values of d(targets)/d(inputs): [{sv}]"
+            + (" SINGULAR" if res.ik.get("singular") else "")
+        )
     if data and data.get("clearance"):
         c = data["clearance"]
         closest = c.get("closest") or {}
         if closest:
-            lines.append(f"clearance: closest {closest.get('pair')} {closest.get('distance_m', float('nan')):.4f} m"
-                         + (f"; {len(c.get('collisions', []))} collisions" if c.get("collisions") else ""))
+            lines.append(
+                f"clearance: closest {closest.get('pair')} {closest.get('distance_m', float('nan')):.4f} m"
+                + (f"; {len(c.get('collisions', []))} collisions" if c.get("collisions") else "")
+            )
     return "\n".join(lines)
 
 
@@ -140,10 +184,19 @@ def cmd_solve(args) -> int:
 def cmd_ik(args) -> int:
     robot = Robot.load(args.file)
     target = _floats(args.target, "--target", 3)
-    orientation = _floats(args.orientation, "--orientation", 3, allow_blank=True) if args.orientation else None
+    orientation = (
+        _floats(args.orientation, "--orientation", 3, allow_blank=True)
+        if args.orientation
+        else None
+    )
     free = [s.strip() for s in args.free_inputs.split(",")] if args.free_inputs else None
-    res = robot.ik(target=target, overrides=parse_set(args.set), plate=args.plate,
-                   orientation=orientation, free_inputs=free)
+    res = robot.ik(
+        target=target,
+        overrides=parse_set(args.set),
+        plate=args.plate,
+        orientation=orientation,
+        free_inputs=free,
+    )
     return _emit(robot, res, args)
 
 
@@ -158,7 +211,9 @@ def read_table(path: str) -> tuple[list[float], list[dict[str, float]]]:
         raise SolverInputError(f"{path}: empty file (expected a header: time,<columns>)")
     header = [h.strip() for h in rows[0]]
     if len(header) < 2 or header[0] != "time":
-        raise SolverInputError(f"{path}:1: header must start with 'time' and name at least one column")
+        raise SolverInputError(
+            f"{path}:1: header must start with 'time' and name at least one column"
+        )
     times, table = [], []
     for ln, row in enumerate(rows[1:], start=2):
         if not row or all(not c.strip() for c in row):
@@ -170,7 +225,9 @@ def read_table(path: str) -> tuple[list[float], list[dict[str, float]]]:
             try:
                 v = float(cell)
             except ValueError:
-                raise SolverInputError(f"{path}:{ln}: column {col!r}: {cell!r} is not a number") from None
+                raise SolverInputError(
+                    f"{path}:{ln}: column {col!r}: {cell!r} is not a number"
+                ) from None
             if not math.isfinite(v):
                 raise SolverInputError(f"{path}:{ln}: column {col!r}: {cell!r} is not finite")
             vals.append(v)
