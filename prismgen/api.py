@@ -375,6 +375,15 @@ class Robot:
         res = self._solve_p(p, x0)
         if not res.converged and isinstance(guess, S.EquilibriumResult) and guess.converged:
             res = self._continuation(guess.x, guess.p, p)
+        elif not res.converged and guess is None and overrides:
+            # a cold start for changed inputs: continue from the file's own equilibrium
+            base = self.default_equilibrium()
+            if base.converged and base.p.shape == p.shape:
+                cont = self._continuation(base.x, base.p, p)
+                if cont.converged:
+                    res = cont
+                else:
+                    res.reason += f"; from the file's own equilibrium: {cont.reason}"
         # springs below their rest length cannot push: solve them as slack
         slack_springs: list[str] = []
         for _ in range(3):
@@ -486,16 +495,43 @@ class Robot:
     def _continuation(
         self, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
     ) -> S.NewtonResult:
-        """Step the inputs from a solved point to the target, halving steps that fail."""
+        """Step the inputs from a solved point to the target, halving steps that fail.
+
+        Each step is a plain Newton solve from the last point (no homotopy or LM: a step
+        that needs them is halved instead), and all steps share one evaluation budget.
+        """
         x = x_start.copy()
         s, step = 0.0, 1.0 / self.options.continuation_steps
         total_it = 0
         halvings = 0
         last = None
+        nq = self.module.NQ
+        budget = {"left": self.options.max_evaluations}
         while s < 1.0 - 1e-12:
             s_next = min(1.0, s + step)
             p = p_start + s_next * (p_end - p_start)
-            r = self._solve_p(p, x)
+            fun = S.counted(self._fun(p), max(budget["left"], 0))
+            try:
+                with np.errstate(all="ignore"):
+                    r = S.newton(
+                        fun,
+                        x,
+                        S.row_scale(self.module, p),
+                        self.options,
+                        n_coordinates=nq,
+                        lm_fallback=False,
+                    )
+            except S.BudgetExceeded:
+                return S.NewtonResult(
+                    x,
+                    False,
+                    total_it,
+                    math.inf,
+                    f"continuation used its {self.options.max_evaluations} evaluations and stalled at "
+                    f"{100 * s:.1f}% of the way to the inputs",
+                    "continuation",
+                )
+            budget["left"] -= fun.calls["n"]
             total_it += r.iterations
             if r.converged:
                 x, s = r.x, s_next

@@ -248,7 +248,7 @@ def test_unreachable_target_is_reported(paper, paper_eq):
 
 
 def test_contradictory_inputs_do_not_converge(paper):
-    res = paper.solve({"s.length": 0.3})  # a saddle loop far shorter than the tips allow
+    res = paper.solve({"s.length": 20.0})  # a saddle loop longer than the tips can span
     assert not res.converged
     assert res.reason
     assert res.stability is None
@@ -284,7 +284,7 @@ def test_cli_solve_json_and_exit_codes(tmp_path, capsys):
     assert data["cables"]["s"]["law"] == "length"
     assert len(data["nodes"]["n21"]) == 3
     assert data["bars"]["b11"]["nodes"] == ["n02", "n11"]
-    assert main(["solve", PAPER, "--set", "s.length=0.3"]) == 1
+    assert main(["solve", PAPER, "--set", "s.length=20"]) == 1
     assert main(["solve", PAPER, "--set", "a1.tension=abc"]) == 2
     assert main(["solve", PAPER, "--set", "nosuch.tension=3"]) == 2
     assert main(["solve", PAPER, "--set", "a1.law=rope"]) == 2
