@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
-BODY_SHA256 = '6f8fcc1dc0ab86dd767b335f5c0e8225f04b99c87e702dcb63f69236cfac54ca'
+GENERATOR_SHA256 = 'e471d7414204ee8c2e682f40065775b9c6678d6f45ced80f6796ac908c34c4da'
+BODY_SHA256 = 'ee3fbec3493608887d6d21f64b380d8b7c9675dedc1c913c89448e2ce3a1b030'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).
 
@@ -1658,6 +1658,310 @@ def _positions_batch(q):
     return out
 
 
+def _values_nj(q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q15, q16, q17):
+    c0 = math.sin(q5)
+    c1 = math.cos(q4)
+    c2 = c0*c1
+    c3 = 0.225*c2
+    c4 = math.cos(q5)
+    c5 = c1*c4
+    c6 = 0.1299038106*c5 + q0
+    c7 = math.cos(q3)
+    c8 = c0*c7
+    c9 = 0.1299038106*c8
+    c10 = math.sin(q4)
+    c11 = math.sin(q3)
+    c12 = c11*c4
+    c13 = c10*c12
+    c14 = 0.1299038106*c13 + c9
+    c15 = c4*c7
+    c16 = 0.225*c15
+    c17 = c0*c11
+    c18 = c10*c17
+    c19 = 0.225*c18
+    c20 = c16 - c19
+    c21 = c14 + c20
+    c22 = c21 + q1
+    c23 = 0.225*c12
+    c24 = c10*c8
+    c25 = 0.225*c24
+    c26 = c23 + c25
+    c27 = 0.1299038106*c17
+    c28 = c10*c15
+    c29 = 0.1299038106*c28
+    c30 = c27 - c29
+    c31 = c26 + c30
+    c32 = c31 + q2
+    c33 = 0.2598076211*c5
+    c34 = 0.2598076211*c8
+    c35 = 0.2598076211*c13 + c34
+    c36 = c35 - q1
+    c37 = 0.2598076211*c17
+    c38 = 0.2598076211*c28
+    c39 = -c37 + c38
+    c40 = c3 + c6
+    c41 = -c16 + c19
+    c42 = c14 + c41
+    c43 = c42 + q1
+    c44 = -q2
+    c45 = c26 - c27 + c29
+    c46 = c44 + c45
+    c47 = 1.0*math.sin(q7)
+    c48 = math.sin(q6)
+    c49 = 1.0*math.cos(q7)
+    c50 = c48*c49
+    c51 = math.cos(q6)
+    c52 = c49*c51
+    c53 = 1.0*math.sin(q9)
+    c54 = math.sin(q8)
+    c55 = 1.0*math.cos(q9)
+    c56 = c54*c55
+    c57 = math.cos(q8)
+    c58 = c55*c57
+    c59 = 1.0*math.sin(q11)
+    c60 = math.sin(q10)
+    c61 = 1.0*math.cos(q11)
+    c62 = -c60*c61
+    c63 = math.cos(q10)
+    c64 = c61*c63
+    c65 = -q0
+    c66 = math.sin(q13)
+    c67 = 1.0*c66
+    c68 = math.cos(q12)
+    c69 = c10*c68
+    c70 = math.sin(q12)
+    c71 = c2*c70 + c69
+    c72 = math.cos(q13)
+    c73 = 1.0*c72
+    c74 = c13 + c8
+    c75 = c67*c74
+    c76 = c1*c68
+    c77 = -c18 + c4*c7
+    c78 = -c11*c76 - c70*c77
+    c79 = c73*c78
+    c80 = c17 - c28
+    c81 = c7*c76
+    c82 = c12 + c24
+    c83 = -c70*c82 + c81
+    c84 = 1.0*math.sin(q15)
+    c85 = math.cos(q14)
+    c86 = c10*c85
+    c87 = math.sin(q14)
+    c88 = c2*c87 + c86
+    c89 = math.cos(q15)
+    c90 = 1.0*c89
+    c91 = c1*c85
+    c92 = -c11*c91 - c77*c87
+    c93 = c74*c84 + c90*c92
+    c94 = c7*c91
+    c95 = -c82*c87 + c94
+    c96 = c37 - c38
+    c97 = math.cos(q16)
+    c98 = c10*c97
+    c99 = math.sin(q16)
+    c100 = c2*c99 + c98
+    c101 = 1.0*math.cos(q17)
+    c102 = math.sin(q17)
+    c103 = 1.0*c102
+    c104 = c103*c74
+    c105 = c1*c97
+    c106 = -c105*c11 - c77*c99
+    c107 = c101*c106
+    c108 = c105*c7
+    c109 = c108 - c82*c99
+    c110 = 0.225*c0*c10
+    c111 = c10*c4
+    c112 = 0.1299038106*c111
+    c113 = 0.1299038106*c2
+    c114 = 0.225*c5
+    c115 = c113 + c114
+    c116 = 0.225*c17
+    c117 = c1*c116
+    c118 = -0.1299038106*c1*c11*c4
+    c119 = c117 + c118
+    c120 = c10*c27
+    c121 = 0.225*c8
+    c122 = c10*c23 + c121
+    c123 = c120 + c122 - 0.1299038106*c4*c7
+    c124 = c1*c121
+    c125 = 0.1299038106*c15
+    c126 = c1*c125
+    c127 = c10*c16
+    c128 = 0.1299038106*c12
+    c129 = c10*c9 + c128
+    c130 = -c116 + c127 + c129
+    c131 = 0.2598076211*c111
+    c132 = 0.2598076211*c2
+    c133 = 0.2598076211*c12
+    c134 = c1*c133
+    c135 = 0.2598076211*c15
+    c136 = c1*c135
+    c137 = c10*c34 + c133
+    c138 = c110 + c112
+    c139 = c113 - c114
+    c140 = -c120 + c122 + c125
+    c141 = c124 + c126
+    c142 = c116 - c127 + c129
+    c143 = c10*c70
+    c144 = c5*c73
+    c145 = -c82
+    c146 = -c80
+    c147 = c1*c70
+    c148 = -c74
+    c149 = -0.1299038106*c0*c7 - 0.1299038106*c10*c11*c4
+    c150 = c10*c87
+    c151 = c5*c90
+    c152 = c1*c84
+    c153 = c1*c87
+    c154 = c10*c99
+    c155 = c101*c5
+    c156 = c1*c99
+    c157 = c101*c99
+    return [
+        0.2598076211,
+        0,
+        0,
+        -0.1299038106,
+        -0.225,
+        0,
+        -0.1299038106,
+        0.225,
+        0,
+        -c3 + c6,
+        c22,
+        c32,
+        -c33 + q0,
+        -c36,
+        c39 + q2,
+        c40,
+        c43,
+        -c46,
+        c47 - 0.1299038106,
+        -c50 - 0.225,
+        c52,
+        c53 - 0.1299038106,
+        0.225 - c56,
+        c58,
+        c59 + 0.2598076211,
+        c62,
+        c64,
+        0.1299038106*c1*c4 - c3 - c5*c67 - c65 - c71*c73,
+        c22 - c75 - c79,
+        c32 - c67*c80 - c73*c83,
+        -c33 - c5*c84 - c65 - c88*c90,
+        -c36 - c93,
+        -c44 - c80*c84 - c90*c95 - c96,
+        -c100*c101 - c103*c5 + c40,
+        -c104 - c107 + c43,
+        -c101*c109 - c103*c80 - c46,
+        q0,
+        q1,
+        q2,
+        1,
+        c110 - c112,
+        -c115,
+        1,
+        -c31,
+        -c119,
+        -c123,
+        1,
+        c21,
+        c124 - c126,
+        c130,
+        1,
+        c131,
+        c132,
+        1,
+        c96,
+        -c134,
+        c10*c37 - c135,
+        1,
+        -c35,
+        c136,
+        -c137,
+        1,
+        -c138,
+        -c139,
+        1,
+        c45,
+        c1*c128 + c117,
+        c140,
+        1,
+        c42,
+        -c141,
+        c142,
+        c49,
+        -c52,
+        c47*c48,
+        -c50,
+        -c47*c51,
+        c55,
+        -c58,
+        c53*c54,
+        -c56,
+        -c53*c57,
+        c61,
+        -c64,
+        c59*c60,
+        c62,
+        -c59*c63,
+        1,
+        1.0*c10*c4*c66 + c110 - c112 - c73*(-c0*c143 + c1*c68),
+        1.0*c0*c1*c66 - c115 - c144*c70,
+        -c73*(c0*c1*c68 - c143),
+        -c144 + c67*c71,
+        1,
+        -c146*c67 - c31 - c73*(-c145*c70 - c81),
+        -c1*c12*c67 - c119 - c73*(c11*c69 + c147*c17),
+        -c123 + 1.0*c148*c70*c72 - c67*c77,
+        -c73*(c1*c11*c70 - c68*c77),
+        c67*c78 - c73*c74,
+        1,
+        -c149 - c41 - c75 - c79,
+        1.0*c1*c4*c66*c7 + c124 - c126 - c73*(-c147*c8 - c69*c7),
+        c130 + c146*c70*c73 - c67*c82,
+        -c73*(-c147*c7 - c68*c82),
+        c67*c83 - c73*c80,
+        1,
+        c111*c84 + c131 - c90*(-c0*c150 + c1*c85),
+        c132 - c151*c87 + c2*c84,
+        -c90*(c0*c1*c85 - c150),
+        -c151 + c84*c88,
+        1,
+        -c146*c84 - c39 - c90*(-c145*c87 - c94),
+        -c12*c152 - c134 - c90*(c11*c86 + c153*c17),
+        0.2598076211*c0*c10*c11 - c135 + 1.0*c148*c87*c89 - c77*c84,
+        -c90*(c1*c11*c87 - c77*c85),
+        -c74*c90 + c84*c92,
+        1,
+        -c35 - c93,
+        c136 + c15*c152 - c90*(-c153*c8 - c7*c86),
+        -c137 + 1.0*c146*c87*c89 - c82*c84,
+        -c90*(-c153*c7 - c82*c85),
+        -c80*c90 + c84*c95,
+        1,
+        1.0*c10*c102*c4 - c101*(-c0*c154 + c1*c97) - c138,
+        1.0*c0*c1*c102 - c139 - c155*c99,
+        -c101*(c0*c1*c97 - c154),
+        c100*c103 - c155,
+        1,
+        -c101*(-c108 - c145*c99) - c103*c146 + c23 + c25 - c30,
+        -c1*c103*c12 - c101*(c11*c98 + c156*c17) + c117 - c118,
+        -c103*c77 + c140 + c148*c157,
+        -c101*(c1*c11*c99 - c77*c97),
+        -c101*c74 + c103*c106,
+        1,
+        -c104 - c107 - c149 - c20,
+        1.0*c1*c102*c4*c7 - c101*(-c156*c8 - c7*c98) - c141,
+        -c103*c82 + c142 + c146*c157,
+        -c101*(-c156*c7 - c82*c97),
+        -c101*c80 + c103*c109,
+        1,
+        1,
+        1,
+    ]
+
+
 
 NQ = len(COORDINATE_NAMES)
 NB = len(CLOSURE_NAMES)
@@ -1840,10 +2144,32 @@ def _scalar_values(x):
     return numpy.array(_values(*x[:NQ].tolist()))
 
 
+_SEG_A_N = _SEG_A[:_NSC]
+_CP_END = _CP + 7 * NC
+
+
 def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC)."""
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
+
+    The same equations as _assemble, written for one configuration with as few NumPy
+    calls as possible (positions and first derivatives only): the solver's hot path.
+    """
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, False)
+    p = numpy.asarray(p, dtype=float)
+    values = numpy.array(_values_nj(*x[:NQ].tolist()))
+    n = values[:N_N].reshape(NP, 3)
+    j = numpy.zeros(NP * 3 * NQ)
+    j[_J_IDX] = values[N_N:]
+    d = n[_SEG_A] - n[_SEG_B]
+    seg = numpy.sqrt((d * d).sum(axis=1))
+    t = x[NQ + NB :]
+    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
+    coef = _SEG_SIGN @ (d * (w / seg)[:, None]) - numpy.outer(_MASS_MAP @ p, p[0:3])
+    rq = coef.reshape(-1) @ j.reshape(NP * 3, NQ)
+    cp = p[_CP:_CP_END].reshape(NC, 7).T
+    length = _CABLE_INC @ seg[:_NSC]
+    rc = cp[0] * (t - cp[3]) + cp[1] * (t - cp[4] * (length - cp[5])) + cp[2] * (length - cp[6])
+    return numpy.concatenate((rq, seg[_NSC:] - _CLOSURE_LEN, rc))
 
 
 def residual_D_unknowns(x, p):

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
-BODY_SHA256 = 'b296b45acedf96a8f6a8e8c3a2387215998d0f4a9791ec8633824b0d50ccc4d2'
+GENERATOR_SHA256 = 'e471d7414204ee8c2e682f40065775b9c6678d6f45ced80f6796ac908c34c4da'
+BODY_SHA256 = '3825b2603aabda9b5507a56cf64deea2a1124b85ee700faa4b5995af6080b79c'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -573,6 +573,114 @@ def _positions_batch(q):
     return out
 
 
+def _values_nj(q0, q1, q2, q3, q4, q5):
+    c0 = math.cos(q4)
+    c1 = math.cos(q5)
+    c2 = c0*c1
+    c3 = 0.259807621135*c2
+    c4 = math.cos(q3)
+    c5 = math.sin(q5)
+    c6 = 0.259807621135*c5
+    c7 = c4*c6
+    c8 = math.sin(q3)
+    c9 = math.sin(q4)
+    c10 = 0.259807621135*c1
+    c11 = c10*c9
+    c12 = c11*c8 + c7
+    c13 = c6*c8
+    c14 = -c11*c4 + c13
+    c15 = 0.225*c5
+    c16 = c0*c15
+    c17 = 0.129903810568*c2
+    c18 = -q1
+    c19 = 0.225*c1
+    c20 = c19*c4
+    c21 = c15*c9
+    c22 = c21*c8
+    c23 = 0.129903810568*c5
+    c24 = c23*c4
+    c25 = 0.129903810568*c1
+    c26 = c25*c9
+    c27 = c24 + c26*c8
+    c28 = c20 - c22 + c27
+    c29 = c23*c8
+    c30 = c26*c4
+    c31 = c19*c8
+    c32 = c21*c4 + c31
+    c33 = c29 - c30 + c32
+    c34 = -c20 + c22 + c27
+    c35 = -c29 + c30 + c32
+    c36 = c0*c23
+    c37 = 0.225*c2
+    c38 = c16*c8
+    c39 = c17*c8
+    c40 = c25*c4
+    c41 = c15*c4 + c31*c9
+    c42 = c16*c4
+    c43 = c15*c8
+    c44 = c20*c9
+    c45 = c24*c9 + c25*c8
+    return [
+        0.259807621135,
+        0,
+        0,
+        -0.129903810568,
+        -0.225,
+        0,
+        -0.129903810568,
+        0.225,
+        0,
+        c3 + q0,
+        c12 + q1,
+        c14 + q2,
+        c16 - c17 + q0,
+        -c18 - c28,
+        -c33 + q2,
+        -c16 - c17 + q0,
+        -c18 - c34,
+        c35 + q2,
+        q0,
+        q1,
+        q2,
+        1,
+        -c11,
+        -c0*c6,
+        1,
+        -c14,
+        c3*c8,
+        0.259807621135*c1*c4 - c13*c9,
+        1,
+        c12,
+        -c3*c4,
+        c10*c8 + c7*c9,
+        1,
+        0.129903810568*c1*c9 - c21,
+        c36 + c37,
+        1,
+        c33,
+        c38 - c39,
+        c29*c9 - c40 + c41,
+        1,
+        -c28,
+        0.129903810568*c0*c1*c4 - c42,
+        c43 - c44 - c45,
+        1,
+        c21 + c26,
+        c36 - c37,
+        1,
+        -c35,
+        -c38 - c39,
+        -c40 - c41 + 0.129903810568*c5*c8*c9,
+        1,
+        -c34,
+        c17*c4 + c42,
+        -c43 + c44 - c45,
+        1,
+        1,
+        1,
+    ]
+
+
 
 NQ = len(COORDINATE_NAMES)
 NB = len(CLOSURE_NAMES)
@@ -755,10 +863,32 @@ def _scalar_values(x):
     return numpy.array(_values(*x[:NQ].tolist()))
 
 
+_SEG_A_N = _SEG_A[:_NSC]
+_CP_END = _CP + 7 * NC
+
+
 def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC)."""
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
+
+    The same equations as _assemble, written for one configuration with as few NumPy
+    calls as possible (positions and first derivatives only): the solver's hot path.
+    """
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, False)
+    p = numpy.asarray(p, dtype=float)
+    values = numpy.array(_values_nj(*x[:NQ].tolist()))
+    n = values[:N_N].reshape(NP, 3)
+    j = numpy.zeros(NP * 3 * NQ)
+    j[_J_IDX] = values[N_N:]
+    d = n[_SEG_A] - n[_SEG_B]
+    seg = numpy.sqrt((d * d).sum(axis=1))
+    t = x[NQ + NB :]
+    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
+    coef = _SEG_SIGN @ (d * (w / seg)[:, None]) - numpy.outer(_MASS_MAP @ p, p[0:3])
+    rq = coef.reshape(-1) @ j.reshape(NP * 3, NQ)
+    cp = p[_CP:_CP_END].reshape(NC, 7).T
+    length = _CABLE_INC @ seg[:_NSC]
+    rc = cp[0] * (t - cp[3]) + cp[1] * (t - cp[4] * (length - cp[5])) + cp[2] * (length - cp[6])
+    return numpy.concatenate((rq, seg[_NSC:] - _CLOSURE_LEN, rc))
 
 
 def residual_D_unknowns(x, p):

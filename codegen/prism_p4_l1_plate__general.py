@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '31745ed11c0c64727041948d7e2ee3cedf8b53b706de23f537fa8c28d8a53
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
-BODY_SHA256 = '73b02eff81f81e680731a0145414ce35fbca1dff315e2eb63f8b5f9d6ef29f5c'
+GENERATOR_SHA256 = 'e471d7414204ee8c2e682f40065775b9c6678d6f45ced80f6796ac908c34c4da'
+BODY_SHA256 = '3ef96109a63bf2b0b8591e73422e858dca02983ec28f2847214f8826b8490ca9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).
 
@@ -585,6 +585,117 @@ def _positions_batch(q):
     return out
 
 
+def _values_nj(q0, q1, q2, q3, q4, q5):
+    c0 = math.cos(q5)
+    c1 = 0.259807621135*math.cos(q4)
+    c2 = c0*c1
+    c3 = math.cos(q3)
+    c4 = math.sin(q5)
+    c5 = 0.259807621135*c4
+    c6 = c3*c5
+    c7 = math.sin(q4)
+    c8 = math.sin(q3)
+    c9 = 0.259807621135*c0
+    c10 = c8*c9
+    c11 = c10*c7 + c6
+    c12 = c5*c8
+    c13 = c3*c9
+    c14 = c13*c7
+    c15 = c12 - c14
+    c16 = c1*c4
+    c17 = c12*c7
+    c18 = -c13 + c17
+    c19 = c10 + c6*c7
+    c20 = -c2
+    c21 = -c16
+    c22 = c7*c9
+    c23 = -c15
+    c24 = c2*c8
+    c25 = -c18
+    c26 = c2*c3
+    c27 = c5*c7
+    c28 = c16*c8
+    c29 = c16*c3
+    c30 = -c11
+    c31 = -c19
+    return [
+        0.259807621135,
+        0,
+        0,
+        0,
+        -0.259807621135,
+        0,
+        -0.259807621135,
+        0,
+        0,
+        0,
+        0.259807621135,
+        0,
+        c2 + q0,
+        c11 + q1,
+        c15 + q2,
+        c16 + q0,
+        c18 + q1,
+        -c19 + q2,
+        c20 + q0,
+        -c11 + q1,
+        -c12 + c14 + q2,
+        c21 + q0,
+        c13 - c17 + q1,
+        c19 + q2,
+        q0,
+        q1,
+        q2,
+        1,
+        -c22,
+        c21,
+        1,
+        c23,
+        c24,
+        c25,
+        1,
+        c11,
+        -c26,
+        c19,
+        1,
+        -c27,
+        c2,
+        1,
+        c19,
+        c28,
+        c11,
+        1,
+        c18,
+        -c29,
+        c15,
+        1,
+        c22,
+        c16,
+        1,
+        c15,
+        -c24,
+        c18,
+        1,
+        c30,
+        c26,
+        c31,
+        1,
+        c27,
+        c20,
+        1,
+        c31,
+        -c28,
+        c30,
+        1,
+        c25,
+        c29,
+        c23,
+        1,
+        1,
+        1,
+    ]
+
+
 
 NQ = len(COORDINATE_NAMES)
 NB = len(CLOSURE_NAMES)
@@ -767,10 +878,32 @@ def _scalar_values(x):
     return numpy.array(_values(*x[:NQ].tolist()))
 
 
+_SEG_A_N = _SEG_A[:_NSC]
+_CP_END = _CP + 7 * NC
+
+
 def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC)."""
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
+
+    The same equations as _assemble, written for one configuration with as few NumPy
+    calls as possible (positions and first derivatives only): the solver's hot path.
+    """
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, False)
+    p = numpy.asarray(p, dtype=float)
+    values = numpy.array(_values_nj(*x[:NQ].tolist()))
+    n = values[:N_N].reshape(NP, 3)
+    j = numpy.zeros(NP * 3 * NQ)
+    j[_J_IDX] = values[N_N:]
+    d = n[_SEG_A] - n[_SEG_B]
+    seg = numpy.sqrt((d * d).sum(axis=1))
+    t = x[NQ + NB :]
+    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
+    coef = _SEG_SIGN @ (d * (w / seg)[:, None]) - numpy.outer(_MASS_MAP @ p, p[0:3])
+    rq = coef.reshape(-1) @ j.reshape(NP * 3, NQ)
+    cp = p[_CP:_CP_END].reshape(NC, 7).T
+    length = _CABLE_INC @ seg[:_NSC]
+    rc = cp[0] * (t - cp[3]) + cp[1] * (t - cp[4] * (length - cp[5])) + cp[2] * (length - cp[6])
+    return numpy.concatenate((rq, seg[_NSC:] - _CLOSURE_LEN, rc))
 
 
 def residual_D_unknowns(x, p):

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '09422a278bc2bcb8f111d82937ec4fa70e74beda47cd863309d21e08ec2ba047'
-BODY_SHA256 = 'ad582654b40dba02b9b46d26c22d88d736d731f078573210ab94fffa1959325b'
+GENERATOR_SHA256 = 'e471d7414204ee8c2e682f40065775b9c6678d6f45ced80f6796ac908c34c4da'
+BODY_SHA256 = '2e38e2c2c6b238f8b12e28c1317054d6519c8c42c39cbb22dc638d2381d42b61'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -450,6 +450,79 @@ def _positions_batch(q):
     return out
 
 
+def _values_nj(q0, q1, q2, q3, q4, q5, q6, q7):
+    c0 = 1.0*math.sin(q1)
+    c1 = math.sin(q0)
+    c2 = 1.0*math.cos(q1)
+    c3 = -c1*c2
+    c4 = math.cos(q0)
+    c5 = c2*c4
+    c6 = 1.0*math.sin(q3)
+    c7 = math.sin(q2)
+    c8 = 1.0*math.cos(q3)
+    c9 = c7*c8
+    c10 = math.cos(q2)
+    c11 = c10*c8
+    c12 = 1.0*math.sin(q5)
+    c13 = math.sin(q4)
+    c14 = 1.0*math.cos(q5)
+    c15 = -c13*c14
+    c16 = math.cos(q4)
+    c17 = c14*c16
+    c18 = 1.0*math.sin(q7)
+    c19 = math.sin(q6)
+    c20 = 1.0*math.cos(q7)
+    c21 = c19*c20
+    c22 = math.cos(q6)
+    c23 = c20*c22
+    return [
+        0.259807621135,
+        0,
+        0,
+        0,
+        0.259807621135,
+        0,
+        -0.259807621135,
+        0,
+        0,
+        0,
+        -0.259807621135,
+        0,
+        c0 + 0.259807621135,
+        c3,
+        c5,
+        c6,
+        0.259807621135 - c9,
+        c11,
+        c12 - 0.259807621135,
+        c15,
+        c17,
+        c18,
+        -c21 - 0.259807621135,
+        c23,
+        c2,
+        -c5,
+        c0*c1,
+        c3,
+        -c0*c4,
+        c8,
+        -c11,
+        c6*c7,
+        -c9,
+        -c10*c6,
+        c14,
+        -c17,
+        c12*c13,
+        c15,
+        -c12*c16,
+        c20,
+        -c23,
+        c18*c19,
+        -c21,
+        -c18*c22,
+    ]
+
+
 
 NQ = len(COORDINATE_NAMES)
 NB = len(CLOSURE_NAMES)
@@ -632,10 +705,32 @@ def _scalar_values(x):
     return numpy.array(_values(*x[:NQ].tolist()))
 
 
+_SEG_A_N = _SEG_A[:_NSC]
+_CP_END = _CP + 7 * NC
+
+
 def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC)."""
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
+
+    The same equations as _assemble, written for one configuration with as few NumPy
+    calls as possible (positions and first derivatives only): the solver's hot path.
+    """
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, False)
+    p = numpy.asarray(p, dtype=float)
+    values = numpy.array(_values_nj(*x[:NQ].tolist()))
+    n = values[:N_N].reshape(NP, 3)
+    j = numpy.zeros(NP * 3 * NQ)
+    j[_J_IDX] = values[N_N:]
+    d = n[_SEG_A] - n[_SEG_B]
+    seg = numpy.sqrt((d * d).sum(axis=1))
+    t = x[NQ + NB :]
+    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
+    coef = _SEG_SIGN @ (d * (w / seg)[:, None]) - numpy.outer(_MASS_MAP @ p, p[0:3])
+    rq = coef.reshape(-1) @ j.reshape(NP * 3, NQ)
+    cp = p[_CP:_CP_END].reshape(NC, 7).T
+    length = _CABLE_INC @ seg[:_NSC]
+    rc = cp[0] * (t - cp[3]) + cp[1] * (t - cp[4] * (length - cp[5])) + cp[2] * (length - cp[6])
+    return numpy.concatenate((rq, seg[_NSC:] - _CLOSURE_LEN, rc))
 
 
 def residual_D_unknowns(x, p):

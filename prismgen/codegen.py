@@ -338,10 +338,32 @@ def _scalar_values(x):
     return numpy.array(_values(*x[:NQ].tolist()))
 
 
+_SEG_A_N = _SEG_A[:_NSC]
+_CP_END = _CP + 7 * NC
+
+
 def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC)."""
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
+
+    The same equations as _assemble, written for one configuration with as few NumPy
+    calls as possible (positions and first derivatives only): the solver's hot path.
+    """
     x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, False)
+    p = numpy.asarray(p, dtype=float)
+    values = numpy.array(_values_nj(*x[:NQ].tolist()))
+    n = values[:N_N].reshape(NP, 3)
+    j = numpy.zeros(NP * 3 * NQ)
+    j[_J_IDX] = values[N_N:]
+    d = n[_SEG_A] - n[_SEG_B]
+    seg = numpy.sqrt((d * d).sum(axis=1))
+    t = x[NQ + NB :]
+    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
+    coef = _SEG_SIGN @ (d * (w / seg)[:, None]) - numpy.outer(_MASS_MAP @ p, p[0:3])
+    rq = coef.reshape(-1) @ j.reshape(NP * 3, NQ)
+    cp = p[_CP:_CP_END].reshape(NC, 7).T
+    length = _CABLE_INC @ seg[:_NSC]
+    rc = cp[0] * (t - cp[3]) + cp[1] * (t - cp[4] * (length - cp[5])) + cp[2] * (length - cp[6])
+    return numpy.concatenate((rq, seg[_NSC:] - _CLOSURE_LEN, rc))
 
 
 def residual_D_unknowns(x, p):
@@ -455,6 +477,8 @@ def render_module(topology: Topology, model: SymbolicModel | None = None) -> str
             func("_positions", pos_exprs, scalar_p, False),
             "",
             func("_positions_batch", pos_exprs, batch_p, True),
+            "",
+            func("_values_nj", spec.exprs[: spec.n_n + spec.n_j], scalar_p, False),
             ASSEMBLY,
         ]
     )
