@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'e471d7414204ee8c2e682f40065775b9c6678d6f45ced80f6796ac908c34c4da'
+GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
 BODY_SHA256 = 'ee3fbec3493608887d6d21f64b380d8b7c9675dedc1c913c89448e2ce3a1b030'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'e471d7414204ee8c2e682f40065775b9c6678d6f45ced80f6796ac908c34c4da'
+GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
 BODY_SHA256 = '3825b2603aabda9b5507a56cf64deea2a1124b85ee700faa4b5995af6080b79c'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '31745ed11c0c64727041948d7e2ee3cedf8b53b706de23f537fa8c28d8a53
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'e471d7414204ee8c2e682f40065775b9c6678d6f45ced80f6796ac908c34c4da'
+GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
 BODY_SHA256 = '3ef96109a63bf2b0b8591e73422e858dca02983ec28f2847214f8826b8490ca9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).

@@ -29,7 +29,8 @@ GEOMETRY_FIELDS = ("length",)
 SINGULAR_RATIO = 1e-4
 
 
-def _rot(angles) -> np.ndarray:
+def rotation_xyz(angles) -> np.ndarray:
+    """R = Rx(a_x) Ry(a_y) Rz(a_z), the x-y-z Euler convention of the generated kinematics."""
     ax, ay, az = angles
     cx, sx, cy, sy, cz, sz = (
         math.cos(ax),
@@ -315,7 +316,7 @@ class Robot:
                     ang = [q[names.index(f"{body}.phi_{c}")] for c in "xyz"]
                 else:
                     ang = b.euler_xyz
-                d = _rot(ang).T @ d
+                d = rotation_xyz(ang).T @ d
             v = d if bar.zero_direction == "up" else -d
             q[names.index(f"{bar.name}.theta_y")] = math.asin(max(-1.0, min(1.0, v[0])))
             q[names.index(f"{bar.name}.theta_x")] = math.atan2(-v[1], v[2])

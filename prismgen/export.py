@@ -17,7 +17,6 @@ A motion exports as one file per frame: `<stem>_0000.<ext>`, `<stem>_0001.<ext>`
 from __future__ import annotations
 
 import csv
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from prismgen.api import rotation_xyz
 from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.topology import Body, Topology
 
@@ -71,23 +71,6 @@ def wire_colour(kind: str) -> tuple[int, int, int]:
 
 
 # ----------------------------------------------------------------- posture geometry
-
-
-def rotation_xyz(angles: Sequence[float]) -> np.ndarray:
-    """R = Rx(phi_x) Ry(phi_y) Rz(phi_z): the x-y-z Euler convention of prismgen.api."""
-    ax, ay, az = (float(a) for a in angles)
-    cx, sx, cy, sy, cz, sz = (
-        math.cos(ax),
-        math.sin(ax),
-        math.cos(ay),
-        math.sin(ay),
-        math.cos(az),
-        math.sin(az),
-    )
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rx @ ry @ rz
 
 
 def body_node_positions(body: Body, position=None, euler_xyz=None) -> dict[str, np.ndarray]:

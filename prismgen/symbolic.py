@@ -282,23 +282,3 @@ def build_model(topology: Topology) -> SymbolicModel:
         plate_names=plate_names,
         plate_coordinate_index={pl: qi[f"{pl}.x"] for pl in plate_names},
     )
-
-
-def default_inputs(model: SymbolicModel, topology: Topology | None = None) -> list[float]:
-    """The input vector p for a topology's own values (laws as one-hot selectors)."""
-    topo = topology or model.topology
-    values = dict.fromkeys(model.input_names, 0.0)
-    values["gravity.x"], values["gravity.y"], values["gravity.z"] = topo.gravity
-    for n in model.node_names:
-        values[f"{n}.mass"] = topo.node_mass(n)
-    for bar in topo.bars:
-        values[f"{bar.name}.mass"] = bar.mass_kg
-    for pl in model.plate_names:
-        values[f"{pl}.mass"] = topo.body(pl).mass_kg
-    for cable in topo.cables:
-        for law in ("tension", "spring", "length"):
-            values[f"{cable.name}.w_{law}"] = 1.0 if cable.law == law else 0.0
-        for qty in ("tension", "stiffness", "rest_length", "length"):
-            v = cable.value(qty)
-            values[f"{cable.name}.{qty}"] = 0.0 if v is None else float(v)
-    return [values[n] for n in model.input_names]

@@ -10,10 +10,11 @@ import pytest
 import sympy as sp
 
 from prismgen import codegen
+from prismgen.api import Robot
 from prismgen.errors import GeneratedCodeError
 from prismgen.loader import load_topology
 from prismgen.registry import shipped_topology_paths
-from prismgen.symbolic import build_model, default_inputs
+from prismgen.symbolic import build_model
 
 SHIPPED = shipped_topology_paths()
 IDS = [p.stem for p in SHIPPED]
@@ -30,7 +31,7 @@ def generated(request):
 def _random_point(module, model, rng):
     x = rng.normal(scale=0.4, size=module.NX)
     x[module.NQ :] = rng.uniform(1.0, 100.0, size=module.NX - module.NQ)
-    p = np.array(default_inputs(model)) + rng.normal(scale=0.1, size=module.NI)
+    p = Robot(model.topology, module).input_vector() + rng.normal(scale=0.1, size=module.NI)
     return x, p
 
 

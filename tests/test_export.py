@@ -58,11 +58,12 @@ def check_bounds(bounds, nodes, pad: float) -> None:
     assert np.all(bounds[0] >= nb[0] - pad - 1e-6) and np.all(bounds[1] <= nb[1] + pad + 1e-6)
 
 
-def test_rotation_matches_the_api_convention():
-    from prismgen.api import _rot
+def test_rotation_matches_the_symbolic_convention():
+    from prismgen.symbolic import euler_xyz
 
     angles = (0.3, -0.2, 1.1)
-    np.testing.assert_allclose(X.rotation_xyz(angles), _rot(angles))
+    expected = np.array(euler_xyz(angles).evalf(), dtype=float)
+    np.testing.assert_allclose(X.rotation_xyz(angles), expected, atol=1e-12)
 
 
 def test_meshes_one_per_element(paper):
