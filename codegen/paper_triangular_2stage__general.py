@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
-BODY_SHA256 = 'ee3fbec3493608887d6d21f64b380d8b7c9675dedc1c913c89448e2ce3a1b030'
+GENERATOR_SHA256 = '38b6ad8f7103cd19ddd50921b202ab71d74d4f4b0005d0fc2cf193bde2d75de1'
+BODY_SHA256 = 'b6564003608ebf4fa88e40f22e95a44691f0aab113851437bd2fc10236392336'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).
 
@@ -2038,6 +2038,12 @@ def _lengths(points):
     d = points[..., _SEG_A, :] - points[..., _SEG_B, :]
     seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
     return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
+
+
+def node_positions_and_cable_lengths(q):
+    """(node_positions(q), cable_lengths(q)) from one kinematics evaluation."""
+    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
+    return pts[: len(NODE_NAMES)], _lengths(pts)[0]
 
 
 def cable_lengths(q):

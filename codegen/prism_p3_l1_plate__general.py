@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
-BODY_SHA256 = '3825b2603aabda9b5507a56cf64deea2a1124b85ee700faa4b5995af6080b79c'
+GENERATOR_SHA256 = '38b6ad8f7103cd19ddd50921b202ab71d74d4f4b0005d0fc2cf193bde2d75de1'
+BODY_SHA256 = 'c2e6940d7bd0374a668f684d5be0cdd55b1953d56e55f9ff3c85a705812fe9a7'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -757,6 +757,12 @@ def _lengths(points):
     d = points[..., _SEG_A, :] - points[..., _SEG_B, :]
     seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
     return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
+
+
+def node_positions_and_cable_lengths(q):
+    """(node_positions(q), cable_lengths(q)) from one kinematics evaluation."""
+    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
+    return pts[: len(NODE_NAMES)], _lengths(pts)[0]
 
 
 def cable_lengths(q):

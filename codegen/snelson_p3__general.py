@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '9c2202dd88f79b4880fe53dbe0aa4251a9237e5da0c2b6a83d09d8476d6d8
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
-BODY_SHA256 = '537816a2d5a08bd22aabd6350ad3fb66e690dd9ee00559fdf02b1690dd2a13f3'
+GENERATOR_SHA256 = '38b6ad8f7103cd19ddd50921b202ab71d74d4f4b0005d0fc2cf193bde2d75de1'
+BODY_SHA256 = '96a3f861f05c5a3630bd34aa0922e7893dac526d47352787bd4d6725f86abc85'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
 
@@ -487,6 +487,12 @@ def _lengths(points):
     d = points[..., _SEG_A, :] - points[..., _SEG_B, :]
     seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
     return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
+
+
+def node_positions_and_cable_lengths(q):
+    """(node_positions(q), cable_lengths(q)) from one kinematics evaluation."""
+    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
+    return pts[: len(NODE_NAMES)], _lengths(pts)[0]
 
 
 def cable_lengths(q):

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
-BODY_SHA256 = '2e38e2c2c6b238f8b12e28c1317054d6519c8c42c39cbb22dc638d2381d42b61'
+GENERATOR_SHA256 = '38b6ad8f7103cd19ddd50921b202ab71d74d4f4b0005d0fc2cf193bde2d75de1'
+BODY_SHA256 = '288edc152d059db74bd53ec428737eed4a94429873815c551f9371dd45efee02'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -599,6 +599,12 @@ def _lengths(points):
     d = points[..., _SEG_A, :] - points[..., _SEG_B, :]
     seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
     return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
+
+
+def node_positions_and_cable_lengths(q):
+    """(node_positions(q), cable_lengths(q)) from one kinematics evaluation."""
+    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
+    return pts[: len(NODE_NAMES)], _lengths(pts)[0]
 
 
 def cable_lengths(q):

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'ef274abacbaf19452a6360094cf6a9849c324b341c1426d27018566271a9b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '4b8fc0a07480d54814aee714dcdcbbdb0e0e46327748d99076beb61a194a242d'
-BODY_SHA256 = '7b51a39008195ac46b6f7d207387ec95fcb5779dc2c6b43689ffe4edc87bf858'
+GENERATOR_SHA256 = '38b6ad8f7103cd19ddd50921b202ab71d74d4f4b0005d0fc2cf193bde2d75de1'
+BODY_SHA256 = '784719b22898781543f3861dfb38bc2cd84f7620cd1a17f559dca00980137f0a'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).
 
@@ -819,6 +819,12 @@ def _lengths(points):
     d = points[..., _SEG_A, :] - points[..., _SEG_B, :]
     seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
     return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
+
+
+def node_positions_and_cable_lengths(q):
+    """(node_positions(q), cable_lengths(q)) from one kinematics evaluation."""
+    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
+    return pts[: len(NODE_NAMES)], _lengths(pts)[0]
 
 
 def cable_lengths(q):

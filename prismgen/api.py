@@ -568,9 +568,8 @@ class Robot:
         mod = self.module
         x = res.x
         q = x[: mod.NQ]
-        nodes_arr = mod.node_positions(q)
-        nodes = {n: nodes_arr[i].copy() for i, n in enumerate(mod.NODE_NAMES)}
-        lengths = mod.cable_lengths(q)
+        nodes_arr, lengths = mod.node_positions_and_cable_lengths(q)
+        nodes = dict(zip(mod.NODE_NAMES, nodes_arr))
         t = x[mod.NQ + mod.NB :]
         laws = self._laws(p)
         cables = {

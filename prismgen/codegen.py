@@ -234,6 +234,12 @@ def _lengths(points):
     return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
 
 
+def node_positions_and_cable_lengths(q):
+    """(node_positions(q), cable_lengths(q)) from one kinematics evaluation."""
+    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
+    return pts[: len(NODE_NAMES)], _lengths(pts)[0]
+
+
 def cable_lengths(q):
     """Length of every cable along its route, in m, order CABLE_NAMES."""
     pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
