@@ -461,98 +461,23 @@ class Robot:
         return fun
 
     def _solve_p(self, p: np.ndarray, x0: np.ndarray) -> S.NewtonResult:
-        """Newton; if it fails, Newton homotopy from the guess; then Levenberg-Marquardt.
-
-        All phases share one evaluation budget, so a hopeless case ends in bounded time.
-        """
-        scale = S.row_scale(self.module, p)
-        fun = S.counted(self._fun(p), self.options.max_evaluations)
-        nq = self.module.NQ
-        first = hom = None
-        with np.errstate(all="ignore"):
-            try:
-                first = S.newton(fun, x0, scale, self.options, n_coordinates=nq, lm_fallback=False)
-                if first.converged:
-                    return first
-                hom = S.newton_homotopy(fun, x0, scale, self.options, n_coordinates=nq)
-                if hom.converged:
-                    hom.iterations += first.iterations
-                    return hom
-                lm = S.newton(fun, x0, scale, self.options, n_coordinates=nq)
-            except S.BudgetExceeded as exc:
-                done = [r for r in (first, hom) if r is not None]
-                best = min(done, key=lambda r: r.residual_norm) if done else None
-                x = best.x if best is not None else x0
-                norm = best.residual_norm if best is not None else math.inf
-                why = "; ".join(r.reason for r in done)
-                return S.NewtonResult(
-                    x, False, fun.calls["n"], norm, f"{exc} ({why})" if why else str(exc)
-                )
-            lm.iterations += first.iterations + hom.iterations
-            if not lm.converged:
-                lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"
-            return lm
+        """Newton, then homotopy from the guess, then LM, under one evaluation budget."""
+        return S.solve_robust(
+            self._fun(p), x0, S.row_scale(self.module, p), self.options, self.module.NQ
+        )
 
     def _continuation(
         self, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
     ) -> S.NewtonResult:
-        """Step the inputs from a solved point to the target, halving steps that fail.
-
-        Each step is a plain Newton solve from the last point (no homotopy or LM: a step
-        that needs them is halved instead), and all steps share one evaluation budget.
-        """
-        x = x_start.copy()
-        s, step = 0.0, 1.0 / self.options.continuation_steps
-        total_it = 0
-        halvings = 0
-        last = None
-        nq = self.module.NQ
-        budget = {"left": self.options.max_evaluations}
-        while s < 1.0 - 1e-12:
-            s_next = min(1.0, s + step)
-            p = p_start + s_next * (p_end - p_start)
-            fun = S.counted(self._fun(p), max(budget["left"], 0))
-            try:
-                with np.errstate(all="ignore"):
-                    r = S.newton(
-                        fun,
-                        x,
-                        S.row_scale(self.module, p),
-                        self.options,
-                        n_coordinates=nq,
-                        lm_fallback=False,
-                    )
-            except S.BudgetExceeded:
-                return S.NewtonResult(
-                    x,
-                    False,
-                    total_it,
-                    math.inf,
-                    f"continuation used its {self.options.max_evaluations} evaluations and stalled at "
-                    f"{100 * s:.1f}% of the way to the inputs",
-                    "continuation",
-                )
-            budget["left"] -= fun.calls["n"]
-            total_it += r.iterations
-            if r.converged:
-                x, s = r.x, s_next
-                last = r
-                step = min(step * 1.5, 1.0 - s) if s < 1 else step
-                continue
-            step *= 0.5
-            halvings += 1
-            if halvings > self.options.max_continuation_depth * 4 or step < 1e-6:
-                return S.NewtonResult(
-                    x,
-                    False,
-                    total_it,
-                    r.residual_norm,
-                    f"continuation stalled at {100 * s:.1f}% of the way to the inputs ({r.reason})",
-                    "continuation",
-                )
-        assert last is not None
-        return S.NewtonResult(
-            last.x, True, total_it, last.residual_norm, "converged", "continuation"
+        """Step the inputs from a solved point to the target (prismgen.solver.continuation)."""
+        return S.continuation(
+            self._fun,
+            lambda p: S.row_scale(self.module, p),
+            x_start,
+            p_start,
+            p_end,
+            self.options,
+            self.module.NQ,
         )
 
     # -- results ----------------------------------------------------------------

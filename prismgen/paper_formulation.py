@@ -948,21 +948,8 @@ class PaperRobot:
             def fun(x):
                 return mod.residual_and_jacobians(x, p)
 
-        scale, nq = self.scale(), len(COORDINATE_NAMES)
         # the general Robot's sequence: Newton, Newton homotopy from the guess, then LM
-        with np.errstate(all="ignore"):
-            first = S.newton(fun, x0, scale, self.options, n_coordinates=nq, lm_fallback=False)
-            if first.converged:
-                return first
-            hom = S.newton_homotopy(fun, x0, scale, self.options, n_coordinates=nq)
-            if hom.converged:
-                hom.iterations += first.iterations
-                return hom
-            lm = S.newton(fun, x0, scale, self.options, n_coordinates=nq)
-            lm.iterations += first.iterations + hom.iterations
-            if not lm.converged:
-                lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"
-            return lm
+        return S.solve_robust(fun, x0, self.scale(), self.options, len(COORDINATE_NAMES))
 
     def solve(
         self,
@@ -992,19 +979,14 @@ class PaperRobot:
         return self._result(res, p, literal)
 
     def _continuation(self, x0: np.ndarray, p0: np.ndarray, p1: np.ndarray) -> S.NewtonResult:
-        x, s, step, it = x0.copy(), 0.0, 0.125, 0
-        last = None
-        while s < 1.0 - 1e-12 and step > 1e-6:
-            nxt = min(1.0, s + step)
-            r = self._newton(p0 + nxt * (p1 - p0), x)
-            it += r.iterations
-            if r.converged:
-                x, s, last, step = r.x, nxt, r, min(2 * step, 1.0)
-            else:
-                step *= 0.5
-        if last is None or s < 1.0 - 1e-12:
-            return S.NewtonResult(x, False, it, math.inf, f"continuation stalled at {100 * s:.1f}%")
-        return S.NewtonResult(last.x, True, it, last.residual_norm, "converged", "continuation")
+        mod = self.module
+
+        def fun_for(p):
+            return lambda x: mod.residual_and_jacobians(x, p)
+
+        return S.continuation(
+            fun_for, lambda p: self.scale(), x0, p0, p1, self.options, len(COORDINATE_NAMES)
+        )
 
     def _result(
         self, res: S.NewtonResult, p: np.ndarray, literal: bool = False

@@ -268,6 +268,103 @@ def counted(fun, budget: int):
     return wrapped
 
 
+def solve_robust(
+    fun, x0: np.ndarray, scale: np.ndarray, options: SolverOptions, n_coordinates: int | None = None
+) -> NewtonResult:
+    """Newton; if it fails, Newton homotopy from the guess; then Levenberg-Marquardt.
+
+    All phases share one budget of `options.max_evaluations`, so a hopeless case ends
+    in bounded time and says which phases failed and why.
+    """
+    fun = counted(fun, options.max_evaluations)
+    first = hom = None
+    with np.errstate(all="ignore"):
+        try:
+            first = newton(fun, x0, scale, options, n_coordinates=n_coordinates, lm_fallback=False)
+            if first.converged:
+                return first
+            hom = newton_homotopy(fun, x0, scale, options, n_coordinates=n_coordinates)
+            if hom.converged:
+                hom.iterations += first.iterations
+                return hom
+            lm = newton(fun, x0, scale, options, n_coordinates=n_coordinates)
+        except BudgetExceeded as exc:
+            done = [r for r in (first, hom) if r is not None]
+            best = min(done, key=lambda r: r.residual_norm) if done else None
+            x = best.x if best is not None else x0
+            norm = best.residual_norm if best is not None else math.inf
+            why = "; ".join(r.reason for r in done)
+            return NewtonResult(
+                x, False, fun.calls["n"], norm, f"{exc} ({why})" if why else str(exc)
+            )
+    lm.iterations += first.iterations + hom.iterations
+    if not lm.converged:
+        lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"
+    return lm
+
+
+def continuation(
+    fun_for,
+    scale_for,
+    x_start: np.ndarray,
+    p_start: np.ndarray,
+    p_end: np.ndarray,
+    options: SolverOptions,
+    n_coordinates: int | None = None,
+) -> NewtonResult:
+    """Step the inputs from a solved point (x_start at p_start) to p_end, halving steps that fail.
+
+    `fun_for(p)` gives the (F, J) function at inputs p, `scale_for(p)` its row scale. Each
+    step is a plain Newton solve from the last point (a step that needs more is halved),
+    and all steps share one evaluation budget.
+    """
+    x = x_start.copy()
+    s, step = 0.0, 1.0 / options.continuation_steps
+    total_it = halvings = 0
+    last = None
+    left = options.max_evaluations
+    while s < 1.0 - 1e-12:
+        s_next = min(1.0, s + step)
+        p = p_start + s_next * (p_end - p_start)
+        fun = counted(fun_for(p), max(left, 0))
+        try:
+            with np.errstate(all="ignore"):
+                r = newton(
+                    fun, x, scale_for(p), options, n_coordinates=n_coordinates, lm_fallback=False
+                )
+        except BudgetExceeded:
+            return NewtonResult(
+                x,
+                False,
+                total_it,
+                math.inf,
+                f"continuation used its {options.max_evaluations} evaluations and stalled at "
+                f"{100 * s:.1f}% of the way to the inputs",
+                "continuation",
+            )
+        left -= fun.calls["n"]
+        total_it += r.iterations
+        if r.converged:
+            x, s, last = r.x, s_next, r
+            step = min(step * 1.5, 1.0 - s) if s < 1 else step
+            continue
+        step *= 0.5
+        halvings += 1
+        if halvings > options.max_continuation_depth * 4 or step < 1e-6:
+            return NewtonResult(
+                x,
+                False,
+                total_it,
+                r.residual_norm,
+                f"continuation stalled at {100 * s:.1f}% of the way to the inputs ({r.reason})",
+                "continuation",
+            )
+    assert last is not None
+    return NewtonResult(
+        last.x, True, total_it, last.residual_norm, "converged", "continuation", jac=last.jac
+    )
+
+
 # ------------------------------------------------------------------ stability
 
 

@@ -255,10 +255,10 @@ def test_robot_load_dispatches_to_paper_formulation():
 
 
 def test_overrides(robot, solved):
-    res = robot.solve(overrides={"a1.tension": 70.0})
-    assert res.converged and res.cables["a1"].tension_n == 70.0
+    res = robot.solve(overrides={"a1.tension": 66.0})
+    assert res.converged and res.cables["a1"].tension_n == 66.0
     assert np.linalg.norm(res.nodes["n21"] - solved.nodes["n21"]) > 1e-3
-    warm = robot.solve(overrides={"a1.tension": 70.0}, guess=solved)
+    warm = robot.solve(overrides={"a1.tension": 66.0}, guess=solved)
     assert warm.converged
     np.testing.assert_allclose(warm.x, res.x, atol=1e-7)
     assert robot.solve(overrides={"s.length": 1.76}).converged
