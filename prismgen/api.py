@@ -491,6 +491,9 @@ class Robot:
         task: str = "solve",
     ) -> S.EquilibriumResult:
         mod = self.module
+        indeterminate = ""
+        if res.converged and mod.NB:
+            res, indeterminate = self._minimum_norm_forces(res, p)
         x = res.x
         q = x[: mod.NQ]
         nodes_arr, lengths = mod.node_positions_and_cable_lengths(q)
@@ -525,6 +528,8 @@ class Robot:
         reason = res.reason
         if res.converged and slack:
             reason = "converged, but cables " + ", ".join(slack) + " are slack (tension <= 0)"
+        if indeterminate:
+            reason += "; " + indeterminate
         return S.EquilibriumResult(
             converged=res.converged,
             iterations=res.iterations,
@@ -542,6 +547,36 @@ class Robot:
             task=task,
             inputs=inputs,
             jacobian=res.jac,
+        )
+
+    def _minimum_norm_forces(
+        self, res: S.NewtonResult, p: np.ndarray
+    ) -> tuple[S.NewtonResult, str]:
+        """Remove a self-stress among the loop-closing bars from a converged solution.
+
+        When the closure bars' length constraints are dependent (e.g. four bars between two
+        plates), the posture is determined but the bar forces are not: the Jacobian is
+        singular along a pattern of bar forces that balances itself. Newton then returns
+        forces of arbitrary size. Keep the minimum-norm forces and say so.
+        """
+        mod = self.module
+        jac = res.jac if res.jac is not None else mod.residual_D_unknowns(res.x, p)
+        forces = slice(mod.NQ, mod.NQ + mod.NB)
+        grads = jac[forces, : mod.NQ]  # one row per closure bar: the gradient of its length
+        u, sv, _ = np.linalg.svd(grads)  # a self-stress mu has mu^T grads = 0
+        rank = int(np.sum(sv > 1e-9 * max(sv[0], 1e-300))) if sv.size else 0
+        basis = u[:, rank:]
+        if not basis.size:
+            return res, ""
+        x = res.x.copy()
+        x[forces] -= basis @ (basis.T @ x[forces])
+        norm = float(np.max(np.abs(mod.residual(x, p) * S.row_scale(mod, p))))
+        out = dataclasses.replace(res, x=x, jac=None, residual_norm=norm)
+        k = basis.shape[1]
+        return out, (
+            f"the closure-bar forces are statically indeterminate ({k} self-stress pattern"
+            f"{'s' if k > 1 else ''}): the minimum-norm forces are reported, and the stability "
+            "report assumes no such prestress"
         )
 
     def _laws(self, p: np.ndarray) -> list[str]:

@@ -377,3 +377,20 @@ def test_every_shipped_topology_solves_from_its_default_guess(path):
     again = robot.solve()
     np.testing.assert_array_equal(res.x, again.x)  # deterministic
     assert all(np.all(np.isfinite(v)) for v in res.nodes.values())
+
+
+def test_statically_indeterminate_bar_forces_are_reported_not_invented():
+    """Four bars between two plates: the posture is determined, the bar forces are not
+    (one self-stress). Newton alone returns forces of arbitrary size; the result keeps the
+    minimum-norm forces, says so, and they are the symmetric ones."""
+    robot = Robot.load("topologies/prism_p4_l1_plate.yaml")
+    res = robot.solve()
+    assert res.converged
+    assert "statically indeterminate" in res.reason
+    forces = [b.force_n for b in res.bars.values()]
+    assert max(forces) - min(forces) < 1e-6 * max(abs(f) for f in forces)
+    assert 10.0 < forces[0] < 500.0
+    assert np.max(np.abs(robot.module.residual(res.x, res.p))) < 1e-7
+    assert res.stability.stable
+    # a determinate single stage (three bars) is not flagged
+    assert "indeterminate" not in Robot.load("topologies/prism_p3_l1_plate.yaml").solve().reason
