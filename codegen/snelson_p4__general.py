@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '38b6ad8f7103cd19ddd50921b202ab71d74d4f4b0005d0fc2cf193bde2d75de1'
-BODY_SHA256 = '288edc152d059db74bd53ec428737eed4a94429873815c551f9371dd45efee02'
+GENERATOR_SHA256 = 'b68c18c308406dd54feba2051d45b1bbd01306b96dd89264979b2f42799051ca'
+BODY_SHA256 = '7f6f61ea5df2c4b65a640aefc6facd2ae650aff6d7e1d2e1ccc8f0ebfba327cf'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -741,14 +741,68 @@ def residual(x, p):
 
 def residual_D_unknowns(x, p):
     """d residual / d x, shape (NX, NX)."""
-    x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, False)[1]
+    return _jacobians1(numpy.asarray(x, dtype=float), numpy.asarray(p, dtype=float), False)[1]
 
 
 def residual_D_inputs(x, p):
     """d residual / d p, shape (NX, NI)."""
-    x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), False, True)[1]
+    return _jacobians1(numpy.asarray(x, dtype=float), numpy.asarray(p, dtype=float), True)[2]
+
+
+_ROWS_C = numpy.arange(NC) + NQ + NB
+_SEG_SIGN_T = numpy.ascontiguousarray(_SEG_SIGN.T)  # segment x point: +1 at a, -1 at b
+
+
+def _jacobians1(x, p, jac_p):
+    """_assemble for one configuration with fewer NumPy calls (the solver's hot path)."""
+    values = _scalar_values(x)
+    n = values[:N_N].reshape(NP, 3)
+    jf = numpy.zeros(NP * 3 * NQ)
+    jf[_J_IDX] = values[N_N : N_N + N_J]
+    j3 = jf.reshape(NP, 3, NQ)
+    t = x[NQ + NB :]
+    g = p[0:3]
+    mass = _MASS_MAP @ p
+    wt, ws, wl, tt, kk, l0, ll = p[_CP:_CP_END].reshape(NC, 7).T
+    d = _SEG_SIGN_T @ n
+    seg = numpy.sqrt((d * d).sum(axis=1))
+    e = d / seg[:, None]
+    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
+    cflat = (_SEG_SIGN @ (e * w[:, None]) - numpy.outer(mass, g)).reshape(-1)
+    length = _CABLE_INC @ seg[:_NSC]
+    rc = wt * (t - tt) + ws * (t - kk * (length - l0)) + wl * (length - ll)
+    r = numpy.concatenate((cflat @ jf.reshape(NP * 3, NQ), seg[_NSC:] - _CLOSURE_LEN, rc))
+    G = (_SEG_SIGN_T @ jf.reshape(NP, 3 * NQ)).reshape(-1, 3, NQ)  # J_a - J_b per segment
+    grad = (e[:, :, None] * G).sum(axis=1)
+    ratio = w / seg
+    # sum over segments of (w / l) G^T (I - e e^T) G, then the point Hessians
+    kqq = (G * ratio[:, None, None]).reshape(-1, NQ).T @ G.reshape(-1, NQ)
+    kqq -= (grad * ratio[:, None]).T @ grad
+    kqq += numpy.bincount(_H_AB, cflat[_H_ROW] * values[_H_SRC], NQ * NQ).reshape(NQ, NQ)
+    grad_len = _CABLE_INC @ grad[:_NSC]
+    grad_clo = grad[_NSC:]
+    jx = numpy.zeros((NX, NX))
+    jx[:NQ, :NQ] = kqq
+    jx[:NQ, NQ : NQ + NB] = grad_clo.T
+    jx[:NQ, NQ + NB :] = grad_len.T
+    jx[NQ : NQ + NB, :NQ] = grad_clo
+    jx[NQ + NB :, :NQ] = (wl - ws * kk)[:, None] * grad_len
+    jx[_ROWS_C, _ROWS_C] = wt + ws
+    if not jac_p:
+        return r, jx
+    jp = numpy.zeros((NX, NI))
+    if jac_p != "cables":
+        jp[:NQ, 0:3] = -numpy.tensordot(mass, j3, axes=(0, 0)).T
+        jp[:NQ] -= numpy.tensordot(g, j3, axes=(0, 1)).T @ _MASS_MAP
+    base = _CABLE_PARAM_IDX
+    jp[_ROWS_C, base + 0] = t - tt
+    jp[_ROWS_C, base + 1] = t - kk * (length - l0)
+    jp[_ROWS_C, base + 2] = length - ll
+    jp[_ROWS_C, base + 3] = -wt
+    jp[_ROWS_C, base + 4] = -ws * (length - l0)
+    jp[_ROWS_C, base + 5] = ws * kk
+    jp[_ROWS_C, base + 6] = -wl
+    return r, jx, jp
 
 
 def residual_and_jacobians(x, p, inputs=False):
@@ -756,8 +810,7 @@ def residual_and_jacobians(x, p, inputs=False):
 
     inputs="cables" fills only the per-cable input columns of d/dp (the rest stay zero).
     """
-    x = numpy.asarray(x, dtype=float)
-    return _assemble(x, numpy.asarray(p, dtype=float), _scalar_values(x), True, inputs)
+    return _jacobians1(numpy.asarray(x, dtype=float), numpy.asarray(p, dtype=float), inputs)
 
 
 def _batched(fn_index, x, p, jac_x, jac_p):
