@@ -101,6 +101,33 @@ class Robot:
 
         return cls(topology, load_generated(topology, "general", regenerate=regenerate))
 
+    def with_geometry(self, overrides: Mapping[str, object] | None) -> tuple[Robot, dict]:
+        """Apply `--set BAR.length=...` (geometry compiled into the generated code).
+
+        Returns a Robot for the changed topology (its module generated and cached under a
+        hash of the changed topology, not of the file) and the remaining overrides.
+        """
+        rest = dict(overrides or {})
+        bars = {b.name: b for b in self.topology.bars}
+        changed = {}
+        for key in list(rest):
+            name, _, field = key.rpartition(".")
+            if name in bars and field in GEOMETRY_FIELDS:
+                v = _as_float(key, rest.pop(key))
+                if v <= 0:
+                    raise SolverInputError(f"--set {key}={v}: a bar length must be positive")
+                changed[name] = dataclasses.replace(bars[name], length_m=v)
+        if not changed:
+            return self, rest
+        topo = dataclasses.replace(
+            self.topology,
+            name=self.topology.name + "__set",
+            bars=tuple(changed.get(b.name, b) for b in self.topology.bars),
+            source_sha256=None,  # hashed by content: the file no longer describes it
+            source_path=None,
+        )
+        return Robot.from_topology(topo), rest
+
     # -- inputs -----------------------------------------------------------------
     def effective_topology(
         self, overrides: Mapping[str, object] | None, reference: S.EquilibriumResult | None = None

@@ -394,3 +394,17 @@ def test_statically_indeterminate_bar_forces_are_reported_not_invented():
     assert res.stability.stable
     # a determinate single stage (three bars) is not flagged
     assert "indeterminate" not in Robot.load("topologies/prism_p3_l1_plate.yaml").solve().reason
+
+
+def test_set_bar_length_regenerates_for_the_changed_geometry(tmp_path, monkeypatch):
+    monkeypatch.setenv("PRISMGEN_CODEGEN_DIR", str(tmp_path))
+    robot = Robot.load("topologies/snelson_p4.yaml")
+    changed, rest = robot.with_geometry({"b11.length": "1.1", "gravity": "0"})
+    assert rest == {"gravity": "0"} and changed is not robot
+    res = changed.solve(rest)
+    assert res.converged
+    length = np.linalg.norm(res.nodes["n11"] - res.nodes["n01"])
+    assert length == pytest.approx(1.1, abs=1e-12)
+    assert robot.with_geometry({"a1.tension": 3})[0] is robot
+    with pytest.raises(Exception, match="positive"):
+        robot.with_geometry({"b11.length": "-1"})

@@ -177,12 +177,15 @@ def summary(res: EquilibriumResult, data: dict | None = None) -> str:
 
 def cmd_solve(args) -> int:
     robot = Robot.load(args.file, formulation=args.formulation)
-    res = robot.solve(overrides=parse_set(args.set))
+    overrides = parse_set(args.set)
+    if args.formulation == "general":
+        robot, overrides = robot.with_geometry(overrides)
+    res = robot.solve(overrides=overrides)
     return _emit(robot, res, args)
 
 
 def cmd_ik(args) -> int:
-    robot = Robot.load(args.file)
+    robot, overrides = Robot.load(args.file).with_geometry(parse_set(args.set))
     target = _floats(args.target, "--target", 3)
     orientation = (
         _floats(args.orientation, "--orientation", 3, allow_blank=True)
