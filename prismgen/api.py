@@ -204,7 +204,7 @@ class Robot:
             elif name in bars and field in GEOMETRY_FIELDS:
                 raise SolverInputError(
                     f"--set {key}: bar lengths are geometry compiled into the generated code; "
-                    "edit the topology file (prismgen regenerates it automatically)"
+                    "apply them with Robot.with_geometry (the CLI's --set does)"
                 )
             else:
                 raise SolverInputError(
