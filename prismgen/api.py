@@ -10,7 +10,6 @@ Runs only generated code; sympy is imported only when a module must be (re)gener
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import math
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
@@ -1040,12 +1039,6 @@ class _IKKernel:
 
 
 def _load_topology(path_or_name: str | Path) -> Topology:
-    try:
-        from prismgen.registry import load_any
-    except ImportError:  # pragma: no cover - registry always ships
-        from prismgen.loader import load_topology as load_any
+    from prismgen.registry import load_any
+
     return load_any(str(path_or_name))
-
-
-def topology_digest(topology: Topology) -> str:
-    return hashlib.sha256(repr(topology).encode()).hexdigest()

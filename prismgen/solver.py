@@ -86,10 +86,7 @@ def newton(
         jac = last["jac"] if last["x"] is xv else None
         return NewtonResult(xv, True, iterations, norm, "converged", jac=jac)
 
-    try:
-        f, jac = evaluate(x)
-    except FloatingPointError as exc:  # pragma: no cover - numpy errstate raise
-        return NewtonResult(x, False, 0, math.inf, f"evaluation failed at the guess: {exc}")
+    f, jac = evaluate(x)
     if not np.all(np.isfinite(f)):
         return NewtonResult(x, False, 0, math.inf, "residual is not finite at the initial guess")
     norm = float(np.max(np.abs(f)))

@@ -106,10 +106,8 @@ def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float = 0.01) 
     out = res.to_json()
     out["topology"] = robot.topology.name
     out["formulation"] = robot.formulation
-    try:
-        from prismgen.clearance import clearance
-    except ImportError:  # pragma: no cover - clearance ships with prismgen
-        return out
+    from prismgen.clearance import clearance
+
     out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=bar_radius)
     return out
 
