@@ -23,7 +23,7 @@ IDS = [p.stem for p in SHIPPED]
 @pytest.fixture(scope="module", params=SHIPPED, ids=IDS)
 def generated(request):
     topology = load_topology(request.param)
-    module = codegen.load_generated(topology)
+    module = codegen.load_generated(topology, regenerate=False)  # committed modules must be current
     model = build_model(topology)
     return topology, module, model
 
