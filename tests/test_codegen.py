@@ -179,3 +179,11 @@ def test_cache_detects_missing_module(tmp_topology):
     topo = load_topology(tmp_topology)
     with pytest.raises(GeneratedCodeError, match="missing"):
         codegen.load_generated(topo, regenerate=False)
+
+
+def test_committed_modules_were_current_before_the_tests_ran():
+    from conftest import COMMITTED_MODULE_PROBLEMS
+
+    assert COMMITTED_MODULE_PROBLEMS == {}, "regenerate and commit: " + "; ".join(
+        f"{k}: {v}" for k, v in COMMITTED_MODULE_PROBLEMS.items()
+    )
