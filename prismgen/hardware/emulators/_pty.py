@@ -84,3 +84,39 @@ class PtyEndpoint:
             except (KeyError, ValueError):
                 pass
             os.close(self.master)
+
+
+class ThreadedEmulator:
+    """Start/stop and context-manager lifecycle shared by the emulators.
+
+    Subclasses set `self._pty` (a PtyEndpoint), `self._stop` (an Event) and
+    `self._thread = None` in __init__, define `_run()` and a `THREAD_NAME`.
+    """
+
+    THREAD_NAME = "emulator"
+    _thread: threading.Thread | None
+    _stop: threading.Event
+    _pty: PtyEndpoint
+
+    def start(self):
+        if self._thread is None:
+            self._thread = threading.Thread(target=self._run, name=self.THREAD_NAME, daemon=True)
+            self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=2.0)
+            self._thread = None
+        self._pty.close()
+
+    def __enter__(self):
+        return self.start()
+
+    def __exit__(self, *exc):
+        self.stop()
+        return False
+
+    def _run(self) -> None:  # pragma: no cover - every subclass defines it
+        raise NotImplementedError

@@ -28,7 +28,7 @@ from prismgen.hardware.control_tables import (
     encode,
     table_for,
 )
-from prismgen.hardware.emulators._pty import PtyEndpoint
+from prismgen.hardware.emulators._pty import PtyEndpoint, ThreadedEmulator
 
 log = logging.getLogger(__name__)
 
@@ -210,8 +210,10 @@ class Faults:
             self.motor_id = None
 
 
-class DynamixelEmulator:
+class DynamixelEmulator(ThreadedEmulator):
     """A bus of emulated servos on one pty. Use as a context manager or start()/stop()."""
+
+    THREAD_NAME = "dxl-emulator"
 
     def __init__(self, servos: list[ServoSpec], response_delay_s: float = 0.0) -> None:
         self.servos: dict[int, EmulatedServo] = {s.motor_id: EmulatedServo(s) for s in servos}
@@ -232,26 +234,6 @@ class DynamixelEmulator:
         return self.servos[motor_id]
 
     # --- lifecycle --------------------------------------------------------------------
-    def start(self) -> DynamixelEmulator:
-        if self._thread is None:
-            self._thread = threading.Thread(target=self._run, name="dxl-emulator", daemon=True)
-            self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=2.0)
-            self._thread = None
-        self._pty.close()
-
-    def __enter__(self):
-        return self.start()
-
-    def __exit__(self, *exc):
-        self.stop()
-        return False
-
     def disconnect(self) -> None:
         """Pull the cable: close the pty master so the client's port fails."""
         self._pty.close()

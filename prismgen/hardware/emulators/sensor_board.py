@@ -20,12 +20,14 @@ import time
 from collections.abc import Callable, Sequence
 
 from prismgen.hardware import lineproto as lp
-from prismgen.hardware.emulators._pty import PtyEndpoint
+from prismgen.hardware.emulators._pty import PtyEndpoint, ThreadedEmulator
 
 log = logging.getLogger(__name__)
 
 
-class SensorBoardEmulator:
+class SensorBoardEmulator(ThreadedEmulator):
+    THREAD_NAME = "sensor-emulator"
+
     def __init__(
         self,
         channels: int = 7,
@@ -78,26 +80,6 @@ class SensorBoardEmulator:
         return self._pty.path
 
     # --- lifecycle --------------------------------------------------------------------
-    def start(self) -> SensorBoardEmulator:
-        if self._thread is None:
-            self._thread = threading.Thread(target=self._run, name="sensor-emulator", daemon=True)
-            self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=2.0)
-            self._thread = None
-        self._pty.close()
-
-    def __enter__(self):
-        return self.start()
-
-    def __exit__(self, *exc):
-        self.stop()
-        return False
-
     # --- fault injection ---------------------------------------------------------------
     def inject_garbage_line(self, n: int = 1) -> None:
         with self._lock:
