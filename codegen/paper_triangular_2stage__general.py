@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'b68c18c308406dd54feba2051d45b1bbd01306b96dd89264979b2f42799051ca'
-BODY_SHA256 = '3ffb71add80bd72459671d6e51220483010b2fe1b95892185fd6df34ac5b1d80'
+GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
+BODY_SHA256 = '89548d76fa420fad3dd2e70669cc64403df9ef6e4219aa1052419fb0defa7d07'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).
 
@@ -817,8 +817,8 @@ def _values(q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q15
     ]
 
 
-def _values_batch(q):
-    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q15, q16, q17) = q
+def _values_batch(a):
+    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q15, q16, q17,) = a
     c0 = numpy.cos(q5)
     c1 = numpy.cos(q4)
     c2 = c0*c1
@@ -1134,7 +1134,7 @@ def _values_batch(q):
     c312 = c311 + c48
     c313 = c135*c139
     c314 = c1*c139
-    out = numpy.empty((327,) + numpy.shape(q)[1:])
+    out = numpy.empty((327,) + numpy.shape(a)[1:])
     out[0] = 0.2598076211
     out[1] = 0
     out[2] = 0
@@ -1561,8 +1561,8 @@ def _positions(q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, 
     ]
 
 
-def _positions_batch(q):
-    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q15, q16, q17) = q
+def _positions_batch(a):
+    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q15, q16, q17,) = a
     c0 = numpy.sin(q5)
     c1 = numpy.cos(q4)
     c2 = c0*c1
@@ -1615,7 +1615,7 @@ def _positions_batch(q):
     c49 = numpy.sin(q16)
     c50 = 1.0*numpy.cos(q17)
     c51 = 1.0*numpy.sin(q17)
-    out = numpy.empty((39,) + numpy.shape(q)[1:])
+    out = numpy.empty((39,) + numpy.shape(a)[1:])
     out[0] = 0.2598076211
     out[1] = 0
     out[2] = 0

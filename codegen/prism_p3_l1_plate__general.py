@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'b68c18c308406dd54feba2051d45b1bbd01306b96dd89264979b2f42799051ca'
-BODY_SHA256 = 'a36d195d13257b966694bb9f28598e266e5dca55604881ab51f6befbe07d24a7'
+GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
+BODY_SHA256 = '7ec0b82a9103a01e448371eb172f5d3b8886591487486c3ff57895f5753a148f'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -291,8 +291,8 @@ def _values(q0, q1, q2, q3, q4, q5):
     ]
 
 
-def _values_batch(q):
-    (q0, q1, q2, q3, q4, q5) = q
+def _values_batch(a):
+    (q0, q1, q2, q3, q4, q5,) = a
     c0 = numpy.cos(q4)
     c1 = numpy.cos(q5)
     c2 = c0*c1
@@ -370,7 +370,7 @@ def _values_batch(q):
     c74 = c49*c8
     c75 = c0*c23
     c76 = c4*c49
-    out = numpy.empty((102,) + numpy.shape(q)[1:])
+    out = numpy.empty((102,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0
@@ -524,8 +524,8 @@ def _positions(q0, q1, q2, q3, q4, q5):
     ]
 
 
-def _positions_batch(q):
-    (q0, q1, q2, q3, q4, q5) = q
+def _positions_batch(a):
+    (q0, q1, q2, q3, q4, q5,) = a
     c0 = numpy.cos(q4)
     c1 = numpy.cos(q5)
     c2 = c0*c1
@@ -548,7 +548,7 @@ def _positions_batch(q):
     c19 = c17*c3 + c18*c8 - q1
     c20 = c17*c6
     c21 = c10*c11 + c14*c6
-    out = numpy.empty((21,) + numpy.shape(q)[1:])
+    out = numpy.empty((21,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0

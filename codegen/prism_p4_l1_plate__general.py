@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '31745ed11c0c64727041948d7e2ee3cedf8b53b706de23f537fa8c28d8a53
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'b68c18c308406dd54feba2051d45b1bbd01306b96dd89264979b2f42799051ca'
-BODY_SHA256 = '1a36eb3ee0c8fa64617cac52a1c19bbfb849c1db431b0fe5b4251726966752cb'
+GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
+BODY_SHA256 = '42b2e3359a63b80c2bdcc11b20c902a7c4599b1d8b6bc5fed768bdf63df50b40'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).
 
@@ -302,8 +302,8 @@ def _values(q0, q1, q2, q3, q4, q5):
     ]
 
 
-def _values_batch(q):
-    (q0, q1, q2, q3, q4, q5) = q
+def _values_batch(a):
+    (q0, q1, q2, q3, q4, q5,) = a
     c0 = numpy.cos(q5)
     c1 = 0.259807621135*numpy.cos(q4)
     c2 = c0*c1
@@ -346,7 +346,7 @@ def _values_batch(q):
     c39 = -c12
     c40 = -c22
     c41 = -c35
-    out = numpy.empty((134,) + numpy.shape(q)[1:])
+    out = numpy.empty((134,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0
@@ -534,8 +534,8 @@ def _positions(q0, q1, q2, q3, q4, q5):
     ]
 
 
-def _positions_batch(q):
-    (q0, q1, q2, q3, q4, q5) = q
+def _positions_batch(a):
+    (q0, q1, q2, q3, q4, q5,) = a
     c0 = numpy.cos(q5)
     c1 = 0.259807621135*numpy.cos(q4)
     c2 = c0*c1
@@ -554,7 +554,7 @@ def _positions_batch(q):
     c15 = c1*c4
     c16 = c12*c7
     c17 = c10 + c6*c7
-    out = numpy.empty((27,) + numpy.shape(q)[1:])
+    out = numpy.empty((27,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0

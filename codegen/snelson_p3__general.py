@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '9c2202dd88f79b4880fe53dbe0aa4251a9237e5da0c2b6a83d09d8476d6d8
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'b68c18c308406dd54feba2051d45b1bbd01306b96dd89264979b2f42799051ca'
-BODY_SHA256 = 'f6c263fd79f5d8bd85924de138d92aaa3392304542df0cdf5b73425871d87d19'
+GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
+BODY_SHA256 = '9b6ac0d634155f82ec9bfb53d729df66a13ca8935d109dfe4c68e6a763dd3037'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
 
@@ -214,8 +214,8 @@ def _values(q0, q1, q2, q3, q4, q5):
     ]
 
 
-def _values_batch(q):
-    (q0, q1, q2, q3, q4, q5) = q
+def _values_batch(a):
+    (q0, q1, q2, q3, q4, q5,) = a
     c0 = 1.0*numpy.sin(q1)
     c1 = numpy.sin(q0)
     c2 = 1.0*numpy.cos(q1)
@@ -244,7 +244,7 @@ def _values_batch(q):
     c25 = -c18
     c26 = c13*c14
     c27 = c13*c17
-    out = numpy.empty((54,) + numpy.shape(q)[1:])
+    out = numpy.empty((54,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0
@@ -328,12 +328,12 @@ def _positions(q0, q1, q2, q3, q4, q5):
     ]
 
 
-def _positions_batch(q):
-    (q0, q1, q2, q3, q4, q5) = q
+def _positions_batch(a):
+    (q0, q1, q2, q3, q4, q5,) = a
     c0 = 1.0*numpy.cos(q1)
     c1 = 1.0*numpy.cos(q3)
     c2 = 1.0*numpy.cos(q5)
-    out = numpy.empty((18,) + numpy.shape(q)[1:])
+    out = numpy.empty((18,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'b68c18c308406dd54feba2051d45b1bbd01306b96dd89264979b2f42799051ca'
-BODY_SHA256 = '7f6f61ea5df2c4b65a640aefc6facd2ae650aff6d7e1d2e1ccc8f0ebfba327cf'
+GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
+BODY_SHA256 = '44140162129aff8cfe2235ea3285ded8732ed49bd4291b31734c52770f8a03de'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -267,8 +267,8 @@ def _values(q0, q1, q2, q3, q4, q5, q6, q7):
     ]
 
 
-def _values_batch(q):
-    (q0, q1, q2, q3, q4, q5, q6, q7) = q
+def _values_batch(a):
+    (q0, q1, q2, q3, q4, q5, q6, q7,) = a
     c0 = 1.0*numpy.sin(q1)
     c1 = numpy.sin(q0)
     c2 = 1.0*numpy.cos(q1)
@@ -307,7 +307,7 @@ def _values_batch(q):
     c35 = -c25
     c36 = c20*c21
     c37 = c20*c24
-    out = numpy.empty((72,) + numpy.shape(q)[1:])
+    out = numpy.empty((72,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0
@@ -416,13 +416,13 @@ def _positions(q0, q1, q2, q3, q4, q5, q6, q7):
     ]
 
 
-def _positions_batch(q):
-    (q0, q1, q2, q3, q4, q5, q6, q7) = q
+def _positions_batch(a):
+    (q0, q1, q2, q3, q4, q5, q6, q7,) = a
     c0 = 1.0*numpy.cos(q1)
     c1 = 1.0*numpy.cos(q3)
     c2 = 1.0*numpy.cos(q5)
     c3 = 1.0*numpy.cos(q7)
-    out = numpy.empty((24,) + numpy.shape(q)[1:])
+    out = numpy.empty((24,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0

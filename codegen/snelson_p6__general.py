@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'ef274abacbaf19452a6360094cf6a9849c324b341c1426d27018566271a9b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'b68c18c308406dd54feba2051d45b1bbd01306b96dd89264979b2f42799051ca'
-BODY_SHA256 = '4640796b5754159fd394f1915250446b8036c9b988dd7ffce14c5b3a9bdf9d05'
+GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
+BODY_SHA256 = 'aeb587de7826fb3910451c50eb0bdc41e00706af6b2cc43b2ce4bc05a98cdbeb'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).
 
@@ -371,8 +371,8 @@ def _values(q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11):
     ]
 
 
-def _values_batch(q):
-    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11) = q
+def _values_batch(a):
+    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11,) = a
     c0 = 1.0*numpy.sin(q1)
     c1 = numpy.sin(q0)
     c2 = 1.0*numpy.cos(q1)
@@ -429,7 +429,7 @@ def _values_batch(q):
     c53 = -c37
     c54 = c32*c33
     c55 = c32*c36
-    out = numpy.empty((108,) + numpy.shape(q)[1:])
+    out = numpy.empty((108,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0
@@ -588,15 +588,15 @@ def _positions(q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11):
     ]
 
 
-def _positions_batch(q):
-    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11) = q
+def _positions_batch(a):
+    (q0, q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11,) = a
     c0 = 1.0*numpy.cos(q1)
     c1 = 1.0*numpy.cos(q3)
     c2 = 1.0*numpy.cos(q5)
     c3 = 1.0*numpy.cos(q7)
     c4 = 1.0*numpy.cos(q9)
     c5 = 1.0*numpy.cos(q11)
-    out = numpy.empty((36,) + numpy.shape(q)[1:])
+    out = numpy.empty((36,) + numpy.shape(a)[1:])
     out[0] = 0.259807621135
     out[1] = 0
     out[2] = 0

@@ -151,6 +151,25 @@ def _cse_body(exprs: list[sp.Expr], printer, indent: str = "    ") -> tuple[list
     return lines, [printer.doprint(e) for e in reduced]
 
 
+def print_function(name: str, args: list[sp.Symbol], exprs: list[sp.Expr], batch: bool) -> str:
+    """Straight-line code (CSE) for exprs of the symbols args.
+
+    Scalar form: `name(*args) -> list` of floats (math). Batched form: `name(a)` with `a` of
+    shape (len(args), B...), returning an array of shape (len(exprs), B...) (numpy).
+    """
+    lines, outs = _cse_body(exprs, _BatchPrinter() if batch else _ScalarPrinter())
+    names = ", ".join(str(a) for a in args)
+    if batch:
+        head = [f"def {name}(a):"] + ([f"    ({names},) = a"] if args else [])
+        tail = [f"    out = numpy.empty(({len(outs)},) + numpy.shape(a)[1:])"]
+        tail += [f"    out[{i}] = {o}" for i, o in enumerate(outs)]
+        tail.append("    return out")
+    else:
+        head = [f"def {name}({names}):"]
+        tail = ["    return [", *[f"        {o}," for o in outs], "    ]"]
+    return "\n".join(head + lines + tail) + "\n"
+
+
 def _fmt_list(values) -> str:
     return "(" + ", ".join(repr(v) for v in values) + ("," if len(values) == 1 else "") + ")"
 
@@ -475,22 +494,10 @@ def render_module(topology: Topology, model: SymbolicModel | None = None) -> str
     """The full text of the generated module for the general formulation."""
     model = model or build_model(topology)
     spec = kinematic_spec(model)
-    qs = ", ".join(str(s) for s in model.q)
     pos_exprs = spec.exprs[: spec.n_n]
-    scalar_p, batch_p = _ScalarPrinter(), _BatchPrinter()
 
-    def func(name: str, exprs: list[sp.Expr], printer, batch: bool) -> str:
-        lines, outs = _cse_body(exprs, printer)
-        if batch:
-            head = [f"def {name}(q):", "    (" + qs + (",) = q" if len(model.q) == 1 else ") = q")]
-            head = head if model.q else [f"def {name}(q):"]
-            tail = [f"    out = numpy.empty(({len(outs)},) + numpy.shape(q)[1:])"]
-            tail += [f"    out[{i}] = {o}" for i, o in enumerate(outs)]
-            tail.append("    return out")
-        else:
-            head = [f"def {name}({qs}):"]
-            tail = ["    return [", *[f"        {o}," for o in outs], "    ]"]
-        return "\n".join(head + lines + tail) + "\n"
+    def func(name: str, exprs: list[sp.Expr], batch: bool) -> str:
+        return print_function(name, model.q, exprs, batch)
 
     nodes_n = len(model.node_names)
     n_mass_inputs = len(topology.bars) + len(model.plate_names)
@@ -529,15 +536,15 @@ def render_module(topology: Topology, model: SymbolicModel | None = None) -> str
             "\n".join(consts),
             "",
             "",
-            func("_values", spec.exprs, scalar_p, False),
+            func("_values", spec.exprs, False),
             "",
-            func("_values_batch", spec.exprs, batch_p, True),
+            func("_values_batch", spec.exprs, True),
             "",
-            func("_positions", pos_exprs, scalar_p, False),
+            func("_positions", pos_exprs, False),
             "",
-            func("_positions_batch", pos_exprs, batch_p, True),
+            func("_positions_batch", pos_exprs, True),
             "",
-            func("_values_nj", spec.exprs[: spec.n_n + spec.n_j], scalar_p, False),
+            func("_values_nj", spec.exprs[: spec.n_n + spec.n_j], False),
             ASSEMBLY,
         ]
     )

@@ -442,20 +442,9 @@ def render_module(topology: Topology, model: PaperModel | None = None) -> str:
     qs = model.q
     xsyms = [s for m in model.point_symbols for s in m]
     ys, ps = model.y, model.p
-    scalar_p, batch_p = C._ScalarPrinter(), C._BatchPrinter()
 
     def func(name: str, args: list[sp.Symbol], exprs: list[sp.Expr], batch: bool) -> str:
-        lines, outs = C._cse_body(exprs, batch_p if batch else scalar_p)
-        names = ", ".join(str(a) for a in args)
-        if batch:
-            head = [f"def {name}(a):", f"    ({names},) = a"]
-            tail = [f"    out = numpy.empty(({len(outs)},) + numpy.shape(a)[1:])"]
-            tail += [f"    out[{i}] = {o}" for i, o in enumerate(outs)]
-            tail.append("    return out")
-        else:
-            head = [f"def {name}({names}):"]
-            tail = ["    return [", *[f"        {o}," for o in outs], "    ]"]
-        return "\n".join(head + lines + tail) + "\n"
+        return C.print_function(name, args, exprs, batch)
 
     def both(name, args, exprs):
         return [func(name, args, exprs, False), "", func(name + "_batch", args, exprs, True), ""]
