@@ -1,6 +1,19 @@
-"""Solver benchmarks, each side by side with the baseline a user would write by hand:
-scipy.optimize.root (MINPACK hybr, finite-difference Jacobian) on the generated NumPy
-residual, from the same starting point, in the same process. Prints medians and ratios.
+"""Solver benchmarks, each side by side with scipy.optimize.root in the same process.
+
+Two baselines, both MINPACK hybr with a finite-difference Jacobian
+(scipy.optimize.approx_fprime, forward differences with an absolute step), from the same
+starting point as prismgen:
+
+- "hand-written": the residual a user writes by hand without prismgen
+  (benchmarks/handwritten.py: Newton-Euler statics of the paper robot in NumPy). This is
+  the baseline issue 4 names, and its target (>= 20x on the warm solve) is against it.
+- "generated": prismgen's own generated residual with the given tensions substituted:
+  the fastest residual an FD baseline could have, so its ratio isolates what analytic
+  Jacobians and the Newton strategy alone buy.
+
+MINPACK's built-in difference step (jac=None) is relative to |x|; at the symmetric
+posture some coordinates are ~1e-17, its Jacobian is wrong and hybr stalls at the guess
+(printed below), which is why both baselines pass approx_fprime as `jac`.
 
     python benchmarks/bench_solver.py [--quick]
 """
@@ -14,10 +27,11 @@ import time
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import root
+from scipy.optimize import approx_fprime, root
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import interleaved, table  # noqa: E402
+from common import median_time, side_by_side, table  # noqa: E402
+from handwritten import PaperRobotByHand  # noqa: E402
 
 from prismgen.api import Robot  # noqa: E402
 
@@ -33,8 +47,8 @@ RIG = {
 
 
 class Reduced:
-    """The system a user would write by hand: unknowns q, closure forces and the tensions
-    of held-length cables only; given tensions and spring laws substituted as numbers."""
+    """prismgen's generated residual as an FD baseline would use it: unknowns q, closure
+    forces and the tensions of held-length cables; given tensions and springs substituted."""
 
     def __init__(self, mod, p):
         self.mod, self.p = mod, p
@@ -60,13 +74,37 @@ class Reduced:
         return self.mod.residual(self.full(z), self.p)[self.rows]
 
 
-def baseline_solve(mod, x0, p):
-    """scipy.optimize.root (hybr, finite-difference Jacobian) on the reduced NumPy residual."""
-    red = Reduced(mod, p)
-    sol = root(red, x0[red.unknown], method="hybr", options={"xtol": 1e-12})
-    sol.x = red.full(sol.x)
-    sol.success = bool(sol.success) or float(np.max(np.abs(red(sol.x[red.unknown])))) < 1e-8
-    return sol
+def fd_root(f, z0):
+    """scipy.optimize.root, hybr, Jacobian by forward differences (approx_fprime)."""
+    return root(f, z0, jac=lambda z: approx_fprime(z, f), method="hybr")
+
+
+def hand_z(hand: PaperRobotByHand, x: np.ndarray) -> np.ndarray:
+    """The hand-written baseline's unknowns from prismgen's x (same coordinates)."""
+    return np.concatenate([x[:18], x[18:][hand.held]])
+
+
+class Baselines:
+    """Both baselines for one set of inputs; each solve returns (x_prismgen_order, ok)."""
+
+    def __init__(self, robot: Robot, p: np.ndarray, topology):
+        self.mod = robot.module
+        self.red = Reduced(self.mod, p)
+        self.hand = PaperRobotByHand(topology)
+
+    def generated(self, x0):
+        sol = fd_root(self.red, x0[self.red.unknown])
+        return self.red.full(sol.x), bool(sol.success)
+
+    def handwritten(self, x0):
+        sol = fd_root(self.hand, hand_z(self.hand, x0))
+        x = np.array(x0, dtype=float)
+        x[:18] = sol.x[:18]
+        return x, bool(sol.success)
+
+
+def agreement(x, y, nq=18) -> float:
+    return float(np.max(np.abs(x[:nq] - y[:nq])))
 
 
 def main() -> int:
@@ -81,38 +119,64 @@ def main() -> int:
     base = robot.solve()
     assert base.converged
     rows = []
+    notes = []
+
+    # cost of one residual evaluation of each, for the reader
+    bl0 = Baselines(robot, base.p, robot.topology)
+    z_h, z_g = hand_z(bl0.hand, base.x), base.x[bl0.red.unknown]
+    notes.append(
+        "one residual evaluation (median): hand-written "
+        f"{median_time(lambda: bl0.hand(z_h), 2001) * 1e6:.1f} us, generated (reduced) "
+        f"{median_time(lambda: bl0.red(z_g), 2001) * 1e6:.1f} us, prismgen residual "
+        f"{median_time(lambda: mod.residual(base.x, base.p), 2001) * 1e6:.1f} us, "
+        "prismgen residual + Jacobian "
+        f"{median_time(lambda: mod.residual_and_jacobians(base.x, base.p), 2001) * 1e6:.1f} us"
+    )
 
     # warm solve: the next step of a motion (a1 +0.1 N), from the previous solution
     over = {"a1.tension": 65.1}
-    p_new = robot.input_vector(robot.effective_topology(over))
+    topo_new = robot.effective_topology(over)
+    p_new = robot.input_vector(topo_new)
+    bl = Baselines(robot, p_new, topo_new)
     ours = robot.solve(over, guess=base, stability=False)
-    ref = baseline_solve(mod, base.x, p_new)
-    agree = float(np.max(np.abs(ours.x[: mod.NQ] - ref.x[: mod.NQ])))
-    t_ours, t_base = interleaved(
-        lambda: robot.solve(over, guess=base, stability=False),
-        lambda: baseline_solve(mod, base.x, p_new),
+    assert ours.converged
+    xh, ok_h = bl.handwritten(base.x)
+    xg, ok_g = bl.generated(base.x)
+    sol_int = root(bl.red, base.x[bl.red.unknown], method="hybr")
+    notes.append(
+        f"warm solve: prismgen {ours.iterations} iterations; hand-written converged={ok_h}, "
+        f"generated converged={ok_g}; hybr with MINPACK's own difference step: "
+        f"success={bool(sol_int.success)}, moved {agreement(bl.red.full(sol_int.x), base.x) * 1e3:.3f} mm "
+        f"of the {agreement(ours.x, base.x) * 1e3:.3f} mm the posture moves"
+    )
+    t_ours, t_ours2, t_hand, t_gen = side_by_side(
+        [
+            lambda: robot.solve(over, guess=base, stability=False),
+            lambda: robot.solve(over, guess=base),
+            lambda: bl.handwritten(base.x),
+            lambda: bl.generated(base.x),
+        ],
         reps,
     )
-    rows.append(["warm solve (a1 +0.1 N)", t_ours * 1e3, t_base * 1e3, t_base / t_ours, agree])
-
-    # warm solve including the stability report
-    t_ours2, _ = interleaved(lambda: robot.solve(over, guess=base), lambda: None, reps)
-    rows.append(["warm solve + stability", t_ours2 * 1e3, t_base * 1e3, t_base / t_ours2, agree])
+    check = f"agree {max(agreement(ours.x, xh), agreement(ours.x, xg)):.1e} m"
+    rows.append(["warm solve (a1 +0.1 N)", t_ours, t_hand, t_gen, check])
+    rows.append(["warm solve + stability", t_ours2, t_hand, t_gen, check])
 
     # cold solve from the file's initial guess (Table 2)
     x0 = robot.initial_x()
-    p0 = robot.input_vector()
-    ref = baseline_solve(mod, x0, p0)
     cold = robot.solve()
-    agree = (
-        float(np.max(np.abs(cold.x[: mod.NQ] - ref.x[: mod.NQ]))) if ref.success else float("nan")
+    bl_c = Baselines(robot, robot.input_vector(), robot.topology)
+    xh, ok_h = bl_c.handwritten(x0)
+    xg, ok_g = bl_c.generated(x0)
+    n_cold = max(5, reps // 5)
+    t_ours, t_hand, t_gen = side_by_side(
+        [robot.solve, lambda: bl_c.handwritten(x0), lambda: bl_c.generated(x0)], n_cold
     )
-    t_ours, t_base = interleaved(
-        lambda: robot.solve(), lambda: baseline_solve(mod, x0, p0), max(5, reps // 5)
+    check = (
+        f"hand {'ok' if ok_h else 'FAILED'} {agreement(cold.x, xh):.1e} m, "
+        f"gen {'ok' if ok_g else 'FAILED'} {agreement(cold.x, xg):.1e} m"
     )
-    rows.append(["cold solve (Table 2 guess)", t_ours * 1e3, t_base * 1e3, t_base / t_ours, agree])
-    print(f"baseline cold solve success={ref.success}: {ref.message}")
-    print(f"baseline warm solve success={baseline_solve(mod, base.x, p_new).success}")
+    rows.append(["cold solve (Table 2 guess)", t_ours, t_hand, t_gen, check])
 
     # IK motion: 3,500 steps (35 s at 100 Hz), a 10 mm circle of the plate, rig actuation
     rig = robot.solve(RIG, guess=base)
@@ -130,19 +194,154 @@ def main() -> int:
     res = robot.motion(targets, "inverse", overrides=RIG)
     t_motion = time.perf_counter() - t
     n_ok = sum(r.converged for r in res)
-    # baseline: the same inverse problem by scipy root, warm-started, on the first 350 steps
-    topo = robot.effective_topology(RIG, rig)
-    p_rig = robot.input_vector(topo)
+    topo_rig = robot.effective_topology(RIG, rig)
+    p_rig = robot.input_vector(topo_rig)
+    n_base = min(350, n_steps)
+    t_hand_motion, ok_hand, err_hand = _ik_baseline_hand(
+        robot, topo_rig, rig, targets[:n_base], res
+    )
+    t_gen_motion, ok_gen, err_gen = _ik_baseline_generated(robot, p_rig, rig, targets[:n_base], res)
+    scale = n_steps / n_base
+    rows.append(
+        [
+            f"IK motion {n_steps} steps (total)",
+            t_motion,
+            t_hand_motion * scale,
+            t_gen_motion * scale,
+            f"{n_ok}/{n_steps} converged; baselines {ok_hand}/{n_base} (hand), "
+            f"{ok_gen}/{n_base} (gen), max node diff {max(err_hand, err_gen):.1e} m",
+        ]
+    )
+    notes.append(f"IK motion baselines timed on the first {n_base} steps, scaled to {n_steps}")
+
+    # 10,000 batched equilibria: a sweep of servo positions (active lengths +-2 mm, rig actuation)
+    n_batch = 1000 if args.quick else 10000
+    rng = np.random.default_rng(0)
+    p_batch = np.tile(p_rig, (n_batch, 1))
+    names = ("a1.length", "a2.length", "a3.length")
+    for name in names:
+        p_batch[:, mod.INPUT_NAMES.index(name)] += rng.uniform(-0.002, 0.002, n_batch)
+    t = time.perf_counter()
+    xb, ok, norms = robot.solve_batch(p_batch, rig.x)
+    t_batch = time.perf_counter() - t
+    n_loop = 200
+    hand = PaperRobotByHand(topo_rig)
+    held_idx = [mod.INPUT_NAMES.index(f"{mod.CABLE_NAMES[c]}.length") for c in hand.held]
+    t = time.perf_counter()
+    agree_h = 0
+    for k in range(n_loop):
+        lengths = p_batch[k, held_idx]
+        f = lambda z, lengths=lengths: hand(z, lengths)  # noqa: E731
+        sol = fd_root(f, hand_z(hand, rig.x))
+        agree_h += bool(sol.success) and agreement(sol.x, xb[k]) < 1e-6
+    t_loop_h = (time.perf_counter() - t) * n_batch / n_loop
+    t = time.perf_counter()
+    agree_g = 0
+    for k in range(n_loop):
+        red = Reduced(mod, p_batch[k])
+        sol = fd_root(red, rig.x[red.unknown])
+        agree_g += bool(sol.success) and agreement(red.full(sol.x), xb[k]) < 1e-6
+    t_loop_g = (time.perf_counter() - t) * n_batch / n_loop
+    t = time.perf_counter()
+    for k in range(n_loop):
+        robot._solve_p(p_batch[k], rig.x)
+    t_ours_loop = (time.perf_counter() - t) * n_batch / n_loop
+    check = (
+        f"{int(ok.sum())}/{n_batch} converged; baselines agree to 1e-6 m on "
+        f"{agree_h}/{n_loop} (hand), {agree_g}/{n_loop} (gen)"
+    )
+    rows.append([f"{n_batch} batched equilibria", t_batch, t_loop_h, t_loop_g, check])
+    rows.append(
+        [f"{n_batch} equilibria, our scalar loop", t_ours_loop, t_loop_h, t_loop_g, "(from 200)"]
+    )
+    notes.append(f"batched baselines timed on {n_loop} configurations, scaled to {n_batch}")
+
+    out = []
+    for name, ours_s, hand_s, gen_s, chk in rows:
+        out.append(
+            [name, ours_s * 1e3, hand_s * 1e3, hand_s / ours_s, gen_s * 1e3, gen_s / ours_s, chk]
+        )
+    for line in notes:
+        print(line)
+    print()
+    print(
+        table(
+            out,
+            [
+                "case",
+                "prismgen ms",
+                "hand-written ms",
+                "ratio",
+                "generated ms",
+                "ratio",
+                "check",
+            ],
+        )
+    )
+    print()
+    print(
+        "times are medians over alternating blocks of runs (benchmarks/common.py side_by_side);"
+        " the motion and the batch are single runs;"
+        " targets: warm solve < 1 ms and >= 20x the hand-written baseline;"
+        " 3,500-step IK motion < 2 s"
+    )
+    return 0
+
+
+def _ik_baseline_hand(robot, topo_rig, rig, targets, ours):
+    """Inverse problem per step by FD root on the hand-written residual, warm-started:
+    unknowns = coordinates except the plate's x, y, z, the held wires' tensions, and the
+    active wires' lengths."""
+    mod = robot.module
+    hand = PaperRobotByHand(topo_rig)
+    actives = [c for c in hand.held if mod.CABLE_NAMES[c].startswith("a")]
+    n_act = len(actives)
+    other = [i for i in range(18) if i not in (0, 1, 2)]
+    n_t = len(hand.held)
+    zz = np.concatenate(
+        [
+            rig.x[other],
+            rig.x[18:][hand.held],
+            [rig.cables[mod.CABLE_NAMES[c]].length_m for c in actives],
+        ]
+    )
+    fixed = hand.held_length.copy()
+    ok, err = 0, 0.0
+    t = time.perf_counter()
+    for k, row in enumerate(targets):
+        tv = np.array([row["x"], row["y"], row["z"]])
+
+        def f(v, tv=tv):
+            z = np.empty(18 + n_t)
+            z[0:3] = tv
+            z[other] = v[: len(other)]
+            z[18:] = v[len(other) : len(other) + n_t]
+            lengths = fixed.copy()
+            lengths[:n_act] = v[len(other) + n_t :]
+            return hand(z, lengths)
+
+        sol = fd_root(f, zz)
+        ok += bool(sol.success)
+        zz = sol.x
+        q = np.concatenate([tv, np.zeros(0)])
+        q = np.empty(18)
+        q[0:3] = tv
+        q[other] = zz[: len(other)]
+        err = max(err, agreement(q, ours[k].x))
+    return time.perf_counter() - t, ok, err
+
+
+def _ik_baseline_generated(robot, p_rig, rig, targets, ours):
+    """The same inverse problem on prismgen's generated residual (Reduced)."""
+    mod = robot.module
     ii = [mod.INPUT_NAMES.index(n) for n in ("a1.length", "a2.length", "a3.length")]
     tidx = [mod.UNKNOWN_NAMES.index(n) for n in ("plate.x", "plate.y", "plate.z")]
-    keep = [i for i in range(mod.NX) if i not in tidx]
     red = Reduced(mod, p_rig)
     keep = [i for i in red.unknown if i not in tidx]
     z = np.concatenate([rig.x[keep], p_rig[ii]])
-    n_base = min(350, n_steps)
+    ok, err = 0, 0.0
     t = time.perf_counter()
-    base_ok = 0
-    for row in targets[:n_base]:
+    for k, row in enumerate(targets):
         tv = np.array([row["x"], row["y"], row["z"]])
 
         def f(zz, tv=tv):
@@ -154,67 +353,14 @@ def main() -> int:
             z_full[tidx] = tv
             return rr(z_full[rr.unknown])
 
-        sol = root(f, z, method="hybr", options={"xtol": 1e-12})
-        base_ok += bool(sol.success)
+        sol = fd_root(f, z)
+        ok += bool(sol.success)
         z = sol.x
-    t_base_motion = (time.perf_counter() - t) * n_steps / n_base
-    rows.append(
-        [
-            f"IK motion {n_steps} steps (total)",
-            t_motion * 1e3,
-            t_base_motion * 1e3,
-            t_base_motion / t_motion,
-            f"{n_ok}/{n_steps} converged",
-        ]
-    )
-    print(
-        f"baseline IK motion: {base_ok}/{n_base} steps converged (timed on {n_base}, scaled to {n_steps})"
-    )
-
-    # 10,000 batched equilibria: a sweep of servo positions (active lengths +-2 mm, rig actuation)
-    n_batch = 1000 if args.quick else 10000
-    rng = np.random.default_rng(0)
-    p_batch = np.tile(p_rig, (n_batch, 1))
-    for name in ("a1.length", "a2.length", "a3.length"):
-        p_batch[:, mod.INPUT_NAMES.index(name)] += rng.uniform(-0.002, 0.002, n_batch)
-    t = time.perf_counter()
-    xb, ok, norms = robot.solve_batch(p_batch, rig.x)
-    t_batch = time.perf_counter() - t
-    n_loop = 200
-    t = time.perf_counter()
-    loop_ok = 0
-    for k in range(n_loop):
-        sol = baseline_solve(mod, rig.x, p_batch[k])
-        loop_ok += bool(sol.success) and np.max(np.abs(sol.x[: mod.NQ] - xb[k, : mod.NQ])) < 1e-6
-    t_loop = (time.perf_counter() - t) * n_batch / n_loop
-    t = time.perf_counter()
-    for k in range(n_loop):
-        robot._solve_p(p_batch[k], rig.x)
-    t_ours_loop = (time.perf_counter() - t) * n_batch / n_loop
-    rows.append(
-        [
-            f"{n_batch} batched equilibria",
-            t_batch * 1e3,
-            t_loop * 1e3,
-            t_loop / t_batch,
-            f"{int(ok.sum())}/{n_batch} converged; baseline agrees on {loop_ok}/{n_loop}",
-        ]
-    )
-    rows.append(
-        [
-            f"{n_batch} equilibria, our scalar loop",
-            t_ours_loop * 1e3,
-            t_loop * 1e3,
-            t_loop / t_ours_loop,
-            "(extrapolated from 200)",
-        ]
-    )
-
-    print()
-    print(table(rows, ["case", "prismgen ms (median)", "baseline ms", "ratio", "check"]))
-    print()
-    print("targets: warm solve < 1 ms and >= 20x baseline; 3,500-step IK motion < 2 s")
-    return 0
+        x = np.zeros(mod.NX)
+        x[keep] = z[: len(keep)]
+        x[tidx] = tv
+        err = max(err, agreement(x, ours[k].x))
+    return time.perf_counter() - t, ok, err
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-"""Shared helpers: interleaved timing of two callables, medians, a plain table."""
+"""Shared helpers: side-by-side timing of two callables, medians, a plain table."""
 
 from __future__ import annotations
 
@@ -10,16 +10,34 @@ from collections.abc import Callable
 def interleaved(
     ours: Callable[[], object], baseline: Callable[[], object], repeats: int
 ) -> tuple[float, float]:
-    """Median seconds of each, timed alternately in the same process (noise hits both)."""
-    a, b = [], []
+    """Median seconds per call of each, timed side by side (see side_by_side)."""
+    a, b = side_by_side([ours, baseline], repeats)
+    return a, b
+
+
+def side_by_side(fns: list[Callable[[], object]], repeats: int) -> list[float]:
+    """Median seconds per call of each callable, timed in alternating blocks in one process.
+
+    Each block repeats one callable for about 2 ms (at least one call), so that noise hits
+    all of them and none is timed straight after another has flushed the caches.
+    """
+
+    def block_size(fn):
+        t = time.perf_counter()
+        fn()
+        fn()
+        once = (time.perf_counter() - t) / 2
+        return max(1, int(0.002 / max(once, 1e-9)))
+
+    sizes = [block_size(fn) for fn in fns]
+    times: list[list[float]] = [[] for _ in fns]
     for _ in range(repeats):
-        t = time.perf_counter()
-        ours()
-        a.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        baseline()
-        b.append(time.perf_counter() - t)
-    return statistics.median(a), statistics.median(b)
+        for fn, n, out in zip(fns, sizes, times):
+            t = time.perf_counter()
+            for _ in range(n):
+                fn()
+            out.append((time.perf_counter() - t) / n)
+    return [statistics.median(t) for t in times]
 
 
 def median_time(fn: Callable[[], object], repeats: int) -> float:

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
-BODY_SHA256 = '89548d76fa420fad3dd2e70669cc64403df9ef6e4219aa1052419fb0defa7d07'
+GENERATOR_SHA256 = '0ab35524c6e70affbeda1548e14c23cbc56570eb5a867016a3bc27c1b9efecc5'
+BODY_SHA256 = 'a0c1402e85241416713ce9d88c4b7915754db6960d2d34687ea716788f96a1e6'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).
 
@@ -2154,12 +2154,8 @@ _SEG_A_N = _SEG_A[:_NSC]
 _CP_END = _CP + 7 * NC
 
 
-def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
-
-    The same equations as _assemble, written for one configuration with as few NumPy
-    calls as possible (positions and first derivatives only): the solver's hot path.
-    """
+def _residual_numpy(x, p):
+    """residual(x, p) in vectorized NumPy (tests compare the scalar residual with it)."""
     x = numpy.asarray(x, dtype=float)
     p = numpy.asarray(p, dtype=float)
     values = numpy.array(_values_nj(*x[:NQ].tolist()))
@@ -2274,3 +2270,167 @@ def residual_D_unknowns_batch(x, p):
 
 def residual_D_inputs_batch(x, p):
     return _batched(1, x, p, False, True)
+
+
+def residual(x, p):
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
+    cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
+    """
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
+    (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56, v57, v58, v59, v60, v61, v62, v63, v64, v65, v66, v67, v68, v69, v70, v71, v72, v73, v74, v75, v76, v77, v78, v79, v80, v81, v82, v83, v84, v85, v86, v87, v88, v89, v90, v91, v92, v93, v94, v95, v96, v97, v98, v99, v100, v101, v102, v103, v104, v105, v106, v107, v108, v109, v110, v111, v112, v113, v114, v115, v116, v117, v118, v119, v120, v121, v122, v123, v124, v125, v126, v127, v128, v129, v130, v131, v132, v133, v134, v135, v136, v137, v138, v139, v140,) = _values_nj(*xs[:18])
+    g0, g1, g2 = ps[0], ps[1], ps[2]
+    d0_0 = v3 - v21
+    d0_1 = v4 - v22
+    d0_2 = v5 - v23
+    l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
+    f0 = xs[18] / l0
+    d1_0 = v21 - v12
+    d1_1 = v22 - v13
+    d1_2 = v23 - v14
+    l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
+    f1 = xs[18] / l1
+    d2_0 = v6 - v24
+    d2_1 = v7 - v25
+    d2_2 = v8 - v26
+    l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
+    f2 = xs[19] / l2
+    d3_0 = v24 - v9
+    d3_1 = v25 - v10
+    d3_2 = v26 - v11
+    l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
+    f3 = xs[19] / l3
+    d4_0 = v0 - v18
+    d4_1 = v1 - v19
+    d4_2 = v2 - v20
+    l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
+    f4 = xs[20] / l4
+    d5_0 = v18 - v15
+    d5_1 = v19 - v16
+    d5_2 = v20 - v17
+    l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
+    f5 = xs[20] / l5
+    d6_0 = v6 - v27
+    d6_1 = v7 - v28
+    d6_2 = v8 - v29
+    l6 = math.sqrt(d6_0 * d6_0 + d6_1 * d6_1 + d6_2 * d6_2)
+    f6 = xs[21] / l6
+    d7_0 = v27 - v12
+    d7_1 = v28 - v13
+    d7_2 = v29 - v14
+    l7 = math.sqrt(d7_0 * d7_0 + d7_1 * d7_1 + d7_2 * d7_2)
+    f7 = xs[21] / l7
+    d8_0 = v0 - v33
+    d8_1 = v1 - v34
+    d8_2 = v2 - v35
+    l8 = math.sqrt(d8_0 * d8_0 + d8_1 * d8_1 + d8_2 * d8_2)
+    f8 = xs[22] / l8
+    d9_0 = v33 - v9
+    d9_1 = v34 - v10
+    d9_2 = v35 - v11
+    l9 = math.sqrt(d9_0 * d9_0 + d9_1 * d9_1 + d9_2 * d9_2)
+    f9 = xs[22] / l9
+    d10_0 = v3 - v30
+    d10_1 = v4 - v31
+    d10_2 = v5 - v32
+    l10 = math.sqrt(d10_0 * d10_0 + d10_1 * d10_1 + d10_2 * d10_2)
+    f10 = xs[23] / l10
+    d11_0 = v30 - v15
+    d11_1 = v31 - v16
+    d11_2 = v32 - v17
+    l11 = math.sqrt(d11_0 * d11_0 + d11_1 * d11_1 + d11_2 * d11_2)
+    f11 = xs[23] / l11
+    d12_0 = v18 - v33
+    d12_1 = v19 - v34
+    d12_2 = v20 - v35
+    l12 = math.sqrt(d12_0 * d12_0 + d12_1 * d12_1 + d12_2 * d12_2)
+    f12 = xs[24] / l12
+    d13_0 = v33 - v24
+    d13_1 = v34 - v25
+    d13_2 = v35 - v26
+    l13 = math.sqrt(d13_0 * d13_0 + d13_1 * d13_1 + d13_2 * d13_2)
+    f13 = xs[24] / l13
+    d14_0 = v24 - v27
+    d14_1 = v25 - v28
+    d14_2 = v26 - v29
+    l14 = math.sqrt(d14_0 * d14_0 + d14_1 * d14_1 + d14_2 * d14_2)
+    f14 = xs[24] / l14
+    d15_0 = v27 - v21
+    d15_1 = v28 - v22
+    d15_2 = v29 - v23
+    l15 = math.sqrt(d15_0 * d15_0 + d15_1 * d15_1 + d15_2 * d15_2)
+    f15 = xs[24] / l15
+    d16_0 = v21 - v30
+    d16_1 = v22 - v31
+    d16_2 = v23 - v32
+    l16 = math.sqrt(d16_0 * d16_0 + d16_1 * d16_1 + d16_2 * d16_2)
+    f16 = xs[24] / l16
+    d17_0 = v30 - v18
+    d17_1 = v31 - v19
+    d17_2 = v32 - v20
+    l17 = math.sqrt(d17_0 * d17_0 + d17_1 * d17_1 + d17_2 * d17_2)
+    f17 = xs[24] / l17
+    c9 = -f3 * d3_0 - f9 * d9_0 - (ps[6] * 1.0 + ps[18] * 0.5) * g0
+    c10 = -f3 * d3_1 - f9 * d9_1 - (ps[6] * 1.0 + ps[18] * 0.5) * g1
+    c11 = -f3 * d3_2 - f9 * d9_2 - (ps[6] * 1.0 + ps[18] * 0.5) * g2
+    c12 = -f1 * d1_0 - f7 * d7_0 - (ps[7] * 1.0 + ps[19] * 0.5) * g0
+    c13 = -f1 * d1_1 - f7 * d7_1 - (ps[7] * 1.0 + ps[19] * 0.5) * g1
+    c14 = -f1 * d1_2 - f7 * d7_2 - (ps[7] * 1.0 + ps[19] * 0.5) * g2
+    c15 = -f5 * d5_0 - f11 * d11_0 - (ps[8] * 1.0 + ps[20] * 0.5) * g0
+    c16 = -f5 * d5_1 - f11 * d11_1 - (ps[8] * 1.0 + ps[20] * 0.5) * g1
+    c17 = -f5 * d5_2 - f11 * d11_2 - (ps[8] * 1.0 + ps[20] * 0.5) * g2
+    c18 = f5 * d5_0 + f12 * d12_0 - f4 * d4_0 - f17 * d17_0 - (ps[9] * 1.0 + ps[15] * 0.5) * g0
+    c19 = f5 * d5_1 + f12 * d12_1 - f4 * d4_1 - f17 * d17_1 - (ps[9] * 1.0 + ps[15] * 0.5) * g1
+    c20 = f5 * d5_2 + f12 * d12_2 - f4 * d4_2 - f17 * d17_2 - (ps[9] * 1.0 + ps[15] * 0.5) * g2
+    c21 = f1 * d1_0 + f16 * d16_0 - f0 * d0_0 - f15 * d15_0 - (ps[10] * 1.0 + ps[16] * 0.5) * g0
+    c22 = f1 * d1_1 + f16 * d16_1 - f0 * d0_1 - f15 * d15_1 - (ps[10] * 1.0 + ps[16] * 0.5) * g1
+    c23 = f1 * d1_2 + f16 * d16_2 - f0 * d0_2 - f15 * d15_2 - (ps[10] * 1.0 + ps[16] * 0.5) * g2
+    c24 = f3 * d3_0 + f14 * d14_0 - f2 * d2_0 - f13 * d13_0 - (ps[11] * 1.0 + ps[17] * 0.5) * g0
+    c25 = f3 * d3_1 + f14 * d14_1 - f2 * d2_1 - f13 * d13_1 - (ps[11] * 1.0 + ps[17] * 0.5) * g1
+    c26 = f3 * d3_2 + f14 * d14_2 - f2 * d2_2 - f13 * d13_2 - (ps[11] * 1.0 + ps[17] * 0.5) * g2
+    c27 = f7 * d7_0 + f15 * d15_0 - f6 * d6_0 - f14 * d14_0 - (ps[12] * 1.0 + ps[18] * 0.5) * g0
+    c28 = f7 * d7_1 + f15 * d15_1 - f6 * d6_1 - f14 * d14_1 - (ps[12] * 1.0 + ps[18] * 0.5) * g1
+    c29 = f7 * d7_2 + f15 * d15_2 - f6 * d6_2 - f14 * d14_2 - (ps[12] * 1.0 + ps[18] * 0.5) * g2
+    c30 = f11 * d11_0 + f17 * d17_0 - f10 * d10_0 - f16 * d16_0 - (ps[13] * 1.0 + ps[19] * 0.5) * g0
+    c31 = f11 * d11_1 + f17 * d17_1 - f10 * d10_1 - f16 * d16_1 - (ps[13] * 1.0 + ps[19] * 0.5) * g1
+    c32 = f11 * d11_2 + f17 * d17_2 - f10 * d10_2 - f16 * d16_2 - (ps[13] * 1.0 + ps[19] * 0.5) * g2
+    c33 = f9 * d9_0 + f13 * d13_0 - f8 * d8_0 - f12 * d12_0 - (ps[14] * 1.0 + ps[20] * 0.5) * g0
+    c34 = f9 * d9_1 + f13 * d13_1 - f8 * d8_1 - f12 * d12_1 - (ps[14] * 1.0 + ps[20] * 0.5) * g1
+    c35 = f9 * d9_2 + f13 * d13_2 - f8 * d8_2 - f12 * d12_2 - (ps[14] * 1.0 + ps[20] * 0.5) * g2
+    c36 = -(ps[21] * 1.0) * g0
+    c37 = -(ps[21] * 1.0) * g1
+    c38 = -(ps[21] * 1.0) * g2
+    L0 = l0 + l1
+    L1 = l2 + l3
+    L2 = l4 + l5
+    L3 = l6 + l7
+    L4 = l8 + l9
+    L5 = l10 + l11
+    L6 = l12 + l13 + l14 + l15 + l16 + l17
+    return numpy.array([
+        c9 * v39 + c12 * v50 + c15 * v61 + c27 * v87 + c30 * v104 + c33 * v121 + c36 * v138,
+        c10 * v42 + c13 * v53 + c16 * v64 + c28 * v92 + c31 * v109 + c34 * v126 + c37 * v139,
+        c11 * v46 + c14 * v57 + c17 * v68 + c29 * v98 + c32 * v115 + c35 * v132 + c38 * v140,
+        c10 * v43 + c11 * v47 + c13 * v54 + c14 * v58 + c16 * v65 + c17 * v69 + c28 * v93 + c29 * v99 + c31 * v110 + c32 * v116 + c34 * v127 + c35 * v133,
+        c9 * v40 + c10 * v44 + c11 * v48 + c12 * v51 + c13 * v55 + c14 * v59 + c15 * v62 + c16 * v66 + c17 * v70 + c27 * v88 + c28 * v94 + c29 * v100 + c30 * v105 + c31 * v111 + c32 * v117 + c33 * v122 + c34 * v128 + c35 * v134,
+        c9 * v41 + c10 * v45 + c11 * v49 + c12 * v52 + c13 * v56 + c14 * v60 + c15 * v63 + c16 * v67 + c17 * v71 + c27 * v89 + c28 * v95 + c29 * v101 + c30 * v106 + c31 * v112 + c32 * v118 + c33 * v123 + c34 * v129 + c35 * v135,
+        c19 * v73 + c20 * v75,
+        c18 * v72 + c19 * v74 + c20 * v76,
+        c22 * v78 + c23 * v80,
+        c21 * v77 + c22 * v79 + c23 * v81,
+        c25 * v83 + c26 * v85,
+        c24 * v82 + c25 * v84 + c26 * v86,
+        c27 * v90 + c28 * v96 + c29 * v102,
+        c27 * v91 + c28 * v97 + c29 * v103,
+        c30 * v107 + c31 * v113 + c32 * v119,
+        c30 * v108 + c31 * v114 + c32 * v120,
+        c33 * v124 + c34 * v130 + c35 * v136,
+        c33 * v125 + c34 * v131 + c35 * v137,
+        ps[22] * (xs[18] - ps[25]) + ps[23] * (xs[18] - ps[26] * (L0 - ps[27])) + ps[24] * (L0 - ps[28]),
+        ps[29] * (xs[19] - ps[32]) + ps[30] * (xs[19] - ps[33] * (L1 - ps[34])) + ps[31] * (L1 - ps[35]),
+        ps[36] * (xs[20] - ps[39]) + ps[37] * (xs[20] - ps[40] * (L2 - ps[41])) + ps[38] * (L2 - ps[42]),
+        ps[43] * (xs[21] - ps[46]) + ps[44] * (xs[21] - ps[47] * (L3 - ps[48])) + ps[45] * (L3 - ps[49]),
+        ps[50] * (xs[22] - ps[53]) + ps[51] * (xs[22] - ps[54] * (L4 - ps[55])) + ps[52] * (L4 - ps[56]),
+        ps[57] * (xs[23] - ps[60]) + ps[58] * (xs[23] - ps[61] * (L5 - ps[62])) + ps[59] * (L5 - ps[63]),
+        ps[64] * (xs[24] - ps[67]) + ps[65] * (xs[24] - ps[68] * (L6 - ps[69])) + ps[66] * (L6 - ps[70]),
+    ])

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'paper'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '1140e40405a2a602bd6be06778dc79a516373610fe7684afc53f2360456e72e6'
+GENERATOR_SHA256 = 'c1e96b5f9ffa06fa91b089c718e7c5fd31e503410b6be874be09371572984509'
 BODY_SHA256 = '36c41673d9191174ce8815f2d1e4be6ca4cb3af8e7e851b730af904d1bd39f36'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" under the paper's own formulation (CE1-CE6, Yeshmukhametov & Koganezawa 2023).

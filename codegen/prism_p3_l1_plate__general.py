@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
-BODY_SHA256 = '7ec0b82a9103a01e448371eb172f5d3b8886591487486c3ff57895f5753a148f'
+GENERATOR_SHA256 = '0ab35524c6e70affbeda1548e14c23cbc56570eb5a867016a3bc27c1b9efecc5'
+BODY_SHA256 = '4e7fee26958783d678df250f3c40948982f8ca2a5558829ade67ee0f28cfa9ce'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -873,12 +873,8 @@ _SEG_A_N = _SEG_A[:_NSC]
 _CP_END = _CP + 7 * NC
 
 
-def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
-
-    The same equations as _assemble, written for one configuration with as few NumPy
-    calls as possible (positions and first derivatives only): the solver's hot path.
-    """
+def _residual_numpy(x, p):
+    """residual(x, p) in vectorized NumPy (tests compare the scalar residual with it)."""
     x = numpy.asarray(x, dtype=float)
     p = numpy.asarray(p, dtype=float)
     values = numpy.array(_values_nj(*x[:NQ].tolist()))
@@ -993,3 +989,72 @@ def residual_D_unknowns_batch(x, p):
 
 def residual_D_inputs_batch(x, p):
     return _batched(1, x, p, False, True)
+
+
+def residual(x, p):
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
+    cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
+    """
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
+    (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56,) = _values_nj(*xs[:6])
+    g0, g1, g2 = ps[0], ps[1], ps[2]
+    d0_0 = v0 - v9
+    d0_1 = v1 - v10
+    d0_2 = v2 - v11
+    l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
+    f0 = xs[9] / l0
+    d1_0 = v3 - v12
+    d1_1 = v4 - v13
+    d1_2 = v5 - v14
+    l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
+    f1 = xs[10] / l1
+    d2_0 = v6 - v15
+    d2_1 = v7 - v16
+    d2_2 = v8 - v17
+    l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
+    f2 = xs[11] / l2
+    d3_0 = v0 - v12
+    d3_1 = v1 - v13
+    d3_2 = v2 - v14
+    l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
+    f3 = xs[6] / l3
+    d4_0 = v3 - v15
+    d4_1 = v4 - v16
+    d4_2 = v5 - v17
+    l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
+    f4 = xs[7] / l4
+    d5_0 = v6 - v9
+    d5_1 = v7 - v10
+    d5_2 = v8 - v11
+    l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
+    f5 = xs[8] / l5
+    c9 = -f0 * d0_0 - f5 * d5_0 - (ps[6] * 1.0 + ps[11] * 0.5) * g0
+    c10 = -f0 * d0_1 - f5 * d5_1 - (ps[6] * 1.0 + ps[11] * 0.5) * g1
+    c11 = -f0 * d0_2 - f5 * d5_2 - (ps[6] * 1.0 + ps[11] * 0.5) * g2
+    c12 = -f1 * d1_0 - f3 * d3_0 - (ps[7] * 1.0 + ps[9] * 0.5) * g0
+    c13 = -f1 * d1_1 - f3 * d3_1 - (ps[7] * 1.0 + ps[9] * 0.5) * g1
+    c14 = -f1 * d1_2 - f3 * d3_2 - (ps[7] * 1.0 + ps[9] * 0.5) * g2
+    c15 = -f2 * d2_0 - f4 * d4_0 - (ps[8] * 1.0 + ps[10] * 0.5) * g0
+    c16 = -f2 * d2_1 - f4 * d4_1 - (ps[8] * 1.0 + ps[10] * 0.5) * g1
+    c17 = -f2 * d2_2 - f4 * d4_2 - (ps[8] * 1.0 + ps[10] * 0.5) * g2
+    c18 = -(ps[12] * 1.0) * g0
+    c19 = -(ps[12] * 1.0) * g1
+    c20 = -(ps[12] * 1.0) * g2
+    L0 = l0
+    L1 = l1
+    L2 = l2
+    return numpy.array([
+        c9 * v21 + c12 * v32 + c15 * v43 + c18 * v54,
+        c10 * v24 + c13 * v35 + c16 * v46 + c19 * v55,
+        c11 * v28 + c14 * v39 + c17 * v50 + c20 * v56,
+        c10 * v25 + c11 * v29 + c13 * v36 + c14 * v40 + c16 * v47 + c17 * v51,
+        c9 * v22 + c10 * v26 + c11 * v30 + c12 * v33 + c13 * v37 + c14 * v41 + c15 * v44 + c16 * v48 + c17 * v52,
+        c9 * v23 + c10 * v27 + c11 * v31 + c12 * v34 + c13 * v38 + c14 * v42 + c15 * v45 + c16 * v49 + c17 * v53,
+        l3 - 1.0,
+        l4 - 1.0,
+        l5 - 1.0,
+        ps[13] * (xs[9] - ps[16]) + ps[14] * (xs[9] - ps[17] * (L0 - ps[18])) + ps[15] * (L0 - ps[19]),
+        ps[20] * (xs[10] - ps[23]) + ps[21] * (xs[10] - ps[24] * (L1 - ps[25])) + ps[22] * (L1 - ps[26]),
+        ps[27] * (xs[11] - ps[30]) + ps[28] * (xs[11] - ps[31] * (L2 - ps[32])) + ps[29] * (L2 - ps[33]),
+    ])

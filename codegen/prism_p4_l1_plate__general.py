@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '31745ed11c0c64727041948d7e2ee3cedf8b53b706de23f537fa8c28d8a53
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
-BODY_SHA256 = '42b2e3359a63b80c2bdcc11b20c902a7c4599b1d8b6bc5fed768bdf63df50b40'
+GENERATOR_SHA256 = '0ab35524c6e70affbeda1548e14c23cbc56570eb5a867016a3bc27c1b9efecc5'
+BODY_SHA256 = '55c8b033a2060953b5113369d416c7ff513e4469e8d452b76182718806fe446e'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).
 
@@ -888,12 +888,8 @@ _SEG_A_N = _SEG_A[:_NSC]
 _CP_END = _CP + 7 * NC
 
 
-def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
-
-    The same equations as _assemble, written for one configuration with as few NumPy
-    calls as possible (positions and first derivatives only): the solver's hot path.
-    """
+def _residual_numpy(x, p):
+    """residual(x, p) in vectorized NumPy (tests compare the scalar residual with it)."""
     x = numpy.asarray(x, dtype=float)
     p = numpy.asarray(p, dtype=float)
     values = numpy.array(_values_nj(*x[:NQ].tolist()))
@@ -1008,3 +1004,88 @@ def residual_D_unknowns_batch(x, p):
 
 def residual_D_inputs_batch(x, p):
     return _batched(1, x, p, False, True)
+
+
+def residual(x, p):
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
+    cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
+    """
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
+    (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56, v57, v58, v59, v60, v61, v62, v63, v64, v65, v66, v67, v68, v69, v70, v71, v72, v73,) = _values_nj(*xs[:6])
+    g0, g1, g2 = ps[0], ps[1], ps[2]
+    d0_0 = v0 - v12
+    d0_1 = v1 - v13
+    d0_2 = v2 - v14
+    l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
+    f0 = xs[10] / l0
+    d1_0 = v3 - v15
+    d1_1 = v4 - v16
+    d1_2 = v5 - v17
+    l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
+    f1 = xs[11] / l1
+    d2_0 = v6 - v18
+    d2_1 = v7 - v19
+    d2_2 = v8 - v20
+    l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
+    f2 = xs[12] / l2
+    d3_0 = v9 - v21
+    d3_1 = v10 - v22
+    d3_2 = v11 - v23
+    l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
+    f3 = xs[13] / l3
+    d4_0 = v0 - v15
+    d4_1 = v1 - v16
+    d4_2 = v2 - v17
+    l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
+    f4 = xs[6] / l4
+    d5_0 = v3 - v18
+    d5_1 = v4 - v19
+    d5_2 = v5 - v20
+    l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
+    f5 = xs[7] / l5
+    d6_0 = v6 - v21
+    d6_1 = v7 - v22
+    d6_2 = v8 - v23
+    l6 = math.sqrt(d6_0 * d6_0 + d6_1 * d6_1 + d6_2 * d6_2)
+    f6 = xs[8] / l6
+    d7_0 = v9 - v12
+    d7_1 = v10 - v13
+    d7_2 = v11 - v14
+    l7 = math.sqrt(d7_0 * d7_0 + d7_1 * d7_1 + d7_2 * d7_2)
+    f7 = xs[9] / l7
+    c12 = -f0 * d0_0 - f7 * d7_0 - (ps[7] * 1.0 + ps[14] * 0.5) * g0
+    c13 = -f0 * d0_1 - f7 * d7_1 - (ps[7] * 1.0 + ps[14] * 0.5) * g1
+    c14 = -f0 * d0_2 - f7 * d7_2 - (ps[7] * 1.0 + ps[14] * 0.5) * g2
+    c15 = -f1 * d1_0 - f4 * d4_0 - (ps[8] * 1.0 + ps[11] * 0.5) * g0
+    c16 = -f1 * d1_1 - f4 * d4_1 - (ps[8] * 1.0 + ps[11] * 0.5) * g1
+    c17 = -f1 * d1_2 - f4 * d4_2 - (ps[8] * 1.0 + ps[11] * 0.5) * g2
+    c18 = -f2 * d2_0 - f5 * d5_0 - (ps[9] * 1.0 + ps[12] * 0.5) * g0
+    c19 = -f2 * d2_1 - f5 * d5_1 - (ps[9] * 1.0 + ps[12] * 0.5) * g1
+    c20 = -f2 * d2_2 - f5 * d5_2 - (ps[9] * 1.0 + ps[12] * 0.5) * g2
+    c21 = -f3 * d3_0 - f6 * d6_0 - (ps[10] * 1.0 + ps[13] * 0.5) * g0
+    c22 = -f3 * d3_1 - f6 * d6_1 - (ps[10] * 1.0 + ps[13] * 0.5) * g1
+    c23 = -f3 * d3_2 - f6 * d6_2 - (ps[10] * 1.0 + ps[13] * 0.5) * g2
+    c24 = -(ps[15] * 1.0) * g0
+    c25 = -(ps[15] * 1.0) * g1
+    c26 = -(ps[15] * 1.0) * g2
+    L0 = l0
+    L1 = l1
+    L2 = l2
+    L3 = l3
+    return numpy.array([
+        c12 * v27 + c15 * v38 + c18 * v49 + c21 * v60 + c24 * v71,
+        c13 * v30 + c16 * v41 + c19 * v52 + c22 * v63 + c25 * v72,
+        c14 * v34 + c17 * v45 + c20 * v56 + c23 * v67 + c26 * v73,
+        c13 * v31 + c14 * v35 + c16 * v42 + c17 * v46 + c19 * v53 + c20 * v57 + c22 * v64 + c23 * v68,
+        c12 * v28 + c13 * v32 + c14 * v36 + c15 * v39 + c16 * v43 + c17 * v47 + c18 * v50 + c19 * v54 + c20 * v58 + c21 * v61 + c22 * v65 + c23 * v69,
+        c12 * v29 + c13 * v33 + c14 * v37 + c15 * v40 + c16 * v44 + c17 * v48 + c18 * v51 + c19 * v55 + c20 * v59 + c21 * v62 + c22 * v66 + c23 * v70,
+        l4 - 1.0,
+        l5 - 1.0,
+        l6 - 1.0,
+        l7 - 1.0,
+        ps[16] * (xs[10] - ps[19]) + ps[17] * (xs[10] - ps[20] * (L0 - ps[21])) + ps[18] * (L0 - ps[22]),
+        ps[23] * (xs[11] - ps[26]) + ps[24] * (xs[11] - ps[27] * (L1 - ps[28])) + ps[25] * (L1 - ps[29]),
+        ps[30] * (xs[12] - ps[33]) + ps[31] * (xs[12] - ps[34] * (L2 - ps[35])) + ps[32] * (L2 - ps[36]),
+        ps[37] * (xs[13] - ps[40]) + ps[38] * (xs[13] - ps[41] * (L3 - ps[42])) + ps[39] * (L3 - ps[43]),
+    ])

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'ef274abacbaf19452a6360094cf6a9849c324b341c1426d27018566271a9b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '716abcf9c3f82639188276b3313e882773fe985c6b3d5ac0024606fc4d8c52fa'
-BODY_SHA256 = 'aeb587de7826fb3910451c50eb0bdc41e00706af6b2cc43b2ce4bc05a98cdbeb'
+GENERATOR_SHA256 = '0ab35524c6e70affbeda1548e14c23cbc56570eb5a867016a3bc27c1b9efecc5'
+BODY_SHA256 = 'ebd1a790e5e93e9e456c1540fa63ffdda5f8c331f59ba667588d2c747a4f23c6'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).
 
@@ -935,12 +935,8 @@ _SEG_A_N = _SEG_A[:_NSC]
 _CP_END = _CP + 7 * NC
 
 
-def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
-
-    The same equations as _assemble, written for one configuration with as few NumPy
-    calls as possible (positions and first derivatives only): the solver's hot path.
-    """
+def _residual_numpy(x, p):
+    """residual(x, p) in vectorized NumPy (tests compare the scalar residual with it)."""
     x = numpy.asarray(x, dtype=float)
     p = numpy.asarray(p, dtype=float)
     values = numpy.array(_values_nj(*x[:NQ].tolist()))
@@ -1055,3 +1051,129 @@ def residual_D_unknowns_batch(x, p):
 
 def residual_D_inputs_batch(x, p):
     return _batched(1, x, p, False, True)
+
+
+def residual(x, p):
+    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
+    cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
+    """
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
+    (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56, v57, v58, v59, v60, v61, v62, v63, v64, v65,) = _values_nj(*xs[:12])
+    g0, g1, g2 = ps[0], ps[1], ps[2]
+    d0_0 = v18 - v21
+    d0_1 = v19 - v22
+    d0_2 = v20 - v23
+    l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
+    f0 = xs[12] / l0
+    d1_0 = v21 - v24
+    d1_1 = v22 - v25
+    d1_2 = v23 - v26
+    l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
+    f1 = xs[13] / l1
+    d2_0 = v24 - v27
+    d2_1 = v25 - v28
+    d2_2 = v26 - v29
+    l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
+    f2 = xs[14] / l2
+    d3_0 = v27 - v30
+    d3_1 = v28 - v31
+    d3_2 = v29 - v32
+    l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
+    f3 = xs[15] / l3
+    d4_0 = v30 - v33
+    d4_1 = v31 - v34
+    d4_2 = v32 - v35
+    l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
+    f4 = xs[16] / l4
+    d5_0 = v33 - v18
+    d5_1 = v34 - v19
+    d5_2 = v35 - v20
+    l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
+    f5 = xs[17] / l5
+    d6_0 = v18 - v15
+    d6_1 = v19 - v16
+    d6_2 = v20 - v17
+    l6 = math.sqrt(d6_0 * d6_0 + d6_1 * d6_1 + d6_2 * d6_2)
+    f6 = xs[18] / l6
+    d7_0 = v21 - v0
+    d7_1 = v22 - v1
+    d7_2 = v23 - v2
+    l7 = math.sqrt(d7_0 * d7_0 + d7_1 * d7_1 + d7_2 * d7_2)
+    f7 = xs[19] / l7
+    d8_0 = v24 - v3
+    d8_1 = v25 - v4
+    d8_2 = v26 - v5
+    l8 = math.sqrt(d8_0 * d8_0 + d8_1 * d8_1 + d8_2 * d8_2)
+    f8 = xs[20] / l8
+    d9_0 = v27 - v6
+    d9_1 = v28 - v7
+    d9_2 = v29 - v8
+    l9 = math.sqrt(d9_0 * d9_0 + d9_1 * d9_1 + d9_2 * d9_2)
+    f9 = xs[21] / l9
+    d10_0 = v30 - v9
+    d10_1 = v31 - v10
+    d10_2 = v32 - v11
+    l10 = math.sqrt(d10_0 * d10_0 + d10_1 * d10_1 + d10_2 * d10_2)
+    f10 = xs[22] / l10
+    d11_0 = v33 - v12
+    d11_1 = v34 - v13
+    d11_2 = v35 - v14
+    l11 = math.sqrt(d11_0 * d11_0 + d11_1 * d11_1 + d11_2 * d11_2)
+    f11 = xs[23] / l11
+    c18 = f0 * d0_0 + f6 * d6_0 - f5 * d5_0 - (ps[9] * 1.0 + ps[15] * 0.5) * g0
+    c19 = f0 * d0_1 + f6 * d6_1 - f5 * d5_1 - (ps[9] * 1.0 + ps[15] * 0.5) * g1
+    c20 = f0 * d0_2 + f6 * d6_2 - f5 * d5_2 - (ps[9] * 1.0 + ps[15] * 0.5) * g2
+    c21 = f1 * d1_0 + f7 * d7_0 - f0 * d0_0 - (ps[10] * 1.0 + ps[16] * 0.5) * g0
+    c22 = f1 * d1_1 + f7 * d7_1 - f0 * d0_1 - (ps[10] * 1.0 + ps[16] * 0.5) * g1
+    c23 = f1 * d1_2 + f7 * d7_2 - f0 * d0_2 - (ps[10] * 1.0 + ps[16] * 0.5) * g2
+    c24 = f2 * d2_0 + f8 * d8_0 - f1 * d1_0 - (ps[11] * 1.0 + ps[17] * 0.5) * g0
+    c25 = f2 * d2_1 + f8 * d8_1 - f1 * d1_1 - (ps[11] * 1.0 + ps[17] * 0.5) * g1
+    c26 = f2 * d2_2 + f8 * d8_2 - f1 * d1_2 - (ps[11] * 1.0 + ps[17] * 0.5) * g2
+    c27 = f3 * d3_0 + f9 * d9_0 - f2 * d2_0 - (ps[12] * 1.0 + ps[18] * 0.5) * g0
+    c28 = f3 * d3_1 + f9 * d9_1 - f2 * d2_1 - (ps[12] * 1.0 + ps[18] * 0.5) * g1
+    c29 = f3 * d3_2 + f9 * d9_2 - f2 * d2_2 - (ps[12] * 1.0 + ps[18] * 0.5) * g2
+    c30 = f4 * d4_0 + f10 * d10_0 - f3 * d3_0 - (ps[13] * 1.0 + ps[19] * 0.5) * g0
+    c31 = f4 * d4_1 + f10 * d10_1 - f3 * d3_1 - (ps[13] * 1.0 + ps[19] * 0.5) * g1
+    c32 = f4 * d4_2 + f10 * d10_2 - f3 * d3_2 - (ps[13] * 1.0 + ps[19] * 0.5) * g2
+    c33 = f5 * d5_0 + f11 * d11_0 - f4 * d4_0 - (ps[14] * 1.0 + ps[20] * 0.5) * g0
+    c34 = f5 * d5_1 + f11 * d11_1 - f4 * d4_1 - (ps[14] * 1.0 + ps[20] * 0.5) * g1
+    c35 = f5 * d5_2 + f11 * d11_2 - f4 * d4_2 - (ps[14] * 1.0 + ps[20] * 0.5) * g2
+    L0 = l0
+    L1 = l1
+    L2 = l2
+    L3 = l3
+    L4 = l4
+    L5 = l5
+    L6 = l6
+    L7 = l7
+    L8 = l8
+    L9 = l9
+    L10 = l10
+    L11 = l11
+    return numpy.array([
+        c19 * v37 + c20 * v39,
+        c18 * v36 + c19 * v38 + c20 * v40,
+        c22 * v42 + c23 * v44,
+        c21 * v41 + c22 * v43 + c23 * v45,
+        c25 * v47 + c26 * v49,
+        c24 * v46 + c25 * v48 + c26 * v50,
+        c28 * v52 + c29 * v54,
+        c27 * v51 + c28 * v53 + c29 * v55,
+        c31 * v57 + c32 * v59,
+        c30 * v56 + c31 * v58 + c32 * v60,
+        c34 * v62 + c35 * v64,
+        c33 * v61 + c34 * v63 + c35 * v65,
+        ps[21] * (xs[12] - ps[24]) + ps[22] * (xs[12] - ps[25] * (L0 - ps[26])) + ps[23] * (L0 - ps[27]),
+        ps[28] * (xs[13] - ps[31]) + ps[29] * (xs[13] - ps[32] * (L1 - ps[33])) + ps[30] * (L1 - ps[34]),
+        ps[35] * (xs[14] - ps[38]) + ps[36] * (xs[14] - ps[39] * (L2 - ps[40])) + ps[37] * (L2 - ps[41]),
+        ps[42] * (xs[15] - ps[45]) + ps[43] * (xs[15] - ps[46] * (L3 - ps[47])) + ps[44] * (L3 - ps[48]),
+        ps[49] * (xs[16] - ps[52]) + ps[50] * (xs[16] - ps[53] * (L4 - ps[54])) + ps[51] * (L4 - ps[55]),
+        ps[56] * (xs[17] - ps[59]) + ps[57] * (xs[17] - ps[60] * (L5 - ps[61])) + ps[58] * (L5 - ps[62]),
+        ps[63] * (xs[18] - ps[66]) + ps[64] * (xs[18] - ps[67] * (L6 - ps[68])) + ps[65] * (L6 - ps[69]),
+        ps[70] * (xs[19] - ps[73]) + ps[71] * (xs[19] - ps[74] * (L7 - ps[75])) + ps[72] * (L7 - ps[76]),
+        ps[77] * (xs[20] - ps[80]) + ps[78] * (xs[20] - ps[81] * (L8 - ps[82])) + ps[79] * (L8 - ps[83]),
+        ps[84] * (xs[21] - ps[87]) + ps[85] * (xs[21] - ps[88] * (L9 - ps[89])) + ps[86] * (L9 - ps[90]),
+        ps[91] * (xs[22] - ps[94]) + ps[92] * (xs[22] - ps[95] * (L10 - ps[96])) + ps[93] * (L10 - ps[97]),
+        ps[98] * (xs[23] - ps[101]) + ps[99] * (xs[23] - ps[102] * (L11 - ps[103])) + ps[100] * (L11 - ps[104]),
+    ])

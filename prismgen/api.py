@@ -10,6 +10,7 @@ Runs only generated code; sympy is imported only when a module must be (re)gener
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
@@ -393,13 +394,14 @@ class Robot:
             ref = guess if isinstance(guess, S.EquilibriumResult) else None
             topo = topology or self.effective_topology(overrides, ref)
             p = self.input_vector(topo)
+        jac0 = None
         if isinstance(guess, S.EquilibriumResult):
-            x0 = self._warm_x(guess, p)
+            x0, jac0 = self._warm_start(guess, p)
         elif guess is not None:
             x0 = np.asarray(guess, dtype=float)
         else:
             x0 = self.initial_x(topo)
-        res = self._solve_p(p, x0)
+        res = self._solve_p(p, x0, jac0)
         if not res.converged and isinstance(guess, S.EquilibriumResult) and guess.converged:
             res = self._continuation(guess.x, guess.p, p)
         elif not res.converged and guess is None and overrides:
@@ -429,11 +431,15 @@ class Robot:
             res = self._solve_p(p, res.x)
         return self._result(res, p, topo, stability=stability, extra_slack=slack_springs)
 
+    @functools.cached_property
+    def _input_index(self) -> dict[str, int]:
+        return {n: i for i, n in enumerate(self.module.INPUT_NAMES)}
+
     def _fast_inputs(self, overrides) -> np.ndarray | bool | None:
         """p for overrides that only change cable values of the file's laws (no copies)."""
         if self._p0 is None:
             self._p0 = self.input_vector(self.topology)
-            self._index = {n: i for i, n in enumerate(self.module.INPUT_NAMES)}
+            self._index = self._input_index
         if not overrides:
             return self._p0.copy()
         p = self._p0.copy()
@@ -451,32 +457,34 @@ class Robot:
             p[idx] = v
         return p
 
-    def _warm_x(self, guess: S.EquilibriumResult, p: np.ndarray) -> np.ndarray:
-        """Start from a previous solution, with a chord step when its Jacobian is known."""
+    def _warm_start(
+        self, guess: S.EquilibriumResult, p: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Start from a previous solution; with its Jacobian when the laws are the same
+        (the first Newton step is then a chord step with it: a tangent predictor)."""
         x = guess.x.copy()
-        mod = self.module
         if (
-            guess.jacobian is not None
+            guess.predictor_jacobian is not None
             and guess.p.shape == p.shape
-            and np.array_equal(self._laws_mask(guess.p), self._laws_mask(p))
+            and np.array_equal(guess.p[self._law_selectors], p[self._law_selectors])
         ):
-            with np.errstate(all="ignore"):
-                r = mod.residual(x, p)
-                try:
-                    dx = np.linalg.solve(guess.jacobian, -r)
-                except np.linalg.LinAlgError:
-                    dx = None
-            if dx is not None and np.all(np.isfinite(dx)) and np.max(np.abs(dx[: mod.NQ])) < 0.1:
-                return x + dx
+            return x, guess.predictor_jacobian
         # tensions fixed by the new law values start at those values
+        mod = self.module
         w = p[mod._CP :].reshape(mod.NC, 7)
         t = x[mod.NQ + mod.NB :]
         fixed = w[:, 0] > 0.5
         t[fixed] = w[fixed, 3]
-        return x
+        return x, None
 
-    def _laws_mask(self, p: np.ndarray) -> np.ndarray:
-        return p[self.module._CP :].reshape(self.module.NC, 7)[:, :3] > 0.5
+    def _solve_warm(self, guess: S.EquilibriumResult, p: np.ndarray) -> S.NewtonResult:
+        return self._solve_p(p, *self._warm_start(guess, p))
+
+    @functools.cached_property
+    def _law_selectors(self) -> np.ndarray:
+        """Indices in p of every cable's three law selectors (w_t, w_s, w_l)."""
+        mod = self.module
+        return (mod._CP + 7 * np.arange(mod.NC)[:, None] + np.arange(3)).ravel()
 
     def _fun(self, p: np.ndarray) -> Callable:
         mod = self.module
@@ -486,10 +494,19 @@ class Robot:
 
         return fun
 
-    def _solve_p(self, p: np.ndarray, x0: np.ndarray) -> S.NewtonResult:
+    def _solve_p(
+        self, p: np.ndarray, x0: np.ndarray, jac0: np.ndarray | None = None
+    ) -> S.NewtonResult:
         """Newton, then homotopy from the guess, then LM, under one evaluation budget."""
+        mod = self.module
         return S.solve_robust(
-            self._fun(p), x0, S.row_scale(self.module, p), self.options, self.module.NQ
+            self._fun(p),
+            x0,
+            S.row_scale(mod, p),
+            self.options,
+            mod.NQ,
+            residual=lambda x: mod.residual(x, p),
+            jac0=jac0,
         )
 
     def _continuation(
@@ -520,37 +537,52 @@ class Robot:
         indeterminate = ""
         if res.converged and mod.NB:
             res, indeterminate = self._minimum_norm_forces(res, p)
-        x = res.x
+        x = res.x.copy()
         q = x[: mod.NQ]
-        nodes_arr, lengths = mod.node_positions_and_cable_lengths(q)
-        nodes = dict(zip(mod.NODE_NAMES, nodes_arr))
         t = x[mod.NQ + mod.NB :]
         laws = self._laws(p)
-        cables = {
-            c: S.CableState(laws[i], float(lengths[i]), float(t[i]))
-            for i, c in enumerate(mod.CABLE_NAMES)
-        }
-        lam = x[mod.NQ : mod.NQ + mod.NB].copy()
+
+        @functools.cache
+        def kinematics():
+            nodes_arr, lengths = mod.node_positions_and_cable_lengths(q)
+            nodes = dict(zip(mod.NODE_NAMES, nodes_arr))
+            cables = {
+                c: S.CableState(law, length, tension)
+                for c, law, length, tension in zip(
+                    mod.CABLE_NAMES, laws, lengths.tolist(), t.tolist()
+                )
+            }
+            return nodes, cables
+
+        lam = x[mod.NQ : mod.NQ + mod.NB]
         p_copy = p.copy()
 
         def bars():
-            return self._bar_forces(nodes, t, lam, p_copy, topo)
+            return self._bar_forces(kinematics()[0], t, lam, p_copy, topo)
 
         stab = None
+        jac = res.jac
         if stability and res.converged:
-            stab = S.stability(mod, x, p, jac=res.jac)
+            if jac is None:
+                jac = mod.residual_D_unknowns(x, p)
+            stab = S.stability(mod, x, p, jac=jac)
         slack = sorted(
-            set((extra_slack or []) + [c for c, st in cables.items() if st.tension_n < -1e-9])
+            set(
+                (extra_slack or [])
+                + [c for c, ti in zip(mod.CABLE_NAMES, t.tolist()) if ti < -1e-9]
+            )
         )
         inputs = {}
-        for name in self.actuated_inputs(topo):
+        actuated = (
+            self._file_actuated_inputs if topo is self.topology else self.actuated_inputs(topo)
+        )
+        for name in actuated:
             cable, _, qty = name.rpartition(".")
-            inputs[name] = (
-                float(p[mod.INPUT_NAMES.index(name)]) if name in mod.INPUT_NAMES else float("nan")
-            )
+            i = self._input_index.get(name)
+            inputs[name] = float(p[i]) if i is not None else float("nan")
             if qty == "length":
-                inputs[name] = float(lengths[mod.CABLE_NAMES.index(cable)])
-        coords = {n: float(v) for n, v in zip(mod.COORDINATE_NAMES, q)}
+                inputs[name] = kinematics()[1][cable].length_m
+        coords = dict(zip(mod.COORDINATE_NAMES, q.tolist()))
         reason = res.reason
         if res.converged and slack:
             reason = "converged, but cables " + ", ".join(slack) + " are slack (tension <= 0)"
@@ -561,18 +593,18 @@ class Robot:
             iterations=res.iterations,
             residual_norm=res.residual_norm,
             reason=reason,
-            x=x.copy(),
-            p=p.copy(),
+            x=x,
+            p=p_copy,
             coordinates=coords,
-            nodes=nodes,
-            cables=cables,
+            kinematics_fn=kinematics,
             bars_fn=bars,
             stability=stab,
             slack=slack,
             method=res.method,
             task=task,
             inputs=inputs,
-            jacobian=res.jac,
+            jacobian=jac,
+            predictor_jacobian=jac if jac is not None else res.near_jac,
         )
 
     def _minimum_norm_forces(
@@ -607,7 +639,11 @@ class Robot:
 
     def _laws(self, p: np.ndarray) -> list[str]:
         w = p[self.module._CP :].reshape(self.module.NC, 7)
-        return [LAWS[int(np.argmax(row[:3]))] for row in w]
+        return [LAWS[i] for i in np.argmax(w[:, :3], axis=1).tolist()]
+
+    @functools.cached_property
+    def _file_actuated_inputs(self) -> list[str]:
+        return self.actuated_inputs(self.topology)
 
     def _bar_forces(self, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:
         """Axial force at mid-bar (positive = compression), from node equilibrium."""
@@ -817,8 +853,7 @@ class Robot:
             def step(guess, row):
                 p = base_p.copy()
                 p[idx] = [row[n] for n in names]
-                x0 = self._warm_x(guess, p)
-                return self._result(self._solve_p(p, x0), p, topo, stability=False)
+                return self._result(self._solve_warm(guess, p), p, topo, stability=False)
         elif mode == "inverse":
             keys = list(self._ik_targets(rows[0], None, None)) if rows else []
             kernel = _IKKernel(self, topo, keys, self.actuated_inputs(topo))
@@ -1023,7 +1058,9 @@ class _IKKernel:
         )
         sens = None
         if converged and state["last"] is not None:
-            jx, jp = state["last"]  # Jacobians at the accepted last iterate = the solution
+            # Jacobians at the last Newton iterate: the solution, or a point a few fast
+            # (chord) steps before it, where the residual was already below 1/10 of the last
+            jx, jp = state["last"]
             try:
                 sens = -np.linalg.solve(jx, jp[:, ii])[tidx]
             except np.linalg.LinAlgError:

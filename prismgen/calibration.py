@@ -121,7 +121,7 @@ class _Problem:
     def solve(self, theta: np.ndarray) -> EquilibriumResult | None:
         p = self.p0.copy()
         p[self.pidx] = theta
-        res = self.robot._solve_p(p, self.robot._warm_x(self.last, p))
+        res = self.robot._solve_warm(self.last, p)
         self.evaluations += 1
         if not res.converged:
             return None

@@ -367,12 +367,8 @@ _SEG_A_N = _SEG_A[:_NSC]
 _CP_END = _CP + 7 * NC
 
 
-def residual(x, p):
-    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB), cables (NC).
-
-    The same equations as _assemble, written for one configuration with as few NumPy
-    calls as possible (positions and first derivatives only): the solver's hot path.
-    """
+def _residual_numpy(x, p):
+    """residual(x, p) in vectorized NumPy (tests compare the scalar residual with it)."""
     x = numpy.asarray(x, dtype=float)
     p = numpy.asarray(p, dtype=float)
     values = numpy.array(_values_nj(*x[:NQ].tolist()))
@@ -490,6 +486,72 @@ def residual_D_inputs_batch(x, p):
 '''
 
 
+def scalar_residual_source(model: SymbolicModel, spec: KinematicSpec) -> str:
+    """Straight-line float code for the residual of one configuration (the solver's hot path).
+
+    The same equations as the vectorized assembly, unrolled over the topology's segments
+    and the nonzero kinematic Jacobian entries: a dozen-odd NumPy calls per residual cost
+    more than the arithmetic for robots of this size.
+    """
+    nq, nb, nc = model.n_q, len(model.closure_segments), len(model.cable_names)
+    n_nodes = len(model.node_names)
+    cp = 3 + n_nodes + len(model.topology.bars) + len(model.plate_names)
+    n_vals = spec.n_n + spec.n_j
+    segs = list(model.segments) + list(model.closure_segments)
+    out = [
+        "def residual(x, p):",
+        '    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),',
+        "    cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.",
+        '    """',
+        "    xs = numpy.asarray(x, dtype=float).tolist()",
+        "    ps = numpy.asarray(p, dtype=float).tolist()",
+    ]
+    names = [f"v{i}" for i in range(n_vals)]
+    out.append(f"    ({', '.join(names)},) = _values_nj(*xs[:{nq}])")
+    out.append("    g0, g1, g2 = ps[0], ps[1], ps[2]")
+    for s, (a, b) in enumerate(segs):
+        for i in range(3):
+            out.append(f"    d{s}_{i} = v{3 * a + i} - v{3 * b + i}")
+        out.append(f"    l{s} = math.sqrt(d{s}_0 * d{s}_0 + d{s}_1 * d{s}_1 + d{s}_2 * d{s}_2)")
+        if s < len(model.segments):
+            w = f"xs[{nq + nb + model.segment_cable[s]}]"
+        else:
+            w = f"xs[{nq + s - len(model.segments)}]"
+        out.append(f"    f{s} = {w} / l{s}")
+    # generalized-force coefficient of each point component that has Jacobian entries
+    used = sorted({idx // nq for idx in spec.j_idx})
+    for flat in used:
+        k, i = divmod(flat, 3)
+        terms = [f"f{s} * d{s}_{i}" for s, (a, _) in enumerate(segs) if a == k]
+        terms += [f"-f{s} * d{s}_{i}" for s, (_, b) in enumerate(segs) if b == k]
+        mass = [f"ps[{j}] * {w!r}" for j, w in model.point_mass_map[k]]
+        if mass:
+            terms.append(f"-({' + '.join(mass)}) * g{i}")
+        expr = " + ".join(terms).replace("+ -", "- ") if terms else "0.0"
+        out.append(f"    c{flat} = {expr}")
+    rows = []
+    for a in range(nq):
+        terms = [
+            f"c{idx // nq} * v{spec.n_n + j}" for j, idx in enumerate(spec.j_idx) if idx % nq == a
+        ]
+        rows.append(" + ".join(terms) if terms else "0.0")
+    for b, length in enumerate(model.closure_lengths):
+        rows.append(f"l{len(model.segments) + b} - {float(length)!r}")
+    for c in range(nc):
+        segs_c = [f"l{s}" for s, cc in enumerate(model.segment_cable) if cc == c]
+        out.append(f"    L{c} = {' + '.join(segs_c) if segs_c else '0.0'}")
+        base = cp + 7 * c
+        t = f"xs[{nq + nb + c}]"
+        rows.append(
+            f"ps[{base}] * ({t} - ps[{base + 3}]) + ps[{base + 1}] * ({t} - ps[{base + 4}]"
+            f" * (L{c} - ps[{base + 5}])) + ps[{base + 2}] * (L{c} - ps[{base + 6}])"
+        )
+    out.append("    return numpy.array([")
+    out += [f"        {r}," for r in rows]
+    out.append("    ])")
+    return "\n".join(out) + "\n"
+
+
 def render_module(topology: Topology, model: SymbolicModel | None = None) -> str:
     """The full text of the generated module for the general formulation."""
     model = model or build_model(topology)
@@ -546,6 +608,8 @@ def render_module(topology: Topology, model: SymbolicModel | None = None) -> str
             "",
             func("_values_nj", spec.exprs[: spec.n_n + spec.n_j], False),
             ASSEMBLY,
+            "",
+            scalar_residual_source(model, spec),
         ]
     )
     return _banner(topology, "general", body) + body

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from types import ModuleType
 
 import numpy as np
+from scipy.linalg.lapack import dgetrf, dgetrs
 
 LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
 
@@ -26,6 +27,9 @@ class NewtonResult:
     reason: str
     method: str = "newton"
     jac: np.ndarray | None = None  # unscaled Jacobian at x, when the last evaluation was there
+    # the last evaluated (unscaled) Jacobian: at x or at an iterate of the last few steps
+    # before it; good enough for a warm-start predictor, not for stability
+    near_jac: np.ndarray | None = None
 
 
 @dataclass
@@ -39,6 +43,9 @@ class SolverOptions:
     watchdog_steps: int = 2  # full steps accepted although the merit rose (non-monotone)
     max_evaluations: int = 4000  # residual+Jacobian evaluations per solve, all phases together
     max_step: float = 0.25  # largest Newton step, infinity norm of dx (rad, m, N are all O(1) here)
+    # with residual-only trials: after a full step that cut the residual to this fraction or
+    # less, the next steps reuse the Jacobian's factorization while they keep doing so
+    chord_contraction: float = 0.1
 
 
 def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
@@ -60,11 +67,16 @@ def newton(
     n_coordinates: int | None = None,
     lm_fallback: bool = True,
     residual=None,
+    jac0: np.ndarray | None = None,
 ) -> NewtonResult:
     """Damped Newton with a backtracking line search, then Levenberg-Marquardt.
 
     With `residual(x) -> F` given, trial points are checked with the residual alone and
-    the Jacobian is evaluated only where the iteration continues.
+    the Jacobian is evaluated only where the iteration continues; while a full step cuts
+    the residual to `options.chord_contraction` or less, the next steps reuse its
+    factorization (chord steps) instead of evaluating a new Jacobian. `jac0`, an
+    approximate unscaled Jacobian at x0 (a previous solution's, for a warm start), makes
+    the first step a chord step with it (requires `residual`).
 
     `fun(x) -> (F, J)` with J square in the free unknowns (`free` mask selects
     the columns solved for; the rest stay at x0). The step is capped at
@@ -72,51 +84,104 @@ def newton(
     Newton walks to the equilibrium nearest the guess instead of jumping basins.
     """
     x = np.array(x0, dtype=float)
-    cols = np.arange(x.size) if free is None else np.flatnonzero(free)
+    cols = slice(None) if free is None else np.flatnonzero(free)
     n_geom = x.size if n_coordinates is None else n_coordinates
+    scale_col = scale[:, None]
 
     last = {"x": None, "jac": None}
 
     def evaluate(xv):
         f, jac = fun(xv)
         last["x"], last["jac"] = xv, jac
-        return f * scale, jac[:, cols] * scale[:, None]
+        return f * scale, (jac if free is None else jac[:, cols]) * scale_col
 
     def done(xv, iterations, norm):
         jac = last["jac"] if last["x"] is xv else None
-        return NewtonResult(xv, True, iterations, norm, "converged", jac=jac)
+        return NewtonResult(xv, True, iterations, norm, "converged", jac=jac, near_jac=last["jac"])
 
-    f, jac = evaluate(x)
-    if not np.all(np.isfinite(f)):
+    lu = None  # factorization of the last (scaled) Jacobian, reused for chord steps
+    predictor = False  # the next chord step is the first one, from jac0
+    if jac0 is not None and residual is not None:
+        f, jac = residual(x) * scale, None
+        lu = dgetrf(jac0[:, cols] * scale_col)
+        predictor = True
+        if lu[2] != 0:
+            f, jac = evaluate(x)
+            predictor = False
+    else:
+        f, jac = evaluate(x)
+    norm = float(np.abs(f).max())  # nan or inf when any entry is not finite
+    if not math.isfinite(norm):
         return NewtonResult(x, False, 0, math.inf, "residual is not finite at the initial guess")
-    norm = float(np.max(np.abs(f)))
-    merit = 0.5 * float(f @ f)
+    merit = None  # 0.5 |f|^2, computed when a line search needs it
     it = 0
     reason = ""
     watchdog = options.watchdog_steps
     for it in range(1, options.max_iter + 1):
         if norm < options.tol:
             return done(x, it - 1, norm)
+        if jac is None:
+            # chord step: the last factorization while Newton contracts fast (modified Newton)
+            dx = dgetrs(lu[0], lu[1], -f)[0]
+            big = float(np.abs(dx[:n_geom]).max()) if n_geom else 0.0
+            if big > options.max_step:  # (or nan) the same cap as Newton steps
+                dx *= options.max_step / big if math.isfinite(big) else 0.0
+            if free is None:
+                xt = x + dx
+            else:
+                xt = x.copy()
+                xt[cols] += dx
+            if predictor:
+                # from jac0, the step usually lands where Newton continues: evaluate the
+                # Jacobian there at once (one residual fewer than checking first)
+                predictor = False
+                ft, jt = evaluate(xt)
+            else:
+                ft, jt = residual(xt) * scale, None
+            nt = float(np.abs(ft).max())  # nan or inf when any entry is not finite
+            merit = None
+            if nt <= options.chord_contraction * norm and jt is None:
+                x, f, norm = xt, ft, nt
+                continue
+            if nt < norm:  # progress, but slow: keep the point, with a new Jacobian there
+                x, f, norm = xt, ft, nt
+                jac = jt if jt is not None else evaluate(x)[1]
+            else:
+                f, jac = evaluate(x)
+            if norm < options.tol:
+                return done(x, it, norm)
+        if merit is None:
+            merit = 0.5 * float(f @ f)
         try:
-            dx = np.linalg.solve(jac, -f)
+            if residual is not None:
+                lu = dgetrf(jac)  # (LU, pivots, info); info > 0: exactly singular
+                if lu[2] != 0:
+                    raise np.linalg.LinAlgError("singular")
+                dx = dgetrs(lu[0], lu[1], -f)[0]
+            else:
+                dx = np.linalg.solve(jac, -f)
         except np.linalg.LinAlgError:
             reason = "singular Jacobian in Newton"
             break
-        if not np.all(np.isfinite(dx)):
+        adx = np.abs(dx)
+        if not math.isfinite(float(adx.max())):
             reason = "singular Jacobian in Newton"
             break
-        big = float(np.max(np.abs(dx[: min(dx.size, n_geom)]))) if n_geom else 0.0
+        big = float(adx[:n_geom].max()) if n_geom else 0.0
         alpha = min(1.0, options.max_step / big) if big > 0 else 1.0
         accepted = False
         for _ in range(options.max_step_halvings):
-            xt = x.copy()
-            xt[cols] += alpha * dx
+            if free is None:
+                xt = x + alpha * dx if alpha != 1.0 else x + dx
+            else:
+                xt = x.copy()
+                xt[cols] += alpha * dx
             if residual is not None:
                 ft, jt = residual(xt) * scale, None
             else:
                 ft, jt = evaluate(xt)
-            if np.all(np.isfinite(ft)):
-                mt = 0.5 * float(ft @ ft)
+            mt = 0.5 * float(ft @ ft)  # nan or inf when any entry is not finite
+            if math.isfinite(mt):
                 if mt <= (1.0 - 1e-4 * alpha) * merit or mt < 0.5 * options.tol**2:
                     accepted = True
                     break
@@ -128,12 +193,16 @@ def newton(
         if not accepted:
             reason = "line search failed in Newton"
             break
+        norm_before = norm
         x, f, jac, merit = xt, ft, jt, mt
-        norm = float(np.max(np.abs(f)))
+        norm = float(np.abs(f).max())
         if jac is None:
             if norm < options.tol:
-                return NewtonResult(x, True, it, norm, "converged")
-            f, jac = evaluate(x)
+                return NewtonResult(x, True, it, norm, "converged", near_jac=last["jac"])
+            if alpha == 1.0 and norm <= options.chord_contraction * norm_before:
+                merit = None  # Newton is contracting fast: the next step reuses `lu`
+            else:
+                f, jac = evaluate(x)
     else:
         if norm < options.tol:
             return done(x, it, norm)
@@ -156,7 +225,7 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
     merit = 0.5 * float(f @ f)
     mu = 1e-3
     for it in range(1, options.lm_max_iter + 1):
-        norm = float(np.max(np.abs(f)))
+        norm = float(np.abs(f).max())
         if norm < options.tol:
             return NewtonResult(x, True, it - 1, norm, "converged", "levenberg-marquardt")
         jtj = jac.T @ jac
@@ -182,7 +251,7 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
                     break
             mu *= 4.0
         if not improved:
-            norm = float(np.max(np.abs(f)))
+            norm = float(np.abs(f).max())
             return NewtonResult(
                 x,
                 False,
@@ -192,7 +261,7 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
                 "a local minimum of the residual: no equilibrium near the guess)",
                 "levenberg-marquardt",
             )
-    norm = float(np.max(np.abs(f)))
+    norm = float(np.abs(f).max())
     return NewtonResult(
         x,
         norm < options.tol,
@@ -266,18 +335,35 @@ def counted(fun, budget: int):
 
 
 def solve_robust(
-    fun, x0: np.ndarray, scale: np.ndarray, options: SolverOptions, n_coordinates: int | None = None
+    fun,
+    x0: np.ndarray,
+    scale: np.ndarray,
+    options: SolverOptions,
+    n_coordinates: int | None = None,
+    residual=None,
+    jac0: np.ndarray | None = None,
 ) -> NewtonResult:
     """Newton; if it fails, Newton homotopy from the guess; then Levenberg-Marquardt.
 
     All phases share one budget of `options.max_evaluations`, so a hopeless case ends
-    in bounded time and says which phases failed and why.
+    in bounded time and says which phases failed and why. `residual(x) -> F`, when given,
+    lets the first Newton phase check trial points without a Jacobian and take chord steps;
+    `jac0` (an approximate Jacobian at x0) makes its first step a chord step (see newton).
     """
     fun = counted(fun, options.max_evaluations)
     first = hom = None
     with np.errstate(all="ignore"):
         try:
-            first = newton(fun, x0, scale, options, n_coordinates=n_coordinates, lm_fallback=False)
+            first = newton(
+                fun,
+                x0,
+                scale,
+                options,
+                n_coordinates=n_coordinates,
+                lm_fallback=False,
+                residual=None if residual is None else counted(residual, options.max_evaluations),
+                jac0=jac0,
+            )
             if first.converged:
                 return first
             hom = newton_homotopy(fun, x0, scale, options, n_coordinates=n_coordinates)
@@ -412,7 +498,7 @@ def stability(
         return Stability(True, math.inf, [], 0, "fully constrained: no free motion")
     red = z.T @ k @ z
     eig = np.linalg.eigvalsh(0.5 * (red + red.T))
-    scale = max(1.0, float(np.max(np.abs(eig))))
+    scale = max(1.0, float(np.abs(eig).max()))
     tol = 1e-9 * scale
     stable = bool(eig[0] > tol)
     note = ""
@@ -456,8 +542,8 @@ class EquilibriumResult:
     x: np.ndarray
     p: np.ndarray
     coordinates: dict[str, float]
-    nodes: dict[str, np.ndarray]
-    cables: dict[str, CableState]
+    # () -> (nodes: name -> [x, y, z] m, cables: name -> CableState), run on first access
+    kinematics_fn: Callable[[], tuple[dict[str, np.ndarray], dict[str, CableState]]] | None
     bars_fn: Callable[[], dict[str, BarState]] | None
     stability: Stability | None
     slack: list[str]
@@ -468,8 +554,26 @@ class EquilibriumResult:
     clearance: dict | None = None
 
     _bars: dict[str, BarState] | None = None
+    _kinematics: tuple | None = field(default=None, repr=False)
     ik_jacobians: tuple | None = field(default=None, repr=False)  # (J_x, J_p) at the solution
     jacobian: np.ndarray | None = field(default=None, repr=False)  # d residual / d x at x
+    # d residual / d x at x or at a Newton iterate just before it: a warm-start predictor only
+    predictor_jacobian: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def nodes(self) -> dict[str, np.ndarray]:
+        """Every node's position, name -> [x, y, z] in m (computed on first access)."""
+        return self._kinematics_cached()[0]
+
+    @property
+    def cables(self) -> dict[str, CableState]:
+        """Every cable's law, route length and tension (computed on first access)."""
+        return self._kinematics_cached()[1]
+
+    def _kinematics_cached(self) -> tuple:
+        if self._kinematics is None:
+            self._kinematics = self.kinematics_fn() if self.kinematics_fn else ({}, {})
+        return self._kinematics
 
     @property
     def bars(self) -> dict[str, BarState]:

@@ -59,6 +59,10 @@ def test_against_sympy(generated):
         q = x[: module.NQ]
         ref = np.array(residual(x, p), dtype=float)
         np.testing.assert_allclose(module.residual(x, p), ref, rtol=1e-10, atol=1e-9)
+        np.testing.assert_allclose(module._residual_numpy(x, p), ref, rtol=1e-10, atol=1e-9)
+        np.testing.assert_allclose(
+            module.residual_and_jacobians(x, p)[0], ref, rtol=1e-10, atol=1e-9
+        )
         pts = np.array(positions(q), dtype=float)
         np.testing.assert_allclose(
             module.node_positions(q), pts[: len(module.NODE_NAMES)], atol=1e-12

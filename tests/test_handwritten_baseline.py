@@ -1,0 +1,82 @@
+"""The benchmarks' hand-written baseline (benchmarks/handwritten.py) solves the same problem.
+
+Its Newton-Euler rows differ from prismgen's generalized forces, so the checks are on
+what must agree: node positions, zeros at prismgen's equilibria, and the posture that
+scipy.optimize.root finds from it.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import approx_fprime, root
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from handwritten import PaperRobotByHand  # noqa: E402
+
+from prismgen.api import Robot  # noqa: E402
+
+PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
+RIG = {
+    "a1.law": "length",
+    "a2.law": "length",
+    "a3.law": "length",
+    "p1.law": "spring",
+    "p2.law": "spring",
+    "p3.law": "spring",
+}
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return Robot.load(PAPER)
+
+
+def test_unknowns_are_prismgens_coordinates(robot):
+    names = robot.module.COORDINATE_NAMES
+    assert list(names[:6]) == [f"plate.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
+    assert list(names[6:]) == [
+        f"{b}.{a}"
+        for b in ("b11", "b12", "b13", "b21", "b22", "b23")
+        for a in ("theta_x", "theta_y")
+    ]
+
+
+def test_node_positions_match_generated_kinematics(robot):
+    hand = PaperRobotByHand(robot.topology)
+    rng = np.random.default_rng(3)
+    base = robot.initial_x()[:18]
+    for _ in range(20):
+        q = base + rng.normal(0.0, 0.3, 18)
+        pos, *_ = hand.nodes(np.concatenate([q, [0.0]]))
+        assert np.max(np.abs(pos - robot.module.node_positions(q))) < 1e-12
+
+
+@pytest.mark.parametrize("actuation", ["file", "rig"])
+def test_zero_at_prismgens_equilibrium_and_not_elsewhere(robot, actuation):
+    over = RIG if actuation == "rig" else {}
+    res = robot.solve(over, guess=robot.solve() if over else None)
+    assert res.converged
+    hand = PaperRobotByHand(robot.effective_topology(over, res))
+    z = np.concatenate([res.x[:18], res.x[18:][hand.held]])
+    assert np.max(np.abs(hand(z))) < 1e-9
+    z_off = z.copy()
+    z_off[2] += 1e-3  # plate 1 mm higher: no longer in equilibrium
+    assert np.max(np.abs(hand(z_off))) > 1e-3
+
+
+def test_scipy_root_on_it_finds_prismgens_warm_solution(robot):
+    """The benchmark's warm case: a1 +0.1 N from the file's equilibrium."""
+    base = robot.solve()
+    over = {"a1.tension": 65.1}
+    ours = robot.solve(over, guess=base)
+    hand = PaperRobotByHand(robot.effective_topology(over))
+    z0 = np.concatenate([base.x[:18], base.x[18:][hand.held]])
+    sol = root(hand, z0, jac=lambda z: approx_fprime(z, hand), method="hybr")
+    assert sol.success
+    assert np.max(np.abs(sol.x[:18] - ours.x[:18])) < 1e-8
+    assert np.max(np.abs(sol.x[18:] - ours.x[18:][hand.held])) < 1e-6
