@@ -74,6 +74,10 @@ def eval_rows(
     xb[0] = x
     cases = [
         ("residual", lambda: mod.residual(x, p), getattr(mod, "residual_batch", None)),
+    ]
+    if hasattr(mod, "_residual_numpy"):  # the general formulation: the vectorized form too
+        cases.append(("_residual_numpy", lambda: mod._residual_numpy(x, p), None))
+    cases += [
         (
             "residual_D_unknowns",
             lambda: mod.residual_D_unknowns(x, p),

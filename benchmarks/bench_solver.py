@@ -22,11 +22,14 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import platform
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
+import scipy
 from scipy.optimize import approx_fprime, root
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -59,15 +62,18 @@ class Reduced:
         self.rows = self.unknown  # force rows, closure rows, held-length rows
         self.t_idx = np.arange(mod.NQ + mod.NB, mod.NX)
 
+        self.given = np.flatnonzero(w[:, 0] > 0.5)  # tension law: the given value
+        self.springs = np.flatnonzero(w[:, 1] > 0.5)  # spring law: k (L - L0)
+
     def full(self, z):
         mod, w = self.mod, self.w
         x = np.zeros(mod.NX)
         x[self.unknown] = z
-        lengths = mod.cable_lengths(x[: mod.NQ])
-        t = x[self.t_idx]
-        t = np.where(w[:, 0] > 0.5, w[:, 3], t)
-        t = np.where(w[:, 1] > 0.5, w[:, 4] * (lengths - w[:, 5]), t)
-        x[self.t_idx] = t
+        t0 = mod.NQ + mod.NB
+        x[t0 + self.given] = w[self.given, 3]
+        if self.springs.size:
+            lengths = mod.cable_lengths(x[: mod.NQ])[self.springs]
+            x[t0 + self.springs] = w[self.springs, 4] * (lengths - w[self.springs, 5])
         return x
 
     def __call__(self, z):
@@ -114,6 +120,11 @@ def main() -> int:
     )
     args = ap.parse_args()
     reps = 15 if args.quick else 101
+    print(
+        f"# {time.strftime('%Y-%m-%d %H:%M:%S %Z')}  Python {platform.python_version()}  "
+        f"numpy {np.__version__}  scipy {scipy.__version__}  {platform.machine()}, "
+        f"{os.cpu_count()} CPUs{'  (--quick)' if args.quick else ''}"
+    )
     robot = Robot.load(PAPER)
     mod = robot.module
     base = robot.solve()
@@ -178,8 +189,30 @@ def main() -> int:
     )
     rows.append(["cold solve (Table 2 guess)", t_ours, t_hand, t_gen, check])
 
-    # IK motion: 3,500 steps (35 s at 100 Hz), a 10 mm circle of the plate, rig actuation
+    # warm solve on the rig's actuation (length-held actives, spring passives): one servo step
     rig = robot.solve(RIG, guess=base)
+    over_rig = dict(RIG, **{"a1.length": rig.cables["a1"].length_m + 1e-4})
+    topo_rs = robot.effective_topology(over_rig, rig)
+    bl_r = Baselines(robot, robot.input_vector(topo_rs), topo_rs)
+    ours_r = robot.solve(over_rig, guess=rig, stability=False)
+    assert ours_r.converged, ours_r.reason
+    xh, ok_h = bl_r.handwritten(rig.x)
+    xg, ok_g = bl_r.generated(rig.x)
+    t_ours, t_hand, t_gen = side_by_side(
+        [
+            lambda: robot.solve(over_rig, guess=rig, stability=False),
+            lambda: bl_r.handwritten(rig.x),
+            lambda: bl_r.generated(rig.x),
+        ],
+        reps,
+    )
+    check = (
+        f"hand {'ok' if ok_h else 'FAILED'} {agreement(ours_r.x, xh):.1e} m, "
+        f"gen {'ok' if ok_g else 'FAILED'} {agreement(ours_r.x, xg):.1e} m"
+    )
+    rows.append(["warm solve, rig (a1 +0.1 mm)", t_ours, t_hand, t_gen, check])
+
+    # IK motion: 3,500 steps (35 s at 100 Hz), a 10 mm circle of the plate, rig actuation
     u0 = rig.plate_position("plate")
     n_steps = 350 if args.quick else 3500
     targets = [

@@ -6,6 +6,8 @@ import statistics
 import time
 from collections.abc import Callable
 
+BLOCK_S = 0.02  # each timed block repeats one callable for about this long
+
 
 def interleaved(
     ours: Callable[[], object], baseline: Callable[[], object], repeats: int
@@ -18,8 +20,8 @@ def interleaved(
 def side_by_side(fns: list[Callable[[], object]], repeats: int) -> list[float]:
     """Median seconds per call of each callable, timed in alternating blocks in one process.
 
-    Each block repeats one callable for about 2 ms (at least one call), so that noise hits
-    all of them and none is timed straight after another has flushed the caches.
+    Each block repeats one callable for about BLOCK_S (at least one call), so that noise
+    hits all of them and the first, cold-cache call after a switch weighs little.
     """
 
     def block_size(fn):
@@ -27,7 +29,7 @@ def side_by_side(fns: list[Callable[[], object]], repeats: int) -> list[float]:
         fn()
         fn()
         once = (time.perf_counter() - t) / 2
-        return max(1, int(0.002 / max(once, 1e-9)))
+        return max(1, int(BLOCK_S / max(once, 1e-9)))
 
     sizes = [block_size(fn) for fn in fns]
     times: list[list[float]] = [[] for _ in fns]

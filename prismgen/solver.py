@@ -88,7 +88,8 @@ def newton(
     n_geom = x.size if n_coordinates is None else n_coordinates
     scale_col = scale[:, None]
 
-    last = {"x": None, "jac": None}
+    # the last evaluated Jacobian and where; jac0 counts as one near x0 (a predictor only)
+    last = {"x": None, "jac": jac0}
 
     def evaluate(xv):
         f, jac = fun(xv)

@@ -408,3 +408,66 @@ def test_set_bar_length_regenerates_for_the_changed_geometry(tmp_path, monkeypat
     assert robot.with_geometry({"a1.tension": 3})[0] is robot
     with pytest.raises(Exception, match="positive"):
         robot.with_geometry({"b11.length": "-1"})
+
+
+def _scaled_norm(robot, res):
+    from prismgen import solver as S
+
+    mod = robot.module
+    return float(np.max(np.abs(mod.residual(res.x, res.p) * S.row_scale(mod, res.p))))
+
+
+@pytest.mark.parametrize(
+    "over",
+    [{"a1.tension": 65.1}, {"a1.tension": 66.0}, {"s.length": 1.70}, {"a2.tension": 64.5}],
+    ids=["a1+0.1N", "a1+1N", "saddle-58mm", "a2-0.5N"],
+)
+def test_warm_solve_is_the_cold_solves_equilibrium(paper, paper_eq, over):
+    """Chord steps and the Jacobian predictor change the path, not the answer: the warm
+    result's residual is re-checked here and its posture equals a cold solve's."""
+    warm = paper.solve(over, guess=paper_eq)
+    cold = paper.solve(over)
+    assert warm.converged and cold.converged
+    assert _scaled_norm(paper, warm) < paper.options.tol
+    assert warm.residual_norm == pytest.approx(_scaled_norm(paper, warm), rel=1e-6, abs=1e-12)
+    assert np.max(np.abs(warm.x[:18] - cold.x[:18])) < 1e-7
+    # the stability report is computed from the exact Jacobian at the answer
+    np.testing.assert_allclose(
+        warm.jacobian, paper.module.residual_D_unknowns(warm.x, warm.p), atol=1e-9
+    )
+
+
+@pytest.mark.parametrize("bad", ["zeros", "identity", "far"])
+def test_warm_solve_survives_a_useless_predictor_jacobian(paper, paper_eq, bad):
+    """A singular, meaningless or distant Jacobian as the predictor costs steps, not the answer."""
+    over = {"a1.tension": 65.5}
+    ref = paper.solve(over, guess=paper_eq)
+    nx = paper.module.NX
+    if bad == "zeros":
+        jac = np.zeros((nx, nx))
+    elif bad == "identity":
+        jac = np.eye(nx)
+    else:
+        far = paper.solve({"a1.tension": 60.0, "a2.tension": 60.0, "a3.tension": 60.0})
+        assert far.converged
+        jac = far.jacobian
+    guess = dataclasses.replace(paper_eq, predictor_jacobian=jac, jacobian=None)
+    res = paper.solve(over, guess=guess)
+    assert res.converged, res.reason
+    assert _scaled_norm(paper, res) < paper.options.tol
+    assert np.max(np.abs(res.x[:18] - ref.x[:18])) < 1e-7
+
+
+def test_result_kinematics_are_computed_on_demand_and_match_the_module(paper, paper_eq):
+    res = paper.solve({"a1.tension": 65.2}, guess=paper_eq, stability=False)
+    assert res._kinematics is None  # nothing computed yet
+    mod = paper.module
+    q = res.x[: mod.NQ]
+    pos = mod.node_positions(q)
+    for i, name in enumerate(mod.NODE_NAMES):
+        np.testing.assert_allclose(res.nodes[name], pos[i], atol=1e-15)
+    lengths = mod.cable_lengths(q)
+    for i, name in enumerate(mod.CABLE_NAMES):
+        assert res.cables[name].length_m == pytest.approx(lengths[i], abs=1e-15)
+        assert res.cables[name].tension_n == res.x[mod.NQ + mod.NB + i]
+    assert res.to_json()["nodes"]["n21"] == [float(v) for v in pos[mod.NODE_NAMES.index("n21")]]
