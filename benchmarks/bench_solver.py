@@ -24,6 +24,7 @@ import argparse
 import math
 import os
 import platform
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -154,6 +155,34 @@ def main() -> int:
     xh, ok_h = bl.handwritten(base.x)
     xg, ok_g = bl.generated(base.x)
     sol_int = root(bl.red, base.x[bl.red.unknown], method="hybr")
+    calls = [0]
+
+    def counted_hand(z):
+        calls[0] += 1
+        return bl.hand(z)
+
+    fd_root(counted_hand, hand_z(bl.hand, base.x))
+    mod_calls = {"residual": 0, "jacobian": 0}
+    res_fn, jac_fn = mod.residual, mod.residual_and_jacobians
+
+    def count_res(*a, **k):
+        mod_calls["residual"] += 1
+        return res_fn(*a, **k)
+
+    def count_jac(*a, **k):
+        mod_calls["jacobian"] += 1
+        return jac_fn(*a, **k)
+
+    mod.residual, mod.residual_and_jacobians = count_res, count_jac
+    try:
+        robot.solve(over, guess=base, stability=False)
+    finally:
+        mod.residual, mod.residual_and_jacobians = res_fn, jac_fn
+    notes.append(
+        f"warm solve evaluations: prismgen {mod_calls['residual']} residuals + "
+        f"{mod_calls['jacobian']} residual-and-Jacobian; the hand-written baseline {calls[0]} "
+        "residuals (scipy's root also evaluates `jac` once up front to check its shape)"
+    )
     notes.append(
         f"warm solve: prismgen {ours.iterations} iterations; hand-written converged={ok_h}, "
         f"generated converged={ok_g}; hybr with MINPACK's own difference step: "
@@ -223,9 +252,12 @@ def main() -> int:
         }
         for k in range(n_steps)
     ]
-    t = time.perf_counter()
-    res = robot.motion(targets, "inverse", overrides=RIG)
-    t_motion = time.perf_counter() - t
+    runs = []
+    for _ in range(3):  # the median of three whole runs
+        t = time.perf_counter()
+        res = robot.motion(targets, "inverse", overrides=RIG)
+        runs.append(time.perf_counter() - t)
+    t_motion = statistics.median(runs)
     n_ok = sum(r.converged for r in res)
     topo_rig = robot.effective_topology(RIG, rig)
     p_rig = robot.input_vector(topo_rig)
@@ -254,9 +286,12 @@ def main() -> int:
     names = ("a1.length", "a2.length", "a3.length")
     for name in names:
         p_batch[:, mod.INPUT_NAMES.index(name)] += rng.uniform(-0.002, 0.002, n_batch)
-    t = time.perf_counter()
-    xb, ok, norms = robot.solve_batch(p_batch, rig.x)
-    t_batch = time.perf_counter() - t
+    runs = []
+    for _ in range(3):
+        t = time.perf_counter()
+        xb, ok, norms = robot.solve_batch(p_batch, rig.x)
+        runs.append(time.perf_counter() - t)
+    t_batch = statistics.median(runs)
     n_loop = 200
     hand = PaperRobotByHand(topo_rig)
     held_idx = [mod.INPUT_NAMES.index(f"{mod.CABLE_NAMES[c]}.length") for c in hand.held]
@@ -314,7 +349,8 @@ def main() -> int:
     print()
     print(
         "times are medians over alternating blocks of runs (benchmarks/common.py side_by_side);"
-        " the motion and the batch are single runs;"
+        " prismgen's motion and batch: median of 3 whole runs; their baselines: one run on a"
+        " subset, scaled;"
         " targets: warm solve < 1 ms and >= 20x the hand-written baseline;"
         " 3,500-step IK motion < 2 s"
     )

@@ -17,6 +17,7 @@ from pathlib import Path
 from types import ModuleType
 
 import numpy as np
+from scipy.linalg.lapack import dgesv
 
 from prismgen import solver as S
 from prismgen.errors import PrismgenError, SolverInputError
@@ -573,9 +574,7 @@ class Robot:
             )
         )
         inputs = {}
-        actuated = (
-            self._file_actuated_inputs if topo is self.topology else self.actuated_inputs(topo)
-        )
+        actuated = self._actuated_inputs_cached(topo)
         for name in actuated:
             cable, _, qty = name.rpartition(".")
             i = self._input_index.get(name)
@@ -641,9 +640,14 @@ class Robot:
         w = p[self.module._CP :].reshape(self.module.NC, 7)
         return [LAWS[i] for i in np.argmax(w[:, :3], axis=1).tolist()]
 
-    @functools.cached_property
-    def _file_actuated_inputs(self) -> list[str]:
-        return self.actuated_inputs(self.topology)
+    def _actuated_inputs_cached(self, topo: Topology) -> list[str]:
+        """actuated_inputs(topo), remembered for the last topology object (topologies are
+        immutable; a motion or IK kernel passes the same one at every step)."""
+        cached = self.__dict__.get("_actuated_cache")
+        if cached is None or cached[0] is not topo:
+            cached = (topo, self.actuated_inputs(topo))
+            self.__dict__["_actuated_cache"] = cached
+        return cached[1]
 
     def _bar_forces(self, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:
         """Axial force at mid-bar (positive = compression), from node equilibrium."""
@@ -983,7 +987,11 @@ class _IKKernel:
             p[ii] = guess.p[ii]
         for k, name in enumerate(self.free_inputs):  # held lengths start at the guess's lengths
             if name.endswith(".length"):
-                p[ii[k]] = guess.cables[name.rpartition(".")[0]].length_m
+                cable = name.rpartition(".")[0]
+                c = mod.CABLE_NAMES.index(cable)
+                if not (guess.p.shape == p.shape and guess.p[mod._CP + 7 * c + 2] > 0.5):
+                    # (a guess that held this length already has it in p, to 1e-11 m)
+                    p[ii[k]] = guess.cables[cable].length_m
         state = {"t": target, "last": None}
 
         def unpack(z):
@@ -1008,14 +1016,16 @@ class _IKKernel:
         )  # bounded time for hopeless targets
         z = np.concatenate([guess.x[keep], p[ii]])
         start = guess.x[tidx]
+        a = None
         if first_step >= 1.0 and guess.ik_jacobians is not None:
-            # predictor: the tangent of the solution path at the guess (Eq. 29 itself)
+            # predictor: the tangent of the solution path at the guess (Eq. 29 itself); its
+            # matrix also serves Newton's first (chord) step
             jx, jp = guess.ik_jacobians
             a = np.hstack([jx[:, keep], jp[:, ii]])
             try:
-                z = z - np.linalg.solve(a, jx[:, tidx] @ (target - start))
+                z = z - _solve(a, jx[:, tidx] @ (target - start))
             except np.linalg.LinAlgError:
-                pass
+                a = None
         frac, step, it_total, nr = 0.0, first_step, 0, None
         opts = self.robot.options
         while frac < 1.0 - 1e-12:
@@ -1024,8 +1034,20 @@ class _IKKernel:
             try:
                 with np.errstate(all="ignore"):
                     nr = S.newton(
-                        fun, z, self.scale, opts, n_coordinates=self.n_geom, residual=residual
+                        fun,
+                        z,
+                        self.scale,
+                        opts,
+                        n_coordinates=self.n_geom,
+                        residual=residual,
+                        jac0=a,
                     )
+                    a = None  # only for the first attempt
+                    if nr.converged and nr.jac is None and nxt >= 1.0:
+                        # the report and the next step's predictor need the Jacobians at
+                        # the solution itself, not at the last iterate before it
+                        state["t"] = target
+                        fun(nr.x)
             except S.BudgetExceeded as exc:
                 nr = S.NewtonResult(z, False, fun.calls["n"], math.inf, str(exc))
                 break
@@ -1058,11 +1080,9 @@ class _IKKernel:
         )
         sens = None
         if converged and state["last"] is not None:
-            # Jacobians at the last Newton iterate: the solution, or a point a few fast
-            # (chord) steps before it, where the residual was already below 1/10 of the last
-            jx, jp = state["last"]
+            jx, jp = state["last"]  # evaluated at the solution (see above)
             try:
-                sens = -np.linalg.solve(jx, jp[:, ii])[tidx]
+                sens = -_solve(jx, jp[:, ii])[tidx]
             except np.linalg.LinAlgError:
                 sens = None
         res.ik = self.robot._ik_report(
@@ -1073,6 +1093,14 @@ class _IKKernel:
         if converged and res.ik["singular"]:
             res.reason = "converged at a singular configuration: " + res.ik["note"]
         return res
+
+
+def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a^-1 b by LAPACK dgesv (np.linalg.solve's answer, with less overhead per call)."""
+    x, info = dgesv(a, b)[2:]
+    if info != 0:
+        raise np.linalg.LinAlgError("singular matrix")
+    return x
 
 
 def _load_topology(path_or_name: str | Path) -> Topology:

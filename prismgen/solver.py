@@ -46,6 +46,10 @@ class SolverOptions:
     # with residual-only trials: after a full step that cut the residual to this fraction or
     # less, the next steps reuse the Jacobian's factorization while they keep doing so
     chord_contraction: float = 0.1
+    # a warm start's first (chord) step from jac0: from a scaled residual below this it
+    # usually finishes, so trial points are checked with the residual alone; from above
+    # it, the Jacobian is evaluated at the predicted point at once
+    predictor_check_below: float = 1e-3
 
 
 def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
@@ -105,7 +109,7 @@ def newton(
     if jac0 is not None and residual is not None:
         f, jac = residual(x) * scale, None
         lu = dgetrf(jac0[:, cols] * scale_col)
-        predictor = True
+        predictor = not float(np.abs(f).max()) < options.predictor_check_below
         if lu[2] != 0:
             f, jac = evaluate(x)
             predictor = False

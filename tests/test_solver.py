@@ -471,3 +471,25 @@ def test_result_kinematics_are_computed_on_demand_and_match_the_module(paper, pa
         assert res.cables[name].length_m == pytest.approx(lengths[i], abs=1e-15)
         assert res.cables[name].tension_n == res.x[mod.NQ + mod.NB + i]
     assert res.to_json()["nodes"]["n21"] == [float(v) for v in pos[mod.NODE_NAMES.index("n21")]]
+
+
+@pytest.mark.parametrize("actuation", ["tension", "rig"])
+def test_ik_reports_the_sensitivity_at_the_solution(paper, paper_eq, actuation):
+    """Every IK result's singular values are those of d(targets)/d(inputs) at its own
+    posture (recomputed here from scratch), also in warm-started motion steps that end
+    with chord steps; in the near-singular tension case an iterate's are far off."""
+    over = RIG if actuation == "rig" else {}
+    start = paper.solve(over, guess=paper_eq) if over else paper_eq
+    u0 = start.plate_position("plate")
+    rows = [
+        {"x": u0[0] + 1e-3 * math.sin(k / 5), "y": u0[1] + 1e-3 * (1 - math.cos(k / 5)), "z": u0[2]}
+        for k in range(12)
+    ]
+    results = paper.motion(rows, "inverse", overrides=over)
+    assert all(r.converged for r in results)
+    for res in results[1::3] + [paper.ik(rows[-1], overrides=over, guess=start)]:
+        exact = np.linalg.svd(
+            paper.sensitivity(res, list(res.ik["targets"]), res.ik["free_inputs"]),
+            compute_uv=False,
+        )
+        np.testing.assert_allclose(res.ik["singular_values"], exact, rtol=1e-8)
