@@ -110,8 +110,20 @@ class Baselines:
         return x, bool(sol.success)
 
 
-def agreement(x, y, nq=18) -> float:
-    return float(np.max(np.abs(x[:nq] - y[:nq])))
+def agreement(mod, x, y) -> float:
+    """Largest distance (m) between the nodes of two postures given by their coordinates."""
+    d = mod.node_positions(x[: mod.NQ]) - mod.node_positions(y[: mod.NQ])
+    return float(np.max(np.linalg.norm(d, axis=1)))
+
+
+def median_run(fn, runs: int = 3):
+    """(median seconds, last return value) of `runs` whole runs of fn()."""
+    times, out = [], None
+    for _ in range(runs):
+        t = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times), out
 
 
 def main() -> int:
@@ -186,21 +198,34 @@ def main() -> int:
     notes.append(
         f"warm solve: prismgen {ours.iterations} iterations; hand-written converged={ok_h}, "
         f"generated converged={ok_g}; hybr with MINPACK's own difference step: "
-        f"success={bool(sol_int.success)}, moved {agreement(bl.red.full(sol_int.x), base.x) * 1e3:.3f} mm "
-        f"of the {agreement(ours.x, base.x) * 1e3:.3f} mm the posture moves"
+        f"success={bool(sol_int.success)}, moved {agreement(mod, bl.red.full(sol_int.x), base.x) * 1e3:.3f} mm "
+        f"of the {agreement(mod, ours.x, base.x) * 1e3:.3f} mm the posture moves"
     )
-    t_ours, t_ours2, t_hand, t_gen = side_by_side(
+    inline = PaperRobotByHand(topo_new, inline_cross=True)
+    z_warm = hand_z(inline, base.x)
+    xi = fd_root(inline, z_warm).x
+    t_ours, t_ours2, t_hand, t_gen, t_inline = side_by_side(
         [
             lambda: robot.solve(over, guess=base, stability=False),
             lambda: robot.solve(over, guess=base),
             lambda: bl.handwritten(base.x),
             lambda: bl.generated(base.x),
+            lambda: fd_root(inline, z_warm),
         ],
         reps,
     )
-    check = f"agree {max(agreement(ours.x, xh), agreement(ours.x, xg)):.1e} m"
+    check = f"nodes agree to {max(agreement(mod, ours.x, xh), agreement(mod, ours.x, xg)):.1e} m"
     rows.append(["warm solve (a1 +0.1 N)", t_ours, t_hand, t_gen, check])
     rows.append(["warm solve + stability", t_ours2, t_hand, t_gen, check])
+    rows.append(
+        [
+            "warm solve; hand-written cross products",
+            t_ours,
+            t_inline,
+            t_gen,
+            f"np.cross written out in the baseline; nodes agree to {agreement(mod, ours.x, xi):.1e} m",
+        ]
+    )
 
     # cold solve from the file's initial guess (Table 2)
     x0 = robot.initial_x()
@@ -213,8 +238,8 @@ def main() -> int:
         [robot.solve, lambda: bl_c.handwritten(x0), lambda: bl_c.generated(x0)], n_cold
     )
     check = (
-        f"hand {'ok' if ok_h else 'FAILED'} {agreement(cold.x, xh):.1e} m, "
-        f"gen {'ok' if ok_g else 'FAILED'} {agreement(cold.x, xg):.1e} m"
+        f"hand {'ok' if ok_h else 'FAILED'}, gen {'ok' if ok_g else 'FAILED'}; nodes agree to "
+        f"{max(agreement(mod, cold.x, xh), agreement(mod, cold.x, xg)):.1e} m"
     )
     rows.append(["cold solve (Table 2 guess)", t_ours, t_hand, t_gen, check])
 
@@ -236,8 +261,8 @@ def main() -> int:
         reps,
     )
     check = (
-        f"hand {'ok' if ok_h else 'FAILED'} {agreement(ours_r.x, xh):.1e} m, "
-        f"gen {'ok' if ok_g else 'FAILED'} {agreement(ours_r.x, xg):.1e} m"
+        f"hand {'ok' if ok_h else 'FAILED'}, gen {'ok' if ok_g else 'FAILED'}; nodes agree to "
+        f"{max(agreement(mod, ours_r.x, xh), agreement(mod, ours_r.x, xg)):.1e} m"
     )
     rows.append(["warm solve, rig (a1 +0.1 mm)", t_ours, t_hand, t_gen, check])
 
@@ -262,10 +287,12 @@ def main() -> int:
     topo_rig = robot.effective_topology(RIG, rig)
     p_rig = robot.input_vector(topo_rig)
     n_base = min(350, n_steps)
-    t_hand_motion, ok_hand, err_hand = _ik_baseline_hand(
-        robot, topo_rig, rig, targets[:n_base], res
+    t_hand_motion, (ok_hand, err_hand) = median_run(
+        lambda: _ik_baseline_hand(robot, topo_rig, rig, targets[:n_base], res)
     )
-    t_gen_motion, ok_gen, err_gen = _ik_baseline_generated(robot, p_rig, rig, targets[:n_base], res)
+    t_gen_motion, (ok_gen, err_gen) = median_run(
+        lambda: _ik_baseline_generated(robot, p_rig, rig, targets[:n_base], res)
+    )
     scale = n_steps / n_base
     rows.append(
         [
@@ -274,7 +301,7 @@ def main() -> int:
             t_hand_motion * scale,
             t_gen_motion * scale,
             f"{n_ok}/{n_steps} converged; baselines {ok_hand}/{n_base} (hand), "
-            f"{ok_gen}/{n_base} (gen), max node diff {max(err_hand, err_gen):.1e} m",
+            f"{ok_gen}/{n_base} (gen), nodes agree to {max(err_hand, err_gen):.1e} m",
         ]
     )
     notes.append(f"IK motion baselines timed on the first {n_base} steps, scaled to {n_steps}")
@@ -295,25 +322,34 @@ def main() -> int:
     n_loop = 200
     hand = PaperRobotByHand(topo_rig)
     held_idx = [mod.INPUT_NAMES.index(f"{mod.CABLE_NAMES[c]}.length") for c in hand.held]
-    t = time.perf_counter()
-    agree_h = 0
-    for k in range(n_loop):
-        lengths = p_batch[k, held_idx]
-        f = lambda z, lengths=lengths: hand(z, lengths)  # noqa: E731
-        sol = fd_root(f, hand_z(hand, rig.x))
-        agree_h += bool(sol.success) and agreement(sol.x, xb[k]) < 1e-6
-    t_loop_h = (time.perf_counter() - t) * n_batch / n_loop
-    t = time.perf_counter()
-    agree_g = 0
-    for k in range(n_loop):
-        red = Reduced(mod, p_batch[k])
-        sol = fd_root(red, rig.x[red.unknown])
-        agree_g += bool(sol.success) and agreement(red.full(sol.x), xb[k]) < 1e-6
-    t_loop_g = (time.perf_counter() - t) * n_batch / n_loop
-    t = time.perf_counter()
-    for k in range(n_loop):
-        robot._solve_p(p_batch[k], rig.x)
-    t_ours_loop = (time.perf_counter() - t) * n_batch / n_loop
+
+    def loop_hand():
+        agree = 0
+        for k in range(n_loop):
+            lengths = p_batch[k, held_idx]
+            f = lambda z, lengths=lengths: hand(z, lengths)  # noqa: E731
+            sol = fd_root(f, hand_z(hand, rig.x))
+            agree += bool(sol.success) and agreement(mod, sol.x, xb[k]) < 1e-6
+        return agree
+
+    def loop_gen():
+        agree = 0
+        for k in range(n_loop):
+            red = Reduced(mod, p_batch[k])
+            sol = fd_root(red, rig.x[red.unknown])
+            agree += bool(sol.success) and agreement(mod, red.full(sol.x), xb[k]) < 1e-6
+        return agree
+
+    def loop_ours():
+        for k in range(n_loop):
+            robot._solve_p(p_batch[k], rig.x)
+
+    t_loop_h, agree_h = median_run(loop_hand)
+    t_loop_g, agree_g = median_run(loop_gen)
+    t_ours_loop, _ = median_run(loop_ours)
+    t_loop_h, t_loop_g, t_ours_loop = (
+        v * n_batch / n_loop for v in (t_loop_h, t_loop_g, t_ours_loop)
+    )
     check = (
         f"{int(ok.sum())}/{n_batch} converged; baselines agree to 1e-6 m on "
         f"{agree_h}/{n_loop} (hand), {agree_g}/{n_loop} (gen)"
@@ -349,8 +385,8 @@ def main() -> int:
     print()
     print(
         "times are medians over alternating blocks of runs (benchmarks/common.py side_by_side);"
-        " prismgen's motion and batch: median of 3 whole runs; their baselines: one run on a"
-        " subset, scaled;"
+        " the motion and batch rows: median of 3 whole runs each (the baselines on a subset,"
+        " scaled);"
         " targets: warm solve < 1 ms and >= 20x the hand-written baseline;"
         " 3,500-step IK motion < 2 s"
     )
@@ -376,7 +412,6 @@ def _ik_baseline_hand(robot, topo_rig, rig, targets, ours):
     )
     fixed = hand.held_length.copy()
     ok, err = 0, 0.0
-    t = time.perf_counter()
     for k, row in enumerate(targets):
         tv = np.array([row["x"], row["y"], row["z"]])
 
@@ -392,12 +427,11 @@ def _ik_baseline_hand(robot, topo_rig, rig, targets, ours):
         sol = fd_root(f, zz)
         ok += bool(sol.success)
         zz = sol.x
-        q = np.concatenate([tv, np.zeros(0)])
         q = np.empty(18)
         q[0:3] = tv
         q[other] = zz[: len(other)]
-        err = max(err, agreement(q, ours[k].x))
-    return time.perf_counter() - t, ok, err
+        err = max(err, agreement(mod, q, ours[k].x))
+    return ok, err
 
 
 def _ik_baseline_generated(robot, p_rig, rig, targets, ours):
@@ -409,18 +443,17 @@ def _ik_baseline_generated(robot, p_rig, rig, targets, ours):
     keep = [i for i in red.unknown if i not in tidx]
     z = np.concatenate([rig.x[keep], p_rig[ii]])
     ok, err = 0, 0.0
-    t = time.perf_counter()
     for k, row in enumerate(targets):
         tv = np.array([row["x"], row["y"], row["z"]])
 
         def f(zz, tv=tv):
             pp = p_rig.copy()
             pp[ii] = zz[len(keep) :]
-            rr = Reduced(mod, pp)
+            red.p = pp  # only the held lengths change: the laws and given values stay
             z_full = np.zeros(mod.NX)
             z_full[keep] = zz[: len(keep)]
             z_full[tidx] = tv
-            return rr(z_full[rr.unknown])
+            return red(z_full[red.unknown])
 
         sol = fd_root(f, z)
         ok += bool(sol.success)
@@ -428,8 +461,8 @@ def _ik_baseline_generated(robot, p_rig, rig, targets, ours):
         x = np.zeros(mod.NX)
         x[keep] = z[: len(keep)]
         x[tidx] = tv
-        err = max(err, agreement(x, ours[k].x))
-    return time.perf_counter() - t, ok, err
+        err = max(err, agreement(mod, x, ours[k].x))
+    return ok, err
 
 
 if __name__ == "__main__":

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'paper'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'c1e96b5f9ffa06fa91b089c718e7c5fd31e503410b6be874be09371572984509'
-BODY_SHA256 = '36c41673d9191174ce8815f2d1e4be6ca4cb3af8e7e851b730af904d1bd39f36'
+GENERATOR_SHA256 = '5f70e25ff32657d4425e3f8b46a1b25ed79bba864285f8516ff3207f9f879e6c'
+BODY_SHA256 = '8cf085b533c0bf4f0891b17538887884397a9ae3f81f333be17c4515054728af'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" under the paper's own formulation (CE1-CE6, Yeshmukhametov & Koganezawa 2023).
 
@@ -170,348 +170,351 @@ LIT_DY = ((0, 3), (1, 3), (2, 3), (3, 3), (4, 3), (5, 3), (6, 0), (6, 1), (6, 2)
 
 
 def _kinematics(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y, theta_21x, theta_21y, theta_22x, theta_22y, theta_23x, theta_23y, u_px, u_py, u_pz, phi_px, phi_py, phi_pz):
-    c0 = math.sin(phi_pz)
-    c1 = math.cos(phi_py)
-    c2 = c0*c1
-    c3 = 0.225*c2
-    c4 = math.cos(phi_pz)
-    c5 = c1*c4
-    c6 = 0.1299038106*c5 + u_px
-    c7 = math.cos(phi_px)
-    c8 = c0*c7
-    c9 = 0.1299038106*c8
-    c10 = math.sin(phi_py)
-    c11 = math.sin(phi_px)
-    c12 = c11*c4
-    c13 = c10*c12
-    c14 = 0.1299038106*c13 + c9
-    c15 = c4*c7
-    c16 = 0.225*c15
-    c17 = c0*c11
-    c18 = c10*c17
-    c19 = 0.225*c18
-    c20 = c16 - c19
-    c21 = c14 + c20
-    c22 = c21 + u_py
-    c23 = 0.225*c12
-    c24 = c10*c8
-    c25 = 0.225*c24
-    c26 = c23 + c25
-    c27 = 0.1299038106*c17
-    c28 = c10*c15
-    c29 = 0.1299038106*c28
-    c30 = c27 - c29
-    c31 = c26 + c30
-    c32 = c31 + u_pz
-    c33 = 0.2598076211*c5
-    c34 = 0.2598076211*c8
-    c35 = 0.2598076211*c13 + c34
-    c36 = c35 - u_py
-    c37 = 0.2598076211*c17
-    c38 = 0.2598076211*c28
-    c39 = -c37 + c38
-    c40 = c3 + c6
-    c41 = -c16 + c19
-    c42 = c14 + c41
-    c43 = c42 + u_py
-    c44 = -u_pz
-    c45 = c26 - c27 + c29
-    c46 = c44 + c45
-    c47 = math.sin(theta_02y)
-    c48 = 1.0*c47
-    c49 = math.sin(theta_02x)
-    c50 = math.cos(theta_02y)
-    c51 = 1.0*c50
-    c52 = c49*c51
-    c53 = math.cos(theta_02x)
-    c54 = c51*c53
-    c55 = math.sin(theta_03y)
-    c56 = 1.0*c55
-    c57 = math.sin(theta_03x)
-    c58 = math.cos(theta_03y)
-    c59 = 1.0*c58
-    c60 = c57*c59
-    c61 = math.cos(theta_03x)
-    c62 = c59*c61
-    c63 = math.sin(theta_01y)
-    c64 = 1.0*c63
-    c65 = math.sin(theta_01x)
-    c66 = math.cos(theta_01y)
-    c67 = 1.0*c66
-    c68 = -c65*c67
-    c69 = math.cos(theta_01x)
-    c70 = c67*c69
-    c71 = -u_px
-    c72 = math.sin(theta_21y)
-    c73 = 1.0*c72
-    c74 = math.cos(theta_21x)
-    c75 = c10*c74
-    c76 = math.sin(theta_21x)
-    c77 = c2*c76 + c75
-    c78 = math.cos(theta_21y)
-    c79 = 1.0*c78
-    c80 = c13 + c8
-    c81 = c73*c80
-    c82 = c1*c74
-    c83 = -c18 + c4*c7
-    c84 = -c11*c82 - c76*c83
-    c85 = c79*c84
-    c86 = c17 - c28
-    c87 = c7*c82
-    c88 = c12 + c24
-    c89 = -c76*c88 + c87
-    c90 = 1.0*math.sin(theta_22y)
-    c91 = math.cos(theta_22x)
-    c92 = c10*c91
-    c93 = math.sin(theta_22x)
-    c94 = c2*c93 + c92
-    c95 = math.cos(theta_22y)
-    c96 = 1.0*c95
-    c97 = c1*c91
-    c98 = -c11*c97 - c83*c93
-    c99 = c80*c90 + c96*c98
-    c100 = c7*c97
-    c101 = c100 - c88*c93
-    c102 = c37 - c38
-    c103 = math.cos(theta_23x)
-    c104 = c10*c103
-    c105 = math.sin(theta_23x)
-    c106 = c104 + c105*c2
-    c107 = 1.0*math.cos(theta_23y)
-    c108 = math.sin(theta_23y)
-    c109 = 1.0*c108
-    c110 = c109*c80
-    c111 = c1*c103
-    c112 = -c105*c83 - c11*c111
-    c113 = c107*c112
-    c114 = c111*c7
-    c115 = -c105*c88 + c114
-    c116 = c63*c65
-    c117 = c63*c69
-    c118 = c47*c49
-    c119 = c47*c53
-    c120 = c55*c57
-    c121 = c55*c61
-    c122 = 0.225*c0*c10
-    c123 = c10*c4
-    c124 = 0.1299038106*c123
-    c125 = 0.1299038106*c2
-    c126 = 0.225*c5
-    c127 = c125 + c126
-    c128 = 0.225*c17
-    c129 = c1*c128
-    c130 = -0.1299038106*c1*c11*c4
-    c131 = c129 + c130
-    c132 = c10*c27
-    c133 = 0.225*c8
-    c134 = c10*c23 + c133
-    c135 = c132 + c134 - 0.1299038106*c4*c7
-    c136 = c1*c133
-    c137 = 0.1299038106*c15
-    c138 = c1*c137
-    c139 = c10*c16
-    c140 = 0.1299038106*c12
-    c141 = c10*c9 + c140
-    c142 = -c128 + c139 + c141
-    c143 = 0.2598076211*c123
-    c144 = 0.2598076211*c2
-    c145 = 0.2598076211*c12
-    c146 = c1*c145
-    c147 = 0.2598076211*c15
-    c148 = c1*c147
-    c149 = c10*c34 + c145
-    c150 = c122 + c124
-    c151 = -c132 + c134 + c137
-    c152 = c136 + c138
-    c153 = c128 - c139 + c141
-    c154 = c10*c76
-    c155 = c5*c79
-    c156 = -c88
-    c157 = -c86
-    c158 = c1*c76
-    c159 = -c80
-    c160 = -0.1299038106*c0*c7 - 0.1299038106*c10*c11*c4
-    c161 = c10*c93
-    c162 = c5*c96
-    c163 = c1*c90
-    c164 = c1*c93
-    c165 = c10*c105
-    c166 = c107*c5
-    c167 = c1*c105
-    c168 = c105*c107
-    return [
-        -c3 + c6,
-        c22,
-        c32,
-        -c33 + u_px,
-        -c36,
-        c39 + u_pz,
-        c40,
-        c43,
-        -c46,
-        c48 - 0.1299038106,
-        -c52 - 0.225,
-        c54,
-        c56 - 0.1299038106,
-        0.225 - c60,
-        c62,
-        c64 + 0.2598076211,
-        c68,
-        c70,
-        0.1299038106*c1*c4 - c3 - c5*c73 - c71 - c77*c79,
-        c22 - c81 - c85,
-        c32 - c73*c86 - c79*c89,
-        -c33 - c5*c90 - c71 - c94*c96,
-        -c36 - c99,
-        -c101*c96 - c102 - c44 - c86*c90,
-        -c106*c107 - c109*c5 + c40,
-        -c110 - c113 + c43,
-        -c107*c115 - c109*c86 - c46,
-        u_px,
-        u_py,
-        u_pz,
-        c66,
-        c116,
-        -c117,
-        0,
-        c69,
-        c65,
-        c50,
-        c118,
-        -c119,
-        0,
-        c53,
-        c49,
-        c58,
-        c120,
-        -c121,
-        0,
-        c61,
-        c57,
-        1,
-        c122 - c124,
-        -c127,
-        1,
-        -c31,
-        -c131,
-        -c135,
-        1,
-        c21,
-        c136 - c138,
-        c142,
-        1,
-        c143,
-        c144,
-        1,
-        c102,
-        -c146,
-        c10*c37 - c147,
-        1,
-        -c35,
-        c148,
-        -c149,
-        1,
-        -c150,
-        -c125 + c126,
-        1,
-        c45,
-        c1*c140 + c129,
-        c151,
-        1,
-        c42,
-        -c152,
-        c153,
-        c51,
-        -c54,
-        c48*c49,
-        -c52,
-        -c48*c53,
-        c59,
-        -c62,
-        c56*c57,
-        -c60,
-        -c56*c61,
-        c67,
-        -c70,
-        c64*c65,
-        c68,
-        -c64*c69,
-        -c79*(c0*c1*c74 - c154),
-        -c155 + c73*c77,
-        1,
-        1.0*c10*c4*c72 + c122 - c124 - c79*(-c0*c154 + c1*c74),
-        1.0*c0*c1*c72 - c127 - c155*c76,
-        -c79*(c1*c11*c76 - c74*c83),
-        c73*c84 - c79*c80,
-        1,
-        -c157*c73 - c31 - c79*(-c156*c76 - c87),
-        -c1*c12*c73 - c131 - c79*(c11*c75 + c158*c17),
-        -c135 + 1.0*c159*c76*c78 - c73*c83,
-        -c79*(-c158*c7 - c74*c88),
-        c73*c89 - c79*c86,
-        1,
-        -c160 - c41 - c81 - c85,
-        1.0*c1*c4*c7*c72 + c136 - c138 - c79*(-c158*c8 - c7*c75),
-        c142 + c157*c76*c79 - c73*c88,
-        -c96*(c0*c1*c91 - c161),
-        -c162 + c90*c94,
-        1,
-        c123*c90 + c143 - c96*(-c0*c161 + c1*c91),
-        c144 - c162*c93 + c2*c90,
-        -c96*(c1*c11*c93 - c83*c91),
-        -c80*c96 + c90*c98,
-        1,
-        -c157*c90 - c39 - c96*(-c100 - c156*c93),
-        -c12*c163 - c146 - c96*(c11*c92 + c164*c17),
-        0.2598076211*c0*c10*c11 - c147 + 1.0*c159*c93*c95 - c83*c90,
-        -c96*(-c164*c7 - c88*c91),
-        c101*c90 - c86*c96,
-        1,
-        -c35 - c99,
-        c148 + c15*c163 - c96*(-c164*c8 - c7*c92),
-        -c149 + 1.0*c157*c93*c95 - c88*c90,
-        -c107*(c0*c1*c103 - c165),
-        c106*c109 - c166,
-        1,
-        1.0*c10*c108*c4 - c107*(-c0*c165 + c1*c103) - c150,
-        -c105*c166 + c109*c2 - c125 + c126,
-        -c107*(c1*c105*c11 - c103*c83),
-        -c107*c80 + c109*c112,
-        1,
-        -c107*(-c105*c156 - c114) - c109*c157 + c23 + c25 - c30,
-        -c1*c109*c12 - c107*(c104*c11 + c167*c17) + c129 - c130,
-        -c109*c83 + c151 + c159*c168,
-        -c107*(-c103*c88 - c167*c7),
-        -c107*c86 + c109*c115,
-        1,
-        -c110 - c113 - c160 - c20,
-        1.0*c1*c108*c4*c7 - c107*(-c104*c7 - c167*c8) - c152,
-        -c109*c88 + c153 + c157*c168,
-        1,
-        1,
-        1,
-        -c63,
-        c117,
-        c65*c66,
-        c116,
-        -c66*c69,
-        -c65,
-        c69,
-        -c47,
-        c119,
-        c49*c50,
-        c118,
-        -c50*c53,
-        -c49,
-        c53,
-        -c55,
-        c121,
-        c57*c58,
-        c120,
-        -c58*c61,
-        -c57,
-        c61,
-    ]
+    try:
+        c0 = math.sin(phi_pz)
+        c1 = math.cos(phi_py)
+        c2 = c0*c1
+        c3 = 0.225*c2
+        c4 = math.cos(phi_pz)
+        c5 = c1*c4
+        c6 = 0.1299038106*c5 + u_px
+        c7 = math.cos(phi_px)
+        c8 = c0*c7
+        c9 = 0.1299038106*c8
+        c10 = math.sin(phi_py)
+        c11 = math.sin(phi_px)
+        c12 = c11*c4
+        c13 = c10*c12
+        c14 = 0.1299038106*c13 + c9
+        c15 = c4*c7
+        c16 = 0.225*c15
+        c17 = c0*c11
+        c18 = c10*c17
+        c19 = 0.225*c18
+        c20 = c16 - c19
+        c21 = c14 + c20
+        c22 = c21 + u_py
+        c23 = 0.225*c12
+        c24 = c10*c8
+        c25 = 0.225*c24
+        c26 = c23 + c25
+        c27 = 0.1299038106*c17
+        c28 = c10*c15
+        c29 = 0.1299038106*c28
+        c30 = c27 - c29
+        c31 = c26 + c30
+        c32 = c31 + u_pz
+        c33 = 0.2598076211*c5
+        c34 = 0.2598076211*c8
+        c35 = 0.2598076211*c13 + c34
+        c36 = c35 - u_py
+        c37 = 0.2598076211*c17
+        c38 = 0.2598076211*c28
+        c39 = -c37 + c38
+        c40 = c3 + c6
+        c41 = -c16 + c19
+        c42 = c14 + c41
+        c43 = c42 + u_py
+        c44 = -u_pz
+        c45 = c26 - c27 + c29
+        c46 = c44 + c45
+        c47 = math.sin(theta_02y)
+        c48 = 1.0*c47
+        c49 = math.sin(theta_02x)
+        c50 = math.cos(theta_02y)
+        c51 = 1.0*c50
+        c52 = c49*c51
+        c53 = math.cos(theta_02x)
+        c54 = c51*c53
+        c55 = math.sin(theta_03y)
+        c56 = 1.0*c55
+        c57 = math.sin(theta_03x)
+        c58 = math.cos(theta_03y)
+        c59 = 1.0*c58
+        c60 = c57*c59
+        c61 = math.cos(theta_03x)
+        c62 = c59*c61
+        c63 = math.sin(theta_01y)
+        c64 = 1.0*c63
+        c65 = math.sin(theta_01x)
+        c66 = math.cos(theta_01y)
+        c67 = 1.0*c66
+        c68 = -c65*c67
+        c69 = math.cos(theta_01x)
+        c70 = c67*c69
+        c71 = -u_px
+        c72 = math.sin(theta_21y)
+        c73 = 1.0*c72
+        c74 = math.cos(theta_21x)
+        c75 = c10*c74
+        c76 = math.sin(theta_21x)
+        c77 = c2*c76 + c75
+        c78 = math.cos(theta_21y)
+        c79 = 1.0*c78
+        c80 = c13 + c8
+        c81 = c73*c80
+        c82 = c1*c74
+        c83 = -c18 + c4*c7
+        c84 = -c11*c82 - c76*c83
+        c85 = c79*c84
+        c86 = c17 - c28
+        c87 = c7*c82
+        c88 = c12 + c24
+        c89 = -c76*c88 + c87
+        c90 = 1.0*math.sin(theta_22y)
+        c91 = math.cos(theta_22x)
+        c92 = c10*c91
+        c93 = math.sin(theta_22x)
+        c94 = c2*c93 + c92
+        c95 = math.cos(theta_22y)
+        c96 = 1.0*c95
+        c97 = c1*c91
+        c98 = -c11*c97 - c83*c93
+        c99 = c80*c90 + c96*c98
+        c100 = c7*c97
+        c101 = c100 - c88*c93
+        c102 = c37 - c38
+        c103 = math.cos(theta_23x)
+        c104 = c10*c103
+        c105 = math.sin(theta_23x)
+        c106 = c104 + c105*c2
+        c107 = 1.0*math.cos(theta_23y)
+        c108 = math.sin(theta_23y)
+        c109 = 1.0*c108
+        c110 = c109*c80
+        c111 = c1*c103
+        c112 = -c105*c83 - c11*c111
+        c113 = c107*c112
+        c114 = c111*c7
+        c115 = -c105*c88 + c114
+        c116 = c63*c65
+        c117 = c63*c69
+        c118 = c47*c49
+        c119 = c47*c53
+        c120 = c55*c57
+        c121 = c55*c61
+        c122 = 0.225*c0*c10
+        c123 = c10*c4
+        c124 = 0.1299038106*c123
+        c125 = 0.1299038106*c2
+        c126 = 0.225*c5
+        c127 = c125 + c126
+        c128 = 0.225*c17
+        c129 = c1*c128
+        c130 = -0.1299038106*c1*c11*c4
+        c131 = c129 + c130
+        c132 = c10*c27
+        c133 = 0.225*c8
+        c134 = c10*c23 + c133
+        c135 = c132 + c134 - 0.1299038106*c4*c7
+        c136 = c1*c133
+        c137 = 0.1299038106*c15
+        c138 = c1*c137
+        c139 = c10*c16
+        c140 = 0.1299038106*c12
+        c141 = c10*c9 + c140
+        c142 = -c128 + c139 + c141
+        c143 = 0.2598076211*c123
+        c144 = 0.2598076211*c2
+        c145 = 0.2598076211*c12
+        c146 = c1*c145
+        c147 = 0.2598076211*c15
+        c148 = c1*c147
+        c149 = c10*c34 + c145
+        c150 = c122 + c124
+        c151 = -c132 + c134 + c137
+        c152 = c136 + c138
+        c153 = c128 - c139 + c141
+        c154 = c10*c76
+        c155 = c5*c79
+        c156 = -c88
+        c157 = -c86
+        c158 = c1*c76
+        c159 = -c80
+        c160 = -0.1299038106*c0*c7 - 0.1299038106*c10*c11*c4
+        c161 = c10*c93
+        c162 = c5*c96
+        c163 = c1*c90
+        c164 = c1*c93
+        c165 = c10*c105
+        c166 = c107*c5
+        c167 = c1*c105
+        c168 = c105*c107
+        return [
+            -c3 + c6,
+            c22,
+            c32,
+            -c33 + u_px,
+            -c36,
+            c39 + u_pz,
+            c40,
+            c43,
+            -c46,
+            c48 - 0.1299038106,
+            -c52 - 0.225,
+            c54,
+            c56 - 0.1299038106,
+            0.225 - c60,
+            c62,
+            c64 + 0.2598076211,
+            c68,
+            c70,
+            0.1299038106*c1*c4 - c3 - c5*c73 - c71 - c77*c79,
+            c22 - c81 - c85,
+            c32 - c73*c86 - c79*c89,
+            -c33 - c5*c90 - c71 - c94*c96,
+            -c36 - c99,
+            -c101*c96 - c102 - c44 - c86*c90,
+            -c106*c107 - c109*c5 + c40,
+            -c110 - c113 + c43,
+            -c107*c115 - c109*c86 - c46,
+            u_px,
+            u_py,
+            u_pz,
+            c66,
+            c116,
+            -c117,
+            0,
+            c69,
+            c65,
+            c50,
+            c118,
+            -c119,
+            0,
+            c53,
+            c49,
+            c58,
+            c120,
+            -c121,
+            0,
+            c61,
+            c57,
+            1,
+            c122 - c124,
+            -c127,
+            1,
+            -c31,
+            -c131,
+            -c135,
+            1,
+            c21,
+            c136 - c138,
+            c142,
+            1,
+            c143,
+            c144,
+            1,
+            c102,
+            -c146,
+            c10*c37 - c147,
+            1,
+            -c35,
+            c148,
+            -c149,
+            1,
+            -c150,
+            -c125 + c126,
+            1,
+            c45,
+            c1*c140 + c129,
+            c151,
+            1,
+            c42,
+            -c152,
+            c153,
+            c51,
+            -c54,
+            c48*c49,
+            -c52,
+            -c48*c53,
+            c59,
+            -c62,
+            c56*c57,
+            -c60,
+            -c56*c61,
+            c67,
+            -c70,
+            c64*c65,
+            c68,
+            -c64*c69,
+            -c79*(c0*c1*c74 - c154),
+            -c155 + c73*c77,
+            1,
+            1.0*c10*c4*c72 + c122 - c124 - c79*(-c0*c154 + c1*c74),
+            1.0*c0*c1*c72 - c127 - c155*c76,
+            -c79*(c1*c11*c76 - c74*c83),
+            c73*c84 - c79*c80,
+            1,
+            -c157*c73 - c31 - c79*(-c156*c76 - c87),
+            -c1*c12*c73 - c131 - c79*(c11*c75 + c158*c17),
+            -c135 + 1.0*c159*c76*c78 - c73*c83,
+            -c79*(-c158*c7 - c74*c88),
+            c73*c89 - c79*c86,
+            1,
+            -c160 - c41 - c81 - c85,
+            1.0*c1*c4*c7*c72 + c136 - c138 - c79*(-c158*c8 - c7*c75),
+            c142 + c157*c76*c79 - c73*c88,
+            -c96*(c0*c1*c91 - c161),
+            -c162 + c90*c94,
+            1,
+            c123*c90 + c143 - c96*(-c0*c161 + c1*c91),
+            c144 - c162*c93 + c2*c90,
+            -c96*(c1*c11*c93 - c83*c91),
+            -c80*c96 + c90*c98,
+            1,
+            -c157*c90 - c39 - c96*(-c100 - c156*c93),
+            -c12*c163 - c146 - c96*(c11*c92 + c164*c17),
+            0.2598076211*c0*c10*c11 - c147 + 1.0*c159*c93*c95 - c83*c90,
+            -c96*(-c164*c7 - c88*c91),
+            c101*c90 - c86*c96,
+            1,
+            -c35 - c99,
+            c148 + c15*c163 - c96*(-c164*c8 - c7*c92),
+            -c149 + 1.0*c157*c93*c95 - c88*c90,
+            -c107*(c0*c1*c103 - c165),
+            c106*c109 - c166,
+            1,
+            1.0*c10*c108*c4 - c107*(-c0*c165 + c1*c103) - c150,
+            -c105*c166 + c109*c2 - c125 + c126,
+            -c107*(c1*c105*c11 - c103*c83),
+            -c107*c80 + c109*c112,
+            1,
+            -c107*(-c105*c156 - c114) - c109*c157 + c23 + c25 - c30,
+            -c1*c109*c12 - c107*(c104*c11 + c167*c17) + c129 - c130,
+            -c109*c83 + c151 + c159*c168,
+            -c107*(-c103*c88 - c167*c7),
+            -c107*c86 + c109*c115,
+            1,
+            -c110 - c113 - c160 - c20,
+            1.0*c1*c108*c4*c7 - c107*(-c104*c7 - c167*c8) - c152,
+            -c109*c88 + c153 + c157*c168,
+            1,
+            1,
+            1,
+            -c63,
+            c117,
+            c65*c66,
+            c116,
+            -c66*c69,
+            -c65,
+            c69,
+            -c47,
+            c119,
+            c49*c50,
+            c118,
+            -c50*c53,
+            -c49,
+            c53,
+            -c55,
+            c121,
+            c57*c58,
+            c120,
+            -c58*c61,
+            -c57,
+            c61,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 171
 
 
 def _kinematics_batch(a):
@@ -861,120 +864,123 @@ def _kinematics_batch(a):
 
 
 def _points(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y, theta_21x, theta_21y, theta_22x, theta_22y, theta_23x, theta_23y, u_px, u_py, u_pz, phi_px, phi_py, phi_pz):
-    c0 = math.sin(phi_pz)
-    c1 = math.cos(phi_py)
-    c2 = c0*c1
-    c3 = 0.225*c2
-    c4 = math.cos(phi_pz)
-    c5 = c1*c4
-    c6 = 0.1299038106*c5 + u_px
-    c7 = math.cos(phi_px)
-    c8 = c4*c7
-    c9 = 0.225*c8
-    c10 = math.sin(phi_py)
-    c11 = math.sin(phi_px)
-    c12 = c0*c11
-    c13 = c10*c12
-    c14 = 0.225*c13
-    c15 = c0*c7
-    c16 = c11*c4
-    c17 = c10*c16
-    c18 = 0.1299038106*c15 + 0.1299038106*c17 + u_py
-    c19 = -c14 + c18 + c9
-    c20 = c10*c8
-    c21 = 0.1299038106*c20
-    c22 = c10*c15
-    c23 = 0.225*c16 + 0.225*c22
-    c24 = 0.1299038106*c12 - c21 + c23 + u_pz
-    c25 = 0.2598076211*c5
-    c26 = 0.2598076211*c15 + 0.2598076211*c17 - u_py
-    c27 = 0.2598076211*c12
-    c28 = c3 + c6
-    c29 = c14 + c18 - c9
-    c30 = -u_pz
-    c31 = -0.1299038106*c0*c11 + c21 + c23 + c30
-    c32 = math.sin(theta_02y)
-    c33 = math.sin(theta_02x)
-    c34 = math.cos(theta_02y)
-    c35 = 1.0*c34
-    c36 = math.cos(theta_02x)
-    c37 = math.sin(theta_03y)
-    c38 = math.sin(theta_03x)
-    c39 = math.cos(theta_03y)
-    c40 = 1.0*c39
-    c41 = math.cos(theta_03x)
-    c42 = math.sin(theta_01y)
-    c43 = math.sin(theta_01x)
-    c44 = math.cos(theta_01y)
-    c45 = 1.0*c44
-    c46 = math.cos(theta_01x)
-    c47 = -u_px
-    c48 = 1.0*math.sin(theta_21y)
-    c49 = math.cos(theta_21x)
-    c50 = math.sin(theta_21x)
-    c51 = 1.0*math.cos(theta_21y)
-    c52 = c15 + c17
-    c53 = -c13 + c4*c7
-    c54 = c12 - c20
-    c55 = c16 + c22
-    c56 = 1.0*math.sin(theta_22y)
-    c57 = math.cos(theta_22x)
-    c58 = math.sin(theta_22x)
-    c59 = 1.0*math.cos(theta_22y)
-    c60 = math.cos(theta_23x)
-    c61 = math.sin(theta_23x)
-    c62 = 1.0*math.cos(theta_23y)
-    c63 = 1.0*math.sin(theta_23y)
-    return [
-        -c3 + c6,
-        c19,
-        c24,
-        -c25 + u_px,
-        -c26,
-        0.2598076211*c20 - c27 + u_pz,
-        c28,
-        c29,
-        -c31,
-        1.0*c32 - 0.1299038106,
-        -c33*c35 - 0.225,
-        c35*c36,
-        1.0*c37 - 0.1299038106,
-        -c38*c40 + 0.225,
-        c40*c41,
-        1.0*c42 + 0.2598076211,
-        -c43*c45,
-        c45*c46,
-        0.1299038106*c1*c4 - c3 - c47 - c48*c5 - c51*(c10*c49 + c2*c50),
-        c19 - c48*c52 - c51*(-c1*c11*c49 - c50*c53),
-        c24 - c48*c54 - c51*(c1*c49*c7 - c50*c55),
-        -c25 - c47 - c5*c56 - c59*(c10*c57 + c2*c58),
-        -c26 - c52*c56 - c59*(-c1*c11*c57 - c53*c58),
-        0.2598076211*c10*c4*c7 - c27 - c30 - c54*c56 - c59*(c1*c57*c7 - c55*c58),
-        c28 - c5*c63 - c62*(c10*c60 + c2*c61),
-        c29 - c52*c63 - c62*(-c1*c11*c60 - c53*c61),
-        -c31 - c54*c63 - c62*(c1*c60*c7 - c55*c61),
-        u_px,
-        u_py,
-        u_pz,
-        c44,
-        c42*c43,
-        -c42*c46,
-        0,
-        c46,
-        c43,
-        c34,
-        c32*c33,
-        -c32*c36,
-        0,
-        c36,
-        c33,
-        c39,
-        c37*c38,
-        -c37*c41,
-        0,
-        c41,
-        c38,
-    ]
+    try:
+        c0 = math.sin(phi_pz)
+        c1 = math.cos(phi_py)
+        c2 = c0*c1
+        c3 = 0.225*c2
+        c4 = math.cos(phi_pz)
+        c5 = c1*c4
+        c6 = 0.1299038106*c5 + u_px
+        c7 = math.cos(phi_px)
+        c8 = c4*c7
+        c9 = 0.225*c8
+        c10 = math.sin(phi_py)
+        c11 = math.sin(phi_px)
+        c12 = c0*c11
+        c13 = c10*c12
+        c14 = 0.225*c13
+        c15 = c0*c7
+        c16 = c11*c4
+        c17 = c10*c16
+        c18 = 0.1299038106*c15 + 0.1299038106*c17 + u_py
+        c19 = -c14 + c18 + c9
+        c20 = c10*c8
+        c21 = 0.1299038106*c20
+        c22 = c10*c15
+        c23 = 0.225*c16 + 0.225*c22
+        c24 = 0.1299038106*c12 - c21 + c23 + u_pz
+        c25 = 0.2598076211*c5
+        c26 = 0.2598076211*c15 + 0.2598076211*c17 - u_py
+        c27 = 0.2598076211*c12
+        c28 = c3 + c6
+        c29 = c14 + c18 - c9
+        c30 = -u_pz
+        c31 = -0.1299038106*c0*c11 + c21 + c23 + c30
+        c32 = math.sin(theta_02y)
+        c33 = math.sin(theta_02x)
+        c34 = math.cos(theta_02y)
+        c35 = 1.0*c34
+        c36 = math.cos(theta_02x)
+        c37 = math.sin(theta_03y)
+        c38 = math.sin(theta_03x)
+        c39 = math.cos(theta_03y)
+        c40 = 1.0*c39
+        c41 = math.cos(theta_03x)
+        c42 = math.sin(theta_01y)
+        c43 = math.sin(theta_01x)
+        c44 = math.cos(theta_01y)
+        c45 = 1.0*c44
+        c46 = math.cos(theta_01x)
+        c47 = -u_px
+        c48 = 1.0*math.sin(theta_21y)
+        c49 = math.cos(theta_21x)
+        c50 = math.sin(theta_21x)
+        c51 = 1.0*math.cos(theta_21y)
+        c52 = c15 + c17
+        c53 = -c13 + c4*c7
+        c54 = c12 - c20
+        c55 = c16 + c22
+        c56 = 1.0*math.sin(theta_22y)
+        c57 = math.cos(theta_22x)
+        c58 = math.sin(theta_22x)
+        c59 = 1.0*math.cos(theta_22y)
+        c60 = math.cos(theta_23x)
+        c61 = math.sin(theta_23x)
+        c62 = 1.0*math.cos(theta_23y)
+        c63 = 1.0*math.sin(theta_23y)
+        return [
+            -c3 + c6,
+            c19,
+            c24,
+            -c25 + u_px,
+            -c26,
+            0.2598076211*c20 - c27 + u_pz,
+            c28,
+            c29,
+            -c31,
+            1.0*c32 - 0.1299038106,
+            -c33*c35 - 0.225,
+            c35*c36,
+            1.0*c37 - 0.1299038106,
+            -c38*c40 + 0.225,
+            c40*c41,
+            1.0*c42 + 0.2598076211,
+            -c43*c45,
+            c45*c46,
+            0.1299038106*c1*c4 - c3 - c47 - c48*c5 - c51*(c10*c49 + c2*c50),
+            c19 - c48*c52 - c51*(-c1*c11*c49 - c50*c53),
+            c24 - c48*c54 - c51*(c1*c49*c7 - c50*c55),
+            -c25 - c47 - c5*c56 - c59*(c10*c57 + c2*c58),
+            -c26 - c52*c56 - c59*(-c1*c11*c57 - c53*c58),
+            0.2598076211*c10*c4*c7 - c27 - c30 - c54*c56 - c59*(c1*c57*c7 - c55*c58),
+            c28 - c5*c63 - c62*(c10*c60 + c2*c61),
+            c29 - c52*c63 - c62*(-c1*c11*c60 - c53*c61),
+            -c31 - c54*c63 - c62*(c1*c60*c7 - c55*c61),
+            u_px,
+            u_py,
+            u_pz,
+            c44,
+            c42*c43,
+            -c42*c46,
+            0,
+            c46,
+            c43,
+            c34,
+            c32*c33,
+            -c32*c36,
+            0,
+            c36,
+            c33,
+            c39,
+            c37*c38,
+            -c37*c41,
+            0,
+            c41,
+            c38,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 48
 
 
 def _points_batch(a):
@@ -1096,96 +1102,99 @@ def _points_batch(a):
 
 
 def _nodes(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y, theta_21x, theta_21y, theta_22x, theta_22y, theta_23x, theta_23y, u_px, u_py, u_pz, phi_px, phi_py, phi_pz):
-    c0 = math.sin(phi_pz)
-    c1 = math.cos(phi_py)
-    c2 = c0*c1
-    c3 = 0.225*c2
-    c4 = math.cos(phi_pz)
-    c5 = c1*c4
-    c6 = 0.1299038106*c5 + u_px
-    c7 = math.cos(phi_px)
-    c8 = c4*c7
-    c9 = 0.225*c8
-    c10 = math.sin(phi_py)
-    c11 = math.sin(phi_px)
-    c12 = c0*c11
-    c13 = c10*c12
-    c14 = 0.225*c13
-    c15 = c0*c7
-    c16 = c11*c4
-    c17 = c10*c16
-    c18 = 0.1299038106*c15 + 0.1299038106*c17 + u_py
-    c19 = -c14 + c18 + c9
-    c20 = c10*c8
-    c21 = 0.1299038106*c20
-    c22 = c10*c15
-    c23 = 0.225*c16 + 0.225*c22
-    c24 = 0.1299038106*c12 - c21 + c23 + u_pz
-    c25 = 0.2598076211*c5
-    c26 = 0.2598076211*c15 + 0.2598076211*c17 - u_py
-    c27 = 0.2598076211*c12
-    c28 = c3 + c6
-    c29 = c14 + c18 - c9
-    c30 = -u_pz
-    c31 = -0.1299038106*c0*c11 + c21 + c23 + c30
-    c32 = 1.0*math.cos(theta_02y)
-    c33 = 1.0*math.cos(theta_03y)
-    c34 = 1.0*math.cos(theta_01y)
-    c35 = -u_px
-    c36 = 1.0*math.sin(theta_21y)
-    c37 = math.cos(theta_21x)
-    c38 = math.sin(theta_21x)
-    c39 = 1.0*math.cos(theta_21y)
-    c40 = c15 + c17
-    c41 = -c13 + c4*c7
-    c42 = c12 - c20
-    c43 = c16 + c22
-    c44 = 1.0*math.sin(theta_22y)
-    c45 = math.cos(theta_22x)
-    c46 = math.sin(theta_22x)
-    c47 = 1.0*math.cos(theta_22y)
-    c48 = math.cos(theta_23x)
-    c49 = math.sin(theta_23x)
-    c50 = 1.0*math.cos(theta_23y)
-    c51 = 1.0*math.sin(theta_23y)
-    return [
-        0.2598076211,
-        0,
-        0,
-        -0.1299038106,
-        -0.225,
-        0,
-        -0.1299038106,
-        0.225,
-        0,
-        -c3 + c6,
-        c19,
-        c24,
-        -c25 + u_px,
-        -c26,
-        0.2598076211*c20 - c27 + u_pz,
-        c28,
-        c29,
-        -c31,
-        1.0*math.sin(theta_02y) - 0.1299038106,
-        -c32*math.sin(theta_02x) - 0.225,
-        c32*math.cos(theta_02x),
-        1.0*math.sin(theta_03y) - 0.1299038106,
-        -c33*math.sin(theta_03x) + 0.225,
-        c33*math.cos(theta_03x),
-        1.0*math.sin(theta_01y) + 0.2598076211,
-        -c34*math.sin(theta_01x),
-        c34*math.cos(theta_01x),
-        0.1299038106*c1*c4 - c3 - c35 - c36*c5 - c39*(c10*c37 + c2*c38),
-        c19 - c36*c40 - c39*(-c1*c11*c37 - c38*c41),
-        c24 - c36*c42 - c39*(c1*c37*c7 - c38*c43),
-        -c25 - c35 - c44*c5 - c47*(c10*c45 + c2*c46),
-        -c26 - c40*c44 - c47*(-c1*c11*c45 - c41*c46),
-        0.2598076211*c10*c4*c7 - c27 - c30 - c42*c44 - c47*(c1*c45*c7 - c43*c46),
-        c28 - c5*c51 - c50*(c10*c48 + c2*c49),
-        c29 - c40*c51 - c50*(-c1*c11*c48 - c41*c49),
-        -c31 - c42*c51 - c50*(c1*c48*c7 - c43*c49),
-    ]
+    try:
+        c0 = math.sin(phi_pz)
+        c1 = math.cos(phi_py)
+        c2 = c0*c1
+        c3 = 0.225*c2
+        c4 = math.cos(phi_pz)
+        c5 = c1*c4
+        c6 = 0.1299038106*c5 + u_px
+        c7 = math.cos(phi_px)
+        c8 = c4*c7
+        c9 = 0.225*c8
+        c10 = math.sin(phi_py)
+        c11 = math.sin(phi_px)
+        c12 = c0*c11
+        c13 = c10*c12
+        c14 = 0.225*c13
+        c15 = c0*c7
+        c16 = c11*c4
+        c17 = c10*c16
+        c18 = 0.1299038106*c15 + 0.1299038106*c17 + u_py
+        c19 = -c14 + c18 + c9
+        c20 = c10*c8
+        c21 = 0.1299038106*c20
+        c22 = c10*c15
+        c23 = 0.225*c16 + 0.225*c22
+        c24 = 0.1299038106*c12 - c21 + c23 + u_pz
+        c25 = 0.2598076211*c5
+        c26 = 0.2598076211*c15 + 0.2598076211*c17 - u_py
+        c27 = 0.2598076211*c12
+        c28 = c3 + c6
+        c29 = c14 + c18 - c9
+        c30 = -u_pz
+        c31 = -0.1299038106*c0*c11 + c21 + c23 + c30
+        c32 = 1.0*math.cos(theta_02y)
+        c33 = 1.0*math.cos(theta_03y)
+        c34 = 1.0*math.cos(theta_01y)
+        c35 = -u_px
+        c36 = 1.0*math.sin(theta_21y)
+        c37 = math.cos(theta_21x)
+        c38 = math.sin(theta_21x)
+        c39 = 1.0*math.cos(theta_21y)
+        c40 = c15 + c17
+        c41 = -c13 + c4*c7
+        c42 = c12 - c20
+        c43 = c16 + c22
+        c44 = 1.0*math.sin(theta_22y)
+        c45 = math.cos(theta_22x)
+        c46 = math.sin(theta_22x)
+        c47 = 1.0*math.cos(theta_22y)
+        c48 = math.cos(theta_23x)
+        c49 = math.sin(theta_23x)
+        c50 = 1.0*math.cos(theta_23y)
+        c51 = 1.0*math.sin(theta_23y)
+        return [
+            0.2598076211,
+            0,
+            0,
+            -0.1299038106,
+            -0.225,
+            0,
+            -0.1299038106,
+            0.225,
+            0,
+            -c3 + c6,
+            c19,
+            c24,
+            -c25 + u_px,
+            -c26,
+            0.2598076211*c20 - c27 + u_pz,
+            c28,
+            c29,
+            -c31,
+            1.0*math.sin(theta_02y) - 0.1299038106,
+            -c32*math.sin(theta_02x) - 0.225,
+            c32*math.cos(theta_02x),
+            1.0*math.sin(theta_03y) - 0.1299038106,
+            -c33*math.sin(theta_03x) + 0.225,
+            c33*math.cos(theta_03x),
+            1.0*math.sin(theta_01y) + 0.2598076211,
+            -c34*math.sin(theta_01x),
+            c34*math.cos(theta_01x),
+            0.1299038106*c1*c4 - c3 - c35 - c36*c5 - c39*(c10*c37 + c2*c38),
+            c19 - c36*c40 - c39*(-c1*c11*c37 - c38*c41),
+            c24 - c36*c42 - c39*(c1*c37*c7 - c38*c43),
+            -c25 - c35 - c44*c5 - c47*(c10*c45 + c2*c46),
+            -c26 - c40*c44 - c47*(-c1*c11*c45 - c41*c46),
+            0.2598076211*c10*c4*c7 - c27 - c30 - c42*c44 - c47*(c1*c45*c7 - c43*c46),
+            c28 - c5*c51 - c50*(c10*c48 + c2*c49),
+            c29 - c40*c51 - c50*(-c1*c11*c48 - c41*c49),
+            -c31 - c42*c51 - c50*(c1*c48*c7 - c43*c49),
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 36
 
 
 def _nodes_batch(a):
@@ -1283,238 +1292,241 @@ def _nodes_batch(a):
 
 
 def _equations(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n23_y, X_n23_z, X_n11_x, X_n11_y, X_n11_z, X_n12_x, X_n12_y, X_n12_z, X_n13_x, X_n13_y, X_n13_z, X_n1b_x, X_n1b_y, X_n1b_z, X_n1a_x, X_n1a_y, X_n1a_z, X_n1c_x, X_n1c_y, X_n1c_z, X_u_p_x, X_u_p_y, X_u_p_z, X_b13_ex_x, X_b13_ex_y, X_b13_ex_z, X_b13_ey_x, X_b13_ey_y, X_b13_ey_z, X_b11_ex_x, X_b11_ex_y, X_b11_ex_z, X_b11_ey_x, X_b11_ey_y, X_b11_ey_z, X_b12_ex_x, X_b12_ex_y, X_b12_ex_z, X_b12_ey_x, X_b12_ey_y, X_b12_ey_z, f21, f22, f23, s_s, g_x, g_y, g_z, m_tp, m_L, m_n, s_a1, s_a2, s_a3, s_p1, s_p2, s_p3, l_s, w3, a4, b4):
-    c0 = (1/2)*m_L + m_n
-    c1 = c0*g_z
-    c2 = 0.225 - X_n13_y
-    c3 = -X_n13_x - 0.1299038106
-    c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
-    c5 = -X_n21_z
-    c6 = -X_n13_z - c5
-    c7 = -X_n21_x
-    c8 = -X_n13_x - c7
-    c9 = -X_n21_y
-    c10 = -X_n13_y - c9
-    c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
-    c12 = -X_n1b_z
-    c13 = X_n13_z + c12
-    c14 = -c13
-    c15 = -X_n1b_x
-    c16 = X_n13_x + c15
-    c17 = -c16
-    c18 = -X_n1b_y
-    c19 = X_n13_y + c18
-    c20 = -c19
-    c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
-    c22 = -X_n1c_z
-    c23 = X_n13_z + c22
-    c24 = -c23
-    c25 = -X_n1c_x
-    c26 = X_n13_x + c25
-    c27 = -c26
-    c28 = -X_n1c_y
-    c29 = X_n13_y + c28
-    c30 = -c29
-    c31 = math.sqrt(c24**2 + c27**2 + c30**2)
-    c32 = 1/c31
-    c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
-    c34 = c0*g_y
-    c35 = c10*c11
-    c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
-    c37 = X_n13_y*c33 - X_n13_z*c36
-    c38 = c0*g_x
-    c39 = c11*c8
-    c40 = c38 + s_a2*(c3*c4 + c39) + s_s*(c17*c21 + c27*c32)
-    c41 = X_n13_x - 0.2598076211
-    c42 = X_n13_z*c40 - c33*c41
-    c43 = -X_n13_y*c40 + c36*c41
-    c44 = 0.2598076211 - X_n11_x
-    c45 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c44**2)
-    c46 = -X_n23_y
-    c47 = -X_n11_y - c46
-    c48 = -X_n23_x
-    c49 = -X_n11_x - c48
-    c50 = -X_n23_z
-    c51 = -X_n11_z - c50
-    c52 = 1/math.sqrt(c47**2 + c49**2 + c51**2)
-    c53 = -X_n1a_y
-    c54 = X_n11_y + c53
-    c55 = -c54
-    c56 = -X_n1a_x
-    c57 = X_n11_x + c56
-    c58 = -c57
-    c59 = -X_n1a_z
-    c60 = X_n11_z + c59
-    c61 = -c60
-    c62 = math.sqrt(c55**2 + c58**2 + c61**2)
-    c63 = 1/c62
-    c64 = X_n11_y + c28
-    c65 = -c64
-    c66 = X_n11_x + c25
-    c67 = -c66
-    c68 = X_n11_z + c22
-    c69 = -c68
-    c70 = 1/math.sqrt(c65**2 + c67**2 + c69**2)
-    c71 = c34 + s_a3*(-X_n11_y*c45 + c47*c52) + s_s*(c55*c63 + c65*c70)
-    c72 = X_n11_y + 0.225
-    c73 = c1 + s_a3*(-X_n11_z*c45 + c51*c52) + s_s*(c61*c63 + c69*c70)
-    c74 = -X_n11_z*c71 + c72*c73
-    c75 = c49*c52
-    c76 = c38 + s_a3*(c44*c45 + c75) + s_s*(c58*c63 + c67*c70)
-    c77 = X_n11_x + 0.1299038106
-    c78 = X_n11_z*c76 - c73*c77
-    c79 = c71*c77 - c72*c76
-    c80 = -X_n12_y - 0.225
-    c81 = X_n12_x + 0.1299038106
-    c82 = -c81
-    c83 = 1/math.sqrt(X_n12_z**2 + c80**2 + c82**2)
-    c84 = -X_n22_y
-    c85 = -X_n12_y - c84
-    c86 = -X_n22_x
-    c87 = -X_n12_x - c86
-    c88 = -X_n22_z
-    c89 = -X_n12_z - c88
-    c90 = 1/math.sqrt(c85**2 + c87**2 + c89**2)
-    c91 = c85*c90
-    c92 = X_n12_y + c53
-    c93 = -c92
-    c94 = X_n12_x + c56
-    c95 = -c94
-    c96 = X_n12_z + c59
-    c97 = -c96
-    c98 = 1/math.sqrt(c93**2 + c95**2 + c97**2)
-    c99 = X_n12_y + c18
-    c100 = -c99
-    c101 = X_n12_x + c15
-    c102 = -c101
-    c103 = X_n12_z + c12
-    c104 = -c103
-    c105 = math.sqrt(c100**2 + c102**2 + c104**2)
-    c106 = 1/c105
-    c107 = c34 + s_a1*(c80*c83 + c91) + s_s*(c100*c106 + c93*c98)
-    c108 = X_n12_y - 0.225
-    c109 = c1 + s_a1*(-X_n12_z*c83 + c89*c90) + s_s*(c104*c106 + c97*c98)
-    c110 = -X_n12_z*c107 + c108*c109
-    c111 = c87*c90
-    c112 = c38 + s_a1*(c111 + c82*c83) + s_s*(c102*c106 + c95*c98)
-    c113 = X_n12_z*c112 - c109*c81
-    c114 = c107*c81 - c108*c112
-    c115 = 3*m_L*w3 + 3*m_n + m_tp
-    c116 = -X_n1c_x - c7
-    c117 = -X_n1c_y - c9
-    c118 = -X_n1c_z - c5
-    c119 = 1/math.sqrt(c116**2 + c117**2 + c118**2)
-    c120 = c116*c119
-    c121 = X_n1b_x + c7
-    c122 = -c121
-    c123 = X_n1b_y + c9
-    c124 = -c123
-    c125 = X_n1b_z + c5
-    c126 = -c125
-    c127 = 1/math.sqrt(c122**2 + c124**2 + c126**2)
-    c128 = c120*s_p2 - c122*c127*f21 + c39*s_a2
-    c129 = -X_n1b_x - c86
-    c130 = -X_n1b_y - c84
-    c131 = -X_n1b_z - c88
-    c132 = 1/math.sqrt(c129**2 + c130**2 + c131**2)
-    c133 = c129*c132
-    c134 = X_n1a_x + c86
-    c135 = -c134
-    c136 = X_n1a_y + c84
-    c137 = -c136
-    c138 = X_n1a_z + c88
-    c139 = -c138
-    c140 = 1/math.sqrt(c135**2 + c137**2 + c139**2)
-    c141 = c111*s_a1 + c133*s_p1 - c135*c140*f22
-    c142 = -X_n1a_x - c48
-    c143 = -X_n1a_y - c46
-    c144 = -X_n1a_z - c50
-    c145 = 1/math.sqrt(c142**2 + c143**2 + c144**2)
-    c146 = c142*c145
-    c147 = X_n1c_x + c48
-    c148 = -c147
-    c149 = X_n1c_y + c46
-    c150 = -c149
-    c151 = X_n1c_z + c50
-    c152 = -c151
-    c153 = 1/math.sqrt(c148**2 + c150**2 + c152**2)
-    c154 = c146*s_p3 - c148*c153*f23 + c75*s_a3
-    c155 = c117*c119*s_p2 - c124*c127*f21 + c35*s_a2
-    c156 = c130*c132
-    c157 = -c137*c140*f22 + c156*s_p1 + c91*s_a1
-    c158 = c143*c145
-    c159 = -c150*c153*f23 + c158*s_p3 + c47*c52*s_a3
-    c160 = c11*c6*s_a2 + c118*c119*s_p2 - c126*c127*f21
-    c161 = c131*c132*s_p1 - c139*c140*f22 + c89*c90*s_a1
-    c162 = c144*c145*s_p3 - c152*c153*f23 + c51*c52*s_a3
-    c163 = a4*m_n + b4*m_L
-    c164 = c163*g_x
-    c165 = f22/math.sqrt(c134**2 + c136**2 + c138**2)
-    c166 = -X_n1a_x - 0.1299038106
-    c167 = -X_n1a_y - 0.225
-    c168 = 1/math.sqrt(X_n1a_z**2 + c166**2 + c167**2)
-    c169 = 1/math.sqrt(c54**2 + c57**2 + c60**2)
-    c170 = math.sqrt(c92**2 + c94**2 + c96**2)
-    c171 = 1/c170
-    c172 = c163*g_y
-    c173 = c163*g_z
-    c174 = f21/math.sqrt(c121**2 + c123**2 + c125**2)
-    c175 = -X_n1b_x - 0.1299038106
-    c176 = 0.225 - X_n1b_y
-    c177 = 1/math.sqrt(X_n1b_z**2 + c175**2 + c176**2)
-    c178 = 1/math.sqrt(c101**2 + c103**2 + c99**2)
-    c179 = math.sqrt(c13**2 + c16**2 + c19**2)
-    c180 = 1/c179
-    c181 = f23/math.sqrt(c147**2 + c149**2 + c151**2)
-    c182 = 0.2598076211 - X_n1c_x
-    c183 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c182**2)
-    c184 = math.sqrt(c64**2 + c66**2 + c68**2)
-    c185 = 1/c184
-    c186 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
-    c187 = -X_u_p_y
-    c188 = X_n21_y + c187
-    c189 = -c160
-    c190 = X_n22_y + c187
-    c191 = -c161
-    c192 = X_n23_y + c187
-    c193 = -c162
-    c194 = -X_u_p_z
-    c195 = X_n21_z + c194
-    c196 = -c155
-    c197 = X_n22_z + c194
-    c198 = -c157
-    c199 = X_n23_z + c194
-    c200 = -c159
-    c201 = -X_u_p_x
-    c202 = X_n21_x + c201
-    c203 = X_n22_x + c201
-    c204 = X_n23_x + c201
-    c205 = -c128
-    c206 = -c141
-    c207 = -c154
-    return [
-        X_b13_ex_x*c37 + X_b13_ex_y*c42 + X_b13_ex_z*c43,
-        X_b11_ex_x*c74 + X_b11_ex_y*c78 + X_b11_ex_z*c79,
-        X_b12_ex_x*c110 + X_b12_ex_y*c113 + X_b12_ex_z*c114,
-        X_b13_ey_x*c37 + X_b13_ey_y*c42 + X_b13_ey_z*c43,
-        X_b11_ey_x*c74 + X_b11_ey_y*c78 + X_b11_ey_z*c79,
-        X_b12_ey_x*c110 + X_b12_ey_y*c113 + X_b12_ey_z*c114,
-        c115*g_x - c128 - c141 - c154,
-        c115*g_y - c155 - c157 - c159,
-        c115*g_z - c160 - c161 - c162,
-        c134*c165 + c164 + s_p3*(c146 + c166*c168) + s_s*(c169*c57 + c171*c94),
-        c136*c165 + c172 + s_p3*(c158 + c167*c168) + s_s*(c169*c54 + c171*c92),
-        c138*c165 + c173 + s_p3*(-X_n1a_z*c168 + c144*c145) + s_s*(c169*c60 + c171*c96),
-        c121*c174 + c164 + s_p1*(c133 + c175*c177) + s_s*(c101*c178 + c16*c180),
-        c123*c174 + c172 + s_p1*(c156 + c176*c177) + s_s*(c178*c99 + c180*c19),
-        c125*c174 + c173 + s_p1*(-X_n1b_z*c177 + c131*c132) + s_s*(c103*c178 + c13*c180),
-        c147*c181 + c164 + s_p2*(c120 + c182*c183) + s_s*(c185*c66 + c186*c26),
-        c149*c181 + c172 + s_p2*(-X_n1c_y*c183 + c117*c119) + s_s*(c185*c64 + c186*c29),
-        c151*c181 + c173 + s_p2*(-X_n1c_z*c183 + c118*c119) + s_s*(c185*c68 + c186*c23),
-        c188*c189 + c190*c191 + c192*c193 - c195*c196 - c197*c198 - c199*c200,
-        -c189*c202 - c191*c203 - c193*c204 + c195*c205 + c197*c206 + c199*c207,
-        -c188*c205 - c190*c206 - c192*c207 + c196*c202 + c198*c203 + c200*c204,
-        c105 + c170 + c179 + c184 + c31 + c62 - l_s,
-    ]
+    try:
+        c0 = (1/2)*m_L + m_n
+        c1 = c0*g_z
+        c2 = 0.225 - X_n13_y
+        c3 = -X_n13_x - 0.1299038106
+        c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
+        c5 = -X_n21_z
+        c6 = -X_n13_z - c5
+        c7 = -X_n21_x
+        c8 = -X_n13_x - c7
+        c9 = -X_n21_y
+        c10 = -X_n13_y - c9
+        c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
+        c12 = -X_n1b_z
+        c13 = X_n13_z + c12
+        c14 = -c13
+        c15 = -X_n1b_x
+        c16 = X_n13_x + c15
+        c17 = -c16
+        c18 = -X_n1b_y
+        c19 = X_n13_y + c18
+        c20 = -c19
+        c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
+        c22 = -X_n1c_z
+        c23 = X_n13_z + c22
+        c24 = -c23
+        c25 = -X_n1c_x
+        c26 = X_n13_x + c25
+        c27 = -c26
+        c28 = -X_n1c_y
+        c29 = X_n13_y + c28
+        c30 = -c29
+        c31 = math.sqrt(c24**2 + c27**2 + c30**2)
+        c32 = 1/c31
+        c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
+        c34 = c0*g_y
+        c35 = c10*c11
+        c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
+        c37 = X_n13_y*c33 - X_n13_z*c36
+        c38 = c0*g_x
+        c39 = c11*c8
+        c40 = c38 + s_a2*(c3*c4 + c39) + s_s*(c17*c21 + c27*c32)
+        c41 = X_n13_x - 0.2598076211
+        c42 = X_n13_z*c40 - c33*c41
+        c43 = -X_n13_y*c40 + c36*c41
+        c44 = 0.2598076211 - X_n11_x
+        c45 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c44**2)
+        c46 = -X_n23_y
+        c47 = -X_n11_y - c46
+        c48 = -X_n23_x
+        c49 = -X_n11_x - c48
+        c50 = -X_n23_z
+        c51 = -X_n11_z - c50
+        c52 = 1/math.sqrt(c47**2 + c49**2 + c51**2)
+        c53 = -X_n1a_y
+        c54 = X_n11_y + c53
+        c55 = -c54
+        c56 = -X_n1a_x
+        c57 = X_n11_x + c56
+        c58 = -c57
+        c59 = -X_n1a_z
+        c60 = X_n11_z + c59
+        c61 = -c60
+        c62 = math.sqrt(c55**2 + c58**2 + c61**2)
+        c63 = 1/c62
+        c64 = X_n11_y + c28
+        c65 = -c64
+        c66 = X_n11_x + c25
+        c67 = -c66
+        c68 = X_n11_z + c22
+        c69 = -c68
+        c70 = 1/math.sqrt(c65**2 + c67**2 + c69**2)
+        c71 = c34 + s_a3*(-X_n11_y*c45 + c47*c52) + s_s*(c55*c63 + c65*c70)
+        c72 = X_n11_y + 0.225
+        c73 = c1 + s_a3*(-X_n11_z*c45 + c51*c52) + s_s*(c61*c63 + c69*c70)
+        c74 = -X_n11_z*c71 + c72*c73
+        c75 = c49*c52
+        c76 = c38 + s_a3*(c44*c45 + c75) + s_s*(c58*c63 + c67*c70)
+        c77 = X_n11_x + 0.1299038106
+        c78 = X_n11_z*c76 - c73*c77
+        c79 = c71*c77 - c72*c76
+        c80 = -X_n12_y - 0.225
+        c81 = X_n12_x + 0.1299038106
+        c82 = -c81
+        c83 = 1/math.sqrt(X_n12_z**2 + c80**2 + c82**2)
+        c84 = -X_n22_y
+        c85 = -X_n12_y - c84
+        c86 = -X_n22_x
+        c87 = -X_n12_x - c86
+        c88 = -X_n22_z
+        c89 = -X_n12_z - c88
+        c90 = 1/math.sqrt(c85**2 + c87**2 + c89**2)
+        c91 = c85*c90
+        c92 = X_n12_y + c53
+        c93 = -c92
+        c94 = X_n12_x + c56
+        c95 = -c94
+        c96 = X_n12_z + c59
+        c97 = -c96
+        c98 = 1/math.sqrt(c93**2 + c95**2 + c97**2)
+        c99 = X_n12_y + c18
+        c100 = -c99
+        c101 = X_n12_x + c15
+        c102 = -c101
+        c103 = X_n12_z + c12
+        c104 = -c103
+        c105 = math.sqrt(c100**2 + c102**2 + c104**2)
+        c106 = 1/c105
+        c107 = c34 + s_a1*(c80*c83 + c91) + s_s*(c100*c106 + c93*c98)
+        c108 = X_n12_y - 0.225
+        c109 = c1 + s_a1*(-X_n12_z*c83 + c89*c90) + s_s*(c104*c106 + c97*c98)
+        c110 = -X_n12_z*c107 + c108*c109
+        c111 = c87*c90
+        c112 = c38 + s_a1*(c111 + c82*c83) + s_s*(c102*c106 + c95*c98)
+        c113 = X_n12_z*c112 - c109*c81
+        c114 = c107*c81 - c108*c112
+        c115 = 3*m_L*w3 + 3*m_n + m_tp
+        c116 = -X_n1c_x - c7
+        c117 = -X_n1c_y - c9
+        c118 = -X_n1c_z - c5
+        c119 = 1/math.sqrt(c116**2 + c117**2 + c118**2)
+        c120 = c116*c119
+        c121 = X_n1b_x + c7
+        c122 = -c121
+        c123 = X_n1b_y + c9
+        c124 = -c123
+        c125 = X_n1b_z + c5
+        c126 = -c125
+        c127 = 1/math.sqrt(c122**2 + c124**2 + c126**2)
+        c128 = c120*s_p2 - c122*c127*f21 + c39*s_a2
+        c129 = -X_n1b_x - c86
+        c130 = -X_n1b_y - c84
+        c131 = -X_n1b_z - c88
+        c132 = 1/math.sqrt(c129**2 + c130**2 + c131**2)
+        c133 = c129*c132
+        c134 = X_n1a_x + c86
+        c135 = -c134
+        c136 = X_n1a_y + c84
+        c137 = -c136
+        c138 = X_n1a_z + c88
+        c139 = -c138
+        c140 = 1/math.sqrt(c135**2 + c137**2 + c139**2)
+        c141 = c111*s_a1 + c133*s_p1 - c135*c140*f22
+        c142 = -X_n1a_x - c48
+        c143 = -X_n1a_y - c46
+        c144 = -X_n1a_z - c50
+        c145 = 1/math.sqrt(c142**2 + c143**2 + c144**2)
+        c146 = c142*c145
+        c147 = X_n1c_x + c48
+        c148 = -c147
+        c149 = X_n1c_y + c46
+        c150 = -c149
+        c151 = X_n1c_z + c50
+        c152 = -c151
+        c153 = 1/math.sqrt(c148**2 + c150**2 + c152**2)
+        c154 = c146*s_p3 - c148*c153*f23 + c75*s_a3
+        c155 = c117*c119*s_p2 - c124*c127*f21 + c35*s_a2
+        c156 = c130*c132
+        c157 = -c137*c140*f22 + c156*s_p1 + c91*s_a1
+        c158 = c143*c145
+        c159 = -c150*c153*f23 + c158*s_p3 + c47*c52*s_a3
+        c160 = c11*c6*s_a2 + c118*c119*s_p2 - c126*c127*f21
+        c161 = c131*c132*s_p1 - c139*c140*f22 + c89*c90*s_a1
+        c162 = c144*c145*s_p3 - c152*c153*f23 + c51*c52*s_a3
+        c163 = a4*m_n + b4*m_L
+        c164 = c163*g_x
+        c165 = f22/math.sqrt(c134**2 + c136**2 + c138**2)
+        c166 = -X_n1a_x - 0.1299038106
+        c167 = -X_n1a_y - 0.225
+        c168 = 1/math.sqrt(X_n1a_z**2 + c166**2 + c167**2)
+        c169 = 1/math.sqrt(c54**2 + c57**2 + c60**2)
+        c170 = math.sqrt(c92**2 + c94**2 + c96**2)
+        c171 = 1/c170
+        c172 = c163*g_y
+        c173 = c163*g_z
+        c174 = f21/math.sqrt(c121**2 + c123**2 + c125**2)
+        c175 = -X_n1b_x - 0.1299038106
+        c176 = 0.225 - X_n1b_y
+        c177 = 1/math.sqrt(X_n1b_z**2 + c175**2 + c176**2)
+        c178 = 1/math.sqrt(c101**2 + c103**2 + c99**2)
+        c179 = math.sqrt(c13**2 + c16**2 + c19**2)
+        c180 = 1/c179
+        c181 = f23/math.sqrt(c147**2 + c149**2 + c151**2)
+        c182 = 0.2598076211 - X_n1c_x
+        c183 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c182**2)
+        c184 = math.sqrt(c64**2 + c66**2 + c68**2)
+        c185 = 1/c184
+        c186 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
+        c187 = -X_u_p_y
+        c188 = X_n21_y + c187
+        c189 = -c160
+        c190 = X_n22_y + c187
+        c191 = -c161
+        c192 = X_n23_y + c187
+        c193 = -c162
+        c194 = -X_u_p_z
+        c195 = X_n21_z + c194
+        c196 = -c155
+        c197 = X_n22_z + c194
+        c198 = -c157
+        c199 = X_n23_z + c194
+        c200 = -c159
+        c201 = -X_u_p_x
+        c202 = X_n21_x + c201
+        c203 = X_n22_x + c201
+        c204 = X_n23_x + c201
+        c205 = -c128
+        c206 = -c141
+        c207 = -c154
+        return [
+            X_b13_ex_x*c37 + X_b13_ex_y*c42 + X_b13_ex_z*c43,
+            X_b11_ex_x*c74 + X_b11_ex_y*c78 + X_b11_ex_z*c79,
+            X_b12_ex_x*c110 + X_b12_ex_y*c113 + X_b12_ex_z*c114,
+            X_b13_ey_x*c37 + X_b13_ey_y*c42 + X_b13_ey_z*c43,
+            X_b11_ey_x*c74 + X_b11_ey_y*c78 + X_b11_ey_z*c79,
+            X_b12_ey_x*c110 + X_b12_ey_y*c113 + X_b12_ey_z*c114,
+            c115*g_x - c128 - c141 - c154,
+            c115*g_y - c155 - c157 - c159,
+            c115*g_z - c160 - c161 - c162,
+            c134*c165 + c164 + s_p3*(c146 + c166*c168) + s_s*(c169*c57 + c171*c94),
+            c136*c165 + c172 + s_p3*(c158 + c167*c168) + s_s*(c169*c54 + c171*c92),
+            c138*c165 + c173 + s_p3*(-X_n1a_z*c168 + c144*c145) + s_s*(c169*c60 + c171*c96),
+            c121*c174 + c164 + s_p1*(c133 + c175*c177) + s_s*(c101*c178 + c16*c180),
+            c123*c174 + c172 + s_p1*(c156 + c176*c177) + s_s*(c178*c99 + c180*c19),
+            c125*c174 + c173 + s_p1*(-X_n1b_z*c177 + c131*c132) + s_s*(c103*c178 + c13*c180),
+            c147*c181 + c164 + s_p2*(c120 + c182*c183) + s_s*(c185*c66 + c186*c26),
+            c149*c181 + c172 + s_p2*(-X_n1c_y*c183 + c117*c119) + s_s*(c185*c64 + c186*c29),
+            c151*c181 + c173 + s_p2*(-X_n1c_z*c183 + c118*c119) + s_s*(c185*c68 + c186*c23),
+            c188*c189 + c190*c191 + c192*c193 - c195*c196 - c197*c198 - c199*c200,
+            -c189*c202 - c191*c203 - c193*c204 + c195*c205 + c197*c206 + c199*c207,
+            -c188*c205 - c190*c206 - c192*c207 + c196*c202 + c198*c203 + c200*c204,
+            c105 + c170 + c179 + c184 + c31 + c62 - l_s,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 22
 
 
 def _equations_batch(a):
@@ -1754,1731 +1766,1734 @@ def _equations_batch(a):
 
 
 def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n23_y, X_n23_z, X_n11_x, X_n11_y, X_n11_z, X_n12_x, X_n12_y, X_n12_z, X_n13_x, X_n13_y, X_n13_z, X_n1b_x, X_n1b_y, X_n1b_z, X_n1a_x, X_n1a_y, X_n1a_z, X_n1c_x, X_n1c_y, X_n1c_z, X_u_p_x, X_u_p_y, X_u_p_z, X_b13_ex_x, X_b13_ex_y, X_b13_ex_z, X_b13_ey_x, X_b13_ey_y, X_b13_ey_z, X_b11_ex_x, X_b11_ex_y, X_b11_ex_z, X_b11_ey_x, X_b11_ey_y, X_b11_ey_z, X_b12_ex_x, X_b12_ex_y, X_b12_ex_z, X_b12_ey_x, X_b12_ey_y, X_b12_ey_z, f21, f22, f23, s_s, g_x, g_y, g_z, m_tp, m_L, m_n, s_a1, s_a2, s_a3, s_p1, s_p2, s_p3, l_s, w3, a4, b4):
-    c0 = (1/2)*m_L + m_n
-    c1 = c0*g_z
-    c2 = X_n13_z**2
-    c3 = 0.225 - X_n13_y
-    c4 = c3**2
-    c5 = -X_n13_x - 0.1299038106
-    c6 = c5**2
-    c7 = c2 + c4 + c6
-    c8 = 1/math.sqrt(c7)
-    c9 = -X_n21_z
-    c10 = X_n13_z + c9
-    c11 = -c10
-    c12 = -X_n21_x
-    c13 = X_n13_x + c12
-    c14 = -c13
-    c15 = c14**2
-    c16 = -X_n21_y
-    c17 = X_n13_y + c16
-    c18 = -c17
-    c19 = c18**2
-    c20 = c11**2
-    c21 = c15 + c19 + c20
-    c22 = 1/math.sqrt(c21)
-    c23 = c11*c22
-    c24 = -c23
-    c25 = -X_n13_z*c8 - c24
-    c26 = -X_n1b_z
-    c27 = X_n13_z + c26
-    c28 = -c27
-    c29 = -X_n1b_x
-    c30 = X_n13_x + c29
-    c31 = -c30
-    c32 = c31**2
-    c33 = -X_n1b_y
-    c34 = X_n13_y + c33
-    c35 = -c34
-    c36 = c35**2
-    c37 = c28**2
-    c38 = c32 + c36 + c37
-    c39 = 1/math.sqrt(c38)
-    c40 = -X_n1c_z
-    c41 = X_n13_z + c40
-    c42 = -c41
-    c43 = -X_n1c_x
-    c44 = X_n13_x + c43
-    c45 = -c44
-    c46 = c45**2
-    c47 = -X_n1c_y
-    c48 = X_n13_y + c47
-    c49 = -c48
-    c50 = c49**2
-    c51 = c42**2
-    c52 = c46 + c50 + c51
-    c53 = math.sqrt(c52)
-    c54 = 1/c53
-    c55 = c42*c54
-    c56 = c28*c39 + c55
-    c57 = c1 + c25*s_a2 + c56*s_s
-    c58 = c0*g_y
-    c59 = c18*c22
-    c60 = c3*c8 + c59
-    c61 = c49*c54
-    c62 = c35*c39 + c61
-    c63 = c58 + c60*s_a2 + c62*s_s
-    c64 = X_n13_y*c57 - X_n13_z*c63
-    c65 = c0*g_x
-    c66 = c14*c22
-    c67 = c5*c8 + c66
-    c68 = c45*c54
-    c69 = c31*c39 + c68
-    c70 = c65 + c67*s_a2 + c69*s_s
-    c71 = X_n13_x - 0.2598076211
-    c72 = X_n13_z*c70 - c57*c71
-    c73 = -X_n13_y*c70 + c63*c71
-    c74 = X_n11_y**2
-    c75 = X_n11_z**2
-    c76 = 0.2598076211 - X_n11_x
-    c77 = c76**2
-    c78 = c74 + c75 + c77
-    c79 = 1/math.sqrt(c78)
-    c80 = -X_n23_y
-    c81 = X_n11_y + c80
-    c82 = -c81
-    c83 = -X_n23_x
-    c84 = X_n11_x + c83
-    c85 = -c84
-    c86 = c85**2
-    c87 = c82**2
-    c88 = -X_n23_z
-    c89 = X_n11_z + c88
-    c90 = -c89
-    c91 = c90**2
-    c92 = c86 + c87 + c91
-    c93 = 1/math.sqrt(c92)
-    c94 = c82*c93
-    c95 = -c94
-    c96 = -X_n11_y*c79 - c95
-    c97 = -X_n1a_y
-    c98 = X_n11_y + c97
-    c99 = -c98
-    c100 = -X_n1a_x
-    c101 = X_n11_x + c100
-    c102 = -c101
-    c103 = c102**2
-    c104 = c99**2
-    c105 = -X_n1a_z
-    c106 = X_n11_z + c105
-    c107 = -c106
-    c108 = c107**2
-    c109 = c103 + c104 + c108
-    c110 = math.sqrt(c109)
-    c111 = 1/c110
-    c112 = c111*c99
-    c113 = X_n11_y + c47
-    c114 = -c113
-    c115 = X_n11_x + c43
-    c116 = -c115
-    c117 = c116**2
-    c118 = c114**2
-    c119 = X_n11_z + c40
-    c120 = -c119
-    c121 = c120**2
-    c122 = c117 + c118 + c121
-    c123 = 1/math.sqrt(c122)
-    c124 = c112 + c114*c123
-    c125 = c124*s_s + c58 + c96*s_a3
-    c126 = X_n11_y + 0.225
-    c127 = c90*c93
-    c128 = -c127
-    c129 = -X_n11_z*c79 - c128
-    c130 = c107*c111
-    c131 = c120*c123 + c130
-    c132 = c1 + c129*s_a3 + c131*s_s
-    c133 = -X_n11_z*c125 + c126*c132
-    c134 = c85*c93
-    c135 = c134 + c76*c79
-    c136 = c102*c111
-    c137 = c116*c123 + c136
-    c138 = c135*s_a3 + c137*s_s + c65
-    c139 = X_n11_x + 0.1299038106
-    c140 = X_n11_z*c138 - c132*c139
-    c141 = c125*c139 - c126*c138
-    c142 = -X_n12_y - 0.225
-    c143 = X_n12_z**2
-    c144 = X_n12_x + 0.1299038106
-    c145 = -c144
-    c146 = c145**2
-    c147 = c142**2
-    c148 = c143 + c146 + c147
-    c149 = 1/math.sqrt(c148)
-    c150 = -X_n22_y
-    c151 = X_n12_y + c150
-    c152 = -c151
-    c153 = -X_n22_x
-    c154 = X_n12_x + c153
-    c155 = -c154
-    c156 = c155**2
-    c157 = c152**2
-    c158 = -X_n22_z
-    c159 = X_n12_z + c158
-    c160 = -c159
-    c161 = c160**2
-    c162 = c156 + c157 + c161
-    c163 = 1/math.sqrt(c162)
-    c164 = c152*c163
-    c165 = c142*c149 + c164
-    c166 = X_n12_y + c97
-    c167 = -c166
-    c168 = X_n12_x + c100
-    c169 = -c168
-    c170 = c169**2
-    c171 = c167**2
-    c172 = X_n12_z + c105
-    c173 = -c172
-    c174 = c173**2
-    c175 = c170 + c171 + c174
-    c176 = 1/math.sqrt(c175)
-    c177 = X_n12_y + c33
-    c178 = -c177
-    c179 = X_n12_x + c29
-    c180 = -c179
-    c181 = c180**2
-    c182 = c178**2
-    c183 = X_n12_z + c26
-    c184 = -c183
-    c185 = c184**2
-    c186 = c181 + c182 + c185
-    c187 = math.sqrt(c186)
-    c188 = 1/c187
-    c189 = c178*c188
-    c190 = c167*c176 + c189
-    c191 = c165*s_a1 + c190*s_s + c58
-    c192 = X_n12_y - 0.225
-    c193 = c160*c163
-    c194 = -c193
-    c195 = -X_n12_z*c149 - c194
-    c196 = c184*c188
-    c197 = c173*c176 + c196
-    c198 = c1 + c195*s_a1 + c197*s_s
-    c199 = -X_n12_z*c191 + c192*c198
-    c200 = c155*c163
-    c201 = c145*c149 + c200
-    c202 = c180*c188
-    c203 = c169*c176 + c202
-    c204 = c201*s_a1 + c203*s_s + c65
-    c205 = X_n12_z*c204 - c144*c198
-    c206 = c144*c191 - c192*c204
-    c207 = 3*m_L*w3 + 3*m_n + m_tp
-    c208 = X_n1c_x + c12
-    c209 = -c208
-    c210 = c209**2
-    c211 = X_n1c_y + c16
-    c212 = -c211
-    c213 = c212**2
-    c214 = X_n1c_z + c9
-    c215 = -c214
-    c216 = c215**2
-    c217 = c210 + c213 + c216
-    c218 = 1/math.sqrt(c217)
-    c219 = c209*c218
-    c220 = X_n1b_x + c12
-    c221 = -c220
-    c222 = c221**2
-    c223 = X_n1b_y + c16
-    c224 = -c223
-    c225 = c224**2
-    c226 = X_n1b_z + c9
-    c227 = -c226
-    c228 = c227**2
-    c229 = c222 + c225 + c228
-    c230 = 1/math.sqrt(c229)
-    c231 = c230*f21
-    c232 = c219*s_p2 - c221*c231 + c66*s_a2
-    c233 = X_n1b_x + c153
-    c234 = -c233
-    c235 = c234**2
-    c236 = X_n1b_y + c150
-    c237 = -c236
-    c238 = c237**2
-    c239 = X_n1b_z + c158
-    c240 = -c239
-    c241 = c240**2
-    c242 = c235 + c238 + c241
-    c243 = 1/math.sqrt(c242)
-    c244 = c234*c243
-    c245 = X_n1a_x + c153
-    c246 = -c245
-    c247 = c246**2
-    c248 = X_n1a_y + c150
-    c249 = -c248
-    c250 = c249**2
-    c251 = X_n1a_z + c158
-    c252 = -c251
-    c253 = c252**2
-    c254 = c247 + c250 + c253
-    c255 = 1/math.sqrt(c254)
-    c256 = c255*f22
-    c257 = c200*s_a1 + c244*s_p1 - c246*c256
-    c258 = X_n1a_x + c83
-    c259 = -c258
-    c260 = c259**2
-    c261 = X_n1a_y + c80
-    c262 = -c261
-    c263 = c262**2
-    c264 = X_n1a_z + c88
-    c265 = -c264
-    c266 = c265**2
-    c267 = c260 + c263 + c266
-    c268 = 1/math.sqrt(c267)
-    c269 = c259*c268
-    c270 = X_n1c_x + c83
-    c271 = -c270
-    c272 = c271**2
-    c273 = X_n1c_y + c80
-    c274 = -c273
-    c275 = c274**2
-    c276 = X_n1c_z + c88
-    c277 = -c276
-    c278 = c277**2
-    c279 = c272 + c275 + c278
-    c280 = 1/math.sqrt(c279)
-    c281 = c280*f23
-    c282 = c134*s_a3 + c269*s_p3 - c271*c281
-    c283 = c232 + c257 + c282
-    c284 = c212*c218
-    c285 = -c224*c231 + c284*s_p2 + c59*s_a2
-    c286 = c237*c243
-    c287 = c164*s_a1 - c249*c256 + c286*s_p1
-    c288 = c262*c268
-    c289 = -c274*c281 + c288*s_p3 + c94*s_a3
-    c290 = c285 + c287 + c289
-    c291 = c215*c218
-    c292 = -c227*c231 + c23*s_a2 + c291*s_p2
-    c293 = c240*c243
-    c294 = c193*s_a1 - c252*c256 + c293*s_p1
-    c295 = c265*c268
-    c296 = c127*s_a3 - c277*c281 + c295*s_p3
-    c297 = c292 + c294 + c296
-    c298 = a4*m_n + b4*m_L
-    c299 = c298*g_x
-    c300 = c245**2
-    c301 = c248**2
-    c302 = c251**2
-    c303 = c300 + c301 + c302
-    c304 = 1/math.sqrt(c303)
-    c305 = c304*f22
-    c306 = -X_n1a_x - 0.1299038106
-    c307 = X_n1a_z**2
-    c308 = c306**2
-    c309 = -X_n1a_y - 0.225
-    c310 = c309**2
-    c311 = c307 + c308 + c310
-    c312 = 1/math.sqrt(c311)
-    c313 = c269 + c306*c312
-    c314 = c101**2
-    c315 = c98**2
-    c316 = c106**2
-    c317 = c314 + c315 + c316
-    c318 = 1/math.sqrt(c317)
-    c319 = c168**2
-    c320 = c166**2
-    c321 = c172**2
-    c322 = c319 + c320 + c321
-    c323 = math.sqrt(c322)
-    c324 = 1/c323
-    c325 = c168*c324
-    c326 = c101*c318 + c325
-    c327 = c298*g_y
-    c328 = c288 + c309*c312
-    c329 = c166*c324
-    c330 = c318*c98 + c329
-    c331 = c298*g_z
-    c332 = -c295
-    c333 = -X_n1a_z*c312 - c332
-    c334 = c172*c324
-    c335 = c106*c318 + c334
-    c336 = c220**2
-    c337 = c223**2
-    c338 = c226**2
-    c339 = c336 + c337 + c338
-    c340 = 1/math.sqrt(c339)
-    c341 = c340*f21
-    c342 = -X_n1b_x - 0.1299038106
-    c343 = X_n1b_z**2
-    c344 = 0.225 - X_n1b_y
-    c345 = c344**2
-    c346 = c342**2
-    c347 = c343 + c345 + c346
-    c348 = 1/math.sqrt(c347)
-    c349 = c244 + c342*c348
-    c350 = c179**2
-    c351 = c177**2
-    c352 = c183**2
-    c353 = c350 + c351 + c352
-    c354 = 1/math.sqrt(c353)
-    c355 = c30**2
-    c356 = c34**2
-    c357 = c27**2
-    c358 = c355 + c356 + c357
-    c359 = math.sqrt(c358)
-    c360 = 1/c359
-    c361 = c30*c360
-    c362 = c179*c354 + c361
-    c363 = c286 + c344*c348
-    c364 = c34*c360
-    c365 = c177*c354 + c364
-    c366 = -c293
-    c367 = -X_n1b_z*c348 - c366
-    c368 = c27*c360
-    c369 = c183*c354 + c368
-    c370 = c270**2
-    c371 = c273**2
-    c372 = c276**2
-    c373 = c370 + c371 + c372
-    c374 = 1/math.sqrt(c373)
-    c375 = c374*f23
-    c376 = 0.2598076211 - X_n1c_x
-    c377 = X_n1c_y**2
-    c378 = X_n1c_z**2
-    c379 = c376**2
-    c380 = c377 + c378 + c379
-    c381 = 1/math.sqrt(c380)
-    c382 = c219 + c376*c381
-    c383 = c115**2
-    c384 = c113**2
-    c385 = c119**2
-    c386 = c383 + c384 + c385
-    c387 = math.sqrt(c386)
-    c388 = 1/c387
-    c389 = c115*c388
-    c390 = c44**2
-    c391 = c48**2
-    c392 = c41**2
-    c393 = c390 + c391 + c392
-    c394 = 1/math.sqrt(c393)
-    c395 = c389 + c394*c44
-    c396 = -c284
-    c397 = -X_n1c_y*c381 - c396
-    c398 = c113*c388
-    c399 = c394*c48 + c398
-    c400 = -c291
-    c401 = -X_n1c_z*c381 - c400
-    c402 = c119*c388
-    c403 = c394*c41 + c402
-    c404 = -X_u_p_y
-    c405 = X_n21_y + c404
-    c406 = -c292
-    c407 = X_n22_y + c404
-    c408 = -c294
-    c409 = X_n23_y + c404
-    c410 = -c296
-    c411 = -X_u_p_z
-    c412 = X_n21_z + c411
-    c413 = -c285
-    c414 = X_n22_z + c411
-    c415 = -c287
-    c416 = X_n23_z + c411
-    c417 = -c289
-    c418 = -X_u_p_x
-    c419 = X_n21_x + c418
-    c420 = X_n22_x + c418
-    c421 = X_n23_x + c418
-    c422 = -c232
-    c423 = -c257
-    c424 = -c282
-    c425 = c21**(-3/2)
-    c426 = c11*c425
-    c427 = c426*s_a2
-    c428 = c13*c427
-    c429 = c18*c425
-    c430 = c429*s_a2
-    c431 = c13*c430
-    c432 = X_n13_y*c428 - X_n13_z*c431
-    c433 = c14*c425
-    c434 = c13*c433
-    c435 = s_a2*(c22 + c434)
-    c436 = X_n13_z*c435 - c428*c71
-    c437 = -X_n13_y*c435 + c13*c18*c425*c71*s_a2
-    c438 = c433*s_a2
-    c439 = c17*c438
-    c440 = c17*c427
-    c441 = X_n13_z*c439 - c440*c71
-    c442 = c17*c429
-    c443 = c22 + c442
-    c444 = X_n13_y*c440 - X_n13_z*c443*s_a2
-    c445 = -X_n13_y*c439 + c443*c71*s_a2
-    c446 = c10*c438
-    c447 = -X_n13_y*c446 + c10*c18*c425*c71*s_a2
-    c448 = c10*c430
-    c449 = c10*c426
-    c450 = s_a2*(c22 + c449)
-    c451 = X_n13_y*c450 - X_n13_z*c448
-    c452 = X_n13_z*c446 - c450*c71
-    c453 = c7**(-3/2)
-    c454 = c453*c5
-    c455 = c38**(-3/2)
-    c456 = c31*c455
-    c457 = c52**(-3/2)
-    c458 = c45*c457
-    c459 = s_a2*(-X_n13_z*c454 + c11*c14*c425) + s_s*(c28*c456 + c42*c458)
-    c460 = X_n13_y*c459
-    c461 = c18*c433
-    c462 = s_a2*(c3*c454 + c461) + s_s*(c35*c456 + c458*c49)
-    c463 = X_n13_z*c462
-    c464 = c460 - c463
-    c465 = c15*c425
-    c466 = -c22 - c8
-    c467 = -c39 - c54
-    c468 = s_a2*(c453*c6 + c465 + c466) + s_s*(c32*c455 + c457*c46 + c467)
-    c469 = X_n13_z*c468 - c459*c71 - c57
-    c470 = -X_n13_y*c468 + c462*c71 + c63
-    c471 = c35*c455
-    c472 = c457*c49
-    c473 = s_a2*(-X_n13_z*c3*c453 + c11*c18*c425) + s_s*(c28*c471 + c42*c472)
-    c474 = -c473*c71
-    c475 = c463 + c474
-    c476 = c19*c425
-    c477 = s_a2*(c4*c453 + c466 + c476) + s_s*(c36*c455 + c457*c50 + c467)
-    c478 = X_n13_y*c473 - X_n13_z*c477 + c57
-    c479 = -X_n13_y*c462 + c477*c71 - c70
-    c480 = -c460 - c474
-    c481 = c20*c425
-    c482 = s_a2*(c2*c453 + c466 + c481) + s_s*(c37*c455 + c457*c51 + c467)
-    c483 = X_n13_z*c459 - c482*c71 + c70
-    c484 = X_n13_y*c482 - X_n13_z*c473 - c63
-    c485 = c30*s_s
-    c486 = c28*c455
-    c487 = c485*c486
-    c488 = X_n13_y*c487 - X_n13_z*c471*c485
-    c489 = s_s*(c30*c456 + c39)
-    c490 = X_n13_z*c489 - c487*c71
-    c491 = -X_n13_y*c489 + c30*c35*c455*c71*s_s
-    c492 = c34*s_s
-    c493 = c456*c492
-    c494 = c486*c492
-    c495 = X_n13_z*c493 - c494*c71
-    c496 = c34*c471 + c39
-    c497 = X_n13_y*c494 - X_n13_z*c496*s_s
-    c498 = -X_n13_y*c493 + c496*c71*s_s
-    c499 = c27*s_s
-    c500 = -X_n13_y*c456*c499 + c27*c35*c455*c71*s_s
-    c501 = X_n13_z*c499
-    c502 = c27*c28
-    c503 = s_s*(c39 + c455*c502)
-    c504 = X_n13_y*c503 - c471*c501
-    c505 = c456*c501 - c503*c71
-    c506 = c44*s_s
-    c507 = c42*c457
-    c508 = c506*c507
-    c509 = X_n13_y*c508 - X_n13_z*c472*c506
-    c510 = s_s*(c44*c458 + c54)
-    c511 = X_n13_z*c510 - c508*c71
-    c512 = -X_n13_y*c510 + c44*c457*c49*c71*s_s
-    c513 = c48*s_s
-    c514 = c458*c513
-    c515 = c507*c513
-    c516 = X_n13_z*c514 - c515*c71
-    c517 = c472*c48 + c54
-    c518 = X_n13_y*c515 - X_n13_z*c517*s_s
-    c519 = -X_n13_y*c514 + c517*c71*s_s
-    c520 = c41*s_s
-    c521 = -X_n13_y*c458*c520 + c41*c457*c49*c71*s_s
-    c522 = X_n13_z*c520
-    c523 = c41*c42
-    c524 = s_s*(c457*c523 + c54)
-    c525 = X_n13_y*c524 - c472*c522
-    c526 = c458*c522 - c524*c71
-    c527 = c92**(-3/2)
-    c528 = c527*c82
-    c529 = c528*s_a3
-    c530 = c529*c84
-    c531 = -X_n11_z*c530 + c126*c527*c84*c90*s_a3
-    c532 = c527*c90
-    c533 = c532*s_a3
-    c534 = c533*c84
-    c535 = c527*c85
-    c536 = c535*c84
-    c537 = s_a3*(c536 + c93)
-    c538 = X_n11_z*c537 - c139*c534
-    c539 = -c126*c537 + c139*c530
-    c540 = c535*s_a3
-    c541 = c540*c81
-    c542 = c533*c81
-    c543 = X_n11_z*c541 - c139*c542
-    c544 = c528*c81
-    c545 = c544 + c93
-    c546 = -X_n11_z*c545*s_a3 + c126*c527*c81*c90*s_a3
-    c547 = -c126*c541 + c139*c545*s_a3
-    c548 = c540*c89
-    c549 = -c126*c548 + c139*c527*c82*c89*s_a3
-    c550 = c529*c89
-    c551 = c532*c89
-    c552 = c551 + c93
-    c553 = -X_n11_z*c550 + c126*c552*s_a3
-    c554 = X_n11_z*c548 - c139*c552*s_a3
-    c555 = c78**(-3/2)
-    c556 = c555*c76
-    c557 = c109**(-3/2)
-    c558 = c102*c557
-    c559 = c122**(-3/2)
-    c560 = c116*c559
-    c561 = s_a3*(-X_n11_y*c556 + c527*c82*c85) + s_s*(c114*c560 + c558*c99)
-    c562 = X_n11_z*c561
-    c563 = s_a3*(-X_n11_z*c556 + c527*c85*c90) + s_s*(c107*c558 + c120*c560)
-    c564 = -c126*c563
-    c565 = -c562 - c564
-    c566 = c527*c86
-    c567 = -c79 - c93
-    c568 = -c111 - c123
-    c569 = s_a3*(c555*c77 + c566 + c567) + s_s*(c103*c557 + c117*c559 + c568)
-    c570 = c125 - c126*c569 + c139*c561
-    c571 = X_n11_z*c569 - c132 - c139*c563
-    c572 = c528*c90
-    c573 = c557*c99
-    c574 = c114*c559
-    c575 = s_a3*(X_n11_y*X_n11_z*c555 + c572) + s_s*(c107*c573 + c120*c574)
-    c576 = c139*c575
-    c577 = c562 - c576
-    c578 = c527*c87
-    c579 = s_a3*(c555*c74 + c567 + c578) + s_s*(c104*c557 + c118*c559 + c568)
-    c580 = -X_n11_z*c579 + c126*c575 + c132
-    c581 = -c126*c561 - c138 + c139*c579
-    c582 = c564 + c576
-    c583 = c527*c91
-    c584 = s_a3*(c555*c75 + c567 + c583) + s_s*(c108*c557 + c121*c559 + c568)
-    c585 = -X_n11_z*c575 - c125 + c126*c584
-    c586 = X_n11_z*c563 + c138 - c139*c584
-    c587 = c101*s_s
-    c588 = c573*c587
-    c589 = -X_n11_z*c588 + c101*c107*c126*c557*s_s
-    c590 = c107*c557
-    c591 = s_s*(c101*c558 + c111)
-    c592 = X_n11_z*c591 - c139*c587*c590
-    c593 = -c126*c591 + c139*c588
-    c594 = c98*s_s
-    c595 = c558*c594
-    c596 = X_n11_z*c595 - c139*c590*c594
-    c597 = c111 + c573*c98
-    c598 = -X_n11_z*c597*s_s + c107*c126*c557*c98*s_s
-    c599 = -c126*c595 + c139*c597*s_s
-    c600 = c106*s_s
-    c601 = c106*c139*c557*c99*s_s - c126*c558*c600
-    c602 = X_n11_z*c600
-    c603 = c106*c107
-    c604 = c111 + c557*c603
-    c605 = c126*c604*s_s - c573*c602
-    c606 = -c139*c604*s_s + c558*c602
-    c607 = c115*s_s
-    c608 = c574*c607
-    c609 = -X_n11_z*c608 + c115*c120*c126*c559*s_s
-    c610 = c120*c559
-    c611 = s_s*(c115*c560 + c123)
-    c612 = X_n11_z*c611 - c139*c607*c610
-    c613 = -c126*c611 + c139*c608
-    c614 = c113*s_s
-    c615 = c560*c614
-    c616 = X_n11_z*c615 - c139*c610*c614
-    c617 = c113*c574 + c123
-    c618 = -X_n11_z*c617*s_s + c113*c120*c126*c559*s_s
-    c619 = -c126*c615 + c139*c617*s_s
-    c620 = c119*s_s
-    c621 = c114*c119*c139*c559*s_s - c126*c560*c620
-    c622 = X_n11_z*c620
-    c623 = c119*c120
-    c624 = c123 + c559*c623
-    c625 = c126*c624*s_s - c574*c622
-    c626 = -c139*c624*s_s + c560*c622
-    c627 = c162**(-3/2)
-    c628 = c152*c627
-    c629 = c628*s_a1
-    c630 = c154*c629
-    c631 = -X_n12_z*c630 + c154*c160*c192*c627*s_a1
-    c632 = c160*c627
-    c633 = c632*s_a1
-    c634 = c154*c633
-    c635 = c155*c627
-    c636 = c154*c635
-    c637 = s_a1*(c163 + c636)
-    c638 = X_n12_z*c637 - c144*c634
-    c639 = c144*c630 - c192*c637
-    c640 = c635*s_a1
-    c641 = c151*c640
-    c642 = c151*c633
-    c643 = X_n12_z*c641 - c144*c642
-    c644 = c151*c628
-    c645 = c163 + c644
-    c646 = -X_n12_z*c645*s_a1 + c151*c160*c192*c627*s_a1
-    c647 = c144*c645*s_a1 - c192*c641
-    c648 = c159*c640
-    c649 = c144*c152*c159*c627*s_a1 - c192*c648
-    c650 = c159*c629
-    c651 = c159*c632
-    c652 = c163 + c651
-    c653 = -X_n12_z*c650 + c192*c652*s_a1
-    c654 = X_n12_z*c648 - c144*c652*s_a1
-    c655 = c148**(-3/2)
-    c656 = c145*c655
-    c657 = c152*c635
-    c658 = c175**(-3/2)
-    c659 = c169*c658
-    c660 = c186**(-3/2)
-    c661 = c180*c660
-    c662 = s_a1*(c142*c656 + c657) + s_s*(c167*c659 + c178*c661)
-    c663 = X_n12_z*c662
-    c664 = s_a1*(-X_n12_z*c656 + c155*c160*c627) + s_s*(c173*c659 + c184*c661)
-    c665 = -c192*c664
-    c666 = -c663 - c665
-    c667 = c156*c627
-    c668 = -c149 - c163
-    c669 = -c176 - c188
-    c670 = s_a1*(c146*c655 + c667 + c668) + s_s*(c170*c658 + c181*c660 + c669)
-    c671 = X_n12_z*c670 - c144*c664 - c198
-    c672 = c144*c662 + c191 - c192*c670
-    c673 = c167*c658
-    c674 = c178*c660
-    c675 = s_a1*(-X_n12_z*c142*c655 + c152*c160*c627) + s_s*(c173*c673 + c184*c674)
-    c676 = c144*c675
-    c677 = c663 - c676
-    c678 = c157*c627
-    c679 = s_a1*(c147*c655 + c668 + c678) + s_s*(c171*c658 + c182*c660 + c669)
-    c680 = -X_n12_z*c679 + c192*c675 + c198
-    c681 = c144*c679 - c192*c662 - c204
-    c682 = c665 + c676
-    c683 = c161*c627
-    c684 = s_a1*(c143*c655 + c668 + c683) + s_s*(c174*c658 + c185*c660 + c669)
-    c685 = X_n12_z*c664 - c144*c684 + c204
-    c686 = -X_n12_z*c675 - c191 + c192*c684
-    c687 = c179*s_s
-    c688 = c674*c687
-    c689 = -X_n12_z*c688 + c179*c184*c192*c660*s_s
-    c690 = c184*c660
-    c691 = s_s*(c179*c661 + c188)
-    c692 = X_n12_z*c691 - c144*c687*c690
-    c693 = c144*c688 - c192*c691
-    c694 = c177*s_s
-    c695 = c661*c694
-    c696 = X_n12_z*c695 - c144*c690*c694
-    c697 = c177*c674 + c188
-    c698 = -X_n12_z*c697*s_s + c177*c184*c192*c660*s_s
-    c699 = c144*c697*s_s - c192*c695
-    c700 = c183*s_s
-    c701 = c144*c178*c183*c660*s_s - c192*c661*c700
-    c702 = X_n12_z*c700
-    c703 = c183*c184
-    c704 = c188 + c660*c703
-    c705 = c192*c704*s_s - c674*c702
-    c706 = -c144*c704*s_s + c661*c702
-    c707 = c168*s_s
-    c708 = c673*c707
-    c709 = -X_n12_z*c708 + c168*c173*c192*c658*s_s
-    c710 = c173*c658
-    c711 = s_s*(c168*c659 + c176)
-    c712 = X_n12_z*c711 - c144*c707*c710
-    c713 = c144*c708 - c192*c711
-    c714 = c166*s_s
-    c715 = c659*c714
-    c716 = X_n12_z*c715 - c144*c710*c714
-    c717 = c166*c673 + c176
-    c718 = -X_n12_z*c717*s_s + c166*c173*c192*c658*s_s
-    c719 = c144*c717*s_s - c192*c715
-    c720 = c172*s_s
-    c721 = c144*c167*c172*c658*s_s - c192*c659*c720
-    c722 = X_n12_z*c720
-    c723 = c172*c173
-    c724 = c176 + c658*c723
-    c725 = c192*c724*s_s - c673*c722
-    c726 = -c144*c724*s_s + c659*c722
-    c727 = c217**(-3/2)
-    c728 = c209*c727
-    c729 = c208*c728
-    c730 = c229**(-3/2)
-    c731 = -c231
-    c732 = c218*s_p2
-    c733 = c22*s_a2
-    c734 = c731 + c732 + c733
-    c735 = c220*c221*c730*f21 - c434*s_a2 - c729*s_p2 - c734
-    c736 = c728*s_p2
-    c737 = c211*c736
-    c738 = c221*c223*c730*f21 - c439 - c737
-    c739 = c214*c736
-    c740 = c221*c226*c730*f21 - c446 - c739
-    c741 = c242**(-3/2)
-    c742 = c234*c741
-    c743 = c233*c742
-    c744 = c254**(-3/2)
-    c745 = -c256
-    c746 = c243*s_p1
-    c747 = c163*s_a1
-    c748 = c745 + c746 + c747
-    c749 = c245*c246*c744*f22 - c636*s_a1 - c743*s_p1 - c748
-    c750 = c742*s_p1
-    c751 = c236*c750
-    c752 = c246*c248*c744*f22 - c641 - c751
-    c753 = c239*c750
-    c754 = c246*c251*c744*f22 - c648 - c753
-    c755 = c267**(-3/2)
-    c756 = c259*c755
-    c757 = c258*c756
-    c758 = c279**(-3/2)
-    c759 = -c281
-    c760 = c268*s_p3
-    c761 = c93*s_a3
-    c762 = c759 + c760 + c761
-    c763 = c270*c271*c758*f23 - c536*s_a3 - c757*s_p3 - c762
-    c764 = c756*s_p3
-    c765 = c261*c764
-    c766 = c271*c273*c758*f23 - c541 - c765
-    c767 = c264*c764
-    c768 = c271*c276*c758*f23 - c548 - c767
-    c769 = -c761
-    c770 = -c566*s_a3 - c769
-    c771 = c535*c82*s_a3
-    c772 = -c771
-    c773 = c535*c90*s_a3
-    c774 = -c773
-    c775 = -c747
-    c776 = -c667*s_a1 - c775
-    c777 = c657*s_a1
-    c778 = -c777
-    c779 = c160*c635*s_a1
-    c780 = -c779
-    c781 = -c733
-    c782 = -c465*s_a2 - c781
-    c783 = c461*s_a2
-    c784 = -c783
-    c785 = c11*c433*s_a2
-    c786 = -c785
-    c787 = c235*c741
-    c788 = c787*s_p1
-    c789 = c730*f21
-    c790 = c222*c789 + c731
-    c791 = c221*c789
-    c792 = c224*c791
-    c793 = c237*c742
-    c794 = c793*s_p1
-    c795 = c792 - c794
-    c796 = c227*c791
-    c797 = c240*c742*s_p1
-    c798 = c796 - c797
-    c799 = c260*c755
-    c800 = c799*s_p3
-    c801 = c744*f22
-    c802 = c247*c801 + c745
-    c803 = c246*c801
-    c804 = c249*c803
-    c805 = c262*c756
-    c806 = c805*s_p3
-    c807 = c804 - c806
-    c808 = c252*c803
-    c809 = c265*c756*s_p3
-    c810 = c808 - c809
-    c811 = c210*c727
-    c812 = c811*s_p2
-    c813 = c758*f23
-    c814 = c272*c813 + c759
-    c815 = c271*c813
-    c816 = c274*c815
-    c817 = c212*c728*s_p2
-    c818 = c816 - c817
-    c819 = c277*c815
-    c820 = c215*c728*s_p2
-    c821 = c819 - c820
-    c822 = c212*c727
-    c823 = c822*s_p2
-    c824 = c208*c823
-    c825 = c220*c224*c730*f21 - c431 - c824
-    c826 = c211*c822
-    c827 = c223*c224*c730*f21 - c442*s_a2 - c734 - c826*s_p2
-    c828 = c214*c823
-    c829 = c224*c226*c730*f21 - c448 - c828
-    c830 = c237*c741
-    c831 = c830*s_p1
-    c832 = c233*c831
-    c833 = c245*c249*c744*f22 - c630 - c832
-    c834 = c236*c830
-    c835 = c248*c249*c744*f22 - c644*s_a1 - c748 - c834*s_p1
-    c836 = c239*c831
-    c837 = c249*c251*c744*f22 - c650 - c836
-    c838 = c262*c755
-    c839 = c838*s_p3
-    c840 = c258*c839
-    c841 = c270*c274*c758*f23 - c530 - c840
-    c842 = c261*c838
-    c843 = c273*c274*c758*f23 - c544*s_a3 - c762 - c842*s_p3
-    c844 = c264*c839
-    c845 = c274*c276*c758*f23 - c550 - c844
-    c846 = -c578*s_a3 - c769
-    c847 = c572*s_a3
-    c848 = -c847
-    c849 = -c678*s_a1 - c775
-    c850 = c160*c628*s_a1
-    c851 = -c850
-    c852 = -c476*s_a2 - c781
-    c853 = c11*c429*s_a2
-    c854 = -c853
-    c855 = c238*c741
-    c856 = c855*s_p1
-    c857 = c225*c789 + c731
-    c858 = c224*c227*c789
-    c859 = c240*c830*s_p1
-    c860 = c858 - c859
-    c861 = c263*c755
-    c862 = c861*s_p3
-    c863 = c250*c801 + c745
-    c864 = c249*c252*c801
-    c865 = c265*c838*s_p3
-    c866 = c864 - c865
-    c867 = c213*c727
-    c868 = c867*s_p2
-    c869 = c275*c813 + c759
-    c870 = c274*c277*c813
-    c871 = c215*c822
-    c872 = c871*s_p2
-    c873 = c870 - c872
-    c874 = c215*c727
-    c875 = c874*s_p2
-    c876 = c208*c875
-    c877 = c220*c227*c730*f21 - c428 - c876
-    c878 = c211*c875
-    c879 = c223*c227*c730*f21 - c440 - c878
-    c880 = c214*c874
-    c881 = c226*c227*c730*f21 - c449*s_a2 - c734 - c880*s_p2
-    c882 = c240*c741
-    c883 = c882*s_p1
-    c884 = c233*c883
-    c885 = c245*c252*c744*f22 - c634 - c884
-    c886 = c236*c883
-    c887 = c248*c252*c744*f22 - c642 - c886
-    c888 = c239*c882
-    c889 = c251*c252*c744*f22 - c651*s_a1 - c748 - c888*s_p1
-    c890 = c265*c755
-    c891 = c890*s_p3
-    c892 = c258*c891
-    c893 = c270*c277*c758*f23 - c534 - c892
-    c894 = c261*c891
-    c895 = c273*c277*c758*f23 - c542 - c894
-    c896 = c264*c890
-    c897 = c276*c277*c758*f23 - c551*s_a3 - c762 - c896*s_p3
-    c898 = -c583*s_a3 - c769
-    c899 = -c683*s_a1 - c775
-    c900 = -c481*s_a2 - c781
-    c901 = c241*c741
-    c902 = c901*s_p1
-    c903 = c228*c789 + c731
-    c904 = c266*c755
-    c905 = c904*s_p3
-    c906 = c253*c801 + c745
-    c907 = c216*c727
-    c908 = c907*s_p2
-    c909 = c278*c813 + c759
-    c910 = -c305
-    c911 = f22/c303**(3/2)
-    c912 = c245*c911
-    c913 = c248*c912
-    c914 = c251*c912
-    c915 = c317**(-3/2)
-    c916 = c101*c915
-    c917 = c916*s_s
-    c918 = c322**(-3/2)
-    c919 = c168*c918
-    c920 = c919*s_s
-    c921 = c311**(-3/2)
-    c922 = -c268 - c312
-    c923 = -c318 - c324
-    c924 = c306*c921
-    c925 = s_p3*(c309*c924 + c805) + s_s*(c166*c919 + c916*c98)
-    c926 = s_p3*(-X_n1a_z*c924 + c259*c265*c755) + s_s*(c106*c916 + c172*c919)
-    c927 = c248*c911
-    c928 = c251*c927
-    c929 = c915*c98
-    c930 = c929*s_s
-    c931 = c166*c918
-    c932 = c931*s_s
-    c933 = s_p3*(-X_n1a_z*c309*c921 + c262*c265*c755) + s_s*(c106*c929 + c172*c931)
-    c934 = c600*c915
-    c935 = c720*c918
-    c936 = c251*c911
-    c937 = -c341
-    c938 = f21/c339**(3/2)
-    c939 = c220*c938
-    c940 = c223*c939
-    c941 = c226*c939
-    c942 = c353**(-3/2)
-    c943 = c179*c942
-    c944 = c943*s_s
-    c945 = c358**(-3/2)
-    c946 = c30*c945
-    c947 = c946*s_s
-    c948 = c347**(-3/2)
-    c949 = -c243 - c348
-    c950 = -c354 - c360
-    c951 = c342*c948
-    c952 = s_p1*(c344*c951 + c793) + s_s*(c177*c943 + c34*c946)
-    c953 = s_p1*(-X_n1b_z*c951 + c234*c240*c741) + s_s*(c183*c943 + c27*c946)
-    c954 = c223*c938
-    c955 = c226*c954
-    c956 = c177*c942
-    c957 = c956*s_s
-    c958 = c34*c945
-    c959 = c958*s_s
-    c960 = s_p1*(-X_n1b_z*c344*c948 + c237*c240*c741) + s_s*(c183*c956 + c27*c958)
-    c961 = c700*c942
-    c962 = c499*c945
-    c963 = c226*c938
-    c964 = -c375
-    c965 = f23/c373**(3/2)
-    c966 = c270*c965
-    c967 = c273*c966
-    c968 = c276*c966
-    c969 = c386**(-3/2)
-    c970 = c115*c969
-    c971 = c970*s_s
-    c972 = c393**(-3/2)
-    c973 = c44*c972
-    c974 = c973*s_s
-    c975 = c380**(-3/2)
-    c976 = -c218 - c381
-    c977 = -c388 - c394
-    c978 = c376*c975
-    c979 = s_p2*(-X_n1c_y*c978 + c209*c212*c727) + s_s*(c113*c970 + c48*c973)
-    c980 = s_p2*(-X_n1c_z*c978 + c209*c215*c727) + s_s*(c119*c970 + c41*c973)
-    c981 = c273*c965
-    c982 = c276*c981
-    c983 = c113*c969
-    c984 = c983*s_s
-    c985 = c48*c972
-    c986 = c985*s_s
-    c987 = s_p2*(X_n1c_y*X_n1c_z*c975 + c871) + s_s*(c119*c983 + c41*c985)
-    c988 = c620*c969
-    c989 = c520*c972
-    c990 = c276*c965
-    c991 = c416*c771
-    c992 = c409*c773
-    c993 = c414*c777
-    c994 = c407*c779
-    c995 = c412*c783
-    c996 = c405*c785
-    c997 = c407*c797
-    c998 = c405*c796
-    c999 = c412*c792 - c414*c794
-    c1000 = -c746
-    c1001 = -c1000 - c856
-    c1002 = -c1000 - c902
-    c1003 = c409*c809
-    c1004 = c407*c808
-    c1005 = c414*c804 - c416*c806
-    c1006 = -c760
-    c1007 = -c1006 - c862
-    c1008 = -c1006 - c905
-    c1009 = c405*c820
-    c1010 = c409*c819
-    c1011 = -c412*c817 + c416*c816
-    c1012 = -c732
-    c1013 = -c1012 - c868
-    c1014 = -c1012 - c908
-    c1015 = -c421*c847
-    c1016 = -c420*c850
-    c1017 = -c419*c853
-    c1018 = -c1000 - c788
-    c1019 = -c419*c858 + c420*c859
-    c1020 = -c1006 - c800
-    c1021 = -c420*c864 + c421*c865
-    c1022 = -c1012 - c812
-    c1023 = c419*c872 - c421*c870
-    c1024 = X_n13_y*c56 - X_n13_z*c62
-    c1025 = X_n13_z*c69 - c56*c71
-    c1026 = -X_n13_y*c69 + c62*c71
-    c1027 = -X_n11_z*c124 + c126*c131
-    c1028 = X_n11_z*c137 - c131*c139
-    c1029 = c124*c139 - c126*c137
-    c1030 = -X_n12_z*c190 + c192*c197
-    c1031 = X_n12_z*c203 - c144*c197
-    c1032 = c144*c190 - c192*c203
-    c1033 = c221*c230
-    c1034 = c246*c255
-    c1035 = c271*c280
-    c1036 = c224*c230
-    c1037 = c249*c255
-    c1038 = c274*c280
-    c1039 = c227*c230
-    c1040 = c252*c255
-    c1041 = c277*c280
-    c1042 = X_n13_z*c0
-    c1043 = X_n13_y*c0
-    c1044 = c0*c71
-    c1045 = X_n13_y*g_z
-    c1046 = X_n13_z*g_y
-    c1047 = (1/2)*c1045 - 1/2*c1046
-    c1048 = X_n13_z*g_x
-    c1049 = c71*g_z
-    c1050 = (1/2)*c1048 - 1/2*c1049
-    c1051 = X_n13_y*g_x
-    c1052 = -1/2*c1051 + (1/2)*c71*g_y
-    c1053 = c1045 - c1046
-    c1054 = c1048 - c1049
-    c1055 = -c1051 + c71*g_y
-    c1056 = X_n13_y*c25 - X_n13_z*c60
-    c1057 = X_n13_z*c67 - c25*c71
-    c1058 = -X_n13_y*c67 + c60*c71
-    c1059 = X_n11_z*c0
-    c1060 = c0*c126
-    c1061 = c0*c139
-    c1062 = X_n11_z*g_y
-    c1063 = -1/2*c1062 + (1/2)*c126*g_z
-    c1064 = X_n11_z*g_x
-    c1065 = c139*g_z
-    c1066 = (1/2)*c1064 - 1/2*c1065
-    c1067 = c126*g_x
-    c1068 = -1/2*c1067 + (1/2)*c139*g_y
-    c1069 = -c1062 + c126*g_z
-    c1070 = c1064 - c1065
-    c1071 = -c1067 + c139*g_y
-    c1072 = -X_n11_z*c96 + c126*c129
-    c1073 = X_n11_z*c135 - c129*c139
-    c1074 = -c126*c135 + c139*c96
-    c1075 = X_n12_z*c0
-    c1076 = c0*c192
-    c1077 = c0*c144
-    c1078 = X_n12_z*g_y
-    c1079 = -1/2*c1078 + (1/2)*c192*g_z
-    c1080 = X_n12_z*g_x
-    c1081 = c144*g_z
-    c1082 = (1/2)*c1080 - 1/2*c1081
-    c1083 = c192*g_x
-    c1084 = -1/2*c1083 + (1/2)*c144*g_y
-    c1085 = -c1078 + c192*g_z
-    c1086 = c1080 - c1081
-    c1087 = -c1083 + c144*g_y
-    c1088 = -X_n12_z*c165 + c192*c195
-    c1089 = X_n12_z*c201 - c144*c195
-    c1090 = c144*c165 - c192*c201
-    c1091 = 3*g_x
-    c1092 = 3*g_y
-    c1093 = 3*g_z
-    c1094 = b4*g_x
-    c1095 = a4*g_x
-    c1096 = g_x*m_n
-    c1097 = g_x*m_L
-    c1098 = b4*g_y
-    c1099 = a4*g_y
-    c1100 = g_y*m_n
-    c1101 = g_y*m_L
-    c1102 = b4*g_z
-    c1103 = a4*g_z
-    c1104 = g_z*m_n
-    c1105 = g_z*m_L
-    return [
-        X_b13_ex_x*c64 + X_b13_ex_y*c72 + X_b13_ex_z*c73,
-        X_b11_ex_x*c133 + X_b11_ex_y*c140 + X_b11_ex_z*c141,
-        X_b12_ex_x*c199 + X_b12_ex_y*c205 + X_b12_ex_z*c206,
-        X_b13_ey_x*c64 + X_b13_ey_y*c72 + X_b13_ey_z*c73,
-        X_b11_ey_x*c133 + X_b11_ey_y*c140 + X_b11_ey_z*c141,
-        X_b12_ey_x*c199 + X_b12_ey_y*c205 + X_b12_ey_z*c206,
-        c207*g_x - c283,
-        c207*g_y - c290,
-        c207*g_z - c297,
-        c245*c305 + c299 + c313*s_p3 + c326*s_s,
-        c248*c305 + c327 + c328*s_p3 + c330*s_s,
-        c251*c305 + c331 + c333*s_p3 + c335*s_s,
-        c220*c341 + c299 + c349*s_p1 + c362*s_s,
-        c223*c341 + c327 + c363*s_p1 + c365*s_s,
-        c226*c341 + c331 + c367*s_p1 + c369*s_s,
-        c270*c375 + c299 + c382*s_p2 + c395*s_s,
-        c273*c375 + c327 + c397*s_p2 + c399*s_s,
-        c276*c375 + c331 + c401*s_p2 + c403*s_s,
-        c405*c406 + c407*c408 + c409*c410 - c412*c413 - c414*c415 - c416*c417,
-        -c406*c419 - c408*c420 - c410*c421 + c412*c422 + c414*c423 + c416*c424,
-        -c405*c422 - c407*c423 - c409*c424 + c413*c419 + c415*c420 + c417*c421,
-        c110 + c187 + c323 + c359 + c387 + c53 - l_s,
-        X_b13_ex_x*c432 + X_b13_ex_y*c436 + X_b13_ex_z*c437,
-        X_b13_ex_x*c444 + X_b13_ex_y*c441 + X_b13_ex_z*c445,
-        X_b13_ex_x*c451 + X_b13_ex_y*c452 + X_b13_ex_z*c447,
-        X_b13_ex_x*c464 + X_b13_ex_y*c469 + X_b13_ex_z*c470,
-        X_b13_ex_x*c478 + X_b13_ex_y*c475 + X_b13_ex_z*c479,
-        X_b13_ex_x*c484 + X_b13_ex_y*c483 + X_b13_ex_z*c480,
-        X_b13_ex_x*c488 + X_b13_ex_y*c490 + X_b13_ex_z*c491,
-        X_b13_ex_x*c497 + X_b13_ex_y*c495 + X_b13_ex_z*c498,
-        X_b13_ex_x*c504 + X_b13_ex_y*c505 + X_b13_ex_z*c500,
-        X_b13_ex_x*c509 + X_b13_ex_y*c511 + X_b13_ex_z*c512,
-        X_b13_ex_x*c518 + X_b13_ex_y*c516 + X_b13_ex_z*c519,
-        X_b13_ex_x*c525 + X_b13_ex_y*c526 + X_b13_ex_z*c521,
-        c64,
-        c72,
-        c73,
-        X_b11_ex_x*c531 + X_b11_ex_y*c538 + X_b11_ex_z*c539,
-        X_b11_ex_x*c546 + X_b11_ex_y*c543 + X_b11_ex_z*c547,
-        X_b11_ex_x*c553 + X_b11_ex_y*c554 + X_b11_ex_z*c549,
-        X_b11_ex_x*c565 + X_b11_ex_y*c571 + X_b11_ex_z*c570,
-        X_b11_ex_x*c580 + X_b11_ex_y*c577 + X_b11_ex_z*c581,
-        X_b11_ex_x*c585 + X_b11_ex_y*c586 + X_b11_ex_z*c582,
-        X_b11_ex_x*c589 + X_b11_ex_y*c592 + X_b11_ex_z*c593,
-        X_b11_ex_x*c598 + X_b11_ex_y*c596 + X_b11_ex_z*c599,
-        X_b11_ex_x*c605 + X_b11_ex_y*c606 + X_b11_ex_z*c601,
-        X_b11_ex_x*c609 + X_b11_ex_y*c612 + X_b11_ex_z*c613,
-        X_b11_ex_x*c618 + X_b11_ex_y*c616 + X_b11_ex_z*c619,
-        X_b11_ex_x*c625 + X_b11_ex_y*c626 + X_b11_ex_z*c621,
-        c133,
-        c140,
-        c141,
-        X_b12_ex_x*c631 + X_b12_ex_y*c638 + X_b12_ex_z*c639,
-        X_b12_ex_x*c646 + X_b12_ex_y*c643 + X_b12_ex_z*c647,
-        X_b12_ex_x*c653 + X_b12_ex_y*c654 + X_b12_ex_z*c649,
-        X_b12_ex_x*c666 + X_b12_ex_y*c671 + X_b12_ex_z*c672,
-        X_b12_ex_x*c680 + X_b12_ex_y*c677 + X_b12_ex_z*c681,
-        X_b12_ex_x*c686 + X_b12_ex_y*c685 + X_b12_ex_z*c682,
-        X_b12_ex_x*c689 + X_b12_ex_y*c692 + X_b12_ex_z*c693,
-        X_b12_ex_x*c698 + X_b12_ex_y*c696 + X_b12_ex_z*c699,
-        X_b12_ex_x*c705 + X_b12_ex_y*c706 + X_b12_ex_z*c701,
-        X_b12_ex_x*c709 + X_b12_ex_y*c712 + X_b12_ex_z*c713,
-        X_b12_ex_x*c718 + X_b12_ex_y*c716 + X_b12_ex_z*c719,
-        X_b12_ex_x*c725 + X_b12_ex_y*c726 + X_b12_ex_z*c721,
-        c199,
-        c205,
-        c206,
-        X_b13_ey_x*c432 + X_b13_ey_y*c436 + X_b13_ey_z*c437,
-        X_b13_ey_x*c444 + X_b13_ey_y*c441 + X_b13_ey_z*c445,
-        X_b13_ey_x*c451 + X_b13_ey_y*c452 + X_b13_ey_z*c447,
-        X_b13_ey_x*c464 + X_b13_ey_y*c469 + X_b13_ey_z*c470,
-        X_b13_ey_x*c478 + X_b13_ey_y*c475 + X_b13_ey_z*c479,
-        X_b13_ey_x*c484 + X_b13_ey_y*c483 + X_b13_ey_z*c480,
-        X_b13_ey_x*c488 + X_b13_ey_y*c490 + X_b13_ey_z*c491,
-        X_b13_ey_x*c497 + X_b13_ey_y*c495 + X_b13_ey_z*c498,
-        X_b13_ey_x*c504 + X_b13_ey_y*c505 + X_b13_ey_z*c500,
-        X_b13_ey_x*c509 + X_b13_ey_y*c511 + X_b13_ey_z*c512,
-        X_b13_ey_x*c518 + X_b13_ey_y*c516 + X_b13_ey_z*c519,
-        X_b13_ey_x*c525 + X_b13_ey_y*c526 + X_b13_ey_z*c521,
-        c64,
-        c72,
-        c73,
-        X_b11_ey_x*c531 + X_b11_ey_y*c538 + X_b11_ey_z*c539,
-        X_b11_ey_x*c546 + X_b11_ey_y*c543 + X_b11_ey_z*c547,
-        X_b11_ey_x*c553 + X_b11_ey_y*c554 + X_b11_ey_z*c549,
-        X_b11_ey_x*c565 + X_b11_ey_y*c571 + X_b11_ey_z*c570,
-        X_b11_ey_x*c580 + X_b11_ey_y*c577 + X_b11_ey_z*c581,
-        X_b11_ey_x*c585 + X_b11_ey_y*c586 + X_b11_ey_z*c582,
-        X_b11_ey_x*c589 + X_b11_ey_y*c592 + X_b11_ey_z*c593,
-        X_b11_ey_x*c598 + X_b11_ey_y*c596 + X_b11_ey_z*c599,
-        X_b11_ey_x*c605 + X_b11_ey_y*c606 + X_b11_ey_z*c601,
-        X_b11_ey_x*c609 + X_b11_ey_y*c612 + X_b11_ey_z*c613,
-        X_b11_ey_x*c618 + X_b11_ey_y*c616 + X_b11_ey_z*c619,
-        X_b11_ey_x*c625 + X_b11_ey_y*c626 + X_b11_ey_z*c621,
-        c133,
-        c140,
-        c141,
-        X_b12_ey_x*c631 + X_b12_ey_y*c638 + X_b12_ey_z*c639,
-        X_b12_ey_x*c646 + X_b12_ey_y*c643 + X_b12_ey_z*c647,
-        X_b12_ey_x*c653 + X_b12_ey_y*c654 + X_b12_ey_z*c649,
-        X_b12_ey_x*c666 + X_b12_ey_y*c671 + X_b12_ey_z*c672,
-        X_b12_ey_x*c680 + X_b12_ey_y*c677 + X_b12_ey_z*c681,
-        X_b12_ey_x*c686 + X_b12_ey_y*c685 + X_b12_ey_z*c682,
-        X_b12_ey_x*c689 + X_b12_ey_y*c692 + X_b12_ey_z*c693,
-        X_b12_ey_x*c698 + X_b12_ey_y*c696 + X_b12_ey_z*c699,
-        X_b12_ey_x*c705 + X_b12_ey_y*c706 + X_b12_ey_z*c701,
-        X_b12_ey_x*c709 + X_b12_ey_y*c712 + X_b12_ey_z*c713,
-        X_b12_ey_x*c718 + X_b12_ey_y*c716 + X_b12_ey_z*c719,
-        X_b12_ey_x*c725 + X_b12_ey_y*c726 + X_b12_ey_z*c721,
-        c199,
-        c205,
-        c206,
-        c735,
-        c738,
-        c740,
-        c749,
-        c752,
-        c754,
-        c763,
-        c766,
-        c768,
-        c770,
-        c772,
-        c774,
-        c776,
-        c778,
-        c780,
-        c782,
-        c784,
-        c786,
-        c746 - c788 + c790,
-        c795,
-        c798,
-        c760 - c800 + c802,
-        c807,
-        c810,
-        c732 - c812 + c814,
-        c818,
-        c821,
-        c825,
-        c827,
-        c829,
-        c833,
-        c835,
-        c837,
-        c841,
-        c843,
-        c845,
-        c772,
-        c846,
-        c848,
-        c778,
-        c849,
-        c851,
-        c784,
-        c852,
-        c854,
-        c795,
-        c746 - c856 + c857,
-        c860,
-        c807,
-        c760 - c862 + c863,
-        c866,
-        c818,
-        c732 - c868 + c869,
-        c873,
-        c877,
-        c879,
-        c881,
-        c885,
-        c887,
-        c889,
-        c893,
-        c895,
-        c897,
-        c774,
-        c848,
-        c898,
-        c780,
-        c851,
-        c899,
-        c786,
-        c854,
-        c900,
-        c798,
-        c860,
-        c746 - c902 + c903,
-        c810,
-        c866,
-        c760 - c905 + c906,
-        c821,
-        c873,
-        c732 - c908 + c909,
-        c300*c911 + c910,
-        c913,
-        c914,
-        s_p3*(c268 + c757),
-        c765,
-        c767,
-        s_s*(c102*c916 + c318),
-        c917*c99,
-        c107*c917,
-        s_s*(c169*c919 + c324),
-        c167*c920,
-        c173*c920,
-        c246*c912 + c305 + s_p3*(c308*c921 + c799 + c922) + s_s*(c314*c915 + c319*c918 + c923),
-        c249*c912 + c925,
-        c252*c912 + c926,
-        c913,
-        c301*c911 + c910,
-        c928,
-        c840,
-        s_p3*(c268 + c842),
-        c844,
-        c102*c930,
-        s_s*(c318 + c929*c99),
-        c107*c930,
-        c169*c932,
-        s_s*(c167*c931 + c324),
-        c173*c932,
-        c246*c927 + c925,
-        c249*c927 + c305 + s_p3*(c310*c921 + c861 + c922) + s_s*(c315*c915 + c320*c918 + c923),
-        c252*c927 + c933,
-        c914,
-        c928,
-        c302*c911 + c910,
-        c892,
-        c894,
-        s_p3*(c268 + c896),
-        c102*c934,
-        c934*c99,
-        s_s*(c318 + c603*c915),
-        c169*c935,
-        c167*c935,
-        s_s*(c324 + c723*c918),
-        c246*c936 + c926,
-        c249*c936 + c933,
-        c252*c936 + c305 + s_p3*(c307*c921 + c904 + c922) + s_s*(c316*c915 + c321*c918 + c923),
-        c336*c938 + c937,
-        c940,
-        c941,
-        s_p1*(c243 + c743),
-        c751,
-        c753,
-        s_s*(c180*c943 + c354),
-        c178*c944,
-        c184*c944,
-        s_s*(c31*c946 + c360),
-        c35*c947,
-        c28*c947,
-        c221*c939 + c341 + s_p1*(c346*c948 + c787 + c949) + s_s*(c350*c942 + c355*c945 + c950),
-        c224*c939 + c952,
-        c227*c939 + c953,
-        c940,
-        c337*c938 + c937,
-        c955,
-        c832,
-        s_p1*(c243 + c834),
-        c836,
-        c180*c957,
-        s_s*(c178*c956 + c354),
-        c184*c957,
-        c31*c959,
-        s_s*(c35*c958 + c360),
-        c28*c959,
-        c221*c954 + c952,
-        c224*c954 + c341 + s_p1*(c345*c948 + c855 + c949) + s_s*(c351*c942 + c356*c945 + c950),
-        c227*c954 + c960,
-        c941,
-        c955,
-        c338*c938 + c937,
-        c884,
-        c886,
-        s_p1*(c243 + c888),
-        c180*c961,
-        c178*c961,
-        s_s*(c354 + c703*c942),
-        c31*c962,
-        c35*c962,
-        s_s*(c360 + c502*c945),
-        c221*c963 + c953,
-        c224*c963 + c960,
-        c227*c963 + c341 + s_p1*(c343*c948 + c901 + c949) + s_s*(c352*c942 + c357*c945 + c950),
-        s_p2*(c218 + c729),
-        c737,
-        c739,
-        c370*c965 + c964,
-        c967,
-        c968,
-        s_s*(c116*c970 + c388),
-        c114*c971,
-        c120*c971,
-        s_s*(c394 + c45*c973),
-        c49*c974,
-        c42*c974,
-        c271*c966 + c375 + s_p2*(c379*c975 + c811 + c976) + s_s*(c383*c969 + c390*c972 + c977),
-        c274*c966 + c979,
-        c277*c966 + c980,
-        c824,
-        s_p2*(c218 + c826),
-        c828,
-        c967,
-        c371*c965 + c964,
-        c982,
-        c116*c984,
-        s_s*(c114*c983 + c388),
-        c120*c984,
-        c45*c986,
-        s_s*(c394 + c49*c985),
-        c42*c986,
-        c271*c981 + c979,
-        c274*c981 + c375 + s_p2*(c377*c975 + c867 + c976) + s_s*(c384*c969 + c391*c972 + c977),
-        c277*c981 + c987,
-        c876,
-        c878,
-        s_p2*(c218 + c880),
-        c968,
-        c982,
-        c372*c965 + c964,
-        c116*c988,
-        c114*c988,
-        s_s*(c388 + c623*c969),
-        c45*c989,
-        c49*c989,
-        s_s*(c394 + c523*c972),
-        c271*c990 + c980,
-        c274*c990 + c987,
-        c277*c990 + c375 + s_p2*(c378*c975 + c907 + c976) + s_s*(c385*c969 + c392*c972 + c977),
-        c405*c877 - c412*c825,
-        -c292 + c405*c879 - c412*c827,
-        c285 + c405*c881 - c412*c829,
-        c407*c885 - c414*c833,
-        -c294 + c407*c887 - c414*c835,
-        c287 + c407*c889 - c414*c837,
-        c409*c893 - c416*c841,
-        -c296 + c409*c895 - c416*c843,
-        c289 + c409*c897 - c416*c845,
-        c991 - c992,
-        -c409*c847 - c416*c846,
-        c409*c898 + c416*c847,
-        c993 - c994,
-        -c407*c850 - c414*c849,
-        c407*c899 + c414*c850,
-        c995 - c996,
-        -c405*c853 - c412*c852,
-        c405*c900 + c412*c853,
-        -c997 + c998 - c999,
-        -c1001*c414 + c224*c227*c405*c730*f21 - c407*c859 - c412*c857,
-        c1002*c407 + c405*c903 - c412*c858 + c414*c859,
-        -c1003 + c1004 - c1005,
-        -c1007*c416 + c249*c252*c407*c744*f22 - c409*c865 - c414*c863,
-        c1008*c409 + c407*c906 - c414*c864 + c416*c865,
-        -c1009 + c1010 - c1011,
-        -c1013*c412 + c274*c277*c409*c758*f23 - c405*c872 - c416*c869,
-        c1014*c405 + c409*c909 + c412*c872 - c416*c870,
-        c297,
-        -c290,
-        c292 + c412*c735 - c419*c877,
-        c412*c738 - c419*c879,
-        -c232 + c412*c740 - c419*c881,
-        c294 + c414*c749 - c420*c885,
-        c414*c752 - c420*c887,
-        -c257 + c414*c754 - c420*c889,
-        c296 + c416*c763 - c421*c893,
-        c416*c766 - c421*c895,
-        -c282 + c416*c768 - c421*c897,
-        c416*c770 + c421*c773,
-        -c1015 - c991,
-        -c416*c773 - c421*c898,
-        c414*c776 + c420*c779,
-        -c1016 - c993,
-        -c414*c779 - c420*c899,
-        c412*c782 + c419*c785,
-        -c1017 - c995,
-        -c412*c785 - c419*c900,
-        c1018*c414 + c412*c790 - c419*c796 + c420*c797,
-        c1019 + c999,
-        -c1002*c420 + c221*c227*c412*c730*f21 - c414*c797 - c419*c903,
-        c1020*c416 + c414*c802 - c420*c808 + c421*c809,
-        c1005 + c1021,
-        -c1008*c421 + c246*c252*c414*c744*f22 - c416*c809 - c420*c906,
-        c1022*c412 + c416*c814 + c419*c820 - c421*c819,
-        c1011 + c1023,
-        -c1014*c419 + c271*c277*c416*c758*f23 - c412*c820 - c421*c909,
-        -c297,
-        c283,
-        -c285 - c405*c735 + c419*c825,
-        c232 - c405*c738 + c419*c827,
-        -c405*c740 + c419*c829,
-        -c287 - c407*c749 + c420*c833,
-        c257 - c407*c752 + c420*c835,
-        -c407*c754 + c420*c837,
-        -c289 - c409*c763 + c421*c841,
-        c282 - c409*c766 + c421*c843,
-        -c409*c768 + c421*c845,
-        -c409*c770 - c421*c771,
-        c409*c771 + c421*c846,
-        c1015 + c992,
-        -c407*c776 - c420*c777,
-        c407*c777 + c420*c849,
-        c1016 + c994,
-        -c405*c782 - c419*c783,
-        c405*c783 + c419*c852,
-        c1017 + c996,
-        -c1018*c407 + c221*c224*c419*c730*f21 - c405*c790 - c420*c794,
-        c1001*c420 - c405*c792 + c407*c794 + c419*c857,
-        -c1019 + c997 - c998,
-        -c1020*c409 + c246*c249*c420*c744*f22 - c407*c802 - c421*c806,
-        c1007*c421 - c407*c804 + c409*c806 + c420*c863,
-        c1003 - c1004 - c1021,
-        -c1022*c405 + c271*c274*c421*c758*f23 - c409*c814 - c419*c817,
-        c1013*c419 + c405*c817 - c409*c816 + c421*c869,
-        c1009 - c1010 - c1023,
-        c290,
-        -c283,
-        c101*c111 + c389,
-        c111*c98 + c398,
-        c106*c111 + c402,
-        c179*c188 + c325,
-        c177*c188 + c329,
-        c183*c188 + c334,
-        c361 + c44*c54,
-        c364 + c48*c54,
-        c368 + c41*c54,
-        c202 + c31*c360,
-        c189 + c35*c360,
-        c196 + c28*c360,
-        c136 + c169*c324,
-        c112 + c167*c324,
-        c130 + c173*c324,
-        c116*c388 + c68,
-        c114*c388 + c61,
-        c120*c388 + c55,
-        X_b13_ex_x*c1024 + X_b13_ex_y*c1025 + X_b13_ex_z*c1026,
-        X_b11_ex_x*c1027 + X_b11_ex_y*c1028 + X_b11_ex_z*c1029,
-        X_b12_ex_x*c1030 + X_b12_ex_y*c1031 + X_b12_ex_z*c1032,
-        X_b13_ey_x*c1024 + X_b13_ey_y*c1025 + X_b13_ey_z*c1026,
-        X_b11_ey_x*c1027 + X_b11_ey_y*c1028 + X_b11_ey_z*c1029,
-        X_b12_ey_x*c1030 + X_b12_ey_y*c1031 + X_b12_ey_z*c1032,
-        c1033,
-        c1034,
-        c1035,
-        c1036,
-        c1037,
-        c1038,
-        c1039,
-        c1040,
-        c1041,
-        c245*c304,
-        c326,
-        c248*c304,
-        c330,
-        c251*c304,
-        c335,
-        c220*c340,
-        c362,
-        c223*c340,
-        c365,
-        c226*c340,
-        c369,
-        c270*c374,
-        c395,
-        c273*c374,
-        c399,
-        c276*c374,
-        c403,
-        -c1036*c412 + c227*c230*c405,
-        -c1037*c414 + c252*c255*c407,
-        -c1038*c416 + c277*c280*c409,
-        c1033*c412 - c1039*c419,
-        c1034*c414 - c1040*c420,
-        c1035*c416 - c1041*c421,
-        -c1033*c405 + c224*c230*c419,
-        -c1034*c407 + c249*c255*c420,
-        -c1035*c409 + c274*c280*c421,
-        X_b13_ex_y*c1042 - X_b13_ex_z*X_n13_y*c0,
-        -X_b13_ex_x*c1042 + X_b13_ex_z*c0*c71,
-        X_b13_ex_x*c1043 - X_b13_ex_y*c1044,
-        X_b13_ex_x*c1047 + X_b13_ex_y*c1050 + X_b13_ex_z*c1052,
-        X_b13_ex_x*c1053 + X_b13_ex_y*c1054 + X_b13_ex_z*c1055,
-        X_b13_ex_x*c1056 + X_b13_ex_y*c1057 + X_b13_ex_z*c1058,
-        X_b11_ex_y*c1059 - X_b11_ex_z*c0*c126,
-        -X_b11_ex_x*c1059 + X_b11_ex_z*c0*c139,
-        X_b11_ex_x*c1060 - X_b11_ex_y*c1061,
-        X_b11_ex_x*c1063 + X_b11_ex_y*c1066 + X_b11_ex_z*c1068,
-        X_b11_ex_x*c1069 + X_b11_ex_y*c1070 + X_b11_ex_z*c1071,
-        X_b11_ex_x*c1072 + X_b11_ex_y*c1073 + X_b11_ex_z*c1074,
-        X_b12_ex_y*c1075 - X_b12_ex_z*c0*c192,
-        -X_b12_ex_x*c1075 + X_b12_ex_z*c0*c144,
-        X_b12_ex_x*c1076 - X_b12_ex_y*c1077,
-        X_b12_ex_x*c1079 + X_b12_ex_y*c1082 + X_b12_ex_z*c1084,
-        X_b12_ex_x*c1085 + X_b12_ex_y*c1086 + X_b12_ex_z*c1087,
-        X_b12_ex_x*c1088 + X_b12_ex_y*c1089 + X_b12_ex_z*c1090,
-        X_b13_ey_y*c1042 - X_b13_ey_z*c1043,
-        -X_b13_ey_x*c1042 + X_b13_ey_z*c0*c71,
-        X_b13_ey_x*c1043 - X_b13_ey_y*c1044,
-        X_b13_ey_x*c1047 + X_b13_ey_y*c1050 + X_b13_ey_z*c1052,
-        X_b13_ey_x*c1053 + X_b13_ey_y*c1054 + X_b13_ey_z*c1055,
-        X_b13_ey_x*c1056 + X_b13_ey_y*c1057 + X_b13_ey_z*c1058,
-        X_b11_ey_y*c1059 - X_b11_ey_z*c1060,
-        -X_b11_ey_x*c1059 + X_b11_ey_z*c0*c139,
-        X_b11_ey_x*c1060 - X_b11_ey_y*c1061,
-        X_b11_ey_x*c1063 + X_b11_ey_y*c1066 + X_b11_ey_z*c1068,
-        X_b11_ey_x*c1069 + X_b11_ey_y*c1070 + X_b11_ey_z*c1071,
-        X_b11_ey_x*c1072 + X_b11_ey_y*c1073 + X_b11_ey_z*c1074,
-        X_b12_ey_y*c1075 - X_b12_ey_z*c1076,
-        -X_b12_ey_x*c1075 + X_b12_ey_z*c0*c144,
-        X_b12_ey_x*c1076 - X_b12_ey_y*c1077,
-        X_b12_ey_x*c1079 + X_b12_ey_y*c1082 + X_b12_ey_z*c1084,
-        X_b12_ey_x*c1085 + X_b12_ey_y*c1086 + X_b12_ey_z*c1087,
-        X_b12_ey_x*c1088 + X_b12_ey_y*c1089 + X_b12_ey_z*c1090,
-        c207,
-        g_x,
-        c1091*w3,
-        c1091,
-        -c200,
-        -c66,
-        -c134,
-        -c244,
-        -c219,
-        -c269,
-        c1091*m_L,
-        c207,
-        g_y,
-        c1092*w3,
-        c1092,
-        -c164,
-        -c59,
-        c95,
-        -c286,
-        c396,
-        -c288,
-        c1092*m_L,
-        c207,
-        g_z,
-        c1093*w3,
-        c1093,
-        c194,
-        c24,
-        c128,
-        c366,
-        c400,
-        c332,
-        c1093*m_L,
-        c298,
-        c1094,
-        c1095,
-        c313,
-        c1096,
-        c1097,
-        c298,
-        c1098,
-        c1099,
-        c328,
-        c1100,
-        c1101,
-        c298,
-        c1102,
-        c1103,
-        c333,
-        c1104,
-        c1105,
-        c298,
-        c1094,
-        c1095,
-        c349,
-        c1096,
-        c1097,
-        c298,
-        c1098,
-        c1099,
-        c363,
-        c1100,
-        c1101,
-        c298,
-        c1102,
-        c1103,
-        c367,
-        c1104,
-        c1105,
-        c298,
-        c1094,
-        c1095,
-        c382,
-        c1096,
-        c1097,
-        c298,
-        c1098,
-        c1099,
-        c397,
-        c1100,
-        c1101,
-        c298,
-        c1102,
-        c1103,
-        c401,
-        c1104,
-        c1105,
-        c164*c414 - c193*c407,
-        -c23*c405 + c412*c59,
-        -c127*c409 + c416*c94,
-        c286*c414 - c293*c407,
-        c284*c412 - c291*c405,
-        c288*c416 - c295*c409,
-        c160*c163*c420 - c200*c414,
-        c11*c22*c419 - c412*c66,
-        -c134*c416 + c421*c90*c93,
-        c240*c243*c420 - c244*c414,
-        c215*c218*c419 - c219*c412,
-        c265*c268*c421 - c269*c416,
-        -c164*c420 + c200*c407,
-        c405*c66 - c419*c59,
-        c134*c409 - c421*c94,
-        c244*c407 - c286*c420,
-        c219*c405 - c284*c419,
-        c269*c409 - c288*c421,
-        -1,
-    ]
+    try:
+        c0 = (1/2)*m_L + m_n
+        c1 = c0*g_z
+        c2 = X_n13_z**2
+        c3 = 0.225 - X_n13_y
+        c4 = c3**2
+        c5 = -X_n13_x - 0.1299038106
+        c6 = c5**2
+        c7 = c2 + c4 + c6
+        c8 = 1/math.sqrt(c7)
+        c9 = -X_n21_z
+        c10 = X_n13_z + c9
+        c11 = -c10
+        c12 = -X_n21_x
+        c13 = X_n13_x + c12
+        c14 = -c13
+        c15 = c14**2
+        c16 = -X_n21_y
+        c17 = X_n13_y + c16
+        c18 = -c17
+        c19 = c18**2
+        c20 = c11**2
+        c21 = c15 + c19 + c20
+        c22 = 1/math.sqrt(c21)
+        c23 = c11*c22
+        c24 = -c23
+        c25 = -X_n13_z*c8 - c24
+        c26 = -X_n1b_z
+        c27 = X_n13_z + c26
+        c28 = -c27
+        c29 = -X_n1b_x
+        c30 = X_n13_x + c29
+        c31 = -c30
+        c32 = c31**2
+        c33 = -X_n1b_y
+        c34 = X_n13_y + c33
+        c35 = -c34
+        c36 = c35**2
+        c37 = c28**2
+        c38 = c32 + c36 + c37
+        c39 = 1/math.sqrt(c38)
+        c40 = -X_n1c_z
+        c41 = X_n13_z + c40
+        c42 = -c41
+        c43 = -X_n1c_x
+        c44 = X_n13_x + c43
+        c45 = -c44
+        c46 = c45**2
+        c47 = -X_n1c_y
+        c48 = X_n13_y + c47
+        c49 = -c48
+        c50 = c49**2
+        c51 = c42**2
+        c52 = c46 + c50 + c51
+        c53 = math.sqrt(c52)
+        c54 = 1/c53
+        c55 = c42*c54
+        c56 = c28*c39 + c55
+        c57 = c1 + c25*s_a2 + c56*s_s
+        c58 = c0*g_y
+        c59 = c18*c22
+        c60 = c3*c8 + c59
+        c61 = c49*c54
+        c62 = c35*c39 + c61
+        c63 = c58 + c60*s_a2 + c62*s_s
+        c64 = X_n13_y*c57 - X_n13_z*c63
+        c65 = c0*g_x
+        c66 = c14*c22
+        c67 = c5*c8 + c66
+        c68 = c45*c54
+        c69 = c31*c39 + c68
+        c70 = c65 + c67*s_a2 + c69*s_s
+        c71 = X_n13_x - 0.2598076211
+        c72 = X_n13_z*c70 - c57*c71
+        c73 = -X_n13_y*c70 + c63*c71
+        c74 = X_n11_y**2
+        c75 = X_n11_z**2
+        c76 = 0.2598076211 - X_n11_x
+        c77 = c76**2
+        c78 = c74 + c75 + c77
+        c79 = 1/math.sqrt(c78)
+        c80 = -X_n23_y
+        c81 = X_n11_y + c80
+        c82 = -c81
+        c83 = -X_n23_x
+        c84 = X_n11_x + c83
+        c85 = -c84
+        c86 = c85**2
+        c87 = c82**2
+        c88 = -X_n23_z
+        c89 = X_n11_z + c88
+        c90 = -c89
+        c91 = c90**2
+        c92 = c86 + c87 + c91
+        c93 = 1/math.sqrt(c92)
+        c94 = c82*c93
+        c95 = -c94
+        c96 = -X_n11_y*c79 - c95
+        c97 = -X_n1a_y
+        c98 = X_n11_y + c97
+        c99 = -c98
+        c100 = -X_n1a_x
+        c101 = X_n11_x + c100
+        c102 = -c101
+        c103 = c102**2
+        c104 = c99**2
+        c105 = -X_n1a_z
+        c106 = X_n11_z + c105
+        c107 = -c106
+        c108 = c107**2
+        c109 = c103 + c104 + c108
+        c110 = math.sqrt(c109)
+        c111 = 1/c110
+        c112 = c111*c99
+        c113 = X_n11_y + c47
+        c114 = -c113
+        c115 = X_n11_x + c43
+        c116 = -c115
+        c117 = c116**2
+        c118 = c114**2
+        c119 = X_n11_z + c40
+        c120 = -c119
+        c121 = c120**2
+        c122 = c117 + c118 + c121
+        c123 = 1/math.sqrt(c122)
+        c124 = c112 + c114*c123
+        c125 = c124*s_s + c58 + c96*s_a3
+        c126 = X_n11_y + 0.225
+        c127 = c90*c93
+        c128 = -c127
+        c129 = -X_n11_z*c79 - c128
+        c130 = c107*c111
+        c131 = c120*c123 + c130
+        c132 = c1 + c129*s_a3 + c131*s_s
+        c133 = -X_n11_z*c125 + c126*c132
+        c134 = c85*c93
+        c135 = c134 + c76*c79
+        c136 = c102*c111
+        c137 = c116*c123 + c136
+        c138 = c135*s_a3 + c137*s_s + c65
+        c139 = X_n11_x + 0.1299038106
+        c140 = X_n11_z*c138 - c132*c139
+        c141 = c125*c139 - c126*c138
+        c142 = -X_n12_y - 0.225
+        c143 = X_n12_z**2
+        c144 = X_n12_x + 0.1299038106
+        c145 = -c144
+        c146 = c145**2
+        c147 = c142**2
+        c148 = c143 + c146 + c147
+        c149 = 1/math.sqrt(c148)
+        c150 = -X_n22_y
+        c151 = X_n12_y + c150
+        c152 = -c151
+        c153 = -X_n22_x
+        c154 = X_n12_x + c153
+        c155 = -c154
+        c156 = c155**2
+        c157 = c152**2
+        c158 = -X_n22_z
+        c159 = X_n12_z + c158
+        c160 = -c159
+        c161 = c160**2
+        c162 = c156 + c157 + c161
+        c163 = 1/math.sqrt(c162)
+        c164 = c152*c163
+        c165 = c142*c149 + c164
+        c166 = X_n12_y + c97
+        c167 = -c166
+        c168 = X_n12_x + c100
+        c169 = -c168
+        c170 = c169**2
+        c171 = c167**2
+        c172 = X_n12_z + c105
+        c173 = -c172
+        c174 = c173**2
+        c175 = c170 + c171 + c174
+        c176 = 1/math.sqrt(c175)
+        c177 = X_n12_y + c33
+        c178 = -c177
+        c179 = X_n12_x + c29
+        c180 = -c179
+        c181 = c180**2
+        c182 = c178**2
+        c183 = X_n12_z + c26
+        c184 = -c183
+        c185 = c184**2
+        c186 = c181 + c182 + c185
+        c187 = math.sqrt(c186)
+        c188 = 1/c187
+        c189 = c178*c188
+        c190 = c167*c176 + c189
+        c191 = c165*s_a1 + c190*s_s + c58
+        c192 = X_n12_y - 0.225
+        c193 = c160*c163
+        c194 = -c193
+        c195 = -X_n12_z*c149 - c194
+        c196 = c184*c188
+        c197 = c173*c176 + c196
+        c198 = c1 + c195*s_a1 + c197*s_s
+        c199 = -X_n12_z*c191 + c192*c198
+        c200 = c155*c163
+        c201 = c145*c149 + c200
+        c202 = c180*c188
+        c203 = c169*c176 + c202
+        c204 = c201*s_a1 + c203*s_s + c65
+        c205 = X_n12_z*c204 - c144*c198
+        c206 = c144*c191 - c192*c204
+        c207 = 3*m_L*w3 + 3*m_n + m_tp
+        c208 = X_n1c_x + c12
+        c209 = -c208
+        c210 = c209**2
+        c211 = X_n1c_y + c16
+        c212 = -c211
+        c213 = c212**2
+        c214 = X_n1c_z + c9
+        c215 = -c214
+        c216 = c215**2
+        c217 = c210 + c213 + c216
+        c218 = 1/math.sqrt(c217)
+        c219 = c209*c218
+        c220 = X_n1b_x + c12
+        c221 = -c220
+        c222 = c221**2
+        c223 = X_n1b_y + c16
+        c224 = -c223
+        c225 = c224**2
+        c226 = X_n1b_z + c9
+        c227 = -c226
+        c228 = c227**2
+        c229 = c222 + c225 + c228
+        c230 = 1/math.sqrt(c229)
+        c231 = c230*f21
+        c232 = c219*s_p2 - c221*c231 + c66*s_a2
+        c233 = X_n1b_x + c153
+        c234 = -c233
+        c235 = c234**2
+        c236 = X_n1b_y + c150
+        c237 = -c236
+        c238 = c237**2
+        c239 = X_n1b_z + c158
+        c240 = -c239
+        c241 = c240**2
+        c242 = c235 + c238 + c241
+        c243 = 1/math.sqrt(c242)
+        c244 = c234*c243
+        c245 = X_n1a_x + c153
+        c246 = -c245
+        c247 = c246**2
+        c248 = X_n1a_y + c150
+        c249 = -c248
+        c250 = c249**2
+        c251 = X_n1a_z + c158
+        c252 = -c251
+        c253 = c252**2
+        c254 = c247 + c250 + c253
+        c255 = 1/math.sqrt(c254)
+        c256 = c255*f22
+        c257 = c200*s_a1 + c244*s_p1 - c246*c256
+        c258 = X_n1a_x + c83
+        c259 = -c258
+        c260 = c259**2
+        c261 = X_n1a_y + c80
+        c262 = -c261
+        c263 = c262**2
+        c264 = X_n1a_z + c88
+        c265 = -c264
+        c266 = c265**2
+        c267 = c260 + c263 + c266
+        c268 = 1/math.sqrt(c267)
+        c269 = c259*c268
+        c270 = X_n1c_x + c83
+        c271 = -c270
+        c272 = c271**2
+        c273 = X_n1c_y + c80
+        c274 = -c273
+        c275 = c274**2
+        c276 = X_n1c_z + c88
+        c277 = -c276
+        c278 = c277**2
+        c279 = c272 + c275 + c278
+        c280 = 1/math.sqrt(c279)
+        c281 = c280*f23
+        c282 = c134*s_a3 + c269*s_p3 - c271*c281
+        c283 = c232 + c257 + c282
+        c284 = c212*c218
+        c285 = -c224*c231 + c284*s_p2 + c59*s_a2
+        c286 = c237*c243
+        c287 = c164*s_a1 - c249*c256 + c286*s_p1
+        c288 = c262*c268
+        c289 = -c274*c281 + c288*s_p3 + c94*s_a3
+        c290 = c285 + c287 + c289
+        c291 = c215*c218
+        c292 = -c227*c231 + c23*s_a2 + c291*s_p2
+        c293 = c240*c243
+        c294 = c193*s_a1 - c252*c256 + c293*s_p1
+        c295 = c265*c268
+        c296 = c127*s_a3 - c277*c281 + c295*s_p3
+        c297 = c292 + c294 + c296
+        c298 = a4*m_n + b4*m_L
+        c299 = c298*g_x
+        c300 = c245**2
+        c301 = c248**2
+        c302 = c251**2
+        c303 = c300 + c301 + c302
+        c304 = 1/math.sqrt(c303)
+        c305 = c304*f22
+        c306 = -X_n1a_x - 0.1299038106
+        c307 = X_n1a_z**2
+        c308 = c306**2
+        c309 = -X_n1a_y - 0.225
+        c310 = c309**2
+        c311 = c307 + c308 + c310
+        c312 = 1/math.sqrt(c311)
+        c313 = c269 + c306*c312
+        c314 = c101**2
+        c315 = c98**2
+        c316 = c106**2
+        c317 = c314 + c315 + c316
+        c318 = 1/math.sqrt(c317)
+        c319 = c168**2
+        c320 = c166**2
+        c321 = c172**2
+        c322 = c319 + c320 + c321
+        c323 = math.sqrt(c322)
+        c324 = 1/c323
+        c325 = c168*c324
+        c326 = c101*c318 + c325
+        c327 = c298*g_y
+        c328 = c288 + c309*c312
+        c329 = c166*c324
+        c330 = c318*c98 + c329
+        c331 = c298*g_z
+        c332 = -c295
+        c333 = -X_n1a_z*c312 - c332
+        c334 = c172*c324
+        c335 = c106*c318 + c334
+        c336 = c220**2
+        c337 = c223**2
+        c338 = c226**2
+        c339 = c336 + c337 + c338
+        c340 = 1/math.sqrt(c339)
+        c341 = c340*f21
+        c342 = -X_n1b_x - 0.1299038106
+        c343 = X_n1b_z**2
+        c344 = 0.225 - X_n1b_y
+        c345 = c344**2
+        c346 = c342**2
+        c347 = c343 + c345 + c346
+        c348 = 1/math.sqrt(c347)
+        c349 = c244 + c342*c348
+        c350 = c179**2
+        c351 = c177**2
+        c352 = c183**2
+        c353 = c350 + c351 + c352
+        c354 = 1/math.sqrt(c353)
+        c355 = c30**2
+        c356 = c34**2
+        c357 = c27**2
+        c358 = c355 + c356 + c357
+        c359 = math.sqrt(c358)
+        c360 = 1/c359
+        c361 = c30*c360
+        c362 = c179*c354 + c361
+        c363 = c286 + c344*c348
+        c364 = c34*c360
+        c365 = c177*c354 + c364
+        c366 = -c293
+        c367 = -X_n1b_z*c348 - c366
+        c368 = c27*c360
+        c369 = c183*c354 + c368
+        c370 = c270**2
+        c371 = c273**2
+        c372 = c276**2
+        c373 = c370 + c371 + c372
+        c374 = 1/math.sqrt(c373)
+        c375 = c374*f23
+        c376 = 0.2598076211 - X_n1c_x
+        c377 = X_n1c_y**2
+        c378 = X_n1c_z**2
+        c379 = c376**2
+        c380 = c377 + c378 + c379
+        c381 = 1/math.sqrt(c380)
+        c382 = c219 + c376*c381
+        c383 = c115**2
+        c384 = c113**2
+        c385 = c119**2
+        c386 = c383 + c384 + c385
+        c387 = math.sqrt(c386)
+        c388 = 1/c387
+        c389 = c115*c388
+        c390 = c44**2
+        c391 = c48**2
+        c392 = c41**2
+        c393 = c390 + c391 + c392
+        c394 = 1/math.sqrt(c393)
+        c395 = c389 + c394*c44
+        c396 = -c284
+        c397 = -X_n1c_y*c381 - c396
+        c398 = c113*c388
+        c399 = c394*c48 + c398
+        c400 = -c291
+        c401 = -X_n1c_z*c381 - c400
+        c402 = c119*c388
+        c403 = c394*c41 + c402
+        c404 = -X_u_p_y
+        c405 = X_n21_y + c404
+        c406 = -c292
+        c407 = X_n22_y + c404
+        c408 = -c294
+        c409 = X_n23_y + c404
+        c410 = -c296
+        c411 = -X_u_p_z
+        c412 = X_n21_z + c411
+        c413 = -c285
+        c414 = X_n22_z + c411
+        c415 = -c287
+        c416 = X_n23_z + c411
+        c417 = -c289
+        c418 = -X_u_p_x
+        c419 = X_n21_x + c418
+        c420 = X_n22_x + c418
+        c421 = X_n23_x + c418
+        c422 = -c232
+        c423 = -c257
+        c424 = -c282
+        c425 = c21**(-3/2)
+        c426 = c11*c425
+        c427 = c426*s_a2
+        c428 = c13*c427
+        c429 = c18*c425
+        c430 = c429*s_a2
+        c431 = c13*c430
+        c432 = X_n13_y*c428 - X_n13_z*c431
+        c433 = c14*c425
+        c434 = c13*c433
+        c435 = s_a2*(c22 + c434)
+        c436 = X_n13_z*c435 - c428*c71
+        c437 = -X_n13_y*c435 + c13*c18*c425*c71*s_a2
+        c438 = c433*s_a2
+        c439 = c17*c438
+        c440 = c17*c427
+        c441 = X_n13_z*c439 - c440*c71
+        c442 = c17*c429
+        c443 = c22 + c442
+        c444 = X_n13_y*c440 - X_n13_z*c443*s_a2
+        c445 = -X_n13_y*c439 + c443*c71*s_a2
+        c446 = c10*c438
+        c447 = -X_n13_y*c446 + c10*c18*c425*c71*s_a2
+        c448 = c10*c430
+        c449 = c10*c426
+        c450 = s_a2*(c22 + c449)
+        c451 = X_n13_y*c450 - X_n13_z*c448
+        c452 = X_n13_z*c446 - c450*c71
+        c453 = c7**(-3/2)
+        c454 = c453*c5
+        c455 = c38**(-3/2)
+        c456 = c31*c455
+        c457 = c52**(-3/2)
+        c458 = c45*c457
+        c459 = s_a2*(-X_n13_z*c454 + c11*c14*c425) + s_s*(c28*c456 + c42*c458)
+        c460 = X_n13_y*c459
+        c461 = c18*c433
+        c462 = s_a2*(c3*c454 + c461) + s_s*(c35*c456 + c458*c49)
+        c463 = X_n13_z*c462
+        c464 = c460 - c463
+        c465 = c15*c425
+        c466 = -c22 - c8
+        c467 = -c39 - c54
+        c468 = s_a2*(c453*c6 + c465 + c466) + s_s*(c32*c455 + c457*c46 + c467)
+        c469 = X_n13_z*c468 - c459*c71 - c57
+        c470 = -X_n13_y*c468 + c462*c71 + c63
+        c471 = c35*c455
+        c472 = c457*c49
+        c473 = s_a2*(-X_n13_z*c3*c453 + c11*c18*c425) + s_s*(c28*c471 + c42*c472)
+        c474 = -c473*c71
+        c475 = c463 + c474
+        c476 = c19*c425
+        c477 = s_a2*(c4*c453 + c466 + c476) + s_s*(c36*c455 + c457*c50 + c467)
+        c478 = X_n13_y*c473 - X_n13_z*c477 + c57
+        c479 = -X_n13_y*c462 + c477*c71 - c70
+        c480 = -c460 - c474
+        c481 = c20*c425
+        c482 = s_a2*(c2*c453 + c466 + c481) + s_s*(c37*c455 + c457*c51 + c467)
+        c483 = X_n13_z*c459 - c482*c71 + c70
+        c484 = X_n13_y*c482 - X_n13_z*c473 - c63
+        c485 = c30*s_s
+        c486 = c28*c455
+        c487 = c485*c486
+        c488 = X_n13_y*c487 - X_n13_z*c471*c485
+        c489 = s_s*(c30*c456 + c39)
+        c490 = X_n13_z*c489 - c487*c71
+        c491 = -X_n13_y*c489 + c30*c35*c455*c71*s_s
+        c492 = c34*s_s
+        c493 = c456*c492
+        c494 = c486*c492
+        c495 = X_n13_z*c493 - c494*c71
+        c496 = c34*c471 + c39
+        c497 = X_n13_y*c494 - X_n13_z*c496*s_s
+        c498 = -X_n13_y*c493 + c496*c71*s_s
+        c499 = c27*s_s
+        c500 = -X_n13_y*c456*c499 + c27*c35*c455*c71*s_s
+        c501 = X_n13_z*c499
+        c502 = c27*c28
+        c503 = s_s*(c39 + c455*c502)
+        c504 = X_n13_y*c503 - c471*c501
+        c505 = c456*c501 - c503*c71
+        c506 = c44*s_s
+        c507 = c42*c457
+        c508 = c506*c507
+        c509 = X_n13_y*c508 - X_n13_z*c472*c506
+        c510 = s_s*(c44*c458 + c54)
+        c511 = X_n13_z*c510 - c508*c71
+        c512 = -X_n13_y*c510 + c44*c457*c49*c71*s_s
+        c513 = c48*s_s
+        c514 = c458*c513
+        c515 = c507*c513
+        c516 = X_n13_z*c514 - c515*c71
+        c517 = c472*c48 + c54
+        c518 = X_n13_y*c515 - X_n13_z*c517*s_s
+        c519 = -X_n13_y*c514 + c517*c71*s_s
+        c520 = c41*s_s
+        c521 = -X_n13_y*c458*c520 + c41*c457*c49*c71*s_s
+        c522 = X_n13_z*c520
+        c523 = c41*c42
+        c524 = s_s*(c457*c523 + c54)
+        c525 = X_n13_y*c524 - c472*c522
+        c526 = c458*c522 - c524*c71
+        c527 = c92**(-3/2)
+        c528 = c527*c82
+        c529 = c528*s_a3
+        c530 = c529*c84
+        c531 = -X_n11_z*c530 + c126*c527*c84*c90*s_a3
+        c532 = c527*c90
+        c533 = c532*s_a3
+        c534 = c533*c84
+        c535 = c527*c85
+        c536 = c535*c84
+        c537 = s_a3*(c536 + c93)
+        c538 = X_n11_z*c537 - c139*c534
+        c539 = -c126*c537 + c139*c530
+        c540 = c535*s_a3
+        c541 = c540*c81
+        c542 = c533*c81
+        c543 = X_n11_z*c541 - c139*c542
+        c544 = c528*c81
+        c545 = c544 + c93
+        c546 = -X_n11_z*c545*s_a3 + c126*c527*c81*c90*s_a3
+        c547 = -c126*c541 + c139*c545*s_a3
+        c548 = c540*c89
+        c549 = -c126*c548 + c139*c527*c82*c89*s_a3
+        c550 = c529*c89
+        c551 = c532*c89
+        c552 = c551 + c93
+        c553 = -X_n11_z*c550 + c126*c552*s_a3
+        c554 = X_n11_z*c548 - c139*c552*s_a3
+        c555 = c78**(-3/2)
+        c556 = c555*c76
+        c557 = c109**(-3/2)
+        c558 = c102*c557
+        c559 = c122**(-3/2)
+        c560 = c116*c559
+        c561 = s_a3*(-X_n11_y*c556 + c527*c82*c85) + s_s*(c114*c560 + c558*c99)
+        c562 = X_n11_z*c561
+        c563 = s_a3*(-X_n11_z*c556 + c527*c85*c90) + s_s*(c107*c558 + c120*c560)
+        c564 = -c126*c563
+        c565 = -c562 - c564
+        c566 = c527*c86
+        c567 = -c79 - c93
+        c568 = -c111 - c123
+        c569 = s_a3*(c555*c77 + c566 + c567) + s_s*(c103*c557 + c117*c559 + c568)
+        c570 = c125 - c126*c569 + c139*c561
+        c571 = X_n11_z*c569 - c132 - c139*c563
+        c572 = c528*c90
+        c573 = c557*c99
+        c574 = c114*c559
+        c575 = s_a3*(X_n11_y*X_n11_z*c555 + c572) + s_s*(c107*c573 + c120*c574)
+        c576 = c139*c575
+        c577 = c562 - c576
+        c578 = c527*c87
+        c579 = s_a3*(c555*c74 + c567 + c578) + s_s*(c104*c557 + c118*c559 + c568)
+        c580 = -X_n11_z*c579 + c126*c575 + c132
+        c581 = -c126*c561 - c138 + c139*c579
+        c582 = c564 + c576
+        c583 = c527*c91
+        c584 = s_a3*(c555*c75 + c567 + c583) + s_s*(c108*c557 + c121*c559 + c568)
+        c585 = -X_n11_z*c575 - c125 + c126*c584
+        c586 = X_n11_z*c563 + c138 - c139*c584
+        c587 = c101*s_s
+        c588 = c573*c587
+        c589 = -X_n11_z*c588 + c101*c107*c126*c557*s_s
+        c590 = c107*c557
+        c591 = s_s*(c101*c558 + c111)
+        c592 = X_n11_z*c591 - c139*c587*c590
+        c593 = -c126*c591 + c139*c588
+        c594 = c98*s_s
+        c595 = c558*c594
+        c596 = X_n11_z*c595 - c139*c590*c594
+        c597 = c111 + c573*c98
+        c598 = -X_n11_z*c597*s_s + c107*c126*c557*c98*s_s
+        c599 = -c126*c595 + c139*c597*s_s
+        c600 = c106*s_s
+        c601 = c106*c139*c557*c99*s_s - c126*c558*c600
+        c602 = X_n11_z*c600
+        c603 = c106*c107
+        c604 = c111 + c557*c603
+        c605 = c126*c604*s_s - c573*c602
+        c606 = -c139*c604*s_s + c558*c602
+        c607 = c115*s_s
+        c608 = c574*c607
+        c609 = -X_n11_z*c608 + c115*c120*c126*c559*s_s
+        c610 = c120*c559
+        c611 = s_s*(c115*c560 + c123)
+        c612 = X_n11_z*c611 - c139*c607*c610
+        c613 = -c126*c611 + c139*c608
+        c614 = c113*s_s
+        c615 = c560*c614
+        c616 = X_n11_z*c615 - c139*c610*c614
+        c617 = c113*c574 + c123
+        c618 = -X_n11_z*c617*s_s + c113*c120*c126*c559*s_s
+        c619 = -c126*c615 + c139*c617*s_s
+        c620 = c119*s_s
+        c621 = c114*c119*c139*c559*s_s - c126*c560*c620
+        c622 = X_n11_z*c620
+        c623 = c119*c120
+        c624 = c123 + c559*c623
+        c625 = c126*c624*s_s - c574*c622
+        c626 = -c139*c624*s_s + c560*c622
+        c627 = c162**(-3/2)
+        c628 = c152*c627
+        c629 = c628*s_a1
+        c630 = c154*c629
+        c631 = -X_n12_z*c630 + c154*c160*c192*c627*s_a1
+        c632 = c160*c627
+        c633 = c632*s_a1
+        c634 = c154*c633
+        c635 = c155*c627
+        c636 = c154*c635
+        c637 = s_a1*(c163 + c636)
+        c638 = X_n12_z*c637 - c144*c634
+        c639 = c144*c630 - c192*c637
+        c640 = c635*s_a1
+        c641 = c151*c640
+        c642 = c151*c633
+        c643 = X_n12_z*c641 - c144*c642
+        c644 = c151*c628
+        c645 = c163 + c644
+        c646 = -X_n12_z*c645*s_a1 + c151*c160*c192*c627*s_a1
+        c647 = c144*c645*s_a1 - c192*c641
+        c648 = c159*c640
+        c649 = c144*c152*c159*c627*s_a1 - c192*c648
+        c650 = c159*c629
+        c651 = c159*c632
+        c652 = c163 + c651
+        c653 = -X_n12_z*c650 + c192*c652*s_a1
+        c654 = X_n12_z*c648 - c144*c652*s_a1
+        c655 = c148**(-3/2)
+        c656 = c145*c655
+        c657 = c152*c635
+        c658 = c175**(-3/2)
+        c659 = c169*c658
+        c660 = c186**(-3/2)
+        c661 = c180*c660
+        c662 = s_a1*(c142*c656 + c657) + s_s*(c167*c659 + c178*c661)
+        c663 = X_n12_z*c662
+        c664 = s_a1*(-X_n12_z*c656 + c155*c160*c627) + s_s*(c173*c659 + c184*c661)
+        c665 = -c192*c664
+        c666 = -c663 - c665
+        c667 = c156*c627
+        c668 = -c149 - c163
+        c669 = -c176 - c188
+        c670 = s_a1*(c146*c655 + c667 + c668) + s_s*(c170*c658 + c181*c660 + c669)
+        c671 = X_n12_z*c670 - c144*c664 - c198
+        c672 = c144*c662 + c191 - c192*c670
+        c673 = c167*c658
+        c674 = c178*c660
+        c675 = s_a1*(-X_n12_z*c142*c655 + c152*c160*c627) + s_s*(c173*c673 + c184*c674)
+        c676 = c144*c675
+        c677 = c663 - c676
+        c678 = c157*c627
+        c679 = s_a1*(c147*c655 + c668 + c678) + s_s*(c171*c658 + c182*c660 + c669)
+        c680 = -X_n12_z*c679 + c192*c675 + c198
+        c681 = c144*c679 - c192*c662 - c204
+        c682 = c665 + c676
+        c683 = c161*c627
+        c684 = s_a1*(c143*c655 + c668 + c683) + s_s*(c174*c658 + c185*c660 + c669)
+        c685 = X_n12_z*c664 - c144*c684 + c204
+        c686 = -X_n12_z*c675 - c191 + c192*c684
+        c687 = c179*s_s
+        c688 = c674*c687
+        c689 = -X_n12_z*c688 + c179*c184*c192*c660*s_s
+        c690 = c184*c660
+        c691 = s_s*(c179*c661 + c188)
+        c692 = X_n12_z*c691 - c144*c687*c690
+        c693 = c144*c688 - c192*c691
+        c694 = c177*s_s
+        c695 = c661*c694
+        c696 = X_n12_z*c695 - c144*c690*c694
+        c697 = c177*c674 + c188
+        c698 = -X_n12_z*c697*s_s + c177*c184*c192*c660*s_s
+        c699 = c144*c697*s_s - c192*c695
+        c700 = c183*s_s
+        c701 = c144*c178*c183*c660*s_s - c192*c661*c700
+        c702 = X_n12_z*c700
+        c703 = c183*c184
+        c704 = c188 + c660*c703
+        c705 = c192*c704*s_s - c674*c702
+        c706 = -c144*c704*s_s + c661*c702
+        c707 = c168*s_s
+        c708 = c673*c707
+        c709 = -X_n12_z*c708 + c168*c173*c192*c658*s_s
+        c710 = c173*c658
+        c711 = s_s*(c168*c659 + c176)
+        c712 = X_n12_z*c711 - c144*c707*c710
+        c713 = c144*c708 - c192*c711
+        c714 = c166*s_s
+        c715 = c659*c714
+        c716 = X_n12_z*c715 - c144*c710*c714
+        c717 = c166*c673 + c176
+        c718 = -X_n12_z*c717*s_s + c166*c173*c192*c658*s_s
+        c719 = c144*c717*s_s - c192*c715
+        c720 = c172*s_s
+        c721 = c144*c167*c172*c658*s_s - c192*c659*c720
+        c722 = X_n12_z*c720
+        c723 = c172*c173
+        c724 = c176 + c658*c723
+        c725 = c192*c724*s_s - c673*c722
+        c726 = -c144*c724*s_s + c659*c722
+        c727 = c217**(-3/2)
+        c728 = c209*c727
+        c729 = c208*c728
+        c730 = c229**(-3/2)
+        c731 = -c231
+        c732 = c218*s_p2
+        c733 = c22*s_a2
+        c734 = c731 + c732 + c733
+        c735 = c220*c221*c730*f21 - c434*s_a2 - c729*s_p2 - c734
+        c736 = c728*s_p2
+        c737 = c211*c736
+        c738 = c221*c223*c730*f21 - c439 - c737
+        c739 = c214*c736
+        c740 = c221*c226*c730*f21 - c446 - c739
+        c741 = c242**(-3/2)
+        c742 = c234*c741
+        c743 = c233*c742
+        c744 = c254**(-3/2)
+        c745 = -c256
+        c746 = c243*s_p1
+        c747 = c163*s_a1
+        c748 = c745 + c746 + c747
+        c749 = c245*c246*c744*f22 - c636*s_a1 - c743*s_p1 - c748
+        c750 = c742*s_p1
+        c751 = c236*c750
+        c752 = c246*c248*c744*f22 - c641 - c751
+        c753 = c239*c750
+        c754 = c246*c251*c744*f22 - c648 - c753
+        c755 = c267**(-3/2)
+        c756 = c259*c755
+        c757 = c258*c756
+        c758 = c279**(-3/2)
+        c759 = -c281
+        c760 = c268*s_p3
+        c761 = c93*s_a3
+        c762 = c759 + c760 + c761
+        c763 = c270*c271*c758*f23 - c536*s_a3 - c757*s_p3 - c762
+        c764 = c756*s_p3
+        c765 = c261*c764
+        c766 = c271*c273*c758*f23 - c541 - c765
+        c767 = c264*c764
+        c768 = c271*c276*c758*f23 - c548 - c767
+        c769 = -c761
+        c770 = -c566*s_a3 - c769
+        c771 = c535*c82*s_a3
+        c772 = -c771
+        c773 = c535*c90*s_a3
+        c774 = -c773
+        c775 = -c747
+        c776 = -c667*s_a1 - c775
+        c777 = c657*s_a1
+        c778 = -c777
+        c779 = c160*c635*s_a1
+        c780 = -c779
+        c781 = -c733
+        c782 = -c465*s_a2 - c781
+        c783 = c461*s_a2
+        c784 = -c783
+        c785 = c11*c433*s_a2
+        c786 = -c785
+        c787 = c235*c741
+        c788 = c787*s_p1
+        c789 = c730*f21
+        c790 = c222*c789 + c731
+        c791 = c221*c789
+        c792 = c224*c791
+        c793 = c237*c742
+        c794 = c793*s_p1
+        c795 = c792 - c794
+        c796 = c227*c791
+        c797 = c240*c742*s_p1
+        c798 = c796 - c797
+        c799 = c260*c755
+        c800 = c799*s_p3
+        c801 = c744*f22
+        c802 = c247*c801 + c745
+        c803 = c246*c801
+        c804 = c249*c803
+        c805 = c262*c756
+        c806 = c805*s_p3
+        c807 = c804 - c806
+        c808 = c252*c803
+        c809 = c265*c756*s_p3
+        c810 = c808 - c809
+        c811 = c210*c727
+        c812 = c811*s_p2
+        c813 = c758*f23
+        c814 = c272*c813 + c759
+        c815 = c271*c813
+        c816 = c274*c815
+        c817 = c212*c728*s_p2
+        c818 = c816 - c817
+        c819 = c277*c815
+        c820 = c215*c728*s_p2
+        c821 = c819 - c820
+        c822 = c212*c727
+        c823 = c822*s_p2
+        c824 = c208*c823
+        c825 = c220*c224*c730*f21 - c431 - c824
+        c826 = c211*c822
+        c827 = c223*c224*c730*f21 - c442*s_a2 - c734 - c826*s_p2
+        c828 = c214*c823
+        c829 = c224*c226*c730*f21 - c448 - c828
+        c830 = c237*c741
+        c831 = c830*s_p1
+        c832 = c233*c831
+        c833 = c245*c249*c744*f22 - c630 - c832
+        c834 = c236*c830
+        c835 = c248*c249*c744*f22 - c644*s_a1 - c748 - c834*s_p1
+        c836 = c239*c831
+        c837 = c249*c251*c744*f22 - c650 - c836
+        c838 = c262*c755
+        c839 = c838*s_p3
+        c840 = c258*c839
+        c841 = c270*c274*c758*f23 - c530 - c840
+        c842 = c261*c838
+        c843 = c273*c274*c758*f23 - c544*s_a3 - c762 - c842*s_p3
+        c844 = c264*c839
+        c845 = c274*c276*c758*f23 - c550 - c844
+        c846 = -c578*s_a3 - c769
+        c847 = c572*s_a3
+        c848 = -c847
+        c849 = -c678*s_a1 - c775
+        c850 = c160*c628*s_a1
+        c851 = -c850
+        c852 = -c476*s_a2 - c781
+        c853 = c11*c429*s_a2
+        c854 = -c853
+        c855 = c238*c741
+        c856 = c855*s_p1
+        c857 = c225*c789 + c731
+        c858 = c224*c227*c789
+        c859 = c240*c830*s_p1
+        c860 = c858 - c859
+        c861 = c263*c755
+        c862 = c861*s_p3
+        c863 = c250*c801 + c745
+        c864 = c249*c252*c801
+        c865 = c265*c838*s_p3
+        c866 = c864 - c865
+        c867 = c213*c727
+        c868 = c867*s_p2
+        c869 = c275*c813 + c759
+        c870 = c274*c277*c813
+        c871 = c215*c822
+        c872 = c871*s_p2
+        c873 = c870 - c872
+        c874 = c215*c727
+        c875 = c874*s_p2
+        c876 = c208*c875
+        c877 = c220*c227*c730*f21 - c428 - c876
+        c878 = c211*c875
+        c879 = c223*c227*c730*f21 - c440 - c878
+        c880 = c214*c874
+        c881 = c226*c227*c730*f21 - c449*s_a2 - c734 - c880*s_p2
+        c882 = c240*c741
+        c883 = c882*s_p1
+        c884 = c233*c883
+        c885 = c245*c252*c744*f22 - c634 - c884
+        c886 = c236*c883
+        c887 = c248*c252*c744*f22 - c642 - c886
+        c888 = c239*c882
+        c889 = c251*c252*c744*f22 - c651*s_a1 - c748 - c888*s_p1
+        c890 = c265*c755
+        c891 = c890*s_p3
+        c892 = c258*c891
+        c893 = c270*c277*c758*f23 - c534 - c892
+        c894 = c261*c891
+        c895 = c273*c277*c758*f23 - c542 - c894
+        c896 = c264*c890
+        c897 = c276*c277*c758*f23 - c551*s_a3 - c762 - c896*s_p3
+        c898 = -c583*s_a3 - c769
+        c899 = -c683*s_a1 - c775
+        c900 = -c481*s_a2 - c781
+        c901 = c241*c741
+        c902 = c901*s_p1
+        c903 = c228*c789 + c731
+        c904 = c266*c755
+        c905 = c904*s_p3
+        c906 = c253*c801 + c745
+        c907 = c216*c727
+        c908 = c907*s_p2
+        c909 = c278*c813 + c759
+        c910 = -c305
+        c911 = f22/c303**(3/2)
+        c912 = c245*c911
+        c913 = c248*c912
+        c914 = c251*c912
+        c915 = c317**(-3/2)
+        c916 = c101*c915
+        c917 = c916*s_s
+        c918 = c322**(-3/2)
+        c919 = c168*c918
+        c920 = c919*s_s
+        c921 = c311**(-3/2)
+        c922 = -c268 - c312
+        c923 = -c318 - c324
+        c924 = c306*c921
+        c925 = s_p3*(c309*c924 + c805) + s_s*(c166*c919 + c916*c98)
+        c926 = s_p3*(-X_n1a_z*c924 + c259*c265*c755) + s_s*(c106*c916 + c172*c919)
+        c927 = c248*c911
+        c928 = c251*c927
+        c929 = c915*c98
+        c930 = c929*s_s
+        c931 = c166*c918
+        c932 = c931*s_s
+        c933 = s_p3*(-X_n1a_z*c309*c921 + c262*c265*c755) + s_s*(c106*c929 + c172*c931)
+        c934 = c600*c915
+        c935 = c720*c918
+        c936 = c251*c911
+        c937 = -c341
+        c938 = f21/c339**(3/2)
+        c939 = c220*c938
+        c940 = c223*c939
+        c941 = c226*c939
+        c942 = c353**(-3/2)
+        c943 = c179*c942
+        c944 = c943*s_s
+        c945 = c358**(-3/2)
+        c946 = c30*c945
+        c947 = c946*s_s
+        c948 = c347**(-3/2)
+        c949 = -c243 - c348
+        c950 = -c354 - c360
+        c951 = c342*c948
+        c952 = s_p1*(c344*c951 + c793) + s_s*(c177*c943 + c34*c946)
+        c953 = s_p1*(-X_n1b_z*c951 + c234*c240*c741) + s_s*(c183*c943 + c27*c946)
+        c954 = c223*c938
+        c955 = c226*c954
+        c956 = c177*c942
+        c957 = c956*s_s
+        c958 = c34*c945
+        c959 = c958*s_s
+        c960 = s_p1*(-X_n1b_z*c344*c948 + c237*c240*c741) + s_s*(c183*c956 + c27*c958)
+        c961 = c700*c942
+        c962 = c499*c945
+        c963 = c226*c938
+        c964 = -c375
+        c965 = f23/c373**(3/2)
+        c966 = c270*c965
+        c967 = c273*c966
+        c968 = c276*c966
+        c969 = c386**(-3/2)
+        c970 = c115*c969
+        c971 = c970*s_s
+        c972 = c393**(-3/2)
+        c973 = c44*c972
+        c974 = c973*s_s
+        c975 = c380**(-3/2)
+        c976 = -c218 - c381
+        c977 = -c388 - c394
+        c978 = c376*c975
+        c979 = s_p2*(-X_n1c_y*c978 + c209*c212*c727) + s_s*(c113*c970 + c48*c973)
+        c980 = s_p2*(-X_n1c_z*c978 + c209*c215*c727) + s_s*(c119*c970 + c41*c973)
+        c981 = c273*c965
+        c982 = c276*c981
+        c983 = c113*c969
+        c984 = c983*s_s
+        c985 = c48*c972
+        c986 = c985*s_s
+        c987 = s_p2*(X_n1c_y*X_n1c_z*c975 + c871) + s_s*(c119*c983 + c41*c985)
+        c988 = c620*c969
+        c989 = c520*c972
+        c990 = c276*c965
+        c991 = c416*c771
+        c992 = c409*c773
+        c993 = c414*c777
+        c994 = c407*c779
+        c995 = c412*c783
+        c996 = c405*c785
+        c997 = c407*c797
+        c998 = c405*c796
+        c999 = c412*c792 - c414*c794
+        c1000 = -c746
+        c1001 = -c1000 - c856
+        c1002 = -c1000 - c902
+        c1003 = c409*c809
+        c1004 = c407*c808
+        c1005 = c414*c804 - c416*c806
+        c1006 = -c760
+        c1007 = -c1006 - c862
+        c1008 = -c1006 - c905
+        c1009 = c405*c820
+        c1010 = c409*c819
+        c1011 = -c412*c817 + c416*c816
+        c1012 = -c732
+        c1013 = -c1012 - c868
+        c1014 = -c1012 - c908
+        c1015 = -c421*c847
+        c1016 = -c420*c850
+        c1017 = -c419*c853
+        c1018 = -c1000 - c788
+        c1019 = -c419*c858 + c420*c859
+        c1020 = -c1006 - c800
+        c1021 = -c420*c864 + c421*c865
+        c1022 = -c1012 - c812
+        c1023 = c419*c872 - c421*c870
+        c1024 = X_n13_y*c56 - X_n13_z*c62
+        c1025 = X_n13_z*c69 - c56*c71
+        c1026 = -X_n13_y*c69 + c62*c71
+        c1027 = -X_n11_z*c124 + c126*c131
+        c1028 = X_n11_z*c137 - c131*c139
+        c1029 = c124*c139 - c126*c137
+        c1030 = -X_n12_z*c190 + c192*c197
+        c1031 = X_n12_z*c203 - c144*c197
+        c1032 = c144*c190 - c192*c203
+        c1033 = c221*c230
+        c1034 = c246*c255
+        c1035 = c271*c280
+        c1036 = c224*c230
+        c1037 = c249*c255
+        c1038 = c274*c280
+        c1039 = c227*c230
+        c1040 = c252*c255
+        c1041 = c277*c280
+        c1042 = X_n13_z*c0
+        c1043 = X_n13_y*c0
+        c1044 = c0*c71
+        c1045 = X_n13_y*g_z
+        c1046 = X_n13_z*g_y
+        c1047 = (1/2)*c1045 - 1/2*c1046
+        c1048 = X_n13_z*g_x
+        c1049 = c71*g_z
+        c1050 = (1/2)*c1048 - 1/2*c1049
+        c1051 = X_n13_y*g_x
+        c1052 = -1/2*c1051 + (1/2)*c71*g_y
+        c1053 = c1045 - c1046
+        c1054 = c1048 - c1049
+        c1055 = -c1051 + c71*g_y
+        c1056 = X_n13_y*c25 - X_n13_z*c60
+        c1057 = X_n13_z*c67 - c25*c71
+        c1058 = -X_n13_y*c67 + c60*c71
+        c1059 = X_n11_z*c0
+        c1060 = c0*c126
+        c1061 = c0*c139
+        c1062 = X_n11_z*g_y
+        c1063 = -1/2*c1062 + (1/2)*c126*g_z
+        c1064 = X_n11_z*g_x
+        c1065 = c139*g_z
+        c1066 = (1/2)*c1064 - 1/2*c1065
+        c1067 = c126*g_x
+        c1068 = -1/2*c1067 + (1/2)*c139*g_y
+        c1069 = -c1062 + c126*g_z
+        c1070 = c1064 - c1065
+        c1071 = -c1067 + c139*g_y
+        c1072 = -X_n11_z*c96 + c126*c129
+        c1073 = X_n11_z*c135 - c129*c139
+        c1074 = -c126*c135 + c139*c96
+        c1075 = X_n12_z*c0
+        c1076 = c0*c192
+        c1077 = c0*c144
+        c1078 = X_n12_z*g_y
+        c1079 = -1/2*c1078 + (1/2)*c192*g_z
+        c1080 = X_n12_z*g_x
+        c1081 = c144*g_z
+        c1082 = (1/2)*c1080 - 1/2*c1081
+        c1083 = c192*g_x
+        c1084 = -1/2*c1083 + (1/2)*c144*g_y
+        c1085 = -c1078 + c192*g_z
+        c1086 = c1080 - c1081
+        c1087 = -c1083 + c144*g_y
+        c1088 = -X_n12_z*c165 + c192*c195
+        c1089 = X_n12_z*c201 - c144*c195
+        c1090 = c144*c165 - c192*c201
+        c1091 = 3*g_x
+        c1092 = 3*g_y
+        c1093 = 3*g_z
+        c1094 = b4*g_x
+        c1095 = a4*g_x
+        c1096 = g_x*m_n
+        c1097 = g_x*m_L
+        c1098 = b4*g_y
+        c1099 = a4*g_y
+        c1100 = g_y*m_n
+        c1101 = g_y*m_L
+        c1102 = b4*g_z
+        c1103 = a4*g_z
+        c1104 = g_z*m_n
+        c1105 = g_z*m_L
+        return [
+            X_b13_ex_x*c64 + X_b13_ex_y*c72 + X_b13_ex_z*c73,
+            X_b11_ex_x*c133 + X_b11_ex_y*c140 + X_b11_ex_z*c141,
+            X_b12_ex_x*c199 + X_b12_ex_y*c205 + X_b12_ex_z*c206,
+            X_b13_ey_x*c64 + X_b13_ey_y*c72 + X_b13_ey_z*c73,
+            X_b11_ey_x*c133 + X_b11_ey_y*c140 + X_b11_ey_z*c141,
+            X_b12_ey_x*c199 + X_b12_ey_y*c205 + X_b12_ey_z*c206,
+            c207*g_x - c283,
+            c207*g_y - c290,
+            c207*g_z - c297,
+            c245*c305 + c299 + c313*s_p3 + c326*s_s,
+            c248*c305 + c327 + c328*s_p3 + c330*s_s,
+            c251*c305 + c331 + c333*s_p3 + c335*s_s,
+            c220*c341 + c299 + c349*s_p1 + c362*s_s,
+            c223*c341 + c327 + c363*s_p1 + c365*s_s,
+            c226*c341 + c331 + c367*s_p1 + c369*s_s,
+            c270*c375 + c299 + c382*s_p2 + c395*s_s,
+            c273*c375 + c327 + c397*s_p2 + c399*s_s,
+            c276*c375 + c331 + c401*s_p2 + c403*s_s,
+            c405*c406 + c407*c408 + c409*c410 - c412*c413 - c414*c415 - c416*c417,
+            -c406*c419 - c408*c420 - c410*c421 + c412*c422 + c414*c423 + c416*c424,
+            -c405*c422 - c407*c423 - c409*c424 + c413*c419 + c415*c420 + c417*c421,
+            c110 + c187 + c323 + c359 + c387 + c53 - l_s,
+            X_b13_ex_x*c432 + X_b13_ex_y*c436 + X_b13_ex_z*c437,
+            X_b13_ex_x*c444 + X_b13_ex_y*c441 + X_b13_ex_z*c445,
+            X_b13_ex_x*c451 + X_b13_ex_y*c452 + X_b13_ex_z*c447,
+            X_b13_ex_x*c464 + X_b13_ex_y*c469 + X_b13_ex_z*c470,
+            X_b13_ex_x*c478 + X_b13_ex_y*c475 + X_b13_ex_z*c479,
+            X_b13_ex_x*c484 + X_b13_ex_y*c483 + X_b13_ex_z*c480,
+            X_b13_ex_x*c488 + X_b13_ex_y*c490 + X_b13_ex_z*c491,
+            X_b13_ex_x*c497 + X_b13_ex_y*c495 + X_b13_ex_z*c498,
+            X_b13_ex_x*c504 + X_b13_ex_y*c505 + X_b13_ex_z*c500,
+            X_b13_ex_x*c509 + X_b13_ex_y*c511 + X_b13_ex_z*c512,
+            X_b13_ex_x*c518 + X_b13_ex_y*c516 + X_b13_ex_z*c519,
+            X_b13_ex_x*c525 + X_b13_ex_y*c526 + X_b13_ex_z*c521,
+            c64,
+            c72,
+            c73,
+            X_b11_ex_x*c531 + X_b11_ex_y*c538 + X_b11_ex_z*c539,
+            X_b11_ex_x*c546 + X_b11_ex_y*c543 + X_b11_ex_z*c547,
+            X_b11_ex_x*c553 + X_b11_ex_y*c554 + X_b11_ex_z*c549,
+            X_b11_ex_x*c565 + X_b11_ex_y*c571 + X_b11_ex_z*c570,
+            X_b11_ex_x*c580 + X_b11_ex_y*c577 + X_b11_ex_z*c581,
+            X_b11_ex_x*c585 + X_b11_ex_y*c586 + X_b11_ex_z*c582,
+            X_b11_ex_x*c589 + X_b11_ex_y*c592 + X_b11_ex_z*c593,
+            X_b11_ex_x*c598 + X_b11_ex_y*c596 + X_b11_ex_z*c599,
+            X_b11_ex_x*c605 + X_b11_ex_y*c606 + X_b11_ex_z*c601,
+            X_b11_ex_x*c609 + X_b11_ex_y*c612 + X_b11_ex_z*c613,
+            X_b11_ex_x*c618 + X_b11_ex_y*c616 + X_b11_ex_z*c619,
+            X_b11_ex_x*c625 + X_b11_ex_y*c626 + X_b11_ex_z*c621,
+            c133,
+            c140,
+            c141,
+            X_b12_ex_x*c631 + X_b12_ex_y*c638 + X_b12_ex_z*c639,
+            X_b12_ex_x*c646 + X_b12_ex_y*c643 + X_b12_ex_z*c647,
+            X_b12_ex_x*c653 + X_b12_ex_y*c654 + X_b12_ex_z*c649,
+            X_b12_ex_x*c666 + X_b12_ex_y*c671 + X_b12_ex_z*c672,
+            X_b12_ex_x*c680 + X_b12_ex_y*c677 + X_b12_ex_z*c681,
+            X_b12_ex_x*c686 + X_b12_ex_y*c685 + X_b12_ex_z*c682,
+            X_b12_ex_x*c689 + X_b12_ex_y*c692 + X_b12_ex_z*c693,
+            X_b12_ex_x*c698 + X_b12_ex_y*c696 + X_b12_ex_z*c699,
+            X_b12_ex_x*c705 + X_b12_ex_y*c706 + X_b12_ex_z*c701,
+            X_b12_ex_x*c709 + X_b12_ex_y*c712 + X_b12_ex_z*c713,
+            X_b12_ex_x*c718 + X_b12_ex_y*c716 + X_b12_ex_z*c719,
+            X_b12_ex_x*c725 + X_b12_ex_y*c726 + X_b12_ex_z*c721,
+            c199,
+            c205,
+            c206,
+            X_b13_ey_x*c432 + X_b13_ey_y*c436 + X_b13_ey_z*c437,
+            X_b13_ey_x*c444 + X_b13_ey_y*c441 + X_b13_ey_z*c445,
+            X_b13_ey_x*c451 + X_b13_ey_y*c452 + X_b13_ey_z*c447,
+            X_b13_ey_x*c464 + X_b13_ey_y*c469 + X_b13_ey_z*c470,
+            X_b13_ey_x*c478 + X_b13_ey_y*c475 + X_b13_ey_z*c479,
+            X_b13_ey_x*c484 + X_b13_ey_y*c483 + X_b13_ey_z*c480,
+            X_b13_ey_x*c488 + X_b13_ey_y*c490 + X_b13_ey_z*c491,
+            X_b13_ey_x*c497 + X_b13_ey_y*c495 + X_b13_ey_z*c498,
+            X_b13_ey_x*c504 + X_b13_ey_y*c505 + X_b13_ey_z*c500,
+            X_b13_ey_x*c509 + X_b13_ey_y*c511 + X_b13_ey_z*c512,
+            X_b13_ey_x*c518 + X_b13_ey_y*c516 + X_b13_ey_z*c519,
+            X_b13_ey_x*c525 + X_b13_ey_y*c526 + X_b13_ey_z*c521,
+            c64,
+            c72,
+            c73,
+            X_b11_ey_x*c531 + X_b11_ey_y*c538 + X_b11_ey_z*c539,
+            X_b11_ey_x*c546 + X_b11_ey_y*c543 + X_b11_ey_z*c547,
+            X_b11_ey_x*c553 + X_b11_ey_y*c554 + X_b11_ey_z*c549,
+            X_b11_ey_x*c565 + X_b11_ey_y*c571 + X_b11_ey_z*c570,
+            X_b11_ey_x*c580 + X_b11_ey_y*c577 + X_b11_ey_z*c581,
+            X_b11_ey_x*c585 + X_b11_ey_y*c586 + X_b11_ey_z*c582,
+            X_b11_ey_x*c589 + X_b11_ey_y*c592 + X_b11_ey_z*c593,
+            X_b11_ey_x*c598 + X_b11_ey_y*c596 + X_b11_ey_z*c599,
+            X_b11_ey_x*c605 + X_b11_ey_y*c606 + X_b11_ey_z*c601,
+            X_b11_ey_x*c609 + X_b11_ey_y*c612 + X_b11_ey_z*c613,
+            X_b11_ey_x*c618 + X_b11_ey_y*c616 + X_b11_ey_z*c619,
+            X_b11_ey_x*c625 + X_b11_ey_y*c626 + X_b11_ey_z*c621,
+            c133,
+            c140,
+            c141,
+            X_b12_ey_x*c631 + X_b12_ey_y*c638 + X_b12_ey_z*c639,
+            X_b12_ey_x*c646 + X_b12_ey_y*c643 + X_b12_ey_z*c647,
+            X_b12_ey_x*c653 + X_b12_ey_y*c654 + X_b12_ey_z*c649,
+            X_b12_ey_x*c666 + X_b12_ey_y*c671 + X_b12_ey_z*c672,
+            X_b12_ey_x*c680 + X_b12_ey_y*c677 + X_b12_ey_z*c681,
+            X_b12_ey_x*c686 + X_b12_ey_y*c685 + X_b12_ey_z*c682,
+            X_b12_ey_x*c689 + X_b12_ey_y*c692 + X_b12_ey_z*c693,
+            X_b12_ey_x*c698 + X_b12_ey_y*c696 + X_b12_ey_z*c699,
+            X_b12_ey_x*c705 + X_b12_ey_y*c706 + X_b12_ey_z*c701,
+            X_b12_ey_x*c709 + X_b12_ey_y*c712 + X_b12_ey_z*c713,
+            X_b12_ey_x*c718 + X_b12_ey_y*c716 + X_b12_ey_z*c719,
+            X_b12_ey_x*c725 + X_b12_ey_y*c726 + X_b12_ey_z*c721,
+            c199,
+            c205,
+            c206,
+            c735,
+            c738,
+            c740,
+            c749,
+            c752,
+            c754,
+            c763,
+            c766,
+            c768,
+            c770,
+            c772,
+            c774,
+            c776,
+            c778,
+            c780,
+            c782,
+            c784,
+            c786,
+            c746 - c788 + c790,
+            c795,
+            c798,
+            c760 - c800 + c802,
+            c807,
+            c810,
+            c732 - c812 + c814,
+            c818,
+            c821,
+            c825,
+            c827,
+            c829,
+            c833,
+            c835,
+            c837,
+            c841,
+            c843,
+            c845,
+            c772,
+            c846,
+            c848,
+            c778,
+            c849,
+            c851,
+            c784,
+            c852,
+            c854,
+            c795,
+            c746 - c856 + c857,
+            c860,
+            c807,
+            c760 - c862 + c863,
+            c866,
+            c818,
+            c732 - c868 + c869,
+            c873,
+            c877,
+            c879,
+            c881,
+            c885,
+            c887,
+            c889,
+            c893,
+            c895,
+            c897,
+            c774,
+            c848,
+            c898,
+            c780,
+            c851,
+            c899,
+            c786,
+            c854,
+            c900,
+            c798,
+            c860,
+            c746 - c902 + c903,
+            c810,
+            c866,
+            c760 - c905 + c906,
+            c821,
+            c873,
+            c732 - c908 + c909,
+            c300*c911 + c910,
+            c913,
+            c914,
+            s_p3*(c268 + c757),
+            c765,
+            c767,
+            s_s*(c102*c916 + c318),
+            c917*c99,
+            c107*c917,
+            s_s*(c169*c919 + c324),
+            c167*c920,
+            c173*c920,
+            c246*c912 + c305 + s_p3*(c308*c921 + c799 + c922) + s_s*(c314*c915 + c319*c918 + c923),
+            c249*c912 + c925,
+            c252*c912 + c926,
+            c913,
+            c301*c911 + c910,
+            c928,
+            c840,
+            s_p3*(c268 + c842),
+            c844,
+            c102*c930,
+            s_s*(c318 + c929*c99),
+            c107*c930,
+            c169*c932,
+            s_s*(c167*c931 + c324),
+            c173*c932,
+            c246*c927 + c925,
+            c249*c927 + c305 + s_p3*(c310*c921 + c861 + c922) + s_s*(c315*c915 + c320*c918 + c923),
+            c252*c927 + c933,
+            c914,
+            c928,
+            c302*c911 + c910,
+            c892,
+            c894,
+            s_p3*(c268 + c896),
+            c102*c934,
+            c934*c99,
+            s_s*(c318 + c603*c915),
+            c169*c935,
+            c167*c935,
+            s_s*(c324 + c723*c918),
+            c246*c936 + c926,
+            c249*c936 + c933,
+            c252*c936 + c305 + s_p3*(c307*c921 + c904 + c922) + s_s*(c316*c915 + c321*c918 + c923),
+            c336*c938 + c937,
+            c940,
+            c941,
+            s_p1*(c243 + c743),
+            c751,
+            c753,
+            s_s*(c180*c943 + c354),
+            c178*c944,
+            c184*c944,
+            s_s*(c31*c946 + c360),
+            c35*c947,
+            c28*c947,
+            c221*c939 + c341 + s_p1*(c346*c948 + c787 + c949) + s_s*(c350*c942 + c355*c945 + c950),
+            c224*c939 + c952,
+            c227*c939 + c953,
+            c940,
+            c337*c938 + c937,
+            c955,
+            c832,
+            s_p1*(c243 + c834),
+            c836,
+            c180*c957,
+            s_s*(c178*c956 + c354),
+            c184*c957,
+            c31*c959,
+            s_s*(c35*c958 + c360),
+            c28*c959,
+            c221*c954 + c952,
+            c224*c954 + c341 + s_p1*(c345*c948 + c855 + c949) + s_s*(c351*c942 + c356*c945 + c950),
+            c227*c954 + c960,
+            c941,
+            c955,
+            c338*c938 + c937,
+            c884,
+            c886,
+            s_p1*(c243 + c888),
+            c180*c961,
+            c178*c961,
+            s_s*(c354 + c703*c942),
+            c31*c962,
+            c35*c962,
+            s_s*(c360 + c502*c945),
+            c221*c963 + c953,
+            c224*c963 + c960,
+            c227*c963 + c341 + s_p1*(c343*c948 + c901 + c949) + s_s*(c352*c942 + c357*c945 + c950),
+            s_p2*(c218 + c729),
+            c737,
+            c739,
+            c370*c965 + c964,
+            c967,
+            c968,
+            s_s*(c116*c970 + c388),
+            c114*c971,
+            c120*c971,
+            s_s*(c394 + c45*c973),
+            c49*c974,
+            c42*c974,
+            c271*c966 + c375 + s_p2*(c379*c975 + c811 + c976) + s_s*(c383*c969 + c390*c972 + c977),
+            c274*c966 + c979,
+            c277*c966 + c980,
+            c824,
+            s_p2*(c218 + c826),
+            c828,
+            c967,
+            c371*c965 + c964,
+            c982,
+            c116*c984,
+            s_s*(c114*c983 + c388),
+            c120*c984,
+            c45*c986,
+            s_s*(c394 + c49*c985),
+            c42*c986,
+            c271*c981 + c979,
+            c274*c981 + c375 + s_p2*(c377*c975 + c867 + c976) + s_s*(c384*c969 + c391*c972 + c977),
+            c277*c981 + c987,
+            c876,
+            c878,
+            s_p2*(c218 + c880),
+            c968,
+            c982,
+            c372*c965 + c964,
+            c116*c988,
+            c114*c988,
+            s_s*(c388 + c623*c969),
+            c45*c989,
+            c49*c989,
+            s_s*(c394 + c523*c972),
+            c271*c990 + c980,
+            c274*c990 + c987,
+            c277*c990 + c375 + s_p2*(c378*c975 + c907 + c976) + s_s*(c385*c969 + c392*c972 + c977),
+            c405*c877 - c412*c825,
+            -c292 + c405*c879 - c412*c827,
+            c285 + c405*c881 - c412*c829,
+            c407*c885 - c414*c833,
+            -c294 + c407*c887 - c414*c835,
+            c287 + c407*c889 - c414*c837,
+            c409*c893 - c416*c841,
+            -c296 + c409*c895 - c416*c843,
+            c289 + c409*c897 - c416*c845,
+            c991 - c992,
+            -c409*c847 - c416*c846,
+            c409*c898 + c416*c847,
+            c993 - c994,
+            -c407*c850 - c414*c849,
+            c407*c899 + c414*c850,
+            c995 - c996,
+            -c405*c853 - c412*c852,
+            c405*c900 + c412*c853,
+            -c997 + c998 - c999,
+            -c1001*c414 + c224*c227*c405*c730*f21 - c407*c859 - c412*c857,
+            c1002*c407 + c405*c903 - c412*c858 + c414*c859,
+            -c1003 + c1004 - c1005,
+            -c1007*c416 + c249*c252*c407*c744*f22 - c409*c865 - c414*c863,
+            c1008*c409 + c407*c906 - c414*c864 + c416*c865,
+            -c1009 + c1010 - c1011,
+            -c1013*c412 + c274*c277*c409*c758*f23 - c405*c872 - c416*c869,
+            c1014*c405 + c409*c909 + c412*c872 - c416*c870,
+            c297,
+            -c290,
+            c292 + c412*c735 - c419*c877,
+            c412*c738 - c419*c879,
+            -c232 + c412*c740 - c419*c881,
+            c294 + c414*c749 - c420*c885,
+            c414*c752 - c420*c887,
+            -c257 + c414*c754 - c420*c889,
+            c296 + c416*c763 - c421*c893,
+            c416*c766 - c421*c895,
+            -c282 + c416*c768 - c421*c897,
+            c416*c770 + c421*c773,
+            -c1015 - c991,
+            -c416*c773 - c421*c898,
+            c414*c776 + c420*c779,
+            -c1016 - c993,
+            -c414*c779 - c420*c899,
+            c412*c782 + c419*c785,
+            -c1017 - c995,
+            -c412*c785 - c419*c900,
+            c1018*c414 + c412*c790 - c419*c796 + c420*c797,
+            c1019 + c999,
+            -c1002*c420 + c221*c227*c412*c730*f21 - c414*c797 - c419*c903,
+            c1020*c416 + c414*c802 - c420*c808 + c421*c809,
+            c1005 + c1021,
+            -c1008*c421 + c246*c252*c414*c744*f22 - c416*c809 - c420*c906,
+            c1022*c412 + c416*c814 + c419*c820 - c421*c819,
+            c1011 + c1023,
+            -c1014*c419 + c271*c277*c416*c758*f23 - c412*c820 - c421*c909,
+            -c297,
+            c283,
+            -c285 - c405*c735 + c419*c825,
+            c232 - c405*c738 + c419*c827,
+            -c405*c740 + c419*c829,
+            -c287 - c407*c749 + c420*c833,
+            c257 - c407*c752 + c420*c835,
+            -c407*c754 + c420*c837,
+            -c289 - c409*c763 + c421*c841,
+            c282 - c409*c766 + c421*c843,
+            -c409*c768 + c421*c845,
+            -c409*c770 - c421*c771,
+            c409*c771 + c421*c846,
+            c1015 + c992,
+            -c407*c776 - c420*c777,
+            c407*c777 + c420*c849,
+            c1016 + c994,
+            -c405*c782 - c419*c783,
+            c405*c783 + c419*c852,
+            c1017 + c996,
+            -c1018*c407 + c221*c224*c419*c730*f21 - c405*c790 - c420*c794,
+            c1001*c420 - c405*c792 + c407*c794 + c419*c857,
+            -c1019 + c997 - c998,
+            -c1020*c409 + c246*c249*c420*c744*f22 - c407*c802 - c421*c806,
+            c1007*c421 - c407*c804 + c409*c806 + c420*c863,
+            c1003 - c1004 - c1021,
+            -c1022*c405 + c271*c274*c421*c758*f23 - c409*c814 - c419*c817,
+            c1013*c419 + c405*c817 - c409*c816 + c421*c869,
+            c1009 - c1010 - c1023,
+            c290,
+            -c283,
+            c101*c111 + c389,
+            c111*c98 + c398,
+            c106*c111 + c402,
+            c179*c188 + c325,
+            c177*c188 + c329,
+            c183*c188 + c334,
+            c361 + c44*c54,
+            c364 + c48*c54,
+            c368 + c41*c54,
+            c202 + c31*c360,
+            c189 + c35*c360,
+            c196 + c28*c360,
+            c136 + c169*c324,
+            c112 + c167*c324,
+            c130 + c173*c324,
+            c116*c388 + c68,
+            c114*c388 + c61,
+            c120*c388 + c55,
+            X_b13_ex_x*c1024 + X_b13_ex_y*c1025 + X_b13_ex_z*c1026,
+            X_b11_ex_x*c1027 + X_b11_ex_y*c1028 + X_b11_ex_z*c1029,
+            X_b12_ex_x*c1030 + X_b12_ex_y*c1031 + X_b12_ex_z*c1032,
+            X_b13_ey_x*c1024 + X_b13_ey_y*c1025 + X_b13_ey_z*c1026,
+            X_b11_ey_x*c1027 + X_b11_ey_y*c1028 + X_b11_ey_z*c1029,
+            X_b12_ey_x*c1030 + X_b12_ey_y*c1031 + X_b12_ey_z*c1032,
+            c1033,
+            c1034,
+            c1035,
+            c1036,
+            c1037,
+            c1038,
+            c1039,
+            c1040,
+            c1041,
+            c245*c304,
+            c326,
+            c248*c304,
+            c330,
+            c251*c304,
+            c335,
+            c220*c340,
+            c362,
+            c223*c340,
+            c365,
+            c226*c340,
+            c369,
+            c270*c374,
+            c395,
+            c273*c374,
+            c399,
+            c276*c374,
+            c403,
+            -c1036*c412 + c227*c230*c405,
+            -c1037*c414 + c252*c255*c407,
+            -c1038*c416 + c277*c280*c409,
+            c1033*c412 - c1039*c419,
+            c1034*c414 - c1040*c420,
+            c1035*c416 - c1041*c421,
+            -c1033*c405 + c224*c230*c419,
+            -c1034*c407 + c249*c255*c420,
+            -c1035*c409 + c274*c280*c421,
+            X_b13_ex_y*c1042 - X_b13_ex_z*X_n13_y*c0,
+            -X_b13_ex_x*c1042 + X_b13_ex_z*c0*c71,
+            X_b13_ex_x*c1043 - X_b13_ex_y*c1044,
+            X_b13_ex_x*c1047 + X_b13_ex_y*c1050 + X_b13_ex_z*c1052,
+            X_b13_ex_x*c1053 + X_b13_ex_y*c1054 + X_b13_ex_z*c1055,
+            X_b13_ex_x*c1056 + X_b13_ex_y*c1057 + X_b13_ex_z*c1058,
+            X_b11_ex_y*c1059 - X_b11_ex_z*c0*c126,
+            -X_b11_ex_x*c1059 + X_b11_ex_z*c0*c139,
+            X_b11_ex_x*c1060 - X_b11_ex_y*c1061,
+            X_b11_ex_x*c1063 + X_b11_ex_y*c1066 + X_b11_ex_z*c1068,
+            X_b11_ex_x*c1069 + X_b11_ex_y*c1070 + X_b11_ex_z*c1071,
+            X_b11_ex_x*c1072 + X_b11_ex_y*c1073 + X_b11_ex_z*c1074,
+            X_b12_ex_y*c1075 - X_b12_ex_z*c0*c192,
+            -X_b12_ex_x*c1075 + X_b12_ex_z*c0*c144,
+            X_b12_ex_x*c1076 - X_b12_ex_y*c1077,
+            X_b12_ex_x*c1079 + X_b12_ex_y*c1082 + X_b12_ex_z*c1084,
+            X_b12_ex_x*c1085 + X_b12_ex_y*c1086 + X_b12_ex_z*c1087,
+            X_b12_ex_x*c1088 + X_b12_ex_y*c1089 + X_b12_ex_z*c1090,
+            X_b13_ey_y*c1042 - X_b13_ey_z*c1043,
+            -X_b13_ey_x*c1042 + X_b13_ey_z*c0*c71,
+            X_b13_ey_x*c1043 - X_b13_ey_y*c1044,
+            X_b13_ey_x*c1047 + X_b13_ey_y*c1050 + X_b13_ey_z*c1052,
+            X_b13_ey_x*c1053 + X_b13_ey_y*c1054 + X_b13_ey_z*c1055,
+            X_b13_ey_x*c1056 + X_b13_ey_y*c1057 + X_b13_ey_z*c1058,
+            X_b11_ey_y*c1059 - X_b11_ey_z*c1060,
+            -X_b11_ey_x*c1059 + X_b11_ey_z*c0*c139,
+            X_b11_ey_x*c1060 - X_b11_ey_y*c1061,
+            X_b11_ey_x*c1063 + X_b11_ey_y*c1066 + X_b11_ey_z*c1068,
+            X_b11_ey_x*c1069 + X_b11_ey_y*c1070 + X_b11_ey_z*c1071,
+            X_b11_ey_x*c1072 + X_b11_ey_y*c1073 + X_b11_ey_z*c1074,
+            X_b12_ey_y*c1075 - X_b12_ey_z*c1076,
+            -X_b12_ey_x*c1075 + X_b12_ey_z*c0*c144,
+            X_b12_ey_x*c1076 - X_b12_ey_y*c1077,
+            X_b12_ey_x*c1079 + X_b12_ey_y*c1082 + X_b12_ey_z*c1084,
+            X_b12_ey_x*c1085 + X_b12_ey_y*c1086 + X_b12_ey_z*c1087,
+            X_b12_ey_x*c1088 + X_b12_ey_y*c1089 + X_b12_ey_z*c1090,
+            c207,
+            g_x,
+            c1091*w3,
+            c1091,
+            -c200,
+            -c66,
+            -c134,
+            -c244,
+            -c219,
+            -c269,
+            c1091*m_L,
+            c207,
+            g_y,
+            c1092*w3,
+            c1092,
+            -c164,
+            -c59,
+            c95,
+            -c286,
+            c396,
+            -c288,
+            c1092*m_L,
+            c207,
+            g_z,
+            c1093*w3,
+            c1093,
+            c194,
+            c24,
+            c128,
+            c366,
+            c400,
+            c332,
+            c1093*m_L,
+            c298,
+            c1094,
+            c1095,
+            c313,
+            c1096,
+            c1097,
+            c298,
+            c1098,
+            c1099,
+            c328,
+            c1100,
+            c1101,
+            c298,
+            c1102,
+            c1103,
+            c333,
+            c1104,
+            c1105,
+            c298,
+            c1094,
+            c1095,
+            c349,
+            c1096,
+            c1097,
+            c298,
+            c1098,
+            c1099,
+            c363,
+            c1100,
+            c1101,
+            c298,
+            c1102,
+            c1103,
+            c367,
+            c1104,
+            c1105,
+            c298,
+            c1094,
+            c1095,
+            c382,
+            c1096,
+            c1097,
+            c298,
+            c1098,
+            c1099,
+            c397,
+            c1100,
+            c1101,
+            c298,
+            c1102,
+            c1103,
+            c401,
+            c1104,
+            c1105,
+            c164*c414 - c193*c407,
+            -c23*c405 + c412*c59,
+            -c127*c409 + c416*c94,
+            c286*c414 - c293*c407,
+            c284*c412 - c291*c405,
+            c288*c416 - c295*c409,
+            c160*c163*c420 - c200*c414,
+            c11*c22*c419 - c412*c66,
+            -c134*c416 + c421*c90*c93,
+            c240*c243*c420 - c244*c414,
+            c215*c218*c419 - c219*c412,
+            c265*c268*c421 - c269*c416,
+            -c164*c420 + c200*c407,
+            c405*c66 - c419*c59,
+            c134*c409 - c421*c94,
+            c244*c407 - c286*c420,
+            c219*c405 - c284*c419,
+            c269*c409 - c288*c421,
+            -1,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 617
 
 
 def _equations_d_batch(a):
@@ -5211,247 +5226,250 @@ def _equations_d_batch(a):
 
 
 def _literal(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n23_y, X_n23_z, X_n11_x, X_n11_y, X_n11_z, X_n12_x, X_n12_y, X_n12_z, X_n13_x, X_n13_y, X_n13_z, X_n1b_x, X_n1b_y, X_n1b_z, X_n1a_x, X_n1a_y, X_n1a_z, X_n1c_x, X_n1c_y, X_n1c_z, X_u_p_x, X_u_p_y, X_u_p_z, X_b13_ex_x, X_b13_ex_y, X_b13_ex_z, X_b13_ey_x, X_b13_ey_y, X_b13_ey_z, X_b11_ex_x, X_b11_ex_y, X_b11_ex_z, X_b11_ey_x, X_b11_ey_y, X_b11_ey_z, X_b12_ex_x, X_b12_ex_y, X_b12_ex_z, X_b12_ey_x, X_b12_ey_y, X_b12_ey_z, f21, f22, f23, s_s, g_x, g_y, g_z, m_tp, m_L, m_n, s_a1, s_a2, s_a3, s_p1, s_p2, s_p3, l_s, w3, a4, b4):
-    c0 = (1/2)*m_L + m_n
-    c1 = c0*g_z
-    c2 = 0.225 - X_n13_y
-    c3 = -X_n13_x - 0.1299038106
-    c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
-    c5 = -X_n21_z
-    c6 = -X_n13_z - c5
-    c7 = -X_n21_x
-    c8 = -X_n13_x - c7
-    c9 = -X_n21_y
-    c10 = -X_n13_y - c9
-    c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
-    c12 = -X_n1b_z
-    c13 = X_n13_z + c12
-    c14 = -c13
-    c15 = -X_n1b_x
-    c16 = X_n13_x + c15
-    c17 = -c16
-    c18 = -X_n1b_y
-    c19 = X_n13_y + c18
-    c20 = -c19
-    c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
-    c22 = -X_n1c_z
-    c23 = X_n13_z + c22
-    c24 = -c23
-    c25 = -X_n1c_x
-    c26 = X_n13_x + c25
-    c27 = -c26
-    c28 = -X_n1c_y
-    c29 = X_n13_y + c28
-    c30 = -c29
-    c31 = math.sqrt(c24**2 + c27**2 + c30**2)
-    c32 = 1/c31
-    c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
-    c34 = c0*g_y
-    c35 = c10*c11
-    c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
-    c37 = c0*g_x
-    c38 = c11*c8
-    c39 = c37 + s_a2*(c3*c4 + c38) + s_s*(c17*c21 + c27*c32)
-    c40 = X_n13_x - 0.2598076211
-    c41 = 0.2598076211 - X_n11_x
-    c42 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c41**2)
-    c43 = -X_n23_y
-    c44 = -X_n11_y - c43
-    c45 = -X_n23_x
-    c46 = -X_n11_x - c45
-    c47 = -X_n23_z
-    c48 = -X_n11_z - c47
-    c49 = 1/math.sqrt(c44**2 + c46**2 + c48**2)
-    c50 = -X_n1a_y
-    c51 = X_n11_y + c50
-    c52 = -c51
-    c53 = -X_n1a_x
-    c54 = X_n11_x + c53
-    c55 = -c54
-    c56 = -X_n1a_z
-    c57 = X_n11_z + c56
-    c58 = -c57
-    c59 = math.sqrt(c52**2 + c55**2 + c58**2)
-    c60 = 1/c59
-    c61 = X_n11_y + c28
-    c62 = -c61
-    c63 = X_n11_x + c25
-    c64 = -c63
-    c65 = X_n11_z + c22
-    c66 = -c65
-    c67 = 1/math.sqrt(c62**2 + c64**2 + c66**2)
-    c68 = c34 + s_a3*(-X_n11_y*c42 + c44*c49) + s_s*(c52*c60 + c62*c67)
-    c69 = X_n11_y + 0.225
-    c70 = c1 + s_a3*(-X_n11_z*c42 + c48*c49) + s_s*(c58*c60 + c66*c67)
-    c71 = c46*c49
-    c72 = c37 + s_a3*(c41*c42 + c71) + s_s*(c55*c60 + c64*c67)
-    c73 = X_n11_x + 0.1299038106
-    c74 = X_n12_x + 0.1299038106
-    c75 = -c74
-    c76 = -X_n12_y - 0.225
-    c77 = 1/math.sqrt(X_n12_z**2 + c75**2 + c76**2)
-    c78 = -X_n22_x
-    c79 = -X_n12_x - c78
-    c80 = -X_n22_y
-    c81 = -X_n12_y - c80
-    c82 = -X_n22_z
-    c83 = -X_n12_z - c82
-    c84 = 1/math.sqrt(c79**2 + c81**2 + c83**2)
-    c85 = c79*c84
-    c86 = X_n12_x + c53
-    c87 = -c86
-    c88 = X_n12_y + c50
-    c89 = -c88
-    c90 = X_n12_z + c56
-    c91 = -c90
-    c92 = 1/math.sqrt(c87**2 + c89**2 + c91**2)
-    c93 = X_n12_x + c15
-    c94 = -c93
-    c95 = X_n12_y + c18
-    c96 = -c95
-    c97 = X_n12_z + c12
-    c98 = -c97
-    c99 = math.sqrt(c94**2 + c96**2 + c98**2)
-    c100 = 1/c99
-    c101 = c37 + s_a1*(c75*c77 + c85) + s_s*(c100*c94 + c87*c92)
-    c102 = c1 + s_a1*(-X_n12_z*c77 + c83*c84) + s_s*(c100*c98 + c91*c92)
-    c103 = c81*c84
-    c104 = c34 + s_a1*(c103 + c76*c77) + s_s*(c100*c96 + c89*c92)
-    c105 = X_n12_y - 0.225
-    c106 = X_n1b_x + c7
-    c107 = 0.225 - X_n1b_y
-    c108 = -X_n1b_x - 0.1299038106
-    c109 = 1/math.sqrt(X_n1b_z**2 + c107**2 + c108**2)
-    c110 = -X_n1b_z - c82
-    c111 = -X_n1b_x - c78
-    c112 = -X_n1b_y - c80
-    c113 = 1/math.sqrt(c110**2 + c111**2 + c112**2)
-    c114 = 1/math.sqrt(c93**2 + c95**2 + c97**2)
-    c115 = math.sqrt(c13**2 + c16**2 + c19**2)
-    c116 = 1/c115
-    c117 = s_p1*(-X_n1b_z*c109 + c110*c113) + s_s*(c114*c97 + c116*c13)
-    c118 = c1 + c117
-    c119 = X_n1b_z + c5
-    c120 = c111*c113
-    c121 = s_p1*(c108*c109 + c120) + s_s*(c114*c93 + c116*c16)
-    c122 = c121 + c37
-    c123 = X_n1b_y + c9
-    c124 = c112*c113
-    c125 = s_p1*(c107*c109 + c124) + s_s*(c114*c95 + c116*c19)
-    c126 = c125 + c34
-    c127 = X_n1a_x + c78
-    c128 = -X_n1a_x - 0.1299038106
-    c129 = -X_n1a_y - 0.225
-    c130 = 1/math.sqrt(X_n1a_z**2 + c128**2 + c129**2)
-    c131 = -X_n1a_z - c47
-    c132 = -X_n1a_x - c45
-    c133 = -X_n1a_y - c43
-    c134 = 1/math.sqrt(c131**2 + c132**2 + c133**2)
-    c135 = 1/math.sqrt(c51**2 + c54**2 + c57**2)
-    c136 = math.sqrt(c86**2 + c88**2 + c90**2)
-    c137 = 1/c136
-    c138 = s_p3*(-X_n1a_z*c130 + c131*c134) + s_s*(c135*c57 + c137*c90)
-    c139 = c1 + c138
-    c140 = X_n1a_z + c82
-    c141 = c132*c134
-    c142 = s_p3*(c128*c130 + c141) + s_s*(c135*c54 + c137*c86)
-    c143 = c142 + c37
-    c144 = X_n1a_y + c80
-    c145 = c133*c134
-    c146 = s_p3*(c129*c130 + c145) + s_s*(c135*c51 + c137*c88)
-    c147 = c146 + c34
-    c148 = X_n1c_y + c43
-    c149 = 0.2598076211 - X_n1c_x
-    c150 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c149**2)
-    c151 = -X_n1c_z - c5
-    c152 = -X_n1c_x - c7
-    c153 = -X_n1c_y - c9
-    c154 = 1/math.sqrt(c151**2 + c152**2 + c153**2)
-    c155 = math.sqrt(c61**2 + c63**2 + c65**2)
-    c156 = 1/c155
-    c157 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
-    c158 = s_p2*(-X_n1c_z*c150 + c151*c154) + s_s*(c156*c65 + c157*c23)
-    c159 = c1 + c158
-    c160 = X_n1c_z + c47
-    c161 = s_p2*(-X_n1c_y*c150 + c153*c154) + s_s*(c156*c61 + c157*c29)
-    c162 = c161 + c34
-    c163 = X_n1c_x + c45
-    c164 = c152*c154
-    c165 = s_p2*(c149*c150 + c164) + s_s*(c156*c63 + c157*c26)
-    c166 = c165 + c37
-    c167 = 3*m_n + m_tp
-    c168 = -c106
-    c169 = -c123
-    c170 = -c119
-    c171 = 1/math.sqrt(c168**2 + c169**2 + c170**2)
-    c172 = c164*s_p2 - c168*c171*f21 + c38*s_a2
-    c173 = -c127
-    c174 = -c144
-    c175 = -c140
-    c176 = 1/math.sqrt(c173**2 + c174**2 + c175**2)
-    c177 = c120*s_p1 - c173*c176*f22 + c85*s_a1
-    c178 = -c163
-    c179 = -c148
-    c180 = -c160
-    c181 = 1/math.sqrt(c178**2 + c179**2 + c180**2)
-    c182 = c141*s_p3 - c178*c181*f23 + c71*s_a3
-    c183 = c153*c154*s_p2 - c169*c171*f21 + c35*s_a2
-    c184 = c103*s_a1 + c124*s_p1 - c174*c176*f22
-    c185 = c145*s_p3 - c179*c181*f23 + c44*c49*s_a3
-    c186 = c11*c6*s_a2 + c151*c154*s_p2 - c170*c171*f21
-    c187 = c110*c113*s_p1 - c175*c176*f22 + c83*c84*s_a1
-    c188 = c131*c134*s_p3 - c180*c181*f23 + c48*c49*s_a3
-    c189 = -m_L - m_n
-    c190 = c189*g_x
-    c191 = f22/math.sqrt(c127**2 + c140**2 + c144**2)
-    c192 = c189*g_y
-    c193 = c189*g_z
-    c194 = f21/math.sqrt(c106**2 + c119**2 + c123**2)
-    c195 = f23/math.sqrt(c148**2 + c160**2 + c163**2)
-    c196 = -X_u_p_y
-    c197 = X_n21_y + c196
-    c198 = -c186
-    c199 = X_n22_y + c196
-    c200 = -c187
-    c201 = X_n23_y + c196
-    c202 = -c188
-    c203 = -X_u_p_z
-    c204 = X_n21_z + c203
-    c205 = -c183
-    c206 = X_n22_z + c203
-    c207 = -c184
-    c208 = X_n23_z + c203
-    c209 = -c185
-    c210 = -X_u_p_x
-    c211 = X_n21_x + c210
-    c212 = X_n22_x + c210
-    c213 = X_n23_x + c210
-    c214 = -c172
-    c215 = -c177
-    c216 = -c182
-    return [
-        math.sqrt((X_n13_y*c33 - X_n13_z*c36)**2 + (-X_n13_y*c39 + c36*c40)**2 + (X_n13_z*c39 - c33*c40)**2),
-        math.sqrt((-X_n11_z*c68 + c69*c70)**2 + (X_n11_z*c72 - c70*c73)**2 + (c68*c73 - c69*c72)**2),
-        math.sqrt((X_n12_z*c101 - c102*c74)**2 + (-X_n12_z*c104 + c102*c105)**2 + (-c101*c105 + c104*c74)**2),
-        math.sqrt((-c106*c118 + c119*c122)**2 + (c106*c126 - c122*c123)**2 + (c118*c123 - c119*c126)**2),
-        math.sqrt((-c127*c139 + c140*c143)**2 + (c127*c147 - c143*c144)**2 + (c139*c144 - c140*c147)**2),
-        math.sqrt((c148*c159 - c160*c162)**2 + (-c148*c166 + c162*c163)**2 + (-c159*c163 + c160*c166)**2),
-        c167*g_x - c172 - c177 - c182,
-        c167*g_y - c183 - c184 - c185,
-        c167*g_z - c186 - c187 - c188,
-        c127*c191 + c142 + c190,
-        c144*c191 + c146 + c192,
-        c138 + c140*c191 + c193,
-        c106*c194 + c121 + c190,
-        c123*c194 + c125 + c192,
-        c117 + c119*c194 + c193,
-        c163*c195 + c165 + c190,
-        c148*c195 + c161 + c192,
-        c158 + c160*c195 + c193,
-        c197*c198 + c199*c200 + c201*c202 - c204*c205 - c206*c207 - c208*c209,
-        -c198*c211 - c200*c212 - c202*c213 + c204*c214 + c206*c215 + c208*c216,
-        -c197*c214 - c199*c215 - c201*c216 + c205*c211 + c207*c212 + c209*c213,
-        c115 + c136 + c155 + c31 + c59 + c99 - l_s,
-    ]
+    try:
+        c0 = (1/2)*m_L + m_n
+        c1 = c0*g_z
+        c2 = 0.225 - X_n13_y
+        c3 = -X_n13_x - 0.1299038106
+        c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
+        c5 = -X_n21_z
+        c6 = -X_n13_z - c5
+        c7 = -X_n21_x
+        c8 = -X_n13_x - c7
+        c9 = -X_n21_y
+        c10 = -X_n13_y - c9
+        c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
+        c12 = -X_n1b_z
+        c13 = X_n13_z + c12
+        c14 = -c13
+        c15 = -X_n1b_x
+        c16 = X_n13_x + c15
+        c17 = -c16
+        c18 = -X_n1b_y
+        c19 = X_n13_y + c18
+        c20 = -c19
+        c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
+        c22 = -X_n1c_z
+        c23 = X_n13_z + c22
+        c24 = -c23
+        c25 = -X_n1c_x
+        c26 = X_n13_x + c25
+        c27 = -c26
+        c28 = -X_n1c_y
+        c29 = X_n13_y + c28
+        c30 = -c29
+        c31 = math.sqrt(c24**2 + c27**2 + c30**2)
+        c32 = 1/c31
+        c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
+        c34 = c0*g_y
+        c35 = c10*c11
+        c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
+        c37 = c0*g_x
+        c38 = c11*c8
+        c39 = c37 + s_a2*(c3*c4 + c38) + s_s*(c17*c21 + c27*c32)
+        c40 = X_n13_x - 0.2598076211
+        c41 = 0.2598076211 - X_n11_x
+        c42 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c41**2)
+        c43 = -X_n23_y
+        c44 = -X_n11_y - c43
+        c45 = -X_n23_x
+        c46 = -X_n11_x - c45
+        c47 = -X_n23_z
+        c48 = -X_n11_z - c47
+        c49 = 1/math.sqrt(c44**2 + c46**2 + c48**2)
+        c50 = -X_n1a_y
+        c51 = X_n11_y + c50
+        c52 = -c51
+        c53 = -X_n1a_x
+        c54 = X_n11_x + c53
+        c55 = -c54
+        c56 = -X_n1a_z
+        c57 = X_n11_z + c56
+        c58 = -c57
+        c59 = math.sqrt(c52**2 + c55**2 + c58**2)
+        c60 = 1/c59
+        c61 = X_n11_y + c28
+        c62 = -c61
+        c63 = X_n11_x + c25
+        c64 = -c63
+        c65 = X_n11_z + c22
+        c66 = -c65
+        c67 = 1/math.sqrt(c62**2 + c64**2 + c66**2)
+        c68 = c34 + s_a3*(-X_n11_y*c42 + c44*c49) + s_s*(c52*c60 + c62*c67)
+        c69 = X_n11_y + 0.225
+        c70 = c1 + s_a3*(-X_n11_z*c42 + c48*c49) + s_s*(c58*c60 + c66*c67)
+        c71 = c46*c49
+        c72 = c37 + s_a3*(c41*c42 + c71) + s_s*(c55*c60 + c64*c67)
+        c73 = X_n11_x + 0.1299038106
+        c74 = X_n12_x + 0.1299038106
+        c75 = -c74
+        c76 = -X_n12_y - 0.225
+        c77 = 1/math.sqrt(X_n12_z**2 + c75**2 + c76**2)
+        c78 = -X_n22_x
+        c79 = -X_n12_x - c78
+        c80 = -X_n22_y
+        c81 = -X_n12_y - c80
+        c82 = -X_n22_z
+        c83 = -X_n12_z - c82
+        c84 = 1/math.sqrt(c79**2 + c81**2 + c83**2)
+        c85 = c79*c84
+        c86 = X_n12_x + c53
+        c87 = -c86
+        c88 = X_n12_y + c50
+        c89 = -c88
+        c90 = X_n12_z + c56
+        c91 = -c90
+        c92 = 1/math.sqrt(c87**2 + c89**2 + c91**2)
+        c93 = X_n12_x + c15
+        c94 = -c93
+        c95 = X_n12_y + c18
+        c96 = -c95
+        c97 = X_n12_z + c12
+        c98 = -c97
+        c99 = math.sqrt(c94**2 + c96**2 + c98**2)
+        c100 = 1/c99
+        c101 = c37 + s_a1*(c75*c77 + c85) + s_s*(c100*c94 + c87*c92)
+        c102 = c1 + s_a1*(-X_n12_z*c77 + c83*c84) + s_s*(c100*c98 + c91*c92)
+        c103 = c81*c84
+        c104 = c34 + s_a1*(c103 + c76*c77) + s_s*(c100*c96 + c89*c92)
+        c105 = X_n12_y - 0.225
+        c106 = X_n1b_x + c7
+        c107 = 0.225 - X_n1b_y
+        c108 = -X_n1b_x - 0.1299038106
+        c109 = 1/math.sqrt(X_n1b_z**2 + c107**2 + c108**2)
+        c110 = -X_n1b_z - c82
+        c111 = -X_n1b_x - c78
+        c112 = -X_n1b_y - c80
+        c113 = 1/math.sqrt(c110**2 + c111**2 + c112**2)
+        c114 = 1/math.sqrt(c93**2 + c95**2 + c97**2)
+        c115 = math.sqrt(c13**2 + c16**2 + c19**2)
+        c116 = 1/c115
+        c117 = s_p1*(-X_n1b_z*c109 + c110*c113) + s_s*(c114*c97 + c116*c13)
+        c118 = c1 + c117
+        c119 = X_n1b_z + c5
+        c120 = c111*c113
+        c121 = s_p1*(c108*c109 + c120) + s_s*(c114*c93 + c116*c16)
+        c122 = c121 + c37
+        c123 = X_n1b_y + c9
+        c124 = c112*c113
+        c125 = s_p1*(c107*c109 + c124) + s_s*(c114*c95 + c116*c19)
+        c126 = c125 + c34
+        c127 = X_n1a_x + c78
+        c128 = -X_n1a_x - 0.1299038106
+        c129 = -X_n1a_y - 0.225
+        c130 = 1/math.sqrt(X_n1a_z**2 + c128**2 + c129**2)
+        c131 = -X_n1a_z - c47
+        c132 = -X_n1a_x - c45
+        c133 = -X_n1a_y - c43
+        c134 = 1/math.sqrt(c131**2 + c132**2 + c133**2)
+        c135 = 1/math.sqrt(c51**2 + c54**2 + c57**2)
+        c136 = math.sqrt(c86**2 + c88**2 + c90**2)
+        c137 = 1/c136
+        c138 = s_p3*(-X_n1a_z*c130 + c131*c134) + s_s*(c135*c57 + c137*c90)
+        c139 = c1 + c138
+        c140 = X_n1a_z + c82
+        c141 = c132*c134
+        c142 = s_p3*(c128*c130 + c141) + s_s*(c135*c54 + c137*c86)
+        c143 = c142 + c37
+        c144 = X_n1a_y + c80
+        c145 = c133*c134
+        c146 = s_p3*(c129*c130 + c145) + s_s*(c135*c51 + c137*c88)
+        c147 = c146 + c34
+        c148 = X_n1c_y + c43
+        c149 = 0.2598076211 - X_n1c_x
+        c150 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c149**2)
+        c151 = -X_n1c_z - c5
+        c152 = -X_n1c_x - c7
+        c153 = -X_n1c_y - c9
+        c154 = 1/math.sqrt(c151**2 + c152**2 + c153**2)
+        c155 = math.sqrt(c61**2 + c63**2 + c65**2)
+        c156 = 1/c155
+        c157 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
+        c158 = s_p2*(-X_n1c_z*c150 + c151*c154) + s_s*(c156*c65 + c157*c23)
+        c159 = c1 + c158
+        c160 = X_n1c_z + c47
+        c161 = s_p2*(-X_n1c_y*c150 + c153*c154) + s_s*(c156*c61 + c157*c29)
+        c162 = c161 + c34
+        c163 = X_n1c_x + c45
+        c164 = c152*c154
+        c165 = s_p2*(c149*c150 + c164) + s_s*(c156*c63 + c157*c26)
+        c166 = c165 + c37
+        c167 = 3*m_n + m_tp
+        c168 = -c106
+        c169 = -c123
+        c170 = -c119
+        c171 = 1/math.sqrt(c168**2 + c169**2 + c170**2)
+        c172 = c164*s_p2 - c168*c171*f21 + c38*s_a2
+        c173 = -c127
+        c174 = -c144
+        c175 = -c140
+        c176 = 1/math.sqrt(c173**2 + c174**2 + c175**2)
+        c177 = c120*s_p1 - c173*c176*f22 + c85*s_a1
+        c178 = -c163
+        c179 = -c148
+        c180 = -c160
+        c181 = 1/math.sqrt(c178**2 + c179**2 + c180**2)
+        c182 = c141*s_p3 - c178*c181*f23 + c71*s_a3
+        c183 = c153*c154*s_p2 - c169*c171*f21 + c35*s_a2
+        c184 = c103*s_a1 + c124*s_p1 - c174*c176*f22
+        c185 = c145*s_p3 - c179*c181*f23 + c44*c49*s_a3
+        c186 = c11*c6*s_a2 + c151*c154*s_p2 - c170*c171*f21
+        c187 = c110*c113*s_p1 - c175*c176*f22 + c83*c84*s_a1
+        c188 = c131*c134*s_p3 - c180*c181*f23 + c48*c49*s_a3
+        c189 = -m_L - m_n
+        c190 = c189*g_x
+        c191 = f22/math.sqrt(c127**2 + c140**2 + c144**2)
+        c192 = c189*g_y
+        c193 = c189*g_z
+        c194 = f21/math.sqrt(c106**2 + c119**2 + c123**2)
+        c195 = f23/math.sqrt(c148**2 + c160**2 + c163**2)
+        c196 = -X_u_p_y
+        c197 = X_n21_y + c196
+        c198 = -c186
+        c199 = X_n22_y + c196
+        c200 = -c187
+        c201 = X_n23_y + c196
+        c202 = -c188
+        c203 = -X_u_p_z
+        c204 = X_n21_z + c203
+        c205 = -c183
+        c206 = X_n22_z + c203
+        c207 = -c184
+        c208 = X_n23_z + c203
+        c209 = -c185
+        c210 = -X_u_p_x
+        c211 = X_n21_x + c210
+        c212 = X_n22_x + c210
+        c213 = X_n23_x + c210
+        c214 = -c172
+        c215 = -c177
+        c216 = -c182
+        return [
+            math.sqrt((X_n13_y*c33 - X_n13_z*c36)**2 + (-X_n13_y*c39 + c36*c40)**2 + (X_n13_z*c39 - c33*c40)**2),
+            math.sqrt((-X_n11_z*c68 + c69*c70)**2 + (X_n11_z*c72 - c70*c73)**2 + (c68*c73 - c69*c72)**2),
+            math.sqrt((X_n12_z*c101 - c102*c74)**2 + (-X_n12_z*c104 + c102*c105)**2 + (-c101*c105 + c104*c74)**2),
+            math.sqrt((-c106*c118 + c119*c122)**2 + (c106*c126 - c122*c123)**2 + (c118*c123 - c119*c126)**2),
+            math.sqrt((-c127*c139 + c140*c143)**2 + (c127*c147 - c143*c144)**2 + (c139*c144 - c140*c147)**2),
+            math.sqrt((c148*c159 - c160*c162)**2 + (-c148*c166 + c162*c163)**2 + (-c159*c163 + c160*c166)**2),
+            c167*g_x - c172 - c177 - c182,
+            c167*g_y - c183 - c184 - c185,
+            c167*g_z - c186 - c187 - c188,
+            c127*c191 + c142 + c190,
+            c144*c191 + c146 + c192,
+            c138 + c140*c191 + c193,
+            c106*c194 + c121 + c190,
+            c123*c194 + c125 + c192,
+            c117 + c119*c194 + c193,
+            c163*c195 + c165 + c190,
+            c148*c195 + c161 + c192,
+            c158 + c160*c195 + c193,
+            c197*c198 + c199*c200 + c201*c202 - c204*c205 - c206*c207 - c208*c209,
+            -c198*c211 - c200*c212 - c202*c213 + c204*c214 + c206*c215 + c208*c216,
+            -c197*c214 - c199*c215 - c201*c216 + c205*c211 + c207*c212 + c209*c213,
+            c115 + c136 + c155 + c31 + c59 + c99 - l_s,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 22
 
 
 def _literal_batch(a):
@@ -5700,1617 +5718,1620 @@ def _literal_batch(a):
 
 
 def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n23_y, X_n23_z, X_n11_x, X_n11_y, X_n11_z, X_n12_x, X_n12_y, X_n12_z, X_n13_x, X_n13_y, X_n13_z, X_n1b_x, X_n1b_y, X_n1b_z, X_n1a_x, X_n1a_y, X_n1a_z, X_n1c_x, X_n1c_y, X_n1c_z, X_u_p_x, X_u_p_y, X_u_p_z, X_b13_ex_x, X_b13_ex_y, X_b13_ex_z, X_b13_ey_x, X_b13_ey_y, X_b13_ey_z, X_b11_ex_x, X_b11_ex_y, X_b11_ex_z, X_b11_ey_x, X_b11_ey_y, X_b11_ey_z, X_b12_ex_x, X_b12_ex_y, X_b12_ex_z, X_b12_ey_x, X_b12_ey_y, X_b12_ey_z, f21, f22, f23, s_s, g_x, g_y, g_z, m_tp, m_L, m_n, s_a1, s_a2, s_a3, s_p1, s_p2, s_p3, l_s, w3, a4, b4):
-    c0 = (1/2)*m_L + m_n
-    c1 = c0*g_z
-    c2 = X_n13_z**2
-    c3 = 0.225 - X_n13_y
-    c4 = c3**2
-    c5 = -X_n13_x - 0.1299038106
-    c6 = c5**2
-    c7 = c2 + c4 + c6
-    c8 = 1/math.sqrt(c7)
-    c9 = -X_n21_z
-    c10 = X_n13_z + c9
-    c11 = -c10
-    c12 = -X_n21_x
-    c13 = X_n13_x + c12
-    c14 = -c13
-    c15 = c14**2
-    c16 = -X_n21_y
-    c17 = X_n13_y + c16
-    c18 = -c17
-    c19 = c18**2
-    c20 = c11**2
-    c21 = c15 + c19 + c20
-    c22 = 1/math.sqrt(c21)
-    c23 = s_a2*(-X_n13_z*c8 + c11*c22)
-    c24 = -X_n1b_z
-    c25 = X_n13_z + c24
-    c26 = -c25
-    c27 = -X_n1b_x
-    c28 = X_n13_x + c27
-    c29 = -c28
-    c30 = c29**2
-    c31 = -X_n1b_y
-    c32 = X_n13_y + c31
-    c33 = -c32
-    c34 = c33**2
-    c35 = c26**2
-    c36 = c30 + c34 + c35
-    c37 = 1/math.sqrt(c36)
-    c38 = -X_n1c_z
-    c39 = X_n13_z + c38
-    c40 = -c39
-    c41 = -X_n1c_x
-    c42 = X_n13_x + c41
-    c43 = -c42
-    c44 = c43**2
-    c45 = -X_n1c_y
-    c46 = X_n13_y + c45
-    c47 = -c46
-    c48 = c47**2
-    c49 = c40**2
-    c50 = c44 + c48 + c49
-    c51 = math.sqrt(c50)
-    c52 = 1/c51
-    c53 = c40*c52
-    c54 = c26*c37 + c53
-    c55 = c54*s_s
-    c56 = c1 + c23 + c55
-    c57 = c0*g_y
-    c58 = c18*c22
-    c59 = s_a2*(c3*c8 + c58)
-    c60 = c47*c52
-    c61 = c33*c37 + c60
-    c62 = c61*s_s
-    c63 = c57 + c59 + c62
-    c64 = X_n13_y*c56 - X_n13_z*c63
-    c65 = c0*g_x
-    c66 = c14*c22
-    c67 = s_a2*(c5*c8 + c66)
-    c68 = c43*c52
-    c69 = c29*c37 + c68
-    c70 = c69*s_s
-    c71 = c65 + c67 + c70
-    c72 = X_n13_x - 0.2598076211
-    c73 = X_n13_z*c71 - c56*c72
-    c74 = -X_n13_y*c71 + c63*c72
-    c75 = math.sqrt(c64**2 + c73**2 + c74**2)
-    c76 = X_n11_y**2
-    c77 = X_n11_z**2
-    c78 = 0.2598076211 - X_n11_x
-    c79 = c78**2
-    c80 = c76 + c77 + c79
-    c81 = 1/math.sqrt(c80)
-    c82 = -X_n23_y
-    c83 = X_n11_y + c82
-    c84 = -c83
-    c85 = -X_n23_x
-    c86 = X_n11_x + c85
-    c87 = -c86
-    c88 = c87**2
-    c89 = c84**2
-    c90 = -X_n23_z
-    c91 = X_n11_z + c90
-    c92 = -c91
-    c93 = c92**2
-    c94 = c88 + c89 + c93
-    c95 = 1/math.sqrt(c94)
-    c96 = s_a3*(-X_n11_y*c81 + c84*c95)
-    c97 = -X_n1a_y
-    c98 = X_n11_y + c97
-    c99 = -c98
-    c100 = -X_n1a_x
-    c101 = X_n11_x + c100
-    c102 = -c101
-    c103 = c102**2
-    c104 = c99**2
-    c105 = -X_n1a_z
-    c106 = X_n11_z + c105
-    c107 = -c106
-    c108 = c107**2
-    c109 = c103 + c104 + c108
-    c110 = math.sqrt(c109)
-    c111 = 1/c110
-    c112 = c111*c99
-    c113 = X_n11_y + c45
-    c114 = -c113
-    c115 = X_n11_x + c41
-    c116 = -c115
-    c117 = c116**2
-    c118 = c114**2
-    c119 = X_n11_z + c38
-    c120 = -c119
-    c121 = c120**2
-    c122 = c117 + c118 + c121
-    c123 = 1/math.sqrt(c122)
-    c124 = c112 + c114*c123
-    c125 = c124*s_s
-    c126 = c125 + c57 + c96
-    c127 = X_n11_y + 0.225
-    c128 = s_a3*(-X_n11_z*c81 + c92*c95)
-    c129 = c107*c111
-    c130 = c120*c123 + c129
-    c131 = c130*s_s
-    c132 = c1 + c128 + c131
-    c133 = -X_n11_z*c126 + c127*c132
-    c134 = c87*c95
-    c135 = s_a3*(c134 + c78*c81)
-    c136 = c102*c111
-    c137 = c116*c123 + c136
-    c138 = c137*s_s
-    c139 = c135 + c138 + c65
-    c140 = X_n11_x + 0.1299038106
-    c141 = X_n11_z*c139 - c132*c140
-    c142 = c126*c140 - c127*c139
-    c143 = math.sqrt(c133**2 + c141**2 + c142**2)
-    c144 = X_n12_x + 0.1299038106
-    c145 = -c144
-    c146 = X_n12_z**2
-    c147 = c145**2
-    c148 = -X_n12_y - 0.225
-    c149 = c148**2
-    c150 = c146 + c147 + c149
-    c151 = 1/math.sqrt(c150)
-    c152 = -X_n22_x
-    c153 = X_n12_x + c152
-    c154 = -c153
-    c155 = c154**2
-    c156 = -X_n22_y
-    c157 = X_n12_y + c156
-    c158 = -c157
-    c159 = c158**2
-    c160 = -X_n22_z
-    c161 = X_n12_z + c160
-    c162 = -c161
-    c163 = c162**2
-    c164 = c155 + c159 + c163
-    c165 = 1/math.sqrt(c164)
-    c166 = c154*c165
-    c167 = s_a1*(c145*c151 + c166)
-    c168 = X_n12_x + c100
-    c169 = -c168
-    c170 = c169**2
-    c171 = X_n12_y + c97
-    c172 = -c171
-    c173 = c172**2
-    c174 = X_n12_z + c105
-    c175 = -c174
-    c176 = c175**2
-    c177 = c170 + c173 + c176
-    c178 = 1/math.sqrt(c177)
-    c179 = X_n12_x + c27
-    c180 = -c179
-    c181 = c180**2
-    c182 = X_n12_y + c31
-    c183 = -c182
-    c184 = c183**2
-    c185 = X_n12_z + c24
-    c186 = -c185
-    c187 = c186**2
-    c188 = c181 + c184 + c187
-    c189 = math.sqrt(c188)
-    c190 = 1/c189
-    c191 = c180*c190
-    c192 = c169*c178 + c191
-    c193 = c192*s_s
-    c194 = c167 + c193 + c65
-    c195 = s_a1*(-X_n12_z*c151 + c162*c165)
-    c196 = c186*c190
-    c197 = c175*c178 + c196
-    c198 = c197*s_s
-    c199 = c1 + c195 + c198
-    c200 = X_n12_z*c194 - c144*c199
-    c201 = c158*c165
-    c202 = s_a1*(c148*c151 + c201)
-    c203 = c183*c190
-    c204 = c172*c178 + c203
-    c205 = c204*s_s
-    c206 = c202 + c205 + c57
-    c207 = X_n12_y - 0.225
-    c208 = -X_n12_z*c206 + c199*c207
-    c209 = c144*c206 - c194*c207
-    c210 = math.sqrt(c200**2 + c208**2 + c209**2)
-    c211 = X_n1b_x + c12
-    c212 = X_n1b_z**2
-    c213 = 0.225 - X_n1b_y
-    c214 = c213**2
-    c215 = -X_n1b_x - 0.1299038106
-    c216 = c215**2
-    c217 = c212 + c214 + c216
-    c218 = 1/math.sqrt(c217)
-    c219 = X_n1b_z + c160
-    c220 = -c219
-    c221 = X_n1b_x + c152
-    c222 = -c221
-    c223 = c222**2
-    c224 = X_n1b_y + c156
-    c225 = -c224
-    c226 = c225**2
-    c227 = c220**2
-    c228 = c223 + c226 + c227
-    c229 = 1/math.sqrt(c228)
-    c230 = s_p1*(-X_n1b_z*c218 + c220*c229)
-    c231 = c179**2
-    c232 = c182**2
-    c233 = c185**2
-    c234 = c231 + c232 + c233
-    c235 = 1/math.sqrt(c234)
-    c236 = c28**2
-    c237 = c32**2
-    c238 = c25**2
-    c239 = c236 + c237 + c238
-    c240 = math.sqrt(c239)
-    c241 = 1/c240
-    c242 = c241*c25
-    c243 = c185*c235 + c242
-    c244 = c243*s_s
-    c245 = c230 + c244
-    c246 = c1 + c245
-    c247 = X_n1b_z + c9
-    c248 = c222*c229
-    c249 = s_p1*(c215*c218 + c248)
-    c250 = c241*c28
-    c251 = c179*c235 + c250
-    c252 = c251*s_s
-    c253 = c249 + c252
-    c254 = c253 + c65
-    c255 = -c211*c246 + c247*c254
-    c256 = X_n1b_y + c16
-    c257 = c225*c229
-    c258 = s_p1*(c213*c218 + c257)
-    c259 = c241*c32
-    c260 = c182*c235 + c259
-    c261 = c260*s_s
-    c262 = c258 + c261
-    c263 = c262 + c57
-    c264 = c246*c256 - c247*c263
-    c265 = c211*c263 - c254*c256
-    c266 = math.sqrt(c255**2 + c264**2 + c265**2)
-    c267 = X_n1a_x + c152
-    c268 = X_n1a_z**2
-    c269 = -X_n1a_x - 0.1299038106
-    c270 = c269**2
-    c271 = -X_n1a_y - 0.225
-    c272 = c271**2
-    c273 = c268 + c270 + c272
-    c274 = 1/math.sqrt(c273)
-    c275 = X_n1a_z + c90
-    c276 = -c275
-    c277 = X_n1a_x + c85
-    c278 = -c277
-    c279 = c278**2
-    c280 = X_n1a_y + c82
-    c281 = -c280
-    c282 = c281**2
-    c283 = c276**2
-    c284 = c279 + c282 + c283
-    c285 = 1/math.sqrt(c284)
-    c286 = s_p3*(-X_n1a_z*c274 + c276*c285)
-    c287 = c101**2
-    c288 = c98**2
-    c289 = c106**2
-    c290 = c287 + c288 + c289
-    c291 = 1/math.sqrt(c290)
-    c292 = c168**2
-    c293 = c171**2
-    c294 = c174**2
-    c295 = c292 + c293 + c294
-    c296 = math.sqrt(c295)
-    c297 = 1/c296
-    c298 = c174*c297
-    c299 = c106*c291 + c298
-    c300 = c299*s_s
-    c301 = c286 + c300
-    c302 = c1 + c301
-    c303 = X_n1a_z + c160
-    c304 = c278*c285
-    c305 = s_p3*(c269*c274 + c304)
-    c306 = c168*c297
-    c307 = c101*c291 + c306
-    c308 = c307*s_s
-    c309 = c305 + c308
-    c310 = c309 + c65
-    c311 = -c267*c302 + c303*c310
-    c312 = X_n1a_y + c156
-    c313 = c281*c285
-    c314 = s_p3*(c271*c274 + c313)
-    c315 = c171*c297
-    c316 = c291*c98 + c315
-    c317 = c316*s_s
-    c318 = c314 + c317
-    c319 = c318 + c57
-    c320 = c302*c312 - c303*c319
-    c321 = c267*c319 - c310*c312
-    c322 = math.sqrt(c311**2 + c320**2 + c321**2)
-    c323 = X_n1c_y + c82
-    c324 = X_n1c_y**2
-    c325 = X_n1c_z**2
-    c326 = 0.2598076211 - X_n1c_x
-    c327 = c326**2
-    c328 = c324 + c325 + c327
-    c329 = 1/math.sqrt(c328)
-    c330 = X_n1c_z + c9
-    c331 = -c330
-    c332 = X_n1c_x + c12
-    c333 = -c332
-    c334 = c333**2
-    c335 = X_n1c_y + c16
-    c336 = -c335
-    c337 = c336**2
-    c338 = c331**2
-    c339 = c334 + c337 + c338
-    c340 = 1/math.sqrt(c339)
-    c341 = s_p2*(-X_n1c_z*c329 + c331*c340)
-    c342 = c115**2
-    c343 = c113**2
-    c344 = c119**2
-    c345 = c342 + c343 + c344
-    c346 = math.sqrt(c345)
-    c347 = 1/c346
-    c348 = c119*c347
-    c349 = c42**2
-    c350 = c46**2
-    c351 = c39**2
-    c352 = c349 + c350 + c351
-    c353 = 1/math.sqrt(c352)
-    c354 = c348 + c353*c39
-    c355 = c354*s_s
-    c356 = c341 + c355
-    c357 = c1 + c356
-    c358 = X_n1c_z + c90
-    c359 = s_p2*(-X_n1c_y*c329 + c336*c340)
-    c360 = c113*c347
-    c361 = c353*c46 + c360
-    c362 = c361*s_s
-    c363 = c359 + c362
-    c364 = c363 + c57
-    c365 = c323*c357 - c358*c364
-    c366 = X_n1c_x + c85
-    c367 = c333*c340
-    c368 = s_p2*(c326*c329 + c367)
-    c369 = c115*c347
-    c370 = c353*c42 + c369
-    c371 = c370*s_s
-    c372 = c368 + c371
-    c373 = c372 + c65
-    c374 = -c323*c373 + c364*c366
-    c375 = -c357*c366 + c358*c373
-    c376 = math.sqrt(c365**2 + c374**2 + c375**2)
-    c377 = 3*m_n + m_tp
-    c378 = -c211
-    c379 = c378**2
-    c380 = -c256
-    c381 = c380**2
-    c382 = -c247
-    c383 = c382**2
-    c384 = c379 + c381 + c383
-    c385 = 1/math.sqrt(c384)
-    c386 = c385*f21
-    c387 = c367*s_p2 - c378*c386 + c66*s_a2
-    c388 = -c267
-    c389 = c388**2
-    c390 = -c312
-    c391 = c390**2
-    c392 = -c303
-    c393 = c392**2
-    c394 = c389 + c391 + c393
-    c395 = 1/math.sqrt(c394)
-    c396 = c395*f22
-    c397 = c166*s_a1 + c248*s_p1 - c388*c396
-    c398 = -c366
-    c399 = c398**2
-    c400 = -c323
-    c401 = c400**2
-    c402 = -c358
-    c403 = c402**2
-    c404 = c399 + c401 + c403
-    c405 = 1/math.sqrt(c404)
-    c406 = c405*f23
-    c407 = c134*s_a3 + c304*s_p3 - c398*c406
-    c408 = c387 + c397 + c407
-    c409 = c336*c340*s_p2 - c380*c386 + c58*s_a2
-    c410 = c201*s_a1 + c257*s_p1 - c390*c396
-    c411 = c313*s_p3 - c400*c406 + c84*c95*s_a3
-    c412 = c409 + c410 + c411
-    c413 = c11*c22*s_a2 + c331*c340*s_p2 - c382*c386
-    c414 = c162*c165*s_a1 + c220*c229*s_p1 - c392*c396
-    c415 = c276*c285*s_p3 - c402*c406 + c92*c95*s_a3
-    c416 = c413 + c414 + c415
-    c417 = -m_L - m_n
-    c418 = c417*g_x
-    c419 = c267**2
-    c420 = c312**2
-    c421 = c303**2
-    c422 = c419 + c420 + c421
-    c423 = 1/math.sqrt(c422)
-    c424 = c423*f22
-    c425 = c417*g_y
-    c426 = c417*g_z
-    c427 = c211**2
-    c428 = c256**2
-    c429 = c247**2
-    c430 = c427 + c428 + c429
-    c431 = 1/math.sqrt(c430)
-    c432 = c431*f21
-    c433 = c366**2
-    c434 = c323**2
-    c435 = c358**2
-    c436 = c433 + c434 + c435
-    c437 = 1/math.sqrt(c436)
-    c438 = c437*f23
-    c439 = -X_u_p_y
-    c440 = X_n21_y + c439
-    c441 = -c413
-    c442 = X_n22_y + c439
-    c443 = -c414
-    c444 = X_n23_y + c439
-    c445 = -c415
-    c446 = -X_u_p_z
-    c447 = X_n21_z + c446
-    c448 = -c409
-    c449 = X_n22_z + c446
-    c450 = -c410
-    c451 = X_n23_z + c446
-    c452 = -c411
-    c453 = -X_u_p_x
-    c454 = X_n21_x + c453
-    c455 = X_n22_x + c453
-    c456 = X_n23_x + c453
-    c457 = -c387
-    c458 = -c397
-    c459 = -c407
-    c460 = 1/c75
-    c461 = 2*X_n13_y
-    c462 = c21**(-3/2)
-    c463 = c11*c462
-    c464 = c463*s_a2
-    c465 = c13*c464
-    c466 = 2*X_n13_z
-    c467 = c18*c462
-    c468 = c467*s_a2
-    c469 = c13*c468
-    c470 = (1/2)*c64
-    c471 = 2*c72
-    c472 = c14*c462
-    c473 = c13*c472
-    c474 = s_a2*(c22 + c473)
-    c475 = (1/2)*c73
-    c476 = (1/2)*c74
-    c477 = c472*s_a2
-    c478 = c17*c477
-    c479 = c17*c464
-    c480 = c17*c467
-    c481 = c22 + c480
-    c482 = c10*c477
-    c483 = c10*c468
-    c484 = c10*c463
-    c485 = s_a2*(c22 + c484)
-    c486 = c7**(-3/2)
-    c487 = c486*c5
-    c488 = c36**(-3/2)
-    c489 = c29*c488
-    c490 = c50**(-3/2)
-    c491 = c43*c490
-    c492 = s_a2*(-X_n13_z*c487 + c11*c14*c462) + s_s*(c26*c489 + c40*c491)
-    c493 = 2*c492
-    c494 = X_n13_y*c493
-    c495 = c18*c472
-    c496 = s_a2*(c3*c487 + c495) + s_s*(c33*c489 + c47*c491)
-    c497 = c466*c496
-    c498 = c15*c462
-    c499 = -c22 - c8
-    c500 = -c37 - c52
-    c501 = s_a2*(c486*c6 + c498 + c499) + s_s*(c30*c488 + c44*c490 + c500)
-    c502 = 2*c1
-    c503 = 2*c23 + c502 + 2*c55
-    c504 = 2*c57
-    c505 = c504 + 2*c59 + 2*c62
-    c506 = c33*c488
-    c507 = c47*c490
-    c508 = s_a2*(-X_n13_z*c3*c486 + c11*c18*c462) + s_s*(c26*c506 + c40*c507)
-    c509 = -c471*c508
-    c510 = c19*c462
-    c511 = s_a2*(c4*c486 + c499 + c510) + s_s*(c34*c488 + c48*c490 + c500)
-    c512 = 2*c65
-    c513 = c512 + 2*c67 + 2*c70
-    c514 = c20*c462
-    c515 = s_a2*(c2*c486 + c499 + c514) + s_s*(c35*c488 + c49*c490 + c500)
-    c516 = c28*s_s
-    c517 = c26*c488
-    c518 = c516*c517
-    c519 = c466*c506
-    c520 = s_s*(c28*c489 + c37)
-    c521 = c32*s_s
-    c522 = c489*c521
-    c523 = c517*c521
-    c524 = c32*c506 + c37
-    c525 = c25*s_s
-    c526 = c489*c525
-    c527 = c25*c26
-    c528 = s_s*(c37 + c488*c527)
-    c529 = c42*s_s
-    c530 = c40*c490
-    c531 = c529*c530
-    c532 = c466*c507
-    c533 = s_s*(c42*c491 + c52)
-    c534 = c46*s_s
-    c535 = c491*c534
-    c536 = c530*c534
-    c537 = c46*c507 + c52
-    c538 = c39*s_s
-    c539 = c491*c538
-    c540 = c39*c40
-    c541 = s_s*(c490*c540 + c52)
-    c542 = 1/c143
-    c543 = 2*X_n11_z
-    c544 = c94**(-3/2)
-    c545 = c544*c84
-    c546 = c545*s_a3
-    c547 = c546*c86
-    c548 = (1/2)*c133
-    c549 = 2*c140
-    c550 = c544*c92
-    c551 = c550*s_a3
-    c552 = c551*c86
-    c553 = c544*c87
-    c554 = c553*c86
-    c555 = s_a3*(c554 + c95)
-    c556 = (1/2)*c141
-    c557 = 2*c127
-    c558 = (1/2)*c142
-    c559 = c553*s_a3
-    c560 = c559*c83
-    c561 = c551*c83
-    c562 = c545*c83
-    c563 = c562 + c95
-    c564 = c559*c91
-    c565 = c546*c91
-    c566 = c550*c91
-    c567 = c566 + c95
-    c568 = c80**(-3/2)
-    c569 = c568*c78
-    c570 = c109**(-3/2)
-    c571 = c102*c570
-    c572 = c122**(-3/2)
-    c573 = c116*c572
-    c574 = s_a3*(-X_n11_y*c569 + c544*c84*c87) + s_s*(c114*c573 + c571*c99)
-    c575 = 2*c574
-    c576 = X_n11_z*c575
-    c577 = s_a3*(-X_n11_z*c569 + c544*c87*c92) + s_s*(c107*c571 + c120*c573)
-    c578 = -c557*c577
-    c579 = c544*c88
-    c580 = -c81 - c95
-    c581 = -c111 - c123
-    c582 = s_a3*(c568*c79 + c579 + c580) + s_s*(c103*c570 + c117*c572 + c581)
-    c583 = 2*c128 + 2*c131 + c502
-    c584 = 2*c125 + c504 + 2*c96
-    c585 = c545*c92
-    c586 = c570*c99
-    c587 = c114*c572
-    c588 = s_a3*(X_n11_y*X_n11_z*c568 + c585) + s_s*(c107*c586 + c120*c587)
-    c589 = c549*c588
-    c590 = c544*c89
-    c591 = s_a3*(c568*c76 + c580 + c590) + s_s*(c104*c570 + c118*c572 + c581)
-    c592 = 2*c135 + 2*c138 + c512
-    c593 = c544*c93
-    c594 = s_a3*(c568*c77 + c580 + c593) + s_s*(c108*c570 + c121*c572 + c581)
-    c595 = c101*s_s
-    c596 = c543*c586
-    c597 = c549*c595
-    c598 = c107*c570
-    c599 = s_s*(c101*c571 + c111)
-    c600 = c98*s_s
-    c601 = c571*c600
-    c602 = c111 + c586*c98
-    c603 = c106*s_s
-    c604 = c571*c603
-    c605 = c106*c107
-    c606 = c111 + c570*c605
-    c607 = c115*s_s
-    c608 = c543*c587
-    c609 = c549*c607
-    c610 = c120*c572
-    c611 = s_s*(c115*c573 + c123)
-    c612 = c113*s_s
-    c613 = c573*c612
-    c614 = c113*c587 + c123
-    c615 = c119*s_s
-    c616 = c573*c615
-    c617 = c119*c120
-    c618 = c123 + c572*c617
-    c619 = 1/c210
-    c620 = 2*X_n12_z
-    c621 = c164**(-3/2)
-    c622 = c158*c621
-    c623 = c622*s_a1
-    c624 = c153*c623
-    c625 = (1/2)*c208
-    c626 = 2*c144
-    c627 = c162*c621
-    c628 = c627*s_a1
-    c629 = c153*c628
-    c630 = c154*c621
-    c631 = c153*c630
-    c632 = s_a1*(c165 + c631)
-    c633 = (1/2)*c200
-    c634 = 2*c207
-    c635 = (1/2)*c209
-    c636 = c630*s_a1
-    c637 = c157*c636
-    c638 = c157*c628
-    c639 = c157*c622
-    c640 = c165 + c639
-    c641 = c161*c636
-    c642 = c161*c627
-    c643 = c165 + c642
-    c644 = c161*c623
-    c645 = c150**(-3/2)
-    c646 = c145*c645
-    c647 = c177**(-3/2)
-    c648 = c169*c647
-    c649 = c188**(-3/2)
-    c650 = c180*c649
-    c651 = s_a1*(-X_n12_z*c646 + c154*c162*c621) + s_s*(c175*c648 + c186*c650)
-    c652 = -c634*c651
-    c653 = c158*c630
-    c654 = s_a1*(c148*c646 + c653) + s_s*(c172*c648 + c183*c650)
-    c655 = 2*c654
-    c656 = X_n12_z*c655
-    c657 = c155*c621
-    c658 = -c151 - c165
-    c659 = -c178 - c190
-    c660 = s_a1*(c147*c645 + c657 + c658) + s_s*(c170*c647 + c181*c649 + c659)
-    c661 = 2*c195 + 2*c198 + c502
-    c662 = 2*c202 + 2*c205 + c504
-    c663 = c172*c647
-    c664 = c183*c649
-    c665 = s_a1*(-X_n12_z*c148*c645 + c158*c162*c621) + s_s*(c175*c663 + c186*c664)
-    c666 = c626*c665
-    c667 = c159*c621
-    c668 = s_a1*(c149*c645 + c658 + c667) + s_s*(c173*c647 + c184*c649 + c659)
-    c669 = 2*c167 + 2*c193 + c512
-    c670 = c163*c621
-    c671 = s_a1*(c146*c645 + c658 + c670) + s_s*(c176*c647 + c187*c649 + c659)
-    c672 = c179*s_s
-    c673 = c620*c664
-    c674 = c626*c672
-    c675 = c186*c649
-    c676 = s_s*(c179*c650 + c190)
-    c677 = c182*s_s
-    c678 = c650*c677
-    c679 = c182*c664 + c190
-    c680 = c185*s_s
-    c681 = c650*c680
-    c682 = c185*c186
-    c683 = c190 + c649*c682
-    c684 = c168*s_s
-    c685 = c620*c663
-    c686 = c626*c684
-    c687 = c175*c647
-    c688 = s_s*(c168*c648 + c178)
-    c689 = c171*s_s
-    c690 = c648*c689
-    c691 = c171*c663 + c178
-    c692 = c174*s_s
-    c693 = c648*c692
-    c694 = c174*c175
-    c695 = c178 + c647*c694
-    c696 = 2*c230 + 2*c244 + c502
-    c697 = (1/2)*c255
-    c698 = 2*c258 + 2*c261 + c504
-    c699 = (1/2)*c265
-    c700 = 1/c266
-    c701 = (1/2)*c264
-    c702 = 2*c249 + 2*c252 + c512
-    c703 = 2*c247
-    c704 = c228**(-3/2)
-    c705 = c225*c704
-    c706 = c705*s_p1
-    c707 = c221*c706
-    c708 = 2*c211
-    c709 = c220*c704
-    c710 = c709*s_p1
-    c711 = c221*c710
-    c712 = c222*c704
-    c713 = c221*c712
-    c714 = c229 + c713
-    c715 = c714*s_p1
-    c716 = 2*c256
-    c717 = c712*s_p1
-    c718 = c224*c717
-    c719 = c224*c710
-    c720 = c224*c705
-    c721 = c229 + c720
-    c722 = c721*s_p1
-    c723 = c219*c717
-    c724 = c219*c709
-    c725 = c229 + c724
-    c726 = c725*s_p1
-    c727 = c219*c706
-    c728 = c234**(-3/2)
-    c729 = c182*c728
-    c730 = c729*s_s
-    c731 = c180*c730
-    c732 = c680*c728
-    c733 = c180*c732
-    c734 = c179*c728
-    c735 = c180*c734 + c235
-    c736 = c735*s_s
-    c737 = c734*s_s
-    c738 = c183*c737
-    c739 = c183*c732
-    c740 = c183*c729 + c235
-    c741 = c740*s_s
-    c742 = c186*c737
-    c743 = c235 + c682*c728
-    c744 = c743*s_s
-    c745 = c186*c730
-    c746 = c239**(-3/2)
-    c747 = c32*c746
-    c748 = c747*s_s
-    c749 = c29*c748
-    c750 = c525*c746
-    c751 = c29*c750
-    c752 = c28*c746
-    c753 = c241 + c29*c752
-    c754 = c753*s_s
-    c755 = c752*s_s
-    c756 = c33*c755
-    c757 = c33*c750
-    c758 = c241 + c33*c747
-    c759 = c758*s_s
-    c760 = c26*c755
-    c761 = c241 + c527*c746
-    c762 = c761*s_s
-    c763 = c26*c748
-    c764 = c217**(-3/2)
-    c765 = c215*c764
-    c766 = s_p1*(-X_n1b_z*c765 + c220*c222*c704) + s_s*(c185*c734 + c25*c752)
-    c767 = c716*c766
-    c768 = c225*c712
-    c769 = s_p1*(c213*c765 + c768) + s_s*(c182*c734 + c32*c752)
-    c770 = 2*c769
-    c771 = -c247*c770
-    c772 = c223*c704
-    c773 = -c218 - c229
-    c774 = -c235 - c241
-    c775 = s_p1*(c216*c764 + c772 + c773) + s_s*(c231*c728 + c236*c746 + c774)
-    c776 = s_p1*(-X_n1b_z*c213*c764 + c220*c225*c704) + s_s*(c185*c729 + c25*c747)
-    c777 = c708*c776
-    c778 = c226*c704
-    c779 = s_p1*(c214*c764 + c773 + c778) + s_s*(c232*c728 + c237*c746 + c774)
-    c780 = c227*c704
-    c781 = s_p1*(c212*c764 + c773 + c780) + s_s*(c233*c728 + c238*c746 + c774)
-    c782 = 2*c286 + 2*c300 + c502
-    c783 = (1/2)*c311
-    c784 = 2*c314 + 2*c317 + c504
-    c785 = (1/2)*c321
-    c786 = 1/c322
-    c787 = (1/2)*c320
-    c788 = 2*c305 + 2*c308 + c512
-    c789 = 2*c303
-    c790 = c284**(-3/2)
-    c791 = c281*c790
-    c792 = c791*s_p3
-    c793 = c277*c792
-    c794 = 2*c267
-    c795 = c276*c790
-    c796 = c795*s_p3
-    c797 = c277*c796
-    c798 = c278*c790
-    c799 = c277*c798
-    c800 = c285 + c799
-    c801 = c800*s_p3
-    c802 = 2*c312
-    c803 = c798*s_p3
-    c804 = c280*c803
-    c805 = c280*c796
-    c806 = c280*c791
-    c807 = c285 + c806
-    c808 = c807*s_p3
-    c809 = c275*c803
-    c810 = c275*c795
-    c811 = c285 + c810
-    c812 = c811*s_p3
-    c813 = c275*c792
-    c814 = c290**(-3/2)
-    c815 = c814*c98
-    c816 = c815*s_s
-    c817 = c102*c816
-    c818 = c603*c814
-    c819 = c102*c818
-    c820 = c101*c814
-    c821 = c102*c820 + c291
-    c822 = c821*s_s
-    c823 = c820*s_s
-    c824 = c823*c99
-    c825 = c818*c99
-    c826 = c291 + c815*c99
-    c827 = c826*s_s
-    c828 = c107*c823
-    c829 = c291 + c605*c814
-    c830 = c829*s_s
-    c831 = c107*c816
-    c832 = c295**(-3/2)
-    c833 = c171*c832
-    c834 = c833*s_s
-    c835 = c169*c834
-    c836 = c692*c832
-    c837 = c169*c836
-    c838 = c168*c832
-    c839 = c169*c838 + c297
-    c840 = c839*s_s
-    c841 = c838*s_s
-    c842 = c172*c841
-    c843 = c172*c836
-    c844 = c172*c833 + c297
-    c845 = c844*s_s
-    c846 = c175*c841
-    c847 = c297 + c694*c832
-    c848 = c847*s_s
-    c849 = c175*c834
-    c850 = c273**(-3/2)
-    c851 = c269*c850
-    c852 = s_p3*(-X_n1a_z*c851 + c276*c278*c790) + s_s*(c106*c820 + c174*c838)
-    c853 = c802*c852
-    c854 = c281*c798
-    c855 = s_p3*(c271*c851 + c854) + s_s*(c171*c838 + c820*c98)
-    c856 = 2*c855
-    c857 = -c303*c856
-    c858 = c279*c790
-    c859 = -c274 - c285
-    c860 = -c291 - c297
-    c861 = s_p3*(c270*c850 + c858 + c859) + s_s*(c287*c814 + c292*c832 + c860)
-    c862 = s_p3*(-X_n1a_z*c271*c850 + c276*c281*c790) + s_s*(c106*c815 + c174*c833)
-    c863 = c794*c862
-    c864 = c282*c790
-    c865 = s_p3*(c272*c850 + c859 + c864) + s_s*(c288*c814 + c293*c832 + c860)
-    c866 = c283*c790
-    c867 = s_p3*(c268*c850 + c859 + c866) + s_s*(c289*c814 + c294*c832 + c860)
-    c868 = 1/c376
-    c869 = 2*c358
-    c870 = c339**(-3/2)
-    c871 = c336*c870
-    c872 = c871*s_p2
-    c873 = c332*c872
-    c874 = (1/2)*c365
-    c875 = 2*c366
-    c876 = c333*c870
-    c877 = c332*c876
-    c878 = c340 + c877
-    c879 = c878*s_p2
-    c880 = 2*c323
-    c881 = (1/2)*c374
-    c882 = c331*c870
-    c883 = c882*s_p2
-    c884 = c332*c883
-    c885 = (1/2)*c375
-    c886 = c876*s_p2
-    c887 = c335*c886
-    c888 = c335*c883
-    c889 = c335*c871
-    c890 = c340 + c889
-    c891 = c890*s_p2
-    c892 = c330*c886
-    c893 = c330*c872
-    c894 = c330*c882
-    c895 = c340 + c894
-    c896 = c895*s_p2
-    c897 = 2*c359 + 2*c362 + c504
-    c898 = 2*c341 + 2*c355 + c502
-    c899 = 2*c368 + 2*c371 + c512
-    c900 = c345**(-3/2)
-    c901 = c113*c900
-    c902 = c901*s_s
-    c903 = c116*c902
-    c904 = c115*c900
-    c905 = c116*c904 + c347
-    c906 = c905*s_s
-    c907 = c615*c900
-    c908 = c116*c907
-    c909 = c904*s_s
-    c910 = c114*c909
-    c911 = c114*c907
-    c912 = c114*c901 + c347
-    c913 = c912*s_s
-    c914 = c120*c909
-    c915 = c120*c902
-    c916 = c347 + c617*c900
-    c917 = c916*s_s
-    c918 = c352**(-3/2)
-    c919 = c46*c918
-    c920 = c919*s_s
-    c921 = c43*c920
-    c922 = c42*c918
-    c923 = c353 + c43*c922
-    c924 = c923*s_s
-    c925 = c538*c918
-    c926 = c43*c925
-    c927 = c922*s_s
-    c928 = c47*c927
-    c929 = c47*c925
-    c930 = c353 + c47*c919
-    c931 = c930*s_s
-    c932 = c40*c927
-    c933 = c40*c920
-    c934 = c353 + c540*c918
-    c935 = c934*s_s
-    c936 = c328**(-3/2)
-    c937 = c326*c936
-    c938 = s_p2*(-X_n1c_z*c937 + c331*c333*c870) + s_s*(c119*c904 + c39*c922)
-    c939 = c880*c938
-    c940 = s_p2*(-X_n1c_y*c937 + c333*c336*c870) + s_s*(c113*c904 + c46*c922)
-    c941 = 2*c940
-    c942 = -c358*c941
-    c943 = c334*c870
-    c944 = -c329 - c340
-    c945 = -c347 - c353
-    c946 = s_p2*(c327*c936 + c943 + c944) + s_s*(c342*c900 + c349*c918 + c945)
-    c947 = c331*c871
-    c948 = s_p2*(X_n1c_y*X_n1c_z*c936 + c947) + s_s*(c119*c901 + c39*c919)
-    c949 = c875*c948
-    c950 = c337*c870
-    c951 = s_p2*(c324*c936 + c944 + c950) + s_s*(c343*c900 + c350*c918 + c945)
-    c952 = c338*c870
-    c953 = s_p2*(c325*c936 + c944 + c952) + s_s*(c344*c900 + c351*c918 + c945)
-    c954 = c384**(-3/2)
-    c955 = -c386
-    c956 = c340*s_p2
-    c957 = c22*s_a2
-    c958 = c955 + c956 + c957
-    c959 = c211*c378*c954*f21 - c473*s_a2 - c877*s_p2 - c958
-    c960 = c256*c378*c954*f21 - c478 - c887
-    c961 = c247*c378*c954*f21 - c482 - c892
-    c962 = c394**(-3/2)
-    c963 = -c396
-    c964 = c229*s_p1
-    c965 = c165*s_a1
-    c966 = c963 + c964 + c965
-    c967 = c267*c388*c962*f22 - c631*s_a1 - c713*s_p1 - c966
-    c968 = c312*c388*c962*f22 - c637 - c718
-    c969 = c303*c388*c962*f22 - c641 - c723
-    c970 = c404**(-3/2)
-    c971 = -c406
-    c972 = c285*s_p3
-    c973 = c95*s_a3
-    c974 = c971 + c972 + c973
-    c975 = c366*c398*c970*f23 - c554*s_a3 - c799*s_p3 - c974
-    c976 = c323*c398*c970*f23 - c560 - c804
-    c977 = c358*c398*c970*f23 - c564 - c809
-    c978 = -c973
-    c979 = -c579*s_a3 - c978
-    c980 = c553*c84*s_a3
-    c981 = -c980
-    c982 = c553*c92*s_a3
-    c983 = -c982
-    c984 = -c965
-    c985 = -c657*s_a1 - c984
-    c986 = c653*s_a1
-    c987 = -c986
-    c988 = c162*c630*s_a1
-    c989 = -c988
-    c990 = -c957
-    c991 = -c498*s_a2 - c990
-    c992 = c495*s_a2
-    c993 = -c992
-    c994 = c11*c472*s_a2
-    c995 = -c994
-    c996 = c772*s_p1
-    c997 = c954*f21
-    c998 = c379*c997 + c955
-    c999 = c378*c997
-    c1000 = c380*c999
-    c1001 = c768*s_p1
-    c1002 = c1000 - c1001
-    c1003 = c382*c999
-    c1004 = c220*c712*s_p1
-    c1005 = c1003 - c1004
-    c1006 = c858*s_p3
-    c1007 = c962*f22
-    c1008 = c1007*c389 + c963
-    c1009 = c1007*c388
-    c1010 = c1009*c390
-    c1011 = c854*s_p3
-    c1012 = c1010 - c1011
-    c1013 = c1009*c392
-    c1014 = c276*c798*s_p3
-    c1015 = c1013 - c1014
-    c1016 = c943*s_p2
-    c1017 = c970*f23
-    c1018 = c1017*c399 + c971
-    c1019 = c1017*c398
-    c1020 = c1019*c400
-    c1021 = c336*c876*s_p2
-    c1022 = c1020 - c1021
-    c1023 = c1019*c402
-    c1024 = c331*c876*s_p2
-    c1025 = c1023 - c1024
-    c1026 = c211*c380*c954*f21 - c469 - c873
-    c1027 = c256*c380*c954*f21 - c480*s_a2 - c889*s_p2 - c958
-    c1028 = c247*c380*c954*f21 - c483 - c893
-    c1029 = c267*c390*c962*f22 - c624 - c707
-    c1030 = c312*c390*c962*f22 - c639*s_a1 - c720*s_p1 - c966
-    c1031 = c303*c390*c962*f22 - c644 - c727
-    c1032 = c366*c400*c970*f23 - c547 - c793
-    c1033 = c323*c400*c970*f23 - c562*s_a3 - c806*s_p3 - c974
-    c1034 = c358*c400*c970*f23 - c565 - c813
-    c1035 = -c590*s_a3 - c978
-    c1036 = c585*s_a3
-    c1037 = -c1036
-    c1038 = -c667*s_a1 - c984
-    c1039 = c162*c622*s_a1
-    c1040 = -c1039
-    c1041 = -c510*s_a2 - c990
-    c1042 = c11*c467*s_a2
-    c1043 = -c1042
-    c1044 = c778*s_p1
-    c1045 = c381*c997 + c955
-    c1046 = c380*c382*c997
-    c1047 = c220*c705*s_p1
-    c1048 = c1046 - c1047
-    c1049 = c864*s_p3
-    c1050 = c1007*c391 + c963
-    c1051 = c1007*c390*c392
-    c1052 = c276*c791*s_p3
-    c1053 = c1051 - c1052
-    c1054 = c950*s_p2
-    c1055 = c1017*c401 + c971
-    c1056 = c1017*c400*c402
-    c1057 = c947*s_p2
-    c1058 = c1056 - c1057
-    c1059 = c211*c382*c954*f21 - c465 - c884
-    c1060 = c256*c382*c954*f21 - c479 - c888
-    c1061 = c247*c382*c954*f21 - c484*s_a2 - c894*s_p2 - c958
-    c1062 = c267*c392*c962*f22 - c629 - c711
-    c1063 = c312*c392*c962*f22 - c638 - c719
-    c1064 = c303*c392*c962*f22 - c642*s_a1 - c724*s_p1 - c966
-    c1065 = c366*c402*c970*f23 - c552 - c797
-    c1066 = c323*c402*c970*f23 - c561 - c805
-    c1067 = c358*c402*c970*f23 - c566*s_a3 - c810*s_p3 - c974
-    c1068 = -c593*s_a3 - c978
-    c1069 = -c670*s_a1 - c984
-    c1070 = -c514*s_a2 - c990
-    c1071 = c780*s_p1
-    c1072 = c383*c997 + c955
-    c1073 = c866*s_p3
-    c1074 = c1007*c393 + c963
-    c1075 = c952*s_p2
-    c1076 = c1017*c403 + c971
-    c1077 = -c424
-    c1078 = f22/c422**(3/2)
-    c1079 = c1078*c267
-    c1080 = c1079*c312
-    c1081 = c1079*c303
-    c1082 = c1078*c312
-    c1083 = c1082*c303
-    c1084 = c1078*c303
-    c1085 = -c432
-    c1086 = f21/c430**(3/2)
-    c1087 = c1086*c211
-    c1088 = c1087*c256
-    c1089 = c1087*c247
-    c1090 = c1086*c256
-    c1091 = c1090*c247
-    c1092 = c1086*c247
-    c1093 = -c438
-    c1094 = f23/c436**(3/2)
-    c1095 = c1094*c366
-    c1096 = c1095*c323
-    c1097 = c1095*c358
-    c1098 = c1094*c323
-    c1099 = c1098*c358
-    c1100 = c1094*c358
-    c1101 = c451*c980
-    c1102 = c444*c982
-    c1103 = c449*c986
-    c1104 = c442*c988
-    c1105 = c447*c992
-    c1106 = c440*c994
-    c1107 = c1004*c442
-    c1108 = c1003*c440
-    c1109 = c1000*c447 - c1001*c449
-    c1110 = -c964
-    c1111 = -c1044 - c1110
-    c1112 = -c1071 - c1110
-    c1113 = c1014*c444
-    c1114 = c1013*c442
-    c1115 = c1010*c449 - c1011*c451
-    c1116 = -c972
-    c1117 = -c1049 - c1116
-    c1118 = -c1073 - c1116
-    c1119 = c1024*c440
-    c1120 = c1023*c444
-    c1121 = c1020*c451 - c1021*c447
-    c1122 = -c956
-    c1123 = -c1054 - c1122
-    c1124 = -c1075 - c1122
-    c1125 = -c1036*c456
-    c1126 = -c1039*c455
-    c1127 = -c1042*c454
-    c1128 = -c1110 - c996
-    c1129 = -c1046*c454 + c1047*c455
-    c1130 = -c1006 - c1116
-    c1131 = -c1051*c455 + c1052*c456
-    c1132 = -c1016 - c1122
-    c1133 = -c1056*c456 + c1057*c454
-    c1134 = c378*c385
-    c1135 = c388*c395
-    c1136 = c398*c405
-    c1137 = c380*c385
-    c1138 = c390*c395
-    c1139 = c400*c405
-    c1140 = c382*c385
-    c1141 = c392*c395
-    c1142 = c402*c405
-    return [
-        c75,
-        c143,
-        c210,
-        c266,
-        c322,
-        c376,
-        c377*g_x - c408,
-        c377*g_y - c412,
-        c377*g_z - c416,
-        c267*c424 + c309 + c418,
-        c312*c424 + c318 + c425,
-        c301 + c303*c424 + c426,
-        c211*c432 + c253 + c418,
-        c256*c432 + c262 + c425,
-        c245 + c247*c432 + c426,
-        c366*c438 + c372 + c418,
-        c323*c438 + c363 + c425,
-        c356 + c358*c438 + c426,
-        c440*c441 + c442*c443 + c444*c445 - c447*c448 - c449*c450 - c451*c452,
-        -c441*c454 - c443*c455 - c445*c456 + c447*c457 + c449*c458 + c451*c459,
-        -c440*c457 - c442*c458 - c444*c459 + c448*c454 + c450*c455 + c452*c456,
-        c110 + c189 + c240 + c296 + c346 + c51 - l_s,
-        c460*(c470*(c461*c465 - c466*c469) + c475*(-c465*c471 + c466*c474) + c476*(2*c13*c18*c462*c72*s_a2 - c461*c474)),
-        c460*(c470*(c461*c479 - c466*c481*s_a2) + c475*(c466*c478 - c471*c479) + c476*(-c461*c478 + 2*c481*c72*s_a2)),
-        c460*(c470*(c461*c485 - c466*c483) + c475*(c466*c482 - c471*c485) + c476*(2*c10*c18*c462*c72*s_a2 - c461*c482)),
-        c460*(c470*(c494 - c497) + c475*(2*X_n13_z*c501 - c493*c72 - c503) + c476*(-c461*c501 + c471*c496 + c505)),
-        c460*(c470*(c461*c508 - c466*c511 + c503) + c475*(c497 + c509) + c476*(-c461*c496 + 2*c511*c72 - c513)),
-        c460*(c470*(2*X_n13_y*c515 - c466*c508 - c505) + c475*(c466*c492 - c471*c515 + c513) + c476*(-c494 - c509)),
-        c460*(c470*(c461*c518 - c516*c519) + c475*(c466*c520 - c471*c518) + c476*(2*c28*c33*c488*c72*s_s - c461*c520)),
-        c460*(c470*(c461*c523 - c466*c524*s_s) + c475*(c466*c522 - c471*c523) + c476*(-c461*c522 + 2*c524*c72*s_s)),
-        c460*(c470*(c461*c528 - c519*c525) + c475*(c466*c526 - c471*c528) + c476*(2*c25*c33*c488*c72*s_s - c461*c526)),
-        c460*(c470*(c461*c531 - c529*c532) + c475*(c466*c533 - c471*c531) + c476*(2*c42*c47*c490*c72*s_s - c461*c533)),
-        c460*(c470*(c461*c536 - c466*c537*s_s) + c475*(c466*c535 - c471*c536) + c476*(-c461*c535 + 2*c537*c72*s_s)),
-        c460*(c470*(c461*c541 - c532*c538) + c475*(c466*c539 - c471*c541) + c476*(2*c39*c47*c490*c72*s_s - c461*c539)),
-        c542*(c548*(2*c127*c544*c86*c92*s_a3 - c543*c547) + c556*(c543*c555 - c549*c552) + c558*(c547*c549 - c555*c557)),
-        c542*(c548*(2*c127*c544*c83*c92*s_a3 - c543*c563*s_a3) + c556*(c543*c560 - c549*c561) + c558*(2*c140*c563*s_a3 - c557*c560)),
-        c542*(c548*(2*c127*c567*s_a3 - c543*c565) + c556*(c543*c564 - c549*c567*s_a3) + c558*(2*c140*c544*c84*c91*s_a3 - c557*c564)),
-        c542*(c548*(-c576 - c578) + c556*(2*X_n11_z*c582 - c549*c577 - c583) + c558*(-2*c127*c582 + c549*c574 + c584)),
-        c542*(c548*(-c543*c591 + c557*c588 + c583) + c556*(c576 - c589) + c558*(-c127*c575 + 2*c140*c591 - c592)),
-        c542*(c548*(2*c127*c594 - c543*c588 - c584) + c556*(c543*c577 - c549*c594 + c592) + c558*(c578 + c589)),
-        c542*(c548*(2*c101*c107*c127*c570*s_s - c595*c596) + c556*(c543*c599 - c597*c598) + c558*(-c557*c599 + c586*c597)),
-        c542*(c548*(2*c107*c127*c570*c98*s_s - c543*c602*s_s) + c556*(c543*c601 - c549*c598*c600) + c558*(2*c140*c602*s_s - c557*c601)),
-        c542*(c548*(2*c127*c606*s_s - c596*c603) + c556*(c543*c604 - c549*c606*s_s) + c558*(2*c106*c140*c570*c99*s_s - c557*c604)),
-        c542*(c548*(2*c115*c120*c127*c572*s_s - c607*c608) + c556*(c543*c611 - c609*c610) + c558*(-c557*c611 + c587*c609)),
-        c542*(c548*(2*c113*c120*c127*c572*s_s - c543*c614*s_s) + c556*(c543*c613 - c549*c610*c612) + c558*(2*c140*c614*s_s - c557*c613)),
-        c542*(c548*(2*c127*c618*s_s - c608*c615) + c556*(c543*c616 - c549*c618*s_s) + c558*(2*c114*c119*c140*c572*s_s - c557*c616)),
-        c619*(c625*(2*c153*c162*c207*c621*s_a1 - c620*c624) + c633*(c620*c632 - c626*c629) + c635*(c624*c626 - c632*c634)),
-        c619*(c625*(2*c157*c162*c207*c621*s_a1 - c620*c640*s_a1) + c633*(c620*c637 - c626*c638) + c635*(2*c144*c640*s_a1 - c634*c637)),
-        c619*(c625*(2*c207*c643*s_a1 - c620*c644) + c633*(c620*c641 - c626*c643*s_a1) + c635*(2*c144*c158*c161*c621*s_a1 - c634*c641)),
-        c619*(c625*(-c652 - c656) + c633*(2*X_n12_z*c660 - c626*c651 - c661) + c635*(-2*c207*c660 + c626*c654 + c662)),
-        c619*(c625*(-c620*c668 + c634*c665 + c661) + c633*(c656 - c666) + c635*(2*c144*c668 - c207*c655 - c669)),
-        c619*(c625*(2*c207*c671 - c620*c665 - c662) + c633*(c620*c651 - c626*c671 + c669) + c635*(c652 + c666)),
-        c619*(c625*(2*c179*c186*c207*c649*s_s - c672*c673) + c633*(c620*c676 - c674*c675) + c635*(-c634*c676 + c664*c674)),
-        c619*(c625*(2*c182*c186*c207*c649*s_s - c620*c679*s_s) + c633*(c620*c678 - c626*c675*c677) + c635*(2*c144*c679*s_s - c634*c678)),
-        c619*(c625*(2*c207*c683*s_s - c673*c680) + c633*(c620*c681 - c626*c683*s_s) + c635*(2*c144*c183*c185*c649*s_s - c634*c681)),
-        c619*(c625*(2*c168*c175*c207*c647*s_s - c684*c685) + c633*(c620*c688 - c686*c687) + c635*(-c634*c688 + c663*c686)),
-        c619*(c625*(2*c171*c175*c207*c647*s_s - c620*c691*s_s) + c633*(c620*c690 - c626*c687*c689) + c635*(2*c144*c691*s_s - c634*c690)),
-        c619*(c625*(2*c207*c695*s_s - c685*c692) + c633*(c620*c693 - c626*c695*s_s) + c635*(2*c144*c172*c174*c647*s_s - c634*c693)),
-        c700*(c696*c697 - c698*c699),
-        c700*(-c696*c701 + c699*c702),
-        c700*(-c697*c702 + c698*c701),
-        c700*(c697*(2*c247*c714*s_p1 - c708*c711) + c699*(c707*c708 - c715*c716) + c701*(2*c220*c221*c256*c704*s_p1 - c703*c707)),
-        c700*(c697*(c703*c718 - c708*c719) + c699*(2*c211*c721*s_p1 - c716*c718) + c701*(-c703*c722 + c716*c719)),
-        c700*(c697*(c703*c723 - c708*c726) + c699*(2*c211*c219*c225*c704*s_p1 - c716*c723) + c701*(2*c256*c725*s_p1 - c703*c727)),
-        c700*(c697*(2*c247*c735*s_s - c708*c733) + c699*(c708*c731 - c716*c736) + c701*(2*c180*c185*c256*c728*s_s - c703*c731)),
-        c700*(c697*(c703*c738 - c708*c739) + c699*(2*c211*c740*s_s - c716*c738) + c701*(-c703*c741 + c716*c739)),
-        c700*(c697*(c703*c742 - c708*c744) + c699*(2*c182*c186*c211*c728*s_s - c716*c742) + c701*(2*c256*c743*s_s - c703*c745)),
-        c700*(c697*(2*c247*c753*s_s - c708*c751) + c699*(c708*c749 - c716*c754) + c701*(2*c25*c256*c29*c746*s_s - c703*c749)),
-        c700*(c697*(c703*c756 - c708*c757) + c699*(2*c211*c758*s_s - c716*c756) + c701*(-c703*c759 + c716*c757)),
-        c700*(c697*(c703*c760 - c708*c762) + c699*(2*c211*c26*c32*c746*s_s - c716*c760) + c701*(2*c256*c761*s_s - c703*c763)),
-        c700*(c697*(2*c247*c775 - c696 - c708*c766) + c699*(c211*c770 + c698 - c716*c775) + c701*(c767 + c771)),
-        c700*(c697*(-c771 - c777) + c699*(2*c211*c779 - c702 - c716*c769) + c701*(c696 - c703*c779 + c716*c776)),
-        c700*(c697*(c702 + c703*c766 - c708*c781) + c699*(-c767 + c777) + c701*(2*c256*c781 - c698 - c703*c776)),
-        c786*(c782*c783 - c784*c785),
-        c786*(-c782*c787 + c785*c788),
-        c786*(-c783*c788 + c784*c787),
-        c786*(c783*(2*c303*c800*s_p3 - c794*c797) + c785*(c793*c794 - c801*c802) + c787*(2*c276*c277*c312*c790*s_p3 - c789*c793)),
-        c786*(c783*(c789*c804 - c794*c805) + c785*(2*c267*c807*s_p3 - c802*c804) + c787*(-c789*c808 + c802*c805)),
-        c786*(c783*(c789*c809 - c794*c812) + c785*(2*c267*c275*c281*c790*s_p3 - c802*c809) + c787*(2*c312*c811*s_p3 - c789*c813)),
-        c786*(c783*(2*c303*c821*s_s - c794*c819) + c785*(c794*c817 - c802*c822) + c787*(2*c102*c106*c312*c814*s_s - c789*c817)),
-        c786*(c783*(c789*c824 - c794*c825) + c785*(2*c267*c826*s_s - c802*c824) + c787*(-c789*c827 + c802*c825)),
-        c786*(c783*(c789*c828 - c794*c830) + c785*(2*c107*c267*c814*c98*s_s - c802*c828) + c787*(2*c312*c829*s_s - c789*c831)),
-        c786*(c783*(2*c303*c839*s_s - c794*c837) + c785*(c794*c835 - c802*c840) + c787*(2*c169*c174*c312*c832*s_s - c789*c835)),
-        c786*(c783*(c789*c842 - c794*c843) + c785*(2*c267*c844*s_s - c802*c842) + c787*(-c789*c845 + c802*c843)),
-        c786*(c783*(c789*c846 - c794*c848) + c785*(2*c171*c175*c267*c832*s_s - c802*c846) + c787*(2*c312*c847*s_s - c789*c849)),
-        c786*(c783*(2*c303*c861 - c782 - c794*c852) + c785*(c267*c856 + c784 - c802*c861) + c787*(c853 + c857)),
-        c786*(c783*(-c857 - c863) + c785*(2*c267*c865 - c788 - c802*c855) + c787*(c782 - c789*c865 + c802*c862)),
-        c786*(c783*(c788 + c789*c852 - c794*c867) + c785*(-c853 + c863) + c787*(2*c312*c867 - c784 - c789*c862)),
-        c868*(c874*(2*c323*c331*c332*c870*s_p2 - c869*c873) + c881*(c873*c875 - c879*c880) + c885*(2*c358*c878*s_p2 - c875*c884)),
-        c868*(c874*(-c869*c891 + c880*c888) + c881*(2*c366*c890*s_p2 - c880*c887) + c885*(c869*c887 - c875*c888)),
-        c868*(c874*(2*c323*c895*s_p2 - c869*c893) + c881*(2*c330*c336*c366*c870*s_p2 - c880*c892) + c885*(c869*c892 - c875*c896)),
-        c868*(-c881*c897 + c885*c898),
-        c868*(-c874*c898 + c881*c899),
-        c868*(c874*c897 - c885*c899),
-        c868*(c874*(2*c116*c119*c323*c900*s_s - c869*c903) + c881*(c875*c903 - c880*c906) + c885*(2*c358*c905*s_s - c875*c908)),
-        c868*(c874*(-c869*c913 + c880*c911) + c881*(2*c366*c912*s_s - c880*c910) + c885*(c869*c910 - c875*c911)),
-        c868*(c874*(2*c323*c916*s_s - c869*c915) + c881*(2*c113*c120*c366*c900*s_s - c880*c914) + c885*(c869*c914 - c875*c917)),
-        c868*(c874*(2*c323*c39*c43*c918*s_s - c869*c921) + c881*(c875*c921 - c880*c924) + c885*(2*c358*c923*s_s - c875*c926)),
-        c868*(c874*(-c869*c931 + c880*c929) + c881*(2*c366*c930*s_s - c880*c928) + c885*(c869*c928 - c875*c929)),
-        c868*(c874*(2*c323*c934*s_s - c869*c933) + c881*(2*c366*c40*c46*c918*s_s - c880*c932) + c885*(c869*c932 - c875*c935)),
-        c868*(c874*(c939 + c942) + c881*(c366*c941 - c880*c946 + c897) + c885*(2*c358*c946 - c875*c938 - c898)),
-        c868*(c874*(-c869*c951 + c880*c948 + c898) + c881*(2*c366*c951 - c880*c940 - c899) + c885*(-c942 - c949)),
-        c868*(c874*(2*c323*c953 - c869*c948 - c897) + c881*(-c939 + c949) + c885*(c869*c938 - c875*c953 + c899)),
-        c959,
-        c960,
-        c961,
-        c967,
-        c968,
-        c969,
-        c975,
-        c976,
-        c977,
-        c979,
-        c981,
-        c983,
-        c985,
-        c987,
-        c989,
-        c991,
-        c993,
-        c995,
-        c964 - c996 + c998,
-        c1002,
-        c1005,
-        -c1006 + c1008 + c972,
-        c1012,
-        c1015,
-        -c1016 + c1018 + c956,
-        c1022,
-        c1025,
-        c1026,
-        c1027,
-        c1028,
-        c1029,
-        c1030,
-        c1031,
-        c1032,
-        c1033,
-        c1034,
-        c981,
-        c1035,
-        c1037,
-        c987,
-        c1038,
-        c1040,
-        c993,
-        c1041,
-        c1043,
-        c1002,
-        -c1044 + c1045 + c964,
-        c1048,
-        c1012,
-        -c1049 + c1050 + c972,
-        c1053,
-        c1022,
-        -c1054 + c1055 + c956,
-        c1058,
-        c1059,
-        c1060,
-        c1061,
-        c1062,
-        c1063,
-        c1064,
-        c1065,
-        c1066,
-        c1067,
-        c983,
-        c1037,
-        c1068,
-        c989,
-        c1040,
-        c1069,
-        c995,
-        c1043,
-        c1070,
-        c1005,
-        c1048,
-        -c1071 + c1072 + c964,
-        c1015,
-        c1053,
-        -c1073 + c1074 + c972,
-        c1025,
-        c1058,
-        -c1075 + c1076 + c956,
-        c1077 + c1078*c419,
-        c1080,
-        c1081,
-        c801,
-        c804,
-        c809,
-        c822,
-        c824,
-        c828,
-        c840,
-        c842,
-        c846,
-        c1079*c388 + c424 + c861,
-        c1079*c390 + c855,
-        c1079*c392 + c852,
-        c1080,
-        c1077 + c1078*c420,
-        c1083,
-        c793,
-        c808,
-        c813,
-        c817,
-        c827,
-        c831,
-        c835,
-        c845,
-        c849,
-        c1082*c388 + c855,
-        c1082*c390 + c424 + c865,
-        c1082*c392 + c862,
-        c1081,
-        c1083,
-        c1077 + c1078*c421,
-        c797,
-        c805,
-        c812,
-        c819,
-        c825,
-        c830,
-        c837,
-        c843,
-        c848,
-        c1084*c388 + c852,
-        c1084*c390 + c862,
-        c1084*c392 + c424 + c867,
-        c1085 + c1086*c427,
-        c1088,
-        c1089,
-        c715,
-        c718,
-        c723,
-        c736,
-        c738,
-        c742,
-        c754,
-        c756,
-        c760,
-        c1087*c378 + c432 + c775,
-        c1087*c380 + c769,
-        c1087*c382 + c766,
-        c1088,
-        c1085 + c1086*c428,
-        c1091,
-        c707,
-        c722,
-        c727,
-        c731,
-        c741,
-        c745,
-        c749,
-        c759,
-        c763,
-        c1090*c378 + c769,
-        c1090*c380 + c432 + c779,
-        c1090*c382 + c776,
-        c1089,
-        c1091,
-        c1085 + c1086*c429,
-        c711,
-        c719,
-        c726,
-        c733,
-        c739,
-        c744,
-        c751,
-        c757,
-        c762,
-        c1092*c378 + c766,
-        c1092*c380 + c776,
-        c1092*c382 + c432 + c781,
-        c879,
-        c887,
-        c892,
-        c1093 + c1094*c433,
-        c1096,
-        c1097,
-        c906,
-        c910,
-        c914,
-        c924,
-        c928,
-        c932,
-        c1095*c398 + c438 + c946,
-        c1095*c400 + c940,
-        c1095*c402 + c938,
-        c873,
-        c891,
-        c893,
-        c1096,
-        c1093 + c1094*c434,
-        c1099,
-        c903,
-        c913,
-        c915,
-        c921,
-        c931,
-        c933,
-        c1098*c398 + c940,
-        c1098*c400 + c438 + c951,
-        c1098*c402 + c948,
-        c884,
-        c888,
-        c896,
-        c1097,
-        c1099,
-        c1093 + c1094*c435,
-        c908,
-        c911,
-        c917,
-        c926,
-        c929,
-        c935,
-        c1100*c398 + c938,
-        c1100*c400 + c948,
-        c1100*c402 + c438 + c953,
-        -c1026*c447 + c1059*c440,
-        -c1027*c447 + c1060*c440 - c413,
-        -c1028*c447 + c1061*c440 + c409,
-        -c1029*c449 + c1062*c442,
-        -c1030*c449 + c1063*c442 - c414,
-        -c1031*c449 + c1064*c442 + c410,
-        -c1032*c451 + c1065*c444,
-        -c1033*c451 + c1066*c444 - c415,
-        -c1034*c451 + c1067*c444 + c411,
-        c1101 - c1102,
-        -c1035*c451 - c1036*c444,
-        c1036*c451 + c1068*c444,
-        c1103 - c1104,
-        -c1038*c449 - c1039*c442,
-        c1039*c449 + c1069*c442,
-        c1105 - c1106,
-        -c1041*c447 - c1042*c440,
-        c1042*c447 + c1070*c440,
-        -c1107 + c1108 - c1109,
-        -c1045*c447 - c1047*c442 - c1111*c449 + c380*c382*c440*c954*f21,
-        -c1046*c447 + c1047*c449 + c1072*c440 + c1112*c442,
-        -c1113 + c1114 - c1115,
-        -c1050*c449 - c1052*c444 - c1117*c451 + c390*c392*c442*c962*f22,
-        -c1051*c449 + c1052*c451 + c1074*c442 + c1118*c444,
-        -c1119 + c1120 - c1121,
-        -c1055*c451 - c1057*c440 - c1123*c447 + c400*c402*c444*c970*f23,
-        -c1056*c451 + c1057*c447 + c1076*c444 + c1124*c440,
-        c416,
-        -c412,
-        -c1059*c454 + c413 + c447*c959,
-        -c1060*c454 + c447*c960,
-        -c1061*c454 - c387 + c447*c961,
-        -c1062*c455 + c414 + c449*c967,
-        -c1063*c455 + c449*c968,
-        -c1064*c455 - c397 + c449*c969,
-        -c1065*c456 + c415 + c451*c975,
-        -c1066*c456 + c451*c976,
-        -c1067*c456 - c407 + c451*c977,
-        c451*c979 + c456*c982,
-        -c1101 - c1125,
-        -c1068*c456 - c451*c982,
-        c449*c985 + c455*c988,
-        -c1103 - c1126,
-        -c1069*c455 - c449*c988,
-        c447*c991 + c454*c994,
-        -c1105 - c1127,
-        -c1070*c454 - c447*c994,
-        -c1003*c454 + c1004*c455 + c1128*c449 + c447*c998,
-        c1109 + c1129,
-        -c1004*c449 - c1072*c454 - c1112*c455 + c378*c382*c447*c954*f21,
-        c1008*c449 - c1013*c455 + c1014*c456 + c1130*c451,
-        c1115 + c1131,
-        -c1014*c451 - c1074*c455 - c1118*c456 + c388*c392*c449*c962*f22,
-        c1018*c451 - c1023*c456 + c1024*c454 + c1132*c447,
-        c1121 + c1133,
-        -c1024*c447 - c1076*c456 - c1124*c454 + c398*c402*c451*c970*f23,
-        -c416,
-        c408,
-        c1026*c454 - c409 - c440*c959,
-        c1027*c454 + c387 - c440*c960,
-        c1028*c454 - c440*c961,
-        c1029*c455 - c410 - c442*c967,
-        c1030*c455 + c397 - c442*c968,
-        c1031*c455 - c442*c969,
-        c1032*c456 - c411 - c444*c975,
-        c1033*c456 + c407 - c444*c976,
-        c1034*c456 - c444*c977,
-        -c444*c979 - c456*c980,
-        c1035*c456 + c444*c980,
-        c1102 + c1125,
-        -c442*c985 - c455*c986,
-        c1038*c455 + c442*c986,
-        c1104 + c1126,
-        -c440*c991 - c454*c992,
-        c1041*c454 + c440*c992,
-        c1106 + c1127,
-        -c1001*c455 - c1128*c442 + c378*c380*c454*c954*f21 - c440*c998,
-        -c1000*c440 + c1001*c442 + c1045*c454 + c1111*c455,
-        c1107 - c1108 - c1129,
-        -c1008*c442 - c1011*c456 - c1130*c444 + c388*c390*c455*c962*f22,
-        -c1010*c442 + c1011*c444 + c1050*c455 + c1117*c456,
-        c1113 - c1114 - c1131,
-        -c1018*c444 - c1021*c454 - c1132*c440 + c398*c400*c456*c970*f23,
-        -c1020*c444 + c1021*c440 + c1055*c456 + c1123*c454,
-        c1119 - c1120 - c1133,
-        c412,
-        -c408,
-        c101*c111 + c369,
-        c111*c98 + c360,
-        c106*c111 + c348,
-        c179*c190 + c306,
-        c182*c190 + c315,
-        c185*c190 + c298,
-        c250 + c42*c52,
-        c259 + c46*c52,
-        c242 + c39*c52,
-        c191 + c241*c29,
-        c203 + c241*c33,
-        c196 + c241*c26,
-        c136 + c169*c297,
-        c112 + c172*c297,
-        c129 + c175*c297,
-        c116*c347 + c68,
-        c114*c347 + c60,
-        c120*c347 + c53,
-        c460*(c470*(c461*c54 - c466*c61) + c475*(c466*c69 - c471*c54) + c476*(-c461*c69 + 2*c61*c72)),
-        c542*(c548*(-c124*c543 + 2*c127*c130) + c556*(-c130*c549 + c137*c543) + c558*(c124*c549 - c137*c557)),
-        c619*(c625*(2*c197*c207 - c204*c620) + c633*(c192*c620 - c197*c626) + c635*(-c192*c634 + c204*c626)),
-        c700*(c697*(-c243*c708 + 2*c247*c251) + c699*(-c251*c716 + c260*c708) + c701*(c243*c716 - c260*c703)),
-        c786*(c783*(-c299*c794 + 2*c303*c307) + c785*(-c307*c802 + c316*c794) + c787*(c299*c802 - c316*c789)),
-        c868*(c874*(c354*c880 - c361*c869) + c881*(c361*c875 - c370*c880) + c885*(-c354*c875 + 2*c358*c370)),
-        c1134,
-        c1135,
-        c1136,
-        c1137,
-        c1138,
-        c1139,
-        c1140,
-        c1141,
-        c1142,
-        c267*c423,
-        c307,
-        c312*c423,
-        c316,
-        c303*c423,
-        c299,
-        c211*c431,
-        c251,
-        c256*c431,
-        c260,
-        c247*c431,
-        c243,
-        c366*c437,
-        c370,
-        c323*c437,
-        c361,
-        c358*c437,
-        c354,
-        -c1137*c447 + c382*c385*c440,
-        -c1138*c449 + c392*c395*c442,
-        -c1139*c451 + c402*c405*c444,
-        c1134*c447 - c1140*c454,
-        c1135*c449 - c1141*c455,
-        c1136*c451 - c1142*c456,
-        -c1134*c440 + c380*c385*c454,
-        -c1135*c442 + c390*c395*c455,
-        -c1136*c444 + c400*c405*c456,
-    ]
+    try:
+        c0 = (1/2)*m_L + m_n
+        c1 = c0*g_z
+        c2 = X_n13_z**2
+        c3 = 0.225 - X_n13_y
+        c4 = c3**2
+        c5 = -X_n13_x - 0.1299038106
+        c6 = c5**2
+        c7 = c2 + c4 + c6
+        c8 = 1/math.sqrt(c7)
+        c9 = -X_n21_z
+        c10 = X_n13_z + c9
+        c11 = -c10
+        c12 = -X_n21_x
+        c13 = X_n13_x + c12
+        c14 = -c13
+        c15 = c14**2
+        c16 = -X_n21_y
+        c17 = X_n13_y + c16
+        c18 = -c17
+        c19 = c18**2
+        c20 = c11**2
+        c21 = c15 + c19 + c20
+        c22 = 1/math.sqrt(c21)
+        c23 = s_a2*(-X_n13_z*c8 + c11*c22)
+        c24 = -X_n1b_z
+        c25 = X_n13_z + c24
+        c26 = -c25
+        c27 = -X_n1b_x
+        c28 = X_n13_x + c27
+        c29 = -c28
+        c30 = c29**2
+        c31 = -X_n1b_y
+        c32 = X_n13_y + c31
+        c33 = -c32
+        c34 = c33**2
+        c35 = c26**2
+        c36 = c30 + c34 + c35
+        c37 = 1/math.sqrt(c36)
+        c38 = -X_n1c_z
+        c39 = X_n13_z + c38
+        c40 = -c39
+        c41 = -X_n1c_x
+        c42 = X_n13_x + c41
+        c43 = -c42
+        c44 = c43**2
+        c45 = -X_n1c_y
+        c46 = X_n13_y + c45
+        c47 = -c46
+        c48 = c47**2
+        c49 = c40**2
+        c50 = c44 + c48 + c49
+        c51 = math.sqrt(c50)
+        c52 = 1/c51
+        c53 = c40*c52
+        c54 = c26*c37 + c53
+        c55 = c54*s_s
+        c56 = c1 + c23 + c55
+        c57 = c0*g_y
+        c58 = c18*c22
+        c59 = s_a2*(c3*c8 + c58)
+        c60 = c47*c52
+        c61 = c33*c37 + c60
+        c62 = c61*s_s
+        c63 = c57 + c59 + c62
+        c64 = X_n13_y*c56 - X_n13_z*c63
+        c65 = c0*g_x
+        c66 = c14*c22
+        c67 = s_a2*(c5*c8 + c66)
+        c68 = c43*c52
+        c69 = c29*c37 + c68
+        c70 = c69*s_s
+        c71 = c65 + c67 + c70
+        c72 = X_n13_x - 0.2598076211
+        c73 = X_n13_z*c71 - c56*c72
+        c74 = -X_n13_y*c71 + c63*c72
+        c75 = math.sqrt(c64**2 + c73**2 + c74**2)
+        c76 = X_n11_y**2
+        c77 = X_n11_z**2
+        c78 = 0.2598076211 - X_n11_x
+        c79 = c78**2
+        c80 = c76 + c77 + c79
+        c81 = 1/math.sqrt(c80)
+        c82 = -X_n23_y
+        c83 = X_n11_y + c82
+        c84 = -c83
+        c85 = -X_n23_x
+        c86 = X_n11_x + c85
+        c87 = -c86
+        c88 = c87**2
+        c89 = c84**2
+        c90 = -X_n23_z
+        c91 = X_n11_z + c90
+        c92 = -c91
+        c93 = c92**2
+        c94 = c88 + c89 + c93
+        c95 = 1/math.sqrt(c94)
+        c96 = s_a3*(-X_n11_y*c81 + c84*c95)
+        c97 = -X_n1a_y
+        c98 = X_n11_y + c97
+        c99 = -c98
+        c100 = -X_n1a_x
+        c101 = X_n11_x + c100
+        c102 = -c101
+        c103 = c102**2
+        c104 = c99**2
+        c105 = -X_n1a_z
+        c106 = X_n11_z + c105
+        c107 = -c106
+        c108 = c107**2
+        c109 = c103 + c104 + c108
+        c110 = math.sqrt(c109)
+        c111 = 1/c110
+        c112 = c111*c99
+        c113 = X_n11_y + c45
+        c114 = -c113
+        c115 = X_n11_x + c41
+        c116 = -c115
+        c117 = c116**2
+        c118 = c114**2
+        c119 = X_n11_z + c38
+        c120 = -c119
+        c121 = c120**2
+        c122 = c117 + c118 + c121
+        c123 = 1/math.sqrt(c122)
+        c124 = c112 + c114*c123
+        c125 = c124*s_s
+        c126 = c125 + c57 + c96
+        c127 = X_n11_y + 0.225
+        c128 = s_a3*(-X_n11_z*c81 + c92*c95)
+        c129 = c107*c111
+        c130 = c120*c123 + c129
+        c131 = c130*s_s
+        c132 = c1 + c128 + c131
+        c133 = -X_n11_z*c126 + c127*c132
+        c134 = c87*c95
+        c135 = s_a3*(c134 + c78*c81)
+        c136 = c102*c111
+        c137 = c116*c123 + c136
+        c138 = c137*s_s
+        c139 = c135 + c138 + c65
+        c140 = X_n11_x + 0.1299038106
+        c141 = X_n11_z*c139 - c132*c140
+        c142 = c126*c140 - c127*c139
+        c143 = math.sqrt(c133**2 + c141**2 + c142**2)
+        c144 = X_n12_x + 0.1299038106
+        c145 = -c144
+        c146 = X_n12_z**2
+        c147 = c145**2
+        c148 = -X_n12_y - 0.225
+        c149 = c148**2
+        c150 = c146 + c147 + c149
+        c151 = 1/math.sqrt(c150)
+        c152 = -X_n22_x
+        c153 = X_n12_x + c152
+        c154 = -c153
+        c155 = c154**2
+        c156 = -X_n22_y
+        c157 = X_n12_y + c156
+        c158 = -c157
+        c159 = c158**2
+        c160 = -X_n22_z
+        c161 = X_n12_z + c160
+        c162 = -c161
+        c163 = c162**2
+        c164 = c155 + c159 + c163
+        c165 = 1/math.sqrt(c164)
+        c166 = c154*c165
+        c167 = s_a1*(c145*c151 + c166)
+        c168 = X_n12_x + c100
+        c169 = -c168
+        c170 = c169**2
+        c171 = X_n12_y + c97
+        c172 = -c171
+        c173 = c172**2
+        c174 = X_n12_z + c105
+        c175 = -c174
+        c176 = c175**2
+        c177 = c170 + c173 + c176
+        c178 = 1/math.sqrt(c177)
+        c179 = X_n12_x + c27
+        c180 = -c179
+        c181 = c180**2
+        c182 = X_n12_y + c31
+        c183 = -c182
+        c184 = c183**2
+        c185 = X_n12_z + c24
+        c186 = -c185
+        c187 = c186**2
+        c188 = c181 + c184 + c187
+        c189 = math.sqrt(c188)
+        c190 = 1/c189
+        c191 = c180*c190
+        c192 = c169*c178 + c191
+        c193 = c192*s_s
+        c194 = c167 + c193 + c65
+        c195 = s_a1*(-X_n12_z*c151 + c162*c165)
+        c196 = c186*c190
+        c197 = c175*c178 + c196
+        c198 = c197*s_s
+        c199 = c1 + c195 + c198
+        c200 = X_n12_z*c194 - c144*c199
+        c201 = c158*c165
+        c202 = s_a1*(c148*c151 + c201)
+        c203 = c183*c190
+        c204 = c172*c178 + c203
+        c205 = c204*s_s
+        c206 = c202 + c205 + c57
+        c207 = X_n12_y - 0.225
+        c208 = -X_n12_z*c206 + c199*c207
+        c209 = c144*c206 - c194*c207
+        c210 = math.sqrt(c200**2 + c208**2 + c209**2)
+        c211 = X_n1b_x + c12
+        c212 = X_n1b_z**2
+        c213 = 0.225 - X_n1b_y
+        c214 = c213**2
+        c215 = -X_n1b_x - 0.1299038106
+        c216 = c215**2
+        c217 = c212 + c214 + c216
+        c218 = 1/math.sqrt(c217)
+        c219 = X_n1b_z + c160
+        c220 = -c219
+        c221 = X_n1b_x + c152
+        c222 = -c221
+        c223 = c222**2
+        c224 = X_n1b_y + c156
+        c225 = -c224
+        c226 = c225**2
+        c227 = c220**2
+        c228 = c223 + c226 + c227
+        c229 = 1/math.sqrt(c228)
+        c230 = s_p1*(-X_n1b_z*c218 + c220*c229)
+        c231 = c179**2
+        c232 = c182**2
+        c233 = c185**2
+        c234 = c231 + c232 + c233
+        c235 = 1/math.sqrt(c234)
+        c236 = c28**2
+        c237 = c32**2
+        c238 = c25**2
+        c239 = c236 + c237 + c238
+        c240 = math.sqrt(c239)
+        c241 = 1/c240
+        c242 = c241*c25
+        c243 = c185*c235 + c242
+        c244 = c243*s_s
+        c245 = c230 + c244
+        c246 = c1 + c245
+        c247 = X_n1b_z + c9
+        c248 = c222*c229
+        c249 = s_p1*(c215*c218 + c248)
+        c250 = c241*c28
+        c251 = c179*c235 + c250
+        c252 = c251*s_s
+        c253 = c249 + c252
+        c254 = c253 + c65
+        c255 = -c211*c246 + c247*c254
+        c256 = X_n1b_y + c16
+        c257 = c225*c229
+        c258 = s_p1*(c213*c218 + c257)
+        c259 = c241*c32
+        c260 = c182*c235 + c259
+        c261 = c260*s_s
+        c262 = c258 + c261
+        c263 = c262 + c57
+        c264 = c246*c256 - c247*c263
+        c265 = c211*c263 - c254*c256
+        c266 = math.sqrt(c255**2 + c264**2 + c265**2)
+        c267 = X_n1a_x + c152
+        c268 = X_n1a_z**2
+        c269 = -X_n1a_x - 0.1299038106
+        c270 = c269**2
+        c271 = -X_n1a_y - 0.225
+        c272 = c271**2
+        c273 = c268 + c270 + c272
+        c274 = 1/math.sqrt(c273)
+        c275 = X_n1a_z + c90
+        c276 = -c275
+        c277 = X_n1a_x + c85
+        c278 = -c277
+        c279 = c278**2
+        c280 = X_n1a_y + c82
+        c281 = -c280
+        c282 = c281**2
+        c283 = c276**2
+        c284 = c279 + c282 + c283
+        c285 = 1/math.sqrt(c284)
+        c286 = s_p3*(-X_n1a_z*c274 + c276*c285)
+        c287 = c101**2
+        c288 = c98**2
+        c289 = c106**2
+        c290 = c287 + c288 + c289
+        c291 = 1/math.sqrt(c290)
+        c292 = c168**2
+        c293 = c171**2
+        c294 = c174**2
+        c295 = c292 + c293 + c294
+        c296 = math.sqrt(c295)
+        c297 = 1/c296
+        c298 = c174*c297
+        c299 = c106*c291 + c298
+        c300 = c299*s_s
+        c301 = c286 + c300
+        c302 = c1 + c301
+        c303 = X_n1a_z + c160
+        c304 = c278*c285
+        c305 = s_p3*(c269*c274 + c304)
+        c306 = c168*c297
+        c307 = c101*c291 + c306
+        c308 = c307*s_s
+        c309 = c305 + c308
+        c310 = c309 + c65
+        c311 = -c267*c302 + c303*c310
+        c312 = X_n1a_y + c156
+        c313 = c281*c285
+        c314 = s_p3*(c271*c274 + c313)
+        c315 = c171*c297
+        c316 = c291*c98 + c315
+        c317 = c316*s_s
+        c318 = c314 + c317
+        c319 = c318 + c57
+        c320 = c302*c312 - c303*c319
+        c321 = c267*c319 - c310*c312
+        c322 = math.sqrt(c311**2 + c320**2 + c321**2)
+        c323 = X_n1c_y + c82
+        c324 = X_n1c_y**2
+        c325 = X_n1c_z**2
+        c326 = 0.2598076211 - X_n1c_x
+        c327 = c326**2
+        c328 = c324 + c325 + c327
+        c329 = 1/math.sqrt(c328)
+        c330 = X_n1c_z + c9
+        c331 = -c330
+        c332 = X_n1c_x + c12
+        c333 = -c332
+        c334 = c333**2
+        c335 = X_n1c_y + c16
+        c336 = -c335
+        c337 = c336**2
+        c338 = c331**2
+        c339 = c334 + c337 + c338
+        c340 = 1/math.sqrt(c339)
+        c341 = s_p2*(-X_n1c_z*c329 + c331*c340)
+        c342 = c115**2
+        c343 = c113**2
+        c344 = c119**2
+        c345 = c342 + c343 + c344
+        c346 = math.sqrt(c345)
+        c347 = 1/c346
+        c348 = c119*c347
+        c349 = c42**2
+        c350 = c46**2
+        c351 = c39**2
+        c352 = c349 + c350 + c351
+        c353 = 1/math.sqrt(c352)
+        c354 = c348 + c353*c39
+        c355 = c354*s_s
+        c356 = c341 + c355
+        c357 = c1 + c356
+        c358 = X_n1c_z + c90
+        c359 = s_p2*(-X_n1c_y*c329 + c336*c340)
+        c360 = c113*c347
+        c361 = c353*c46 + c360
+        c362 = c361*s_s
+        c363 = c359 + c362
+        c364 = c363 + c57
+        c365 = c323*c357 - c358*c364
+        c366 = X_n1c_x + c85
+        c367 = c333*c340
+        c368 = s_p2*(c326*c329 + c367)
+        c369 = c115*c347
+        c370 = c353*c42 + c369
+        c371 = c370*s_s
+        c372 = c368 + c371
+        c373 = c372 + c65
+        c374 = -c323*c373 + c364*c366
+        c375 = -c357*c366 + c358*c373
+        c376 = math.sqrt(c365**2 + c374**2 + c375**2)
+        c377 = 3*m_n + m_tp
+        c378 = -c211
+        c379 = c378**2
+        c380 = -c256
+        c381 = c380**2
+        c382 = -c247
+        c383 = c382**2
+        c384 = c379 + c381 + c383
+        c385 = 1/math.sqrt(c384)
+        c386 = c385*f21
+        c387 = c367*s_p2 - c378*c386 + c66*s_a2
+        c388 = -c267
+        c389 = c388**2
+        c390 = -c312
+        c391 = c390**2
+        c392 = -c303
+        c393 = c392**2
+        c394 = c389 + c391 + c393
+        c395 = 1/math.sqrt(c394)
+        c396 = c395*f22
+        c397 = c166*s_a1 + c248*s_p1 - c388*c396
+        c398 = -c366
+        c399 = c398**2
+        c400 = -c323
+        c401 = c400**2
+        c402 = -c358
+        c403 = c402**2
+        c404 = c399 + c401 + c403
+        c405 = 1/math.sqrt(c404)
+        c406 = c405*f23
+        c407 = c134*s_a3 + c304*s_p3 - c398*c406
+        c408 = c387 + c397 + c407
+        c409 = c336*c340*s_p2 - c380*c386 + c58*s_a2
+        c410 = c201*s_a1 + c257*s_p1 - c390*c396
+        c411 = c313*s_p3 - c400*c406 + c84*c95*s_a3
+        c412 = c409 + c410 + c411
+        c413 = c11*c22*s_a2 + c331*c340*s_p2 - c382*c386
+        c414 = c162*c165*s_a1 + c220*c229*s_p1 - c392*c396
+        c415 = c276*c285*s_p3 - c402*c406 + c92*c95*s_a3
+        c416 = c413 + c414 + c415
+        c417 = -m_L - m_n
+        c418 = c417*g_x
+        c419 = c267**2
+        c420 = c312**2
+        c421 = c303**2
+        c422 = c419 + c420 + c421
+        c423 = 1/math.sqrt(c422)
+        c424 = c423*f22
+        c425 = c417*g_y
+        c426 = c417*g_z
+        c427 = c211**2
+        c428 = c256**2
+        c429 = c247**2
+        c430 = c427 + c428 + c429
+        c431 = 1/math.sqrt(c430)
+        c432 = c431*f21
+        c433 = c366**2
+        c434 = c323**2
+        c435 = c358**2
+        c436 = c433 + c434 + c435
+        c437 = 1/math.sqrt(c436)
+        c438 = c437*f23
+        c439 = -X_u_p_y
+        c440 = X_n21_y + c439
+        c441 = -c413
+        c442 = X_n22_y + c439
+        c443 = -c414
+        c444 = X_n23_y + c439
+        c445 = -c415
+        c446 = -X_u_p_z
+        c447 = X_n21_z + c446
+        c448 = -c409
+        c449 = X_n22_z + c446
+        c450 = -c410
+        c451 = X_n23_z + c446
+        c452 = -c411
+        c453 = -X_u_p_x
+        c454 = X_n21_x + c453
+        c455 = X_n22_x + c453
+        c456 = X_n23_x + c453
+        c457 = -c387
+        c458 = -c397
+        c459 = -c407
+        c460 = 1/c75
+        c461 = 2*X_n13_y
+        c462 = c21**(-3/2)
+        c463 = c11*c462
+        c464 = c463*s_a2
+        c465 = c13*c464
+        c466 = 2*X_n13_z
+        c467 = c18*c462
+        c468 = c467*s_a2
+        c469 = c13*c468
+        c470 = (1/2)*c64
+        c471 = 2*c72
+        c472 = c14*c462
+        c473 = c13*c472
+        c474 = s_a2*(c22 + c473)
+        c475 = (1/2)*c73
+        c476 = (1/2)*c74
+        c477 = c472*s_a2
+        c478 = c17*c477
+        c479 = c17*c464
+        c480 = c17*c467
+        c481 = c22 + c480
+        c482 = c10*c477
+        c483 = c10*c468
+        c484 = c10*c463
+        c485 = s_a2*(c22 + c484)
+        c486 = c7**(-3/2)
+        c487 = c486*c5
+        c488 = c36**(-3/2)
+        c489 = c29*c488
+        c490 = c50**(-3/2)
+        c491 = c43*c490
+        c492 = s_a2*(-X_n13_z*c487 + c11*c14*c462) + s_s*(c26*c489 + c40*c491)
+        c493 = 2*c492
+        c494 = X_n13_y*c493
+        c495 = c18*c472
+        c496 = s_a2*(c3*c487 + c495) + s_s*(c33*c489 + c47*c491)
+        c497 = c466*c496
+        c498 = c15*c462
+        c499 = -c22 - c8
+        c500 = -c37 - c52
+        c501 = s_a2*(c486*c6 + c498 + c499) + s_s*(c30*c488 + c44*c490 + c500)
+        c502 = 2*c1
+        c503 = 2*c23 + c502 + 2*c55
+        c504 = 2*c57
+        c505 = c504 + 2*c59 + 2*c62
+        c506 = c33*c488
+        c507 = c47*c490
+        c508 = s_a2*(-X_n13_z*c3*c486 + c11*c18*c462) + s_s*(c26*c506 + c40*c507)
+        c509 = -c471*c508
+        c510 = c19*c462
+        c511 = s_a2*(c4*c486 + c499 + c510) + s_s*(c34*c488 + c48*c490 + c500)
+        c512 = 2*c65
+        c513 = c512 + 2*c67 + 2*c70
+        c514 = c20*c462
+        c515 = s_a2*(c2*c486 + c499 + c514) + s_s*(c35*c488 + c49*c490 + c500)
+        c516 = c28*s_s
+        c517 = c26*c488
+        c518 = c516*c517
+        c519 = c466*c506
+        c520 = s_s*(c28*c489 + c37)
+        c521 = c32*s_s
+        c522 = c489*c521
+        c523 = c517*c521
+        c524 = c32*c506 + c37
+        c525 = c25*s_s
+        c526 = c489*c525
+        c527 = c25*c26
+        c528 = s_s*(c37 + c488*c527)
+        c529 = c42*s_s
+        c530 = c40*c490
+        c531 = c529*c530
+        c532 = c466*c507
+        c533 = s_s*(c42*c491 + c52)
+        c534 = c46*s_s
+        c535 = c491*c534
+        c536 = c530*c534
+        c537 = c46*c507 + c52
+        c538 = c39*s_s
+        c539 = c491*c538
+        c540 = c39*c40
+        c541 = s_s*(c490*c540 + c52)
+        c542 = 1/c143
+        c543 = 2*X_n11_z
+        c544 = c94**(-3/2)
+        c545 = c544*c84
+        c546 = c545*s_a3
+        c547 = c546*c86
+        c548 = (1/2)*c133
+        c549 = 2*c140
+        c550 = c544*c92
+        c551 = c550*s_a3
+        c552 = c551*c86
+        c553 = c544*c87
+        c554 = c553*c86
+        c555 = s_a3*(c554 + c95)
+        c556 = (1/2)*c141
+        c557 = 2*c127
+        c558 = (1/2)*c142
+        c559 = c553*s_a3
+        c560 = c559*c83
+        c561 = c551*c83
+        c562 = c545*c83
+        c563 = c562 + c95
+        c564 = c559*c91
+        c565 = c546*c91
+        c566 = c550*c91
+        c567 = c566 + c95
+        c568 = c80**(-3/2)
+        c569 = c568*c78
+        c570 = c109**(-3/2)
+        c571 = c102*c570
+        c572 = c122**(-3/2)
+        c573 = c116*c572
+        c574 = s_a3*(-X_n11_y*c569 + c544*c84*c87) + s_s*(c114*c573 + c571*c99)
+        c575 = 2*c574
+        c576 = X_n11_z*c575
+        c577 = s_a3*(-X_n11_z*c569 + c544*c87*c92) + s_s*(c107*c571 + c120*c573)
+        c578 = -c557*c577
+        c579 = c544*c88
+        c580 = -c81 - c95
+        c581 = -c111 - c123
+        c582 = s_a3*(c568*c79 + c579 + c580) + s_s*(c103*c570 + c117*c572 + c581)
+        c583 = 2*c128 + 2*c131 + c502
+        c584 = 2*c125 + c504 + 2*c96
+        c585 = c545*c92
+        c586 = c570*c99
+        c587 = c114*c572
+        c588 = s_a3*(X_n11_y*X_n11_z*c568 + c585) + s_s*(c107*c586 + c120*c587)
+        c589 = c549*c588
+        c590 = c544*c89
+        c591 = s_a3*(c568*c76 + c580 + c590) + s_s*(c104*c570 + c118*c572 + c581)
+        c592 = 2*c135 + 2*c138 + c512
+        c593 = c544*c93
+        c594 = s_a3*(c568*c77 + c580 + c593) + s_s*(c108*c570 + c121*c572 + c581)
+        c595 = c101*s_s
+        c596 = c543*c586
+        c597 = c549*c595
+        c598 = c107*c570
+        c599 = s_s*(c101*c571 + c111)
+        c600 = c98*s_s
+        c601 = c571*c600
+        c602 = c111 + c586*c98
+        c603 = c106*s_s
+        c604 = c571*c603
+        c605 = c106*c107
+        c606 = c111 + c570*c605
+        c607 = c115*s_s
+        c608 = c543*c587
+        c609 = c549*c607
+        c610 = c120*c572
+        c611 = s_s*(c115*c573 + c123)
+        c612 = c113*s_s
+        c613 = c573*c612
+        c614 = c113*c587 + c123
+        c615 = c119*s_s
+        c616 = c573*c615
+        c617 = c119*c120
+        c618 = c123 + c572*c617
+        c619 = 1/c210
+        c620 = 2*X_n12_z
+        c621 = c164**(-3/2)
+        c622 = c158*c621
+        c623 = c622*s_a1
+        c624 = c153*c623
+        c625 = (1/2)*c208
+        c626 = 2*c144
+        c627 = c162*c621
+        c628 = c627*s_a1
+        c629 = c153*c628
+        c630 = c154*c621
+        c631 = c153*c630
+        c632 = s_a1*(c165 + c631)
+        c633 = (1/2)*c200
+        c634 = 2*c207
+        c635 = (1/2)*c209
+        c636 = c630*s_a1
+        c637 = c157*c636
+        c638 = c157*c628
+        c639 = c157*c622
+        c640 = c165 + c639
+        c641 = c161*c636
+        c642 = c161*c627
+        c643 = c165 + c642
+        c644 = c161*c623
+        c645 = c150**(-3/2)
+        c646 = c145*c645
+        c647 = c177**(-3/2)
+        c648 = c169*c647
+        c649 = c188**(-3/2)
+        c650 = c180*c649
+        c651 = s_a1*(-X_n12_z*c646 + c154*c162*c621) + s_s*(c175*c648 + c186*c650)
+        c652 = -c634*c651
+        c653 = c158*c630
+        c654 = s_a1*(c148*c646 + c653) + s_s*(c172*c648 + c183*c650)
+        c655 = 2*c654
+        c656 = X_n12_z*c655
+        c657 = c155*c621
+        c658 = -c151 - c165
+        c659 = -c178 - c190
+        c660 = s_a1*(c147*c645 + c657 + c658) + s_s*(c170*c647 + c181*c649 + c659)
+        c661 = 2*c195 + 2*c198 + c502
+        c662 = 2*c202 + 2*c205 + c504
+        c663 = c172*c647
+        c664 = c183*c649
+        c665 = s_a1*(-X_n12_z*c148*c645 + c158*c162*c621) + s_s*(c175*c663 + c186*c664)
+        c666 = c626*c665
+        c667 = c159*c621
+        c668 = s_a1*(c149*c645 + c658 + c667) + s_s*(c173*c647 + c184*c649 + c659)
+        c669 = 2*c167 + 2*c193 + c512
+        c670 = c163*c621
+        c671 = s_a1*(c146*c645 + c658 + c670) + s_s*(c176*c647 + c187*c649 + c659)
+        c672 = c179*s_s
+        c673 = c620*c664
+        c674 = c626*c672
+        c675 = c186*c649
+        c676 = s_s*(c179*c650 + c190)
+        c677 = c182*s_s
+        c678 = c650*c677
+        c679 = c182*c664 + c190
+        c680 = c185*s_s
+        c681 = c650*c680
+        c682 = c185*c186
+        c683 = c190 + c649*c682
+        c684 = c168*s_s
+        c685 = c620*c663
+        c686 = c626*c684
+        c687 = c175*c647
+        c688 = s_s*(c168*c648 + c178)
+        c689 = c171*s_s
+        c690 = c648*c689
+        c691 = c171*c663 + c178
+        c692 = c174*s_s
+        c693 = c648*c692
+        c694 = c174*c175
+        c695 = c178 + c647*c694
+        c696 = 2*c230 + 2*c244 + c502
+        c697 = (1/2)*c255
+        c698 = 2*c258 + 2*c261 + c504
+        c699 = (1/2)*c265
+        c700 = 1/c266
+        c701 = (1/2)*c264
+        c702 = 2*c249 + 2*c252 + c512
+        c703 = 2*c247
+        c704 = c228**(-3/2)
+        c705 = c225*c704
+        c706 = c705*s_p1
+        c707 = c221*c706
+        c708 = 2*c211
+        c709 = c220*c704
+        c710 = c709*s_p1
+        c711 = c221*c710
+        c712 = c222*c704
+        c713 = c221*c712
+        c714 = c229 + c713
+        c715 = c714*s_p1
+        c716 = 2*c256
+        c717 = c712*s_p1
+        c718 = c224*c717
+        c719 = c224*c710
+        c720 = c224*c705
+        c721 = c229 + c720
+        c722 = c721*s_p1
+        c723 = c219*c717
+        c724 = c219*c709
+        c725 = c229 + c724
+        c726 = c725*s_p1
+        c727 = c219*c706
+        c728 = c234**(-3/2)
+        c729 = c182*c728
+        c730 = c729*s_s
+        c731 = c180*c730
+        c732 = c680*c728
+        c733 = c180*c732
+        c734 = c179*c728
+        c735 = c180*c734 + c235
+        c736 = c735*s_s
+        c737 = c734*s_s
+        c738 = c183*c737
+        c739 = c183*c732
+        c740 = c183*c729 + c235
+        c741 = c740*s_s
+        c742 = c186*c737
+        c743 = c235 + c682*c728
+        c744 = c743*s_s
+        c745 = c186*c730
+        c746 = c239**(-3/2)
+        c747 = c32*c746
+        c748 = c747*s_s
+        c749 = c29*c748
+        c750 = c525*c746
+        c751 = c29*c750
+        c752 = c28*c746
+        c753 = c241 + c29*c752
+        c754 = c753*s_s
+        c755 = c752*s_s
+        c756 = c33*c755
+        c757 = c33*c750
+        c758 = c241 + c33*c747
+        c759 = c758*s_s
+        c760 = c26*c755
+        c761 = c241 + c527*c746
+        c762 = c761*s_s
+        c763 = c26*c748
+        c764 = c217**(-3/2)
+        c765 = c215*c764
+        c766 = s_p1*(-X_n1b_z*c765 + c220*c222*c704) + s_s*(c185*c734 + c25*c752)
+        c767 = c716*c766
+        c768 = c225*c712
+        c769 = s_p1*(c213*c765 + c768) + s_s*(c182*c734 + c32*c752)
+        c770 = 2*c769
+        c771 = -c247*c770
+        c772 = c223*c704
+        c773 = -c218 - c229
+        c774 = -c235 - c241
+        c775 = s_p1*(c216*c764 + c772 + c773) + s_s*(c231*c728 + c236*c746 + c774)
+        c776 = s_p1*(-X_n1b_z*c213*c764 + c220*c225*c704) + s_s*(c185*c729 + c25*c747)
+        c777 = c708*c776
+        c778 = c226*c704
+        c779 = s_p1*(c214*c764 + c773 + c778) + s_s*(c232*c728 + c237*c746 + c774)
+        c780 = c227*c704
+        c781 = s_p1*(c212*c764 + c773 + c780) + s_s*(c233*c728 + c238*c746 + c774)
+        c782 = 2*c286 + 2*c300 + c502
+        c783 = (1/2)*c311
+        c784 = 2*c314 + 2*c317 + c504
+        c785 = (1/2)*c321
+        c786 = 1/c322
+        c787 = (1/2)*c320
+        c788 = 2*c305 + 2*c308 + c512
+        c789 = 2*c303
+        c790 = c284**(-3/2)
+        c791 = c281*c790
+        c792 = c791*s_p3
+        c793 = c277*c792
+        c794 = 2*c267
+        c795 = c276*c790
+        c796 = c795*s_p3
+        c797 = c277*c796
+        c798 = c278*c790
+        c799 = c277*c798
+        c800 = c285 + c799
+        c801 = c800*s_p3
+        c802 = 2*c312
+        c803 = c798*s_p3
+        c804 = c280*c803
+        c805 = c280*c796
+        c806 = c280*c791
+        c807 = c285 + c806
+        c808 = c807*s_p3
+        c809 = c275*c803
+        c810 = c275*c795
+        c811 = c285 + c810
+        c812 = c811*s_p3
+        c813 = c275*c792
+        c814 = c290**(-3/2)
+        c815 = c814*c98
+        c816 = c815*s_s
+        c817 = c102*c816
+        c818 = c603*c814
+        c819 = c102*c818
+        c820 = c101*c814
+        c821 = c102*c820 + c291
+        c822 = c821*s_s
+        c823 = c820*s_s
+        c824 = c823*c99
+        c825 = c818*c99
+        c826 = c291 + c815*c99
+        c827 = c826*s_s
+        c828 = c107*c823
+        c829 = c291 + c605*c814
+        c830 = c829*s_s
+        c831 = c107*c816
+        c832 = c295**(-3/2)
+        c833 = c171*c832
+        c834 = c833*s_s
+        c835 = c169*c834
+        c836 = c692*c832
+        c837 = c169*c836
+        c838 = c168*c832
+        c839 = c169*c838 + c297
+        c840 = c839*s_s
+        c841 = c838*s_s
+        c842 = c172*c841
+        c843 = c172*c836
+        c844 = c172*c833 + c297
+        c845 = c844*s_s
+        c846 = c175*c841
+        c847 = c297 + c694*c832
+        c848 = c847*s_s
+        c849 = c175*c834
+        c850 = c273**(-3/2)
+        c851 = c269*c850
+        c852 = s_p3*(-X_n1a_z*c851 + c276*c278*c790) + s_s*(c106*c820 + c174*c838)
+        c853 = c802*c852
+        c854 = c281*c798
+        c855 = s_p3*(c271*c851 + c854) + s_s*(c171*c838 + c820*c98)
+        c856 = 2*c855
+        c857 = -c303*c856
+        c858 = c279*c790
+        c859 = -c274 - c285
+        c860 = -c291 - c297
+        c861 = s_p3*(c270*c850 + c858 + c859) + s_s*(c287*c814 + c292*c832 + c860)
+        c862 = s_p3*(-X_n1a_z*c271*c850 + c276*c281*c790) + s_s*(c106*c815 + c174*c833)
+        c863 = c794*c862
+        c864 = c282*c790
+        c865 = s_p3*(c272*c850 + c859 + c864) + s_s*(c288*c814 + c293*c832 + c860)
+        c866 = c283*c790
+        c867 = s_p3*(c268*c850 + c859 + c866) + s_s*(c289*c814 + c294*c832 + c860)
+        c868 = 1/c376
+        c869 = 2*c358
+        c870 = c339**(-3/2)
+        c871 = c336*c870
+        c872 = c871*s_p2
+        c873 = c332*c872
+        c874 = (1/2)*c365
+        c875 = 2*c366
+        c876 = c333*c870
+        c877 = c332*c876
+        c878 = c340 + c877
+        c879 = c878*s_p2
+        c880 = 2*c323
+        c881 = (1/2)*c374
+        c882 = c331*c870
+        c883 = c882*s_p2
+        c884 = c332*c883
+        c885 = (1/2)*c375
+        c886 = c876*s_p2
+        c887 = c335*c886
+        c888 = c335*c883
+        c889 = c335*c871
+        c890 = c340 + c889
+        c891 = c890*s_p2
+        c892 = c330*c886
+        c893 = c330*c872
+        c894 = c330*c882
+        c895 = c340 + c894
+        c896 = c895*s_p2
+        c897 = 2*c359 + 2*c362 + c504
+        c898 = 2*c341 + 2*c355 + c502
+        c899 = 2*c368 + 2*c371 + c512
+        c900 = c345**(-3/2)
+        c901 = c113*c900
+        c902 = c901*s_s
+        c903 = c116*c902
+        c904 = c115*c900
+        c905 = c116*c904 + c347
+        c906 = c905*s_s
+        c907 = c615*c900
+        c908 = c116*c907
+        c909 = c904*s_s
+        c910 = c114*c909
+        c911 = c114*c907
+        c912 = c114*c901 + c347
+        c913 = c912*s_s
+        c914 = c120*c909
+        c915 = c120*c902
+        c916 = c347 + c617*c900
+        c917 = c916*s_s
+        c918 = c352**(-3/2)
+        c919 = c46*c918
+        c920 = c919*s_s
+        c921 = c43*c920
+        c922 = c42*c918
+        c923 = c353 + c43*c922
+        c924 = c923*s_s
+        c925 = c538*c918
+        c926 = c43*c925
+        c927 = c922*s_s
+        c928 = c47*c927
+        c929 = c47*c925
+        c930 = c353 + c47*c919
+        c931 = c930*s_s
+        c932 = c40*c927
+        c933 = c40*c920
+        c934 = c353 + c540*c918
+        c935 = c934*s_s
+        c936 = c328**(-3/2)
+        c937 = c326*c936
+        c938 = s_p2*(-X_n1c_z*c937 + c331*c333*c870) + s_s*(c119*c904 + c39*c922)
+        c939 = c880*c938
+        c940 = s_p2*(-X_n1c_y*c937 + c333*c336*c870) + s_s*(c113*c904 + c46*c922)
+        c941 = 2*c940
+        c942 = -c358*c941
+        c943 = c334*c870
+        c944 = -c329 - c340
+        c945 = -c347 - c353
+        c946 = s_p2*(c327*c936 + c943 + c944) + s_s*(c342*c900 + c349*c918 + c945)
+        c947 = c331*c871
+        c948 = s_p2*(X_n1c_y*X_n1c_z*c936 + c947) + s_s*(c119*c901 + c39*c919)
+        c949 = c875*c948
+        c950 = c337*c870
+        c951 = s_p2*(c324*c936 + c944 + c950) + s_s*(c343*c900 + c350*c918 + c945)
+        c952 = c338*c870
+        c953 = s_p2*(c325*c936 + c944 + c952) + s_s*(c344*c900 + c351*c918 + c945)
+        c954 = c384**(-3/2)
+        c955 = -c386
+        c956 = c340*s_p2
+        c957 = c22*s_a2
+        c958 = c955 + c956 + c957
+        c959 = c211*c378*c954*f21 - c473*s_a2 - c877*s_p2 - c958
+        c960 = c256*c378*c954*f21 - c478 - c887
+        c961 = c247*c378*c954*f21 - c482 - c892
+        c962 = c394**(-3/2)
+        c963 = -c396
+        c964 = c229*s_p1
+        c965 = c165*s_a1
+        c966 = c963 + c964 + c965
+        c967 = c267*c388*c962*f22 - c631*s_a1 - c713*s_p1 - c966
+        c968 = c312*c388*c962*f22 - c637 - c718
+        c969 = c303*c388*c962*f22 - c641 - c723
+        c970 = c404**(-3/2)
+        c971 = -c406
+        c972 = c285*s_p3
+        c973 = c95*s_a3
+        c974 = c971 + c972 + c973
+        c975 = c366*c398*c970*f23 - c554*s_a3 - c799*s_p3 - c974
+        c976 = c323*c398*c970*f23 - c560 - c804
+        c977 = c358*c398*c970*f23 - c564 - c809
+        c978 = -c973
+        c979 = -c579*s_a3 - c978
+        c980 = c553*c84*s_a3
+        c981 = -c980
+        c982 = c553*c92*s_a3
+        c983 = -c982
+        c984 = -c965
+        c985 = -c657*s_a1 - c984
+        c986 = c653*s_a1
+        c987 = -c986
+        c988 = c162*c630*s_a1
+        c989 = -c988
+        c990 = -c957
+        c991 = -c498*s_a2 - c990
+        c992 = c495*s_a2
+        c993 = -c992
+        c994 = c11*c472*s_a2
+        c995 = -c994
+        c996 = c772*s_p1
+        c997 = c954*f21
+        c998 = c379*c997 + c955
+        c999 = c378*c997
+        c1000 = c380*c999
+        c1001 = c768*s_p1
+        c1002 = c1000 - c1001
+        c1003 = c382*c999
+        c1004 = c220*c712*s_p1
+        c1005 = c1003 - c1004
+        c1006 = c858*s_p3
+        c1007 = c962*f22
+        c1008 = c1007*c389 + c963
+        c1009 = c1007*c388
+        c1010 = c1009*c390
+        c1011 = c854*s_p3
+        c1012 = c1010 - c1011
+        c1013 = c1009*c392
+        c1014 = c276*c798*s_p3
+        c1015 = c1013 - c1014
+        c1016 = c943*s_p2
+        c1017 = c970*f23
+        c1018 = c1017*c399 + c971
+        c1019 = c1017*c398
+        c1020 = c1019*c400
+        c1021 = c336*c876*s_p2
+        c1022 = c1020 - c1021
+        c1023 = c1019*c402
+        c1024 = c331*c876*s_p2
+        c1025 = c1023 - c1024
+        c1026 = c211*c380*c954*f21 - c469 - c873
+        c1027 = c256*c380*c954*f21 - c480*s_a2 - c889*s_p2 - c958
+        c1028 = c247*c380*c954*f21 - c483 - c893
+        c1029 = c267*c390*c962*f22 - c624 - c707
+        c1030 = c312*c390*c962*f22 - c639*s_a1 - c720*s_p1 - c966
+        c1031 = c303*c390*c962*f22 - c644 - c727
+        c1032 = c366*c400*c970*f23 - c547 - c793
+        c1033 = c323*c400*c970*f23 - c562*s_a3 - c806*s_p3 - c974
+        c1034 = c358*c400*c970*f23 - c565 - c813
+        c1035 = -c590*s_a3 - c978
+        c1036 = c585*s_a3
+        c1037 = -c1036
+        c1038 = -c667*s_a1 - c984
+        c1039 = c162*c622*s_a1
+        c1040 = -c1039
+        c1041 = -c510*s_a2 - c990
+        c1042 = c11*c467*s_a2
+        c1043 = -c1042
+        c1044 = c778*s_p1
+        c1045 = c381*c997 + c955
+        c1046 = c380*c382*c997
+        c1047 = c220*c705*s_p1
+        c1048 = c1046 - c1047
+        c1049 = c864*s_p3
+        c1050 = c1007*c391 + c963
+        c1051 = c1007*c390*c392
+        c1052 = c276*c791*s_p3
+        c1053 = c1051 - c1052
+        c1054 = c950*s_p2
+        c1055 = c1017*c401 + c971
+        c1056 = c1017*c400*c402
+        c1057 = c947*s_p2
+        c1058 = c1056 - c1057
+        c1059 = c211*c382*c954*f21 - c465 - c884
+        c1060 = c256*c382*c954*f21 - c479 - c888
+        c1061 = c247*c382*c954*f21 - c484*s_a2 - c894*s_p2 - c958
+        c1062 = c267*c392*c962*f22 - c629 - c711
+        c1063 = c312*c392*c962*f22 - c638 - c719
+        c1064 = c303*c392*c962*f22 - c642*s_a1 - c724*s_p1 - c966
+        c1065 = c366*c402*c970*f23 - c552 - c797
+        c1066 = c323*c402*c970*f23 - c561 - c805
+        c1067 = c358*c402*c970*f23 - c566*s_a3 - c810*s_p3 - c974
+        c1068 = -c593*s_a3 - c978
+        c1069 = -c670*s_a1 - c984
+        c1070 = -c514*s_a2 - c990
+        c1071 = c780*s_p1
+        c1072 = c383*c997 + c955
+        c1073 = c866*s_p3
+        c1074 = c1007*c393 + c963
+        c1075 = c952*s_p2
+        c1076 = c1017*c403 + c971
+        c1077 = -c424
+        c1078 = f22/c422**(3/2)
+        c1079 = c1078*c267
+        c1080 = c1079*c312
+        c1081 = c1079*c303
+        c1082 = c1078*c312
+        c1083 = c1082*c303
+        c1084 = c1078*c303
+        c1085 = -c432
+        c1086 = f21/c430**(3/2)
+        c1087 = c1086*c211
+        c1088 = c1087*c256
+        c1089 = c1087*c247
+        c1090 = c1086*c256
+        c1091 = c1090*c247
+        c1092 = c1086*c247
+        c1093 = -c438
+        c1094 = f23/c436**(3/2)
+        c1095 = c1094*c366
+        c1096 = c1095*c323
+        c1097 = c1095*c358
+        c1098 = c1094*c323
+        c1099 = c1098*c358
+        c1100 = c1094*c358
+        c1101 = c451*c980
+        c1102 = c444*c982
+        c1103 = c449*c986
+        c1104 = c442*c988
+        c1105 = c447*c992
+        c1106 = c440*c994
+        c1107 = c1004*c442
+        c1108 = c1003*c440
+        c1109 = c1000*c447 - c1001*c449
+        c1110 = -c964
+        c1111 = -c1044 - c1110
+        c1112 = -c1071 - c1110
+        c1113 = c1014*c444
+        c1114 = c1013*c442
+        c1115 = c1010*c449 - c1011*c451
+        c1116 = -c972
+        c1117 = -c1049 - c1116
+        c1118 = -c1073 - c1116
+        c1119 = c1024*c440
+        c1120 = c1023*c444
+        c1121 = c1020*c451 - c1021*c447
+        c1122 = -c956
+        c1123 = -c1054 - c1122
+        c1124 = -c1075 - c1122
+        c1125 = -c1036*c456
+        c1126 = -c1039*c455
+        c1127 = -c1042*c454
+        c1128 = -c1110 - c996
+        c1129 = -c1046*c454 + c1047*c455
+        c1130 = -c1006 - c1116
+        c1131 = -c1051*c455 + c1052*c456
+        c1132 = -c1016 - c1122
+        c1133 = -c1056*c456 + c1057*c454
+        c1134 = c378*c385
+        c1135 = c388*c395
+        c1136 = c398*c405
+        c1137 = c380*c385
+        c1138 = c390*c395
+        c1139 = c400*c405
+        c1140 = c382*c385
+        c1141 = c392*c395
+        c1142 = c402*c405
+        return [
+            c75,
+            c143,
+            c210,
+            c266,
+            c322,
+            c376,
+            c377*g_x - c408,
+            c377*g_y - c412,
+            c377*g_z - c416,
+            c267*c424 + c309 + c418,
+            c312*c424 + c318 + c425,
+            c301 + c303*c424 + c426,
+            c211*c432 + c253 + c418,
+            c256*c432 + c262 + c425,
+            c245 + c247*c432 + c426,
+            c366*c438 + c372 + c418,
+            c323*c438 + c363 + c425,
+            c356 + c358*c438 + c426,
+            c440*c441 + c442*c443 + c444*c445 - c447*c448 - c449*c450 - c451*c452,
+            -c441*c454 - c443*c455 - c445*c456 + c447*c457 + c449*c458 + c451*c459,
+            -c440*c457 - c442*c458 - c444*c459 + c448*c454 + c450*c455 + c452*c456,
+            c110 + c189 + c240 + c296 + c346 + c51 - l_s,
+            c460*(c470*(c461*c465 - c466*c469) + c475*(-c465*c471 + c466*c474) + c476*(2*c13*c18*c462*c72*s_a2 - c461*c474)),
+            c460*(c470*(c461*c479 - c466*c481*s_a2) + c475*(c466*c478 - c471*c479) + c476*(-c461*c478 + 2*c481*c72*s_a2)),
+            c460*(c470*(c461*c485 - c466*c483) + c475*(c466*c482 - c471*c485) + c476*(2*c10*c18*c462*c72*s_a2 - c461*c482)),
+            c460*(c470*(c494 - c497) + c475*(2*X_n13_z*c501 - c493*c72 - c503) + c476*(-c461*c501 + c471*c496 + c505)),
+            c460*(c470*(c461*c508 - c466*c511 + c503) + c475*(c497 + c509) + c476*(-c461*c496 + 2*c511*c72 - c513)),
+            c460*(c470*(2*X_n13_y*c515 - c466*c508 - c505) + c475*(c466*c492 - c471*c515 + c513) + c476*(-c494 - c509)),
+            c460*(c470*(c461*c518 - c516*c519) + c475*(c466*c520 - c471*c518) + c476*(2*c28*c33*c488*c72*s_s - c461*c520)),
+            c460*(c470*(c461*c523 - c466*c524*s_s) + c475*(c466*c522 - c471*c523) + c476*(-c461*c522 + 2*c524*c72*s_s)),
+            c460*(c470*(c461*c528 - c519*c525) + c475*(c466*c526 - c471*c528) + c476*(2*c25*c33*c488*c72*s_s - c461*c526)),
+            c460*(c470*(c461*c531 - c529*c532) + c475*(c466*c533 - c471*c531) + c476*(2*c42*c47*c490*c72*s_s - c461*c533)),
+            c460*(c470*(c461*c536 - c466*c537*s_s) + c475*(c466*c535 - c471*c536) + c476*(-c461*c535 + 2*c537*c72*s_s)),
+            c460*(c470*(c461*c541 - c532*c538) + c475*(c466*c539 - c471*c541) + c476*(2*c39*c47*c490*c72*s_s - c461*c539)),
+            c542*(c548*(2*c127*c544*c86*c92*s_a3 - c543*c547) + c556*(c543*c555 - c549*c552) + c558*(c547*c549 - c555*c557)),
+            c542*(c548*(2*c127*c544*c83*c92*s_a3 - c543*c563*s_a3) + c556*(c543*c560 - c549*c561) + c558*(2*c140*c563*s_a3 - c557*c560)),
+            c542*(c548*(2*c127*c567*s_a3 - c543*c565) + c556*(c543*c564 - c549*c567*s_a3) + c558*(2*c140*c544*c84*c91*s_a3 - c557*c564)),
+            c542*(c548*(-c576 - c578) + c556*(2*X_n11_z*c582 - c549*c577 - c583) + c558*(-2*c127*c582 + c549*c574 + c584)),
+            c542*(c548*(-c543*c591 + c557*c588 + c583) + c556*(c576 - c589) + c558*(-c127*c575 + 2*c140*c591 - c592)),
+            c542*(c548*(2*c127*c594 - c543*c588 - c584) + c556*(c543*c577 - c549*c594 + c592) + c558*(c578 + c589)),
+            c542*(c548*(2*c101*c107*c127*c570*s_s - c595*c596) + c556*(c543*c599 - c597*c598) + c558*(-c557*c599 + c586*c597)),
+            c542*(c548*(2*c107*c127*c570*c98*s_s - c543*c602*s_s) + c556*(c543*c601 - c549*c598*c600) + c558*(2*c140*c602*s_s - c557*c601)),
+            c542*(c548*(2*c127*c606*s_s - c596*c603) + c556*(c543*c604 - c549*c606*s_s) + c558*(2*c106*c140*c570*c99*s_s - c557*c604)),
+            c542*(c548*(2*c115*c120*c127*c572*s_s - c607*c608) + c556*(c543*c611 - c609*c610) + c558*(-c557*c611 + c587*c609)),
+            c542*(c548*(2*c113*c120*c127*c572*s_s - c543*c614*s_s) + c556*(c543*c613 - c549*c610*c612) + c558*(2*c140*c614*s_s - c557*c613)),
+            c542*(c548*(2*c127*c618*s_s - c608*c615) + c556*(c543*c616 - c549*c618*s_s) + c558*(2*c114*c119*c140*c572*s_s - c557*c616)),
+            c619*(c625*(2*c153*c162*c207*c621*s_a1 - c620*c624) + c633*(c620*c632 - c626*c629) + c635*(c624*c626 - c632*c634)),
+            c619*(c625*(2*c157*c162*c207*c621*s_a1 - c620*c640*s_a1) + c633*(c620*c637 - c626*c638) + c635*(2*c144*c640*s_a1 - c634*c637)),
+            c619*(c625*(2*c207*c643*s_a1 - c620*c644) + c633*(c620*c641 - c626*c643*s_a1) + c635*(2*c144*c158*c161*c621*s_a1 - c634*c641)),
+            c619*(c625*(-c652 - c656) + c633*(2*X_n12_z*c660 - c626*c651 - c661) + c635*(-2*c207*c660 + c626*c654 + c662)),
+            c619*(c625*(-c620*c668 + c634*c665 + c661) + c633*(c656 - c666) + c635*(2*c144*c668 - c207*c655 - c669)),
+            c619*(c625*(2*c207*c671 - c620*c665 - c662) + c633*(c620*c651 - c626*c671 + c669) + c635*(c652 + c666)),
+            c619*(c625*(2*c179*c186*c207*c649*s_s - c672*c673) + c633*(c620*c676 - c674*c675) + c635*(-c634*c676 + c664*c674)),
+            c619*(c625*(2*c182*c186*c207*c649*s_s - c620*c679*s_s) + c633*(c620*c678 - c626*c675*c677) + c635*(2*c144*c679*s_s - c634*c678)),
+            c619*(c625*(2*c207*c683*s_s - c673*c680) + c633*(c620*c681 - c626*c683*s_s) + c635*(2*c144*c183*c185*c649*s_s - c634*c681)),
+            c619*(c625*(2*c168*c175*c207*c647*s_s - c684*c685) + c633*(c620*c688 - c686*c687) + c635*(-c634*c688 + c663*c686)),
+            c619*(c625*(2*c171*c175*c207*c647*s_s - c620*c691*s_s) + c633*(c620*c690 - c626*c687*c689) + c635*(2*c144*c691*s_s - c634*c690)),
+            c619*(c625*(2*c207*c695*s_s - c685*c692) + c633*(c620*c693 - c626*c695*s_s) + c635*(2*c144*c172*c174*c647*s_s - c634*c693)),
+            c700*(c696*c697 - c698*c699),
+            c700*(-c696*c701 + c699*c702),
+            c700*(-c697*c702 + c698*c701),
+            c700*(c697*(2*c247*c714*s_p1 - c708*c711) + c699*(c707*c708 - c715*c716) + c701*(2*c220*c221*c256*c704*s_p1 - c703*c707)),
+            c700*(c697*(c703*c718 - c708*c719) + c699*(2*c211*c721*s_p1 - c716*c718) + c701*(-c703*c722 + c716*c719)),
+            c700*(c697*(c703*c723 - c708*c726) + c699*(2*c211*c219*c225*c704*s_p1 - c716*c723) + c701*(2*c256*c725*s_p1 - c703*c727)),
+            c700*(c697*(2*c247*c735*s_s - c708*c733) + c699*(c708*c731 - c716*c736) + c701*(2*c180*c185*c256*c728*s_s - c703*c731)),
+            c700*(c697*(c703*c738 - c708*c739) + c699*(2*c211*c740*s_s - c716*c738) + c701*(-c703*c741 + c716*c739)),
+            c700*(c697*(c703*c742 - c708*c744) + c699*(2*c182*c186*c211*c728*s_s - c716*c742) + c701*(2*c256*c743*s_s - c703*c745)),
+            c700*(c697*(2*c247*c753*s_s - c708*c751) + c699*(c708*c749 - c716*c754) + c701*(2*c25*c256*c29*c746*s_s - c703*c749)),
+            c700*(c697*(c703*c756 - c708*c757) + c699*(2*c211*c758*s_s - c716*c756) + c701*(-c703*c759 + c716*c757)),
+            c700*(c697*(c703*c760 - c708*c762) + c699*(2*c211*c26*c32*c746*s_s - c716*c760) + c701*(2*c256*c761*s_s - c703*c763)),
+            c700*(c697*(2*c247*c775 - c696 - c708*c766) + c699*(c211*c770 + c698 - c716*c775) + c701*(c767 + c771)),
+            c700*(c697*(-c771 - c777) + c699*(2*c211*c779 - c702 - c716*c769) + c701*(c696 - c703*c779 + c716*c776)),
+            c700*(c697*(c702 + c703*c766 - c708*c781) + c699*(-c767 + c777) + c701*(2*c256*c781 - c698 - c703*c776)),
+            c786*(c782*c783 - c784*c785),
+            c786*(-c782*c787 + c785*c788),
+            c786*(-c783*c788 + c784*c787),
+            c786*(c783*(2*c303*c800*s_p3 - c794*c797) + c785*(c793*c794 - c801*c802) + c787*(2*c276*c277*c312*c790*s_p3 - c789*c793)),
+            c786*(c783*(c789*c804 - c794*c805) + c785*(2*c267*c807*s_p3 - c802*c804) + c787*(-c789*c808 + c802*c805)),
+            c786*(c783*(c789*c809 - c794*c812) + c785*(2*c267*c275*c281*c790*s_p3 - c802*c809) + c787*(2*c312*c811*s_p3 - c789*c813)),
+            c786*(c783*(2*c303*c821*s_s - c794*c819) + c785*(c794*c817 - c802*c822) + c787*(2*c102*c106*c312*c814*s_s - c789*c817)),
+            c786*(c783*(c789*c824 - c794*c825) + c785*(2*c267*c826*s_s - c802*c824) + c787*(-c789*c827 + c802*c825)),
+            c786*(c783*(c789*c828 - c794*c830) + c785*(2*c107*c267*c814*c98*s_s - c802*c828) + c787*(2*c312*c829*s_s - c789*c831)),
+            c786*(c783*(2*c303*c839*s_s - c794*c837) + c785*(c794*c835 - c802*c840) + c787*(2*c169*c174*c312*c832*s_s - c789*c835)),
+            c786*(c783*(c789*c842 - c794*c843) + c785*(2*c267*c844*s_s - c802*c842) + c787*(-c789*c845 + c802*c843)),
+            c786*(c783*(c789*c846 - c794*c848) + c785*(2*c171*c175*c267*c832*s_s - c802*c846) + c787*(2*c312*c847*s_s - c789*c849)),
+            c786*(c783*(2*c303*c861 - c782 - c794*c852) + c785*(c267*c856 + c784 - c802*c861) + c787*(c853 + c857)),
+            c786*(c783*(-c857 - c863) + c785*(2*c267*c865 - c788 - c802*c855) + c787*(c782 - c789*c865 + c802*c862)),
+            c786*(c783*(c788 + c789*c852 - c794*c867) + c785*(-c853 + c863) + c787*(2*c312*c867 - c784 - c789*c862)),
+            c868*(c874*(2*c323*c331*c332*c870*s_p2 - c869*c873) + c881*(c873*c875 - c879*c880) + c885*(2*c358*c878*s_p2 - c875*c884)),
+            c868*(c874*(-c869*c891 + c880*c888) + c881*(2*c366*c890*s_p2 - c880*c887) + c885*(c869*c887 - c875*c888)),
+            c868*(c874*(2*c323*c895*s_p2 - c869*c893) + c881*(2*c330*c336*c366*c870*s_p2 - c880*c892) + c885*(c869*c892 - c875*c896)),
+            c868*(-c881*c897 + c885*c898),
+            c868*(-c874*c898 + c881*c899),
+            c868*(c874*c897 - c885*c899),
+            c868*(c874*(2*c116*c119*c323*c900*s_s - c869*c903) + c881*(c875*c903 - c880*c906) + c885*(2*c358*c905*s_s - c875*c908)),
+            c868*(c874*(-c869*c913 + c880*c911) + c881*(2*c366*c912*s_s - c880*c910) + c885*(c869*c910 - c875*c911)),
+            c868*(c874*(2*c323*c916*s_s - c869*c915) + c881*(2*c113*c120*c366*c900*s_s - c880*c914) + c885*(c869*c914 - c875*c917)),
+            c868*(c874*(2*c323*c39*c43*c918*s_s - c869*c921) + c881*(c875*c921 - c880*c924) + c885*(2*c358*c923*s_s - c875*c926)),
+            c868*(c874*(-c869*c931 + c880*c929) + c881*(2*c366*c930*s_s - c880*c928) + c885*(c869*c928 - c875*c929)),
+            c868*(c874*(2*c323*c934*s_s - c869*c933) + c881*(2*c366*c40*c46*c918*s_s - c880*c932) + c885*(c869*c932 - c875*c935)),
+            c868*(c874*(c939 + c942) + c881*(c366*c941 - c880*c946 + c897) + c885*(2*c358*c946 - c875*c938 - c898)),
+            c868*(c874*(-c869*c951 + c880*c948 + c898) + c881*(2*c366*c951 - c880*c940 - c899) + c885*(-c942 - c949)),
+            c868*(c874*(2*c323*c953 - c869*c948 - c897) + c881*(-c939 + c949) + c885*(c869*c938 - c875*c953 + c899)),
+            c959,
+            c960,
+            c961,
+            c967,
+            c968,
+            c969,
+            c975,
+            c976,
+            c977,
+            c979,
+            c981,
+            c983,
+            c985,
+            c987,
+            c989,
+            c991,
+            c993,
+            c995,
+            c964 - c996 + c998,
+            c1002,
+            c1005,
+            -c1006 + c1008 + c972,
+            c1012,
+            c1015,
+            -c1016 + c1018 + c956,
+            c1022,
+            c1025,
+            c1026,
+            c1027,
+            c1028,
+            c1029,
+            c1030,
+            c1031,
+            c1032,
+            c1033,
+            c1034,
+            c981,
+            c1035,
+            c1037,
+            c987,
+            c1038,
+            c1040,
+            c993,
+            c1041,
+            c1043,
+            c1002,
+            -c1044 + c1045 + c964,
+            c1048,
+            c1012,
+            -c1049 + c1050 + c972,
+            c1053,
+            c1022,
+            -c1054 + c1055 + c956,
+            c1058,
+            c1059,
+            c1060,
+            c1061,
+            c1062,
+            c1063,
+            c1064,
+            c1065,
+            c1066,
+            c1067,
+            c983,
+            c1037,
+            c1068,
+            c989,
+            c1040,
+            c1069,
+            c995,
+            c1043,
+            c1070,
+            c1005,
+            c1048,
+            -c1071 + c1072 + c964,
+            c1015,
+            c1053,
+            -c1073 + c1074 + c972,
+            c1025,
+            c1058,
+            -c1075 + c1076 + c956,
+            c1077 + c1078*c419,
+            c1080,
+            c1081,
+            c801,
+            c804,
+            c809,
+            c822,
+            c824,
+            c828,
+            c840,
+            c842,
+            c846,
+            c1079*c388 + c424 + c861,
+            c1079*c390 + c855,
+            c1079*c392 + c852,
+            c1080,
+            c1077 + c1078*c420,
+            c1083,
+            c793,
+            c808,
+            c813,
+            c817,
+            c827,
+            c831,
+            c835,
+            c845,
+            c849,
+            c1082*c388 + c855,
+            c1082*c390 + c424 + c865,
+            c1082*c392 + c862,
+            c1081,
+            c1083,
+            c1077 + c1078*c421,
+            c797,
+            c805,
+            c812,
+            c819,
+            c825,
+            c830,
+            c837,
+            c843,
+            c848,
+            c1084*c388 + c852,
+            c1084*c390 + c862,
+            c1084*c392 + c424 + c867,
+            c1085 + c1086*c427,
+            c1088,
+            c1089,
+            c715,
+            c718,
+            c723,
+            c736,
+            c738,
+            c742,
+            c754,
+            c756,
+            c760,
+            c1087*c378 + c432 + c775,
+            c1087*c380 + c769,
+            c1087*c382 + c766,
+            c1088,
+            c1085 + c1086*c428,
+            c1091,
+            c707,
+            c722,
+            c727,
+            c731,
+            c741,
+            c745,
+            c749,
+            c759,
+            c763,
+            c1090*c378 + c769,
+            c1090*c380 + c432 + c779,
+            c1090*c382 + c776,
+            c1089,
+            c1091,
+            c1085 + c1086*c429,
+            c711,
+            c719,
+            c726,
+            c733,
+            c739,
+            c744,
+            c751,
+            c757,
+            c762,
+            c1092*c378 + c766,
+            c1092*c380 + c776,
+            c1092*c382 + c432 + c781,
+            c879,
+            c887,
+            c892,
+            c1093 + c1094*c433,
+            c1096,
+            c1097,
+            c906,
+            c910,
+            c914,
+            c924,
+            c928,
+            c932,
+            c1095*c398 + c438 + c946,
+            c1095*c400 + c940,
+            c1095*c402 + c938,
+            c873,
+            c891,
+            c893,
+            c1096,
+            c1093 + c1094*c434,
+            c1099,
+            c903,
+            c913,
+            c915,
+            c921,
+            c931,
+            c933,
+            c1098*c398 + c940,
+            c1098*c400 + c438 + c951,
+            c1098*c402 + c948,
+            c884,
+            c888,
+            c896,
+            c1097,
+            c1099,
+            c1093 + c1094*c435,
+            c908,
+            c911,
+            c917,
+            c926,
+            c929,
+            c935,
+            c1100*c398 + c938,
+            c1100*c400 + c948,
+            c1100*c402 + c438 + c953,
+            -c1026*c447 + c1059*c440,
+            -c1027*c447 + c1060*c440 - c413,
+            -c1028*c447 + c1061*c440 + c409,
+            -c1029*c449 + c1062*c442,
+            -c1030*c449 + c1063*c442 - c414,
+            -c1031*c449 + c1064*c442 + c410,
+            -c1032*c451 + c1065*c444,
+            -c1033*c451 + c1066*c444 - c415,
+            -c1034*c451 + c1067*c444 + c411,
+            c1101 - c1102,
+            -c1035*c451 - c1036*c444,
+            c1036*c451 + c1068*c444,
+            c1103 - c1104,
+            -c1038*c449 - c1039*c442,
+            c1039*c449 + c1069*c442,
+            c1105 - c1106,
+            -c1041*c447 - c1042*c440,
+            c1042*c447 + c1070*c440,
+            -c1107 + c1108 - c1109,
+            -c1045*c447 - c1047*c442 - c1111*c449 + c380*c382*c440*c954*f21,
+            -c1046*c447 + c1047*c449 + c1072*c440 + c1112*c442,
+            -c1113 + c1114 - c1115,
+            -c1050*c449 - c1052*c444 - c1117*c451 + c390*c392*c442*c962*f22,
+            -c1051*c449 + c1052*c451 + c1074*c442 + c1118*c444,
+            -c1119 + c1120 - c1121,
+            -c1055*c451 - c1057*c440 - c1123*c447 + c400*c402*c444*c970*f23,
+            -c1056*c451 + c1057*c447 + c1076*c444 + c1124*c440,
+            c416,
+            -c412,
+            -c1059*c454 + c413 + c447*c959,
+            -c1060*c454 + c447*c960,
+            -c1061*c454 - c387 + c447*c961,
+            -c1062*c455 + c414 + c449*c967,
+            -c1063*c455 + c449*c968,
+            -c1064*c455 - c397 + c449*c969,
+            -c1065*c456 + c415 + c451*c975,
+            -c1066*c456 + c451*c976,
+            -c1067*c456 - c407 + c451*c977,
+            c451*c979 + c456*c982,
+            -c1101 - c1125,
+            -c1068*c456 - c451*c982,
+            c449*c985 + c455*c988,
+            -c1103 - c1126,
+            -c1069*c455 - c449*c988,
+            c447*c991 + c454*c994,
+            -c1105 - c1127,
+            -c1070*c454 - c447*c994,
+            -c1003*c454 + c1004*c455 + c1128*c449 + c447*c998,
+            c1109 + c1129,
+            -c1004*c449 - c1072*c454 - c1112*c455 + c378*c382*c447*c954*f21,
+            c1008*c449 - c1013*c455 + c1014*c456 + c1130*c451,
+            c1115 + c1131,
+            -c1014*c451 - c1074*c455 - c1118*c456 + c388*c392*c449*c962*f22,
+            c1018*c451 - c1023*c456 + c1024*c454 + c1132*c447,
+            c1121 + c1133,
+            -c1024*c447 - c1076*c456 - c1124*c454 + c398*c402*c451*c970*f23,
+            -c416,
+            c408,
+            c1026*c454 - c409 - c440*c959,
+            c1027*c454 + c387 - c440*c960,
+            c1028*c454 - c440*c961,
+            c1029*c455 - c410 - c442*c967,
+            c1030*c455 + c397 - c442*c968,
+            c1031*c455 - c442*c969,
+            c1032*c456 - c411 - c444*c975,
+            c1033*c456 + c407 - c444*c976,
+            c1034*c456 - c444*c977,
+            -c444*c979 - c456*c980,
+            c1035*c456 + c444*c980,
+            c1102 + c1125,
+            -c442*c985 - c455*c986,
+            c1038*c455 + c442*c986,
+            c1104 + c1126,
+            -c440*c991 - c454*c992,
+            c1041*c454 + c440*c992,
+            c1106 + c1127,
+            -c1001*c455 - c1128*c442 + c378*c380*c454*c954*f21 - c440*c998,
+            -c1000*c440 + c1001*c442 + c1045*c454 + c1111*c455,
+            c1107 - c1108 - c1129,
+            -c1008*c442 - c1011*c456 - c1130*c444 + c388*c390*c455*c962*f22,
+            -c1010*c442 + c1011*c444 + c1050*c455 + c1117*c456,
+            c1113 - c1114 - c1131,
+            -c1018*c444 - c1021*c454 - c1132*c440 + c398*c400*c456*c970*f23,
+            -c1020*c444 + c1021*c440 + c1055*c456 + c1123*c454,
+            c1119 - c1120 - c1133,
+            c412,
+            -c408,
+            c101*c111 + c369,
+            c111*c98 + c360,
+            c106*c111 + c348,
+            c179*c190 + c306,
+            c182*c190 + c315,
+            c185*c190 + c298,
+            c250 + c42*c52,
+            c259 + c46*c52,
+            c242 + c39*c52,
+            c191 + c241*c29,
+            c203 + c241*c33,
+            c196 + c241*c26,
+            c136 + c169*c297,
+            c112 + c172*c297,
+            c129 + c175*c297,
+            c116*c347 + c68,
+            c114*c347 + c60,
+            c120*c347 + c53,
+            c460*(c470*(c461*c54 - c466*c61) + c475*(c466*c69 - c471*c54) + c476*(-c461*c69 + 2*c61*c72)),
+            c542*(c548*(-c124*c543 + 2*c127*c130) + c556*(-c130*c549 + c137*c543) + c558*(c124*c549 - c137*c557)),
+            c619*(c625*(2*c197*c207 - c204*c620) + c633*(c192*c620 - c197*c626) + c635*(-c192*c634 + c204*c626)),
+            c700*(c697*(-c243*c708 + 2*c247*c251) + c699*(-c251*c716 + c260*c708) + c701*(c243*c716 - c260*c703)),
+            c786*(c783*(-c299*c794 + 2*c303*c307) + c785*(-c307*c802 + c316*c794) + c787*(c299*c802 - c316*c789)),
+            c868*(c874*(c354*c880 - c361*c869) + c881*(c361*c875 - c370*c880) + c885*(-c354*c875 + 2*c358*c370)),
+            c1134,
+            c1135,
+            c1136,
+            c1137,
+            c1138,
+            c1139,
+            c1140,
+            c1141,
+            c1142,
+            c267*c423,
+            c307,
+            c312*c423,
+            c316,
+            c303*c423,
+            c299,
+            c211*c431,
+            c251,
+            c256*c431,
+            c260,
+            c247*c431,
+            c243,
+            c366*c437,
+            c370,
+            c323*c437,
+            c361,
+            c358*c437,
+            c354,
+            -c1137*c447 + c382*c385*c440,
+            -c1138*c449 + c392*c395*c442,
+            -c1139*c451 + c402*c405*c444,
+            c1134*c447 - c1140*c454,
+            c1135*c449 - c1141*c455,
+            c1136*c451 - c1142*c456,
+            -c1134*c440 + c380*c385*c454,
+            -c1135*c442 + c390*c395*c455,
+            -c1136*c444 + c400*c405*c456,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 466
 
 
 def _literal_d_batch(a):
@@ -8929,168 +8950,171 @@ def _literal_d_batch(a):
 
 
 def _moments(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n23_y, X_n23_z, X_n11_x, X_n11_y, X_n11_z, X_n12_x, X_n12_y, X_n12_z, X_n13_x, X_n13_y, X_n13_z, X_n1b_x, X_n1b_y, X_n1b_z, X_n1a_x, X_n1a_y, X_n1a_z, X_n1c_x, X_n1c_y, X_n1c_z, X_u_p_x, X_u_p_y, X_u_p_z, X_b13_ex_x, X_b13_ex_y, X_b13_ex_z, X_b13_ey_x, X_b13_ey_y, X_b13_ey_z, X_b11_ex_x, X_b11_ex_y, X_b11_ex_z, X_b11_ey_x, X_b11_ey_y, X_b11_ey_z, X_b12_ex_x, X_b12_ex_y, X_b12_ex_z, X_b12_ey_x, X_b12_ey_y, X_b12_ey_z, f21, f22, f23, s_s, g_x, g_y, g_z, m_tp, m_L, m_n, s_a1, s_a2, s_a3, s_p1, s_p2, s_p3, l_s, w3, a4, b4):
-    c0 = (1/2)*m_L + m_n
-    c1 = c0*g_z
-    c2 = 0.225 - X_n13_y
-    c3 = -X_n13_x - 0.1299038106
-    c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
-    c5 = -X_n21_z
-    c6 = -X_n13_z - c5
-    c7 = -X_n21_x
-    c8 = -X_n13_x - c7
-    c9 = -X_n21_y
-    c10 = -X_n13_y - c9
-    c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
-    c12 = -X_n1b_z
-    c13 = X_n13_z + c12
-    c14 = -c13
-    c15 = -X_n1b_x
-    c16 = X_n13_x + c15
-    c17 = -c16
-    c18 = -X_n1b_y
-    c19 = X_n13_y + c18
-    c20 = -c19
-    c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
-    c22 = -X_n1c_z
-    c23 = X_n13_z + c22
-    c24 = -c23
-    c25 = -X_n1c_x
-    c26 = X_n13_x + c25
-    c27 = -c26
-    c28 = -X_n1c_y
-    c29 = X_n13_y + c28
-    c30 = -c29
-    c31 = 1/math.sqrt(c24**2 + c27**2 + c30**2)
-    c32 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c31)
-    c33 = c0*g_y
-    c34 = c33 + s_a2*(c10*c11 + c2*c4) + s_s*(c20*c21 + c30*c31)
-    c35 = c0*g_x
-    c36 = c35 + s_a2*(c11*c8 + c3*c4) + s_s*(c17*c21 + c27*c31)
-    c37 = X_n13_x - 0.2598076211
-    c38 = 0.2598076211 - X_n11_x
-    c39 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c38**2)
-    c40 = -X_n23_y
-    c41 = -X_n11_y - c40
-    c42 = -X_n23_x
-    c43 = -X_n11_x - c42
-    c44 = -X_n23_z
-    c45 = -X_n11_z - c44
-    c46 = 1/math.sqrt(c41**2 + c43**2 + c45**2)
-    c47 = -X_n1a_y
-    c48 = X_n11_y + c47
-    c49 = -c48
-    c50 = -X_n1a_x
-    c51 = X_n11_x + c50
-    c52 = -c51
-    c53 = -X_n1a_z
-    c54 = X_n11_z + c53
-    c55 = -c54
-    c56 = 1/math.sqrt(c49**2 + c52**2 + c55**2)
-    c57 = X_n11_y + c28
-    c58 = -c57
-    c59 = X_n11_x + c25
-    c60 = -c59
-    c61 = X_n11_z + c22
-    c62 = -c61
-    c63 = 1/math.sqrt(c58**2 + c60**2 + c62**2)
-    c64 = c33 + s_a3*(-X_n11_y*c39 + c41*c46) + s_s*(c49*c56 + c58*c63)
-    c65 = X_n11_y + 0.225
-    c66 = c1 + s_a3*(-X_n11_z*c39 + c45*c46) + s_s*(c55*c56 + c62*c63)
-    c67 = c35 + s_a3*(c38*c39 + c43*c46) + s_s*(c52*c56 + c60*c63)
-    c68 = X_n11_x + 0.1299038106
-    c69 = -X_n12_y - 0.225
-    c70 = X_n12_x + 0.1299038106
-    c71 = -c70
-    c72 = 1/math.sqrt(X_n12_z**2 + c69**2 + c71**2)
-    c73 = -X_n22_y
-    c74 = -X_n12_y - c73
-    c75 = -X_n22_x
-    c76 = -X_n12_x - c75
-    c77 = -X_n22_z
-    c78 = -X_n12_z - c77
-    c79 = 1/math.sqrt(c74**2 + c76**2 + c78**2)
-    c80 = X_n12_y + c47
-    c81 = -c80
-    c82 = X_n12_x + c50
-    c83 = -c82
-    c84 = X_n12_z + c53
-    c85 = -c84
-    c86 = 1/math.sqrt(c81**2 + c83**2 + c85**2)
-    c87 = X_n12_y + c18
-    c88 = -c87
-    c89 = X_n12_x + c15
-    c90 = -c89
-    c91 = X_n12_z + c12
-    c92 = -c91
-    c93 = 1/math.sqrt(c88**2 + c90**2 + c92**2)
-    c94 = c33 + s_a1*(c69*c72 + c74*c79) + s_s*(c81*c86 + c88*c93)
-    c95 = X_n12_y - 0.225
-    c96 = c1 + s_a1*(-X_n12_z*c72 + c78*c79) + s_s*(c85*c86 + c92*c93)
-    c97 = c35 + s_a1*(c71*c72 + c76*c79) + s_s*(c83*c86 + c90*c93)
-    c98 = X_n1b_y + c9
-    c99 = 0.225 - X_n1b_y
-    c100 = -X_n1b_x - 0.1299038106
-    c101 = 1/math.sqrt(X_n1b_z**2 + c100**2 + c99**2)
-    c102 = -X_n1b_z - c77
-    c103 = -X_n1b_x - c75
-    c104 = -X_n1b_y - c73
-    c105 = 1/math.sqrt(c102**2 + c103**2 + c104**2)
-    c106 = 1/math.sqrt(c87**2 + c89**2 + c91**2)
-    c107 = 1/math.sqrt(c13**2 + c16**2 + c19**2)
-    c108 = c1 + s_p1*(-X_n1b_z*c101 + c102*c105) + s_s*(c106*c91 + c107*c13)
-    c109 = X_n1b_z + c5
-    c110 = c33 + s_p1*(c101*c99 + c104*c105) + s_s*(c106*c87 + c107*c19)
-    c111 = X_n1b_x + c7
-    c112 = c35 + s_p1*(c100*c101 + c103*c105) + s_s*(c106*c89 + c107*c16)
-    c113 = X_n1a_y + c73
-    c114 = -X_n1a_x - 0.1299038106
-    c115 = -X_n1a_y - 0.225
-    c116 = 1/math.sqrt(X_n1a_z**2 + c114**2 + c115**2)
-    c117 = -X_n1a_z - c44
-    c118 = -X_n1a_x - c42
-    c119 = -X_n1a_y - c40
-    c120 = 1/math.sqrt(c117**2 + c118**2 + c119**2)
-    c121 = 1/math.sqrt(c48**2 + c51**2 + c54**2)
-    c122 = 1/math.sqrt(c80**2 + c82**2 + c84**2)
-    c123 = c1 + s_p3*(-X_n1a_z*c116 + c117*c120) + s_s*(c121*c54 + c122*c84)
-    c124 = X_n1a_z + c77
-    c125 = c33 + s_p3*(c115*c116 + c119*c120) + s_s*(c121*c48 + c122*c80)
-    c126 = X_n1a_x + c75
-    c127 = c35 + s_p3*(c114*c116 + c118*c120) + s_s*(c121*c51 + c122*c82)
-    c128 = X_n1c_y + c40
-    c129 = 0.2598076211 - X_n1c_x
-    c130 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c129**2)
-    c131 = -X_n1c_z - c5
-    c132 = -X_n1c_x - c7
-    c133 = -X_n1c_y - c9
-    c134 = 1/math.sqrt(c131**2 + c132**2 + c133**2)
-    c135 = 1/math.sqrt(c57**2 + c59**2 + c61**2)
-    c136 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
-    c137 = c1 + s_p2*(-X_n1c_z*c130 + c131*c134) + s_s*(c135*c61 + c136*c23)
-    c138 = X_n1c_z + c44
-    c139 = c33 + s_p2*(-X_n1c_y*c130 + c133*c134) + s_s*(c135*c57 + c136*c29)
-    c140 = X_n1c_x + c42
-    c141 = c35 + s_p2*(c129*c130 + c132*c134) + s_s*(c135*c59 + c136*c26)
-    return [
-        X_n13_y*c32 - X_n13_z*c34,
-        X_n13_z*c36 - c32*c37,
-        -X_n13_y*c36 + c34*c37,
-        -X_n11_z*c64 + c65*c66,
-        X_n11_z*c67 - c66*c68,
-        c64*c68 - c65*c67,
-        -X_n12_z*c94 + c95*c96,
-        X_n12_z*c97 - c70*c96,
-        c70*c94 - c95*c97,
-        c108*c98 - c109*c110,
-        -c108*c111 + c109*c112,
-        c110*c111 - c112*c98,
-        c113*c123 - c124*c125,
-        -c123*c126 + c124*c127,
-        -c113*c127 + c125*c126,
-        c128*c137 - c138*c139,
-        -c137*c140 + c138*c141,
-        -c128*c141 + c139*c140,
-    ]
+    try:
+        c0 = (1/2)*m_L + m_n
+        c1 = c0*g_z
+        c2 = 0.225 - X_n13_y
+        c3 = -X_n13_x - 0.1299038106
+        c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
+        c5 = -X_n21_z
+        c6 = -X_n13_z - c5
+        c7 = -X_n21_x
+        c8 = -X_n13_x - c7
+        c9 = -X_n21_y
+        c10 = -X_n13_y - c9
+        c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
+        c12 = -X_n1b_z
+        c13 = X_n13_z + c12
+        c14 = -c13
+        c15 = -X_n1b_x
+        c16 = X_n13_x + c15
+        c17 = -c16
+        c18 = -X_n1b_y
+        c19 = X_n13_y + c18
+        c20 = -c19
+        c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
+        c22 = -X_n1c_z
+        c23 = X_n13_z + c22
+        c24 = -c23
+        c25 = -X_n1c_x
+        c26 = X_n13_x + c25
+        c27 = -c26
+        c28 = -X_n1c_y
+        c29 = X_n13_y + c28
+        c30 = -c29
+        c31 = 1/math.sqrt(c24**2 + c27**2 + c30**2)
+        c32 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c31)
+        c33 = c0*g_y
+        c34 = c33 + s_a2*(c10*c11 + c2*c4) + s_s*(c20*c21 + c30*c31)
+        c35 = c0*g_x
+        c36 = c35 + s_a2*(c11*c8 + c3*c4) + s_s*(c17*c21 + c27*c31)
+        c37 = X_n13_x - 0.2598076211
+        c38 = 0.2598076211 - X_n11_x
+        c39 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c38**2)
+        c40 = -X_n23_y
+        c41 = -X_n11_y - c40
+        c42 = -X_n23_x
+        c43 = -X_n11_x - c42
+        c44 = -X_n23_z
+        c45 = -X_n11_z - c44
+        c46 = 1/math.sqrt(c41**2 + c43**2 + c45**2)
+        c47 = -X_n1a_y
+        c48 = X_n11_y + c47
+        c49 = -c48
+        c50 = -X_n1a_x
+        c51 = X_n11_x + c50
+        c52 = -c51
+        c53 = -X_n1a_z
+        c54 = X_n11_z + c53
+        c55 = -c54
+        c56 = 1/math.sqrt(c49**2 + c52**2 + c55**2)
+        c57 = X_n11_y + c28
+        c58 = -c57
+        c59 = X_n11_x + c25
+        c60 = -c59
+        c61 = X_n11_z + c22
+        c62 = -c61
+        c63 = 1/math.sqrt(c58**2 + c60**2 + c62**2)
+        c64 = c33 + s_a3*(-X_n11_y*c39 + c41*c46) + s_s*(c49*c56 + c58*c63)
+        c65 = X_n11_y + 0.225
+        c66 = c1 + s_a3*(-X_n11_z*c39 + c45*c46) + s_s*(c55*c56 + c62*c63)
+        c67 = c35 + s_a3*(c38*c39 + c43*c46) + s_s*(c52*c56 + c60*c63)
+        c68 = X_n11_x + 0.1299038106
+        c69 = -X_n12_y - 0.225
+        c70 = X_n12_x + 0.1299038106
+        c71 = -c70
+        c72 = 1/math.sqrt(X_n12_z**2 + c69**2 + c71**2)
+        c73 = -X_n22_y
+        c74 = -X_n12_y - c73
+        c75 = -X_n22_x
+        c76 = -X_n12_x - c75
+        c77 = -X_n22_z
+        c78 = -X_n12_z - c77
+        c79 = 1/math.sqrt(c74**2 + c76**2 + c78**2)
+        c80 = X_n12_y + c47
+        c81 = -c80
+        c82 = X_n12_x + c50
+        c83 = -c82
+        c84 = X_n12_z + c53
+        c85 = -c84
+        c86 = 1/math.sqrt(c81**2 + c83**2 + c85**2)
+        c87 = X_n12_y + c18
+        c88 = -c87
+        c89 = X_n12_x + c15
+        c90 = -c89
+        c91 = X_n12_z + c12
+        c92 = -c91
+        c93 = 1/math.sqrt(c88**2 + c90**2 + c92**2)
+        c94 = c33 + s_a1*(c69*c72 + c74*c79) + s_s*(c81*c86 + c88*c93)
+        c95 = X_n12_y - 0.225
+        c96 = c1 + s_a1*(-X_n12_z*c72 + c78*c79) + s_s*(c85*c86 + c92*c93)
+        c97 = c35 + s_a1*(c71*c72 + c76*c79) + s_s*(c83*c86 + c90*c93)
+        c98 = X_n1b_y + c9
+        c99 = 0.225 - X_n1b_y
+        c100 = -X_n1b_x - 0.1299038106
+        c101 = 1/math.sqrt(X_n1b_z**2 + c100**2 + c99**2)
+        c102 = -X_n1b_z - c77
+        c103 = -X_n1b_x - c75
+        c104 = -X_n1b_y - c73
+        c105 = 1/math.sqrt(c102**2 + c103**2 + c104**2)
+        c106 = 1/math.sqrt(c87**2 + c89**2 + c91**2)
+        c107 = 1/math.sqrt(c13**2 + c16**2 + c19**2)
+        c108 = c1 + s_p1*(-X_n1b_z*c101 + c102*c105) + s_s*(c106*c91 + c107*c13)
+        c109 = X_n1b_z + c5
+        c110 = c33 + s_p1*(c101*c99 + c104*c105) + s_s*(c106*c87 + c107*c19)
+        c111 = X_n1b_x + c7
+        c112 = c35 + s_p1*(c100*c101 + c103*c105) + s_s*(c106*c89 + c107*c16)
+        c113 = X_n1a_y + c73
+        c114 = -X_n1a_x - 0.1299038106
+        c115 = -X_n1a_y - 0.225
+        c116 = 1/math.sqrt(X_n1a_z**2 + c114**2 + c115**2)
+        c117 = -X_n1a_z - c44
+        c118 = -X_n1a_x - c42
+        c119 = -X_n1a_y - c40
+        c120 = 1/math.sqrt(c117**2 + c118**2 + c119**2)
+        c121 = 1/math.sqrt(c48**2 + c51**2 + c54**2)
+        c122 = 1/math.sqrt(c80**2 + c82**2 + c84**2)
+        c123 = c1 + s_p3*(-X_n1a_z*c116 + c117*c120) + s_s*(c121*c54 + c122*c84)
+        c124 = X_n1a_z + c77
+        c125 = c33 + s_p3*(c115*c116 + c119*c120) + s_s*(c121*c48 + c122*c80)
+        c126 = X_n1a_x + c75
+        c127 = c35 + s_p3*(c114*c116 + c118*c120) + s_s*(c121*c51 + c122*c82)
+        c128 = X_n1c_y + c40
+        c129 = 0.2598076211 - X_n1c_x
+        c130 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c129**2)
+        c131 = -X_n1c_z - c5
+        c132 = -X_n1c_x - c7
+        c133 = -X_n1c_y - c9
+        c134 = 1/math.sqrt(c131**2 + c132**2 + c133**2)
+        c135 = 1/math.sqrt(c57**2 + c59**2 + c61**2)
+        c136 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
+        c137 = c1 + s_p2*(-X_n1c_z*c130 + c131*c134) + s_s*(c135*c61 + c136*c23)
+        c138 = X_n1c_z + c44
+        c139 = c33 + s_p2*(-X_n1c_y*c130 + c133*c134) + s_s*(c135*c57 + c136*c29)
+        c140 = X_n1c_x + c42
+        c141 = c35 + s_p2*(c129*c130 + c132*c134) + s_s*(c135*c59 + c136*c26)
+        return [
+            X_n13_y*c32 - X_n13_z*c34,
+            X_n13_z*c36 - c32*c37,
+            -X_n13_y*c36 + c34*c37,
+            -X_n11_z*c64 + c65*c66,
+            X_n11_z*c67 - c66*c68,
+            c64*c68 - c65*c67,
+            -X_n12_z*c94 + c95*c96,
+            X_n12_z*c97 - c70*c96,
+            c70*c94 - c95*c97,
+            c108*c98 - c109*c110,
+            -c108*c111 + c109*c112,
+            c110*c111 - c112*c98,
+            c113*c123 - c124*c125,
+            -c123*c126 + c124*c127,
+            -c113*c127 + c125*c126,
+            c128*c137 - c138*c139,
+            -c137*c140 + c138*c141,
+            -c128*c141 + c139*c140,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 18
 
 
 def _moments_batch(a):

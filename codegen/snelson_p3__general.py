@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '9c2202dd88f79b4880fe53dbe0aa4251a9237e5da0c2b6a83d09d8476d6d8
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '0ab35524c6e70affbeda1548e14c23cbc56570eb5a867016a3bc27c1b9efecc5'
-BODY_SHA256 = '1ce0a6568db1622767d5b774bb6b601c3bf25ca5fa8d4adc19775ec1b4560a10'
+GENERATOR_SHA256 = '00a6ec38f39e9de2ff3da161419343be5943b127c25443e87c3c6dd8385ebd4e'
+BODY_SHA256 = '732c8cfd00e127ba9eb72c8e971ec2a8cfe7d7f8cdbeb58b1e32284b7caa01d4'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
 
@@ -128,90 +128,93 @@ H_SRC = (0, 1, 2, 2, 3, 4, 5, 5, 6, 7, 8, 9, 9, 10, 11, 12, 12, 13, 14, 15, 16, 
 
 
 def _values(q0, q1, q2, q3, q4, q5):
-    c0 = 1.0*math.sin(q1)
-    c1 = math.sin(q0)
-    c2 = 1.0*math.cos(q1)
-    c3 = c1*c2
-    c4 = -c3
-    c5 = math.cos(q0)
-    c6 = c2*c5
-    c7 = 1.0*math.sin(q3)
-    c8 = math.sin(q2)
-    c9 = 1.0*math.cos(q3)
-    c10 = c8*c9
-    c11 = math.cos(q2)
-    c12 = c11*c9
-    c13 = 1.0*math.sin(q5)
-    c14 = math.sin(q4)
-    c15 = 1.0*math.cos(q5)
-    c16 = c14*c15
-    c17 = math.cos(q4)
-    c18 = c15*c17
-    c19 = -c6
-    c20 = c0*c1
-    c21 = c0*c5
-    c22 = -c12
-    c23 = c7*c8
-    c24 = c11*c7
-    c25 = -c18
-    c26 = c13*c14
-    c27 = c13*c17
-    return [
-        0.259807621135,
-        0,
-        0,
-        -0.129903810568,
-        0.225,
-        0,
-        -0.129903810568,
-        -0.225,
-        0,
-        c0 + 0.259807621135,
-        c4,
-        c6,
-        c7 - 0.129903810568,
-        0.225 - c10,
-        c12,
-        c13 - 0.129903810568,
-        -c16 - 0.225,
-        c18,
-        c2,
-        c19,
-        c20,
-        c4,
-        -c21,
-        c9,
-        c22,
-        c23,
-        -c10,
-        -c24,
-        c15,
-        c25,
-        c26,
-        -c16,
-        -c27,
-        -c0,
-        c3,
-        c21,
-        c3,
-        c19,
-        c20,
-        c19,
-        -c7,
-        c10,
-        c24,
-        c10,
-        c22,
-        c23,
-        c22,
-        -c13,
-        c16,
-        c27,
-        c16,
-        c25,
-        c26,
-        c25,
-    ]
+    try:
+        c0 = 1.0*math.sin(q1)
+        c1 = math.sin(q0)
+        c2 = 1.0*math.cos(q1)
+        c3 = c1*c2
+        c4 = -c3
+        c5 = math.cos(q0)
+        c6 = c2*c5
+        c7 = 1.0*math.sin(q3)
+        c8 = math.sin(q2)
+        c9 = 1.0*math.cos(q3)
+        c10 = c8*c9
+        c11 = math.cos(q2)
+        c12 = c11*c9
+        c13 = 1.0*math.sin(q5)
+        c14 = math.sin(q4)
+        c15 = 1.0*math.cos(q5)
+        c16 = c14*c15
+        c17 = math.cos(q4)
+        c18 = c15*c17
+        c19 = -c6
+        c20 = c0*c1
+        c21 = c0*c5
+        c22 = -c12
+        c23 = c7*c8
+        c24 = c11*c7
+        c25 = -c18
+        c26 = c13*c14
+        c27 = c13*c17
+        return [
+            0.259807621135,
+            0,
+            0,
+            -0.129903810568,
+            0.225,
+            0,
+            -0.129903810568,
+            -0.225,
+            0,
+            c0 + 0.259807621135,
+            c4,
+            c6,
+            c7 - 0.129903810568,
+            0.225 - c10,
+            c12,
+            c13 - 0.129903810568,
+            -c16 - 0.225,
+            c18,
+            c2,
+            c19,
+            c20,
+            c4,
+            -c21,
+            c9,
+            c22,
+            c23,
+            -c10,
+            -c24,
+            c15,
+            c25,
+            c26,
+            -c16,
+            -c27,
+            -c0,
+            c3,
+            c21,
+            c3,
+            c19,
+            c20,
+            c19,
+            -c7,
+            c10,
+            c24,
+            c10,
+            c22,
+            c23,
+            c22,
+            -c13,
+            c16,
+            c27,
+            c16,
+            c25,
+            c26,
+            c25,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 54
 
 
 def _values_batch(a):
@@ -303,29 +306,32 @@ def _values_batch(a):
 
 
 def _positions(q0, q1, q2, q3, q4, q5):
-    c0 = 1.0*math.cos(q1)
-    c1 = 1.0*math.cos(q3)
-    c2 = 1.0*math.cos(q5)
-    return [
-        0.259807621135,
-        0,
-        0,
-        -0.129903810568,
-        0.225,
-        0,
-        -0.129903810568,
-        -0.225,
-        0,
-        1.0*math.sin(q1) + 0.259807621135,
-        -c0*math.sin(q0),
-        c0*math.cos(q0),
-        1.0*math.sin(q3) - 0.129903810568,
-        -c1*math.sin(q2) + 0.225,
-        c1*math.cos(q2),
-        1.0*math.sin(q5) - 0.129903810568,
-        -c2*math.sin(q4) - 0.225,
-        c2*math.cos(q4),
-    ]
+    try:
+        c0 = 1.0*math.cos(q1)
+        c1 = 1.0*math.cos(q3)
+        c2 = 1.0*math.cos(q5)
+        return [
+            0.259807621135,
+            0,
+            0,
+            -0.129903810568,
+            0.225,
+            0,
+            -0.129903810568,
+            -0.225,
+            0,
+            1.0*math.sin(q1) + 0.259807621135,
+            -c0*math.sin(q0),
+            c0*math.cos(q0),
+            1.0*math.sin(q3) - 0.129903810568,
+            -c1*math.sin(q2) + 0.225,
+            c1*math.cos(q2),
+            1.0*math.sin(q5) - 0.129903810568,
+            -c2*math.sin(q4) - 0.225,
+            c2*math.cos(q4),
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 18
 
 
 def _positions_batch(a):
@@ -356,59 +362,62 @@ def _positions_batch(a):
 
 
 def _values_nj(q0, q1, q2, q3, q4, q5):
-    c0 = 1.0*math.sin(q1)
-    c1 = math.sin(q0)
-    c2 = 1.0*math.cos(q1)
-    c3 = -c1*c2
-    c4 = math.cos(q0)
-    c5 = c2*c4
-    c6 = 1.0*math.sin(q3)
-    c7 = math.sin(q2)
-    c8 = 1.0*math.cos(q3)
-    c9 = c7*c8
-    c10 = math.cos(q2)
-    c11 = c10*c8
-    c12 = 1.0*math.sin(q5)
-    c13 = math.sin(q4)
-    c14 = 1.0*math.cos(q5)
-    c15 = c13*c14
-    c16 = math.cos(q4)
-    c17 = c14*c16
-    return [
-        0.259807621135,
-        0,
-        0,
-        -0.129903810568,
-        0.225,
-        0,
-        -0.129903810568,
-        -0.225,
-        0,
-        c0 + 0.259807621135,
-        c3,
-        c5,
-        c6 - 0.129903810568,
-        0.225 - c9,
-        c11,
-        c12 - 0.129903810568,
-        -c15 - 0.225,
-        c17,
-        c2,
-        -c5,
-        c0*c1,
-        c3,
-        -c0*c4,
-        c8,
-        -c11,
-        c6*c7,
-        -c9,
-        -c10*c6,
-        c14,
-        -c17,
-        c12*c13,
-        -c15,
-        -c12*c16,
-    ]
+    try:
+        c0 = 1.0*math.sin(q1)
+        c1 = math.sin(q0)
+        c2 = 1.0*math.cos(q1)
+        c3 = -c1*c2
+        c4 = math.cos(q0)
+        c5 = c2*c4
+        c6 = 1.0*math.sin(q3)
+        c7 = math.sin(q2)
+        c8 = 1.0*math.cos(q3)
+        c9 = c7*c8
+        c10 = math.cos(q2)
+        c11 = c10*c8
+        c12 = 1.0*math.sin(q5)
+        c13 = math.sin(q4)
+        c14 = 1.0*math.cos(q5)
+        c15 = c13*c14
+        c16 = math.cos(q4)
+        c17 = c14*c16
+        return [
+            0.259807621135,
+            0,
+            0,
+            -0.129903810568,
+            0.225,
+            0,
+            -0.129903810568,
+            -0.225,
+            0,
+            c0 + 0.259807621135,
+            c3,
+            c5,
+            c6 - 0.129903810568,
+            0.225 - c9,
+            c11,
+            c12 - 0.129903810568,
+            -c15 - 0.225,
+            c17,
+            c2,
+            -c5,
+            c0*c1,
+            c3,
+            -c0*c4,
+            c8,
+            -c11,
+            c6*c7,
+            -c9,
+            -c10*c6,
+            c14,
+            -c17,
+            c12*c13,
+            -c15,
+            -c12*c16,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 33
 
 
 
@@ -727,64 +736,68 @@ def residual(x, p):
     """
     xs = numpy.asarray(x, dtype=float).tolist()
     ps = numpy.asarray(p, dtype=float).tolist()
-    (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32,) = _values_nj(*xs[:6])
-    g0, g1, g2 = ps[0], ps[1], ps[2]
-    d0_0 = v9 - v12
-    d0_1 = v10 - v13
-    d0_2 = v11 - v14
-    l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
-    f0 = xs[6] / l0
-    d1_0 = v12 - v15
-    d1_1 = v13 - v16
-    d1_2 = v14 - v17
-    l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
-    f1 = xs[7] / l1
-    d2_0 = v15 - v9
-    d2_1 = v16 - v10
-    d2_2 = v17 - v11
-    l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
-    f2 = xs[8] / l2
-    d3_0 = v9 - v6
-    d3_1 = v10 - v7
-    d3_2 = v11 - v8
-    l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
-    f3 = xs[9] / l3
-    d4_0 = v12 - v0
-    d4_1 = v13 - v1
-    d4_2 = v14 - v2
-    l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
-    f4 = xs[10] / l4
-    d5_0 = v15 - v3
-    d5_1 = v16 - v4
-    d5_2 = v17 - v5
-    l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
-    f5 = xs[11] / l5
-    c9 = f0 * d0_0 + f3 * d3_0 - f2 * d2_0 - (ps[6] * 1.0 + ps[9] * 0.5) * g0
-    c10 = f0 * d0_1 + f3 * d3_1 - f2 * d2_1 - (ps[6] * 1.0 + ps[9] * 0.5) * g1
-    c11 = f0 * d0_2 + f3 * d3_2 - f2 * d2_2 - (ps[6] * 1.0 + ps[9] * 0.5) * g2
-    c12 = f1 * d1_0 + f4 * d4_0 - f0 * d0_0 - (ps[7] * 1.0 + ps[10] * 0.5) * g0
-    c13 = f1 * d1_1 + f4 * d4_1 - f0 * d0_1 - (ps[7] * 1.0 + ps[10] * 0.5) * g1
-    c14 = f1 * d1_2 + f4 * d4_2 - f0 * d0_2 - (ps[7] * 1.0 + ps[10] * 0.5) * g2
-    c15 = f2 * d2_0 + f5 * d5_0 - f1 * d1_0 - (ps[8] * 1.0 + ps[11] * 0.5) * g0
-    c16 = f2 * d2_1 + f5 * d5_1 - f1 * d1_1 - (ps[8] * 1.0 + ps[11] * 0.5) * g1
-    c17 = f2 * d2_2 + f5 * d5_2 - f1 * d1_2 - (ps[8] * 1.0 + ps[11] * 0.5) * g2
-    L0 = l0
-    L1 = l1
-    L2 = l2
-    L3 = l3
-    L4 = l4
-    L5 = l5
-    return numpy.array([
-        c10 * v19 + c11 * v21,
-        c9 * v18 + c10 * v20 + c11 * v22,
-        c13 * v24 + c14 * v26,
-        c12 * v23 + c13 * v25 + c14 * v27,
-        c16 * v29 + c17 * v31,
-        c15 * v28 + c16 * v30 + c17 * v32,
-        ps[12] * (xs[6] - ps[15]) + ps[13] * (xs[6] - ps[16] * (L0 - ps[17])) + ps[14] * (L0 - ps[18]),
-        ps[19] * (xs[7] - ps[22]) + ps[20] * (xs[7] - ps[23] * (L1 - ps[24])) + ps[21] * (L1 - ps[25]),
-        ps[26] * (xs[8] - ps[29]) + ps[27] * (xs[8] - ps[30] * (L2 - ps[31])) + ps[28] * (L2 - ps[32]),
-        ps[33] * (xs[9] - ps[36]) + ps[34] * (xs[9] - ps[37] * (L3 - ps[38])) + ps[35] * (L3 - ps[39]),
-        ps[40] * (xs[10] - ps[43]) + ps[41] * (xs[10] - ps[44] * (L4 - ps[45])) + ps[42] * (L4 - ps[46]),
-        ps[47] * (xs[11] - ps[50]) + ps[48] * (xs[11] - ps[51] * (L5 - ps[52])) + ps[49] * (L5 - ps[53]),
-    ])
+    try:
+        (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32,) = _values_nj(*xs[:6])
+        g0, g1, g2 = ps[0], ps[1], ps[2]
+        d0_0 = v9 - v12
+        d0_1 = v10 - v13
+        d0_2 = v11 - v14
+        l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
+        f0 = xs[6] / l0
+        d1_0 = v12 - v15
+        d1_1 = v13 - v16
+        d1_2 = v14 - v17
+        l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
+        f1 = xs[7] / l1
+        d2_0 = v15 - v9
+        d2_1 = v16 - v10
+        d2_2 = v17 - v11
+        l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
+        f2 = xs[8] / l2
+        d3_0 = v9 - v6
+        d3_1 = v10 - v7
+        d3_2 = v11 - v8
+        l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
+        f3 = xs[9] / l3
+        d4_0 = v12 - v0
+        d4_1 = v13 - v1
+        d4_2 = v14 - v2
+        l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
+        f4 = xs[10] / l4
+        d5_0 = v15 - v3
+        d5_1 = v16 - v4
+        d5_2 = v17 - v5
+        l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
+        f5 = xs[11] / l5
+        c9 = f0 * d0_0 + f3 * d3_0 - f2 * d2_0 - (ps[6] * 1.0 + ps[9] * 0.5) * g0
+        c10 = f0 * d0_1 + f3 * d3_1 - f2 * d2_1 - (ps[6] * 1.0 + ps[9] * 0.5) * g1
+        c11 = f0 * d0_2 + f3 * d3_2 - f2 * d2_2 - (ps[6] * 1.0 + ps[9] * 0.5) * g2
+        c12 = f1 * d1_0 + f4 * d4_0 - f0 * d0_0 - (ps[7] * 1.0 + ps[10] * 0.5) * g0
+        c13 = f1 * d1_1 + f4 * d4_1 - f0 * d0_1 - (ps[7] * 1.0 + ps[10] * 0.5) * g1
+        c14 = f1 * d1_2 + f4 * d4_2 - f0 * d0_2 - (ps[7] * 1.0 + ps[10] * 0.5) * g2
+        c15 = f2 * d2_0 + f5 * d5_0 - f1 * d1_0 - (ps[8] * 1.0 + ps[11] * 0.5) * g0
+        c16 = f2 * d2_1 + f5 * d5_1 - f1 * d1_1 - (ps[8] * 1.0 + ps[11] * 0.5) * g1
+        c17 = f2 * d2_2 + f5 * d5_2 - f1 * d1_2 - (ps[8] * 1.0 + ps[11] * 0.5) * g2
+        L0 = l0
+        L1 = l1
+        L2 = l2
+        L3 = l3
+        L4 = l4
+        L5 = l5
+        return numpy.array([
+            c10 * v19 + c11 * v21,
+            c9 * v18 + c10 * v20 + c11 * v22,
+            c13 * v24 + c14 * v26,
+            c12 * v23 + c13 * v25 + c14 * v27,
+            c16 * v29 + c17 * v31,
+            c15 * v28 + c16 * v30 + c17 * v32,
+            ps[12] * (xs[6] - ps[15]) + ps[13] * (xs[6] - ps[16] * (L0 - ps[17])) + ps[14] * (L0 - ps[18]),
+            ps[19] * (xs[7] - ps[22]) + ps[20] * (xs[7] - ps[23] * (L1 - ps[24])) + ps[21] * (L1 - ps[25]),
+            ps[26] * (xs[8] - ps[29]) + ps[27] * (xs[8] - ps[30] * (L2 - ps[31])) + ps[28] * (L2 - ps[32]),
+            ps[33] * (xs[9] - ps[36]) + ps[34] * (xs[9] - ps[37] * (L3 - ps[38])) + ps[35] * (L3 - ps[39]),
+            ps[40] * (xs[10] - ps[43]) + ps[41] * (xs[10] - ps[44] * (L4 - ps[45])) + ps[42] * (L4 - ps[46]),
+            ps[47] * (xs[11] - ps[50]) + ps[48] * (xs[11] - ps[51] * (L5 - ps[52])) + ps[49] * (L5 - ps[53]),
+        ])
+    except (ValueError, OverflowError, ZeroDivisionError):
+        # a zero-length segment or non-finite input: nan, as the NumPy form gives
+        return numpy.full(NX, numpy.nan)

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '0ab35524c6e70affbeda1548e14c23cbc56570eb5a867016a3bc27c1b9efecc5'
-BODY_SHA256 = '5322ed9aa1e7079ffb4b8e1e448eac0e6a60f3415ad027f4e3e5a334c42e8845'
+GENERATOR_SHA256 = '00a6ec38f39e9de2ff3da161419343be5943b127c25443e87c3c6dd8385ebd4e'
+BODY_SHA256 = 'c17110db8092f52cf4b506873aa35bfd00f698d82154b056f16cd719b5dc4740'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -153,118 +153,121 @@ H_SRC = (0, 1, 2, 2, 3, 4, 5, 5, 6, 7, 8, 9, 9, 10, 11, 12, 12, 13, 14, 15, 16, 
 
 
 def _values(q0, q1, q2, q3, q4, q5, q6, q7):
-    c0 = 1.0*math.sin(q1)
-    c1 = math.sin(q0)
-    c2 = 1.0*math.cos(q1)
-    c3 = c1*c2
-    c4 = -c3
-    c5 = math.cos(q0)
-    c6 = c2*c5
-    c7 = 1.0*math.sin(q3)
-    c8 = math.sin(q2)
-    c9 = 1.0*math.cos(q3)
-    c10 = c8*c9
-    c11 = math.cos(q2)
-    c12 = c11*c9
-    c13 = 1.0*math.sin(q5)
-    c14 = math.sin(q4)
-    c15 = 1.0*math.cos(q5)
-    c16 = c14*c15
-    c17 = -c16
-    c18 = math.cos(q4)
-    c19 = c15*c18
-    c20 = 1.0*math.sin(q7)
-    c21 = math.sin(q6)
-    c22 = 1.0*math.cos(q7)
-    c23 = c21*c22
-    c24 = math.cos(q6)
-    c25 = c22*c24
-    c26 = -c6
-    c27 = c0*c1
-    c28 = c0*c5
-    c29 = -c12
-    c30 = c7*c8
-    c31 = c11*c7
-    c32 = -c19
-    c33 = c13*c14
-    c34 = c13*c18
-    c35 = -c25
-    c36 = c20*c21
-    c37 = c20*c24
-    return [
-        0.259807621135,
-        0,
-        0,
-        0,
-        0.259807621135,
-        0,
-        -0.259807621135,
-        0,
-        0,
-        0,
-        -0.259807621135,
-        0,
-        c0 + 0.259807621135,
-        c4,
-        c6,
-        c7,
-        0.259807621135 - c10,
-        c12,
-        c13 - 0.259807621135,
-        c17,
-        c19,
-        c20,
-        -c23 - 0.259807621135,
-        c25,
-        c2,
-        c26,
-        c27,
-        c4,
-        -c28,
-        c9,
-        c29,
-        c30,
-        -c10,
-        -c31,
-        c15,
-        c32,
-        c33,
-        c17,
-        -c34,
-        c22,
-        c35,
-        c36,
-        -c23,
-        -c37,
-        -c0,
-        c3,
-        c28,
-        c3,
-        c26,
-        c27,
-        c26,
-        -c7,
-        c10,
-        c31,
-        c10,
-        c29,
-        c30,
-        c29,
-        -c13,
-        c16,
-        c34,
-        c16,
-        c32,
-        c33,
-        c32,
-        -c20,
-        c23,
-        c37,
-        c23,
-        c35,
-        c36,
-        c35,
-    ]
+    try:
+        c0 = 1.0*math.sin(q1)
+        c1 = math.sin(q0)
+        c2 = 1.0*math.cos(q1)
+        c3 = c1*c2
+        c4 = -c3
+        c5 = math.cos(q0)
+        c6 = c2*c5
+        c7 = 1.0*math.sin(q3)
+        c8 = math.sin(q2)
+        c9 = 1.0*math.cos(q3)
+        c10 = c8*c9
+        c11 = math.cos(q2)
+        c12 = c11*c9
+        c13 = 1.0*math.sin(q5)
+        c14 = math.sin(q4)
+        c15 = 1.0*math.cos(q5)
+        c16 = c14*c15
+        c17 = -c16
+        c18 = math.cos(q4)
+        c19 = c15*c18
+        c20 = 1.0*math.sin(q7)
+        c21 = math.sin(q6)
+        c22 = 1.0*math.cos(q7)
+        c23 = c21*c22
+        c24 = math.cos(q6)
+        c25 = c22*c24
+        c26 = -c6
+        c27 = c0*c1
+        c28 = c0*c5
+        c29 = -c12
+        c30 = c7*c8
+        c31 = c11*c7
+        c32 = -c19
+        c33 = c13*c14
+        c34 = c13*c18
+        c35 = -c25
+        c36 = c20*c21
+        c37 = c20*c24
+        return [
+            0.259807621135,
+            0,
+            0,
+            0,
+            0.259807621135,
+            0,
+            -0.259807621135,
+            0,
+            0,
+            0,
+            -0.259807621135,
+            0,
+            c0 + 0.259807621135,
+            c4,
+            c6,
+            c7,
+            0.259807621135 - c10,
+            c12,
+            c13 - 0.259807621135,
+            c17,
+            c19,
+            c20,
+            -c23 - 0.259807621135,
+            c25,
+            c2,
+            c26,
+            c27,
+            c4,
+            -c28,
+            c9,
+            c29,
+            c30,
+            -c10,
+            -c31,
+            c15,
+            c32,
+            c33,
+            c17,
+            -c34,
+            c22,
+            c35,
+            c36,
+            -c23,
+            -c37,
+            -c0,
+            c3,
+            c28,
+            c3,
+            c26,
+            c27,
+            c26,
+            -c7,
+            c10,
+            c31,
+            c10,
+            c29,
+            c30,
+            c29,
+            -c13,
+            c16,
+            c34,
+            c16,
+            c32,
+            c33,
+            c32,
+            -c20,
+            c23,
+            c37,
+            c23,
+            c35,
+            c36,
+            c35,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 72
 
 
 def _values_batch(a):
@@ -384,36 +387,39 @@ def _values_batch(a):
 
 
 def _positions(q0, q1, q2, q3, q4, q5, q6, q7):
-    c0 = 1.0*math.cos(q1)
-    c1 = 1.0*math.cos(q3)
-    c2 = 1.0*math.cos(q5)
-    c3 = 1.0*math.cos(q7)
-    return [
-        0.259807621135,
-        0,
-        0,
-        0,
-        0.259807621135,
-        0,
-        -0.259807621135,
-        0,
-        0,
-        0,
-        -0.259807621135,
-        0,
-        1.0*math.sin(q1) + 0.259807621135,
-        -c0*math.sin(q0),
-        c0*math.cos(q0),
-        1.0*math.sin(q3),
-        -c1*math.sin(q2) + 0.259807621135,
-        c1*math.cos(q2),
-        1.0*math.sin(q5) - 0.259807621135,
-        -c2*math.sin(q4),
-        c2*math.cos(q4),
-        1.0*math.sin(q7),
-        -c3*math.sin(q6) - 0.259807621135,
-        c3*math.cos(q6),
-    ]
+    try:
+        c0 = 1.0*math.cos(q1)
+        c1 = 1.0*math.cos(q3)
+        c2 = 1.0*math.cos(q5)
+        c3 = 1.0*math.cos(q7)
+        return [
+            0.259807621135,
+            0,
+            0,
+            0,
+            0.259807621135,
+            0,
+            -0.259807621135,
+            0,
+            0,
+            0,
+            -0.259807621135,
+            0,
+            1.0*math.sin(q1) + 0.259807621135,
+            -c0*math.sin(q0),
+            c0*math.cos(q0),
+            1.0*math.sin(q3),
+            -c1*math.sin(q2) + 0.259807621135,
+            c1*math.cos(q2),
+            1.0*math.sin(q5) - 0.259807621135,
+            -c2*math.sin(q4),
+            c2*math.cos(q4),
+            1.0*math.sin(q7),
+            -c3*math.sin(q6) - 0.259807621135,
+            c3*math.cos(q6),
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 24
 
 
 def _positions_batch(a):
@@ -451,76 +457,79 @@ def _positions_batch(a):
 
 
 def _values_nj(q0, q1, q2, q3, q4, q5, q6, q7):
-    c0 = 1.0*math.sin(q1)
-    c1 = math.sin(q0)
-    c2 = 1.0*math.cos(q1)
-    c3 = -c1*c2
-    c4 = math.cos(q0)
-    c5 = c2*c4
-    c6 = 1.0*math.sin(q3)
-    c7 = math.sin(q2)
-    c8 = 1.0*math.cos(q3)
-    c9 = c7*c8
-    c10 = math.cos(q2)
-    c11 = c10*c8
-    c12 = 1.0*math.sin(q5)
-    c13 = math.sin(q4)
-    c14 = 1.0*math.cos(q5)
-    c15 = -c13*c14
-    c16 = math.cos(q4)
-    c17 = c14*c16
-    c18 = 1.0*math.sin(q7)
-    c19 = math.sin(q6)
-    c20 = 1.0*math.cos(q7)
-    c21 = c19*c20
-    c22 = math.cos(q6)
-    c23 = c20*c22
-    return [
-        0.259807621135,
-        0,
-        0,
-        0,
-        0.259807621135,
-        0,
-        -0.259807621135,
-        0,
-        0,
-        0,
-        -0.259807621135,
-        0,
-        c0 + 0.259807621135,
-        c3,
-        c5,
-        c6,
-        0.259807621135 - c9,
-        c11,
-        c12 - 0.259807621135,
-        c15,
-        c17,
-        c18,
-        -c21 - 0.259807621135,
-        c23,
-        c2,
-        -c5,
-        c0*c1,
-        c3,
-        -c0*c4,
-        c8,
-        -c11,
-        c6*c7,
-        -c9,
-        -c10*c6,
-        c14,
-        -c17,
-        c12*c13,
-        c15,
-        -c12*c16,
-        c20,
-        -c23,
-        c18*c19,
-        -c21,
-        -c18*c22,
-    ]
+    try:
+        c0 = 1.0*math.sin(q1)
+        c1 = math.sin(q0)
+        c2 = 1.0*math.cos(q1)
+        c3 = -c1*c2
+        c4 = math.cos(q0)
+        c5 = c2*c4
+        c6 = 1.0*math.sin(q3)
+        c7 = math.sin(q2)
+        c8 = 1.0*math.cos(q3)
+        c9 = c7*c8
+        c10 = math.cos(q2)
+        c11 = c10*c8
+        c12 = 1.0*math.sin(q5)
+        c13 = math.sin(q4)
+        c14 = 1.0*math.cos(q5)
+        c15 = -c13*c14
+        c16 = math.cos(q4)
+        c17 = c14*c16
+        c18 = 1.0*math.sin(q7)
+        c19 = math.sin(q6)
+        c20 = 1.0*math.cos(q7)
+        c21 = c19*c20
+        c22 = math.cos(q6)
+        c23 = c20*c22
+        return [
+            0.259807621135,
+            0,
+            0,
+            0,
+            0.259807621135,
+            0,
+            -0.259807621135,
+            0,
+            0,
+            0,
+            -0.259807621135,
+            0,
+            c0 + 0.259807621135,
+            c3,
+            c5,
+            c6,
+            0.259807621135 - c9,
+            c11,
+            c12 - 0.259807621135,
+            c15,
+            c17,
+            c18,
+            -c21 - 0.259807621135,
+            c23,
+            c2,
+            -c5,
+            c0*c1,
+            c3,
+            -c0*c4,
+            c8,
+            -c11,
+            c6*c7,
+            -c9,
+            -c10*c6,
+            c14,
+            -c17,
+            c12*c13,
+            c15,
+            -c12*c16,
+            c20,
+            -c23,
+            c18*c19,
+            -c21,
+            -c18*c22,
+        ]
+    except (ValueError, OverflowError, ZeroDivisionError):
+        return [math.nan] * 44
 
 
 
@@ -839,83 +848,87 @@ def residual(x, p):
     """
     xs = numpy.asarray(x, dtype=float).tolist()
     ps = numpy.asarray(p, dtype=float).tolist()
-    (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43,) = _values_nj(*xs[:8])
-    g0, g1, g2 = ps[0], ps[1], ps[2]
-    d0_0 = v12 - v15
-    d0_1 = v13 - v16
-    d0_2 = v14 - v17
-    l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
-    f0 = xs[8] / l0
-    d1_0 = v15 - v18
-    d1_1 = v16 - v19
-    d1_2 = v17 - v20
-    l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
-    f1 = xs[9] / l1
-    d2_0 = v18 - v21
-    d2_1 = v19 - v22
-    d2_2 = v20 - v23
-    l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
-    f2 = xs[10] / l2
-    d3_0 = v21 - v12
-    d3_1 = v22 - v13
-    d3_2 = v23 - v14
-    l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
-    f3 = xs[11] / l3
-    d4_0 = v12 - v9
-    d4_1 = v13 - v10
-    d4_2 = v14 - v11
-    l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
-    f4 = xs[12] / l4
-    d5_0 = v15 - v0
-    d5_1 = v16 - v1
-    d5_2 = v17 - v2
-    l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
-    f5 = xs[13] / l5
-    d6_0 = v18 - v3
-    d6_1 = v19 - v4
-    d6_2 = v20 - v5
-    l6 = math.sqrt(d6_0 * d6_0 + d6_1 * d6_1 + d6_2 * d6_2)
-    f6 = xs[14] / l6
-    d7_0 = v21 - v6
-    d7_1 = v22 - v7
-    d7_2 = v23 - v8
-    l7 = math.sqrt(d7_0 * d7_0 + d7_1 * d7_1 + d7_2 * d7_2)
-    f7 = xs[15] / l7
-    c12 = f0 * d0_0 + f4 * d4_0 - f3 * d3_0 - (ps[7] * 1.0 + ps[11] * 0.5) * g0
-    c13 = f0 * d0_1 + f4 * d4_1 - f3 * d3_1 - (ps[7] * 1.0 + ps[11] * 0.5) * g1
-    c14 = f0 * d0_2 + f4 * d4_2 - f3 * d3_2 - (ps[7] * 1.0 + ps[11] * 0.5) * g2
-    c15 = f1 * d1_0 + f5 * d5_0 - f0 * d0_0 - (ps[8] * 1.0 + ps[12] * 0.5) * g0
-    c16 = f1 * d1_1 + f5 * d5_1 - f0 * d0_1 - (ps[8] * 1.0 + ps[12] * 0.5) * g1
-    c17 = f1 * d1_2 + f5 * d5_2 - f0 * d0_2 - (ps[8] * 1.0 + ps[12] * 0.5) * g2
-    c18 = f2 * d2_0 + f6 * d6_0 - f1 * d1_0 - (ps[9] * 1.0 + ps[13] * 0.5) * g0
-    c19 = f2 * d2_1 + f6 * d6_1 - f1 * d1_1 - (ps[9] * 1.0 + ps[13] * 0.5) * g1
-    c20 = f2 * d2_2 + f6 * d6_2 - f1 * d1_2 - (ps[9] * 1.0 + ps[13] * 0.5) * g2
-    c21 = f3 * d3_0 + f7 * d7_0 - f2 * d2_0 - (ps[10] * 1.0 + ps[14] * 0.5) * g0
-    c22 = f3 * d3_1 + f7 * d7_1 - f2 * d2_1 - (ps[10] * 1.0 + ps[14] * 0.5) * g1
-    c23 = f3 * d3_2 + f7 * d7_2 - f2 * d2_2 - (ps[10] * 1.0 + ps[14] * 0.5) * g2
-    L0 = l0
-    L1 = l1
-    L2 = l2
-    L3 = l3
-    L4 = l4
-    L5 = l5
-    L6 = l6
-    L7 = l7
-    return numpy.array([
-        c13 * v25 + c14 * v27,
-        c12 * v24 + c13 * v26 + c14 * v28,
-        c16 * v30 + c17 * v32,
-        c15 * v29 + c16 * v31 + c17 * v33,
-        c19 * v35 + c20 * v37,
-        c18 * v34 + c19 * v36 + c20 * v38,
-        c22 * v40 + c23 * v42,
-        c21 * v39 + c22 * v41 + c23 * v43,
-        ps[15] * (xs[8] - ps[18]) + ps[16] * (xs[8] - ps[19] * (L0 - ps[20])) + ps[17] * (L0 - ps[21]),
-        ps[22] * (xs[9] - ps[25]) + ps[23] * (xs[9] - ps[26] * (L1 - ps[27])) + ps[24] * (L1 - ps[28]),
-        ps[29] * (xs[10] - ps[32]) + ps[30] * (xs[10] - ps[33] * (L2 - ps[34])) + ps[31] * (L2 - ps[35]),
-        ps[36] * (xs[11] - ps[39]) + ps[37] * (xs[11] - ps[40] * (L3 - ps[41])) + ps[38] * (L3 - ps[42]),
-        ps[43] * (xs[12] - ps[46]) + ps[44] * (xs[12] - ps[47] * (L4 - ps[48])) + ps[45] * (L4 - ps[49]),
-        ps[50] * (xs[13] - ps[53]) + ps[51] * (xs[13] - ps[54] * (L5 - ps[55])) + ps[52] * (L5 - ps[56]),
-        ps[57] * (xs[14] - ps[60]) + ps[58] * (xs[14] - ps[61] * (L6 - ps[62])) + ps[59] * (L6 - ps[63]),
-        ps[64] * (xs[15] - ps[67]) + ps[65] * (xs[15] - ps[68] * (L7 - ps[69])) + ps[66] * (L7 - ps[70]),
-    ])
+    try:
+        (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43,) = _values_nj(*xs[:8])
+        g0, g1, g2 = ps[0], ps[1], ps[2]
+        d0_0 = v12 - v15
+        d0_1 = v13 - v16
+        d0_2 = v14 - v17
+        l0 = math.sqrt(d0_0 * d0_0 + d0_1 * d0_1 + d0_2 * d0_2)
+        f0 = xs[8] / l0
+        d1_0 = v15 - v18
+        d1_1 = v16 - v19
+        d1_2 = v17 - v20
+        l1 = math.sqrt(d1_0 * d1_0 + d1_1 * d1_1 + d1_2 * d1_2)
+        f1 = xs[9] / l1
+        d2_0 = v18 - v21
+        d2_1 = v19 - v22
+        d2_2 = v20 - v23
+        l2 = math.sqrt(d2_0 * d2_0 + d2_1 * d2_1 + d2_2 * d2_2)
+        f2 = xs[10] / l2
+        d3_0 = v21 - v12
+        d3_1 = v22 - v13
+        d3_2 = v23 - v14
+        l3 = math.sqrt(d3_0 * d3_0 + d3_1 * d3_1 + d3_2 * d3_2)
+        f3 = xs[11] / l3
+        d4_0 = v12 - v9
+        d4_1 = v13 - v10
+        d4_2 = v14 - v11
+        l4 = math.sqrt(d4_0 * d4_0 + d4_1 * d4_1 + d4_2 * d4_2)
+        f4 = xs[12] / l4
+        d5_0 = v15 - v0
+        d5_1 = v16 - v1
+        d5_2 = v17 - v2
+        l5 = math.sqrt(d5_0 * d5_0 + d5_1 * d5_1 + d5_2 * d5_2)
+        f5 = xs[13] / l5
+        d6_0 = v18 - v3
+        d6_1 = v19 - v4
+        d6_2 = v20 - v5
+        l6 = math.sqrt(d6_0 * d6_0 + d6_1 * d6_1 + d6_2 * d6_2)
+        f6 = xs[14] / l6
+        d7_0 = v21 - v6
+        d7_1 = v22 - v7
+        d7_2 = v23 - v8
+        l7 = math.sqrt(d7_0 * d7_0 + d7_1 * d7_1 + d7_2 * d7_2)
+        f7 = xs[15] / l7
+        c12 = f0 * d0_0 + f4 * d4_0 - f3 * d3_0 - (ps[7] * 1.0 + ps[11] * 0.5) * g0
+        c13 = f0 * d0_1 + f4 * d4_1 - f3 * d3_1 - (ps[7] * 1.0 + ps[11] * 0.5) * g1
+        c14 = f0 * d0_2 + f4 * d4_2 - f3 * d3_2 - (ps[7] * 1.0 + ps[11] * 0.5) * g2
+        c15 = f1 * d1_0 + f5 * d5_0 - f0 * d0_0 - (ps[8] * 1.0 + ps[12] * 0.5) * g0
+        c16 = f1 * d1_1 + f5 * d5_1 - f0 * d0_1 - (ps[8] * 1.0 + ps[12] * 0.5) * g1
+        c17 = f1 * d1_2 + f5 * d5_2 - f0 * d0_2 - (ps[8] * 1.0 + ps[12] * 0.5) * g2
+        c18 = f2 * d2_0 + f6 * d6_0 - f1 * d1_0 - (ps[9] * 1.0 + ps[13] * 0.5) * g0
+        c19 = f2 * d2_1 + f6 * d6_1 - f1 * d1_1 - (ps[9] * 1.0 + ps[13] * 0.5) * g1
+        c20 = f2 * d2_2 + f6 * d6_2 - f1 * d1_2 - (ps[9] * 1.0 + ps[13] * 0.5) * g2
+        c21 = f3 * d3_0 + f7 * d7_0 - f2 * d2_0 - (ps[10] * 1.0 + ps[14] * 0.5) * g0
+        c22 = f3 * d3_1 + f7 * d7_1 - f2 * d2_1 - (ps[10] * 1.0 + ps[14] * 0.5) * g1
+        c23 = f3 * d3_2 + f7 * d7_2 - f2 * d2_2 - (ps[10] * 1.0 + ps[14] * 0.5) * g2
+        L0 = l0
+        L1 = l1
+        L2 = l2
+        L3 = l3
+        L4 = l4
+        L5 = l5
+        L6 = l6
+        L7 = l7
+        return numpy.array([
+            c13 * v25 + c14 * v27,
+            c12 * v24 + c13 * v26 + c14 * v28,
+            c16 * v30 + c17 * v32,
+            c15 * v29 + c16 * v31 + c17 * v33,
+            c19 * v35 + c20 * v37,
+            c18 * v34 + c19 * v36 + c20 * v38,
+            c22 * v40 + c23 * v42,
+            c21 * v39 + c22 * v41 + c23 * v43,
+            ps[15] * (xs[8] - ps[18]) + ps[16] * (xs[8] - ps[19] * (L0 - ps[20])) + ps[17] * (L0 - ps[21]),
+            ps[22] * (xs[9] - ps[25]) + ps[23] * (xs[9] - ps[26] * (L1 - ps[27])) + ps[24] * (L1 - ps[28]),
+            ps[29] * (xs[10] - ps[32]) + ps[30] * (xs[10] - ps[33] * (L2 - ps[34])) + ps[31] * (L2 - ps[35]),
+            ps[36] * (xs[11] - ps[39]) + ps[37] * (xs[11] - ps[40] * (L3 - ps[41])) + ps[38] * (L3 - ps[42]),
+            ps[43] * (xs[12] - ps[46]) + ps[44] * (xs[12] - ps[47] * (L4 - ps[48])) + ps[45] * (L4 - ps[49]),
+            ps[50] * (xs[13] - ps[53]) + ps[51] * (xs[13] - ps[54] * (L5 - ps[55])) + ps[52] * (L5 - ps[56]),
+            ps[57] * (xs[14] - ps[60]) + ps[58] * (xs[14] - ps[61] * (L6 - ps[62])) + ps[59] * (L6 - ps[63]),
+            ps[64] * (xs[15] - ps[67]) + ps[65] * (xs[15] - ps[68] * (L7 - ps[69])) + ps[66] * (L7 - ps[70]),
+        ])
+    except (ValueError, OverflowError, ZeroDivisionError):
+        # a zero-length segment or non-finite input: nan, as the NumPy form gives
+        return numpy.full(NX, numpy.nan)

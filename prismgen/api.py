@@ -539,8 +539,9 @@ class Robot:
         if res.converged and mod.NB:
             res, indeterminate = self._minimum_norm_forces(res, p)
         x = res.x.copy()
-        q = x[: mod.NQ]
-        t = x[mod.NQ + mod.NB :]
+        xk = x.copy()  # the lazy parts below keep their own copy (result.x may be changed)
+        q = xk[: mod.NQ]
+        t = xk[mod.NQ + mod.NB :]
         laws = self._laws(p)
 
         @functools.cache
@@ -555,7 +556,7 @@ class Robot:
             }
             return nodes, cables
 
-        lam = x[mod.NQ : mod.NQ + mod.NB]
+        lam = xk[mod.NQ : mod.NQ + mod.NB]
         p_copy = p.copy()
 
         def bars():
@@ -593,7 +594,7 @@ class Robot:
             residual_norm=res.residual_norm,
             reason=reason,
             x=x,
-            p=p_copy,
+            p=p.copy(),
             coordinates=coords,
             kinematics_fn=kinematics,
             bars_fn=bars,
@@ -1011,9 +1012,10 @@ class _IKKernel:
         def residual(z):
             return mod.residual(*unpack(z))
 
-        fun = S.counted(
-            fun, self.robot.options.max_evaluations
-        )  # bounded time for hopeless targets
+        fun_uncounted = fun
+        # one evaluation budget for both: bounded time for hopeless targets
+        fun = S.counted(fun, self.robot.options.max_evaluations)
+        residual = S.counted(residual, self.robot.options.max_evaluations, fun.calls)
         z = np.concatenate([guess.x[keep], p[ii]])
         start = guess.x[tidx]
         a = None
@@ -1047,7 +1049,7 @@ class _IKKernel:
                         # the report and the next step's predictor need the Jacobians at
                         # the solution itself, not at the last iterate before it
                         state["t"] = target
-                        fun(nr.x)
+                        fun_uncounted(nr.x)  # (outside the budget: the solve is done)
             except S.BudgetExceeded as exc:
                 nr = S.NewtonResult(z, False, fun.calls["n"], math.inf, str(exc))
                 break

@@ -165,8 +165,14 @@ def print_function(name: str, args: list[sp.Symbol], exprs: list[sp.Expr], batch
         tail += [f"    out[{i}] = {o}" for i, o in enumerate(outs)]
         tail.append("    return out")
     else:
-        head = [f"def {name}({names}):"]
-        tail = ["    return [", *[f"        {o}," for o in outs], "    ]"]
+        # math raises at non-finite or degenerate input where NumPy gives nan: do the same
+        head = [f"def {name}({names}):", "    try:"]
+        lines = ["    " + ln for ln in lines]
+        tail = ["        return [", *[f"            {o}," for o in outs], "        ]"]
+        tail += [
+            "    except (ValueError, OverflowError, ZeroDivisionError):",
+            f"        return [math.nan] * {len(outs)}",
+        ]
     return "\n".join(head + lines + tail) + "\n"
 
 
@@ -507,6 +513,8 @@ def scalar_residual_source(model: SymbolicModel, spec: KinematicSpec) -> str:
         "    ps = numpy.asarray(p, dtype=float).tolist()",
     ]
     names = [f"v{i}" for i in range(n_vals)]
+    out.append("    try:")
+    body_start = len(out)
     out.append(f"    ({', '.join(names)},) = _values_nj(*xs[:{nq}])")
     out.append("    g0, g1, g2 = ps[0], ps[1], ps[2]")
     for s, (a, b) in enumerate(segs):
@@ -549,6 +557,12 @@ def scalar_residual_source(model: SymbolicModel, spec: KinematicSpec) -> str:
     out.append("    return numpy.array([")
     out += [f"        {r}," for r in rows]
     out.append("    ])")
+    out[body_start:] = ["    " + ln for ln in out[body_start:]]
+    out += [
+        "    except (ValueError, OverflowError, ZeroDivisionError):",
+        "        # a zero-length segment or non-finite input: nan, as the NumPy form gives",
+        "        return numpy.full(NX, numpy.nan)",
+    ]
     return "\n".join(out) + "\n"
 
 

@@ -27,8 +27,9 @@ class NewtonResult:
     reason: str
     method: str = "newton"
     jac: np.ndarray | None = None  # unscaled Jacobian at x, when the last evaluation was there
-    # the last evaluated (unscaled) Jacobian: at x or at an iterate of the last few steps
-    # before it; good enough for a warm-start predictor, not for stability
+    # the last evaluated (unscaled) Jacobian, or the jac0 given when none was evaluated:
+    # at x or at an earlier point, possibly of an earlier solve. Every chord step with it
+    # cut the residual to 1/10 or less, so it still predicts well; never used for stability
     near_jac: np.ndarray | None = None
 
 
@@ -129,7 +130,8 @@ def newton(
             # chord step: the last factorization while Newton contracts fast (modified Newton)
             dx = dgetrs(lu[0], lu[1], -f)[0]
             big = float(np.abs(dx[:n_geom]).max()) if n_geom else 0.0
-            if big > options.max_step:  # (or nan) the same cap as Newton steps
+            if not big <= options.max_step:  # the same cap as Newton steps
+                # (a nan step becomes no step: the residual test below then fails)
                 dx *= options.max_step / big if math.isfinite(big) else 0.0
             if free is None:
                 xt = x + dx
@@ -325,9 +327,12 @@ class BudgetExceeded(Exception):
     """Raised by a counted function when a solve used up its evaluation budget."""
 
 
-def counted(fun, budget: int):
-    """Wrap fun so that it raises BudgetExceeded after `budget` calls (keeps solves bounded)."""
-    calls = {"n": 0}
+def counted(fun, budget: int, calls: dict | None = None):
+    """Wrap fun so that it raises BudgetExceeded after `budget` calls (keeps solves bounded).
+
+    Functions wrapped with the same `calls` dict share one budget (a residual and its
+    residual-and-Jacobian count together)."""
+    calls = {"n": 0} if calls is None else calls
 
     def wrapped(x):
         calls["n"] += 1
@@ -356,6 +361,8 @@ def solve_robust(
     `jac0` (an approximate Jacobian at x0) makes its first step a chord step (see newton).
     """
     fun = counted(fun, options.max_evaluations)
+    if residual is not None:
+        residual = counted(residual, options.max_evaluations, fun.calls)
     first = hom = None
     with np.errstate(all="ignore"):
         try:
@@ -366,7 +373,7 @@ def solve_robust(
                 options,
                 n_coordinates=n_coordinates,
                 lm_fallback=False,
-                residual=None if residual is None else counted(residual, options.max_evaluations),
+                residual=residual,
                 jac0=jac0,
             )
             if first.converged:
@@ -562,7 +569,8 @@ class EquilibriumResult:
     _kinematics: tuple | None = field(default=None, repr=False)
     ik_jacobians: tuple | None = field(default=None, repr=False)  # (J_x, J_p) at the solution
     jacobian: np.ndarray | None = field(default=None, repr=False)  # d residual / d x at x
-    # d residual / d x at x or at a Newton iterate just before it: a warm-start predictor only
+    # d residual / d x at x, or an older one that still made chord steps contract (see
+    # NewtonResult.near_jac): the next warm start's predictor only
     predictor_jacobian: np.ndarray | None = field(default=None, repr=False)
 
     @property

@@ -191,3 +191,29 @@ def test_committed_modules_were_current_before_the_tests_ran():
     assert COMMITTED_MODULE_PROBLEMS == {}, "regenerate and commit: " + "; ".join(
         f"{k}: {v}" for k, v in COMMITTED_MODULE_PROBLEMS.items()
     )
+
+
+def test_degenerate_or_non_finite_input_gives_nan_not_an_exception(generated, monkeypatch):
+    """The scalar code uses math, which raises where NumPy returns nan; the generated
+    functions return nan instead, so that the solver rejects the point and goes on."""
+    topology, module, model = generated
+    x, p = _random_point(module, model, np.random.default_rng(5))
+    bad = x.copy()
+    bad[: module.NQ] = np.inf  # math.cos(inf) raises
+    assert np.all(np.isnan(module.residual(bad, p)))
+    r, jx = module.residual_and_jacobians(bad, p)
+    assert not np.all(np.isfinite(r)) and not np.all(np.isfinite(jx))
+    assert np.all(np.isnan(module.node_positions(bad[: module.NQ])))
+    # a zero-length segment: put the second point of the first segment onto the first
+    a, b = module.SEGMENTS[0]
+    values_nj = module._values_nj
+
+    def coincident(*q):
+        v = list(values_nj(*q))
+        v[3 * b : 3 * b + 3] = v[3 * a : 3 * a + 3]
+        return v
+
+    monkeypatch.setattr(module, "_values_nj", coincident)
+    assert np.all(np.isnan(module.residual(x, p)))
+    with np.errstate(all="ignore"):
+        assert not np.all(np.isfinite(module._residual_numpy(x, p)))  # the NumPy form agrees

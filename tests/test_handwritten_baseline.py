@@ -64,6 +64,8 @@ def test_zero_at_prismgens_equilibrium_and_not_elsewhere(robot, actuation):
     hand = PaperRobotByHand(robot.effective_topology(over, res))
     z = np.concatenate([res.x[:18], res.x[18:][hand.held]])
     assert np.max(np.abs(hand(z))) < 1e-9
+    inline = PaperRobotByHand(robot.effective_topology(over, res), inline_cross=True)
+    np.testing.assert_allclose(inline(z + 0.01), hand(z + 0.01), rtol=1e-12, atol=1e-12)
     z_off = z.copy()
     z_off[2] += 1e-3  # plate 1 mm higher: no longer in equilibrium
     assert np.max(np.abs(hand(z_off))) > 1e-3

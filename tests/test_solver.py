@@ -431,10 +431,17 @@ def test_warm_solve_is_the_cold_solves_equilibrium(paper, paper_eq, over):
     assert _scaled_norm(paper, warm) < paper.options.tol
     assert warm.residual_norm == pytest.approx(_scaled_norm(paper, warm), rel=1e-6, abs=1e-12)
     assert np.max(np.abs(warm.x[:18] - cold.x[:18])) < 1e-7
-    # the stability report is computed from the exact Jacobian at the answer
-    np.testing.assert_allclose(
-        warm.jacobian, paper.module.residual_D_unknowns(warm.x, warm.p), atol=1e-9
+    # the Jacobian kept with the result (and used for its stability report) is the
+    # derivative at the answer, not at an iterate before it: central differences there
+    mod, h = paper.module, 1e-6
+    fd = np.column_stack(
+        [
+            (mod.residual(warm.x + h * e, warm.p) - mod.residual(warm.x - h * e, warm.p)) / (2 * h)
+            for e in np.eye(mod.NX)
+        ]
     )
+    np.testing.assert_allclose(warm.jacobian, fd, atol=2e-4)
+    assert warm.stability is not None
 
 
 @pytest.mark.parametrize("bad", ["zeros", "identity", "far"])
@@ -458,10 +465,28 @@ def test_warm_solve_survives_a_useless_predictor_jacobian(paper, paper_eq, bad):
     assert np.max(np.abs(res.x[:18] - ref.x[:18])) < 1e-7
 
 
-def test_result_kinematics_are_computed_on_demand_and_match_the_module(paper, paper_eq):
-    res = paper.solve({"a1.tension": 65.2}, guess=paper_eq, stability=False)
-    assert res._kinematics is None  # nothing computed yet
+def test_result_kinematics_are_computed_on_demand_and_match_the_module(
+    paper, paper_eq, monkeypatch
+):
     mod = paper.module
+    calls = []
+    real = mod.node_positions_and_cable_lengths
+
+    def spy(q):
+        calls.append(1)
+        return real(q)
+
+    monkeypatch.setattr(mod, "node_positions_and_cable_lengths", spy)
+    res = paper.solve({"a1.tension": 65.2}, guess=paper_eq, stability=False)
+    assert res.converged and not calls  # nothing computed yet
+    x_solved = res.x.copy()
+    res.x[:] = 0.0  # changing the result's arrays does not change what is computed later
+    res.p[:] = 0.0
+    pos = real(x_solved[: mod.NQ])[0]
+    assert np.array_equal(res.nodes["n21"], pos[mod.NODE_NAMES.index("n21")])
+    res.cables, res.nodes, res.to_json()
+    assert len(calls) == 1  # computed once
+    res.x[:] = x_solved
     q = res.x[: mod.NQ]
     pos = mod.node_positions(q)
     for i, name in enumerate(mod.NODE_NAMES):
