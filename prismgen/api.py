@@ -421,7 +421,7 @@ class Robot:
                 break
             t = res.x[self.module.NQ + self.module.NB :]
             w = p[self.module._CP :].reshape(self.module.NC, 7)
-            neg = [c for c in range(self.module.NC) if w[c, 1] > 0.5 and t[c] < -1e-9]
+            neg = np.flatnonzero((w[:, 1] > 0.5) & (t < -1e-9)).tolist()
             if not neg:
                 break
             for c in neg:
@@ -580,7 +580,9 @@ class Robot:
             cable, _, qty = name.rpartition(".")
             i = self._input_index.get(name)
             inputs[name] = float(p[i]) if i is not None else float("nan")
-            if qty == "length":
+            if qty == "length" and not res.converged:
+                # at an equilibrium the route length equals the held length (to the
+                # tolerance); elsewhere report where the wire actually is
                 inputs[name] = kinematics()[1][cable].length_m
         coords = dict(zip(mod.COORDINATE_NAMES, q.tolist()))
         reason = res.reason
