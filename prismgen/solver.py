@@ -131,8 +131,10 @@ def newton(
             dx = dgetrs(lu[0], lu[1], -f)[0]
             big = float(np.abs(dx[:n_geom]).max()) if n_geom else 0.0
             if not big <= options.max_step:  # the same cap as Newton steps
-                # (a nan step becomes no step: the residual test below then fails)
-                dx *= options.max_step / big if math.isfinite(big) else 0.0
+                if math.isfinite(big):
+                    dx *= options.max_step / big
+                else:  # a non-finite step becomes no step: the residual test below fails
+                    dx = np.zeros_like(dx)
             if free is None:
                 xt = x + dx
             else:
