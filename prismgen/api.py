@@ -78,7 +78,7 @@ class Robot:
         self.options = S.SolverOptions()
         self._default: S.EquilibriumResult | None = None
         self._p0: np.ndarray | None = None
-        self._index: dict[str, int] = {}
+        self._actuated_cache: tuple[Topology, list[str]] | None = None
 
     # -- construction ---------------------------------------------------------
     @classmethod
@@ -440,12 +440,11 @@ class Robot:
         """p for overrides that only change cable values of the file's laws (no copies)."""
         if self._p0 is None:
             self._p0 = self.input_vector(self.topology)
-            self._index = self._input_index
         if not overrides:
             return self._p0.copy()
         p = self._p0.copy()
         for key, value in overrides.items():
-            idx = self._index.get(key)
+            idx = self._input_index.get(key)
             if (
                 idx is None
                 or key.endswith(".law")
@@ -646,11 +645,9 @@ class Robot:
     def _actuated_inputs_cached(self, topo: Topology) -> list[str]:
         """actuated_inputs(topo), remembered for the last topology object (topologies are
         immutable; a motion or IK kernel passes the same one at every step)."""
-        cached = self.__dict__.get("_actuated_cache")
-        if cached is None or cached[0] is not topo:
-            cached = (topo, self.actuated_inputs(topo))
-            self.__dict__["_actuated_cache"] = cached
-        return cached[1]
+        if self._actuated_cache is None or self._actuated_cache[0] is not topo:
+            self._actuated_cache = (topo, self.actuated_inputs(topo))
+        return self._actuated_cache[1]
 
     def _bar_forces(self, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:
         """Axial force at mid-bar (positive = compression), from node equilibrium."""

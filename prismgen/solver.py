@@ -106,17 +106,15 @@ def newton(
         return NewtonResult(xv, True, iterations, norm, "converged", jac=jac, near_jac=last["jac"])
 
     lu = None  # factorization of the last (scaled) Jacobian, reused for chord steps
-    predictor = False  # the next chord step is the first one, from jac0
     if jac0 is not None and residual is not None:
         f, jac = residual(x) * scale, None
         lu = dgetrf(jac0[:, cols] * scale_col)
-        predictor = not float(np.abs(f).max()) < options.predictor_check_below
         if lu[2] != 0:
             f, jac = evaluate(x)
-            predictor = False
     else:
         f, jac = evaluate(x)
     norm = float(np.abs(f).max())  # nan or inf when any entry is not finite
+    predictor = jac is None and not norm < options.predictor_check_below
     if not math.isfinite(norm):
         return NewtonResult(x, False, 0, math.inf, "residual is not finite at the initial guess")
     merit = None  # 0.5 |f|^2, computed when a line search needs it
