@@ -21,9 +21,10 @@ COMMAND_MODULES = (
     "viz",  # plot, export
 )
 
-EXIT_OK = 0
-EXIT_FAILED = 1  # ran, but the answer is "no" (did not converge, fault)
-EXIT_USAGE = 2  # bad input: file, flag or value
+from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK  # noqa: E402,F401
+
+EXIT_FAILED = EXIT_NOT_CONVERGED
+EXIT_USAGE = EXIT_BAD_INPUT
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -49,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except PrismgenError as exc:
         print(f"prismgen: error: {exc}", file=sys.stderr)
-        return EXIT_USAGE
+        return int(getattr(exc, "exit_code", EXIT_USAGE))
     except KeyboardInterrupt:
         print("prismgen: interrupted", file=sys.stderr)
         return 130

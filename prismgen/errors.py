@@ -2,9 +2,18 @@
 
 from __future__ import annotations
 
+# Exit codes of every prismgen command (README, "Exit codes").
+EXIT_OK = 0
+EXIT_NOT_CONVERGED = 1  # ran, but did not converge / the target was not reached
+EXIT_BAD_INPUT = 2  # bad file, flag, value or output path
+EXIT_INFEASIBLE = 3  # converged, but the posture is not one the robot can have
+EXIT_HARDWARE = 4  # hardware fault: a safety stop, an unreachable device
+
 
 class PrismgenError(Exception):
-    """Any error prismgen reports to the user (the CLI prints it and exits 2)."""
+    """Any error prismgen reports to the user (the CLI prints it and exits `exit_code`)."""
+
+    exit_code = EXIT_BAD_INPUT
 
 
 class TopologyError(PrismgenError):

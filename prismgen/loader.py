@@ -22,7 +22,15 @@ import networkx as nx
 import yaml
 
 from prismgen.errors import TopologyError
-from prismgen.topology import CABLE_QUANTITIES, LAWS, Bar, Body, Cable, Topology
+from prismgen.topology import (
+    CABLE_QUANTITIES,
+    DEFAULT_BAR_DIAMETER_M,
+    LAWS,
+    Bar,
+    Body,
+    Cable,
+    Topology,
+)
 
 log = logging.getLogger(__name__)
 
@@ -42,12 +50,13 @@ TOP_KEYS = (
     "inputs",
     "initial_guess",
     "formulation",
+    "bar_diameter_m",
 )
 BODY_KEYS = ("kind", "nodes", "mass", "com", "position", "euler_xyz")
-BAR_KEYS = ("ends", "length", "mass", "joints", "zero_direction", "stage")
+BAR_KEYS = ("ends", "length", "mass", "joints", "zero_direction", "stage", "diameter")
 CABLE_KEYS = ("route", "closed", "law", "tension", "stiffness", "rest_length", "length", "kind")
 GUESS_KEYS = ("coordinates", "nodes")
-JOINTS = ("universal", "free")
+JOINTS = ("universal", "ball", "free")
 LAW_FIELDS = {
     "tension": ("tension",),
     "spring": ("stiffness", "rest_length"),
@@ -339,6 +348,7 @@ class _Parsed:
     guess_coords: dict[str, tuple[float, yaml.Node]]
     guess_nodes: dict[str, tuple[tuple[float, float, float], yaml.Node]]
     formulation: str
+    bar_diameter_m: float
 
 
 def _parse(root: yaml.Node, r: _Reader) -> _Parsed:
@@ -418,9 +428,13 @@ def _parse(root: yaml.Node, r: _Reader) -> _Parsed:
     if "formulation" in top:
         formulation = r.name(top["formulation"].value, "formulation", "a formulation name")
 
+    bar_diameter = DEFAULT_BAR_DIAMETER_M
+    if (node := optional("bar_diameter_m")) is not None:
+        bar_diameter = r.number(node, "bar_diameter_m", "m", positive=True)
+
     return _Parsed(
         root, name, metadata, gravity, default_mass, node_masses, bodies, bars, cables, inputs,
-        coords, guess_nodes, formulation,
+        coords, guess_nodes, formulation, bar_diameter,
     )  # fmt: skip
 
 
@@ -477,7 +491,7 @@ def _parse_bar(bname: str, entry: _Entry, r: _Reader):  # noqa: ANN202
     joints = ["universal", "free"]
     if "joints" in m:
         jnodes = r.seq(
-            m["joints"].value, f"{field}.joints", "a list [universal|free, universal|free]"
+            m["joints"].value, f"{field}.joints", "a list of two of universal, ball, free"
         )
         if len(jnodes) != 2:
             raise r.err(
@@ -490,11 +504,14 @@ def _parse_bar(bname: str, entry: _Entry, r: _Reader):  # noqa: ANN202
     stage = 1
     if "stage" in m:
         stage = r.integer(m["stage"].value, f"{field}.stage", minimum=1)
-    if joints == ["free", "universal"]:  # normalise: the universal end comes first
+    diameter = None
+    if "diameter" in m:
+        diameter = r.number(m["diameter"].value, f"{field}.diameter", "m", positive=True)
+    if joints[0] == "free" and joints[1] != "free":  # normalise: the held end comes first
         ends.reverse()
         ends_nodes.reverse()
         ends_fields.reverse()
-        joints = ["universal", "free"]
+        joints.reverse()
     bar = Bar(
         name=bname,
         ends=(ends[0], ends[1]),
@@ -503,6 +520,7 @@ def _parse_bar(bname: str, entry: _Entry, r: _Reader):  # noqa: ANN202
         joints=(joints[0], joints[1]),
         zero_direction=zero,  # type: ignore[arg-type]
         stage=stage,
+        diameter_m=diameter,
     )
     return bar, entry, (ends_nodes[0], ends_nodes[1]), (ends_fields[0], ends_fields[1])
 
@@ -687,18 +705,18 @@ def _check(p: _Parsed, r: _Reader) -> Topology:  # noqa: C901 - one linear list 
         for end, joint, enode, efield in zip(
             bar.ends, bar.joints, end_nodes, end_fields, strict=True
         ):
-            if joint != "universal":
+            if joint == "free":
                 continue
-            if bar.joints == ("universal", "universal") and end not in owner:
+            if "free" not in bar.joints and end not in owner:
                 raise r.err(
-                    f"{end!r} is not a body node; a [universal, universal] bar closes a loop "
+                    f"{end!r} is not a body node; a bar held at both ends closes a loop "
                     "between two body nodes",
                     enode,
                     efield,
                 )
             if end not in owner and end not in tip_of:
                 raise r.err(
-                    f"universal end {end!r} is neither a body node nor the free end of another "
+                    f"{joint} end {end!r} is neither a body node nor the free end of another "
                     f"bar{_suggest(end, known_nodes)}",
                     enode,
                     efield,
@@ -714,7 +732,7 @@ def _check(p: _Parsed, r: _Reader) -> Topology:  # noqa: C901 - one linear list 
     # Chains of bars rooted on bar tips must end on a body (or a free bar).
     chain = nx.DiGraph()
     for bar, _, _, _ in p.bars:
-        if bar.joints[0] == "universal" and bar.ends[0] in tip_of:
+        if bar.joints[0] != "free" and bar.ends[0] in tip_of:
             chain.add_edge(bar.name, tip_of[bar.ends[0]])
     try:
         cycle = nx.find_cycle(chain)
@@ -864,6 +882,7 @@ def _check(p: _Parsed, r: _Reader) -> Topology:  # noqa: C901 - one linear list 
         initial_guess={k: v for k, (v, _) in p.guess_coords.items()},
         initial_nodes={k: v for k, (v, _) in p.guess_nodes.items()},
         formulation=p.formulation,
+        bar_diameter_m=p.bar_diameter_m,
     )
 
     coordinates = set(topology.coordinate_names())
@@ -1028,6 +1047,8 @@ def dump_topology(topology: Topology) -> str:
     if t.formulation != "general":
         out.append(f"formulation: {_str(t.formulation)}")
     out.append(f"gravity: {_vec(t.gravity)}")
+    if t.bar_diameter_m != DEFAULT_BAR_DIAMETER_M:
+        out.append(f"bar_diameter_m: {_num(t.bar_diameter_m)}")
     out.append("node_masses:")
     out.append(f"  default: {_num(t.default_node_mass_kg)}")
     out += [f"  {_str(k)}: {_num(v)}" for k, v in t.node_masses.items()]
@@ -1059,6 +1080,8 @@ def dump_topology(topology: Topology) -> str:
             if bar.zero_direction != "up":
                 fields.append(f"zero_direction: {bar.zero_direction}")
             fields.append(f"stage: {int(bar.stage)}")
+            if bar.diameter_m is not None:
+                fields.append(f"diameter: {_num(bar.diameter_m)}")
             out.append(f"  {_str(bar.name)}: {{{', '.join(fields)}}}")
     if t.cables:
         out.append("cables:")

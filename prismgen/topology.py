@@ -14,6 +14,8 @@ from typing import Literal
 Vec3 = tuple[float, float, float]
 
 LAWS = ("tension", "spring", "length")
+HELD_JOINTS = ("universal", "ball")  # joints that hold a bar end at a node
+DEFAULT_BAR_DIAMETER_M = 0.02
 CABLE_QUANTITIES = ("tension", "stiffness", "rest_length", "length")
 
 
@@ -49,6 +51,10 @@ class Bar:
     - ("free", "free"): held by cables only; five coordinates.
     `zero_direction` is the bar's direction at zero joint angles in the parent
     frame: "up" = +z, "down" = -z (the paper's Eq. 4 vs Eq. 6).
+    A "ball" end is a spherical joint: like "universal" it holds the end at its node, but
+    the bar's direction has no preferred axes (no Cardan lock posture).
+    `diameter_m` is the bar's diameter for clearance, export and dynamics; None means the
+    topology's `bar_diameter_m`.
     """
 
     name: str
@@ -58,6 +64,7 @@ class Bar:
     joints: tuple[str, str] = ("universal", "free")
     zero_direction: Literal["up", "down"] = "up"
     stage: int = 1
+    diameter_m: float | None = None
 
 
 @dataclass(frozen=True)
@@ -125,6 +132,7 @@ class Topology:
     initial_guess: dict[str, float] = field(default_factory=dict)
     initial_nodes: dict[str, Vec3] = field(default_factory=dict)
     formulation: str = "general"
+    bar_diameter_m: float = DEFAULT_BAR_DIAMETER_M
     source_path: str | None = None
     source_sha256: str | None = None
 
@@ -137,6 +145,10 @@ class Topology:
 
     def cable(self, name: str) -> Cable:
         return next(c for c in self.cables if c.name == name)
+
+    def diameter_of(self, bar: Bar) -> float:
+        """The bar's diameter (m): its own, else the topology's default."""
+        return self.bar_diameter_m if bar.diameter_m is None else bar.diameter_m
 
     def node_mass(self, node: str) -> float:
         return self.node_masses.get(node, self.default_node_mass_kg)
@@ -164,11 +176,11 @@ class Topology:
 
     # -- structure the model derives from ------------------------------------
     def bar_kind(self, bar: Bar) -> str:
-        """'rooted' (universal joint + free tip), 'closure' (both ends on bodies) or 'free'."""
-        j = tuple(bar.joints)
-        if j == ("universal", "free"):
+        """'rooted' (held end + free tip), 'closure' (both ends held) or 'free'."""
+        held = [j in HELD_JOINTS for j in bar.joints]
+        if held == [True, False]:
             return "rooted"
-        if j == ("universal", "universal"):
+        if held == [True, True]:
             return "closure"
         return "free"
 

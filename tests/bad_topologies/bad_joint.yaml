@@ -1,7 +1,7 @@
 # Bad topology: an unknown joint kind.
 # expect-field: bars.b11.joints[0]
-# expect-message: 'ball' is not one of universal, free
-# expect-column-of: ball
+# expect-message: 'hinge' is not one of universal, ball, free
+# expect-column-of: hinge
 name: paper_triangular_2stage
 gravity: [0.0, 0.0, -9.80665]
 node_masses:
@@ -21,7 +21,7 @@ bodies:
       n22: [-0.259808, 0.0, 0.0]
       n23: [0.129904, -0.225, 0.0]
 bars:
-  b11: {ends: [n02, n11], length: 1.0, mass: 0.18, stage: 1, joints: [ball, free]}  # <-- error
+  b11: {ends: [n02, n11], length: 1.0, mass: 0.18, stage: 1, joints: [hinge, free]}  # <-- error
   b12: {ends: [n03, n12], length: 1.0, mass: 0.18, stage: 1}
   b13: {ends: [n01, n13], length: 1.0, mass: 0.18, stage: 1}
   b21: {ends: [n21, n1b], length: 1.0, mass: 0.18, stage: 2, zero_direction: down}
