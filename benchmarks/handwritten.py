@@ -12,10 +12,10 @@ It is Newton-Euler statics in Cartesian form, not prismgen's generalized forces:
   held length                                                          (1 row each, in m)
 
 Tension-law wires pull with their given tension, spring-law wires with k (L - L0).
-Unknowns z = (plate x, y, z, phi_x, phi_y, phi_z, then theta_x, theta_y of b11, b12,
+Unknowns z = (plate x, y, z, rot_x, rot_y, rot_z, then theta_x, theta_y of b11, b12,
 b13, b21, b22, b23, then the tension of each length-held wire in file order), the same
-coordinates prismgen uses
-(docs/formulation.md), so that both can start from the same posture. The numbers (nodes,
+coordinates prismgen uses (docs/formulation.md): rot = 4 sigma, sigma the modified Rodrigues
+parameters of the plate's rotation, so that both can start from the same posture. The numbers (nodes,
 lengths, masses, routes, tensions) are read from the topology file rather than typed in.
 tests/test_handwritten_baseline.py checks that its zeros are prismgen's equilibria.
 """
@@ -30,19 +30,13 @@ BOTTOM = ("b11", "b12", "b13")
 TOP = ("b21", "b22", "b23")
 
 
-def rot_x(a: float) -> np.ndarray:
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-
-
-def rot_y(a: float) -> np.ndarray:
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-
-
-def rot_z(a: float) -> np.ndarray:
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+def rotation_mrp(rot: np.ndarray) -> np.ndarray:
+    """R of the plate's rot = 4 sigma: I + (8 S^2 + 4 (1 - s) S) / (1 + s)^2, with
+    S = [sigma]x and s = |sigma|^2 (the modified Rodrigues parameters' textbook formula)."""
+    x, y, z = 0.25 * rot[0], 0.25 * rot[1], 0.25 * rot[2]
+    skew = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    s = x * x + y * y + z * z
+    return np.eye(3) + (8.0 * (skew @ skew) + 4.0 * (1.0 - s) * skew) / (1.0 + s) ** 2
 
 
 def cross_by_components(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -116,7 +110,7 @@ class PaperRobotByHand:
     def nodes(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Node positions (n, 3), each bar's tip vector (6, 3) and its two joint axes."""
         c = z[0:3]
-        rp = rot_x(z[3]) @ rot_y(z[4]) @ rot_z(z[5])
+        rp = rotation_mrp(z[3:6])
         pos = self.pos0.copy()
         pos[self.plate_idx] = c + self.plate_local_arr @ rp.T
         tx, ty = z[6:18:2], z[7:18:2]

@@ -38,7 +38,7 @@ def robot():
 
 def test_unknowns_are_prismgens_coordinates(robot):
     names = robot.module.COORDINATE_NAMES
-    assert list(names[:6]) == [f"plate.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
+    assert list(names[:6]) == [f"plate.{c}" for c in ("x", "y", "z", "rot_x", "rot_y", "rot_z")]
     assert list(names[6:]) == [
         f"{b}.{a}"
         for b in ("b11", "b12", "b13", "b21", "b22", "b23")
@@ -50,8 +50,10 @@ def test_node_positions_match_generated_kinematics(robot):
     hand = PaperRobotByHand(robot.topology)
     rng = np.random.default_rng(3)
     base = robot.initial_x()[:18]
-    for _ in range(20):
+    for k in range(20):
         q = base + rng.normal(0.0, 0.3, 18)
+        if k % 2:  # large plate turns too (past phi_y = 90 deg, where Euler angles fail)
+            q[3:6] = rng.normal(0.0, 2.0, 3)
         pos, *_ = hand.nodes(np.concatenate([q, [0.0]]))
         assert np.max(np.abs(pos - robot.module.node_positions(q))) < 1e-12
 
