@@ -31,7 +31,7 @@ def make(models=(54024, 54024, 54024), velocity=40.0, mode="extended_position"):
     cfg = MotorConfig(
         port=emu.port,
         latency_ms=LATENCY_MS,
-        wires=list(WIRES),
+        wires={w.wire: w.motor_id for w in WIRES},
         move_velocity_rad_s=velocity,
         operating_mode=mode,
     )
@@ -158,13 +158,26 @@ def test_bulk_read_through_the_sdk(rig):
 )
 def test_packet_faults_name_the_motor(rig, fault, message):
     emu, bus = rig
+    assert bus.config.status_retries == 1
+    # one bad status packet is retried (logged, counted) and the read succeeds
     with emu.faults.lock:
         if fault == "no_response":
             emu.faults.motor_id = 2
         setattr(emu.faults, fault, 1)
+    assert set(bus.read_states()) == {"a1", "a2", "a3"}
+    assert bus.retries == 1
+    # bad packets on the retry too (a sync read gets one packet per servo: 2 x 3) exceed
+    # the one retry: a fault that names the motor
+    with emu.faults.lock:
+        if fault == "no_response":
+            emu.faults.motor_id = 2
+        setattr(emu.faults, fault, 6)
     with pytest.raises(MotorCommError, match=message):
         bus.read_states()
-    # one-shot fault: the bus recovers
+    assert bus.retries == 2
+    emu.faults.clear()
+    time.sleep(0.05)
+    # the bus recovers
     assert set(bus.read_states()) == {"a1", "a2", "a3"}
 
 
@@ -188,7 +201,9 @@ def test_disconnected_port(rig):
 
 
 def test_missing_port_is_a_clear_error():
-    cfg = MotorConfig(port="/dev/does-not-exist-prismgen", wires=list(WIRES))
+    cfg = MotorConfig(
+        port="/dev/does-not-exist-prismgen", wires={w.wire: w.motor_id for w in WIRES}
+    )
     with pytest.raises(MotorCommError, match="cannot open motor port"):
         DynamixelBus(cfg).open()
 
@@ -198,7 +213,9 @@ def test_missing_port_is_a_clear_error():
     not os.environ.get("PRISMGEN_RIG_PORT"), reason="set PRISMGEN_RIG_PORT to a motor bus"
 )
 def test_real_rig_ping():
-    cfg = MotorConfig(port=os.environ["PRISMGEN_RIG_PORT"], wires=list(WIRES))
+    cfg = MotorConfig(
+        port=os.environ["PRISMGEN_RIG_PORT"], wires={w.wire: w.motor_id for w in WIRES}
+    )
     with DynamixelBus(cfg) as bus:
         infos = bus.ping()
         assert {i.model_number for i in infos} <= {54024, 54025, 2020}

@@ -89,16 +89,42 @@ def test_line_protocol_round_trip_and_checksum():
     s = lp.parse_line(line)
     assert s == lp.Sample(3, 65535, 2**32 - 1, (1, -2, 300000))
     b = lp.parse_line(lp.banner_line(1, 7, 80))
-    assert (b.board, b.channels, b.rate_hz, b.protocol) == (1, 7, 80.0, 1)
+    assert (b.board, b.channels, b.rate_hz, b.protocol) == (1, 7, 80.0, 2)
     assert lp.parse_line(lp.reply_line("RATE", False, "too fast")) == lp.Reply(
         False, "RATE", "too fast"
     )
     corrupted = line.replace(b"300000", b"300001")
-    with pytest.raises(lp.LineError, match="checksum"):
+    with pytest.raises(lp.LineError, match="CRC mismatch"):
         lp.parse_line(corrupted)
-    for junk in (b"", b"12,34*00", b"$T,1,2*GG", b"\xff\xfe", b"#HELLO,x*00"):
+    for junk in (b"", b"12,34*0000", b"$T,1,2*GGGG", b"\xff\xfe", b"#HELLO,x*0000", b"$T,1*00"):
         with pytest.raises(lp.LineError):
             lp.parse_line(junk)
+
+
+def test_crc16_ccitt_check_value_and_digit_swaps():
+    assert lp.crc16_ccitt(b"123456789") == 0x29B1  # the CRC-16/CCITT-FALSE check value
+    # the example: XOR accepted 72801 read as 78201 (5.4 N at 1000 counts/N)
+    line = lp.sample_line(1, 17, 123456, [72801, 8000, 8000])
+    swapped = line.replace(b"72801", b"78201")
+    assert swapped != line
+    with pytest.raises(lp.LineError, match="CRC mismatch"):
+        lp.parse_line(swapped)
+    # every swap of two different characters in the payload is rejected
+    payload_start, star = 1, line.rindex(b"*")
+    tried = 0
+    for i in range(payload_start, star):
+        for j in range(i + 1, star):
+            if line[i] == line[j]:
+                continue
+            b = bytearray(line)
+            b[i], b[j] = b[j], b[i]
+            tried += 1
+            try:
+                got = lp.parse_line(bytes(b))
+            except lp.LineError:
+                continue
+            raise AssertionError(f"swap {i},{j} accepted: {bytes(b)!r} -> {got}")
+    assert tried > 300
 
 
 def test_unwrapper_counts_lost_samples_across_the_wrap():
@@ -144,7 +170,7 @@ def test_shipped_rig_config_and_errors():
                 "sensors": {"channels": {"p1": 0}},
             }
         )
-    with pytest.raises(HardwareConfigError, match="unknown keys"):
+    with pytest.raises(HardwareConfigError, match="unknown key .bogus."):
         rig_config_from_dict(
             {
                 "transmission": {"spool_radius_m": 0.02},

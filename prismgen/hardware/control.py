@@ -8,10 +8,15 @@ J comes from the statics model (d tension / d length times the spool radius); on
 paper's robot the three active tensions respond almost equally to any one motor, so a
 diagonal gain converges slowly in the differential directions, and the Jacobian matters.
 
+Each controller run bounds every step (max_step_rad, the largest motor step) and every
+wire's total travel from where the run started (max_travel_rad: anti-windup); a run whose
+largest error has not shrunk for stall_steps steps stops ("cannot track").
+
 Safety: every state read and every sample is checked against the limits (tension max,
 active-wire slack, motor current, position range, hardware-error bits, sensor age).
-Any violation, motor/sensor fault or error inside `guarded()` turns torque off and raises
-SafetyStop with the reason.
+Any violation, fault, error of any kind, SIGINT or SIGTERM inside `guarded()` turns
+torque off (signals held off meanwhile) and raises SafetyStop with the reason; if the
+torque-off itself fails the SafetyStop says so (the servos may still hold torque).
 """
 
 from __future__ import annotations
@@ -21,6 +26,8 @@ import csv
 import logging
 import math
 import os
+import signal
+import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -29,7 +36,12 @@ from pathlib import Path
 import numpy as np
 
 from prismgen.hardware.config import ControlConfig, Limits
-from prismgen.hardware.errors import HardwareConfigError, HardwareError, SafetyStop
+from prismgen.hardware.errors import (
+    HardwareConfigError,
+    HardwareError,
+    SafetyStop,
+    TargetNotReached,
+)
 from prismgen.hardware.interfaces import MotorBus, MotorState, TensionSample, TensionSensorArray
 
 log = logging.getLogger(__name__)
@@ -84,28 +96,118 @@ class SafetyMonitor:
                 raise SafetyStop(f"active wire {w} went slack: {t:.1f} N < {lim.tension_min_n:g} N")
 
 
+class Interrupted(KeyboardInterrupt):
+    """SIGINT or SIGTERM arrived while `stop_signals()` was active."""
+
+    def __init__(self, signame: str) -> None:
+        self.signame = signame
+        super().__init__(f"interrupted by {signame}")
+
+    def __str__(self) -> str:
+        return f"interrupted by {self.signame}"
+
+
+_SIGNAL_NAMES = {signal.SIGINT: "SIGINT (Ctrl-C)", signal.SIGTERM: "SIGTERM"}
+_stopping = threading.Event()  # a guarded stop is under way: later signals only log
+
+
 @contextlib.contextmanager
-def guarded(bus: MotorBus, what: str = "run"):
-    """Torque off and SafetyStop on any error; KeyboardInterrupt also turns torque off."""
+def stop_signals():
+    """While inside, SIGINT and SIGTERM raise Interrupted in the main thread (once)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    fired: list[int] = []
+
+    def handler(signum, frame):
+        name = _SIGNAL_NAMES.get(signum, str(signum))
+        if fired or _stopping.is_set():
+            log.warning("%s received while already stopping; ignored", name)
+            return
+        fired.append(signum)
+        raise Interrupted(name)
+
+    old = {sig: signal.signal(sig, handler) for sig in _SIGNAL_NAMES}
     try:
         yield
-    except SafetyStop as exc:
-        log.error("%s: %s; turning torque off", what, exc.reason)
-        bus.torque_off_quietly()
-        raise
-    except KeyboardInterrupt:
-        bus.torque_off_quietly()
-        raise
-    except HardwareError as exc:
-        bus.torque_off_quietly()
-        raise SafetyStop(f"{what} stopped by a fault: {exc}", cause=exc) from exc
+    finally:
+        for sig, h in old.items():
+            signal.signal(sig, h)
+
+
+def _torque_off(bus: MotorBus) -> str | None:
+    """Torque off with SIGINT/SIGTERM held back; None if done, else what failed."""
+    masked = hasattr(signal, "pthread_sigmask") and (
+        threading.current_thread() is threading.main_thread()
+    )
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, set(_SIGNAL_NAMES)) if masked else None
+    try:
+        return bus.torque_off_checked()
+    finally:
+        if masked:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def stop_reason(exc: BaseException, what: str) -> str:
+    """One line naming why `what` stopped."""
+    if isinstance(exc, SafetyStop):
+        return exc.reason
+    if isinstance(exc, Interrupted):
+        return f"{what} {exc}"
+    if isinstance(exc, KeyboardInterrupt):
+        return f"{what} interrupted by SIGINT (Ctrl-C)"
+    if isinstance(exc, TargetNotReached):
+        return f"{what}: {exc}"
+    if isinstance(exc, HardwareError):
+        return f"{what} stopped by a fault: {exc}"
+    if isinstance(exc, SystemExit):
+        return f"{what} stopped by exit({exc.code})"
+    return f"{what} stopped by an internal error: {type(exc).__name__}: {exc}"
+
+
+@contextlib.contextmanager
+def guarded(bus: MotorBus, what: str = "run", on_stop=None):
+    """Torque off on ANY exception, SIGINT or SIGTERM; then SafetyStop naming the reason.
+
+    `on_stop(reason, torque_failure)` runs after the torque-off attempt (the trajectory
+    runner writes its event row there). A TargetNotReached passes through unchanged
+    (exit 1) after the torque-off; everything else becomes a SafetyStop (exit 4).
+    """
+    try:
+        yield
+    except BaseException as exc:
+        _stopping.set()
+        try:
+            reason = stop_reason(exc, what)
+            if not isinstance(exc, (HardwareError, KeyboardInterrupt)):
+                log.error("%s", reason, exc_info=exc)
+            failed = _torque_off(bus)
+            if failed:
+                log.critical("torque off FAILED after %s: %s", reason, failed)
+            else:
+                log.error("%s; torque off", reason)
+            if on_stop is not None:
+                try:
+                    on_stop(reason, failed)
+                except Exception:  # noqa: BLE001 - the stop itself must go on
+                    log.exception("could not record the stop")
+        finally:
+            _stopping.clear()
+        if isinstance(exc, TargetNotReached) and not failed:
+            raise
+        if isinstance(exc, SafetyStop) and not failed:
+            raise
+        cause = exc.cause if isinstance(exc, SafetyStop) else exc
+        raise SafetyStop(reason, cause=cause, torque_off_failed=failed) from exc
 
 
 class CsvLog:
     """A CSV log that writes and flushes every row, so nothing is lost on exit or error."""
 
     def __init__(self, path: str | Path, columns: list[str], fsync: bool = False) -> None:
-        self.path = Path(path)
+        from prismgen.safeio import check_output_path
+
+        self.path = check_output_path(path, "run log")
         self.columns = columns
         self.fsync = fsync
         self._f = open(self.path, "w", newline="", buffering=1)  # noqa: SIM115
@@ -157,6 +259,7 @@ class TensionController:
         jacobian_n_per_rad: np.ndarray | None = None,
         log_to: CsvLog | None = None,
         fresh_hook=None,
+        health_hook=None,
     ) -> None:
         self.bus = bus
         self.sensors = sensors
@@ -171,7 +274,14 @@ class TensionController:
             )
         self.log = log_to
         self.fresh_hook = fresh_hook  # the simulated rig's wait_fresh; None on hardware
+        self.health_hook = health_hook  # the simulated rig's check (model faults)
         self.goals: dict[str, float] = {}
+        self.origin: dict[str, float] = {}  # where travel is measured from (anti-windup)
+        self.at_travel_limit: list[str] = []  # wires the last step_from clamped
+
+    def check_health(self) -> None:
+        if self.health_hook is not None:
+            self.health_hook()
 
     # --- pieces ---------------------------------------------------------------------
     def read_goals(self) -> dict[str, float]:
@@ -188,6 +298,7 @@ class TensionController:
         cfg = self.config
         deadline = time.monotonic() + cfg.settle_timeout_s
         while True:
+            self.check_health()
             states = self.bus.read_states()
             self.safety.check_states(states)
             self.safety.check_sample(self.sensors.latest(max_age_s=None))
@@ -229,9 +340,21 @@ class TensionController:
         else:
             d = self.config.gain_rad_per_n * e
         m = self.config.max_step_rad
-        scale = max(1.0, float(np.max(np.abs(d))) / m) if m > 0 else 1.0
+        if not np.all(np.isfinite(d)):
+            raise SafetyStop(f"tension controller step is not finite ({d}); check the sensors")
+        scale = max(1.0, float(np.max(np.abs(d))) / m)
         d = d / scale  # keep the direction, limit the largest motor step
-        return {w: self.goals[w] + float(d[i]) for i, w in enumerate(self.active)}
+        goals = {w: self.goals[w] + float(d[i]) for i, w in enumerate(self.active)}
+        # anti-windup: no wire further than max_travel_rad from where the run started it
+        travel = self.config.max_travel_rad
+        self.at_travel_limit = []
+        for w in self.active:
+            o = self.origin.get(w, self.goals[w])
+            lo, hi = o - travel, o + travel
+            if not lo <= goals[w] <= hi:
+                goals[w] = min(max(goals[w], lo), hi)
+                self.at_travel_limit.append(w)
+        return goals
 
     def command(self, goals: Mapping[str, float]) -> None:
         self.safety.check_goals(goals)
@@ -252,11 +375,17 @@ class TensionController:
         missing = [w for w in self.active if w not in targets]
         if missing:
             raise HardwareConfigError(f"tension targets missing for {missing}")
+        bad = {w: v for w, v in targets.items() if not math.isfinite(v)}
+        if bad:
+            raise HardwareConfigError(f"tension targets must be finite numbers, got {bad}")
         history = []
+        best, since_best, limited = math.inf, 0, 0
+        reason = f"not within {tol:g} N after {iters} iterations"
         with guarded(self.bus, "tension control"):
             self.read_goals()
             if start_goals:
                 self.command(dict(start_goals))
+            self.origin = dict(self.goals)
             t0 = time.monotonic()
             for k in range(iters + 1):
                 self.wait_settled()
@@ -276,22 +405,33 @@ class TensionController:
                 log.info(
                     "tension control %d: errors %s N", k, {w: round(v, 2) for w, v in err.items()}
                 )
-                if max(abs(v) for v in err.values()) <= tol:
+                emax = max(abs(v) for v in err.values())
+                if emax <= tol:
                     return ControlResult(
                         True, k, tensions, err, dict(self.goals), "within tolerance", history
                     )
+                if emax < best - 0.1 * tol:
+                    best, since_best = emax, 0
+                else:
+                    since_best += 1
+                if since_best >= cfg.stall_steps:
+                    reason = (
+                        f"cannot track: the largest error ({emax:.2f} N) has not shrunk "
+                        f"in {since_best} steps"
+                    )
+                    break
                 if k == iters:
                     break
-                self.command(self.step_from(targets, tensions))
-        return ControlResult(
-            False,
-            iters,
-            tensions,
-            err,
-            dict(self.goals),
-            f"not within {tol:g} N after {iters} iterations",
-            history,
-        )
+                goals = self.step_from(targets, tensions)
+                limited = limited + 1 if self.at_travel_limit else 0
+                if limited > cfg.stall_steps:
+                    reason = (
+                        f"cannot track: {', '.join(self.at_travel_limit)} held at the travel "
+                        f"limit ({cfg.max_travel_rad:g} rad from the start) for {limited} steps"
+                    )
+                    break
+                self.command(goals)
+        return ControlResult(False, k, tensions, err, dict(self.goals), reason, history)
 
 
 @dataclass
@@ -408,9 +548,12 @@ def run_trajectory(
     """Follow `trajectory` at the control rate, logging every cycle; returns cycles run.
 
     Angle trajectories are motor references relative to `offsets_rad` (default: where the
-    motors are at the start). Tension trajectories take one controller step per cycle.
-    The CSV is flushed after every row and closed on any exit; a fault turns torque off
-    and raises SafetyStop after the row of the failing cycle is written.
+    motors are at the start). Tension trajectories take one controller step per cycle,
+    each wire kept within max_travel_rad of its start; a wire held at that bound for more
+    than stall_steps cycles stops the run (TargetNotReached, exit 1). The CSV is flushed
+    after every row and closed on any exit; any fault, error, SIGINT or SIGTERM turns
+    torque off and writes a last row whose `event` names the reason and says whether the
+    torque-off worked, then raises (SafetyStop, exit 4).
     """
     bus, sensors, cfg = controller.bus, controller.sensors, controller.config
     active = controller.active
@@ -428,30 +571,57 @@ def run_trajectory(
         + [f"cur_{w}" for w in active]
         + [f"hwerr_{w}" for w in active]
         + [f"T_{w}" for w in sensor_wires]
-        + ["event"]
+        + ["retries", "event"]
     )
     period = 1.0 / cfg.rate_hz
     cycles = 0
-    with CsvLog(log_path, cols, fsync=cfg.fsync_log) as out, guarded(bus, "trajectory"):
-        base = controller.read_goals()
-        if offsets_rad:
-            base.update(offsets_rad)
-        bus.set_torque(True)
-        t0 = time.monotonic()
-        next_t = t0
-        row: dict[str, object] = {}
-        try:
+    row: dict[str, object] = {}
+    t0 = time.monotonic()
+
+    def retries() -> int:
+        return int(getattr(bus, "retries", 0))
+
+    with CsvLog(log_path, cols, fsync=cfg.fsync_log) as out:
+
+        def on_stop(reason: str, torque_failure: str | None) -> None:
+            last = dict(row) if row else {"t": round(time.monotonic() - t0, 4), "cycle": cycles}
+            last["retries"] = retries()
+            done = (
+                f"TORQUE OFF FAILED ({torque_failure}): servos may still hold torque"
+                if torque_failure
+                else "torque off"
+            )
+            last["event"] = " ".join(f"stopped: {reason}; {done}".split())[:400]
+            out.write(last)
+
+        with guarded(bus, "trajectory", on_stop=on_stop):
+            base = controller.read_goals()
+            if offsets_rad:
+                base.update(offsets_rad)
+            controller.origin = dict(base)
+            bus.set_torque(True)
+            t0 = time.monotonic()
+            next_t = t0
+            limited = 0
             while True:
                 t = time.monotonic() - t0
                 if t > trajectory.duration:
                     break
                 ref = trajectory.at(t)
+                controller.check_health()
                 sample = sensors.latest(max_age_s=controller.limits.sensor_timeout_s)
                 if trajectory.kind == "angle":
                     goals = {w: base[w] + ref.get(w, 0.0) for w in active}
                 else:
                     full = {w: ref.get(w, sample.tensions_n[w]) for w in active}
                     goals = controller.step_from(full, sample.tensions_n)
+                    limited = limited + 1 if controller.at_travel_limit else 0
+                    if limited > cfg.stall_steps:
+                        raise TargetNotReached(
+                            f"cannot track the tension trajectory: "
+                            f"{', '.join(controller.at_travel_limit)} held at the travel limit "
+                            f"({cfg.max_travel_rad:g} rad from the start) for {limited} cycles"
+                        )
                 row = {
                     "t": round(t, 4),
                     "cycle": cycles,
@@ -465,6 +635,7 @@ def run_trajectory(
                 row.update({f"vel_{w}": s.velocity_rad_s for w, s in states.items()})
                 row.update({f"cur_{w}": s.current_a for w, s in states.items()})
                 row.update({f"hwerr_{w}": s.hardware_error for w, s in states.items()})
+                row["retries"] = retries()
                 controller.safety.check_states(states)
                 controller.safety.check_sample(sample)
                 out.write(row)
@@ -476,9 +647,4 @@ def run_trajectory(
                     time.sleep(delay)
                 else:
                     next_t = time.monotonic()  # overrun: do not try to catch up
-        except BaseException as exc:
-            row = dict(row) if row else {"t": round(time.monotonic() - t0, 4), "cycle": cycles}
-            row["event"] = f"stopped: {exc}"[:200]
-            out.write(row)
-            raise
     return cycles

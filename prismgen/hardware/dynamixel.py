@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 import select
 import threading
 import time
@@ -100,13 +101,14 @@ class DynamixelBus(MotorBus):
         self.config = config
         self.port_name = port or config.port
         self.wires = config.wire_names()
-        self._ids = {w.wire: w.motor_id for w in config.wires}
+        self._ids = {w.wire: w.motor_id for w in config.motor_wires}
         self._lock = threading.RLock()
         self._port = None
         self._ph = None
         self.tables: dict[str, ControlTable] = {}
         self._infos: list[MotorInfo] = []
         self._goals: dict[str, float] = {}
+        self.retries = 0  # status packets retried (missing or corrupt), for the run log
 
     @classmethod
     def from_config(cls, config: MotorConfig, port: str | None = None) -> DynamixelBus:
@@ -116,11 +118,23 @@ class DynamixelBus(MotorBus):
     def _who(self, wire: str) -> dict:
         return {"wire": wire, "motor_id": self._ids[wire]}
 
+    def _gone(self) -> bool:
+        """The port's device node has disappeared (a pulled USB adapter)."""
+        return not os.path.exists(self.port_name)
+
     def _check(self, wire: str, what: str, result: int, error: int = 0) -> None:
         if result != sdk.COMM_SUCCESS:
+            if result == sdk.COMM_RX_TIMEOUT and self._gone():
+                raise MotorCommError(
+                    f"{what}: motor bus {self.port_name} unplugged / no device",
+                    result=result,
+                    unplugged=True,
+                    **self._who(wire),
+                )
             raise MotorCommError(
                 f"{what} failed: {self._ph.getTxRxResult(result)} (result {result}) "
                 f"on {self.port_name}",
+                result=result,
                 **self._who(wire),
             )
         if error & 0x80:
@@ -158,11 +172,34 @@ class DynamixelBus(MotorBus):
                 return fn(*args)
             except (OSError, serial.SerialException) as exc:
                 raise MotorCommError(
-                    f"{what}: serial port {self.port_name} failed ({exc}); is it unplugged?",
+                    f"{what}: motor bus {self.port_name} unplugged / no device ({exc})",
+                    unplugged=True,
                     **self._who(wire),
                 ) from exc
 
+    def _retry(self, what: str, fn):
+        """fn(), retried `status_retries` times (logged) when one status packet is missing
+        or corrupt: on a loaded PC a single late packet must not stop a healthy run."""
+        retries = int(self.config.status_retries)
+        for attempt in range(retries + 1):
+            try:
+                return fn()
+            except MotorCommError as exc:
+                transient = exc.result in (sdk.COMM_RX_TIMEOUT, sdk.COMM_RX_CORRUPT)
+                if not transient or exc.unplugged or attempt == retries:
+                    raise
+                self.retries += 1
+                log.warning("%s: %s; retry %d of %d", what, exc, attempt + 1, retries)
+                with self._lock:
+                    try:
+                        self._port.clearPort()  # drop a late packet before asking again
+                    except (OSError, serial.SerialException, AttributeError):
+                        pass
+
     def _write(self, wire: str, name: str, value: int) -> None:
+        self._retry(f"write {name}", lambda: self._write_once(wire, name, value))
+
+    def _write_once(self, wire: str, name: str, value: int) -> None:
         f = self.tables[wire][name]
         mid = self._ids[wire]
         fn = {1: self._ph.write1ByteTxRx, 2: self._ph.write2ByteTxRx, 4: self._ph.write4ByteTxRx}[
@@ -173,6 +210,9 @@ class DynamixelBus(MotorBus):
         self._check(wire, f"write {name}={value}", result, error)
 
     def _read(self, wire: str, name: str) -> int:
+        return self._retry(f"read {name}", lambda: self._read_once(wire, name))
+
+    def _read_once(self, wire: str, name: str) -> int:
         f = self.tables[wire][name]
         data, result, error = self._io(
             wire, f"read {name}", self._ph.readTxRx, self._port, self._ids[wire], f.address, f.size
@@ -292,11 +332,15 @@ class DynamixelBus(MotorBus):
             result = self._io(first, "sync write goal position", group.txPacket)
         if result != sdk.COMM_SUCCESS:
             raise MotorCommError(
-                f"sync write of goal positions failed: {self._ph.getTxRxResult(result)}"
+                f"sync write of goal positions failed: {self._ph.getTxRxResult(result)}",
+                result=result,
             )
         self._goals.update(positions_rad)
 
     def read_states(self) -> dict[str, MotorState]:
+        return self._retry("sync read of present state", self._read_states_once)
+
+    def _read_states_once(self) -> dict[str, MotorState]:
         first = self.wires[0]
         table = self.tables[first]
         start, length = table.state_block()
@@ -307,7 +351,9 @@ class DynamixelBus(MotorBus):
                 group.addParam(self._ids[wire])
             result = self._io(first, "sync read", group.txPacket)
             if result != sdk.COMM_SUCCESS:
-                raise MotorCommError(f"sync read request failed: {self._ph.getTxRxResult(result)}")
+                raise MotorCommError(
+                    f"sync read request failed: {self._ph.getTxRxResult(result)}", result=result
+                )
             received = {}
             for wire in self.wires:
                 data, result, error = self._io(

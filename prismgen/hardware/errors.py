@@ -1,20 +1,38 @@
 """Errors raised by the hardware layer. All are PrismgenError, so the CLI prints them.
 
-`SafetyStop` is the one that means "the rig was stopped on purpose": the motors were
-put torque-off and `reason` says why. The `prismgen hw` commands turn it into exit 1.
+Exit codes (`exit_code`, returned by the CLI): a hardware fault or a safety stop is 4
+(EXIT_HARDWARE); a bad rig config, calibration file or backend name is 2 (bad input); a
+tension target that was not reached is 1. `SafetyStop` means "the rig was stopped on
+purpose": torque-off was attempted and `reason` says why; if torque-off itself failed,
+`torque_off_failed` is set and the message says the servos may still hold torque.
 """
 
 from __future__ import annotations
 
-from prismgen.errors import PrismgenError
+from prismgen.errors import EXIT_BAD_INPUT, EXIT_HARDWARE, EXIT_NOT_CONVERGED, PrismgenError
+from prismgen.schema import SchemaError
 
 
 class HardwareError(PrismgenError):
-    """Anything that went wrong talking to, or configuring, the rig."""
+    """Anything that went wrong talking to the rig (exit 4)."""
+
+    exit_code = EXIT_HARDWARE
 
 
 class HardwareConfigError(HardwareError):
-    """A rig configuration file or calibration file is malformed or inconsistent."""
+    """A rig configuration file or calibration file is malformed or inconsistent (exit 2)."""
+
+    exit_code = EXIT_BAD_INPUT
+
+
+class RigConfigError(HardwareConfigError, SchemaError):
+    """A rig config value that is wrong, with file:line:col and the field path."""
+
+
+class TargetNotReached(HardwareError):
+    """The controller stopped without reaching its target (cannot track; exit 1)."""
+
+    exit_code = EXIT_NOT_CONVERGED
 
 
 class BackendNotFoundError(HardwareConfigError):
@@ -34,7 +52,15 @@ class MotorError(HardwareError):
 
 
 class MotorCommError(MotorError):
-    """No status packet, a corrupt one, or the port failed (the SDK's COMM_* results)."""
+    """No status packet, a corrupt one, or the port failed (the SDK's COMM_* results).
+
+    `result` is the SDK's COMM_* code when there is one; `unplugged` is set when the
+    port itself failed (the adapter or its cable is gone)."""
+
+    def __init__(self, message: str, wire=None, motor_id=None, result=None, unplugged=False):
+        self.result = result
+        self.unplugged = unplugged
+        super().__init__(message, wire, motor_id)
 
 
 class MotorDeviceError(MotorError):
@@ -65,10 +91,26 @@ class SensorDisconnected(SensorError):
     """The sensor serial port went away."""
 
 
-class SafetyStop(HardwareError):
-    """The rig was stopped (torque off) because a limit or a fault tripped."""
+class SensorReset(SensorError):
+    """The tension-sensor board restarted (banner again) while it was in use."""
 
-    def __init__(self, reason: str, cause: BaseException | None = None):
+
+class SafetyStop(HardwareError):
+    """The rig was stopped (torque off) because a limit or a fault tripped (exit 4)."""
+
+    def __init__(
+        self,
+        reason: str,
+        cause: BaseException | None = None,
+        torque_off_failed: str | None = None,
+    ):
         self.reason = reason
         self.cause = cause
-        super().__init__(f"safety stop: {reason}")
+        self.torque_off_failed = torque_off_failed
+        msg = f"safety stop: {reason}"
+        if torque_off_failed:
+            msg += (
+                f"; TORQUE OFF FAILED ({torque_off_failed}): the servos may still hold torque, "
+                "switch off the motor power"
+            )
+        super().__init__(msg)

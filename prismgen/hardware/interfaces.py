@@ -90,10 +90,15 @@ class MotorBus(abc.ABC):
 
     def torque_off_quietly(self) -> None:
         """Best-effort torque off used on the way out of an error; never raises."""
+        self.torque_off_checked()
+
+    def torque_off_checked(self) -> str | None:
+        """Torque off on every motor; None if it worked, else what failed (never raises)."""
         try:
             self.set_torque(False)
-        except Exception:  # noqa: BLE001 - this runs while another error propagates
-            pass
+        except Exception as exc:  # noqa: BLE001 - this runs while another error propagates
+            return str(exc) or type(exc).__name__
+        return None
 
     def __enter__(self):
         self.open()

@@ -1,11 +1,15 @@
 """The tension-sensor board's serial line protocol (documented in docs/hardware.md).
 
 Board -> host, one ASCII line each, terminated by CR LF (LF alone is accepted):
-    $T,<board>,<seq>,<ms>,<c0>,<c1>,...,<cN-1>*HH      a sample
-    #HELLO,prismgen-tension,<proto>,<board>,<nch>,<rate_hz>,<fw>*HH   banner after reset
-    #OK,<COMMAND>*HH  /  #ERR,<COMMAND>,<reason>*HH    command replies
+    $T,<board>,<seq>,<ms>,<c0>,<c1>,...,<cN-1>*CCCC      a sample
+    #HELLO,prismgen-tension,<proto>,<board>,<nch>,<rate_hz>,<fw>*CCCC   banner after reset
+    #OK,<COMMAND>*CCCC  /  #ERR,<COMMAND>,<reason>*CCCC    command replies
 seq: 0..65535, wraps; ms: the board's millis(), 0..2^32-1, wraps; c_i: signed raw counts.
-HH: two upper-case hex digits, XOR of every byte between the leading '$'/'#' and '*'.
+CCCC: four upper-case hex digits, the CRC-16/CCITT-FALSE (polynomial 0x1021, initial
+value 0xFFFF, no reflection, no final XOR; check value 0x29B1 for "123456789") of every
+byte between the leading '$'/'#' and '*'. Unlike the XOR of protocol 1 it detects every
+swap of two characters (digits in a count) within a line: e(x) = D(x) x^k (x^d + 1) is
+not a multiple of the generator for any d below its period 32767.
 
 Host -> board, one line each, LF-terminated: START, STOP, RATE <hz>, INFO.
 """
@@ -14,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-PROTOCOL_VERSION = 1
+PROTOCOL_VERSION = 2  # 1 had an XOR checksum
 SEQ_MOD = 1 << 16
 MS_MOD = 1 << 32
 
@@ -23,15 +27,35 @@ class LineError(ValueError):
     """A line that is not a valid protocol line (bad framing, checksum or fields)."""
 
 
+CRC_DIGITS = 4
+
+
+def _crc_table() -> tuple[int, ...]:
+    table = []
+    for byte in range(256):
+        c = byte << 8
+        for _ in range(8):
+            c = ((c << 1) ^ 0x1021) if c & 0x8000 else c << 1
+        table.append(c & 0xFFFF)
+    return tuple(table)
+
+
+_CRC_TABLE = _crc_table()
+
+
+def crc16_ccitt(data: bytes, crc: int = 0xFFFF) -> int:
+    """CRC-16/CCITT-FALSE of `data`."""
+    for b in data:
+        crc = ((crc << 8) & 0xFFFF) ^ _CRC_TABLE[((crc >> 8) ^ b) & 0xFF]
+    return crc
+
+
 def checksum(payload: str) -> int:
-    c = 0
-    for ch in payload.encode("ascii", "replace"):
-        c ^= ch
-    return c
+    return crc16_ccitt(payload.encode("ascii", "replace"))
 
 
 def frame(lead: str, payload: str) -> bytes:
-    return f"{lead}{payload}*{checksum(payload):02X}\r\n".encode("ascii")
+    return f"{lead}{payload}*{checksum(payload):04X}\r\n".encode("ascii")
 
 
 def sample_line(board: int, seq: int, ms: int, counts: list[int]) -> bytes:
@@ -86,15 +110,15 @@ def parse_line(raw: bytes | str) -> Sample | Banner | Reply:
     if len(line) < 4 or line[0] not in "$#":
         raise LineError(f"does not start with $ or #: {line[:40]!r}")
     star = line.rfind("*")
-    if star < 0 or len(line) - star != 3:
-        raise LineError(f"no *HH checksum: {line[:40]!r}")
+    if star < 0 or len(line) - star != 1 + CRC_DIGITS:
+        raise LineError(f"no *CCCC checksum: {line[:40]!r}")
     payload, given = line[1:star], line[star + 1 :]
     try:
         want = int(given, 16)
     except ValueError:
         raise LineError(f"checksum {given!r} is not hex") from None
     if checksum(payload) != want:
-        raise LineError(f"checksum mismatch (line says {given}, computed {checksum(payload):02X})")
+        raise LineError(f"CRC mismatch (line says {given}, computed {checksum(payload):04X})")
     parts = payload.split(",")
     try:
         if line[0] == "$":

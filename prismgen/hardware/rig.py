@@ -43,7 +43,8 @@ class Rig:
 
         use = self.config.control.use_model_jacobian if jacobian is None else jacobian
         J = self.tension_jacobian() if use else None
-        hook = self.simulated.wait_fresh if self.simulated is not None else None
+        sim = self.simulated
+        hook = sim.wait_fresh if sim is not None else None
         return TensionController(
             self.bus,
             self.sensors,
@@ -52,6 +53,7 @@ class Rig:
             J,
             log_to=log_to,
             fresh_hook=hook,
+            health_hook=sim.check if sim is not None else None,
         )
 
     def tension_jacobian(self) -> np.ndarray | None:
@@ -90,7 +92,9 @@ def _load_model(config: RigConfig):
         return None
     from prismgen.hardware.simrig import SolverTensionModel
 
-    return SolverTensionModel(str(config.topology), active=config.active_wires)
+    return SolverTensionModel(
+        str(config.topology), active=config.active_wires, actuation=config.actuation
+    )
 
 
 def open_rig(
@@ -101,7 +105,7 @@ def open_rig(
     sim = None
     mcfg = copy.deepcopy(config.motors)
     scfg = copy.deepcopy(config.sensors)
-    dirs = {w.wire: w.direction for w in config.motors.wires}
+    dirs = {w.wire: w.direction for w in config.motors.motor_wires}
     try:
         if emulate:
             from prismgen.hardware.emulators import (
@@ -119,9 +123,9 @@ def open_rig(
             transmission = SpoolTransmission(config.spool_radius_m, zero, dirs)
             e = config.emulator
             dxl = DynamixelEmulator(
-                [ServoSpec(w.motor_id, e.model_number) for w in config.motors.wires]
+                [ServoSpec(w.motor_id, e.model_number) for w in config.motors.motor_wires]
             )
-            for w in config.motors.wires:
+            for w in config.motors.motor_wires:
                 s = dxl.servo(w.motor_id)
                 vl = s.table["velocity_limit"]
                 s._put("velocity_limit", vl.from_si(e.motor_velocity_rad_s))
@@ -138,7 +142,7 @@ def open_rig(
             sim = SimulatedRig(
                 model,
                 transmission,
-                {w.wire: w.motor_id for w in config.motors.wires},
+                {w.wire: w.motor_id for w in config.motors.motor_wires},
                 scfg.channels,
                 dxl,
                 board,
@@ -186,10 +190,10 @@ def open_rig(
         bus.open()
         try:
             sensors.open()
-        except Exception:
+        except BaseException:
             bus.close()
             raise
-    except Exception:
+    except BaseException:  # also Ctrl-C / SIGTERM while opening
         for emu in emulators:
             emu.stop()
         raise

@@ -22,6 +22,7 @@ from prismgen.hardware.errors import (
     HardwareConfigError,
     SensorDisconnected,
     SensorError,
+    SensorReset,
     SensorTimeout,
 )
 from prismgen.hardware.interfaces import TensionSample, TensionSensorArray
@@ -73,6 +74,7 @@ class SerialTensionSensors(TensionSensorArray):
         self.dropped_samples = 0
         self.partial_lines = 0
         self._samples_without_banner = 0
+        self._running = False  # handshake done: a banner from now on means a reset
 
     @classmethod
     def from_config(
@@ -117,8 +119,8 @@ class SerialTensionSensors(TensionSensorArray):
                 if left <= 0:
                     raise SensorError(
                         f"no banner from the tension-sensor board on {self.port_name} within "
-                        f"{cfg.reset_wait_s:g} s (is the prismgen_tension sketch flashed, "
-                        f"{cfg.baudrate} baud?)"
+                        f"{cfg.reset_wait_s:g} s (is the prismgen_tension sketch of protocol "
+                        f"{lp.PROTOCOL_VERSION} (CRC-16) flashed, {cfg.baudrate} baud?)"
                     )
                 self._cond.wait(min(left, 0.1))
         b = self.banner
@@ -137,6 +139,7 @@ class SerialTensionSensors(TensionSensorArray):
         self.set_rate(cfg.rate_hz)
         self.start()
         self.latest(max_age_s=None, wait_s=max(cfg.timeout_s, 5.0 / cfg.rate_hz, 1.0))
+        self._running = True
 
     def close(self) -> None:
         self._stop.set()
@@ -265,7 +268,15 @@ class SerialTensionSensors(TensionSensorArray):
         self.consecutive_bad = 0
         with self._cond:
             if isinstance(msg, lp.Banner):
-                if self.banner is not None:
+                if self._running:
+                    self._set_fault(
+                        SensorReset(
+                            f"tension-sensor board on {self.port_name} reset during the run "
+                            "(its start-up banner arrived again; it stopped streaming): "
+                            "check its power supply and USB cable"
+                        )
+                    )
+                elif self.banner is not None:
                     log.warning("tension board reset (banner received again)")
                 self.banner = msg
                 self._seq.reset()

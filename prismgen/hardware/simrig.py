@@ -1,8 +1,13 @@
 """The simulated rig: emulated servos and sensor board driven by a statics model.
 
     motor angles (from the servo emulator) -> wire lengths (SpoolTransmission)
-    -> the model's equilibrium with the active wires held at those lengths
+    -> the model's equilibrium with the active wires held at those lengths and the
+       passive wires as springs (the rig's actuation, `rig_actuation`)
     -> wire tensions -> counts on the sensor-board emulator (with noise)
+
+A model that fails (no equilibrium for the commanded lengths) is a fault: the sensor
+board goes silent and every later check raises ModelError (a HardwareError, exit 4);
+stale tensions are never published.
 
 The model is injected: any object with `tensions(lengths: dict[str, float]) -> dict[str,
 float]` (N per wire name). `SolverTensionModel` is the real one, on `prismgen.api.Robot`.
@@ -20,7 +25,7 @@ from typing import Protocol
 
 import numpy as np
 
-from prismgen.hardware.errors import HardwareError
+from prismgen.hardware.errors import HardwareConfigError, HardwareError
 from prismgen.hardware.interfaces import SpoolTransmission
 
 log = logging.getLogger(__name__)
@@ -37,28 +42,96 @@ class ModelError(HardwareError):
     """The statics model could not produce tensions for the commanded lengths."""
 
 
-class SolverTensionModel:
-    """Tensions from `prismgen.api.Robot` with the active wires held at given lengths."""
+def rig_actuation(robot, actuation, active: Sequence[str]) -> dict[str, object]:
+    """--set-style overrides that make `robot` the rig as configured (`Actuation`).
 
-    def __init__(self, topology: str, active: Sequence[str] = ("a1", "a2", "a3")) -> None:
+    Passive wires (cables of kind "passive", and any named in actuation.passives) become
+    springs with the configured stiffness (else the topology's), their rest length the
+    configured one or the one at which each carries its nominal tension at the nominal
+    posture (the file's own equilibrium). `law: tension` keeps an ideal constant tension.
+    The active wires are not included: callers hold them with `<wire>.law=length`.
+    """
+    from prismgen.hardware.config import PassiveSpec
+
+    topo = robot.topology
+    names = {c.name for c in topo.cables}
+    passives = [c.name for c in topo.cables if c.kind == "passive" and c.name not in active]
+    for p in actuation.passives:
+        if p not in names:
+            raise HardwareConfigError(
+                f"actuation.passives.{p}: the topology has no cable {p!r} ({', '.join(sorted(names))})"
+            )
+        if p not in passives:
+            passives.append(p)
+    base = None
+    ov: dict[str, object] = {}
+    for p in passives:
+        spec = actuation.passives.get(p) or PassiveSpec(law=actuation.passive_law)
+        cable = topo.cable(p)
+        if base is None:
+            base = robot.default_equilibrium()
+            if not base.converged:
+                raise ModelError(f"the nominal equilibrium did not converge: {base.reason}")
+        if spec.law == "tension":
+            ov[f"{p}.law"] = "tension"
+            ov[f"{p}.tension"] = float(
+                cable.tension_n if cable.tension_n is not None else base.cables[p].tension_n
+            )
+            continue
+        k = spec.stiffness_n_per_m or cable.stiffness_n_per_m
+        if not k:
+            raise HardwareConfigError(
+                f"passive wire {p} has no stiffness: give actuation.passives.{p}.stiffness_n_per_m"
+            )
+        rest = spec.rest_length_m
+        if rest is None:
+            st = base.cables[p]
+            rest = float(st.length_m - st.tension_n / k)
+        ov.update({f"{p}.law": "spring", f"{p}.stiffness": float(k), f"{p}.rest_length": rest})
+    return ov
+
+
+class SolverTensionModel:
+    """Tensions from `prismgen.api.Robot` with the rig's actuation: the active wires held
+    at given lengths, the passive wires as configured (springs by default)."""
+
+    def __init__(
+        self, topology: str, active: Sequence[str] = ("a1", "a2", "a3"), actuation=None
+    ) -> None:
         from prismgen.api import Robot  # the solver is an optional collaborator here
+        from prismgen.hardware.config import Actuation
 
         self.robot = Robot.load(str(topology))
         self.active = tuple(active)
+        missing = [a for a in self.active if a not in {c.name for c in self.robot.topology.cables}]
+        if missing:
+            raise HardwareConfigError(f"the topology has no cables {missing} for the motors")
+        self.actuation = actuation if actuation is not None else Actuation()
+        self.overrides = rig_actuation(self.robot, self.actuation, self.active)
         self._guess = None
         self.last = None
 
+    def overrides_for(self, lengths: Mapping[str, float] | None = None) -> dict[str, object]:
+        """The rig's overrides, actives held (at `lengths` if given, else at their posture)."""
+        ov: dict[str, object] = dict(self.overrides)
+        for a in self.active:
+            ov[f"{a}.law"] = "length"
+            if lengths is not None:
+                ov[f"{a}.length"] = float(lengths[a])
+        return ov
+
     def initial_lengths(self) -> dict[str, float]:
-        """Lengths of the active wires in the shipped (tension-law) equilibrium."""
-        res = self.robot.solve()
+        """Lengths of the active wires at the nominal posture (the file's equilibrium)."""
+        res = self.robot.default_equilibrium()
         if not res.converged:
             raise ModelError(f"default equilibrium did not converge: {res.reason}")
+        lengths = {a: float(res.cables[a].length_m) for a in self.active}
         self._guess = res
-        self.last = res
-        return {a: float(res.cables[a].length_m) for a in self.active}
+        self.solve_lengths(lengths)  # the rig's own model at that posture: the warm start
+        return lengths
 
     def solve_lengths(self, lengths: Mapping[str, float]):
-        ov: dict[str, object] = {}
+        ov: dict[str, object] = dict(self.overrides)
         for a, L in lengths.items():
             ov[f"{a}.law"] = "length"
             ov[f"{a}.length"] = float(L)
@@ -127,6 +200,7 @@ class SimulatedRig:
         self._tensions: dict[str, float] = dict(initial_tensions or {})
         self.model_errors = 0
         self.last_error: str | None = None
+        self.fault: ModelError | None = None
         self.solves = 0
         self.load_override: dict[str, float] | None = None  # known loads, for calibration
         self._nch = max(self.channels.values()) + 1
@@ -163,12 +237,22 @@ class SimulatedRig:
                 return False
         try:
             t = self.model.tensions(dict(lengths))
-        except Exception as exc:  # noqa: BLE001 - keep the rig alive, hold the last values
+            bad = {w: v for w, v in t.items() if not np.isfinite(v)}
+            if bad:
+                raise ModelError(f"non-finite tensions {bad}")
+        except Exception as exc:  # noqa: BLE001 - any model failure is a rig fault
             self.model_errors += 1
             self.last_error = str(exc)
-            log.warning("simulated rig: model failed, holding last tensions: %s", exc)
+            shown = {w: round(v, 5) for w, v in lengths.items()}
+            fault = ModelError(
+                f"simulated rig: the statics model failed for wire lengths {shown} m ({exc}); "
+                "the emulated sensors stopped"
+            )
+            log.error("%s", fault)
+            self.board.go_silent()  # never publish tensions that belong to another posture
             with self._cond:
-                self._solved_lengths = lengths  # do not retry the same lengths forever
+                self.fault = fault
+                self._solved_lengths = lengths
                 self._cond.notify_all()
             return False
         r = self.transmission.radius_m
@@ -187,14 +271,20 @@ class SimulatedRig:
 
     def _run(self) -> None:
         while not self._stop.is_set():
-            if not self.update():
+            if self.fault is not None or not self.update():
                 self._stop.wait(self.poll_s)
+
+    def check(self) -> None:
+        """Raise the model fault, if there was one."""
+        if self.fault is not None:
+            raise self.fault
 
     def wait_fresh(self, timeout_s: float = 30.0) -> None:
         """Block until the published tensions are for the present motor positions."""
         deadline = time.monotonic() + timeout_s
         with self._cond:
             while True:
+                self.check()
                 if self._same(self.lengths(), self._solved_lengths):
                     return
                 left = deadline - time.monotonic()

@@ -1,11 +1,13 @@
 // prismgen_tension: tension-sensor board for the prismgen rig (Arduino Uno).
 //
 // Speaks the line protocol of docs/hardware.md (prismgen/hardware/lineproto.py):
-//   board -> host   $T,<board>,<seq>,<ms>,<c0>,...,<c6>*HH     one sample per line
-//                   #HELLO,prismgen-tension,1,<board>,<nch>,<rate>,<fw>*HH   after reset
-//                   #OK,<CMD>*HH   #ERR,<CMD>,<reason>*HH
+//   board -> host   $T,<board>,<seq>,<ms>,<c0>,...,<c6>*CCCC     one sample per line
+//                   #HELLO,prismgen-tension,2,<board>,<nch>,<rate>,<fw>*CCCC   after reset
+//                   #OK,<CMD>*CCCC   #ERR,<CMD>,<reason>*CCCC
 //   host -> board   START | STOP | RATE <hz> | INFO   (one per line, LF-terminated)
-//   HH = XOR of all characters between the leading '$'/'#' and '*', two hex digits.
+//   CCCC = CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final XOR;
+//   "123456789" -> 29B1) of all characters between the leading '$'/'#' and '*', four
+//   upper-case hex digits. Protocol 1 used an XOR, which accepts swapped digits.
 //
 // Seven load cells, six analog inputs: an Uno has only A0-A5, so the seven Flintec Y1
 // bridges are not read through the analog pins. FRONTEND_HX711 (default): one HX711
@@ -24,7 +26,8 @@
 
 const uint8_t BOARD_ID = 1;
 const uint8_t NCH = 7;
-const char FW[] = "1.0";
+const char FW[] = "2.0";
+const uint8_t PROTOCOL = 2;
 const uint32_t BAUD = 115200;
 
 #if defined(FRONTEND_HX711)
@@ -48,21 +51,28 @@ static uint8_t cmd_len = 0;
 static char line[120];
 
 // ---- output with checksum -------------------------------------------------------------
+static uint16_t crc16_ccitt(const char *p) {
+  uint16_t crc = 0xFFFF;
+  for (; *p; ++p) {
+    crc ^= (uint16_t)(uint8_t)*p << 8;
+    for (uint8_t b = 0; b < 8; ++b) crc = (crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1;
+  }
+  return crc;
+}
+
 static void send_framed(char lead, const char *payload) {
-  uint8_t c = 0;
-  for (const char *p = payload; *p; ++p) c ^= (uint8_t)*p;
+  char tail[8];
+  snprintf(tail, sizeof tail, "*%04X\r\n", crc16_ccitt(payload));
   Serial.write(lead);
   Serial.print(payload);
-  Serial.write('*');
-  if (c < 0x10) Serial.write('0');
-  Serial.print(c, HEX);  // Arduino prints hex in upper case
-  Serial.print("\r\n");
+  Serial.print(tail);
 }
 
 static void send_banner() {
   char rate[12];
   dtostrf(rate_hz, 1, 0, rate);
-  snprintf(line, sizeof line, "HELLO,prismgen-tension,1,%u,%u,%s,%s", BOARD_ID, NCH, rate, FW);
+  snprintf(line, sizeof line, "HELLO,prismgen-tension,%u,%u,%u,%s,%s", PROTOCOL, BOARD_ID, NCH,
+           rate, FW);
   send_framed('#', line);
 }
 

@@ -166,7 +166,7 @@ class SensorBoardEmulator(ThreadedEmulator):
         self._seq = (self._seq + 1) % lp.SEQ_MOD
         if self.corrupt_pending:
             self.corrupt_pending -= 1
-            line = line[:-4] + (b"00" if line[-4:-2] != b"00" else b"11") + b"\r\n"
+            line = line[:-6] + (b"0000" if line[-6:-2] != b"0000" else b"1111") + b"\r\n"
         elif self.drop_pending:
             self.drop_pending -= 1
             mid = len(line) // 2

@@ -1,0 +1,357 @@
+"""The schema layer for the files users write: safe YAML reading and typed validation.
+
+    doc = load_yaml(path, what="rig config")          # SchemaError: one line, file:line:col
+    cfg = validate(RigFile, doc)                       # pydantic v2, positions from the YAML
+
+Reading refuses what is not a regular file (/dev/zero, a FIFO, a tty: nothing is opened
+that could block, reset a board or fill memory), files over a size limit, text that is
+not UTF-8 and duplicate keys; a YAML syntax error becomes one line. Validation runs a
+pydantic model over the plain data and maps the first error's location back to the YAML
+node it came from, so the message reads `file:line:col: [field.path] what is wrong`.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+import types
+import typing
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, TypeVar
+
+import yaml
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from prismgen.errors import PrismgenError
+
+MAX_BYTES = 1 << 20  # a topology or rig config is a few KiB; 1 MiB is generous
+MAX_NODES = 100_000  # YAML nodes after alias expansion (a "billion laughs" file stops here)
+
+Loc = tuple[str | int, ...]
+M = TypeVar("M", bound=BaseModel)
+
+# Strict: no "1" for 1, no true for 1; no nan/inf; unknown keys are errors.
+STRICT = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False)
+
+
+class SchemaError(PrismgenError):
+    """A user file is unreadable or malformed. Names the file, line, column and field path."""
+
+    def __init__(
+        self,
+        message: str,
+        path: str | None = None,
+        line: int | None = None,
+        column: int | None = None,
+        field: str | None = None,
+    ) -> None:
+        self.message = " ".join(str(message).split())  # always one line
+        self.path = path
+        self.line = line
+        self.column = column
+        self.field = field
+        super().__init__(self.__str__())
+
+    def __str__(self) -> str:
+        where = self.path or "<input>"
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.column is not None:
+                where += f":{self.column}"
+        field = f" [{self.field}]" if self.field else ""
+        return f"{where}:{field} {self.message}"
+
+
+@dataclass
+class Located:
+    """Plain YAML data plus the (line, column) of every value and key, by path (1-based)."""
+
+    data: Any
+    path: str
+    marks: dict[Loc, tuple[int, int]] = field(default_factory=dict)
+    key_marks: dict[Loc, tuple[int, int]] = field(default_factory=dict)
+
+    def position(self, loc: Loc, key: bool = False) -> tuple[int | None, int | None]:
+        """The position of `loc`, or of its nearest located parent."""
+        loc = tuple(loc)
+        if key and loc in self.key_marks:
+            return self.key_marks[loc]
+        while True:
+            if loc in self.marks:
+                return self.marks[loc]
+            if not loc:
+                return None, None
+            loc = loc[:-1]
+
+    def error(
+        self, loc: Loc, message: str, error: type[SchemaError] = SchemaError, key: bool = False
+    ) -> SchemaError:
+        """An error at `loc` (field path a.b.c), ready to raise."""
+        line, col = self.position(loc, key)
+        return error(message, self.path, line, col, ".".join(str(p) for p in loc) or None)
+
+    def get(self, loc: Loc, default: Any = None) -> Any:
+        node = self.data
+        for p in loc:
+            if isinstance(node, Mapping) and p in node:
+                node = node[p]
+            elif isinstance(node, list) and isinstance(p, int) and 0 <= p < len(node):
+                node = node[p]
+            else:
+                return default
+        return node
+
+
+def read_text(
+    path: str | os.PathLike[str],
+    what: str = "file",
+    max_bytes: int = MAX_BYTES,
+    error: type[SchemaError] = SchemaError,
+) -> str:
+    """The UTF-8 text of a regular file of at most `max_bytes`, else a one-line error."""
+    p = os.fspath(path)
+    name = p or "''"
+    try:
+        st = os.stat(p)
+    except FileNotFoundError:
+        raise error(f"no such {what}", name) from None
+    except OSError as exc:
+        raise error(f"cannot read {what}: {exc.strerror}", name) from None
+    if stat.S_ISDIR(st.st_mode):
+        raise error(f"is a folder, not a {what}", name)
+    if not stat.S_ISREG(st.st_mode):
+        raise error(f"is not a regular file (a device, FIFO or socket); {what} not read", name)
+    if st.st_size > max_bytes:
+        raise error(f"is {st.st_size} bytes; a {what} may have at most {max_bytes}", name)
+    try:
+        fd = os.open(p, os.O_RDONLY | getattr(os, "O_NOCTTY", 0) | getattr(os, "O_NONBLOCK", 0))
+    except OSError as exc:
+        raise error(f"cannot read {what}: {exc.strerror}", name) from None
+    with os.fdopen(fd, "rb") as fh:
+        if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):  # replaced since the stat
+            raise error(f"is not a regular file; {what} not read", name)
+        data = fh.read(max_bytes + 1)
+    if len(data) > max_bytes:
+        raise error(f"is over {max_bytes} bytes; a {what} may have at most {max_bytes}", name)
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        before = data[: exc.start]
+        line = before.count(b"\n") + 1
+        col = exc.start - (before.rfind(b"\n") + 1) + 1
+        raise error(
+            f"not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start}); "
+            f"save the {what} as UTF-8",
+            name,
+            line,
+            col,
+        ) from None
+    return text.removeprefix("\ufeff")
+
+
+def _mark(m) -> tuple[int, int]:
+    return m.line + 1, m.column + 1
+
+
+def _yaml_error(exc: yaml.YAMLError, name: str, error: type[SchemaError]) -> SchemaError:
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    problem = getattr(exc, "problem", None) or str(exc)
+    context = getattr(exc, "context", None)
+    msg = f"YAML syntax error: {problem}" + (f" ({context})" if context else "")
+    if mark is None:
+        return error(msg, name)
+    line, col = _mark(mark)
+    return error(msg, name, line, col)
+
+
+def parse_yaml(
+    text: str, name: str = "<input>", what: str = "file", error: type[SchemaError] = SchemaError
+) -> Located:
+    """Parse one YAML document into plain data with positions; duplicate keys are errors."""
+    loader = yaml.SafeLoader(text)
+    doc = Located(None, name)
+    count = [0]
+    try:
+        node = loader.get_single_node()
+        if node is not None:
+            doc.marks[()] = _mark(node.start_mark)
+            doc.data = _build(loader, node, (), doc, count, set(), error)
+    except yaml.YAMLError as exc:
+        raise _yaml_error(exc, name, error) from None
+    finally:
+        loader.dispose()
+    return doc
+
+
+def _build(loader, node, loc: Loc, doc: Located, count, stack: set, error) -> Any:
+    count[0] += 1
+    if count[0] > MAX_NODES:
+        line, col = _mark(node.start_mark)
+        raise error(f"more than {MAX_NODES} YAML values (alias expansion?)", doc.path, line, col)
+    if isinstance(node, yaml.ScalarNode):
+        return loader.construct_object(node, deep=True)
+    if id(node) in stack:
+        line, col = _mark(node.start_mark)
+        raise error("a YAML alias refers to itself", doc.path, line, col)
+    stack = stack | {id(node)}
+    if isinstance(node, yaml.SequenceNode):
+        out = []
+        for i, item in enumerate(node.value):
+            doc.marks[loc + (i,)] = _mark(item.start_mark)
+            out.append(_build(loader, item, loc + (i,), doc, count, stack, error))
+        return out
+    if isinstance(node, yaml.MappingNode):
+        loader.flatten_mapping(node)  # merge keys (<<)
+        out: dict = {}
+        for knode, vnode in node.value:
+            key = loader.construct_object(knode, deep=True)
+            kline, kcol = _mark(knode.start_mark)
+            try:
+                hash(key)
+            except TypeError:
+                raise error("a mapping key must be a plain value", doc.path, kline, kcol) from None
+            if key in out:
+                raise error(
+                    f"duplicate key {key!r}",
+                    doc.path,
+                    kline,
+                    kcol,
+                    ".".join(map(str, loc + (key,))),
+                )
+            doc.key_marks[loc + (key,)] = (kline, kcol)
+            doc.marks[loc + (key,)] = _mark(vnode.start_mark)
+            out[key] = _build(loader, vnode, loc + (key,), doc, count, stack, error)
+        return out
+    return loader.construct_object(node, deep=True)  # pragma: no cover - no other node kinds
+
+
+def load_yaml(
+    path: str | os.PathLike[str],
+    what: str = "file",
+    max_bytes: int = MAX_BYTES,
+    error: type[SchemaError] = SchemaError,
+) -> Located:
+    """read_text + parse_yaml."""
+    text = read_text(path, what, max_bytes, error)
+    return parse_yaml(text, os.fspath(path), what, error)
+
+
+# --- validation --------------------------------------------------------------------------
+
+
+def _model_at(model: type[BaseModel], loc: Loc) -> type[BaseModel] | None:
+    """The model reached by following `loc` from `model`, if any."""
+    tp: Any = model
+    for part in loc:
+        tp = _unwrap(tp)
+        if isinstance(tp, type) and issubclass(tp, BaseModel):
+            f = tp.model_fields.get(part) if isinstance(part, str) else None
+            if f is None:
+                f = next((f for f in tp.model_fields.values() if f.alias == part), None)
+            if f is None:
+                return None
+            tp = f.annotation
+        else:
+            args = typing.get_args(tp)
+            origin = typing.get_origin(tp)
+            if origin in (dict, Mapping) and len(args) == 2:
+                tp = args[1]
+            elif origin in (list, tuple) and args:
+                tp = args[0]
+            else:
+                return None
+    tp = _unwrap(tp)
+    return tp if isinstance(tp, type) and issubclass(tp, BaseModel) else None
+
+
+def _names(m: type[BaseModel], required_only: bool = False) -> list[str]:
+    return [f.alias or n for n, f in m.model_fields.items() if f.is_required() or not required_only]
+
+
+def _unwrap(tp: Any) -> Any:
+    """The model inside Optional[...] / X | None / Annotated[...]."""
+    while True:
+        origin = typing.get_origin(tp)
+        if origin is typing.Annotated:
+            tp = typing.get_args(tp)[0]
+        elif origin in (typing.Union, types.UnionType):
+            models = [
+                a for a in typing.get_args(tp) if isinstance(a, type) and issubclass(a, BaseModel)
+            ]
+            if len(models) != 1:
+                return tp
+            tp = models[0]
+        else:
+            return tp
+
+
+def _describe(err: dict, model: type[BaseModel]) -> tuple[Loc, str, bool]:
+    loc = tuple(err["loc"])
+    kind = err["type"]
+    key = False
+    if loc and loc[-1] == "[key]":
+        loc, key = loc[:-1], True
+        return loc, f"key {err.get('input')!r}: {err['msg'].lower()}", key
+    if kind == "extra_forbidden":
+        m = _model_at(model, loc[:-1])
+        hint = f"; known: {', '.join(_names(m))}" if m else ""
+        return loc, f"unknown key {loc[-1]!r}{hint}", True
+    if kind == "missing":
+        m = _model_at(model, loc)
+        need = _names(m, required_only=True) if m else []
+        what = f"required section missing (it needs {', '.join(need)})" if need else "required"
+        return loc, what + ", not given", False
+    msg = err["msg"]
+    if kind.startswith("value_error"):
+        msg = msg.removeprefix("Value error, ")
+    elif "input" in err:
+        got = err["input"]
+        text = repr(got)
+        if len(text) > 60:
+            text = text[:57] + "..."
+        msg = f"{msg}, got {text} ({type(got).__name__})"
+    return loc, msg[0].lower() + msg[1:] if msg else msg, key
+
+
+def validate(
+    model: type[M],
+    doc: Located,
+    error: type[SchemaError] = SchemaError,
+    context: Mapping[str, Any] | None = None,
+) -> M:
+    """model.model_validate(doc.data); the first error becomes a SchemaError at its node."""
+    data = {} if doc.data is None else doc.data
+    try:
+        return model.model_validate(data, context=dict(context or {}))
+    except ValidationError as exc:
+        errs = exc.errors(include_url=False)
+        loc, msg, key = _describe(errs[0], model)
+        if len(errs) > 1:
+            msg += f" (and {len(errs) - 1} more problem{'s' if len(errs) > 2 else ''})"
+        raise doc.error(loc, msg, error, key=key) from None
+
+
+def load_model(
+    model: type[M],
+    path: str | os.PathLike[str],
+    what: str = "file",
+    error: type[SchemaError] = SchemaError,
+    context: Mapping[str, Any] | None = None,
+) -> tuple[M, Located]:
+    """Read, parse and validate `path`; returns the model and the located data."""
+    doc = load_yaml(path, what, error=error)
+    return validate(model, doc, error, context), doc
+
+
+__all__ = [
+    "MAX_BYTES",
+    "STRICT",
+    "Located",
+    "SchemaError",
+    "load_model",
+    "load_yaml",
+    "parse_yaml",
+    "read_text",
+    "validate",
+]
