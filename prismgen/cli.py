@@ -9,6 +9,7 @@ import os
 import sys
 
 from prismgen import __version__
+from prismgen.cli_checks import Parser
 from prismgen.errors import PrismgenError
 
 # Modules under prismgen.commands that define register(subparsers).
@@ -21,14 +22,25 @@ COMMAND_MODULES = (
     "viz",  # plot, export
 )
 
-from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK  # noqa: E402,F401
+from prismgen.errors import (  # noqa: E402,F401
+    EXIT_BAD_INPUT,
+    EXIT_HARDWARE,
+    EXIT_INFEASIBLE,
+    EXIT_NOT_CONVERGED,
+    EXIT_OK,
+)
 
 EXIT_FAILED = EXIT_NOT_CONVERGED
 EXIT_USAGE = EXIT_BAD_INPUT
+EXIT_INTERNAL = 70  # a bug in prismgen (sysexits' EX_SOFTWARE), never a user's fault
+EPILOG = (
+    "exit codes: 0 ok, 1 not converged or target not reached, 2 bad input, "
+    "3 infeasible posture, 4 hardware fault"
+)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="prismgen", description=__doc__)
+    parser = Parser(prog="prismgen", description=__doc__, epilog=EPILOG)
     parser.add_argument("--version", action="version", version=f"prismgen {__version__}")
     parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -40,17 +52,27 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    logging.basicConfig(
-        level=logging.DEBUG if args.verbose else logging.WARNING,
-        format="%(levelname)s %(name)s: %(message)s",
-    )
+    """Run one command; return its exit code. Errors are one line on stderr, never a traceback."""
+    verbose = "-v" in (sys.argv[1:] if argv is None else argv)
     try:
+        args = build_parser().parse_args(argv)
+        verbose = args.verbose
+        logging.basicConfig(
+            level=logging.DEBUG if args.verbose else logging.WARNING,
+            format="%(levelname)s %(name)s: %(message)s",
+        )
         return int(args.func(args) or 0)
     except PrismgenError as exc:
-        print(f"prismgen: error: {exc}", file=sys.stderr)
+        print(f"prismgen: error: {_one_line(exc)}", file=sys.stderr)
         return int(getattr(exc, "exit_code", EXIT_USAGE))
+    except SystemExit as exc:  # --help, --version
+        if exc.code is None or isinstance(exc.code, int):
+            return int(exc.code or 0)
+        print(f"prismgen: error: {_one_line(exc)}", file=sys.stderr)
+        return EXIT_USAGE
+    except MemoryError:
+        print("prismgen: error: out of memory (an input or an option too large?)", file=sys.stderr)
+        return EXIT_USAGE
     except KeyboardInterrupt:
         print("prismgen: interrupted", file=sys.stderr)
         return 130
@@ -60,6 +82,19 @@ def main(argv: list[str] | None = None) -> int:
         except OSError:
             pass
         return 0
+    except Exception as exc:  # a bug: say so on one line (-v shows the traceback)
+        if verbose:
+            logging.getLogger("prismgen").exception("internal error")
+        print(
+            f"prismgen: internal error: {type(exc).__name__}: {_one_line(exc)} "
+            "(a bug in prismgen; rerun with -v for the traceback)",
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split()) or type(exc).__name__
 
 
 if __name__ == "__main__":

@@ -2,7 +2,12 @@
 
 Every element is one named part: bars "bar.<name>" (cylinders of `bar_radius_m`), wires
 "wire.<name>" (thin tubes along the route, one part per cable) and bodies
-"body.<name>" (thin prisms over the polygon of the body's nodes). Lengths are metres.
+"body.<name>" (thin prisms over the polygon of the body's nodes). Positions are metres
+inside; a file is written in metres or millimetres (`units`): by default millimetres for
+STL, OBJ and PLY (CAD tools read STL as millimetres) and metres for GLB (glTF's unit).
+Each file says which (`read_units`): STL an empty first solid `solid prismgen units mm`
+(ASCII STL has no comments), OBJ a comment `# prismgen units mm`, PLY a header comment
+`comment prismgen units mm`, GLB `asset.extras.units`. `load_parts` returns metres.
 
 How the part names survive in each format (`load_parts` reads all four back):
 - GLB: scene nodes and geometries carry the names (`trimesh.load` gives a Scene).
@@ -12,24 +17,34 @@ How the part names survive in each format (`load_parts` reads all four back):
   comments `comment prismgen part <index> <name>`.
 
 A motion exports as one file per frame: `<stem>_0000.<ext>`, `<stem>_0001.<ext>`, ...
+Every file is written atomically (a temporary file renamed over the target).
+
+A new format is an encoder `(parts, units) -> bytes` in ENCODERS and its default unit in
+DEFAULT_UNITS.
 """
 
 from __future__ import annotations
 
-import csv
-from collections.abc import Mapping, Sequence
+import json
+import struct
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import trimesh
 
+from prismgen import cli_checks as C
 from prismgen.api import rotation_xyz
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.safeio import atomic_write_bytes, check_output_path
 from prismgen.topology import Body, Topology
 
-FORMATS = ("glb", "stl", "obj", "ply")
-DEFAULT_BAR_RADIUS_M = 0.01
+UNITS = {"m": 1.0, "mm": 1000.0}  # file units per metre
+DEFAULT_UNITS = {"glb": "m", "stl": "mm", "obj": "mm", "ply": "mm"}
+FORMATS = tuple(DEFAULT_UNITS)
+UNITS_MARK = "prismgen units"
+DEFAULT_BAR_RADIUS_M = 0.01  # half the default bar diameter (topology.DEFAULT_BAR_DIAMETER_M)
 DEFAULT_WIRE_RADIUS_M = 0.002
 DEFAULT_PLATE_THICKNESS_M = 0.01
 PLY_PART_COMMENT = "prismgen part"
@@ -137,14 +152,18 @@ def _coloured(mesh: trimesh.Trimesh, rgb: Sequence[int]) -> trimesh.Trimesh:
 def posture_meshes(
     topology: Topology,
     nodes: Mapping[str, object],
-    bar_radius_m: float = DEFAULT_BAR_RADIUS_M,
+    bar_radius_m: float | None = None,
     wire_radius_m: float = DEFAULT_WIRE_RADIUS_M,
     plate_thickness_m: float = DEFAULT_PLATE_THICKNESS_M,
     sections: int = 16,
     wires: bool = True,
 ) -> dict[str, trimesh.Trimesh]:
-    """One coloured mesh per element, keyed by part name (bodies, bars, then wires)."""
-    if bar_radius_m <= 0 or wire_radius_m <= 0 or plate_thickness_m <= 0:
+    """One coloured mesh per element, keyed by part name (bodies, bars, then wires).
+
+    Bars are cylinders of `bar_radius_m`, or of half each bar's diameter when None.
+    """
+    sizes = (wire_radius_m, plate_thickness_m) + (() if bar_radius_m is None else (bar_radius_m,))
+    if not all(np.isfinite(v) and v > 0 for v in sizes):
         raise ExportError("bar radius, wire radius and plate thickness must be positive")
     pos = complete_nodes(topology, nodes)
     parts: dict[str, trimesh.Trimesh] = {}
@@ -159,7 +178,8 @@ def posture_meshes(
         parts[f"body.{body.name}"] = _coloured(hull, BODY_COLOUR)
     for bar in topology.bars:
         a, b = bar.ends
-        mesh = _cylinder(pos[a], pos[b], bar_radius_m, sections)
+        radius = 0.5 * topology.diameter_of(bar) if bar_radius_m is None else bar_radius_m
+        mesh = _cylinder(pos[a], pos[b], radius, sections)
         if mesh is not None:
             parts[f"bar.{bar.name}"] = _coloured(mesh, stage_colour(bar.stage))
     if wires:
@@ -197,16 +217,25 @@ def format_for(path: str | Path, file_format: str | None) -> str:
     return fmt
 
 
-def _stl_ascii(parts: Mapping[str, trimesh.Trimesh]) -> str:
-    chunks = []
+def units_for(file_format: str, units: str | None) -> str:
+    """`units`, or the format's default (mm for STL, OBJ, PLY; m for GLB)."""
+    units = units or DEFAULT_UNITS[file_format]
+    if units not in UNITS:
+        raise ExportError(f"units must be {' or '.join(UNITS)}, not {units!r}")
+    return units
+
+
+def _stl(parts: Mapping[str, trimesh.Trimesh], units: str) -> bytes:
+    # ASCII STL has no comments: an empty first solid carries the units
+    chunks = [f"solid {UNITS_MARK} {units}\nendsolid {UNITS_MARK} {units}"]
     for name, mesh in parts.items():
         text = trimesh.exchange.stl.export_stl_ascii(mesh)
         _, _, rest = text.partition("\n")
         chunks.append(f"solid {name}\n{rest.rstrip()}".replace("\nendsolid", f"\nendsolid {name}"))
-    return "\n".join(chunks) + "\n"
+    return ("\n".join(chunks) + "\n").encode()
 
 
-def _ply_parts(parts: Mapping[str, trimesh.Trimesh]) -> bytes:
+def _ply(parts: Mapping[str, trimesh.Trimesh], units: str) -> bytes:
     names = list(parts)
     mesh = trimesh.util.concatenate([parts[n] for n in names])
     mesh.face_attributes["part"] = np.concatenate(
@@ -214,31 +243,56 @@ def _ply_parts(parts: Mapping[str, trimesh.Trimesh]) -> bytes:
     )
     raw = trimesh.exchange.ply.export_ply(mesh, encoding="binary", include_attributes=True)
     at = raw.index(b"\n", raw.index(b"format ")) + 1
-    comments = "".join(f"comment {PLY_PART_COMMENT} {i} {n}\n" for i, n in enumerate(names))
+    comments = f"comment {UNITS_MARK} {units}\n"
+    comments += "".join(f"comment {PLY_PART_COMMENT} {i} {n}\n" for i, n in enumerate(names))
     return raw[:at] + comments.encode() + raw[at:]
 
 
-def write_parts(parts: Mapping[str, trimesh.Trimesh], path: str | Path, file_format: str) -> Path:
-    path = Path(path)
+def _scene(parts: Mapping[str, trimesh.Trimesh]) -> trimesh.Scene:
+    scene = trimesh.Scene()
+    for name, mesh in parts.items():
+        scene.add_geometry(mesh, node_name=name, geom_name=name)
+    return scene
+
+
+def _obj(parts: Mapping[str, trimesh.Trimesh], units: str) -> bytes:
+    # geometry and vertex colours, no material library
+    text = trimesh.exchange.obj.export_obj(_scene(parts), include_texture=False, include_color=True)
+    return f"# {UNITS_MARK} {units}\n{text}".encode()
+
+
+def _glb(parts: Mapping[str, trimesh.Trimesh], units: str) -> bytes:
+    def mark(tree: dict) -> None:
+        tree["asset"]["extras"] = {"units": units, "generator": "prismgen"}
+
+    return _scene(parts).export(file_type="glb", tree_postprocessor=mark)
+
+
+# format -> encoder(parts in the file's units, units) -> the file's bytes
+ENCODERS: dict[str, Callable[[Mapping[str, trimesh.Trimesh], str], bytes]] = {
+    "stl": _stl,
+    "ply": _ply,
+    "obj": _obj,
+    "glb": _glb,
+}
+
+
+def write_parts(
+    parts: Mapping[str, trimesh.Trimesh],
+    path: str | Path,
+    file_format: str,
+    units: str | None = None,
+) -> Path:
+    """Write `parts` (positions in m) to `path` in `units`, atomically; return the path."""
+    path = check_output_path(path, "export")
     fmt = format_for(path, file_format)
+    units = units_for(fmt, units)
     if not parts:
         raise ExportError("nothing to export: the posture has no bars, wires or plates")
-    if path.parent and not path.parent.exists():
-        raise ExportError(f"cannot write {path}: directory {path.parent} does not exist")
-    if fmt == "stl":
-        path.write_text(_stl_ascii(parts))
-    elif fmt == "ply":
-        path.write_bytes(_ply_parts(parts))
-    else:
-        scene = trimesh.Scene()
-        for name, mesh in parts.items():
-            scene.add_geometry(mesh, node_name=name, geom_name=name)
-        if fmt == "glb":
-            path.write_bytes(scene.export(file_type="glb"))
-        else:  # obj: geometry and vertex colours, no material library
-            path.write_text(
-                trimesh.exchange.obj.export_obj(scene, include_texture=False, include_color=True)
-            )
+    scale = UNITS[units]
+    if scale != 1.0:
+        parts = {n: m.copy().apply_scale(scale) for n, m in parts.items()}
+    atomic_write_bytes(path, ENCODERS[fmt](parts, units), "export")
     return path
 
 
@@ -247,11 +301,15 @@ def export_posture(
     nodes: Mapping[str, object],
     path: str | Path,
     file_format: str | None = None,
+    units: str | None = None,
     **kwargs,
 ) -> Path:
-    """Write one posture to `path` (format from `file_format` or the file name)."""
+    """Write one posture to `path` (format from `file_format` or the file name; units
+    `units` or the format's default)."""
     fmt = format_for(path, file_format)
-    return write_parts(posture_meshes(topology, nodes, **kwargs), path, fmt)
+    out = check_output_path(path, "export")
+    units = units_for(fmt, units)
+    return write_parts(posture_meshes(topology, nodes, **kwargs), out, fmt, units)
 
 
 def frame_paths(path: str | Path, count: int, file_format: str | None = None) -> list[Path]:
@@ -273,6 +331,7 @@ def export_frames(
     path: str | Path,
     file_format: str | None = None,
     indices: Sequence[int] | None = None,
+    units: str | None = None,
     **kwargs,
 ) -> list[Path]:
     """A motion as one file per frame (see `frame_paths` for the names).
@@ -285,18 +344,55 @@ def export_frames(
     if len(indices) != len(frames):
         raise ExportError("export_frames: one index per frame")
     names = frame_paths(path, max(indices, default=-1) + 1, fmt)
+    units = units_for(fmt, units)
+    for k in indices:  # every name checked before the first file is written
+        check_output_path(names[k], "export")
     out = []
     for k, frame in zip(indices, frames, strict=True):
-        out.append(write_parts(posture_meshes(topology, frame, **kwargs), names[k], fmt))
+        out.append(write_parts(posture_meshes(topology, frame, **kwargs), names[k], fmt, units))
     return out
 
 
 # --------------------------------------------------------------------- reading back
 
 
-def load_parts(path: str | Path) -> dict[str, trimesh.Trimesh]:
-    """Read an exported file back into {part name: mesh} (any of the four formats)."""
+def read_units(path: str | Path) -> str | None:
+    """The units an exported file says it is in ("m" or "mm"), None if it does not say."""
     path = Path(path)
+    fmt = format_for(path, None)
+    with path.open("rb") as fh:
+        head = fh.read(1 << 16)
+    if fmt == "glb":
+        if len(head) < 20 or head[:4] != b"glTF":
+            return None
+        (length,) = struct.unpack_from("<I", head, 12)
+        with path.open("rb") as fh:
+            fh.seek(20)
+            tree = json.loads(fh.read(length))
+        extras = tree.get("asset", {}).get("extras", {})
+        units = extras.get("units") if isinstance(extras, dict) else None
+        return units if units in UNITS else None
+    prefix = {"stl": "solid ", "obj": "# ", "ply": "comment "}[fmt] + UNITS_MARK + " "
+    for raw in head.split(b"\n")[:64]:
+        line = raw.decode("ascii", "replace").strip()
+        if line.startswith(prefix) and line[len(prefix) :] in UNITS:
+            return line[len(prefix) :]
+    return None
+
+
+def load_parts(path: str | Path, metres: bool = True) -> dict[str, trimesh.Trimesh]:
+    """Read an exported file back into {part name: mesh} (any of the four formats).
+
+    With `metres` (the default) the meshes are scaled from the file's units to metres.
+    """
+    parts = _load_parts(Path(path))
+    units = read_units(path)
+    if metres and units and UNITS[units] != 1.0:
+        parts = {n: m.copy().apply_scale(1.0 / UNITS[units]) for n, m in parts.items()}
+    return parts
+
+
+def _load_parts(path: Path) -> dict[str, trimesh.Trimesh]:
     fmt = format_for(path, None)
     if fmt == "ply":
         names = {}
@@ -345,68 +441,63 @@ def read_motion_csv(path: str | Path, topology: Topology) -> MotionFrames:
     """Read `time,<inputs...>,<plate>.x..phi_z,<node>.x,.y,.z,...,converged`.
 
     Node columns are matched by the topology's node names; nodes of fixed bodies may be
-    absent, and a free plate's nodes are placed from its pose columns when absent.
+    absent, and a free plate's nodes are placed from its pose columns when absent. The
+    file is read with `cli_checks.read_csv`'s limits; a row with a non-finite position
+    counts as not converged, a finite one beyond MAX_COORDINATE_M is an error.
     """
     path = Path(path)
-    try:
-        fh = path.open(newline="")
-    except OSError as exc:
-        raise SolverInputError(f"motion file {path}: {exc.strerror or exc}") from None
-    with fh:
-        reader = csv.DictReader(fh)
-        header = reader.fieldnames or []
-        rows = list(reader)
-    if not header:
-        raise SolverInputError(f"motion file {path}: empty (no header row)")
+    table = C.read_csv(path, "motion file")
+    header = table.header
     node_names = topology.node_names()
     have = [n for n in node_names if all(f"{n}.{c}" in header for c in "xyz")]
-    plates = [
-        b
-        for b in topology.free_plates()
-        if all(f"{b.name}.{c}" in header for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z"))
-    ]
+    pose = ("x", "y", "z", "phi_x", "phi_y", "phi_z")
+    plates = [b for b in topology.free_plates() if all(f"{b.name}.{c}" in header for c in pose)]
     if not have and not plates:
         raise SolverInputError(
             f"motion file {path}: no node columns (<node>.x, <node>.y, <node>.z) for the nodes "
             f"of {topology.name} ({', '.join(node_names[:6])}, ...)"
         )
     known = {f"{n}.{c}" for n in have for c in "xyz"}
-    known |= {f"{b.name}.{c}" for b in plates for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")}
+    known |= {f"{b.name}.{c}" for b in plates for c in pose}
     input_cols = [h for h in header if h not in known and h not in ("time", "converged")]
     times, frames, ok, inputs = [], [], [], []
-    for line, row in enumerate(rows, start=2):
-        try:
-            nodes = {n: np.array([float(row[f"{n}.{c}"]) for c in "xyz"]) for n in have}
-            for b in plates:
-                pose = [
-                    float(row[f"{b.name}.{c}"]) for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")
-                ]
-                for n, v in body_node_positions(b, pose[:3], pose[3:]).items():
-                    nodes.setdefault(n, v)
-            t = (
-                float(row["time"])
-                if "time" in row and row["time"] not in (None, "")
-                else float(line - 2)
-            )
-            vals = {}
-            for h in input_cols:
-                try:
-                    vals[h] = float(row[h])
-                except (TypeError, ValueError):
-                    pass
-        except (TypeError, ValueError) as exc:
-            raise SolverInputError(f"motion file {path}, line {line}: {exc}") from None
-        conv = (
-            _truth(row["converged"])
-            if "converged" in row and row["converged"] is not None
-            else True
-        )
+    lim = C.MAX_COORDINATE_M
+    for k, (line, cells) in enumerate(table.rows):
+        row = dict(zip(header, cells))
+
+        def num(col: str, line: int = line, row: dict = row) -> float:
+            try:
+                v = C.parse_number(row[col])
+            except ValueError:
+                raise SolverInputError(
+                    f"motion file {path}, line {line}: column {col!r}: {row[col]!r} is not a number"
+                ) from None
+            if np.isfinite(v) and abs(v) > lim:
+                raise SolverInputError(
+                    f"motion file {path}, line {line}: column {col!r}: {v:g} is beyond "
+                    f"+-{lim:g} (m or rad)"
+                )
+            return v
+
+        nodes = {n: np.array([num(f"{n}.{c}") for c in "xyz"]) for n in have}
+        for b in plates:
+            p = [num(f"{b.name}.{c}") for c in pose]
+            for n, v in body_node_positions(b, p[:3], p[3:]).items():
+                nodes.setdefault(n, v)
+        t = num("time") if row.get("time", "").strip() else float(k)
+        if not np.isfinite(t):
+            raise SolverInputError(f"motion file {path}, line {line}: time {t} is not finite")
+        vals = {}
+        for h in input_cols:
+            try:
+                vals[h] = C.parse_number(row[h])
+            except ValueError:
+                pass
+        conv = _truth(row["converged"]) if "converged" in row else True
         if conv and not all(np.all(np.isfinite(v)) for v in nodes.values()):
             conv = False
         times.append(t)
         frames.append(complete_nodes(topology, nodes))
         ok.append(conv)
         inputs.append(vals)
-    if not frames:
-        raise SolverInputError(f"motion file {path}: no rows after the header")
     return MotionFrames(times, frames, ok, inputs)

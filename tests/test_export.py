@@ -96,7 +96,9 @@ def test_round_trip(paper, tmp_path, fmt):
         bounds = scene.bounds
         if fmt == "glb":
             assert set(scene.graph.nodes_geometry) == expected_parts(paper)
-    check_bounds(bounds, nodes, pad=0.012)
+    # the file is in its format's default units (mm for STL, OBJ, PLY; m for GLB)
+    assert X.read_units(path) == X.DEFAULT_UNITS[fmt]
+    check_bounds(bounds / X.UNITS[X.DEFAULT_UNITS[fmt]], nodes, pad=0.012)
     # each bar's part spans its two nodes
     for bar in paper.bars:
         got = parts[f"bar.{bar.name}"].bounds

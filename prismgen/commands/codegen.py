@@ -12,15 +12,25 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "generate",
         help="generate the NumPy module for a topology (reuses a current one)",
-        description="Derive the statics with sympy and write the generated module to codegen/.",
+        description="Derive the statics with sympy and write the generated module to "
+        "$PRISMGEN_CODEGEN_DIR if set; else a shipped topology's to the package's codegen/ and "
+        "your own file's to the per-user cache ($XDG_CACHE_HOME/prismgen/codegen, default "
+        "~/.cache/prismgen/codegen). Prints the module's path.",
     )
-    p.add_argument("file", metavar="FILE", help="topology YAML file or registered name")
-    p.add_argument("--force", action="store_true", help="regenerate even if the module is current")
+    p.add_argument(
+        "file", metavar="FILE", help="topology YAML file or registered name (see prismgen list)"
+    )
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="regenerate even if the module is current (default: reuse it)",
+    )
     p.add_argument(
         "--formulation",
         choices=("general", "paper"),
         default="general",
-        help="which equations to generate (paper: CE1-CE6, the paper's robot only)",
+        help="which equations to generate: general (any topology) or paper (CE1-CE6, the "
+        "paper's robot only) (default: general)",
     )
     p.set_defaults(func=cmd_generate)
 

@@ -1,128 +1,213 @@
-"""`prismgen solve`, `prismgen ik`, `prismgen motion`: the solver from the shell."""
+"""`prismgen solve`, `prismgen ik`, `prismgen motion`: the solver from the shell.
+
+Exit codes: 0 converged (every motion row), 1 not converged or the target not reached,
+2 bad input, 3 converged but the posture is infeasible (bars collide).
+"""
 
 from __future__ import annotations
 
 import argparse
 import csv
 import json
-import math
 import sys
-from pathlib import Path
 
+from prismgen import cli_checks as C
 from prismgen.api import Robot, parse_set
-from prismgen.errors import SolverInputError
+from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
+from prismgen.safeio import atomic_output, atomic_write_text, check_output_path
 from prismgen.solver import EquilibriumResult
+
+FILE_HELP = "topology YAML file or registered topology name (see `prismgen list`)"
+SET_HELP = (
+    "override a value for this run, SI units: a1.tension=70 (N), a1.law=length, "
+    "a1.length=1.6 (m), p1.stiffness=1800 (N/m), n21.mass=0.1 (kg), gravity=0 (m/s^2), "
+    "b11.length=1.2 (m, regenerates the model); repeatable (default: none)"
+)
+BAR_RADIUS = C.number(0.0, 1.0, lo_open=True, unit="m")
+
+
+def add_file_and_set(p: argparse.ArgumentParser) -> None:
+    """FILE and --set, as every solving command takes them."""
+    p.add_argument("file", metavar="FILE", help=FILE_HELP)
+    p.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
+    )
+
+
+def add_bar_radius(p: argparse.ArgumentParser, what: str) -> None:
+    p.add_argument(
+        "--bar-radius",
+        type=BAR_RADIUS,
+        default=None,
+        metavar="M",
+        help=f"bar radius for {what}, m, in (0, 1] (default: half the topology's "
+        "bar_diameter_m, 0.01 m unless the file sets it)",
+    )
+
+
+def bar_radius(args, topology) -> float:
+    """--bar-radius, or half the topology's bar diameter."""
+    return args.bar_radius if args.bar_radius is not None else 0.5 * topology.bar_diameter_m
 
 
 def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", metavar="FILE", help="topology YAML file or registered name")
+    add_file_and_set(p)
     p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        dest="set",
-        help="override a field for this run: a1.tension=70, a1.law=length, gravity=0 (repeatable)",
+        "--json",
+        metavar="OUT",
+        help="also write the full result as JSON to OUT, '-' for stdout (default: none)",
     )
-    p.add_argument("--json", metavar="OUT", help="write the full result as JSON ('-': stdout)")
-    p.add_argument(
-        "--bar-radius",
-        type=float,
-        default=0.01,
-        metavar="M",
-        help="bar radius for the clearance check (m, default 0.01)",
-    )
+    add_bar_radius(p, "the clearance check")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "solve",
         help="forward equilibrium for the file's inputs",
-        description="Solve the equilibrium posture; exit 0 only if converged.",
+        description="Solve the equilibrium posture. Exit 0 converged, 1 not converged, "
+        "2 bad input, 3 converged but infeasible (bars collide).",
     )
     _common(p)
-    p.add_argument("--formulation", choices=("general", "paper"), default="general")
+    p.add_argument(
+        "--formulation",
+        choices=("general", "paper"),
+        default="general",
+        help="general: the framework's equations for any topology; paper: the paper's "
+        "CE1-CE6 (its triangular 2-stage robot only) (default: general)",
+    )
     p.set_defaults(func=cmd_solve)
 
     p = subparsers.add_parser(
         "ik",
         help="inputs that put the top plate at a target",
-        description="Inverse kinematics (the paper's Eqs. 27-29, nonlinear).",
+        description="Inverse kinematics (the paper's Eqs. 27-29, nonlinear). Exit 0 target "
+        "reached, 1 not reached, 2 bad input, 3 reached but infeasible.",
     )
     _common(p)
-    p.add_argument("--target", required=True, metavar="X,Y,Z", help="top-plate centre in m")
+    p.add_argument(
+        "--target",
+        required=True,
+        metavar="X,Y,Z",
+        help=f"plate centre to reach, m, each within +-{C.MAX_COORDINATE_M:g} (required; "
+        "a negative first value: --target=-0.1,0,1.6)",
+    )
     p.add_argument(
         "--orientation",
         metavar="PX,PY,PZ",
-        help="also target the plate's Euler angles in rad (use '_' to leave one free)",
+        help="also target the plate's x-y-z Euler angles, rad, each within +-2 pi; '_' leaves "
+        "one free (default: orientation free)",
     )
-    p.add_argument("--plate", help="which plate to target (default: the top one)")
+    p.add_argument("--plate", help="free plate to target (default: the top one)")
     p.add_argument(
         "--free-inputs",
         metavar="A,B,C",
-        help="inputs solved for (default: the file's inputs, e.g. a1.tension,...)",
+        help="inputs solved for, one per targeted coordinate (default: the file's inputs "
+        "with the quantity each cable's law controls, e.g. a1.tension,a2.tension,a3.tension)",
     )
     p.set_defaults(func=cmd_ik)
 
     p = subparsers.add_parser(
         "motion",
         help="a warm-started sequence of solves, to CSV",
-        description="Solve a motion: rows of inputs (forward) or plate targets (inverse).",
+        description="Solve a motion: rows of inputs (forward) or plate targets (inverse). "
+        "Exit 0 every row converged, 1 some did not, 2 bad input, 3 a row is infeasible.",
     )
-    p.add_argument("file", metavar="FILE")
+    add_file_and_set(p)
     g = p.add_mutually_exclusive_group(required=True)
     g.add_argument(
-        "--inputs", metavar="CSV", help="columns: time, then input names (a1.tension, ...)"
+        "--inputs",
+        metavar="CSV",
+        help="forward: columns time (s), then inputs the cables' laws read, SI units "
+        "(a1.tension in N, a1.length in m, ...), masses (kg) or gravity.x|y|z (m/s^2)",
     )
     g.add_argument(
-        "--targets", metavar="CSV", help="columns: time, x, y, z (m) or coordinate names"
+        "--targets",
+        metavar="CSV",
+        help="inverse: columns time (s), then x, y, z of the top plate (m) or coordinate "
+        "names (plate.phi_z in rad, ...)",
     )
-    p.add_argument("-o", "--output", required=True, metavar="OUT.csv")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="set")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="OUT.csv",
+        help="CSV to write: time, inputs, plate poses, nodes (m), tensions (N), converged, "
+        "residual_norm (required; replaced atomically)",
+    )
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress bar (default: shown on a terminal)"
+    )
     p.set_defaults(func=cmd_motion)
 
 
-def _floats(text: str, what: str, n: int | None = None, allow_blank: bool = False) -> list:
-    out = []
-    for part in text.split(","):
-        part = part.strip()
-        if allow_blank and part in ("_", ""):
-            out.append(None)
-            continue
-        try:
-            v = float(part)
-        except ValueError:
-            raise SolverInputError(f"{what} {text!r}: {part!r} is not a number") from None
-        if not math.isfinite(v):
-            raise SolverInputError(f"{what} {text!r}: {part!r} is not finite")
-        out.append(v)
-    if n is not None and len(out) != n:
-        raise SolverInputError(f"{what} {text!r}: expected {n} comma-separated numbers")
-    return out
+def _json_out(args):
+    """--json checked before the work: None (none or stdout) or the path."""
+    if args.json in (None, "-"):
+        return None
+    return check_output_path(args.json, "--json")
 
 
-def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float = 0.01) -> dict:
+def _load(args) -> tuple[Robot, dict]:
+    """The robot for FILE with --set bar lengths applied, and the other overrides."""
+    robot = Robot.load(args.file)
+    return robot.with_geometry(parse_set(args.set))
+
+
+def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
     out = res.to_json()
     out["topology"] = robot.topology.name
     out["formulation"] = robot.formulation
     from prismgen.clearance import clearance
 
-    out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=bar_radius)
+    radius = 0.5 * robot.topology.bar_diameter_m if bar_radius is None else bar_radius
+    out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=radius)
     return out
 
 
-def _emit(robot: Robot, res: EquilibriumResult, args) -> int:
+def exit_code(results: list[EquilibriumResult]) -> int:
+    """1 if any result did not converge, else 3 if any posture is infeasible, else 0."""
+    if any(not r.converged for r in results):
+        return EXIT_NOT_CONVERGED
+    if any(not getattr(r, "feasible", True) for r in results):
+        return EXIT_INFEASIBLE
+    return EXIT_OK
+
+
+def _emit(robot: Robot, res: EquilibriumResult, args, out) -> int:
     data = result_json(robot, res, args.bar_radius)
     if args.json:
         text = json.dumps(data, indent=2, allow_nan=True)
-        if args.json == "-":
+        if out is None:
             print(text)
         else:
-            Path(args.json).write_text(text + "\n")
+            atomic_write_text(out, text + "\n", "--json")
     if args.json != "-":
         print(summary(res, data))
-    return 0 if res.converged else 1
+        if out is not None:
+            print(f"wrote {out}")
+    code = exit_code([res])
+    if code == EXIT_INFEASIBLE:
+        print(f"prismgen: warning: infeasible posture: {_infeasible(res, data)}", file=sys.stderr)
+    return code
+
+
+def _infeasible(res: EquilibriumResult, data: dict) -> str:
+    """Why a converged posture is infeasible: which bars collide, which cables push."""
+    collisions = getattr(res, "collisions", None)
+    if collisions is None:
+        collisions = (data.get("clearance") or {}).get("collisions") or []
+    pairs = []
+    for c in collisions:
+        pair = c.get("pair", c) if isinstance(c, dict) else c
+        pairs.append("-".join(map(str, pair)) if isinstance(pair, (list, tuple)) else str(pair))
+    why = []
+    if pairs:
+        shown = ", ".join(pairs[:6]) + (f" and {len(pairs) - 6} more" if len(pairs) > 6 else "")
+        why.append(f"bars collide: {shown}")
+    pushing = getattr(res, "pushing", None)
+    if pushing:
+        why.append(f"cables pushing: {', '.join(map(str, pushing))}")
+    return "; ".join(why) or "see the result's feasibility fields"
 
 
 def summary(res: EquilibriumResult, data: dict | None = None) -> str:
@@ -174,69 +259,108 @@ def summary(res: EquilibriumResult, data: dict | None = None) -> str:
 
 
 def cmd_solve(args) -> int:
+    out = _json_out(args)
     robot = Robot.load(args.file, formulation=args.formulation)
     overrides = parse_set(args.set)
     if args.formulation == "general":
         robot, overrides = robot.with_geometry(overrides)
     res = robot.solve(overrides=overrides)
-    return _emit(robot, res, args)
+    return _emit(robot, res, args, out)
 
 
 def cmd_ik(args) -> int:
-    robot, overrides = Robot.load(args.file).with_geometry(parse_set(args.set))
-    target = _floats(args.target, "--target", 3)
+    out = _json_out(args)
+    target = C.floats(args.target, "--target", 3, bound=C.MAX_COORDINATE_M, unit="m")
     orientation = (
-        _floats(args.orientation, "--orientation", 3, allow_blank=True)
-        if args.orientation
+        C.floats(args.orientation, "--orientation", 3, allow_blank=True, bound=C.MAX_ANGLE_RAD)
+        if args.orientation is not None
         else None
     )
-    free = [s.strip() for s in args.free_inputs.split(",")] if args.free_inputs else None
+    free = C.names(args.free_inputs, "--free-inputs") if args.free_inputs is not None else None
+    robot, overrides = _load(args)
+    plates = list(robot.module.PLATE_NAMES)
+    if args.plate is not None and args.plate not in plates:
+        raise SolverInputError(
+            f"--plate {args.plate!r}: {robot.topology.name} has free plates "
+            f"{', '.join(plates) or '(none)'}"
+        )
+    topo = robot.effective_topology(overrides)
+    n_targets = 3 + sum(v is not None for v in orientation or [])
+    if free is not None:
+        for name in free:
+            problem = C.input_problem(topo, name)
+            if problem:
+                raise SolverInputError(f"--free-inputs: {problem}")
+    count = len(free) if free is not None else len(robot.actuated_inputs(topo))
+    if count != n_targets:
+        which = "--free-inputs gives" if free is not None else "the file has"
+        raise SolverInputError(
+            f"{n_targets} targeted coordinates but {which} {count} free inputs: the inverse "
+            "problem needs one free input per target (set --free-inputs A,B,...)"
+        )
     res = robot.ik(
         target=target,
-        overrides=parse_set(args.set),
+        overrides=overrides,
         plate=args.plate,
         orientation=orientation,
         free_inputs=free,
     )
-    return _emit(robot, res, args)
+    return _emit(robot, res, args, out)
 
 
 def read_table(path: str) -> tuple[list[float], list[dict[str, float]]]:
-    """A CSV with a header; first column `time` (s). Clear errors name file, line, column."""
-    try:
-        with open(path, newline="") as fh:
-            rows = list(csv.reader(fh))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SolverInputError(f"{path}: cannot read: {exc}") from None
-    if not rows:
-        raise SolverInputError(f"{path}: empty file (expected a header: time,<columns>)")
-    header = [h.strip() for h in rows[0]]
-    if len(header) < 2 or header[0] != "time":
-        raise SolverInputError(
-            f"{path}:1: header must start with 'time' and name at least one column"
-        )
-    times, table = [], []
-    for ln, row in enumerate(rows[1:], start=2):
-        if not row or all(not c.strip() for c in row):
-            continue
-        if len(row) != len(header):
-            raise SolverInputError(f"{path}:{ln}: {len(row)} values, header has {len(header)}")
-        vals = []
-        for col, cell in zip(header, row):
-            try:
-                v = float(cell)
-            except ValueError:
-                raise SolverInputError(
-                    f"{path}:{ln}: column {col!r}: {cell!r} is not a number"
-                ) from None
-            if not math.isfinite(v):
-                raise SolverInputError(f"{path}:{ln}: column {col!r}: {cell!r} is not finite")
-            vals.append(v)
+    """A motion CSV: header `time,<columns>`, then numbers (finite; time in s).
+
+    Errors name the file, line and column; see `prismgen.cli_checks.read_csv` for the limits.
+    """
+    table = C.read_csv(path, "motion file", first=("time",))
+    if len(table.header) < 2:
+        raise C.InputFileError(f"{path}:1: the header must name at least one column after time")
+    times, rows = [], []
+    for line, cells in table.rows:
+        vals = [table.number(line, col, cell) for col, cell in zip(table.header, cells)]
         times.append(vals[0])
-        table.append(dict(zip(header[1:], vals[1:])))
-    if not table:
-        raise SolverInputError(f"{path}: no data rows")
-    return times, table
+        rows.append(dict(zip(table.header[1:], vals[1:])))
+    return times, rows
+
+
+def check_motion_table(
+    robot: Robot, topo, mode: str, path: str, rows: list[dict[str, float]]
+) -> list[dict[str, float]]:
+    """Refuse columns a motion cannot use and values out of range; prefix bare x, y, z."""
+    columns = list(rows[0])
+    if mode == "forward":
+        for col in columns:
+            problem = C.input_problem(topo, col)
+            if problem:
+                raise SolverInputError(f"{path}:1: column {col!r}: {problem}")
+        bounds = {col: C.input_bounds(col) for col in columns}
+        out = rows
+    else:
+        plate = robot.top_plate()
+        coords = set(robot.module.COORDINATE_NAMES)
+        rename = {col: col if "." in col else f"{plate}.{col}" for col in columns}
+        for col, key in rename.items():
+            if key not in coords:
+                raise SolverInputError(
+                    f"{path}:1: column {col!r} is not a coordinate of {topo.name} "
+                    f"(use x, y, z or {plate}.phi_z, ...)"
+                )
+        if len(set(rename.values())) != len(rename):
+            raise SolverInputError(f"{path}:1: a coordinate is given twice ({', '.join(columns)})")
+        bounds = {}
+        for col, key in rename.items():
+            angle = key.rpartition(".")[2].startswith("phi_")
+            lim = C.MAX_ANGLE_RAD if angle else C.MAX_COORDINATE_M
+            bounds[col] = (-lim, False, lim, "rad" if angle else "m")
+        out = [{rename[k]: v for k, v in row.items()} for row in rows]
+    for k, row in enumerate(rows):
+        for col, v in row.items():
+            lo, lo_open, hi, unit = bounds[col]
+            problem = C.check_number(v, lo, hi, lo_open, unit)
+            if problem:
+                raise SolverInputError(f"{path}: data row {k + 1}: column {col!r}: {v:g} {problem}")
+    return out
 
 
 class Progress:
@@ -292,29 +416,32 @@ def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list
 
 
 def cmd_motion(args) -> int:
-    robot = Robot.load(args.file)
-    overrides = parse_set(args.set)
+    out = check_output_path(args.output, "-o")
+    path = args.inputs or args.targets
     mode = "forward" if args.inputs else "inverse"
-    times, table = read_table(args.inputs or args.targets)
+    times, table = read_table(path)
+    robot, overrides = _load(args)
+    topo = robot.effective_topology(overrides)
+    table = check_motion_table(robot, topo, mode, path, table)
     if mode == "inverse":
-        plate = robot.top_plate()
-        table = [{(k if "." in k else f"{plate}.{k}"): v for k, v in row.items()} for row in table]
-        input_names = robot.actuated_inputs(robot.effective_topology(overrides))
+        input_names = robot.actuated_inputs(topo)
     else:
         input_names = list(table[0])
     progress = Progress(len(table), enabled=not args.quiet and sys.stderr.isatty())
     results = robot.motion(table, mode, overrides=overrides, progress=progress)
-    out = Path(args.output)
-    tmp = out.with_name(out.name + ".partial")
-    with open(tmp, "w", newline="") as fh:
+    with atomic_output(out, "w", "-o", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(motion_header(robot, input_names))
         for t, res in zip(times, results):
             w.writerow(motion_row(robot, t, res, input_names))
-    tmp.replace(out)
     failed = sum(not r.converged for r in results)
-    print(f"motion ({mode}): {len(results)} steps, {failed} not converged; wrote {out}")
+    infeasible = sum(r.converged and not getattr(r, "feasible", True) for r in results)
+    print(
+        f"motion ({mode}): {len(results)} steps, {failed} not converged"
+        + (f", {infeasible} infeasible" if infeasible else "")
+        + f"; wrote {out}"
+    )
     if failed:
         first = next(i for i, r in enumerate(results) if not r.converged)
         print(f"first failure at time {times[first]}: {results[first].reason}", file=sys.stderr)
-    return 0 if failed == 0 else 1
+    return exit_code(results)

@@ -6,8 +6,12 @@ import argparse
 import sys
 from pathlib import Path
 
+from prismgen import cli_checks as C
 from prismgen.errors import PrismgenError
+from prismgen.safeio import atomic_write_text, check_output_path
 from prismgen.topology import Topology
+
+LENGTH = C.number(0.0, 100.0, lo_open=True, unit="m")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -25,23 +29,50 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Generate a topology from a family and write it as YAML.",
     )
     p.add_argument("family", metavar="FAMILY", help="family name: prism, or a plugin family")
-    p.add_argument("--sides", type=int, help="P, number of sides (3..12)")
-    p.add_argument("--stages", type=int, help="L, number of bar layers (1..6)")
-    p.add_argument("--pattern", choices=("paper", "snelson"), help="prism wiring (default paper)")
-    p.add_argument("--bar-length", type=float, metavar="M", help="bar length in m (default 1.0)")
-    p.add_argument("--radius", type=float, metavar="M", help="node circle radius in m")
-    p.add_argument("--name", help="topology name written into the file")
+    p.add_argument(
+        "--sides",
+        type=C.integer(1, 1000),
+        metavar="P",
+        help="number of sides (prism: 3..12; required for prism)",
+    )
+    p.add_argument(
+        "--stages",
+        type=C.integer(1, 1000),
+        metavar="L",
+        help="number of bar layers (prism: 1..6; required for prism)",
+    )
+    p.add_argument("--pattern", choices=("paper", "snelson"), help="prism wiring (default: paper)")
+    p.add_argument(
+        "--bar-length",
+        type=LENGTH,
+        metavar="M",
+        help="bar length, m, in (0, 100] (default: the family's, 1.0 m for prism)",
+    )
+    p.add_argument(
+        "--radius",
+        type=LENGTH,
+        metavar="M",
+        help="node circle radius, m, in (0, 100] (default: the family's, from the bar length)",
+    )
+    p.add_argument("--name", help="topology name written into the file (default: the family's)")
     p.add_argument(
         "--param",
         action="append",
         default=[],
         metavar="KEY=VALUE",
-        help="extra keyword argument for a plugin family (repeatable)",
+        help="extra keyword argument for a plugin family; numbers are read as int or float "
+        "(repeatable; default: none)",
     )
     p.add_argument(
-        "-o", "--output", required=True, metavar="FILE", help="output file ('-': stdout)"
+        "-o",
+        "--output",
+        required=True,
+        metavar="FILE",
+        help="YAML file to write, '-' for stdout (required; an existing file needs --force)",
     )
-    p.add_argument("--force", action="store_true", help="overwrite an existing file")
+    p.add_argument(
+        "--force", action="store_true", help="replace an existing file (default: refuse)"
+    )
     p.set_defaults(func=cmd_new)
 
     p = subparsers.add_parser(
@@ -81,14 +112,18 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def _parse_param(text: str) -> tuple[str, object]:
-    if "=" not in text:
-        raise PrismgenError(f"--param {text!r}: expected KEY=VALUE")
-    key, value = text.split("=", 1)
-    for convert in (int, float):
+    key, sep, value = text.partition("=")
+    key = key.strip()
+    if not sep or not key.isidentifier():
+        raise PrismgenError(f"--param {text!r}: expected KEY=VALUE with KEY a keyword name")
+    for convert in (int, C.parse_number):
         try:
-            return key, convert(value)
+            v = convert(value)
         except ValueError:
-            pass
+            continue
+        if isinstance(v, float) and C.check_number(v):
+            raise PrismgenError(f"--param {text!r}: {value!r} is not a finite number")
+        return key, v
     return key, value
 
 
@@ -96,6 +131,9 @@ def cmd_new(args: argparse.Namespace) -> int:
     from prismgen.loader import dump_topology, load_topology_text
     from prismgen.registry import get_family
 
+    out = None if args.output == "-" else check_output_path(args.output, "-o")
+    if out is not None and out.exists() and not args.force:
+        raise PrismgenError(f"{out} exists; pass --force to overwrite it")
     family = get_family(args.family)
     kwargs: dict[str, object] = dict(_parse_param(t) for t in args.param)
     if args.family == "prism" and family.source == "shipped":
@@ -115,20 +153,14 @@ def cmd_new(args: argparse.Namespace) -> int:
         topology = family.factory(**kwargs)
     except PrismgenError:
         raise
-    except TypeError as exc:
+    except (TypeError, ValueError, ArithmeticError) as exc:
         raise PrismgenError(f"family {args.family!r}: {exc}") from exc
     text = dump_topology(topology)
     load_topology_text(text, path=f"<generated {args.family}>")  # what we write must validate
-    if args.output == "-":
+    if out is None:
         sys.stdout.write(text)
         return 0
-    out = Path(args.output)
-    if out.exists() and not args.force:
-        raise PrismgenError(f"{out} exists; pass --force to overwrite it")
-    try:
-        out.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise PrismgenError(f"cannot write {out}: {exc.strerror or exc}") from exc
+    atomic_write_text(out, text, "-o")
     print(
         f"wrote {out} ({topology.name}: {len(topology.bars)} bars, {len(topology.cables)} cables)"
     )
