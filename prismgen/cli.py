@@ -20,6 +20,7 @@ COMMAND_MODULES = (
     "reference",  # reference, calibrate
     "hw",  # hw ping, read, tension, calibrate, run
     "viz",  # plot, export
+    "simulate",  # simulate (MuJoCo dynamics)
 )
 
 from prismgen.errors import (  # noqa: E402,F401

@@ -101,7 +101,7 @@ def register(subparsers) -> None:
     )
     export.add_argument(
         "--format",
-        choices=X.FORMATS,
+        choices=(*X.FORMATS, "mjcf"),
         help="file format (default: from the output's extension)",
     )
     export.add_argument(
@@ -306,6 +306,10 @@ def _warn(result, status: int, what: str) -> None:
 def run_export(args) -> int:
     from prismgen import export as X
 
+    if (args.format or Path(args.output).suffix.lstrip(".").lower()) in ("mjcf", "xml"):
+        from prismgen.mjcf import run_export_mjcf  # MuJoCo model (docs/dynamics.md)
+
+        return run_export_mjcf(args)
     options = {
         "bar_radius_m": args.bar_radius,
         "wire_radius_m": args.wire_radius,
