@@ -94,7 +94,7 @@ def test_cli_ping_and_read(capsys):
 
 
 @needs_api
-def test_cli_safety_stop_exits_1(tmp_path, capsys):
+def test_cli_safety_stop_exits_4(tmp_path, capsys):
     # the same rig with a tension limit below the 90 N passive wires: stopped at once
     text = RIG.read_text().replace("tension_max_n: 250", "tension_max_n: 80")
     text = text.replace("../topologies/", str(RIG.parents[1] / "topologies") + "/")
@@ -106,8 +106,9 @@ def test_cli_safety_stop_exits_1(tmp_path, capsys):
     cfg.write_text(text)
     code = cli.main(["hw", "tension", "--config", str(cfg), "--emulate", "--target", "a1=66"])
     err = capsys.readouterr().err
-    assert code == 1, err
+    assert code == 4, err
     assert "safety stop" in err and "exceeds 80 N" in err
+    assert "Traceback" not in err and err.count("\n") == 1
 
 
 def test_cli_bad_config_exits_2(tmp_path, capsys):

@@ -1,17 +1,82 @@
-"""`prismgen hw ping|read|tension|calibrate|run`: the rig, or its emulation with --emulate."""
+"""`prismgen hw ping|read|tension|calibrate|run`: the rig, or its emulation with --emulate.
+
+Everything a command is given - the rig config, every number, the target wires, the
+trajectory, the output paths - is checked before any device opens. Exit codes: 0 done,
+1 a tension target not reached, 2 bad input, 3 an IK posture the rig cannot hold,
+4 a hardware fault or safety stop (torque was turned off; the message says if that failed).
+"""
 
 from __future__ import annotations
 
 import argparse
+import functools
 import logging
-import sys
+import math
 from pathlib import Path
 
-from prismgen.errors import PrismgenError
+from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, PrismgenError
 
 log = logging.getLogger(__name__)
 
-EXIT_FAILED = 1
+MAX_SAMPLES = 100_000  # --samples: at 80 Hz this is 20 minutes of averaging
+MAX_LOAD_N = 10_000.0  # --loads: a calibration weight above a tonne is a typo
+MAX_TOLERANCE_N = 1000.0
+MAX_POSITION_M = 100.0  # --ik X,Y,Z
+
+
+class HwUsageError(PrismgenError):
+    """A bad hw option value (exit 2)."""
+
+
+class IKNotConverged(PrismgenError):
+    """The rig model's IK found no posture for --ik (exit 1)."""
+
+    exit_code = EXIT_NOT_CONVERGED
+
+
+class InfeasibleTarget(PrismgenError):
+    """The IK posture exists but the rig cannot hold it (exit 3)."""
+
+    exit_code = EXIT_INFEASIBLE
+
+
+def _integer(lo: int, hi: int):
+    def parse(text: str) -> int:
+        try:
+            v = int(text.strip()) if len(text) <= 32 and "_" not in text else None
+        except ValueError:
+            v = None
+        if v is None:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer")
+        if not lo <= v <= hi:
+            raise argparse.ArgumentTypeError(f"{text!r} must be in {lo}..{hi}")
+        return v
+
+    parse.__name__ = "integer"
+    return parse
+
+
+def _number(text: str) -> float | None:
+    text = text.strip()
+    if not text or len(text) > 64 or "_" in text:
+        return None
+    try:
+        v = float(text)
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def _tolerance(text: str) -> float:
+    v = _number(text)
+    if v is None or not 0 < v <= MAX_TOLERANCE_N:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} must be a finite number > 0 and <= {MAX_TOLERANCE_N:g} N"
+        )
+    return v
+
+
+_tolerance.__name__ = "tolerance"
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -29,10 +94,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     hw = subparsers.add_parser(
         "hw",
         help="talk to the robot rig (motors, tension sensors)",
-        description="Rig commands. A safety stop or a fault exits 1.",
+        description=(
+            "Rig commands. Exit 0 done, 1 target not reached, 2 bad input, 3 a posture the rig "
+            "cannot hold, 4 a hardware fault or safety stop (torque off)."
+        ),
     )
     sub = hw.add_subparsers(dest="hw_command", metavar="HWCOMMAND")
     sub.required = True
+    samples = _integer(1, MAX_SAMPLES)
 
     p = sub.add_parser("ping", help="ping every motor: wire, id, model number, model, firmware")
     _common(p)
@@ -40,7 +109,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser("read", help="print motor states and wire tensions")
     _common(p)
-    p.add_argument("--samples", type=int, default=10, metavar="N", help="average N tension samples")
+    p.add_argument(
+        "--samples", type=samples, default=10, metavar="N", help="average N tension samples"
+    )
     p.set_defaults(func=cmd_read)
 
     p = sub.add_parser("tension", help="drive the motors until the active tensions reach targets")
@@ -48,17 +119,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     g = p.add_mutually_exclusive_group(required=True)
     g.add_argument("--target", action="append", metavar="WIRE=N", help="tension target, repeatable")
     g.add_argument(
-        "--ik", metavar="X,Y,Z", help="targets from the model's IK for this plate position (m)"
+        "--ik",
+        metavar="X,Y,Z",
+        help="targets from the rig model's IK for this plate position (m): actives held at "
+        "their lengths, passives as configured (springs)",
     )
-    p.add_argument("--tolerance", type=float, metavar="N", help="stop when within this many N")
+    p.add_argument("--tolerance", type=_tolerance, metavar="N", help="stop when within this many N")
     p.set_defaults(func=cmd_tension)
 
     p = sub.add_parser("calibrate", help="sensor tare / gain, or the paper's posture calibration")
     p.add_argument("what", choices=("tare", "gain", "posture"))
     _common(p)
-    p.add_argument(
-        "--samples", type=int, default=50, metavar="N", help="samples averaged per reading"
-    )
+    p.add_argument("--samples", type=samples, default=50, metavar="N", help="samples per reading")
     p.add_argument("--wire", help="gain: the sensor being calibrated")
     p.add_argument("--loads", metavar="N,N,...", help="gain: known loads in N, e.g. 0,49.03,98.07")
     p.add_argument(
@@ -80,43 +152,139 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=cmd_run)
 
 
-def _open(args, **kw):
+# --- checks before any device opens --------------------------------------------------------
+
+
+def _config(args):
     from prismgen.hardware.config import load_rig_config
-    from prismgen.hardware.rig import open_rig
 
-    cfg = load_rig_config(args.config)
-    return cfg, open_rig(cfg, emulate=args.emulate, **kw)
+    return load_rig_config(args.config)
 
 
-def _safety(fn):
-    """Run fn(); a SafetyStop prints its reason and exits 1."""
-    from prismgen.hardware.errors import SafetyStop
+def parse_targets(items: list[str], cfg) -> dict[str, float]:
+    """--target WIRE=N ...: known active wires, each once, finite N within the limits."""
+    lim = cfg.limits
+    targets: dict[str, float] = {}
+    for item in items:
+        w, sep, v = item.partition("=")
+        w = w.strip()
+        if not sep or not w:
+            raise HwUsageError(f"--target {item!r}: expected WIRE=N, e.g. a1=70")
+        if w not in cfg.active_wires:
+            raise HwUsageError(
+                f"--target {item!r}: {w!r} is not an active wire of the rig "
+                f"({', '.join(cfg.active_wires)})"
+            )
+        if w in targets:
+            raise HwUsageError(f"--target {item!r}: {w} is given twice")
+        t = _number(v)
+        if t is None:
+            raise HwUsageError(f"--target {item!r}: {v.strip()!r} is not a finite number of N")
+        if not lim.tension_min_n <= t <= lim.tension_max_n:
+            raise HwUsageError(
+                f"--target {item!r}: outside the rig's limits "
+                f"[{lim.tension_min_n:g}, {lim.tension_max_n:g}] N"
+            )
+        targets[w] = t
+    return targets
 
+
+def parse_xyz(text: str) -> tuple[float, float, float]:
+    parts = text.split(",")
+    if len(parts) != 3:
+        raise HwUsageError(f"--ik {text!r}: expected X,Y,Z (three numbers in m)")
+    xyz = tuple(_number(p) for p in parts)
+    if any(v is None or abs(v) > MAX_POSITION_M for v in xyz):
+        raise HwUsageError(
+            f"--ik {text!r}: every coordinate must be a finite number within +-{MAX_POSITION_M:g} m"
+        )
+    return xyz  # type: ignore[return-value]
+
+
+def parse_loads(text: str) -> list[float]:
+    loads = [_number(p) for p in text.split(",")]
+    if any(v is None or not 0 <= v <= MAX_LOAD_N for v in loads):
+        raise HwUsageError(
+            f"--loads {text!r}: loads must be finite numbers in [0, {MAX_LOAD_N:g}] N"
+        )
+    if not any(v > 0 for v in loads):
+        raise HwUsageError(f"--loads {text!r}: at least one load must be positive")
+    return loads  # type: ignore[return-value]
+
+
+def targets_from_ik(model, cfg, xyz) -> dict[str, float]:
+    """Active tensions at the IK posture of the rig as actuated: the actives held at the
+    lengths IK solves for, the passives as configured (springs by default)."""
+    robot = model.robot
+    lengths = model.initial_lengths()
+    ov = model.overrides_for(lengths)
+    ik = robot.ik(
+        target=xyz,
+        overrides=ov,
+        guess=model.last,
+        free_inputs=[f"{a}.length" for a in model.active],
+    )
+    if not ik.converged:
+        raise IKNotConverged(f"--ik {xyz}: the rig model's IK did not converge: {ik.reason}")
+    stab = getattr(ik, "stability", None)
+    if stab is not None and not stab.stable:
+        raise InfeasibleTarget(f"--ik {xyz}: the IK posture is not stable ({stab.note})")
+    slack = list(getattr(ik, "slack", None) or [])
+    if slack:
+        raise InfeasibleTarget(f"--ik {xyz}: wires {slack} would be slack at that posture")
+    targets = {a: float(ik.cables[a].tension_n) for a in model.active}
+    lim = cfg.limits
+    out = {w: t for w, t in targets.items() if not lim.tension_min_n <= t <= lim.tension_max_n}
+    if out:
+        raise InfeasibleTarget(
+            f"--ik {xyz}: tensions {{{', '.join(f'{w}: {t:.1f}' for w, t in out.items())}}} N "
+            f"are outside the rig's limits [{lim.tension_min_n:g}, {lim.tension_max_n:g}] N"
+        )
+    return targets
+
+
+# --- commands ------------------------------------------------------------------------------
+
+
+def _hw(fn):
+    """SIGINT and SIGTERM become a guarded stop while the command runs."""
+
+    @functools.wraps(fn)
     def wrapped(args):
-        try:
+        from prismgen.hardware.control import stop_signals
+
+        with stop_signals():
             return fn(args)
-        except SafetyStop as exc:
-            print(f"prismgen: {exc}", file=sys.stderr)
-            return EXIT_FAILED
 
     return wrapped
 
 
-@_safety
+def _open(cfg, args, **kw):
+    from prismgen.hardware.rig import open_rig
+
+    return open_rig(cfg, emulate=args.emulate, **kw)
+
+
+@_hw
 def cmd_ping(args) -> int:
-    _, rig = _open(args)
-    with rig:
+    from prismgen.hardware.control import guarded
+
+    cfg = _config(args)
+    with _open(cfg, args) as rig, guarded(rig.bus, "hw ping"):
         for m in rig.bus.ping():
             print(
-                f"{m.wire}\tid={m.motor_id}\tmodel={m.model_number}\t{m.model_name}\tfirmware={m.firmware}"
+                f"{m.wire}\tid={m.motor_id}\tmodel={m.model_number}\t{m.model_name}"
+                f"\tfirmware={m.firmware}"
             )
     return 0
 
 
-@_safety
+@_hw
 def cmd_read(args) -> int:
-    _, rig = _open(args)
-    with rig:
+    from prismgen.hardware.control import guarded
+
+    cfg = _config(args)
+    with _open(cfg, args) as rig, guarded(rig.bus, "hw read"):
         states = rig.bus.read_states()
         for w, s in states.items():
             L = (
@@ -129,7 +297,7 @@ def cmd_read(args) -> int:
                 f"\tvelocity={s.velocity_rad_s:+.4f} rad/s\tcurrent={s.current_a:+.3f} A"
                 f"\thw_error=0x{s.hardware_error:02x}\tlength={L:.4f} m"
             )
-        raw, ten = rig.sensors.average(max(1, args.samples))
+        raw, ten = rig.sensors.average(args.samples)
         seq = rig.sensors.latest().seq
         for w in rig.sensors.wires:
             print(f"{w}\ttension={ten[w]:8.2f} N\traw={raw[w]:10.1f}")
@@ -137,38 +305,22 @@ def cmd_read(args) -> int:
     return 0
 
 
-def _targets_from_ik(rig, text: str) -> dict[str, float]:
-    try:
-        xyz = tuple(float(v) for v in text.split(","))
-    except ValueError:
-        raise PrismgenError(f"--ik {text!r}: expected X,Y,Z in m") from None
-    if len(xyz) != 3:
-        raise PrismgenError(f"--ik {text!r}: expected three numbers")
-    if rig.model is None:
-        raise PrismgenError("--ik needs 'topology:' in the rig config")
-    robot = rig.model.robot
-    ik = robot.ik(target=xyz, guess=robot.solve())
-    if not ik.converged:
-        raise PrismgenError(f"IK for {xyz} did not converge: {ik.reason}")
-    return {k.partition(".")[0]: float(v) for k, v in ik.inputs.items() if k.endswith(".tension")}
-
-
-@_safety
+@_hw
 def cmd_tension(args) -> int:
-    _, rig = _open(args)
-    with rig:
-        if args.ik:
-            targets = _targets_from_ik(rig, args.ik)
-        else:
-            targets = {}
-            for item in args.target:
-                w, sep, v = item.partition("=")
-                try:
-                    targets[w.strip()] = float(v)
-                except ValueError:
-                    raise PrismgenError(f"--target {item!r}: expected WIRE=N") from None
-                if not sep:
-                    raise PrismgenError(f"--target {item!r}: expected WIRE=N")
+    from prismgen.hardware.control import guarded
+    from prismgen.hardware.rig import _load_model
+
+    cfg = _config(args)
+    model = None
+    if args.ik:
+        xyz = parse_xyz(args.ik)
+        if cfg.topology is None:
+            raise HwUsageError("--ik needs 'topology:' in the rig config")
+        model = _load_model(cfg)
+        targets = targets_from_ik(model, cfg, xyz)
+    else:
+        targets = parse_targets(args.target, cfg)
+    with _open(cfg, args, model=model) as rig, guarded(rig.bus, "hw tension"):
         ctl = rig.controller()
         missing = [w for w in ctl.active if w not in targets]
         if missing:  # hold the others where they are
@@ -182,19 +334,42 @@ def cmd_tension(args) -> int:
                 f"\tangle={res.angles_rad[w]:+.4f} rad"
             )
         print(f"# {res.reason} ({res.iterations} steps)")
-        return 0 if res.converged else EXIT_FAILED
+        return 0 if res.converged else EXIT_NOT_CONVERGED
 
 
-@_safety
+@_hw
 def cmd_calibrate(args) -> int:
-    cfg, rig = _open(args)
-    with rig:
+    from prismgen.hardware.control import guarded
+    from prismgen.safeio import check_output_path
+
+    cfg = _config(args)
+    out: Path | None
+    if args.output:
+        out = check_output_path(args.output, "--output")
+    elif args.emulate or args.what == "posture":
+        out = None
+    else:
+        if cfg.sensors.calibration is None:
+            raise HwUsageError(
+                "no calibration file to write: give --output FILE or sensors.calibration"
+            )
+        out = check_output_path(cfg.sensors.calibration, "sensors.calibration")
+    loads: list[float] = []
+    if args.what == "gain":
+        if not args.wire or not args.loads:
+            raise HwUsageError("calibrate gain needs --wire and --loads")
+        if args.wire not in cfg.sensor_wires:
+            raise HwUsageError(
+                f"--wire {args.wire!r}: no such sensor ({', '.join(cfg.sensor_wires)})"
+            )
+        loads = parse_loads(args.loads)
+    elif args.wire or args.loads:
+        raise HwUsageError(f"--wire and --loads belong to 'calibrate gain', not {args.what!r}")
+    if args.what == "posture" and args.output:
+        raise HwUsageError("calibrate posture writes no file; --output is for tare and gain")
+
+    with _open(cfg, args) as rig, guarded(rig.bus, f"hw calibrate {args.what}"):
         sim = rig.simulated
-        out = (
-            Path(args.output)
-            if args.output
-            else (None if args.emulate else cfg.sensors.calibration)
-        )
         cal = rig.sensors.calibration
         if args.what == "tare":
             if sim is not None:
@@ -205,16 +380,6 @@ def cmd_calibrate(args) -> int:
             for w, c in raw.items():
                 print(f"{w}\toffset={c:.1f} counts")
         elif args.what == "gain":
-            if not args.wire or not args.loads:
-                raise PrismgenError("calibrate gain needs --wire and --loads")
-            if args.wire not in rig.sensors.wires:
-                raise PrismgenError(
-                    f"--wire {args.wire!r}: no such sensor ({', '.join(rig.sensors.wires)})"
-                )
-            try:
-                loads = [float(v) for v in args.loads.split(",")]
-            except ValueError:
-                raise PrismgenError(f"--loads {args.loads!r}: expected numbers in N") from None
             counts = []
             for L in loads:
                 if sim is not None:
@@ -251,7 +416,7 @@ def cmd_calibrate(args) -> int:
             print(
                 "# condition 1 (plate level, centre line vertical): check with a level on the rig"
             )
-            return 0 if res.converged else EXIT_FAILED
+            return 0 if res.converged else EXIT_NOT_CONVERGED
         if out is not None:
             path = cal.save(out)
             print(f"# wrote {path}")
@@ -260,14 +425,40 @@ def cmd_calibrate(args) -> int:
     return 0
 
 
-@_safety
+@_hw
 def cmd_run(args) -> int:
-    from prismgen.hardware.control import Trajectory, run_trajectory
+    from prismgen.hardware.control import Trajectory, guarded, run_trajectory
+    from prismgen.safeio import check_output_path
 
+    cfg = _config(args)
+    log_path = check_output_path(args.log, "--log")
     traj = Trajectory.load_csv(args.trajectory)
-    _, rig = _open(args)
-    with rig:
+    unknown = sorted(set(traj.values) - set(cfg.active_wires))
+    if unknown:
+        raise HwUsageError(
+            f"--trajectory {args.trajectory}: columns for wires without motors {unknown} "
+            f"(active: {', '.join(cfg.active_wires)})"
+        )
+    lim = cfg.limits
+    if traj.kind == "tension":
+        for w, v in traj.values.items():
+            if v.min() < lim.tension_min_n or v.max() > lim.tension_max_n:
+                raise HwUsageError(
+                    f"--trajectory {args.trajectory}: {w}.tension leaves the rig's limits "
+                    f"[{lim.tension_min_n:g}, {lim.tension_max_n:g}] N"
+                )
+    else:
+        span = lim.position_max_rad - lim.position_min_rad
+        for w, v in traj.values.items():
+            if float(abs(v).max()) > span:
+                raise HwUsageError(
+                    f"--trajectory {args.trajectory}: {w}.angle moves {float(abs(v).max()):g} rad, "
+                    f"more than the position range ({span:g} rad)"
+                )
+    with _open(cfg, args) as rig, guarded(rig.bus, "hw run"):
         ctl = rig.controller()
-        n = run_trajectory(ctl, traj, args.log)
-        print(f"# {n} cycles over {traj.duration:g} s logged to {args.log}")
+        n = run_trajectory(ctl, traj, log_path)
+        retried = getattr(rig.bus, "retries", 0)
+        note = f"; {retried} status packets retried" if retried else ""
+        print(f"# {n} cycles over {traj.duration:g} s logged to {log_path}{note}")
     return 0

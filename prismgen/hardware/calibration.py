@@ -14,10 +14,42 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Annotated
 
 import yaml
+from pydantic import BaseModel, Field, field_validator
 
-from prismgen.hardware.errors import HardwareConfigError
+from prismgen import schema
+from prismgen.hardware.errors import HardwareConfigError, RigConfigError
+from prismgen.safeio import atomic_write_text
+
+
+class _ChannelFile(BaseModel):
+    model_config = schema.STRICT
+    offset_counts: float
+    gain_n_per_count: float
+    rms_residual_n: float | None = Field(None, ge=0)
+    points: list[Annotated[list[float], Field(min_length=2, max_length=2)]] = Field(
+        default_factory=list
+    )  # [load N, counts]
+    note: str = ""
+
+    @field_validator("gain_n_per_count")
+    @classmethod
+    def _nonzero(cls, v: float) -> float:
+        if v == 0:
+            raise ValueError("must not be 0")
+        return v
+
+
+class _CalibrationFile(BaseModel):
+    """The calibration YAML (hardware/tension_calibration.yaml)."""
+
+    model_config = schema.STRICT
+    comment: str = ""
+    board_id: int | None = Field(None, ge=0, le=255)
+    formula: str = ""
+    channels: dict[str, _ChannelFile] = Field(min_length=1)
 
 
 @dataclass
@@ -109,32 +141,20 @@ class Calibration:
 
     @classmethod
     def load(cls, path: str | Path) -> Calibration:
-        path = Path(path)
-        try:
-            doc = yaml.safe_load(path.read_text()) or {}
-        except OSError as exc:
-            raise HardwareConfigError(f"{path}: cannot read calibration: {exc.strerror}") from None
-        except yaml.YAMLError as exc:
-            raise HardwareConfigError(f"{path}: not valid YAML: {exc}") from None
-        chans = {}
-        for w, d in (doc.get("channels") or {}).items():
-            try:
-                gain = float(d["gain_n_per_count"])
-                offset = float(d["offset_counts"])
-            except (KeyError, TypeError, ValueError):
-                raise HardwareConfigError(
-                    f"{path}: channels.{w} needs numeric offset_counts and gain_n_per_count"
-                ) from None
-            if gain == 0 or not math.isfinite(gain):
-                raise HardwareConfigError(f"{path}: channels.{w}.gain_n_per_count must be non-zero")
-            chans[str(w)] = ChannelCalibration(
-                offset,
-                gain,
-                [tuple(p) for p in d.get("points") or []],
-                d.get("rms_residual_n"),
-                str(d.get("note", "")),
+        """Read and check a calibration file (RigConfigError, file:line:col, exit 2)."""
+        doc = schema.load_yaml(path, "calibration file", error=RigConfigError)
+        f = schema.validate(_CalibrationFile, doc, RigConfigError)
+        chans = {
+            w: ChannelCalibration(
+                c.offset_counts,
+                c.gain_n_per_count,
+                [(p[0], p[1]) for p in c.points],
+                c.rms_residual_n,
+                c.note,
             )
-        return cls(chans, doc.get("board_id"), path, str(doc.get("comment", "")))
+            for w, c in f.channels.items()
+        }
+        return cls(chans, f.board_id, Path(path), f.comment)
 
     def save(self, path: str | Path | None = None) -> Path:
         path = Path(path or self.path)
@@ -157,8 +177,6 @@ class Calibration:
                 for w, c in self.channels.items()
             },
         }
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(yaml.safe_dump(doc, sort_keys=False))
-        tmp.replace(path)
+        atomic_write_text(path, yaml.safe_dump(doc, sort_keys=False), "calibration file")
         self.path = path
         return path

@@ -46,6 +46,8 @@ from prismgen.hardware.interfaces import MotorBus, MotorState, TensionSample, Te
 
 log = logging.getLogger(__name__)
 
+MAX_TRAJECTORY_BYTES = 64 << 20  # 64 MiB: a 1 kHz trajectory of an hour is ~50 MB
+
 
 class SafetyMonitor:
     def __init__(self, limits: Limits, active: tuple[str, ...]) -> None:
@@ -179,13 +181,14 @@ def guarded(bus: MotorBus, what: str = "run", on_stop=None):
         _stopping.set()
         try:
             reason = stop_reason(exc, what)
+            # the CLI prints the resulting SafetyStop; -v adds these lines and tracebacks
             if not isinstance(exc, (HardwareError, KeyboardInterrupt)):
-                log.error("%s", reason, exc_info=exc)
+                log.debug("%s", reason, exc_info=exc)
             failed = _torque_off(bus)
             if failed:
-                log.critical("torque off FAILED after %s: %s", reason, failed)
+                log.info("torque off FAILED after %s: %s", reason, failed)
             else:
-                log.error("%s; torque off", reason)
+                log.info("%s; torque off", reason)
             if on_stop is not None:
                 try:
                     on_stop(reason, failed)
@@ -499,36 +502,68 @@ class Trajectory:
 
     @classmethod
     def load_csv(cls, path: str | Path) -> Trajectory:
-        path = Path(path)
-        try:
-            with open(path, newline="") as f:
-                rows = list(csv.reader(f))
-        except OSError as exc:
-            raise HardwareConfigError(f"{path}: cannot read trajectory: {exc.strerror}") from None
-        rows = [r for r in rows if r and not r[0].lstrip().startswith("#")]
-        if len(rows) < 2 or rows[0][0].strip() != "t":
-            raise HardwareConfigError(
-                f"{path}: trajectory CSV needs a header 't,<wire>.angle,...' "
-                "or 't,<wire>.tension,...' and at least one row"
+        """Read and check a trajectory CSV (RigConfigError naming file:line, exit 2)."""
+        from prismgen.hardware.errors import RigConfigError
+        from prismgen.schema import read_text
+
+        name = str(path)
+        text = read_text(
+            path, "trajectory CSV", max_bytes=MAX_TRAJECTORY_BYTES, error=RigConfigError
+        )
+
+        def fail(line: int | None, msg: str, col: int | None = None):
+            raise RigConfigError(msg, name, line, col)
+
+        rows: list[tuple[int, list[str]]] = []  # (line number, cells)
+        for i, ln in enumerate(text.splitlines(), 1):
+            if ln.strip() and not ln.lstrip().startswith("#"):
+                try:
+                    rows.append((i, next(csv.reader([ln]))))
+                except csv.Error as exc:
+                    fail(i, f"not a CSV line: {exc}")
+        if len(rows) < 2 or rows[0][1][0].strip() != "t":
+            fail(
+                rows[0][0] if rows else None,
+                "trajectory CSV needs a header 't,<wire>.angle,...' or 't,<wire>.tension,...' "
+                "and at least one row",
             )
-        header = [h.strip() for h in rows[0]]
+        hline, header = rows[0][0], [h.strip() for h in rows[0][1]]
+        if len(header) < 2:
+            fail(hline, "no wire columns after 't'")
+        if len(set(header)) != len(header):
+            dup = next(h for h in header if header.count(h) > 1)
+            fail(hline, f"column {dup!r} appears twice")
         kinds = {h.rpartition(".")[2] for h in header[1:]}
-        if len(kinds) != 1 or not kinds <= {"angle", "tension"}:
-            raise HardwareConfigError(
-                f"{path}: columns must all be <wire>.angle or all <wire>.tension"
-            )
-        try:
-            data = np.array([[float(x) for x in r] for r in rows[1:]])
-        except ValueError as exc:
-            raise HardwareConfigError(f"{path}: {exc}") from None
-        if data.shape[1] != len(header):
-            raise HardwareConfigError(f"{path}: rows must have {len(header)} values")
-        if np.any(np.diff(data[:, 0]) <= 0):
-            raise HardwareConfigError(f"{path}: times must increase")
+        if (
+            len(kinds) != 1
+            or not kinds <= {"angle", "tension"}
+            or any(not h.rpartition(".")[0] for h in header[1:])
+        ):
+            fail(hline, "columns must all be <wire>.angle or all <wire>.tension")
+        data = np.empty((len(rows) - 1, len(header)))
+        for k, (line, r) in enumerate(rows[1:]):
+            if len(r) != len(header):
+                fail(line, f"{len(r)} values; the header has {len(header)}")
+            for j, cell in enumerate(r):
+                try:
+                    v = float(cell) if len(cell) <= 64 and "_" not in cell else None
+                except ValueError:
+                    v = None
+                if v is None or not math.isfinite(v):
+                    fail(line, f"column {header[j]!r}: {cell[:40]!r} is not a finite number")
+                data[k, j] = v
+        if data[0, 0] < 0:
+            fail(rows[1][0], "times must start at 0 or later")
+        back = np.flatnonzero(np.diff(data[:, 0]) <= 0)
+        if back.size:
+            fail(rows[int(back[0]) + 2][0], "times must increase")
+        kind = kinds.pop()
+        if kind == "tension" and np.any(data[:, 1:] < 0):
+            fail(None, "tensions must not be negative (a wire cannot push)")
         return cls(
             data[:, 0],
             {h.rpartition(".")[0]: data[:, i + 1] for i, h in enumerate(header[1:])},
-            kinds.pop(),
+            kind,
         )
 
     @property

@@ -97,6 +97,47 @@ def _load_model(config: RigConfig):
     )
 
 
+def start_emulators(config: RigConfig, model, started: list | None = None):
+    """Start the servo and sensor-board emulators and the simulated rig for `config`.
+
+    Returns ([board, simulated rig, servo bus], transmission); clients open `.port` of
+    the board and the servo bus. `started` (a list) collects what is running, so a
+    caller can stop it if a later step fails.
+    """
+    from prismgen.hardware.emulators import DynamixelEmulator, SensorBoardEmulator, ServoSpec
+    from prismgen.hardware.simrig import SimulatedRig
+
+    started = [] if started is None else started
+    wires = config.motors.motor_wires
+    zero = dict(config.zero_lengths_m) or model.initial_lengths()
+    dirs = {w.wire: w.direction for w in wires}
+    transmission = SpoolTransmission(config.spool_radius_m, zero, dirs)
+    e = config.emulator
+    channels = config.sensors.channels
+    dxl = DynamixelEmulator([ServoSpec(w.motor_id, e.model_number) for w in wires])
+    for w in wires:
+        s = dxl.servo(w.motor_id)
+        vl = s.table["velocity_limit"]
+        s._put("velocity_limit", vl.from_si(e.motor_velocity_rad_s))
+    nch = max(channels.values()) + 1
+    board = SensorBoardEmulator(
+        channels=nch,
+        board_id=config.sensors.board_id,
+        offsets=[float(e.offset_counts)] * nch,
+        counts_per_n=e.counts_per_n,
+        noise_n=e.noise_n,
+        reset_delay_s=e.sensor_reset_delay_s,
+        seed=e.seed,
+    )
+    sim = SimulatedRig(
+        model, transmission, {w.wire: w.motor_id for w in wires}, channels, dxl, board
+    )
+    for emu in (dxl, sim, board):
+        emu.start()
+        started.append(emu)
+    return [board, sim, dxl], transmission
+
+
 def open_rig(
     config: RigConfig, emulate: bool = False, model=None, calibration: Calibration | None = None
 ) -> Rig:
@@ -108,49 +149,13 @@ def open_rig(
     dirs = {w.wire: w.direction for w in config.motors.motor_wires}
     try:
         if emulate:
-            from prismgen.hardware.emulators import (
-                DynamixelEmulator,
-                SensorBoardEmulator,
-                ServoSpec,
-            )
-            from prismgen.hardware.simrig import SimulatedRig
-
             if model is None:
                 model = _load_model(config)
                 if model is None:
                     raise HardwareConfigError("--emulate needs 'topology:' in the rig config")
-            zero = dict(config.zero_lengths_m) or model.initial_lengths()
-            transmission = SpoolTransmission(config.spool_radius_m, zero, dirs)
+            emulators, transmission = start_emulators(config, model, emulators)
+            board, sim, dxl = emulators
             e = config.emulator
-            dxl = DynamixelEmulator(
-                [ServoSpec(w.motor_id, e.model_number) for w in config.motors.motor_wires]
-            )
-            for w in config.motors.motor_wires:
-                s = dxl.servo(w.motor_id)
-                vl = s.table["velocity_limit"]
-                s._put("velocity_limit", vl.from_si(e.motor_velocity_rad_s))
-            nch = max(scfg.channels.values()) + 1
-            board = SensorBoardEmulator(
-                channels=nch,
-                board_id=scfg.board_id,
-                offsets=[float(e.offset_counts)] * nch,
-                counts_per_n=e.counts_per_n,
-                noise_n=e.noise_n,
-                reset_delay_s=e.sensor_reset_delay_s,
-                seed=e.seed,
-            )
-            sim = SimulatedRig(
-                model,
-                transmission,
-                {w.wire: w.motor_id for w in config.motors.motor_wires},
-                scfg.channels,
-                dxl,
-                board,
-            )
-            dxl.start()
-            sim.start()
-            board.start()
-            emulators = [board, sim, dxl]
             mcfg.port = dxl.port
             mcfg.latency_ms = max(mcfg.latency_ms, EMULATOR_LATENCY_MS)
             mcfg.move_velocity_rad_s = e.motor_velocity_rad_s

@@ -204,7 +204,7 @@ class SerialTensionSensors(TensionSensorArray):
         with self._cond:
             if self._fault is None:
                 self._fault = fault
-                log.error("%s", fault)
+                log.info("%s", fault)  # raised (and printed) on the next read
             self._cond.notify_all()
 
     def _raise_fault(self) -> None:

@@ -248,7 +248,7 @@ class SimulatedRig:
                 f"simulated rig: the statics model failed for wire lengths {shown} m ({exc}); "
                 "the emulated sensors stopped"
             )
-            log.error("%s", fault)
+            log.info("%s", fault)  # raised (and printed) on the next check
             self.board.go_silent()  # never publish tensions that belong to another posture
             with self._cond:
                 self.fault = fault
