@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'ef274abacbaf19452a6360094cf6a9849c324b341c1426d27018566271a9b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '00a6ec38f39e9de2ff3da161419343be5943b127c25443e87c3c6dd8385ebd4e'
-BODY_SHA256 = '7dde8b2a2bd8b009c570804fef704b30a17a2ef65ac84057aba4917a210e1f37'
+GENERATOR_SHA256 = '4311b0c76b96b93ff44d7c05bd573ab024c427a3723a56a999d8b48267205043'
+BODY_SHA256 = 'ce5d4f1b0f729f99837dc08b223e58cf57eb8eda001ef4a69e1e98ccf65962f9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).
 
@@ -848,12 +848,41 @@ def cable_lengths_batch(q):
     return _lengths(pts)[0]
 
 
+def mrp_matrix(sigma):
+    """Rotation matrices for modified Rodrigues parameters, shape (..., 3) -> (..., 3, 3)."""
+    sigma = numpy.asarray(sigma, dtype=float)
+    sx, sy, sz = sigma[..., 0], sigma[..., 1], sigma[..., 2]
+    zero = numpy.zeros_like(sx)
+    skew = numpy.stack(
+        [
+            numpy.stack([zero, -sz, sy], axis=-1),
+            numpy.stack([sz, zero, -sx], axis=-1),
+            numpy.stack([-sy, sx, zero], axis=-1),
+        ],
+        axis=-2,
+    )
+    ss = (sigma * sigma).sum(axis=-1)[..., None, None]
+    return numpy.eye(3) + (8.0 * skew @ skew + 4.0 * (1.0 - ss) * skew) / (1.0 + ss) ** 2
+
+
+def euler_xyz_of(rot):
+    """x-y-z Euler angles (R = Rx Ry Rz) of rotation matrices (..., 3, 3), in rad."""
+    rot = numpy.asarray(rot, dtype=float)
+    b = numpy.arcsin(numpy.clip(rot[..., 0, 2], -1.0, 1.0))
+    a = numpy.arctan2(-rot[..., 1, 2], rot[..., 2, 2])
+    c = numpy.arctan2(-rot[..., 0, 1], rot[..., 0, 0])
+    return numpy.stack([a, b, c], axis=-1)
+
+
 def plate_pose(q):
-    """Per free plate (PLATE_NAMES): x, y, z (m), phi_x, phi_y, phi_z (rad), shape (n, 6)."""
+    """Per free plate (PLATE_NAMES): x, y, z (m), phi_x, phi_y, phi_z (rad; x-y-z Euler
+    angles derived from the plate's rotation parameters), shape (..., n, 6)."""
     q = numpy.asarray(q, dtype=float)
     if not PLATE_COORD_INDEX:
         return numpy.zeros(q.shape[:-1] + (0, 6))
-    return numpy.stack([q[..., i : i + 6] for i in PLATE_COORD_INDEX], axis=-2)
+    raw = numpy.stack([q[..., i : i + 6] for i in PLATE_COORD_INDEX], axis=-2)
+    angles = euler_xyz_of(mrp_matrix(0.25 * raw[..., 3:]))
+    return numpy.concatenate([raw[..., :3], angles], axis=-1)
 
 
 plate_pose_batch = plate_pose

@@ -20,7 +20,10 @@ import numpy as np
 from scipy.linalg.lapack import dgesv
 
 from prismgen import solver as S
+from prismgen.certificate import CertificatePlan, certify
+from prismgen.clearance import bar_collisions
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.rotations import mrp_of, rotation_xyz
 from prismgen.topology import CABLE_QUANTITIES, LAWS, Topology
 
 LAW_INPUT_QUANTITY = {"tension": "tension", "length": "length", "spring": "rest_length"}
@@ -28,23 +31,6 @@ GEOMETRY_FIELDS = ("length",)
 # d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
 # direction that moves the plate 10^4 times less than the best one is not controllable.
 SINGULAR_RATIO = 1e-4
-
-
-def rotation_xyz(angles) -> np.ndarray:
-    """R = Rx(a_x) Ry(a_y) Rz(a_z), the x-y-z Euler convention of the generated kinematics."""
-    ax, ay, az = angles
-    cx, sx, cy, sy, cz, sz = (
-        math.cos(ax),
-        math.sin(ax),
-        math.cos(ay),
-        math.sin(ay),
-        math.cos(az),
-        math.sin(az),
-    )
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rx @ ry @ rz
 
 
 def parse_set(items: Iterable[str]) -> dict[str, str]:
@@ -314,40 +300,70 @@ class Robot:
 
     # -- guesses ----------------------------------------------------------------
     def initial_x(self, topology: Topology | None = None) -> np.ndarray:
-        """Unknowns from the topology's initial guess; multipliers by least squares."""
+        """Unknowns from the topology's initial guess; multipliers by least squares.
+
+        Plates: position and x-y-z Euler angles from the guess (converted to rotation
+        parameters). Rooted bars: joint angles from the guess, or aimed at the guessed tip.
+        Pointed and free bars: end points from initial_guess.nodes, else straight along
+        their zero direction from the root.
+        """
         topo = topology or self.topology
         mod = self.module
         q = np.zeros(mod.NQ)
-        names = list(mod.COORDINATE_NAMES)
-        for key, v in topo.initial_guess.items():
-            if key in names:
-                q[names.index(key)] = v
+        col = {n: i for i, n in enumerate(mod.COORDINATE_NAMES)}
+        guess = topo.initial_guess
+        for key, v in guess.items():
+            if key in col:
+                q[col[key]] = v
+        for body in topo.free_plates():
+            angles = [guess.get(f"{body.name}.phi_{c}", 0.0) for c in "xyz"]
+            if any(angles):
+                rho = 4.0 * mrp_of(rotation_xyz(angles))
+                for c, v in zip("xyz", rho):
+                    q[col[f"{body.name}.rot_{c}"]] = v
         node_index = {n: i for i, n in enumerate(mod.NODE_NAMES)}
         body_of = topo.body_of_node()
-        for bar in topo.bars:
-            if topo.bar_kind(bar) not in ("rooted", "free"):
-                continue
-            root, tip = bar.ends
-            if tip not in topo.initial_nodes:
-                continue
+        pending = [b for b in topo.bars if topo.bar_kind(b) != "closure"]
+        for _ in range(len(pending) + 1):  # roots on other bars' tips are placed first
+            if not pending:
+                break
             pos = mod.node_positions(q)
-            if topo.bar_kind(bar) == "free" and root in topo.initial_nodes:
-                for i, c in enumerate("xyz"):
-                    q[names.index(f"{bar.name}.{c}")] = topo.initial_nodes[root][i]
-                pos = mod.node_positions(q)
-            d = np.asarray(topo.initial_nodes[tip], dtype=float) - pos[node_index[root]]
-            d /= max(np.linalg.norm(d), 1e-12)
-            body = body_of.get(root)
-            if topo.bar_kind(bar) == "rooted" and body is not None:
-                b = topo.body(body)
+            for bar in list(pending):
+                kind = topo.bar_kind(bar)
+                root, tip = bar.ends
+                sign = 1.0 if bar.zero_direction == "up" else -1.0
+                if kind == "free":
+                    axis = sign * np.array([0.0, 0.0, bar.length_m])
+                    r0 = topo.initial_nodes.get(root)
+                    if r0 is None:
+                        t0 = topo.initial_nodes.get(tip)
+                        r0 = np.zeros(3) if t0 is None else np.asarray(t0) - axis
+                    for c, v in zip("xyz", r0):
+                        q[col[f"{root}.{c}"]] = v
+                    pos = mod.node_positions(q)
+                if kind in ("pointed", "free"):
+                    t0 = topo.initial_nodes.get(tip)
+                    if t0 is None:
+                        if root not in body_of and any(root == b.ends[1] for b in pending):
+                            continue  # its root is a tip still to be placed
+                        t0 = pos[node_index[root]] + sign * np.array([0, 0, bar.length_m])
+                    for c, v in zip("xyz", t0):
+                        q[col[f"{tip}.{c}"]] = v
+                    pending.remove(bar)
+                    continue
+                pending.remove(bar)
+                if tip not in topo.initial_nodes or f"{bar.name}.theta_x" in guess:
+                    continue
+                d = np.asarray(topo.initial_nodes[tip], dtype=float) - pos[node_index[root]]
+                d /= max(np.linalg.norm(d), 1e-12)
+                b = topo.body(body_of[root])
                 if b.kind == "free":
-                    ang = [q[names.index(f"{body}.phi_{c}")] for c in "xyz"]
+                    frame = mod.plate_pose(q)[mod.PLATE_NAMES.index(b.name)][3:]
                 else:
-                    ang = b.euler_xyz
-                d = rotation_xyz(ang).T @ d
-            v = d if bar.zero_direction == "up" else -d
-            q[names.index(f"{bar.name}.theta_y")] = math.asin(max(-1.0, min(1.0, v[0])))
-            q[names.index(f"{bar.name}.theta_x")] = math.atan2(-v[1], v[2])
+                    frame = b.euler_xyz
+                v = sign * (rotation_xyz(frame).T @ d)
+                q[col[f"{bar.name}.theta_y"]] = math.asin(max(-1.0, min(1.0, v[0])))
+                q[col[f"{bar.name}.theta_x"]] = math.atan2(-v[1], v[2])
         return self.multipliers_for(q, self.input_vector(topo))
 
     def multipliers_for(self, q: np.ndarray, p: np.ndarray) -> np.ndarray:
@@ -402,35 +418,117 @@ class Robot:
             x0 = np.asarray(guess, dtype=float)
         else:
             x0 = self.initial_x(topo)
-        res = self._solve_p(p, x0, jac0)
+        res = None
+        if guess is None and topology is None and overrides and self._switches_laws(overrides):
+            # a law switched to the value it has at the file's own equilibrium: that
+            # equilibrium solves the switched problem; start there
+            base = self.default_equilibrium()
+            if base.converged and base.p.shape == p.shape:
+                res = self._solve_p(p, base.x.copy())
+                if not res.converged:
+                    res = None
+        if res is None:
+            res = self._solve_p(p, x0, jac0)
         if not res.converged and isinstance(guess, S.EquilibriumResult) and guess.converged:
             res = self._continuation(guess.x, guess.p, p)
         elif not res.converged and guess is None and overrides:
             # a cold start for changed inputs: continue from the file's own equilibrium
             base = self.default_equilibrium()
             if base.converged and base.p.shape == p.shape:
-                cont = self._continuation(base.x, base.p, p)
+                cont = self._continuation_laws(base.x, base.p, p)
                 if cont.converged:
                     res = cont
                 else:
                     res.reason += f"; from the file's own equilibrium: {cont.reason}"
-        # springs below their rest length cannot push: solve them as slack
-        slack_springs: list[str] = []
-        for _ in range(3):
+        res, p, slack = self._settle_slack(res, p, lambda pp, xx: self._solve_p(pp, xx))
+        return self._result(res, p, topo, stability=stability, extra_slack=slack)
+
+    @staticmethod
+    def _switches_laws(overrides: Mapping[str, object]) -> bool:
+        return any(str(k).endswith(".law") for k in overrides)
+
+    def _continuation_laws(
+        self, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
+    ) -> S.NewtonResult:
+        """Continuation from a solved point to new inputs, laws switched first.
+
+        The law selectors are not interpolated (a blend of two laws is no law): they are
+        switched at the start, with each switched cable's value set to what it has at the
+        start posture, so the start still solves the switched problem; then the values
+        move to p_end's.
+        """
+        mod = self.module
+        sel = self._law_selectors
+        p_mid = p_start.copy()
+        p_mid[sel] = p_end[sel]
+        w_old = p_start[mod._CP :].reshape(mod.NC, 7)
+        w_new = p_end[mod._CP :].reshape(mod.NC, 7)
+        lengths = mod.cable_lengths(x_start[: mod.NQ])
+        t_start = x_start[mod.NQ + mod.NB :]
+        for c in range(mod.NC):
+            if np.array_equal(w_old[c, :3], w_new[c, :3]):
+                continue
+            base = mod._CP + 7 * c
+            if w_new[c, 0] > 0.5:
+                p_mid[base + 3] = max(float(t_start[c]), 0.0)
+            elif w_new[c, 2] > 0.5:
+                p_mid[base + 6] = lengths[c]
+            elif w_new[c, 1] > 0.5 and w_new[c, 4] > 0:
+                p_mid[base + 4] = w_new[c, 4]
+                p_mid[base + 5] = lengths[c] - t_start[c] / w_new[c, 4]
+        x0 = x_start.copy()
+        first = self._solve_p(p_mid, x0)
+        if not first.converged:
+            first.reason = f"switching the laws at the start posture: {first.reason}"
+            return first
+        if np.array_equal(p_mid, p_end):
+            return first
+        return self._continuation(first.x, p_mid, p_end)
+
+    def _settle_slack(
+        self, res: S.NewtonResult, p: np.ndarray, resolve: Callable
+    ) -> tuple[S.NewtonResult, np.ndarray, list[str]]:
+        """Springs as a complementarity problem: slack exactly when L <= L0.
+
+        A spring with negative tension is made slack (zero tension) and the posture solved
+        again; a slack spring that the new posture stretches past its rest length is made a
+        spring again. Repeats until no spring changes (or gives up, saying so).
+        `resolve(p, x0) -> NewtonResult`. Returns the result, its inputs and the slack list.
+        """
+        mod = self.module
+        orig = p.copy()
+        p = p.copy()
+        w0 = orig[mod._CP :].reshape(mod.NC, 7)
+        springs = w0[:, 1] > 0.5
+        if not springs.any():
+            return res, p, []
+        slack = np.zeros(mod.NC, dtype=bool)
+        tol_t, tol_l = 1e-9, 1e-10
+        for _ in range(2 * mod.NC + 2):
             if not res.converged:
                 break
-            t = res.x[self.module.NQ + self.module.NB :]
-            w = p[self.module._CP :].reshape(self.module.NC, 7)
-            neg = np.flatnonzero((w[:, 1] > 0.5) & (t < -1e-9)).tolist()
-            if not neg:
-                break
-            for c in neg:
-                base = self.module._CP + 7 * c
-                p[base : base + 3] = (1.0, 0.0, 0.0)
-                p[base + 3] = 0.0
-                slack_springs.append(self.module.CABLE_NAMES[c])
-            res = self._solve_p(p, res.x)
-        return self._result(res, p, topo, stability=stability, extra_slack=slack_springs)
+            t = res.x[mod.NQ + mod.NB :]
+            lengths = mod.cable_lengths(res.x[: mod.NQ])
+            make_slack = springs & ~slack & (t < -tol_t)
+            make_taut = slack & (lengths > w0[:, 5] + tol_l)
+            if not (make_slack.any() or make_taut.any()):
+                return res, p, [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
+            for c in np.flatnonzero(make_slack | make_taut):
+                base = mod._CP + 7 * c
+                if make_slack[c]:
+                    p[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+                else:
+                    p[base : base + 7] = orig[base : base + 7]
+            slack = (slack | make_slack) & ~make_taut
+            res = resolve(p, res.x)
+        else:
+            res = dataclasses.replace(
+                res,
+                converged=False,
+                reason="the set of slack springs did not settle (a spring keeps switching "
+                "between slack and taut)",
+            )
+        return res, p, [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
 
     @functools.cached_property
     def _input_index(self) -> dict[str, int]:
@@ -534,9 +632,11 @@ class Robot:
         task: str = "solve",
     ) -> S.EquilibriumResult:
         mod = self.module
-        indeterminate = ""
+        indeterminate, n_selfstress = "", 0
+        if res.converged:
+            res = self._canonical_rotations(res)
         if res.converged and mod.NB:
-            res, indeterminate = self._minimum_norm_forces(res, p)
+            res, indeterminate, n_selfstress = self._minimum_norm_forces(res, p)
         x = res.x.copy()
         xk = x.copy()  # the lazy parts below keep their own copy (result.x may be changed)
         q = xk[: mod.NQ]
@@ -561,18 +661,29 @@ class Robot:
         def bars():
             return self._bar_forces(kinematics()[0], t, lam, p_copy, topo)
 
+        cert = None
+        converged, reason = res.converged, res.reason
+        if converged and res.residual_norm >= self.options.tol:
+            converged = False
+            reason = f"residual {res.residual_norm:.3g} above the tolerance {self.options.tol:g}"
+        if converged:
+            nodes_arr = mod.node_positions(q)
+            cert = certify(self._certificate_plan, nodes_arr, t, xk[mod.NQ : mod.NQ + mod.NB], p)
+            if not cert.passed:
+                converged = False
+                reason = (
+                    f"not an equilibrium (balance certificate failed at {cert.worst}: "
+                    f"{cert.worst_detail}); the solver's residual was {res.residual_norm:.3g}"
+                )
+        if not converged and res.converged:
+            res = dataclasses.replace(res, converged=False, reason=reason)
         stab = None
         jac = res.jac
         if stability and res.converged:
             if jac is None:
                 jac = mod.residual_D_unknowns(x, p)
             stab = S.stability(mod, x, p, jac=jac)
-        slack = sorted(
-            set(
-                (extra_slack or [])
-                + [c for c, ti in zip(mod.CABLE_NAMES, t.tolist()) if ti < -1e-9]
-            )
-        )
+        slack = sorted(set(extra_slack or []))
         inputs = {}
         actuated = self._actuated_inputs_cached(topo)
         for name in actuated:
@@ -583,12 +694,33 @@ class Robot:
                 # at an equilibrium the route length equals the held length (to the
                 # tolerance); elsewhere report where the wire actually is
                 inputs[name] = kinematics()[1][cable].length_m
+        pushing = list(cert.pushing) if cert is not None else []
         coords = dict(zip(mod.COORDINATE_NAMES, q.tolist()))
+        if mod.PLATE_NAMES:  # the plates' x-y-z Euler angles, derived from their rotations
+            for pl, pose in zip(mod.PLATE_NAMES, mod.plate_pose(q).tolist()):
+                for c, v in zip("xyz", pose[3:]):
+                    coords[f"{pl}.phi_{c}"] = v
         reason = res.reason
-        if res.converged and slack:
-            reason = "converged, but cables " + ", ".join(slack) + " are slack (tension <= 0)"
+        if res.converged and pushing:
+            reason = (
+                "converged, but held-length cables "
+                + ", ".join(pushing)
+                + " would have to push (negative tension): not a posture wires can hold"
+            )
+        elif res.converged and slack:
+            reason = "converged; slack (zero tension): " + ", ".join(slack)
+        if cert is not None and cert.locked_joints:
+            reason += (
+                "; universal joints at their lock posture (bar along the first joint axis): "
+                + ", ".join(cert.locked_joints)
+            )
         if indeterminate:
             reason += "; " + indeterminate
+        topo_ref = topo
+
+        def collisions():
+            return bar_collisions(topo_ref, kinematics()[0])
+
         return S.EquilibriumResult(
             converged=res.converged,
             iterations=res.iterations,
@@ -606,11 +738,42 @@ class Robot:
             inputs=inputs,
             jacobian=jac,
             predictor_jacobian=jac if jac is not None else res.near_jac,
+            certificate=cert,
+            indeterminate=n_selfstress,
+            pushing=pushing,
+            collisions_fn=collisions,
         )
+
+    @functools.cached_property
+    def _certificate_plan(self) -> CertificatePlan:
+        return CertificatePlan(self.topology, self.module)
+
+    @functools.cached_property
+    def _rotation_columns(self) -> list[int]:
+        """Index in x of each free plate's first rotation parameter."""
+        names = list(self.module.COORDINATE_NAMES)
+        return [names.index(f"{pl}.rot_x") for pl in self.module.PLATE_NAMES]
+
+    def _canonical_rotations(self, res: S.NewtonResult) -> S.NewtonResult:
+        """Rotation parameters past a half turn (|rho| > 4) to their shadow set (same rotation).
+
+        The chart is singular only at a full turn; keeping |rho| <= 4 keeps every stored
+        posture (and every warm start from it) far from that.
+        """
+        cols = self._rotation_columns
+        if not cols or all(float(res.x[i : i + 3] @ res.x[i : i + 3]) <= 16.0 for i in cols):
+            return res
+        x = res.x.copy()
+        for i in cols:
+            rho = x[i : i + 3]
+            ss = float(rho @ rho)
+            if ss > 16.0:
+                x[i : i + 3] = -16.0 * rho / ss
+        return dataclasses.replace(res, x=x, jac=None, near_jac=None)
 
     def _minimum_norm_forces(
         self, res: S.NewtonResult, p: np.ndarray
-    ) -> tuple[S.NewtonResult, str]:
+    ) -> tuple[S.NewtonResult, str, int]:
         """Remove a self-stress among the loop-closing bars from a converged solution.
 
         When the closure bars' length constraints are dependent (e.g. four bars between two
@@ -626,16 +789,30 @@ class Robot:
         rank = int(np.sum(sv > 1e-9 * max(sv[0], 1e-300))) if sv.size else 0
         basis = u[:, rank:]
         if not basis.size:
-            return res, ""
+            return res, "", 0
         x = res.x.copy()
         x[forces] -= basis @ (basis.T @ x[forces])
         norm = float(np.max(np.abs(mod.residual(x, p) * S.row_scale(mod, p))))
-        out = dataclasses.replace(res, x=x, jac=None, residual_norm=norm)
         k = basis.shape[1]
-        return out, (
-            f"the closure-bar forces are statically indeterminate ({k} self-stress pattern"
-            f"{'s' if k > 1 else ''}): the minimum-norm forces are reported, and the stability "
-            "report assumes no such prestress"
+        if not norm < self.options.tol:
+            # the projection lost accuracy (a nearly dependent set): keep Newton's forces
+            return (
+                res,
+                (
+                    f"the bar forces are statically indeterminate ({k} self-stress pattern"
+                    f"{'s' if k > 1 else ''}): the forces reported are one solution of many"
+                ),
+                k,
+            )
+        out = dataclasses.replace(res, x=x, jac=None, residual_norm=norm)
+        return (
+            out,
+            (
+                f"the bar forces are statically indeterminate ({k} self-stress pattern"
+                f"{'s' if k > 1 else ''}): the minimum-norm forces are reported, and the stability "
+                "report assumes no such prestress"
+            ),
+            k,
         )
 
     def _laws(self, p: np.ndarray) -> list[str]:
@@ -715,9 +892,14 @@ class Robot:
                 raise SolverInputError(f"--target needs X,Y,Z (got {len(vals)} numbers)")
             targets = {f"{plate}.{c}": float(v) for c, v in zip("xyz", vals)}
         if orientation is not None:
-            for c, v in zip("xyz", orientation):
-                if v is not None:
-                    targets[f"{plate}.phi_{c}"] = float(v)
+            angles = list(orientation)
+            if len(angles) != 3 or any(v is None for v in angles):
+                raise SolverInputError(
+                    "an orientation target needs all three x-y-z Euler angles (rad)"
+                )
+            rho = 4.0 * mrp_of(rotation_xyz([float(v) for v in angles]))
+            for c, v in zip("xyz", rho):
+                targets[f"{plate}.rot_{c}"] = float(v)
         for k in targets:
             if k not in self.module.COORDINATE_NAMES:
                 raise SolverInputError(
@@ -754,8 +936,45 @@ class Robot:
                 )
         kernel = _IKKernel(self, topo, list(targets), free_inputs)
         if kernel.error:
-            return self._ik_fail(guess, targets, free_inputs, kernel.error)
-        return kernel.solve(guess, np.array(list(targets.values())), first_step)
+            raise SolverInputError(kernel.error)
+        return self._ik_slack(kernel, guess, np.array(list(targets.values())), first_step)
+
+    def _ik_slack(self, kernel, guess, target: np.ndarray, first_step: float, **kw):
+        """kernel.solve with springs as a complementarity problem (as in solve)."""
+        mod = self.module
+        res = kernel.solve(guess, target, first_step, **kw)
+        w0 = kernel.p_base[mod._CP :].reshape(mod.NC, 7).copy()
+        orig = kernel.p_base.copy()
+        springs = w0[:, 1] > 0.5
+        if not springs.any():
+            return res
+        slack = np.zeros(mod.NC, dtype=bool)
+        try:
+            for _ in range(2 * mod.NC + 2):
+                if not res.converged:
+                    return res
+                t = res.x[mod.NQ + mod.NB :]
+                lengths = mod.cable_lengths(res.x[: mod.NQ])
+                l0 = w0[:, 5]
+                make_slack = springs & ~slack & (t < -1e-9)
+                make_taut = slack & (lengths > l0 + 1e-10)
+                if not (make_slack.any() or make_taut.any()):
+                    res.slack = [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
+                    return res
+                for c in np.flatnonzero(make_slack | make_taut):
+                    base = mod._CP + 7 * c
+                    if make_slack[c]:
+                        kernel.p_base[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+                    else:
+                        kernel.p_base[base : base + 7] = orig[base : base + 7]
+                slack = (slack | make_slack) & ~make_taut
+                res = kernel.solve(res, target, 1.0, **kw)
+            res = dataclasses.replace(
+                res, converged=False, reason="the set of slack springs did not settle"
+            )
+            return res
+        finally:
+            kernel.p_base[:] = orig
 
     def _ik_fail(self, guess, targets, free_inputs, reason) -> S.EquilibriumResult:
         res = dataclasses.replace(guess, converged=False, reason=reason, task="ik")
@@ -857,7 +1076,10 @@ class Robot:
             def step(guess, row):
                 p = base_p.copy()
                 p[idx] = [row[n] for n in names]
-                return self._result(self._solve_warm(guess, p), p, topo, stability=False)
+                res, p, slack = self._settle_slack(
+                    self._solve_warm(guess, p), p, lambda pp, xx: self._solve_p(pp, xx)
+                )
+                return self._result(res, p, topo, stability=False, extra_slack=slack)
         elif mode == "inverse":
             keys = list(self._ik_targets(rows[0], None, None)) if rows else []
             kernel = _IKKernel(self, topo, keys, self.actuated_inputs(topo))
@@ -866,7 +1088,8 @@ class Robot:
 
             def step(guess, row):
                 vals = self._ik_targets(row, None, None)
-                return kernel.solve(guess, np.array([vals[k] for k in keys]), 1.0, stability=False)
+                target = np.array([vals[k] for k in keys])
+                return self._ik_slack(kernel, guess, target, 1.0, stability=False)
         else:
             raise SolverInputError(f"motion mode must be forward or inverse, not {mode!r}")
 
@@ -912,12 +1135,44 @@ class Robot:
 
         Returns (x of shape (B, NX), converged mask, scaled residual inf-norms).
         Steps are damped per configuration by halving until the residual decreases.
+        Springs that would push are solved as slack (as in `solve`); the mask of slack
+        springs, shape (B, NC), is left in `self.last_batch_slack`.
         """
         mod = self.module
-        tol = tol or self.options.tol
-        p_batch = np.atleast_2d(p_batch)
+        p_batch = np.array(np.atleast_2d(p_batch), dtype=float)
+        orig = p_batch.copy()
         b = p_batch.shape[0]
         x = np.broadcast_to(x0, (b, mod.NX)).copy()
+        x, conv, norm = self._newton_batch(p_batch, x, tol, max_iter)
+        # springs as a complementarity problem, as in solve: slack exactly when L <= L0
+        w0 = orig[:, mod._CP :].reshape(b, mod.NC, 7)
+        springs = w0[:, :, 1] > 0.5
+        slack = np.zeros((b, mod.NC), dtype=bool)
+        for _ in range(2 * mod.NC + 2 if springs.any() else 0):
+            t = x[:, mod.NQ + mod.NB :]
+            lengths = mod.cable_lengths_batch(x[:, : mod.NQ])
+            make_slack = conv[:, None] & springs & ~slack & (t < -1e-9)
+            make_taut = conv[:, None] & slack & (lengths > w0[:, :, 5] + 1e-10)
+            change = make_slack | make_taut
+            rows = np.flatnonzero(change.any(axis=1))
+            if not rows.size:
+                break
+            for r, c in zip(*np.nonzero(change)):
+                base = mod._CP + 7 * c
+                if make_slack[r, c]:
+                    p_batch[r, base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+                else:
+                    p_batch[r, base : base + 7] = orig[r, base : base + 7]
+            slack = (slack | make_slack) & ~make_taut
+            xr, cr, nr = self._newton_batch(p_batch[rows], x[rows], tol, max_iter)
+            x[rows], conv[rows], norm[rows] = xr, cr, nr
+        self.last_batch_slack = slack
+        return x, conv, norm
+
+    def _newton_batch(self, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int):
+        mod = self.module
+        tol = tol or self.options.tol
+        x = x.copy()
         scale = np.stack([S.row_scale(mod, pb) for pb in p_batch[:1]])[0]
         with np.errstate(all="ignore"):
             r = mod.residual_batch(x, p_batch) * scale

@@ -181,3 +181,33 @@ def summary(report: Mapping) -> str:
         more = len(report["collisions"]) - 5
         text += f"; COLLISIONS: {shown}" + (f" and {more} more" if more > 0 else "")
     return text
+
+
+def bar_collisions(topology: Topology, nodes: Mapping[str, object]) -> list[dict]:
+    """Pairs of bars closer than their diameters (surface distance < 0), closest first.
+
+    Each bar is a capsule of its own diameter (`topology.diameter_of`); bars that share a
+    node (a joint) are skipped. Entries: {pair: [a, b], distance_m, centreline_m}.
+    """
+    bars = topology.bars
+    pos = {n: np.asarray(nodes[n], dtype=float).reshape(3) for b in bars for n in b.ends}
+    out = []
+    for i, bi in enumerate(bars):
+        for bj in bars[i + 1 :]:
+            if set(bi.ends) & set(bj.ends):
+                continue
+            sd = segment_distance(
+                pos[bi.ends[0]], pos[bi.ends[1]], pos[bj.ends[0]], pos[bj.ends[1]]
+            )
+            radii = 0.5 * (topology.diameter_of(bi) + topology.diameter_of(bj))
+            surface = sd.distance - radii
+            if not surface >= 0.0:  # nan counts as a collision: the posture is not real
+                out.append(
+                    {
+                        "pair": [bi.name, bj.name],
+                        "distance_m": float(surface),
+                        "centreline_m": float(sd.distance),
+                    }
+                )
+    out.sort(key=lambda c: c["distance_m"])
+    return out

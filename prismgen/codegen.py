@@ -24,6 +24,7 @@ from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
 import prismgen
+from prismgen import paths
 from prismgen.errors import GeneratedCodeError
 from prismgen.symbolic import SymbolicModel, build_model
 from prismgen.topology import Topology
@@ -32,28 +33,23 @@ log = logging.getLogger(__name__)
 
 GENERATOR = "prismgen.codegen"
 BODY_MARKER = "# ---- generated body below; its SHA-256 is BODY_SHA256 above ----\n"
-REPO_ROOT = Path(__file__).resolve().parent.parent
 
 
 def codegen_dir(topology: Topology | None = None) -> Path:
     """Where a topology's generated module lives.
 
-    $PRISMGEN_CODEGEN_DIR if set; the repository's codegen/ for the shipped topologies
-    (topologies/ of a checkout: those modules are committed); otherwise a per-user cache,
-    so that solving your own YAML file never writes into the package.
+    $PRISMGEN_CODEGEN_DIR if set; the shipped codegen/ for the shipped topologies (in the
+    installed package or the checkout, see prismgen.paths: those modules ship with them);
+    otherwise the per-user cache, so that solving your own YAML file never writes into the
+    package.
     """
     env = os.environ.get("PRISMGEN_CODEGEN_DIR")
     if env:
         return Path(env)
-    shipped = REPO_ROOT / "topologies"
-    if topology is not None and topology.source_path and (REPO_ROOT / "pyproject.toml").exists():
-        try:
-            Path(topology.source_path).resolve().relative_to(shipped)
-            return REPO_ROOT / "codegen"
-        except ValueError:
-            pass
-    cache = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(cache) / "prismgen" / "codegen"
+    if topology is not None and topology.source_path:
+        if paths.is_shipped_topology(topology.source_path):
+            return paths.shipped_dir("codegen")
+    return paths.user_cache_dir() / "codegen"
 
 
 def module_path(
@@ -61,7 +57,7 @@ def module_path(
 ) -> Path:
     safe = re.sub(r"[^A-Za-z0-9_]", "_", topology.name)
     directory = directory or codegen_dir(topology)
-    if directory != REPO_ROOT / "codegen":
+    if not paths.is_shipped_codegen_dir(directory):
         # different files may share a topology name: key the cache on where it came from
         origin = str(Path(topology.source_path).resolve()) if topology.source_path else "<memory>"
         safe += "_" + hashlib.sha256(origin.encode()).hexdigest()[:8]
@@ -277,12 +273,41 @@ def cable_lengths_batch(q):
     return _lengths(pts)[0]
 
 
+def mrp_matrix(sigma):
+    """Rotation matrices for modified Rodrigues parameters, shape (..., 3) -> (..., 3, 3)."""
+    sigma = numpy.asarray(sigma, dtype=float)
+    sx, sy, sz = sigma[..., 0], sigma[..., 1], sigma[..., 2]
+    zero = numpy.zeros_like(sx)
+    skew = numpy.stack(
+        [
+            numpy.stack([zero, -sz, sy], axis=-1),
+            numpy.stack([sz, zero, -sx], axis=-1),
+            numpy.stack([-sy, sx, zero], axis=-1),
+        ],
+        axis=-2,
+    )
+    ss = (sigma * sigma).sum(axis=-1)[..., None, None]
+    return numpy.eye(3) + (8.0 * skew @ skew + 4.0 * (1.0 - ss) * skew) / (1.0 + ss) ** 2
+
+
+def euler_xyz_of(rot):
+    """x-y-z Euler angles (R = Rx Ry Rz) of rotation matrices (..., 3, 3), in rad."""
+    rot = numpy.asarray(rot, dtype=float)
+    b = numpy.arcsin(numpy.clip(rot[..., 0, 2], -1.0, 1.0))
+    a = numpy.arctan2(-rot[..., 1, 2], rot[..., 2, 2])
+    c = numpy.arctan2(-rot[..., 0, 1], rot[..., 0, 0])
+    return numpy.stack([a, b, c], axis=-1)
+
+
 def plate_pose(q):
-    """Per free plate (PLATE_NAMES): x, y, z (m), phi_x, phi_y, phi_z (rad), shape (n, 6)."""
+    """Per free plate (PLATE_NAMES): x, y, z (m), phi_x, phi_y, phi_z (rad; x-y-z Euler
+    angles derived from the plate's rotation parameters), shape (..., n, 6)."""
     q = numpy.asarray(q, dtype=float)
     if not PLATE_COORD_INDEX:
         return numpy.zeros(q.shape[:-1] + (0, 6))
-    return numpy.stack([q[..., i : i + 6] for i in PLATE_COORD_INDEX], axis=-2)
+    raw = numpy.stack([q[..., i : i + 6] for i in PLATE_COORD_INDEX], axis=-2)
+    angles = euler_xyz_of(mrp_matrix(0.25 * raw[..., 3:]))
+    return numpy.concatenate([raw[..., :3], angles], axis=-1)
 
 
 plate_pose_batch = plate_pose
@@ -656,7 +681,7 @@ def _docstring(model: SymbolicModel) -> str:
 
 
 GENERATOR_SOURCES = {
-    "general": ("symbolic.py", "codegen.py"),
+    "general": ("topology.py", "symbolic.py", "codegen.py"),
     "paper": ("paper_formulation.py", "codegen.py"),
 }
 

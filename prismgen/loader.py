@@ -885,7 +885,7 @@ def _check(p: _Parsed, r: _Reader) -> Topology:  # noqa: C901 - one linear list 
         bar_diameter_m=p.bar_diameter_m,
     )
 
-    coordinates = set(topology.coordinate_names())
+    coordinates = set(topology.guess_coordinate_names())
     for key, (_, knode) in p.guess_coords.items():
         if key not in coordinates:
             raise r.err(

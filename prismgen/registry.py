@@ -1,8 +1,8 @@
 """Shipped and plugin topologies and families.
 
-Shipped topologies are the YAML files in the repository's `topologies/` folder (found next
-to the package in a checkout / editable install, or in `prismgen/data/topologies` if a
-build copied them there). Other packages add topologies and families through the entry
+Shipped topologies are the YAML files in the repository's `topologies/` folder, which a
+wheel carries as `prismgen/data/topologies` (see prismgen.paths: the package's copy first,
+then a checkout's; $PRISMGEN_TOPOLOGIES_DIR before both). Other packages add topologies and families through the entry
 point group ``prismgen.topologies``; each entry point loads either
 
 - a callable returning a mapping name -> path | Topology | callable returning a Topology, or
@@ -24,6 +24,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from prismgen import paths
 from prismgen.errors import PrismgenError
 from prismgen.topology import Topology
 
@@ -66,19 +67,16 @@ class BrokenPlugin:
 # ---------------------------------------------------------------------------
 def shipped_dir() -> Path:
     """The folder holding the shipped topology files."""
-    package = Path(__file__).resolve().parent
-    candidates = []
-    if os.environ.get(ENV_DIR):
-        candidates.append(Path(os.environ[ENV_DIR]))
-    candidates += [package.parent / "topologies", package / "data" / "topologies"]
+    candidates = [Path(os.environ[ENV_DIR])] if os.environ.get(ENV_DIR) else []
+    candidates += paths.shipped_candidates("topologies")
     for candidate in candidates:
         if (candidate / "paper_triangular_2stage.yaml").is_file():
             return candidate
     raise PrismgenError(
         "cannot find the shipped topologies: looked in "
         + ", ".join(str(c) for c in candidates)
-        + ". Install prismgen from a checkout with `pip install -e .` (the files live in the "
-        f"repository's topologies/ folder), or set {ENV_DIR} to that folder."
+        + ". Reinstall prismgen (a wheel carries them in prismgen/data/topologies), install a "
+        f"checkout with `pip install -e .`, or set {ENV_DIR} to a folder holding them."
     )
 
 

@@ -564,6 +564,11 @@ class EquilibriumResult:
     inputs: dict[str, float] = field(default_factory=dict)
     ik: dict | None = None
     clearance: dict | None = None
+    certificate: object | None = None  # prismgen.certificate.Certificate, for converged solves
+    indeterminate: int = 0  # self-stress patterns among the constrained bars (forces not unique)
+    pushing: list[str] = field(default_factory=list)  # held-length cables that would push
+    collisions_fn: Callable[[], list[dict]] | None = field(default=None, repr=False)
+    _collisions: list[dict] | None = field(default=None, repr=False)
 
     _bars: dict[str, BarState] | None = None
     _kinematics: tuple | None = field(default=None, repr=False)
@@ -596,9 +601,27 @@ class EquilibriumResult:
         return self._bars
 
     @property
+    def collisions(self) -> list[dict]:
+        """Bar pairs closer than their diameters (computed on first access)."""
+        if self._collisions is None:
+            self._collisions = self.collisions_fn() if self.collisions_fn else []
+        return self._collisions
+
+    @property
+    def feasible(self) -> bool:
+        """A posture the robot can have: no two bars through each other, no cable pushing."""
+        return not self.collisions and not self.pushing
+
+    @property
     def valid(self) -> bool:
-        """Converged, no cable pushing, and stable."""
-        return bool(self.converged and not self.slack and self.stability and self.stability.stable)
+        """Converged, no cable pushing, stable and feasible."""
+        return bool(
+            self.converged
+            and not self.pushing
+            and self.stability
+            and self.stability.stable
+            and self.feasible
+        )
 
     def plate_position(self, plate: str) -> np.ndarray:
         return np.array([self.coordinates[f"{plate}.{c}"] for c in ("x", "y", "z")])
@@ -619,6 +642,11 @@ class EquilibriumResult:
             "cables": {k: c.to_json() for k, c in self.cables.items()},
             "stability": self.stability.to_json() if self.stability else None,
             "slack": self.slack,
+            "pushing": self.pushing,
+            "feasible": self.feasible,
+            "collisions": self.collisions,
+            "indeterminate": self.indeterminate,
+            "certificate": self.certificate.to_json() if self.certificate is not None else None,
         }
         if self.ik is not None:
             out["ik"] = self.ik

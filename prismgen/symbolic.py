@@ -2,10 +2,12 @@
 
 The general formulation (docs/formulation.md):
 
-- coordinates q: per free plate its position u and x-y-z Euler angles phi,
-  nodes at u + Rx(phi_x) Ry(phi_y) Rz(phi_z) r; per rooted bar two joint angles,
-  tip = root + R_parent Rx(theta_x) Ry(theta_y) (0, 0, +-l); per free bar a root
-  point and two angles in the world frame.
+- coordinates q: per free plate its position u and modified Rodrigues parameters
+  rho = 4 sigma (rad near zero, like a rotation vector), nodes at u + R(rho / 4) r; per rooted bar (universal joint on a body) two
+  joint angles, tip = root + R_parent Rx(theta_x) Ry(theta_y) (0, 0, +-l); per
+  pointed bar (ball joint, or a joint on another bar's tip) its tip point, per free
+  bar both end points, with the bar's length a constraint (its multiplier is the
+  bar's axial force). No chart singularity where an orientation is free.
 - unknowns x = (q, lambda for each loop-closing bar, t for every cable);
 - inputs p = (gravity, masses, and per cable: law selectors w_t w_s w_l and the
   values T, k, L0, l), so that one generated module serves every law.
@@ -55,6 +57,19 @@ def rot_z(a: sp.Expr) -> sp.Matrix:
 
 def euler_xyz(angles) -> sp.Matrix:
     return rot_x(angles[0]) * rot_y(angles[1]) * rot_z(angles[2])
+
+
+def rotation_mrp(sigma) -> sp.Matrix:
+    """Rotation by modified Rodrigues parameters sigma = n tan(angle / 4) (active).
+
+    R = I + (8 S^2 + 4 (1 - s) S) / (1 + s)^2 with S = [sigma]x, s = |sigma|^2: rational,
+    with no removable singularity at zero and none short of a full turn (|sigma| -> inf).
+    Near zero R = I + 4 [sigma]x, so d/d sigma at 0 are rotations about the body axes.
+    """
+    sx, sy, sz = sigma
+    skew = sp.Matrix([[0, -sz, sy], [sz, 0, -sx], [-sy, sx, 0]])
+    ss = sx**2 + sy**2 + sz**2
+    return sp.eye(3) + (8 * skew * skew + 4 * (1 - ss) * skew) / (1 + ss) ** 2
 
 
 @dataclass
@@ -193,10 +208,10 @@ def build_model(topology: Topology) -> SymbolicModel:
             dset: set[int] = set()
             angle_deps: set[int] = set()
         else:
-            names = [f"{body.name}.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
+            names = [f"{body.name}.{c}" for c in ("x", "y", "z", "rot_x", "rot_y", "rot_z")]
             idx = [qi[n] for n in names]
             origin = sp.Matrix([q[i] for i in idx[:3]])
-            rot = euler_xyz([q[i] for i in idx[3:]])
+            rot = rotation_mrp([q[i] / 4 for i in idx[3:]])
             dset = set(idx)
             angle_deps = set(idx[3:])  # a bar jointed on the plate turns with its angles only
             plate_names.append(body.name)
@@ -211,23 +226,21 @@ def build_model(topology: Topology) -> SymbolicModel:
 
     for bar in _bar_order(topology):
         kind = topology.bar_kind(bar)
-        sign = 1 if bar.zero_direction == "up" else -1
-        axis = sp.Matrix([0, 0, sign * sp.Float(bar.length_m)])
         if kind == "rooted":
+            sign = 1 if bar.zero_direction == "up" else -1
+            axis = sp.Matrix([0, 0, sign * sp.Float(bar.length_m)])
             root, tip = bar.ends
             tx, ty = qi[f"{bar.name}.theta_x"], qi[f"{bar.name}.theta_y"]
-            parent_rot = frame.get(root, sp.eye(3)) if root in frame else sp.eye(3)
-            pd = frame_deps.get(root, set())
-            # a bar rooted at another bar's tip hangs on a ball joint in the world frame
+            parent_rot = frame[root]
+            pd = frame_deps[root]
             pos[tip] = pos[root] + parent_rot * rot_x(q[tx]) * rot_y(q[ty]) * axis
             deps[tip] = deps[root] | pd | {tx, ty}
-        elif kind == "free":
-            root, tip = bar.ends
-            idx = [qi[f"{bar.name}.{c}"] for c in ("x", "y", "z", "theta_x", "theta_y")]
-            pos[root] = sp.Matrix([q[i] for i in idx[:3]])
-            deps[root] = set(idx[:3])
-            pos[tip] = pos[root] + rot_x(q[idx[3]]) * rot_y(q[idx[4]]) * axis
-            deps[tip] = set(idx)
+        elif kind in ("pointed", "free"):
+            ends = bar.ends if kind == "free" else bar.ends[1:]
+            for end in ends:
+                idx = [qi[f"{end}.{c}"] for c in "xyz"]
+                pos[end] = sp.Matrix([q[i] for i in idx])
+                deps[end] = set(idx)
 
     node_names = topology.node_names()
     points = [Point(n, pos[n], sorted(deps[n])) for n in node_names] + plate_com

@@ -176,33 +176,58 @@ class Topology:
 
     # -- structure the model derives from ------------------------------------
     def bar_kind(self, bar: Bar) -> str:
-        """'rooted' (held end + free tip), 'closure' (both ends held) or 'free'."""
+        """How a bar is parametrized (docs/formulation.md, "Coordinates").
+
+        'rooted': a universal joint at a body node and a free tip; two Cardan angles in the
+        body's frame (the joint's physical axes). 'pointed': a ball joint, or a joint at
+        another bar's tip (no body frame there): the tip's position is the coordinate and
+        the bar's length a constraint. 'closure': both ends held on bodies (a length
+        constraint). 'free': both ends free: both end points are coordinates, the length a
+        constraint.
+        """
         held = [j in HELD_JOINTS for j in bar.joints]
-        if held == [True, False]:
-            return "rooted"
         if held == [True, True]:
             return "closure"
+        if held == [True, False]:
+            on_body = bar.ends[0] in self.body_of_node()
+            return "rooted" if bar.joints[0] == "universal" and on_body else "pointed"
         return "free"
 
     def coordinate_names(self) -> list[str]:
         """Minimal coordinates, in the order the generated code uses.
 
-        Free plate: {plate}.x .y .z .phi_x .phi_y .phi_z (x-y-z Euler angles);
-        rooted bar: {bar}.theta_x .theta_y; free bar: {bar}.x .y .z .theta_x .theta_y.
+        Free plate: {plate}.x .y .z and {plate}.rot_x .rot_y .rot_z (4 times the modified
+        Rodrigues parameters of its rotation: the rotation vector to first order, in rad;
+        no singularity short of a full turn); rooted bar:
+        {bar}.theta_x .theta_y; pointed bar: {tip}.x .y .z; free bar: {root}.x .y .z and
+        {tip}.x .y .z.
         """
         names: list[str] = []
         for body in self.free_plates():
-            names += [f"{body.name}.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
+            names += [f"{body.name}.{c}" for c in ("x", "y", "z", "rot_x", "rot_y", "rot_z")]
         for bar in self.bars:
             kind = self.bar_kind(bar)
             if kind == "rooted":
                 names += [f"{bar.name}.theta_x", f"{bar.name}.theta_y"]
+            elif kind == "pointed":
+                names += [f"{bar.ends[1]}.{c}" for c in "xyz"]
             elif kind == "free":
-                names += [f"{bar.name}.{c}" for c in ("x", "y", "z", "theta_x", "theta_y")]
+                names += [f"{end}.{c}" for end in bar.ends for c in "xyz"]
+        return names
+
+    def guess_coordinate_names(self) -> list[str]:
+        """Names an initial guess may set: the coordinates, plus a free plate's x-y-z Euler
+        angles {plate}.phi_x .phi_y .phi_z (converted to its rotation parameters)."""
+        names = self.coordinate_names()
+        for body in self.free_plates():
+            names += [f"{body.name}.phi_{c}" for c in "xyz"]
         return names
 
     def closure_bars(self) -> list[Bar]:
-        return [b for b in self.bars if self.bar_kind(b) == "closure"]
+        """Bars whose length is a constraint: closure, pointed and free bars (in bar order).
+
+        Their multipliers are the bars' axial forces."""
+        return [b for b in self.bars if self.bar_kind(b) != "rooted"]
 
     def constraint_names(self) -> list[str]:
         """Holonomic constraints: closure-bar lengths and held cable lengths."""

@@ -1,10 +1,122 @@
-"""Shared test set-up."""
+"""Shared test set-up: a session that leaves no trace.
+
+- Code generated for the tests' own files goes to a temporary cache ($PRISMGEN_CACHE_DIR, set
+  here before any test runs, removed at the end); a caller's $PRISMGEN_CODEGEN_DIR,
+  $PRISMGEN_TOPOLOGIES_DIR and $XDG_CACHE_HOME do not apply to the session.
+- The test plugin (tests/plugin_pkg, broken on purpose) is visible to this session only: its
+  package and a dist-info holding its entry points are copied into a temporary folder put
+  first on sys.path. Nothing is installed.
+- At the end, the user's prismgen cache and the environment's installed distributions are
+  compared with a snapshot taken here; a difference fails the session.
+"""
 
 from __future__ import annotations
 
-from prismgen import codegen
+import importlib
+import os
+import shutil
+import sys
+import tempfile
+import tomllib
+from importlib import metadata
+from pathlib import Path
+
+import pytest
+
+from prismgen import codegen, paths
 from prismgen.loader import load_topology
 from prismgen.registry import shipped_topology_paths
+
+HERE = Path(__file__).resolve().parent
+PLUGIN_SRC = HERE / "plugin_pkg"
+
+
+def _files(root: Path) -> dict[str, tuple[int, int]]:
+    """Relative path -> (size, mtime) of every file under root (empty if it does not exist)."""
+    if not root.is_dir():
+        return {}
+    out = {}
+    for p in sorted(root.rglob("*")):
+        if p.is_file():
+            st = p.stat()
+            out[str(p.relative_to(root))] = (st.st_size, st.st_mtime_ns)
+    return out
+
+
+def _distributions(search_path: list[str]) -> set[tuple[str, str, str]]:
+    """(name, version, location) of every distribution installed on search_path."""
+    return {
+        (dist.metadata["Name"], dist.version, str(dist.locate_file("")))
+        for dist in metadata.distributions(path=search_path)
+    }
+
+
+def _provide_test_plugin(target: Path) -> None:
+    """Make tests/plugin_pkg importable, with its entry points, for this process only."""
+    pyproject = tomllib.loads((PLUGIN_SRC / "pyproject.toml").read_text())
+    project = pyproject["project"]
+    (package,) = pyproject["tool"]["setuptools"]["packages"]
+    shutil.copytree(
+        PLUGIN_SRC / package, target / package, ignore=shutil.ignore_patterns("__pycache__")
+    )
+    info = target / f"{project['name'].replace('-', '_')}-{project['version']}.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text(
+        f"Metadata-Version: 2.1\nName: {project['name']}\nVersion: {project['version']}\n"
+    )
+    lines = []
+    for group, entries in project.get("entry-points", {}).items():
+        lines += [f"[{group}]", *(f"{k} = {v}" for k, v in entries.items()), ""]
+    (info / "entry_points.txt").write_text("\n".join(lines))
+    (info / "top_level.txt").write_text(package + "\n")
+    sys.path.insert(0, str(target))
+    importlib.invalidate_caches()
+
+
+# --- snapshot first, then redirect (this runs before any test module is imported) ---
+USER_CACHE_DIR = paths.user_cache_dir()
+_ORIGINAL_SYS_PATH = list(sys.path)
+_USER_CACHE_BEFORE = _files(USER_CACHE_DIR)
+_DISTRIBUTIONS_BEFORE = _distributions(_ORIGINAL_SYS_PATH)
+
+SESSION_DIR = Path(tempfile.mkdtemp(prefix="prismgen-tests-"))
+SESSION_CACHE_DIR = SESSION_DIR / "cache"
+PLUGIN_DIR = SESSION_DIR / "plugin"
+for _name in ("PRISMGEN_CODEGEN_DIR", "PRISMGEN_TOPOLOGIES_DIR", "XDG_CACHE_HOME"):
+    os.environ.pop(_name, None)
+os.environ[paths.CACHE_ENV] = str(SESSION_CACHE_DIR)  # subprocesses of tests inherit it
+_provide_test_plugin(PLUGIN_DIR)
+
+
+def trace_problems() -> list[str]:
+    """What the session changed in the user's cache and in the installed distributions."""
+    problems = []
+    after = _files(USER_CACHE_DIR)
+    for rel in sorted(set(after) | set(_USER_CACHE_BEFORE)):
+        if after.get(rel) != _USER_CACHE_BEFORE.get(rel):
+            what = (
+                "removed" if rel not in after else "changed" if rel in _USER_CACHE_BEFORE else "new"
+            )
+            problems.append(f"user cache: {what} {USER_CACHE_DIR / rel}")
+    dists = _distributions(_ORIGINAL_SYS_PATH)
+    for name, version, where in sorted(dists ^ _DISTRIBUTIONS_BEFORE):
+        what = "installed" if (name, version, where) in dists else "removed"
+        problems.append(f"environment: {what} {name} {version} in {where}")
+    return problems
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    problems = trace_problems()
+    shutil.rmtree(SESSION_DIR, ignore_errors=True)
+    if problems:
+        reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+        if reporter is not None:
+            reporter.write_sep("=", "the test session left a trace", red=True)
+            for line in problems:
+                reporter.write_line(line, red=True)
+        else:
+            print("the test session left a trace:", *problems, sep="\n  ", file=sys.stderr)
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
 
 
 def _committed_module_problems() -> dict[str, str]:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from prismgen import codegen
+from prismgen import codegen, rotations
 from prismgen.api import Robot
 from prismgen.errors import GeneratedCodeError
 from prismgen.loader import load_topology
@@ -73,7 +73,10 @@ def test_against_sympy(generated):
         pose = module.plate_pose(q)
         assert pose.shape == (len(module.PLATE_NAMES), 6)
         for k, i in enumerate(module.PLATE_COORD_INDEX):
-            np.testing.assert_array_equal(pose[k], q[i : i + 6])
+            np.testing.assert_array_equal(pose[k][:3], q[i : i + 3])
+            rot = rotations.mrp_matrix(0.25 * q[i + 3 : i + 6])
+            np.testing.assert_allclose(pose[k][3:], rotations.euler_xyz(rot), atol=1e-12)
+            np.testing.assert_allclose(rotations.rotation_xyz(pose[k][3:]), rot, atol=1e-12)
 
 
 def test_jacobians_against_finite_differences(generated):
@@ -203,7 +206,10 @@ def test_degenerate_or_non_finite_input_gives_nan_not_an_exception(generated, mo
     assert np.all(np.isnan(module.residual(bad, p)))
     r, jx = module.residual_and_jacobians(bad, p)
     assert not np.all(np.isfinite(r)) and not np.all(np.isfinite(jx))
-    assert np.all(np.isnan(module.node_positions(bad[: module.NQ])))
+    # every node that moves is nan (the fixed base's nodes do not depend on q)
+    fixed = {n for b in topology.bodies if b.kind == "fixed" for n in b.nodes}
+    moving = [i for i, n in enumerate(module.NODE_NAMES) if n not in fixed]
+    assert np.all(np.isnan(module.node_positions(bad[: module.NQ])[moving]))
     # a zero-length segment: put the second point of the first segment onto the first
     a, b = module.SEGMENTS[0]
     values_nj = module._values_nj

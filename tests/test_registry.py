@@ -1,8 +1,11 @@
-"""Registry: shipped topologies, plugin entry points (tests/plugin_pkg), broken plugins."""
+"""Registry: shipped topologies, plugin entry points (tests/plugin_pkg), broken plugins.
+
+The test plugin is not installed: conftest.py puts it, with its entry points, on this
+session's sys.path only.
+"""
 
 from __future__ import annotations
 
-import importlib.util
 import logging
 from importlib import metadata
 from pathlib import Path
@@ -10,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import prismgen.cli as cli
-from prismgen import registry
+from prismgen import paths, registry
 from prismgen.errors import PrismgenError
 from prismgen.topology import Topology
 
@@ -22,11 +25,6 @@ SHIPPED_NAMES = {
     "snelson_p4",
     "snelson_p6",
 }
-PLUGIN_INSTALLED = importlib.util.find_spec("prismgen_testplugin") is not None
-needs_plugin = pytest.mark.skipif(
-    not PLUGIN_INSTALLED,
-    reason="test plugin not installed (python -m pip install ./tests/plugin_pkg)",
-)
 
 
 @pytest.fixture(autouse=True)
@@ -73,8 +71,9 @@ def test_load_any(tmp_path):
 
 def test_shipped_dir_missing_is_a_clear_error(monkeypatch, tmp_path):
     monkeypatch.setenv(registry.ENV_DIR, str(tmp_path))
-    monkeypatch.setattr(registry, "__file__", str(tmp_path / "pkg" / "registry.py"))
-    with pytest.raises(PrismgenError, match="pip install -e"):
+    monkeypatch.setattr(paths, "PACKAGE_DIR", tmp_path / "site" / "prismgen")
+    monkeypatch.setattr(paths, "CHECKOUT_DIR", tmp_path / "site")
+    with pytest.raises(PrismgenError, match="prismgen/data/topologies.*pip install -e"):
         registry.shipped_dir()
 
 
@@ -147,8 +146,15 @@ def test_fake_plugins(monkeypatch, caplog):
     assert registry.get_family("fake_family").factory().name == "paper_p3_l1"
 
 
-@needs_plugin
-def test_installed_plugin_topology_and_family(tmp_path, capsys):
+def test_plugin_is_visible_to_this_session_only():
+    import conftest
+
+    dist = metadata.distribution("prismgen-testplugin")
+    assert Path(str(dist.locate_file(""))) == conftest.PLUGIN_DIR
+    assert {ep.name for ep in dist.entry_points} == {"testplugin", "testplugin_broken"}
+
+
+def test_plugin_topology_and_family(tmp_path, capsys):
     entries = {e.name: e for e in registry.list_topologies()}
     assert "plugin_snelson_p5" in entries
     assert entries["plugin_snelson_p5"].source.startswith("plugin testplugin")
@@ -162,7 +168,6 @@ def test_installed_plugin_topology_and_family(tmp_path, capsys):
     assert cli.main(["validate", str(out)]) == 0
 
 
-@needs_plugin
 def test_broken_plugin_is_reported_and_others_still_load(capsys, caplog):
     with caplog.at_level(logging.WARNING, logger="prismgen.registry"):
         broken = {b.name: b for b in registry.broken_plugins()}

@@ -187,7 +187,7 @@ def test_equilibrium_is_stationary_for_the_energy(paper, paper_eq):
     assert np.max(np.abs(grad)) < 1e-6
     # and the check has teeth: a perturbed posture is not stationary
     q2 = q.copy()
-    q2[mod.COORDINATE_NAMES.index("plate.phi_z")] += 0.05
+    q2[mod.COORDINATE_NAMES.index("plate.rot_z")] += 0.05
     grad2 = np.array(
         [(lagrangian(q2 + h * e) - lagrangian(q2 - h * e)) / (2 * h) for e in np.eye(mod.NQ)]
     )
@@ -207,7 +207,7 @@ def test_ik_round_trip_recovers_inputs(paper, paper_eq):
     assert moved.converged
     # x, y and the twist: the targets the three actuators control well (see the next tests
     # for the height, which the held saddle makes nearly uncontrollable)
-    target = {k: moved.coordinates[k] for k in ("plate.x", "plate.y", "plate.phi_z")}
+    target = {k: moved.coordinates[k] for k in ("plate.x", "plate.y", "plate.rot_z")}
     ik = paper.ik(target=target, overrides=RIG, guess=rig)
     assert ik.converged, ik.reason
     for k in ("a1.length", "a2.length", "a3.length"):
@@ -217,7 +217,7 @@ def test_ik_round_trip_recovers_inputs(paper, paper_eq):
 
 def test_eq29_matches_nonlinear_inverse_to_first_order(paper, paper_eq):
     rig = paper.solve(RIG, guess=paper_eq)
-    keys = ("plate.x", "plate.y", "plate.phi_z")
+    keys = ("plate.x", "plate.y", "plate.rot_z")
     u0 = np.array([rig.coordinates[k] for k in keys])
     direction = np.array([1.0, -0.5, 2.0])
     errs = []
@@ -350,16 +350,19 @@ def test_motion_forward_and_inverse(tmp_path, paper):
             "-o",
             str(out2),
             "--quiet",
-            "--set",
-            "a1.law=length",
-            "--set",
-            "a2.law=length",
-            "--set",
-            "a3.law=length",
         ]
     )
     assert rc == 0
-    assert len(out2.read_text().splitlines()) == 7
+    back = out2.read_text().splitlines()
+    assert len(back) == 7
+    # the plate reaches the forward run's positions (the tensions need not come back: under
+    # tension control a common tension change moves the plate hardly at all, see ik notes)
+    h2 = back[0].split(",")
+    for fwd, inv in zip(lines[1:], back[1:]):
+        f, b = fwd.split(","), inv.split(",")
+        for c in "xyz":
+            name = f"plate.{c}"
+            assert float(b[h2.index(name)]) == pytest.approx(float(f[header.index(name)]), abs=1e-7)
 
 
 def test_motion_bad_csv_is_a_clear_error(tmp_path, capsys):
