@@ -13,6 +13,7 @@ node it came from, so the message reads `file:line:col: [field.path] what is wro
 from __future__ import annotations
 
 import os
+import re
 import stat
 import types
 import typing
@@ -302,7 +303,9 @@ def _describe(err: dict, model: type[BaseModel]) -> tuple[Loc, str, bool]:
         need = _names(m, required_only=True) if m else []
         what = f"required section missing (it needs {', '.join(need)})" if need else "required"
         return loc, what + ", not given", False
-    msg = err["msg"]
+    msg = re.sub(r" or instance of \w+", "", err["msg"])
+    if kind in ("path_type", "path_parse"):
+        msg = "must be a file path (text)"
     if kind.startswith("value_error"):
         msg = msg.removeprefix("Value error, ")
     elif "input" in err:

@@ -264,6 +264,11 @@ def _cross_checks(cfg: RigConfig, doc: schema.Located) -> None:
             fail(("actuation", "passives", p), f"{p!r} is an active wire (it has a motor)", True)
     if cfg.topology is not None and not cfg.topology.is_file():
         fail(("topology",), f"topology file {str(cfg.topology)!r} not found")
+    cal = cfg.sensors.calibration
+    if cal is not None and cal.exists():
+        from prismgen.hardware.calibration import Calibration
+
+        Calibration.load(cal)  # a malformed calibration file is bad input, found now
 
 
 def rig_config_from_located(doc: schema.Located, base: Path | None = None) -> RigConfig:
