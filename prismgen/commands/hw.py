@@ -312,7 +312,7 @@ def cmd_tension(args) -> int:
 
     cfg = _config(args)
     model = None
-    if args.ik:
+    if args.ik is not None:
         xyz = parse_xyz(args.ik)
         if cfg.topology is None:
             raise HwUsageError("--ik needs 'topology:' in the rig config")
@@ -344,7 +344,7 @@ def cmd_calibrate(args) -> int:
 
     cfg = _config(args)
     out: Path | None
-    if args.output:
+    if args.output is not None:
         out = check_output_path(args.output, "--output")
     elif args.emulate or args.what == "posture":
         out = None
@@ -356,16 +356,16 @@ def cmd_calibrate(args) -> int:
         out = check_output_path(cfg.sensors.calibration, "sensors.calibration")
     loads: list[float] = []
     if args.what == "gain":
-        if not args.wire or not args.loads:
+        if args.wire is None or args.loads is None:
             raise HwUsageError("calibrate gain needs --wire and --loads")
         if args.wire not in cfg.sensor_wires:
             raise HwUsageError(
                 f"--wire {args.wire!r}: no such sensor ({', '.join(cfg.sensor_wires)})"
             )
         loads = parse_loads(args.loads)
-    elif args.wire or args.loads:
+    elif args.wire is not None or args.loads is not None:
         raise HwUsageError(f"--wire and --loads belong to 'calibrate gain', not {args.what!r}")
-    if args.what == "posture" and args.output:
+    if args.what == "posture" and args.output is not None:
         raise HwUsageError("calibrate posture writes no file; --output is for tare and gain")
 
     with _open(cfg, args) as rig, guarded(rig.bus, f"hw calibrate {args.what}"):
