@@ -83,6 +83,10 @@ def main(argv: list[str] | None = None) -> int:
         except OSError:
             pass
         return 0
+    except OSError as exc:  # a file or device the system refused (disk full, permissions)
+        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
+        print(f"prismgen: error: {where}{exc.strerror or _one_line(exc)}", file=sys.stderr)
+        return EXIT_USAGE
     except Exception as exc:  # a bug: say so on one line (-v shows the traceback)
         if verbose:
             logging.getLogger("prismgen").exception("internal error")

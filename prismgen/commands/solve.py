@@ -118,13 +118,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--inputs",
         metavar="CSV",
         help="forward: columns time (s), then inputs the cables' laws read, SI units "
-        "(a1.tension in N, a1.length in m, ...), masses (kg) or gravity.x|y|z (m/s^2)",
+        "(a1.tension in N, a1.length in m, ...), masses (kg) or gravity.x|y|z (m/s^2); "
+        "this or --targets is required",
     )
     g.add_argument(
         "--targets",
         metavar="CSV",
-        help="inverse: columns time (s), then x, y, z of the top plate (m) or coordinate "
-        "names (plate.phi_z in rad, ...)",
+        help="inverse: columns time (s), then x, y, z of the top plate (m) or other "
+        "coordinate names of the model; this or --inputs is required",
     )
     p.add_argument(
         "-o",

@@ -33,13 +33,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--sides",
         type=C.integer(1, 1000),
         metavar="P",
-        help="number of sides (prism: 3..12; required for prism)",
+        help="number of sides (prism: 3..12, required; default: the family's)",
     )
     p.add_argument(
         "--stages",
         type=C.integer(1, 1000),
         metavar="L",
-        help="number of bar layers (prism: 1..6; required for prism)",
+        help="number of bar layers (prism: 1..6, required; default: the family's)",
     )
     p.add_argument("--pattern", choices=("paper", "snelson"), help="prism wiring (default: paper)")
     p.add_argument(

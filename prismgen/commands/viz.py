@@ -333,9 +333,9 @@ def run_export(args) -> int:
         )
         print(f"{len(paths)} frames: {paths[0]} ... {paths[-1]}" if len(paths) > 1 else paths[0])
         return 1 if skipped else 0
+    out = check_output_path(args.output, "-o")
     fmt = X.format_for(args.output, args.format)
     units = X.units_for(fmt, args.units)
-    out = check_output_path(args.output, "-o")
     robot, result = _solve(args)
     topology = robot.topology  # names and kinds do not change with --set
     path = X.export_posture(topology, result.nodes, out, fmt, units=units, **options)
