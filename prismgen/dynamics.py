@@ -19,7 +19,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError, SolverInputError
-from prismgen.mjcf import MjcfModel, MjcfOptions, require_mujoco, robot_mjcf
+from prismgen.mjcf import (
+    MjcfModel,
+    MjcfOptions,
+    model_equilibrium,
+    require_mujoco,
+    robot_mjcf,
+    statics_equivalent,
+)
 
 SETTLE_VELOCITY = 1e-7  # m/s and rad/s: every joint velocity below this ...
 SETTLE_HOLD_S = 0.2  # ... for this long counts as settled
@@ -88,12 +95,12 @@ class Simulation:
         options: MjcfOptions | None = None,
         result=None,
     ) -> Simulation:
-        """The model of `robot` with `overrides`, standing in prismgen's equilibrium
-        (`result`, solved here when not given; a result that did not converge is used as it
-        is, and its MJCF comment says so)."""
+        """The model of `robot` with `overrides`, standing in `result`'s posture, by default
+        the model's own equilibrium (prismgen.mjcf.model_equilibrium; a result that did not
+        converge is used as it is, and the MJCF comment says so)."""
         topo = robot.effective_topology(overrides)
         if result is None:
-            result = robot.solve(topology=topo, stability=False)
+            result = model_equilibrium(robot, topo, options)[1]
         return cls.from_mjcf(robot_mjcf(robot, result, options, topology=topo))
 
     # -- state ------------------------------------------------------------------
@@ -300,22 +307,6 @@ class Simulation:
 # ------------------------------------------------------------- statics checks
 
 
-def statics_equivalent(topology, options: MjcfOptions | None = None) -> dict[str, object]:
-    """Overrides under which prismgen's statics are exactly the MuJoCo model's: every
-    servo-held length becomes a spring of the servo's stiffness whose rest length is the
-    servo's control (a servo of stiffness kp holding L is such a spring)."""
-    from prismgen.mjcf import cable_models
-
-    options = options or MjcfOptions()
-    over: dict[str, object] = {}
-    for name, cm in cable_models(topology, options).items():
-        if cm.kind == "servo":
-            over[f"{name}.law"] = "spring"
-            over[f"{name}.stiffness"] = cm.stiffness
-            over[f"{name}.rest_length"] = cm.ctrl
-    return over
-
-
 def _node_cable_differences(nodes, cables, result) -> tuple[float, float]:
     dn = max(float(np.linalg.norm(np.asarray(nodes[n]) - result.nodes[n])) for n in result.nodes)
     dt = max(abs(cables[c]["tension"] - result.cables[c].tension_n) for c in result.cables)
@@ -469,39 +460,62 @@ def instability_directions(
     order = [index[n] for n in sim.node_names]
     disp = (sim.node_array() - start).ravel()
     node_modes = modes["node_modes"].reshape(len(index), 3, -1)[order].reshape(disp.size, -1)
-    span = node_modes[:, neg]
-    coef, *_ = np.linalg.lstsq(span, disp, rcond=None) if neg.size else (np.zeros(0),)
-    fraction = float(np.linalg.norm(span @ coef) / np.linalg.norm(disp)) if neg.size else 0.0
-    # the same for the stable modes with the smallest eigenvalues, as a baseline
+
+    def fraction(cols) -> float:
+        if not len(cols):
+            return 0.0
+        span = node_modes[:, cols]
+        coef, *_ = np.linalg.lstsq(span, disp, rcond=None)
+        return float(np.linalg.norm(span @ coef) / np.linalg.norm(disp))
+
+    # a baseline: as many of the softest stable modes
+    stable = [i for i in range(modes["eigenvalues"].size) if i not in set(neg.tolist())]
     return {
         "unstable_eigenvalues": modes["eigenvalues"][neg].tolist(),
-        "report_eigenvalues": list(result.stability.eigenvalues[: max(neg.size, 1)]),
+        "report_eigenvalues": list(result.stability.eigenvalues),
+        "recomputed_eigenvalues": modes["eigenvalues"].tolist(),
         "left_m": moved,
         "time_s": sim.time,
-        "fraction_in_unstable_span": fraction,
+        "fraction_in_unstable_span": fraction(neg),
+        "fraction_in_softest_stable_span": fraction(stable[: neg.size]),
     }
 
 
 # ------------------------------------------------------ the servo-driven motion
 
 
+# Damping of the dynamic run: the rig's damping is not known. 0.4 /s (joint damping = 0.4 x
+# the joint's mass-matrix entry) is about 5 % of critical in the softest mode of the rig model
+# (0.67 Hz, from the eigenvalues of mujoco.mjd_transitionFD at the rig equilibrium) and less in
+# the stiffer ones; the settle default (MjcfOptions.damping_rate_per_s) overdamps that mode.
+MOTION_DAMPING_RATE_PER_S = 0.4
+
+
 def servo_motion_comparison(
     trajectory_path: str | None = None,
+    damping_rate_per_s: float = MOTION_DAMPING_RATE_PER_S,
     options: MjcfOptions | None = None,
     every_s: float = 0.25,
-    spool_radius_m: float | None = None,
     robot=None,
 ) -> dict:
     """The servo-driven 35 s motion, dynamic (MuJoCo) beside quasi-static (prismgen).
 
-    The held active lengths follow hardware/trajectories/paper_sine_35s.csv (motor angles,
-    L = L_zero - r angle with the rig's spool radius and direction +1, L_zero = the rig
-    equilibrium's lengths) on the paper robot with the rig actuation (prismgen.reference.RIG).
-    Quasi-static: prismgen's motion with the actives held at those lengths, in its
-    servo-equivalent form (springs of the servo stiffness, the statics MuJoCo has). Dynamic:
-    MuJoCo from the rig equilibrium, the servos' controls following the same lengths.
-    Returns the largest node distance between the two over time and a sentence on what it
-    says about the paper's quasi-static assumption.
+    The held active lengths follow `trajectory_path` (default
+    hardware/trajectories/paper_sine_35s.csv: motor angles relative to the start posture),
+    L = L_zero - direction * r * angle with hardware/paper_rig.yaml's spool radius r and
+    directions and L_zero the rig equilibrium's lengths, on the paper robot with the rig
+    actuation (prismgen.reference.RIG: actives held, passives springs).
+
+    Quasi-static: prismgen at every output time, (a) with the model's statics (the servos as
+    springs of their stiffness, the statics MuJoCo has; warm-started frame by frame) and
+    (b) with the lengths held exactly (Robot.motion, as the reference case runs its motion).
+    Dynamic: MuJoCo from rest in the model's equilibrium, the servo controls following the
+    same lengths, with joint damping `damping_rate_per_s` (see MOTION_DAMPING_RATE_PER_S).
+
+    Returns the largest node distance between dynamic and quasi-static over the whole run
+    and over its second half (after the start transient: the trajectory starts with a
+    velocity step), the largest tension difference (t > 0: an inextensible wire carries its
+    load only after the first step), and a sentence on the paper's quasi-static assumption.
     """
     import yaml
 
@@ -512,71 +526,115 @@ def servo_motion_comparison(
     root = paper_topology_path().parent.parent
     path = trajectory_path or str(root / "hardware" / "trajectories" / "paper_sine_35s.csv")
     traj = Trajectory.load_csv(path)
-    if traj.kind != "angle":
-        raise SolverInputError(f"{path}: expected motor angles (<wire>.angle columns)")
+    if traj.kind != "angle" or set(traj.values) != set(ACTIVE):
+        raise SolverInputError(f"{path}: expected motor angles a1.angle, a2.angle, a3.angle")
     rig = yaml.safe_load((root / "hardware" / "paper_rig.yaml").read_text())
-    radius = spool_radius_m or float(rig["transmission"]["spool_radius_m"])
-    wires = rig["motors"]["wires"]
-    direction = {w: int(wires[w].get("direction", 1)) for w in traj.values}
-    options = options or MjcfOptions()
+    radius = float(rig["transmission"]["spool_radius_m"])
+    direction = {w: int(rig["motors"]["wires"][w].get("direction", 1)) for w in ACTIVE}
+    base = options or MjcfOptions()
+    options = dataclasses.replace(base, damping_rate_per_s=damping_rate_per_s)
     robot = robot or Robot.load(paper_topology_path())
     topo = robot.effective_topology(RIG)
-    start = robot.solve(topology=topo)
-    if not start.converged:
-        raise SimulationError(f"the rig equilibrium did not converge: {start.reason}")
+    start, posture = model_equilibrium(robot, topo, options)
+    if not (start.converged and posture.converged):
+        raise SimulationError(f"the rig equilibrium did not converge: {posture.reason}")
     zero = {a: start.cables[a].length_m for a in ACTIVE}
 
     def lengths_at(t: float) -> dict[str, float]:
         ang = traj.at(t)
-        return {f"{a}.length": zero[a] - direction.get(a, 1) * radius * ang[a] for a in ACTIVE}
+        return {f"{a}.length": zero[a] - direction[a] * radius * ang[a] for a in ACTIVE}
 
-    # dynamic
-    sim = Simulation.from_mjcf(robot_mjcf(robot, start, options, topology=topo))
+    sim = Simulation.from_mjcf(robot_mjcf(robot, posture, options, topology=topo))
     times = list(traj.times)
-    rows = [lengths_at(t) for t in times]
-    frames = sim.run(times, rows, traj.duration, every_s)
-    # quasi-static, at the frames' times, in the servo-equivalent statics
+    frames = sim.run(times, [lengths_at(t) for t in times], traj.duration, every_s)
+
     eq = statics_equivalent(topo, options)
-    over = {**RIG, **eq}
-    qs_rows = [{f"{a}.rest_length": f["inputs"][f"{a}.length"] for a in ACTIVE} for f in frames]
-    quasi = robot.motion(qs_rows, "forward", overrides=over)
-    ok = [r.converged for r in quasi]
-    diffs = [
-        max(float(np.linalg.norm(f["nodes"][n] - r.nodes[n])) for n in r.nodes)
-        for f, r in zip(frames, quasi)
-        if r.converged
-    ]
-    tension_diffs = [
-        max(abs(f["tensions"][c] - r.cables[c].tension_n) for c in r.cables)
-        for f, r in zip(frames, quasi)
-        if r.converged
-    ]
-    k = int(np.argmax(diffs))
-    worst = float(diffs[k])
-    travel = max(
-        float(np.linalg.norm(frames[j]["nodes"][n] - frames[0]["nodes"][n]))
-        for j in range(len(frames))
-        for n in sim.node_names
+    equivalent = []
+    prev = posture
+    for f in frames:
+        rest = {f"{a}.rest_length": f["inputs"][f"{a}.length"] for a in ACTIVE}
+        res = robot.solve({**RIG, **eq, **rest}, guess=prev, stability=False)
+        equivalent.append(res)
+        if res.converged:
+            prev = res
+    held = robot.motion(
+        [{f"{a}.length": f["inputs"][f"{a}.length"] for a in ACTIVE} for f in frames],
+        "forward",
+        overrides=RIG,
     )
+    t = np.array([f["time"] for f in frames])
+
+    def node_diff(results) -> np.ndarray:
+        return np.array(
+            [
+                max(float(np.linalg.norm(f["nodes"][n] - r.nodes[n])) for n in r.nodes)
+                if r.converged
+                else math.nan
+                for f, r in zip(frames, results)
+            ]
+        )
+
+    def tension_diff(results) -> float:
+        return float(
+            max(
+                max(abs(f["tensions"][c] - r.cables[c].tension_n) for c in r.cables)
+                for f, r in zip(frames[1:], results[1:])
+                if r.converged
+            )
+        )
+
+    def travel(nodes_of) -> float:
+        first = nodes_of(0)
+        return max(
+            float(np.linalg.norm(nodes_of(j)[n] - first[n]))
+            for j in range(len(frames))
+            for n in first
+        )
+
+    dn = node_diff(equivalent)
+    if np.all(np.isnan(dn)):
+        raise SimulationError("no quasi-static frame converged")
+    k = int(np.nanargmax(dn))
+    late = t >= 0.5 * traj.duration
+    worst, worst_late = float(dn[k]), float(np.nanmax(dn[late]))
+    dyn_travel = travel(lambda j: frames[j]["nodes"])
+    qs_travel = travel(
+        lambda j: equivalent[j].nodes if equivalent[j].converged else frames[j]["nodes"]
+    )
+    share = worst_late / qs_travel
     sentence = (
-        f"Driven through the 35 s servo trajectory, the dynamic MuJoCo model stays within "
-        f"{worst * 1e3:.3g} mm of the quasi-static solution (largest at t = {frames[k]['time']:.2f} s; "
-        f"nodes travel up to {travel * 1e3:.3g} mm), so inertia and the model's damping are "
-        f"{'negligible' if worst < 0.01 * travel else 'not negligible'} at this speed and the "
-        "paper's quasi-static assumption "
-        f"{'holds' if worst < 0.01 * travel else 'is only approximate'} for this motion."
+        f"Driven by the servos through the {traj.duration:g} s trajectory, the dynamic model "
+        f"(MuJoCo, joint damping {damping_rate_per_s:g}/s) departs from the quasi-static "
+        f"solution by up to {worst * 1e3:.3g} mm at t = {t[k]:.2f} s and by up to "
+        f"{worst_late * 1e3:.3g} mm in the second half, against {qs_travel * 1e3:.3g} mm of "
+        f"quasi-static node travel ({100 * share:.2g} %): "
+        + (
+            "inertia is negligible at this speed, and the paper's quasi-static assumption "
+            "holds for this motion."
+            if share < 0.02
+            else "inertia (and damping) are not negligible at this speed, so the paper's "
+            "quasi-static assumption is only approximate for this motion; the size of the "
+            "difference depends on the rig's damping, which is not known."
+        )
     )
     return {
         "trajectory": path,
         "spool_radius_m": radius,
         "frames": len(frames),
-        "quasi_static_converged": int(sum(ok)),
+        "every_s": every_s,
+        "quasi_static_converged": int(sum(r.converged for r in equivalent)),
+        "held_converged": int(sum(r.converged for r in held)),
         "max_node_difference_m": worst,
-        "time_of_max_s": float(frames[k]["time"]),
-        "max_tension_difference_n": float(max(tension_diffs)),
-        "max_node_travel_m": travel,
-        "damping_rate_per_s": options.damping_rate_per_s,
+        "time_of_max_s": float(t[k]),
+        "max_node_difference_second_half_m": worst_late,
+        "max_tension_difference_n": tension_diff(equivalent),
+        "held_max_node_difference_m": float(np.nanmax(node_diff(held))),
+        "held_max_tension_difference_n": tension_diff(held),
+        "dynamic_node_travel_m": dyn_travel,
+        "quasi_static_node_travel_m": qs_travel,
+        "damping_rate_per_s": damping_rate_per_s,
         "servo_kp_n_per_m": options.servo_kp_n_per_m,
+        "timestep_s": options.timestep_s,
         "sentence": sentence,
     }
 

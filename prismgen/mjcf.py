@@ -670,16 +670,43 @@ def _plate_geom(el: ET.Element, body: Body, options: MjcfOptions) -> None:
     )
 
 
+def statics_equivalent(topology: Topology, options: MjcfOptions | None = None) -> dict:
+    """Overrides under which prismgen's statics are exactly the MuJoCo model's: every
+    servo-held length becomes a spring of the servo's stiffness whose rest length is the
+    servo's control (a servo of stiffness kp holding L is such a spring; it stretches by
+    T / kp)."""
+    over: dict[str, object] = {}
+    for name, cm in cable_models(topology, options or MjcfOptions()).items():
+        if cm.kind == "servo":
+            over[f"{name}.law"] = "spring"
+            over[f"{name}.stiffness"] = cm.stiffness
+            over[f"{name}.rest_length"] = cm.ctrl
+    return over
+
+
+def model_equilibrium(robot, topology: Topology, options: MjcfOptions | None = None):
+    """(prismgen's equilibrium of `topology`, the MuJoCo model's equilibrium).
+
+    They differ only where a servo holds a length: the model's servos stretch by T / kp,
+    so its equilibrium is prismgen's with those cables as springs (statics_equivalent),
+    solved from the first. Without servos both are the same result.
+    """
+    held = robot.solve(topology=topology)
+    over = statics_equivalent(topology, options)
+    if not over or not held.converged:
+        return held, held
+    equivalent = robot.effective_topology(over, held)
+    return held, robot.solve(topology=equivalent, guess=held)
+
+
 def robot_mjcf(
     robot, result, options: MjcfOptions | None = None, topology: Topology | None = None
 ) -> MjcfModel:
-    """The MJCF model of a solved posture (a prismgen result) of `robot`.
-
-    `topology` is the effective one (the --set laws and values); default the robot's.
-    """
+    """The MJCF model of `robot` (the effective `topology`: the --set laws and values,
+    default the robot's) standing in the posture of the prismgen `result`."""
     topo = topology or robot.topology
     note = (
-        "posture: prismgen's equilibrium"
+        "posture: prismgen's equilibrium of this model"
         if result.converged
         else f"posture: a prismgen solve that did NOT converge ({result.reason})"
     )
@@ -704,7 +731,7 @@ def export_mjcf(
     require_mujoco()
     robot, rest = robot.with_geometry(overrides)
     topo = robot.effective_topology(rest)
-    result = robot.solve(topology=topo, stability=False)
+    _, result = model_equilibrium(robot, topo, options)
     model = robot_mjcf(robot, result, options, topology=topo)
     model.compile()  # refuse to write a file MuJoCo would not load
     atomic_write_text(out, model.xml, "-o")

@@ -173,7 +173,7 @@ class _Bar:
 def cmd_simulate(args) -> int:
     from prismgen import dynamics as D
     from prismgen.api import Robot, parse_set
-    from prismgen.mjcf import MjcfOptions, require_mujoco, robot_mjcf
+    from prismgen.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf
 
     _check_args(args)
     out_csv = check_output_path(args.output, "-o") if args.output else None
@@ -192,7 +192,7 @@ def cmd_simulate(args) -> int:
         table = read_table(args.inputs)
     robot, overrides = Robot.load(args.file).with_geometry(parse_set(args.set))
     topo = robot.effective_topology(overrides)
-    start = robot.solve(topology=topo, stability=False)
+    _, start = model_equilibrium(robot, topo, options)
     if not start.converged:
         print(
             f"prismgen: warning: the starting equilibrium did not converge ({start.reason}); "
@@ -277,7 +277,8 @@ def cmd_simulate(args) -> int:
 def _json(robot, start, state: dict, options) -> dict:
     state["topology"] = robot.topology.name
     state["start"] = {
-        "posture": "prismgen equilibrium",
+        "posture": "prismgen's equilibrium of the model (held lengths: servos of stiffness "
+        "servo_kp, stretched by tension / servo_kp)",
         "converged": start.converged,
         "reason": start.reason,
     }
