@@ -7,11 +7,17 @@ node paths over a motion and a topology diagram (networkx).
 Postures draw bars coloured by stage, wires styled by kind (Cable.kind) and coloured by
 tension with a colour bar, bodies with 3 or more nodes as translucent polygons, with
 equal scale on the three axes. Lengths are metres; axes are labelled in metres.
+
+Titles are figure titles wrapped to the figure's width (a 3-D axes title is not made room
+for by the layout), and every figure text is wrapped when saved, so nothing is cut off.
+Node errors are distances, summarised as mean and max over the nodes that move (nodes of
+fixed bodies are left out): the same statistic as the reference report.
 """
 
 from __future__ import annotations
 
 import math
+import textwrap
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -38,6 +44,10 @@ WIRE_STYLES = {"active": "-", "passive": "--", "saddle": "-.", "top": "-", "vert
 WIRE_WIDTHS = {"active": 2.0, "passive": 1.6, "saddle": 1.6}
 TENSION_CMAP = "viridis"
 BODY_FACE = (0.6, 0.6, 0.65, 0.35)
+MEASURED_STYLE = {"color": (0.25, 0.25, 0.25, 0.55), "lw": 3.0, "ls": "-"}
+ERROR_COLOUR = "crimson"
+PATH_COLOURS = "tab10"
+PATH_DASHES = ("-", (0, (6, 4)), (0, (1.5, 3)))
 
 
 def _rgb(c: Sequence[int]) -> tuple[float, float, float]:
@@ -56,9 +66,49 @@ def new_figure(size=(8.0, 8.0)) -> Figure:
 
 
 def save(fig: Figure, path: str | Path, dpi: int = 110) -> Path:
+    """Write the figure; every figure text is wrapped to the figure's width first."""
     path = Path(path)
+    for text in fig.texts:
+        text.set_wrap(True)
     fig.savefig(path, dpi=dpi)
     return path
+
+
+def _wrap(text: str, fig: Figure, fontsize: float) -> str:
+    """Wrap at the figure's width (about 0.55 em per character)."""
+    width = max(int(fig.get_figwidth() * 72 / (0.55 * fontsize)) - 4, 20)
+    return "\n".join(textwrap.fill(line, width) for line in text.split("\n"))
+
+
+def set_title(fig: Figure, text: str, fontsize: float = 11.0) -> None:
+    """A figure title, wrapped so that it fits the figure (the layout makes room for it)."""
+    fig.suptitle(_wrap(text, fig, fontsize), fontsize=fontsize)
+
+
+def footer(fig: Figure, text: str, colour: str = "0.3", fontsize: float = 9.0) -> None:
+    """A note along the bottom edge, wrapped to the figure's width."""
+    fig.text(0.02, 0.01, _wrap(text, fig, fontsize), color=colour, fontsize=fontsize, va="bottom")
+
+
+def describe_actuation(topology: Topology, result) -> str:
+    """Which law holds each wire group, with its value: 'active: tension 65 N; ...'."""
+    groups: dict[str, list[str]] = {}
+    for cable in topology.cables:
+        state = result.cables.get(cable.name) if hasattr(result, "cables") else None
+        if state is None:
+            continue
+        if state.law == "tension":
+            text = f"tension {state.tension_n:.4g} N"
+        elif state.law == "length":
+            text = f"length held at {state.length_m:.4g} m"
+        else:
+            text = f"spring ({state.tension_n:.4g} N here)"
+        groups.setdefault(cable.kind, []).append(text)
+    parts = []
+    for kind, texts in groups.items():
+        same = len(set(texts)) == 1
+        parts.append(f"{kind}: " + (texts[0] if same else ", ".join(texts)))
+    return "; ".join(parts)
 
 
 def set_equal_3d(ax, points: np.ndarray, pad: float = 0.05) -> None:
@@ -161,21 +211,39 @@ def draw_posture(
     return mappable
 
 
-def _legend(ax, topology: Topology, extra: Sequence = ()) -> None:
+def _legend(
+    ax,
+    topology: Topology,
+    extra: Sequence = (),
+    tensions: Mapping[str, float] | None = None,
+    mappable: ScalarMappable | None = None,
+) -> None:
+    """Bars by stage, wires by kind; with tension colouring, each wire swatch has the
+    colour of its kind's mean tension (the colour bar gives the scale)."""
     handles = []
     for stage in sorted({b.stage for b in topology.bars}):
         handles.append(
             Line2D([], [], color=_rgb(stage_colour(stage)), lw=4, label=f"bars, stage {stage}")
         )
     for kind in dict.fromkeys(c.kind for c in topology.cables):
+        vals = [
+            float(tensions[c.name])
+            for c in topology.cables
+            if c.kind == kind and tensions and c.name in tensions
+        ]
+        if mappable is not None and vals:
+            colour = mappable.to_rgba(float(np.mean(vals)))
+            label = f"{kind} wires ({np.mean(vals):.0f} N)"
+        else:
+            colour, label = _rgb(wire_colour(kind)), f"{kind} wires"
         handles.append(
             Line2D(
                 [],
                 [],
-                color="k",
-                lw=WIRE_WIDTHS.get(kind, 1.2),
+                color=colour,
+                lw=WIRE_WIDTHS.get(kind, 1.2) + 0.6,
                 ls=WIRE_STYLES.get(kind, "-"),
-                label=f"{kind} wires",
+                label=label,
             )
         )
     handles.extend(extra)
@@ -197,19 +265,30 @@ def plot_posture(
     title: str | None = None,
     note: str | None = None,
     note_colour: str = "0.3",
+    actuation: str | None = None,
 ) -> Figure:
-    """A posture in 3-D; wires coloured by tension (with a colour bar) when given."""
+    """A posture in 3-D; wires coloured by tension (with a colour bar) when given.
+
+    `actuation` (describe_actuation) is printed under the title; `note` along the bottom.
+    """
     fig = new_figure()
     ax = fig.add_subplot(projection="3d")
     mappable = draw_posture(ax, topology, nodes, tensions=tensions, labels=labels)
     set_equal_3d(ax, _all_points(topology, nodes))
-    _legend(ax, topology)
+    _legend(ax, topology, tensions=tensions, mappable=mappable)
     if mappable is not None:
         fig.colorbar(mappable, ax=ax, shrink=0.6, pad=0.08, label="wire tension (N)")
-    ax.set_title(title or topology.name)
+    head = title or topology.name
+    set_title(fig, head + (f"\n{actuation}" if actuation else ""))
     if note:
-        fig.text(0.02, 0.02, note, color=note_colour, fontsize=9)
+        footer(fig, note, note_colour)
     return fig
+
+
+def moving_nodes(topology: Topology) -> list[str]:
+    """Every node that is not on a fixed body."""
+    fixed = {n for b in topology.bodies if b.kind == "fixed" for n in b.nodes}
+    return [n for n in topology.node_names() if n not in fixed]
 
 
 def plot_overlay(
@@ -219,11 +298,15 @@ def plot_overlay(
     tensions: Mapping[str, float] | None = None,
     labels: bool = False,
     title: str | None = None,
+    actuation: str | None = None,
+    note: str | None = None,
+    note_colour: str = "0.3",
 ) -> Figure:
-    """Model posture (full colour) with a measured one (black, dashed) and error vectors.
+    """Model posture (full colour) with a measured one (thick grey) and error vectors.
 
     `measured` may hold any subset of the nodes; bars are drawn where both ends are
-    measured and the title gives the RMS and largest node error over common nodes.
+    measured, and the title gives the mean and max node distance over the measured nodes
+    that move (nodes of fixed bodies do not count).
     """
     fig = new_figure()
     ax = fig.add_subplot(projection="3d")
@@ -232,28 +315,37 @@ def plot_overlay(
     meas = {k: np.asarray(v, dtype=float).reshape(3) for k, v in measured.items() if k in pos}
     for bar in topology.bars:
         if all(n in meas for n in bar.ends):
-            ax.plot(*np.array([meas[n] for n in bar.ends]).T, color="k", lw=1.5, ls="--")
+            ax.plot(*np.array([meas[n] for n in bar.ends]).T, **MEASURED_STYLE)
+    moving = set(moving_nodes(topology))
     errors = []
     for n, m in meas.items():
-        ax.plot(*np.array([pos[n], m]).T, color="crimson", lw=1.2)
-        errors.append(float(np.linalg.norm(pos[n] - m)))
+        ax.plot(*np.array([pos[n], m]).T, color=ERROR_COLOUR, lw=1.2)
+        if n in moving:
+            errors.append(float(np.linalg.norm(pos[n] - m)))
     if meas:
-        ax.scatter(*np.array(list(meas.values())).T, s=30, marker="x", color="k", depthshade=False)
+        ax.scatter(
+            *np.array(list(meas.values())).T, s=34, marker="X", color="0.15", depthshade=False
+        )
     set_equal_3d(ax, np.vstack([_all_points(topology, model), *(list(meas.values()) or [])]))
     extra = [
-        Line2D([], [], color="k", ls="--", marker="x", label="measured"),
-        Line2D([], [], color="crimson", label="model - measured"),
+        Line2D(
+            [], [], marker="X", ms=7, mfc="0.15", mec="0.15", label="measured", **MEASURED_STYLE
+        ),
+        Line2D([], [], color=ERROR_COLOUR, label="model - measured"),
     ]
-    _legend(ax, topology, extra)
+    _legend(ax, topology, extra, tensions=tensions, mappable=mappable)
     if mappable is not None:
         fig.colorbar(mappable, ax=ax, shrink=0.6, pad=0.08, label="wire tension (N)")
     stats = ""
     if errors:
-        rms = math.sqrt(sum(e * e for e in errors) / len(errors))
         stats = (
-            f": {len(errors)} nodes, RMS error {1000 * rms:.1f} mm, max {1000 * max(errors):.1f} mm"
+            f"\nnode distance over {len(errors)} moving nodes: mean "
+            f"{1000 * float(np.mean(errors)):.1f} mm, max {1000 * max(errors):.1f} mm"
         )
-    ax.set_title((title or f"{topology.name}, model vs measured") + stats)
+    head = title or f"{topology.name}, model vs measured"
+    set_title(fig, head + (f"\n{actuation}" if actuation else "") + stats)
+    if note:
+        footer(fig, note, note_colour)
     return fig
 
 
@@ -261,46 +353,70 @@ def plot_paths(
     topology: Topology,
     frames: Sequence[Mapping[str, object]],
     nodes: Sequence[str] | None = None,
-    labels: bool = True,
+    labels: bool = False,
     title: str | None = None,
+    actuation: str | None = None,
+    detail: bool = True,
 ) -> Figure:
-    """Paths of nodes over a motion, over faint first and last postures.
+    """Paths of nodes over a motion, over faint first and last postures, with a legend.
 
-    `nodes` defaults to every node that moves (all but the fixed bodies' nodes).
+    `nodes` defaults to every node that moves (all but the fixed bodies' nodes). With
+    `detail` a second panel draws each path's x-y excursion about its mean in mm, where
+    millimetre paths are visible (in the 3-D view they are dots). `labels` also writes
+    the node names at the path ends.
     """
     if not frames:
         raise ValueError("plot_paths needs at least one frame")
-    fixed = {n for b in topology.bodies if b.kind == "fixed" for n in b.nodes}
-    names = list(nodes) if nodes else [n for n in topology.node_names() if n not in fixed]
+    names = list(nodes) if nodes else moving_nodes(topology)
     full = [complete_nodes(topology, f) for f in frames]
-    fig = new_figure()
-    ax = fig.add_subplot(projection="3d")
+    fig = new_figure((13.0, 7.0) if detail else (8.0, 8.0))
+    ax = fig.add_subplot(1, 2, 1, projection="3d") if detail else fig.add_subplot(projection="3d")
     draw_posture(ax, topology, full[0], ghost=True)
     if len(full) > 1:
         draw_posture(ax, topology, full[-1], ghost=True, bodies=False)
-    colours = matplotlib.colormaps["tab20"]
+    cmap = matplotlib.colormaps[PATH_COLOURS]
+    handles = []
+    paths = {}
     for k, n in enumerate(names):
         path = np.array([f[n] for f in full])
-        c = colours(k % 20)
-        ax.plot(*path.T, color=c, lw=1.8)
+        paths[n] = path
+        c = cmap(k % cmap.N)
+        ax.plot(*path.T, color=c, lw=2.0)
         ax.scatter(*path[0], color=c, marker="o", s=18, depthshade=False)
         ax.scatter(*path[-1], color=c, marker="^", s=24, depthshade=False)
         if labels:
-            ax.text(*path[-1], f" {n}", fontsize=7, color=c)
+            ax.text(*path[-1], f"  {n}", fontsize=8, color="k")
+        handles.append(Line2D([], [], color=c, lw=2.0, label=n))
     set_equal_3d(ax, np.vstack([np.array(list(f.values())) for f in full]))
-    travel = (
-        max(
-            float(np.max(np.linalg.norm(np.array([f[n] for f in full]) - full[0][n], axis=1)))
-            for n in names
-        )
-        if names
-        else 0.0
+    ax.legend(handles=handles, loc="upper left", fontsize=8, ncols=2, title="node")
+    travel = max(
+        (float(np.max(np.linalg.norm(p - p[0], axis=1))) for p in paths.values()), default=0.0
     )
-    ax.set_title(
-        title
-        or f"{topology.name}: node paths over {len(full)} frames "
-        f"(o start, ^ end; largest excursion {1000 * travel:.1f} mm)"
-    )
+    if detail:
+        ax2 = fig.add_subplot(1, 2, 2)
+        for k, n in enumerate(names):
+            d = 1000 * (paths[n][:, :2] - paths[n][:, :2].mean(axis=0))
+            c = cmap(k % cmap.N)
+            # dashes differ from node to node, so paths that coincide (a plate's nodes when
+            # the plate translates) stay visible
+            ax2.plot(
+                d[:, 0],
+                d[:, 1],
+                color=c,
+                lw=1.8,
+                ls=PATH_DASHES[k % len(PATH_DASHES)],
+                label=f"{n} (z {paths[n][0, 2]:.2f} m)",
+            )
+            ax2.plot(*d[0], "o", color=c, ms=4)
+        ax2.set_aspect("equal", adjustable="datalim")
+        ax2.set_xlabel("x about the path's mean (mm)")
+        ax2.set_ylabel("y about the path's mean (mm)")
+        ax2.set_title("x-y paths, magnified (o start)", fontsize=10)
+        ax2.grid(alpha=0.3)
+        ax2.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    head = title or f"{topology.name}: node paths over {len(full)} frames"
+    head += f" (o start, ^ end; largest excursion {1000 * travel:.1f} mm)"
+    set_title(fig, head + (f"\n{actuation}" if actuation else ""))
     return fig
 
 
@@ -391,9 +507,8 @@ def plot_topology(
         else "white"
         for n in g.nodes
     ]
-    nx.draw_networkx_nodes(g, pos, ax=ax, node_color=colour, edgecolors="k", node_size=520)
-    nx.draw_networkx_labels(g, pos, ax=ax, font_size=8)
     seen: dict[frozenset, int] = {}
+    centres = np.array([pos[n] for n in g.nodes])
     for u, v, key, data in g.edges(keys=True, data=True):
         pair = frozenset((u, v))
         k = seen.get(pair, 0)
@@ -419,7 +534,7 @@ def plot_topology(
             **style,
         )
         if data["element"] == "bar":
-            mid = 0.3 * pos[u] + 0.7 * pos[v]
+            mid = _label_spot(pos[u], pos[v], centres)
             ax.text(
                 *mid,
                 key,
@@ -428,6 +543,13 @@ def plot_topology(
                 va="center",
                 bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
             )
+    # nodes and their names on top of the edges
+    nodes_drawn = nx.draw_networkx_nodes(
+        g, pos, ax=ax, node_color=colour, edgecolors="k", node_size=520
+    )
+    nodes_drawn.set_zorder(3)
+    for text in nx.draw_networkx_labels(g, pos, ax=ax, font_size=8).values():
+        text.set_zorder(4)
     handles = [
         Line2D([], [], color=_rgb(stage_colour(s)), lw=5, label=f"bar, stage {s}")
         for s in sorted({b.stage for b in topology.bars})
@@ -451,9 +573,18 @@ def plot_topology(
         Line2D([], [], marker="o", ls="", mfc="white", mec="k", ms=9, label="bar tip"),
     ]
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
-    ax.set_title(
+    set_title(
+        fig,
         title
         or f"{topology.name}: {len(topology.bars)} bars, {len(topology.cables)} wires "
-        "(inner ring low, outer ring high)"
+        "(inner ring low, outer ring high)",
     )
     return fig
+
+
+def _label_spot(a: np.ndarray, b: np.ndarray, centres: np.ndarray) -> np.ndarray:
+    """The point between 20% and 80% along a-b farthest from every node centre."""
+    ts = np.linspace(0.2, 0.8, 25)
+    pts = a[None, :] * (1 - ts[:, None]) + b[None, :] * ts[:, None]
+    clear = np.min(np.linalg.norm(pts[:, None, :] - centres[None, :, :], axis=2), axis=1)
+    return pts[int(np.argmax(clear))]

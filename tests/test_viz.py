@@ -82,16 +82,62 @@ def test_posture_without_tensions_has_no_colour_bar(paper, tmp_path):
 def test_overlay(paper, tmp_path):
     model = posture(paper)
     measured = {n: v + 0.005 for n, v in model.items() if n.startswith("n1")}
-    fig = viz.plot_overlay(paper, model, measured)
-    title = fig.axes[0].get_title()
-    assert "6 nodes" in title and "RMS error 8.7 mm" in title  # 5 mm on each axis
+    measured["n01"] = model["n01"] + 0.1  # a fixed node: drawn, but not in the statistic
+    fig = viz.plot_overlay(paper, model, measured, actuation="active: tension 65 N")
+    title = fig._suptitle.get_text().replace("\n", " ")
+    assert "6 moving nodes" in title and "mean 8.7 mm, max 8.7 mm" in title  # 5 mm per axis
+    assert "active: tension 65 N" in title
     assert_real_image(viz.save(fig, tmp_path / "overlay.png"))
+
+
+def test_long_titles_and_footers_stay_inside_the_figure(paper, tmp_path):
+    long = "a long title about the posture, its inputs and the table column it shows " * 3
+    fig = viz.plot_overlay(paper, posture(paper), {"n11": [0.1, 0.0, 0.9]}, title=long)
+    fig.text(0.02, 0.02, "clearance: COLLISIONS: " + "b11/b22, " * 30)  # as `plot` adds it
+    viz.save(fig, tmp_path / "long.png")
+    renderer = fig.canvas.get_renderer()
+    width, height = fig.bbox.width, fig.bbox.height
+    for text in [fig._suptitle, *fig.texts]:
+        box = text.get_window_extent(renderer)
+        assert box.x0 >= -1 and box.x1 <= width + 1 and box.y0 >= -1 and box.y1 <= height + 1
+
+
+def test_wire_legend_swatches_carry_the_tension_colours(paper):
+    tensions = {c.name: (65.0 if c.kind == "active" else 90.0) for c in paper.cables}
+    fig = viz.plot_posture(paper, posture(paper), tensions=tensions)
+    ax = fig.axes[0]
+    handles = {h.get_label(): h for h in ax.get_legend().legend_handles}
+    active = next(h for k, h in handles.items() if k.startswith("active wires"))
+    passive = next(h for k, h in handles.items() if k.startswith("passive wires"))
+    assert active.get_color() != passive.get_color()
+    assert np.sum(active.get_color()[:3]) > 0  # not black
+    assert "65 N" in active.get_label()
+
+
+def test_describe_actuation(paper):
+    from prismgen.solver import CableState
+
+    class R:
+        cables = {
+            c.name: CableState(
+                "length" if c.kind == "saddle" else "tension",
+                1.758,
+                65.0 if c.kind == "active" else 90.0,
+            )
+            for c in paper.cables
+        }
+
+    text = viz.describe_actuation(paper, R())
+    assert "active: tension 65 N" in text and "saddle: length held at 1.758 m" in text
 
 
 def test_paths(paper, tmp_path):
     frames = [posture(paper, dz=0.02 * np.sin(k / 3), dx=0.01 * k) for k in range(8)]
-    fig = viz.plot_paths(paper, frames)
-    assert "8 frames" in fig.axes[0].get_title()
+    fig = viz.plot_paths(paper, frames, actuation="servo-driven")
+    assert "8 frames" in fig._suptitle.get_text() and "servo-driven" in fig._suptitle.get_text()
+    legend = fig.axes[0].get_legend()
+    assert {t.get_text() for t in legend.get_texts()} == set(viz.moving_nodes(paper))
+    assert len(fig.axes) == 2  # the 3-D view and the magnified x-y panel
     assert_real_image(viz.save(fig, tmp_path / "paths.png"))
     fig = viz.plot_paths(paper, frames, nodes=["n21"], labels=False)
     assert_real_image(viz.save(fig, tmp_path / "paths1.png"))
@@ -107,7 +153,18 @@ def test_topology_graph_and_diagram(paper, tmp_path):
     n_segments = sum(len(c.segments()) for c in paper.cables)
     assert g.number_of_edges() == len(paper.bars) + n_segments
     assert g.has_edge("n02", "n11")  # b11
-    assert_real_image(viz.save(viz.plot_topology(paper), tmp_path / "topology.png"))
+    fig = viz.plot_topology(paper)
+    assert_real_image(viz.save(fig, tmp_path / "topology.png"))
+    # no bar label sits on a node: each label is farther from every node than a node's radius
+    ax = fig.axes[0]
+    pos = viz._diagram_layout(paper, g, None)
+    centres = np.array(list(pos.values()))
+    bar_names = {b.name for b in paper.bars}
+    labels = [t for t in ax.texts if t.get_text() in bar_names]
+    assert len(labels) == len(paper.bars)
+    for t in labels:
+        gap = np.min(np.linalg.norm(centres - np.array(t.get_position()), axis=1))
+        assert gap > 0.06, (t.get_text(), gap)
 
 
 # ---------------------------------------------------------------- the commands
