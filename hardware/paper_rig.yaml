@@ -16,6 +16,7 @@ motors:
   baudrate: 57600              # the servos' factory default (Baud Rate register = 1)
   protocol: 2.0
   latency_ms: 16               # FTDI latency timer; raise it on a busy PC or a hub
+  status_retries: 1            # a single missing/corrupt status packet is retried (logged)
   operating_mode: extended_position   # multi-turn: a spool turns more than +-180 deg
   move_velocity_rad_s: 1.0     # speed limit of position moves
   torque_off_on_close: true
@@ -47,7 +48,9 @@ limits:
 control:
   rate_hz: 20                  # trajectory runner cycle rate
   gain_rad_per_n: 0.01         # used only without a model Jacobian
-  max_step_rad: 0.5
+  max_step_rad: 0.5            # largest motor step per controller step
+  max_travel_rad: 5.0          # anti-windup: no wire moves further from where a run started
+  stall_steps: 8               # stop ("cannot track") after this many steps without progress
   tolerance_n: 1.0
   relax: 0.7
   samples_per_step: 4
@@ -57,6 +60,13 @@ control:
   posture_active_n: 65.0       # Table 1: s_a = 65 N
   posture_tolerance_n: 1.0
   posture_pairs: {a1: p1, a2: p2, a3: p3}   # same top-plate node (n22, n21, n23)
+
+# How the model (hw tension --ik, the simulated rig) actuates the wires: the actives are
+# held at their lengths by the servos; the passives are springs with the topology's
+# stiffness (1800 N/m) and the rest length at which each carries its nominal 90 N at the
+# nominal posture. Per wire: passives: {p1: {stiffness_n_per_m: ..., rest_length_m: ...}}.
+actuation:
+  passive_law: spring
 
 # Wire lengths at motor angle 0, written by 'prismgen hw calibrate posture'. Absent:
 # taken from the model's default equilibrium (a1 = a2 = a3 = 65 N).

@@ -31,6 +31,7 @@ def base_text() -> str:
 
 
 EOF = object()  # "append at the end of the file"
+ACTUATION = "actuation:\n  passive_law: spring"
 TOPOLOGY_LINE = f"topology: {ROOT / 'topologies' / 'paper_triangular_2stage.yaml'}"
 
 # (id, old text, new text, message regex, line: None = the edit's line, a number, or text
@@ -69,8 +70,8 @@ CASES = [
     ("move-velocity-inf", "move_velocity_rad_s: 1.0", "move_velocity_rad_s: .inf", "finite", None),
     (
         "retries-negative",
-        "  torque_off_on_close: true",
-        "  status_retries: -1",
+        "status_retries: 1 ",
+        "status_retries: -1 ",
         "greater than or equal to 0",
         None,
     ),
@@ -130,10 +131,10 @@ CASES = [
     ("relax-2", "relax: 0.7", "relax: 2", "less than or equal to 1", None),
     (
         "travel-zero",
-        "max_step_rad: 0.5",
-        "max_step_rad: 0.5\n  max_travel_rad: 0",
+        "max_travel_rad: 5.0",
+        "max_travel_rad: 0",
         "greater than 0",
-        "max_travel_rad:",
+        None,
     ),
     (
         "posture-pair-unknown",
@@ -212,15 +213,15 @@ CASES = [
     ),
     (
         "passive-is-active",
-        EOF,
+        ACTUATION,
         "actuation: {passives: {a1: {law: spring}}}",
         "is an active wire",
         None,
     ),
-    ("passive-law", EOF, "actuation: {passive_law: rubber}", "'spring' or 'tension'", None),
+    ("passive-law", ACTUATION, "actuation: {passive_law: rubber}", "'spring' or 'tension'", None),
     (
         "passive-stiffness",
-        EOF,
+        ACTUATION,
         "actuation: {passives: {p1: {stiffness_n_per_m: 0}}}",
         "greater than 0",
         None,

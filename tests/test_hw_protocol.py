@@ -196,3 +196,34 @@ def test_transmission():
     assert t.angle("a1", t.length("a1", -0.7)) == pytest.approx(-0.7)
     with pytest.raises(ValueError):
         SpoolTransmission(0.0)
+
+
+def test_firmware_crc_matches_the_host(tmp_path):
+    """The sketch's crc16_ccitt, compiled for this machine, agrees with lineproto's."""
+    import re
+    import shutil
+    import subprocess
+
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        pytest.skip("no C compiler")
+    ino = Path(__file__).resolve().parents[1] / "hardware/firmware/prismgen_tension"
+    text = (ino / "prismgen_tension.ino").read_text()
+    fn = re.search(r"static uint16_t crc16_ccitt\(const char \*p\) \{.*?\n\}\n", text, re.S)
+    assert fn, "crc16_ccitt not found in the sketch"
+    payloads = ["123456789", "T,1,17,123456,72801,8000,8000", "HELLO,prismgen-tension,2,1,7,80,2.0"]
+    src = tmp_path / "crc.c"
+    src.write_text(
+        "#include <stdint.h>\n#include <stdio.h>\n"
+        + fn.group(0)
+        + "int main(int argc, char **argv) {\n"
+        + '  for (int i = 1; i < argc; ++i) printf("%04X\\n", crc16_ccitt(argv[i]));\n'
+        + "  return 0;\n}\n"
+    )
+    exe = tmp_path / "crc"
+    subprocess.run([cc, "-O1", "-o", str(exe), str(src)], check=True, capture_output=True)
+    out = subprocess.run([str(exe), *payloads], check=True, capture_output=True, text=True)
+    assert out.stdout.split() == [f"{lp.checksum(p):04X}" for p in payloads]
+    # and the framing the sketch prints: "*%04X\r\n"
+    assert '"*%04X\\r\\n"' in text
+    assert lp.frame("$", payloads[1]).endswith(f"*{lp.checksum(payloads[1]):04X}\r\n".encode())
