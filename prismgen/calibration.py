@@ -52,6 +52,13 @@ def read_nodes_csv(path: str) -> dict[str, np.ndarray]:
 
 @dataclass
 class CalibrationResult:
+    """A fit's values with standard errors, correlations and node errors.
+
+    Node errors are distances (m) per measured free node; `mean_*` and `max_*` summarise
+    them (the report's statistic); `rms_*` is the RMS over coordinates (what least squares
+    minimises), kept for the command line.
+    """
+
     parameters: list[str]
     nominal: dict[str, float]
     values: dict[str, float]
@@ -69,23 +76,47 @@ class CalibrationResult:
     evaluations: int
     result: EquilibriumResult | None = None
     leave_one_out: dict[str, float] = field(default_factory=dict)
+    correlations: dict[str, dict[str, float]] = field(default_factory=dict)
+    at_bound: list[str] = field(default_factory=list)
+    tied: dict[str, list[str]] = field(default_factory=dict)
+
+    @property
+    def mean_before_m(self) -> float:
+        return float(np.mean(list(self.errors_before_m.values())))
+
+    @property
+    def mean_after_m(self) -> float:
+        return float(np.mean(list(self.errors_after_m.values())))
+
+    @property
+    def max_before_m(self) -> float:
+        return float(np.max(list(self.errors_before_m.values())))
+
+    @property
+    def max_after_m(self) -> float:
+        return float(np.max(list(self.errors_after_m.values())))
 
     def to_json(self) -> dict:
         return {
             "parameters": self.parameters,
+            "tied": self.tied,
             "nominal": self.nominal,
             "values": self.values,
             "standard_errors": self.standard_errors,
+            "correlations": self.correlations,
             "identifiable": self.identifiable,
+            "at_bound": self.at_bound,
             "singular_values": self.singular_values,
             "weakest_direction": self.weakest_direction,
             "nodes_used": self.nodes_used,
             "errors_before_m": self.errors_before_m,
             "errors_after_m": self.errors_after_m,
-            "rms_before_m": self.rms_before_m,
-            "rms_after_m": self.rms_after_m,
-            "mean_error_after_m": float(np.mean(list(self.errors_after_m.values()))),
-            "max_error_after_m": float(np.max(list(self.errors_after_m.values()))),
+            "mean_before_m": self.mean_before_m,
+            "max_before_m": self.max_before_m,
+            "mean_after_m": self.mean_after_m,
+            "max_after_m": self.max_after_m,
+            "rms_coordinate_error_before_m": self.rms_before_m,
+            "rms_coordinate_error_after_m": self.rms_after_m,
             "converged": self.converged,
             "message": self.message,
             "evaluations": self.evaluations,
@@ -101,16 +132,20 @@ class _Problem:
         params: Sequence[str],
         start: EquilibriumResult,
         nodes: Sequence[str],
+        tied: Mapping[str, Sequence[str]] | None = None,
     ):
         mod = robot.module
         self.robot, self.mod = robot, mod
         self.params = list(params)
+        self.pidx: list[list[int]] = []
         for name in self.params:
-            if name not in mod.INPUT_NAMES:
-                raise SolverInputError(
-                    f"calibration parameter {name!r} is not an input of the model"
-                )
-        self.pidx = [mod.INPUT_NAMES.index(n) for n in self.params]
+            members = list((tied or {}).get(name, [name]))
+            for m in members:
+                if m not in mod.INPUT_NAMES:
+                    raise SolverInputError(
+                        f"calibration parameter {m!r} is not an input of the model"
+                    )
+            self.pidx.append([mod.INPUT_NAMES.index(m) for m in members])
         self.nodes = list(nodes)
         self.nidx = [mod.NODE_NAMES.index(n) for n in self.nodes]
         self.target = np.concatenate([np.asarray(measured[n], dtype=float) for n in self.nodes])
@@ -120,7 +155,8 @@ class _Problem:
 
     def solve(self, theta: np.ndarray) -> EquilibriumResult | None:
         p = self.p0.copy()
-        p[self.pidx] = theta
+        for k, idx in enumerate(self.pidx):
+            p[idx] = theta[k]
         res = self.robot._solve_warm(self.last, p)
         self.evaluations += 1
         if not res.converged:
@@ -142,7 +178,8 @@ class _Problem:
         res = self.last
         mod = self.mod
         _, jx, jp = mod.residual_and_jacobians(res.x, res.p, True)
-        dx = -np.linalg.lstsq(jx, jp[:, self.pidx], rcond=None)[0]
+        jt = np.stack([jp[:, idx].sum(axis=1) for idx in self.pidx], axis=1)
+        dx = -np.linalg.lstsq(jx, jt, rcond=None)[0]
         _, jn, _ = mod.kinematics(res.x[: mod.NQ])
         jn = jn[self.nidx].reshape(len(self.nidx) * 3, mod.NQ)
         return jn @ dx[: mod.NQ]
@@ -156,12 +193,15 @@ def calibrate(
     nodes: Sequence[str] | None = None,
     bounds: Mapping[str, tuple[float, float]] | None = None,
     leave_one_out: bool = False,
+    tied: Mapping[str, Sequence[str]] | None = None,
 ) -> CalibrationResult:
     """Fit `params` (input names, e.g. s.length, p1.tension, a1.tension) so that the model's
     nodes match `measured` (m). Only free nodes are fitted (fixed base nodes carry no
-    information about the parameters). Standard errors from the Jacobian at the optimum;
-    a parameter is reported not identifiable when its standard error exceeds its value's
-    scale or the fit's Jacobian is rank deficient along it.
+    information about the parameters). `tied` names a parameter that sets several inputs
+    to one value ({"p.tension": ["p1.tension", "p2.tension", "p3.tension"]}). Standard
+    errors and correlations from the Jacobian at the optimum; a parameter is reported not
+    identifiable when its standard error exceeds half its value's scale or the fit's
+    Jacobian is rank deficient along it, and `at_bound` lists those that end on a bound.
     """
     mod = robot.module
     fixed = {n for b in robot.topology.bodies if b.kind == "fixed" for n in b.nodes}
@@ -173,8 +213,8 @@ def calibrate(
         raise SolverInputError(
             f"{len(nodes)} measured free nodes cannot determine {len(params)} parameters"
         )
-    prob = _Problem(robot, measured, params, start, nodes)
-    theta0 = np.array([start.p[i] for i in prob.pidx])
+    prob = _Problem(robot, measured, params, start, nodes, tied)
+    theta0 = np.array([float(np.mean(start.p[idx])) for idx in prob.pidx])
     lo = np.array([(bounds or {}).get(n, (0.0, np.inf))[0] for n in params])
     hi = np.array([(bounds or {}).get(n, (0.0, np.inf))[1] for n in params])
     r0 = prob.residual(theta0)
@@ -203,6 +243,14 @@ def calibrate(
     u, sv, vt = np.linalg.svd(js, full_matrices=False)
     cov = s2 * np.linalg.pinv(j.T @ j, rcond=1e-12)
     se = np.sqrt(np.maximum(np.diag(cov), 0.0))
+    with np.errstate(all="ignore"):
+        corr = cov / np.outer(se, se)
+    span = np.maximum(hi - lo, 1e-12)
+    ends = [
+        name
+        for k, name in enumerate(params)
+        if min(abs(fit.x[k] - lo[k]), abs(fit.x[k] - hi[k])) < 1e-6 * max(span[k], 1.0)
+    ]
     # the weakest direction of the relative sensitivities, if it is 100x weaker than the best
     weak = vt[-1] if sv.size and sv[-1] < 1e-2 * sv[0] else np.zeros(n)
     ident = {
@@ -225,13 +273,28 @@ def calibrate(
         message=str(fit.message),
         evaluations=prob.evaluations,
         result=final,
+        correlations={
+            a: {
+                b: float(corr[i, j]) if np.isfinite(corr[i, j]) else float("nan")
+                for j, b in enumerate(params)
+            }
+            for i, a in enumerate(params)
+        },
+        at_bound=ends,
+        tied={k: list(v) for k, v in (tied or {}).items() if k in params},
     )
     if leave_one_out:
         for node in nodes:
             rest = [k for k in nodes if k != node]
             # start from the full fit: same optimum basin, fewer solves
             sub = calibrate(
-                robot, measured, params, final if final is not None else start, rest, bounds
+                robot,
+                measured,
+                params,
+                final if final is not None else start,
+                rest,
+                bounds,
+                tied=tied,
             )
             if sub.result is None:
                 out.leave_one_out[node] = float("nan")

@@ -72,3 +72,20 @@ def table2_as_read(column: str = "simulation") -> dict[str, np.ndarray]:
 def table3() -> dict[str, float]:
     """Table 3 average node errors over the motion, in m."""
     return {r["node"]: float(r["average_error_mm"]) / 1000.0 for r in _rows("table3.csv")}
+
+
+# The report's one error statistic: the distance between model and table node, averaged over
+# the nine nodes that move (the base nodes are fixed by the geometry), with the largest.
+MOVING_NODES = ("n11", "n12", "n13", "n1a", "n1b", "n1c", "n21", "n22", "n23")
+
+
+def node_error(
+    model: dict[str, np.ndarray], table: dict[str, np.ndarray], nodes=MOVING_NODES
+) -> dict:
+    """Mean and max node distance (m) over `nodes` (default: the nine moving nodes)."""
+    dist = {n: float(np.linalg.norm(np.asarray(model[n]) - np.asarray(table[n]))) for n in nodes}
+    return {
+        "mean_m": float(np.mean(list(dist.values()))),
+        "max_m": float(max(dist.values())),
+        "distance_m": dist,
+    }

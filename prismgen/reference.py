@@ -24,7 +24,13 @@ from prismgen.registry import shipped_topology_paths
 ACTIVE = ("a1", "a2", "a3")
 PASSIVE = ("p1", "p2", "p3")
 CABLES = ACTIVE + PASSIVE + ("s",)
-FREE_NODES = ("n11", "n12", "n13", "n1a", "n1b", "n1c", "n21", "n22", "n23")
+FREE_NODES = paperdata.MOVING_NODES
+STATISTIC = (
+    "the distance between model and table node; mean and max over the nine moving "
+    "nodes (the base nodes are fixed by the geometry)"
+)
+PASSIVE_TENSION_BOUNDS_N = (0.0, 400.0)
+SADDLE_LENGTH_BOUNDS_M = (1.0, 2.5)
 RIG = {**{f"{a}.law": "length" for a in ACTIVE}, **{f"{p}.law": "spring" for p in PASSIVE}}
 
 # The synthetic counterpart of the 35 s experiment (Section 4.2, Figure 7). The figure's
@@ -47,7 +53,8 @@ def paper_topology_path() -> Path:
 
 
 def compare_nodes(model: dict[str, np.ndarray], table: dict[str, np.ndarray]) -> dict:
-    """Per-node differences (model - table) in m, their norms, mean and max."""
+    """Per-node differences (model - table) in m, their norms, and the report's statistic:
+    mean and max node distance over the nine moving nodes (paperdata.node_error)."""
     rows = {}
     for n in paperdata.NODE_ORDER:
         d = model[n] - table[n]
@@ -57,12 +64,12 @@ def compare_nodes(model: dict[str, np.ndarray], table: dict[str, np.ndarray]) ->
             "difference_m": d.tolist(),
             "distance_m": float(np.linalg.norm(d)),
         }
-    free = [rows[n]["distance_m"] for n in FREE_NODES]
+    err = paperdata.node_error(model, table)
     return {
         "nodes": rows,
-        "mean_m": float(np.mean(free)),
-        "max_m": float(np.max(free)),
-        "note": "mean and max over the nine free nodes (the base nodes are fixed by the geometry)",
+        "mean_m": err["mean_m"],
+        "max_m": err["max_m"],
+        "note": STATISTIC,
     }
 
 
@@ -106,11 +113,8 @@ def fit_geometry(
         return mod.node_positions(q)[idx].ravel() - target
 
     sol = least_squares(f, q0[:nq], xtol=1e-12, ftol=1e-12)
-    r = sol.fun.reshape(-1, 3)
-    return sol.x, {
-        "rms_m": float(np.sqrt(np.mean(sol.fun**2))),
-        "max_m": float(np.max(np.linalg.norm(r, axis=1))),
-    }
+    d = np.linalg.norm(sol.fun.reshape(-1, 3), axis=1)
+    return sol.x, {"mean_m": float(np.mean(d)), "max_m": float(np.max(d))}
 
 
 def table2_equilibrium_general(robot: Robot, table: dict[str, np.ndarray], q0: np.ndarray) -> dict:
@@ -208,6 +212,191 @@ def stability_study(robot: Robot, base) -> dict:
             "eigenvalues": st.eigenvalues[:4] if st else None,
             "dof": st.dof if st else None,
         }
+    return out
+
+
+# --------------------------------------------------------------------- diagnosis
+
+
+def _mm_pair(entry: dict) -> dict:
+    return {"mean_mm": 1000 * entry["mean_m"], "max_mm": 1000 * entry["max_m"]}
+
+
+def diagnosis_study(robot: Robot, general, tables: dict, t1: dict) -> tuple[dict, dict]:
+    """Tension-ratio scans, permuted Table 1 values, mirrored wirings.
+
+    Returns (the `diagnosis` entry of report.json, the details behind it).
+    """
+    from prismgen import diagnosis as D
+
+    t0, c0 = time.perf_counter(), time.process_time()
+    a, p = t1["s_a"], t1["s_p"]
+    scans = {
+        vary: D.ratio_scan(robot, general.x, tables, vary, a, p) for vary in ("passive", "active")
+    }
+    t_scans = time.perf_counter() - t0
+    perms = D.permutations(
+        robot, general.x, tables, {"active": a, "passive": p, "saddle": t1["s_s"]}
+    )
+    t1_ = time.perf_counter()
+    wirings = D.wiring_study(robot, general.x, tables, a, p)
+    t_wirings = time.perf_counter() - t1_
+    # the passive scan holds the actives at the load cells' 65 N: its sign change is the one
+    changes = scans["passive"]["twist_sign_change"]
+    best = {}
+    for col in tables:
+        cands = [scans[v]["best"][col] for v in scans if scans[v]["best"][col].get("converged")]
+        b = min(cands, key=lambda e: e["mean_m"])
+        best[col] = {
+            "ratio": b["ratio"],
+            "active_n": b["active_n"],
+            "passive_n": b["passive_n"],
+            "saddle_n": b["saddle_n"],
+            **_mm_pair(b),
+        }
+    mirrored = [
+        (w["best"]["simulation"]["mean_m"], w["wiring"])
+        for w in wirings
+        if w["best"]["simulation"].get("converged")
+    ]
+    best_mirror = min(mirrored) if mirrored else (math.nan, None)
+    entry = {
+        "twist_sign_change_ratio": changes[0]["ratio"]
+        if len(changes) == 1
+        else (changes[0]["ratio"] if changes else None),
+        "best": best,
+        "mirrored_wiring_best_mean_mm": 1000 * best_mirror[0],
+    }
+    details = {
+        "ratio": "passive over active tension",
+        "how_sign_change": "linear interpolation of the twist in the ratio between the two "
+        "neighbouring converged scan points of opposite twist",
+        "scans": scans,
+        "table1_ratio": p / a,
+        "table2_twist_rad": {c: D.plate_twist(t, robot.topology) for c, t in tables.items()},
+        "model_twist_rad": D.plate_twist(general.nodes, robot.topology),
+        "permutations": perms,
+        "wirings": wirings,
+        "paper_routes": D.describe_wiring(robot.topology),
+        "mirrored_wiring_best": best_mirror[1],
+        "mirrored_wiring_best_mean_mm_column": "simulation",
+        "seconds": {
+            "scans": t_scans,
+            "wirings": t_wirings,
+            "total": time.perf_counter() - t0,
+            "cpu_total": time.process_time() - c0,
+        },
+    }
+    return entry, details
+
+
+def floor_study(robot: Robot, tables: dict, model_best: dict, general) -> tuple[dict, dict]:
+    """The best 3-fold symmetric posture of this kinematics, per column (the floor)."""
+    from prismgen import diagnosis as D
+
+    entry, details = {}, {}
+    mod = robot.module
+    q0 = robot.initial_x()[: mod.NQ]
+    for col, table in tables.items():
+        fit = D.symmetric_floor(robot.topology, table, FREE_NODES)
+        # the symmetric posture must be one of the model's kinematics: fit q to it
+        _, kin = fit_geometry(mod, mod.NQ, fit.nodes, q0)
+        at_table1 = paperdata.node_error(general.nodes, table)
+        best_mean = model_best[col]["mean_mm"] / 1000
+        entry[col] = {"mean_mm": 1000 * fit.mean_m, "max_mm": 1000 * fit.max_m}
+        details[col] = {
+            "parameters": fit.parameters,
+            "distances_m": fit.distances_m,
+            "model_kinematics_reproduce_it_max_m": kin["max_m"],
+            "share_of_best_model_mean": fit.mean_m / best_mean,
+            "share_of_table1_model_mean": fit.mean_m / at_table1["mean_m"],
+            "table_twist_rad": D.plate_twist(table, robot.topology),
+        }
+    own = D.symmetric_floor(robot.topology, general.nodes, FREE_NODES)
+    details["self_check_model_posture_mean_m"] = own.mean_m
+    return entry, details
+
+
+WEAK_WORDS = 0.15  # components of a weakest direction smaller than this are not named
+
+
+def describe_direction(direction: dict[str, float]) -> str:
+    """A weakest parameter direction in words."""
+    big = {k: v for k, v in direction.items() if abs(v) >= WEAK_WORDS}
+    if not big:
+        return "none (every direction is determined)"
+    tens = {k: v for k, v in big.items() if k.endswith(".tension")}
+    if len(tens) == len(big) and len({np.sign(v) for v in tens.values()}) == 1:
+        text = "all fitted tensions changed together in proportion"
+        if len(tens) < sum(k.endswith(".tension") for k in direction):
+            text = "the tensions " + ", ".join(sorted(tens)) + " changed together"
+        return (
+            text + ": a common tension scale, which one posture sees only through gravity's "
+            "weight beside the tensions"
+        )
+    parts = [f"{'+' if v > 0 else '-'}{abs(v):.2f} {k}" for k, v in sorted(big.items())]
+    return "the combination " + ", ".join(parts) + " (relative changes)"
+
+
+def calibration_study(robot: Robot, general, tables: dict, t1: dict, leave_one_out: bool) -> dict:
+    """Calibration with the tension scale fixed (actives at Table 1's 65 N, what the load
+    cells measure), and the all-free fit for comparison."""
+    out: dict = {}
+    b_t = PASSIVE_TENSION_BOUNDS_N
+    b_s = SADDLE_LENGTH_BOUNDS_M
+    passive = [f"{w}.tension" for w in PASSIVE]
+    fits = {
+        "common": (["p.tension", "s.length"], {"p.tension": passive}),
+        "per_wire": (passive + ["s.length"], None),
+    }
+    details: dict = {"active_tension_n": t1["s_a"], "fits": {}}
+    for name, (params, tied) in fits.items():
+        bounds = {k: b_t for k in params if k.endswith(".tension")}
+        bounds["s.length"] = b_s
+        details["fits"][name] = {"parameters": params, "tied": tied or {}, "bounds": bounds}
+        for col, table in tables.items():
+            cal = calibrate(
+                robot, table, params, general, bounds=bounds, leave_one_out=leave_one_out, tied=tied
+            )
+            e = cal.to_json()
+            e["ratio"] = (
+                float(np.mean([cal.values[k] for k in params if k.endswith(".tension")]))
+                / t1["s_a"]
+            )
+            e["unidentifiable_direction"] = describe_direction(cal.weakest_direction)
+            details["fits"][name][col] = e
+    primary = "common"
+    details["primary"] = primary
+    scale_fixed = {}
+    for col in tables:
+        e = details["fits"][primary][col]
+        scale_fixed[col] = {
+            "mean_mm": 1000 * e["mean_after_m"],
+            "max_mm": 1000 * e["max_after_m"],
+            "parameters": {
+                k: {
+                    "value": e["values"][k],
+                    "standard_error": e["standard_errors"][k],
+                    "at_bound": k in e["at_bound"],
+                    "identifiable": e["identifiable"][k],
+                }
+                for k in e["parameters"]
+            },
+        }
+    out["scale_fixed"] = scale_fixed
+    out["scale_fixed_details"] = details
+    # all free: the saddle length and all six wire tensions (the previous report's fit)
+    params = ["s.length"] + passive + [f"{a}.tension" for a in ACTIVE]
+    bounds = {k: b_t for k in params if k.endswith(".tension")}
+    bounds["s.length"] = b_s
+    free = {"parameters": params, "bounds": bounds}
+    for col, table in tables.items():
+        cal = calibrate(robot, table, params, general, bounds=bounds, leave_one_out=leave_one_out)
+        e = cal.to_json()
+        e["offsets_n"] = {a: cal.values[f"{a}.tension"] - t1["s_a"] for a in ACTIVE}
+        e["unidentifiable_direction"] = describe_direction(cal.weakest_direction)
+        free[col] = e
+    out["all_free"] = free
     return out
 
 
@@ -313,12 +502,15 @@ def motion_study(
 # ----------------------------------------------------------------------- figures
 
 
-def figures(outdir: Path, robot: Robot, general, motion: dict) -> dict[str, str]:
-    import matplotlib
+MOTION_ACTUATION = (
+    "servo-driven, as on the rig: active wire lengths held by the servos "
+    f"(sinusoidal, {1000 * MOTION_LENGTH_AMPLITUDE_M:g} mm amplitude, phases 0/120/240 deg), "
+    "passive wires as 1800 N/m springs, saddle length held at l_s"
+)
 
-    matplotlib.use("Agg")
-    from matplotlib import pyplot as plt
 
+def figures(outdir: Path, robot: Robot, general, motion: dict, report: dict) -> dict[str, str]:
+    """The report's figures; each says which actuation and which table column it shows."""
     from prismgen import viz
 
     files = {}
@@ -327,33 +519,114 @@ def figures(outdir: Path, robot: Robot, general, motion: dict) -> dict[str, str]
         general.nodes,
         paperdata.table2_as_read("simulation"),
         tensions=viz.tensions_of(general),
-        title="Model (Table 1) vs Table 2 simulation (n1b as read)",
+        title="Figure 6 analogue: the model with Table 1's inputs (grey: Table 2, simulation "
+        "column, n1b as read)",
+        actuation="tension-driven, the paper's model: "
+        + viz.describe_actuation(robot.topology, general),
     )
     files["figure6"] = str(viz.save(fig, outdir / "fig6_initial_posture.png"))
-    plt.close(fig)
+    files["figure_twist"] = str(twist_figure(outdir / "fig_twist_vs_ratio.png", report))
     series = motion["_series"]
     frames = [r.nodes for r in series["forward"] if r.converged]
     fig = viz.plot_paths(
-        robot.topology, frames[::10], title="Node paths over the synthetic 35 s motion"
+        robot.topology,
+        frames[::10],
+        title="Figure 10 analogue: node paths over the synthetic 35 s motion (no table column: "
+        "the paper prints no numbers for it)",
+        actuation=MOTION_ACTUATION,
     )
     files["figure10"] = str(viz.save(fig, outdir / "fig10_node_paths.png"))
-    plt.close(fig)
     t = np.array([tt for tt, r in zip(series["times"], series["forward"]) if r.converged])
     n21 = np.array([r.nodes["n21"] for r in series["forward"] if r.converged])
-    fig, ax = plt.subplots(figsize=(8, 4))
+    fig = viz.new_figure((8.5, 4.6))
+    ax = fig.add_subplot()
     ax.plot(t, n21[:, 0] * 1000, label="x (model, forward)")
     ax.plot(t, n21[:, 1] * 1000, label="y (model, forward)")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("n21 position (mm)")
-    ax.set_title("n21 over the synthetic motion (cf. the paper's Figure 11)")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path = outdir / "fig11_n21_xy.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    files["figure11"] = str(path)
+    viz.set_title(
+        fig,
+        "Figure 11 analogue: n21 over the synthetic motion (no measured curve: the paper "
+        f"prints none)\n{MOTION_ACTUATION}",
+        fontsize=10,
+    )
+    files["figure11"] = str(viz.save(fig, outdir / "fig11_n21_xy.png"))
     return files
+
+
+def twist_figure(path: Path, report: dict) -> Path:
+    """Plate twist and mean node error against the passive/active tension ratio."""
+    from prismgen import viz
+
+    d = report["diagnosis"]
+    det = report["diagnosis_details"]
+    fig = viz.new_figure((12.0, 5.2))
+    ax, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    styles = {"passive": ("tab:blue", "-"), "active": ("tab:orange", "--")}
+    labels = {
+        "passive": f"passives varied, actives at {det['scans']['passive']['held_n']:g} N",
+        "active": f"actives varied, passives at {det['scans']['active']['held_n']:g} N",
+    }
+    for vary, scan in det["scans"].items():
+        pts = [p for p in scan["points"] if p["converged"]]
+        r = [p["ratio"] for p in pts]
+        c, ls = styles[vary]
+        ax.plot(r, [p["twist_rad"] for p in pts], color=c, ls=ls, lw=1.8, label=labels[vary])
+        for col, mk in (("simulation", "-"), ("experiment", ":")):
+            ax2.plot(
+                r,
+                [1000 * p[f"{col}_mean_m"] for p in pts],
+                color=c,
+                ls=mk,
+                lw=1.6,
+                label=f"{col} column; {labels[vary]}",
+            )
+    for col, ls in (("simulation", "-"), ("experiment", ":")):
+        ax.axhline(
+            det["table2_twist_rad"][col],
+            color="k",
+            ls=ls,
+            lw=1.0,
+            label=f"Table 2 {col} column: {det['table2_twist_rad'][col]:+.3f} rad",
+        )
+        b = d["best"][col]
+        ax2.plot(b["ratio"], b["mean_mm"], "o", color="k", ms=5)
+        ax2.annotate(
+            f"best {col}: {b['mean_mm']:.1f} mm at {b['ratio']:.3f}",
+            (b["ratio"], b["mean_mm"]),
+            textcoords="offset points",
+            xytext=(10, -14 if col == "simulation" else 8),
+            fontsize=8,
+        )
+    for a in (ax, ax2):
+        a.axvline(
+            det["table1_ratio"],
+            color="crimson",
+            lw=1.0,
+            label=f"Table 1: {det['table1_ratio']:.3f} (90 N / 65 N)",
+        )
+        a.set_xscale("log")
+        a.set_xlabel("passive / active tension")
+        a.grid(alpha=0.3, which="both")
+    sc = d["twist_sign_change_ratio"]
+    if sc is not None:
+        ax.axvline(sc, color="0.4", lw=0.8, ls="-.", label=f"twist changes sign at {sc:.3f}")
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.set_ylabel("plate twist about z (rad)")
+    ax.legend(fontsize=7.5, loc="upper right")
+    ax2.set_ylabel("mean node distance, 9 moving nodes (mm)")
+    ax2.set_ylim(bottom=0)
+    ax2.legend(fontsize=7, loc="upper left")
+    viz.set_title(
+        fig,
+        "Plate twist and node error against the tension ratio, tension-driven (the paper's "
+        "model), saddle held at l_s; compared with Table 2's simulation and experiment "
+        "columns (n1b as read)",
+        fontsize=10,
+    )
+    return viz.save(fig, path)
 
 
 # ------------------------------------------------------------------------ report
@@ -363,7 +636,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     """Run the whole reference case; write report.md, report.json and figures to outdir."""
     from prismgen.paper_formulation import PaperRobot
 
-    t_start = time.perf_counter()
+    t_start, c_start = time.perf_counter(), time.process_time()
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     path = paper_topology_path()
@@ -445,34 +718,17 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     )
     report["stability"] = stability_study(robot, general)
 
-    # calibration, to each column (as read), through the general model's solver
-    params = ["s.length"] + [f"{p}.tension" for p in PASSIVE] + [f"{a}.tension" for a in ACTIVE]
-    bounds = {k: (0.0, 400.0) for k in params if k.endswith(".tension")}
-    bounds["s.length"] = (1.0, 2.5)
-    report["calibration"] = {
-        "parameters": params,
-        "bounds": bounds,
-        "note": "tension bounds 0..400 N (beyond the rig's load cells); the active tensions' "
-        "fitted values minus 65 N are the per-wire tension offsets",
-    }
-    for col in ("simulation", "experiment"):
-        cal = calibrate(
-            robot,
-            paperdata.table2_as_read(col),
-            params,
-            general,
-            bounds=bounds,
-            leave_one_out=calibrate_leave_one_out,
-        )
-        entry = cal.to_json()
-        entry["offsets_n"] = {a: cal.values[f"{a}.tension"] - t1["s_a"] for a in ACTIVE}
-        entry["at_bound"] = [
-            k for k in params if min(abs(cal.values[k] - b) for b in bounds[k]) < 1e-6
-        ]
-        if cal.result is not None:
-            entry["plate_phi_z"] = cal.result.coordinates["plate.phi_z"]
-            entry["stable"] = None
-        report["calibration"][col] = entry
+    # why Table 2 comes out as it does, and what a symmetric model can reach at best
+    tables = {col: paperdata.table2_as_read(col) for col in ("simulation", "experiment")}
+    report["diagnosis"], report["diagnosis_details"] = diagnosis_study(robot, general, tables, t1)
+    report["symmetric_floor"], report["symmetric_floor_details"] = floor_study(
+        robot, tables, report["diagnosis"]["best"], general
+    )
+    # calibration to each column (as read), through the general model's solver
+    report["calibration"] = calibration_study(
+        robot, general, tables, t1, leave_one_out=calibrate_leave_one_out
+    )
+    report["diagnosis_details"]["conclusion"] = conclusion(report)
 
     # motion: the paper's variable (tension) and the rig's (servo position)
     motions = {
@@ -512,8 +768,9 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         "noisy_step_evaluation_budget": NOISY_STEP_EVALUATIONS,
     }
     report["table3_paper_m"] = paperdata.table3()
-    report["figures"] = figures(outdir, robot, general, motions["length"])
+    report["figures"] = figures(outdir, robot, general, motions["length"], report)
     report["seconds"] = time.perf_counter() - t_start
+    report["cpu_seconds"] = time.process_time() - c_start
     (outdir / "report.json").write_text(json.dumps(_clean(report), indent=2) + "\n")
     (outdir / "report.md").write_text(render_markdown(report))
     return report
@@ -551,24 +808,81 @@ def render_markdown(r: dict) -> str:
     return render(r)
 
 
+def motion_statistic(run: dict) -> dict:
+    """Mean and max over the nine moving nodes of the per-node average error of a run."""
+    v = [run["average_node_error_m"][n] for n in FREE_NODES]
+    ok = [x for x in v if x is not None and math.isfinite(x)]
+    return {
+        "mean_m": float(np.mean(ok)) if ok else float("nan"),
+        "max_m": float(np.max(ok)) if ok else float("nan"),
+    }
+
+
+def conclusion(r: dict) -> str:
+    """The diagnosis in one sentence, from the numbers."""
+    d = r["diagnosis"]
+    det = r["diagnosis_details"]
+    bs, be = d["best"]["simulation"], d["best"]["experiment"]
+    fl = r["symmetric_floor"]
+    s_a, s_p = det["scans"]["passive"]["held_n"], det["scans"]["active"]["held_n"]
+    swap = next(
+        (
+            p
+            for p in det["permutations"]
+            if p["saddle_held"] and p["active_n"] == s_p and p["passive_n"] == s_a
+        ),
+        None,
+    )
+    text = (
+        f"Table 2 is what this model gives for a passive/active tension ratio near "
+        f"{bs['ratio']:.2f} (simulation column, mean {bs['mean_mm']:.1f} mm) or "
+        f"{be['ratio']:.2f} (experiment, {be['mean_mm']:.1f} mm), not Table 1's "
+        f"{det['table1_ratio']:.2f}: the twist changes sign at a ratio of "
+        f"{d['twist_sign_change_ratio']:.2f}"
+    )
+    if swap and swap["converged"]:
+        text += (
+            f", and Table 1's active and passive values swapped (actives {swap['active_n']:g} N, "
+            f"passives {swap['passive_n']:g} N) give {1000 * swap['simulation_mean_m']:.1f} mm"
+        )
+    text += (
+        f"; no mirrored wiring does better (best {d['mirrored_wiring_best_mean_mm']:.1f} mm), and "
+        f"of what remains the table's own asymmetry accounts for {fl['simulation']['mean_mm']:.1f}"
+        f" mm (simulation) and {fl['experiment']['mean_mm']:.1f} mm (experiment), the floor of "
+        "any model with symmetric inputs."
+    )
+    return text
+
+
 def summary(r: dict) -> str:
+    """The console summary: the same numbers, from the same report entries, as report.md."""
     g = r["formulations"]["general"]
     lines = [
-        f"reference case written in {r['seconds']:.1f} s",
+        f"reference case written in {r['seconds']:.1f} s ({r['cpu_seconds']:.1f} s CPU)",
         f"general formulation: {'converged' if g['converged'] else 'NOT converged'}, plate z "
-        f"{g['plate']['z']:.4f} m, twist {g['plate']['phi_z']:.3f} rad, saddle {g['saddle_tension_n']:.1f} N, "
+        f"{g['plate']['z']:.4f} m, twist {r['diagnosis_details']['model_twist_rad']:.3f} rad, "
+        f"saddle {g['saddle_tension_n']:.1f} N, "
         f"{'stable' if g['stability']['stable'] else 'unstable'} under tension control",
+        f"node error = {STATISTIC}",
     ]
     for col in ("simulation", "experiment"):
         t2 = g["table2"][col]["as_read"]
-        cal = r["calibration"][col]
+        b = r["diagnosis"]["best"][col]
+        cal = r["calibration"]["scale_fixed"][col]
+        fl = r["symmetric_floor"][col]
         lines.append(
-            f"Table 2 {col} (n1b as read): mean {_mm(t2['mean_m'])} mm, max {_mm(t2['max_m'])} mm; "
-            f"after calibration rms {_mm(cal['rms_after_m'])} mm"
+            f"Table 2 {col} (n1b as read): Table 1 inputs mean {_mm(t2['mean_m'])} mm (max "
+            f"{_mm(t2['max_m'])}); best ratio {b['ratio']:.3f} mean {b['mean_mm']:.1f} mm (max "
+            f"{b['max_mm']:.1f}); calibrated, actives at 65 N: mean {cal['mean_mm']:.1f} mm "
+            f"(max {cal['max_mm']:.1f}); symmetric floor mean {fl['mean_mm']:.1f} mm (max "
+            f"{fl['max_mm']:.1f})"
         )
     m = r["motion"]["length"]
+    ex, no = motion_statistic(m["exact"]), motion_statistic(m["noise_1mm"])
     lines.append(
-        f"motion (servo-driven): IK recovers nodes to {_mm(max(m['exact']['average_node_error_m'].values()))} mm "
-        f"exact, {_mm(max(m['noise_1mm']['average_node_error_m'].values()))} mm with 1 mm noise (worst node)"
+        f"motion (servo-driven), inverse problem from the plate path: mean {_mm(ex['mean_m'])} "
+        f"mm (max {_mm(ex['max_m'])}) exact, mean {_mm(no['mean_m'])} mm (max "
+        f"{_mm(no['max_m'])}) with 1 mm noise"
     )
+    lines.append("conclusion: " + conclusion(r))
     return "\n".join(lines)

@@ -21,6 +21,18 @@ def _f(v, digits=3) -> str:
     return f"{v:.{digits}g}"
 
 
+def _opening(paper: str, ours: str) -> list[str]:
+    """Each section's first line: what the paper reports, what we get."""
+    return [f"*The paper reports* {paper} / *we get* {ours}", ""]
+
+
+def _mmv(v) -> str:
+    """A value already in mm."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return f"{v:.1f}"
+
+
 def _table2_block(cmp: dict, title: str) -> list[str]:
     out = [
         f"**{title}** (mm; difference = model - table)",
@@ -38,7 +50,7 @@ def _table2_block(cmp: dict, title: str) -> list[str]:
         )
     out += [
         "",
-        f"Mean {_mm(cmp['mean_m'])} mm, max {_mm(cmp['max_m'])} mm over the nine free nodes.",
+        f"Node error: mean {_mm(cmp['mean_m'])} mm, max {_mm(cmp['max_m'])} mm.",
         "",
     ]
     return out
@@ -59,15 +71,26 @@ def render(r: dict) -> str:
     ]
 
     # summary
+    from prismgen.reference import STATISTIC, conclusion, motion_statistic
+
     L += ["## Summary", ""]
+    L += [
+        f"**Node error**, used throughout: {STATISTIC}. Any other figure is named for what it is.",
+        "",
+        f"**Conclusion.** {conclusion(r)}",
+        "",
+    ]
     t2s = g["table2"]["simulation"]["as_read"]
     t2e = g["table2"]["experiment"]["as_read"]
-    cs, ce = r["calibration"]["simulation"], r["calibration"]["experiment"]
-    ms = r["motion"]["length"]
+    det = r["diagnosis_details"]
+    sf = r["calibration"]["scale_fixed"]
+    ms = motion_statistic(r["motion"]["length"]["exact"])
+    mn = motion_statistic(r["motion"]["length"]["noise_1mm"])
     L += [
         f"- With Table 1's inputs the model stands at plate height {g['plate']['z']:.4f} m with the plate "
-        f"twisted by {g['plate']['phi_z']:.3f} rad; Table 2's simulated posture has the plate twisted the "
-        f"other way (about +0.41 rad, from its nodes). Node errors to Table 2 (n1b as read): simulation column "
+        f"twisted by {det['model_twist_rad']:+.3f} rad; Table 2's nodes put the twist at "
+        f"{det['table2_twist_rad']['simulation']:+.3f} rad (simulation column) and "
+        f"{det['table2_twist_rad']['experiment']:+.3f} rad (experiment). Node error: simulation column "
         f"mean {_mm(t2s['mean_m'])} mm (max {_mm(t2s['max_m'])}), experiment column mean {_mm(t2e['mean_m'])} mm "
         f"(max {_mm(t2e['max_m'])}). Heights agree within a few cm; the difference is the twist.",
         f"- The paper's own equations (CE1-CE6, `formulation: paper`) give the same posture: "
@@ -77,24 +100,31 @@ def render(r: dict) -> str:
         f"residual there is {_f(g['table2_equilibrium']['residual_table1']['norm'])} (N, N m), and no set of "
         f"non-negative tensions balances it (best residual "
         f"{_f(g['table2_equilibrium']['residual_best_fit']['norm'])}).",
+        f"- Best tension ratio (passive / active): simulation column {r['diagnosis']['best']['simulation']['ratio']:.3f}, "
+        f"mean {_mmv(r['diagnosis']['best']['simulation']['mean_mm'])} mm; experiment column "
+        f"{r['diagnosis']['best']['experiment']['ratio']:.3f}, mean {_mmv(r['diagnosis']['best']['experiment']['mean_mm'])} mm. "
+        f"Symmetric floor: {_mmv(r['symmetric_floor']['simulation']['mean_mm'])} mm and "
+        f"{_mmv(r['symmetric_floor']['experiment']['mean_mm'])} mm.",
         "- Under tension control (the paper's model) the equilibrium is unstable; with the servos holding the "
         "active lengths and the passive wires as springs (the rig) it is stable.",
-        f"- Calibration (saddle length, passive tensions, active tensions) lowers the rms node error from "
-        f"{_mm(cs['rms_before_m'])} to {_mm(cs['rms_after_m'])} mm (simulation column) and from "
-        f"{_mm(ce['rms_before_m'])} to {_mm(ce['rms_after_m'])} mm (experiment column); "
-        f"the tensions are not identifiable from one posture (see below).",
-        f"- Synthetic motion (servo-driven): the inverse problem given the exact plate path recovers every node "
-        f"to {_mm(max(ms['exact']['average_node_error_m'].values()))} mm; with 1 mm of noise on the plate "
-        f"position the median node error is {_mm(max(ms['noise_1mm']['median_node_error_m'][n] for n in FREE))} mm "
-        f"(worst node), far from Table 3's sub-millimetre figures.",
+        f"- Calibration with the actives at the load cells' 65 N (common passive tension and saddle length; "
+        f"{_identifiability(sf)}): node error mean {_mmv(sf['simulation']['mean_mm'])} mm (simulation column), "
+        f"{_mmv(sf['experiment']['mean_mm'])} mm (experiment column).",
+        f"- Synthetic motion (servo-driven): the inverse problem given the exact plate path recovers the nodes "
+        f"(mean {_mm(ms['mean_m'])} mm); with 1 mm of noise on the plate position the node error is mean "
+        f"{_mm(mn['mean_m'])} mm (worst node {_mm(mn['max_m'])} mm), far from Table 3's sub-millimetre figures.",
         "",
     ]
 
     # choices
     sl = r["saddle_length"]
+    L += ["## Choices the paper leaves open", ""]
+    L += _opening(
+        "no saddle length l_s, and s_s = 120 N as an initial value",
+        f"l_s = {sl['value_m']:.4f} m from Table 2's posture, and the saddle tension from equilibrium "
+        f"({g['saddle_tension_n']:.1f} N).",
+    )
     L += [
-        "## Choices the paper leaves open",
-        "",
         f"- **Saddle length** l_s = {sl['value_m']:.4f} m: {sl['how']} "
         f"({sl['table2_route_length_as_read_m']:.4f} m as read, {sl['table2_route_length_printed_m']:.4f} m "
         "with n1b as printed). The paper prints no value (CE6). The equilibrium saddle tension then is "
@@ -115,9 +145,16 @@ def render(r: dict) -> str:
     ]
 
     # n1b
+    L += ["## The n1b row of Table 2", ""]
+    nb = r["n1b"]["simulation"]
+    pred_x = 0.5 * (nb["predicted_from_n1a_m"][0] + nb["predicted_from_n1c_m"][0])
+    L += _opening(
+        "n1b at x = +135 mm (simulation) and +122 mm (experiment), 15 mm from n1a",
+        f"the 3-fold symmetry predicts x = {_mm(pred_x)} mm (simulation column); the reading with "
+        f"x negative is {_mm(nb['as_read_distance_to_prediction_m'])} mm from the prediction, the "
+        f"printed value {_mm(nb['printed_distance_to_prediction_m'])} mm.",
+    )
     L += [
-        "## The n1b row of Table 2",
-        "",
         "| column | printed (mm) | as read (mm) | symmetry prediction from n1a (mm) | from n1c (mm) | "
         "printed: distance to prediction | as read: distance | printed: distance to n1a |",
         "|---|---|---|---|---|---|---|---|",
@@ -147,6 +184,11 @@ def render(r: dict) -> str:
 
     # initial posture
     L += ["## Initial posture (Section 4.1)", ""]
+    L += _opening(
+        "Table 2's simulated posture from Table 1's inputs, \"relatively close\" to the experiment",
+        f"node error mean {_mm(t2s['mean_m'])} mm to the simulation column and {_mm(t2e['mean_m'])} mm to "
+        "the experiment column with Table 1's inputs (tension-driven, saddle held at l_s).",
+    )
     for name, e in (("general", g), ("paper", p)):
         L += [
             f"### Formulation `{name}`",
@@ -171,13 +213,16 @@ def render(r: dict) -> str:
             ]
 
     # equilibrium check
+    L += ["## Is Table 2 an equilibrium?", ""]
+    L += _opening(
+        "Table 2's simulation column as the equilibrium for Table 1's tensions",
+        f"a generalized-force residual of {_f(g['table2_equilibrium']['residual_table1']['norm'])} there.",
+    )
     L += [
-        "## Is Table 2 an equilibrium?",
-        "",
         "The coordinates that best reproduce Table 2's simulated nodes (n1b as read) are found first "
         "(kinematic fit), then the equilibrium equations are evaluated there.",
         "",
-        "| formulation | kinematic fit rms / max (mm) | residual with Table 1 tensions (norm, max) | "
+        "| formulation | kinematic fit: node error mean / max (mm) | residual with Table 1 tensions (norm, max) | "
         "best-fit non-negative tensions (N) | residual with best-fit tensions |",
         "|---|---|---|---|---|",
     ]
@@ -185,7 +230,7 @@ def render(r: dict) -> str:
         te = e["table2_equilibrium"]
         best = ", ".join(f"{k} {v:.1f}" for k, v in te["best_fit_tensions_n"].items())
         L.append(
-            f"| {name} | {_mm(te['geometry_fit']['rms_m'])} / {_mm(te['geometry_fit']['max_m'])} | "
+            f"| {name} | {_mm(te['geometry_fit']['mean_m'])} / {_mm(te['geometry_fit']['max_m'])} | "
             f"{_f(te['residual_table1']['norm'])}, {_f(te['residual_table1']['max_abs'])} | {best} | "
             f"{_f(te['residual_best_fit']['norm'])} |"
         )
@@ -205,10 +250,16 @@ def render(r: dict) -> str:
         "",
     ]
 
+    L += _diagnosis(r)
+    L += _floor(r)
+
     # stability
+    L += ["## Stability: tension control versus position control", ""]
+    L += _opening(
+        "no stability analysis",
+        "the tension-driven posture is unstable, the rig's (servo-held lengths, spring passives) stable.",
+    )
     L += [
-        "## Stability: tension control versus position control",
-        "",
         "| actuation | same posture (max node shift, mm) | stable | smallest eigenvalues | free directions |",
         "|---|---|---|---|---|",
     ]
@@ -227,67 +278,15 @@ def render(r: dict) -> str:
         "",
     ]
 
-    # calibration
-    cal = r["calibration"]
-    L += [
-        "## Calibration to Table 2",
-        "",
-        "Nonlinear least squares through the solver (implicit-function Jacobian), fitted to the nine free "
-        "nodes of each column (n1b as read); bounds "
-        + ", ".join(f"{k} {v[0]:g}..{v[1]:g}" for k, v in cal["bounds"].items())
-        + ".",
-        "",
-    ]
-    for col in ("simulation", "experiment"):
-        c = cal[col]
-        L += [
-            f"### {col.capitalize()} column",
-            "",
-            f"rms node error {_mm(c['rms_before_m'])} mm before, {_mm(c['rms_after_m'])} mm after "
-            f"(mean {_mm(c['mean_error_after_m'])}, max {_mm(c['max_error_after_m'])} mm); "
-            f"{c['evaluations']} solves; {c['message']}",
-            "",
-            "| parameter | nominal | fitted | standard error | identifiable |",
-            "|---|---|---|---|---|",
-        ]
-        for k in c["parameters"]:
-            flag = "yes" if c["identifiable"][k] else "no"
-            if k in c["at_bound"]:
-                flag += " (at its bound)"
-            L.append(
-                f"| {k} | {_f(c['nominal'][k], 5)} | {_f(c['values'][k], 5)} | "
-                f"{_f(c['standard_errors'][k], 3)} | {flag} |"
-            )
-        L += [
-            "",
-            "Per-wire active tension offsets (fitted - 65 N): "
-            + ", ".join(f"{k} {v:+.1f} N" for k, v in c["offsets_n"].items())
-            + ".",
-            "Singular values of the relative-sensitivity Jacobian: "
-            + ", ".join(_f(v) for v in c["singular_values"])
-            + "; weakest direction: "
-            + ", ".join(f"{k} {v:+.2f}" for k, v in c["weakest_direction"].items() if abs(v) > 0.05)
-            + ".",
-            "",
-            "| node | error before (mm) | error after (mm) | left out: predicted error (mm) |",
-            "|---|---|---|---|",
-        ]
-        for n in c["nodes_used"]:
-            L.append(
-                f"| {n} | {_mm(c['errors_before_m'][n])} | {_mm(c['errors_after_m'][n])} | "
-                f"{_mm(c['leave_one_out_m'].get(n))} |"
-            )
-        L.append("")
-    L += [
-        "One posture cannot separate the tension level from the geometry: all tensions scaled together "
-        "change the posture only through gravity's relative weight, and the held saddle turns a common change "
-        "of the active tensions into self-stress. The leave-one-node-out column fits without a node and "
-        "predicts it; where it is much larger than the in-sample error the fit is paying for its freedom.",
-        "",
-    ]
+    L += _calibration(r)
 
     # motion
     L += ["## Motion (Section 4.2) and the Table 3 analogue", ""]
+    L += _opening(
+        "average node errors of 0.16-1.6 mm over the 35 s motion (Table 3)",
+        f"mean {_mm(ms['mean_m'])} mm with the exact plate path and {_mm(mn['mean_m'])} mm (max "
+        f"{_mm(mn['max_m'])}) with 1 mm of plate noise, servo-driven.",
+    )
     ch = r["motion"]["choices"]
     L += [
         f"Figure 7's amplitudes and period are not given as numbers, so the synthetic motion is: "
@@ -315,15 +314,29 @@ def render(r: dict) -> str:
             f"({m['noise_1mm']['rate_hz']:g} Hz samples), "
             f"{100 * m['noise_1mm']['fraction_within_10mm']:.0f}% of them with every node within 10 mm.",
             "",
+            "Per node: the average over the samples of the node's distance to the forward "
+            "posture (Table 3's quantity), and its median; the last rows are the report's node "
+            "error over those averages (mean and max over the nine moving nodes).",
+            "",
             "| node | Table 3 (paper, mm) | exact plate path: mean (mm) | 1 mm noise: mean (mm) | "
-            "1 mm noise: median (mm) | noise in x, y only: median (mm) |",
-            "|---|---|---|---|---|---|",
+            "1 mm noise: median (mm) | noise in x, y only: mean (mm) | noise in x, y only: median (mm) |",
+            "|---|---|---|---|---|---|---|",
         ]
         for n in paperdata.NODE_ORDER:
             L.append(
                 f"| {n} | {_mm(t3[n])} | {_mm(m['exact']['average_node_error_m'][n])} | "
                 f"{_mm(m['noise_1mm']['average_node_error_m'][n])} | {_mm(m['noise_1mm']['median_node_error_m'][n])} | "
+                f"{_mm(m['noise_1mm_xy_only']['average_node_error_m'][n])} | "
                 f"{_mm(m['noise_1mm_xy_only']['median_node_error_m'][n])} |"
+            )
+        st = {k: motion_statistic(m[k]) for k in ("exact", "noise_1mm", "noise_1mm_xy_only")}
+        t3m = [t3[n] for n in FREE]
+        for stat in ("mean", "max"):
+            agg = sum(t3m) / len(t3m) if stat == "mean" else max(t3m)
+            L.append(
+                f"| **{stat}, 9 moving nodes** | {_mm(agg)} | {_mm(st['exact'][stat + '_m'])} | "
+                f"{_mm(st['noise_1mm'][stat + '_m'])} | - | "
+                f"{_mm(st['noise_1mm_xy_only'][stat + '_m'])} | - |"
             )
         L += [
             "",
@@ -353,8 +366,308 @@ def render(r: dict) -> str:
 
     # figures
     L += ["## Figures", ""]
+    L += _opening(
+        "Figures 6, 10 and 11",
+        "their analogues below; each says which actuation and which table column it shows.",
+    )
     for k, v in r["figures"].items():
         name = v.rsplit("/", 1)[-1]
         L.append(f"- {k}: ![{k}]({name})")
     L.append("")
     return "\n".join(L)
+
+
+def _diagnosis(r: dict) -> list[str]:
+    from prismgen.reference import conclusion
+
+    d, det = r["diagnosis"], r["diagnosis_details"]
+    bs, be = d["best"]["simulation"], d["best"]["experiment"]
+    L = ["## Why Table 2 comes out as it does", ""]
+    L += _opening(
+        f"Table 2 for Table 1's tensions (passive / active = {det['table1_ratio']:.3f})",
+        f"Table 2 at a ratio of {bs['ratio']:.3f} (simulation column, mean {_mmv(bs['mean_mm'])} mm) "
+        f"and {be['ratio']:.3f} (experiment, mean {_mmv(be['mean_mm'])} mm).",
+    )
+    L += [conclusion(r), ""]
+    L += [
+        "The ratio is the passive over the active tension. Two scans, tension-driven with the saddle "
+        "held at l_s: the passive tension with the actives at Table 1's 65 N, and the active tension "
+        "with the passives at Table 1's 90 N ("
+        + ", ".join(
+            f"{v} scan: {sc['solver']['points']} points in {sc['solver']['batched_calls']} batched "
+            f"calls, {sc['solver']['batched_converged']} converged there, "
+            f"{sc['solver'].get('serial_converged', 0)} more by the serial solver"
+            for v, sc in det["scans"].items()
+        )
+        + "). Each batch grows outward from Table 1's point, every point warm-started from its "
+        "nearest solved neighbour; every equilibrium is checked by evaluating the residual.",
+        "",
+        "| scan | twist changes sign at | best for simulation: ratio, tensions a/p/s (N), mean / max (mm) "
+        "| best for experiment |",
+        "|---|---|---|---|",
+    ]
+    for vary, sc in det["scans"].items():
+        ch = (
+            ", ".join(
+                f"{c['ratio']:.3f} (between {c['between'][0]:.3f} and {c['between'][1]:.3f})"
+                for c in sc["twist_sign_change"]
+            )
+            or "no sign change"
+        )
+        cells = []
+        for col in ("simulation", "experiment"):
+            b = sc["best"][col]
+            cells.append(
+                f"{b['ratio']:.3f}: {b['active_n']:.1f} / {b['passive_n']:.1f} / {b['saddle_n']:.1f}; "
+                f"{_mm(b['mean_m'])} / {_mm(b['max_m'])}"
+                if b.get("converged")
+                else "-"
+            )
+        L.append(f"| {vary} tension varied | {ch} | {cells[0]} | {cells[1]} |")
+    L += [
+        "",
+        f"The sign change ({det['how_sign_change']}) of the passive scan is the headline number "
+        f"({d['twist_sign_change_ratio']:.3f}): its actives stay at the value the load cells measure. "
+        "The best ratios are refined between the grid's neighbours by a bounded 1-D search. "
+        "The two scans differ only through gravity's weight beside the tensions. See the twist figure.",
+        "",
+        "**Table 1's three values permuted** among the wire groups (active, passive, saddle). With the "
+        "saddle held at l_s its assigned value is unused and its tension is solved; with the saddle at "
+        "the assigned tension its length is free.",
+        "",
+        "| active (N) | passive (N) | saddle (N) | saddle | ratio | converged | twist (rad) | saddle "
+        "tension (N) / length (m) | simulation: mean / max (mm) | experiment: mean / max (mm) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for p in det["permutations"]:
+        L.append(
+            f"| {p['active_n']:g} | {p['passive_n']:g} | {p['saddle_n']:g} | "
+            f"{'held at l_s' if p['saddle_held'] else 'at its tension'} | {p['ratio']:.3f} | "
+            f"{'yes' if p['converged'] else 'no'} | {_f(p['twist_rad'])} | "
+            f"{_f(p['saddle_tension_n'], 4)} / {_f(p['saddle_length_m'], 4)} | "
+            f"{_mm(p['simulation_mean_m'])} / {_mm(p['simulation_max_m'])} | "
+            f"{_mm(p['experiment_mean_m'])} / {_mm(p['experiment_max_m'])} |"
+        )
+    L += [
+        "",
+        "With the saddle at a fixed tension the structure has no equilibrium near Table 2: either "
+        "none is found, or the one found has a saddle several metres long, nothing like the robot.",
+        "",
+        "**Mirrored wirings.** Built from the paper topology: each active or passive wire led to the "
+        "other plate node next to its base node (pulley unchanged), and the saddle loop rerouted so "
+        "that each bottom tip meets the other pair of top tips (both 3-fold symmetric ways, "
+        "`saddle1` and `saddle2`); every combination, each generated as its own module (cached by "
+        "content) and solved at Table 1's inputs and along the passive-tension scan (batched).",
+        "",
+        "| wiring | changed routes | at Table 1: twist (rad), simulation mean (mm) | scan points "
+        "converged | best ratio, simulation mean / max (mm) | best ratio, experiment mean (mm) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for w in det["wirings"]:
+        t1 = w["table1"]
+        bs_, be_ = w["best"]["simulation"], w["best"]["experiment"]
+        changed = "; ".join(
+            f"{k} {v}" for k, v in w["routes"].items() if v != det["paper_routes"][k]
+        )
+        L.append(
+            f"| {w['wiring']} | {changed} | "
+            + (
+                f"{t1['twist_rad']:+.3f}, {_mm(t1['simulation_mean_m'])}"
+                if t1["converged"]
+                else "no equilibrium found"
+            )
+            + f" | {w['scan_converged']}/{w['scan_points']} | "
+            + (
+                f"{bs_['ratio']:.3f}: {_mm(bs_['mean_m'])} / {_mm(bs_['max_m'])}"
+                if bs_.get("converged")
+                else "-"
+            )
+            + " | "
+            + (f"{be_['ratio']:.3f}: {_mm(be_['mean_m'])}" if be_.get("converged") else "-")
+            + " |"
+        )
+    L += [
+        "",
+        f"Best mirrored wiring: `{det['mirrored_wiring_best']}`, mean {_mmv(d['mirrored_wiring_best_mean_mm'])} mm "
+        f"to the simulation column, against {_mmv(bs['mean_mm'])} mm for the paper's wiring at its best "
+        "ratio: no mirrored wiring fits better.",
+        "",
+    ]
+    return L
+
+
+def _floor(r: dict) -> list[str]:
+    f, det = r["symmetric_floor"], r["symmetric_floor_details"]
+    L = ["## The symmetric floor", ""]
+    L += _opening(
+        "Table 2's nodes, which are not 3-fold symmetric",
+        f"no 3-fold symmetric posture of this robot comes closer than mean {_mmv(f['simulation']['mean_mm'])} mm "
+        f"(simulation column) and {_mmv(f['experiment']['mean_mm'])} mm (experiment column).",
+    )
+    L += [
+        "Any model with symmetric inputs (equal tensions in each wire group, a symmetric robot) has "
+        "a symmetric equilibrium. The closest 3-fold symmetric posture of this robot's kinematics: "
+        "plate height and twist, one bar direction per stage (polar and azimuth angle at its held "
+        "end), the other bars by the symmetry, every bar at its length; fitted by least squares, "
+        "then the mean node distance itself minimised from there.",
+        "",
+        "| column | floor: mean / max (mm) | best ratio: mean (mm) | share of the best mean | share of "
+        "the Table 1 mean | floor's twist (rad) | table's twist (rad) | model kinematics reproduce it to (mm) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for col in ("simulation", "experiment"):
+        e, dd = f[col], det[col]
+        L.append(
+            f"| {col} | {_mmv(e['mean_mm'])} / {_mmv(e['max_mm'])} | "
+            f"{_mmv(r['diagnosis']['best'][col]['mean_mm'])} | {100 * dd['share_of_best_model_mean']:.0f}% | "
+            f"{100 * dd['share_of_table1_model_mean']:.0f}% | {dd['parameters']['plate_twist_rad']:+.3f} | "
+            f"{dd['table_twist_rad']:+.3f} | {_mm(dd['model_kinematics_reproduce_it_max_m'])} |"
+        )
+    L += [
+        "",
+        "The share is the floor's mean over the model's: that much of the model's mean node error is the "
+        "table's own asymmetry, which no symmetric model can remove. Self-check: the floor of the model's "
+        f"own (symmetric) equilibrium is {_mm(det['self_check_model_posture_mean_m'])} mm.",
+        "",
+    ]
+    return L
+
+
+def _cal_table(c: dict) -> list[str]:
+    L = [
+        "| parameter | nominal | fitted | standard error | identifiable | at a bound |",
+        "|---|---|---|---|---|---|",
+    ]
+    for k in c["parameters"]:
+        L.append(
+            f"| {k} | {_f(c['nominal'][k], 5)} | {_f(c['values'][k], 5)} | "
+            f"{_f(c['standard_errors'][k], 3)} | {'yes' if c['identifiable'][k] else 'no'} | "
+            f"{'AT ITS BOUND' if k in c['at_bound'] else 'no'} |"
+        )
+    return L
+
+
+def _corr(c: dict) -> str:
+    ps = c["parameters"]
+    pairs = [
+        f"{a} / {b} {c['correlations'][a][b]:+.3f}"
+        for i, a in enumerate(ps)
+        for b in ps[i + 1 :]
+        if c["correlations"][a][b] is not None
+    ]
+    return ", ".join(pairs) or "-"
+
+
+def _identifiability(sf: dict) -> str:
+    """'every parameter identifiable, none at a bound', or which are not."""
+    bad = sorted(
+        {
+            f"{k} ({col})"
+            for col, e in sf.items()
+            for k, v in e["parameters"].items()
+            if not v["identifiable"]
+        }
+    )
+    ends = sorted(
+        {
+            f"{k} ({col})"
+            for col, e in sf.items()
+            for k, v in e["parameters"].items()
+            if v["at_bound"]
+        }
+    )
+    text = "every parameter identifiable" if not bad else "not identifiable: " + ", ".join(bad)
+    return text + (", none at a bound" if not ends else "; at a bound: " + ", ".join(ends))
+
+
+def _calibration(r: dict) -> list[str]:
+    cal = r["calibration"]
+    det = cal["scale_fixed_details"]
+    sf = cal["scale_fixed"]
+    L = ["## Calibration: what one posture can identify", ""]
+    L += _opening(
+        "no calibration of the model (a posture calibration of the rig by its tension sensors)",
+        f"with the actives fixed at the load cells' {det['active_tension_n']:g} N, node error mean "
+        f"{_mmv(sf['simulation']['mean_mm'])} mm (simulation column) and {_mmv(sf['experiment']['mean_mm'])} mm "
+        f"(experiment column); {_identifiability(sf)}.",
+    )
+    L += [
+        "Nonlinear least squares through the solver (implicit-function Jacobian), fitted to the nine "
+        "moving nodes of each column (n1b as read), tension-driven with the saddle held at the fitted "
+        "l_s. The tension scale is fixed by a measured quantity: the rig's load cells measure the "
+        f"active tensions, Table 1 gives {det['active_tension_n']:g} N. Geometry (radii, bar lengths, pulley "
+        "offsets) is compiled into the generated code, so fitting it would regenerate a module per "
+        "evaluation; it is not fitted here.",
+        "",
+    ]
+    for name, title in (
+        ("common", "one passive tension for the three passive wires, and l_s"),
+        ("per_wire", "each passive wire's tension, and l_s"),
+    ):
+        fit = det["fits"][name]
+        bounds = ", ".join(f"{k} {v[0]:g}..{v[1]:g}" for k, v in fit["bounds"].items())
+        L += [
+            f"### Scale fixed: {title}"
+            + (" (report.json: calibration.scale_fixed)" if name == det["primary"] else ""),
+            "",
+            f"Bounds: {bounds}.",
+            "",
+        ]
+        for col in ("simulation", "experiment"):
+            c = fit[col]
+            L += [
+                f"**{col.capitalize()} column**: node error mean {_mm(c['mean_before_m'])} -> "
+                f"{_mm(c['mean_after_m'])} mm, max {_mm(c['max_before_m'])} -> {_mm(c['max_after_m'])} mm; "
+                f"ratio {c['ratio']:.3f}; {c['evaluations']} solves; {c['message']}",
+                "",
+            ]
+            L += _cal_table(c)
+            loo = c["leave_one_out_m"]
+            L += [
+                "",
+                f"Correlations: {_corr(c)}. Weakest direction: {c['unidentifiable_direction']}.",
+                "Leave one node out (fit without it, predict it; mm): "
+                + (", ".join(f"{n} {_mm(v)}" for n, v in loo.items()) if loo else "not run")
+                + (
+                    f"; mean {_mm(sum(loo.values()) / len(loo))} mm against {_mm(c['mean_after_m'])} mm in sample."
+                    if loo
+                    else "."
+                ),
+                "",
+            ]
+    free = cal["all_free"]
+    L += [
+        "### All free (for comparison): l_s and all six wire tensions",
+        "",
+        "Bounds: " + ", ".join(f"{k} {v[0]:g}..{v[1]:g}" for k, v in free["bounds"].items()) + ".",
+        "",
+    ]
+    for col in ("simulation", "experiment"):
+        c = free[col]
+        L += [
+            f"**{col.capitalize()} column**: node error mean {_mm(c['mean_before_m'])} -> "
+            f"{_mm(c['mean_after_m'])} mm, max {_mm(c['max_after_m'])} mm; {c['evaluations']} solves.",
+            "",
+        ]
+        L += _cal_table(c)
+        L += [
+            "",
+            "Unidentifiable direction: "
+            + c["unidentifiable_direction"]
+            + " (components: "
+            + ", ".join(f"{k} {v:+.2f}" for k, v in c["weakest_direction"].items() if abs(v) > 0.05)
+            + "). Singular values of the relative-sensitivity Jacobian: "
+            + ", ".join(_f(v) for v in c["singular_values"])
+            + ".",
+            "",
+        ]
+    L += [
+        "With all seven free, one posture cannot fix the tension level: the fit slides along the "
+        "common scale of all tensions, and its standard errors exceed the values. Fixing the actives "
+        "at the measured 65 N removes that direction; what is left (the passive tension and l_s) is "
+        "determined to a few percent, and the per-wire passive tensions come out nearly equal and "
+        "almost perfectly correlated, so one posture says nothing about their differences beyond "
+        "that they are small.",
+        "",
+    ]
+    return L

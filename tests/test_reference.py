@@ -50,7 +50,7 @@ def test_report_files(report):
         assert "residual_table1" in f["table2_equilibrium"]
         assert "best_fit_tensions_n" in f["table2_equilibrium"]
     for col in ("simulation", "experiment"):
-        cal = data["calibration"][col]
+        cal = data["calibration"]["all_free"][col]
         assert {"values", "standard_errors", "errors_after_m", "identifiable"} <= set(cal)
     assert "average_node_error_m" in data["motion"]["length"]["exact"]
     for fig in data["figures"].values():
@@ -94,7 +94,7 @@ def test_n1b_reading(report):
 def test_table2_is_not_an_equilibrium(report):
     _, r = report
     te = r["formulations"]["general"]["table2_equilibrium"]
-    assert te["geometry_fit"]["rms_m"] < 0.002  # the kinematics reproduce the table
+    assert te["geometry_fit"]["mean_m"] < 0.002  # the kinematics reproduce the table
     assert te["residual_table1"]["norm"] == pytest.approx(33.2, rel=0.05)
     assert te["residual_best_fit"]["norm"] > 1.0
     own = te["self_check_on_model_posture"]
@@ -112,17 +112,91 @@ def test_stability_study(report):
     assert rig["stable"] is True and rig["same_posture_m"] < 1e-8
 
 
+def test_report_json_keys_as_named_in_issue_15(report):
+    out, _ = report
+    data = json.loads((out / "report.json").read_text())
+    d = data["diagnosis"]
+    assert set(d) == {"twist_sign_change_ratio", "best", "mirrored_wiring_best_mean_mm"}
+    for col in ("simulation", "experiment"):
+        assert set(d["best"][col]) == {
+            "ratio",
+            "active_n",
+            "passive_n",
+            "saddle_n",
+            "mean_mm",
+            "max_mm",
+        }
+        b = d["best"][col]
+        assert b["ratio"] == pytest.approx(b["passive_n"] / b["active_n"])
+        assert set(data["symmetric_floor"][col]) == {"mean_mm", "max_mm"}
+        assert set(data["calibration"]["scale_fixed"][col]) == {"mean_mm", "max_mm", "parameters"}
+    assert set(data["symmetric_floor"]) == {"simulation", "experiment"}
+    assert set(data["calibration"]["scale_fixed"]) == {"simulation", "experiment"}
+
+
+def test_diagnosis_pinned(report):
+    _, r = report
+    d, det = r["diagnosis"], r["diagnosis_details"]
+    assert d["twist_sign_change_ratio"] == pytest.approx(1.031, abs=0.01)
+    sim, exp = d["best"]["simulation"], d["best"]["experiment"]
+    assert sim["ratio"] == pytest.approx(0.748, abs=0.01)
+    assert sim["mean_mm"] == pytest.approx(20.8, abs=0.5)
+    assert exp["ratio"] == pytest.approx(0.775, abs=0.01)
+    assert exp["mean_mm"] == pytest.approx(33.9, abs=0.8)
+    assert sim["max_mm"] >= sim["mean_mm"]
+    # every scan point converged and was checked; the sign change lies between two of them
+    for scan in det["scans"].values():
+        assert all(p["converged"] for p in scan["points"])
+        (change,) = scan["twist_sign_change"]
+        lo, hi = change["between"]
+        assert lo <= change["ratio"] <= hi
+    # Table 1's active and passive values swapped come close to the best ratio
+    swap = next(
+        p
+        for p in det["permutations"]
+        if p["saddle_held"] and p["active_n"] == 90.0 and p["passive_n"] == 65.0
+    )
+    assert swap["converged"] and swap["simulation_mean_m"] < 0.025
+    # eleven mirrored wirings; none fits better than the paper's at its best ratio
+    assert len(det["wirings"]) == 11
+    assert d["mirrored_wiring_best_mean_mm"] > sim["mean_mm"]
+    assert "swapped" in det["conclusion"] and det["conclusion"] == reference.conclusion(r)
+
+
+def test_symmetric_floor_pinned(report):
+    _, r = report
+    f, det = r["symmetric_floor"], r["symmetric_floor_details"]
+    assert f["simulation"]["mean_mm"] == pytest.approx(12.1, abs=0.3)
+    assert f["experiment"]["mean_mm"] == pytest.approx(24.4, abs=0.5)
+    for col in ("simulation", "experiment"):
+        # no symmetric model does better than the floor: the best ratio's posture is symmetric
+        assert f[col]["mean_mm"] <= r["diagnosis"]["best"][col]["mean_mm"]
+        assert det[col]["model_kinematics_reproduce_it_max_m"] < 1e-6
+    assert det["self_check_model_posture_mean_m"] < 1e-6
+
+
 def test_calibration_pinned(report):
     _, r = report
-    sim, exp = r["calibration"]["simulation"], r["calibration"]["experiment"]
-    assert sim["rms_before_m"] == pytest.approx(0.0757, abs=0.002)
-    assert sim["rms_after_m"] == pytest.approx(0.0105, abs=0.002)
-    assert exp["rms_before_m"] == pytest.approx(0.0735, abs=0.002)
-    assert exp["rms_after_m"] == pytest.approx(0.0171, abs=0.003)
-    assert exp["values"]["s.length"] == pytest.approx(1.684, abs=0.01)
-    assert not exp["at_bound"]
-    assert sim["values"]["s.length"] == pytest.approx(1.727, abs=0.01)
-    assert not all(sim["identifiable"].values())
+    sf = r["calibration"]["scale_fixed"]
+    for col, p_n, l_s, mean in (
+        ("simulation", 49.7, 1.721, 20.5),
+        ("experiment", 50.7, 1.684, 31.8),
+    ):
+        par = sf[col]["parameters"]
+        assert set(par) == {"p.tension", "s.length"}
+        assert par["p.tension"]["value"] == pytest.approx(p_n, abs=1.0)
+        assert par["s.length"]["value"] == pytest.approx(l_s, abs=0.01)
+        assert sf[col]["mean_mm"] == pytest.approx(mean, abs=1.0)
+        for v in par.values():
+            assert v["identifiable"] and not v["at_bound"]
+            assert v["standard_error"] < 0.05 * v["value"]
+    per_wire = r["calibration"]["scale_fixed_details"]["fits"]["per_wire"]["simulation"]
+    assert per_wire["correlations"]["p1.tension"]["p2.tension"] > 0.9
+    free = r["calibration"]["all_free"]
+    for col in ("simulation", "experiment"):
+        assert not all(free[col]["identifiable"].values())
+        assert "common tension scale" in free[col]["unidentifiable_direction"]
+    assert free["experiment"]["values"]["s.length"] == pytest.approx(1.684, abs=0.01)
 
 
 def test_motion_table3_analogue_pinned(report):
@@ -160,7 +234,36 @@ def test_calibration_recovers_known_parameters():
         assert cal.values[k] == pytest.approx(v, abs=1e-6)
         assert cal.identifiable[k]
     assert cal.rms_after_m < 1e-8 < cal.rms_before_m
+    assert cal.mean_after_m < 1e-8 < cal.mean_before_m
     assert max(cal.leave_one_out.values()) < 1e-6
+
+
+def test_calibration_with_a_tied_parameter_recovers_it():
+    """Actives fixed (the measured scale): one passive tension for three wires, and l_s."""
+    robot = Robot.load(reference.paper_topology_path())
+    base = robot.solve()
+    truth = {"p1.tension": 55.0, "p2.tension": 55.0, "p3.tension": 55.0, "s.length": 1.74}
+    measured = robot.solve(truth, guess=base)
+    assert measured.converged
+    tied = {"p.tension": ["p1.tension", "p2.tension", "p3.tension"]}
+    cal = calibrate(
+        robot,
+        measured.nodes,
+        ["p.tension", "s.length"],
+        base,
+        bounds={"p.tension": (0.0, 400.0), "s.length": (1.0, 2.5)},
+        tied=tied,
+    )
+    assert cal.values["p.tension"] == pytest.approx(55.0, abs=1e-5)
+    assert cal.values["s.length"] == pytest.approx(1.74, abs=1e-7)
+    assert cal.at_bound == [] and all(cal.identifiable.values())
+    assert cal.correlations["p.tension"]["p.tension"] == pytest.approx(1.0)
+    assert cal.to_json()["tied"] == tied
+    # a bound that cuts the optimum off is reported
+    cut = calibrate(
+        robot, measured.nodes, ["p.tension"], base, bounds={"p.tension": (60.0, 400.0)}, tied=tied
+    )
+    assert cut.at_bound == ["p.tension"] and cut.values["p.tension"] == pytest.approx(60.0)
 
 
 def test_calibrate_cli_and_bad_csv(tmp_path, capsys):
