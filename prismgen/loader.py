@@ -15,13 +15,13 @@ import math
 import os
 import re
 from dataclasses import dataclass, replace
-from pathlib import Path
 from typing import Any
 
 import networkx as nx
 import yaml
 
 from prismgen.errors import TopologyError
+from prismgen.schema import read_text
 from prismgen.topology import (
     CABLE_QUANTITIES,
     DEFAULT_BAR_DIAMETER_M,
@@ -919,38 +919,14 @@ def load_topology_text(text: str, path: str = "<string>") -> Topology:
 
 
 def load_topology(path: str | os.PathLike[str]) -> Topology:
-    """Read, parse and validate a topology YAML file."""
+    """Read, parse and validate a topology YAML file.
+
+    The file is read by `prismgen.schema.read_text`: a regular file (a device, FIFO or
+    socket is refused unread) of at most MAX_BYTES, UTF-8 text.
+    """
     spath = str(path)
-    try:
-        size = os.stat(spath).st_size
-    except OSError as exc:
-        raise TopologyError(f"cannot read file: {exc.strerror or exc}", spath) from None
-    if Path(spath).is_dir():
-        raise TopologyError("is a directory, not a topology file", spath)
-    if size > MAX_BYTES:
-        raise TopologyError(
-            f"file is {size / 1e6:.1f} MB; topology files are limited to "
-            f"{MAX_BYTES // (1024 * 1024)} MB (refusing to parse it)",
-            spath,
-        )
-    try:
-        with open(spath, "rb") as fh:
-            raw = fh.read(MAX_BYTES + 1)
-    except OSError as exc:
-        raise TopologyError(f"cannot read file: {exc.strerror or exc}", spath) from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = raw.count(b"\n", 0, exc.start) + 1
-        column = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise TopologyError(
-            f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start}); a topology "
-            "file is YAML text",
-            spath,
-            line,
-            column,
-        ) from None
-    return _load(text, raw, spath)
+    text = read_text(spath, "topology file", MAX_BYTES, error=TopologyError)
+    return _load(text, text.encode("utf-8", errors="surrogatepass"), spath)
 
 
 def _load(text: str, raw: bytes, path: str) -> Topology:

@@ -116,15 +116,19 @@ def read_text(
     try:
         st = os.stat(p)
     except FileNotFoundError:
-        raise error(f"no such {what}", name) from None
+        raise error(f"cannot read {what}: no such file", name) from None
     except OSError as exc:
         raise error(f"cannot read {what}: {exc.strerror}", name) from None
     if stat.S_ISDIR(st.st_mode):
-        raise error(f"is a folder, not a {what}", name)
+        raise error(f"is a directory, not a {what}", name)
     if not stat.S_ISREG(st.st_mode):
         raise error(f"is not a regular file (a device, FIFO or socket); {what} not read", name)
     if st.st_size > max_bytes:
-        raise error(f"is {st.st_size} bytes; a {what} may have at most {max_bytes}", name)
+        raise error(
+            f"file is {st.st_size / 1e6:.1f} MB; a {what} is limited to {_size(max_bytes)} "
+            "(refusing to read it)",
+            name,
+        )
     try:
         fd = os.open(p, os.O_RDONLY | getattr(os, "O_NOCTTY", 0) | getattr(os, "O_NONBLOCK", 0))
     except OSError as exc:
@@ -134,7 +138,7 @@ def read_text(
             raise error(f"is not a regular file; {what} not read", name)
         data = fh.read(max_bytes + 1)
     if len(data) > max_bytes:
-        raise error(f"is over {max_bytes} bytes; a {what} may have at most {max_bytes}", name)
+        raise error(f"a {what} is limited to {_size(max_bytes)} (refusing to read it)", name)
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -149,6 +153,10 @@ def read_text(
             col,
         ) from None
     return text.removeprefix("\ufeff")
+
+
+def _size(n: int) -> str:
+    return f"{n >> 20} MB" if n % (1 << 20) == 0 else f"{n} bytes"
 
 
 def _mark(m) -> tuple[int, int]:

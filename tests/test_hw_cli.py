@@ -133,7 +133,7 @@ CASES = [
         "traj-missing",
         "run --config {cfg} --trajectory {tmp}/none.csv --log {tmp}/l.csv",
         2,
-        "no such trajectory CSV",
+        "cannot read trajectory CSV: no such file",
     ),
     (
         "traj-dev",
@@ -141,7 +141,7 @@ CASES = [
         2,
         "not a regular file",
     ),
-    ("config-missing", "ping --config {tmp}/none.yaml", 2, "no such rig config"),
+    ("config-missing", "ping --config {tmp}/none.yaml", 2, "cannot read rig config: no such file"),
     ("config-none", "ping", 2, "required: --config"),
     ("hw-bogus", "bogus --config {cfg}", 2, "invalid choice"),
 ]

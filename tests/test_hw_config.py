@@ -353,10 +353,10 @@ def _empty(tmp_path):
 FILES = [
     (_fifo, "not a regular file"),
     (_dev_zero_link, "not a regular file"),
-    (_big, "at most 1048576"),
+    (_big, "limited to 1 MB"),
     (_not_utf8, r":5:8: not UTF-8 text \(byte 0xe9"),
-    (_folder, "is a folder"),
-    (_missing, "no such rig config"),
+    (_folder, "is a directory"),
+    (_missing, "cannot read rig config: no such file"),
     (_empty, r"\[transmission\] required section missing \(it needs spool_radius_m\)"),
 ]
 

@@ -1,0 +1,100 @@
+"""The shared schema layer (prismgen/schema.py): safe reading, positions, validation."""
+
+from __future__ import annotations
+
+import os
+import threading
+
+import pytest
+from pydantic import BaseModel, Field
+
+from prismgen import schema
+from prismgen.errors import TopologyError
+from prismgen.loader import load_topology
+
+
+class Inner(BaseModel):
+    model_config = schema.STRICT
+    k: int = Field(ge=0)
+
+
+class Outer(BaseModel):
+    model_config = schema.STRICT
+    name: str
+    items: dict[str, Inner]
+    values: list[float] = []
+
+
+def test_positions_of_values_keys_and_list_items():
+    doc = schema.parse_yaml("name: x\nitems:\n  a: {k: 1}\n  b:\n    k: 2\nvalues: [1, 2.5]\n", "f")
+    assert doc.data == {"name": "x", "items": {"a": {"k": 1}, "b": {"k": 2}}, "values": [1, 2.5]}
+    assert doc.marks[("items", "a", "k")] == (3, 10)
+    assert doc.marks[("items", "b", "k")] == (5, 8)
+    assert doc.key_marks[("items", "b")] == (4, 3)
+    assert doc.marks[("values", 1)] == (6, 13)
+    assert doc.position(("items", "b", "nope")) == (5, 5)  # nearest located parent
+
+
+@pytest.mark.parametrize(
+    "text, where, msg",
+    [
+        ("name: x\nitems: {a: {k: -1}}\n", "f:2:16: [items.a.k]", "greater than or equal to 0"),
+        ("name: x\nitems: {a: {k: '1'}}\n", "f:2:16: [items.a.k]", "got '1' (str)"),
+        ("name: x\nitems: {a: {k: 1, j: 2}}\n", "f:2:19: [items.a.j]", "unknown key 'j'; known: k"),
+        ("items: {}\n", "f:1:1: [name]", "required"),
+        ("name: x\nitems: {}\nvalues: [1, .nan]\n", "f:3:13: [values.1]", "finite"),
+        ("name: [x\n", "f:2:1:", "YAML syntax error"),
+        ("name: x\nname: y\nitems: {}\n", "f:2:1: [name]", "duplicate key 'name'"),
+    ],
+)
+def test_validation_errors_are_one_located_line(text, where, msg):
+    with pytest.raises(schema.SchemaError) as info:
+        schema.validate(Outer, schema.parse_yaml(text, "f"))
+    s = str(info.value)
+    assert "\n" not in s
+    assert s.startswith(where + " ") or s.startswith(where), s
+    assert msg in s, s
+
+
+def test_read_text_refuses_what_it_must_not_read(tmp_path):
+    fifo = tmp_path / "f.yaml"
+    os.mkfifo(fifo)
+    with pytest.raises(schema.SchemaError, match="not a regular file"):
+        schema.read_text(fifo, "thing")  # would block forever if opened
+    dev = tmp_path / "zero.yaml"
+    dev.symlink_to("/dev/zero")
+    with pytest.raises(schema.SchemaError, match="not a regular file"):
+        schema.read_text(dev, "thing")
+    big = tmp_path / "big.yaml"
+    big.write_bytes(b"x" * 2000)
+    with pytest.raises(schema.SchemaError, match="limited to 1000 bytes"):
+        schema.read_text(big, "thing", max_bytes=1000)
+    bad = tmp_path / "bad.yaml"
+    bad.write_bytes(b"a: 1\nb: \xff\n")
+    with pytest.raises(schema.SchemaError) as info:
+        schema.read_text(bad, "thing")
+    assert (info.value.line, info.value.column) == (2, 4)
+    bom = tmp_path / "bom.yaml"
+    bom.write_bytes("\ufeffa: 1\n".encode())
+    assert schema.read_text(bom, "thing") == "a: 1\n"
+
+
+def test_topology_loader_refuses_a_fifo_without_blocking(tmp_path):
+    fifo = tmp_path / "t.yaml"
+    os.mkfifo(fifo)
+    out: list = []
+
+    def load():
+        try:
+            load_topology(fifo)
+        except TopologyError as exc:
+            out.append(exc)
+
+    t = threading.Thread(target=load, daemon=True)
+    t.start()
+    t.join(5.0)
+    if t.is_alive():  # unblock the reader so the test process can end
+        with open(fifo, "w"):
+            pass
+        pytest.fail("load_topology blocked on a FIFO")
+    assert out and "not a regular file" in str(out[0])
