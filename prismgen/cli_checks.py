@@ -32,6 +32,7 @@ MAX_INPUT_BYTES = 16 * 1024 * 1024  # a CSV or JSON input; a motion of 100k rows
 MAX_CELL_CHARS = 256  # a number or a name; nothing longer belongs in one cell
 MAX_COORDINATE_M = 1000.0  # |x|, |y|, |z| of a target or a measured node
 MAX_ANGLE_RAD = 2 * math.pi  # an orientation target: at most one full turn
+MIN_SIZE_M = 1e-5  # the smallest radius or thickness drawn or checked (0.01 mm)
 
 # Values a user may give for a model input, by quantity: (low, low excluded, high, unit).
 INPUT_BOUNDS: dict[str, tuple[float, bool, float, str]] = {
@@ -67,6 +68,12 @@ class Parser(argparse.ArgumentParser):
         if "expected one argument" in message:
             message += " (a value that starts with '-' is written --option=VALUE)"
         raise UsageError(f"{self.prog}: {message} (see {self.prog} --help)")
+
+    def _get_values(self, action, arg_strings):  # noqa: ANN001, ANN202 - argparse's hook
+        # argparse drops a lone '--' value (`--target=--`) and hands the option an empty list
+        if action.nargs is None and action.option_strings and arg_strings == ["--"]:
+            self.error(f"argument {'/'.join(action.option_strings)}: '--' is not a value")
+        return super()._get_values(action, arg_strings)
 
 
 # ------------------------------------------------------------------ numbers and lists

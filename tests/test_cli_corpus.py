@@ -344,6 +344,15 @@ for v, match in (
     ("gravity.q,a2.tension,a3.tension", "gravity"),
 ):
     case(f"ik-free-{v or 'empty'}", [*IK, "--target", "0,0,1.6", f"--free-inputs={v}"], match=match)
+case("ik-target-dashes", [*IK, "--target=--"], match="'--' is not a value")
+case("ik-free-dashes", [*IK, "--target", "0,0,1.6", "--free-inputs=--"], match="'--'")
+case("solve-bar-radius-dashes", ["solve", P, "--bar-radius=--"], match="'--'")
+case(
+    "export-wire-radius-denormal",
+    ["export", P, "-o", "{D}/o.stl", "--wire-radius=1e-320"],
+    match=">=",
+)
+case("plot-dpi-dashes", ["plot", P, "-o", "{D}/o.png", "--dpi=--"], match="'--'")
 case("ik-plate", [*IK, "--target", "0,0,1.6", "--plate", "nosuch"], match="nosuch")
 case(
     "ik-orientation-not-square",

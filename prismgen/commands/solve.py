@@ -23,7 +23,7 @@ SET_HELP = (
     "a1.length=1.6 (m), p1.stiffness=1800 (N/m), n21.mass=0.1 (kg), gravity=0 (m/s^2), "
     "b11.length=1.2 (m, regenerates the model); repeatable (default: none)"
 )
-BAR_RADIUS = C.number(0.0, 1.0, lo_open=True, unit="m")
+BAR_RADIUS = C.number(C.MIN_SIZE_M, 1.0, unit="m")
 
 
 def add_file_and_set(p: argparse.ArgumentParser) -> None:
@@ -40,7 +40,7 @@ def add_bar_radius(p: argparse.ArgumentParser, what: str) -> None:
         type=BAR_RADIUS,
         default=None,
         metavar="M",
-        help=f"bar radius for {what}, m, in (0, 1] (default: half the topology's "
+        help=f"bar radius for {what}, m, in [1e-5, 1] (default: half the topology's "
         "bar_diameter_m, 0.01 m unless the file sets it)",
     )
 

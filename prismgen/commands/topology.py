@@ -11,7 +11,7 @@ from prismgen.errors import PrismgenError
 from prismgen.safeio import atomic_write_text, check_output_path
 from prismgen.topology import Topology
 
-LENGTH = C.number(0.0, 100.0, lo_open=True, unit="m")
+LENGTH = C.number(1e-3, 100.0, unit="m")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -46,13 +46,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--bar-length",
         type=LENGTH,
         metavar="M",
-        help="bar length, m, in (0, 100] (default: the family's, 1.0 m for prism)",
+        help="bar length, m, in [0.001, 100] (default: the family's, 1.0 m for prism)",
     )
     p.add_argument(
         "--radius",
         type=LENGTH,
         metavar="M",
-        help="node circle radius, m, in (0, 100] (default: the family's, from the bar length)",
+        help="node circle radius, m, in [0.001, 100] (default: the family's, from the bar length)",
     )
     p.add_argument("--name", help="topology name written into the file (default: the family's)")
     p.add_argument(
@@ -155,6 +155,12 @@ def cmd_new(args: argparse.Namespace) -> int:
         raise
     except (TypeError, ValueError, ArithmeticError) as exc:
         raise PrismgenError(f"family {args.family!r}: {exc}") from exc
+    except Exception as exc:  # a plugin's own bug: name the plugin, not prismgen
+        if family.source == "shipped":
+            raise
+        raise PrismgenError(
+            f"family {args.family!r} ({family.source}) failed: {type(exc).__name__}: {exc}"
+        ) from exc
     text = dump_topology(topology)
     load_topology_text(text, path=f"<generated {args.family}>")  # what we write must validate
     if out is None:

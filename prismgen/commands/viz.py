@@ -108,23 +108,26 @@ def register(subparsers) -> None:
         "--units",
         choices=tuple(X.UNITS),
         help="length unit of the file's coordinates (default: "
-        + ", ".join(f"{u} for {f.upper()}" for f, u in X.DEFAULT_UNITS.items())
-        + "; glTF is metres by definition, CAD tools read STL as mm); the file records it",
+        + "; ".join(
+            f"{u} for {', '.join(f.upper() for f, v in X.DEFAULT_UNITS.items() if v == u)}"
+            for u in sorted(set(X.DEFAULT_UNITS.values()), reverse=True)
+        )
+        + ": CAD tools read STL as mm, glTF is metres by definition); the file records it",
     )
     add_bar_radius(export, "the bar cylinders")
     export.add_argument(
         "--wire-radius",
-        type=C.number(0.0, 0.1, lo_open=True, unit="m"),
+        type=C.number(C.MIN_SIZE_M, 0.1, unit="m"),
         default=X.DEFAULT_WIRE_RADIUS_M,
         metavar="M",
-        help=f"wire tube radius, m, in (0, 0.1] (default: {X.DEFAULT_WIRE_RADIUS_M})",
+        help=f"wire tube radius, m, in [1e-5, 0.1] (default: {X.DEFAULT_WIRE_RADIUS_M})",
     )
     export.add_argument(
         "--plate-thickness",
-        type=C.number(0.0, 1.0, lo_open=True, unit="m"),
+        type=C.number(C.MIN_SIZE_M, 1.0, unit="m"),
         default=X.DEFAULT_PLATE_THICKNESS_M,
         metavar="M",
-        help=f"plate thickness, m, in (0, 1] (default: {X.DEFAULT_PLATE_THICKNESS_M})",
+        help=f"plate thickness, m, in [1e-5, 1] (default: {X.DEFAULT_PLATE_THICKNESS_M})",
     )
     export.add_argument(
         "--no-wires", action="store_true", help="bars and plates only (default: with wires)"
