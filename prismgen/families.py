@@ -12,6 +12,8 @@ topology is a geometric guess (bar lengths exact, nothing else), not an equilibr
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from pathlib import Path
 
@@ -23,7 +25,8 @@ NODE_MASS_KG = 0.1
 PLATE_MASS_KG = 0.86
 ACTIVE_TENSION_N = 65.0
 PASSIVE_TENSION_N = 90.0
-SPRING_STIFFNESS_N_PER_M = 1800.0
+SPRING_STIFFNESS_N_PER_M = 1800.0  # snelson: times L (each stage's springs carry the tower above)
+BAR_DIAMETER_M = 0.02
 DEFAULT_RADIUS_M = 0.45 / math.sqrt(3)  # circumradius of the paper's 450 mm triangle
 
 PATTERNS = ("paper", "snelson")
@@ -111,15 +114,134 @@ def prism(
     radius_m: float = DEFAULT_RADIUS_M,
     *,
     name: str | None = None,
+    equilibrium: bool = True,
 ) -> Topology:
-    """A prism robot with `sides` = P in 3..12 and `stages` = L in 1..6 bar layers."""
+    """A prism robot with `sides` = P in 3..12 and `stages` = L in 1..6 bar layers.
+
+    With `equilibrium` (the default) the initial guess is the member's form-found
+    equilibrium (`settle`); without, the geometric guess it starts from.
+    """
     _check_args(sides, stages, pattern, bar_length_m, radius_m)
     l, r = float(bar_length_m), float(radius_m)
     if pattern == "paper":
         topology = _paper(sides, stages, l, r, name or f"paper_p{sides}_l{stages}")
     else:
         topology = _snelson(sides, stages, l, r, name or f"snelson_p{sides}_l{stages}")
+    if equilibrium:
+        res = settle(topology, sides, stages, pattern, l, r)
+        topology = res.topology
+        notes = topology.metadata["notes"].replace(GEOMETRIC_NOTE, "")
+        notes += _equilibrium_note(topology, res)
+        topology = dataclasses.replace(topology, metadata={**topology.metadata, "notes": notes})
     return topology
+
+
+GEOMETRIC_NOTE = " initial_guess is a geometric guess (bar lengths exact), not an equilibrium."
+
+
+def _equilibrium_note(topology: Topology, res) -> str:  # noqa: ANN001
+    """What the form-finding did, for the file's notes."""
+    scales = {
+        c.tension_n / {"active": ACTIVE_TENSION_N, "passive": PASSIVE_TENSION_N}[c.kind]
+        for c in topology.cables
+        if c.kind in ("active", "passive") and c.law == "tension"
+    }
+    text = (
+        f" initial_guess is the form-found equilibrium ({', '.join(res.methods)}; "
+        f"{res.actuation} actuation: {'stable' if res.stable else 'NOT stable'}, "
+        f"{'no' if res.feasible else 'WITH'} bar collisions; {res.symmetry_note})."
+    )
+    if len(scales) == 1 and next(iter(scales)) != 1.0:
+        text += f" Prestress scaled by {next(iter(scales)):g} (rule: docs, 'Families')."
+    elif len(scales) > 1:
+        text += " Tensions changed per cable by the form-finding (see changed inputs)."
+    return text
+
+
+def settle(topology: Topology, p: int, L: int, pattern: str, l: float, r: float):  # noqa: N803, ANN201
+    """Form-find a member (prismgen.formfind): a FormFindResult whose topology has the
+    equilibrium as its guess. Paper members of more than one module start from their
+    modules' own equilibria stacked (continuation from a design that works)."""
+    from prismgen import formfind
+
+    if pattern == "snelson":
+        return formfind.formfind(topology)
+    first = None
+    guess = topology
+    for scale in PRESTRESS_LADDER:
+        trial = _scaled_prestress(guess, scale)
+        if L >= 3 and scale == PRESTRESS_LADDER[0]:
+            trial = _stacked_guess(trial, p, L, l, r, scale)
+        res = formfind.formfind(trial, leave_unstable=False, scan=L <= 2 or not first)
+        first = first or res
+        if res.converged:
+            guess = res.topology  # continuation: the next scale starts here
+            if res.stable and res.feasible and not res.negative_tensions:
+                return res
+    # no symmetric posture stands: the nearest stable one at the default prestress
+    return formfind.formfind(_scaled_prestress(first.topology, 1.0))
+
+
+PRESTRESS_LADDER = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 16.0)
+
+
+def _scaled_prestress(topology: Topology, scale: float) -> Topology:
+    """Active and passive tensions at `scale` times Table 1's (65 N, 90 N)."""
+    base = {"active": ACTIVE_TENSION_N, "passive": PASSIVE_TENSION_N}
+    cables = tuple(
+        c.with_value("tension", base[c.kind] * scale) if c.kind in base else c
+        for c in topology.cables
+    )
+    return dataclasses.replace(topology, cables=cables)
+
+
+@functools.lru_cache(maxsize=64)
+def _unit_solution(p: int, L: int, l: float, r: float, scale: float = 1.0):  # noqa: N803, ANN202
+    """Equilibrium of the one-module (L = 2) or single-stage (L = 1) paper member, as
+    (plate height, plate twist, {tip index: world position}) or None."""
+    from prismgen import formfind
+
+    unit = _scaled_prestress(_paper(p, L, l, r, f"unit_p{p}_l{L}"), scale)
+    res = formfind.formfind(unit, leave_unstable=False)
+    if not res.converged:
+        return None
+    g = res.topology.initial_guess
+    tips = {
+        (kind, i): res.topology.initial_nodes[node(1, i, p)]
+        for i in range(1, p + 1)
+        for kind, node in (("M", _num_node), ("U", _let_node))
+        if L == 2
+    }
+    return g["plate.z"], g["plate.phi_z"], tips
+
+
+def _stacked_guess(  # noqa: N803
+    topology: Topology, p: int, L: int, l: float, r: float, scale: float = 1.0
+) -> Topology:
+    """Guess for a tall paper member: each module in its lower body's frame as the
+    one-module robot's equilibrium, the final single stage as the single-stage robot's."""
+    module = _unit_solution(p, 2, l, r, scale)
+    single = _unit_solution(p, 1, l, r, scale) if L % 2 else None
+    if module is None or (L % 2 and single is None):
+        return topology
+    coords = dict(topology.initial_guess)
+    nodes = dict(topology.initial_nodes)
+    n_plates = L // 2 + L % 2
+    z0, psi = 0.0, 0.0
+    for m in range(1, L // 2 + 1):
+        pname = "plate" if n_plates == 1 else f"plate{m}"
+        zm, phim, tips = module
+        c, s = math.cos(psi), math.sin(psi)
+        for i in range(1, p + 1):
+            for kind, fn in (("M", _num_node), ("U", _let_node)):
+                x, y, z = tips[(kind, i)]
+                nodes[fn(2 * m - 1, i, p)] = (c * x - s * y, s * x + c * y, z0 + z)
+        z0, psi = z0 + zm, psi + phim
+        coords[f"{pname}.z"], coords[f"{pname}.phi_z"] = z0, psi
+    if single is not None:
+        pname = "plate" if n_plates == 1 else f"plate{n_plates}"
+        coords[f"{pname}.z"], coords[f"{pname}.phi_z"] = z0 + single[0], psi + single[1]
+    return dataclasses.replace(topology, initial_guess=coords, initial_nodes=nodes)
 
 
 def _metadata(sides: int, stages: int, pattern: str, l: float, r: float) -> dict[str, str]:
@@ -130,8 +252,8 @@ def _metadata(sides: int, stages: int, pattern: str, l: float, r: float) -> dict
         ),
         "notes": (
             "Generated. Masses, tensions and stiffness from Table 1 of Yeshmukhametov & "
-            "Koganezawa, Robotics 2023, 12, 56. initial_guess is a geometric guess (bar "
-            "lengths exact), not an equilibrium. See docs/topology-format.md, 'Families'."
+            "Koganezawa, Robotics 2023, 12, 56. See docs/topology-format.md, 'Families'."
+            + GEOMETRIC_NOTE
         ),
     }
 
@@ -315,6 +437,7 @@ def _paper(p: int, L: int, l: float, R: float, name: str) -> Topology:  # noqa: 
         cables=tuple(cables),
         inputs=tuple(inputs),
         default_node_mass_kg=NODE_MASS_KG,
+        bar_diameter_m=BAR_DIAMETER_M,
         metadata=_metadata(p, L, "paper", l, R),
         initial_guess=coords,
         initial_nodes=guess,
@@ -358,7 +481,7 @@ def _snelson(p: int, L: int, l: float, R: float, name: str) -> Topology:  # noqa
                         cname,
                         route,
                         "spring",
-                        stiffness_n_per_m=SPRING_STIFFNESS_N_PER_M,
+                        stiffness_n_per_m=SPRING_STIFFNESS_N_PER_M * L,
                         rest_length_m=rest,
                         kind=kind,
                     )
@@ -372,6 +495,7 @@ def _snelson(p: int, L: int, l: float, R: float, name: str) -> Topology:  # noqa
         cables=tuple(cables),
         inputs=tuple(inputs),
         default_node_mass_kg=NODE_MASS_KG,
+        bar_diameter_m=BAR_DIAMETER_M,
         metadata=_metadata(p, L, "snelson", l, R),
         initial_nodes=guess,
     )
@@ -380,10 +504,11 @@ def _snelson(p: int, L: int, l: float, R: float, name: str) -> Topology:  # noqa
 def write_prism(path: str | Path, *args, force: bool = False, **kwargs) -> Topology:  # noqa: ANN002, ANN003
     """Generate `prism(*args, **kwargs)` and write it as YAML to `path`."""
     from prismgen.loader import dump_topology
+    from prismgen.safeio import atomic_write_text, check_output_path
 
-    path = Path(path)
+    path = check_output_path(path, "output")
     if path.exists() and not force:
         raise PrismgenError(f"{path} exists; pass force=True (--force) to overwrite it")
     topology = prism(*args, **kwargs)
-    path.write_text(dump_topology(topology), encoding="utf-8")
+    atomic_write_text(path, dump_topology(topology))
     return topology

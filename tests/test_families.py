@@ -30,7 +30,7 @@ def _world_nodes(t):
 
 
 def test_paper_pattern_reproduces_the_shipped_paper_robot():
-    gen, ref = prism(3, 2), load_topology(PAPER)
+    gen, ref = prism(3, 2, equilibrium=False), load_topology(PAPER)
     assert [b.name for b in gen.bodies] == [b.name for b in ref.bodies]
     for gb, rb in zip(gen.bodies, ref.bodies, strict=True):
         assert gb.kind == rb.kind and gb.mass_kg == rb.mass_kg
@@ -60,7 +60,7 @@ def test_paper_pattern_reproduces_the_shipped_paper_robot():
 @pytest.mark.parametrize("pattern", ["paper", "snelson"])
 @pytest.mark.parametrize("sides,stages", [(3, 1), (3, 3), (4, 2), (5, 5), (10, 2), (12, 6)])
 def test_guesses_keep_bar_lengths_exact(pattern, sides, stages):
-    t = prism(sides, stages, pattern, bar_length_m=0.8, radius_m=0.2)
+    t = prism(sides, stages, pattern, bar_length_m=0.8, radius_m=0.2, equilibrium=False)
     pos = _world_nodes(t)
     for bar in t.bars:
         assert math.dist(pos[bar.ends[0]], pos[bar.ends[1]]) == pytest.approx(0.8, abs=1e-9)
@@ -77,7 +77,7 @@ def test_guesses_keep_bar_lengths_exact(pattern, sides, stages):
 
 
 def test_names_and_counts_paper_l3():
-    t = prism(3, 3)
+    t = prism(3, 3, equilibrium=False)
     assert [b.name for b in t.bodies] == ["base", "plate1", "plate2"]
     assert list(t.body("plate1").nodes) == ["n21", "n22", "n23", "n2a", "n2b", "n2c"]
     assert list(t.body("plate2").nodes) == ["n31", "n32", "n33"]
@@ -92,33 +92,33 @@ def test_names_and_counts_paper_l3():
 
 
 def test_names_paper_l1_and_l4():
-    t = prism(4, 1)
+    t = prism(4, 1, equilibrium=False)
     assert [c.name for c in t.cables] == ["a1", "a2", "a3", "a4"]
     assert [b.ends for b in t.bars][0] == ("n01", "n12")
     assert t.bodies[1].name == "plate"
-    t4 = prism(3, 4)
+    t4 = prism(3, 4, equilibrium=False)
     assert [b.name for b in t4.bodies] == ["base", "plate1", "plate2"]
     assert "s2" in [c.name for c in t4.cables]
     assert t4.cable("a2_1").route == ("n2b", "n32", "n42")  # module 2 on plate1's upper side
 
 
 def test_names_more_than_nine_sides():
-    t = prism(11, 2)
+    t = prism(11, 2, equilibrium=False)
     assert "n0_11" in t.body("base").nodes and "n1_k" in t.node_names()
     assert t.bars[0].name == "b1_1" and t.bars[0].ends == ("n0_2", "n1_1")
     assert [c.name for c in t.cables][:2] == ["a1", "a2"]
-    s = prism(10, 2, "snelson")
+    s = prism(10, 2, "snelson", equilibrium=False)
     assert s.bars[-1].name == "b2_10" and s.bars[-1].ends == ("n1_10", "n2_10")
 
 
 def test_snelson_wiring():
-    t = prism(4, 2, "snelson")
+    t = prism(4, 2, "snelson", equilibrium=False)
     assert list(t.body("base").nodes) == ["n01", "n02", "n03", "n04"]
     assert t.bar("b21").ends == ("n11", "n21")  # class-2 chain
     assert t.cable("t1_4").route == ("n14", "n11") and t.cable("t1_4").kind == "top"
     assert t.cable("v1_1").route == ("n11", "n04") and t.cable("v1_1").kind == "vertical"
     assert t.cable("v2_2").route == ("n22", "n11")
-    assert all(c.law == "spring" and c.stiffness_n_per_m == 1800.0 for c in t.cables)
+    assert all(c.law == "spring" and c.stiffness_n_per_m == 1800.0 * 2 for c in t.cables)
     assert t.inputs == tuple(f"v{k}_{i}.rest_length" for k in (1, 2) for i in range(1, 5))
     assert t.free_plates() == []
     # base nodes counter-clockwise from +x
@@ -149,7 +149,7 @@ def test_bad_arguments(kwargs):
 def test_write_prism(tmp_path):
     out = tmp_path / "p.yaml"
     write_prism(out, 3, 2)
-    assert without_source(load_topology(out)) == prism(3, 2)
+    assert without_source(load_topology(out)) == prism(3, 2)  # the form-found guess too
     with pytest.raises(PrismgenError, match="exists"):
         write_prism(out, 3, 2)
     write_prism(out, 4, 1, force=True)
@@ -164,7 +164,9 @@ def test_write_prism(tmp_path):
     radius_frac=st.floats(0.05, 0.3),
 )
 def test_family_validates_and_round_trips(sides, stages, pattern, bar, radius_frac):
-    t = prism(sides, stages, pattern, bar_length_m=bar, radius_m=radius_frac * bar)
+    t = prism(
+        sides, stages, pattern, bar_length_m=bar, radius_m=radius_frac * bar, equilibrium=False
+    )
     text = dump_topology(t)
     loaded = load_topology_text(text)
     assert without_source(loaded) == t

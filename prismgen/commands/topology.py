@@ -71,7 +71,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="YAML file to write, '-' for stdout (required; an existing file needs --force)",
     )
     p.add_argument(
-        "--force", action="store_true", help="replace an existing file (default: refuse)"
+        "--force",
+        action="store_true",
+        help="replace an existing file; for prism, also write a member that does not stand "
+        "(not converged, bars colliding or unstable) (default: refuse both)",
+    )
+    p.add_argument(
+        "--no-check",
+        action="store_true",
+        help="prism: skip the check with the runtime solver, which generates the model's code "
+        "(default: check)",
     )
     p.set_defaults(func=cmd_new)
 
@@ -163,6 +172,8 @@ def cmd_new(args: argparse.Namespace) -> int:
         ) from exc
     text = dump_topology(topology)
     load_topology_text(text, path=f"<generated {args.family}>")  # what we write must validate
+    if args.family == "prism" and family.source == "shipped" and not args.no_check:
+        _check_member(topology, args.force, sys.stdout if out is not None else sys.stderr)
     if out is None:
         sys.stdout.write(text)
         return 0
@@ -171,6 +182,37 @@ def cmd_new(args: argparse.Namespace) -> int:
         f"wrote {out} ({topology.name}: {len(topology.bars)} bars, {len(topology.cables)} cables)"
     )
     return 0
+
+
+class MemberDoesNotStand(PrismgenError):
+    """A family member whose equilibrium is not one a robot can stand in (exit 1)."""
+
+    exit_code = 1
+
+
+def _check_member(topology: Topology, force: bool, stream) -> None:  # noqa: ANN001
+    """Solve the member with the runtime from its guess (its form-found equilibrium): it
+    must converge there, without bar collisions at the bar diameter, and be stable (under
+    the rig actuation for the paper pattern). Else exit 1 naming each failed condition,
+    unless --force (then a warning)."""
+    from prismgen.formfind import check_posture
+
+    check = check_posture(topology)
+    problems = check.problems()
+    if problems:
+        message = f"{topology.name} does not stand: " + "; ".join(problems)
+        if not force:
+            raise MemberDoesNotStand(message + " (nothing written; --force writes it anyway)")
+        print(f"prismgen: warning: {message}", file=sys.stderr)
+        return
+    eig = check.min_eigenvalue
+    eig_text = "fully constrained" if eig is None or eig == float("inf") else f"lowest {eig:.3g}"
+    print(
+        f"checked {topology.name}: its guess is its equilibrium (moved {check.moved_m:.1e} m), "
+        f"stable under the {check.stability_laws} ({eig_text}), closest bars "
+        f"{1000 * (check.min_bar_bar_m or 0.0):.1f} mm apart",
+        file=stream,
+    )
 
 
 def cmd_list(args: argparse.Namespace) -> int:
