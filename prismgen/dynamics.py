@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.errors import EXIT_NOT_CONVERGED, PrismgenError, SolverInputError
 from prismgen.mjcf import (
     MjcfModel,
     MjcfOptions,
@@ -37,7 +37,13 @@ CHECK_EVERY_S = 0.01  # how often the settle criterion is evaluated
 
 
 class SimulationError(PrismgenError):
-    """A simulation that cannot run (bad inputs, an unstable step)."""
+    """A simulation that cannot run (bad inputs)."""
+
+
+class SimulationDiverged(SimulationError):
+    """The integration blew up (too large a time step for the stiffness): exit 1."""
+
+    exit_code = EXIT_NOT_CONVERGED
 
 
 @dataclass
@@ -202,10 +208,16 @@ class Simulation:
     def step(self, n: int = 1) -> None:
         mujoco = require_mujoco()
         mujoco.mj_step(self.model, self.data, n)
-        if not np.all(np.isfinite(self.data.qpos)):
-            raise SimulationError(
-                f"the simulation diverged at t = {self.time:.4f} s (non-finite state); "
-                "try a smaller time step"
+        self._check_diverged()
+
+    def _check_diverged(self) -> None:
+        """MuJoCo resets a state whose accelerations blow up (and counts a warning)."""
+        mujoco = require_mujoco()
+        bad = self.data.warning[int(mujoco.mjtWarning.mjWARN_BADQACC)].number
+        if bad or not np.all(np.isfinite(self.data.qpos)):
+            raise SimulationDiverged(
+                "the simulation diverged (MuJoCo found non-finite accelerations and reset the "
+                "state); try a smaller --timestep or a softer --servo-kp"
             )
 
     def settle(
@@ -275,18 +287,22 @@ class Simulation:
         dt = self.model.opt.timestep
         out_every = max(1, round(every_s / dt))
         total = max(1, round(duration / dt))
+        # the inputs at the end of every step (a servo reference moves with time)
+        at = np.arange(1, total + 1) * dt
+        ctrl = np.column_stack([np.interp(at, t, table[:, j]) for j in range(len(names))])
+        for j, name in enumerate(names):
+            low = ctrl[:, j].min()
+            if low < 0 or (low == 0 and not name.endswith(".tension")):
+                raise SimulationError(f"input {name} reaches {low:g}: not a usable value")
+        index = [self._actuator[n.rpartition(".")[0]] for n in names]
         start = self.time
         frames = [self._frame(start, names)]
+        mj_step, model, data = require_mujoco().mj_step, self.model, self.data
         for k in range(1, total + 1):
-            now = start + k * dt
-            # inputs at the end of the step (a servo reference moves with time)
-            self.set_inputs(
-                dict(
-                    zip(names, (np.interp(now - start, t, table[:, j]) for j in range(len(names))))
-                )
-            )
-            self.step()
+            data.ctrl[index] = ctrl[k - 1]
+            mj_step(model, data)
             if k % out_every == 0 or k == total:
+                self._check_diverged()
                 frames.append(self._frame(start, names))
                 if progress:
                     progress(self.time - start, duration)

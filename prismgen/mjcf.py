@@ -33,6 +33,7 @@ are set so that the model loads standing in it; keyframe 0, `equilibrium`, adds 
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
@@ -359,7 +360,10 @@ def build_mjcf(
     data = mujoco.MjData(compiled)
     mujoco.mj_forward(compiled, data)
     full = np.zeros((compiled.nv, compiled.nv))
-    mujoco.mj_fullM(compiled, data, full)
+    try:
+        mujoco.mj_fullM(compiled, data, full)  # mujoco >= 4: (m, d, dst)
+    except TypeError:
+        mujoco.mj_fullM(compiled, full, data.qM)  # mujoco 3: (m, dst, M)
     diag = np.diag(full)
     damping = {}
     for j in range(compiled.njnt):
@@ -695,8 +699,15 @@ def model_equilibrium(robot, topology: Topology, options: MjcfOptions | None = N
     over = statics_equivalent(topology, options)
     if not over or not held.converged:
         return held, held
-    equivalent = robot.effective_topology(over, held)
-    return held, robot.solve(topology=equivalent, guess=held)
+    equivalent = robot.solve(topology=robot.effective_topology(over, held), guess=held)
+    if not equivalent.converged:  # (a very stiff servo): within T / kp of the held one
+        logging.getLogger(__name__).warning(
+            "the servo-stretched equilibrium did not converge (%s); the model starts in "
+            "the perfectly held one",
+            equivalent.reason,
+        )
+        return held, held
+    return held, equivalent
 
 
 def robot_mjcf(

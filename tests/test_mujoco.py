@@ -110,7 +110,10 @@ def test_export_loads_with_sites_tendons_and_the_posture(path, tmp_path, capsys)
 
 
 def _tendon_jacobian(model, data) -> np.ndarray:
-    """Dense dL/dq of every tendon (MuJoCo stores it sparse)."""
+    """Dense dL/dq of every tendon (MuJoCo >= 3.6 stores it sparse, with the pattern in
+    the model)."""
+    if np.ndim(data.ten_J) == 2:
+        return np.array(data.ten_J)
     dense = np.zeros((model.ntendon, model.nv))
     mujoco.mju_sparse2dense(
         dense, data.ten_J, model.ten_J_rownnz, model.ten_J_rowadr, model.ten_J_colind
@@ -407,3 +410,14 @@ def test_servo_motion_comparison_on_a_short_trajectory(tmp_path):
         "quasi-static" in a["sentence"]
         and f"{a['max_node_difference_m'] * 1e3:.3g} mm" in (a["sentence"])
     )
+
+
+def test_simulate_exit_1_when_it_does_not_settle_or_diverges(capsys):
+    """Exit 1, one error line: the unstable paper robot does not settle; a time step far too
+    large for a stiff servo diverges (MuJoCo resets the state; that is reported, not hidden)."""
+    assert cli.main(["simulate", PAPER, "--settle", "--max-time", "1", "--quiet"]) == 1
+    assert "NOT settled" in capsys.readouterr().out
+    args = ["simulate", PAPER, "--settle", "--timestep", "0.01", "--servo-kp", "1e8"]
+    assert cli.main([*args, "--set=a1.law=length"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("prismgen: error: the simulation diverged")

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import math
 import sys
 
@@ -178,7 +179,10 @@ def cmd_simulate(args) -> int:
     _check_args(args)
     out_csv = check_output_path(args.output, "-o") if args.output else None
     out_json = check_output_path(args.json, "--json") if args.json and args.json != "-" else None
-    require_mujoco()
+    mujoco = require_mujoco()
+    # MuJoCo's own warnings (e.g. a diverging step) go to the log; the error says what happened
+    log = logging.getLogger("prismgen.mujoco")
+    mujoco.set_mju_user_warning(lambda message: log.debug("MuJoCo: %s", message))
     options = MjcfOptions(
         timestep_s=args.timestep,
         servo_kp_n_per_m=args.servo_kp,
