@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from prismgen.errors import PrismgenError, SolverInputError
-from prismgen.safeio import OutputPathError
+from prismgen.safeio import OutputPathError, check_output_path
 
 MAX_INPUT_BYTES = 16 * 1024 * 1024  # a CSV or JSON input; a motion of 100k rows is ~10 MB
 MAX_CELL_CHARS = 256  # a number or a name; nothing longer belongs in one cell
@@ -408,3 +408,27 @@ def output_folder(path: str | os.PathLike[str], what: str) -> Path:
     if not os.access(parent, os.W_OK | os.X_OK):
         raise OutputPathError(f"{what}: cannot create {text!r}: {str(parent)!r} is not writable")
     return out
+
+
+def output_file(path: str | os.PathLike[str], what: str, inputs: Sequence[str | None] = ()) -> Path:
+    """`check_output_path`, and refuse a path that is one of the command's `inputs`."""
+    out = check_output_path(path, what)
+    if out.exists():
+        for src in inputs:
+            if src and os.path.exists(src) and os.path.samefile(out, src):
+                raise OutputPathError(
+                    f"{what}: {os.fspath(path)!r} is also an input of this command; "
+                    "writing it would replace the input"
+                )
+    return out
+
+
+def set_items(items: Sequence[str]) -> list[str]:
+    """--set KEY=VALUE items, refusing a key given twice (the last would win silently)."""
+    seen: dict[str, str] = {}
+    for item in items:
+        key = item.partition("=")[0].strip()
+        if key and key in seen:
+            raise UsageError(f"--set {key} is given twice ({seen[key]!r} and {item!r})")
+        seen[key] = item
+    return list(items)

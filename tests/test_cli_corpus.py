@@ -122,6 +122,7 @@ def _files(measured_ok: str) -> dict[str, str | bytes]:
         "notyaml.yaml": "name: [unclosed\n",
         # outputs that exist
         "existing.yaml": "keep\n",
+        "robot.yaml": Path(PAPER).read_text(),
         "target.txt": "keep\n",
         "afile": "keep\n",
     }
@@ -571,6 +572,47 @@ for cmd, (argv, ext, what) in OUTPUTS.items():
         targets["no-extension"] = ("{D}/out", "format")
     for label, (target, match) in targets.items():
         case(f"{cmd}-output-{label}", [*argv, target], match=(what, match))
+case(
+    "solve-output-is-the-topology",
+    ["solve", "{D}/robot.yaml", "--json", "{D}/robot.yaml"],
+    match="input",
+)
+case(
+    "motion-output-is-the-table",
+    ["motion", P, "--inputs", "{D}/in_ok.csv", "-o", "{D}/in_ok.csv"],
+    match="input",
+)
+case(
+    "calibrate-output-is-measured",
+    [*CAL, "--params", "a1.tension", "--json", "{D}/m_ok.csv"],
+    match="input",
+)
+case(
+    "export-output-is-the-topology",
+    ["export", "{D}/robot.yaml", "--format", "stl", "-o", "{D}/robot.yaml"],
+    match="input",
+)
+case(
+    "solve-set-twice",
+    ["solve", P, "--set", "a1.tension=60", "--set", "a1.tension=70"],
+    match="twice",
+)
+case(
+    "motion-set-twice",
+    [
+        "motion",
+        P,
+        "--inputs",
+        "{D}/in_ok.csv",
+        "--set",
+        "gravity=0",
+        "--set",
+        "gravity=1",
+        "-o",
+        "{D}/o.csv",
+    ],
+    match="twice",
+)
 case("reference-out-is-file", ["reference", "--out", "{D}/afile"], match="not a folder")
 case("reference-out-under-file", ["reference", "--out", "{D}/afile/report"], match="not a folder")
 case("reference-out-dangling", ["reference", "--out", "{D}/dangling"], match="symbolic link")

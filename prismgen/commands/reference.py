@@ -143,7 +143,8 @@ def check_measured(robot: Robot, measured: dict[str, np.ndarray], start, path: s
 def cmd_calibrate(args) -> int:
     from prismgen.calibration import calibrate
 
-    out = None if args.json in (None, "-") else check_output_path(args.json, "--json")
+    inputs = [args.file, args.measured]
+    out = None if args.json in (None, "-") else C.output_file(args.json, "--json", inputs)
     params = C.names(args.params, "--params")
     measured = read_measured_csv(args.measured)
     robot, overrides = _load(args)

@@ -14,7 +14,7 @@ import sys
 from prismgen import cli_checks as C
 from prismgen.api import Robot, parse_set
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
-from prismgen.safeio import atomic_output, atomic_write_text, check_output_path
+from prismgen.safeio import atomic_output, atomic_write_text
 from prismgen.solver import EquilibriumResult
 
 FILE_HELP = "topology YAML file or registered topology name (see `prismgen list`)"
@@ -145,13 +145,18 @@ def _json_out(args):
     """--json checked before the work: None (none or stdout) or the path."""
     if args.json in (None, "-"):
         return None
-    return check_output_path(args.json, "--json")
+    return C.output_file(args.json, "--json", [args.file])
 
 
 def _load(args) -> tuple[Robot, dict]:
     """The robot for FILE with --set bar lengths applied, and the other overrides."""
     robot = Robot.load(args.file)
-    return robot.with_geometry(parse_set(args.set))
+    return robot.with_geometry(overrides_of(args))
+
+
+def overrides_of(args) -> dict:
+    """--set as a mapping (api.parse_set), a key given twice refused."""
+    return parse_set(C.set_items(args.set))
 
 
 def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
@@ -262,7 +267,7 @@ def summary(res: EquilibriumResult, data: dict | None = None) -> str:
 def cmd_solve(args) -> int:
     out = _json_out(args)
     robot = Robot.load(args.file, formulation=args.formulation)
-    overrides = parse_set(args.set)
+    overrides = overrides_of(args)
     if args.formulation == "general":
         robot, overrides = robot.with_geometry(overrides)
     res = robot.solve(overrides=overrides)
@@ -417,8 +422,8 @@ def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list
 
 
 def cmd_motion(args) -> int:
-    out = check_output_path(args.output, "-o")
     path = args.inputs or args.targets
+    out = C.output_file(args.output, "-o", [args.file, path])
     mode = "forward" if args.inputs else "inverse"
     times, table = read_table(path)
     robot, overrides = _load(args)

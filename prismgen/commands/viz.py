@@ -152,7 +152,7 @@ def _solve(args):
     return robot, result
 
 
-def plot_output(text: str) -> tuple[Path, str]:
+def plot_output(text: str, inputs: list) -> tuple[Path, str]:
     """-o of `plot`: the path to write (.png added when it has no extension) and the format."""
     out = Path(text)
     ext = out.suffix.lstrip(".").lower()
@@ -165,7 +165,7 @@ def plot_output(text: str) -> tuple[Path, str]:
         raise SolverInputError(
             f"-o {text!r}: cannot write .{ext} images; use one of {', '.join(PLOT_FORMATS)}"
         )
-    return check_output_path(out, "-o"), ext
+    return C.output_file(out, "-o", inputs), ext
 
 
 def _motion(args, topology):
@@ -232,7 +232,7 @@ def run_plot(args) -> int:
     from prismgen import viz
     from prismgen.clearance import clearance, summary
 
-    out, fmt = plot_output(args.output)
+    out, fmt = plot_output(args.output, [args.file, args.motion, args.measured])
     view = args.view
     if view == "auto":
         view = "paths" if args.motion else "overlay" if args.measured else "posture"
@@ -336,7 +336,7 @@ def run_export(args) -> int:
         )
         print(f"{len(paths)} frames: {paths[0]} ... {paths[-1]}" if len(paths) > 1 else paths[0])
         return 1 if skipped else 0
-    out = check_output_path(args.output, "-o")
+    out = C.output_file(args.output, "-o", [args.file])
     fmt = X.format_for(args.output, args.format)
     units = X.units_for(fmt, args.units)
     robot, result = _solve(args)
