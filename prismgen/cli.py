@@ -21,6 +21,7 @@ COMMAND_MODULES = (
     "hw",  # hw ping, read, tension, calibrate, run
     "viz",  # plot, export
     "simulate",  # simulate (MuJoCo dynamics)
+    "formfind",  # formfind (stable equilibria from poor guesses)
 )
 
 from prismgen.errors import (  # noqa: E402,F401
