@@ -736,6 +736,29 @@ def test_motion_onto_a_fake_device_keeps_the_node(tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["dev", "in.csv"]
 
 
+def test_outputs_onto_a_fake_character_device_are_refused(tmp_path, capsys):
+    """A character-device node made in tmp_path (the null device's numbers, so even a
+    write would be harmless) survives every command pointed at it."""
+    dev = tmp_path / "ttyFAKE"
+    try:
+        os.mknod(dev, stat.S_IFCHR | 0o666, os.makedev(1, 3))
+    except (PermissionError, OSError) as exc:
+        pytest.skip(f"cannot make a device node here: {exc}")
+    (tmp_path / "in.csv").write_text("time,a1.tension,a2.tension,a3.tension\n0,65,65,65\n")
+    for argv in (
+        ["motion", PAPER, "--inputs", str(tmp_path / "in.csv"), "-o", str(dev)],
+        ["solve", PAPER, "--json", str(dev)],
+        ["export", PAPER, "--format", "stl", "-o", str(dev)],
+        ["plot", PAPER, "-o", str(dev) + ".png"],  # absent: fine, so make it a device too
+    ):
+        if argv[0] == "plot":
+            os.mknod(argv[-1], stat.S_IFCHR | 0o666, os.makedev(1, 3))
+        assert cli.main(argv) == 2, argv
+        assert "not a regular file" in capsys.readouterr().err
+    assert stat.S_ISCHR(dev.lstat().st_mode)
+    assert stat.S_ISCHR(Path(str(dev) + ".png").lstat().st_mode)
+
+
 def test_motion_input_of_a_switched_law_is_accepted(tmp_path, capsys):
     """a1.length is refused while a1 is tension-controlled, used once --set switches a1."""
     table = tmp_path / "in.csv"
