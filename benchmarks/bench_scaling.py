@@ -1,24 +1,34 @@
-"""Scaling of the prism families (issue 4): for pattern paper and snelson, P sides and L
-stages, the generation time, the size of the system, a cold solve from the family's own
-geometric guess, and a warm solve (the next step of a motion: +0.1 N on the first actuated
-tension for paper, +1 mm on the first input rest length for snelson, from the cold result).
-Members whose cold solve does not converge are reported as such, with the solver's reason.
+"""Scaling of the prism families (issues 4 and 12): every member, 2 patterns x P = 3..12 x
+L = 1..6 = 120 rows.
+
+Per member: the unknowns of the runtime model (coordinates + constraint multipliers + cable
+tensions) and of the symmetric reduction form-finding solves first; the form-finding time
+(`prism(P, L, pattern)`: the geometric guess, then prismgen.formfind); the code generation
+time (sympy -> NumPy module); then the check with the runtime (`Robot.solve` from the
+member's guess, the rig actuation for pattern paper): converged, balance certificate,
+distance between the guess and the solved posture, stability, the closest two bars (surface
+distance at the family's 20 mm bar diameter), and plainly which members fail and why.
 
 Everything is generated into a temporary PRISMGEN_CODEGEN_DIR: nothing is written to the
-repository.
+repository. On a shared 2-core machine the full table takes a long time: run it once,
+in the background, e.g.
 
-    python benchmarks/bench_scaling.py [--quick]
+    nohup python benchmarks/bench_scaling.py > benchmarks/results/bench_scaling.txt 2>&1 &
+    python benchmarks/bench_scaling.py --quick          # P in 3, 4, 5 and L in 1, 2, 3
+    python benchmarks/bench_scaling.py --only paper:12:6 --profile   # cProfile of codegen
 """
 
 from __future__ import annotations
 
 import argparse
+import cProfile
+import io
 import os
 import platform
+import pstats
 import shutil
 import sys
 import tempfile
-import textwrap
 import time
 from pathlib import Path
 
@@ -29,199 +39,191 @@ import numpy as np  # noqa: E402
 import sympy  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import median_time, table  # noqa: E402
+from common import table  # noqa: E402
 
-from prismgen.api import Robot  # noqa: E402
-from prismgen.codegen import generate, load_generated  # noqa: E402
-from prismgen.families import prism  # noqa: E402
+from prismgen import formfind  # noqa: E402
+from prismgen.codegen import generate  # noqa: E402
+from prismgen.families import ACTIVE_TENSION_N, prism  # noqa: E402
 
-NO_EQ = "no equilibrium from the family guess"
+PATTERNS = ("paper", "snelson")
+SIDES = tuple(range(3, 13))
+STAGES = tuple(range(1, 7))
 
 
 def header() -> str:
     return (
         f"# {time.strftime('%Y-%m-%d %H:%M:%S %Z')}  Python {platform.python_version()}  "
         f"numpy {np.__version__}  sympy {sympy.__version__}  {platform.machine()}, "
-        f"{os.cpu_count()} CPUs"
+        f"{os.cpu_count()} CPUs (shared with other jobs: times are wall-clock)"
     )
 
 
-def warm_override(robot: Robot, pattern: str) -> tuple[str, float] | None:
-    """The small input change of a motion step: (input name, new value)."""
-    qty, delta = ("tension", 0.1) if pattern == "paper" else ("rest_length", 0.001)
-    p = robot.input_vector()
-    for name in robot.topology.inputs:
-        if name.endswith("." + qty) and name in robot.module.INPUT_NAMES:
-            return name, float(p[robot.module.INPUT_NAMES.index(name)]) + delta
-    return None
+def unknowns(topology) -> int:  # noqa: ANN001
+    return len(topology.coordinate_names()) + len(topology.closure_bars()) + len(topology.cables)
 
 
-def member(pattern: str, sides: int, stages: int, reps_cold: int, reps_warm: int) -> dict:
-    topo = prism(sides, stages, pattern)
+def reduced_unknowns(topology) -> int | None:  # noqa: ANN001
+    sym = formfind.detect_symmetry(topology)
+    if sym is None:
+        return None
+    model = formfind.NodeModel(topology)
+    basis, reps, _ = formfind.symmetric_basis(model, sym)
+    return basis.shape[1] + len(reps)
+
+
+def member(pattern: str, p: int, ll: int, profile: bool) -> dict:
+    out: dict = {"pattern": pattern, "P": p, "L": ll, "problems": []}
+    t0 = time.perf_counter()
+    topo = prism(p, ll, pattern)
+    out["t_formfind"] = time.perf_counter() - t0
+    out["name"] = topo.name
+    out["NX"] = unknowns(topo)
+    out["NR"] = reduced_unknowns(topo)
+    actives = [c.tension_n for c in topo.cables if c.kind == "active" and c.law == "tension"]
+    out["prestress"] = (
+        f"x{max(actives) / ACTIVE_TENSION_N:g}"
+        if actives
+        else f"k={topo.cables[0].stiffness_n_per_m:g}"
+    )
+    pr = cProfile.Profile() if profile else None
+    if pr:
+        pr.enable()
     rep = generate(topo, force=True)
-    t = time.perf_counter()
-    mod = load_generated(topo, regenerate=False)
-    t_import = time.perf_counter() - t
-    robot = Robot(topo, mod)
-    cold = robot.solve()  # with the stability report
-    t_cold = median_time(lambda: robot.solve(stability=False), reps_cold)
-    jx = mod.residual_D_unknowns(cold.x, cold.p)
-    out = {
-        "name": topo.name,
-        "pattern": pattern,
-        "P": sides,
-        "L": stages,
-        "gen": rep.seconds,
-        "import": t_import,
-        "NX": mod.NX,
-        "NQ": mod.NQ,
-        "NB": mod.NB,
-        "NC": mod.NC,
-        "cold": cold,
-        "t_cold": t_cold,
-        "rank": int(np.linalg.matrix_rank(jx)),
-    }
-    if cold.converged:
-        change = warm_override(robot, pattern)
-        if change is not None:
-            over = {change[0]: change[1]}
-            warm = robot.solve(over, guess=cold, stability=False)
-            out["warm"] = warm
-            out["warm_change"] = change[0]
-            out["t_warm"] = median_time(
-                lambda: robot.solve(over, guess=cold, stability=False), reps_warm
-            )
+    if pr:
+        pr.disable()
+        buf = io.StringIO()
+        pstats.Stats(pr, stream=buf).sort_stats("cumulative").print_stats(25)
+        out["profile"] = buf.getvalue()
+    out["t_gen"] = rep.seconds
+    check = formfind.check_posture(topo)
+    out["check"] = check
+    out["problems"] = check.problems()
+    if check.converged and check.moved_m > 1e-6:
+        out["problems"].append(f"the guess is {check.moved_m:.2e} m from the solved posture")
     return out
 
 
 def row(m: dict) -> list[object]:
-    cold = m["cold"]
-    base = [
+    c = m["check"]
+    cert = c.certificate
+    cert_text = "-" if cert is None else ("passed" if getattr(cert, "passed", True) else "FAILED")
+    if c.min_eigenvalue is None:
+        eig = "-"
+    elif c.min_eigenvalue == float("inf"):
+        eig = "held"
+    else:
+        eig = f"{c.min_eigenvalue:.3g}"
+    return [
         m["pattern"],
         m["P"],
         m["L"],
-        m["gen"],
         m["NX"],
-        m["NQ"],
-        m["NB"],
-        f"{m['rank']}/{m['NX']}",
+        m["NR"] if m["NR"] is not None else "-",
+        m["prestress"],
+        f"{m['t_formfind']:.2f}",
+        f"{m['t_gen']:.2f}",
+        f"{c.seconds:.2f}",
+        "yes" if c.converged else "NO",
+        cert_text,
+        f"{c.moved_m:.0e}" if c.converged else "-",
+        "yes" if c.stable else ("NO" if c.stable is False else "-"),
+        eig,
+        f"{1000 * c.min_bar_bar_m:.1f}" if c.min_bar_bar_m is not None else "-",
+        "ok" if not m["problems"] else "FAILS",
     ]
-    if not cold.converged:
-        return base + [NO_EQ, f"{cold.residual_norm:.1e}", m["t_cold"] * 1e3, "-", "-", "-", "-"]
-    stab = cold.stability
-    flag = "-" if stab is None else ("stable" if stab.stable else "NOT stable")
-    min_eig = "-" if stab is None else f"{stab.min_eigenvalue:.3g}"
-    warm = m.get("warm")
-    if warm is None:
-        w_ms, w_it = "-", "no input to change"
-    else:
-        w_ms = m["t_warm"] * 1e3 if warm.converged else "-"
-        w_it = f"{warm.iterations} it ({warm.method})" if warm.converged else "did not converge"
-    return base + [
-        f"converged ({cold.method}, {cold.iterations} it)",
-        f"{cold.residual_norm:.1e}",
-        m["t_cold"] * 1e3,
-        flag,
-        min_eig,
-        w_ms,
-        w_it,
-    ]
+
+
+def parse_only(text: str) -> tuple[str, int, int]:
+    pattern, p, ll = text.split(":")
+    return pattern, int(p), int(ll)
 
 
 def main() -> int:
     ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="P in 3, 4, 5 and L in 1, 2, 3 only")
     ap.add_argument(
-        "--quick", action="store_true", help="P in 3, 4 and L in 1, 2 only, fewer repeats"
+        "--only", action="append", default=[], metavar="PATTERN:P:L", help="these members only"
     )
+    ap.add_argument("--profile", action="store_true", help="cProfile each code generation")
     args = ap.parse_args()
-    sides = (3, 4) if args.quick else (3, 4, 6, 8)
-    stages = (1, 2) if args.quick else (1, 2, 3)
-    reps_cold, reps_warm = (1, 11) if args.quick else (3, 51)
+    if args.only:
+        members = [parse_only(t) for t in args.only]
+    else:
+        sides, stages = ((3, 4, 5), (1, 2, 3)) if args.quick else (SIDES, STAGES)
+        members = [(pat, p, ll) for pat in PATTERNS for p in sides for ll in stages]
     print(header())
-    print(
-        f"generated into a temporary PRISMGEN_CODEGEN_DIR (removed at exit); cold solve: median of "
-        f"{reps_cold}, warm solve: median of {reps_warm}"
-    )
+    print("generated into a temporary PRISMGEN_CODEGEN_DIR (removed at exit); one run per member")
     start = time.perf_counter()
-    members = []
+    results = []
     try:
-        generate(
-            prism(3, 1, "snelson"), force=True, directory=TMP / "warmup"
-        )  # sympy's one-off costs
-        for pattern in ("paper", "snelson"):
-            for p in sides:
-                for ll in stages:
-                    m = member(pattern, p, ll, reps_cold, reps_warm)
-                    members.append(m)
-                    print(
-                        f"  done {m['name']}: generate {m['gen']:.2f} s, "
-                        f"cold converged={m['cold'].converged}",
-                        flush=True,
-                    )
+        generate(prism(3, 1, "snelson", equilibrium=False), force=True)  # sympy's one-off costs
+        for pat, p, ll in members:
+            m = member(pat, p, ll, args.profile)
+            results.append(m)
+            print(
+                f"  done {m['name']}: form-finding {m['t_formfind']:.1f} s, generate "
+                f"{m['t_gen']:.1f} s, check {m['check'].seconds:.1f} s, "
+                f"{'ok' if not m['problems'] else 'FAILS: ' + '; '.join(m['problems'])}",
+                flush=True,
+            )
+            if args.profile:
+                print(m["profile"])
     finally:
         shutil.rmtree(TMP, ignore_errors=True)
 
     print()
     print(
-        "NB: closure bars (loop-closing constraints); rank J: rank of d residual/d x at the cold "
-        "result (< NX: singular, the system is over- or under-constrained there)"
+        "NX: unknowns of the runtime model (coordinates + constraint multipliers + cable "
+        "tensions); NR: unknowns of the symmetric reduction (orbit representatives, plate "
+        "heights and twists, one multiplier per constraint orbit); prestress: tensions as a "
+        "multiple of Table 1's (paper) or the springs' stiffness in N/m (snelson); form-find s: "
+        "prism(P, L) with its form-finding; gen s: sympy -> NumPy module; check s: runtime "
+        "solve from the guess + rig-actuation stability + clearance; moved: guess to solved "
+        "posture (m); lowest eig: of the reduced Hessian (rig actuation for paper; 'held': "
+        "fully constrained); bars mm: closest bar-bar surface distance at 20 mm diameter"
     )
     print(
         table(
-            [row(m) for m in members],
+            [row(m) for m in results],
             [
                 "pattern",
                 "P",
                 "L",
-                "generate s",
                 "NX",
-                "NQ",
-                "NB",
-                "rank J",
-                "cold solve",
-                "|r| scaled",
-                "cold ms",
-                "stability",
-                "min eig",
-                "warm ms",
-                "warm",
+                "NR",
+                "prestress",
+                "form-find s",
+                "gen s",
+                "check s",
+                "converged",
+                "certificate",
+                "moved",
+                "stable",
+                "lowest eig",
+                "bars mm",
+                "verdict",
             ],
         )
     )
+    failed = [m for m in results if m["problems"]]
     print()
-    print("Cold solves that did not reach an equilibrium, with the solver's reason:")
-    failed = [m for m in members if not m["cold"].converged]
+    n = len(results)
+    conv = sum(m["check"].converged for m in results)
+    stable = sum(bool(m["check"].stable) for m in results)
+    free = sum(m["check"].converged and not m["check"].bar_collisions for m in results)
+    gen = max(results, key=lambda m: m["t_gen"])
+    ff = max(results, key=lambda m: m["t_formfind"])
+    print(
+        f"summary: {n} members; converged {conv}/{n}, stable {stable}/{n}, free of bar "
+        f"collisions {free}/{n}, all conditions {n - len(failed)}/{n}; slowest generation "
+        f"{gen['name']} {gen['t_gen']:.1f} s, slowest form-finding {ff['name']} "
+        f"{ff['t_formfind']:.1f} s"
+    )
+    print("members that fail, and why:")
     for m in failed:
-        print(f"- {m['name']}: " + textwrap.fill(m["cold"].reason, 100, subsequent_indent="    "))
+        print(f"- {m['name']}: " + "; ".join(m["problems"]))
     if not failed:
         print("- none")
-    notes = [m for m in members if m["cold"].converged and m["cold"].reason != "converged"]
-    notes += [m for m in members if m["cold"].stability is not None and m["cold"].stability.note]
-    if notes:
-        print()
-        print("Notes on converged members:")
-        seen = set()
-        for m in notes:
-            if m["name"] in seen:
-                continue
-            seen.add(m["name"])
-            st = m["cold"].stability
-            extra = (
-                f"; stability: min eigenvalue {st.min_eigenvalue:.3g}, dof {st.dof}" if st else ""
-            )
-            extra += f" ({st.note})" if st and st.note else ""
-            print(f"- {m['name']}: {m['cold'].reason}{extra}")
-    changes = sorted(
-        {(m["pattern"], m.get("warm_change", "").partition(".")[2]) for m in members if "warm" in m}
-    )
-    print()
-    print(
-        "warm step: "
-        + ", ".join(
-            f"{pat}: +{'0.1 N on' if q == 'tension' else '1 mm on'} the first input {q}"
-            for pat, q in changes
-        )
-    )
     print(f"total {time.perf_counter() - start:.0f} s")
     return 0
 
