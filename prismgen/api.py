@@ -31,6 +31,8 @@ GEOMETRY_FIELDS = ("length",)
 # d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
 # direction that moves the plate 10^4 times less than the best one is not controllable.
 SINGULAR_RATIO = 1e-4
+# bar-force patterns whose loads are below this fraction of the largest count as self-stress
+INDETERMINATE_RCOND = 1e-7
 
 
 def parse_set(items: Iterable[str]) -> dict[str, str]:
@@ -782,38 +784,33 @@ class Robot:
         forces of arbitrary size. Keep the minimum-norm forces and say so.
         """
         mod = self.module
-        jac = res.jac if res.jac is not None else mod.residual_D_unknowns(res.x, p)
+        r, jac = mod.residual_and_jacobians(res.x, p)
         forces = slice(mod.NQ, mod.NQ + mod.NB)
-        grads = jac[forces, : mod.NQ]  # one row per closure bar: the gradient of its length
-        u, sv, _ = np.linalg.svd(grads)  # a self-stress mu has mu^T grads = 0
-        rank = int(np.sum(sv > 1e-9 * max(sv[0], 1e-300))) if sv.size else 0
-        basis = u[:, rank:]
-        if not basis.size:
+        a = jac[: mod.NQ, forces]  # generalized forces per unit bar force (linear in them)
+        sv = np.linalg.svd(a, compute_uv=False)
+        rank = int(np.sum(sv > INDETERMINATE_RCOND * max(sv[0], 1e-300))) if sv.size else 0
+        k = mod.NB - rank
+        if k <= 0:
             return res, "", 0
+        # the bar forces of least norm that balance the same loads: one answer for a
+        # posture, however Newton reached it (cold or warm)
+        lam0 = res.x[forces]
+        lam, *_ = np.linalg.lstsq(a, a @ lam0 - r[: mod.NQ], rcond=INDETERMINATE_RCOND)
         x = res.x.copy()
-        x[forces] -= basis @ (basis.T @ x[forces])
+        x[forces] = lam
         norm = float(np.max(np.abs(mod.residual(x, p) * S.row_scale(mod, p))))
-        k = basis.shape[1]
+        plural = "s" if k > 1 else ""
         if not norm < self.options.tol:
-            # the projection lost accuracy (a nearly dependent set): keep Newton's forces
-            return (
-                res,
-                (
-                    f"the bar forces are statically indeterminate ({k} self-stress pattern"
-                    f"{'s' if k > 1 else ''}): the forces reported are one solution of many"
-                ),
-                k,
-            )
+            return res, (
+                f"the bar forces are nearly statically indeterminate ({k} near self-stress "
+                f"pattern{plural}): the forces reported are ill-conditioned"
+            ), k
         out = dataclasses.replace(res, x=x, jac=None, residual_norm=norm)
-        return (
-            out,
-            (
-                f"the bar forces are statically indeterminate ({k} self-stress pattern"
-                f"{'s' if k > 1 else ''}): the minimum-norm forces are reported, and the stability "
-                "report assumes no such prestress"
-            ),
-            k,
-        )
+        return out, (
+            f"the bar forces are statically indeterminate ({k} self-stress pattern{plural}): "
+            "the minimum-norm forces are reported, and the stability report assumes no such "
+            "prestress"
+        ), k
 
     def _laws(self, p: np.ndarray) -> list[str]:
         w = p[self.module._CP :].reshape(self.module.NC, 7)

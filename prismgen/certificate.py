@@ -18,7 +18,8 @@ It does Newton-Euler statics body by body:
   held length L = l; every constrained bar's length; no cable pushes (t >= 0).
 
 Tolerances scale with the loads: a force residual passes below 1e-6 of the load scale (the
-largest of 1 N, the largest cable tension and bar force, and the total weight), a moment
+largest of 1 N, the largest cable tension and the total weight; not the bar forces, which
+a near self-stress can make arbitrarily large), a moment
 below that times the longest bar, a length below 1e-7 m. Newton's own tolerance is 1e-8 N
 (and mm), so a converged answer passes by two orders of magnitude; the failures this is built
 to catch (a moment dropped at a chart singularity, a slack spring that is stretched) are
@@ -207,7 +208,6 @@ def certify(
     scale = max(
         1.0,
         float(np.abs(tensions).max()) if tensions.size else 0.0,
-        float(np.abs(bar_multipliers).max()) if bar_multipliers.size else 0.0,
         float(np.abs(p[plan.all_mass_idx]).sum()) * float(np.sqrt(g @ g)),
     )
     ftol = FORCE_RTOL * scale
