@@ -158,17 +158,13 @@ def floats(
     text: str,
     what: str,
     n: int | None = None,
-    allow_blank: bool = False,
     bound: float | None = None,
     unit: str = "",
-) -> list[float | None]:
-    """Comma-separated finite numbers (`_` or empty for a free one when allow_blank)."""
-    out: list[float | None] = []
+) -> list[float]:
+    """Comma-separated finite numbers, each within +-bound when given."""
+    out: list[float] = []
     for part in text.split(","):
         part = part.strip()
-        if allow_blank and part in ("_", ""):
-            out.append(None)
-            continue
         try:
             v = parse_number(part)
         except ValueError:
@@ -179,8 +175,6 @@ def floats(
         out.append(v)
     if n is not None and len(out) != n:
         raise UsageError(f"{what} {text!r}: expected {n} comma-separated numbers, got {len(out)}")
-    if allow_blank and all(v is None for v in out):
-        raise UsageError(f"{what} {text!r}: every value is left free ('_'); give at least one")
     return out
 
 

@@ -327,7 +327,8 @@ for v, match in (
     case(f"ik-target-{v or 'empty'}", [*IK, f"--target={v}"], match=match)
 for v, match in (
     ("nan,0,0", "finite"),
-    ("_,_,_", "free"),
+    ("_,_,_", "not a number"),
+    ("_,_,0", "not a number"),
     ("1,2", "3 comma"),
     ("0,0,100", "<="),
     ("x,0,0", "not a number"),

@@ -94,8 +94,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--orientation",
         metavar="PX,PY,PZ",
-        help="also target the plate's x-y-z Euler angles, rad, each within +-2 pi; '_' leaves "
-        "one free (default: orientation free)",
+        help="also target the plate's x-y-z Euler angles, rad, all three, each within +-2 pi "
+        "(default: orientation free)",
     )
     p.add_argument("--plate", help="free plate to target (default: the top one)")
     p.add_argument(
@@ -278,7 +278,7 @@ def cmd_ik(args) -> int:
     out = _json_out(args)
     target = C.floats(args.target, "--target", 3, bound=C.MAX_COORDINATE_M, unit="m")
     orientation = (
-        C.floats(args.orientation, "--orientation", 3, allow_blank=True, bound=C.MAX_ANGLE_RAD)
+        C.floats(args.orientation, "--orientation", 3, bound=C.MAX_ANGLE_RAD, unit="rad")
         if args.orientation is not None
         else None
     )
@@ -291,7 +291,7 @@ def cmd_ik(args) -> int:
             f"{', '.join(plates) or '(none)'}"
         )
     topo = robot.effective_topology(overrides)
-    n_targets = 3 + sum(v is not None for v in orientation or [])
+    n_targets = 6 if orientation else 3  # the plate's position, and its rotation if given
     if free is not None:
         for name in free:
             problem = C.input_problem(topo, name)
@@ -356,9 +356,12 @@ def check_motion_table(
             raise SolverInputError(f"{path}:1: a coordinate is given twice ({', '.join(columns)})")
         bounds = {}
         for col, key in rename.items():
-            angle = key.rpartition(".")[2].startswith("phi_")
-            lim = C.MAX_ANGLE_RAD if angle else C.MAX_COORDINATE_M
-            bounds[col] = (-lim, False, lim, "rad" if angle else "m")
+            field = key.rpartition(".")[2]
+            if field.startswith("phi_"):  # an angle
+                bounds[col] = (-C.MAX_ANGLE_RAD, False, C.MAX_ANGLE_RAD, "rad")
+            else:  # a position (m) or a rotation parameter
+                unit = "m" if field in ("x", "y", "z") else ""
+                bounds[col] = (-C.MAX_COORDINATE_M, False, C.MAX_COORDINATE_M, unit)
         out = [{rename[k]: v for k, v in row.items()} for row in rows]
     for k, row in enumerate(rows):
         for col, v in row.items():
