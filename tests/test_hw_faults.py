@@ -221,7 +221,8 @@ def test_cli_torque_off_failure_exits_4(tmp_path, capsys, monkeypatch):
 
 
 def test_cli_target_not_reached_exits_1(tmp_path, capsys):
-    text = RIG.read_text().replace("max_step_rad: 0.5", "max_step_rad: 0.05\n  max_travel_rad: 0.1")
+    text = RIG.read_text().replace("max_step_rad: 0.5 ", "max_step_rad: 0.05 ")
+    text = text.replace("max_travel_rad: 5.0", "max_travel_rad: 0.1")
     text = text.replace("../topologies/", str(ROOT / "topologies") + "/")
     text = text.replace(
         "calibration: tension_calibration.yaml",
@@ -347,7 +348,7 @@ def _spin(seconds: float) -> None:
 def test_run_under_cpu_load_completes(external):
     duration = 4.0
     ctx = multiprocessing.get_context("spawn")
-    busy = [ctx.Process(target=_spin, args=(duration + 15.0,)) for _ in range(3)]
+    busy = [ctx.Process(target=_spin, args=(600.0,)) for _ in range(3)]  # until terminated
     for p in busy:
         p.start()
     try:

@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from prismgen.errors import EXIT_HARDWARE, PrismgenError
 from prismgen.hardware.config import ControlConfig, Limits
 from prismgen.hardware.errors import (
     HardwareConfigError,
@@ -158,8 +159,8 @@ def stop_reason(exc: BaseException, what: str) -> str:
         return f"{what} {exc}"
     if isinstance(exc, KeyboardInterrupt):
         return f"{what} interrupted by SIGINT (Ctrl-C)"
-    if isinstance(exc, TargetNotReached):
-        return f"{what}: {exc}"
+    if isinstance(exc, PrismgenError) and exc.exit_code != EXIT_HARDWARE:
+        return f"{what}: {exc}"  # target not reached, bad input found during the run
     if isinstance(exc, HardwareError):
         return f"{what} stopped by a fault: {exc}"
     if isinstance(exc, SystemExit):
@@ -172,8 +173,10 @@ def guarded(bus: MotorBus, what: str = "run", on_stop=None):
     """Torque off on ANY exception, SIGINT or SIGTERM; then SafetyStop naming the reason.
 
     `on_stop(reason, torque_failure)` runs after the torque-off attempt (the trajectory
-    runner writes its event row there). A TargetNotReached passes through unchanged
-    (exit 1) after the torque-off; everything else becomes a SafetyStop (exit 4).
+    runner writes its event row there). A SafetyStop, and an error with its own exit
+    code (TargetNotReached 1, bad input 2), passes through unchanged after the torque-off;
+    everything else becomes a SafetyStop (exit 4), and so does anything whose torque-off
+    failed.
     """
     try:
         yield
@@ -196,10 +199,9 @@ def guarded(bus: MotorBus, what: str = "run", on_stop=None):
                     log.exception("could not record the stop")
         finally:
             _stopping.clear()
-        if isinstance(exc, TargetNotReached) and not failed:
-            raise
-        if isinstance(exc, SafetyStop) and not failed:
-            raise
+        if isinstance(exc, (SafetyStop, PrismgenError)) and not failed:
+            if isinstance(exc, SafetyStop) or exc.exit_code != EXIT_HARDWARE:
+                raise  # a safety stop, or bad input / target not reached: its own exit code
         cause = exc.cause if isinstance(exc, SafetyStop) else exc
         raise SafetyStop(reason, cause=cause, torque_off_failed=failed) from exc
 
