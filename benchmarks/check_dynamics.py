@@ -7,8 +7,9 @@ springs) the table gives:
   to rest; the largest node distance and cable-tension difference to prismgen's solve of the
   same model (held lengths as servos of stiffness kp = springs of stiffness kp), then to the
   perfectly held solve (the servo's compliance, T / kp per held wire);
-- perturbed: the settled state moved by 1 mm (largest node), settled again: how far from
-  where it was, and after how many simulated seconds;
+- perturbed: the settled state moved by 1 mm (largest node) and settled again: the largest
+  node distance and tension difference to prismgen's solve of the model, and after how many
+  simulated seconds;
 
 then the paper robot under the file's own tension control (unstable): how much of the motion
 away from the equilibrium lies in the span of prismgen's unstable modes (and of as many of
@@ -51,7 +52,7 @@ def main() -> int:
     header = (
         f"{'topology':<26} {'actuation':<22} {'stable':<6} {'settle s':>8} "
         f"{'dnode mm':>9} {'dT N':>9} {'held mm':>8} {'held N':>7} "
-        f"{'pert mm':>7} {'back mm':>9} {'back s':>6} {'ok':>3}"
+        f"{'pert mm':>7} {'back mm':>9} {'back N':>9} {'back s':>6} {'ok':>3}"
     )
     print(header)
     print("-" * len(header))
@@ -68,14 +69,16 @@ def main() -> int:
             and a["node_difference_m"] < NODE_TOL_M
             and a["tension_difference_n"] < TENSION_TOL_N
             and p["settled"]
-            and p["node_difference_m"] < NODE_TOL_M
+            and p["statics_node_difference_m"] < NODE_TOL_M
+            and p["statics_tension_difference_n"] < TENSION_TOL_N
         )
         failures += not ok
         print(
             f"{path.stem:<26} {actuation:<22} {str(a['stable']):<6} {a['settle_time_s']:>8.2f} "
             f"{a['node_difference_m'] * 1e3:>9.2e} {a['tension_difference_n']:>9.2e} "
             f"{a['held_node_difference_m'] * 1e3:>8.3f} {a['held_tension_difference_n']:>7.3f} "
-            f"{p['perturbation_m'] * 1e3:>7.2f} {p['node_difference_m'] * 1e3:>9.2e} "
+            f"{p['perturbation_m'] * 1e3:>7.2f} {p['statics_node_difference_m'] * 1e3:>9.2e} "
+            f"{p['statics_tension_difference_n']:>9.2e} "
             f"{p['return_time_s']:>6.1f} {'yes' if ok else 'NO':>3}"
         )
     print(

@@ -25,7 +25,7 @@ from prismgen.mjcf import (
     model_equilibrium,
     require_mujoco,
     robot_mjcf,
-    statics_equivalent,
+    servo_springs,
 )
 
 SETTLE_VELOCITY = 1e-7  # m/s and rad/s: every joint velocity below this ...
@@ -347,8 +347,8 @@ def settle_agreement(
         raise SimulationError(
             f"{robot.topology.name}: prismgen's solve did not converge: {held.reason}"
         )
-    eq_over = statics_equivalent(topo, options)
-    equivalent = robot.solve({**over, **eq_over}, guess=held) if eq_over else held
+    springs = servo_springs(topo, options)
+    equivalent = held if springs is topo else robot.solve(topology=springs, guess=held)
     if not equivalent.converged:
         raise SimulationError(f"the servo-equivalent solve did not converge: {equivalent.reason}")
     sim = Simulation.from_mjcf(robot_mjcf(robot, held, options, topology=topo))
@@ -377,18 +377,27 @@ def perturbation_return(
     seed: int = 0,
 ) -> dict:
     """Perturb the equilibrium by `displacement_m` (largest node move) and settle again:
-    a stable equilibrium comes back (the settled nodes vs the unperturbed settled ones)."""
-    sim = Simulation.from_robot(robot, overrides, options)
+    a stable equilibrium comes back. Differences of the settled nodes to the unperturbed
+    settled ones (`node_difference_m`) and to prismgen's equilibrium of the model
+    (`statics_node_difference_m`, `statics_tension_difference_n`)."""
+    topo = robot.effective_topology(overrides)
+    posture = model_equilibrium(robot, topo, options)[1]
+    if not posture.converged:
+        raise SimulationError(f"{robot.topology.name}: prismgen's solve did not converge")
+    sim = Simulation.from_mjcf(robot_mjcf(robot, posture, options, topology=topo))
     reference = sim.settle()
     sim.perturb_nodes(displacement_m, np.random.default_rng(seed))
     moved = max(float(np.linalg.norm(sim.nodes()[n] - reference.nodes[n])) for n in sim.node_names)
-    back = sim.settle()
+    back = sim.settle(kick_m=0.0)
     after = max(float(np.linalg.norm(back.nodes[n] - reference.nodes[n])) for n in sim.node_names)
+    dn, dt = _node_cable_differences(back.nodes, back.cables, posture)
     return {
         "perturbation_m": moved,
         "settled": back.converged,
         "return_time_s": back.time_s,
         "node_difference_m": after,
+        "statics_node_difference_m": dn,
+        "statics_tension_difference_n": dt,
     }
 
 
@@ -564,12 +573,11 @@ def servo_motion_comparison(
     times = list(traj.times)
     frames = sim.run(times, [lengths_at(t) for t in times], traj.duration, every_s)
 
-    eq = statics_equivalent(topo, options)
     equivalent = []
     prev = posture
     for f in frames:
-        rest = {f"{a}.rest_length": f["inputs"][f"{a}.length"] for a in ACTIVE}
-        res = robot.solve({**RIG, **eq, **rest}, guess=prev, stability=False)
+        springs = servo_springs(topo, options, {a: f["inputs"][f"{a}.length"] for a in ACTIVE})
+        res = robot.solve(topology=springs, guess=prev, stability=False)
         equivalent.append(res)
         if res.converged:
             prev = res

@@ -674,32 +674,40 @@ def _plate_geom(el: ET.Element, body: Body, options: MjcfOptions) -> None:
     )
 
 
-def statics_equivalent(topology: Topology, options: MjcfOptions | None = None) -> dict:
-    """Overrides under which prismgen's statics are exactly the MuJoCo model's: every
-    servo-held length becomes a spring of the servo's stiffness whose rest length is the
-    servo's control (a servo of stiffness kp holding L is such a spring; it stretches by
-    T / kp)."""
-    over: dict[str, object] = {}
-    for name, cm in cable_models(topology, options or MjcfOptions()).items():
+def servo_springs(
+    topology: Topology,
+    options: MjcfOptions | None = None,
+    lengths: Mapping[str, float] | None = None,
+) -> Topology:
+    """The topology whose prismgen statics are exactly the MuJoCo model's: every servo-held
+    length becomes a spring of the servo's stiffness whose rest length is the servo's
+    control (the held length, or `lengths[cable]`): a servo of stiffness kp holding L is
+    such a spring, stretched by T / kp."""
+    out = topology
+    for cm in cable_models(topology, options or MjcfOptions()).values():
         if cm.kind == "servo":
-            over[f"{name}.law"] = "spring"
-            over[f"{name}.stiffness"] = cm.stiffness
-            over[f"{name}.rest_length"] = cm.ctrl
-    return over
+            rest = cm.ctrl if lengths is None else float(lengths[cm.name])
+            cable = topology.cable(cm.name)
+            out = out.replace_cable(
+                dataclasses.replace(
+                    cable, law="spring", stiffness_n_per_m=cm.stiffness, rest_length_m=rest
+                )
+            )
+    return out
 
 
 def model_equilibrium(robot, topology: Topology, options: MjcfOptions | None = None):
     """(prismgen's equilibrium of `topology`, the MuJoCo model's equilibrium).
 
     They differ only where a servo holds a length: the model's servos stretch by T / kp,
-    so its equilibrium is prismgen's with those cables as springs (statics_equivalent),
-    solved from the first. Without servos both are the same result.
+    so its equilibrium is prismgen's of `servo_springs(topology)`, solved from the first.
+    Without servos both are the same result.
     """
     held = robot.solve(topology=topology)
-    over = statics_equivalent(topology, options)
-    if not over or not held.converged:
+    springs = servo_springs(topology, options)
+    if springs is topology or not held.converged:
         return held, held
-    equivalent = robot.solve(topology=robot.effective_topology(over, held), guess=held)
+    equivalent = robot.solve(topology=springs, guess=held)
     if not equivalent.converged:  # (a very stiff servo): within T / kp of the held one
         logging.getLogger(__name__).warning(
             "the servo-stretched equilibrium did not converge (%s); the model starts in "

@@ -270,6 +270,39 @@ def test_stable_equilibrium_perturbed_by_1mm_returns(name):
     assert 0.9e-3 < r["perturbation_m"] < 1.5e-3
     assert r["settled"]
     assert r["node_difference_m"] < NODE_TOL_M
+    assert r["statics_node_difference_m"] < NODE_TOL_M
+    assert r["statics_tension_difference_n"] < TENSION_TOL_N
+
+
+@pytest.mark.parametrize("variant", ["snelson_p3_l2", "snelson_p3_ball"])
+def test_ball_joints_and_bars_on_bar_tips_settle_where_prismgen_says(variant):
+    """Ball joints in an equilibrium: a two-stage Snelson tower (bars rooted on the first
+    stage's tips) and the one-stage prism with ball joints at the base."""
+    import dataclasses
+
+    from prismgen.families import prism
+
+    if variant == "snelson_p3_l2":
+        topo = prism(3, 2, "snelson")
+    else:
+        topo = prism(3, 1, "snelson")
+        bars = tuple(dataclasses.replace(b, joints=("ball", "free")) for b in topo.bars)
+        topo = dataclasses.replace(topo, name=variant, bars=bars)
+    robot = Robot.from_topology(topo)
+    model = robot_mjcf(robot, robot.solve()).compile()
+    balls = sorted(
+        model.joint(j).name
+        for j in range(model.njnt)
+        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_BALL
+    )
+    stage = "2" if variant.endswith("l2") else "1"
+    assert balls == [f"b{stage}{i}.ball" for i in (1, 2, 3)]
+    a = D.settle_agreement(robot)
+    assert a["settled"]
+    assert a["node_difference_m"] < NODE_TOL_M
+    assert a["tension_difference_n"] < TENSION_TOL_N
+    r = D.perturbation_return(robot, displacement_m=1e-3)
+    assert r["settled"] and r["statics_node_difference_m"] < NODE_TOL_M
 
 
 def test_unstable_equilibrium_leaves_along_the_reported_modes():
