@@ -28,6 +28,7 @@ from prismgen.errors import PrismgenError
 
 MAX_BYTES = 1 << 20  # a topology or rig config is a few KiB; 1 MiB is generous
 MAX_NODES = 100_000  # YAML nodes after alias expansion (a "billion laughs" file stops here)
+MAX_DEPTH = 64  # nesting; no config needs more
 
 Loc = tuple[str | int, ...]
 M = TypeVar("M", bound=BaseModel)
@@ -188,6 +189,8 @@ def parse_yaml(
             doc.data = _build(loader, node, (), doc, count, set(), error)
     except yaml.YAMLError as exc:
         raise _yaml_error(exc, name, error) from None
+    except RecursionError:
+        raise error(f"nesting too deep to parse (more than {MAX_DEPTH} levels)", name) from None
     finally:
         loader.dispose()
     return doc
@@ -203,6 +206,9 @@ def _build(loader, node, loc: Loc, doc: Located, count, stack: set, error) -> An
     if id(node) in stack:
         line, col = _mark(node.start_mark)
         raise error("a YAML alias refers to itself", doc.path, line, col)
+    if len(loc) >= MAX_DEPTH:
+        line, col = _mark(node.start_mark)
+        raise error(f"nesting deeper than {MAX_DEPTH} levels", doc.path, line, col)
     stack = stack | {id(node)}
     if isinstance(node, yaml.SequenceNode):
         out = []

@@ -237,6 +237,7 @@ CASES = [
     ("yaml-tab", "  board_id: 1", "\tboard_id: 1", "YAML syntax error", None),
     ("top-level-list", None, "- a\n- b\n", "valid dictionary", 1),
     ("alias-self", EOF, "x: &a [*a]", "", None),
+    ("deep-nesting", EOF, "x: " + "[" * 70 + "]" * 70, "nesting deeper than 64 levels", None),
     (
         "alias-bomb",
         EOF,
