@@ -459,7 +459,8 @@ def read_motion_csv(path: str | Path, topology: Topology) -> MotionFrames:
         )
     known = {f"{n}.{c}" for n in have for c in "xyz"}
     known |= {f"{b.name}.{c}" for b in plates for c in pose}
-    input_cols = [h for h in header if h not in known and h not in ("time", "converged")]
+    bookkeeping = ("time", "converged", "slack", "feasible", "residual_norm")
+    input_cols = [h for h in header if h not in known and h not in bookkeeping]
     times, frames, ok, inputs = [], [], [], []
     lim = C.MAX_COORDINATE_M
     for k, (line, cells) in enumerate(table.rows):

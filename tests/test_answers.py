@@ -378,3 +378,26 @@ def test_zz_report_counts(capsys):
     """Prints the counts of the property runs above (for the issue note)."""
     with capsys.disabled():
         print(f"\nanswers: {STATS}")
+
+
+def test_motion_csv_names_the_slack_springs_per_row(tmp_path):
+    """Forward motion solves slack springs as slack, and the CSV says which, row by row."""
+    import csv
+
+    from prismgen.cli import main
+
+    rb = robot("snelson_p3")
+    rest = rb.topology.cable("v1_1").rest_length_m
+    long = 3.0  # longer than the node pair can ever be apart: v1_1 must go slack
+    table = tmp_path / "in.csv"
+    table.write_text(f"time,v1_1.rest_length\n0,{rest}\n1,{long}\n2,{rest}\n")
+    out = tmp_path / "out.csv"
+    assert main(["motion", str(SHIPPED["snelson_p3"]), "--inputs", str(table), "-o", str(out)]) in (
+        0,
+        3,
+    )
+    rows = list(csv.DictReader(out.open()))
+    assert [r["converged"] for r in rows] == ["1", "1", "1"]
+    assert rows[0]["slack"] == "" and rows[2]["slack"] == ""
+    assert "v1_1" in rows[1]["slack"].split()
+    assert float(rows[1]["v1_1.tension"]) == 0.0

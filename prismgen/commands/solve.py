@@ -399,7 +399,8 @@ def motion_header(robot: Robot, input_names: list[str]) -> list[str]:
     for n in mod.NODE_NAMES:
         cols += [f"{n}.x", f"{n}.y", f"{n}.z"]
     cols += [f"{c}.tension" for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
-    return cols + ["converged", "residual_norm"]
+    # slack: the springs solved slack (zero tension) in that row, space-separated
+    return cols + ["slack", "feasible", "converged", "residual_norm"]
 
 
 def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list[str]) -> list:
@@ -421,7 +422,7 @@ def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list
     for n in mod.NODE_NAMES:
         row += [float(v) for v in res.nodes[n]]
     row += [res.cables[c].tension_n for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
-    return row + [int(res.converged), res.residual_norm]
+    return row + [" ".join(res.slack), int(res.feasible), int(res.converged), res.residual_norm]
 
 
 def cmd_motion(args) -> int:
