@@ -232,7 +232,7 @@ class Simulation:
         """Step until every joint velocity stays below `velocity` for `hold_s`, starting
         from the present state moved by `kick_m` (largest node move, random direction)."""
         mujoco = require_mujoco()
-        if kick_m > 0:
+        if kick_m > 0 and self.model.nv:
             self.perturb_nodes(kick_m, np.random.default_rng(seed))
         dt = self.model.opt.timestep
         every = max(1, round(CHECK_EVERY_S / dt))
@@ -661,7 +661,3 @@ def servo_motion_comparison(
         "timestep_s": options.timestep_s,
         "sentence": sentence,
     }
-
-
-def replace(options: MjcfOptions, **changes) -> MjcfOptions:
-    return dataclasses.replace(options, **changes)

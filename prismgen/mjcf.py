@@ -732,10 +732,6 @@ def robot_mjcf(
     return build_mjcf(topo, result.nodes, result.coordinates, options, comment=note)
 
 
-def replace_options(options: MjcfOptions, **changes) -> MjcfOptions:
-    return dataclasses.replace(options, **{k: v for k, v in changes.items() if v is not None})
-
-
 def export_mjcf(
     robot, overrides: Mapping[str, object] | None, path, options: MjcfOptions | None = None
 ):

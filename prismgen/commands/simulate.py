@@ -168,7 +168,10 @@ class _Bar:
         self.bar = Progress(1000, enabled)
 
     def __call__(self, t: float, total: float) -> None:
-        self.bar(min(1000, int(1000 * t / total)), 1000)
+        self.bar(min(999, int(1000 * t / total)), 1000)
+
+    def finish(self) -> None:
+        self.bar(1000, 1000)  # 100 % and the line's end
 
 
 def cmd_simulate(args) -> int:
@@ -211,8 +214,7 @@ def cmd_simulate(args) -> int:
             max_time_s=args.max_time or D.SETTLE_MAX_S,
             progress=progress,
         )
-        if progress.bar.enabled and not res.converged:
-            progress(1, 1)
+        progress.finish()
         data = _json(robot, start, res.to_json(), options)
         _write_json(args.json, out_json, data)
         if args.json != "-":
@@ -245,6 +247,7 @@ def cmd_simulate(args) -> int:
                     f"{args.inputs}: row {k + 1}, column {name}: {v:g} is not a usable value"
                 )
     frames = sim.run(times, rows, args.duration, args.every, progress=progress)
+    progress.finish()
     names = list(rows[0])
     header = ["time"] + names
     for n in sim.node_names:
