@@ -7,7 +7,11 @@
 - "snelson": the classic tensegrity prism per stage, stacked as a class-2 tower.
 
 Masses and tensions default to the paper's Table 1. The `initial_guess` of a generated
-topology is a geometric guess (bar lengths exact, nothing else), not an equilibrium.
+topology is its form-found equilibrium (`settle`, prismgen.formfind): P-fold symmetric,
+stable (paper: under the rig actuation) and free of bar collisions for every default
+member; the rules that make it so (plate twist, stacked modules, prestress ladder, snelson
+stiffness x L) are in docs/topology-format.md, "Families". `equilibrium=False` keeps the
+geometric guess (bar lengths exact, nothing else).
 """
 
 from __future__ import annotations
@@ -166,20 +170,24 @@ def settle(topology: Topology, p: int, L: int, pattern: str, l: float, r: float)
 
     if pattern == "snelson":
         return formfind.formfind(topology)
-    first = None
-    guess = topology
+    first = last = None
     for scale in PRESTRESS_LADDER:
-        trial = _scaled_prestress(guess, scale)
-        if L >= 3 and scale == PRESTRESS_LADDER[0]:
-            trial = _stacked_guess(trial, p, L, l, r, scale)
-        res = formfind.formfind(trial, leave_unstable=False, scan=L <= 2 or not first)
+        if last is None:  # no posture yet: start from the modules' own equilibria
+            trial = _scaled_prestress(topology, scale)
+            if L >= 3:
+                trial = _stacked_guess(trial, p, L, l, r, scale)
+        else:  # continuation in the prestress from the last posture
+            trial = _scaled_prestress(last.topology, scale)
+        res = formfind.formfind(trial, leave_unstable=False, scan=L <= 2 or last is None)
         first = first or res
         if res.converged:
-            guess = res.topology  # continuation: the next scale starts here
+            last = res
             if res.stable and res.feasible and not res.negative_tensions:
                 return res
+    if last is None:
+        return first
     # no symmetric posture stands: the nearest stable one at the default prestress
-    return formfind.formfind(_scaled_prestress(first.topology, 1.0))
+    return formfind.formfind(_scaled_prestress(last.topology, 1.0))
 
 
 PRESTRESS_LADDER = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 16.0)

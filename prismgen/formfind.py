@@ -86,6 +86,13 @@ def _expm_so3(w: np.ndarray) -> np.ndarray:
     return np.eye(3) + math.sin(th) / th * k + (1 - math.cos(th)) / th**2 * (k @ k)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b over the last axis (broadcasting), without np.cross's overhead."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
 def rot_z(angle: float) -> np.ndarray:
     c, s = math.cos(angle), math.sin(angle)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
@@ -218,9 +225,7 @@ class NodeModel:
             arm = self.local[sel] @ r.T  # world-frame lever arms
             c = self.plate_col[j]
             f = gp[sel].sum(axis=0) + plate_force[j]
-            mom = np.cross(arm, gp[sel]).sum(axis=0) + np.cross(
-                r @ self.plate_com[j], plate_force[j]
-            )
+            mom = _cross(arm, gp[sel]).sum(axis=0) + _cross(r @ self.plate_com[j], plate_force[j])
             out[c : c + 3] = f
             out[c + 3 : c + 6] = mom  # d/dw of exp([w]x) R_ref at small w: moments
         return out
@@ -323,7 +328,7 @@ class NodeModel:
             arm = self.local[sel] @ r.T
             c = self.plate_col[j]
             out[:, c : c + 3] = jp[:, sel, :].sum(axis=1)
-            out[:, c + 3 : c + 6] = np.cross(arm[None, :, :], jp[:, sel, :]).sum(axis=1)
+            out[:, c + 3 : c + 6] = _cross(arm[None, :, :], jp[:, sel, :]).sum(axis=1)
         return out
 
     def multipliers(self, x: np.ndarray) -> np.ndarray:
@@ -1009,9 +1014,12 @@ def _tension_ok(model: NodeModel, x: np.ndarray, lam: np.ndarray) -> list[str]:
     return [c.name for c, v in zip(model.cables, t, strict=True) if v < -1e-9]
 
 
-def _collisions(topology: Topology, model: NodeModel, x: np.ndarray) -> dict:
+def _collisions(topology: Topology, model: NodeModel, x: np.ndarray, wires: bool = True) -> dict:
+    """Clearance report at x; without `wires`, bars against bars only (faster, for search)."""
     from prismgen.clearance import clearance
 
+    if not wires:
+        topology = dataclasses.replace(topology, cables=())
     return clearance(topology, model.all_positions(x), bar_radius_m=bar_radius(topology))
 
 
@@ -1073,7 +1081,7 @@ def _is_stable(eig: np.ndarray) -> bool:
 def _score(topology: Topology, model: NodeModel, cand: _Candidate, act: str, x0: np.ndarray):  # noqa: ANN202
     model.r_ref = [q.copy() for q in cand.r_ref]
     neg = _tension_ok(model, cand.x, cand.lam)
-    report = _collisions(topology, model, cand.x)
+    report = _collisions(topology, model, cand.x, wires=False)
     eig, _ = stability_at(model, cand.x, cand.lam, act)
     moved = float(np.abs(cand.x - x0).max())
     key = (bool(neg), len(_bar_collisions(report)), not _is_stable(eig), moved)
