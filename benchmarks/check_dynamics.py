@@ -97,6 +97,13 @@ def main() -> int:
         f"modes: {u['fraction_in_softest_stable_span']:.3f})"
     )
 
+    f = D.natural_frequencies(robot, RIG, opts)
+    print(
+        "paper robot, rig actuation: lowest undamped natural frequencies "
+        + ", ".join(f"{v:.3g}" for v in f[:6])
+        + " Hz"
+    )
+
     print()
     rates = (
         [D.MOTION_DAMPING_RATE_PER_S]

@@ -401,6 +401,30 @@ def perturbation_return(
     }
 
 
+def natural_frequencies(
+    robot, overrides: Mapping[str, object] | None = None, options: MjcfOptions | None = None
+) -> np.ndarray:
+    """Undamped natural frequencies (Hz, ascending) of the MuJoCo model about its settled
+    equilibrium: settle, switch off joint and servo damping, linearize one time step
+    (mujoco.mjd_transitionFD, centred differences) and take the eigenvalues' angles."""
+    mujoco = require_mujoco()
+    sim = Simulation.from_robot(robot, overrides, options)
+    settled = sim.settle()
+    if not settled.converged:
+        raise SimulationError(f"no settled equilibrium to linearize about: {settled.reason}")
+    m, d = sim.model, sim.data
+    m.dof_damping[:] = 0.0
+    m.actuator_biasprm[:, 2] = 0.0  # servo kv
+    d.qvel[:] = 0.0
+    mujoco.mj_forward(m, d)
+    a = np.zeros((2 * m.nv + m.na, 2 * m.nv + m.na))
+    mujoco.mjd_transitionFD(m, d, 1e-8, True, a, None, None, None)
+    eig = np.linalg.eigvals(a)
+    angle = np.abs(np.angle(eig))
+    keep = (angle > 1e-9) & (angle < 0.5 * np.pi)  # oscillatory, resolved by the step
+    return np.unique(np.round(angle[keep] / (2 * np.pi * m.opt.timestep), 6))
+
+
 # ------------------------------------------------------------- instability
 
 
@@ -510,9 +534,9 @@ def instability_directions(
 
 
 # Damping of the dynamic run: the rig's damping is not known. 0.4 /s (joint damping = 0.4 x
-# the joint's mass-matrix entry) is about 5 % of critical in the softest mode of the rig model
-# (0.67 Hz, from the eigenvalues of mujoco.mjd_transitionFD at the rig equilibrium) and less in
-# the stiffer ones; the settle default (MjcfOptions.damping_rate_per_s) overdamps that mode.
+# the joint's mass-matrix entry, so roughly 0.4 / (2 omega) of critical) is about 8 % of
+# critical in the softest mode of the rig model (a pair at 0.40 Hz: natural_frequencies) and
+# less in the stiffer ones; the settle default (MjcfOptions.damping_rate_per_s) overdamps it.
 MOTION_DAMPING_RATE_PER_S = 0.4
 
 

@@ -454,3 +454,13 @@ def test_simulate_exit_1_when_it_does_not_settle_or_diverges(capsys):
     assert cli.main([*args, "--set=a1.law=length"]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].startswith("prismgen: error: the simulation diverged")
+
+
+def test_natural_frequencies_of_the_rig_show_its_threefold_symmetry():
+    """The rig model's lowest modes come in degenerate pairs (the robot's 3-fold symmetry
+    makes its E-type modes double); the softest pair is well above the 35 s trajectory's
+    0.1 Hz but close enough for inertia to show (docs/dynamics.md)."""
+    f = D.natural_frequencies(Robot.load(PAPER), RIG)
+    assert f[0] > 0.1
+    assert f[1] == pytest.approx(f[0], rel=1e-3)
+    assert f[2] > 2 * f[0]
