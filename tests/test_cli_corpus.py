@@ -789,6 +789,35 @@ MY_COMMANDS = (
 )
 
 
+def test_exit_3_for_an_infeasible_posture(tmp_path, monkeypatch, capsys):
+    """Converged but infeasible (the result's `feasible` flag) exits 3 and says why; the
+    files are still written."""
+    from prismgen.solver import EquilibriumResult
+
+    monkeypatch.setattr(EquilibriumResult, "feasible", property(lambda self: False))
+    (tmp_path / "in.csv").write_text("time,a1.tension,a2.tension,a3.tension\n0,65,65,65\n")
+    for argv, written in (
+        (["solve", PAPER, "--json", str(tmp_path / "r.json")], "r.json"),
+        (
+            ["motion", PAPER, "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "m.csv")],
+            "m.csv",
+        ),
+        (["plot", PAPER, "-o", str(tmp_path / "p.png")], "p.png"),
+        (["export", PAPER, "-o", str(tmp_path / "r.stl")], "r.stl"),
+    ):
+        assert cli.main(argv) == 3, argv
+        assert (tmp_path / written).stat().st_size > 0
+        captured = capsys.readouterr()
+        assert "infeasible" in captured.err + captured.out, argv
+
+
+def test_exit_1_when_not_converged(tmp_path, capsys):
+    out = tmp_path / "r.json"
+    assert cli.main(["solve", PAPER, "--set", "s.length=20", "--json", str(out)]) == 1
+    assert "NOT converged" in capsys.readouterr().out
+    assert out.exists()
+
+
 def test_every_option_has_help_with_a_default():
     """Every option of these commands says what it is; the valued ones their default."""
     parser = cli.build_parser()
