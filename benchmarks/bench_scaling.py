@@ -155,10 +155,16 @@ def main() -> int:
     print("generated into a temporary PRISMGEN_CODEGEN_DIR (removed at exit); one run per member")
     start = time.perf_counter()
     results = []
+    errors: list[tuple[str, str]] = []
     try:
         generate(prism(3, 1, "snelson", equilibrium=False), force=True)  # sympy's one-off costs
         for pat, p, ll in members:
-            m = member(pat, p, ll, args.profile)
+            try:
+                m = member(pat, p, ll, args.profile)
+            except Exception as exc:  # a member that breaks the run is a row that fails
+                print(f"  {pat}_p{p}_l{ll}: {type(exc).__name__}: {exc}", flush=True)
+                errors.append((f"{pat}_p{p}_l{ll}", f"{type(exc).__name__}: {exc}"))
+                continue
             results.append(m)
             print(
                 f"  done {m['name']}: form-finding {m['t_formfind']:.1f} s, generate "
@@ -207,7 +213,7 @@ def main() -> int:
     )
     failed = [m for m in results if m["problems"]]
     print()
-    n = len(results)
+    n = len(results) + len(errors)
     conv = sum(m["check"].converged for m in results)
     stable = sum(bool(m["check"].stable) for m in results)
     free = sum(m["check"].converged and not m["check"].bar_collisions for m in results)
@@ -222,7 +228,9 @@ def main() -> int:
     print("members that fail, and why:")
     for m in failed:
         print(f"- {m['name']}: " + "; ".join(m["problems"]))
-    if not failed:
+    for name, text in errors:
+        print(f"- {name}: the run raised {text}")
+    if not failed and not errors:
         print("- none")
     print(f"total {time.perf_counter() - start:.0f} s")
     return 0
