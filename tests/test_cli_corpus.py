@@ -83,6 +83,8 @@ def _files(measured_ok: str) -> dict[str, str | bytes]:
         "tg_nonplate.csv": "time,n21.x,y,z\n0,0,0,1.6\n",
         # calibrate --measured
         "m_ok.csv": measured_ok,
+        "m_base.csv": "node,x,y,z\nn01,0.2598,0.15,0\n",
+        "m_one.csv": "node,x,y,z\nn21,0.1,0.1,1.6\n",
         "m_nan.csv": "node,x,y,z\nn21,nan,nan,nan\nn22,nan,nan,nan\n",
         "m_huge.csv": "node,x,y,z\nn21,1e300,0,1\n",
         "m_beyond.csv": "node,x,y,z\nn21,1e5,0,1\n",
@@ -541,6 +543,52 @@ for name, match in (
         ["export", P, "-o", "{D}/o.stl", "--motion", f"{{D}}/{name}"],
         match=match,
     )
+case(
+    "plot-motion-with-posture",
+    [*PLOT, "--view", "posture", "--motion", "{D}/mo_huge.csv"],
+    match="paths only",
+)
+case(
+    "plot-measured-with-paths",
+    [*PLOT, "--motion", "{D}/mo_huge.csv", "--measured", "{D}/m_ok.csv"],
+    match="overlay only",
+)
+case("plot-nodes-with-posture", [*PLOT, "--nodes", "n21"], match="paths only")
+case(
+    "plot-set-with-topology", [*PLOT, "--view", "topology", "--set", "a1.tension=60"], match="--set"
+)
+case(
+    "plot-set-with-motion",
+    [*PLOT, "--motion", "{D}/mo_huge.csv", "--set", "a1.tension=60"],
+    match="--set",
+)
+case(
+    "export-set-with-motion",
+    ["export", P, "-o", "{D}/o.stl", "--motion", "{D}/mo_huge.csv", "--set", "gravity=0"],
+    match="--set",
+)
+case(
+    "calibrate-base-only",
+    ["calibrate", P, "--measured", "{D}/m_base.csv", "--params", "a1.tension"],
+    match="fixed base",
+)
+case(
+    "calibrate-too-few-nodes",
+    [
+        "calibrate",
+        P,
+        "--measured",
+        "{D}/m_one.csv",
+        "--params",
+        "a1.tension,a2.tension,a3.tension,s.length",
+    ],
+    match="cannot determine",
+)
+case(
+    "calibrate-leave-one-out-one-node",
+    ["calibrate", P, "--measured", "{D}/m_one.csv", "--params", "a1.tension", "--leave-one-out"],
+    match="left out",
+)
 case("plot-paths-no-motion", [*PLOT, "--view", "paths"], match="--motion")
 case("plot-overlay-no-measured", [*PLOT, "--view", "overlay"], match="--measured")
 case("plot-nodes-empty", [*PLOT, "--motion", "{D}/mo_huge.csv", "--nodes="], match="--nodes")

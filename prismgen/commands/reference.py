@@ -121,14 +121,30 @@ def check_params(robot: Robot, topo, params: list[str]) -> None:
             raise SolverInputError(f"--params: {problem}")
 
 
-def check_measured(robot: Robot, measured: dict[str, np.ndarray], start, path: str) -> None:
-    """Nodes of the topology, at least one free one, none absurdly far from the model."""
+def check_measured_nodes(
+    robot: Robot, measured: dict[str, np.ndarray], path: str, n_params: int, leave_one_out: bool
+) -> None:
+    """Nodes of the topology, and enough free ones (3 coordinates each) for the parameters,
+    also with one left out when --leave-one-out."""
     known = set(robot.module.NODE_NAMES)
     unknown = [n for n in measured if n not in known]
     if unknown:
         raise SolverInputError(
             f"{path}: nodes {', '.join(unknown)} are not in {robot.topology.name}"
         )
+    fixed = {n for b in robot.topology.bodies if b.kind == "fixed" for n in b.nodes}
+    free = [n for n in measured if n not in fixed]
+    usable = len(free) - (1 if leave_one_out else 0)
+    if 3 * usable < n_params or usable < 1:
+        extra = " with one left out (--leave-one-out)" if leave_one_out else ""
+        raise SolverInputError(
+            f"{path}: {len(free)} measured nodes off the fixed base{extra} cannot determine "
+            f"{n_params} parameters (3 coordinates per node)"
+        )
+
+
+def check_measured(robot: Robot, measured: dict[str, np.ndarray], start, path: str) -> None:
+    """No measured node absurdly far from the model's (a file in mm, a wrong robot)."""
     pts = np.array([start.nodes[n] for n in robot.module.NODE_NAMES])
     span = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
     for n, xyz in measured.items():
@@ -149,6 +165,7 @@ def cmd_calibrate(args) -> int:
     measured = read_measured_csv(args.measured)
     robot, overrides = _load(args)
     check_params(robot, robot.effective_topology(overrides), params)
+    check_measured_nodes(robot, measured, args.measured, len(params), args.leave_one_out)
     start = robot.solve(overrides)
     if not start.converged:
         raise SolverInputError(f"the starting equilibrium did not converge: {start.reason}")

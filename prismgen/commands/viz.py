@@ -240,6 +240,19 @@ def run_plot(args) -> int:
         raise SolverInputError("--view paths needs --motion CSV")
     if view == "overlay" and not args.measured:
         raise SolverInputError("--view overlay needs --measured FILE")
+    for option, given, used_by in (
+        ("--motion", args.motion, "paths"),
+        ("--measured", args.measured, "overlay"),
+        ("--nodes", args.nodes, "paths"),
+    ):
+        if given is not None and view != used_by:
+            raise SolverInputError(f"{option} is drawn by --view {used_by} only, not {view}")
+    if args.set and view in ("topology", "paths"):
+        raise SolverInputError(
+            f"--set does not change --view {view} (it draws "
+            + ("the file's topology" if view == "topology" else "the motion file's frames")
+            + ")"
+        )
     names = C.names(args.nodes, "--nodes") if args.nodes is not None else None
     measured = read_measured(args.measured) if view == "overlay" else None
     status = 0
@@ -320,6 +333,8 @@ def run_export(args) -> int:
         "wires": not args.no_wires,
     }
     if args.motion:
+        if args.set:
+            raise SolverInputError("--set does not change --motion frames (they are the file's)")
         fmt = X.format_for(args.output, args.format)
         units = X.units_for(fmt, args.units)
         check_output_path(X.frame_paths(args.output, 1, fmt)[0], "-o")  # the folder
