@@ -700,7 +700,9 @@ def newton_kkt(
         big = float(np.abs(sub.basis @ dy).max(initial=0.0))
         scale = min(1.0, max_step / big) if big > 0 else 1.0
         accepted = False
+        saved = [q.copy() for q in model.r_ref]  # rebase moves them: restore on rejection
         for _ in range(30):
+            model.r_ref = [q.copy() for q in saved]
             xn = model.rebase(x + scale * (sub.basis @ dy))
             mun = mu + scale * dmu
             lamn = sub.spread @ mun
@@ -710,6 +712,7 @@ def newton_kkt(
                 break
             scale *= 0.5
         if not accepted:
+            model.r_ref = saved
             return Solve(x, lam, False, it, norm, "line search failed (no equilibrium nearby)")
         x, mu, lam, norm = xn, mun, lamn, nn
     ok = norm < FORCE_TOL
@@ -758,9 +761,12 @@ def descend(
     if not ok:
         return Solve(x, np.zeros(model.m), False, 0, math.inf, "cannot meet the constraints")
     if kick is not None:
+        saved = [q.copy() for q in model.r_ref]
         xk, ok = project(model, model.rebase(x + kick), sub)
         if ok:
             x = xk
+        else:
+            model.r_ref = saved
     v = model.potential(x)
     lam = _multipliers(model, x, sub)
     for it in range(1, max_iter + 1):
@@ -787,7 +793,9 @@ def descend(
         alpha = min(1.0, max_step / big) if big > 0 else 1.0
         slope = float(grad @ dy)
         accepted = False
+        saved = [q.copy() for q in model.r_ref]
         for _ in range(40):
+            model.r_ref = [q.copy() for q in saved]
             xn, ok = project(model, model.rebase(x + alpha * (sub.basis @ dy)), sub)
             if ok:
                 vn = model.potential(xn)
@@ -796,6 +804,7 @@ def descend(
                     break
             alpha *= 0.5
         if not accepted:
+            model.r_ref = saved
             # at a minimum within round-off: polish with Newton on the equations
             fin = newton_kkt(model, x, sub, max_iter=20)
             if fin.converged:
@@ -1483,3 +1492,102 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
         feasible=getattr(res, "feasible", None),
         seconds=time.perf_counter() - start,
     )
+
+
+# --------------------------------------------------------------------------- continuation
+def _blend(a: float | None, b: float | None, s: float) -> float | None:
+    if a is None or b is None:
+        return b
+    return (1.0 - s) * a + s * b
+
+
+def continue_to(
+    start: FormFindResult, target: Topology, steps: int = 8, max_halvings: int = 6
+) -> tuple[np.ndarray, np.ndarray, NodeModel] | None:
+    """Newton continuation from a solved design (`start`) to `target`, the same structure
+    with other cable values, laws, masses or gravity: the values move linearly from the
+    start's to the target's; a law switched is switched at the first step with the value
+    the start's posture gives (held length = its length, spring rest length = length -
+    tension / stiffness, tension = its tension). Returns (x, lam, model) or None."""
+    base = start.topology
+    model0 = NodeModel(base)
+    x = model0.x_of(posture_from_guess(base))
+    refs = [q.copy() for q in model0.r_ref]
+    lam0 = model0.multipliers(x)
+    pos = model0.positions(x)
+    lengths = model0.cable_lengths(pos)
+    tens = model0.tensions(pos, lam0)
+    first = []
+    for c, (a, b) in enumerate(zip(base.cables, target.cables, strict=True)):
+        if a.law != b.law:
+            a = dataclasses.replace(a, law=b.law)
+            if b.law == "length":
+                a = a.with_value("length", float(lengths[c]))
+            elif b.law == "spring":
+                k = b.stiffness_n_per_m or a.stiffness_n_per_m
+                a = dataclasses.replace(a, stiffness_n_per_m=k)
+                a = a.with_value("rest_length", float(lengths[c] - tens[c] / k))
+            else:
+                a = a.with_value("tension", float(max(tens[c], 0.0)))
+        first.append(a)
+
+    def at(s: float) -> Topology:
+        cables = tuple(
+            dataclasses.replace(
+                b,
+                tension_n=_blend(a.tension_n, b.tension_n, s),
+                stiffness_n_per_m=_blend(a.stiffness_n_per_m, b.stiffness_n_per_m, s),
+                rest_length_m=_blend(a.rest_length_m, b.rest_length_m, s),
+                length_m=_blend(a.length_m, b.length_m, s),
+            )
+            for a, b in zip(first, target.cables, strict=True)
+        )
+        gravity = tuple(
+            (1 - s) * u + s * v for u, v in zip(base.gravity, target.gravity, strict=True)
+        )
+        return dataclasses.replace(target, cables=cables, gravity=gravity)
+
+    s, ds = 0.0, 1.0 / steps
+    model = model0
+    lam = lam0
+    halvings = 0
+    while s < 1.0 - 1e-12:
+        s_next = min(1.0, s + ds)
+        trial = NodeModel(at(s_next))
+        trial.r_ref = [q.copy() for q in refs]
+        r = newton_kkt(trial, x.copy(), Subspace.full(trial), max_iter=30, max_step=0.05)
+        if r.converged:
+            x, lam, model, s = r.x, r.lam, trial, s_next
+            refs = [q.copy() for q in trial.r_ref]
+            ds = min(2 * ds, 1.0 / steps)
+        else:
+            halvings += 1
+            if halvings > max_halvings * steps:
+                return None
+            ds /= 2
+            if ds < 1e-4:
+                return None
+    return x, lam, model
+
+
+def formfind_from(
+    base: Topology, target: Topology, actuation: str = "auto", symmetric: bool = True
+) -> FormFindResult:
+    """Form-find `target` by continuation from `base`'s form-found posture (the same design
+    before `--set`): for changes that break the symmetry or move the posture far."""
+    start = time.perf_counter()
+    res0 = formfind(base, actuation=actuation, symmetric=symmetric)
+    act = resolve_actuation(target, actuation)
+    if not res0.converged:
+        return res0
+    out = continue_to(res0, target)
+    model = NodeModel(target)
+    if out is None:
+        x = model.x_of(posture_from_guess(res0.topology))
+        return _result(target, model, x, None, act, None, [*res0.methods, "continuation"],
+                       False, "continuation from the unchanged design did not reach the "
+                       "changed one (no equilibrium on the way)", start, {})  # fmt: skip
+    x, lam, model = out
+    sym = detect_symmetry(target) if symmetric else None
+    return _result(target, model, x, lam, act, sym, [*res0.methods, "continuation"], True,
+                   "converged", start, {})  # fmt: skip

@@ -75,19 +75,21 @@ def _eigs(values: list[float]) -> str:
 
 def cmd_formfind(args: argparse.Namespace) -> int:
     from prismgen.api import parse_set
-    from prismgen.formfind import apply_overrides, check_posture, formfind
+    from prismgen.formfind import apply_overrides, check_posture, formfind, formfind_from
     from prismgen.loader import dump_topology, without_source
     from prismgen.registry import load_any
     from prismgen.safeio import atomic_write_text, check_output_path
 
     out = check_output_path(args.output, "-o") if args.output not in (None, "-") else None
     json_out = check_output_path(args.json, "--json") if args.json not in (None, "-") else None
-    topology = load_any(args.file)
+    base = without_source(load_any(args.file))
     overrides = parse_set(args.set)
-    if overrides:
-        topology = apply_overrides(topology, overrides)
-    topology = without_source(topology)
+    topology = apply_overrides(base, overrides) if overrides else base
     res = formfind(topology, actuation=args.actuation, symmetric=not args.no_symmetry)
+    if overrides and not res.converged:  # continuation from the design before --set
+        cont = formfind_from(base, topology, args.actuation, not args.no_symmetry)
+        if cont.converged:
+            res = cont
     check = check_posture(res.topology, actuation=res.actuation) if res.converged else None
 
     lines = [
