@@ -1,13 +1,17 @@
 """Shared test set-up: a session that leaves no trace.
 
 - Code generated for the tests' own files goes to a temporary cache ($PRISMGEN_CACHE_DIR, set
-  here before any test runs, removed at the end); a caller's $PRISMGEN_CODEGEN_DIR,
-  $PRISMGEN_TOPOLOGIES_DIR and $XDG_CACHE_HOME do not apply to the session.
+  here before any test runs, removed at the end), and HOME points to a temporary folder too,
+  so that code which ignored the variable would write to a default cache there, not in the
+  user's home; a caller's $PRISMGEN_CODEGEN_DIR, $PRISMGEN_TOPOLOGIES_DIR and
+  $XDG_CACHE_HOME do not apply to the session.
 - The test plugin (tests/plugin_pkg, broken on purpose) is visible to this session only: its
   package and a dist-info holding its entry points are copied into a temporary folder put
   first on sys.path. Nothing is installed.
-- At the end, the user's prismgen cache and the environment's installed distributions are
-  compared with a snapshot taken here; a difference fails the session.
+- At the end the session fails if anything was written to the default prismgen cache of the
+  temporary HOME, or if the environment's installed distributions differ from a snapshot
+  taken here. The user's own prismgen cache is compared with a snapshot too; a change there
+  is reported but does not fail the session (another process may share that cache).
 """
 
 from __future__ import annotations
@@ -81,23 +85,31 @@ _DISTRIBUTIONS_BEFORE = _distributions(_ORIGINAL_SYS_PATH)
 
 SESSION_DIR = Path(tempfile.mkdtemp(prefix="prismgen-tests-"))
 SESSION_CACHE_DIR = SESSION_DIR / "cache"
+SESSION_HOME = SESSION_DIR / "home"
 PLUGIN_DIR = SESSION_DIR / "plugin"
+SESSION_HOME.mkdir()
 for _name in ("PRISMGEN_CODEGEN_DIR", "PRISMGEN_TOPOLOGIES_DIR", "XDG_CACHE_HOME"):
     os.environ.pop(_name, None)
-os.environ[paths.CACHE_ENV] = str(SESSION_CACHE_DIR)  # subprocesses of tests inherit it
+# subprocesses of tests inherit both
+os.environ[paths.CACHE_ENV] = str(SESSION_CACHE_DIR)
+os.environ["HOME"] = str(SESSION_HOME)
 _provide_test_plugin(PLUGIN_DIR)
 
 
+def _changes(root: Path, before: dict, after: dict) -> list[str]:
+    out = []
+    for rel in sorted(set(after) | set(before)):
+        if after.get(rel) != before.get(rel):
+            what = "removed" if rel not in after else "changed" if rel in before else "new"
+            out.append(f"{what} {root / rel}")
+    return out
+
+
 def trace_problems() -> list[str]:
-    """What the session changed in the user's cache and in the installed distributions."""
-    problems = []
-    after = _files(USER_CACHE_DIR)
-    for rel in sorted(set(after) | set(_USER_CACHE_BEFORE)):
-        if after.get(rel) != _USER_CACHE_BEFORE.get(rel):
-            what = (
-                "removed" if rel not in after else "changed" if rel in _USER_CACHE_BEFORE else "new"
-            )
-            problems.append(f"user cache: {what} {USER_CACHE_DIR / rel}")
+    """What the session left behind: files in the temporary HOME's default prismgen cache,
+    installed or removed distributions."""
+    default_cache = SESSION_HOME / ".cache" / "prismgen"
+    problems = [f"default cache: {c}" for c in _changes(default_cache, {}, _files(default_cache))]
     dists = _distributions(_ORIGINAL_SYS_PATH)
     for name, version, where in sorted(dists ^ _DISTRIBUTIONS_BEFORE):
         what = "installed" if (name, version, where) in dists else "removed"
@@ -105,17 +117,33 @@ def trace_problems() -> list[str]:
     return problems
 
 
+def user_cache_changes() -> list[str]:
+    """Changes to the user's own prismgen cache since the session started (by anyone)."""
+    return _changes(USER_CACHE_DIR, _USER_CACHE_BEFORE, _files(USER_CACHE_DIR))
+
+
 def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
-    problems = trace_problems()
+    problems, changed = trace_problems(), user_cache_changes()
     shutil.rmtree(SESSION_DIR, ignore_errors=True)
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+
+    def say(title: str, lines: list[str], **markup: bool) -> None:
+        if reporter is None:
+            print(title + ":", *lines, sep="\n  ", file=sys.stderr)
+            return
+        reporter.write_sep("=", title, **markup)
+        for line in lines:
+            reporter.write_line(line, **markup)
+
+    if changed:
+        say(
+            f"{USER_CACHE_DIR} changed during the session (the tests write to "
+            f"{SESSION_CACHE_DIR}; was another prismgen running?)",
+            changed,
+            yellow=True,
+        )
     if problems:
-        reporter = session.config.pluginmanager.get_plugin("terminalreporter")
-        if reporter is not None:
-            reporter.write_sep("=", "the test session left a trace", red=True)
-            for line in problems:
-                reporter.write_line(line, red=True)
-        else:
-            print("the test session left a trace:", *problems, sep="\n  ", file=sys.stderr)
+        say("the test session left a trace", problems, red=True)
         session.exitstatus = pytest.ExitCode.TESTS_FAILED
 
 

@@ -186,6 +186,7 @@ def test_user_files_generate_into_the_session_cache(tmp_path):
     assert report.regenerated
     assert report.path.parent == conftest.SESSION_CACHE_DIR / "codegen"
     assert paths.user_cache_dir() == conftest.SESSION_CACHE_DIR != conftest.USER_CACHE_DIR
+    assert Path.home() == conftest.SESSION_HOME  # code that ignores the variable writes there
 
 
 # --- the suite leaves no trace -----------------------------------------------------------
@@ -226,6 +227,7 @@ def test_session_leaves_no_trace(tmp_path):
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
     assert "skipped" not in out and "left a trace" not in out, out
+    assert "changed during the session" not in out, out
     assert not user_cache.exists(), sorted(user_cache.rglob("*"))
     assert not list(tmp.glob("prismgen-tests-*")), "the session folder was not removed"
     assert conftest._distributions(conftest._ORIGINAL_SYS_PATH) == before
@@ -250,7 +252,9 @@ def test_a_trace_fails_the_session(tmp_path):
     assert "1 passed" in out, out
     assert proc.returncode == pytest.ExitCode.TESTS_FAILED, out
     assert "the test session left a trace" in out
-    assert f"user cache: new {user_cache / 'codegen' / 'leak.py'}" in out
+    line = next(x for x in out.splitlines() if x.startswith("default cache: new "))
+    assert line.endswith("/home/.cache/prismgen/codegen/leak.py"), line
+    assert not user_cache.exists()  # the leak went to the session's HOME, now removed
 
 
 def test_readme_test_command_is_what_ci_runs():
