@@ -71,11 +71,13 @@ def reduced_unknowns(topology) -> int | None:  # noqa: ANN001
     return basis.shape[1] + len(reps)
 
 
-def member(pattern: str, p: int, ll: int, profile: bool) -> dict:
+def member(pattern: str, p: int, ll: int, profile: bool, runtime: bool = True) -> dict:
     out: dict = {"pattern": pattern, "P": p, "L": ll, "problems": []}
     t0 = time.perf_counter()
     topo = prism(p, ll, pattern)
     out["t_formfind"] = time.perf_counter() - t0
+    if not runtime:
+        return _model_only(out, topo)
     out["name"] = topo.name
     out["NX"] = unknowns(topo)
     out["NR"] = reduced_unknowns(topo)
@@ -103,6 +105,54 @@ def member(pattern: str, p: int, ll: int, profile: bool) -> dict:
     return out
 
 
+def _model_only(out: dict, topo) -> dict:  # noqa: ANN001
+    """Without code generation: the posture re-checked in the form-finding's node model
+    (equilibrium residual, stability under the actuation, clearance), as a RuntimeCheck."""
+    from prismgen.clearance import clearance
+
+    out["name"] = topo.name
+    out["NX"] = unknowns(topo)
+    out["NR"] = reduced_unknowns(topo)
+    actives = [c.tension_n for c in topo.cables if c.kind == "active" and c.law == "tension"]
+    out["prestress"] = (
+        f"x{max(actives) / ACTIVE_TENSION_N:g}"
+        if actives
+        else f"k={topo.cables[0].stiffness_n_per_m:g}"
+    )
+    t0 = time.perf_counter()
+    model = formfind.NodeModel(topo)
+    x = model.x_of(formfind.posture_from_guess(topo))
+    lam = model.multipliers(x)
+    residual = float(np.abs(model.gradient(x, lam)).max())
+    act = formfind.resolve_actuation(topo)
+    eig, _ = formfind.stability_at(model, x, lam, act)
+    rep = clearance(topo, model.all_positions(x), bar_radius_m=formfind.bar_radius(topo))
+    bars = [c for c in rep["collisions"] if ":" not in c[0] + c[1]]
+    converged = residual < 1e-6
+    stable = bool(eig.size == 0 or eig[0] > 0)
+    check = formfind.RuntimeCheck(
+        converged=converged,
+        reason=f"node-model residual {residual:.1e} N",
+        residual_norm=residual,
+        moved_m=0.0,
+        stable=stable,
+        min_eigenvalue=float(eig[0]) if eig.size else float("inf"),
+        eigenvalues=[float(v) for v in eig[:6]],
+        stability_laws=f"{act} actuation (node model)",
+        bar_collisions=bars,
+        min_bar_bar_m=rep["min_bar_bar_m"],
+        min_bar_wire_m=rep["min_bar_wire_m"],
+        slack=formfind._tension_ok(model, x, lam),
+        certificate=None,
+        feasible=None,
+        seconds=time.perf_counter() - t0,
+    )
+    out["t_gen"] = float("nan")
+    out["check"] = check
+    out["problems"] = check.problems()
+    return out
+
+
 def row(m: dict) -> list[object]:
     c = m["check"]
     cert = c.certificate
@@ -121,7 +171,7 @@ def row(m: dict) -> list[object]:
         m["NR"] if m["NR"] is not None else "-",
         m["prestress"],
         f"{m['t_formfind']:.2f}",
-        f"{m['t_gen']:.2f}",
+        f"{m['t_gen']:.2f}" if m["t_gen"] == m["t_gen"] else "-",
         f"{c.seconds:.2f}",
         "yes" if c.converged else "NO",
         cert_text,
@@ -145,6 +195,12 @@ def main() -> int:
         "--only", action="append", default=[], metavar="PATTERN:P:L", help="these members only"
     )
     ap.add_argument("--profile", action="store_true", help="cProfile each code generation")
+    ap.add_argument(
+        "--no-runtime",
+        action="store_true",
+        help="no code generation: re-check each posture in the node model instead of the "
+        "runtime (certificate and generation time then '-')",
+    )
     args = ap.parse_args()
     if args.only:
         members = [parse_only(t) for t in args.only]
@@ -160,7 +216,7 @@ def main() -> int:
         generate(prism(3, 1, "snelson", equilibrium=False), force=True)  # sympy's one-off costs
         for pat, p, ll in members:
             try:
-                m = member(pat, p, ll, args.profile)
+                m = member(pat, p, ll, args.profile, not args.no_runtime)
             except Exception as exc:  # a member that breaks the run is a row that fails
                 print(f"  {pat}_p{p}_l{ll}: {type(exc).__name__}: {exc}", flush=True)
                 errors.append((f"{pat}_p{p}_l{ll}", f"{type(exc).__name__}: {exc}"))
@@ -217,13 +273,17 @@ def main() -> int:
     conv = sum(m["check"].converged for m in results)
     stable = sum(bool(m["check"].stable) for m in results)
     free = sum(m["check"].converged and not m["check"].bar_collisions for m in results)
-    gen = max(results, key=lambda m: m["t_gen"])
+    gen = max(results, key=lambda m: m["t_gen"] if m["t_gen"] == m["t_gen"] else -1.0)
     ff = max(results, key=lambda m: m["t_formfind"])
     print(
         f"summary: {n} members; converged {conv}/{n}, stable {stable}/{n}, free of bar "
-        f"collisions {free}/{n}, all conditions {n - len(failed)}/{n}; slowest generation "
-        f"{gen['name']} {gen['t_gen']:.1f} s, slowest form-finding {ff['name']} "
-        f"{ff['t_formfind']:.1f} s"
+        f"collisions {free}/{n}, all conditions {n - len(failed) - len(errors)}/{n}; "
+        + (
+            f"slowest generation {gen['name']} {gen['t_gen']:.1f} s, "
+            if gen["t_gen"] == gen["t_gen"]
+            else "no code generated (--no-runtime), "
+        )
+        + f"slowest form-finding {ff['name']} {ff['t_formfind']:.1f} s"
     )
     print("members that fail, and why:")
     for m in failed:
