@@ -8,7 +8,6 @@ tmp folders; no case touches a real /dev entry.
 
 from __future__ import annotations
 
-import hashlib
 import os
 import stat
 import subprocess
@@ -171,12 +170,13 @@ def _private_cache(tmp_path, monkeypatch):
 
 
 def snapshot(folder: Path) -> dict[str, tuple]:
-    """Every entry under `folder`: its type, and a regular file's bytes' hash."""
+    """Every entry under `folder`: its type, and a regular file's inode, size and mtime
+    (a rename over it changes the inode, a write in place the mtime)."""
     out = {}
     for path in sorted(folder.rglob("*")):
         st = path.lstat()
         if stat.S_ISREG(st.st_mode):
-            out[str(path)] = ("file", hashlib.sha256(path.read_bytes()).hexdigest())
+            out[str(path)] = ("file", st.st_ino, st.st_size, st.st_mtime_ns)
         elif stat.S_ISLNK(st.st_mode):
             out[str(path)] = ("link", os.readlink(path))
         else:
