@@ -368,6 +368,9 @@ case(
 # --set
 for v, match, xfail in (
     ("node_masses.default=-5", "negative", LEAD_SET),
+    ("a1.tension=1e300", "a1.tension", LEAD_SET),  # today: solved, exit 1 (not converged)
+    ("gravity=1e300", "gravity", LEAD_SET),
+    ("n21.mass=1e300", "n21.mass", LEAD_SET),
     ("node_masses.default=nan", "finite", ""),
     ("a1.tension=-1", "push", ""),
     ("a1.tension=nan", "finite", ""),
