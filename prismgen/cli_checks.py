@@ -28,7 +28,7 @@ from pathlib import Path
 from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.safeio import OutputPathError, check_output_path
 
-MAX_INPUT_BYTES = 16 * 1024 * 1024  # a CSV or JSON input; a motion of 100k rows is ~10 MB
+MAX_INPUT_BYTES = 16 * 1024 * 1024  # the largest CSV or JSON input read
 MAX_CELL_CHARS = 256  # a number or a name; nothing longer belongs in one cell
 MAX_COORDINATE_M = 1000.0  # |x|, |y|, |z| of a target or a measured node
 MAX_ANGLE_RAD = 2 * math.pi  # an orientation target: at most one full turn

@@ -258,7 +258,8 @@ def summary(res: EquilibriumResult, data: dict | None = None) -> str:
         closest = c.get("closest") or {}
         if closest:
             lines.append(
-                f"clearance: closest {closest.get('pair')} {closest.get('distance_m', float('nan')):.4f} m"
+                f"clearance: closest {closest.get('pair')} "
+                f"{closest.get('distance_m', float('nan')):.4f} m"
                 + (f"; {len(c.get('collisions', []))} collisions" if c.get("collisions") else "")
             )
     return "\n".join(lines)
