@@ -35,6 +35,8 @@ MAX_ANGLE_RAD = 2 * math.pi  # an orientation target: at most one full turn
 MIN_SIZE_M = 1e-5  # the smallest radius or thickness drawn or checked (0.01 mm)
 
 # Values a user may give for a model input, by quantity: (low, low excluded, high, unit).
+# The highs are sanity limits far beyond any tensegrity robot: they catch typos and
+# overflow (1e300), not physics.
 INPUT_BOUNDS: dict[str, tuple[float, bool, float, str]] = {
     "tension": (0.0, False, 1e6, "N"),
     "length": (0.0, True, MAX_COORDINATE_M, "m"),

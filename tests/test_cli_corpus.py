@@ -768,6 +768,21 @@ def test_failed_write_leaves_no_partial_file(tmp_path, monkeypatch, capsys):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_csv_reader_line_numbers_bom_crlf_comments(tmp_path):
+    from prismgen import cli_checks as C
+
+    path = tmp_path / "t.csv"
+    path.write_bytes(b"\xef\xbb\xbftime,a1.tension\r\n# note\r\n\r\n0,65\r\n1,sixty\r\n")
+    table = C.read_csv(path, "t", first=("time",))
+    assert table.header == ["time", "a1.tension"]
+    assert [ln for ln, _ in table.rows] == [4, 5]
+    with pytest.raises(C.InputFileError, match=r"t.csv:5: column 'a1.tension'"):
+        [table.number(ln, "a1.tension", cells[1]) for ln, cells in table.rows]
+    path.write_text('time,a\n0,"1\n2"\n3,4,5\n')  # a quoted cell over two lines
+    with pytest.raises(C.InputFileError, match=r"t.csv:4: 3 values"):
+        C.read_csv(path, "t")
+
+
 def test_plot_without_extension_writes_and_prints_png(tmp_path, capsys):
     out = tmp_path / "NAME"
     assert cli.main(["plot", PAPER, "--view", "topology", "-o", str(out)]) == 0
