@@ -33,7 +33,7 @@ from prismgen.api import Robot  # noqa: E402
 from prismgen.codegen import generate, load_generated  # noqa: E402
 from prismgen.families import prism  # noqa: E402
 from prismgen.loader import load_topology  # noqa: E402
-from prismgen.paper_formulation import PaperRobot  # noqa: E402
+from prismgen.paper_robot import PaperRobot  # noqa: E402
 from prismgen.registry import shipped_topology_paths  # noqa: E402
 
 PAPER_NAME = "paper_triangular_2stage"

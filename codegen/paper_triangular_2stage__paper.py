@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'paper'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '82d974c39c25f320a21f8d8f64f8e7a446f2da7e37a9bd76340ae30adbde5c1c'
+GENERATOR_SHA256 = 'ea0ead57d052860f08f6ac64a4dc9852f06c45e9062282ad5c134339bd8edcea'
 BODY_SHA256 = '8cf085b533c0bf4f0891b17538887884397a9ae3f81f333be17c4515054728af'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" under the paper's own formulation (CE1-CE6, Yeshmukhametov & Koganezawa 2023).

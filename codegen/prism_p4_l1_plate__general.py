@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '31745ed11c0c64727041948d7e2ee3cedf8b53b706de23f537fa8c28d8a53
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '4311b0c76b96b93ff44d7c05bd573ab024c427a3723a56a999d8b48267205043'
+GENERATOR_SHA256 = 'd025a9339ee79412f2b1319617b4bc56cb13e927a1748b94ed8f7bd05881b58b'
 BODY_SHA256 = '1d0cdd45be1129200056f0dba1b5a80bc6d782fc2f5950a3dd55bc4dfe636b61'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).

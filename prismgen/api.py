@@ -77,9 +77,9 @@ class Robot:
 
         topology = _load_topology(path_or_name)
         if formulation != "general":
-            from prismgen import paper_formulation
+            from prismgen.paper_robot import PaperRobot
 
-            return paper_formulation.PaperRobot.from_topology(topology, regenerate=regenerate)
+            return PaperRobot.from_topology(topology, regenerate=regenerate)
         return cls(
             topology, load_generated(topology, "general", regenerate=regenerate), formulation
         )
@@ -801,16 +801,24 @@ class Robot:
         norm = float(np.max(np.abs(mod.residual(x, p) * S.row_scale(mod, p))))
         plural = "s" if k > 1 else ""
         if not norm < self.options.tol:
-            return res, (
-                f"the bar forces are nearly statically indeterminate ({k} near self-stress "
-                f"pattern{plural}): the forces reported are ill-conditioned"
-            ), k
+            return (
+                res,
+                (
+                    f"the bar forces are nearly statically indeterminate ({k} near self-stress "
+                    f"pattern{plural}): the forces reported are ill-conditioned"
+                ),
+                k,
+            )
         out = dataclasses.replace(res, x=x, jac=None, residual_norm=norm)
-        return out, (
-            f"the bar forces are statically indeterminate ({k} self-stress pattern{plural}): "
-            "the minimum-norm forces are reported, and the stability report assumes no such "
-            "prestress"
-        ), k
+        return (
+            out,
+            (
+                f"the bar forces are statically indeterminate ({k} self-stress pattern{plural}): "
+                "the minimum-norm forces are reported, and the stability report assumes no such "
+                "prestress"
+            ),
+            k,
+        )
 
     def _laws(self, p: np.ndarray) -> list[str]:
         w = p[self.module._CP :].reshape(self.module.NC, 7)

@@ -634,7 +634,7 @@ def twist_figure(path: Path, report: dict) -> Path:
 
 def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool = True) -> dict:
     """Run the whole reference case; write report.md, report.json and figures to outdir."""
-    from prismgen.paper_formulation import PaperRobot
+    from prismgen.paper_robot import PaperRobot
 
     t_start, c_start = time.perf_counter(), time.process_time()
     outdir = Path(outdir)

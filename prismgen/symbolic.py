@@ -2,12 +2,13 @@
 
 The general formulation (docs/formulation.md):
 
-- coordinates q: per free plate its position u and modified Rodrigues parameters
-  rho = 4 sigma (rad near zero, like a rotation vector), nodes at u + R(rho / 4) r; per rooted bar (universal joint on a body) two
-  joint angles, tip = root + R_parent Rx(theta_x) Ry(theta_y) (0, 0, +-l); per
-  pointed bar (ball joint, or a joint on another bar's tip) its tip point, per free
-  bar both end points, with the bar's length a constraint (its multiplier is the
-  bar's axial force). No chart singularity where an orientation is free.
+- coordinates q: per free plate its position u and rho = 4 sigma, sigma its modified
+  Rodrigues parameters (rho is in rad near zero, like a rotation vector), nodes at
+  u + R(rho / 4) r; per rooted bar (universal joint on a body) two joint angles,
+  tip = root + R_parent Rx(theta_x) Ry(theta_y) (0, 0, +-l); per pointed bar (ball
+  joint, or a joint on another bar's tip) its tip point, per free bar both end points,
+  with the bar's length a constraint (its multiplier is the bar's axial force). No chart
+  singularity where an orientation is free.
 - unknowns x = (q, lambda for each loop-closing bar, t for every cable);
 - inputs p = (gravity, masses, and per cable: law selectors w_t w_s w_l and the
   values T, k, L0, l), so that one generated module serves every law.

@@ -15,6 +15,7 @@ import sympy as sp
 
 from prismgen import codegen
 from prismgen import paper_formulation as PF
+from prismgen import paper_robot as PR
 from prismgen.api import Robot
 from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.loader import load_topology
@@ -35,7 +36,7 @@ def model(topology):
 
 @pytest.fixture(scope="module")
 def robot(topology):
-    return PF.PaperRobot.from_topology(topology)
+    return PR.PaperRobot.from_topology(topology)
 
 
 @pytest.fixture(scope="module")
@@ -251,7 +252,7 @@ def test_result_structure(robot, solved):
 
 def test_robot_load_dispatches_to_paper_formulation():
     r = Robot.load(str(PAPER), formulation="paper", regenerate=False)
-    assert isinstance(r, PF.PaperRobot)
+    assert isinstance(r, PR.PaperRobot)
 
 
 def test_overrides(robot, solved):
