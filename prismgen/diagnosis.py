@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+import time
 from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
@@ -30,9 +31,10 @@ ACTIVE = ("a1", "a2", "a3")
 PASSIVE = ("p1", "p2", "p3")
 SADDLE = "s"
 RESIDUAL_CHECK = 1e-6  # largest |residual| (N, N m, m) accepted as an equilibrium
-WAVE = 6  # scan points per direction per batched call
+WAVE = 3  # scan points per direction per batched call
 FALLBACK_EVALUATIONS = 300  # budget of a serial fallback solve for a scan point
 WIRING_EVALUATIONS = 1000  # budget of a mirrored wiring's solve at Table 1's inputs
+WIRING_MAX_ITER = 12  # batched Newton iterations per wave for a mirrored wiring's scan
 
 
 # ------------------------------------------------------------------------- geometry
@@ -240,6 +242,7 @@ def scan_equilibria(
     start: int,
     x_start: np.ndarray,
     fallback_evaluations: int = FALLBACK_EVALUATIONS,
+    max_iter: int = 30,
 ) -> tuple[np.ndarray, np.ndarray, dict]:
     """Equilibria for the rows of `p_rows` (a path through input space), batched.
 
@@ -273,7 +276,7 @@ def scan_equilibria(
         first = False
         left -= len(lo)
         right += len(hi)
-        x, conv, _ = robot.solve_batch(p_rows[idx], np.array(x0))
+        x, conv, _ = robot.solve_batch(p_rows[idx], np.array(x0), max_iter=max_iter)
         stats["batched_calls"] += 1
         good = conv & (check_equilibria(robot, x, p_rows[idx]) < RESIDUAL_CHECK)
         for k, i in enumerate(idx):
@@ -284,7 +287,7 @@ def scan_equilibria(
     todo = [i for i in range(n) if not ok[i]]
     if todo:
         x0 = np.array([x_start if not ok.any() else xs[_nearest_ok(ok, i)] for i in todo])
-        x, conv, _ = robot.solve_batch(p_rows[todo], x0)
+        x, conv, _ = robot.solve_batch(p_rows[todo], x0, max_iter=max_iter)
         stats["batched_calls"] += 1
         good = conv & (check_equilibria(robot, x, p_rows[todo]) < RESIDUAL_CHECK)
         for k, i in enumerate(todo):
@@ -351,7 +354,7 @@ def posture_of(robot: Robot, x: np.ndarray | None, p: np.ndarray, ok: bool) -> P
 
 
 RATIO_GRID = np.geomspace(0.1, 10.0, 81)
-WIRING_GRID = np.geomspace(0.1, 10.0, 41)
+WIRING_GRID = np.geomspace(0.1, 10.0, 25)
 
 
 def ratio_scan(
@@ -363,6 +366,7 @@ def ratio_scan(
     passive_n: float,
     ratios: np.ndarray = RATIO_GRID,
     fallback_evaluations: int = FALLBACK_EVALUATIONS,
+    max_iter: int = 30,
 ) -> dict:
     """Scan the passive/active tension ratio by changing one wire group's tension.
 
@@ -379,7 +383,7 @@ def ratio_scan(
         tens = [(passive_n / r, passive_n) for r in ratios]
     p_rows = np.array([setp(p0, _group({"active": a, "passive": q})) for a, q in tens])
     start = int(np.argmin(np.abs(np.log(ratios / (passive_n / active_n)))))
-    xs, ok, stats = scan_equilibria(robot, p_rows, start, base_x, fallback_evaluations)
+    xs, ok, stats = scan_equilibria(robot, p_rows, start, base_x, fallback_evaluations, max_iter)
     points = []
     for k, r in enumerate(ratios):
         post = posture_of(robot, xs[k], p_rows[k], bool(ok[k]))
@@ -505,11 +509,18 @@ def permutations(
     p_rows = np.array(p_rows)
     x, conv, _ = robot.solve_batch(p_rows, base_x)
     good = conv & (check_equilibria(robot, x, p_rows) < RESIDUAL_CHECK)
+    saved = robot.options
+    robot.options = dataclasses.replace(saved, max_evaluations=FALLBACK_EVALUATIONS)
+    try:
+        for k in range(len(rows)):
+            if not good[k]:  # the batch has no LM or homotopy: give the full solver a go
+                res = robot._solve_p(p_rows[k].copy(), base_x.copy())
+                ok = res.converged
+                if ok and check_equilibria(robot, res.x, p_rows[k])[0] < RESIDUAL_CHECK:
+                    x[k], good[k] = res.x, True
+    finally:
+        robot.options = saved
     for k, row in enumerate(rows):
-        if not good[k]:  # the batch has no line search fallback: give the full solver a go
-            res = robot._solve_p(p_rows[k].copy(), base_x.copy())
-            if res.converged and check_equilibria(robot, res.x, p_rows[k])[0] < RESIDUAL_CHECK:
-                x[k], good[k] = res.x, True
         post = posture_of(robot, x[k], p_rows[k], bool(good[k]))
         row.update(
             converged=post.converged,
@@ -643,7 +654,9 @@ def wiring_study(
     """
     out = []
     for tag, topo in wiring_variants(base_robot.topology):
-        robot = Robot.from_topology(topo)
+        t0, c0 = time.perf_counter(), time.process_time()
+        robot = Robot.from_topology(topo)  # generated once, then loaded from the cache
+        t1, c1 = time.perf_counter(), time.process_time()
         robot.options = dataclasses.replace(robot.options, max_evaluations=WIRING_EVALUATIONS)
         p = robot.input_vector()
         res = robot._solve_p(p.copy(), base_x.copy())
@@ -661,10 +674,18 @@ def wiring_study(
             entry["table1"][f"{col}_mean_m"] = err["mean_m"] if err else math.nan
             entry["table1"][f"{col}_max_m"] = err["max_m"] if err else math.nan
         start_x = res.x if good else base_x
-        scan = ratio_scan(robot, start_x, tables, "passive", active_n, passive_n, ratios, 0)
+        scan = ratio_scan(
+            robot, start_x, tables, "passive", active_n, passive_n, ratios, 0, WIRING_MAX_ITER
+        )
         entry["scan_converged"] = sum(pt["converged"] for pt in scan["points"])
         entry["scan_points"] = len(scan["points"])
         entry["best"] = scan["best"]
         entry["twist_sign_change"] = scan["twist_sign_change"]
+        entry["seconds"] = {
+            "module_wall": t1 - t0,
+            "module_cpu": c1 - c0,
+            "solve_wall": time.perf_counter() - t1,
+            "solve_cpu": time.process_time() - c1,
+        }
         out.append(entry)
     return out

@@ -317,6 +317,30 @@ def floor_study(robot: Robot, tables: dict, model_best: dict, general) -> tuple[
     return entry, details
 
 
+SADDLE_LENGTHS_M = np.linspace(1.5, 1.9, 9)
+
+
+def saddle_length_scan(robot: Robot, general) -> dict:
+    """Equilibrium saddle tension for held saddle lengths around l_s (batched)."""
+    from prismgen import diagnosis as D
+
+    names = list(robot.module.INPUT_NAMES)
+    p0 = robot.input_vector()
+    rows = []
+    for length in SADDLE_LENGTHS_M:
+        p = p0.copy()
+        p[names.index("s.length")] = length
+        rows.append(p)
+    rows = np.array(rows)
+    start = int(np.argmin(np.abs(SADDLE_LENGTHS_M - robot.topology.cable("s").length_m)))
+    xs, ok, _ = D.scan_equilibria(robot, rows, start, general.x)
+    t = [
+        D.posture_of(robot, xs[k], rows[k], bool(ok[k])).saddle_n
+        for k in range(len(SADDLE_LENGTHS_M))
+    ]
+    return {"length_m": SADDLE_LENGTHS_M.tolist(), "tension_n": t, "converged": ok.tolist()}
+
+
 WEAK_WORDS = 0.15  # components of a weakest direction smaller than this are not named
 
 
@@ -663,6 +687,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         ),
     }
 
+    clock = _Clock()
     general = robot.solve()
     paper = paper_robot.solve(guess=general)
     report: dict = {
@@ -675,6 +700,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
             "table2_route_length_printed_m": _route_length(table.simulation),
         },
         "n1b": n1b_symmetry(),
+        "saddle_tension_against_length": saddle_length_scan(robot, general),
         "formulations": {},
     }
     q0 = robot.initial_x()[: robot.module.NQ]
@@ -717,18 +743,22 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         paper_robot, paperdata.table2_as_read("simulation"), q0
     )
     report["stability"] = stability_study(robot, general)
+    clock.lap("initial posture, Table 2 equilibrium, stability")
 
     # why Table 2 comes out as it does, and what a symmetric model can reach at best
     tables = {col: paperdata.table2_as_read(col) for col in ("simulation", "experiment")}
     report["diagnosis"], report["diagnosis_details"] = diagnosis_study(robot, general, tables, t1)
+    clock.lap("diagnosis")
     report["symmetric_floor"], report["symmetric_floor_details"] = floor_study(
         robot, tables, report["diagnosis"]["best"], general
     )
+    clock.lap("symmetric floor")
     # calibration to each column (as read), through the general model's solver
     report["calibration"] = calibration_study(
         robot, general, tables, t1, leave_one_out=calibrate_leave_one_out
     )
     report["diagnosis_details"]["conclusion"] = conclusion(report)
+    clock.lap("calibration")
 
     # motion: the paper's variable (tension) and the rig's (servo position)
     motions = {
@@ -768,12 +798,28 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         "noisy_step_evaluation_budget": NOISY_STEP_EVALUATIONS,
     }
     report["table3_paper_m"] = paperdata.table3()
+    clock.lap("motion")
     report["figures"] = figures(outdir, robot, general, motions["length"], report)
+    clock.lap("figures")
+    report["phase_seconds"] = clock.laps
     report["seconds"] = time.perf_counter() - t_start
     report["cpu_seconds"] = time.process_time() - c_start
     (outdir / "report.json").write_text(json.dumps(_clean(report), indent=2) + "\n")
     (outdir / "report.md").write_text(render_markdown(report))
     return report
+
+
+class _Clock:
+    """Wall-clock and CPU seconds of each phase of the run."""
+
+    def __init__(self) -> None:
+        self.laps: dict[str, dict[str, float]] = {}
+        self._t, self._c = time.perf_counter(), time.process_time()
+
+    def lap(self, name: str) -> None:
+        t, c = time.perf_counter(), time.process_time()
+        self.laps[name] = {"wall": t - self._t, "cpu": c - self._c}
+        self._t, self._c = t, c
 
 
 def _route_length(nodes: dict[str, np.ndarray]) -> float:

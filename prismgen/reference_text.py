@@ -118,6 +118,8 @@ def render(r: dict) -> str:
 
     # choices
     sl = r["saddle_length"]
+    sv = r["saddle_tension_against_length"]
+    tt = [t for t, ok in zip(sv["tension_n"], sv["converged"]) if ok] or [float("nan")]
     L += ["## Choices the paper leaves open", ""]
     L += _opening(
         "no saddle length l_s, and s_s = 120 N as an initial value",
@@ -129,7 +131,9 @@ def render(r: dict) -> str:
         f"({sl['table2_route_length_as_read_m']:.4f} m as read, {sl['table2_route_length_printed_m']:.4f} m "
         "with n1b as printed). The paper prints no value (CE6). The equilibrium saddle tension then is "
         f"{g['saddle_tension_n']:.1f} N, not Table 1's 120 N, which the paper lists as an initial value; "
-        "across l_s = 1.5..1.9 m the saddle tension stays within 93-96 N, so no l_s reproduces 120 N.",
+        f"across l_s = {sv['length_m'][0]:g}..{sv['length_m'][-1]:g} m the saddle tension stays within "
+        f"{min(tt):.1f}-{max(tt):.1f} N ({sum(sv['converged'])}/{len(sv['converged'])} lengths converged)"
+        + (", so no l_s there reproduces 120 N." if max(tt) < 120.0 else "."),
         "- **Passive wires** as constant 90 N tensions, as Section 3.2 does (Eq. 18 reduces to a constant).",
         "- **Conventions**: right-handed rotations; base nodes at 0, -120, +120 deg (Table 2's base rows), "
         "plate nodes at +60, 180, -60 deg in the plate frame (Eq. 5 read with Eq. 2's transposed z-rotation).",
