@@ -74,6 +74,13 @@ def render(r: dict) -> str:
     from prismgen.reference import STATISTIC, conclusion, motion_statistic
 
     L += ["## Summary", ""]
+    L += _opening(
+        'that the simulated and measured initial postures are "consistently close" (Table 2) and '
+        "sub-millimetre node errors over the motion (Table 3)",
+        f"Table 2 reproduced to a mean of {_mmv(r['diagnosis']['best']['simulation']['mean_mm'])} mm only "
+        f"at a tension ratio other than Table 1's, and no Table 3 analogue below "
+        f"{_mm(motion_statistic(r['motion']['length']['noise_1mm'])['mean_m'])} mm with 1 mm of plate noise.",
+    )
     L += [
         f"**Node error**, used throughout: {STATISTIC}. Any other figure is named for what it is.",
         "",
@@ -153,7 +160,9 @@ def render(r: dict) -> str:
     nb = r["n1b"]["simulation"]
     pred_x = 0.5 * (nb["predicted_from_n1a_m"][0] + nb["predicted_from_n1c_m"][0])
     L += _opening(
-        "n1b at x = +135 mm (simulation) and +122 mm (experiment), 15 mm from n1a",
+        f"n1b at x = {_mm(r['n1b']['simulation']['printed_m'][0])} mm (simulation) and "
+        f"{_mm(r['n1b']['experiment']['printed_m'][0])} mm (experiment), "
+        f"{_mm(r['n1b']['simulation']['printed_distance_to_n1a_m'])} mm from n1a",
         f"the 3-fold symmetry predicts x = {_mm(pred_x)} mm (simulation column); the reading with "
         f"x negative is {_mm(nb['as_read_distance_to_prediction_m'])} mm from the prediction, the "
         f"printed value {_mm(nb['printed_distance_to_prediction_m'])} mm.",
@@ -247,10 +256,13 @@ def render(r: dict) -> str:
         + ", ".join(f"{k} {v:.2f}" for k, v in sc["best_fit_tensions_n"].items())
         + f" N (residual {_f(sc['residual_norm'])}), i.e. Table 1's tensions and the solved saddle tension.",
         "",
-        "The kinematics fit Table 2 to about a millimetre, so the geometry is this robot's; but the "
-        "tensions that would hold that geometry are essentially zero: the printed posture is not balanced by "
-        "Table 1's tensions, nor by any other non-negative ones. Either the published table was produced "
-        "with other loads or conventions than those printed, or it is not a converged solution.",
+        f"The kinematics fit Table 2 to {_mm(g['table2_equilibrium']['geometry_fit']['mean_m'])} mm on "
+        "average, so the geometry is this robot's; but the tensions that would hold exactly that geometry "
+        "are essentially zero: the printed posture is not balanced by Table 1's tensions, nor by any other "
+        "non-negative ones. A table rounded to millimetres and not 3-fold symmetric (see the symmetric "
+        "floor) need not be an exact equilibrium; the next section finds the equilibria nearest to it: "
+        f"within a mean of {_mmv(r['diagnosis']['best']['simulation']['mean_mm'])} mm, at a passive/active "
+        f"ratio of {r['diagnosis']['best']['simulation']['ratio']:.3f}.",
         "",
     ]
 
@@ -259,9 +271,10 @@ def render(r: dict) -> str:
 
     # stability
     L += ["## Stability: tension control versus position control", ""]
+    st = r["stability"]
     L += _opening(
         "no stability analysis",
-        "the tension-driven posture is unstable, the rig's (servo-held lengths, spring passives) stable.",
+        "; ".join(f"{k}: {'stable' if v['stable'] else 'unstable'}" for k, v in st.items()) + ".",
     )
     L += [
         "| actuation | same posture (max node shift, mm) | stable | smallest eigenvalues | free directions |",
@@ -286,8 +299,11 @@ def render(r: dict) -> str:
 
     # motion
     L += ["## Motion (Section 4.2) and the Table 3 analogue", ""]
+    t3 = r["table3_paper_m"]
     L += _opening(
-        "average node errors of 0.16-1.6 mm over the 35 s motion (Table 3)",
+        f"average node errors of {_f(1000 * min(t3.values()))}-{_f(1000 * max(t3.values()))} mm over "
+        "the 35 s "
+        "motion (Table 3)",
         f"mean {_mm(ms['mean_m'])} mm with the exact plate path and {_mm(mn['mean_m'])} mm (max "
         f"{_mm(mn['max_m'])}) with 1 mm of plate noise, servo-driven.",
     )
