@@ -116,3 +116,40 @@ def test_cli_bad_config_exits_2(tmp_path, capsys):
     bad.write_text("motors: {wires: {a1: 1}}\nsensors: {channels: {a1: 0}}\n")
     assert cli.main(["hw", "ping", "--config", str(bad), "--emulate"]) == 2
     assert "spool_radius_m" in capsys.readouterr().err
+
+
+def _rig_with(tmp_path, **replace) -> Path:
+    text = RIG.read_text().replace("../topologies/", str(RIG.parents[1] / "topologies") + "/")
+    text = text.replace(
+        "calibration: tension_calibration.yaml",
+        f"calibration: {RIG.parent / 'tension_calibration.yaml'}",
+    )
+    for old, new in replace.items():
+        assert old in text
+        text = text.replace(old, new)
+    text = text.replace("/dev/ttyUSB0", str(tmp_path / "no-motor-port"))
+    text = text.replace("/dev/ttyACM0", str(tmp_path / "no-sensor-port"))
+    path = tmp_path / "rig.yaml"
+    path.write_text(text)
+    return path
+
+
+@needs_api
+def test_cli_ik_targets_outside_the_limits_exit_3(tmp_path, capsys):
+    # 3 mm off-centre at the nominal height needs ~66.3 N on the actives (rig actuation);
+    # with a 66 N limit the posture is refused before any device opens (the ports do not exist)
+    cfg = _rig_with(tmp_path, **{"tension_max_n: 250": "tension_max_n: 66"})
+    code = cli.main(["hw", "tension", "--config", str(cfg), "--ik", "0.003,0,1.5964"])
+    err = capsys.readouterr().err
+    assert code == 3, err
+    assert "outside the rig's limits" in err and err.count("\n") == 1
+
+
+@needs_api
+def test_cli_ik_unreachable_exits_1(tmp_path, capsys):
+    # 10 cm below the nominal plate: the held-length IK cannot get there
+    cfg = _rig_with(tmp_path)
+    code = cli.main(["hw", "tension", "--config", str(cfg), "--ik", "0,0,1.5"])
+    err = capsys.readouterr().err
+    assert code == 1, err
+    assert "IK did not converge" in err and err.count("\n") == 1
