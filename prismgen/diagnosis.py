@@ -243,12 +243,14 @@ def scan_equilibria(
     x_start: np.ndarray,
     fallback_evaluations: int = FALLBACK_EVALUATIONS,
     max_iter: int = 30,
+    waves: bool = True,
 ) -> tuple[np.ndarray, np.ndarray, dict]:
     """Equilibria for the rows of `p_rows` (a path through input space), batched.
 
     Waves of WAVE points on each side of row `start` are solved in one `solve_batch` call,
     each point starting from the solution at the nearest already solved point (for the
-    first wave, `x_start`). Unconverged points are retried once from their nearest solved
+    first wave, `x_start`; `waves=False` skips this and starts every point there).
+    Unconverged points are retried once from their nearest solved
     neighbour, then by the full solver (Newton, homotopy, LM, then continuation from the
     neighbour) under a budget of `fallback_evaluations` evaluations. Returns x (N, NX), a mask of
     independently checked equilibria and counts of what was needed.
@@ -259,6 +261,8 @@ def scan_equilibria(
     ok = np.zeros(n, bool)
     stats = {"points": n, "batched_calls": 0, "batched_converged": 0, "serial": 0}
     left, right = start, start + 1  # next unsolved on each side: left goes down, right up
+    if not waves:
+        left, right = -1, n  # no continuation: one batched pass from x_start below
     first = True
     while left >= 0 or right < n:
         idx, x0 = [], []
@@ -367,6 +371,7 @@ def ratio_scan(
     ratios: np.ndarray = RATIO_GRID,
     fallback_evaluations: int = FALLBACK_EVALUATIONS,
     max_iter: int = 30,
+    waves: bool = True,
 ) -> dict:
     """Scan the passive/active tension ratio by changing one wire group's tension.
 
@@ -383,7 +388,9 @@ def ratio_scan(
         tens = [(passive_n / r, passive_n) for r in ratios]
     p_rows = np.array([setp(p0, _group({"active": a, "passive": q})) for a, q in tens])
     start = int(np.argmin(np.abs(np.log(ratios / (passive_n / active_n)))))
-    xs, ok, stats = scan_equilibria(robot, p_rows, start, base_x, fallback_evaluations, max_iter)
+    xs, ok, stats = scan_equilibria(
+        robot, p_rows, start, base_x, fallback_evaluations, max_iter, waves
+    )
     points = []
     for k, r in enumerate(ratios):
         post = posture_of(robot, xs[k], p_rows[k], bool(ok[k]))
@@ -673,9 +680,20 @@ def wiring_study(
             err = paperdata.node_error(post.nodes, table) if post.converged else None
             entry["table1"][f"{col}_mean_m"] = err["mean_m"] if err else math.nan
             entry["table1"][f"{col}_max_m"] = err["max_m"] if err else math.nan
-        start_x = res.x if good else base_x
+        # from Table 1's equilibrium along the scan; without one, every point from the
+        # file's initial guess (Table 2's posture) in one batched pass
+        start_x = res.x if good else robot.initial_x()
         scan = ratio_scan(
-            robot, start_x, tables, "passive", active_n, passive_n, ratios, 0, WIRING_MAX_ITER
+            robot,
+            start_x,
+            tables,
+            "passive",
+            active_n,
+            passive_n,
+            ratios,
+            0,
+            WIRING_MAX_ITER,
+            waves=good,
         )
         entry["scan_converged"] = sum(pt["converged"] for pt in scan["points"])
         entry["scan_points"] = len(scan["points"])

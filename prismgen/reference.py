@@ -42,7 +42,7 @@ MOTION_TENSION_AMPLITUDE_N = 0.5  # tension-driven (the paper's input variable)
 MOTION_LENGTH_AMPLITUDE_M = 0.004  # position-driven (the rig's servos)
 NOISE_M = 0.001  # motion-capture noise on the plate position, per axis (1 sigma)
 NOISY_STEP_EVALUATIONS = 150  # evaluation budget per noisy inverse step
-NOISE_EVERY = 10  # the noisy inverse run uses every 10th sample (10 Hz) to keep the report < 1 min
+NOISE_EVERY = 10  # the inverse runs use every 10th sample (10 Hz) to keep the report < 1 min
 
 
 def paper_topology_path() -> Path:
@@ -661,6 +661,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     from prismgen.paper_robot import PaperRobot
 
     t_start, c_start = time.perf_counter(), time.process_time()
+    clock = _Clock()
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     path = paper_topology_path()
@@ -687,7 +688,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
         ),
     }
 
-    clock = _Clock()
+    clock.lap("load")
     general = robot.solve()
     paper = paper_robot.solve(guess=general)
     report: dict = {
@@ -763,7 +764,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     # motion: the paper's variable (tension) and the rig's (servo position)
     motions = {
         "tension": motion_study(robot, general, "tension", rng, exact_every=NOISE_EVERY),
-        "length": motion_study(robot, general, "length", rng),
+        "length": motion_study(robot, general, "length", rng, exact_every=NOISE_EVERY),
     }
     # the paper's formulation along the same tension motion (forward), compared with the general one
     series = motions["tension"]["_series"]
@@ -891,8 +892,13 @@ def conclusion(r: dict) -> str:
             f", and Table 1's active and passive values swapped (actives {swap['active_n']:g} N, "
             f"passives {swap['passive_n']:g} N) give {1000 * swap['simulation_mean_m']:.1f} mm"
         )
+    none = sum(1 for w in det["wirings"] if not w["scan_converged"])
+    better = d["mirrored_wiring_best_mean_mm"] < bs["mean_mm"]
     text += (
-        f"; no mirrored wiring does better (best {d['mirrored_wiring_best_mean_mm']:.1f} mm), and "
+        f"; {'a mirrored wiring does better' if better else 'no mirrored wiring does better'} "
+        f"(best {d['mirrored_wiring_best_mean_mm']:.1f} mm"
+        + (f"; {none} of {len(det['wirings'])} have no equilibrium along the scan" if none else "")
+        + "), and "
         f"of what remains the table's own asymmetry accounts for {fl['simulation']['mean_mm']:.1f}"
         f" mm (simulation) and {fl['experiment']['mean_mm']:.1f} mm (experiment), the floor of "
         "any model with symmetric inputs."

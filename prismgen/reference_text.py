@@ -315,7 +315,9 @@ def render(r: dict) -> str:
         f"(tension-driven, the paper's variable) or {1000 * ch['length_amplitude_m']:g} mm of wire "
         "(servo-driven, the rig). The forward motion is solved, then its plate positions are given to the "
         "inverse problem (Eq. 27, nonlinear) and the recovered nodes are compared with the forward ones; "
-        f"the noisy run adds {1000 * ch['noise_m']:g} mm (1 sigma, per axis) to the plate positions.",
+        f"the noisy run adds {1000 * ch['noise_m']:g} mm (1 sigma, per axis) to the plate positions. The "
+        f"inverse runs use every {ch['noisy_samples_every']}th sample "
+        f"({ch['rate_hz'] / ch['noisy_samples_every']:g} Hz).",
         "",
     ]
     t3 = r["table3_paper_m"]
@@ -510,7 +512,12 @@ def _diagnosis(r: dict) -> list[str]:
         "",
         f"Best mirrored wiring: `{det['mirrored_wiring_best']}`, mean {_mmv(d['mirrored_wiring_best_mean_mm'])} mm "
         f"to the simulation column, against {_mmv(bs['mean_mm'])} mm for the paper's wiring at its best "
-        "ratio: no mirrored wiring fits better.",
+        + (
+            "ratio: no mirrored wiring fits better."
+            if d["mirrored_wiring_best_mean_mm"] >= bs["mean_mm"]
+            else "ratio: this mirrored wiring fits better."
+        )
+        + " A wiring with no equilibrium found along the scan cannot be judged here.",
         "",
     ]
     return L
