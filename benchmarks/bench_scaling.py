@@ -142,7 +142,7 @@ def _model_only(out: dict, topo) -> dict:  # noqa: ANN001
         bar_collisions=bars,
         min_bar_bar_m=rep["min_bar_bar_m"],
         min_bar_wire_m=rep["min_bar_wire_m"],
-        slack=formfind._tension_ok(model, x, lam),
+        slack=formfind._pushing_cables(model, x, lam),
         certificate=None,
         feasible=None,
         seconds=time.perf_counter() - t0,

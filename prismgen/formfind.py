@@ -1018,7 +1018,7 @@ class _Candidate:
     method: str
 
 
-def _tension_ok(model: NodeModel, x: np.ndarray, lam: np.ndarray) -> list[str]:
+def _pushing_cables(model: NodeModel, x: np.ndarray, lam: np.ndarray) -> list[str]:
     t = model.tensions(model.positions(x), lam)
     return [c.name for c, v in zip(model.cables, t, strict=True) if v < -1e-9]
 
@@ -1089,7 +1089,7 @@ def _is_stable(eig: np.ndarray) -> bool:
 
 def _score(topology: Topology, model: NodeModel, cand: _Candidate, act: str, x0: np.ndarray):  # noqa: ANN202
     model.r_ref = [q.copy() for q in cand.r_ref]
-    neg = _tension_ok(model, cand.x, cand.lam)
+    neg = _pushing_cables(model, cand.x, cand.lam)
     report = _collisions(topology, model, cand.x, wires=False)
     eig, _ = stability_at(model, cand.x, cand.lam, act)
     moved = float(np.abs(cand.x - x0).max())
@@ -1239,7 +1239,7 @@ def _result(
     else:
         eig, modes = stability_at(model, x, lam, act)
         stable = _is_stable(eig)
-        neg = _tension_ok(model, x, lam)
+        neg = _pushing_cables(model, x, lam)
     residual, note = None, ""
     if sym is not None:
         residual = symmetry_residual(model, sym, x)

@@ -71,7 +71,7 @@ def test_committed_member_stands(path):
     report = clearance(topology, model.all_positions(x), bar_radius_m=0.01)
     assert not [c for c in report["collisions"] if ":" not in c[0] + c[1]]
     assert report["min_bar_bar_m"] > 0
-    assert not F._tension_ok(model, x, lam)
+    assert not F._pushing_cables(model, x, lam)
     sym = F.detect_symmetry(topology)
     assert sym is not None and sym.order == p
     assert F.symmetry_residual(model, sym, x) < F.SYMMETRY_TOL_M
