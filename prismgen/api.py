@@ -24,7 +24,12 @@ import numpy as np
 from prismgen import batch, equilibrium, ik, motion
 from prismgen import solver as S
 from prismgen.certificate import CertificatePlan
-from prismgen.equilibrium import INDETERMINATE_RCOND, LAW_INPUT_QUANTITY, _as_float  # noqa: F401
+from prismgen.equilibrium import (  # noqa: F401 - part of the public namespace
+    INDETERMINATE_RCOND,
+    LAW_INPUT_QUANTITY,
+    _as_float,
+    checked_value,
+)
 from prismgen.errors import SolverInputError
 from prismgen.ik import SINGULAR_RATIO  # noqa: F401 - part of the public namespace
 from prismgen.rotations import mrp_of, rotation_xyz
@@ -90,9 +95,7 @@ class Robot:
         for key in list(rest):
             name, _, field = key.rpartition(".")
             if name in bars and field in GEOMETRY_FIELDS:
-                v = _as_float(key, rest.pop(key))
-                if v <= 0:
-                    raise SolverInputError(f"--set {key}={v}: a bar length must be positive")
+                v = checked_value(key, rest.pop(key), "length")
                 changed[name] = dataclasses.replace(bars[name], length_m=v)
         if not changed:
             return self, rest
@@ -133,10 +136,10 @@ class Robot:
                 else:
                     parts = str(value).split(",")
                 if len(parts) == 1:
-                    mag = _as_float(key, parts[0])
+                    mag = checked_value(key, parts[0], "gravity")
                     gravity = (0.0, 0.0, -abs(mag)) if mag else (0.0, 0.0, 0.0)
                 elif len(parts) == 3:
-                    gravity = tuple(_as_float(key, v) for v in parts)
+                    gravity = tuple(checked_value(key, v, "gravity") for v in parts)
                 else:
                     raise SolverInputError(f"--set gravity={value!r}: give one number or x,y,z")
                 continue
@@ -153,11 +156,7 @@ class Robot:
                         )
                     laws_set[name] = str(value)
                 elif field in CABLE_QUANTITIES:
-                    v = _as_float(key, value)
-                    if field != "tension" and v <= 0:
-                        raise SolverInputError(f"--set {key}={value}: must be positive")
-                    if field == "tension" and v < 0:
-                        raise SolverInputError(f"--set {key}={value}: a cable cannot push")
+                    v = checked_value(key, value, field)
                     cables[name] = cables[name].with_value(field, v)
                 else:
                     raise SolverInputError(
@@ -167,9 +166,7 @@ class Robot:
             elif field == "mass" and (
                 name in nodes or name in bars or name in bodies or name == "node_masses"
             ):
-                v = _as_float(key, value)
-                if v < 0:
-                    raise SolverInputError(f"--set {key}={value}: a mass cannot be negative")
+                v = checked_value(key, value, "mass")
                 if name in bars:
                     bars[name] = dataclasses.replace(bars[name], mass_kg=v)
                 elif name in bodies:
@@ -177,7 +174,7 @@ class Robot:
                 else:
                     masses[name] = v
             elif name == "node_masses" and field == "default":
-                default_mass = _as_float(key, value)
+                default_mass = checked_value(key, value, "mass")
             elif name in bars and field in GEOMETRY_FIELDS:
                 raise SolverInputError(
                     f"--set {key}: bar lengths are geometry compiled into the generated code; "

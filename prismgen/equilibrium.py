@@ -40,6 +40,32 @@ def _as_float(key: str, value) -> float:
     return v
 
 
+# Plausible ranges of --set values (SI): beyond them a robot of this kind does not exist,
+# and the solver would only report a failure that is really bad input.
+OVERRIDE_LIMITS = {
+    "tension": (0.0, 1e5, "N", False),  # (low, high, unit, low excluded)
+    "stiffness": (0.0, 1e8, "N/m", True),
+    "rest_length": (0.0, 100.0, "m", True),
+    "length": (0.0, 100.0, "m", True),
+    "mass": (0.0, 1e4, "kg", False),
+    "gravity": (-1e3, 1e3, "m/s^2", False),
+}
+
+
+def checked_value(key: str, value, kind: str) -> float:
+    """A --set value as a float within OVERRIDE_LIMITS[kind], else a clear error (exit 2)."""
+    v = _as_float(key, value)
+    lo, hi, unit, open_low = OVERRIDE_LIMITS[kind]
+    if v < lo or (open_low and v == lo):
+        why = {"tension": "a cable cannot push", "mass": "a mass cannot be negative"}
+        raise SolverInputError(f"--set {key}={value}: {why.get(kind, 'must be positive')}")
+    if v > hi or v < -hi:
+        raise SolverInputError(
+            f"--set {key}={value}: beyond the plausible range (|value| <= {hi:g} {unit})"
+        )
+    return v
+
+
 def default_equilibrium(robot: Robot) -> S.EquilibriumResult:
     if robot._default is None:
         robot._default = robot.solve()
@@ -199,10 +225,7 @@ def _fast_inputs(robot: Robot, overrides) -> np.ndarray | bool | None:
         idx = robot._input_index.get(key)
         if idx is None or key.endswith(".law") or key.rpartition(".")[2] not in CABLE_QUANTITIES:
             return False
-        v = _as_float(key, value)
-        if v < 0 or (v == 0 and not key.endswith(".tension")):
-            return False  # let the slow path give the full message
-        p[idx] = v
+        p[idx] = checked_value(key, value, key.rpartition(".")[2])
     return p
 
 

@@ -22,7 +22,6 @@ from prismgen import export as X
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "topologies" / "paper_triangular_2stage.yaml")
-LEAD_SET = "lead: --set value checks in api.py"
 
 
 # ----------------------------------------------------------------------- fixture files
@@ -367,10 +366,10 @@ case(
 
 # --set
 for v, match, xfail in (
-    ("node_masses.default=-5", "negative", LEAD_SET),
-    ("a1.tension=1e300", "a1.tension", LEAD_SET),  # today: solved, exit 1 (not converged)
-    ("gravity=1e300", "gravity", LEAD_SET),
-    ("n21.mass=1e300", "n21.mass", LEAD_SET),
+    ("node_masses.default=-5", "negative", ""),
+    ("a1.tension=1e300", "plausible range", ""),
+    ("gravity=1e300", "plausible range", ""),
+    ("n21.mass=1e300", "plausible range", ""),
     ("node_masses.default=nan", "finite", ""),
     ("a1.tension=-1", "push", ""),
     ("a1.tension=nan", "finite", ""),
