@@ -67,8 +67,13 @@ def motion(
     else:
         raise SolverInputError(f"motion mode must be forward or inverse, not {mode!r}")
 
+    # the first row is split from the start posture like any other step
+    if mode == "forward":
+        prev_row = {n: float(base_p[i]) for n, i in zip(names, idx)}
+    else:
+        prev_row = {k: float(prev.x[robot.module.UNKNOWN_NAMES.index(k)]) for k in keys}
+        prev_row = _row_like(rows[0], prev_row, robot) if rows else prev_row
     results: list[S.EquilibriumResult] = []
-    prev_row = None
     for k, row in enumerate(rows):
         res = _motion_step(robot, step, prev, prev_row, row, max_depth)
         results.append(res)
@@ -77,6 +82,18 @@ def motion(
         if progress:
             progress(k + 1, len(rows))
     return results
+
+
+def _row_like(row: Mapping[str, float], values: dict[str, float], robot) -> dict | None:
+    """`values` (by coordinate name) keyed like a targets row (x, y, z or full names)."""
+    plate = ik.top_plate(robot)
+    out = {}
+    for key in row:
+        full = key if "." in key else f"{plate}.{key}"
+        if full not in values:
+            return None
+        out[key] = values[full]
+    return out
 
 
 def _motion_step(robot: Robot, step, prev, prev_row, row, depth):
