@@ -212,11 +212,17 @@ def main() -> int:
     start = time.perf_counter()
     results = []
     errors: list[tuple[str, str]] = []
+    interrupted: list[str] = []
     try:
         generate(prism(3, 1, "snelson", equilibrium=False), force=True)  # sympy's one-off costs
         for pat, p, ll in members:
+            if interrupted:
+                break
             try:
                 m = member(pat, p, ll, args.profile, not args.no_runtime)
+            except KeyboardInterrupt:  # Ctrl-C / kill -INT: print the table of those done
+                interrupted.append(f"{pat}_p{p}_l{ll}")
+                continue
             except Exception as exc:  # a member that breaks the run is a row that fails
                 print(f"  {pat}_p{p}_l{ll}: {type(exc).__name__}: {exc}", flush=True)
                 errors.append((f"{pat}_p{p}_l{ll}", f"{type(exc).__name__}: {exc}"))
@@ -292,6 +298,10 @@ def main() -> int:
         print(f"- {name}: the run raised {text}")
     if not failed and not errors:
         print("- none")
+    if interrupted:
+        done = {m["name"] for m in results} | {name for name, _ in errors}
+        left = [f"{pat}_p{p}_l{ll}" for pat, p, ll in members if f"{pat}_p{p}_l{ll}" not in done]
+        print(f"INTERRUPTED at {interrupted[0]}: not run: {', '.join(left)}")
     print(f"total {time.perf_counter() - start:.0f} s")
     return 0
 
