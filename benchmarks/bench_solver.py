@@ -201,6 +201,22 @@ def main() -> int:
         f"success={bool(sol_int.success)}, moved {agreement(mod, bl.red.full(sol_int.x), base.x) * 1e3:.3f} mm "
         f"of the {agreement(mod, ours.x, base.x) * 1e3:.3f} mm the posture moves"
     )
+    # the balance certificate, part of every converged result (and of the times below)
+    from prismgen.certificate import certify
+
+    q_w, nq, nb = ours.x[: mod.NQ], mod.NQ, mod.NB
+    nodes_w = mod.node_positions(q_w)
+    t_cert = median_time(
+        lambda: certify(
+            robot._certificate_plan, nodes_w, ours.x[nq + nb :], ours.x[nq : nq + nb], ours.p
+        ),
+        2001,
+    )
+    notes.append(
+        f"balance certificate: {t_cert * 1e6:.1f} us per result (median), included in every "
+        f"solve timed here; passed={ours.certificate.passed}, largest force residual "
+        f"{ours.certificate.max_force_residual_n:.1e} N"
+    )
     inline = PaperRobotByHand(topo_new, inline_cross=True)
     z_warm = hand_z(inline, base.x)
     xi = fd_root(inline, z_warm).x

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'paper'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'ea0ead57d052860f08f6ac64a4dc9852f06c45e9062282ad5c134339bd8edcea'
-BODY_SHA256 = '8cf085b533c0bf4f0891b17538887884397a9ae3f81f333be17c4515054728af'
+GENERATOR_SHA256 = 'a1ef66f66481a0e24eea45dae291579042122bfe9f14f692cd941b08f4afd117'
+BODY_SHA256 = 'c64636e637397e9723912c9620d5cdb84b631a9b9f96649caf6c9e64d0faadda'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" under the paper's own formulation (CE1-CE6, Yeshmukhametov & Koganezawa 2023).
 
@@ -243,36 +243,36 @@ def _kinematics(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y
         c69 = math.cos(theta_01x)
         c70 = c67*c69
         c71 = -u_px
-        c72 = math.sin(theta_21y)
-        c73 = 1.0*c72
-        c74 = math.cos(theta_21x)
-        c75 = c10*c74
-        c76 = math.sin(theta_21x)
-        c77 = c2*c76 + c75
-        c78 = math.cos(theta_21y)
+        c72 = math.cos(theta_21x)
+        c73 = c10*c72
+        c74 = math.sin(theta_21x)
+        c75 = c2*c74 + c73
+        c76 = math.cos(theta_21y)
+        c77 = 1.0*c76
+        c78 = math.sin(theta_21y)
         c79 = 1.0*c78
         c80 = c13 + c8
-        c81 = c73*c80
-        c82 = c1*c74
-        c83 = -c18 + c4*c7
-        c84 = -c11*c82 - c76*c83
-        c85 = c79*c84
+        c81 = c79*c80
+        c82 = -c18 + c4*c7
+        c83 = c1*c72
+        c84 = -c11*c83 - c74*c82
+        c85 = c77*c84
         c86 = c17 - c28
-        c87 = c7*c82
-        c88 = c12 + c24
-        c89 = -c76*c88 + c87
-        c90 = 1.0*math.sin(theta_22y)
-        c91 = math.cos(theta_22x)
-        c92 = c10*c91
-        c93 = math.sin(theta_22x)
-        c94 = c2*c93 + c92
-        c95 = math.cos(theta_22y)
-        c96 = 1.0*c95
-        c97 = c1*c91
-        c98 = -c11*c97 - c83*c93
-        c99 = c80*c90 + c96*c98
+        c87 = c12 + c24
+        c88 = c7*c83
+        c89 = -c74*c87 + c88
+        c90 = math.cos(theta_22x)
+        c91 = c10*c90
+        c92 = math.sin(theta_22x)
+        c93 = c2*c92 + c91
+        c94 = math.cos(theta_22y)
+        c95 = 1.0*c94
+        c96 = 1.0*math.sin(theta_22y)
+        c97 = c1*c90
+        c98 = -c11*c97 - c82*c92
+        c99 = c80*c96 + c95*c98
         c100 = c7*c97
-        c101 = c100 - c88*c93
+        c101 = c100 - c87*c92
         c102 = c37 - c38
         c103 = math.cos(theta_23x)
         c104 = c10*c103
@@ -283,10 +283,10 @@ def _kinematics(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y
         c109 = 1.0*c108
         c110 = c109*c80
         c111 = c1*c103
-        c112 = -c105*c83 - c11*c111
+        c112 = -c105*c82 - c11*c111
         c113 = c107*c112
         c114 = c111*c7
-        c115 = -c105*c88 + c114
+        c115 = -c105*c87 + c114
         c116 = c63*c65
         c117 = c63*c69
         c118 = c47*c49
@@ -325,17 +325,17 @@ def _kinematics(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y
         c151 = -c132 + c134 + c137
         c152 = c136 + c138
         c153 = c128 - c139 + c141
-        c154 = c10*c76
-        c155 = c5*c79
-        c156 = -c88
+        c154 = c10*c74
+        c155 = c5*c77
+        c156 = -c87
         c157 = -c86
-        c158 = c1*c76
+        c158 = c1*c74
         c159 = -c80
         c160 = -0.1299038106*c0*c7 - 0.1299038106*c10*c11*c4
-        c161 = c10*c93
-        c162 = c5*c96
-        c163 = c1*c90
-        c164 = c1*c93
+        c161 = c10*c92
+        c162 = c5*c95
+        c163 = c1*c92
+        c164 = c1*c96
         c165 = c10*c105
         c166 = c107*c5
         c167 = c1*c105
@@ -359,12 +359,12 @@ def _kinematics(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y
             c64 + 0.2598076211,
             c68,
             c70,
-            0.1299038106*c1*c4 - c3 - c5*c73 - c71 - c77*c79,
+            0.1299038106*c1*c4 - c3 - c5*c79 - c71 - c75*c77,
             c22 - c81 - c85,
-            c32 - c73*c86 - c79*c89,
-            -c33 - c5*c90 - c71 - c94*c96,
+            c32 - c77*c89 - c79*c86,
+            -c33 - c5*c96 - c71 - c93*c95,
             -c36 - c99,
-            -c101*c96 - c102 - c44 - c86*c90,
+            -c101*c95 - c102 - c44 - c86*c96,
             -c106*c107 - c109*c5 + c40,
             -c110 - c113 + c43,
             -c107*c115 - c109*c86 - c46,
@@ -437,57 +437,57 @@ def _kinematics(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y
             c64*c65,
             c68,
             -c64*c69,
-            -c79*(c0*c1*c74 - c154),
-            -c155 + c73*c77,
+            -c77*(c0*c1*c72 - c154),
+            -c155 + c75*c79,
             1,
-            1.0*c10*c4*c72 + c122 - c124 - c79*(-c0*c154 + c1*c74),
-            1.0*c0*c1*c72 - c127 - c155*c76,
-            -c79*(c1*c11*c76 - c74*c83),
-            c73*c84 - c79*c80,
+            1.0*c10*c4*c78 + c122 - c124 - c77*(-c0*c154 + c1*c72),
+            1.0*c0*c1*c78 - c127 - c155*c74,
+            -c77*(c1*c11*c74 - c72*c82),
+            -c77*c80 + c79*c84,
             1,
-            -c157*c73 - c31 - c79*(-c156*c76 - c87),
-            -c1*c12*c73 - c131 - c79*(c11*c75 + c158*c17),
-            -c135 + 1.0*c159*c76*c78 - c73*c83,
-            -c79*(-c158*c7 - c74*c88),
-            c73*c89 - c79*c86,
+            -c157*c79 - c31 - c77*(-c156*c74 - c88),
+            -c1*c12*c79 - c131 - c77*(c11*c73 + c158*c17),
+            -c135 + 1.0*c159*c74*c76 - c79*c82,
+            -c77*(-c158*c7 - c72*c87),
+            -c77*c86 + c79*c89,
             1,
             -c160 - c41 - c81 - c85,
-            1.0*c1*c4*c7*c72 + c136 - c138 - c79*(-c158*c8 - c7*c75),
-            c142 + c157*c76*c79 - c73*c88,
-            -c96*(c0*c1*c91 - c161),
-            -c162 + c90*c94,
+            1.0*c1*c4*c7*c78 + c136 - c138 - c77*(-c158*c8 - c7*c73),
+            c142 + c157*c74*c77 - c79*c87,
+            -c95*(c0*c1*c90 - c161),
+            -c162 + c93*c96,
             1,
-            c123*c90 + c143 - c96*(-c0*c161 + c1*c91),
-            c144 - c162*c93 + c2*c90,
-            -c96*(c1*c11*c93 - c83*c91),
-            -c80*c96 + c90*c98,
+            c123*c96 + c143 - c95*(-c0*c161 + c1*c90),
+            c144 - c162*c92 + c2*c96,
+            -c95*(c1*c11*c92 - c82*c90),
+            -c80*c95 + c96*c98,
             1,
-            -c157*c90 - c39 - c96*(-c100 - c156*c93),
-            -c12*c163 - c146 - c96*(c11*c92 + c164*c17),
-            0.2598076211*c0*c10*c11 - c147 + 1.0*c159*c93*c95 - c83*c90,
-            -c96*(-c164*c7 - c88*c91),
-            c101*c90 - c86*c96,
+            -c157*c96 - c39 - c95*(-c100 - c156*c92),
+            -c12*c164 - c146 - c95*(c11*c91 + c163*c17),
+            0.2598076211*c0*c10*c11 - c147 + 1.0*c159*c92*c94 - c82*c96,
+            -c95*(-c163*c7 - c87*c90),
+            c101*c96 - c86*c95,
             1,
             -c35 - c99,
-            c148 + c15*c163 - c96*(-c164*c8 - c7*c92),
-            -c149 + 1.0*c157*c93*c95 - c88*c90,
+            c148 + c15*c164 - c95*(-c163*c8 - c7*c91),
+            -c149 + 1.0*c157*c92*c94 - c87*c96,
             -c107*(c0*c1*c103 - c165),
             c106*c109 - c166,
             1,
             1.0*c10*c108*c4 - c107*(-c0*c165 + c1*c103) - c150,
             -c105*c166 + c109*c2 - c125 + c126,
-            -c107*(c1*c105*c11 - c103*c83),
+            -c107*(c1*c105*c11 - c103*c82),
             -c107*c80 + c109*c112,
             1,
             -c107*(-c105*c156 - c114) - c109*c157 + c23 + c25 - c30,
             -c1*c109*c12 - c107*(c104*c11 + c167*c17) + c129 - c130,
-            -c109*c83 + c151 + c159*c168,
-            -c107*(-c103*c88 - c167*c7),
+            -c109*c82 + c151 + c159*c168,
+            -c107*(-c103*c87 - c167*c7),
             -c107*c86 + c109*c115,
             1,
             -c110 - c113 - c160 - c20,
             1.0*c1*c108*c4*c7 - c107*(-c104*c7 - c167*c8) - c152,
-            -c109*c88 + c153 + c157*c168,
+            -c109*c87 + c153 + c157*c168,
             1,
             1,
             1,
@@ -591,36 +591,36 @@ def _kinematics_batch(a):
     c69 = numpy.cos(theta_01x)
     c70 = c67*c69
     c71 = -u_px
-    c72 = numpy.sin(theta_21y)
-    c73 = 1.0*c72
-    c74 = numpy.cos(theta_21x)
-    c75 = c10*c74
-    c76 = numpy.sin(theta_21x)
-    c77 = c2*c76 + c75
-    c78 = numpy.cos(theta_21y)
+    c72 = numpy.cos(theta_21x)
+    c73 = c10*c72
+    c74 = numpy.sin(theta_21x)
+    c75 = c2*c74 + c73
+    c76 = numpy.cos(theta_21y)
+    c77 = 1.0*c76
+    c78 = numpy.sin(theta_21y)
     c79 = 1.0*c78
     c80 = c13 + c8
-    c81 = c73*c80
-    c82 = c1*c74
-    c83 = -c18 + c4*c7
-    c84 = -c11*c82 - c76*c83
-    c85 = c79*c84
+    c81 = c79*c80
+    c82 = -c18 + c4*c7
+    c83 = c1*c72
+    c84 = -c11*c83 - c74*c82
+    c85 = c77*c84
     c86 = c17 - c28
-    c87 = c7*c82
-    c88 = c12 + c24
-    c89 = -c76*c88 + c87
-    c90 = 1.0*numpy.sin(theta_22y)
-    c91 = numpy.cos(theta_22x)
-    c92 = c10*c91
-    c93 = numpy.sin(theta_22x)
-    c94 = c2*c93 + c92
-    c95 = numpy.cos(theta_22y)
-    c96 = 1.0*c95
-    c97 = c1*c91
-    c98 = -c11*c97 - c83*c93
-    c99 = c80*c90 + c96*c98
+    c87 = c12 + c24
+    c88 = c7*c83
+    c89 = -c74*c87 + c88
+    c90 = numpy.cos(theta_22x)
+    c91 = c10*c90
+    c92 = numpy.sin(theta_22x)
+    c93 = c2*c92 + c91
+    c94 = numpy.cos(theta_22y)
+    c95 = 1.0*c94
+    c96 = 1.0*numpy.sin(theta_22y)
+    c97 = c1*c90
+    c98 = -c11*c97 - c82*c92
+    c99 = c80*c96 + c95*c98
     c100 = c7*c97
-    c101 = c100 - c88*c93
+    c101 = c100 - c87*c92
     c102 = c37 - c38
     c103 = numpy.cos(theta_23x)
     c104 = c10*c103
@@ -631,10 +631,10 @@ def _kinematics_batch(a):
     c109 = 1.0*c108
     c110 = c109*c80
     c111 = c1*c103
-    c112 = -c105*c83 - c11*c111
+    c112 = -c105*c82 - c11*c111
     c113 = c107*c112
     c114 = c111*c7
-    c115 = -c105*c88 + c114
+    c115 = -c105*c87 + c114
     c116 = c63*c65
     c117 = c63*c69
     c118 = c47*c49
@@ -673,17 +673,17 @@ def _kinematics_batch(a):
     c151 = -c132 + c134 + c137
     c152 = c136 + c138
     c153 = c128 - c139 + c141
-    c154 = c10*c76
-    c155 = c5*c79
-    c156 = -c88
+    c154 = c10*c74
+    c155 = c5*c77
+    c156 = -c87
     c157 = -c86
-    c158 = c1*c76
+    c158 = c1*c74
     c159 = -c80
     c160 = -0.1299038106*c0*c7 - 0.1299038106*c10*c11*c4
-    c161 = c10*c93
-    c162 = c5*c96
-    c163 = c1*c90
-    c164 = c1*c93
+    c161 = c10*c92
+    c162 = c5*c95
+    c163 = c1*c92
+    c164 = c1*c96
     c165 = c10*c105
     c166 = c107*c5
     c167 = c1*c105
@@ -707,12 +707,12 @@ def _kinematics_batch(a):
     out[15] = c64 + 0.2598076211
     out[16] = c68
     out[17] = c70
-    out[18] = 0.1299038106*c1*c4 - c3 - c5*c73 - c71 - c77*c79
+    out[18] = 0.1299038106*c1*c4 - c3 - c5*c79 - c71 - c75*c77
     out[19] = c22 - c81 - c85
-    out[20] = c32 - c73*c86 - c79*c89
-    out[21] = -c33 - c5*c90 - c71 - c94*c96
+    out[20] = c32 - c77*c89 - c79*c86
+    out[21] = -c33 - c5*c96 - c71 - c93*c95
     out[22] = -c36 - c99
-    out[23] = -c101*c96 - c102 - c44 - c86*c90
+    out[23] = -c101*c95 - c102 - c44 - c86*c96
     out[24] = -c106*c107 - c109*c5 + c40
     out[25] = -c110 - c113 + c43
     out[26] = -c107*c115 - c109*c86 - c46
@@ -785,57 +785,57 @@ def _kinematics_batch(a):
     out[93] = c64*c65
     out[94] = c68
     out[95] = -c64*c69
-    out[96] = -c79*(c0*c1*c74 - c154)
-    out[97] = -c155 + c73*c77
+    out[96] = -c77*(c0*c1*c72 - c154)
+    out[97] = -c155 + c75*c79
     out[98] = 1
-    out[99] = 1.0*c10*c4*c72 + c122 - c124 - c79*(-c0*c154 + c1*c74)
-    out[100] = 1.0*c0*c1*c72 - c127 - c155*c76
-    out[101] = -c79*(c1*c11*c76 - c74*c83)
-    out[102] = c73*c84 - c79*c80
+    out[99] = 1.0*c10*c4*c78 + c122 - c124 - c77*(-c0*c154 + c1*c72)
+    out[100] = 1.0*c0*c1*c78 - c127 - c155*c74
+    out[101] = -c77*(c1*c11*c74 - c72*c82)
+    out[102] = -c77*c80 + c79*c84
     out[103] = 1
-    out[104] = -c157*c73 - c31 - c79*(-c156*c76 - c87)
-    out[105] = -c1*c12*c73 - c131 - c79*(c11*c75 + c158*c17)
-    out[106] = -c135 + 1.0*c159*c76*c78 - c73*c83
-    out[107] = -c79*(-c158*c7 - c74*c88)
-    out[108] = c73*c89 - c79*c86
+    out[104] = -c157*c79 - c31 - c77*(-c156*c74 - c88)
+    out[105] = -c1*c12*c79 - c131 - c77*(c11*c73 + c158*c17)
+    out[106] = -c135 + 1.0*c159*c74*c76 - c79*c82
+    out[107] = -c77*(-c158*c7 - c72*c87)
+    out[108] = -c77*c86 + c79*c89
     out[109] = 1
     out[110] = -c160 - c41 - c81 - c85
-    out[111] = 1.0*c1*c4*c7*c72 + c136 - c138 - c79*(-c158*c8 - c7*c75)
-    out[112] = c142 + c157*c76*c79 - c73*c88
-    out[113] = -c96*(c0*c1*c91 - c161)
-    out[114] = -c162 + c90*c94
+    out[111] = 1.0*c1*c4*c7*c78 + c136 - c138 - c77*(-c158*c8 - c7*c73)
+    out[112] = c142 + c157*c74*c77 - c79*c87
+    out[113] = -c95*(c0*c1*c90 - c161)
+    out[114] = -c162 + c93*c96
     out[115] = 1
-    out[116] = c123*c90 + c143 - c96*(-c0*c161 + c1*c91)
-    out[117] = c144 - c162*c93 + c2*c90
-    out[118] = -c96*(c1*c11*c93 - c83*c91)
-    out[119] = -c80*c96 + c90*c98
+    out[116] = c123*c96 + c143 - c95*(-c0*c161 + c1*c90)
+    out[117] = c144 - c162*c92 + c2*c96
+    out[118] = -c95*(c1*c11*c92 - c82*c90)
+    out[119] = -c80*c95 + c96*c98
     out[120] = 1
-    out[121] = -c157*c90 - c39 - c96*(-c100 - c156*c93)
-    out[122] = -c12*c163 - c146 - c96*(c11*c92 + c164*c17)
-    out[123] = 0.2598076211*c0*c10*c11 - c147 + 1.0*c159*c93*c95 - c83*c90
-    out[124] = -c96*(-c164*c7 - c88*c91)
-    out[125] = c101*c90 - c86*c96
+    out[121] = -c157*c96 - c39 - c95*(-c100 - c156*c92)
+    out[122] = -c12*c164 - c146 - c95*(c11*c91 + c163*c17)
+    out[123] = 0.2598076211*c0*c10*c11 - c147 + 1.0*c159*c92*c94 - c82*c96
+    out[124] = -c95*(-c163*c7 - c87*c90)
+    out[125] = c101*c96 - c86*c95
     out[126] = 1
     out[127] = -c35 - c99
-    out[128] = c148 + c15*c163 - c96*(-c164*c8 - c7*c92)
-    out[129] = -c149 + 1.0*c157*c93*c95 - c88*c90
+    out[128] = c148 + c15*c164 - c95*(-c163*c8 - c7*c91)
+    out[129] = -c149 + 1.0*c157*c92*c94 - c87*c96
     out[130] = -c107*(c0*c1*c103 - c165)
     out[131] = c106*c109 - c166
     out[132] = 1
     out[133] = 1.0*c10*c108*c4 - c107*(-c0*c165 + c1*c103) - c150
     out[134] = -c105*c166 + c109*c2 - c125 + c126
-    out[135] = -c107*(c1*c105*c11 - c103*c83)
+    out[135] = -c107*(c1*c105*c11 - c103*c82)
     out[136] = -c107*c80 + c109*c112
     out[137] = 1
     out[138] = -c107*(-c105*c156 - c114) - c109*c157 + c23 + c25 - c30
     out[139] = -c1*c109*c12 - c107*(c104*c11 + c167*c17) + c129 - c130
-    out[140] = -c109*c83 + c151 + c159*c168
-    out[141] = -c107*(-c103*c88 - c167*c7)
+    out[140] = -c109*c82 + c151 + c159*c168
+    out[141] = -c107*(-c103*c87 - c167*c7)
     out[142] = -c107*c86 + c109*c115
     out[143] = 1
     out[144] = -c110 - c113 - c160 - c20
     out[145] = 1.0*c1*c108*c4*c7 - c107*(-c104*c7 - c167*c8) - c152
-    out[146] = -c109*c88 + c153 + c157*c168
+    out[146] = -c109*c87 + c153 + c157*c168
     out[147] = 1
     out[148] = 1
     out[149] = 1
@@ -913,18 +913,18 @@ def _points(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y, th
         c45 = 1.0*c44
         c46 = math.cos(theta_01x)
         c47 = -u_px
-        c48 = 1.0*math.sin(theta_21y)
-        c49 = math.cos(theta_21x)
-        c50 = math.sin(theta_21x)
-        c51 = 1.0*math.cos(theta_21y)
+        c48 = math.cos(theta_21x)
+        c49 = math.sin(theta_21x)
+        c50 = 1.0*math.cos(theta_21y)
+        c51 = 1.0*math.sin(theta_21y)
         c52 = c15 + c17
         c53 = -c13 + c4*c7
         c54 = c12 - c20
         c55 = c16 + c22
-        c56 = 1.0*math.sin(theta_22y)
-        c57 = math.cos(theta_22x)
-        c58 = math.sin(theta_22x)
-        c59 = 1.0*math.cos(theta_22y)
+        c56 = math.cos(theta_22x)
+        c57 = math.sin(theta_22x)
+        c58 = 1.0*math.cos(theta_22y)
+        c59 = 1.0*math.sin(theta_22y)
         c60 = math.cos(theta_23x)
         c61 = math.sin(theta_23x)
         c62 = 1.0*math.cos(theta_23y)
@@ -948,12 +948,12 @@ def _points(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y, th
             1.0*c42 + 0.2598076211,
             -c43*c45,
             c45*c46,
-            0.1299038106*c1*c4 - c3 - c47 - c48*c5 - c51*(c10*c49 + c2*c50),
-            c19 - c48*c52 - c51*(-c1*c11*c49 - c50*c53),
-            c24 - c48*c54 - c51*(c1*c49*c7 - c50*c55),
-            -c25 - c47 - c5*c56 - c59*(c10*c57 + c2*c58),
-            -c26 - c52*c56 - c59*(-c1*c11*c57 - c53*c58),
-            0.2598076211*c10*c4*c7 - c27 - c30 - c54*c56 - c59*(c1*c57*c7 - c55*c58),
+            0.1299038106*c1*c4 - c3 - c47 - c5*c51 - c50*(c10*c48 + c2*c49),
+            c19 - c50*(-c1*c11*c48 - c49*c53) - c51*c52,
+            c24 - c50*(c1*c48*c7 - c49*c55) - c51*c54,
+            -c25 - c47 - c5*c59 - c58*(c10*c56 + c2*c57),
+            -c26 - c52*c59 - c58*(-c1*c11*c56 - c53*c57),
+            0.2598076211*c10*c4*c7 - c27 - c30 - c54*c59 - c58*(c1*c56*c7 - c55*c57),
             c28 - c5*c63 - c62*(c10*c60 + c2*c61),
             c29 - c52*c63 - c62*(-c1*c11*c60 - c53*c61),
             -c31 - c54*c63 - c62*(c1*c60*c7 - c55*c61),
@@ -1033,18 +1033,18 @@ def _points_batch(a):
     c45 = 1.0*c44
     c46 = numpy.cos(theta_01x)
     c47 = -u_px
-    c48 = 1.0*numpy.sin(theta_21y)
-    c49 = numpy.cos(theta_21x)
-    c50 = numpy.sin(theta_21x)
-    c51 = 1.0*numpy.cos(theta_21y)
+    c48 = numpy.cos(theta_21x)
+    c49 = numpy.sin(theta_21x)
+    c50 = 1.0*numpy.cos(theta_21y)
+    c51 = 1.0*numpy.sin(theta_21y)
     c52 = c15 + c17
     c53 = -c13 + c4*c7
     c54 = c12 - c20
     c55 = c16 + c22
-    c56 = 1.0*numpy.sin(theta_22y)
-    c57 = numpy.cos(theta_22x)
-    c58 = numpy.sin(theta_22x)
-    c59 = 1.0*numpy.cos(theta_22y)
+    c56 = numpy.cos(theta_22x)
+    c57 = numpy.sin(theta_22x)
+    c58 = 1.0*numpy.cos(theta_22y)
+    c59 = 1.0*numpy.sin(theta_22y)
     c60 = numpy.cos(theta_23x)
     c61 = numpy.sin(theta_23x)
     c62 = 1.0*numpy.cos(theta_23y)
@@ -1068,12 +1068,12 @@ def _points_batch(a):
     out[15] = 1.0*c42 + 0.2598076211
     out[16] = -c43*c45
     out[17] = c45*c46
-    out[18] = 0.1299038106*c1*c4 - c3 - c47 - c48*c5 - c51*(c10*c49 + c2*c50)
-    out[19] = c19 - c48*c52 - c51*(-c1*c11*c49 - c50*c53)
-    out[20] = c24 - c48*c54 - c51*(c1*c49*c7 - c50*c55)
-    out[21] = -c25 - c47 - c5*c56 - c59*(c10*c57 + c2*c58)
-    out[22] = -c26 - c52*c56 - c59*(-c1*c11*c57 - c53*c58)
-    out[23] = 0.2598076211*c10*c4*c7 - c27 - c30 - c54*c56 - c59*(c1*c57*c7 - c55*c58)
+    out[18] = 0.1299038106*c1*c4 - c3 - c47 - c5*c51 - c50*(c10*c48 + c2*c49)
+    out[19] = c19 - c50*(-c1*c11*c48 - c49*c53) - c51*c52
+    out[20] = c24 - c50*(c1*c48*c7 - c49*c55) - c51*c54
+    out[21] = -c25 - c47 - c5*c59 - c58*(c10*c56 + c2*c57)
+    out[22] = -c26 - c52*c59 - c58*(-c1*c11*c56 - c53*c57)
+    out[23] = 0.2598076211*c10*c4*c7 - c27 - c30 - c54*c59 - c58*(c1*c56*c7 - c55*c57)
     out[24] = c28 - c5*c63 - c62*(c10*c60 + c2*c61)
     out[25] = c29 - c52*c63 - c62*(-c1*c11*c60 - c53*c61)
     out[26] = -c31 - c54*c63 - c62*(c1*c60*c7 - c55*c61)
@@ -1139,18 +1139,18 @@ def _nodes(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y, the
         c33 = 1.0*math.cos(theta_03y)
         c34 = 1.0*math.cos(theta_01y)
         c35 = -u_px
-        c36 = 1.0*math.sin(theta_21y)
-        c37 = math.cos(theta_21x)
-        c38 = math.sin(theta_21x)
-        c39 = 1.0*math.cos(theta_21y)
+        c36 = math.cos(theta_21x)
+        c37 = math.sin(theta_21x)
+        c38 = 1.0*math.cos(theta_21y)
+        c39 = 1.0*math.sin(theta_21y)
         c40 = c15 + c17
         c41 = -c13 + c4*c7
         c42 = c12 - c20
         c43 = c16 + c22
-        c44 = 1.0*math.sin(theta_22y)
-        c45 = math.cos(theta_22x)
-        c46 = math.sin(theta_22x)
-        c47 = 1.0*math.cos(theta_22y)
+        c44 = math.cos(theta_22x)
+        c45 = math.sin(theta_22x)
+        c46 = 1.0*math.cos(theta_22y)
+        c47 = 1.0*math.sin(theta_22y)
         c48 = math.cos(theta_23x)
         c49 = math.sin(theta_23x)
         c50 = 1.0*math.cos(theta_23y)
@@ -1183,12 +1183,12 @@ def _nodes(theta_01x, theta_01y, theta_02x, theta_02y, theta_03x, theta_03y, the
             1.0*math.sin(theta_01y) + 0.2598076211,
             -c34*math.sin(theta_01x),
             c34*math.cos(theta_01x),
-            0.1299038106*c1*c4 - c3 - c35 - c36*c5 - c39*(c10*c37 + c2*c38),
-            c19 - c36*c40 - c39*(-c1*c11*c37 - c38*c41),
-            c24 - c36*c42 - c39*(c1*c37*c7 - c38*c43),
-            -c25 - c35 - c44*c5 - c47*(c10*c45 + c2*c46),
-            -c26 - c40*c44 - c47*(-c1*c11*c45 - c41*c46),
-            0.2598076211*c10*c4*c7 - c27 - c30 - c42*c44 - c47*(c1*c45*c7 - c43*c46),
+            0.1299038106*c1*c4 - c3 - c35 - c38*(c10*c36 + c2*c37) - c39*c5,
+            c19 - c38*(-c1*c11*c36 - c37*c41) - c39*c40,
+            c24 - c38*(c1*c36*c7 - c37*c43) - c39*c42,
+            -c25 - c35 - c46*(c10*c44 + c2*c45) - c47*c5,
+            -c26 - c40*c47 - c46*(-c1*c11*c44 - c41*c45),
+            0.2598076211*c10*c4*c7 - c27 - c30 - c42*c47 - c46*(c1*c44*c7 - c43*c45),
             c28 - c5*c51 - c50*(c10*c48 + c2*c49),
             c29 - c40*c51 - c50*(-c1*c11*c48 - c41*c49),
             -c31 - c42*c51 - c50*(c1*c48*c7 - c43*c49),
@@ -1235,18 +1235,18 @@ def _nodes_batch(a):
     c33 = 1.0*numpy.cos(theta_03y)
     c34 = 1.0*numpy.cos(theta_01y)
     c35 = -u_px
-    c36 = 1.0*numpy.sin(theta_21y)
-    c37 = numpy.cos(theta_21x)
-    c38 = numpy.sin(theta_21x)
-    c39 = 1.0*numpy.cos(theta_21y)
+    c36 = numpy.cos(theta_21x)
+    c37 = numpy.sin(theta_21x)
+    c38 = 1.0*numpy.cos(theta_21y)
+    c39 = 1.0*numpy.sin(theta_21y)
     c40 = c15 + c17
     c41 = -c13 + c4*c7
     c42 = c12 - c20
     c43 = c16 + c22
-    c44 = 1.0*numpy.sin(theta_22y)
-    c45 = numpy.cos(theta_22x)
-    c46 = numpy.sin(theta_22x)
-    c47 = 1.0*numpy.cos(theta_22y)
+    c44 = numpy.cos(theta_22x)
+    c45 = numpy.sin(theta_22x)
+    c46 = 1.0*numpy.cos(theta_22y)
+    c47 = 1.0*numpy.sin(theta_22y)
     c48 = numpy.cos(theta_23x)
     c49 = numpy.sin(theta_23x)
     c50 = 1.0*numpy.cos(theta_23y)
@@ -1279,12 +1279,12 @@ def _nodes_batch(a):
     out[24] = 1.0*numpy.sin(theta_01y) + 0.2598076211
     out[25] = -c34*numpy.sin(theta_01x)
     out[26] = c34*numpy.cos(theta_01x)
-    out[27] = 0.1299038106*c1*c4 - c3 - c35 - c36*c5 - c39*(c10*c37 + c2*c38)
-    out[28] = c19 - c36*c40 - c39*(-c1*c11*c37 - c38*c41)
-    out[29] = c24 - c36*c42 - c39*(c1*c37*c7 - c38*c43)
-    out[30] = -c25 - c35 - c44*c5 - c47*(c10*c45 + c2*c46)
-    out[31] = -c26 - c40*c44 - c47*(-c1*c11*c45 - c41*c46)
-    out[32] = 0.2598076211*c10*c4*c7 - c27 - c30 - c42*c44 - c47*(c1*c45*c7 - c43*c46)
+    out[27] = 0.1299038106*c1*c4 - c3 - c35 - c38*(c10*c36 + c2*c37) - c39*c5
+    out[28] = c19 - c38*(-c1*c11*c36 - c37*c41) - c39*c40
+    out[29] = c24 - c38*(c1*c36*c7 - c37*c43) - c39*c42
+    out[30] = -c25 - c35 - c46*(c10*c44 + c2*c45) - c47*c5
+    out[31] = -c26 - c40*c47 - c46*(-c1*c11*c44 - c41*c45)
+    out[32] = 0.2598076211*c10*c4*c7 - c27 - c30 - c42*c47 - c46*(c1*c44*c7 - c43*c45)
     out[33] = c28 - c5*c51 - c50*(c10*c48 + c2*c49)
     out[34] = c29 - c40*c51 - c50*(-c1*c11*c48 - c41*c49)
     out[35] = -c31 - c42*c51 - c50*(c1*c48*c7 - c43*c49)
@@ -1298,151 +1298,151 @@ def _equations(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c2 = 0.225 - X_n13_y
         c3 = -X_n13_x - 0.1299038106
         c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
-        c5 = -X_n21_z
-        c6 = -X_n13_z - c5
-        c7 = -X_n21_x
-        c8 = -X_n13_x - c7
-        c9 = -X_n21_y
-        c10 = -X_n13_y - c9
+        c5 = -X_n21_x
+        c6 = -X_n13_x - c5
+        c7 = -X_n21_y
+        c8 = -X_n13_y - c7
+        c9 = -X_n21_z
+        c10 = -X_n13_z - c9
         c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
-        c12 = -X_n1b_z
-        c13 = X_n13_z + c12
+        c12 = -X_n1b_x
+        c13 = X_n13_x + c12
         c14 = -c13
-        c15 = -X_n1b_x
-        c16 = X_n13_x + c15
+        c15 = -X_n1b_y
+        c16 = X_n13_y + c15
         c17 = -c16
-        c18 = -X_n1b_y
-        c19 = X_n13_y + c18
+        c18 = -X_n1b_z
+        c19 = X_n13_z + c18
         c20 = -c19
         c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
-        c22 = -X_n1c_z
-        c23 = X_n13_z + c22
+        c22 = -X_n1c_x
+        c23 = X_n13_x + c22
         c24 = -c23
-        c25 = -X_n1c_x
-        c26 = X_n13_x + c25
+        c25 = -X_n1c_y
+        c26 = X_n13_y + c25
         c27 = -c26
-        c28 = -X_n1c_y
-        c29 = X_n13_y + c28
+        c28 = -X_n1c_z
+        c29 = X_n13_z + c28
         c30 = -c29
         c31 = math.sqrt(c24**2 + c27**2 + c30**2)
         c32 = 1/c31
-        c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
+        c33 = c1 + s_a2*(-X_n13_z*c4 + c10*c11) + s_s*(c20*c21 + c30*c32)
         c34 = c0*g_y
-        c35 = c10*c11
-        c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
+        c35 = c11*c8
+        c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c17*c21 + c27*c32)
         c37 = X_n13_y*c33 - X_n13_z*c36
         c38 = c0*g_x
-        c39 = c11*c8
-        c40 = c38 + s_a2*(c3*c4 + c39) + s_s*(c17*c21 + c27*c32)
+        c39 = c11*c6
+        c40 = c38 + s_a2*(c3*c4 + c39) + s_s*(c14*c21 + c24*c32)
         c41 = X_n13_x - 0.2598076211
         c42 = X_n13_z*c40 - c33*c41
         c43 = -X_n13_y*c40 + c36*c41
         c44 = 0.2598076211 - X_n11_x
         c45 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c44**2)
-        c46 = -X_n23_y
-        c47 = -X_n11_y - c46
-        c48 = -X_n23_x
-        c49 = -X_n11_x - c48
+        c46 = -X_n23_x
+        c47 = -X_n11_x - c46
+        c48 = -X_n23_y
+        c49 = -X_n11_y - c48
         c50 = -X_n23_z
         c51 = -X_n11_z - c50
         c52 = 1/math.sqrt(c47**2 + c49**2 + c51**2)
-        c53 = -X_n1a_y
-        c54 = X_n11_y + c53
+        c53 = -X_n1a_x
+        c54 = X_n11_x + c53
         c55 = -c54
-        c56 = -X_n1a_x
-        c57 = X_n11_x + c56
+        c56 = -X_n1a_y
+        c57 = X_n11_y + c56
         c58 = -c57
         c59 = -X_n1a_z
         c60 = X_n11_z + c59
         c61 = -c60
         c62 = math.sqrt(c55**2 + c58**2 + c61**2)
         c63 = 1/c62
-        c64 = X_n11_y + c28
+        c64 = X_n11_x + c22
         c65 = -c64
-        c66 = X_n11_x + c25
+        c66 = X_n11_y + c25
         c67 = -c66
-        c68 = X_n11_z + c22
+        c68 = X_n11_z + c28
         c69 = -c68
         c70 = 1/math.sqrt(c65**2 + c67**2 + c69**2)
-        c71 = c34 + s_a3*(-X_n11_y*c45 + c47*c52) + s_s*(c55*c63 + c65*c70)
+        c71 = c34 + s_a3*(-X_n11_y*c45 + c49*c52) + s_s*(c58*c63 + c67*c70)
         c72 = X_n11_y + 0.225
         c73 = c1 + s_a3*(-X_n11_z*c45 + c51*c52) + s_s*(c61*c63 + c69*c70)
         c74 = -X_n11_z*c71 + c72*c73
-        c75 = c49*c52
-        c76 = c38 + s_a3*(c44*c45 + c75) + s_s*(c58*c63 + c67*c70)
+        c75 = c47*c52
+        c76 = c38 + s_a3*(c44*c45 + c75) + s_s*(c55*c63 + c65*c70)
         c77 = X_n11_x + 0.1299038106
         c78 = X_n11_z*c76 - c73*c77
         c79 = c71*c77 - c72*c76
-        c80 = -X_n12_y - 0.225
-        c81 = X_n12_x + 0.1299038106
-        c82 = -c81
-        c83 = 1/math.sqrt(X_n12_z**2 + c80**2 + c82**2)
-        c84 = -X_n22_y
-        c85 = -X_n12_y - c84
-        c86 = -X_n22_x
-        c87 = -X_n12_x - c86
+        c80 = X_n12_x + 0.1299038106
+        c81 = -c80
+        c82 = -X_n12_y - 0.225
+        c83 = 1/math.sqrt(X_n12_z**2 + c81**2 + c82**2)
+        c84 = -X_n22_x
+        c85 = -X_n12_x - c84
+        c86 = -X_n22_y
+        c87 = -X_n12_y - c86
         c88 = -X_n22_z
         c89 = -X_n12_z - c88
         c90 = 1/math.sqrt(c85**2 + c87**2 + c89**2)
-        c91 = c85*c90
-        c92 = X_n12_y + c53
+        c91 = c87*c90
+        c92 = X_n12_x + c53
         c93 = -c92
-        c94 = X_n12_x + c56
+        c94 = X_n12_y + c56
         c95 = -c94
         c96 = X_n12_z + c59
         c97 = -c96
         c98 = 1/math.sqrt(c93**2 + c95**2 + c97**2)
-        c99 = X_n12_y + c18
+        c99 = X_n12_x + c12
         c100 = -c99
-        c101 = X_n12_x + c15
+        c101 = X_n12_y + c15
         c102 = -c101
-        c103 = X_n12_z + c12
+        c103 = X_n12_z + c18
         c104 = -c103
         c105 = math.sqrt(c100**2 + c102**2 + c104**2)
         c106 = 1/c105
-        c107 = c34 + s_a1*(c80*c83 + c91) + s_s*(c100*c106 + c93*c98)
+        c107 = c34 + s_a1*(c82*c83 + c91) + s_s*(c102*c106 + c95*c98)
         c108 = X_n12_y - 0.225
         c109 = c1 + s_a1*(-X_n12_z*c83 + c89*c90) + s_s*(c104*c106 + c97*c98)
         c110 = -X_n12_z*c107 + c108*c109
-        c111 = c87*c90
-        c112 = c38 + s_a1*(c111 + c82*c83) + s_s*(c102*c106 + c95*c98)
-        c113 = X_n12_z*c112 - c109*c81
-        c114 = c107*c81 - c108*c112
+        c111 = c85*c90
+        c112 = c38 + s_a1*(c111 + c81*c83) + s_s*(c100*c106 + c93*c98)
+        c113 = X_n12_z*c112 - c109*c80
+        c114 = c107*c80 - c108*c112
         c115 = 3*m_L*w3 + 3*m_n + m_tp
-        c116 = -X_n1c_x - c7
-        c117 = -X_n1c_y - c9
-        c118 = -X_n1c_z - c5
+        c116 = -X_n1c_x - c5
+        c117 = -X_n1c_y - c7
+        c118 = -X_n1c_z - c9
         c119 = 1/math.sqrt(c116**2 + c117**2 + c118**2)
         c120 = c116*c119
-        c121 = X_n1b_x + c7
+        c121 = X_n1b_x + c5
         c122 = -c121
-        c123 = X_n1b_y + c9
+        c123 = X_n1b_y + c7
         c124 = -c123
-        c125 = X_n1b_z + c5
+        c125 = X_n1b_z + c9
         c126 = -c125
         c127 = 1/math.sqrt(c122**2 + c124**2 + c126**2)
         c128 = c120*s_p2 - c122*c127*f21 + c39*s_a2
-        c129 = -X_n1b_x - c86
-        c130 = -X_n1b_y - c84
+        c129 = -X_n1b_x - c84
+        c130 = -X_n1b_y - c86
         c131 = -X_n1b_z - c88
         c132 = 1/math.sqrt(c129**2 + c130**2 + c131**2)
         c133 = c129*c132
-        c134 = X_n1a_x + c86
+        c134 = X_n1a_x + c84
         c135 = -c134
-        c136 = X_n1a_y + c84
+        c136 = X_n1a_y + c86
         c137 = -c136
         c138 = X_n1a_z + c88
         c139 = -c138
         c140 = 1/math.sqrt(c135**2 + c137**2 + c139**2)
         c141 = c111*s_a1 + c133*s_p1 - c135*c140*f22
-        c142 = -X_n1a_x - c48
-        c143 = -X_n1a_y - c46
+        c142 = -X_n1a_x - c46
+        c143 = -X_n1a_y - c48
         c144 = -X_n1a_z - c50
         c145 = 1/math.sqrt(c142**2 + c143**2 + c144**2)
         c146 = c142*c145
-        c147 = X_n1c_x + c48
+        c147 = X_n1c_x + c46
         c148 = -c147
-        c149 = X_n1c_y + c46
+        c149 = X_n1c_y + c48
         c150 = -c149
         c151 = X_n1c_z + c50
         c152 = -c151
@@ -1452,34 +1452,34 @@ def _equations(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c156 = c130*c132
         c157 = -c137*c140*f22 + c156*s_p1 + c91*s_a1
         c158 = c143*c145
-        c159 = -c150*c153*f23 + c158*s_p3 + c47*c52*s_a3
-        c160 = c11*c6*s_a2 + c118*c119*s_p2 - c126*c127*f21
+        c159 = -c150*c153*f23 + c158*s_p3 + c49*c52*s_a3
+        c160 = c10*c11*s_a2 + c118*c119*s_p2 - c126*c127*f21
         c161 = c131*c132*s_p1 - c139*c140*f22 + c89*c90*s_a1
         c162 = c144*c145*s_p3 - c152*c153*f23 + c51*c52*s_a3
         c163 = a4*m_n + b4*m_L
         c164 = c163*g_x
-        c165 = f22/math.sqrt(c134**2 + c136**2 + c138**2)
-        c166 = -X_n1a_x - 0.1299038106
-        c167 = -X_n1a_y - 0.225
-        c168 = 1/math.sqrt(X_n1a_z**2 + c166**2 + c167**2)
-        c169 = 1/math.sqrt(c54**2 + c57**2 + c60**2)
-        c170 = math.sqrt(c92**2 + c94**2 + c96**2)
-        c171 = 1/c170
+        c165 = -X_n1a_x - 0.1299038106
+        c166 = -X_n1a_y - 0.225
+        c167 = 1/math.sqrt(X_n1a_z**2 + c165**2 + c166**2)
+        c168 = 1/math.sqrt(c54**2 + c57**2 + c60**2)
+        c169 = math.sqrt(c92**2 + c94**2 + c96**2)
+        c170 = 1/c169
+        c171 = f22/math.sqrt(c134**2 + c136**2 + c138**2)
         c172 = c163*g_y
         c173 = c163*g_z
-        c174 = f21/math.sqrt(c121**2 + c123**2 + c125**2)
+        c174 = 0.225 - X_n1b_y
         c175 = -X_n1b_x - 0.1299038106
-        c176 = 0.225 - X_n1b_y
-        c177 = 1/math.sqrt(X_n1b_z**2 + c175**2 + c176**2)
-        c178 = 1/math.sqrt(c101**2 + c103**2 + c99**2)
-        c179 = math.sqrt(c13**2 + c16**2 + c19**2)
-        c180 = 1/c179
-        c181 = f23/math.sqrt(c147**2 + c149**2 + c151**2)
-        c182 = 0.2598076211 - X_n1c_x
-        c183 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c182**2)
-        c184 = math.sqrt(c64**2 + c66**2 + c68**2)
-        c185 = 1/c184
-        c186 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
+        c176 = 1/math.sqrt(X_n1b_z**2 + c174**2 + c175**2)
+        c177 = 1/math.sqrt(c101**2 + c103**2 + c99**2)
+        c178 = math.sqrt(c13**2 + c16**2 + c19**2)
+        c179 = 1/c178
+        c180 = f21/math.sqrt(c121**2 + c123**2 + c125**2)
+        c181 = 0.2598076211 - X_n1c_x
+        c182 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c181**2)
+        c183 = math.sqrt(c64**2 + c66**2 + c68**2)
+        c184 = 1/c183
+        c185 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
+        c186 = f23/math.sqrt(c147**2 + c149**2 + c151**2)
         c187 = -X_u_p_y
         c188 = X_n21_y + c187
         c189 = -c160
@@ -1511,19 +1511,19 @@ def _equations(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
             c115*g_x - c128 - c141 - c154,
             c115*g_y - c155 - c157 - c159,
             c115*g_z - c160 - c161 - c162,
-            c134*c165 + c164 + s_p3*(c146 + c166*c168) + s_s*(c169*c57 + c171*c94),
-            c136*c165 + c172 + s_p3*(c158 + c167*c168) + s_s*(c169*c54 + c171*c92),
-            c138*c165 + c173 + s_p3*(-X_n1a_z*c168 + c144*c145) + s_s*(c169*c60 + c171*c96),
-            c121*c174 + c164 + s_p1*(c133 + c175*c177) + s_s*(c101*c178 + c16*c180),
-            c123*c174 + c172 + s_p1*(c156 + c176*c177) + s_s*(c178*c99 + c180*c19),
-            c125*c174 + c173 + s_p1*(-X_n1b_z*c177 + c131*c132) + s_s*(c103*c178 + c13*c180),
-            c147*c181 + c164 + s_p2*(c120 + c182*c183) + s_s*(c185*c66 + c186*c26),
-            c149*c181 + c172 + s_p2*(-X_n1c_y*c183 + c117*c119) + s_s*(c185*c64 + c186*c29),
-            c151*c181 + c173 + s_p2*(-X_n1c_z*c183 + c118*c119) + s_s*(c185*c68 + c186*c23),
+            c134*c171 + c164 + s_p3*(c146 + c165*c167) + s_s*(c168*c54 + c170*c92),
+            c136*c171 + c172 + s_p3*(c158 + c166*c167) + s_s*(c168*c57 + c170*c94),
+            c138*c171 + c173 + s_p3*(-X_n1a_z*c167 + c144*c145) + s_s*(c168*c60 + c170*c96),
+            c121*c180 + c164 + s_p1*(c133 + c175*c176) + s_s*(c13*c179 + c177*c99),
+            c123*c180 + c172 + s_p1*(c156 + c174*c176) + s_s*(c101*c177 + c16*c179),
+            c125*c180 + c173 + s_p1*(-X_n1b_z*c176 + c131*c132) + s_s*(c103*c177 + c179*c19),
+            c147*c186 + c164 + s_p2*(c120 + c181*c182) + s_s*(c184*c64 + c185*c23),
+            c149*c186 + c172 + s_p2*(-X_n1c_y*c182 + c117*c119) + s_s*(c184*c66 + c185*c26),
+            c151*c186 + c173 + s_p2*(-X_n1c_z*c182 + c118*c119) + s_s*(c184*c68 + c185*c29),
             c188*c189 + c190*c191 + c192*c193 - c195*c196 - c197*c198 - c199*c200,
             -c189*c202 - c191*c203 - c193*c204 + c195*c205 + c197*c206 + c199*c207,
             -c188*c205 - c190*c206 - c192*c207 + c196*c202 + c198*c203 + c200*c204,
-            c105 + c170 + c179 + c184 + c31 + c62 - l_s,
+            c105 + c169 + c178 + c183 + c31 + c62 - l_s,
         ]
     except (ValueError, OverflowError, ZeroDivisionError):
         return [math.nan] * 22
@@ -1536,151 +1536,151 @@ def _equations_batch(a):
     c2 = 0.225 - X_n13_y
     c3 = -X_n13_x - 0.1299038106
     c4 = 1/numpy.sqrt(X_n13_z**2 + c2**2 + c3**2)
-    c5 = -X_n21_z
-    c6 = -X_n13_z - c5
-    c7 = -X_n21_x
-    c8 = -X_n13_x - c7
-    c9 = -X_n21_y
-    c10 = -X_n13_y - c9
+    c5 = -X_n21_x
+    c6 = -X_n13_x - c5
+    c7 = -X_n21_y
+    c8 = -X_n13_y - c7
+    c9 = -X_n21_z
+    c10 = -X_n13_z - c9
     c11 = 1/numpy.sqrt(c10**2 + c6**2 + c8**2)
-    c12 = -X_n1b_z
-    c13 = X_n13_z + c12
+    c12 = -X_n1b_x
+    c13 = X_n13_x + c12
     c14 = -c13
-    c15 = -X_n1b_x
-    c16 = X_n13_x + c15
+    c15 = -X_n1b_y
+    c16 = X_n13_y + c15
     c17 = -c16
-    c18 = -X_n1b_y
-    c19 = X_n13_y + c18
+    c18 = -X_n1b_z
+    c19 = X_n13_z + c18
     c20 = -c19
     c21 = 1/numpy.sqrt(c14**2 + c17**2 + c20**2)
-    c22 = -X_n1c_z
-    c23 = X_n13_z + c22
+    c22 = -X_n1c_x
+    c23 = X_n13_x + c22
     c24 = -c23
-    c25 = -X_n1c_x
-    c26 = X_n13_x + c25
+    c25 = -X_n1c_y
+    c26 = X_n13_y + c25
     c27 = -c26
-    c28 = -X_n1c_y
-    c29 = X_n13_y + c28
+    c28 = -X_n1c_z
+    c29 = X_n13_z + c28
     c30 = -c29
     c31 = numpy.sqrt(c24**2 + c27**2 + c30**2)
     c32 = c31**(-1.0)
-    c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
+    c33 = c1 + s_a2*(-X_n13_z*c4 + c10*c11) + s_s*(c20*c21 + c30*c32)
     c34 = c0*g_y
-    c35 = c10*c11
-    c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
+    c35 = c11*c8
+    c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c17*c21 + c27*c32)
     c37 = X_n13_y*c33 - X_n13_z*c36
     c38 = c0*g_x
-    c39 = c11*c8
-    c40 = c38 + s_a2*(c3*c4 + c39) + s_s*(c17*c21 + c27*c32)
+    c39 = c11*c6
+    c40 = c38 + s_a2*(c3*c4 + c39) + s_s*(c14*c21 + c24*c32)
     c41 = X_n13_x - 0.2598076211
     c42 = X_n13_z*c40 - c33*c41
     c43 = -X_n13_y*c40 + c36*c41
     c44 = 0.2598076211 - X_n11_x
     c45 = 1/numpy.sqrt(X_n11_y**2 + X_n11_z**2 + c44**2)
-    c46 = -X_n23_y
-    c47 = -X_n11_y - c46
-    c48 = -X_n23_x
-    c49 = -X_n11_x - c48
+    c46 = -X_n23_x
+    c47 = -X_n11_x - c46
+    c48 = -X_n23_y
+    c49 = -X_n11_y - c48
     c50 = -X_n23_z
     c51 = -X_n11_z - c50
     c52 = 1/numpy.sqrt(c47**2 + c49**2 + c51**2)
-    c53 = -X_n1a_y
-    c54 = X_n11_y + c53
+    c53 = -X_n1a_x
+    c54 = X_n11_x + c53
     c55 = -c54
-    c56 = -X_n1a_x
-    c57 = X_n11_x + c56
+    c56 = -X_n1a_y
+    c57 = X_n11_y + c56
     c58 = -c57
     c59 = -X_n1a_z
     c60 = X_n11_z + c59
     c61 = -c60
     c62 = numpy.sqrt(c55**2 + c58**2 + c61**2)
     c63 = c62**(-1.0)
-    c64 = X_n11_y + c28
+    c64 = X_n11_x + c22
     c65 = -c64
-    c66 = X_n11_x + c25
+    c66 = X_n11_y + c25
     c67 = -c66
-    c68 = X_n11_z + c22
+    c68 = X_n11_z + c28
     c69 = -c68
     c70 = 1/numpy.sqrt(c65**2 + c67**2 + c69**2)
-    c71 = c34 + s_a3*(-X_n11_y*c45 + c47*c52) + s_s*(c55*c63 + c65*c70)
+    c71 = c34 + s_a3*(-X_n11_y*c45 + c49*c52) + s_s*(c58*c63 + c67*c70)
     c72 = X_n11_y + 0.225
     c73 = c1 + s_a3*(-X_n11_z*c45 + c51*c52) + s_s*(c61*c63 + c69*c70)
     c74 = -X_n11_z*c71 + c72*c73
-    c75 = c49*c52
-    c76 = c38 + s_a3*(c44*c45 + c75) + s_s*(c58*c63 + c67*c70)
+    c75 = c47*c52
+    c76 = c38 + s_a3*(c44*c45 + c75) + s_s*(c55*c63 + c65*c70)
     c77 = X_n11_x + 0.1299038106
     c78 = X_n11_z*c76 - c73*c77
     c79 = c71*c77 - c72*c76
-    c80 = -X_n12_y - 0.225
-    c81 = X_n12_x + 0.1299038106
-    c82 = -c81
-    c83 = 1/numpy.sqrt(X_n12_z**2 + c80**2 + c82**2)
-    c84 = -X_n22_y
-    c85 = -X_n12_y - c84
-    c86 = -X_n22_x
-    c87 = -X_n12_x - c86
+    c80 = X_n12_x + 0.1299038106
+    c81 = -c80
+    c82 = -X_n12_y - 0.225
+    c83 = 1/numpy.sqrt(X_n12_z**2 + c81**2 + c82**2)
+    c84 = -X_n22_x
+    c85 = -X_n12_x - c84
+    c86 = -X_n22_y
+    c87 = -X_n12_y - c86
     c88 = -X_n22_z
     c89 = -X_n12_z - c88
     c90 = 1/numpy.sqrt(c85**2 + c87**2 + c89**2)
-    c91 = c85*c90
-    c92 = X_n12_y + c53
+    c91 = c87*c90
+    c92 = X_n12_x + c53
     c93 = -c92
-    c94 = X_n12_x + c56
+    c94 = X_n12_y + c56
     c95 = -c94
     c96 = X_n12_z + c59
     c97 = -c96
     c98 = 1/numpy.sqrt(c93**2 + c95**2 + c97**2)
-    c99 = X_n12_y + c18
+    c99 = X_n12_x + c12
     c100 = -c99
-    c101 = X_n12_x + c15
+    c101 = X_n12_y + c15
     c102 = -c101
-    c103 = X_n12_z + c12
+    c103 = X_n12_z + c18
     c104 = -c103
     c105 = numpy.sqrt(c100**2 + c102**2 + c104**2)
     c106 = c105**(-1.0)
-    c107 = c34 + s_a1*(c80*c83 + c91) + s_s*(c100*c106 + c93*c98)
+    c107 = c34 + s_a1*(c82*c83 + c91) + s_s*(c102*c106 + c95*c98)
     c108 = X_n12_y - 0.225
     c109 = c1 + s_a1*(-X_n12_z*c83 + c89*c90) + s_s*(c104*c106 + c97*c98)
     c110 = -X_n12_z*c107 + c108*c109
-    c111 = c87*c90
-    c112 = c38 + s_a1*(c111 + c82*c83) + s_s*(c102*c106 + c95*c98)
-    c113 = X_n12_z*c112 - c109*c81
-    c114 = c107*c81 - c108*c112
+    c111 = c85*c90
+    c112 = c38 + s_a1*(c111 + c81*c83) + s_s*(c100*c106 + c93*c98)
+    c113 = X_n12_z*c112 - c109*c80
+    c114 = c107*c80 - c108*c112
     c115 = 3*m_L*w3 + 3*m_n + m_tp
-    c116 = -X_n1c_x - c7
-    c117 = -X_n1c_y - c9
-    c118 = -X_n1c_z - c5
+    c116 = -X_n1c_x - c5
+    c117 = -X_n1c_y - c7
+    c118 = -X_n1c_z - c9
     c119 = 1/numpy.sqrt(c116**2 + c117**2 + c118**2)
     c120 = c116*c119
-    c121 = X_n1b_x + c7
+    c121 = X_n1b_x + c5
     c122 = -c121
-    c123 = X_n1b_y + c9
+    c123 = X_n1b_y + c7
     c124 = -c123
-    c125 = X_n1b_z + c5
+    c125 = X_n1b_z + c9
     c126 = -c125
     c127 = 1/numpy.sqrt(c122**2 + c124**2 + c126**2)
     c128 = c120*s_p2 - c122*c127*f21 + c39*s_a2
-    c129 = -X_n1b_x - c86
-    c130 = -X_n1b_y - c84
+    c129 = -X_n1b_x - c84
+    c130 = -X_n1b_y - c86
     c131 = -X_n1b_z - c88
     c132 = 1/numpy.sqrt(c129**2 + c130**2 + c131**2)
     c133 = c129*c132
-    c134 = X_n1a_x + c86
+    c134 = X_n1a_x + c84
     c135 = -c134
-    c136 = X_n1a_y + c84
+    c136 = X_n1a_y + c86
     c137 = -c136
     c138 = X_n1a_z + c88
     c139 = -c138
     c140 = 1/numpy.sqrt(c135**2 + c137**2 + c139**2)
     c141 = c111*s_a1 + c133*s_p1 - c135*c140*f22
-    c142 = -X_n1a_x - c48
-    c143 = -X_n1a_y - c46
+    c142 = -X_n1a_x - c46
+    c143 = -X_n1a_y - c48
     c144 = -X_n1a_z - c50
     c145 = 1/numpy.sqrt(c142**2 + c143**2 + c144**2)
     c146 = c142*c145
-    c147 = X_n1c_x + c48
+    c147 = X_n1c_x + c46
     c148 = -c147
-    c149 = X_n1c_y + c46
+    c149 = X_n1c_y + c48
     c150 = -c149
     c151 = X_n1c_z + c50
     c152 = -c151
@@ -1690,34 +1690,34 @@ def _equations_batch(a):
     c156 = c130*c132
     c157 = -c137*c140*f22 + c156*s_p1 + c91*s_a1
     c158 = c143*c145
-    c159 = -c150*c153*f23 + c158*s_p3 + c47*c52*s_a3
-    c160 = c11*c6*s_a2 + c118*c119*s_p2 - c126*c127*f21
+    c159 = -c150*c153*f23 + c158*s_p3 + c49*c52*s_a3
+    c160 = c10*c11*s_a2 + c118*c119*s_p2 - c126*c127*f21
     c161 = c131*c132*s_p1 - c139*c140*f22 + c89*c90*s_a1
     c162 = c144*c145*s_p3 - c152*c153*f23 + c51*c52*s_a3
     c163 = a4*m_n + b4*m_L
     c164 = c163*g_x
-    c165 = f22/numpy.sqrt(c134**2 + c136**2 + c138**2)
-    c166 = -X_n1a_x - 0.1299038106
-    c167 = -X_n1a_y - 0.225
-    c168 = 1/numpy.sqrt(X_n1a_z**2 + c166**2 + c167**2)
-    c169 = 1/numpy.sqrt(c54**2 + c57**2 + c60**2)
-    c170 = numpy.sqrt(c92**2 + c94**2 + c96**2)
-    c171 = c170**(-1.0)
+    c165 = -X_n1a_x - 0.1299038106
+    c166 = -X_n1a_y - 0.225
+    c167 = 1/numpy.sqrt(X_n1a_z**2 + c165**2 + c166**2)
+    c168 = 1/numpy.sqrt(c54**2 + c57**2 + c60**2)
+    c169 = numpy.sqrt(c92**2 + c94**2 + c96**2)
+    c170 = c169**(-1.0)
+    c171 = f22/numpy.sqrt(c134**2 + c136**2 + c138**2)
     c172 = c163*g_y
     c173 = c163*g_z
-    c174 = f21/numpy.sqrt(c121**2 + c123**2 + c125**2)
+    c174 = 0.225 - X_n1b_y
     c175 = -X_n1b_x - 0.1299038106
-    c176 = 0.225 - X_n1b_y
-    c177 = 1/numpy.sqrt(X_n1b_z**2 + c175**2 + c176**2)
-    c178 = 1/numpy.sqrt(c101**2 + c103**2 + c99**2)
-    c179 = numpy.sqrt(c13**2 + c16**2 + c19**2)
-    c180 = c179**(-1.0)
-    c181 = f23/numpy.sqrt(c147**2 + c149**2 + c151**2)
-    c182 = 0.2598076211 - X_n1c_x
-    c183 = 1/numpy.sqrt(X_n1c_y**2 + X_n1c_z**2 + c182**2)
-    c184 = numpy.sqrt(c64**2 + c66**2 + c68**2)
-    c185 = c184**(-1.0)
-    c186 = 1/numpy.sqrt(c23**2 + c26**2 + c29**2)
+    c176 = 1/numpy.sqrt(X_n1b_z**2 + c174**2 + c175**2)
+    c177 = 1/numpy.sqrt(c101**2 + c103**2 + c99**2)
+    c178 = numpy.sqrt(c13**2 + c16**2 + c19**2)
+    c179 = c178**(-1.0)
+    c180 = f21/numpy.sqrt(c121**2 + c123**2 + c125**2)
+    c181 = 0.2598076211 - X_n1c_x
+    c182 = 1/numpy.sqrt(X_n1c_y**2 + X_n1c_z**2 + c181**2)
+    c183 = numpy.sqrt(c64**2 + c66**2 + c68**2)
+    c184 = c183**(-1.0)
+    c185 = 1/numpy.sqrt(c23**2 + c26**2 + c29**2)
+    c186 = f23/numpy.sqrt(c147**2 + c149**2 + c151**2)
     c187 = -X_u_p_y
     c188 = X_n21_y + c187
     c189 = -c160
@@ -1749,19 +1749,19 @@ def _equations_batch(a):
     out[6] = c115*g_x - c128 - c141 - c154
     out[7] = c115*g_y - c155 - c157 - c159
     out[8] = c115*g_z - c160 - c161 - c162
-    out[9] = c134*c165 + c164 + s_p3*(c146 + c166*c168) + s_s*(c169*c57 + c171*c94)
-    out[10] = c136*c165 + c172 + s_p3*(c158 + c167*c168) + s_s*(c169*c54 + c171*c92)
-    out[11] = c138*c165 + c173 + s_p3*(-X_n1a_z*c168 + c144*c145) + s_s*(c169*c60 + c171*c96)
-    out[12] = c121*c174 + c164 + s_p1*(c133 + c175*c177) + s_s*(c101*c178 + c16*c180)
-    out[13] = c123*c174 + c172 + s_p1*(c156 + c176*c177) + s_s*(c178*c99 + c180*c19)
-    out[14] = c125*c174 + c173 + s_p1*(-X_n1b_z*c177 + c131*c132) + s_s*(c103*c178 + c13*c180)
-    out[15] = c147*c181 + c164 + s_p2*(c120 + c182*c183) + s_s*(c185*c66 + c186*c26)
-    out[16] = c149*c181 + c172 + s_p2*(-X_n1c_y*c183 + c117*c119) + s_s*(c185*c64 + c186*c29)
-    out[17] = c151*c181 + c173 + s_p2*(-X_n1c_z*c183 + c118*c119) + s_s*(c185*c68 + c186*c23)
+    out[9] = c134*c171 + c164 + s_p3*(c146 + c165*c167) + s_s*(c168*c54 + c170*c92)
+    out[10] = c136*c171 + c172 + s_p3*(c158 + c166*c167) + s_s*(c168*c57 + c170*c94)
+    out[11] = c138*c171 + c173 + s_p3*(-X_n1a_z*c167 + c144*c145) + s_s*(c168*c60 + c170*c96)
+    out[12] = c121*c180 + c164 + s_p1*(c133 + c175*c176) + s_s*(c13*c179 + c177*c99)
+    out[13] = c123*c180 + c172 + s_p1*(c156 + c174*c176) + s_s*(c101*c177 + c16*c179)
+    out[14] = c125*c180 + c173 + s_p1*(-X_n1b_z*c176 + c131*c132) + s_s*(c103*c177 + c179*c19)
+    out[15] = c147*c186 + c164 + s_p2*(c120 + c181*c182) + s_s*(c184*c64 + c185*c23)
+    out[16] = c149*c186 + c172 + s_p2*(-X_n1c_y*c182 + c117*c119) + s_s*(c184*c66 + c185*c26)
+    out[17] = c151*c186 + c173 + s_p2*(-X_n1c_z*c182 + c118*c119) + s_s*(c184*c68 + c185*c29)
     out[18] = c188*c189 + c190*c191 + c192*c193 - c195*c196 - c197*c198 - c199*c200
     out[19] = -c189*c202 - c191*c203 - c193*c204 + c195*c205 + c197*c206 + c199*c207
     out[20] = -c188*c205 - c190*c206 - c192*c207 + c196*c202 + c198*c203 + c200*c204
-    out[21] = c105 + c170 + c179 + c184 + c31 + c62 - l_s
+    out[21] = c105 + c169 + c178 + c183 + c31 + c62 - l_s
     return out
 
 
@@ -1776,67 +1776,67 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c6 = c5**2
         c7 = c2 + c4 + c6
         c8 = 1/math.sqrt(c7)
-        c9 = -X_n21_z
-        c10 = X_n13_z + c9
+        c9 = -X_n21_x
+        c10 = X_n13_x + c9
         c11 = -c10
-        c12 = -X_n21_x
-        c13 = X_n13_x + c12
-        c14 = -c13
-        c15 = c14**2
-        c16 = -X_n21_y
-        c17 = X_n13_y + c16
-        c18 = -c17
-        c19 = c18**2
-        c20 = c11**2
-        c21 = c15 + c19 + c20
+        c12 = c11**2
+        c13 = -X_n21_y
+        c14 = X_n13_y + c13
+        c15 = -c14
+        c16 = c15**2
+        c17 = -X_n21_z
+        c18 = X_n13_z + c17
+        c19 = -c18
+        c20 = c19**2
+        c21 = c12 + c16 + c20
         c22 = 1/math.sqrt(c21)
-        c23 = c11*c22
+        c23 = c19*c22
         c24 = -c23
         c25 = -X_n13_z*c8 - c24
-        c26 = -X_n1b_z
-        c27 = X_n13_z + c26
+        c26 = -X_n1b_x
+        c27 = X_n13_x + c26
         c28 = -c27
-        c29 = -X_n1b_x
-        c30 = X_n13_x + c29
-        c31 = -c30
-        c32 = c31**2
-        c33 = -X_n1b_y
-        c34 = X_n13_y + c33
-        c35 = -c34
-        c36 = c35**2
-        c37 = c28**2
-        c38 = c32 + c36 + c37
+        c29 = c28**2
+        c30 = -X_n1b_y
+        c31 = X_n13_y + c30
+        c32 = -c31
+        c33 = c32**2
+        c34 = -X_n1b_z
+        c35 = X_n13_z + c34
+        c36 = -c35
+        c37 = c36**2
+        c38 = c29 + c33 + c37
         c39 = 1/math.sqrt(c38)
-        c40 = -X_n1c_z
-        c41 = X_n13_z + c40
+        c40 = -X_n1c_x
+        c41 = X_n13_x + c40
         c42 = -c41
-        c43 = -X_n1c_x
-        c44 = X_n13_x + c43
-        c45 = -c44
-        c46 = c45**2
-        c47 = -X_n1c_y
-        c48 = X_n13_y + c47
-        c49 = -c48
-        c50 = c49**2
-        c51 = c42**2
-        c52 = c46 + c50 + c51
+        c43 = c42**2
+        c44 = -X_n1c_y
+        c45 = X_n13_y + c44
+        c46 = -c45
+        c47 = c46**2
+        c48 = -X_n1c_z
+        c49 = X_n13_z + c48
+        c50 = -c49
+        c51 = c50**2
+        c52 = c43 + c47 + c51
         c53 = math.sqrt(c52)
         c54 = 1/c53
-        c55 = c42*c54
-        c56 = c28*c39 + c55
+        c55 = c50*c54
+        c56 = c36*c39 + c55
         c57 = c1 + c25*s_a2 + c56*s_s
         c58 = c0*g_y
-        c59 = c18*c22
+        c59 = c15*c22
         c60 = c3*c8 + c59
-        c61 = c49*c54
-        c62 = c35*c39 + c61
+        c61 = c46*c54
+        c62 = c32*c39 + c61
         c63 = c58 + c60*s_a2 + c62*s_s
         c64 = X_n13_y*c57 - X_n13_z*c63
         c65 = c0*g_x
-        c66 = c14*c22
+        c66 = c11*c22
         c67 = c5*c8 + c66
-        c68 = c45*c54
-        c69 = c31*c39 + c68
+        c68 = c42*c54
+        c69 = c28*c39 + c68
         c70 = c65 + c67*s_a2 + c69*s_s
         c71 = X_n13_x - 0.2598076211
         c72 = X_n13_z*c70 - c57*c71
@@ -1847,51 +1847,51 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c77 = c76**2
         c78 = c74 + c75 + c77
         c79 = 1/math.sqrt(c78)
-        c80 = -X_n23_y
-        c81 = X_n11_y + c80
+        c80 = -X_n23_x
+        c81 = X_n11_x + c80
         c82 = -c81
-        c83 = -X_n23_x
-        c84 = X_n11_x + c83
-        c85 = -c84
-        c86 = c85**2
-        c87 = c82**2
+        c83 = c82**2
+        c84 = -X_n23_y
+        c85 = X_n11_y + c84
+        c86 = -c85
+        c87 = c86**2
         c88 = -X_n23_z
         c89 = X_n11_z + c88
         c90 = -c89
         c91 = c90**2
-        c92 = c86 + c87 + c91
+        c92 = c83 + c87 + c91
         c93 = 1/math.sqrt(c92)
-        c94 = c82*c93
+        c94 = c86*c93
         c95 = -c94
         c96 = -X_n11_y*c79 - c95
-        c97 = -X_n1a_y
-        c98 = X_n11_y + c97
+        c97 = -X_n1a_x
+        c98 = X_n11_x + c97
         c99 = -c98
-        c100 = -X_n1a_x
-        c101 = X_n11_x + c100
-        c102 = -c101
-        c103 = c102**2
-        c104 = c99**2
+        c100 = c99**2
+        c101 = -X_n1a_y
+        c102 = X_n11_y + c101
+        c103 = -c102
+        c104 = c103**2
         c105 = -X_n1a_z
         c106 = X_n11_z + c105
         c107 = -c106
         c108 = c107**2
-        c109 = c103 + c104 + c108
+        c109 = c100 + c104 + c108
         c110 = math.sqrt(c109)
         c111 = 1/c110
-        c112 = c111*c99
-        c113 = X_n11_y + c47
+        c112 = c103*c111
+        c113 = X_n11_x + c40
         c114 = -c113
-        c115 = X_n11_x + c43
-        c116 = -c115
-        c117 = c116**2
-        c118 = c114**2
-        c119 = X_n11_z + c40
+        c115 = c114**2
+        c116 = X_n11_y + c44
+        c117 = -c116
+        c118 = c117**2
+        c119 = X_n11_z + c48
         c120 = -c119
         c121 = c120**2
-        c122 = c117 + c118 + c121
+        c122 = c115 + c118 + c121
         c123 = 1/math.sqrt(c122)
-        c124 = c112 + c114*c123
+        c124 = c112 + c117*c123
         c125 = c124*s_s + c58 + c96*s_a3
         c126 = X_n11_y + 0.225
         c127 = c90*c93
@@ -1901,63 +1901,63 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c131 = c120*c123 + c130
         c132 = c1 + c129*s_a3 + c131*s_s
         c133 = -X_n11_z*c125 + c126*c132
-        c134 = c85*c93
+        c134 = c82*c93
         c135 = c134 + c76*c79
-        c136 = c102*c111
-        c137 = c116*c123 + c136
+        c136 = c111*c99
+        c137 = c114*c123 + c136
         c138 = c135*s_a3 + c137*s_s + c65
         c139 = X_n11_x + 0.1299038106
         c140 = X_n11_z*c138 - c132*c139
         c141 = c125*c139 - c126*c138
-        c142 = -X_n12_y - 0.225
-        c143 = X_n12_z**2
-        c144 = X_n12_x + 0.1299038106
-        c145 = -c144
-        c146 = c145**2
-        c147 = c142**2
-        c148 = c143 + c146 + c147
+        c142 = X_n12_z**2
+        c143 = X_n12_x + 0.1299038106
+        c144 = -c143
+        c145 = c144**2
+        c146 = -X_n12_y - 0.225
+        c147 = c146**2
+        c148 = c142 + c145 + c147
         c149 = 1/math.sqrt(c148)
-        c150 = -X_n22_y
-        c151 = X_n12_y + c150
+        c150 = -X_n22_x
+        c151 = X_n12_x + c150
         c152 = -c151
-        c153 = -X_n22_x
-        c154 = X_n12_x + c153
-        c155 = -c154
-        c156 = c155**2
-        c157 = c152**2
+        c153 = c152**2
+        c154 = -X_n22_y
+        c155 = X_n12_y + c154
+        c156 = -c155
+        c157 = c156**2
         c158 = -X_n22_z
         c159 = X_n12_z + c158
         c160 = -c159
         c161 = c160**2
-        c162 = c156 + c157 + c161
+        c162 = c153 + c157 + c161
         c163 = 1/math.sqrt(c162)
-        c164 = c152*c163
-        c165 = c142*c149 + c164
-        c166 = X_n12_y + c97
+        c164 = c156*c163
+        c165 = c146*c149 + c164
+        c166 = X_n12_x + c97
         c167 = -c166
-        c168 = X_n12_x + c100
-        c169 = -c168
-        c170 = c169**2
-        c171 = c167**2
+        c168 = c167**2
+        c169 = X_n12_y + c101
+        c170 = -c169
+        c171 = c170**2
         c172 = X_n12_z + c105
         c173 = -c172
         c174 = c173**2
-        c175 = c170 + c171 + c174
+        c175 = c168 + c171 + c174
         c176 = 1/math.sqrt(c175)
-        c177 = X_n12_y + c33
+        c177 = X_n12_x + c26
         c178 = -c177
-        c179 = X_n12_x + c29
-        c180 = -c179
-        c181 = c180**2
-        c182 = c178**2
-        c183 = X_n12_z + c26
+        c179 = c178**2
+        c180 = X_n12_y + c30
+        c181 = -c180
+        c182 = c181**2
+        c183 = X_n12_z + c34
         c184 = -c183
         c185 = c184**2
-        c186 = c181 + c182 + c185
+        c186 = c179 + c182 + c185
         c187 = math.sqrt(c186)
         c188 = 1/c187
-        c189 = c178*c188
-        c190 = c167*c176 + c189
+        c189 = c181*c188
+        c190 = c170*c176 + c189
         c191 = c165*s_a1 + c190*s_s + c58
         c192 = X_n12_y - 0.225
         c193 = c160*c163
@@ -1967,43 +1967,43 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c197 = c173*c176 + c196
         c198 = c1 + c195*s_a1 + c197*s_s
         c199 = -X_n12_z*c191 + c192*c198
-        c200 = c155*c163
-        c201 = c145*c149 + c200
-        c202 = c180*c188
-        c203 = c169*c176 + c202
+        c200 = c152*c163
+        c201 = c144*c149 + c200
+        c202 = c178*c188
+        c203 = c167*c176 + c202
         c204 = c201*s_a1 + c203*s_s + c65
-        c205 = X_n12_z*c204 - c144*c198
-        c206 = c144*c191 - c192*c204
+        c205 = X_n12_z*c204 - c143*c198
+        c206 = c143*c191 - c192*c204
         c207 = 3*m_L*w3 + 3*m_n + m_tp
-        c208 = X_n1c_x + c12
+        c208 = X_n1c_x + c9
         c209 = -c208
         c210 = c209**2
-        c211 = X_n1c_y + c16
+        c211 = X_n1c_y + c13
         c212 = -c211
         c213 = c212**2
-        c214 = X_n1c_z + c9
+        c214 = X_n1c_z + c17
         c215 = -c214
         c216 = c215**2
         c217 = c210 + c213 + c216
         c218 = 1/math.sqrt(c217)
         c219 = c209*c218
-        c220 = X_n1b_x + c12
+        c220 = X_n1b_x + c9
         c221 = -c220
         c222 = c221**2
-        c223 = X_n1b_y + c16
+        c223 = X_n1b_y + c13
         c224 = -c223
         c225 = c224**2
-        c226 = X_n1b_z + c9
+        c226 = X_n1b_z + c17
         c227 = -c226
         c228 = c227**2
         c229 = c222 + c225 + c228
         c230 = 1/math.sqrt(c229)
         c231 = c230*f21
         c232 = c219*s_p2 - c221*c231 + c66*s_a2
-        c233 = X_n1b_x + c153
+        c233 = X_n1b_x + c150
         c234 = -c233
         c235 = c234**2
-        c236 = X_n1b_y + c150
+        c236 = X_n1b_y + c154
         c237 = -c236
         c238 = c237**2
         c239 = X_n1b_z + c158
@@ -2012,10 +2012,10 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c242 = c235 + c238 + c241
         c243 = 1/math.sqrt(c242)
         c244 = c234*c243
-        c245 = X_n1a_x + c153
+        c245 = X_n1a_x + c150
         c246 = -c245
         c247 = c246**2
-        c248 = X_n1a_y + c150
+        c248 = X_n1a_y + c154
         c249 = -c248
         c250 = c249**2
         c251 = X_n1a_z + c158
@@ -2025,10 +2025,10 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c255 = 1/math.sqrt(c254)
         c256 = c255*f22
         c257 = c200*s_a1 + c244*s_p1 - c246*c256
-        c258 = X_n1a_x + c83
+        c258 = X_n1a_x + c80
         c259 = -c258
         c260 = c259**2
-        c261 = X_n1a_y + c80
+        c261 = X_n1a_y + c84
         c262 = -c261
         c263 = c262**2
         c264 = X_n1a_z + c88
@@ -2037,10 +2037,10 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c267 = c260 + c263 + c266
         c268 = 1/math.sqrt(c267)
         c269 = c259*c268
-        c270 = X_n1c_x + c83
+        c270 = X_n1c_x + c80
         c271 = -c270
         c272 = c271**2
-        c273 = X_n1c_y + c80
+        c273 = X_n1c_y + c84
         c274 = -c273
         c275 = c274**2
         c276 = X_n1c_z + c88
@@ -2067,110 +2067,110 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c297 = c292 + c294 + c296
         c298 = a4*m_n + b4*m_L
         c299 = c298*g_x
-        c300 = c245**2
-        c301 = c248**2
-        c302 = c251**2
-        c303 = c300 + c301 + c302
-        c304 = 1/math.sqrt(c303)
-        c305 = c304*f22
-        c306 = -X_n1a_x - 0.1299038106
-        c307 = X_n1a_z**2
-        c308 = c306**2
-        c309 = -X_n1a_y - 0.225
-        c310 = c309**2
-        c311 = c307 + c308 + c310
+        c300 = X_n1a_z**2
+        c301 = -X_n1a_x - 0.1299038106
+        c302 = c301**2
+        c303 = -X_n1a_y - 0.225
+        c304 = c303**2
+        c305 = c300 + c302 + c304
+        c306 = 1/math.sqrt(c305)
+        c307 = c269 + c301*c306
+        c308 = c98**2
+        c309 = c102**2
+        c310 = c106**2
+        c311 = c308 + c309 + c310
         c312 = 1/math.sqrt(c311)
-        c313 = c269 + c306*c312
-        c314 = c101**2
-        c315 = c98**2
-        c316 = c106**2
-        c317 = c314 + c315 + c316
-        c318 = 1/math.sqrt(c317)
-        c319 = c168**2
-        c320 = c166**2
-        c321 = c172**2
-        c322 = c319 + c320 + c321
-        c323 = math.sqrt(c322)
-        c324 = 1/c323
-        c325 = c168*c324
-        c326 = c101*c318 + c325
+        c313 = c166**2
+        c314 = c169**2
+        c315 = c172**2
+        c316 = c313 + c314 + c315
+        c317 = math.sqrt(c316)
+        c318 = 1/c317
+        c319 = c166*c318
+        c320 = c312*c98 + c319
+        c321 = c245**2
+        c322 = c248**2
+        c323 = c251**2
+        c324 = c321 + c322 + c323
+        c325 = 1/math.sqrt(c324)
+        c326 = c325*f22
         c327 = c298*g_y
-        c328 = c288 + c309*c312
-        c329 = c166*c324
-        c330 = c318*c98 + c329
+        c328 = c288 + c303*c306
+        c329 = c169*c318
+        c330 = c102*c312 + c329
         c331 = c298*g_z
         c332 = -c295
-        c333 = -X_n1a_z*c312 - c332
-        c334 = c172*c324
-        c335 = c106*c318 + c334
-        c336 = c220**2
-        c337 = c223**2
-        c338 = c226**2
-        c339 = c336 + c337 + c338
-        c340 = 1/math.sqrt(c339)
-        c341 = c340*f21
-        c342 = -X_n1b_x - 0.1299038106
-        c343 = X_n1b_z**2
-        c344 = 0.225 - X_n1b_y
-        c345 = c344**2
-        c346 = c342**2
-        c347 = c343 + c345 + c346
+        c333 = -X_n1a_z*c306 - c332
+        c334 = c172*c318
+        c335 = c106*c312 + c334
+        c336 = X_n1b_z**2
+        c337 = 0.225 - X_n1b_y
+        c338 = c337**2
+        c339 = -X_n1b_x - 0.1299038106
+        c340 = c339**2
+        c341 = c336 + c338 + c340
+        c342 = 1/math.sqrt(c341)
+        c343 = c244 + c339*c342
+        c344 = c177**2
+        c345 = c180**2
+        c346 = c183**2
+        c347 = c344 + c345 + c346
         c348 = 1/math.sqrt(c347)
-        c349 = c244 + c342*c348
-        c350 = c179**2
-        c351 = c177**2
-        c352 = c183**2
-        c353 = c350 + c351 + c352
-        c354 = 1/math.sqrt(c353)
-        c355 = c30**2
-        c356 = c34**2
-        c357 = c27**2
-        c358 = c355 + c356 + c357
-        c359 = math.sqrt(c358)
-        c360 = 1/c359
-        c361 = c30*c360
-        c362 = c179*c354 + c361
-        c363 = c286 + c344*c348
-        c364 = c34*c360
-        c365 = c177*c354 + c364
+        c349 = c27**2
+        c350 = c31**2
+        c351 = c35**2
+        c352 = c349 + c350 + c351
+        c353 = math.sqrt(c352)
+        c354 = 1/c353
+        c355 = c27*c354
+        c356 = c177*c348 + c355
+        c357 = c220**2
+        c358 = c223**2
+        c359 = c226**2
+        c360 = c357 + c358 + c359
+        c361 = 1/math.sqrt(c360)
+        c362 = c361*f21
+        c363 = c286 + c337*c342
+        c364 = c31*c354
+        c365 = c180*c348 + c364
         c366 = -c293
-        c367 = -X_n1b_z*c348 - c366
-        c368 = c27*c360
-        c369 = c183*c354 + c368
-        c370 = c270**2
-        c371 = c273**2
-        c372 = c276**2
-        c373 = c370 + c371 + c372
-        c374 = 1/math.sqrt(c373)
-        c375 = c374*f23
-        c376 = 0.2598076211 - X_n1c_x
-        c377 = X_n1c_y**2
-        c378 = X_n1c_z**2
-        c379 = c376**2
+        c367 = -X_n1b_z*c342 - c366
+        c368 = c35*c354
+        c369 = c183*c348 + c368
+        c370 = X_n1c_y**2
+        c371 = X_n1c_z**2
+        c372 = 0.2598076211 - X_n1c_x
+        c373 = c372**2
+        c374 = c370 + c371 + c373
+        c375 = 1/math.sqrt(c374)
+        c376 = c219 + c372*c375
+        c377 = c113**2
+        c378 = c116**2
+        c379 = c119**2
         c380 = c377 + c378 + c379
-        c381 = 1/math.sqrt(c380)
-        c382 = c219 + c376*c381
-        c383 = c115**2
-        c384 = c113**2
-        c385 = c119**2
-        c386 = c383 + c384 + c385
-        c387 = math.sqrt(c386)
-        c388 = 1/c387
-        c389 = c115*c388
-        c390 = c44**2
-        c391 = c48**2
-        c392 = c41**2
+        c381 = math.sqrt(c380)
+        c382 = 1/c381
+        c383 = c113*c382
+        c384 = c41**2
+        c385 = c45**2
+        c386 = c49**2
+        c387 = c384 + c385 + c386
+        c388 = 1/math.sqrt(c387)
+        c389 = c383 + c388*c41
+        c390 = c270**2
+        c391 = c273**2
+        c392 = c276**2
         c393 = c390 + c391 + c392
         c394 = 1/math.sqrt(c393)
-        c395 = c389 + c394*c44
+        c395 = c394*f23
         c396 = -c284
-        c397 = -X_n1c_y*c381 - c396
-        c398 = c113*c388
-        c399 = c394*c48 + c398
+        c397 = -X_n1c_y*c375 - c396
+        c398 = c116*c382
+        c399 = c388*c45 + c398
         c400 = -c291
-        c401 = -X_n1c_z*c381 - c400
-        c402 = c119*c388
-        c403 = c394*c41 + c402
+        c401 = -X_n1c_z*c375 - c400
+        c402 = c119*c382
+        c403 = c388*c49 + c402
         c404 = -X_u_p_y
         c405 = X_n21_y + c404
         c406 = -c292
@@ -2193,307 +2193,307 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c423 = -c257
         c424 = -c282
         c425 = c21**(-3/2)
-        c426 = c11*c425
+        c426 = c19*c425
         c427 = c426*s_a2
-        c428 = c13*c427
-        c429 = c18*c425
+        c428 = c10*c427
+        c429 = c15*c425
         c430 = c429*s_a2
-        c431 = c13*c430
+        c431 = c10*c430
         c432 = X_n13_y*c428 - X_n13_z*c431
-        c433 = c14*c425
-        c434 = c13*c433
+        c433 = c11*c425
+        c434 = c10*c433
         c435 = s_a2*(c22 + c434)
         c436 = X_n13_z*c435 - c428*c71
-        c437 = -X_n13_y*c435 + c13*c18*c425*c71*s_a2
-        c438 = c433*s_a2
-        c439 = c17*c438
-        c440 = c17*c427
-        c441 = X_n13_z*c439 - c440*c71
-        c442 = c17*c429
-        c443 = c22 + c442
-        c444 = X_n13_y*c440 - X_n13_z*c443*s_a2
-        c445 = -X_n13_y*c439 + c443*c71*s_a2
-        c446 = c10*c438
-        c447 = -X_n13_y*c446 + c10*c18*c425*c71*s_a2
-        c448 = c10*c430
-        c449 = c10*c426
-        c450 = s_a2*(c22 + c449)
-        c451 = X_n13_y*c450 - X_n13_z*c448
-        c452 = X_n13_z*c446 - c450*c71
+        c437 = -X_n13_y*c435 + c10*c15*c425*c71*s_a2
+        c438 = c14*c429
+        c439 = c22 + c438
+        c440 = c14*c427
+        c441 = X_n13_y*c440 - X_n13_z*c439*s_a2
+        c442 = c433*s_a2
+        c443 = c14*c442
+        c444 = X_n13_z*c443 - c440*c71
+        c445 = -X_n13_y*c443 + c439*c71*s_a2
+        c446 = c18*c426
+        c447 = s_a2*(c22 + c446)
+        c448 = c18*c430
+        c449 = X_n13_y*c447 - X_n13_z*c448
+        c450 = c18*c442
+        c451 = X_n13_z*c450 - c447*c71
+        c452 = -X_n13_y*c450 + c15*c18*c425*c71*s_a2
         c453 = c7**(-3/2)
         c454 = c453*c5
         c455 = c38**(-3/2)
-        c456 = c31*c455
+        c456 = c28*c455
         c457 = c52**(-3/2)
-        c458 = c45*c457
-        c459 = s_a2*(-X_n13_z*c454 + c11*c14*c425) + s_s*(c28*c456 + c42*c458)
+        c458 = c42*c457
+        c459 = s_a2*(-X_n13_z*c454 + c11*c19*c425) + s_s*(c36*c456 + c458*c50)
         c460 = X_n13_y*c459
-        c461 = c18*c433
-        c462 = s_a2*(c3*c454 + c461) + s_s*(c35*c456 + c458*c49)
+        c461 = c15*c433
+        c462 = s_a2*(c3*c454 + c461) + s_s*(c32*c456 + c458*c46)
         c463 = X_n13_z*c462
         c464 = c460 - c463
-        c465 = c15*c425
+        c465 = c12*c425
         c466 = -c22 - c8
         c467 = -c39 - c54
-        c468 = s_a2*(c453*c6 + c465 + c466) + s_s*(c32*c455 + c457*c46 + c467)
+        c468 = s_a2*(c453*c6 + c465 + c466) + s_s*(c29*c455 + c43*c457 + c467)
         c469 = X_n13_z*c468 - c459*c71 - c57
         c470 = -X_n13_y*c468 + c462*c71 + c63
-        c471 = c35*c455
-        c472 = c457*c49
-        c473 = s_a2*(-X_n13_z*c3*c453 + c11*c18*c425) + s_s*(c28*c471 + c42*c472)
-        c474 = -c473*c71
-        c475 = c463 + c474
-        c476 = c19*c425
-        c477 = s_a2*(c4*c453 + c466 + c476) + s_s*(c36*c455 + c457*c50 + c467)
-        c478 = X_n13_y*c473 - X_n13_z*c477 + c57
-        c479 = -X_n13_y*c462 + c477*c71 - c70
-        c480 = -c460 - c474
-        c481 = c20*c425
-        c482 = s_a2*(c2*c453 + c466 + c481) + s_s*(c37*c455 + c457*c51 + c467)
-        c483 = X_n13_z*c459 - c482*c71 + c70
-        c484 = X_n13_y*c482 - X_n13_z*c473 - c63
-        c485 = c30*s_s
-        c486 = c28*c455
+        c471 = c32*c455
+        c472 = c457*c46
+        c473 = s_a2*(-X_n13_z*c3*c453 + c15*c19*c425) + s_s*(c36*c471 + c472*c50)
+        c474 = c16*c425
+        c475 = s_a2*(c4*c453 + c466 + c474) + s_s*(c33*c455 + c457*c47 + c467)
+        c476 = X_n13_y*c473 - X_n13_z*c475 + c57
+        c477 = -c473*c71
+        c478 = c463 + c477
+        c479 = -X_n13_y*c462 + c475*c71 - c70
+        c480 = c20*c425
+        c481 = s_a2*(c2*c453 + c466 + c480) + s_s*(c37*c455 + c457*c51 + c467)
+        c482 = X_n13_y*c481 - X_n13_z*c473 - c63
+        c483 = X_n13_z*c459 - c481*c71 + c70
+        c484 = -c460 - c477
+        c485 = c27*s_s
+        c486 = c36*c455
         c487 = c485*c486
         c488 = X_n13_y*c487 - X_n13_z*c471*c485
-        c489 = s_s*(c30*c456 + c39)
+        c489 = s_s*(c27*c456 + c39)
         c490 = X_n13_z*c489 - c487*c71
-        c491 = -X_n13_y*c489 + c30*c35*c455*c71*s_s
-        c492 = c34*s_s
-        c493 = c456*c492
-        c494 = c486*c492
-        c495 = X_n13_z*c493 - c494*c71
-        c496 = c34*c471 + c39
-        c497 = X_n13_y*c494 - X_n13_z*c496*s_s
-        c498 = -X_n13_y*c493 + c496*c71*s_s
-        c499 = c27*s_s
-        c500 = -X_n13_y*c456*c499 + c27*c35*c455*c71*s_s
-        c501 = X_n13_z*c499
-        c502 = c27*c28
-        c503 = s_s*(c39 + c455*c502)
-        c504 = X_n13_y*c503 - c471*c501
-        c505 = c456*c501 - c503*c71
-        c506 = c44*s_s
-        c507 = c42*c457
+        c491 = -X_n13_y*c489 + c27*c32*c455*c71*s_s
+        c492 = c31*c471 + c39
+        c493 = c31*s_s
+        c494 = c486*c493
+        c495 = X_n13_y*c494 - X_n13_z*c492*s_s
+        c496 = c456*c493
+        c497 = X_n13_z*c496 - c494*c71
+        c498 = -X_n13_y*c496 + c492*c71*s_s
+        c499 = c35*c36
+        c500 = s_s*(c39 + c455*c499)
+        c501 = c35*s_s
+        c502 = X_n13_z*c501
+        c503 = X_n13_y*c500 - c471*c502
+        c504 = c456*c502 - c500*c71
+        c505 = -X_n13_y*c456*c501 + c32*c35*c455*c71*s_s
+        c506 = c41*s_s
+        c507 = c457*c50
         c508 = c506*c507
         c509 = X_n13_y*c508 - X_n13_z*c472*c506
-        c510 = s_s*(c44*c458 + c54)
+        c510 = s_s*(c41*c458 + c54)
         c511 = X_n13_z*c510 - c508*c71
-        c512 = -X_n13_y*c510 + c44*c457*c49*c71*s_s
-        c513 = c48*s_s
-        c514 = c458*c513
-        c515 = c507*c513
-        c516 = X_n13_z*c514 - c515*c71
-        c517 = c472*c48 + c54
-        c518 = X_n13_y*c515 - X_n13_z*c517*s_s
-        c519 = -X_n13_y*c514 + c517*c71*s_s
-        c520 = c41*s_s
-        c521 = -X_n13_y*c458*c520 + c41*c457*c49*c71*s_s
-        c522 = X_n13_z*c520
-        c523 = c41*c42
-        c524 = s_s*(c457*c523 + c54)
-        c525 = X_n13_y*c524 - c472*c522
-        c526 = c458*c522 - c524*c71
+        c512 = -X_n13_y*c510 + c41*c457*c46*c71*s_s
+        c513 = c45*c472 + c54
+        c514 = c45*s_s
+        c515 = c507*c514
+        c516 = X_n13_y*c515 - X_n13_z*c513*s_s
+        c517 = c458*c514
+        c518 = X_n13_z*c517 - c515*c71
+        c519 = -X_n13_y*c517 + c513*c71*s_s
+        c520 = c49*c50
+        c521 = s_s*(c457*c520 + c54)
+        c522 = c49*s_s
+        c523 = X_n13_z*c522
+        c524 = X_n13_y*c521 - c472*c523
+        c525 = c458*c523 - c521*c71
+        c526 = -X_n13_y*c458*c522 + c457*c46*c49*c71*s_s
         c527 = c92**(-3/2)
-        c528 = c527*c82
+        c528 = c527*c86
         c529 = c528*s_a3
-        c530 = c529*c84
-        c531 = -X_n11_z*c530 + c126*c527*c84*c90*s_a3
-        c532 = c527*c90
-        c533 = c532*s_a3
-        c534 = c533*c84
-        c535 = c527*c85
-        c536 = c535*c84
-        c537 = s_a3*(c536 + c93)
-        c538 = X_n11_z*c537 - c139*c534
-        c539 = -c126*c537 + c139*c530
-        c540 = c535*s_a3
-        c541 = c540*c81
-        c542 = c533*c81
-        c543 = X_n11_z*c541 - c139*c542
-        c544 = c528*c81
-        c545 = c544 + c93
-        c546 = -X_n11_z*c545*s_a3 + c126*c527*c81*c90*s_a3
-        c547 = -c126*c541 + c139*c545*s_a3
-        c548 = c540*c89
-        c549 = -c126*c548 + c139*c527*c82*c89*s_a3
+        c530 = c529*c81
+        c531 = -X_n11_z*c530 + c126*c527*c81*c90*s_a3
+        c532 = c527*c82
+        c533 = c532*c81
+        c534 = s_a3*(c533 + c93)
+        c535 = c527*c90
+        c536 = c535*s_a3
+        c537 = c536*c81
+        c538 = X_n11_z*c534 - c139*c537
+        c539 = -c126*c534 + c139*c530
+        c540 = c528*c85
+        c541 = c540 + c93
+        c542 = -X_n11_z*c541*s_a3 + c126*c527*c85*c90*s_a3
+        c543 = c532*s_a3
+        c544 = c543*c85
+        c545 = c536*c85
+        c546 = X_n11_z*c544 - c139*c545
+        c547 = -c126*c544 + c139*c541*s_a3
+        c548 = c535*c89
+        c549 = c548 + c93
         c550 = c529*c89
-        c551 = c532*c89
-        c552 = c551 + c93
-        c553 = -X_n11_z*c550 + c126*c552*s_a3
-        c554 = X_n11_z*c548 - c139*c552*s_a3
+        c551 = -X_n11_z*c550 + c126*c549*s_a3
+        c552 = c543*c89
+        c553 = X_n11_z*c552 - c139*c549*s_a3
+        c554 = -c126*c552 + c139*c527*c86*c89*s_a3
         c555 = c78**(-3/2)
         c556 = c555*c76
         c557 = c109**(-3/2)
-        c558 = c102*c557
+        c558 = c557*c99
         c559 = c122**(-3/2)
-        c560 = c116*c559
-        c561 = s_a3*(-X_n11_y*c556 + c527*c82*c85) + s_s*(c114*c560 + c558*c99)
+        c560 = c114*c559
+        c561 = s_a3*(-X_n11_y*c556 + c527*c82*c86) + s_s*(c103*c558 + c117*c560)
         c562 = X_n11_z*c561
-        c563 = s_a3*(-X_n11_z*c556 + c527*c85*c90) + s_s*(c107*c558 + c120*c560)
+        c563 = s_a3*(-X_n11_z*c556 + c527*c82*c90) + s_s*(c107*c558 + c120*c560)
         c564 = -c126*c563
         c565 = -c562 - c564
-        c566 = c527*c86
+        c566 = c527*c83
         c567 = -c79 - c93
         c568 = -c111 - c123
-        c569 = s_a3*(c555*c77 + c566 + c567) + s_s*(c103*c557 + c117*c559 + c568)
-        c570 = c125 - c126*c569 + c139*c561
-        c571 = X_n11_z*c569 - c132 - c139*c563
+        c569 = s_a3*(c555*c77 + c566 + c567) + s_s*(c100*c557 + c115*c559 + c568)
+        c570 = X_n11_z*c569 - c132 - c139*c563
+        c571 = c125 - c126*c569 + c139*c561
         c572 = c528*c90
-        c573 = c557*c99
-        c574 = c114*c559
+        c573 = c103*c557
+        c574 = c117*c559
         c575 = s_a3*(X_n11_y*X_n11_z*c555 + c572) + s_s*(c107*c573 + c120*c574)
-        c576 = c139*c575
-        c577 = c562 - c576
-        c578 = c527*c87
-        c579 = s_a3*(c555*c74 + c567 + c578) + s_s*(c104*c557 + c118*c559 + c568)
-        c580 = -X_n11_z*c579 + c126*c575 + c132
-        c581 = -c126*c561 - c138 + c139*c579
-        c582 = c564 + c576
-        c583 = c527*c91
-        c584 = s_a3*(c555*c75 + c567 + c583) + s_s*(c108*c557 + c121*c559 + c568)
-        c585 = -X_n11_z*c575 - c125 + c126*c584
-        c586 = X_n11_z*c563 + c138 - c139*c584
-        c587 = c101*s_s
+        c576 = c527*c87
+        c577 = s_a3*(c555*c74 + c567 + c576) + s_s*(c104*c557 + c118*c559 + c568)
+        c578 = -X_n11_z*c577 + c126*c575 + c132
+        c579 = c139*c575
+        c580 = c562 - c579
+        c581 = -c126*c561 - c138 + c139*c577
+        c582 = c527*c91
+        c583 = s_a3*(c555*c75 + c567 + c582) + s_s*(c108*c557 + c121*c559 + c568)
+        c584 = -X_n11_z*c575 - c125 + c126*c583
+        c585 = X_n11_z*c563 + c138 - c139*c583
+        c586 = c564 + c579
+        c587 = c98*s_s
         c588 = c573*c587
-        c589 = -X_n11_z*c588 + c101*c107*c126*c557*s_s
-        c590 = c107*c557
-        c591 = s_s*(c101*c558 + c111)
-        c592 = X_n11_z*c591 - c139*c587*c590
-        c593 = -c126*c591 + c139*c588
-        c594 = c98*s_s
-        c595 = c558*c594
-        c596 = X_n11_z*c595 - c139*c590*c594
-        c597 = c111 + c573*c98
-        c598 = -X_n11_z*c597*s_s + c107*c126*c557*c98*s_s
-        c599 = -c126*c595 + c139*c597*s_s
-        c600 = c106*s_s
-        c601 = c106*c139*c557*c99*s_s - c126*c558*c600
-        c602 = X_n11_z*c600
-        c603 = c106*c107
-        c604 = c111 + c557*c603
-        c605 = c126*c604*s_s - c573*c602
-        c606 = -c139*c604*s_s + c558*c602
-        c607 = c115*s_s
+        c589 = -X_n11_z*c588 + c107*c126*c557*c98*s_s
+        c590 = s_s*(c111 + c558*c98)
+        c591 = c107*c557
+        c592 = X_n11_z*c590 - c139*c587*c591
+        c593 = -c126*c590 + c139*c588
+        c594 = c102*c573 + c111
+        c595 = -X_n11_z*c594*s_s + c102*c107*c126*c557*s_s
+        c596 = c102*s_s
+        c597 = c558*c596
+        c598 = X_n11_z*c597 - c139*c591*c596
+        c599 = -c126*c597 + c139*c594*s_s
+        c600 = c106*c107
+        c601 = c111 + c557*c600
+        c602 = c106*s_s
+        c603 = X_n11_z*c602
+        c604 = c126*c601*s_s - c573*c603
+        c605 = -c139*c601*s_s + c558*c603
+        c606 = c103*c106*c139*c557*s_s - c126*c558*c602
+        c607 = c113*s_s
         c608 = c574*c607
-        c609 = -X_n11_z*c608 + c115*c120*c126*c559*s_s
-        c610 = c120*c559
-        c611 = s_s*(c115*c560 + c123)
-        c612 = X_n11_z*c611 - c139*c607*c610
-        c613 = -c126*c611 + c139*c608
-        c614 = c113*s_s
-        c615 = c560*c614
-        c616 = X_n11_z*c615 - c139*c610*c614
-        c617 = c113*c574 + c123
-        c618 = -X_n11_z*c617*s_s + c113*c120*c126*c559*s_s
-        c619 = -c126*c615 + c139*c617*s_s
-        c620 = c119*s_s
-        c621 = c114*c119*c139*c559*s_s - c126*c560*c620
-        c622 = X_n11_z*c620
-        c623 = c119*c120
-        c624 = c123 + c559*c623
-        c625 = c126*c624*s_s - c574*c622
-        c626 = -c139*c624*s_s + c560*c622
+        c609 = -X_n11_z*c608 + c113*c120*c126*c559*s_s
+        c610 = s_s*(c113*c560 + c123)
+        c611 = c120*c559
+        c612 = X_n11_z*c610 - c139*c607*c611
+        c613 = -c126*c610 + c139*c608
+        c614 = c116*c574 + c123
+        c615 = -X_n11_z*c614*s_s + c116*c120*c126*c559*s_s
+        c616 = c116*s_s
+        c617 = c560*c616
+        c618 = X_n11_z*c617 - c139*c611*c616
+        c619 = -c126*c617 + c139*c614*s_s
+        c620 = c119*c120
+        c621 = c123 + c559*c620
+        c622 = c119*s_s
+        c623 = X_n11_z*c622
+        c624 = c126*c621*s_s - c574*c623
+        c625 = -c139*c621*s_s + c560*c623
+        c626 = c117*c119*c139*c559*s_s - c126*c560*c622
         c627 = c162**(-3/2)
-        c628 = c152*c627
+        c628 = c156*c627
         c629 = c628*s_a1
-        c630 = c154*c629
-        c631 = -X_n12_z*c630 + c154*c160*c192*c627*s_a1
-        c632 = c160*c627
-        c633 = c632*s_a1
-        c634 = c154*c633
-        c635 = c155*c627
-        c636 = c154*c635
-        c637 = s_a1*(c163 + c636)
-        c638 = X_n12_z*c637 - c144*c634
-        c639 = c144*c630 - c192*c637
-        c640 = c635*s_a1
-        c641 = c151*c640
-        c642 = c151*c633
-        c643 = X_n12_z*c641 - c144*c642
-        c644 = c151*c628
-        c645 = c163 + c644
-        c646 = -X_n12_z*c645*s_a1 + c151*c160*c192*c627*s_a1
-        c647 = c144*c645*s_a1 - c192*c641
-        c648 = c159*c640
-        c649 = c144*c152*c159*c627*s_a1 - c192*c648
+        c630 = c151*c629
+        c631 = -X_n12_z*c630 + c151*c160*c192*c627*s_a1
+        c632 = c152*c627
+        c633 = c151*c632
+        c634 = s_a1*(c163 + c633)
+        c635 = c160*c627
+        c636 = c635*s_a1
+        c637 = c151*c636
+        c638 = X_n12_z*c634 - c143*c637
+        c639 = c143*c630 - c192*c634
+        c640 = c155*c628
+        c641 = c163 + c640
+        c642 = -X_n12_z*c641*s_a1 + c155*c160*c192*c627*s_a1
+        c643 = c632*s_a1
+        c644 = c155*c643
+        c645 = c155*c636
+        c646 = X_n12_z*c644 - c143*c645
+        c647 = c143*c641*s_a1 - c192*c644
+        c648 = c159*c635
+        c649 = c163 + c648
         c650 = c159*c629
-        c651 = c159*c632
-        c652 = c163 + c651
-        c653 = -X_n12_z*c650 + c192*c652*s_a1
-        c654 = X_n12_z*c648 - c144*c652*s_a1
+        c651 = -X_n12_z*c650 + c192*c649*s_a1
+        c652 = c159*c643
+        c653 = X_n12_z*c652 - c143*c649*s_a1
+        c654 = c143*c156*c159*c627*s_a1 - c192*c652
         c655 = c148**(-3/2)
-        c656 = c145*c655
-        c657 = c152*c635
+        c656 = c144*c655
+        c657 = c156*c632
         c658 = c175**(-3/2)
-        c659 = c169*c658
+        c659 = c167*c658
         c660 = c186**(-3/2)
-        c661 = c180*c660
-        c662 = s_a1*(c142*c656 + c657) + s_s*(c167*c659 + c178*c661)
+        c661 = c178*c660
+        c662 = s_a1*(c146*c656 + c657) + s_s*(c170*c659 + c181*c661)
         c663 = X_n12_z*c662
-        c664 = s_a1*(-X_n12_z*c656 + c155*c160*c627) + s_s*(c173*c659 + c184*c661)
+        c664 = s_a1*(-X_n12_z*c656 + c152*c160*c627) + s_s*(c173*c659 + c184*c661)
         c665 = -c192*c664
         c666 = -c663 - c665
-        c667 = c156*c627
+        c667 = c153*c627
         c668 = -c149 - c163
         c669 = -c176 - c188
-        c670 = s_a1*(c146*c655 + c667 + c668) + s_s*(c170*c658 + c181*c660 + c669)
-        c671 = X_n12_z*c670 - c144*c664 - c198
-        c672 = c144*c662 + c191 - c192*c670
-        c673 = c167*c658
-        c674 = c178*c660
-        c675 = s_a1*(-X_n12_z*c142*c655 + c152*c160*c627) + s_s*(c173*c673 + c184*c674)
-        c676 = c144*c675
-        c677 = c663 - c676
-        c678 = c157*c627
-        c679 = s_a1*(c147*c655 + c668 + c678) + s_s*(c171*c658 + c182*c660 + c669)
-        c680 = -X_n12_z*c679 + c192*c675 + c198
-        c681 = c144*c679 - c192*c662 - c204
-        c682 = c665 + c676
-        c683 = c161*c627
-        c684 = s_a1*(c143*c655 + c668 + c683) + s_s*(c174*c658 + c185*c660 + c669)
-        c685 = X_n12_z*c664 - c144*c684 + c204
-        c686 = -X_n12_z*c675 - c191 + c192*c684
-        c687 = c179*s_s
+        c670 = s_a1*(c145*c655 + c667 + c668) + s_s*(c168*c658 + c179*c660 + c669)
+        c671 = X_n12_z*c670 - c143*c664 - c198
+        c672 = c143*c662 + c191 - c192*c670
+        c673 = c170*c658
+        c674 = c181*c660
+        c675 = s_a1*(-X_n12_z*c146*c655 + c156*c160*c627) + s_s*(c173*c673 + c184*c674)
+        c676 = c157*c627
+        c677 = s_a1*(c147*c655 + c668 + c676) + s_s*(c171*c658 + c182*c660 + c669)
+        c678 = -X_n12_z*c677 + c192*c675 + c198
+        c679 = c143*c675
+        c680 = c663 - c679
+        c681 = c143*c677 - c192*c662 - c204
+        c682 = c161*c627
+        c683 = s_a1*(c142*c655 + c668 + c682) + s_s*(c174*c658 + c185*c660 + c669)
+        c684 = -X_n12_z*c675 - c191 + c192*c683
+        c685 = X_n12_z*c664 - c143*c683 + c204
+        c686 = c665 + c679
+        c687 = c177*s_s
         c688 = c674*c687
-        c689 = -X_n12_z*c688 + c179*c184*c192*c660*s_s
-        c690 = c184*c660
-        c691 = s_s*(c179*c661 + c188)
-        c692 = X_n12_z*c691 - c144*c687*c690
-        c693 = c144*c688 - c192*c691
-        c694 = c177*s_s
-        c695 = c661*c694
-        c696 = X_n12_z*c695 - c144*c690*c694
-        c697 = c177*c674 + c188
-        c698 = -X_n12_z*c697*s_s + c177*c184*c192*c660*s_s
-        c699 = c144*c697*s_s - c192*c695
-        c700 = c183*s_s
-        c701 = c144*c178*c183*c660*s_s - c192*c661*c700
-        c702 = X_n12_z*c700
-        c703 = c183*c184
-        c704 = c188 + c660*c703
-        c705 = c192*c704*s_s - c674*c702
-        c706 = -c144*c704*s_s + c661*c702
-        c707 = c168*s_s
+        c689 = -X_n12_z*c688 + c177*c184*c192*c660*s_s
+        c690 = s_s*(c177*c661 + c188)
+        c691 = c184*c660
+        c692 = X_n12_z*c690 - c143*c687*c691
+        c693 = c143*c688 - c192*c690
+        c694 = c180*c674 + c188
+        c695 = -X_n12_z*c694*s_s + c180*c184*c192*c660*s_s
+        c696 = c180*s_s
+        c697 = c661*c696
+        c698 = X_n12_z*c697 - c143*c691*c696
+        c699 = c143*c694*s_s - c192*c697
+        c700 = c183*c184
+        c701 = c188 + c660*c700
+        c702 = c183*s_s
+        c703 = X_n12_z*c702
+        c704 = c192*c701*s_s - c674*c703
+        c705 = -c143*c701*s_s + c661*c703
+        c706 = c143*c181*c183*c660*s_s - c192*c661*c702
+        c707 = c166*s_s
         c708 = c673*c707
-        c709 = -X_n12_z*c708 + c168*c173*c192*c658*s_s
-        c710 = c173*c658
-        c711 = s_s*(c168*c659 + c176)
-        c712 = X_n12_z*c711 - c144*c707*c710
-        c713 = c144*c708 - c192*c711
-        c714 = c166*s_s
-        c715 = c659*c714
-        c716 = X_n12_z*c715 - c144*c710*c714
-        c717 = c166*c673 + c176
-        c718 = -X_n12_z*c717*s_s + c166*c173*c192*c658*s_s
-        c719 = c144*c717*s_s - c192*c715
-        c720 = c172*s_s
-        c721 = c144*c167*c172*c658*s_s - c192*c659*c720
-        c722 = X_n12_z*c720
-        c723 = c172*c173
-        c724 = c176 + c658*c723
-        c725 = c192*c724*s_s - c673*c722
-        c726 = -c144*c724*s_s + c659*c722
+        c709 = -X_n12_z*c708 + c166*c173*c192*c658*s_s
+        c710 = s_s*(c166*c659 + c176)
+        c711 = c173*c658
+        c712 = X_n12_z*c710 - c143*c707*c711
+        c713 = c143*c708 - c192*c710
+        c714 = c169*c673 + c176
+        c715 = -X_n12_z*c714*s_s + c169*c173*c192*c658*s_s
+        c716 = c169*s_s
+        c717 = c659*c716
+        c718 = X_n12_z*c717 - c143*c711*c716
+        c719 = c143*c714*s_s - c192*c717
+        c720 = c172*c173
+        c721 = c176 + c658*c720
+        c722 = c172*s_s
+        c723 = X_n12_z*c722
+        c724 = c192*c721*s_s - c673*c723
+        c725 = -c143*c721*s_s + c659*c723
+        c726 = c143*c170*c172*c658*s_s - c192*c659*c722
         c727 = c217**(-3/2)
         c728 = c209*c727
         c729 = c208*c728
@@ -2505,9 +2505,9 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c735 = c220*c221*c730*f21 - c434*s_a2 - c729*s_p2 - c734
         c736 = c728*s_p2
         c737 = c211*c736
-        c738 = c221*c223*c730*f21 - c439 - c737
+        c738 = c221*c223*c730*f21 - c443 - c737
         c739 = c214*c736
-        c740 = c221*c226*c730*f21 - c446 - c739
+        c740 = c221*c226*c730*f21 - c450 - c739
         c741 = c242**(-3/2)
         c742 = c234*c741
         c743 = c233*c742
@@ -2516,12 +2516,12 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c746 = c243*s_p1
         c747 = c163*s_a1
         c748 = c745 + c746 + c747
-        c749 = c245*c246*c744*f22 - c636*s_a1 - c743*s_p1 - c748
+        c749 = c245*c246*c744*f22 - c633*s_a1 - c743*s_p1 - c748
         c750 = c742*s_p1
         c751 = c236*c750
-        c752 = c246*c248*c744*f22 - c641 - c751
+        c752 = c246*c248*c744*f22 - c644 - c751
         c753 = c239*c750
-        c754 = c246*c251*c744*f22 - c648 - c753
+        c754 = c246*c251*c744*f22 - c652 - c753
         c755 = c267**(-3/2)
         c756 = c259*c755
         c757 = c258*c756
@@ -2530,29 +2530,29 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c760 = c268*s_p3
         c761 = c93*s_a3
         c762 = c759 + c760 + c761
-        c763 = c270*c271*c758*f23 - c536*s_a3 - c757*s_p3 - c762
+        c763 = c270*c271*c758*f23 - c533*s_a3 - c757*s_p3 - c762
         c764 = c756*s_p3
         c765 = c261*c764
-        c766 = c271*c273*c758*f23 - c541 - c765
+        c766 = c271*c273*c758*f23 - c544 - c765
         c767 = c264*c764
-        c768 = c271*c276*c758*f23 - c548 - c767
+        c768 = c271*c276*c758*f23 - c552 - c767
         c769 = -c761
         c770 = -c566*s_a3 - c769
-        c771 = c535*c82*s_a3
+        c771 = c532*c86*s_a3
         c772 = -c771
-        c773 = c535*c90*s_a3
+        c773 = c532*c90*s_a3
         c774 = -c773
         c775 = -c747
         c776 = -c667*s_a1 - c775
         c777 = c657*s_a1
         c778 = -c777
-        c779 = c160*c635*s_a1
+        c779 = c160*c632*s_a1
         c780 = -c779
         c781 = -c733
         c782 = -c465*s_a2 - c781
         c783 = c461*s_a2
         c784 = -c783
-        c785 = c11*c433*s_a2
+        c785 = c19*c433*s_a2
         c786 = -c785
         c787 = c235*c741
         c788 = c787*s_p1
@@ -2594,7 +2594,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c824 = c208*c823
         c825 = c220*c224*c730*f21 - c431 - c824
         c826 = c211*c822
-        c827 = c223*c224*c730*f21 - c442*s_a2 - c734 - c826*s_p2
+        c827 = c223*c224*c730*f21 - c438*s_a2 - c734 - c826*s_p2
         c828 = c214*c823
         c829 = c224*c226*c730*f21 - c448 - c828
         c830 = c237*c741
@@ -2602,7 +2602,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c832 = c233*c831
         c833 = c245*c249*c744*f22 - c630 - c832
         c834 = c236*c830
-        c835 = c248*c249*c744*f22 - c644*s_a1 - c748 - c834*s_p1
+        c835 = c248*c249*c744*f22 - c640*s_a1 - c748 - c834*s_p1
         c836 = c239*c831
         c837 = c249*c251*c744*f22 - c650 - c836
         c838 = c262*c755
@@ -2610,17 +2610,17 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c840 = c258*c839
         c841 = c270*c274*c758*f23 - c530 - c840
         c842 = c261*c838
-        c843 = c273*c274*c758*f23 - c544*s_a3 - c762 - c842*s_p3
+        c843 = c273*c274*c758*f23 - c540*s_a3 - c762 - c842*s_p3
         c844 = c264*c839
         c845 = c274*c276*c758*f23 - c550 - c844
-        c846 = -c578*s_a3 - c769
+        c846 = -c576*s_a3 - c769
         c847 = c572*s_a3
         c848 = -c847
-        c849 = -c678*s_a1 - c775
+        c849 = -c676*s_a1 - c775
         c850 = c160*c628*s_a1
         c851 = -c850
-        c852 = -c476*s_a2 - c781
-        c853 = c11*c429*s_a2
+        c852 = -c474*s_a2 - c781
+        c853 = c19*c429*s_a2
         c854 = -c853
         c855 = c238*c741
         c856 = c855*s_p1
@@ -2648,26 +2648,26 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c878 = c211*c875
         c879 = c223*c227*c730*f21 - c440 - c878
         c880 = c214*c874
-        c881 = c226*c227*c730*f21 - c449*s_a2 - c734 - c880*s_p2
+        c881 = c226*c227*c730*f21 - c446*s_a2 - c734 - c880*s_p2
         c882 = c240*c741
         c883 = c882*s_p1
         c884 = c233*c883
-        c885 = c245*c252*c744*f22 - c634 - c884
+        c885 = c245*c252*c744*f22 - c637 - c884
         c886 = c236*c883
-        c887 = c248*c252*c744*f22 - c642 - c886
+        c887 = c248*c252*c744*f22 - c645 - c886
         c888 = c239*c882
-        c889 = c251*c252*c744*f22 - c651*s_a1 - c748 - c888*s_p1
+        c889 = c251*c252*c744*f22 - c648*s_a1 - c748 - c888*s_p1
         c890 = c265*c755
         c891 = c890*s_p3
         c892 = c258*c891
-        c893 = c270*c277*c758*f23 - c534 - c892
+        c893 = c270*c277*c758*f23 - c537 - c892
         c894 = c261*c891
-        c895 = c273*c277*c758*f23 - c542 - c894
+        c895 = c273*c277*c758*f23 - c545 - c894
         c896 = c264*c890
-        c897 = c276*c277*c758*f23 - c551*s_a3 - c762 - c896*s_p3
-        c898 = -c583*s_a3 - c769
-        c899 = -c683*s_a1 - c775
-        c900 = -c481*s_a2 - c781
+        c897 = c276*c277*c758*f23 - c548*s_a3 - c762 - c896*s_p3
+        c898 = -c582*s_a3 - c769
+        c899 = -c682*s_a1 - c775
+        c900 = -c480*s_a2 - c781
         c901 = c241*c741
         c902 = c901*s_p1
         c903 = c228*c789 + c731
@@ -2677,86 +2677,86 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c907 = c216*c727
         c908 = c907*s_p2
         c909 = c278*c813 + c759
-        c910 = -c305
-        c911 = f22/c303**(3/2)
+        c910 = -c326
+        c911 = f22/c324**(3/2)
         c912 = c245*c911
         c913 = c248*c912
         c914 = c251*c912
-        c915 = c317**(-3/2)
-        c916 = c101*c915
+        c915 = c311**(-3/2)
+        c916 = c915*c98
         c917 = c916*s_s
-        c918 = c322**(-3/2)
-        c919 = c168*c918
+        c918 = c316**(-3/2)
+        c919 = c166*c918
         c920 = c919*s_s
-        c921 = c311**(-3/2)
-        c922 = -c268 - c312
-        c923 = -c318 - c324
-        c924 = c306*c921
-        c925 = s_p3*(c309*c924 + c805) + s_s*(c166*c919 + c916*c98)
+        c921 = c305**(-3/2)
+        c922 = -c268 - c306
+        c923 = -c312 - c318
+        c924 = c301*c921
+        c925 = s_p3*(c303*c924 + c805) + s_s*(c102*c916 + c169*c919)
         c926 = s_p3*(-X_n1a_z*c924 + c259*c265*c755) + s_s*(c106*c916 + c172*c919)
         c927 = c248*c911
         c928 = c251*c927
-        c929 = c915*c98
+        c929 = c102*c915
         c930 = c929*s_s
-        c931 = c166*c918
+        c931 = c169*c918
         c932 = c931*s_s
-        c933 = s_p3*(-X_n1a_z*c309*c921 + c262*c265*c755) + s_s*(c106*c929 + c172*c931)
-        c934 = c600*c915
-        c935 = c720*c918
+        c933 = s_p3*(-X_n1a_z*c303*c921 + c262*c265*c755) + s_s*(c106*c929 + c172*c931)
+        c934 = c602*c915
+        c935 = c722*c918
         c936 = c251*c911
-        c937 = -c341
-        c938 = f21/c339**(3/2)
+        c937 = -c362
+        c938 = f21/c360**(3/2)
         c939 = c220*c938
         c940 = c223*c939
         c941 = c226*c939
-        c942 = c353**(-3/2)
-        c943 = c179*c942
+        c942 = c347**(-3/2)
+        c943 = c177*c942
         c944 = c943*s_s
-        c945 = c358**(-3/2)
-        c946 = c30*c945
+        c945 = c352**(-3/2)
+        c946 = c27*c945
         c947 = c946*s_s
-        c948 = c347**(-3/2)
-        c949 = -c243 - c348
-        c950 = -c354 - c360
-        c951 = c342*c948
-        c952 = s_p1*(c344*c951 + c793) + s_s*(c177*c943 + c34*c946)
-        c953 = s_p1*(-X_n1b_z*c951 + c234*c240*c741) + s_s*(c183*c943 + c27*c946)
+        c948 = c341**(-3/2)
+        c949 = -c243 - c342
+        c950 = -c348 - c354
+        c951 = c339*c948
+        c952 = s_p1*(c337*c951 + c793) + s_s*(c180*c943 + c31*c946)
+        c953 = s_p1*(-X_n1b_z*c951 + c234*c240*c741) + s_s*(c183*c943 + c35*c946)
         c954 = c223*c938
         c955 = c226*c954
-        c956 = c177*c942
+        c956 = c180*c942
         c957 = c956*s_s
-        c958 = c34*c945
+        c958 = c31*c945
         c959 = c958*s_s
-        c960 = s_p1*(-X_n1b_z*c344*c948 + c237*c240*c741) + s_s*(c183*c956 + c27*c958)
-        c961 = c700*c942
-        c962 = c499*c945
+        c960 = s_p1*(-X_n1b_z*c337*c948 + c237*c240*c741) + s_s*(c183*c956 + c35*c958)
+        c961 = c702*c942
+        c962 = c501*c945
         c963 = c226*c938
-        c964 = -c375
-        c965 = f23/c373**(3/2)
+        c964 = -c395
+        c965 = f23/c393**(3/2)
         c966 = c270*c965
         c967 = c273*c966
         c968 = c276*c966
-        c969 = c386**(-3/2)
-        c970 = c115*c969
+        c969 = c380**(-3/2)
+        c970 = c113*c969
         c971 = c970*s_s
-        c972 = c393**(-3/2)
-        c973 = c44*c972
+        c972 = c387**(-3/2)
+        c973 = c41*c972
         c974 = c973*s_s
-        c975 = c380**(-3/2)
-        c976 = -c218 - c381
-        c977 = -c388 - c394
-        c978 = c376*c975
-        c979 = s_p2*(-X_n1c_y*c978 + c209*c212*c727) + s_s*(c113*c970 + c48*c973)
-        c980 = s_p2*(-X_n1c_z*c978 + c209*c215*c727) + s_s*(c119*c970 + c41*c973)
+        c975 = c374**(-3/2)
+        c976 = -c218 - c375
+        c977 = -c382 - c388
+        c978 = c372*c975
+        c979 = s_p2*(-X_n1c_y*c978 + c209*c212*c727) + s_s*(c116*c970 + c45*c973)
+        c980 = s_p2*(-X_n1c_z*c978 + c209*c215*c727) + s_s*(c119*c970 + c49*c973)
         c981 = c273*c965
         c982 = c276*c981
-        c983 = c113*c969
+        c983 = c116*c969
         c984 = c983*s_s
-        c985 = c48*c972
+        c985 = c45*c972
         c986 = c985*s_s
-        c987 = s_p2*(X_n1c_y*X_n1c_z*c975 + c871) + s_s*(c119*c983 + c41*c985)
-        c988 = c620*c969
-        c989 = c520*c972
+        c987 = s_p2*(X_n1c_y*X_n1c_z*c975 + c871) + s_s*(c119*c983 + c49*c985)
+        c988 = c622*c969
+        c989 = c522*c972
         c990 = c276*c965
         c991 = c416*c771
         c992 = c409*c773
@@ -2798,8 +2798,8 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c1028 = X_n11_z*c137 - c131*c139
         c1029 = c124*c139 - c126*c137
         c1030 = -X_n12_z*c190 + c192*c197
-        c1031 = X_n12_z*c203 - c144*c197
-        c1032 = c144*c190 - c192*c203
+        c1031 = X_n12_z*c203 - c143*c197
+        c1032 = c143*c190 - c192*c203
         c1033 = c221*c230
         c1034 = c246*c255
         c1035 = c271*c280
@@ -2844,20 +2844,20 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
         c1074 = -c126*c135 + c139*c96
         c1075 = X_n12_z*c0
         c1076 = c0*c192
-        c1077 = c0*c144
+        c1077 = c0*c143
         c1078 = X_n12_z*g_y
         c1079 = -1/2*c1078 + (1/2)*c192*g_z
         c1080 = X_n12_z*g_x
-        c1081 = c144*g_z
+        c1081 = c143*g_z
         c1082 = (1/2)*c1080 - 1/2*c1081
         c1083 = c192*g_x
-        c1084 = -1/2*c1083 + (1/2)*c144*g_y
+        c1084 = -1/2*c1083 + (1/2)*c143*g_y
         c1085 = -c1078 + c192*g_z
         c1086 = c1080 - c1081
-        c1087 = -c1083 + c144*g_y
+        c1087 = -c1083 + c143*g_y
         c1088 = -X_n12_z*c165 + c192*c195
-        c1089 = X_n12_z*c201 - c144*c195
-        c1090 = c144*c165 - c192*c201
+        c1089 = X_n12_z*c201 - c143*c195
+        c1090 = c143*c165 - c192*c201
         c1091 = 3*g_x
         c1092 = 3*g_y
         c1093 = 3*g_z
@@ -2883,106 +2883,106 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c207*g_x - c283,
             c207*g_y - c290,
             c207*g_z - c297,
-            c245*c305 + c299 + c313*s_p3 + c326*s_s,
-            c248*c305 + c327 + c328*s_p3 + c330*s_s,
-            c251*c305 + c331 + c333*s_p3 + c335*s_s,
-            c220*c341 + c299 + c349*s_p1 + c362*s_s,
-            c223*c341 + c327 + c363*s_p1 + c365*s_s,
-            c226*c341 + c331 + c367*s_p1 + c369*s_s,
-            c270*c375 + c299 + c382*s_p2 + c395*s_s,
-            c273*c375 + c327 + c397*s_p2 + c399*s_s,
-            c276*c375 + c331 + c401*s_p2 + c403*s_s,
+            c245*c326 + c299 + c307*s_p3 + c320*s_s,
+            c248*c326 + c327 + c328*s_p3 + c330*s_s,
+            c251*c326 + c331 + c333*s_p3 + c335*s_s,
+            c220*c362 + c299 + c343*s_p1 + c356*s_s,
+            c223*c362 + c327 + c363*s_p1 + c365*s_s,
+            c226*c362 + c331 + c367*s_p1 + c369*s_s,
+            c270*c395 + c299 + c376*s_p2 + c389*s_s,
+            c273*c395 + c327 + c397*s_p2 + c399*s_s,
+            c276*c395 + c331 + c401*s_p2 + c403*s_s,
             c405*c406 + c407*c408 + c409*c410 - c412*c413 - c414*c415 - c416*c417,
             -c406*c419 - c408*c420 - c410*c421 + c412*c422 + c414*c423 + c416*c424,
             -c405*c422 - c407*c423 - c409*c424 + c413*c419 + c415*c420 + c417*c421,
-            c110 + c187 + c323 + c359 + c387 + c53 - l_s,
+            c110 + c187 + c317 + c353 + c381 + c53 - l_s,
             X_b13_ex_x*c432 + X_b13_ex_y*c436 + X_b13_ex_z*c437,
-            X_b13_ex_x*c444 + X_b13_ex_y*c441 + X_b13_ex_z*c445,
-            X_b13_ex_x*c451 + X_b13_ex_y*c452 + X_b13_ex_z*c447,
+            X_b13_ex_x*c441 + X_b13_ex_y*c444 + X_b13_ex_z*c445,
+            X_b13_ex_x*c449 + X_b13_ex_y*c451 + X_b13_ex_z*c452,
             X_b13_ex_x*c464 + X_b13_ex_y*c469 + X_b13_ex_z*c470,
-            X_b13_ex_x*c478 + X_b13_ex_y*c475 + X_b13_ex_z*c479,
-            X_b13_ex_x*c484 + X_b13_ex_y*c483 + X_b13_ex_z*c480,
+            X_b13_ex_x*c476 + X_b13_ex_y*c478 + X_b13_ex_z*c479,
+            X_b13_ex_x*c482 + X_b13_ex_y*c483 + X_b13_ex_z*c484,
             X_b13_ex_x*c488 + X_b13_ex_y*c490 + X_b13_ex_z*c491,
-            X_b13_ex_x*c497 + X_b13_ex_y*c495 + X_b13_ex_z*c498,
-            X_b13_ex_x*c504 + X_b13_ex_y*c505 + X_b13_ex_z*c500,
+            X_b13_ex_x*c495 + X_b13_ex_y*c497 + X_b13_ex_z*c498,
+            X_b13_ex_x*c503 + X_b13_ex_y*c504 + X_b13_ex_z*c505,
             X_b13_ex_x*c509 + X_b13_ex_y*c511 + X_b13_ex_z*c512,
-            X_b13_ex_x*c518 + X_b13_ex_y*c516 + X_b13_ex_z*c519,
-            X_b13_ex_x*c525 + X_b13_ex_y*c526 + X_b13_ex_z*c521,
+            X_b13_ex_x*c516 + X_b13_ex_y*c518 + X_b13_ex_z*c519,
+            X_b13_ex_x*c524 + X_b13_ex_y*c525 + X_b13_ex_z*c526,
             c64,
             c72,
             c73,
             X_b11_ex_x*c531 + X_b11_ex_y*c538 + X_b11_ex_z*c539,
-            X_b11_ex_x*c546 + X_b11_ex_y*c543 + X_b11_ex_z*c547,
-            X_b11_ex_x*c553 + X_b11_ex_y*c554 + X_b11_ex_z*c549,
-            X_b11_ex_x*c565 + X_b11_ex_y*c571 + X_b11_ex_z*c570,
-            X_b11_ex_x*c580 + X_b11_ex_y*c577 + X_b11_ex_z*c581,
-            X_b11_ex_x*c585 + X_b11_ex_y*c586 + X_b11_ex_z*c582,
+            X_b11_ex_x*c542 + X_b11_ex_y*c546 + X_b11_ex_z*c547,
+            X_b11_ex_x*c551 + X_b11_ex_y*c553 + X_b11_ex_z*c554,
+            X_b11_ex_x*c565 + X_b11_ex_y*c570 + X_b11_ex_z*c571,
+            X_b11_ex_x*c578 + X_b11_ex_y*c580 + X_b11_ex_z*c581,
+            X_b11_ex_x*c584 + X_b11_ex_y*c585 + X_b11_ex_z*c586,
             X_b11_ex_x*c589 + X_b11_ex_y*c592 + X_b11_ex_z*c593,
-            X_b11_ex_x*c598 + X_b11_ex_y*c596 + X_b11_ex_z*c599,
-            X_b11_ex_x*c605 + X_b11_ex_y*c606 + X_b11_ex_z*c601,
+            X_b11_ex_x*c595 + X_b11_ex_y*c598 + X_b11_ex_z*c599,
+            X_b11_ex_x*c604 + X_b11_ex_y*c605 + X_b11_ex_z*c606,
             X_b11_ex_x*c609 + X_b11_ex_y*c612 + X_b11_ex_z*c613,
-            X_b11_ex_x*c618 + X_b11_ex_y*c616 + X_b11_ex_z*c619,
-            X_b11_ex_x*c625 + X_b11_ex_y*c626 + X_b11_ex_z*c621,
+            X_b11_ex_x*c615 + X_b11_ex_y*c618 + X_b11_ex_z*c619,
+            X_b11_ex_x*c624 + X_b11_ex_y*c625 + X_b11_ex_z*c626,
             c133,
             c140,
             c141,
             X_b12_ex_x*c631 + X_b12_ex_y*c638 + X_b12_ex_z*c639,
-            X_b12_ex_x*c646 + X_b12_ex_y*c643 + X_b12_ex_z*c647,
-            X_b12_ex_x*c653 + X_b12_ex_y*c654 + X_b12_ex_z*c649,
+            X_b12_ex_x*c642 + X_b12_ex_y*c646 + X_b12_ex_z*c647,
+            X_b12_ex_x*c651 + X_b12_ex_y*c653 + X_b12_ex_z*c654,
             X_b12_ex_x*c666 + X_b12_ex_y*c671 + X_b12_ex_z*c672,
-            X_b12_ex_x*c680 + X_b12_ex_y*c677 + X_b12_ex_z*c681,
-            X_b12_ex_x*c686 + X_b12_ex_y*c685 + X_b12_ex_z*c682,
+            X_b12_ex_x*c678 + X_b12_ex_y*c680 + X_b12_ex_z*c681,
+            X_b12_ex_x*c684 + X_b12_ex_y*c685 + X_b12_ex_z*c686,
             X_b12_ex_x*c689 + X_b12_ex_y*c692 + X_b12_ex_z*c693,
-            X_b12_ex_x*c698 + X_b12_ex_y*c696 + X_b12_ex_z*c699,
-            X_b12_ex_x*c705 + X_b12_ex_y*c706 + X_b12_ex_z*c701,
+            X_b12_ex_x*c695 + X_b12_ex_y*c698 + X_b12_ex_z*c699,
+            X_b12_ex_x*c704 + X_b12_ex_y*c705 + X_b12_ex_z*c706,
             X_b12_ex_x*c709 + X_b12_ex_y*c712 + X_b12_ex_z*c713,
-            X_b12_ex_x*c718 + X_b12_ex_y*c716 + X_b12_ex_z*c719,
-            X_b12_ex_x*c725 + X_b12_ex_y*c726 + X_b12_ex_z*c721,
+            X_b12_ex_x*c715 + X_b12_ex_y*c718 + X_b12_ex_z*c719,
+            X_b12_ex_x*c724 + X_b12_ex_y*c725 + X_b12_ex_z*c726,
             c199,
             c205,
             c206,
             X_b13_ey_x*c432 + X_b13_ey_y*c436 + X_b13_ey_z*c437,
-            X_b13_ey_x*c444 + X_b13_ey_y*c441 + X_b13_ey_z*c445,
-            X_b13_ey_x*c451 + X_b13_ey_y*c452 + X_b13_ey_z*c447,
+            X_b13_ey_x*c441 + X_b13_ey_y*c444 + X_b13_ey_z*c445,
+            X_b13_ey_x*c449 + X_b13_ey_y*c451 + X_b13_ey_z*c452,
             X_b13_ey_x*c464 + X_b13_ey_y*c469 + X_b13_ey_z*c470,
-            X_b13_ey_x*c478 + X_b13_ey_y*c475 + X_b13_ey_z*c479,
-            X_b13_ey_x*c484 + X_b13_ey_y*c483 + X_b13_ey_z*c480,
+            X_b13_ey_x*c476 + X_b13_ey_y*c478 + X_b13_ey_z*c479,
+            X_b13_ey_x*c482 + X_b13_ey_y*c483 + X_b13_ey_z*c484,
             X_b13_ey_x*c488 + X_b13_ey_y*c490 + X_b13_ey_z*c491,
-            X_b13_ey_x*c497 + X_b13_ey_y*c495 + X_b13_ey_z*c498,
-            X_b13_ey_x*c504 + X_b13_ey_y*c505 + X_b13_ey_z*c500,
+            X_b13_ey_x*c495 + X_b13_ey_y*c497 + X_b13_ey_z*c498,
+            X_b13_ey_x*c503 + X_b13_ey_y*c504 + X_b13_ey_z*c505,
             X_b13_ey_x*c509 + X_b13_ey_y*c511 + X_b13_ey_z*c512,
-            X_b13_ey_x*c518 + X_b13_ey_y*c516 + X_b13_ey_z*c519,
-            X_b13_ey_x*c525 + X_b13_ey_y*c526 + X_b13_ey_z*c521,
+            X_b13_ey_x*c516 + X_b13_ey_y*c518 + X_b13_ey_z*c519,
+            X_b13_ey_x*c524 + X_b13_ey_y*c525 + X_b13_ey_z*c526,
             c64,
             c72,
             c73,
             X_b11_ey_x*c531 + X_b11_ey_y*c538 + X_b11_ey_z*c539,
-            X_b11_ey_x*c546 + X_b11_ey_y*c543 + X_b11_ey_z*c547,
-            X_b11_ey_x*c553 + X_b11_ey_y*c554 + X_b11_ey_z*c549,
-            X_b11_ey_x*c565 + X_b11_ey_y*c571 + X_b11_ey_z*c570,
-            X_b11_ey_x*c580 + X_b11_ey_y*c577 + X_b11_ey_z*c581,
-            X_b11_ey_x*c585 + X_b11_ey_y*c586 + X_b11_ey_z*c582,
+            X_b11_ey_x*c542 + X_b11_ey_y*c546 + X_b11_ey_z*c547,
+            X_b11_ey_x*c551 + X_b11_ey_y*c553 + X_b11_ey_z*c554,
+            X_b11_ey_x*c565 + X_b11_ey_y*c570 + X_b11_ey_z*c571,
+            X_b11_ey_x*c578 + X_b11_ey_y*c580 + X_b11_ey_z*c581,
+            X_b11_ey_x*c584 + X_b11_ey_y*c585 + X_b11_ey_z*c586,
             X_b11_ey_x*c589 + X_b11_ey_y*c592 + X_b11_ey_z*c593,
-            X_b11_ey_x*c598 + X_b11_ey_y*c596 + X_b11_ey_z*c599,
-            X_b11_ey_x*c605 + X_b11_ey_y*c606 + X_b11_ey_z*c601,
+            X_b11_ey_x*c595 + X_b11_ey_y*c598 + X_b11_ey_z*c599,
+            X_b11_ey_x*c604 + X_b11_ey_y*c605 + X_b11_ey_z*c606,
             X_b11_ey_x*c609 + X_b11_ey_y*c612 + X_b11_ey_z*c613,
-            X_b11_ey_x*c618 + X_b11_ey_y*c616 + X_b11_ey_z*c619,
-            X_b11_ey_x*c625 + X_b11_ey_y*c626 + X_b11_ey_z*c621,
+            X_b11_ey_x*c615 + X_b11_ey_y*c618 + X_b11_ey_z*c619,
+            X_b11_ey_x*c624 + X_b11_ey_y*c625 + X_b11_ey_z*c626,
             c133,
             c140,
             c141,
             X_b12_ey_x*c631 + X_b12_ey_y*c638 + X_b12_ey_z*c639,
-            X_b12_ey_x*c646 + X_b12_ey_y*c643 + X_b12_ey_z*c647,
-            X_b12_ey_x*c653 + X_b12_ey_y*c654 + X_b12_ey_z*c649,
+            X_b12_ey_x*c642 + X_b12_ey_y*c646 + X_b12_ey_z*c647,
+            X_b12_ey_x*c651 + X_b12_ey_y*c653 + X_b12_ey_z*c654,
             X_b12_ey_x*c666 + X_b12_ey_y*c671 + X_b12_ey_z*c672,
-            X_b12_ey_x*c680 + X_b12_ey_y*c677 + X_b12_ey_z*c681,
-            X_b12_ey_x*c686 + X_b12_ey_y*c685 + X_b12_ey_z*c682,
+            X_b12_ey_x*c678 + X_b12_ey_y*c680 + X_b12_ey_z*c681,
+            X_b12_ey_x*c684 + X_b12_ey_y*c685 + X_b12_ey_z*c686,
             X_b12_ey_x*c689 + X_b12_ey_y*c692 + X_b12_ey_z*c693,
-            X_b12_ey_x*c698 + X_b12_ey_y*c696 + X_b12_ey_z*c699,
-            X_b12_ey_x*c705 + X_b12_ey_y*c706 + X_b12_ey_z*c701,
+            X_b12_ey_x*c695 + X_b12_ey_y*c698 + X_b12_ey_z*c699,
+            X_b12_ey_x*c704 + X_b12_ey_y*c705 + X_b12_ey_z*c706,
             X_b12_ey_x*c709 + X_b12_ey_y*c712 + X_b12_ey_z*c713,
-            X_b12_ey_x*c718 + X_b12_ey_y*c716 + X_b12_ey_z*c719,
-            X_b12_ey_x*c725 + X_b12_ey_y*c726 + X_b12_ey_z*c721,
+            X_b12_ey_x*c715 + X_b12_ey_y*c718 + X_b12_ey_z*c719,
+            X_b12_ey_x*c724 + X_b12_ey_y*c725 + X_b12_ey_z*c726,
             c199,
             c205,
             c206,
@@ -3067,141 +3067,141 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c821,
             c873,
             c732 - c908 + c909,
-            c300*c911 + c910,
+            c321*c911 + c910,
             c913,
             c914,
             s_p3*(c268 + c757),
             c765,
             c767,
-            s_s*(c102*c916 + c318),
-            c917*c99,
+            s_s*(c312 + c916*c99),
+            c103*c917,
             c107*c917,
-            s_s*(c169*c919 + c324),
-            c167*c920,
+            s_s*(c167*c919 + c318),
+            c170*c920,
             c173*c920,
-            c246*c912 + c305 + s_p3*(c308*c921 + c799 + c922) + s_s*(c314*c915 + c319*c918 + c923),
+            c246*c912 + c326 + s_p3*(c302*c921 + c799 + c922) + s_s*(c308*c915 + c313*c918 + c923),
             c249*c912 + c925,
             c252*c912 + c926,
             c913,
-            c301*c911 + c910,
+            c322*c911 + c910,
             c928,
             c840,
             s_p3*(c268 + c842),
             c844,
-            c102*c930,
-            s_s*(c318 + c929*c99),
+            c930*c99,
+            s_s*(c103*c929 + c312),
             c107*c930,
-            c169*c932,
-            s_s*(c167*c931 + c324),
+            c167*c932,
+            s_s*(c170*c931 + c318),
             c173*c932,
             c246*c927 + c925,
-            c249*c927 + c305 + s_p3*(c310*c921 + c861 + c922) + s_s*(c315*c915 + c320*c918 + c923),
+            c249*c927 + c326 + s_p3*(c304*c921 + c861 + c922) + s_s*(c309*c915 + c314*c918 + c923),
             c252*c927 + c933,
             c914,
             c928,
-            c302*c911 + c910,
+            c323*c911 + c910,
             c892,
             c894,
             s_p3*(c268 + c896),
-            c102*c934,
             c934*c99,
-            s_s*(c318 + c603*c915),
-            c169*c935,
+            c103*c934,
+            s_s*(c312 + c600*c915),
             c167*c935,
-            s_s*(c324 + c723*c918),
+            c170*c935,
+            s_s*(c318 + c720*c918),
             c246*c936 + c926,
             c249*c936 + c933,
-            c252*c936 + c305 + s_p3*(c307*c921 + c904 + c922) + s_s*(c316*c915 + c321*c918 + c923),
-            c336*c938 + c937,
+            c252*c936 + c326 + s_p3*(c300*c921 + c904 + c922) + s_s*(c310*c915 + c315*c918 + c923),
+            c357*c938 + c937,
             c940,
             c941,
             s_p1*(c243 + c743),
             c751,
             c753,
-            s_s*(c180*c943 + c354),
-            c178*c944,
+            s_s*(c178*c943 + c348),
+            c181*c944,
             c184*c944,
-            s_s*(c31*c946 + c360),
-            c35*c947,
-            c28*c947,
-            c221*c939 + c341 + s_p1*(c346*c948 + c787 + c949) + s_s*(c350*c942 + c355*c945 + c950),
+            s_s*(c28*c946 + c354),
+            c32*c947,
+            c36*c947,
+            c221*c939 + c362 + s_p1*(c340*c948 + c787 + c949) + s_s*(c344*c942 + c349*c945 + c950),
             c224*c939 + c952,
             c227*c939 + c953,
             c940,
-            c337*c938 + c937,
+            c358*c938 + c937,
             c955,
             c832,
             s_p1*(c243 + c834),
             c836,
-            c180*c957,
-            s_s*(c178*c956 + c354),
+            c178*c957,
+            s_s*(c181*c956 + c348),
             c184*c957,
-            c31*c959,
-            s_s*(c35*c958 + c360),
             c28*c959,
+            s_s*(c32*c958 + c354),
+            c36*c959,
             c221*c954 + c952,
-            c224*c954 + c341 + s_p1*(c345*c948 + c855 + c949) + s_s*(c351*c942 + c356*c945 + c950),
+            c224*c954 + c362 + s_p1*(c338*c948 + c855 + c949) + s_s*(c345*c942 + c350*c945 + c950),
             c227*c954 + c960,
             c941,
             c955,
-            c338*c938 + c937,
+            c359*c938 + c937,
             c884,
             c886,
             s_p1*(c243 + c888),
-            c180*c961,
             c178*c961,
-            s_s*(c354 + c703*c942),
-            c31*c962,
-            c35*c962,
-            s_s*(c360 + c502*c945),
+            c181*c961,
+            s_s*(c348 + c700*c942),
+            c28*c962,
+            c32*c962,
+            s_s*(c354 + c499*c945),
             c221*c963 + c953,
             c224*c963 + c960,
-            c227*c963 + c341 + s_p1*(c343*c948 + c901 + c949) + s_s*(c352*c942 + c357*c945 + c950),
+            c227*c963 + c362 + s_p1*(c336*c948 + c901 + c949) + s_s*(c346*c942 + c351*c945 + c950),
             s_p2*(c218 + c729),
             c737,
             c739,
-            c370*c965 + c964,
+            c390*c965 + c964,
             c967,
             c968,
-            s_s*(c116*c970 + c388),
-            c114*c971,
+            s_s*(c114*c970 + c382),
+            c117*c971,
             c120*c971,
-            s_s*(c394 + c45*c973),
-            c49*c974,
-            c42*c974,
-            c271*c966 + c375 + s_p2*(c379*c975 + c811 + c976) + s_s*(c383*c969 + c390*c972 + c977),
+            s_s*(c388 + c42*c973),
+            c46*c974,
+            c50*c974,
+            c271*c966 + c395 + s_p2*(c373*c975 + c811 + c976) + s_s*(c377*c969 + c384*c972 + c977),
             c274*c966 + c979,
             c277*c966 + c980,
             c824,
             s_p2*(c218 + c826),
             c828,
             c967,
-            c371*c965 + c964,
+            c391*c965 + c964,
             c982,
-            c116*c984,
-            s_s*(c114*c983 + c388),
+            c114*c984,
+            s_s*(c117*c983 + c382),
             c120*c984,
-            c45*c986,
-            s_s*(c394 + c49*c985),
             c42*c986,
+            s_s*(c388 + c46*c985),
+            c50*c986,
             c271*c981 + c979,
-            c274*c981 + c375 + s_p2*(c377*c975 + c867 + c976) + s_s*(c384*c969 + c391*c972 + c977),
+            c274*c981 + c395 + s_p2*(c370*c975 + c867 + c976) + s_s*(c378*c969 + c385*c972 + c977),
             c277*c981 + c987,
             c876,
             c878,
             s_p2*(c218 + c880),
             c968,
             c982,
-            c372*c965 + c964,
-            c116*c988,
+            c392*c965 + c964,
             c114*c988,
-            s_s*(c388 + c623*c969),
-            c45*c989,
-            c49*c989,
-            s_s*(c394 + c523*c972),
+            c117*c988,
+            s_s*(c382 + c620*c969),
+            c42*c989,
+            c46*c989,
+            s_s*(c388 + c520*c972),
             c271*c990 + c980,
             c274*c990 + c987,
-            c277*c990 + c375 + s_p2*(c378*c975 + c907 + c976) + s_s*(c385*c969 + c392*c972 + c977),
+            c277*c990 + c395 + s_p2*(c371*c975 + c907 + c976) + s_s*(c379*c969 + c386*c972 + c977),
             c405*c877 - c412*c825,
             -c292 + c405*c879 - c412*c827,
             c285 + c405*c881 - c412*c829,
@@ -3289,24 +3289,24 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c1009 - c1010 - c1023,
             c290,
             -c283,
-            c101*c111 + c389,
-            c111*c98 + c398,
+            c111*c98 + c383,
+            c102*c111 + c398,
             c106*c111 + c402,
-            c179*c188 + c325,
-            c177*c188 + c329,
+            c177*c188 + c319,
+            c180*c188 + c329,
             c183*c188 + c334,
-            c361 + c44*c54,
-            c364 + c48*c54,
-            c368 + c41*c54,
-            c202 + c31*c360,
-            c189 + c35*c360,
-            c196 + c28*c360,
-            c136 + c169*c324,
-            c112 + c167*c324,
-            c130 + c173*c324,
-            c116*c388 + c68,
-            c114*c388 + c61,
-            c120*c388 + c55,
+            c355 + c41*c54,
+            c364 + c45*c54,
+            c368 + c49*c54,
+            c202 + c28*c354,
+            c189 + c32*c354,
+            c196 + c354*c36,
+            c136 + c167*c318,
+            c112 + c170*c318,
+            c130 + c173*c318,
+            c114*c382 + c68,
+            c117*c382 + c61,
+            c120*c382 + c55,
             X_b13_ex_x*c1024 + X_b13_ex_y*c1025 + X_b13_ex_z*c1026,
             X_b11_ex_x*c1027 + X_b11_ex_y*c1028 + X_b11_ex_z*c1029,
             X_b12_ex_x*c1030 + X_b12_ex_y*c1031 + X_b12_ex_z*c1032,
@@ -3322,23 +3322,23 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c1039,
             c1040,
             c1041,
-            c245*c304,
-            c326,
-            c248*c304,
+            c245*c325,
+            c320,
+            c248*c325,
             c330,
-            c251*c304,
+            c251*c325,
             c335,
-            c220*c340,
-            c362,
-            c223*c340,
+            c220*c361,
+            c356,
+            c223*c361,
             c365,
-            c226*c340,
+            c226*c361,
             c369,
-            c270*c374,
-            c395,
-            c273*c374,
+            c270*c394,
+            c389,
+            c273*c394,
             c399,
-            c276*c374,
+            c276*c394,
             c403,
             -c1036*c412 + c227*c230*c405,
             -c1037*c414 + c252*c255*c407,
@@ -3362,7 +3362,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             X_b11_ex_x*c1069 + X_b11_ex_y*c1070 + X_b11_ex_z*c1071,
             X_b11_ex_x*c1072 + X_b11_ex_y*c1073 + X_b11_ex_z*c1074,
             X_b12_ex_y*c1075 - X_b12_ex_z*c0*c192,
-            -X_b12_ex_x*c1075 + X_b12_ex_z*c0*c144,
+            -X_b12_ex_x*c1075 + X_b12_ex_z*c0*c143,
             X_b12_ex_x*c1076 - X_b12_ex_y*c1077,
             X_b12_ex_x*c1079 + X_b12_ex_y*c1082 + X_b12_ex_z*c1084,
             X_b12_ex_x*c1085 + X_b12_ex_y*c1086 + X_b12_ex_z*c1087,
@@ -3380,7 +3380,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             X_b11_ey_x*c1069 + X_b11_ey_y*c1070 + X_b11_ey_z*c1071,
             X_b11_ey_x*c1072 + X_b11_ey_y*c1073 + X_b11_ey_z*c1074,
             X_b12_ey_y*c1075 - X_b12_ey_z*c1076,
-            -X_b12_ey_x*c1075 + X_b12_ey_z*c0*c144,
+            -X_b12_ey_x*c1075 + X_b12_ey_z*c0*c143,
             X_b12_ey_x*c1076 - X_b12_ey_y*c1077,
             X_b12_ey_x*c1079 + X_b12_ey_y*c1082 + X_b12_ey_z*c1084,
             X_b12_ey_x*c1085 + X_b12_ey_y*c1086 + X_b12_ey_z*c1087,
@@ -3421,7 +3421,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c298,
             c1094,
             c1095,
-            c313,
+            c307,
             c1096,
             c1097,
             c298,
@@ -3439,7 +3439,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c298,
             c1094,
             c1095,
-            c349,
+            c343,
             c1096,
             c1097,
             c298,
@@ -3457,7 +3457,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c298,
             c1094,
             c1095,
-            c382,
+            c376,
             c1096,
             c1097,
             c298,
@@ -3479,7 +3479,7 @@ def _equations_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, 
             c284*c412 - c291*c405,
             c288*c416 - c295*c409,
             c160*c163*c420 - c200*c414,
-            c11*c22*c419 - c412*c66,
+            c19*c22*c419 - c412*c66,
             -c134*c416 + c421*c90*c93,
             c240*c243*c420 - c244*c414,
             c215*c218*c419 - c219*c412,
@@ -3507,67 +3507,67 @@ def _equations_d_batch(a):
     c6 = c5**2
     c7 = c2 + c4 + c6
     c8 = 1/numpy.sqrt(c7)
-    c9 = -X_n21_z
-    c10 = X_n13_z + c9
+    c9 = -X_n21_x
+    c10 = X_n13_x + c9
     c11 = -c10
-    c12 = -X_n21_x
-    c13 = X_n13_x + c12
-    c14 = -c13
-    c15 = c14**2
-    c16 = -X_n21_y
-    c17 = X_n13_y + c16
-    c18 = -c17
-    c19 = c18**2
-    c20 = c11**2
-    c21 = c15 + c19 + c20
+    c12 = c11**2
+    c13 = -X_n21_y
+    c14 = X_n13_y + c13
+    c15 = -c14
+    c16 = c15**2
+    c17 = -X_n21_z
+    c18 = X_n13_z + c17
+    c19 = -c18
+    c20 = c19**2
+    c21 = c12 + c16 + c20
     c22 = 1/numpy.sqrt(c21)
-    c23 = c11*c22
+    c23 = c19*c22
     c24 = -c23
     c25 = -X_n13_z*c8 - c24
-    c26 = -X_n1b_z
-    c27 = X_n13_z + c26
+    c26 = -X_n1b_x
+    c27 = X_n13_x + c26
     c28 = -c27
-    c29 = -X_n1b_x
-    c30 = X_n13_x + c29
-    c31 = -c30
-    c32 = c31**2
-    c33 = -X_n1b_y
-    c34 = X_n13_y + c33
-    c35 = -c34
-    c36 = c35**2
-    c37 = c28**2
-    c38 = c32 + c36 + c37
+    c29 = c28**2
+    c30 = -X_n1b_y
+    c31 = X_n13_y + c30
+    c32 = -c31
+    c33 = c32**2
+    c34 = -X_n1b_z
+    c35 = X_n13_z + c34
+    c36 = -c35
+    c37 = c36**2
+    c38 = c29 + c33 + c37
     c39 = 1/numpy.sqrt(c38)
-    c40 = -X_n1c_z
-    c41 = X_n13_z + c40
+    c40 = -X_n1c_x
+    c41 = X_n13_x + c40
     c42 = -c41
-    c43 = -X_n1c_x
-    c44 = X_n13_x + c43
-    c45 = -c44
-    c46 = c45**2
-    c47 = -X_n1c_y
-    c48 = X_n13_y + c47
-    c49 = -c48
-    c50 = c49**2
-    c51 = c42**2
-    c52 = c46 + c50 + c51
+    c43 = c42**2
+    c44 = -X_n1c_y
+    c45 = X_n13_y + c44
+    c46 = -c45
+    c47 = c46**2
+    c48 = -X_n1c_z
+    c49 = X_n13_z + c48
+    c50 = -c49
+    c51 = c50**2
+    c52 = c43 + c47 + c51
     c53 = numpy.sqrt(c52)
     c54 = c53**(-1.0)
-    c55 = c42*c54
-    c56 = c28*c39 + c55
+    c55 = c50*c54
+    c56 = c36*c39 + c55
     c57 = c1 + c25*s_a2 + c56*s_s
     c58 = c0*g_y
-    c59 = c18*c22
+    c59 = c15*c22
     c60 = c3*c8 + c59
-    c61 = c49*c54
-    c62 = c35*c39 + c61
+    c61 = c46*c54
+    c62 = c32*c39 + c61
     c63 = c58 + c60*s_a2 + c62*s_s
     c64 = X_n13_y*c57 - X_n13_z*c63
     c65 = c0*g_x
-    c66 = c14*c22
+    c66 = c11*c22
     c67 = c5*c8 + c66
-    c68 = c45*c54
-    c69 = c31*c39 + c68
+    c68 = c42*c54
+    c69 = c28*c39 + c68
     c70 = c65 + c67*s_a2 + c69*s_s
     c71 = X_n13_x - 0.2598076211
     c72 = X_n13_z*c70 - c57*c71
@@ -3578,51 +3578,51 @@ def _equations_d_batch(a):
     c77 = c76**2
     c78 = c74 + c75 + c77
     c79 = 1/numpy.sqrt(c78)
-    c80 = -X_n23_y
-    c81 = X_n11_y + c80
+    c80 = -X_n23_x
+    c81 = X_n11_x + c80
     c82 = -c81
-    c83 = -X_n23_x
-    c84 = X_n11_x + c83
-    c85 = -c84
-    c86 = c85**2
-    c87 = c82**2
+    c83 = c82**2
+    c84 = -X_n23_y
+    c85 = X_n11_y + c84
+    c86 = -c85
+    c87 = c86**2
     c88 = -X_n23_z
     c89 = X_n11_z + c88
     c90 = -c89
     c91 = c90**2
-    c92 = c86 + c87 + c91
+    c92 = c83 + c87 + c91
     c93 = 1/numpy.sqrt(c92)
-    c94 = c82*c93
+    c94 = c86*c93
     c95 = -c94
     c96 = -X_n11_y*c79 - c95
-    c97 = -X_n1a_y
-    c98 = X_n11_y + c97
+    c97 = -X_n1a_x
+    c98 = X_n11_x + c97
     c99 = -c98
-    c100 = -X_n1a_x
-    c101 = X_n11_x + c100
-    c102 = -c101
-    c103 = c102**2
-    c104 = c99**2
+    c100 = c99**2
+    c101 = -X_n1a_y
+    c102 = X_n11_y + c101
+    c103 = -c102
+    c104 = c103**2
     c105 = -X_n1a_z
     c106 = X_n11_z + c105
     c107 = -c106
     c108 = c107**2
-    c109 = c103 + c104 + c108
+    c109 = c100 + c104 + c108
     c110 = numpy.sqrt(c109)
     c111 = c110**(-1.0)
-    c112 = c111*c99
-    c113 = X_n11_y + c47
+    c112 = c103*c111
+    c113 = X_n11_x + c40
     c114 = -c113
-    c115 = X_n11_x + c43
-    c116 = -c115
-    c117 = c116**2
-    c118 = c114**2
-    c119 = X_n11_z + c40
+    c115 = c114**2
+    c116 = X_n11_y + c44
+    c117 = -c116
+    c118 = c117**2
+    c119 = X_n11_z + c48
     c120 = -c119
     c121 = c120**2
-    c122 = c117 + c118 + c121
+    c122 = c115 + c118 + c121
     c123 = 1/numpy.sqrt(c122)
-    c124 = c112 + c114*c123
+    c124 = c112 + c117*c123
     c125 = c124*s_s + c58 + c96*s_a3
     c126 = X_n11_y + 0.225
     c127 = c90*c93
@@ -3632,63 +3632,63 @@ def _equations_d_batch(a):
     c131 = c120*c123 + c130
     c132 = c1 + c129*s_a3 + c131*s_s
     c133 = -X_n11_z*c125 + c126*c132
-    c134 = c85*c93
+    c134 = c82*c93
     c135 = c134 + c76*c79
-    c136 = c102*c111
-    c137 = c116*c123 + c136
+    c136 = c111*c99
+    c137 = c114*c123 + c136
     c138 = c135*s_a3 + c137*s_s + c65
     c139 = X_n11_x + 0.1299038106
     c140 = X_n11_z*c138 - c132*c139
     c141 = c125*c139 - c126*c138
-    c142 = -X_n12_y - 0.225
-    c143 = X_n12_z**2
-    c144 = X_n12_x + 0.1299038106
-    c145 = -c144
-    c146 = c145**2
-    c147 = c142**2
-    c148 = c143 + c146 + c147
+    c142 = X_n12_z**2
+    c143 = X_n12_x + 0.1299038106
+    c144 = -c143
+    c145 = c144**2
+    c146 = -X_n12_y - 0.225
+    c147 = c146**2
+    c148 = c142 + c145 + c147
     c149 = 1/numpy.sqrt(c148)
-    c150 = -X_n22_y
-    c151 = X_n12_y + c150
+    c150 = -X_n22_x
+    c151 = X_n12_x + c150
     c152 = -c151
-    c153 = -X_n22_x
-    c154 = X_n12_x + c153
-    c155 = -c154
-    c156 = c155**2
-    c157 = c152**2
+    c153 = c152**2
+    c154 = -X_n22_y
+    c155 = X_n12_y + c154
+    c156 = -c155
+    c157 = c156**2
     c158 = -X_n22_z
     c159 = X_n12_z + c158
     c160 = -c159
     c161 = c160**2
-    c162 = c156 + c157 + c161
+    c162 = c153 + c157 + c161
     c163 = 1/numpy.sqrt(c162)
-    c164 = c152*c163
-    c165 = c142*c149 + c164
-    c166 = X_n12_y + c97
+    c164 = c156*c163
+    c165 = c146*c149 + c164
+    c166 = X_n12_x + c97
     c167 = -c166
-    c168 = X_n12_x + c100
-    c169 = -c168
-    c170 = c169**2
-    c171 = c167**2
+    c168 = c167**2
+    c169 = X_n12_y + c101
+    c170 = -c169
+    c171 = c170**2
     c172 = X_n12_z + c105
     c173 = -c172
     c174 = c173**2
-    c175 = c170 + c171 + c174
+    c175 = c168 + c171 + c174
     c176 = 1/numpy.sqrt(c175)
-    c177 = X_n12_y + c33
+    c177 = X_n12_x + c26
     c178 = -c177
-    c179 = X_n12_x + c29
-    c180 = -c179
-    c181 = c180**2
-    c182 = c178**2
-    c183 = X_n12_z + c26
+    c179 = c178**2
+    c180 = X_n12_y + c30
+    c181 = -c180
+    c182 = c181**2
+    c183 = X_n12_z + c34
     c184 = -c183
     c185 = c184**2
-    c186 = c181 + c182 + c185
+    c186 = c179 + c182 + c185
     c187 = numpy.sqrt(c186)
     c188 = c187**(-1.0)
-    c189 = c178*c188
-    c190 = c167*c176 + c189
+    c189 = c181*c188
+    c190 = c170*c176 + c189
     c191 = c165*s_a1 + c190*s_s + c58
     c192 = X_n12_y - 0.225
     c193 = c160*c163
@@ -3698,43 +3698,43 @@ def _equations_d_batch(a):
     c197 = c173*c176 + c196
     c198 = c1 + c195*s_a1 + c197*s_s
     c199 = -X_n12_z*c191 + c192*c198
-    c200 = c155*c163
-    c201 = c145*c149 + c200
-    c202 = c180*c188
-    c203 = c169*c176 + c202
+    c200 = c152*c163
+    c201 = c144*c149 + c200
+    c202 = c178*c188
+    c203 = c167*c176 + c202
     c204 = c201*s_a1 + c203*s_s + c65
-    c205 = X_n12_z*c204 - c144*c198
-    c206 = c144*c191 - c192*c204
+    c205 = X_n12_z*c204 - c143*c198
+    c206 = c143*c191 - c192*c204
     c207 = 3*m_L*w3 + 3*m_n + m_tp
-    c208 = X_n1c_x + c12
+    c208 = X_n1c_x + c9
     c209 = -c208
     c210 = c209**2
-    c211 = X_n1c_y + c16
+    c211 = X_n1c_y + c13
     c212 = -c211
     c213 = c212**2
-    c214 = X_n1c_z + c9
+    c214 = X_n1c_z + c17
     c215 = -c214
     c216 = c215**2
     c217 = c210 + c213 + c216
     c218 = 1/numpy.sqrt(c217)
     c219 = c209*c218
-    c220 = X_n1b_x + c12
+    c220 = X_n1b_x + c9
     c221 = -c220
     c222 = c221**2
-    c223 = X_n1b_y + c16
+    c223 = X_n1b_y + c13
     c224 = -c223
     c225 = c224**2
-    c226 = X_n1b_z + c9
+    c226 = X_n1b_z + c17
     c227 = -c226
     c228 = c227**2
     c229 = c222 + c225 + c228
     c230 = 1/numpy.sqrt(c229)
     c231 = c230*f21
     c232 = c219*s_p2 - c221*c231 + c66*s_a2
-    c233 = X_n1b_x + c153
+    c233 = X_n1b_x + c150
     c234 = -c233
     c235 = c234**2
-    c236 = X_n1b_y + c150
+    c236 = X_n1b_y + c154
     c237 = -c236
     c238 = c237**2
     c239 = X_n1b_z + c158
@@ -3743,10 +3743,10 @@ def _equations_d_batch(a):
     c242 = c235 + c238 + c241
     c243 = 1/numpy.sqrt(c242)
     c244 = c234*c243
-    c245 = X_n1a_x + c153
+    c245 = X_n1a_x + c150
     c246 = -c245
     c247 = c246**2
-    c248 = X_n1a_y + c150
+    c248 = X_n1a_y + c154
     c249 = -c248
     c250 = c249**2
     c251 = X_n1a_z + c158
@@ -3756,10 +3756,10 @@ def _equations_d_batch(a):
     c255 = 1/numpy.sqrt(c254)
     c256 = c255*f22
     c257 = c200*s_a1 + c244*s_p1 - c246*c256
-    c258 = X_n1a_x + c83
+    c258 = X_n1a_x + c80
     c259 = -c258
     c260 = c259**2
-    c261 = X_n1a_y + c80
+    c261 = X_n1a_y + c84
     c262 = -c261
     c263 = c262**2
     c264 = X_n1a_z + c88
@@ -3768,10 +3768,10 @@ def _equations_d_batch(a):
     c267 = c260 + c263 + c266
     c268 = 1/numpy.sqrt(c267)
     c269 = c259*c268
-    c270 = X_n1c_x + c83
+    c270 = X_n1c_x + c80
     c271 = -c270
     c272 = c271**2
-    c273 = X_n1c_y + c80
+    c273 = X_n1c_y + c84
     c274 = -c273
     c275 = c274**2
     c276 = X_n1c_z + c88
@@ -3798,110 +3798,110 @@ def _equations_d_batch(a):
     c297 = c292 + c294 + c296
     c298 = a4*m_n + b4*m_L
     c299 = c298*g_x
-    c300 = c245**2
-    c301 = c248**2
-    c302 = c251**2
-    c303 = c300 + c301 + c302
-    c304 = 1/numpy.sqrt(c303)
-    c305 = c304*f22
-    c306 = -X_n1a_x - 0.1299038106
-    c307 = X_n1a_z**2
-    c308 = c306**2
-    c309 = -X_n1a_y - 0.225
-    c310 = c309**2
-    c311 = c307 + c308 + c310
+    c300 = X_n1a_z**2
+    c301 = -X_n1a_x - 0.1299038106
+    c302 = c301**2
+    c303 = -X_n1a_y - 0.225
+    c304 = c303**2
+    c305 = c300 + c302 + c304
+    c306 = 1/numpy.sqrt(c305)
+    c307 = c269 + c301*c306
+    c308 = c98**2
+    c309 = c102**2
+    c310 = c106**2
+    c311 = c308 + c309 + c310
     c312 = 1/numpy.sqrt(c311)
-    c313 = c269 + c306*c312
-    c314 = c101**2
-    c315 = c98**2
-    c316 = c106**2
-    c317 = c314 + c315 + c316
-    c318 = 1/numpy.sqrt(c317)
-    c319 = c168**2
-    c320 = c166**2
-    c321 = c172**2
-    c322 = c319 + c320 + c321
-    c323 = numpy.sqrt(c322)
-    c324 = c323**(-1.0)
-    c325 = c168*c324
-    c326 = c101*c318 + c325
+    c313 = c166**2
+    c314 = c169**2
+    c315 = c172**2
+    c316 = c313 + c314 + c315
+    c317 = numpy.sqrt(c316)
+    c318 = c317**(-1.0)
+    c319 = c166*c318
+    c320 = c312*c98 + c319
+    c321 = c245**2
+    c322 = c248**2
+    c323 = c251**2
+    c324 = c321 + c322 + c323
+    c325 = 1/numpy.sqrt(c324)
+    c326 = c325*f22
     c327 = c298*g_y
-    c328 = c288 + c309*c312
-    c329 = c166*c324
-    c330 = c318*c98 + c329
+    c328 = c288 + c303*c306
+    c329 = c169*c318
+    c330 = c102*c312 + c329
     c331 = c298*g_z
     c332 = -c295
-    c333 = -X_n1a_z*c312 - c332
-    c334 = c172*c324
-    c335 = c106*c318 + c334
-    c336 = c220**2
-    c337 = c223**2
-    c338 = c226**2
-    c339 = c336 + c337 + c338
-    c340 = 1/numpy.sqrt(c339)
-    c341 = c340*f21
-    c342 = -X_n1b_x - 0.1299038106
-    c343 = X_n1b_z**2
-    c344 = 0.225 - X_n1b_y
-    c345 = c344**2
-    c346 = c342**2
-    c347 = c343 + c345 + c346
+    c333 = -X_n1a_z*c306 - c332
+    c334 = c172*c318
+    c335 = c106*c312 + c334
+    c336 = X_n1b_z**2
+    c337 = 0.225 - X_n1b_y
+    c338 = c337**2
+    c339 = -X_n1b_x - 0.1299038106
+    c340 = c339**2
+    c341 = c336 + c338 + c340
+    c342 = 1/numpy.sqrt(c341)
+    c343 = c244 + c339*c342
+    c344 = c177**2
+    c345 = c180**2
+    c346 = c183**2
+    c347 = c344 + c345 + c346
     c348 = 1/numpy.sqrt(c347)
-    c349 = c244 + c342*c348
-    c350 = c179**2
-    c351 = c177**2
-    c352 = c183**2
-    c353 = c350 + c351 + c352
-    c354 = 1/numpy.sqrt(c353)
-    c355 = c30**2
-    c356 = c34**2
-    c357 = c27**2
-    c358 = c355 + c356 + c357
-    c359 = numpy.sqrt(c358)
-    c360 = c359**(-1.0)
-    c361 = c30*c360
-    c362 = c179*c354 + c361
-    c363 = c286 + c344*c348
-    c364 = c34*c360
-    c365 = c177*c354 + c364
+    c349 = c27**2
+    c350 = c31**2
+    c351 = c35**2
+    c352 = c349 + c350 + c351
+    c353 = numpy.sqrt(c352)
+    c354 = c353**(-1.0)
+    c355 = c27*c354
+    c356 = c177*c348 + c355
+    c357 = c220**2
+    c358 = c223**2
+    c359 = c226**2
+    c360 = c357 + c358 + c359
+    c361 = 1/numpy.sqrt(c360)
+    c362 = c361*f21
+    c363 = c286 + c337*c342
+    c364 = c31*c354
+    c365 = c180*c348 + c364
     c366 = -c293
-    c367 = -X_n1b_z*c348 - c366
-    c368 = c27*c360
-    c369 = c183*c354 + c368
-    c370 = c270**2
-    c371 = c273**2
-    c372 = c276**2
-    c373 = c370 + c371 + c372
-    c374 = 1/numpy.sqrt(c373)
-    c375 = c374*f23
-    c376 = 0.2598076211 - X_n1c_x
-    c377 = X_n1c_y**2
-    c378 = X_n1c_z**2
-    c379 = c376**2
+    c367 = -X_n1b_z*c342 - c366
+    c368 = c35*c354
+    c369 = c183*c348 + c368
+    c370 = X_n1c_y**2
+    c371 = X_n1c_z**2
+    c372 = 0.2598076211 - X_n1c_x
+    c373 = c372**2
+    c374 = c370 + c371 + c373
+    c375 = 1/numpy.sqrt(c374)
+    c376 = c219 + c372*c375
+    c377 = c113**2
+    c378 = c116**2
+    c379 = c119**2
     c380 = c377 + c378 + c379
-    c381 = 1/numpy.sqrt(c380)
-    c382 = c219 + c376*c381
-    c383 = c115**2
-    c384 = c113**2
-    c385 = c119**2
-    c386 = c383 + c384 + c385
-    c387 = numpy.sqrt(c386)
-    c388 = c387**(-1.0)
-    c389 = c115*c388
-    c390 = c44**2
-    c391 = c48**2
-    c392 = c41**2
+    c381 = numpy.sqrt(c380)
+    c382 = c381**(-1.0)
+    c383 = c113*c382
+    c384 = c41**2
+    c385 = c45**2
+    c386 = c49**2
+    c387 = c384 + c385 + c386
+    c388 = 1/numpy.sqrt(c387)
+    c389 = c383 + c388*c41
+    c390 = c270**2
+    c391 = c273**2
+    c392 = c276**2
     c393 = c390 + c391 + c392
     c394 = 1/numpy.sqrt(c393)
-    c395 = c389 + c394*c44
+    c395 = c394*f23
     c396 = -c284
-    c397 = -X_n1c_y*c381 - c396
-    c398 = c113*c388
-    c399 = c394*c48 + c398
+    c397 = -X_n1c_y*c375 - c396
+    c398 = c116*c382
+    c399 = c388*c45 + c398
     c400 = -c291
-    c401 = -X_n1c_z*c381 - c400
-    c402 = c119*c388
-    c403 = c394*c41 + c402
+    c401 = -X_n1c_z*c375 - c400
+    c402 = c119*c382
+    c403 = c388*c49 + c402
     c404 = -X_u_p_y
     c405 = X_n21_y + c404
     c406 = -c292
@@ -3924,307 +3924,307 @@ def _equations_d_batch(a):
     c423 = -c257
     c424 = -c282
     c425 = c21**(-3/2)
-    c426 = c11*c425
+    c426 = c19*c425
     c427 = c426*s_a2
-    c428 = c13*c427
-    c429 = c18*c425
+    c428 = c10*c427
+    c429 = c15*c425
     c430 = c429*s_a2
-    c431 = c13*c430
+    c431 = c10*c430
     c432 = X_n13_y*c428 - X_n13_z*c431
-    c433 = c14*c425
-    c434 = c13*c433
+    c433 = c11*c425
+    c434 = c10*c433
     c435 = s_a2*(c22 + c434)
     c436 = X_n13_z*c435 - c428*c71
-    c437 = -X_n13_y*c435 + c13*c18*c425*c71*s_a2
-    c438 = c433*s_a2
-    c439 = c17*c438
-    c440 = c17*c427
-    c441 = X_n13_z*c439 - c440*c71
-    c442 = c17*c429
-    c443 = c22 + c442
-    c444 = X_n13_y*c440 - X_n13_z*c443*s_a2
-    c445 = -X_n13_y*c439 + c443*c71*s_a2
-    c446 = c10*c438
-    c447 = -X_n13_y*c446 + c10*c18*c425*c71*s_a2
-    c448 = c10*c430
-    c449 = c10*c426
-    c450 = s_a2*(c22 + c449)
-    c451 = X_n13_y*c450 - X_n13_z*c448
-    c452 = X_n13_z*c446 - c450*c71
+    c437 = -X_n13_y*c435 + c10*c15*c425*c71*s_a2
+    c438 = c14*c429
+    c439 = c22 + c438
+    c440 = c14*c427
+    c441 = X_n13_y*c440 - X_n13_z*c439*s_a2
+    c442 = c433*s_a2
+    c443 = c14*c442
+    c444 = X_n13_z*c443 - c440*c71
+    c445 = -X_n13_y*c443 + c439*c71*s_a2
+    c446 = c18*c426
+    c447 = s_a2*(c22 + c446)
+    c448 = c18*c430
+    c449 = X_n13_y*c447 - X_n13_z*c448
+    c450 = c18*c442
+    c451 = X_n13_z*c450 - c447*c71
+    c452 = -X_n13_y*c450 + c15*c18*c425*c71*s_a2
     c453 = c7**(-3/2)
     c454 = c453*c5
     c455 = c38**(-3/2)
-    c456 = c31*c455
+    c456 = c28*c455
     c457 = c52**(-3/2)
-    c458 = c45*c457
-    c459 = s_a2*(-X_n13_z*c454 + c11*c14*c425) + s_s*(c28*c456 + c42*c458)
+    c458 = c42*c457
+    c459 = s_a2*(-X_n13_z*c454 + c11*c19*c425) + s_s*(c36*c456 + c458*c50)
     c460 = X_n13_y*c459
-    c461 = c18*c433
-    c462 = s_a2*(c3*c454 + c461) + s_s*(c35*c456 + c458*c49)
+    c461 = c15*c433
+    c462 = s_a2*(c3*c454 + c461) + s_s*(c32*c456 + c458*c46)
     c463 = X_n13_z*c462
     c464 = c460 - c463
-    c465 = c15*c425
+    c465 = c12*c425
     c466 = -c22 - c8
     c467 = -c39 - c54
-    c468 = s_a2*(c453*c6 + c465 + c466) + s_s*(c32*c455 + c457*c46 + c467)
+    c468 = s_a2*(c453*c6 + c465 + c466) + s_s*(c29*c455 + c43*c457 + c467)
     c469 = X_n13_z*c468 - c459*c71 - c57
     c470 = -X_n13_y*c468 + c462*c71 + c63
-    c471 = c35*c455
-    c472 = c457*c49
-    c473 = s_a2*(-X_n13_z*c3*c453 + c11*c18*c425) + s_s*(c28*c471 + c42*c472)
-    c474 = -c473*c71
-    c475 = c463 + c474
-    c476 = c19*c425
-    c477 = s_a2*(c4*c453 + c466 + c476) + s_s*(c36*c455 + c457*c50 + c467)
-    c478 = X_n13_y*c473 - X_n13_z*c477 + c57
-    c479 = -X_n13_y*c462 + c477*c71 - c70
-    c480 = -c460 - c474
-    c481 = c20*c425
-    c482 = s_a2*(c2*c453 + c466 + c481) + s_s*(c37*c455 + c457*c51 + c467)
-    c483 = X_n13_z*c459 - c482*c71 + c70
-    c484 = X_n13_y*c482 - X_n13_z*c473 - c63
-    c485 = c30*s_s
-    c486 = c28*c455
+    c471 = c32*c455
+    c472 = c457*c46
+    c473 = s_a2*(-X_n13_z*c3*c453 + c15*c19*c425) + s_s*(c36*c471 + c472*c50)
+    c474 = c16*c425
+    c475 = s_a2*(c4*c453 + c466 + c474) + s_s*(c33*c455 + c457*c47 + c467)
+    c476 = X_n13_y*c473 - X_n13_z*c475 + c57
+    c477 = -c473*c71
+    c478 = c463 + c477
+    c479 = -X_n13_y*c462 + c475*c71 - c70
+    c480 = c20*c425
+    c481 = s_a2*(c2*c453 + c466 + c480) + s_s*(c37*c455 + c457*c51 + c467)
+    c482 = X_n13_y*c481 - X_n13_z*c473 - c63
+    c483 = X_n13_z*c459 - c481*c71 + c70
+    c484 = -c460 - c477
+    c485 = c27*s_s
+    c486 = c36*c455
     c487 = c485*c486
     c488 = X_n13_y*c487 - X_n13_z*c471*c485
-    c489 = s_s*(c30*c456 + c39)
+    c489 = s_s*(c27*c456 + c39)
     c490 = X_n13_z*c489 - c487*c71
-    c491 = -X_n13_y*c489 + c30*c35*c455*c71*s_s
-    c492 = c34*s_s
-    c493 = c456*c492
-    c494 = c486*c492
-    c495 = X_n13_z*c493 - c494*c71
-    c496 = c34*c471 + c39
-    c497 = X_n13_y*c494 - X_n13_z*c496*s_s
-    c498 = -X_n13_y*c493 + c496*c71*s_s
-    c499 = c27*s_s
-    c500 = -X_n13_y*c456*c499 + c27*c35*c455*c71*s_s
-    c501 = X_n13_z*c499
-    c502 = c27*c28
-    c503 = s_s*(c39 + c455*c502)
-    c504 = X_n13_y*c503 - c471*c501
-    c505 = c456*c501 - c503*c71
-    c506 = c44*s_s
-    c507 = c42*c457
+    c491 = -X_n13_y*c489 + c27*c32*c455*c71*s_s
+    c492 = c31*c471 + c39
+    c493 = c31*s_s
+    c494 = c486*c493
+    c495 = X_n13_y*c494 - X_n13_z*c492*s_s
+    c496 = c456*c493
+    c497 = X_n13_z*c496 - c494*c71
+    c498 = -X_n13_y*c496 + c492*c71*s_s
+    c499 = c35*c36
+    c500 = s_s*(c39 + c455*c499)
+    c501 = c35*s_s
+    c502 = X_n13_z*c501
+    c503 = X_n13_y*c500 - c471*c502
+    c504 = c456*c502 - c500*c71
+    c505 = -X_n13_y*c456*c501 + c32*c35*c455*c71*s_s
+    c506 = c41*s_s
+    c507 = c457*c50
     c508 = c506*c507
     c509 = X_n13_y*c508 - X_n13_z*c472*c506
-    c510 = s_s*(c44*c458 + c54)
+    c510 = s_s*(c41*c458 + c54)
     c511 = X_n13_z*c510 - c508*c71
-    c512 = -X_n13_y*c510 + c44*c457*c49*c71*s_s
-    c513 = c48*s_s
-    c514 = c458*c513
-    c515 = c507*c513
-    c516 = X_n13_z*c514 - c515*c71
-    c517 = c472*c48 + c54
-    c518 = X_n13_y*c515 - X_n13_z*c517*s_s
-    c519 = -X_n13_y*c514 + c517*c71*s_s
-    c520 = c41*s_s
-    c521 = -X_n13_y*c458*c520 + c41*c457*c49*c71*s_s
-    c522 = X_n13_z*c520
-    c523 = c41*c42
-    c524 = s_s*(c457*c523 + c54)
-    c525 = X_n13_y*c524 - c472*c522
-    c526 = c458*c522 - c524*c71
+    c512 = -X_n13_y*c510 + c41*c457*c46*c71*s_s
+    c513 = c45*c472 + c54
+    c514 = c45*s_s
+    c515 = c507*c514
+    c516 = X_n13_y*c515 - X_n13_z*c513*s_s
+    c517 = c458*c514
+    c518 = X_n13_z*c517 - c515*c71
+    c519 = -X_n13_y*c517 + c513*c71*s_s
+    c520 = c49*c50
+    c521 = s_s*(c457*c520 + c54)
+    c522 = c49*s_s
+    c523 = X_n13_z*c522
+    c524 = X_n13_y*c521 - c472*c523
+    c525 = c458*c523 - c521*c71
+    c526 = -X_n13_y*c458*c522 + c457*c46*c49*c71*s_s
     c527 = c92**(-3/2)
-    c528 = c527*c82
+    c528 = c527*c86
     c529 = c528*s_a3
-    c530 = c529*c84
-    c531 = -X_n11_z*c530 + c126*c527*c84*c90*s_a3
-    c532 = c527*c90
-    c533 = c532*s_a3
-    c534 = c533*c84
-    c535 = c527*c85
-    c536 = c535*c84
-    c537 = s_a3*(c536 + c93)
-    c538 = X_n11_z*c537 - c139*c534
-    c539 = -c126*c537 + c139*c530
-    c540 = c535*s_a3
-    c541 = c540*c81
-    c542 = c533*c81
-    c543 = X_n11_z*c541 - c139*c542
-    c544 = c528*c81
-    c545 = c544 + c93
-    c546 = -X_n11_z*c545*s_a3 + c126*c527*c81*c90*s_a3
-    c547 = -c126*c541 + c139*c545*s_a3
-    c548 = c540*c89
-    c549 = -c126*c548 + c139*c527*c82*c89*s_a3
+    c530 = c529*c81
+    c531 = -X_n11_z*c530 + c126*c527*c81*c90*s_a3
+    c532 = c527*c82
+    c533 = c532*c81
+    c534 = s_a3*(c533 + c93)
+    c535 = c527*c90
+    c536 = c535*s_a3
+    c537 = c536*c81
+    c538 = X_n11_z*c534 - c139*c537
+    c539 = -c126*c534 + c139*c530
+    c540 = c528*c85
+    c541 = c540 + c93
+    c542 = -X_n11_z*c541*s_a3 + c126*c527*c85*c90*s_a3
+    c543 = c532*s_a3
+    c544 = c543*c85
+    c545 = c536*c85
+    c546 = X_n11_z*c544 - c139*c545
+    c547 = -c126*c544 + c139*c541*s_a3
+    c548 = c535*c89
+    c549 = c548 + c93
     c550 = c529*c89
-    c551 = c532*c89
-    c552 = c551 + c93
-    c553 = -X_n11_z*c550 + c126*c552*s_a3
-    c554 = X_n11_z*c548 - c139*c552*s_a3
+    c551 = -X_n11_z*c550 + c126*c549*s_a3
+    c552 = c543*c89
+    c553 = X_n11_z*c552 - c139*c549*s_a3
+    c554 = -c126*c552 + c139*c527*c86*c89*s_a3
     c555 = c78**(-3/2)
     c556 = c555*c76
     c557 = c109**(-3/2)
-    c558 = c102*c557
+    c558 = c557*c99
     c559 = c122**(-3/2)
-    c560 = c116*c559
-    c561 = s_a3*(-X_n11_y*c556 + c527*c82*c85) + s_s*(c114*c560 + c558*c99)
+    c560 = c114*c559
+    c561 = s_a3*(-X_n11_y*c556 + c527*c82*c86) + s_s*(c103*c558 + c117*c560)
     c562 = X_n11_z*c561
-    c563 = s_a3*(-X_n11_z*c556 + c527*c85*c90) + s_s*(c107*c558 + c120*c560)
+    c563 = s_a3*(-X_n11_z*c556 + c527*c82*c90) + s_s*(c107*c558 + c120*c560)
     c564 = -c126*c563
     c565 = -c562 - c564
-    c566 = c527*c86
+    c566 = c527*c83
     c567 = -c79 - c93
     c568 = -c111 - c123
-    c569 = s_a3*(c555*c77 + c566 + c567) + s_s*(c103*c557 + c117*c559 + c568)
-    c570 = c125 - c126*c569 + c139*c561
-    c571 = X_n11_z*c569 - c132 - c139*c563
+    c569 = s_a3*(c555*c77 + c566 + c567) + s_s*(c100*c557 + c115*c559 + c568)
+    c570 = X_n11_z*c569 - c132 - c139*c563
+    c571 = c125 - c126*c569 + c139*c561
     c572 = c528*c90
-    c573 = c557*c99
-    c574 = c114*c559
+    c573 = c103*c557
+    c574 = c117*c559
     c575 = s_a3*(X_n11_y*X_n11_z*c555 + c572) + s_s*(c107*c573 + c120*c574)
-    c576 = c139*c575
-    c577 = c562 - c576
-    c578 = c527*c87
-    c579 = s_a3*(c555*c74 + c567 + c578) + s_s*(c104*c557 + c118*c559 + c568)
-    c580 = -X_n11_z*c579 + c126*c575 + c132
-    c581 = -c126*c561 - c138 + c139*c579
-    c582 = c564 + c576
-    c583 = c527*c91
-    c584 = s_a3*(c555*c75 + c567 + c583) + s_s*(c108*c557 + c121*c559 + c568)
-    c585 = -X_n11_z*c575 - c125 + c126*c584
-    c586 = X_n11_z*c563 + c138 - c139*c584
-    c587 = c101*s_s
+    c576 = c527*c87
+    c577 = s_a3*(c555*c74 + c567 + c576) + s_s*(c104*c557 + c118*c559 + c568)
+    c578 = -X_n11_z*c577 + c126*c575 + c132
+    c579 = c139*c575
+    c580 = c562 - c579
+    c581 = -c126*c561 - c138 + c139*c577
+    c582 = c527*c91
+    c583 = s_a3*(c555*c75 + c567 + c582) + s_s*(c108*c557 + c121*c559 + c568)
+    c584 = -X_n11_z*c575 - c125 + c126*c583
+    c585 = X_n11_z*c563 + c138 - c139*c583
+    c586 = c564 + c579
+    c587 = c98*s_s
     c588 = c573*c587
-    c589 = -X_n11_z*c588 + c101*c107*c126*c557*s_s
-    c590 = c107*c557
-    c591 = s_s*(c101*c558 + c111)
-    c592 = X_n11_z*c591 - c139*c587*c590
-    c593 = -c126*c591 + c139*c588
-    c594 = c98*s_s
-    c595 = c558*c594
-    c596 = X_n11_z*c595 - c139*c590*c594
-    c597 = c111 + c573*c98
-    c598 = -X_n11_z*c597*s_s + c107*c126*c557*c98*s_s
-    c599 = -c126*c595 + c139*c597*s_s
-    c600 = c106*s_s
-    c601 = c106*c139*c557*c99*s_s - c126*c558*c600
-    c602 = X_n11_z*c600
-    c603 = c106*c107
-    c604 = c111 + c557*c603
-    c605 = c126*c604*s_s - c573*c602
-    c606 = -c139*c604*s_s + c558*c602
-    c607 = c115*s_s
+    c589 = -X_n11_z*c588 + c107*c126*c557*c98*s_s
+    c590 = s_s*(c111 + c558*c98)
+    c591 = c107*c557
+    c592 = X_n11_z*c590 - c139*c587*c591
+    c593 = -c126*c590 + c139*c588
+    c594 = c102*c573 + c111
+    c595 = -X_n11_z*c594*s_s + c102*c107*c126*c557*s_s
+    c596 = c102*s_s
+    c597 = c558*c596
+    c598 = X_n11_z*c597 - c139*c591*c596
+    c599 = -c126*c597 + c139*c594*s_s
+    c600 = c106*c107
+    c601 = c111 + c557*c600
+    c602 = c106*s_s
+    c603 = X_n11_z*c602
+    c604 = c126*c601*s_s - c573*c603
+    c605 = -c139*c601*s_s + c558*c603
+    c606 = c103*c106*c139*c557*s_s - c126*c558*c602
+    c607 = c113*s_s
     c608 = c574*c607
-    c609 = -X_n11_z*c608 + c115*c120*c126*c559*s_s
-    c610 = c120*c559
-    c611 = s_s*(c115*c560 + c123)
-    c612 = X_n11_z*c611 - c139*c607*c610
-    c613 = -c126*c611 + c139*c608
-    c614 = c113*s_s
-    c615 = c560*c614
-    c616 = X_n11_z*c615 - c139*c610*c614
-    c617 = c113*c574 + c123
-    c618 = -X_n11_z*c617*s_s + c113*c120*c126*c559*s_s
-    c619 = -c126*c615 + c139*c617*s_s
-    c620 = c119*s_s
-    c621 = c114*c119*c139*c559*s_s - c126*c560*c620
-    c622 = X_n11_z*c620
-    c623 = c119*c120
-    c624 = c123 + c559*c623
-    c625 = c126*c624*s_s - c574*c622
-    c626 = -c139*c624*s_s + c560*c622
+    c609 = -X_n11_z*c608 + c113*c120*c126*c559*s_s
+    c610 = s_s*(c113*c560 + c123)
+    c611 = c120*c559
+    c612 = X_n11_z*c610 - c139*c607*c611
+    c613 = -c126*c610 + c139*c608
+    c614 = c116*c574 + c123
+    c615 = -X_n11_z*c614*s_s + c116*c120*c126*c559*s_s
+    c616 = c116*s_s
+    c617 = c560*c616
+    c618 = X_n11_z*c617 - c139*c611*c616
+    c619 = -c126*c617 + c139*c614*s_s
+    c620 = c119*c120
+    c621 = c123 + c559*c620
+    c622 = c119*s_s
+    c623 = X_n11_z*c622
+    c624 = c126*c621*s_s - c574*c623
+    c625 = -c139*c621*s_s + c560*c623
+    c626 = c117*c119*c139*c559*s_s - c126*c560*c622
     c627 = c162**(-3/2)
-    c628 = c152*c627
+    c628 = c156*c627
     c629 = c628*s_a1
-    c630 = c154*c629
-    c631 = -X_n12_z*c630 + c154*c160*c192*c627*s_a1
-    c632 = c160*c627
-    c633 = c632*s_a1
-    c634 = c154*c633
-    c635 = c155*c627
-    c636 = c154*c635
-    c637 = s_a1*(c163 + c636)
-    c638 = X_n12_z*c637 - c144*c634
-    c639 = c144*c630 - c192*c637
-    c640 = c635*s_a1
-    c641 = c151*c640
-    c642 = c151*c633
-    c643 = X_n12_z*c641 - c144*c642
-    c644 = c151*c628
-    c645 = c163 + c644
-    c646 = -X_n12_z*c645*s_a1 + c151*c160*c192*c627*s_a1
-    c647 = c144*c645*s_a1 - c192*c641
-    c648 = c159*c640
-    c649 = c144*c152*c159*c627*s_a1 - c192*c648
+    c630 = c151*c629
+    c631 = -X_n12_z*c630 + c151*c160*c192*c627*s_a1
+    c632 = c152*c627
+    c633 = c151*c632
+    c634 = s_a1*(c163 + c633)
+    c635 = c160*c627
+    c636 = c635*s_a1
+    c637 = c151*c636
+    c638 = X_n12_z*c634 - c143*c637
+    c639 = c143*c630 - c192*c634
+    c640 = c155*c628
+    c641 = c163 + c640
+    c642 = -X_n12_z*c641*s_a1 + c155*c160*c192*c627*s_a1
+    c643 = c632*s_a1
+    c644 = c155*c643
+    c645 = c155*c636
+    c646 = X_n12_z*c644 - c143*c645
+    c647 = c143*c641*s_a1 - c192*c644
+    c648 = c159*c635
+    c649 = c163 + c648
     c650 = c159*c629
-    c651 = c159*c632
-    c652 = c163 + c651
-    c653 = -X_n12_z*c650 + c192*c652*s_a1
-    c654 = X_n12_z*c648 - c144*c652*s_a1
+    c651 = -X_n12_z*c650 + c192*c649*s_a1
+    c652 = c159*c643
+    c653 = X_n12_z*c652 - c143*c649*s_a1
+    c654 = c143*c156*c159*c627*s_a1 - c192*c652
     c655 = c148**(-3/2)
-    c656 = c145*c655
-    c657 = c152*c635
+    c656 = c144*c655
+    c657 = c156*c632
     c658 = c175**(-3/2)
-    c659 = c169*c658
+    c659 = c167*c658
     c660 = c186**(-3/2)
-    c661 = c180*c660
-    c662 = s_a1*(c142*c656 + c657) + s_s*(c167*c659 + c178*c661)
+    c661 = c178*c660
+    c662 = s_a1*(c146*c656 + c657) + s_s*(c170*c659 + c181*c661)
     c663 = X_n12_z*c662
-    c664 = s_a1*(-X_n12_z*c656 + c155*c160*c627) + s_s*(c173*c659 + c184*c661)
+    c664 = s_a1*(-X_n12_z*c656 + c152*c160*c627) + s_s*(c173*c659 + c184*c661)
     c665 = -c192*c664
     c666 = -c663 - c665
-    c667 = c156*c627
+    c667 = c153*c627
     c668 = -c149 - c163
     c669 = -c176 - c188
-    c670 = s_a1*(c146*c655 + c667 + c668) + s_s*(c170*c658 + c181*c660 + c669)
-    c671 = X_n12_z*c670 - c144*c664 - c198
-    c672 = c144*c662 + c191 - c192*c670
-    c673 = c167*c658
-    c674 = c178*c660
-    c675 = s_a1*(-X_n12_z*c142*c655 + c152*c160*c627) + s_s*(c173*c673 + c184*c674)
-    c676 = c144*c675
-    c677 = c663 - c676
-    c678 = c157*c627
-    c679 = s_a1*(c147*c655 + c668 + c678) + s_s*(c171*c658 + c182*c660 + c669)
-    c680 = -X_n12_z*c679 + c192*c675 + c198
-    c681 = c144*c679 - c192*c662 - c204
-    c682 = c665 + c676
-    c683 = c161*c627
-    c684 = s_a1*(c143*c655 + c668 + c683) + s_s*(c174*c658 + c185*c660 + c669)
-    c685 = X_n12_z*c664 - c144*c684 + c204
-    c686 = -X_n12_z*c675 - c191 + c192*c684
-    c687 = c179*s_s
+    c670 = s_a1*(c145*c655 + c667 + c668) + s_s*(c168*c658 + c179*c660 + c669)
+    c671 = X_n12_z*c670 - c143*c664 - c198
+    c672 = c143*c662 + c191 - c192*c670
+    c673 = c170*c658
+    c674 = c181*c660
+    c675 = s_a1*(-X_n12_z*c146*c655 + c156*c160*c627) + s_s*(c173*c673 + c184*c674)
+    c676 = c157*c627
+    c677 = s_a1*(c147*c655 + c668 + c676) + s_s*(c171*c658 + c182*c660 + c669)
+    c678 = -X_n12_z*c677 + c192*c675 + c198
+    c679 = c143*c675
+    c680 = c663 - c679
+    c681 = c143*c677 - c192*c662 - c204
+    c682 = c161*c627
+    c683 = s_a1*(c142*c655 + c668 + c682) + s_s*(c174*c658 + c185*c660 + c669)
+    c684 = -X_n12_z*c675 - c191 + c192*c683
+    c685 = X_n12_z*c664 - c143*c683 + c204
+    c686 = c665 + c679
+    c687 = c177*s_s
     c688 = c674*c687
-    c689 = -X_n12_z*c688 + c179*c184*c192*c660*s_s
-    c690 = c184*c660
-    c691 = s_s*(c179*c661 + c188)
-    c692 = X_n12_z*c691 - c144*c687*c690
-    c693 = c144*c688 - c192*c691
-    c694 = c177*s_s
-    c695 = c661*c694
-    c696 = X_n12_z*c695 - c144*c690*c694
-    c697 = c177*c674 + c188
-    c698 = -X_n12_z*c697*s_s + c177*c184*c192*c660*s_s
-    c699 = c144*c697*s_s - c192*c695
-    c700 = c183*s_s
-    c701 = c144*c178*c183*c660*s_s - c192*c661*c700
-    c702 = X_n12_z*c700
-    c703 = c183*c184
-    c704 = c188 + c660*c703
-    c705 = c192*c704*s_s - c674*c702
-    c706 = -c144*c704*s_s + c661*c702
-    c707 = c168*s_s
+    c689 = -X_n12_z*c688 + c177*c184*c192*c660*s_s
+    c690 = s_s*(c177*c661 + c188)
+    c691 = c184*c660
+    c692 = X_n12_z*c690 - c143*c687*c691
+    c693 = c143*c688 - c192*c690
+    c694 = c180*c674 + c188
+    c695 = -X_n12_z*c694*s_s + c180*c184*c192*c660*s_s
+    c696 = c180*s_s
+    c697 = c661*c696
+    c698 = X_n12_z*c697 - c143*c691*c696
+    c699 = c143*c694*s_s - c192*c697
+    c700 = c183*c184
+    c701 = c188 + c660*c700
+    c702 = c183*s_s
+    c703 = X_n12_z*c702
+    c704 = c192*c701*s_s - c674*c703
+    c705 = -c143*c701*s_s + c661*c703
+    c706 = c143*c181*c183*c660*s_s - c192*c661*c702
+    c707 = c166*s_s
     c708 = c673*c707
-    c709 = -X_n12_z*c708 + c168*c173*c192*c658*s_s
-    c710 = c173*c658
-    c711 = s_s*(c168*c659 + c176)
-    c712 = X_n12_z*c711 - c144*c707*c710
-    c713 = c144*c708 - c192*c711
-    c714 = c166*s_s
-    c715 = c659*c714
-    c716 = X_n12_z*c715 - c144*c710*c714
-    c717 = c166*c673 + c176
-    c718 = -X_n12_z*c717*s_s + c166*c173*c192*c658*s_s
-    c719 = c144*c717*s_s - c192*c715
-    c720 = c172*s_s
-    c721 = c144*c167*c172*c658*s_s - c192*c659*c720
-    c722 = X_n12_z*c720
-    c723 = c172*c173
-    c724 = c176 + c658*c723
-    c725 = c192*c724*s_s - c673*c722
-    c726 = -c144*c724*s_s + c659*c722
+    c709 = -X_n12_z*c708 + c166*c173*c192*c658*s_s
+    c710 = s_s*(c166*c659 + c176)
+    c711 = c173*c658
+    c712 = X_n12_z*c710 - c143*c707*c711
+    c713 = c143*c708 - c192*c710
+    c714 = c169*c673 + c176
+    c715 = -X_n12_z*c714*s_s + c169*c173*c192*c658*s_s
+    c716 = c169*s_s
+    c717 = c659*c716
+    c718 = X_n12_z*c717 - c143*c711*c716
+    c719 = c143*c714*s_s - c192*c717
+    c720 = c172*c173
+    c721 = c176 + c658*c720
+    c722 = c172*s_s
+    c723 = X_n12_z*c722
+    c724 = c192*c721*s_s - c673*c723
+    c725 = -c143*c721*s_s + c659*c723
+    c726 = c143*c170*c172*c658*s_s - c192*c659*c722
     c727 = c217**(-3/2)
     c728 = c209*c727
     c729 = c208*c728
@@ -4236,9 +4236,9 @@ def _equations_d_batch(a):
     c735 = c220*c221*c730*f21 - c434*s_a2 - c729*s_p2 - c734
     c736 = c728*s_p2
     c737 = c211*c736
-    c738 = c221*c223*c730*f21 - c439 - c737
+    c738 = c221*c223*c730*f21 - c443 - c737
     c739 = c214*c736
-    c740 = c221*c226*c730*f21 - c446 - c739
+    c740 = c221*c226*c730*f21 - c450 - c739
     c741 = c242**(-3/2)
     c742 = c234*c741
     c743 = c233*c742
@@ -4247,12 +4247,12 @@ def _equations_d_batch(a):
     c746 = c243*s_p1
     c747 = c163*s_a1
     c748 = c745 + c746 + c747
-    c749 = c245*c246*c744*f22 - c636*s_a1 - c743*s_p1 - c748
+    c749 = c245*c246*c744*f22 - c633*s_a1 - c743*s_p1 - c748
     c750 = c742*s_p1
     c751 = c236*c750
-    c752 = c246*c248*c744*f22 - c641 - c751
+    c752 = c246*c248*c744*f22 - c644 - c751
     c753 = c239*c750
-    c754 = c246*c251*c744*f22 - c648 - c753
+    c754 = c246*c251*c744*f22 - c652 - c753
     c755 = c267**(-3/2)
     c756 = c259*c755
     c757 = c258*c756
@@ -4261,29 +4261,29 @@ def _equations_d_batch(a):
     c760 = c268*s_p3
     c761 = c93*s_a3
     c762 = c759 + c760 + c761
-    c763 = c270*c271*c758*f23 - c536*s_a3 - c757*s_p3 - c762
+    c763 = c270*c271*c758*f23 - c533*s_a3 - c757*s_p3 - c762
     c764 = c756*s_p3
     c765 = c261*c764
-    c766 = c271*c273*c758*f23 - c541 - c765
+    c766 = c271*c273*c758*f23 - c544 - c765
     c767 = c264*c764
-    c768 = c271*c276*c758*f23 - c548 - c767
+    c768 = c271*c276*c758*f23 - c552 - c767
     c769 = -c761
     c770 = -c566*s_a3 - c769
-    c771 = c535*c82*s_a3
+    c771 = c532*c86*s_a3
     c772 = -c771
-    c773 = c535*c90*s_a3
+    c773 = c532*c90*s_a3
     c774 = -c773
     c775 = -c747
     c776 = -c667*s_a1 - c775
     c777 = c657*s_a1
     c778 = -c777
-    c779 = c160*c635*s_a1
+    c779 = c160*c632*s_a1
     c780 = -c779
     c781 = -c733
     c782 = -c465*s_a2 - c781
     c783 = c461*s_a2
     c784 = -c783
-    c785 = c11*c433*s_a2
+    c785 = c19*c433*s_a2
     c786 = -c785
     c787 = c235*c741
     c788 = c787*s_p1
@@ -4325,7 +4325,7 @@ def _equations_d_batch(a):
     c824 = c208*c823
     c825 = c220*c224*c730*f21 - c431 - c824
     c826 = c211*c822
-    c827 = c223*c224*c730*f21 - c442*s_a2 - c734 - c826*s_p2
+    c827 = c223*c224*c730*f21 - c438*s_a2 - c734 - c826*s_p2
     c828 = c214*c823
     c829 = c224*c226*c730*f21 - c448 - c828
     c830 = c237*c741
@@ -4333,7 +4333,7 @@ def _equations_d_batch(a):
     c832 = c233*c831
     c833 = c245*c249*c744*f22 - c630 - c832
     c834 = c236*c830
-    c835 = c248*c249*c744*f22 - c644*s_a1 - c748 - c834*s_p1
+    c835 = c248*c249*c744*f22 - c640*s_a1 - c748 - c834*s_p1
     c836 = c239*c831
     c837 = c249*c251*c744*f22 - c650 - c836
     c838 = c262*c755
@@ -4341,17 +4341,17 @@ def _equations_d_batch(a):
     c840 = c258*c839
     c841 = c270*c274*c758*f23 - c530 - c840
     c842 = c261*c838
-    c843 = c273*c274*c758*f23 - c544*s_a3 - c762 - c842*s_p3
+    c843 = c273*c274*c758*f23 - c540*s_a3 - c762 - c842*s_p3
     c844 = c264*c839
     c845 = c274*c276*c758*f23 - c550 - c844
-    c846 = -c578*s_a3 - c769
+    c846 = -c576*s_a3 - c769
     c847 = c572*s_a3
     c848 = -c847
-    c849 = -c678*s_a1 - c775
+    c849 = -c676*s_a1 - c775
     c850 = c160*c628*s_a1
     c851 = -c850
-    c852 = -c476*s_a2 - c781
-    c853 = c11*c429*s_a2
+    c852 = -c474*s_a2 - c781
+    c853 = c19*c429*s_a2
     c854 = -c853
     c855 = c238*c741
     c856 = c855*s_p1
@@ -4379,26 +4379,26 @@ def _equations_d_batch(a):
     c878 = c211*c875
     c879 = c223*c227*c730*f21 - c440 - c878
     c880 = c214*c874
-    c881 = c226*c227*c730*f21 - c449*s_a2 - c734 - c880*s_p2
+    c881 = c226*c227*c730*f21 - c446*s_a2 - c734 - c880*s_p2
     c882 = c240*c741
     c883 = c882*s_p1
     c884 = c233*c883
-    c885 = c245*c252*c744*f22 - c634 - c884
+    c885 = c245*c252*c744*f22 - c637 - c884
     c886 = c236*c883
-    c887 = c248*c252*c744*f22 - c642 - c886
+    c887 = c248*c252*c744*f22 - c645 - c886
     c888 = c239*c882
-    c889 = c251*c252*c744*f22 - c651*s_a1 - c748 - c888*s_p1
+    c889 = c251*c252*c744*f22 - c648*s_a1 - c748 - c888*s_p1
     c890 = c265*c755
     c891 = c890*s_p3
     c892 = c258*c891
-    c893 = c270*c277*c758*f23 - c534 - c892
+    c893 = c270*c277*c758*f23 - c537 - c892
     c894 = c261*c891
-    c895 = c273*c277*c758*f23 - c542 - c894
+    c895 = c273*c277*c758*f23 - c545 - c894
     c896 = c264*c890
-    c897 = c276*c277*c758*f23 - c551*s_a3 - c762 - c896*s_p3
-    c898 = -c583*s_a3 - c769
-    c899 = -c683*s_a1 - c775
-    c900 = -c481*s_a2 - c781
+    c897 = c276*c277*c758*f23 - c548*s_a3 - c762 - c896*s_p3
+    c898 = -c582*s_a3 - c769
+    c899 = -c682*s_a1 - c775
+    c900 = -c480*s_a2 - c781
     c901 = c241*c741
     c902 = c901*s_p1
     c903 = c228*c789 + c731
@@ -4408,86 +4408,86 @@ def _equations_d_batch(a):
     c907 = c216*c727
     c908 = c907*s_p2
     c909 = c278*c813 + c759
-    c910 = -c305
-    c911 = f22/c303**(3/2)
+    c910 = -c326
+    c911 = f22/c324**(3/2)
     c912 = c245*c911
     c913 = c248*c912
     c914 = c251*c912
-    c915 = c317**(-3/2)
-    c916 = c101*c915
+    c915 = c311**(-3/2)
+    c916 = c915*c98
     c917 = c916*s_s
-    c918 = c322**(-3/2)
-    c919 = c168*c918
+    c918 = c316**(-3/2)
+    c919 = c166*c918
     c920 = c919*s_s
-    c921 = c311**(-3/2)
-    c922 = -c268 - c312
-    c923 = -c318 - c324
-    c924 = c306*c921
-    c925 = s_p3*(c309*c924 + c805) + s_s*(c166*c919 + c916*c98)
+    c921 = c305**(-3/2)
+    c922 = -c268 - c306
+    c923 = -c312 - c318
+    c924 = c301*c921
+    c925 = s_p3*(c303*c924 + c805) + s_s*(c102*c916 + c169*c919)
     c926 = s_p3*(-X_n1a_z*c924 + c259*c265*c755) + s_s*(c106*c916 + c172*c919)
     c927 = c248*c911
     c928 = c251*c927
-    c929 = c915*c98
+    c929 = c102*c915
     c930 = c929*s_s
-    c931 = c166*c918
+    c931 = c169*c918
     c932 = c931*s_s
-    c933 = s_p3*(-X_n1a_z*c309*c921 + c262*c265*c755) + s_s*(c106*c929 + c172*c931)
-    c934 = c600*c915
-    c935 = c720*c918
+    c933 = s_p3*(-X_n1a_z*c303*c921 + c262*c265*c755) + s_s*(c106*c929 + c172*c931)
+    c934 = c602*c915
+    c935 = c722*c918
     c936 = c251*c911
-    c937 = -c341
-    c938 = f21/c339**(3/2)
+    c937 = -c362
+    c938 = f21/c360**(3/2)
     c939 = c220*c938
     c940 = c223*c939
     c941 = c226*c939
-    c942 = c353**(-3/2)
-    c943 = c179*c942
+    c942 = c347**(-3/2)
+    c943 = c177*c942
     c944 = c943*s_s
-    c945 = c358**(-3/2)
-    c946 = c30*c945
+    c945 = c352**(-3/2)
+    c946 = c27*c945
     c947 = c946*s_s
-    c948 = c347**(-3/2)
-    c949 = -c243 - c348
-    c950 = -c354 - c360
-    c951 = c342*c948
-    c952 = s_p1*(c344*c951 + c793) + s_s*(c177*c943 + c34*c946)
-    c953 = s_p1*(-X_n1b_z*c951 + c234*c240*c741) + s_s*(c183*c943 + c27*c946)
+    c948 = c341**(-3/2)
+    c949 = -c243 - c342
+    c950 = -c348 - c354
+    c951 = c339*c948
+    c952 = s_p1*(c337*c951 + c793) + s_s*(c180*c943 + c31*c946)
+    c953 = s_p1*(-X_n1b_z*c951 + c234*c240*c741) + s_s*(c183*c943 + c35*c946)
     c954 = c223*c938
     c955 = c226*c954
-    c956 = c177*c942
+    c956 = c180*c942
     c957 = c956*s_s
-    c958 = c34*c945
+    c958 = c31*c945
     c959 = c958*s_s
-    c960 = s_p1*(-X_n1b_z*c344*c948 + c237*c240*c741) + s_s*(c183*c956 + c27*c958)
-    c961 = c700*c942
-    c962 = c499*c945
+    c960 = s_p1*(-X_n1b_z*c337*c948 + c237*c240*c741) + s_s*(c183*c956 + c35*c958)
+    c961 = c702*c942
+    c962 = c501*c945
     c963 = c226*c938
-    c964 = -c375
-    c965 = f23/c373**(3/2)
+    c964 = -c395
+    c965 = f23/c393**(3/2)
     c966 = c270*c965
     c967 = c273*c966
     c968 = c276*c966
-    c969 = c386**(-3/2)
-    c970 = c115*c969
+    c969 = c380**(-3/2)
+    c970 = c113*c969
     c971 = c970*s_s
-    c972 = c393**(-3/2)
-    c973 = c44*c972
+    c972 = c387**(-3/2)
+    c973 = c41*c972
     c974 = c973*s_s
-    c975 = c380**(-3/2)
-    c976 = -c218 - c381
-    c977 = -c388 - c394
-    c978 = c376*c975
-    c979 = s_p2*(-X_n1c_y*c978 + c209*c212*c727) + s_s*(c113*c970 + c48*c973)
-    c980 = s_p2*(-X_n1c_z*c978 + c209*c215*c727) + s_s*(c119*c970 + c41*c973)
+    c975 = c374**(-3/2)
+    c976 = -c218 - c375
+    c977 = -c382 - c388
+    c978 = c372*c975
+    c979 = s_p2*(-X_n1c_y*c978 + c209*c212*c727) + s_s*(c116*c970 + c45*c973)
+    c980 = s_p2*(-X_n1c_z*c978 + c209*c215*c727) + s_s*(c119*c970 + c49*c973)
     c981 = c273*c965
     c982 = c276*c981
-    c983 = c113*c969
+    c983 = c116*c969
     c984 = c983*s_s
-    c985 = c48*c972
+    c985 = c45*c972
     c986 = c985*s_s
-    c987 = s_p2*(X_n1c_y*X_n1c_z*c975 + c871) + s_s*(c119*c983 + c41*c985)
-    c988 = c620*c969
-    c989 = c520*c972
+    c987 = s_p2*(X_n1c_y*X_n1c_z*c975 + c871) + s_s*(c119*c983 + c49*c985)
+    c988 = c622*c969
+    c989 = c522*c972
     c990 = c276*c965
     c991 = c416*c771
     c992 = c409*c773
@@ -4529,8 +4529,8 @@ def _equations_d_batch(a):
     c1028 = X_n11_z*c137 - c131*c139
     c1029 = c124*c139 - c126*c137
     c1030 = -X_n12_z*c190 + c192*c197
-    c1031 = X_n12_z*c203 - c144*c197
-    c1032 = c144*c190 - c192*c203
+    c1031 = X_n12_z*c203 - c143*c197
+    c1032 = c143*c190 - c192*c203
     c1033 = c221*c230
     c1034 = c246*c255
     c1035 = c271*c280
@@ -4575,20 +4575,20 @@ def _equations_d_batch(a):
     c1074 = -c126*c135 + c139*c96
     c1075 = X_n12_z*c0
     c1076 = c0*c192
-    c1077 = c0*c144
+    c1077 = c0*c143
     c1078 = X_n12_z*g_y
     c1079 = -1/2*c1078 + (1/2)*c192*g_z
     c1080 = X_n12_z*g_x
-    c1081 = c144*g_z
+    c1081 = c143*g_z
     c1082 = (1/2)*c1080 - 1/2*c1081
     c1083 = c192*g_x
-    c1084 = -1/2*c1083 + (1/2)*c144*g_y
+    c1084 = -1/2*c1083 + (1/2)*c143*g_y
     c1085 = -c1078 + c192*g_z
     c1086 = c1080 - c1081
-    c1087 = -c1083 + c144*g_y
+    c1087 = -c1083 + c143*g_y
     c1088 = -X_n12_z*c165 + c192*c195
-    c1089 = X_n12_z*c201 - c144*c195
-    c1090 = c144*c165 - c192*c201
+    c1089 = X_n12_z*c201 - c143*c195
+    c1090 = c143*c165 - c192*c201
     c1091 = 3*g_x
     c1092 = 3*g_y
     c1093 = 3*g_z
@@ -4614,106 +4614,106 @@ def _equations_d_batch(a):
     out[6] = c207*g_x - c283
     out[7] = c207*g_y - c290
     out[8] = c207*g_z - c297
-    out[9] = c245*c305 + c299 + c313*s_p3 + c326*s_s
-    out[10] = c248*c305 + c327 + c328*s_p3 + c330*s_s
-    out[11] = c251*c305 + c331 + c333*s_p3 + c335*s_s
-    out[12] = c220*c341 + c299 + c349*s_p1 + c362*s_s
-    out[13] = c223*c341 + c327 + c363*s_p1 + c365*s_s
-    out[14] = c226*c341 + c331 + c367*s_p1 + c369*s_s
-    out[15] = c270*c375 + c299 + c382*s_p2 + c395*s_s
-    out[16] = c273*c375 + c327 + c397*s_p2 + c399*s_s
-    out[17] = c276*c375 + c331 + c401*s_p2 + c403*s_s
+    out[9] = c245*c326 + c299 + c307*s_p3 + c320*s_s
+    out[10] = c248*c326 + c327 + c328*s_p3 + c330*s_s
+    out[11] = c251*c326 + c331 + c333*s_p3 + c335*s_s
+    out[12] = c220*c362 + c299 + c343*s_p1 + c356*s_s
+    out[13] = c223*c362 + c327 + c363*s_p1 + c365*s_s
+    out[14] = c226*c362 + c331 + c367*s_p1 + c369*s_s
+    out[15] = c270*c395 + c299 + c376*s_p2 + c389*s_s
+    out[16] = c273*c395 + c327 + c397*s_p2 + c399*s_s
+    out[17] = c276*c395 + c331 + c401*s_p2 + c403*s_s
     out[18] = c405*c406 + c407*c408 + c409*c410 - c412*c413 - c414*c415 - c416*c417
     out[19] = -c406*c419 - c408*c420 - c410*c421 + c412*c422 + c414*c423 + c416*c424
     out[20] = -c405*c422 - c407*c423 - c409*c424 + c413*c419 + c415*c420 + c417*c421
-    out[21] = c110 + c187 + c323 + c359 + c387 + c53 - l_s
+    out[21] = c110 + c187 + c317 + c353 + c381 + c53 - l_s
     out[22] = X_b13_ex_x*c432 + X_b13_ex_y*c436 + X_b13_ex_z*c437
-    out[23] = X_b13_ex_x*c444 + X_b13_ex_y*c441 + X_b13_ex_z*c445
-    out[24] = X_b13_ex_x*c451 + X_b13_ex_y*c452 + X_b13_ex_z*c447
+    out[23] = X_b13_ex_x*c441 + X_b13_ex_y*c444 + X_b13_ex_z*c445
+    out[24] = X_b13_ex_x*c449 + X_b13_ex_y*c451 + X_b13_ex_z*c452
     out[25] = X_b13_ex_x*c464 + X_b13_ex_y*c469 + X_b13_ex_z*c470
-    out[26] = X_b13_ex_x*c478 + X_b13_ex_y*c475 + X_b13_ex_z*c479
-    out[27] = X_b13_ex_x*c484 + X_b13_ex_y*c483 + X_b13_ex_z*c480
+    out[26] = X_b13_ex_x*c476 + X_b13_ex_y*c478 + X_b13_ex_z*c479
+    out[27] = X_b13_ex_x*c482 + X_b13_ex_y*c483 + X_b13_ex_z*c484
     out[28] = X_b13_ex_x*c488 + X_b13_ex_y*c490 + X_b13_ex_z*c491
-    out[29] = X_b13_ex_x*c497 + X_b13_ex_y*c495 + X_b13_ex_z*c498
-    out[30] = X_b13_ex_x*c504 + X_b13_ex_y*c505 + X_b13_ex_z*c500
+    out[29] = X_b13_ex_x*c495 + X_b13_ex_y*c497 + X_b13_ex_z*c498
+    out[30] = X_b13_ex_x*c503 + X_b13_ex_y*c504 + X_b13_ex_z*c505
     out[31] = X_b13_ex_x*c509 + X_b13_ex_y*c511 + X_b13_ex_z*c512
-    out[32] = X_b13_ex_x*c518 + X_b13_ex_y*c516 + X_b13_ex_z*c519
-    out[33] = X_b13_ex_x*c525 + X_b13_ex_y*c526 + X_b13_ex_z*c521
+    out[32] = X_b13_ex_x*c516 + X_b13_ex_y*c518 + X_b13_ex_z*c519
+    out[33] = X_b13_ex_x*c524 + X_b13_ex_y*c525 + X_b13_ex_z*c526
     out[34] = c64
     out[35] = c72
     out[36] = c73
     out[37] = X_b11_ex_x*c531 + X_b11_ex_y*c538 + X_b11_ex_z*c539
-    out[38] = X_b11_ex_x*c546 + X_b11_ex_y*c543 + X_b11_ex_z*c547
-    out[39] = X_b11_ex_x*c553 + X_b11_ex_y*c554 + X_b11_ex_z*c549
-    out[40] = X_b11_ex_x*c565 + X_b11_ex_y*c571 + X_b11_ex_z*c570
-    out[41] = X_b11_ex_x*c580 + X_b11_ex_y*c577 + X_b11_ex_z*c581
-    out[42] = X_b11_ex_x*c585 + X_b11_ex_y*c586 + X_b11_ex_z*c582
+    out[38] = X_b11_ex_x*c542 + X_b11_ex_y*c546 + X_b11_ex_z*c547
+    out[39] = X_b11_ex_x*c551 + X_b11_ex_y*c553 + X_b11_ex_z*c554
+    out[40] = X_b11_ex_x*c565 + X_b11_ex_y*c570 + X_b11_ex_z*c571
+    out[41] = X_b11_ex_x*c578 + X_b11_ex_y*c580 + X_b11_ex_z*c581
+    out[42] = X_b11_ex_x*c584 + X_b11_ex_y*c585 + X_b11_ex_z*c586
     out[43] = X_b11_ex_x*c589 + X_b11_ex_y*c592 + X_b11_ex_z*c593
-    out[44] = X_b11_ex_x*c598 + X_b11_ex_y*c596 + X_b11_ex_z*c599
-    out[45] = X_b11_ex_x*c605 + X_b11_ex_y*c606 + X_b11_ex_z*c601
+    out[44] = X_b11_ex_x*c595 + X_b11_ex_y*c598 + X_b11_ex_z*c599
+    out[45] = X_b11_ex_x*c604 + X_b11_ex_y*c605 + X_b11_ex_z*c606
     out[46] = X_b11_ex_x*c609 + X_b11_ex_y*c612 + X_b11_ex_z*c613
-    out[47] = X_b11_ex_x*c618 + X_b11_ex_y*c616 + X_b11_ex_z*c619
-    out[48] = X_b11_ex_x*c625 + X_b11_ex_y*c626 + X_b11_ex_z*c621
+    out[47] = X_b11_ex_x*c615 + X_b11_ex_y*c618 + X_b11_ex_z*c619
+    out[48] = X_b11_ex_x*c624 + X_b11_ex_y*c625 + X_b11_ex_z*c626
     out[49] = c133
     out[50] = c140
     out[51] = c141
     out[52] = X_b12_ex_x*c631 + X_b12_ex_y*c638 + X_b12_ex_z*c639
-    out[53] = X_b12_ex_x*c646 + X_b12_ex_y*c643 + X_b12_ex_z*c647
-    out[54] = X_b12_ex_x*c653 + X_b12_ex_y*c654 + X_b12_ex_z*c649
+    out[53] = X_b12_ex_x*c642 + X_b12_ex_y*c646 + X_b12_ex_z*c647
+    out[54] = X_b12_ex_x*c651 + X_b12_ex_y*c653 + X_b12_ex_z*c654
     out[55] = X_b12_ex_x*c666 + X_b12_ex_y*c671 + X_b12_ex_z*c672
-    out[56] = X_b12_ex_x*c680 + X_b12_ex_y*c677 + X_b12_ex_z*c681
-    out[57] = X_b12_ex_x*c686 + X_b12_ex_y*c685 + X_b12_ex_z*c682
+    out[56] = X_b12_ex_x*c678 + X_b12_ex_y*c680 + X_b12_ex_z*c681
+    out[57] = X_b12_ex_x*c684 + X_b12_ex_y*c685 + X_b12_ex_z*c686
     out[58] = X_b12_ex_x*c689 + X_b12_ex_y*c692 + X_b12_ex_z*c693
-    out[59] = X_b12_ex_x*c698 + X_b12_ex_y*c696 + X_b12_ex_z*c699
-    out[60] = X_b12_ex_x*c705 + X_b12_ex_y*c706 + X_b12_ex_z*c701
+    out[59] = X_b12_ex_x*c695 + X_b12_ex_y*c698 + X_b12_ex_z*c699
+    out[60] = X_b12_ex_x*c704 + X_b12_ex_y*c705 + X_b12_ex_z*c706
     out[61] = X_b12_ex_x*c709 + X_b12_ex_y*c712 + X_b12_ex_z*c713
-    out[62] = X_b12_ex_x*c718 + X_b12_ex_y*c716 + X_b12_ex_z*c719
-    out[63] = X_b12_ex_x*c725 + X_b12_ex_y*c726 + X_b12_ex_z*c721
+    out[62] = X_b12_ex_x*c715 + X_b12_ex_y*c718 + X_b12_ex_z*c719
+    out[63] = X_b12_ex_x*c724 + X_b12_ex_y*c725 + X_b12_ex_z*c726
     out[64] = c199
     out[65] = c205
     out[66] = c206
     out[67] = X_b13_ey_x*c432 + X_b13_ey_y*c436 + X_b13_ey_z*c437
-    out[68] = X_b13_ey_x*c444 + X_b13_ey_y*c441 + X_b13_ey_z*c445
-    out[69] = X_b13_ey_x*c451 + X_b13_ey_y*c452 + X_b13_ey_z*c447
+    out[68] = X_b13_ey_x*c441 + X_b13_ey_y*c444 + X_b13_ey_z*c445
+    out[69] = X_b13_ey_x*c449 + X_b13_ey_y*c451 + X_b13_ey_z*c452
     out[70] = X_b13_ey_x*c464 + X_b13_ey_y*c469 + X_b13_ey_z*c470
-    out[71] = X_b13_ey_x*c478 + X_b13_ey_y*c475 + X_b13_ey_z*c479
-    out[72] = X_b13_ey_x*c484 + X_b13_ey_y*c483 + X_b13_ey_z*c480
+    out[71] = X_b13_ey_x*c476 + X_b13_ey_y*c478 + X_b13_ey_z*c479
+    out[72] = X_b13_ey_x*c482 + X_b13_ey_y*c483 + X_b13_ey_z*c484
     out[73] = X_b13_ey_x*c488 + X_b13_ey_y*c490 + X_b13_ey_z*c491
-    out[74] = X_b13_ey_x*c497 + X_b13_ey_y*c495 + X_b13_ey_z*c498
-    out[75] = X_b13_ey_x*c504 + X_b13_ey_y*c505 + X_b13_ey_z*c500
+    out[74] = X_b13_ey_x*c495 + X_b13_ey_y*c497 + X_b13_ey_z*c498
+    out[75] = X_b13_ey_x*c503 + X_b13_ey_y*c504 + X_b13_ey_z*c505
     out[76] = X_b13_ey_x*c509 + X_b13_ey_y*c511 + X_b13_ey_z*c512
-    out[77] = X_b13_ey_x*c518 + X_b13_ey_y*c516 + X_b13_ey_z*c519
-    out[78] = X_b13_ey_x*c525 + X_b13_ey_y*c526 + X_b13_ey_z*c521
+    out[77] = X_b13_ey_x*c516 + X_b13_ey_y*c518 + X_b13_ey_z*c519
+    out[78] = X_b13_ey_x*c524 + X_b13_ey_y*c525 + X_b13_ey_z*c526
     out[79] = c64
     out[80] = c72
     out[81] = c73
     out[82] = X_b11_ey_x*c531 + X_b11_ey_y*c538 + X_b11_ey_z*c539
-    out[83] = X_b11_ey_x*c546 + X_b11_ey_y*c543 + X_b11_ey_z*c547
-    out[84] = X_b11_ey_x*c553 + X_b11_ey_y*c554 + X_b11_ey_z*c549
-    out[85] = X_b11_ey_x*c565 + X_b11_ey_y*c571 + X_b11_ey_z*c570
-    out[86] = X_b11_ey_x*c580 + X_b11_ey_y*c577 + X_b11_ey_z*c581
-    out[87] = X_b11_ey_x*c585 + X_b11_ey_y*c586 + X_b11_ey_z*c582
+    out[83] = X_b11_ey_x*c542 + X_b11_ey_y*c546 + X_b11_ey_z*c547
+    out[84] = X_b11_ey_x*c551 + X_b11_ey_y*c553 + X_b11_ey_z*c554
+    out[85] = X_b11_ey_x*c565 + X_b11_ey_y*c570 + X_b11_ey_z*c571
+    out[86] = X_b11_ey_x*c578 + X_b11_ey_y*c580 + X_b11_ey_z*c581
+    out[87] = X_b11_ey_x*c584 + X_b11_ey_y*c585 + X_b11_ey_z*c586
     out[88] = X_b11_ey_x*c589 + X_b11_ey_y*c592 + X_b11_ey_z*c593
-    out[89] = X_b11_ey_x*c598 + X_b11_ey_y*c596 + X_b11_ey_z*c599
-    out[90] = X_b11_ey_x*c605 + X_b11_ey_y*c606 + X_b11_ey_z*c601
+    out[89] = X_b11_ey_x*c595 + X_b11_ey_y*c598 + X_b11_ey_z*c599
+    out[90] = X_b11_ey_x*c604 + X_b11_ey_y*c605 + X_b11_ey_z*c606
     out[91] = X_b11_ey_x*c609 + X_b11_ey_y*c612 + X_b11_ey_z*c613
-    out[92] = X_b11_ey_x*c618 + X_b11_ey_y*c616 + X_b11_ey_z*c619
-    out[93] = X_b11_ey_x*c625 + X_b11_ey_y*c626 + X_b11_ey_z*c621
+    out[92] = X_b11_ey_x*c615 + X_b11_ey_y*c618 + X_b11_ey_z*c619
+    out[93] = X_b11_ey_x*c624 + X_b11_ey_y*c625 + X_b11_ey_z*c626
     out[94] = c133
     out[95] = c140
     out[96] = c141
     out[97] = X_b12_ey_x*c631 + X_b12_ey_y*c638 + X_b12_ey_z*c639
-    out[98] = X_b12_ey_x*c646 + X_b12_ey_y*c643 + X_b12_ey_z*c647
-    out[99] = X_b12_ey_x*c653 + X_b12_ey_y*c654 + X_b12_ey_z*c649
+    out[98] = X_b12_ey_x*c642 + X_b12_ey_y*c646 + X_b12_ey_z*c647
+    out[99] = X_b12_ey_x*c651 + X_b12_ey_y*c653 + X_b12_ey_z*c654
     out[100] = X_b12_ey_x*c666 + X_b12_ey_y*c671 + X_b12_ey_z*c672
-    out[101] = X_b12_ey_x*c680 + X_b12_ey_y*c677 + X_b12_ey_z*c681
-    out[102] = X_b12_ey_x*c686 + X_b12_ey_y*c685 + X_b12_ey_z*c682
+    out[101] = X_b12_ey_x*c678 + X_b12_ey_y*c680 + X_b12_ey_z*c681
+    out[102] = X_b12_ey_x*c684 + X_b12_ey_y*c685 + X_b12_ey_z*c686
     out[103] = X_b12_ey_x*c689 + X_b12_ey_y*c692 + X_b12_ey_z*c693
-    out[104] = X_b12_ey_x*c698 + X_b12_ey_y*c696 + X_b12_ey_z*c699
-    out[105] = X_b12_ey_x*c705 + X_b12_ey_y*c706 + X_b12_ey_z*c701
+    out[104] = X_b12_ey_x*c695 + X_b12_ey_y*c698 + X_b12_ey_z*c699
+    out[105] = X_b12_ey_x*c704 + X_b12_ey_y*c705 + X_b12_ey_z*c706
     out[106] = X_b12_ey_x*c709 + X_b12_ey_y*c712 + X_b12_ey_z*c713
-    out[107] = X_b12_ey_x*c718 + X_b12_ey_y*c716 + X_b12_ey_z*c719
-    out[108] = X_b12_ey_x*c725 + X_b12_ey_y*c726 + X_b12_ey_z*c721
+    out[107] = X_b12_ey_x*c715 + X_b12_ey_y*c718 + X_b12_ey_z*c719
+    out[108] = X_b12_ey_x*c724 + X_b12_ey_y*c725 + X_b12_ey_z*c726
     out[109] = c199
     out[110] = c205
     out[111] = c206
@@ -4798,141 +4798,141 @@ def _equations_d_batch(a):
     out[190] = c821
     out[191] = c873
     out[192] = c732 - c908 + c909
-    out[193] = c300*c911 + c910
+    out[193] = c321*c911 + c910
     out[194] = c913
     out[195] = c914
     out[196] = s_p3*(c268 + c757)
     out[197] = c765
     out[198] = c767
-    out[199] = s_s*(c102*c916 + c318)
-    out[200] = c917*c99
+    out[199] = s_s*(c312 + c916*c99)
+    out[200] = c103*c917
     out[201] = c107*c917
-    out[202] = s_s*(c169*c919 + c324)
-    out[203] = c167*c920
+    out[202] = s_s*(c167*c919 + c318)
+    out[203] = c170*c920
     out[204] = c173*c920
-    out[205] = c246*c912 + c305 + s_p3*(c308*c921 + c799 + c922) + s_s*(c314*c915 + c319*c918 + c923)
+    out[205] = c246*c912 + c326 + s_p3*(c302*c921 + c799 + c922) + s_s*(c308*c915 + c313*c918 + c923)
     out[206] = c249*c912 + c925
     out[207] = c252*c912 + c926
     out[208] = c913
-    out[209] = c301*c911 + c910
+    out[209] = c322*c911 + c910
     out[210] = c928
     out[211] = c840
     out[212] = s_p3*(c268 + c842)
     out[213] = c844
-    out[214] = c102*c930
-    out[215] = s_s*(c318 + c929*c99)
+    out[214] = c930*c99
+    out[215] = s_s*(c103*c929 + c312)
     out[216] = c107*c930
-    out[217] = c169*c932
-    out[218] = s_s*(c167*c931 + c324)
+    out[217] = c167*c932
+    out[218] = s_s*(c170*c931 + c318)
     out[219] = c173*c932
     out[220] = c246*c927 + c925
-    out[221] = c249*c927 + c305 + s_p3*(c310*c921 + c861 + c922) + s_s*(c315*c915 + c320*c918 + c923)
+    out[221] = c249*c927 + c326 + s_p3*(c304*c921 + c861 + c922) + s_s*(c309*c915 + c314*c918 + c923)
     out[222] = c252*c927 + c933
     out[223] = c914
     out[224] = c928
-    out[225] = c302*c911 + c910
+    out[225] = c323*c911 + c910
     out[226] = c892
     out[227] = c894
     out[228] = s_p3*(c268 + c896)
-    out[229] = c102*c934
-    out[230] = c934*c99
-    out[231] = s_s*(c318 + c603*c915)
-    out[232] = c169*c935
-    out[233] = c167*c935
-    out[234] = s_s*(c324 + c723*c918)
+    out[229] = c934*c99
+    out[230] = c103*c934
+    out[231] = s_s*(c312 + c600*c915)
+    out[232] = c167*c935
+    out[233] = c170*c935
+    out[234] = s_s*(c318 + c720*c918)
     out[235] = c246*c936 + c926
     out[236] = c249*c936 + c933
-    out[237] = c252*c936 + c305 + s_p3*(c307*c921 + c904 + c922) + s_s*(c316*c915 + c321*c918 + c923)
-    out[238] = c336*c938 + c937
+    out[237] = c252*c936 + c326 + s_p3*(c300*c921 + c904 + c922) + s_s*(c310*c915 + c315*c918 + c923)
+    out[238] = c357*c938 + c937
     out[239] = c940
     out[240] = c941
     out[241] = s_p1*(c243 + c743)
     out[242] = c751
     out[243] = c753
-    out[244] = s_s*(c180*c943 + c354)
-    out[245] = c178*c944
+    out[244] = s_s*(c178*c943 + c348)
+    out[245] = c181*c944
     out[246] = c184*c944
-    out[247] = s_s*(c31*c946 + c360)
-    out[248] = c35*c947
-    out[249] = c28*c947
-    out[250] = c221*c939 + c341 + s_p1*(c346*c948 + c787 + c949) + s_s*(c350*c942 + c355*c945 + c950)
+    out[247] = s_s*(c28*c946 + c354)
+    out[248] = c32*c947
+    out[249] = c36*c947
+    out[250] = c221*c939 + c362 + s_p1*(c340*c948 + c787 + c949) + s_s*(c344*c942 + c349*c945 + c950)
     out[251] = c224*c939 + c952
     out[252] = c227*c939 + c953
     out[253] = c940
-    out[254] = c337*c938 + c937
+    out[254] = c358*c938 + c937
     out[255] = c955
     out[256] = c832
     out[257] = s_p1*(c243 + c834)
     out[258] = c836
-    out[259] = c180*c957
-    out[260] = s_s*(c178*c956 + c354)
+    out[259] = c178*c957
+    out[260] = s_s*(c181*c956 + c348)
     out[261] = c184*c957
-    out[262] = c31*c959
-    out[263] = s_s*(c35*c958 + c360)
-    out[264] = c28*c959
+    out[262] = c28*c959
+    out[263] = s_s*(c32*c958 + c354)
+    out[264] = c36*c959
     out[265] = c221*c954 + c952
-    out[266] = c224*c954 + c341 + s_p1*(c345*c948 + c855 + c949) + s_s*(c351*c942 + c356*c945 + c950)
+    out[266] = c224*c954 + c362 + s_p1*(c338*c948 + c855 + c949) + s_s*(c345*c942 + c350*c945 + c950)
     out[267] = c227*c954 + c960
     out[268] = c941
     out[269] = c955
-    out[270] = c338*c938 + c937
+    out[270] = c359*c938 + c937
     out[271] = c884
     out[272] = c886
     out[273] = s_p1*(c243 + c888)
-    out[274] = c180*c961
-    out[275] = c178*c961
-    out[276] = s_s*(c354 + c703*c942)
-    out[277] = c31*c962
-    out[278] = c35*c962
-    out[279] = s_s*(c360 + c502*c945)
+    out[274] = c178*c961
+    out[275] = c181*c961
+    out[276] = s_s*(c348 + c700*c942)
+    out[277] = c28*c962
+    out[278] = c32*c962
+    out[279] = s_s*(c354 + c499*c945)
     out[280] = c221*c963 + c953
     out[281] = c224*c963 + c960
-    out[282] = c227*c963 + c341 + s_p1*(c343*c948 + c901 + c949) + s_s*(c352*c942 + c357*c945 + c950)
+    out[282] = c227*c963 + c362 + s_p1*(c336*c948 + c901 + c949) + s_s*(c346*c942 + c351*c945 + c950)
     out[283] = s_p2*(c218 + c729)
     out[284] = c737
     out[285] = c739
-    out[286] = c370*c965 + c964
+    out[286] = c390*c965 + c964
     out[287] = c967
     out[288] = c968
-    out[289] = s_s*(c116*c970 + c388)
-    out[290] = c114*c971
+    out[289] = s_s*(c114*c970 + c382)
+    out[290] = c117*c971
     out[291] = c120*c971
-    out[292] = s_s*(c394 + c45*c973)
-    out[293] = c49*c974
-    out[294] = c42*c974
-    out[295] = c271*c966 + c375 + s_p2*(c379*c975 + c811 + c976) + s_s*(c383*c969 + c390*c972 + c977)
+    out[292] = s_s*(c388 + c42*c973)
+    out[293] = c46*c974
+    out[294] = c50*c974
+    out[295] = c271*c966 + c395 + s_p2*(c373*c975 + c811 + c976) + s_s*(c377*c969 + c384*c972 + c977)
     out[296] = c274*c966 + c979
     out[297] = c277*c966 + c980
     out[298] = c824
     out[299] = s_p2*(c218 + c826)
     out[300] = c828
     out[301] = c967
-    out[302] = c371*c965 + c964
+    out[302] = c391*c965 + c964
     out[303] = c982
-    out[304] = c116*c984
-    out[305] = s_s*(c114*c983 + c388)
+    out[304] = c114*c984
+    out[305] = s_s*(c117*c983 + c382)
     out[306] = c120*c984
-    out[307] = c45*c986
-    out[308] = s_s*(c394 + c49*c985)
-    out[309] = c42*c986
+    out[307] = c42*c986
+    out[308] = s_s*(c388 + c46*c985)
+    out[309] = c50*c986
     out[310] = c271*c981 + c979
-    out[311] = c274*c981 + c375 + s_p2*(c377*c975 + c867 + c976) + s_s*(c384*c969 + c391*c972 + c977)
+    out[311] = c274*c981 + c395 + s_p2*(c370*c975 + c867 + c976) + s_s*(c378*c969 + c385*c972 + c977)
     out[312] = c277*c981 + c987
     out[313] = c876
     out[314] = c878
     out[315] = s_p2*(c218 + c880)
     out[316] = c968
     out[317] = c982
-    out[318] = c372*c965 + c964
-    out[319] = c116*c988
-    out[320] = c114*c988
-    out[321] = s_s*(c388 + c623*c969)
-    out[322] = c45*c989
-    out[323] = c49*c989
-    out[324] = s_s*(c394 + c523*c972)
+    out[318] = c392*c965 + c964
+    out[319] = c114*c988
+    out[320] = c117*c988
+    out[321] = s_s*(c382 + c620*c969)
+    out[322] = c42*c989
+    out[323] = c46*c989
+    out[324] = s_s*(c388 + c520*c972)
     out[325] = c271*c990 + c980
     out[326] = c274*c990 + c987
-    out[327] = c277*c990 + c375 + s_p2*(c378*c975 + c907 + c976) + s_s*(c385*c969 + c392*c972 + c977)
+    out[327] = c277*c990 + c395 + s_p2*(c371*c975 + c907 + c976) + s_s*(c379*c969 + c386*c972 + c977)
     out[328] = c405*c877 - c412*c825
     out[329] = -c292 + c405*c879 - c412*c827
     out[330] = c285 + c405*c881 - c412*c829
@@ -5020,24 +5020,24 @@ def _equations_d_batch(a):
     out[412] = c1009 - c1010 - c1023
     out[413] = c290
     out[414] = -c283
-    out[415] = c101*c111 + c389
-    out[416] = c111*c98 + c398
+    out[415] = c111*c98 + c383
+    out[416] = c102*c111 + c398
     out[417] = c106*c111 + c402
-    out[418] = c179*c188 + c325
-    out[419] = c177*c188 + c329
+    out[418] = c177*c188 + c319
+    out[419] = c180*c188 + c329
     out[420] = c183*c188 + c334
-    out[421] = c361 + c44*c54
-    out[422] = c364 + c48*c54
-    out[423] = c368 + c41*c54
-    out[424] = c202 + c31*c360
-    out[425] = c189 + c35*c360
-    out[426] = c196 + c28*c360
-    out[427] = c136 + c169*c324
-    out[428] = c112 + c167*c324
-    out[429] = c130 + c173*c324
-    out[430] = c116*c388 + c68
-    out[431] = c114*c388 + c61
-    out[432] = c120*c388 + c55
+    out[421] = c355 + c41*c54
+    out[422] = c364 + c45*c54
+    out[423] = c368 + c49*c54
+    out[424] = c202 + c28*c354
+    out[425] = c189 + c32*c354
+    out[426] = c196 + c354*c36
+    out[427] = c136 + c167*c318
+    out[428] = c112 + c170*c318
+    out[429] = c130 + c173*c318
+    out[430] = c114*c382 + c68
+    out[431] = c117*c382 + c61
+    out[432] = c120*c382 + c55
     out[433] = X_b13_ex_x*c1024 + X_b13_ex_y*c1025 + X_b13_ex_z*c1026
     out[434] = X_b11_ex_x*c1027 + X_b11_ex_y*c1028 + X_b11_ex_z*c1029
     out[435] = X_b12_ex_x*c1030 + X_b12_ex_y*c1031 + X_b12_ex_z*c1032
@@ -5053,23 +5053,23 @@ def _equations_d_batch(a):
     out[445] = c1039
     out[446] = c1040
     out[447] = c1041
-    out[448] = c245*c304
-    out[449] = c326
-    out[450] = c248*c304
+    out[448] = c245*c325
+    out[449] = c320
+    out[450] = c248*c325
     out[451] = c330
-    out[452] = c251*c304
+    out[452] = c251*c325
     out[453] = c335
-    out[454] = c220*c340
-    out[455] = c362
-    out[456] = c223*c340
+    out[454] = c220*c361
+    out[455] = c356
+    out[456] = c223*c361
     out[457] = c365
-    out[458] = c226*c340
+    out[458] = c226*c361
     out[459] = c369
-    out[460] = c270*c374
-    out[461] = c395
-    out[462] = c273*c374
+    out[460] = c270*c394
+    out[461] = c389
+    out[462] = c273*c394
     out[463] = c399
-    out[464] = c276*c374
+    out[464] = c276*c394
     out[465] = c403
     out[466] = -c1036*c412 + c227*c230*c405
     out[467] = -c1037*c414 + c252*c255*c407
@@ -5093,7 +5093,7 @@ def _equations_d_batch(a):
     out[485] = X_b11_ex_x*c1069 + X_b11_ex_y*c1070 + X_b11_ex_z*c1071
     out[486] = X_b11_ex_x*c1072 + X_b11_ex_y*c1073 + X_b11_ex_z*c1074
     out[487] = X_b12_ex_y*c1075 - X_b12_ex_z*c0*c192
-    out[488] = -X_b12_ex_x*c1075 + X_b12_ex_z*c0*c144
+    out[488] = -X_b12_ex_x*c1075 + X_b12_ex_z*c0*c143
     out[489] = X_b12_ex_x*c1076 - X_b12_ex_y*c1077
     out[490] = X_b12_ex_x*c1079 + X_b12_ex_y*c1082 + X_b12_ex_z*c1084
     out[491] = X_b12_ex_x*c1085 + X_b12_ex_y*c1086 + X_b12_ex_z*c1087
@@ -5111,7 +5111,7 @@ def _equations_d_batch(a):
     out[503] = X_b11_ey_x*c1069 + X_b11_ey_y*c1070 + X_b11_ey_z*c1071
     out[504] = X_b11_ey_x*c1072 + X_b11_ey_y*c1073 + X_b11_ey_z*c1074
     out[505] = X_b12_ey_y*c1075 - X_b12_ey_z*c1076
-    out[506] = -X_b12_ey_x*c1075 + X_b12_ey_z*c0*c144
+    out[506] = -X_b12_ey_x*c1075 + X_b12_ey_z*c0*c143
     out[507] = X_b12_ey_x*c1076 - X_b12_ey_y*c1077
     out[508] = X_b12_ey_x*c1079 + X_b12_ey_y*c1082 + X_b12_ey_z*c1084
     out[509] = X_b12_ey_x*c1085 + X_b12_ey_y*c1086 + X_b12_ey_z*c1087
@@ -5152,7 +5152,7 @@ def _equations_d_batch(a):
     out[544] = c298
     out[545] = c1094
     out[546] = c1095
-    out[547] = c313
+    out[547] = c307
     out[548] = c1096
     out[549] = c1097
     out[550] = c298
@@ -5170,7 +5170,7 @@ def _equations_d_batch(a):
     out[562] = c298
     out[563] = c1094
     out[564] = c1095
-    out[565] = c349
+    out[565] = c343
     out[566] = c1096
     out[567] = c1097
     out[568] = c298
@@ -5188,7 +5188,7 @@ def _equations_d_batch(a):
     out[580] = c298
     out[581] = c1094
     out[582] = c1095
-    out[583] = c382
+    out[583] = c376
     out[584] = c1096
     out[585] = c1097
     out[586] = c298
@@ -5210,7 +5210,7 @@ def _equations_d_batch(a):
     out[602] = c284*c412 - c291*c405
     out[603] = c288*c416 - c295*c409
     out[604] = c160*c163*c420 - c200*c414
-    out[605] = c11*c22*c419 - c412*c66
+    out[605] = c19*c22*c419 - c412*c66
     out[606] = -c134*c416 + c421*c90*c93
     out[607] = c240*c243*c420 - c244*c414
     out[608] = c215*c218*c419 - c219*c412
@@ -5232,75 +5232,75 @@ def _literal(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n2
         c2 = 0.225 - X_n13_y
         c3 = -X_n13_x - 0.1299038106
         c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
-        c5 = -X_n21_z
-        c6 = -X_n13_z - c5
-        c7 = -X_n21_x
-        c8 = -X_n13_x - c7
-        c9 = -X_n21_y
-        c10 = -X_n13_y - c9
+        c5 = -X_n21_x
+        c6 = -X_n13_x - c5
+        c7 = -X_n21_y
+        c8 = -X_n13_y - c7
+        c9 = -X_n21_z
+        c10 = -X_n13_z - c9
         c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
-        c12 = -X_n1b_z
-        c13 = X_n13_z + c12
+        c12 = -X_n1b_x
+        c13 = X_n13_x + c12
         c14 = -c13
-        c15 = -X_n1b_x
-        c16 = X_n13_x + c15
+        c15 = -X_n1b_y
+        c16 = X_n13_y + c15
         c17 = -c16
-        c18 = -X_n1b_y
-        c19 = X_n13_y + c18
+        c18 = -X_n1b_z
+        c19 = X_n13_z + c18
         c20 = -c19
         c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
-        c22 = -X_n1c_z
-        c23 = X_n13_z + c22
+        c22 = -X_n1c_x
+        c23 = X_n13_x + c22
         c24 = -c23
-        c25 = -X_n1c_x
-        c26 = X_n13_x + c25
+        c25 = -X_n1c_y
+        c26 = X_n13_y + c25
         c27 = -c26
-        c28 = -X_n1c_y
-        c29 = X_n13_y + c28
+        c28 = -X_n1c_z
+        c29 = X_n13_z + c28
         c30 = -c29
         c31 = math.sqrt(c24**2 + c27**2 + c30**2)
         c32 = 1/c31
-        c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
+        c33 = c1 + s_a2*(-X_n13_z*c4 + c10*c11) + s_s*(c20*c21 + c30*c32)
         c34 = c0*g_y
-        c35 = c10*c11
-        c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
+        c35 = c11*c8
+        c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c17*c21 + c27*c32)
         c37 = c0*g_x
-        c38 = c11*c8
-        c39 = c37 + s_a2*(c3*c4 + c38) + s_s*(c17*c21 + c27*c32)
+        c38 = c11*c6
+        c39 = c37 + s_a2*(c3*c4 + c38) + s_s*(c14*c21 + c24*c32)
         c40 = X_n13_x - 0.2598076211
         c41 = 0.2598076211 - X_n11_x
         c42 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c41**2)
-        c43 = -X_n23_y
-        c44 = -X_n11_y - c43
-        c45 = -X_n23_x
-        c46 = -X_n11_x - c45
+        c43 = -X_n23_x
+        c44 = -X_n11_x - c43
+        c45 = -X_n23_y
+        c46 = -X_n11_y - c45
         c47 = -X_n23_z
         c48 = -X_n11_z - c47
         c49 = 1/math.sqrt(c44**2 + c46**2 + c48**2)
-        c50 = -X_n1a_y
-        c51 = X_n11_y + c50
-        c52 = -c51
-        c53 = -X_n1a_x
-        c54 = X_n11_x + c53
-        c55 = -c54
-        c56 = -X_n1a_z
-        c57 = X_n11_z + c56
-        c58 = -c57
-        c59 = math.sqrt(c52**2 + c55**2 + c58**2)
-        c60 = 1/c59
-        c61 = X_n11_y + c28
-        c62 = -c61
-        c63 = X_n11_x + c25
-        c64 = -c63
-        c65 = X_n11_z + c22
-        c66 = -c65
-        c67 = 1/math.sqrt(c62**2 + c64**2 + c66**2)
-        c68 = c34 + s_a3*(-X_n11_y*c42 + c44*c49) + s_s*(c52*c60 + c62*c67)
-        c69 = X_n11_y + 0.225
-        c70 = c1 + s_a3*(-X_n11_z*c42 + c48*c49) + s_s*(c58*c60 + c66*c67)
-        c71 = c46*c49
-        c72 = c37 + s_a3*(c41*c42 + c71) + s_s*(c55*c60 + c64*c67)
-        c73 = X_n11_x + 0.1299038106
+        c50 = c44*c49
+        c51 = -X_n1a_x
+        c52 = X_n11_x + c51
+        c53 = -c52
+        c54 = -X_n1a_y
+        c55 = X_n11_y + c54
+        c56 = -c55
+        c57 = -X_n1a_z
+        c58 = X_n11_z + c57
+        c59 = -c58
+        c60 = math.sqrt(c53**2 + c56**2 + c59**2)
+        c61 = 1/c60
+        c62 = X_n11_x + c22
+        c63 = -c62
+        c64 = X_n11_y + c25
+        c65 = -c64
+        c66 = X_n11_z + c28
+        c67 = -c66
+        c68 = 1/math.sqrt(c63**2 + c65**2 + c67**2)
+        c69 = c37 + s_a3*(c41*c42 + c50) + s_s*(c53*c61 + c63*c68)
+        c70 = X_n11_x + 0.1299038106
+        c71 = c1 + s_a3*(-X_n11_z*c42 + c48*c49) + s_s*(c59*c61 + c67*c68)
+        c72 = c34 + s_a3*(-X_n11_y*c42 + c46*c49) + s_s*(c56*c61 + c65*c68)
+        c73 = X_n11_y + 0.225
         c74 = X_n12_x + 0.1299038106
         c75 = -c74
         c76 = -X_n12_y - 0.225
@@ -5313,18 +5313,18 @@ def _literal(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n2
         c83 = -X_n12_z - c82
         c84 = 1/math.sqrt(c79**2 + c81**2 + c83**2)
         c85 = c79*c84
-        c86 = X_n12_x + c53
+        c86 = X_n12_x + c51
         c87 = -c86
-        c88 = X_n12_y + c50
+        c88 = X_n12_y + c54
         c89 = -c88
-        c90 = X_n12_z + c56
+        c90 = X_n12_z + c57
         c91 = -c90
         c92 = 1/math.sqrt(c87**2 + c89**2 + c91**2)
-        c93 = X_n12_x + c15
+        c93 = X_n12_x + c12
         c94 = -c93
-        c95 = X_n12_y + c18
+        c95 = X_n12_y + c15
         c96 = -c95
-        c97 = X_n12_z + c12
+        c97 = X_n12_z + c18
         c98 = -c97
         c99 = math.sqrt(c94**2 + c96**2 + c98**2)
         c100 = 1/c99
@@ -5333,96 +5333,96 @@ def _literal(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n2
         c103 = c81*c84
         c104 = c34 + s_a1*(c103 + c76*c77) + s_s*(c100*c96 + c89*c92)
         c105 = X_n12_y - 0.225
-        c106 = X_n1b_x + c7
+        c106 = X_n1b_x + c5
         c107 = 0.225 - X_n1b_y
         c108 = -X_n1b_x - 0.1299038106
         c109 = 1/math.sqrt(X_n1b_z**2 + c107**2 + c108**2)
-        c110 = -X_n1b_z - c82
-        c111 = -X_n1b_x - c78
-        c112 = -X_n1b_y - c80
+        c110 = -X_n1b_x - c78
+        c111 = -X_n1b_y - c80
+        c112 = -X_n1b_z - c82
         c113 = 1/math.sqrt(c110**2 + c111**2 + c112**2)
-        c114 = 1/math.sqrt(c93**2 + c95**2 + c97**2)
-        c115 = math.sqrt(c13**2 + c16**2 + c19**2)
-        c116 = 1/c115
-        c117 = s_p1*(-X_n1b_z*c109 + c110*c113) + s_s*(c114*c97 + c116*c13)
-        c118 = c1 + c117
-        c119 = X_n1b_z + c5
-        c120 = c111*c113
-        c121 = s_p1*(c108*c109 + c120) + s_s*(c114*c93 + c116*c16)
-        c122 = c121 + c37
-        c123 = X_n1b_y + c9
-        c124 = c112*c113
-        c125 = s_p1*(c107*c109 + c124) + s_s*(c114*c95 + c116*c19)
-        c126 = c125 + c34
+        c114 = c111*c113
+        c115 = 1/math.sqrt(c93**2 + c95**2 + c97**2)
+        c116 = math.sqrt(c13**2 + c16**2 + c19**2)
+        c117 = 1/c116
+        c118 = s_p1*(c107*c109 + c114) + s_s*(c115*c95 + c117*c16)
+        c119 = c118 + c34
+        c120 = X_n1b_y + c7
+        c121 = c110*c113
+        c122 = s_p1*(c108*c109 + c121) + s_s*(c115*c93 + c117*c13)
+        c123 = c122 + c37
+        c124 = s_p1*(-X_n1b_z*c109 + c112*c113) + s_s*(c115*c97 + c117*c19)
+        c125 = c1 + c124
+        c126 = X_n1b_z + c9
         c127 = X_n1a_x + c78
         c128 = -X_n1a_x - 0.1299038106
         c129 = -X_n1a_y - 0.225
         c130 = 1/math.sqrt(X_n1a_z**2 + c128**2 + c129**2)
-        c131 = -X_n1a_z - c47
-        c132 = -X_n1a_x - c45
-        c133 = -X_n1a_y - c43
+        c131 = -X_n1a_x - c43
+        c132 = -X_n1a_y - c45
+        c133 = -X_n1a_z - c47
         c134 = 1/math.sqrt(c131**2 + c132**2 + c133**2)
-        c135 = 1/math.sqrt(c51**2 + c54**2 + c57**2)
-        c136 = math.sqrt(c86**2 + c88**2 + c90**2)
-        c137 = 1/c136
-        c138 = s_p3*(-X_n1a_z*c130 + c131*c134) + s_s*(c135*c57 + c137*c90)
-        c139 = c1 + c138
-        c140 = X_n1a_z + c82
-        c141 = c132*c134
-        c142 = s_p3*(c128*c130 + c141) + s_s*(c135*c54 + c137*c86)
-        c143 = c142 + c37
-        c144 = X_n1a_y + c80
-        c145 = c133*c134
-        c146 = s_p3*(c129*c130 + c145) + s_s*(c135*c51 + c137*c88)
-        c147 = c146 + c34
-        c148 = X_n1c_y + c43
+        c135 = c132*c134
+        c136 = 1/math.sqrt(c52**2 + c55**2 + c58**2)
+        c137 = math.sqrt(c86**2 + c88**2 + c90**2)
+        c138 = 1/c137
+        c139 = s_p3*(c129*c130 + c135) + s_s*(c136*c55 + c138*c88)
+        c140 = c139 + c34
+        c141 = X_n1a_y + c80
+        c142 = c131*c134
+        c143 = s_p3*(c128*c130 + c142) + s_s*(c136*c52 + c138*c86)
+        c144 = c143 + c37
+        c145 = s_p3*(-X_n1a_z*c130 + c133*c134) + s_s*(c136*c58 + c138*c90)
+        c146 = c1 + c145
+        c147 = X_n1a_z + c82
+        c148 = X_n1c_x + c43
         c149 = 0.2598076211 - X_n1c_x
         c150 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c149**2)
-        c151 = -X_n1c_z - c5
-        c152 = -X_n1c_x - c7
-        c153 = -X_n1c_y - c9
+        c151 = -X_n1c_x - c5
+        c152 = -X_n1c_y - c7
+        c153 = -X_n1c_z - c9
         c154 = 1/math.sqrt(c151**2 + c152**2 + c153**2)
-        c155 = math.sqrt(c61**2 + c63**2 + c65**2)
+        c155 = math.sqrt(c62**2 + c64**2 + c66**2)
         c156 = 1/c155
         c157 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
-        c158 = s_p2*(-X_n1c_z*c150 + c151*c154) + s_s*(c156*c65 + c157*c23)
-        c159 = c1 + c158
-        c160 = X_n1c_z + c47
-        c161 = s_p2*(-X_n1c_y*c150 + c153*c154) + s_s*(c156*c61 + c157*c29)
-        c162 = c161 + c34
-        c163 = X_n1c_x + c45
-        c164 = c152*c154
-        c165 = s_p2*(c149*c150 + c164) + s_s*(c156*c63 + c157*c26)
-        c166 = c165 + c37
+        c158 = s_p2*(-X_n1c_y*c150 + c152*c154) + s_s*(c156*c64 + c157*c26)
+        c159 = c158 + c34
+        c160 = X_n1c_y + c45
+        c161 = c151*c154
+        c162 = s_p2*(c149*c150 + c161) + s_s*(c156*c62 + c157*c23)
+        c163 = c162 + c37
+        c164 = s_p2*(-X_n1c_z*c150 + c153*c154) + s_s*(c156*c66 + c157*c29)
+        c165 = c1 + c164
+        c166 = X_n1c_z + c47
         c167 = 3*m_n + m_tp
         c168 = -c106
-        c169 = -c123
-        c170 = -c119
+        c169 = -c120
+        c170 = -c126
         c171 = 1/math.sqrt(c168**2 + c169**2 + c170**2)
-        c172 = c164*s_p2 - c168*c171*f21 + c38*s_a2
+        c172 = c161*s_p2 - c168*c171*f21 + c38*s_a2
         c173 = -c127
-        c174 = -c144
-        c175 = -c140
+        c174 = -c141
+        c175 = -c147
         c176 = 1/math.sqrt(c173**2 + c174**2 + c175**2)
-        c177 = c120*s_p1 - c173*c176*f22 + c85*s_a1
-        c178 = -c163
-        c179 = -c148
-        c180 = -c160
+        c177 = c121*s_p1 - c173*c176*f22 + c85*s_a1
+        c178 = -c148
+        c179 = -c160
+        c180 = -c166
         c181 = 1/math.sqrt(c178**2 + c179**2 + c180**2)
-        c182 = c141*s_p3 - c178*c181*f23 + c71*s_a3
-        c183 = c153*c154*s_p2 - c169*c171*f21 + c35*s_a2
-        c184 = c103*s_a1 + c124*s_p1 - c174*c176*f22
-        c185 = c145*s_p3 - c179*c181*f23 + c44*c49*s_a3
-        c186 = c11*c6*s_a2 + c151*c154*s_p2 - c170*c171*f21
-        c187 = c110*c113*s_p1 - c175*c176*f22 + c83*c84*s_a1
-        c188 = c131*c134*s_p3 - c180*c181*f23 + c48*c49*s_a3
+        c182 = c142*s_p3 - c178*c181*f23 + c50*s_a3
+        c183 = c152*c154*s_p2 - c169*c171*f21 + c35*s_a2
+        c184 = c103*s_a1 + c114*s_p1 - c174*c176*f22
+        c185 = c135*s_p3 - c179*c181*f23 + c46*c49*s_a3
+        c186 = c10*c11*s_a2 + c153*c154*s_p2 - c170*c171*f21
+        c187 = c112*c113*s_p1 - c175*c176*f22 + c83*c84*s_a1
+        c188 = c133*c134*s_p3 - c180*c181*f23 + c48*c49*s_a3
         c189 = -m_L - m_n
         c190 = c189*g_x
-        c191 = f22/math.sqrt(c127**2 + c140**2 + c144**2)
+        c191 = f22/math.sqrt(c127**2 + c141**2 + c147**2)
         c192 = c189*g_y
         c193 = c189*g_z
-        c194 = f21/math.sqrt(c106**2 + c119**2 + c123**2)
-        c195 = f23/math.sqrt(c148**2 + c160**2 + c163**2)
+        c194 = f21/math.sqrt(c106**2 + c120**2 + c126**2)
+        c195 = f23/math.sqrt(c148**2 + c160**2 + c166**2)
         c196 = -X_u_p_y
         c197 = X_n21_y + c196
         c198 = -c186
@@ -5446,27 +5446,27 @@ def _literal(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n2
         c216 = -c182
         return [
             math.sqrt((X_n13_y*c33 - X_n13_z*c36)**2 + (-X_n13_y*c39 + c36*c40)**2 + (X_n13_z*c39 - c33*c40)**2),
-            math.sqrt((-X_n11_z*c68 + c69*c70)**2 + (X_n11_z*c72 - c70*c73)**2 + (c68*c73 - c69*c72)**2),
+            math.sqrt((X_n11_z*c69 - c70*c71)**2 + (-X_n11_z*c72 + c71*c73)**2 + (-c69*c73 + c70*c72)**2),
             math.sqrt((X_n12_z*c101 - c102*c74)**2 + (-X_n12_z*c104 + c102*c105)**2 + (-c101*c105 + c104*c74)**2),
-            math.sqrt((-c106*c118 + c119*c122)**2 + (c106*c126 - c122*c123)**2 + (c118*c123 - c119*c126)**2),
-            math.sqrt((-c127*c139 + c140*c143)**2 + (c127*c147 - c143*c144)**2 + (c139*c144 - c140*c147)**2),
-            math.sqrt((c148*c159 - c160*c162)**2 + (-c148*c166 + c162*c163)**2 + (-c159*c163 + c160*c166)**2),
+            math.sqrt((c106*c119 - c120*c123)**2 + (-c106*c125 + c123*c126)**2 + (-c119*c126 + c120*c125)**2),
+            math.sqrt((c127*c140 - c141*c144)**2 + (-c127*c146 + c144*c147)**2 + (-c140*c147 + c141*c146)**2),
+            math.sqrt((c148*c159 - c160*c163)**2 + (-c148*c165 + c163*c166)**2 + (-c159*c166 + c160*c165)**2),
             c167*g_x - c172 - c177 - c182,
             c167*g_y - c183 - c184 - c185,
             c167*g_z - c186 - c187 - c188,
-            c127*c191 + c142 + c190,
-            c144*c191 + c146 + c192,
-            c138 + c140*c191 + c193,
-            c106*c194 + c121 + c190,
-            c123*c194 + c125 + c192,
-            c117 + c119*c194 + c193,
-            c163*c195 + c165 + c190,
-            c148*c195 + c161 + c192,
-            c158 + c160*c195 + c193,
+            c127*c191 + c143 + c190,
+            c139 + c141*c191 + c192,
+            c145 + c147*c191 + c193,
+            c106*c194 + c122 + c190,
+            c118 + c120*c194 + c192,
+            c124 + c126*c194 + c193,
+            c148*c195 + c162 + c190,
+            c158 + c160*c195 + c192,
+            c164 + c166*c195 + c193,
             c197*c198 + c199*c200 + c201*c202 - c204*c205 - c206*c207 - c208*c209,
             -c198*c211 - c200*c212 - c202*c213 + c204*c214 + c206*c215 + c208*c216,
             -c197*c214 - c199*c215 - c201*c216 + c205*c211 + c207*c212 + c209*c213,
-            c115 + c136 + c155 + c31 + c59 + c99 - l_s,
+            c116 + c137 + c155 + c31 + c60 + c99 - l_s,
         ]
     except (ValueError, OverflowError, ZeroDivisionError):
         return [math.nan] * 22
@@ -5479,75 +5479,75 @@ def _literal_batch(a):
     c2 = 0.225 - X_n13_y
     c3 = -X_n13_x - 0.1299038106
     c4 = 1/numpy.sqrt(X_n13_z**2 + c2**2 + c3**2)
-    c5 = -X_n21_z
-    c6 = -X_n13_z - c5
-    c7 = -X_n21_x
-    c8 = -X_n13_x - c7
-    c9 = -X_n21_y
-    c10 = -X_n13_y - c9
+    c5 = -X_n21_x
+    c6 = -X_n13_x - c5
+    c7 = -X_n21_y
+    c8 = -X_n13_y - c7
+    c9 = -X_n21_z
+    c10 = -X_n13_z - c9
     c11 = 1/numpy.sqrt(c10**2 + c6**2 + c8**2)
-    c12 = -X_n1b_z
-    c13 = X_n13_z + c12
+    c12 = -X_n1b_x
+    c13 = X_n13_x + c12
     c14 = -c13
-    c15 = -X_n1b_x
-    c16 = X_n13_x + c15
+    c15 = -X_n1b_y
+    c16 = X_n13_y + c15
     c17 = -c16
-    c18 = -X_n1b_y
-    c19 = X_n13_y + c18
+    c18 = -X_n1b_z
+    c19 = X_n13_z + c18
     c20 = -c19
     c21 = 1/numpy.sqrt(c14**2 + c17**2 + c20**2)
-    c22 = -X_n1c_z
-    c23 = X_n13_z + c22
+    c22 = -X_n1c_x
+    c23 = X_n13_x + c22
     c24 = -c23
-    c25 = -X_n1c_x
-    c26 = X_n13_x + c25
+    c25 = -X_n1c_y
+    c26 = X_n13_y + c25
     c27 = -c26
-    c28 = -X_n1c_y
-    c29 = X_n13_y + c28
+    c28 = -X_n1c_z
+    c29 = X_n13_z + c28
     c30 = -c29
     c31 = numpy.sqrt(c24**2 + c27**2 + c30**2)
     c32 = c31**(-1.0)
-    c33 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c32)
+    c33 = c1 + s_a2*(-X_n13_z*c4 + c10*c11) + s_s*(c20*c21 + c30*c32)
     c34 = c0*g_y
-    c35 = c10*c11
-    c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c20*c21 + c30*c32)
+    c35 = c11*c8
+    c36 = c34 + s_a2*(c2*c4 + c35) + s_s*(c17*c21 + c27*c32)
     c37 = c0*g_x
-    c38 = c11*c8
-    c39 = c37 + s_a2*(c3*c4 + c38) + s_s*(c17*c21 + c27*c32)
+    c38 = c11*c6
+    c39 = c37 + s_a2*(c3*c4 + c38) + s_s*(c14*c21 + c24*c32)
     c40 = X_n13_x - 0.2598076211
     c41 = 0.2598076211 - X_n11_x
     c42 = 1/numpy.sqrt(X_n11_y**2 + X_n11_z**2 + c41**2)
-    c43 = -X_n23_y
-    c44 = -X_n11_y - c43
-    c45 = -X_n23_x
-    c46 = -X_n11_x - c45
+    c43 = -X_n23_x
+    c44 = -X_n11_x - c43
+    c45 = -X_n23_y
+    c46 = -X_n11_y - c45
     c47 = -X_n23_z
     c48 = -X_n11_z - c47
     c49 = 1/numpy.sqrt(c44**2 + c46**2 + c48**2)
-    c50 = -X_n1a_y
-    c51 = X_n11_y + c50
-    c52 = -c51
-    c53 = -X_n1a_x
-    c54 = X_n11_x + c53
-    c55 = -c54
-    c56 = -X_n1a_z
-    c57 = X_n11_z + c56
-    c58 = -c57
-    c59 = numpy.sqrt(c52**2 + c55**2 + c58**2)
-    c60 = c59**(-1.0)
-    c61 = X_n11_y + c28
-    c62 = -c61
-    c63 = X_n11_x + c25
-    c64 = -c63
-    c65 = X_n11_z + c22
-    c66 = -c65
-    c67 = 1/numpy.sqrt(c62**2 + c64**2 + c66**2)
-    c68 = c34 + s_a3*(-X_n11_y*c42 + c44*c49) + s_s*(c52*c60 + c62*c67)
-    c69 = X_n11_y + 0.225
-    c70 = c1 + s_a3*(-X_n11_z*c42 + c48*c49) + s_s*(c58*c60 + c66*c67)
-    c71 = c46*c49
-    c72 = c37 + s_a3*(c41*c42 + c71) + s_s*(c55*c60 + c64*c67)
-    c73 = X_n11_x + 0.1299038106
+    c50 = c44*c49
+    c51 = -X_n1a_x
+    c52 = X_n11_x + c51
+    c53 = -c52
+    c54 = -X_n1a_y
+    c55 = X_n11_y + c54
+    c56 = -c55
+    c57 = -X_n1a_z
+    c58 = X_n11_z + c57
+    c59 = -c58
+    c60 = numpy.sqrt(c53**2 + c56**2 + c59**2)
+    c61 = c60**(-1.0)
+    c62 = X_n11_x + c22
+    c63 = -c62
+    c64 = X_n11_y + c25
+    c65 = -c64
+    c66 = X_n11_z + c28
+    c67 = -c66
+    c68 = 1/numpy.sqrt(c63**2 + c65**2 + c67**2)
+    c69 = c37 + s_a3*(c41*c42 + c50) + s_s*(c53*c61 + c63*c68)
+    c70 = X_n11_x + 0.1299038106
+    c71 = c1 + s_a3*(-X_n11_z*c42 + c48*c49) + s_s*(c59*c61 + c67*c68)
+    c72 = c34 + s_a3*(-X_n11_y*c42 + c46*c49) + s_s*(c56*c61 + c65*c68)
+    c73 = X_n11_y + 0.225
     c74 = X_n12_x + 0.1299038106
     c75 = -c74
     c76 = -X_n12_y - 0.225
@@ -5560,18 +5560,18 @@ def _literal_batch(a):
     c83 = -X_n12_z - c82
     c84 = 1/numpy.sqrt(c79**2 + c81**2 + c83**2)
     c85 = c79*c84
-    c86 = X_n12_x + c53
+    c86 = X_n12_x + c51
     c87 = -c86
-    c88 = X_n12_y + c50
+    c88 = X_n12_y + c54
     c89 = -c88
-    c90 = X_n12_z + c56
+    c90 = X_n12_z + c57
     c91 = -c90
     c92 = 1/numpy.sqrt(c87**2 + c89**2 + c91**2)
-    c93 = X_n12_x + c15
+    c93 = X_n12_x + c12
     c94 = -c93
-    c95 = X_n12_y + c18
+    c95 = X_n12_y + c15
     c96 = -c95
-    c97 = X_n12_z + c12
+    c97 = X_n12_z + c18
     c98 = -c97
     c99 = numpy.sqrt(c94**2 + c96**2 + c98**2)
     c100 = c99**(-1.0)
@@ -5580,96 +5580,96 @@ def _literal_batch(a):
     c103 = c81*c84
     c104 = c34 + s_a1*(c103 + c76*c77) + s_s*(c100*c96 + c89*c92)
     c105 = X_n12_y - 0.225
-    c106 = X_n1b_x + c7
+    c106 = X_n1b_x + c5
     c107 = 0.225 - X_n1b_y
     c108 = -X_n1b_x - 0.1299038106
     c109 = 1/numpy.sqrt(X_n1b_z**2 + c107**2 + c108**2)
-    c110 = -X_n1b_z - c82
-    c111 = -X_n1b_x - c78
-    c112 = -X_n1b_y - c80
+    c110 = -X_n1b_x - c78
+    c111 = -X_n1b_y - c80
+    c112 = -X_n1b_z - c82
     c113 = 1/numpy.sqrt(c110**2 + c111**2 + c112**2)
-    c114 = 1/numpy.sqrt(c93**2 + c95**2 + c97**2)
-    c115 = numpy.sqrt(c13**2 + c16**2 + c19**2)
-    c116 = c115**(-1.0)
-    c117 = s_p1*(-X_n1b_z*c109 + c110*c113) + s_s*(c114*c97 + c116*c13)
-    c118 = c1 + c117
-    c119 = X_n1b_z + c5
-    c120 = c111*c113
-    c121 = s_p1*(c108*c109 + c120) + s_s*(c114*c93 + c116*c16)
-    c122 = c121 + c37
-    c123 = X_n1b_y + c9
-    c124 = c112*c113
-    c125 = s_p1*(c107*c109 + c124) + s_s*(c114*c95 + c116*c19)
-    c126 = c125 + c34
+    c114 = c111*c113
+    c115 = 1/numpy.sqrt(c93**2 + c95**2 + c97**2)
+    c116 = numpy.sqrt(c13**2 + c16**2 + c19**2)
+    c117 = c116**(-1.0)
+    c118 = s_p1*(c107*c109 + c114) + s_s*(c115*c95 + c117*c16)
+    c119 = c118 + c34
+    c120 = X_n1b_y + c7
+    c121 = c110*c113
+    c122 = s_p1*(c108*c109 + c121) + s_s*(c115*c93 + c117*c13)
+    c123 = c122 + c37
+    c124 = s_p1*(-X_n1b_z*c109 + c112*c113) + s_s*(c115*c97 + c117*c19)
+    c125 = c1 + c124
+    c126 = X_n1b_z + c9
     c127 = X_n1a_x + c78
     c128 = -X_n1a_x - 0.1299038106
     c129 = -X_n1a_y - 0.225
     c130 = 1/numpy.sqrt(X_n1a_z**2 + c128**2 + c129**2)
-    c131 = -X_n1a_z - c47
-    c132 = -X_n1a_x - c45
-    c133 = -X_n1a_y - c43
+    c131 = -X_n1a_x - c43
+    c132 = -X_n1a_y - c45
+    c133 = -X_n1a_z - c47
     c134 = 1/numpy.sqrt(c131**2 + c132**2 + c133**2)
-    c135 = 1/numpy.sqrt(c51**2 + c54**2 + c57**2)
-    c136 = numpy.sqrt(c86**2 + c88**2 + c90**2)
-    c137 = c136**(-1.0)
-    c138 = s_p3*(-X_n1a_z*c130 + c131*c134) + s_s*(c135*c57 + c137*c90)
-    c139 = c1 + c138
-    c140 = X_n1a_z + c82
-    c141 = c132*c134
-    c142 = s_p3*(c128*c130 + c141) + s_s*(c135*c54 + c137*c86)
-    c143 = c142 + c37
-    c144 = X_n1a_y + c80
-    c145 = c133*c134
-    c146 = s_p3*(c129*c130 + c145) + s_s*(c135*c51 + c137*c88)
-    c147 = c146 + c34
-    c148 = X_n1c_y + c43
+    c135 = c132*c134
+    c136 = 1/numpy.sqrt(c52**2 + c55**2 + c58**2)
+    c137 = numpy.sqrt(c86**2 + c88**2 + c90**2)
+    c138 = c137**(-1.0)
+    c139 = s_p3*(c129*c130 + c135) + s_s*(c136*c55 + c138*c88)
+    c140 = c139 + c34
+    c141 = X_n1a_y + c80
+    c142 = c131*c134
+    c143 = s_p3*(c128*c130 + c142) + s_s*(c136*c52 + c138*c86)
+    c144 = c143 + c37
+    c145 = s_p3*(-X_n1a_z*c130 + c133*c134) + s_s*(c136*c58 + c138*c90)
+    c146 = c1 + c145
+    c147 = X_n1a_z + c82
+    c148 = X_n1c_x + c43
     c149 = 0.2598076211 - X_n1c_x
     c150 = 1/numpy.sqrt(X_n1c_y**2 + X_n1c_z**2 + c149**2)
-    c151 = -X_n1c_z - c5
-    c152 = -X_n1c_x - c7
-    c153 = -X_n1c_y - c9
+    c151 = -X_n1c_x - c5
+    c152 = -X_n1c_y - c7
+    c153 = -X_n1c_z - c9
     c154 = 1/numpy.sqrt(c151**2 + c152**2 + c153**2)
-    c155 = numpy.sqrt(c61**2 + c63**2 + c65**2)
+    c155 = numpy.sqrt(c62**2 + c64**2 + c66**2)
     c156 = c155**(-1.0)
     c157 = 1/numpy.sqrt(c23**2 + c26**2 + c29**2)
-    c158 = s_p2*(-X_n1c_z*c150 + c151*c154) + s_s*(c156*c65 + c157*c23)
-    c159 = c1 + c158
-    c160 = X_n1c_z + c47
-    c161 = s_p2*(-X_n1c_y*c150 + c153*c154) + s_s*(c156*c61 + c157*c29)
-    c162 = c161 + c34
-    c163 = X_n1c_x + c45
-    c164 = c152*c154
-    c165 = s_p2*(c149*c150 + c164) + s_s*(c156*c63 + c157*c26)
-    c166 = c165 + c37
+    c158 = s_p2*(-X_n1c_y*c150 + c152*c154) + s_s*(c156*c64 + c157*c26)
+    c159 = c158 + c34
+    c160 = X_n1c_y + c45
+    c161 = c151*c154
+    c162 = s_p2*(c149*c150 + c161) + s_s*(c156*c62 + c157*c23)
+    c163 = c162 + c37
+    c164 = s_p2*(-X_n1c_z*c150 + c153*c154) + s_s*(c156*c66 + c157*c29)
+    c165 = c1 + c164
+    c166 = X_n1c_z + c47
     c167 = 3*m_n + m_tp
     c168 = -c106
-    c169 = -c123
-    c170 = -c119
+    c169 = -c120
+    c170 = -c126
     c171 = 1/numpy.sqrt(c168**2 + c169**2 + c170**2)
-    c172 = c164*s_p2 - c168*c171*f21 + c38*s_a2
+    c172 = c161*s_p2 - c168*c171*f21 + c38*s_a2
     c173 = -c127
-    c174 = -c144
-    c175 = -c140
+    c174 = -c141
+    c175 = -c147
     c176 = 1/numpy.sqrt(c173**2 + c174**2 + c175**2)
-    c177 = c120*s_p1 - c173*c176*f22 + c85*s_a1
-    c178 = -c163
-    c179 = -c148
-    c180 = -c160
+    c177 = c121*s_p1 - c173*c176*f22 + c85*s_a1
+    c178 = -c148
+    c179 = -c160
+    c180 = -c166
     c181 = 1/numpy.sqrt(c178**2 + c179**2 + c180**2)
-    c182 = c141*s_p3 - c178*c181*f23 + c71*s_a3
-    c183 = c153*c154*s_p2 - c169*c171*f21 + c35*s_a2
-    c184 = c103*s_a1 + c124*s_p1 - c174*c176*f22
-    c185 = c145*s_p3 - c179*c181*f23 + c44*c49*s_a3
-    c186 = c11*c6*s_a2 + c151*c154*s_p2 - c170*c171*f21
-    c187 = c110*c113*s_p1 - c175*c176*f22 + c83*c84*s_a1
-    c188 = c131*c134*s_p3 - c180*c181*f23 + c48*c49*s_a3
+    c182 = c142*s_p3 - c178*c181*f23 + c50*s_a3
+    c183 = c152*c154*s_p2 - c169*c171*f21 + c35*s_a2
+    c184 = c103*s_a1 + c114*s_p1 - c174*c176*f22
+    c185 = c135*s_p3 - c179*c181*f23 + c46*c49*s_a3
+    c186 = c10*c11*s_a2 + c153*c154*s_p2 - c170*c171*f21
+    c187 = c112*c113*s_p1 - c175*c176*f22 + c83*c84*s_a1
+    c188 = c133*c134*s_p3 - c180*c181*f23 + c48*c49*s_a3
     c189 = -m_L - m_n
     c190 = c189*g_x
-    c191 = f22/numpy.sqrt(c127**2 + c140**2 + c144**2)
+    c191 = f22/numpy.sqrt(c127**2 + c141**2 + c147**2)
     c192 = c189*g_y
     c193 = c189*g_z
-    c194 = f21/numpy.sqrt(c106**2 + c119**2 + c123**2)
-    c195 = f23/numpy.sqrt(c148**2 + c160**2 + c163**2)
+    c194 = f21/numpy.sqrt(c106**2 + c120**2 + c126**2)
+    c195 = f23/numpy.sqrt(c148**2 + c160**2 + c166**2)
     c196 = -X_u_p_y
     c197 = X_n21_y + c196
     c198 = -c186
@@ -5693,27 +5693,27 @@ def _literal_batch(a):
     c216 = -c182
     out = numpy.empty((22,) + numpy.shape(a)[1:])
     out[0] = numpy.sqrt((X_n13_y*c33 - X_n13_z*c36)**2 + (-X_n13_y*c39 + c36*c40)**2 + (X_n13_z*c39 - c33*c40)**2)
-    out[1] = numpy.sqrt((-X_n11_z*c68 + c69*c70)**2 + (X_n11_z*c72 - c70*c73)**2 + (c68*c73 - c69*c72)**2)
+    out[1] = numpy.sqrt((X_n11_z*c69 - c70*c71)**2 + (-X_n11_z*c72 + c71*c73)**2 + (-c69*c73 + c70*c72)**2)
     out[2] = numpy.sqrt((X_n12_z*c101 - c102*c74)**2 + (-X_n12_z*c104 + c102*c105)**2 + (-c101*c105 + c104*c74)**2)
-    out[3] = numpy.sqrt((-c106*c118 + c119*c122)**2 + (c106*c126 - c122*c123)**2 + (c118*c123 - c119*c126)**2)
-    out[4] = numpy.sqrt((-c127*c139 + c140*c143)**2 + (c127*c147 - c143*c144)**2 + (c139*c144 - c140*c147)**2)
-    out[5] = numpy.sqrt((c148*c159 - c160*c162)**2 + (-c148*c166 + c162*c163)**2 + (-c159*c163 + c160*c166)**2)
+    out[3] = numpy.sqrt((c106*c119 - c120*c123)**2 + (-c106*c125 + c123*c126)**2 + (-c119*c126 + c120*c125)**2)
+    out[4] = numpy.sqrt((c127*c140 - c141*c144)**2 + (-c127*c146 + c144*c147)**2 + (-c140*c147 + c141*c146)**2)
+    out[5] = numpy.sqrt((c148*c159 - c160*c163)**2 + (-c148*c165 + c163*c166)**2 + (-c159*c166 + c160*c165)**2)
     out[6] = c167*g_x - c172 - c177 - c182
     out[7] = c167*g_y - c183 - c184 - c185
     out[8] = c167*g_z - c186 - c187 - c188
-    out[9] = c127*c191 + c142 + c190
-    out[10] = c144*c191 + c146 + c192
-    out[11] = c138 + c140*c191 + c193
-    out[12] = c106*c194 + c121 + c190
-    out[13] = c123*c194 + c125 + c192
-    out[14] = c117 + c119*c194 + c193
-    out[15] = c163*c195 + c165 + c190
-    out[16] = c148*c195 + c161 + c192
-    out[17] = c158 + c160*c195 + c193
+    out[9] = c127*c191 + c143 + c190
+    out[10] = c139 + c141*c191 + c192
+    out[11] = c145 + c147*c191 + c193
+    out[12] = c106*c194 + c122 + c190
+    out[13] = c118 + c120*c194 + c192
+    out[14] = c124 + c126*c194 + c193
+    out[15] = c148*c195 + c162 + c190
+    out[16] = c158 + c160*c195 + c192
+    out[17] = c164 + c166*c195 + c193
     out[18] = c197*c198 + c199*c200 + c201*c202 - c204*c205 - c206*c207 - c208*c209
     out[19] = -c198*c211 - c200*c212 - c202*c213 + c204*c214 + c206*c215 + c208*c216
     out[20] = -c197*c214 - c199*c215 - c201*c216 + c205*c211 + c207*c212 + c209*c213
-    out[21] = c115 + c136 + c155 + c31 + c59 + c99 - l_s
+    out[21] = c116 + c137 + c155 + c31 + c60 + c99 - l_s
     return out
 
 
@@ -5728,67 +5728,67 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c6 = c5**2
         c7 = c2 + c4 + c6
         c8 = 1/math.sqrt(c7)
-        c9 = -X_n21_z
-        c10 = X_n13_z + c9
+        c9 = -X_n21_x
+        c10 = X_n13_x + c9
         c11 = -c10
-        c12 = -X_n21_x
-        c13 = X_n13_x + c12
-        c14 = -c13
-        c15 = c14**2
-        c16 = -X_n21_y
-        c17 = X_n13_y + c16
-        c18 = -c17
-        c19 = c18**2
-        c20 = c11**2
-        c21 = c15 + c19 + c20
+        c12 = c11**2
+        c13 = -X_n21_y
+        c14 = X_n13_y + c13
+        c15 = -c14
+        c16 = c15**2
+        c17 = -X_n21_z
+        c18 = X_n13_z + c17
+        c19 = -c18
+        c20 = c19**2
+        c21 = c12 + c16 + c20
         c22 = 1/math.sqrt(c21)
-        c23 = s_a2*(-X_n13_z*c8 + c11*c22)
-        c24 = -X_n1b_z
-        c25 = X_n13_z + c24
+        c23 = s_a2*(-X_n13_z*c8 + c19*c22)
+        c24 = -X_n1b_x
+        c25 = X_n13_x + c24
         c26 = -c25
-        c27 = -X_n1b_x
-        c28 = X_n13_x + c27
-        c29 = -c28
-        c30 = c29**2
-        c31 = -X_n1b_y
-        c32 = X_n13_y + c31
-        c33 = -c32
-        c34 = c33**2
-        c35 = c26**2
-        c36 = c30 + c34 + c35
+        c27 = c26**2
+        c28 = -X_n1b_y
+        c29 = X_n13_y + c28
+        c30 = -c29
+        c31 = c30**2
+        c32 = -X_n1b_z
+        c33 = X_n13_z + c32
+        c34 = -c33
+        c35 = c34**2
+        c36 = c27 + c31 + c35
         c37 = 1/math.sqrt(c36)
-        c38 = -X_n1c_z
-        c39 = X_n13_z + c38
+        c38 = -X_n1c_x
+        c39 = X_n13_x + c38
         c40 = -c39
-        c41 = -X_n1c_x
-        c42 = X_n13_x + c41
-        c43 = -c42
-        c44 = c43**2
-        c45 = -X_n1c_y
-        c46 = X_n13_y + c45
-        c47 = -c46
-        c48 = c47**2
-        c49 = c40**2
-        c50 = c44 + c48 + c49
+        c41 = c40**2
+        c42 = -X_n1c_y
+        c43 = X_n13_y + c42
+        c44 = -c43
+        c45 = c44**2
+        c46 = -X_n1c_z
+        c47 = X_n13_z + c46
+        c48 = -c47
+        c49 = c48**2
+        c50 = c41 + c45 + c49
         c51 = math.sqrt(c50)
         c52 = 1/c51
-        c53 = c40*c52
-        c54 = c26*c37 + c53
+        c53 = c48*c52
+        c54 = c34*c37 + c53
         c55 = c54*s_s
         c56 = c1 + c23 + c55
         c57 = c0*g_y
-        c58 = c18*c22
+        c58 = c15*c22
         c59 = s_a2*(c3*c8 + c58)
-        c60 = c47*c52
-        c61 = c33*c37 + c60
+        c60 = c44*c52
+        c61 = c30*c37 + c60
         c62 = c61*s_s
         c63 = c57 + c59 + c62
         c64 = X_n13_y*c56 - X_n13_z*c63
         c65 = c0*g_x
-        c66 = c14*c22
+        c66 = c11*c22
         c67 = s_a2*(c5*c8 + c66)
-        c68 = c43*c52
-        c69 = c29*c37 + c68
+        c68 = c40*c52
+        c69 = c26*c37 + c68
         c70 = c69*s_s
         c71 = c65 + c67 + c70
         c72 = X_n13_x - 0.2598076211
@@ -5801,75 +5801,75 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c79 = c78**2
         c80 = c76 + c77 + c79
         c81 = 1/math.sqrt(c80)
-        c82 = -X_n23_y
-        c83 = X_n11_y + c82
+        c82 = -X_n23_x
+        c83 = X_n11_x + c82
         c84 = -c83
-        c85 = -X_n23_x
-        c86 = X_n11_x + c85
-        c87 = -c86
-        c88 = c87**2
-        c89 = c84**2
+        c85 = c84**2
+        c86 = -X_n23_y
+        c87 = X_n11_y + c86
+        c88 = -c87
+        c89 = c88**2
         c90 = -X_n23_z
         c91 = X_n11_z + c90
         c92 = -c91
         c93 = c92**2
-        c94 = c88 + c89 + c93
+        c94 = c85 + c89 + c93
         c95 = 1/math.sqrt(c94)
-        c96 = s_a3*(-X_n11_y*c81 + c84*c95)
-        c97 = -X_n1a_y
-        c98 = X_n11_y + c97
-        c99 = -c98
-        c100 = -X_n1a_x
-        c101 = X_n11_x + c100
-        c102 = -c101
-        c103 = c102**2
-        c104 = c99**2
-        c105 = -X_n1a_z
-        c106 = X_n11_z + c105
-        c107 = -c106
-        c108 = c107**2
-        c109 = c103 + c104 + c108
-        c110 = math.sqrt(c109)
-        c111 = 1/c110
-        c112 = c111*c99
-        c113 = X_n11_y + c45
-        c114 = -c113
-        c115 = X_n11_x + c41
-        c116 = -c115
-        c117 = c116**2
-        c118 = c114**2
-        c119 = X_n11_z + c38
-        c120 = -c119
-        c121 = c120**2
-        c122 = c117 + c118 + c121
-        c123 = 1/math.sqrt(c122)
-        c124 = c112 + c114*c123
-        c125 = c124*s_s
-        c126 = c125 + c57 + c96
-        c127 = X_n11_y + 0.225
-        c128 = s_a3*(-X_n11_z*c81 + c92*c95)
-        c129 = c107*c111
-        c130 = c120*c123 + c129
-        c131 = c130*s_s
-        c132 = c1 + c128 + c131
-        c133 = -X_n11_z*c126 + c127*c132
-        c134 = c87*c95
-        c135 = s_a3*(c134 + c78*c81)
-        c136 = c102*c111
-        c137 = c116*c123 + c136
+        c96 = c84*c95
+        c97 = s_a3*(c78*c81 + c96)
+        c98 = -X_n1a_x
+        c99 = X_n11_x + c98
+        c100 = -c99
+        c101 = c100**2
+        c102 = -X_n1a_y
+        c103 = X_n11_y + c102
+        c104 = -c103
+        c105 = c104**2
+        c106 = -X_n1a_z
+        c107 = X_n11_z + c106
+        c108 = -c107
+        c109 = c108**2
+        c110 = c101 + c105 + c109
+        c111 = math.sqrt(c110)
+        c112 = 1/c111
+        c113 = c100*c112
+        c114 = X_n11_x + c38
+        c115 = -c114
+        c116 = c115**2
+        c117 = X_n11_y + c42
+        c118 = -c117
+        c119 = c118**2
+        c120 = X_n11_z + c46
+        c121 = -c120
+        c122 = c121**2
+        c123 = c116 + c119 + c122
+        c124 = 1/math.sqrt(c123)
+        c125 = c113 + c115*c124
+        c126 = c125*s_s
+        c127 = c126 + c65 + c97
+        c128 = X_n11_x + 0.1299038106
+        c129 = s_a3*(-X_n11_z*c81 + c92*c95)
+        c130 = c108*c112
+        c131 = c121*c124 + c130
+        c132 = c131*s_s
+        c133 = c1 + c129 + c132
+        c134 = X_n11_z*c127 - c128*c133
+        c135 = s_a3*(-X_n11_y*c81 + c88*c95)
+        c136 = c104*c112
+        c137 = c118*c124 + c136
         c138 = c137*s_s
-        c139 = c135 + c138 + c65
-        c140 = X_n11_x + 0.1299038106
-        c141 = X_n11_z*c139 - c132*c140
-        c142 = c126*c140 - c127*c139
-        c143 = math.sqrt(c133**2 + c141**2 + c142**2)
-        c144 = X_n12_x + 0.1299038106
-        c145 = -c144
-        c146 = X_n12_z**2
-        c147 = c145**2
+        c139 = c135 + c138 + c57
+        c140 = X_n11_y + 0.225
+        c141 = -c127*c140 + c128*c139
+        c142 = -X_n11_z*c139 + c133*c140
+        c143 = math.sqrt(c134**2 + c141**2 + c142**2)
+        c144 = X_n12_z**2
+        c145 = X_n12_x + 0.1299038106
+        c146 = -c145
+        c147 = c146**2
         c148 = -X_n12_y - 0.225
         c149 = c148**2
-        c150 = c146 + c147 + c149
+        c150 = c144 + c147 + c149
         c151 = 1/math.sqrt(c150)
         c152 = -X_n22_x
         c153 = X_n12_x + c152
@@ -5886,25 +5886,25 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c164 = c155 + c159 + c163
         c165 = 1/math.sqrt(c164)
         c166 = c154*c165
-        c167 = s_a1*(c145*c151 + c166)
-        c168 = X_n12_x + c100
+        c167 = s_a1*(c146*c151 + c166)
+        c168 = X_n12_x + c98
         c169 = -c168
         c170 = c169**2
-        c171 = X_n12_y + c97
+        c171 = X_n12_y + c102
         c172 = -c171
         c173 = c172**2
-        c174 = X_n12_z + c105
+        c174 = X_n12_z + c106
         c175 = -c174
         c176 = c175**2
         c177 = c170 + c173 + c176
         c178 = 1/math.sqrt(c177)
-        c179 = X_n12_x + c27
+        c179 = X_n12_x + c24
         c180 = -c179
         c181 = c180**2
-        c182 = X_n12_y + c31
+        c182 = X_n12_y + c28
         c183 = -c182
         c184 = c183**2
-        c185 = X_n12_z + c24
+        c185 = X_n12_z + c32
         c186 = -c185
         c187 = c186**2
         c188 = c181 + c184 + c187
@@ -5919,7 +5919,7 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c197 = c175*c178 + c196
         c198 = c197*s_s
         c199 = c1 + c195 + c198
-        c200 = X_n12_z*c194 - c144*c199
+        c200 = X_n12_z*c194 - c145*c199
         c201 = c158*c165
         c202 = s_a1*(c148*c151 + c201)
         c203 = c183*c190
@@ -5927,10 +5927,10 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c205 = c204*s_s
         c206 = c202 + c205 + c57
         c207 = X_n12_y - 0.225
-        c208 = -X_n12_z*c206 + c199*c207
-        c209 = c144*c206 - c194*c207
+        c208 = c145*c206 - c194*c207
+        c209 = -X_n12_z*c206 + c199*c207
         c210 = math.sqrt(c200**2 + c208**2 + c209**2)
-        c211 = X_n1b_x + c12
+        c211 = X_n1b_x + c9
         c212 = X_n1b_z**2
         c213 = 0.225 - X_n1b_y
         c214 = c213**2
@@ -5938,54 +5938,54 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c216 = c215**2
         c217 = c212 + c214 + c216
         c218 = 1/math.sqrt(c217)
-        c219 = X_n1b_z + c160
+        c219 = X_n1b_x + c152
         c220 = -c219
-        c221 = X_n1b_x + c152
-        c222 = -c221
-        c223 = c222**2
-        c224 = X_n1b_y + c156
-        c225 = -c224
-        c226 = c225**2
-        c227 = c220**2
-        c228 = c223 + c226 + c227
+        c221 = c220**2
+        c222 = X_n1b_y + c156
+        c223 = -c222
+        c224 = c223**2
+        c225 = X_n1b_z + c160
+        c226 = -c225
+        c227 = c226**2
+        c228 = c221 + c224 + c227
         c229 = 1/math.sqrt(c228)
-        c230 = s_p1*(-X_n1b_z*c218 + c220*c229)
-        c231 = c179**2
-        c232 = c182**2
-        c233 = c185**2
-        c234 = c231 + c232 + c233
-        c235 = 1/math.sqrt(c234)
-        c236 = c28**2
-        c237 = c32**2
-        c238 = c25**2
-        c239 = c236 + c237 + c238
-        c240 = math.sqrt(c239)
-        c241 = 1/c240
-        c242 = c241*c25
-        c243 = c185*c235 + c242
-        c244 = c243*s_s
-        c245 = c230 + c244
-        c246 = c1 + c245
-        c247 = X_n1b_z + c9
-        c248 = c222*c229
-        c249 = s_p1*(c215*c218 + c248)
-        c250 = c241*c28
-        c251 = c179*c235 + c250
-        c252 = c251*s_s
-        c253 = c249 + c252
-        c254 = c253 + c65
-        c255 = -c211*c246 + c247*c254
-        c256 = X_n1b_y + c16
-        c257 = c225*c229
-        c258 = s_p1*(c213*c218 + c257)
-        c259 = c241*c32
-        c260 = c182*c235 + c259
-        c261 = c260*s_s
-        c262 = c258 + c261
-        c263 = c262 + c57
-        c264 = c246*c256 - c247*c263
-        c265 = c211*c263 - c254*c256
-        c266 = math.sqrt(c255**2 + c264**2 + c265**2)
+        c230 = c223*c229
+        c231 = s_p1*(c213*c218 + c230)
+        c232 = c179**2
+        c233 = c182**2
+        c234 = c185**2
+        c235 = c232 + c233 + c234
+        c236 = 1/math.sqrt(c235)
+        c237 = c25**2
+        c238 = c29**2
+        c239 = c33**2
+        c240 = c237 + c238 + c239
+        c241 = math.sqrt(c240)
+        c242 = 1/c241
+        c243 = c242*c29
+        c244 = c182*c236 + c243
+        c245 = c244*s_s
+        c246 = c231 + c245
+        c247 = c246 + c57
+        c248 = X_n1b_y + c13
+        c249 = c220*c229
+        c250 = s_p1*(c215*c218 + c249)
+        c251 = c242*c25
+        c252 = c179*c236 + c251
+        c253 = c252*s_s
+        c254 = c250 + c253
+        c255 = c254 + c65
+        c256 = c211*c247 - c248*c255
+        c257 = s_p1*(-X_n1b_z*c218 + c226*c229)
+        c258 = c242*c33
+        c259 = c185*c236 + c258
+        c260 = c259*s_s
+        c261 = c257 + c260
+        c262 = c1 + c261
+        c263 = X_n1b_z + c17
+        c264 = -c247*c263 + c248*c262
+        c265 = -c211*c262 + c255*c263
+        c266 = math.sqrt(c256**2 + c264**2 + c265**2)
         c267 = X_n1a_x + c152
         c268 = X_n1a_z**2
         c269 = -X_n1a_x - 0.1299038106
@@ -5994,167 +5994,167 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c272 = c271**2
         c273 = c268 + c270 + c272
         c274 = 1/math.sqrt(c273)
-        c275 = X_n1a_z + c90
+        c275 = X_n1a_x + c82
         c276 = -c275
-        c277 = X_n1a_x + c85
-        c278 = -c277
-        c279 = c278**2
-        c280 = X_n1a_y + c82
-        c281 = -c280
-        c282 = c281**2
-        c283 = c276**2
-        c284 = c279 + c282 + c283
+        c277 = c276**2
+        c278 = X_n1a_y + c86
+        c279 = -c278
+        c280 = c279**2
+        c281 = X_n1a_z + c90
+        c282 = -c281
+        c283 = c282**2
+        c284 = c277 + c280 + c283
         c285 = 1/math.sqrt(c284)
-        c286 = s_p3*(-X_n1a_z*c274 + c276*c285)
-        c287 = c101**2
-        c288 = c98**2
-        c289 = c106**2
-        c290 = c287 + c288 + c289
-        c291 = 1/math.sqrt(c290)
-        c292 = c168**2
-        c293 = c171**2
-        c294 = c174**2
-        c295 = c292 + c293 + c294
-        c296 = math.sqrt(c295)
-        c297 = 1/c296
-        c298 = c174*c297
-        c299 = c106*c291 + c298
-        c300 = c299*s_s
-        c301 = c286 + c300
-        c302 = c1 + c301
-        c303 = X_n1a_z + c160
-        c304 = c278*c285
-        c305 = s_p3*(c269*c274 + c304)
-        c306 = c168*c297
-        c307 = c101*c291 + c306
-        c308 = c307*s_s
-        c309 = c305 + c308
-        c310 = c309 + c65
-        c311 = -c267*c302 + c303*c310
-        c312 = X_n1a_y + c156
-        c313 = c281*c285
-        c314 = s_p3*(c271*c274 + c313)
-        c315 = c171*c297
-        c316 = c291*c98 + c315
-        c317 = c316*s_s
-        c318 = c314 + c317
-        c319 = c318 + c57
-        c320 = c302*c312 - c303*c319
-        c321 = c267*c319 - c310*c312
-        c322 = math.sqrt(c311**2 + c320**2 + c321**2)
-        c323 = X_n1c_y + c82
+        c286 = c279*c285
+        c287 = s_p3*(c271*c274 + c286)
+        c288 = c99**2
+        c289 = c103**2
+        c290 = c107**2
+        c291 = c288 + c289 + c290
+        c292 = 1/math.sqrt(c291)
+        c293 = c168**2
+        c294 = c171**2
+        c295 = c174**2
+        c296 = c293 + c294 + c295
+        c297 = math.sqrt(c296)
+        c298 = 1/c297
+        c299 = c171*c298
+        c300 = c103*c292 + c299
+        c301 = c300*s_s
+        c302 = c287 + c301
+        c303 = c302 + c57
+        c304 = X_n1a_y + c156
+        c305 = c276*c285
+        c306 = s_p3*(c269*c274 + c305)
+        c307 = c168*c298
+        c308 = c292*c99 + c307
+        c309 = c308*s_s
+        c310 = c306 + c309
+        c311 = c310 + c65
+        c312 = c267*c303 - c304*c311
+        c313 = s_p3*(-X_n1a_z*c274 + c282*c285)
+        c314 = c174*c298
+        c315 = c107*c292 + c314
+        c316 = c315*s_s
+        c317 = c313 + c316
+        c318 = c1 + c317
+        c319 = X_n1a_z + c160
+        c320 = -c303*c319 + c304*c318
+        c321 = -c267*c318 + c311*c319
+        c322 = math.sqrt(c312**2 + c320**2 + c321**2)
+        c323 = X_n1c_x + c82
         c324 = X_n1c_y**2
         c325 = X_n1c_z**2
         c326 = 0.2598076211 - X_n1c_x
         c327 = c326**2
         c328 = c324 + c325 + c327
         c329 = 1/math.sqrt(c328)
-        c330 = X_n1c_z + c9
+        c330 = X_n1c_x + c9
         c331 = -c330
-        c332 = X_n1c_x + c12
-        c333 = -c332
-        c334 = c333**2
-        c335 = X_n1c_y + c16
-        c336 = -c335
-        c337 = c336**2
-        c338 = c331**2
-        c339 = c334 + c337 + c338
+        c332 = c331**2
+        c333 = X_n1c_y + c13
+        c334 = -c333
+        c335 = c334**2
+        c336 = X_n1c_z + c17
+        c337 = -c336
+        c338 = c337**2
+        c339 = c332 + c335 + c338
         c340 = 1/math.sqrt(c339)
-        c341 = s_p2*(-X_n1c_z*c329 + c331*c340)
-        c342 = c115**2
-        c343 = c113**2
-        c344 = c119**2
+        c341 = s_p2*(-X_n1c_y*c329 + c334*c340)
+        c342 = c114**2
+        c343 = c117**2
+        c344 = c120**2
         c345 = c342 + c343 + c344
         c346 = math.sqrt(c345)
         c347 = 1/c346
-        c348 = c119*c347
-        c349 = c42**2
-        c350 = c46**2
-        c351 = c39**2
+        c348 = c117*c347
+        c349 = c39**2
+        c350 = c43**2
+        c351 = c47**2
         c352 = c349 + c350 + c351
         c353 = 1/math.sqrt(c352)
-        c354 = c348 + c353*c39
+        c354 = c348 + c353*c43
         c355 = c354*s_s
         c356 = c341 + c355
-        c357 = c1 + c356
-        c358 = X_n1c_z + c90
-        c359 = s_p2*(-X_n1c_y*c329 + c336*c340)
-        c360 = c113*c347
-        c361 = c353*c46 + c360
-        c362 = c361*s_s
-        c363 = c359 + c362
-        c364 = c363 + c57
-        c365 = c323*c357 - c358*c364
-        c366 = X_n1c_x + c85
-        c367 = c333*c340
-        c368 = s_p2*(c326*c329 + c367)
-        c369 = c115*c347
-        c370 = c353*c42 + c369
-        c371 = c370*s_s
-        c372 = c368 + c371
-        c373 = c372 + c65
-        c374 = -c323*c373 + c364*c366
-        c375 = -c357*c366 + c358*c373
-        c376 = math.sqrt(c365**2 + c374**2 + c375**2)
+        c357 = c356 + c57
+        c358 = X_n1c_y + c86
+        c359 = c331*c340
+        c360 = s_p2*(c326*c329 + c359)
+        c361 = c114*c347
+        c362 = c353*c39 + c361
+        c363 = c362*s_s
+        c364 = c360 + c363
+        c365 = c364 + c65
+        c366 = c323*c357 - c358*c365
+        c367 = s_p2*(-X_n1c_z*c329 + c337*c340)
+        c368 = c120*c347
+        c369 = c353*c47 + c368
+        c370 = c369*s_s
+        c371 = c367 + c370
+        c372 = c1 + c371
+        c373 = X_n1c_z + c90
+        c374 = -c357*c373 + c358*c372
+        c375 = -c323*c372 + c365*c373
+        c376 = math.sqrt(c366**2 + c374**2 + c375**2)
         c377 = 3*m_n + m_tp
         c378 = -c211
         c379 = c378**2
-        c380 = -c256
+        c380 = -c248
         c381 = c380**2
-        c382 = -c247
+        c382 = -c263
         c383 = c382**2
         c384 = c379 + c381 + c383
         c385 = 1/math.sqrt(c384)
         c386 = c385*f21
-        c387 = c367*s_p2 - c378*c386 + c66*s_a2
+        c387 = c359*s_p2 - c378*c386 + c66*s_a2
         c388 = -c267
         c389 = c388**2
-        c390 = -c312
+        c390 = -c304
         c391 = c390**2
-        c392 = -c303
+        c392 = -c319
         c393 = c392**2
         c394 = c389 + c391 + c393
         c395 = 1/math.sqrt(c394)
         c396 = c395*f22
-        c397 = c166*s_a1 + c248*s_p1 - c388*c396
-        c398 = -c366
+        c397 = c166*s_a1 + c249*s_p1 - c388*c396
+        c398 = -c323
         c399 = c398**2
-        c400 = -c323
+        c400 = -c358
         c401 = c400**2
-        c402 = -c358
+        c402 = -c373
         c403 = c402**2
         c404 = c399 + c401 + c403
         c405 = 1/math.sqrt(c404)
         c406 = c405*f23
-        c407 = c134*s_a3 + c304*s_p3 - c398*c406
+        c407 = c305*s_p3 - c398*c406 + c96*s_a3
         c408 = c387 + c397 + c407
-        c409 = c336*c340*s_p2 - c380*c386 + c58*s_a2
-        c410 = c201*s_a1 + c257*s_p1 - c390*c396
-        c411 = c313*s_p3 - c400*c406 + c84*c95*s_a3
+        c409 = c334*c340*s_p2 - c380*c386 + c58*s_a2
+        c410 = c201*s_a1 + c230*s_p1 - c390*c396
+        c411 = c286*s_p3 - c400*c406 + c88*c95*s_a3
         c412 = c409 + c410 + c411
-        c413 = c11*c22*s_a2 + c331*c340*s_p2 - c382*c386
-        c414 = c162*c165*s_a1 + c220*c229*s_p1 - c392*c396
-        c415 = c276*c285*s_p3 - c402*c406 + c92*c95*s_a3
+        c413 = c19*c22*s_a2 + c337*c340*s_p2 - c382*c386
+        c414 = c162*c165*s_a1 + c226*c229*s_p1 - c392*c396
+        c415 = c282*c285*s_p3 - c402*c406 + c92*c95*s_a3
         c416 = c413 + c414 + c415
         c417 = -m_L - m_n
         c418 = c417*g_x
         c419 = c267**2
-        c420 = c312**2
-        c421 = c303**2
+        c420 = c304**2
+        c421 = c319**2
         c422 = c419 + c420 + c421
         c423 = 1/math.sqrt(c422)
         c424 = c423*f22
         c425 = c417*g_y
         c426 = c417*g_z
         c427 = c211**2
-        c428 = c256**2
-        c429 = c247**2
+        c428 = c248**2
+        c429 = c263**2
         c430 = c427 + c428 + c429
         c431 = 1/math.sqrt(c430)
         c432 = c431*f21
-        c433 = c366**2
-        c434 = c323**2
-        c435 = c358**2
+        c433 = c323**2
+        c434 = c358**2
+        c435 = c373**2
         c436 = c433 + c434 + c435
         c437 = 1/math.sqrt(c436)
         c438 = c437*f23
@@ -6180,613 +6180,613 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c458 = -c397
         c459 = -c407
         c460 = 1/c75
-        c461 = 2*X_n13_y
+        c461 = 2*X_n13_z
         c462 = c21**(-3/2)
-        c463 = c11*c462
+        c463 = c15*c462
         c464 = c463*s_a2
-        c465 = c13*c464
-        c466 = 2*X_n13_z
-        c467 = c18*c462
+        c465 = c10*c464
+        c466 = 2*X_n13_y
+        c467 = c19*c462
         c468 = c467*s_a2
-        c469 = c13*c468
+        c469 = c10*c468
         c470 = (1/2)*c64
-        c471 = 2*c72
-        c472 = c14*c462
-        c473 = c13*c472
-        c474 = s_a2*(c22 + c473)
+        c471 = c11*c462
+        c472 = c10*c471
+        c473 = s_a2*(c22 + c472)
+        c474 = 2*c72
         c475 = (1/2)*c73
         c476 = (1/2)*c74
-        c477 = c472*s_a2
-        c478 = c17*c477
-        c479 = c17*c464
-        c480 = c17*c467
-        c481 = c22 + c480
-        c482 = c10*c477
-        c483 = c10*c468
-        c484 = c10*c463
-        c485 = s_a2*(c22 + c484)
+        c477 = c14*c463
+        c478 = c22 + c477
+        c479 = c14*c468
+        c480 = c471*s_a2
+        c481 = c14*c480
+        c482 = c18*c467
+        c483 = s_a2*(c22 + c482)
+        c484 = c18*c464
+        c485 = c18*c480
         c486 = c7**(-3/2)
         c487 = c486*c5
-        c488 = c36**(-3/2)
-        c489 = c29*c488
-        c490 = c50**(-3/2)
-        c491 = c43*c490
-        c492 = s_a2*(-X_n13_z*c487 + c11*c14*c462) + s_s*(c26*c489 + c40*c491)
-        c493 = 2*c492
-        c494 = X_n13_y*c493
-        c495 = c18*c472
-        c496 = s_a2*(c3*c487 + c495) + s_s*(c33*c489 + c47*c491)
-        c497 = c466*c496
-        c498 = c15*c462
+        c488 = c15*c471
+        c489 = c36**(-3/2)
+        c490 = c26*c489
+        c491 = c50**(-3/2)
+        c492 = c40*c491
+        c493 = s_a2*(c3*c487 + c488) + s_s*(c30*c490 + c44*c492)
+        c494 = c461*c493
+        c495 = s_a2*(-X_n13_z*c487 + c11*c19*c462) + s_s*(c34*c490 + c48*c492)
+        c496 = 2*c495
+        c497 = X_n13_y*c496
+        c498 = c12*c462
         c499 = -c22 - c8
         c500 = -c37 - c52
-        c501 = s_a2*(c486*c6 + c498 + c499) + s_s*(c30*c488 + c44*c490 + c500)
+        c501 = s_a2*(c486*c6 + c498 + c499) + s_s*(c27*c489 + c41*c491 + c500)
         c502 = 2*c1
         c503 = 2*c23 + c502 + 2*c55
         c504 = 2*c57
         c505 = c504 + 2*c59 + 2*c62
-        c506 = c33*c488
-        c507 = c47*c490
-        c508 = s_a2*(-X_n13_z*c3*c486 + c11*c18*c462) + s_s*(c26*c506 + c40*c507)
-        c509 = -c471*c508
-        c510 = c19*c462
-        c511 = s_a2*(c4*c486 + c499 + c510) + s_s*(c34*c488 + c48*c490 + c500)
+        c506 = c16*c462
+        c507 = s_a2*(c4*c486 + c499 + c506) + s_s*(c31*c489 + c45*c491 + c500)
+        c508 = c30*c489
+        c509 = c44*c491
+        c510 = s_a2*(-X_n13_z*c3*c486 + c15*c19*c462) + s_s*(c34*c508 + c48*c509)
+        c511 = -c474*c510
         c512 = 2*c65
         c513 = c512 + 2*c67 + 2*c70
         c514 = c20*c462
-        c515 = s_a2*(c2*c486 + c499 + c514) + s_s*(c35*c488 + c49*c490 + c500)
-        c516 = c28*s_s
-        c517 = c26*c488
-        c518 = c516*c517
-        c519 = c466*c506
-        c520 = s_s*(c28*c489 + c37)
-        c521 = c32*s_s
-        c522 = c489*c521
-        c523 = c517*c521
-        c524 = c32*c506 + c37
-        c525 = c25*s_s
-        c526 = c489*c525
-        c527 = c25*c26
-        c528 = s_s*(c37 + c488*c527)
-        c529 = c42*s_s
-        c530 = c40*c490
-        c531 = c529*c530
-        c532 = c466*c507
-        c533 = s_s*(c42*c491 + c52)
-        c534 = c46*s_s
-        c535 = c491*c534
-        c536 = c530*c534
-        c537 = c46*c507 + c52
-        c538 = c39*s_s
-        c539 = c491*c538
-        c540 = c39*c40
-        c541 = s_s*(c490*c540 + c52)
+        c515 = s_a2*(c2*c486 + c499 + c514) + s_s*(c35*c489 + c49*c491 + c500)
+        c516 = c25*s_s
+        c517 = c461*c508
+        c518 = c34*c489
+        c519 = c516*c518
+        c520 = s_s*(c25*c490 + c37)
+        c521 = c29*c508 + c37
+        c522 = c29*s_s
+        c523 = c518*c522
+        c524 = c490*c522
+        c525 = c33*c34
+        c526 = s_s*(c37 + c489*c525)
+        c527 = c33*s_s
+        c528 = c490*c527
+        c529 = c39*s_s
+        c530 = c461*c509
+        c531 = c48*c491
+        c532 = c529*c531
+        c533 = s_s*(c39*c492 + c52)
+        c534 = c43*c509 + c52
+        c535 = c43*s_s
+        c536 = c531*c535
+        c537 = c492*c535
+        c538 = c47*c48
+        c539 = s_s*(c491*c538 + c52)
+        c540 = c47*s_s
+        c541 = c492*c540
         c542 = 1/c143
         c543 = 2*X_n11_z
         c544 = c94**(-3/2)
         c545 = c544*c84
-        c546 = c545*s_a3
-        c547 = c546*c86
-        c548 = (1/2)*c133
-        c549 = 2*c140
-        c550 = c544*c92
-        c551 = c550*s_a3
-        c552 = c551*c86
-        c553 = c544*c87
-        c554 = c553*c86
-        c555 = s_a3*(c554 + c95)
-        c556 = (1/2)*c141
-        c557 = 2*c127
+        c546 = c545*c83
+        c547 = s_a3*(c546 + c95)
+        c548 = 2*c128
+        c549 = c544*c92
+        c550 = c549*s_a3
+        c551 = c550*c83
+        c552 = (1/2)*c134
+        c553 = 2*c140
+        c554 = c544*c88
+        c555 = c554*s_a3
+        c556 = c555*c83
+        c557 = (1/2)*c141
         c558 = (1/2)*c142
-        c559 = c553*s_a3
-        c560 = c559*c83
-        c561 = c551*c83
-        c562 = c545*c83
+        c559 = c550*c87
+        c560 = c545*s_a3
+        c561 = c560*c87
+        c562 = c554*c87
         c563 = c562 + c95
-        c564 = c559*c91
-        c565 = c546*c91
-        c566 = c550*c91
-        c567 = c566 + c95
+        c564 = c549*c91
+        c565 = c564 + c95
+        c566 = c560*c91
+        c567 = c555*c91
         c568 = c80**(-3/2)
-        c569 = c568*c78
-        c570 = c109**(-3/2)
-        c571 = c102*c570
-        c572 = c122**(-3/2)
-        c573 = c116*c572
-        c574 = s_a3*(-X_n11_y*c569 + c544*c84*c87) + s_s*(c114*c573 + c571*c99)
-        c575 = 2*c574
-        c576 = X_n11_z*c575
-        c577 = s_a3*(-X_n11_z*c569 + c544*c87*c92) + s_s*(c107*c571 + c120*c573)
-        c578 = -c557*c577
-        c579 = c544*c88
-        c580 = -c81 - c95
-        c581 = -c111 - c123
-        c582 = s_a3*(c568*c79 + c579 + c580) + s_s*(c103*c570 + c117*c572 + c581)
-        c583 = 2*c128 + 2*c131 + c502
-        c584 = 2*c125 + c504 + 2*c96
-        c585 = c545*c92
-        c586 = c570*c99
-        c587 = c114*c572
-        c588 = s_a3*(X_n11_y*X_n11_z*c568 + c585) + s_s*(c107*c586 + c120*c587)
-        c589 = c549*c588
+        c569 = c544*c85
+        c570 = -c81 - c95
+        c571 = c110**(-3/2)
+        c572 = c123**(-3/2)
+        c573 = -c112 - c124
+        c574 = s_a3*(c568*c79 + c569 + c570) + s_s*(c101*c571 + c116*c572 + c573)
+        c575 = c568*c78
+        c576 = c100*c571
+        c577 = c115*c572
+        c578 = s_a3*(-X_n11_z*c575 + c544*c84*c92) + s_s*(c108*c576 + c121*c577)
+        c579 = 2*c129 + 2*c132 + c502
+        c580 = s_a3*(-X_n11_y*c575 + c544*c84*c88) + s_s*(c104*c576 + c118*c577)
+        c581 = 2*c135 + 2*c138 + c504
+        c582 = -c553*c578
+        c583 = 2*c580
+        c584 = X_n11_z*c583
+        c585 = c554*c92
+        c586 = c104*c571
+        c587 = c118*c572
+        c588 = s_a3*(X_n11_y*X_n11_z*c568 + c585) + s_s*(c108*c586 + c121*c587)
+        c589 = c548*c588
         c590 = c544*c89
-        c591 = s_a3*(c568*c76 + c580 + c590) + s_s*(c104*c570 + c118*c572 + c581)
-        c592 = 2*c135 + 2*c138 + c512
+        c591 = s_a3*(c568*c76 + c570 + c590) + s_s*(c105*c571 + c119*c572 + c573)
+        c592 = 2*c126 + c512 + 2*c97
         c593 = c544*c93
-        c594 = s_a3*(c568*c77 + c580 + c593) + s_s*(c108*c570 + c121*c572 + c581)
-        c595 = c101*s_s
-        c596 = c543*c586
-        c597 = c549*c595
-        c598 = c107*c570
-        c599 = s_s*(c101*c571 + c111)
-        c600 = c98*s_s
-        c601 = c571*c600
-        c602 = c111 + c586*c98
-        c603 = c106*s_s
-        c604 = c571*c603
-        c605 = c106*c107
-        c606 = c111 + c570*c605
-        c607 = c115*s_s
-        c608 = c543*c587
-        c609 = c549*c607
-        c610 = c120*c572
-        c611 = s_s*(c115*c573 + c123)
-        c612 = c113*s_s
-        c613 = c573*c612
-        c614 = c113*c587 + c123
-        c615 = c119*s_s
-        c616 = c573*c615
-        c617 = c119*c120
-        c618 = c123 + c572*c617
+        c594 = s_a3*(c568*c77 + c570 + c593) + s_s*(c109*c571 + c122*c572 + c573)
+        c595 = s_s*(c112 + c576*c99)
+        c596 = c99*s_s
+        c597 = c548*c596
+        c598 = c108*c571
+        c599 = c543*c586
+        c600 = c103*s_s
+        c601 = c576*c600
+        c602 = c103*c586 + c112
+        c603 = c107*c108
+        c604 = c112 + c571*c603
+        c605 = c107*s_s
+        c606 = c576*c605
+        c607 = s_s*(c114*c577 + c124)
+        c608 = c114*s_s
+        c609 = c548*c608
+        c610 = c121*c572
+        c611 = c543*c587
+        c612 = c117*s_s
+        c613 = c577*c612
+        c614 = c117*c587 + c124
+        c615 = c120*c121
+        c616 = c124 + c572*c615
+        c617 = c120*s_s
+        c618 = c577*c617
         c619 = 1/c210
         c620 = 2*X_n12_z
         c621 = c164**(-3/2)
-        c622 = c158*c621
-        c623 = c622*s_a1
-        c624 = c153*c623
-        c625 = (1/2)*c208
-        c626 = 2*c144
-        c627 = c162*c621
-        c628 = c627*s_a1
-        c629 = c153*c628
-        c630 = c154*c621
-        c631 = c153*c630
-        c632 = s_a1*(c165 + c631)
-        c633 = (1/2)*c200
-        c634 = 2*c207
+        c622 = c154*c621
+        c623 = c153*c622
+        c624 = s_a1*(c165 + c623)
+        c625 = 2*c145
+        c626 = c162*c621
+        c627 = c626*s_a1
+        c628 = c153*c627
+        c629 = (1/2)*c200
+        c630 = 2*c207
+        c631 = c158*c621
+        c632 = c631*s_a1
+        c633 = c153*c632
+        c634 = (1/2)*c208
         c635 = (1/2)*c209
-        c636 = c630*s_a1
-        c637 = c157*c636
-        c638 = c157*c628
-        c639 = c157*c622
+        c636 = c157*c627
+        c637 = c622*s_a1
+        c638 = c157*c637
+        c639 = c157*c631
         c640 = c165 + c639
-        c641 = c161*c636
-        c642 = c161*c627
-        c643 = c165 + c642
-        c644 = c161*c623
+        c641 = c161*c626
+        c642 = c165 + c641
+        c643 = c161*c637
+        c644 = c161*c632
         c645 = c150**(-3/2)
-        c646 = c145*c645
-        c647 = c177**(-3/2)
-        c648 = c169*c647
+        c646 = c155*c621
+        c647 = -c151 - c165
+        c648 = c177**(-3/2)
         c649 = c188**(-3/2)
-        c650 = c180*c649
-        c651 = s_a1*(-X_n12_z*c646 + c154*c162*c621) + s_s*(c175*c648 + c186*c650)
-        c652 = -c634*c651
-        c653 = c158*c630
-        c654 = s_a1*(c148*c646 + c653) + s_s*(c172*c648 + c183*c650)
-        c655 = 2*c654
-        c656 = X_n12_z*c655
-        c657 = c155*c621
-        c658 = -c151 - c165
-        c659 = -c178 - c190
-        c660 = s_a1*(c147*c645 + c657 + c658) + s_s*(c170*c647 + c181*c649 + c659)
-        c661 = 2*c195 + 2*c198 + c502
-        c662 = 2*c202 + 2*c205 + c504
-        c663 = c172*c647
+        c650 = -c178 - c190
+        c651 = s_a1*(c147*c645 + c646 + c647) + s_s*(c170*c648 + c181*c649 + c650)
+        c652 = c146*c645
+        c653 = c169*c648
+        c654 = c180*c649
+        c655 = s_a1*(-X_n12_z*c652 + c154*c162*c621) + s_s*(c175*c653 + c186*c654)
+        c656 = 2*c195 + 2*c198 + c502
+        c657 = c158*c622
+        c658 = s_a1*(c148*c652 + c657) + s_s*(c172*c653 + c183*c654)
+        c659 = 2*c202 + 2*c205 + c504
+        c660 = -c630*c655
+        c661 = 2*c658
+        c662 = X_n12_z*c661
+        c663 = c172*c648
         c664 = c183*c649
         c665 = s_a1*(-X_n12_z*c148*c645 + c158*c162*c621) + s_s*(c175*c663 + c186*c664)
-        c666 = c626*c665
+        c666 = c625*c665
         c667 = c159*c621
-        c668 = s_a1*(c149*c645 + c658 + c667) + s_s*(c173*c647 + c184*c649 + c659)
+        c668 = s_a1*(c149*c645 + c647 + c667) + s_s*(c173*c648 + c184*c649 + c650)
         c669 = 2*c167 + 2*c193 + c512
         c670 = c163*c621
-        c671 = s_a1*(c146*c645 + c658 + c670) + s_s*(c176*c647 + c187*c649 + c659)
-        c672 = c179*s_s
-        c673 = c620*c664
-        c674 = c626*c672
+        c671 = s_a1*(c144*c645 + c647 + c670) + s_s*(c176*c648 + c187*c649 + c650)
+        c672 = s_s*(c179*c654 + c190)
+        c673 = c179*s_s
+        c674 = c625*c673
         c675 = c186*c649
-        c676 = s_s*(c179*c650 + c190)
+        c676 = c620*c664
         c677 = c182*s_s
-        c678 = c650*c677
+        c678 = c654*c677
         c679 = c182*c664 + c190
-        c680 = c185*s_s
-        c681 = c650*c680
-        c682 = c185*c186
-        c683 = c190 + c649*c682
-        c684 = c168*s_s
-        c685 = c620*c663
-        c686 = c626*c684
-        c687 = c175*c647
-        c688 = s_s*(c168*c648 + c178)
+        c680 = c185*c186
+        c681 = c190 + c649*c680
+        c682 = c185*s_s
+        c683 = c654*c682
+        c684 = s_s*(c168*c653 + c178)
+        c685 = c168*s_s
+        c686 = c625*c685
+        c687 = c175*c648
+        c688 = c620*c663
         c689 = c171*s_s
-        c690 = c648*c689
+        c690 = c653*c689
         c691 = c171*c663 + c178
-        c692 = c174*s_s
-        c693 = c648*c692
-        c694 = c174*c175
-        c695 = c178 + c647*c694
-        c696 = 2*c230 + 2*c244 + c502
-        c697 = (1/2)*c255
-        c698 = 2*c258 + 2*c261 + c504
-        c699 = (1/2)*c265
-        c700 = 1/c266
-        c701 = (1/2)*c264
-        c702 = 2*c249 + 2*c252 + c512
-        c703 = 2*c247
-        c704 = c228**(-3/2)
-        c705 = c225*c704
-        c706 = c705*s_p1
-        c707 = c221*c706
-        c708 = 2*c211
-        c709 = c220*c704
-        c710 = c709*s_p1
-        c711 = c221*c710
-        c712 = c222*c704
-        c713 = c221*c712
-        c714 = c229 + c713
+        c692 = c174*c175
+        c693 = c178 + c648*c692
+        c694 = c174*s_s
+        c695 = c653*c694
+        c696 = 1/c266
+        c697 = 2*c231 + 2*c245 + c504
+        c698 = (1/2)*c256
+        c699 = 2*c257 + 2*c260 + c502
+        c700 = (1/2)*c265
+        c701 = 2*c250 + 2*c253 + c512
+        c702 = (1/2)*c264
+        c703 = c228**(-3/2)
+        c704 = c220*c703
+        c705 = c219*c704
+        c706 = c229 + c705
+        c707 = c706*s_p1
+        c708 = 2*c248
+        c709 = 2*c211
+        c710 = c223*c703
+        c711 = c710*s_p1
+        c712 = c219*c711
+        c713 = 2*c263
+        c714 = c226*c703
         c715 = c714*s_p1
-        c716 = 2*c256
-        c717 = c712*s_p1
-        c718 = c224*c717
-        c719 = c224*c710
-        c720 = c224*c705
-        c721 = c229 + c720
-        c722 = c721*s_p1
-        c723 = c219*c717
-        c724 = c219*c709
+        c716 = c219*c715
+        c717 = c222*c710
+        c718 = c229 + c717
+        c719 = c704*s_p1
+        c720 = c222*c719
+        c721 = c718*s_p1
+        c722 = c222*c715
+        c723 = c225*c719
+        c724 = c225*c714
         c725 = c229 + c724
-        c726 = c725*s_p1
-        c727 = c219*c706
-        c728 = c234**(-3/2)
-        c729 = c182*c728
-        c730 = c729*s_s
-        c731 = c180*c730
-        c732 = c680*c728
-        c733 = c180*c732
-        c734 = c179*c728
-        c735 = c180*c734 + c235
-        c736 = c735*s_s
-        c737 = c734*s_s
-        c738 = c183*c737
-        c739 = c183*c732
-        c740 = c183*c729 + c235
-        c741 = c740*s_s
-        c742 = c186*c737
-        c743 = c235 + c682*c728
-        c744 = c743*s_s
-        c745 = c186*c730
-        c746 = c239**(-3/2)
-        c747 = c32*c746
-        c748 = c747*s_s
-        c749 = c29*c748
-        c750 = c525*c746
-        c751 = c29*c750
-        c752 = c28*c746
-        c753 = c241 + c29*c752
-        c754 = c753*s_s
-        c755 = c752*s_s
-        c756 = c33*c755
-        c757 = c33*c750
-        c758 = c241 + c33*c747
-        c759 = c758*s_s
-        c760 = c26*c755
-        c761 = c241 + c527*c746
-        c762 = c761*s_s
-        c763 = c26*c748
+        c726 = c225*c711
+        c727 = c725*s_p1
+        c728 = c235**(-3/2)
+        c729 = c179*c728
+        c730 = c180*c729 + c236
+        c731 = c730*s_s
+        c732 = c182*c728
+        c733 = c732*s_s
+        c734 = c180*c733
+        c735 = c682*c728
+        c736 = c180*c735
+        c737 = c183*c732 + c236
+        c738 = c729*s_s
+        c739 = c183*c738
+        c740 = c737*s_s
+        c741 = c183*c735
+        c742 = c186*c738
+        c743 = c236 + c680*c728
+        c744 = c186*c733
+        c745 = c743*s_s
+        c746 = c240**(-3/2)
+        c747 = c25*c746
+        c748 = c242 + c26*c747
+        c749 = c748*s_s
+        c750 = c29*c746
+        c751 = c750*s_s
+        c752 = c26*c751
+        c753 = c527*c746
+        c754 = c26*c753
+        c755 = c242 + c30*c750
+        c756 = c747*s_s
+        c757 = c30*c756
+        c758 = c755*s_s
+        c759 = c30*c753
+        c760 = c34*c756
+        c761 = c242 + c525*c746
+        c762 = c34*c751
+        c763 = c761*s_s
         c764 = c217**(-3/2)
-        c765 = c215*c764
-        c766 = s_p1*(-X_n1b_z*c765 + c220*c222*c704) + s_s*(c185*c734 + c25*c752)
-        c767 = c716*c766
-        c768 = c225*c712
-        c769 = s_p1*(c213*c765 + c768) + s_s*(c182*c734 + c32*c752)
-        c770 = 2*c769
-        c771 = -c247*c770
-        c772 = c223*c704
-        c773 = -c218 - c229
-        c774 = -c235 - c241
-        c775 = s_p1*(c216*c764 + c772 + c773) + s_s*(c231*c728 + c236*c746 + c774)
-        c776 = s_p1*(-X_n1b_z*c213*c764 + c220*c225*c704) + s_s*(c185*c729 + c25*c747)
-        c777 = c708*c776
-        c778 = c226*c704
-        c779 = s_p1*(c214*c764 + c773 + c778) + s_s*(c232*c728 + c237*c746 + c774)
-        c780 = c227*c704
-        c781 = s_p1*(c212*c764 + c773 + c780) + s_s*(c233*c728 + c238*c746 + c774)
-        c782 = 2*c286 + 2*c300 + c502
-        c783 = (1/2)*c311
-        c784 = 2*c314 + 2*c317 + c504
-        c785 = (1/2)*c321
-        c786 = 1/c322
-        c787 = (1/2)*c320
-        c788 = 2*c305 + 2*c308 + c512
-        c789 = 2*c303
-        c790 = c284**(-3/2)
-        c791 = c281*c790
-        c792 = c791*s_p3
-        c793 = c277*c792
-        c794 = 2*c267
-        c795 = c276*c790
-        c796 = c795*s_p3
-        c797 = c277*c796
-        c798 = c278*c790
-        c799 = c277*c798
-        c800 = c285 + c799
+        c765 = c221*c703
+        c766 = -c218 - c229
+        c767 = -c236 - c242
+        c768 = s_p1*(c216*c764 + c765 + c766) + s_s*(c232*c728 + c237*c746 + c767)
+        c769 = c215*c764
+        c770 = c223*c704
+        c771 = s_p1*(c213*c769 + c770) + s_s*(c182*c729 + c29*c747)
+        c772 = 2*c771
+        c773 = -c263*c772
+        c774 = s_p1*(-X_n1b_z*c769 + c220*c226*c703) + s_s*(c185*c729 + c33*c747)
+        c775 = c708*c774
+        c776 = c224*c703
+        c777 = s_p1*(c214*c764 + c766 + c776) + s_s*(c233*c728 + c238*c746 + c767)
+        c778 = s_p1*(-X_n1b_z*c213*c764 + c223*c226*c703) + s_s*(c185*c732 + c33*c750)
+        c779 = c709*c778
+        c780 = c227*c703
+        c781 = s_p1*(c212*c764 + c766 + c780) + s_s*(c234*c728 + c239*c746 + c767)
+        c782 = 1/c322
+        c783 = 2*c287 + 2*c301 + c504
+        c784 = (1/2)*c312
+        c785 = 2*c313 + 2*c316 + c502
+        c786 = (1/2)*c321
+        c787 = 2*c306 + 2*c309 + c512
+        c788 = (1/2)*c320
+        c789 = c284**(-3/2)
+        c790 = c276*c789
+        c791 = c275*c790
+        c792 = c285 + c791
+        c793 = c792*s_p3
+        c794 = 2*c304
+        c795 = 2*c267
+        c796 = c279*c789
+        c797 = c796*s_p3
+        c798 = c275*c797
+        c799 = 2*c319
+        c800 = c282*c789
         c801 = c800*s_p3
-        c802 = 2*c312
-        c803 = c798*s_p3
-        c804 = c280*c803
-        c805 = c280*c796
-        c806 = c280*c791
-        c807 = c285 + c806
-        c808 = c807*s_p3
-        c809 = c275*c803
-        c810 = c275*c795
+        c802 = c275*c801
+        c803 = c278*c796
+        c804 = c285 + c803
+        c805 = c790*s_p3
+        c806 = c278*c805
+        c807 = c804*s_p3
+        c808 = c278*c801
+        c809 = c281*c805
+        c810 = c281*c800
         c811 = c285 + c810
-        c812 = c811*s_p3
-        c813 = c275*c792
-        c814 = c290**(-3/2)
-        c815 = c814*c98
-        c816 = c815*s_s
-        c817 = c102*c816
-        c818 = c603*c814
-        c819 = c102*c818
-        c820 = c101*c814
-        c821 = c102*c820 + c291
-        c822 = c821*s_s
-        c823 = c820*s_s
-        c824 = c823*c99
-        c825 = c818*c99
-        c826 = c291 + c815*c99
-        c827 = c826*s_s
-        c828 = c107*c823
-        c829 = c291 + c605*c814
-        c830 = c829*s_s
-        c831 = c107*c816
-        c832 = c295**(-3/2)
-        c833 = c171*c832
-        c834 = c833*s_s
-        c835 = c169*c834
-        c836 = c692*c832
-        c837 = c169*c836
-        c838 = c168*c832
-        c839 = c169*c838 + c297
-        c840 = c839*s_s
-        c841 = c838*s_s
-        c842 = c172*c841
-        c843 = c172*c836
-        c844 = c172*c833 + c297
-        c845 = c844*s_s
-        c846 = c175*c841
-        c847 = c297 + c694*c832
-        c848 = c847*s_s
-        c849 = c175*c834
+        c812 = c281*c797
+        c813 = c811*s_p3
+        c814 = c291**(-3/2)
+        c815 = c814*c99
+        c816 = c100*c815 + c292
+        c817 = c816*s_s
+        c818 = c103*c814
+        c819 = c818*s_s
+        c820 = c100*c819
+        c821 = c605*c814
+        c822 = c100*c821
+        c823 = c104*c818 + c292
+        c824 = c815*s_s
+        c825 = c104*c824
+        c826 = c823*s_s
+        c827 = c104*c821
+        c828 = c108*c824
+        c829 = c292 + c603*c814
+        c830 = c108*c819
+        c831 = c829*s_s
+        c832 = c296**(-3/2)
+        c833 = c168*c832
+        c834 = c169*c833 + c298
+        c835 = c834*s_s
+        c836 = c171*c832
+        c837 = c836*s_s
+        c838 = c169*c837
+        c839 = c694*c832
+        c840 = c169*c839
+        c841 = c172*c836 + c298
+        c842 = c833*s_s
+        c843 = c172*c842
+        c844 = c841*s_s
+        c845 = c172*c839
+        c846 = c175*c842
+        c847 = c298 + c692*c832
+        c848 = c175*c837
+        c849 = c847*s_s
         c850 = c273**(-3/2)
-        c851 = c269*c850
-        c852 = s_p3*(-X_n1a_z*c851 + c276*c278*c790) + s_s*(c106*c820 + c174*c838)
-        c853 = c802*c852
-        c854 = c281*c798
-        c855 = s_p3*(c271*c851 + c854) + s_s*(c171*c838 + c820*c98)
-        c856 = 2*c855
-        c857 = -c303*c856
-        c858 = c279*c790
-        c859 = -c274 - c285
-        c860 = -c291 - c297
-        c861 = s_p3*(c270*c850 + c858 + c859) + s_s*(c287*c814 + c292*c832 + c860)
-        c862 = s_p3*(-X_n1a_z*c271*c850 + c276*c281*c790) + s_s*(c106*c815 + c174*c833)
-        c863 = c794*c862
-        c864 = c282*c790
-        c865 = s_p3*(c272*c850 + c859 + c864) + s_s*(c288*c814 + c293*c832 + c860)
-        c866 = c283*c790
-        c867 = s_p3*(c268*c850 + c859 + c866) + s_s*(c289*c814 + c294*c832 + c860)
+        c851 = c277*c789
+        c852 = -c274 - c285
+        c853 = -c292 - c298
+        c854 = s_p3*(c270*c850 + c851 + c852) + s_s*(c288*c814 + c293*c832 + c853)
+        c855 = c269*c850
+        c856 = c279*c790
+        c857 = s_p3*(c271*c855 + c856) + s_s*(c103*c815 + c171*c833)
+        c858 = 2*c857
+        c859 = -c319*c858
+        c860 = s_p3*(-X_n1a_z*c855 + c276*c282*c789) + s_s*(c107*c815 + c174*c833)
+        c861 = c794*c860
+        c862 = c280*c789
+        c863 = s_p3*(c272*c850 + c852 + c862) + s_s*(c289*c814 + c294*c832 + c853)
+        c864 = s_p3*(-X_n1a_z*c271*c850 + c279*c282*c789) + s_s*(c107*c818 + c174*c836)
+        c865 = c795*c864
+        c866 = c283*c789
+        c867 = s_p3*(c268*c850 + c852 + c866) + s_s*(c290*c814 + c295*c832 + c853)
         c868 = 1/c376
-        c869 = 2*c358
-        c870 = c339**(-3/2)
-        c871 = c336*c870
-        c872 = c871*s_p2
-        c873 = c332*c872
-        c874 = (1/2)*c365
-        c875 = 2*c366
-        c876 = c333*c870
-        c877 = c332*c876
-        c878 = c340 + c877
-        c879 = c878*s_p2
-        c880 = 2*c323
+        c869 = c339**(-3/2)
+        c870 = c331*c869
+        c871 = c330*c870
+        c872 = c340 + c871
+        c873 = c872*s_p2
+        c874 = 2*c358
+        c875 = 2*c323
+        c876 = c334*c869
+        c877 = c876*s_p2
+        c878 = c330*c877
+        c879 = (1/2)*c366
+        c880 = 2*c373
         c881 = (1/2)*c374
-        c882 = c331*c870
+        c882 = c337*c869
         c883 = c882*s_p2
-        c884 = c332*c883
+        c884 = c330*c883
         c885 = (1/2)*c375
-        c886 = c876*s_p2
-        c887 = c335*c886
-        c888 = c335*c883
-        c889 = c335*c871
-        c890 = c340 + c889
-        c891 = c890*s_p2
-        c892 = c330*c886
-        c893 = c330*c872
-        c894 = c330*c882
-        c895 = c340 + c894
-        c896 = c895*s_p2
-        c897 = 2*c359 + 2*c362 + c504
-        c898 = 2*c341 + 2*c355 + c502
-        c899 = 2*c368 + 2*c371 + c512
+        c886 = c333*c876
+        c887 = c340 + c886
+        c888 = c870*s_p2
+        c889 = c333*c888
+        c890 = c887*s_p2
+        c891 = c333*c883
+        c892 = c336*c888
+        c893 = c336*c882
+        c894 = c340 + c893
+        c895 = c336*c877
+        c896 = c894*s_p2
+        c897 = 2*c341 + 2*c355 + c504
+        c898 = 2*c367 + 2*c370 + c502
+        c899 = 2*c360 + 2*c363 + c512
         c900 = c345**(-3/2)
-        c901 = c113*c900
-        c902 = c901*s_s
-        c903 = c116*c902
-        c904 = c115*c900
-        c905 = c116*c904 + c347
-        c906 = c905*s_s
-        c907 = c615*c900
-        c908 = c116*c907
-        c909 = c904*s_s
-        c910 = c114*c909
-        c911 = c114*c907
-        c912 = c114*c901 + c347
-        c913 = c912*s_s
-        c914 = c120*c909
-        c915 = c120*c902
-        c916 = c347 + c617*c900
-        c917 = c916*s_s
+        c901 = c114*c900
+        c902 = c115*c901 + c347
+        c903 = c902*s_s
+        c904 = c117*c900
+        c905 = c904*s_s
+        c906 = c115*c905
+        c907 = c617*c900
+        c908 = c115*c907
+        c909 = c118*c904 + c347
+        c910 = c901*s_s
+        c911 = c118*c910
+        c912 = c909*s_s
+        c913 = c118*c907
+        c914 = c121*c910
+        c915 = c347 + c615*c900
+        c916 = c121*c905
+        c917 = c915*s_s
         c918 = c352**(-3/2)
-        c919 = c46*c918
-        c920 = c919*s_s
-        c921 = c43*c920
-        c922 = c42*c918
-        c923 = c353 + c43*c922
-        c924 = c923*s_s
-        c925 = c538*c918
-        c926 = c43*c925
-        c927 = c922*s_s
-        c928 = c47*c927
-        c929 = c47*c925
-        c930 = c353 + c47*c919
-        c931 = c930*s_s
-        c932 = c40*c927
-        c933 = c40*c920
-        c934 = c353 + c540*c918
-        c935 = c934*s_s
+        c919 = c39*c918
+        c920 = c353 + c40*c919
+        c921 = c920*s_s
+        c922 = c43*c918
+        c923 = c922*s_s
+        c924 = c40*c923
+        c925 = c540*c918
+        c926 = c40*c925
+        c927 = c353 + c44*c922
+        c928 = c919*s_s
+        c929 = c44*c928
+        c930 = c927*s_s
+        c931 = c44*c925
+        c932 = c48*c928
+        c933 = c353 + c538*c918
+        c934 = c48*c923
+        c935 = c933*s_s
         c936 = c328**(-3/2)
-        c937 = c326*c936
-        c938 = s_p2*(-X_n1c_z*c937 + c331*c333*c870) + s_s*(c119*c904 + c39*c922)
-        c939 = c880*c938
-        c940 = s_p2*(-X_n1c_y*c937 + c333*c336*c870) + s_s*(c113*c904 + c46*c922)
-        c941 = 2*c940
-        c942 = -c358*c941
-        c943 = c334*c870
-        c944 = -c329 - c340
-        c945 = -c347 - c353
-        c946 = s_p2*(c327*c936 + c943 + c944) + s_s*(c342*c900 + c349*c918 + c945)
-        c947 = c331*c871
-        c948 = s_p2*(X_n1c_y*X_n1c_z*c936 + c947) + s_s*(c119*c901 + c39*c919)
-        c949 = c875*c948
-        c950 = c337*c870
-        c951 = s_p2*(c324*c936 + c944 + c950) + s_s*(c343*c900 + c350*c918 + c945)
-        c952 = c338*c870
-        c953 = s_p2*(c325*c936 + c944 + c952) + s_s*(c344*c900 + c351*c918 + c945)
+        c937 = c332*c869
+        c938 = -c329 - c340
+        c939 = -c347 - c353
+        c940 = s_p2*(c327*c936 + c937 + c938) + s_s*(c342*c900 + c349*c918 + c939)
+        c941 = c326*c936
+        c942 = s_p2*(-X_n1c_y*c941 + c331*c334*c869) + s_s*(c117*c901 + c43*c919)
+        c943 = 2*c942
+        c944 = -c373*c943
+        c945 = s_p2*(-X_n1c_z*c941 + c331*c337*c869) + s_s*(c120*c901 + c47*c919)
+        c946 = c874*c945
+        c947 = c335*c869
+        c948 = s_p2*(c324*c936 + c938 + c947) + s_s*(c343*c900 + c350*c918 + c939)
+        c949 = c337*c876
+        c950 = s_p2*(X_n1c_y*X_n1c_z*c936 + c949) + s_s*(c120*c904 + c47*c922)
+        c951 = c875*c950
+        c952 = c338*c869
+        c953 = s_p2*(c325*c936 + c938 + c952) + s_s*(c344*c900 + c351*c918 + c939)
         c954 = c384**(-3/2)
         c955 = -c386
         c956 = c340*s_p2
         c957 = c22*s_a2
         c958 = c955 + c956 + c957
-        c959 = c211*c378*c954*f21 - c473*s_a2 - c877*s_p2 - c958
-        c960 = c256*c378*c954*f21 - c478 - c887
-        c961 = c247*c378*c954*f21 - c482 - c892
+        c959 = c211*c378*c954*f21 - c472*s_a2 - c871*s_p2 - c958
+        c960 = c248*c378*c954*f21 - c481 - c889
+        c961 = c263*c378*c954*f21 - c485 - c892
         c962 = c394**(-3/2)
         c963 = -c396
         c964 = c229*s_p1
         c965 = c165*s_a1
         c966 = c963 + c964 + c965
-        c967 = c267*c388*c962*f22 - c631*s_a1 - c713*s_p1 - c966
-        c968 = c312*c388*c962*f22 - c637 - c718
-        c969 = c303*c388*c962*f22 - c641 - c723
+        c967 = c267*c388*c962*f22 - c623*s_a1 - c705*s_p1 - c966
+        c968 = c304*c388*c962*f22 - c638 - c720
+        c969 = c319*c388*c962*f22 - c643 - c723
         c970 = c404**(-3/2)
         c971 = -c406
         c972 = c285*s_p3
         c973 = c95*s_a3
         c974 = c971 + c972 + c973
-        c975 = c366*c398*c970*f23 - c554*s_a3 - c799*s_p3 - c974
-        c976 = c323*c398*c970*f23 - c560 - c804
-        c977 = c358*c398*c970*f23 - c564 - c809
+        c975 = c323*c398*c970*f23 - c546*s_a3 - c791*s_p3 - c974
+        c976 = c358*c398*c970*f23 - c561 - c806
+        c977 = c373*c398*c970*f23 - c566 - c809
         c978 = -c973
-        c979 = -c579*s_a3 - c978
-        c980 = c553*c84*s_a3
+        c979 = -c569*s_a3 - c978
+        c980 = c545*c88*s_a3
         c981 = -c980
-        c982 = c553*c92*s_a3
+        c982 = c545*c92*s_a3
         c983 = -c982
         c984 = -c965
-        c985 = -c657*s_a1 - c984
-        c986 = c653*s_a1
+        c985 = -c646*s_a1 - c984
+        c986 = c657*s_a1
         c987 = -c986
-        c988 = c162*c630*s_a1
+        c988 = c162*c622*s_a1
         c989 = -c988
         c990 = -c957
         c991 = -c498*s_a2 - c990
-        c992 = c495*s_a2
+        c992 = c488*s_a2
         c993 = -c992
-        c994 = c11*c472*s_a2
+        c994 = c19*c471*s_a2
         c995 = -c994
-        c996 = c772*s_p1
+        c996 = c765*s_p1
         c997 = c954*f21
         c998 = c379*c997 + c955
         c999 = c378*c997
         c1000 = c380*c999
-        c1001 = c768*s_p1
+        c1001 = c770*s_p1
         c1002 = c1000 - c1001
         c1003 = c382*c999
-        c1004 = c220*c712*s_p1
+        c1004 = c226*c704*s_p1
         c1005 = c1003 - c1004
-        c1006 = c858*s_p3
+        c1006 = c851*s_p3
         c1007 = c962*f22
         c1008 = c1007*c389 + c963
         c1009 = c1007*c388
         c1010 = c1009*c390
-        c1011 = c854*s_p3
+        c1011 = c856*s_p3
         c1012 = c1010 - c1011
         c1013 = c1009*c392
-        c1014 = c276*c798*s_p3
+        c1014 = c282*c790*s_p3
         c1015 = c1013 - c1014
-        c1016 = c943*s_p2
+        c1016 = c937*s_p2
         c1017 = c970*f23
         c1018 = c1017*c399 + c971
         c1019 = c1017*c398
         c1020 = c1019*c400
-        c1021 = c336*c876*s_p2
+        c1021 = c334*c870*s_p2
         c1022 = c1020 - c1021
         c1023 = c1019*c402
-        c1024 = c331*c876*s_p2
+        c1024 = c337*c870*s_p2
         c1025 = c1023 - c1024
-        c1026 = c211*c380*c954*f21 - c469 - c873
-        c1027 = c256*c380*c954*f21 - c480*s_a2 - c889*s_p2 - c958
-        c1028 = c247*c380*c954*f21 - c483 - c893
-        c1029 = c267*c390*c962*f22 - c624 - c707
-        c1030 = c312*c390*c962*f22 - c639*s_a1 - c720*s_p1 - c966
-        c1031 = c303*c390*c962*f22 - c644 - c727
-        c1032 = c366*c400*c970*f23 - c547 - c793
-        c1033 = c323*c400*c970*f23 - c562*s_a3 - c806*s_p3 - c974
-        c1034 = c358*c400*c970*f23 - c565 - c813
+        c1026 = c211*c380*c954*f21 - c465 - c878
+        c1027 = c248*c380*c954*f21 - c477*s_a2 - c886*s_p2 - c958
+        c1028 = c263*c380*c954*f21 - c484 - c895
+        c1029 = c267*c390*c962*f22 - c633 - c712
+        c1030 = c304*c390*c962*f22 - c639*s_a1 - c717*s_p1 - c966
+        c1031 = c319*c390*c962*f22 - c644 - c726
+        c1032 = c323*c400*c970*f23 - c556 - c798
+        c1033 = c358*c400*c970*f23 - c562*s_a3 - c803*s_p3 - c974
+        c1034 = c373*c400*c970*f23 - c567 - c812
         c1035 = -c590*s_a3 - c978
         c1036 = c585*s_a3
         c1037 = -c1036
         c1038 = -c667*s_a1 - c984
-        c1039 = c162*c622*s_a1
+        c1039 = c162*c631*s_a1
         c1040 = -c1039
-        c1041 = -c510*s_a2 - c990
-        c1042 = c11*c467*s_a2
+        c1041 = -c506*s_a2 - c990
+        c1042 = c19*c463*s_a2
         c1043 = -c1042
-        c1044 = c778*s_p1
+        c1044 = c776*s_p1
         c1045 = c381*c997 + c955
         c1046 = c380*c382*c997
-        c1047 = c220*c705*s_p1
+        c1047 = c226*c710*s_p1
         c1048 = c1046 - c1047
-        c1049 = c864*s_p3
+        c1049 = c862*s_p3
         c1050 = c1007*c391 + c963
         c1051 = c1007*c390*c392
-        c1052 = c276*c791*s_p3
+        c1052 = c282*c796*s_p3
         c1053 = c1051 - c1052
-        c1054 = c950*s_p2
+        c1054 = c947*s_p2
         c1055 = c1017*c401 + c971
         c1056 = c1017*c400*c402
-        c1057 = c947*s_p2
+        c1057 = c949*s_p2
         c1058 = c1056 - c1057
-        c1059 = c211*c382*c954*f21 - c465 - c884
-        c1060 = c256*c382*c954*f21 - c479 - c888
-        c1061 = c247*c382*c954*f21 - c484*s_a2 - c894*s_p2 - c958
-        c1062 = c267*c392*c962*f22 - c629 - c711
-        c1063 = c312*c392*c962*f22 - c638 - c719
-        c1064 = c303*c392*c962*f22 - c642*s_a1 - c724*s_p1 - c966
-        c1065 = c366*c402*c970*f23 - c552 - c797
-        c1066 = c323*c402*c970*f23 - c561 - c805
-        c1067 = c358*c402*c970*f23 - c566*s_a3 - c810*s_p3 - c974
+        c1059 = c211*c382*c954*f21 - c469 - c884
+        c1060 = c248*c382*c954*f21 - c479 - c891
+        c1061 = c263*c382*c954*f21 - c482*s_a2 - c893*s_p2 - c958
+        c1062 = c267*c392*c962*f22 - c628 - c716
+        c1063 = c304*c392*c962*f22 - c636 - c722
+        c1064 = c319*c392*c962*f22 - c641*s_a1 - c724*s_p1 - c966
+        c1065 = c323*c402*c970*f23 - c551 - c802
+        c1066 = c358*c402*c970*f23 - c559 - c808
+        c1067 = c373*c402*c970*f23 - c564*s_a3 - c810*s_p3 - c974
         c1068 = -c593*s_a3 - c978
         c1069 = -c670*s_a1 - c984
         c1070 = -c514*s_a2 - c990
@@ -6799,27 +6799,27 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
         c1077 = -c424
         c1078 = f22/c422**(3/2)
         c1079 = c1078*c267
-        c1080 = c1079*c312
-        c1081 = c1079*c303
-        c1082 = c1078*c312
-        c1083 = c1082*c303
-        c1084 = c1078*c303
+        c1080 = c1079*c304
+        c1081 = c1079*c319
+        c1082 = c1078*c304
+        c1083 = c1082*c319
+        c1084 = c1078*c319
         c1085 = -c432
         c1086 = f21/c430**(3/2)
         c1087 = c1086*c211
-        c1088 = c1087*c256
-        c1089 = c1087*c247
-        c1090 = c1086*c256
-        c1091 = c1090*c247
-        c1092 = c1086*c247
+        c1088 = c1087*c248
+        c1089 = c1087*c263
+        c1090 = c1086*c248
+        c1091 = c1090*c263
+        c1092 = c1086*c263
         c1093 = -c438
         c1094 = f23/c436**(3/2)
-        c1095 = c1094*c366
-        c1096 = c1095*c323
-        c1097 = c1095*c358
-        c1098 = c1094*c323
-        c1099 = c1098*c358
-        c1100 = c1094*c358
+        c1095 = c1094*c323
+        c1096 = c1095*c358
+        c1097 = c1095*c373
+        c1098 = c1094*c358
+        c1099 = c1098*c373
+        c1100 = c1094*c373
         c1101 = c451*c980
         c1102 = c444*c982
         c1103 = c449*c986
@@ -6872,100 +6872,100 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
             c377*g_x - c408,
             c377*g_y - c412,
             c377*g_z - c416,
-            c267*c424 + c309 + c418,
-            c312*c424 + c318 + c425,
-            c301 + c303*c424 + c426,
-            c211*c432 + c253 + c418,
-            c256*c432 + c262 + c425,
-            c245 + c247*c432 + c426,
-            c366*c438 + c372 + c418,
-            c323*c438 + c363 + c425,
-            c356 + c358*c438 + c426,
+            c267*c424 + c310 + c418,
+            c302 + c304*c424 + c425,
+            c317 + c319*c424 + c426,
+            c211*c432 + c254 + c418,
+            c246 + c248*c432 + c425,
+            c261 + c263*c432 + c426,
+            c323*c438 + c364 + c418,
+            c356 + c358*c438 + c425,
+            c371 + c373*c438 + c426,
             c440*c441 + c442*c443 + c444*c445 - c447*c448 - c449*c450 - c451*c452,
             -c441*c454 - c443*c455 - c445*c456 + c447*c457 + c449*c458 + c451*c459,
             -c440*c457 - c442*c458 - c444*c459 + c448*c454 + c450*c455 + c452*c456,
-            c110 + c189 + c240 + c296 + c346 + c51 - l_s,
-            c460*(c470*(c461*c465 - c466*c469) + c475*(-c465*c471 + c466*c474) + c476*(2*c13*c18*c462*c72*s_a2 - c461*c474)),
-            c460*(c470*(c461*c479 - c466*c481*s_a2) + c475*(c466*c478 - c471*c479) + c476*(-c461*c478 + 2*c481*c72*s_a2)),
-            c460*(c470*(c461*c485 - c466*c483) + c475*(c466*c482 - c471*c485) + c476*(2*c10*c18*c462*c72*s_a2 - c461*c482)),
-            c460*(c470*(c494 - c497) + c475*(2*X_n13_z*c501 - c493*c72 - c503) + c476*(-c461*c501 + c471*c496 + c505)),
-            c460*(c470*(c461*c508 - c466*c511 + c503) + c475*(c497 + c509) + c476*(-c461*c496 + 2*c511*c72 - c513)),
-            c460*(c470*(2*X_n13_y*c515 - c466*c508 - c505) + c475*(c466*c492 - c471*c515 + c513) + c476*(-c494 - c509)),
-            c460*(c470*(c461*c518 - c516*c519) + c475*(c466*c520 - c471*c518) + c476*(2*c28*c33*c488*c72*s_s - c461*c520)),
-            c460*(c470*(c461*c523 - c466*c524*s_s) + c475*(c466*c522 - c471*c523) + c476*(-c461*c522 + 2*c524*c72*s_s)),
-            c460*(c470*(c461*c528 - c519*c525) + c475*(c466*c526 - c471*c528) + c476*(2*c25*c33*c488*c72*s_s - c461*c526)),
-            c460*(c470*(c461*c531 - c529*c532) + c475*(c466*c533 - c471*c531) + c476*(2*c42*c47*c490*c72*s_s - c461*c533)),
-            c460*(c470*(c461*c536 - c466*c537*s_s) + c475*(c466*c535 - c471*c536) + c476*(-c461*c535 + 2*c537*c72*s_s)),
-            c460*(c470*(c461*c541 - c532*c538) + c475*(c466*c539 - c471*c541) + c476*(2*c39*c47*c490*c72*s_s - c461*c539)),
-            c542*(c548*(2*c127*c544*c86*c92*s_a3 - c543*c547) + c556*(c543*c555 - c549*c552) + c558*(c547*c549 - c555*c557)),
-            c542*(c548*(2*c127*c544*c83*c92*s_a3 - c543*c563*s_a3) + c556*(c543*c560 - c549*c561) + c558*(2*c140*c563*s_a3 - c557*c560)),
-            c542*(c548*(2*c127*c567*s_a3 - c543*c565) + c556*(c543*c564 - c549*c567*s_a3) + c558*(2*c140*c544*c84*c91*s_a3 - c557*c564)),
-            c542*(c548*(-c576 - c578) + c556*(2*X_n11_z*c582 - c549*c577 - c583) + c558*(-2*c127*c582 + c549*c574 + c584)),
-            c542*(c548*(-c543*c591 + c557*c588 + c583) + c556*(c576 - c589) + c558*(-c127*c575 + 2*c140*c591 - c592)),
-            c542*(c548*(2*c127*c594 - c543*c588 - c584) + c556*(c543*c577 - c549*c594 + c592) + c558*(c578 + c589)),
-            c542*(c548*(2*c101*c107*c127*c570*s_s - c595*c596) + c556*(c543*c599 - c597*c598) + c558*(-c557*c599 + c586*c597)),
-            c542*(c548*(2*c107*c127*c570*c98*s_s - c543*c602*s_s) + c556*(c543*c601 - c549*c598*c600) + c558*(2*c140*c602*s_s - c557*c601)),
-            c542*(c548*(2*c127*c606*s_s - c596*c603) + c556*(c543*c604 - c549*c606*s_s) + c558*(2*c106*c140*c570*c99*s_s - c557*c604)),
-            c542*(c548*(2*c115*c120*c127*c572*s_s - c607*c608) + c556*(c543*c611 - c609*c610) + c558*(-c557*c611 + c587*c609)),
-            c542*(c548*(2*c113*c120*c127*c572*s_s - c543*c614*s_s) + c556*(c543*c613 - c549*c610*c612) + c558*(2*c140*c614*s_s - c557*c613)),
-            c542*(c548*(2*c127*c618*s_s - c608*c615) + c556*(c543*c616 - c549*c618*s_s) + c558*(2*c114*c119*c140*c572*s_s - c557*c616)),
-            c619*(c625*(2*c153*c162*c207*c621*s_a1 - c620*c624) + c633*(c620*c632 - c626*c629) + c635*(c624*c626 - c632*c634)),
-            c619*(c625*(2*c157*c162*c207*c621*s_a1 - c620*c640*s_a1) + c633*(c620*c637 - c626*c638) + c635*(2*c144*c640*s_a1 - c634*c637)),
-            c619*(c625*(2*c207*c643*s_a1 - c620*c644) + c633*(c620*c641 - c626*c643*s_a1) + c635*(2*c144*c158*c161*c621*s_a1 - c634*c641)),
-            c619*(c625*(-c652 - c656) + c633*(2*X_n12_z*c660 - c626*c651 - c661) + c635*(-2*c207*c660 + c626*c654 + c662)),
-            c619*(c625*(-c620*c668 + c634*c665 + c661) + c633*(c656 - c666) + c635*(2*c144*c668 - c207*c655 - c669)),
-            c619*(c625*(2*c207*c671 - c620*c665 - c662) + c633*(c620*c651 - c626*c671 + c669) + c635*(c652 + c666)),
-            c619*(c625*(2*c179*c186*c207*c649*s_s - c672*c673) + c633*(c620*c676 - c674*c675) + c635*(-c634*c676 + c664*c674)),
-            c619*(c625*(2*c182*c186*c207*c649*s_s - c620*c679*s_s) + c633*(c620*c678 - c626*c675*c677) + c635*(2*c144*c679*s_s - c634*c678)),
-            c619*(c625*(2*c207*c683*s_s - c673*c680) + c633*(c620*c681 - c626*c683*s_s) + c635*(2*c144*c183*c185*c649*s_s - c634*c681)),
-            c619*(c625*(2*c168*c175*c207*c647*s_s - c684*c685) + c633*(c620*c688 - c686*c687) + c635*(-c634*c688 + c663*c686)),
-            c619*(c625*(2*c171*c175*c207*c647*s_s - c620*c691*s_s) + c633*(c620*c690 - c626*c687*c689) + c635*(2*c144*c691*s_s - c634*c690)),
-            c619*(c625*(2*c207*c695*s_s - c685*c692) + c633*(c620*c693 - c626*c695*s_s) + c635*(2*c144*c172*c174*c647*s_s - c634*c693)),
-            c700*(c696*c697 - c698*c699),
-            c700*(-c696*c701 + c699*c702),
-            c700*(-c697*c702 + c698*c701),
-            c700*(c697*(2*c247*c714*s_p1 - c708*c711) + c699*(c707*c708 - c715*c716) + c701*(2*c220*c221*c256*c704*s_p1 - c703*c707)),
-            c700*(c697*(c703*c718 - c708*c719) + c699*(2*c211*c721*s_p1 - c716*c718) + c701*(-c703*c722 + c716*c719)),
-            c700*(c697*(c703*c723 - c708*c726) + c699*(2*c211*c219*c225*c704*s_p1 - c716*c723) + c701*(2*c256*c725*s_p1 - c703*c727)),
-            c700*(c697*(2*c247*c735*s_s - c708*c733) + c699*(c708*c731 - c716*c736) + c701*(2*c180*c185*c256*c728*s_s - c703*c731)),
-            c700*(c697*(c703*c738 - c708*c739) + c699*(2*c211*c740*s_s - c716*c738) + c701*(-c703*c741 + c716*c739)),
-            c700*(c697*(c703*c742 - c708*c744) + c699*(2*c182*c186*c211*c728*s_s - c716*c742) + c701*(2*c256*c743*s_s - c703*c745)),
-            c700*(c697*(2*c247*c753*s_s - c708*c751) + c699*(c708*c749 - c716*c754) + c701*(2*c25*c256*c29*c746*s_s - c703*c749)),
-            c700*(c697*(c703*c756 - c708*c757) + c699*(2*c211*c758*s_s - c716*c756) + c701*(-c703*c759 + c716*c757)),
-            c700*(c697*(c703*c760 - c708*c762) + c699*(2*c211*c26*c32*c746*s_s - c716*c760) + c701*(2*c256*c761*s_s - c703*c763)),
-            c700*(c697*(2*c247*c775 - c696 - c708*c766) + c699*(c211*c770 + c698 - c716*c775) + c701*(c767 + c771)),
-            c700*(c697*(-c771 - c777) + c699*(2*c211*c779 - c702 - c716*c769) + c701*(c696 - c703*c779 + c716*c776)),
-            c700*(c697*(c702 + c703*c766 - c708*c781) + c699*(-c767 + c777) + c701*(2*c256*c781 - c698 - c703*c776)),
-            c786*(c782*c783 - c784*c785),
-            c786*(-c782*c787 + c785*c788),
-            c786*(-c783*c788 + c784*c787),
-            c786*(c783*(2*c303*c800*s_p3 - c794*c797) + c785*(c793*c794 - c801*c802) + c787*(2*c276*c277*c312*c790*s_p3 - c789*c793)),
-            c786*(c783*(c789*c804 - c794*c805) + c785*(2*c267*c807*s_p3 - c802*c804) + c787*(-c789*c808 + c802*c805)),
-            c786*(c783*(c789*c809 - c794*c812) + c785*(2*c267*c275*c281*c790*s_p3 - c802*c809) + c787*(2*c312*c811*s_p3 - c789*c813)),
-            c786*(c783*(2*c303*c821*s_s - c794*c819) + c785*(c794*c817 - c802*c822) + c787*(2*c102*c106*c312*c814*s_s - c789*c817)),
-            c786*(c783*(c789*c824 - c794*c825) + c785*(2*c267*c826*s_s - c802*c824) + c787*(-c789*c827 + c802*c825)),
-            c786*(c783*(c789*c828 - c794*c830) + c785*(2*c107*c267*c814*c98*s_s - c802*c828) + c787*(2*c312*c829*s_s - c789*c831)),
-            c786*(c783*(2*c303*c839*s_s - c794*c837) + c785*(c794*c835 - c802*c840) + c787*(2*c169*c174*c312*c832*s_s - c789*c835)),
-            c786*(c783*(c789*c842 - c794*c843) + c785*(2*c267*c844*s_s - c802*c842) + c787*(-c789*c845 + c802*c843)),
-            c786*(c783*(c789*c846 - c794*c848) + c785*(2*c171*c175*c267*c832*s_s - c802*c846) + c787*(2*c312*c847*s_s - c789*c849)),
-            c786*(c783*(2*c303*c861 - c782 - c794*c852) + c785*(c267*c856 + c784 - c802*c861) + c787*(c853 + c857)),
-            c786*(c783*(-c857 - c863) + c785*(2*c267*c865 - c788 - c802*c855) + c787*(c782 - c789*c865 + c802*c862)),
-            c786*(c783*(c788 + c789*c852 - c794*c867) + c785*(-c853 + c863) + c787*(2*c312*c867 - c784 - c789*c862)),
-            c868*(c874*(2*c323*c331*c332*c870*s_p2 - c869*c873) + c881*(c873*c875 - c879*c880) + c885*(2*c358*c878*s_p2 - c875*c884)),
-            c868*(c874*(-c869*c891 + c880*c888) + c881*(2*c366*c890*s_p2 - c880*c887) + c885*(c869*c887 - c875*c888)),
-            c868*(c874*(2*c323*c895*s_p2 - c869*c893) + c881*(2*c330*c336*c366*c870*s_p2 - c880*c892) + c885*(c869*c892 - c875*c896)),
-            c868*(-c881*c897 + c885*c898),
-            c868*(-c874*c898 + c881*c899),
-            c868*(c874*c897 - c885*c899),
-            c868*(c874*(2*c116*c119*c323*c900*s_s - c869*c903) + c881*(c875*c903 - c880*c906) + c885*(2*c358*c905*s_s - c875*c908)),
-            c868*(c874*(-c869*c913 + c880*c911) + c881*(2*c366*c912*s_s - c880*c910) + c885*(c869*c910 - c875*c911)),
-            c868*(c874*(2*c323*c916*s_s - c869*c915) + c881*(2*c113*c120*c366*c900*s_s - c880*c914) + c885*(c869*c914 - c875*c917)),
-            c868*(c874*(2*c323*c39*c43*c918*s_s - c869*c921) + c881*(c875*c921 - c880*c924) + c885*(2*c358*c923*s_s - c875*c926)),
-            c868*(c874*(-c869*c931 + c880*c929) + c881*(2*c366*c930*s_s - c880*c928) + c885*(c869*c928 - c875*c929)),
-            c868*(c874*(2*c323*c934*s_s - c869*c933) + c881*(2*c366*c40*c46*c918*s_s - c880*c932) + c885*(c869*c932 - c875*c935)),
-            c868*(c874*(c939 + c942) + c881*(c366*c941 - c880*c946 + c897) + c885*(2*c358*c946 - c875*c938 - c898)),
-            c868*(c874*(-c869*c951 + c880*c948 + c898) + c881*(2*c366*c951 - c880*c940 - c899) + c885*(-c942 - c949)),
-            c868*(c874*(2*c323*c953 - c869*c948 - c897) + c881*(-c939 + c949) + c885*(c869*c938 - c875*c953 + c899)),
+            c111 + c189 + c241 + c297 + c346 + c51 - l_s,
+            c460*(c470*(-c461*c465 + c466*c469) + c475*(c461*c473 - c469*c474) + c476*(2*c10*c15*c462*c72*s_a2 - c466*c473)),
+            c460*(c470*(-c461*c478*s_a2 + c466*c479) + c475*(c461*c481 - c474*c479) + c476*(-c466*c481 + 2*c478*c72*s_a2)),
+            c460*(c470*(-c461*c484 + c466*c483) + c475*(c461*c485 - c474*c483) + c476*(2*c15*c18*c462*c72*s_a2 - c466*c485)),
+            c460*(c470*(-c494 + c497) + c475*(2*X_n13_z*c501 - c496*c72 - c503) + c476*(-c466*c501 + c474*c493 + c505)),
+            c460*(c470*(-c461*c507 + c466*c510 + c503) + c475*(c494 + c511) + c476*(-c466*c493 + 2*c507*c72 - c513)),
+            c460*(c470*(2*X_n13_y*c515 - c461*c510 - c505) + c475*(c461*c495 - c474*c515 + c513) + c476*(-c497 - c511)),
+            c460*(c470*(c466*c519 - c516*c517) + c475*(c461*c520 - c474*c519) + c476*(2*c25*c30*c489*c72*s_s - c466*c520)),
+            c460*(c470*(-c461*c521*s_s + c466*c523) + c475*(c461*c524 - c474*c523) + c476*(-c466*c524 + 2*c521*c72*s_s)),
+            c460*(c470*(c466*c526 - c517*c527) + c475*(c461*c528 - c474*c526) + c476*(2*c30*c33*c489*c72*s_s - c466*c528)),
+            c460*(c470*(c466*c532 - c529*c530) + c475*(c461*c533 - c474*c532) + c476*(2*c39*c44*c491*c72*s_s - c466*c533)),
+            c460*(c470*(-c461*c534*s_s + c466*c536) + c475*(c461*c537 - c474*c536) + c476*(-c466*c537 + 2*c534*c72*s_s)),
+            c460*(c470*(c466*c539 - c530*c540) + c475*(c461*c541 - c474*c539) + c476*(2*c44*c47*c491*c72*s_s - c466*c541)),
+            c542*(c552*(c543*c547 - c548*c551) + c557*(-c547*c553 + c548*c556) + c558*(2*c140*c544*c83*c92*s_a3 - c543*c556)),
+            c542*(c552*(c543*c561 - c548*c559) + c557*(2*c128*c563*s_a3 - c553*c561) + c558*(2*c140*c544*c87*c92*s_a3 - c543*c563*s_a3)),
+            c542*(c552*(c543*c566 - c548*c565*s_a3) + c557*(2*c128*c544*c88*c91*s_a3 - c553*c566) + c558*(2*c140*c565*s_a3 - c543*c567)),
+            c542*(c552*(2*X_n11_z*c574 - c548*c578 - c579) + c557*(-2*c140*c574 + c548*c580 + c581) + c558*(-c582 - c584)),
+            c542*(c552*(c584 - c589) + c557*(2*c128*c591 - c140*c583 - c592) + c558*(-c543*c591 + c553*c588 + c579)),
+            c542*(c552*(c543*c578 - c548*c594 + c592) + c557*(c582 + c589) + c558*(2*c140*c594 - c543*c588 - c581)),
+            c542*(c552*(c543*c595 - c597*c598) + c557*(-c553*c595 + c586*c597) + c558*(2*c108*c140*c571*c99*s_s - c596*c599)),
+            c542*(c552*(c543*c601 - c548*c598*c600) + c557*(2*c128*c602*s_s - c553*c601) + c558*(2*c103*c108*c140*c571*s_s - c543*c602*s_s)),
+            c542*(c552*(c543*c606 - c548*c604*s_s) + c557*(2*c104*c107*c128*c571*s_s - c553*c606) + c558*(2*c140*c604*s_s - c599*c605)),
+            c542*(c552*(c543*c607 - c609*c610) + c557*(-c553*c607 + c587*c609) + c558*(2*c114*c121*c140*c572*s_s - c608*c611)),
+            c542*(c552*(c543*c613 - c548*c610*c612) + c557*(2*c128*c614*s_s - c553*c613) + c558*(2*c117*c121*c140*c572*s_s - c543*c614*s_s)),
+            c542*(c552*(c543*c618 - c548*c616*s_s) + c557*(2*c118*c120*c128*c572*s_s - c553*c618) + c558*(2*c140*c616*s_s - c611*c617)),
+            c619*(c629*(c620*c624 - c625*c628) + c634*(-c624*c630 + c625*c633) + c635*(2*c153*c162*c207*c621*s_a1 - c620*c633)),
+            c619*(c629*(c620*c638 - c625*c636) + c634*(2*c145*c640*s_a1 - c630*c638) + c635*(2*c157*c162*c207*c621*s_a1 - c620*c640*s_a1)),
+            c619*(c629*(c620*c643 - c625*c642*s_a1) + c634*(2*c145*c158*c161*c621*s_a1 - c630*c643) + c635*(2*c207*c642*s_a1 - c620*c644)),
+            c619*(c629*(2*X_n12_z*c651 - c625*c655 - c656) + c634*(-2*c207*c651 + c625*c658 + c659) + c635*(-c660 - c662)),
+            c619*(c629*(c662 - c666) + c634*(2*c145*c668 - c207*c661 - c669) + c635*(-c620*c668 + c630*c665 + c656)),
+            c619*(c629*(c620*c655 - c625*c671 + c669) + c634*(c660 + c666) + c635*(2*c207*c671 - c620*c665 - c659)),
+            c619*(c629*(c620*c672 - c674*c675) + c634*(-c630*c672 + c664*c674) + c635*(2*c179*c186*c207*c649*s_s - c673*c676)),
+            c619*(c629*(c620*c678 - c625*c675*c677) + c634*(2*c145*c679*s_s - c630*c678) + c635*(2*c182*c186*c207*c649*s_s - c620*c679*s_s)),
+            c619*(c629*(c620*c683 - c625*c681*s_s) + c634*(2*c145*c183*c185*c649*s_s - c630*c683) + c635*(2*c207*c681*s_s - c676*c682)),
+            c619*(c629*(c620*c684 - c686*c687) + c634*(-c630*c684 + c663*c686) + c635*(2*c168*c175*c207*c648*s_s - c685*c688)),
+            c619*(c629*(c620*c690 - c625*c687*c689) + c634*(2*c145*c691*s_s - c630*c690) + c635*(2*c171*c175*c207*c648*s_s - c620*c691*s_s)),
+            c619*(c629*(c620*c695 - c625*c693*s_s) + c634*(2*c145*c172*c174*c648*s_s - c630*c695) + c635*(2*c207*c693*s_s - c688*c694)),
+            c696*(-c697*c698 + c699*c700),
+            c696*(c698*c701 - c699*c702),
+            c696*(c697*c702 - c700*c701),
+            c696*(c698*(-c707*c708 + c709*c712) + c700*(2*c263*c706*s_p1 - c709*c716) + c702*(2*c219*c226*c248*c703*s_p1 - c712*c713)),
+            c696*(c698*(2*c211*c718*s_p1 - c708*c720) + c700*(-c709*c722 + c713*c720) + c702*(c708*c722 - c713*c721)),
+            c696*(c698*(2*c211*c223*c225*c703*s_p1 - c708*c723) + c700*(-c709*c727 + c713*c723) + c702*(2*c248*c725*s_p1 - c713*c726)),
+            c696*(c698*(-c708*c731 + c709*c734) + c700*(2*c263*c730*s_s - c709*c736) + c702*(2*c180*c185*c248*c728*s_s - c713*c734)),
+            c696*(c698*(2*c211*c737*s_s - c708*c739) + c700*(-c709*c741 + c713*c739) + c702*(c708*c741 - c713*c740)),
+            c696*(c698*(2*c182*c186*c211*c728*s_s - c708*c742) + c700*(-c709*c745 + c713*c742) + c702*(2*c248*c743*s_s - c713*c744)),
+            c696*(c698*(-c708*c749 + c709*c752) + c700*(2*c263*c748*s_s - c709*c754) + c702*(2*c248*c26*c33*c746*s_s - c713*c752)),
+            c696*(c698*(2*c211*c755*s_s - c708*c757) + c700*(-c709*c759 + c713*c757) + c702*(c708*c759 - c713*c758)),
+            c696*(c698*(2*c211*c29*c34*c746*s_s - c708*c760) + c700*(-c709*c763 + c713*c760) + c702*(2*c248*c761*s_s - c713*c762)),
+            c696*(c698*(c211*c772 + c697 - c708*c768) + c700*(2*c263*c768 - c699 - c709*c774) + c702*(c773 + c775)),
+            c696*(c698*(2*c211*c777 - c701 - c708*c771) + c700*(-c773 - c779) + c702*(c699 + c708*c778 - c713*c777)),
+            c696*(c698*(-c775 + c779) + c700*(c701 - c709*c781 + c713*c774) + c702*(2*c248*c781 - c697 - c713*c778)),
+            c782*(-c783*c784 + c785*c786),
+            c782*(c784*c787 - c785*c788),
+            c782*(c783*c788 - c786*c787),
+            c782*(c784*(-c793*c794 + c795*c798) + c786*(2*c319*c792*s_p3 - c795*c802) + c788*(2*c275*c282*c304*c789*s_p3 - c798*c799)),
+            c782*(c784*(2*c267*c804*s_p3 - c794*c806) + c786*(-c795*c808 + c799*c806) + c788*(c794*c808 - c799*c807)),
+            c782*(c784*(2*c267*c279*c281*c789*s_p3 - c794*c809) + c786*(-c795*c813 + c799*c809) + c788*(2*c304*c811*s_p3 - c799*c812)),
+            c782*(c784*(-c794*c817 + c795*c820) + c786*(2*c319*c816*s_s - c795*c822) + c788*(2*c100*c107*c304*c814*s_s - c799*c820)),
+            c782*(c784*(2*c267*c823*s_s - c794*c825) + c786*(-c795*c827 + c799*c825) + c788*(c794*c827 - c799*c826)),
+            c782*(c784*(2*c103*c108*c267*c814*s_s - c794*c828) + c786*(-c795*c831 + c799*c828) + c788*(2*c304*c829*s_s - c799*c830)),
+            c782*(c784*(-c794*c835 + c795*c838) + c786*(2*c319*c834*s_s - c795*c840) + c788*(2*c169*c174*c304*c832*s_s - c799*c838)),
+            c782*(c784*(2*c267*c841*s_s - c794*c843) + c786*(-c795*c845 + c799*c843) + c788*(c794*c845 - c799*c844)),
+            c782*(c784*(2*c171*c175*c267*c832*s_s - c794*c846) + c786*(-c795*c849 + c799*c846) + c788*(2*c304*c847*s_s - c799*c848)),
+            c782*(c784*(c267*c858 + c783 - c794*c854) + c786*(2*c319*c854 - c785 - c795*c860) + c788*(c859 + c861)),
+            c782*(c784*(2*c267*c863 - c787 - c794*c857) + c786*(-c859 - c865) + c788*(c785 + c794*c864 - c799*c863)),
+            c782*(c784*(-c861 + c865) + c786*(c787 - c795*c867 + c799*c860) + c788*(2*c304*c867 - c783 - c799*c864)),
+            c868*(c879*(-c873*c874 + c875*c878) + c881*(2*c330*c337*c358*c869*s_p2 - c878*c880) + c885*(2*c373*c872*s_p2 - c875*c884)),
+            c868*(c879*(2*c323*c887*s_p2 - c874*c889) + c881*(c874*c891 - c880*c890) + c885*(-c875*c891 + c880*c889)),
+            c868*(c879*(2*c323*c334*c336*c869*s_p2 - c874*c892) + c881*(2*c358*c894*s_p2 - c880*c895) + c885*(-c875*c896 + c880*c892)),
+            c868*(-c879*c897 + c885*c898),
+            c868*(c879*c899 - c881*c898),
+            c868*(c881*c897 - c885*c899),
+            c868*(c879*(-c874*c903 + c875*c906) + c881*(2*c115*c120*c358*c900*s_s - c880*c906) + c885*(2*c373*c902*s_s - c875*c908)),
+            c868*(c879*(2*c323*c909*s_s - c874*c911) + c881*(c874*c913 - c880*c912) + c885*(-c875*c913 + c880*c911)),
+            c868*(c879*(2*c117*c121*c323*c900*s_s - c874*c914) + c881*(2*c358*c915*s_s - c880*c916) + c885*(-c875*c917 + c880*c914)),
+            c868*(c879*(-c874*c921 + c875*c924) + c881*(2*c358*c40*c47*c918*s_s - c880*c924) + c885*(2*c373*c920*s_s - c875*c926)),
+            c868*(c879*(2*c323*c927*s_s - c874*c929) + c881*(c874*c931 - c880*c930) + c885*(-c875*c931 + c880*c929)),
+            c868*(c879*(2*c323*c43*c48*c918*s_s - c874*c932) + c881*(2*c358*c933*s_s - c880*c934) + c885*(-c875*c935 + c880*c932)),
+            c868*(c879*(c323*c943 - c874*c940 + c897) + c881*(c944 + c946) + c885*(2*c373*c940 - c875*c945 - c898)),
+            c868*(c879*(2*c323*c948 - c874*c942 - c899) + c881*(c874*c950 - c880*c948 + c898) + c885*(-c944 - c951)),
+            c868*(c879*(-c946 + c951) + c881*(2*c358*c953 - c880*c950 - c897) + c885*(-c875*c953 + c880*c945 + c899)),
             c959,
             c960,
             c961,
@@ -7050,137 +7050,137 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
             c1077 + c1078*c419,
             c1080,
             c1081,
-            c801,
-            c804,
+            c793,
+            c806,
             c809,
-            c822,
-            c824,
+            c817,
+            c825,
             c828,
-            c840,
-            c842,
+            c835,
+            c843,
             c846,
-            c1079*c388 + c424 + c861,
-            c1079*c390 + c855,
-            c1079*c392 + c852,
+            c1079*c388 + c424 + c854,
+            c1079*c390 + c857,
+            c1079*c392 + c860,
             c1080,
             c1077 + c1078*c420,
             c1083,
-            c793,
-            c808,
-            c813,
-            c817,
-            c827,
-            c831,
-            c835,
-            c845,
-            c849,
-            c1082*c388 + c855,
-            c1082*c390 + c424 + c865,
-            c1082*c392 + c862,
+            c798,
+            c807,
+            c812,
+            c820,
+            c826,
+            c830,
+            c838,
+            c844,
+            c848,
+            c1082*c388 + c857,
+            c1082*c390 + c424 + c863,
+            c1082*c392 + c864,
             c1081,
             c1083,
             c1077 + c1078*c421,
-            c797,
-            c805,
-            c812,
-            c819,
-            c825,
-            c830,
-            c837,
-            c843,
-            c848,
-            c1084*c388 + c852,
-            c1084*c390 + c862,
+            c802,
+            c808,
+            c813,
+            c822,
+            c827,
+            c831,
+            c840,
+            c845,
+            c849,
+            c1084*c388 + c860,
+            c1084*c390 + c864,
             c1084*c392 + c424 + c867,
             c1085 + c1086*c427,
             c1088,
             c1089,
-            c715,
-            c718,
+            c707,
+            c720,
             c723,
-            c736,
-            c738,
+            c731,
+            c739,
             c742,
-            c754,
-            c756,
+            c749,
+            c757,
             c760,
-            c1087*c378 + c432 + c775,
-            c1087*c380 + c769,
-            c1087*c382 + c766,
+            c1087*c378 + c432 + c768,
+            c1087*c380 + c771,
+            c1087*c382 + c774,
             c1088,
             c1085 + c1086*c428,
             c1091,
-            c707,
-            c722,
-            c727,
-            c731,
-            c741,
-            c745,
-            c749,
-            c759,
-            c763,
-            c1090*c378 + c769,
-            c1090*c380 + c432 + c779,
-            c1090*c382 + c776,
+            c712,
+            c721,
+            c726,
+            c734,
+            c740,
+            c744,
+            c752,
+            c758,
+            c762,
+            c1090*c378 + c771,
+            c1090*c380 + c432 + c777,
+            c1090*c382 + c778,
             c1089,
             c1091,
             c1085 + c1086*c429,
-            c711,
-            c719,
-            c726,
-            c733,
-            c739,
-            c744,
-            c751,
-            c757,
-            c762,
-            c1092*c378 + c766,
-            c1092*c380 + c776,
+            c716,
+            c722,
+            c727,
+            c736,
+            c741,
+            c745,
+            c754,
+            c759,
+            c763,
+            c1092*c378 + c774,
+            c1092*c380 + c778,
             c1092*c382 + c432 + c781,
-            c879,
-            c887,
+            c873,
+            c889,
             c892,
             c1093 + c1094*c433,
             c1096,
             c1097,
-            c906,
-            c910,
+            c903,
+            c911,
             c914,
-            c924,
-            c928,
+            c921,
+            c929,
             c932,
-            c1095*c398 + c438 + c946,
-            c1095*c400 + c940,
-            c1095*c402 + c938,
-            c873,
-            c891,
-            c893,
+            c1095*c398 + c438 + c940,
+            c1095*c400 + c942,
+            c1095*c402 + c945,
+            c878,
+            c890,
+            c895,
             c1096,
             c1093 + c1094*c434,
             c1099,
-            c903,
-            c913,
-            c915,
-            c921,
-            c931,
-            c933,
-            c1098*c398 + c940,
-            c1098*c400 + c438 + c951,
-            c1098*c402 + c948,
+            c906,
+            c912,
+            c916,
+            c924,
+            c930,
+            c934,
+            c1098*c398 + c942,
+            c1098*c400 + c438 + c948,
+            c1098*c402 + c950,
             c884,
-            c888,
+            c891,
             c896,
             c1097,
             c1099,
             c1093 + c1094*c435,
             c908,
-            c911,
+            c913,
             c917,
             c926,
-            c929,
+            c931,
             c935,
-            c1100*c398 + c938,
-            c1100*c400 + c948,
+            c1100*c398 + c945,
+            c1100*c400 + c950,
             c1100*c402 + c438 + c953,
             -c1026*c447 + c1059*c440,
             -c1027*c447 + c1060*c440 - c413,
@@ -7269,30 +7269,30 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
             c1119 - c1120 - c1133,
             c412,
             -c408,
-            c101*c111 + c369,
-            c111*c98 + c360,
-            c106*c111 + c348,
-            c179*c190 + c306,
-            c182*c190 + c315,
-            c185*c190 + c298,
-            c250 + c42*c52,
-            c259 + c46*c52,
-            c242 + c39*c52,
-            c191 + c241*c29,
-            c203 + c241*c33,
-            c196 + c241*c26,
-            c136 + c169*c297,
-            c112 + c172*c297,
-            c129 + c175*c297,
-            c116*c347 + c68,
-            c114*c347 + c60,
-            c120*c347 + c53,
-            c460*(c470*(c461*c54 - c466*c61) + c475*(c466*c69 - c471*c54) + c476*(-c461*c69 + 2*c61*c72)),
-            c542*(c548*(-c124*c543 + 2*c127*c130) + c556*(-c130*c549 + c137*c543) + c558*(c124*c549 - c137*c557)),
-            c619*(c625*(2*c197*c207 - c204*c620) + c633*(c192*c620 - c197*c626) + c635*(-c192*c634 + c204*c626)),
-            c700*(c697*(-c243*c708 + 2*c247*c251) + c699*(-c251*c716 + c260*c708) + c701*(c243*c716 - c260*c703)),
-            c786*(c783*(-c299*c794 + 2*c303*c307) + c785*(-c307*c802 + c316*c794) + c787*(c299*c802 - c316*c789)),
-            c868*(c874*(c354*c880 - c361*c869) + c881*(c361*c875 - c370*c880) + c885*(-c354*c875 + 2*c358*c370)),
+            c112*c99 + c361,
+            c103*c112 + c348,
+            c107*c112 + c368,
+            c179*c190 + c307,
+            c182*c190 + c299,
+            c185*c190 + c314,
+            c251 + c39*c52,
+            c243 + c43*c52,
+            c258 + c47*c52,
+            c191 + c242*c26,
+            c203 + c242*c30,
+            c196 + c242*c34,
+            c113 + c169*c298,
+            c136 + c172*c298,
+            c130 + c175*c298,
+            c115*c347 + c68,
+            c118*c347 + c60,
+            c121*c347 + c53,
+            c460*(c470*(-c461*c61 + c466*c54) + c475*(c461*c69 - c474*c54) + c476*(-c466*c69 + 2*c61*c72)),
+            c542*(c552*(c125*c543 - c131*c548) + c557*(-c125*c553 + c137*c548) + c558*(2*c131*c140 - c137*c543)),
+            c619*(c629*(c192*c620 - c197*c625) + c634*(-c192*c630 + c204*c625) + c635*(2*c197*c207 - c204*c620)),
+            c696*(c698*(c244*c709 - c252*c708) + c700*(2*c252*c263 - c259*c709) + c702*(-c244*c713 + c259*c708)),
+            c782*(c784*(c300*c795 - c308*c794) + c786*(2*c308*c319 - c315*c795) + c788*(-c300*c799 + c315*c794)),
+            c868*(c879*(c354*c875 - c362*c874) + c881*(-c354*c880 + c369*c874) + c885*(2*c362*c373 - c369*c875)),
             c1134,
             c1135,
             c1136,
@@ -7303,23 +7303,23 @@ def _literal_d(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_
             c1141,
             c1142,
             c267*c423,
-            c307,
-            c312*c423,
-            c316,
-            c303*c423,
-            c299,
+            c308,
+            c304*c423,
+            c300,
+            c319*c423,
+            c315,
             c211*c431,
-            c251,
-            c256*c431,
-            c260,
-            c247*c431,
-            c243,
-            c366*c437,
-            c370,
+            c252,
+            c248*c431,
+            c244,
+            c263*c431,
+            c259,
             c323*c437,
-            c361,
+            c362,
             c358*c437,
             c354,
+            c373*c437,
+            c369,
             -c1137*c447 + c382*c385*c440,
             -c1138*c449 + c392*c395*c442,
             -c1139*c451 + c402*c405*c444,
@@ -7345,67 +7345,67 @@ def _literal_d_batch(a):
     c6 = c5**2
     c7 = c2 + c4 + c6
     c8 = 1/numpy.sqrt(c7)
-    c9 = -X_n21_z
-    c10 = X_n13_z + c9
+    c9 = -X_n21_x
+    c10 = X_n13_x + c9
     c11 = -c10
-    c12 = -X_n21_x
-    c13 = X_n13_x + c12
-    c14 = -c13
-    c15 = c14**2
-    c16 = -X_n21_y
-    c17 = X_n13_y + c16
-    c18 = -c17
-    c19 = c18**2
-    c20 = c11**2
-    c21 = c15 + c19 + c20
+    c12 = c11**2
+    c13 = -X_n21_y
+    c14 = X_n13_y + c13
+    c15 = -c14
+    c16 = c15**2
+    c17 = -X_n21_z
+    c18 = X_n13_z + c17
+    c19 = -c18
+    c20 = c19**2
+    c21 = c12 + c16 + c20
     c22 = 1/numpy.sqrt(c21)
-    c23 = s_a2*(-X_n13_z*c8 + c11*c22)
-    c24 = -X_n1b_z
-    c25 = X_n13_z + c24
+    c23 = s_a2*(-X_n13_z*c8 + c19*c22)
+    c24 = -X_n1b_x
+    c25 = X_n13_x + c24
     c26 = -c25
-    c27 = -X_n1b_x
-    c28 = X_n13_x + c27
-    c29 = -c28
-    c30 = c29**2
-    c31 = -X_n1b_y
-    c32 = X_n13_y + c31
-    c33 = -c32
-    c34 = c33**2
-    c35 = c26**2
-    c36 = c30 + c34 + c35
+    c27 = c26**2
+    c28 = -X_n1b_y
+    c29 = X_n13_y + c28
+    c30 = -c29
+    c31 = c30**2
+    c32 = -X_n1b_z
+    c33 = X_n13_z + c32
+    c34 = -c33
+    c35 = c34**2
+    c36 = c27 + c31 + c35
     c37 = 1/numpy.sqrt(c36)
-    c38 = -X_n1c_z
-    c39 = X_n13_z + c38
+    c38 = -X_n1c_x
+    c39 = X_n13_x + c38
     c40 = -c39
-    c41 = -X_n1c_x
-    c42 = X_n13_x + c41
-    c43 = -c42
-    c44 = c43**2
-    c45 = -X_n1c_y
-    c46 = X_n13_y + c45
-    c47 = -c46
-    c48 = c47**2
-    c49 = c40**2
-    c50 = c44 + c48 + c49
+    c41 = c40**2
+    c42 = -X_n1c_y
+    c43 = X_n13_y + c42
+    c44 = -c43
+    c45 = c44**2
+    c46 = -X_n1c_z
+    c47 = X_n13_z + c46
+    c48 = -c47
+    c49 = c48**2
+    c50 = c41 + c45 + c49
     c51 = numpy.sqrt(c50)
     c52 = c51**(-1.0)
-    c53 = c40*c52
-    c54 = c26*c37 + c53
+    c53 = c48*c52
+    c54 = c34*c37 + c53
     c55 = c54*s_s
     c56 = c1 + c23 + c55
     c57 = c0*g_y
-    c58 = c18*c22
+    c58 = c15*c22
     c59 = s_a2*(c3*c8 + c58)
-    c60 = c47*c52
-    c61 = c33*c37 + c60
+    c60 = c44*c52
+    c61 = c30*c37 + c60
     c62 = c61*s_s
     c63 = c57 + c59 + c62
     c64 = X_n13_y*c56 - X_n13_z*c63
     c65 = c0*g_x
-    c66 = c14*c22
+    c66 = c11*c22
     c67 = s_a2*(c5*c8 + c66)
-    c68 = c43*c52
-    c69 = c29*c37 + c68
+    c68 = c40*c52
+    c69 = c26*c37 + c68
     c70 = c69*s_s
     c71 = c65 + c67 + c70
     c72 = X_n13_x - 0.2598076211
@@ -7418,75 +7418,75 @@ def _literal_d_batch(a):
     c79 = c78**2
     c80 = c76 + c77 + c79
     c81 = 1/numpy.sqrt(c80)
-    c82 = -X_n23_y
-    c83 = X_n11_y + c82
+    c82 = -X_n23_x
+    c83 = X_n11_x + c82
     c84 = -c83
-    c85 = -X_n23_x
-    c86 = X_n11_x + c85
-    c87 = -c86
-    c88 = c87**2
-    c89 = c84**2
+    c85 = c84**2
+    c86 = -X_n23_y
+    c87 = X_n11_y + c86
+    c88 = -c87
+    c89 = c88**2
     c90 = -X_n23_z
     c91 = X_n11_z + c90
     c92 = -c91
     c93 = c92**2
-    c94 = c88 + c89 + c93
+    c94 = c85 + c89 + c93
     c95 = 1/numpy.sqrt(c94)
-    c96 = s_a3*(-X_n11_y*c81 + c84*c95)
-    c97 = -X_n1a_y
-    c98 = X_n11_y + c97
-    c99 = -c98
-    c100 = -X_n1a_x
-    c101 = X_n11_x + c100
-    c102 = -c101
-    c103 = c102**2
-    c104 = c99**2
-    c105 = -X_n1a_z
-    c106 = X_n11_z + c105
-    c107 = -c106
-    c108 = c107**2
-    c109 = c103 + c104 + c108
-    c110 = numpy.sqrt(c109)
-    c111 = c110**(-1.0)
-    c112 = c111*c99
-    c113 = X_n11_y + c45
-    c114 = -c113
-    c115 = X_n11_x + c41
-    c116 = -c115
-    c117 = c116**2
-    c118 = c114**2
-    c119 = X_n11_z + c38
-    c120 = -c119
-    c121 = c120**2
-    c122 = c117 + c118 + c121
-    c123 = 1/numpy.sqrt(c122)
-    c124 = c112 + c114*c123
-    c125 = c124*s_s
-    c126 = c125 + c57 + c96
-    c127 = X_n11_y + 0.225
-    c128 = s_a3*(-X_n11_z*c81 + c92*c95)
-    c129 = c107*c111
-    c130 = c120*c123 + c129
-    c131 = c130*s_s
-    c132 = c1 + c128 + c131
-    c133 = -X_n11_z*c126 + c127*c132
-    c134 = c87*c95
-    c135 = s_a3*(c134 + c78*c81)
-    c136 = c102*c111
-    c137 = c116*c123 + c136
+    c96 = c84*c95
+    c97 = s_a3*(c78*c81 + c96)
+    c98 = -X_n1a_x
+    c99 = X_n11_x + c98
+    c100 = -c99
+    c101 = c100**2
+    c102 = -X_n1a_y
+    c103 = X_n11_y + c102
+    c104 = -c103
+    c105 = c104**2
+    c106 = -X_n1a_z
+    c107 = X_n11_z + c106
+    c108 = -c107
+    c109 = c108**2
+    c110 = c101 + c105 + c109
+    c111 = numpy.sqrt(c110)
+    c112 = c111**(-1.0)
+    c113 = c100*c112
+    c114 = X_n11_x + c38
+    c115 = -c114
+    c116 = c115**2
+    c117 = X_n11_y + c42
+    c118 = -c117
+    c119 = c118**2
+    c120 = X_n11_z + c46
+    c121 = -c120
+    c122 = c121**2
+    c123 = c116 + c119 + c122
+    c124 = 1/numpy.sqrt(c123)
+    c125 = c113 + c115*c124
+    c126 = c125*s_s
+    c127 = c126 + c65 + c97
+    c128 = X_n11_x + 0.1299038106
+    c129 = s_a3*(-X_n11_z*c81 + c92*c95)
+    c130 = c108*c112
+    c131 = c121*c124 + c130
+    c132 = c131*s_s
+    c133 = c1 + c129 + c132
+    c134 = X_n11_z*c127 - c128*c133
+    c135 = s_a3*(-X_n11_y*c81 + c88*c95)
+    c136 = c104*c112
+    c137 = c118*c124 + c136
     c138 = c137*s_s
-    c139 = c135 + c138 + c65
-    c140 = X_n11_x + 0.1299038106
-    c141 = X_n11_z*c139 - c132*c140
-    c142 = c126*c140 - c127*c139
-    c143 = numpy.sqrt(c133**2 + c141**2 + c142**2)
-    c144 = X_n12_x + 0.1299038106
-    c145 = -c144
-    c146 = X_n12_z**2
-    c147 = c145**2
+    c139 = c135 + c138 + c57
+    c140 = X_n11_y + 0.225
+    c141 = -c127*c140 + c128*c139
+    c142 = -X_n11_z*c139 + c133*c140
+    c143 = numpy.sqrt(c134**2 + c141**2 + c142**2)
+    c144 = X_n12_z**2
+    c145 = X_n12_x + 0.1299038106
+    c146 = -c145
+    c147 = c146**2
     c148 = -X_n12_y - 0.225
     c149 = c148**2
-    c150 = c146 + c147 + c149
+    c150 = c144 + c147 + c149
     c151 = 1/numpy.sqrt(c150)
     c152 = -X_n22_x
     c153 = X_n12_x + c152
@@ -7503,25 +7503,25 @@ def _literal_d_batch(a):
     c164 = c155 + c159 + c163
     c165 = 1/numpy.sqrt(c164)
     c166 = c154*c165
-    c167 = s_a1*(c145*c151 + c166)
-    c168 = X_n12_x + c100
+    c167 = s_a1*(c146*c151 + c166)
+    c168 = X_n12_x + c98
     c169 = -c168
     c170 = c169**2
-    c171 = X_n12_y + c97
+    c171 = X_n12_y + c102
     c172 = -c171
     c173 = c172**2
-    c174 = X_n12_z + c105
+    c174 = X_n12_z + c106
     c175 = -c174
     c176 = c175**2
     c177 = c170 + c173 + c176
     c178 = 1/numpy.sqrt(c177)
-    c179 = X_n12_x + c27
+    c179 = X_n12_x + c24
     c180 = -c179
     c181 = c180**2
-    c182 = X_n12_y + c31
+    c182 = X_n12_y + c28
     c183 = -c182
     c184 = c183**2
-    c185 = X_n12_z + c24
+    c185 = X_n12_z + c32
     c186 = -c185
     c187 = c186**2
     c188 = c181 + c184 + c187
@@ -7536,7 +7536,7 @@ def _literal_d_batch(a):
     c197 = c175*c178 + c196
     c198 = c197*s_s
     c199 = c1 + c195 + c198
-    c200 = X_n12_z*c194 - c144*c199
+    c200 = X_n12_z*c194 - c145*c199
     c201 = c158*c165
     c202 = s_a1*(c148*c151 + c201)
     c203 = c183*c190
@@ -7544,10 +7544,10 @@ def _literal_d_batch(a):
     c205 = c204*s_s
     c206 = c202 + c205 + c57
     c207 = X_n12_y - 0.225
-    c208 = -X_n12_z*c206 + c199*c207
-    c209 = c144*c206 - c194*c207
+    c208 = c145*c206 - c194*c207
+    c209 = -X_n12_z*c206 + c199*c207
     c210 = numpy.sqrt(c200**2 + c208**2 + c209**2)
-    c211 = X_n1b_x + c12
+    c211 = X_n1b_x + c9
     c212 = X_n1b_z**2
     c213 = 0.225 - X_n1b_y
     c214 = c213**2
@@ -7555,54 +7555,54 @@ def _literal_d_batch(a):
     c216 = c215**2
     c217 = c212 + c214 + c216
     c218 = 1/numpy.sqrt(c217)
-    c219 = X_n1b_z + c160
+    c219 = X_n1b_x + c152
     c220 = -c219
-    c221 = X_n1b_x + c152
-    c222 = -c221
-    c223 = c222**2
-    c224 = X_n1b_y + c156
-    c225 = -c224
-    c226 = c225**2
-    c227 = c220**2
-    c228 = c223 + c226 + c227
+    c221 = c220**2
+    c222 = X_n1b_y + c156
+    c223 = -c222
+    c224 = c223**2
+    c225 = X_n1b_z + c160
+    c226 = -c225
+    c227 = c226**2
+    c228 = c221 + c224 + c227
     c229 = 1/numpy.sqrt(c228)
-    c230 = s_p1*(-X_n1b_z*c218 + c220*c229)
-    c231 = c179**2
-    c232 = c182**2
-    c233 = c185**2
-    c234 = c231 + c232 + c233
-    c235 = 1/numpy.sqrt(c234)
-    c236 = c28**2
-    c237 = c32**2
-    c238 = c25**2
-    c239 = c236 + c237 + c238
-    c240 = numpy.sqrt(c239)
-    c241 = c240**(-1.0)
-    c242 = c241*c25
-    c243 = c185*c235 + c242
-    c244 = c243*s_s
-    c245 = c230 + c244
-    c246 = c1 + c245
-    c247 = X_n1b_z + c9
-    c248 = c222*c229
-    c249 = s_p1*(c215*c218 + c248)
-    c250 = c241*c28
-    c251 = c179*c235 + c250
-    c252 = c251*s_s
-    c253 = c249 + c252
-    c254 = c253 + c65
-    c255 = -c211*c246 + c247*c254
-    c256 = X_n1b_y + c16
-    c257 = c225*c229
-    c258 = s_p1*(c213*c218 + c257)
-    c259 = c241*c32
-    c260 = c182*c235 + c259
-    c261 = c260*s_s
-    c262 = c258 + c261
-    c263 = c262 + c57
-    c264 = c246*c256 - c247*c263
-    c265 = c211*c263 - c254*c256
-    c266 = numpy.sqrt(c255**2 + c264**2 + c265**2)
+    c230 = c223*c229
+    c231 = s_p1*(c213*c218 + c230)
+    c232 = c179**2
+    c233 = c182**2
+    c234 = c185**2
+    c235 = c232 + c233 + c234
+    c236 = 1/numpy.sqrt(c235)
+    c237 = c25**2
+    c238 = c29**2
+    c239 = c33**2
+    c240 = c237 + c238 + c239
+    c241 = numpy.sqrt(c240)
+    c242 = c241**(-1.0)
+    c243 = c242*c29
+    c244 = c182*c236 + c243
+    c245 = c244*s_s
+    c246 = c231 + c245
+    c247 = c246 + c57
+    c248 = X_n1b_y + c13
+    c249 = c220*c229
+    c250 = s_p1*(c215*c218 + c249)
+    c251 = c242*c25
+    c252 = c179*c236 + c251
+    c253 = c252*s_s
+    c254 = c250 + c253
+    c255 = c254 + c65
+    c256 = c211*c247 - c248*c255
+    c257 = s_p1*(-X_n1b_z*c218 + c226*c229)
+    c258 = c242*c33
+    c259 = c185*c236 + c258
+    c260 = c259*s_s
+    c261 = c257 + c260
+    c262 = c1 + c261
+    c263 = X_n1b_z + c17
+    c264 = -c247*c263 + c248*c262
+    c265 = -c211*c262 + c255*c263
+    c266 = numpy.sqrt(c256**2 + c264**2 + c265**2)
     c267 = X_n1a_x + c152
     c268 = X_n1a_z**2
     c269 = -X_n1a_x - 0.1299038106
@@ -7611,167 +7611,167 @@ def _literal_d_batch(a):
     c272 = c271**2
     c273 = c268 + c270 + c272
     c274 = 1/numpy.sqrt(c273)
-    c275 = X_n1a_z + c90
+    c275 = X_n1a_x + c82
     c276 = -c275
-    c277 = X_n1a_x + c85
-    c278 = -c277
-    c279 = c278**2
-    c280 = X_n1a_y + c82
-    c281 = -c280
-    c282 = c281**2
-    c283 = c276**2
-    c284 = c279 + c282 + c283
+    c277 = c276**2
+    c278 = X_n1a_y + c86
+    c279 = -c278
+    c280 = c279**2
+    c281 = X_n1a_z + c90
+    c282 = -c281
+    c283 = c282**2
+    c284 = c277 + c280 + c283
     c285 = 1/numpy.sqrt(c284)
-    c286 = s_p3*(-X_n1a_z*c274 + c276*c285)
-    c287 = c101**2
-    c288 = c98**2
-    c289 = c106**2
-    c290 = c287 + c288 + c289
-    c291 = 1/numpy.sqrt(c290)
-    c292 = c168**2
-    c293 = c171**2
-    c294 = c174**2
-    c295 = c292 + c293 + c294
-    c296 = numpy.sqrt(c295)
-    c297 = c296**(-1.0)
-    c298 = c174*c297
-    c299 = c106*c291 + c298
-    c300 = c299*s_s
-    c301 = c286 + c300
-    c302 = c1 + c301
-    c303 = X_n1a_z + c160
-    c304 = c278*c285
-    c305 = s_p3*(c269*c274 + c304)
-    c306 = c168*c297
-    c307 = c101*c291 + c306
-    c308 = c307*s_s
-    c309 = c305 + c308
-    c310 = c309 + c65
-    c311 = -c267*c302 + c303*c310
-    c312 = X_n1a_y + c156
-    c313 = c281*c285
-    c314 = s_p3*(c271*c274 + c313)
-    c315 = c171*c297
-    c316 = c291*c98 + c315
-    c317 = c316*s_s
-    c318 = c314 + c317
-    c319 = c318 + c57
-    c320 = c302*c312 - c303*c319
-    c321 = c267*c319 - c310*c312
-    c322 = numpy.sqrt(c311**2 + c320**2 + c321**2)
-    c323 = X_n1c_y + c82
+    c286 = c279*c285
+    c287 = s_p3*(c271*c274 + c286)
+    c288 = c99**2
+    c289 = c103**2
+    c290 = c107**2
+    c291 = c288 + c289 + c290
+    c292 = 1/numpy.sqrt(c291)
+    c293 = c168**2
+    c294 = c171**2
+    c295 = c174**2
+    c296 = c293 + c294 + c295
+    c297 = numpy.sqrt(c296)
+    c298 = c297**(-1.0)
+    c299 = c171*c298
+    c300 = c103*c292 + c299
+    c301 = c300*s_s
+    c302 = c287 + c301
+    c303 = c302 + c57
+    c304 = X_n1a_y + c156
+    c305 = c276*c285
+    c306 = s_p3*(c269*c274 + c305)
+    c307 = c168*c298
+    c308 = c292*c99 + c307
+    c309 = c308*s_s
+    c310 = c306 + c309
+    c311 = c310 + c65
+    c312 = c267*c303 - c304*c311
+    c313 = s_p3*(-X_n1a_z*c274 + c282*c285)
+    c314 = c174*c298
+    c315 = c107*c292 + c314
+    c316 = c315*s_s
+    c317 = c313 + c316
+    c318 = c1 + c317
+    c319 = X_n1a_z + c160
+    c320 = -c303*c319 + c304*c318
+    c321 = -c267*c318 + c311*c319
+    c322 = numpy.sqrt(c312**2 + c320**2 + c321**2)
+    c323 = X_n1c_x + c82
     c324 = X_n1c_y**2
     c325 = X_n1c_z**2
     c326 = 0.2598076211 - X_n1c_x
     c327 = c326**2
     c328 = c324 + c325 + c327
     c329 = 1/numpy.sqrt(c328)
-    c330 = X_n1c_z + c9
+    c330 = X_n1c_x + c9
     c331 = -c330
-    c332 = X_n1c_x + c12
-    c333 = -c332
-    c334 = c333**2
-    c335 = X_n1c_y + c16
-    c336 = -c335
-    c337 = c336**2
-    c338 = c331**2
-    c339 = c334 + c337 + c338
+    c332 = c331**2
+    c333 = X_n1c_y + c13
+    c334 = -c333
+    c335 = c334**2
+    c336 = X_n1c_z + c17
+    c337 = -c336
+    c338 = c337**2
+    c339 = c332 + c335 + c338
     c340 = 1/numpy.sqrt(c339)
-    c341 = s_p2*(-X_n1c_z*c329 + c331*c340)
-    c342 = c115**2
-    c343 = c113**2
-    c344 = c119**2
+    c341 = s_p2*(-X_n1c_y*c329 + c334*c340)
+    c342 = c114**2
+    c343 = c117**2
+    c344 = c120**2
     c345 = c342 + c343 + c344
     c346 = numpy.sqrt(c345)
     c347 = c346**(-1.0)
-    c348 = c119*c347
-    c349 = c42**2
-    c350 = c46**2
-    c351 = c39**2
+    c348 = c117*c347
+    c349 = c39**2
+    c350 = c43**2
+    c351 = c47**2
     c352 = c349 + c350 + c351
     c353 = 1/numpy.sqrt(c352)
-    c354 = c348 + c353*c39
+    c354 = c348 + c353*c43
     c355 = c354*s_s
     c356 = c341 + c355
-    c357 = c1 + c356
-    c358 = X_n1c_z + c90
-    c359 = s_p2*(-X_n1c_y*c329 + c336*c340)
-    c360 = c113*c347
-    c361 = c353*c46 + c360
-    c362 = c361*s_s
-    c363 = c359 + c362
-    c364 = c363 + c57
-    c365 = c323*c357 - c358*c364
-    c366 = X_n1c_x + c85
-    c367 = c333*c340
-    c368 = s_p2*(c326*c329 + c367)
-    c369 = c115*c347
-    c370 = c353*c42 + c369
-    c371 = c370*s_s
-    c372 = c368 + c371
-    c373 = c372 + c65
-    c374 = -c323*c373 + c364*c366
-    c375 = -c357*c366 + c358*c373
-    c376 = numpy.sqrt(c365**2 + c374**2 + c375**2)
+    c357 = c356 + c57
+    c358 = X_n1c_y + c86
+    c359 = c331*c340
+    c360 = s_p2*(c326*c329 + c359)
+    c361 = c114*c347
+    c362 = c353*c39 + c361
+    c363 = c362*s_s
+    c364 = c360 + c363
+    c365 = c364 + c65
+    c366 = c323*c357 - c358*c365
+    c367 = s_p2*(-X_n1c_z*c329 + c337*c340)
+    c368 = c120*c347
+    c369 = c353*c47 + c368
+    c370 = c369*s_s
+    c371 = c367 + c370
+    c372 = c1 + c371
+    c373 = X_n1c_z + c90
+    c374 = -c357*c373 + c358*c372
+    c375 = -c323*c372 + c365*c373
+    c376 = numpy.sqrt(c366**2 + c374**2 + c375**2)
     c377 = 3*m_n + m_tp
     c378 = -c211
     c379 = c378**2
-    c380 = -c256
+    c380 = -c248
     c381 = c380**2
-    c382 = -c247
+    c382 = -c263
     c383 = c382**2
     c384 = c379 + c381 + c383
     c385 = 1/numpy.sqrt(c384)
     c386 = c385*f21
-    c387 = c367*s_p2 - c378*c386 + c66*s_a2
+    c387 = c359*s_p2 - c378*c386 + c66*s_a2
     c388 = -c267
     c389 = c388**2
-    c390 = -c312
+    c390 = -c304
     c391 = c390**2
-    c392 = -c303
+    c392 = -c319
     c393 = c392**2
     c394 = c389 + c391 + c393
     c395 = 1/numpy.sqrt(c394)
     c396 = c395*f22
-    c397 = c166*s_a1 + c248*s_p1 - c388*c396
-    c398 = -c366
+    c397 = c166*s_a1 + c249*s_p1 - c388*c396
+    c398 = -c323
     c399 = c398**2
-    c400 = -c323
+    c400 = -c358
     c401 = c400**2
-    c402 = -c358
+    c402 = -c373
     c403 = c402**2
     c404 = c399 + c401 + c403
     c405 = 1/numpy.sqrt(c404)
     c406 = c405*f23
-    c407 = c134*s_a3 + c304*s_p3 - c398*c406
+    c407 = c305*s_p3 - c398*c406 + c96*s_a3
     c408 = c387 + c397 + c407
-    c409 = c336*c340*s_p2 - c380*c386 + c58*s_a2
-    c410 = c201*s_a1 + c257*s_p1 - c390*c396
-    c411 = c313*s_p3 - c400*c406 + c84*c95*s_a3
+    c409 = c334*c340*s_p2 - c380*c386 + c58*s_a2
+    c410 = c201*s_a1 + c230*s_p1 - c390*c396
+    c411 = c286*s_p3 - c400*c406 + c88*c95*s_a3
     c412 = c409 + c410 + c411
-    c413 = c11*c22*s_a2 + c331*c340*s_p2 - c382*c386
-    c414 = c162*c165*s_a1 + c220*c229*s_p1 - c392*c396
-    c415 = c276*c285*s_p3 - c402*c406 + c92*c95*s_a3
+    c413 = c19*c22*s_a2 + c337*c340*s_p2 - c382*c386
+    c414 = c162*c165*s_a1 + c226*c229*s_p1 - c392*c396
+    c415 = c282*c285*s_p3 - c402*c406 + c92*c95*s_a3
     c416 = c413 + c414 + c415
     c417 = -m_L - m_n
     c418 = c417*g_x
     c419 = c267**2
-    c420 = c312**2
-    c421 = c303**2
+    c420 = c304**2
+    c421 = c319**2
     c422 = c419 + c420 + c421
     c423 = 1/numpy.sqrt(c422)
     c424 = c423*f22
     c425 = c417*g_y
     c426 = c417*g_z
     c427 = c211**2
-    c428 = c256**2
-    c429 = c247**2
+    c428 = c248**2
+    c429 = c263**2
     c430 = c427 + c428 + c429
     c431 = 1/numpy.sqrt(c430)
     c432 = c431*f21
-    c433 = c366**2
-    c434 = c323**2
-    c435 = c358**2
+    c433 = c323**2
+    c434 = c358**2
+    c435 = c373**2
     c436 = c433 + c434 + c435
     c437 = 1/numpy.sqrt(c436)
     c438 = c437*f23
@@ -7797,613 +7797,613 @@ def _literal_d_batch(a):
     c458 = -c397
     c459 = -c407
     c460 = c75**(-1.0)
-    c461 = 2*X_n13_y
+    c461 = 2*X_n13_z
     c462 = c21**(-3/2)
-    c463 = c11*c462
+    c463 = c15*c462
     c464 = c463*s_a2
-    c465 = c13*c464
-    c466 = 2*X_n13_z
-    c467 = c18*c462
+    c465 = c10*c464
+    c466 = 2*X_n13_y
+    c467 = c19*c462
     c468 = c467*s_a2
-    c469 = c13*c468
+    c469 = c10*c468
     c470 = (1/2)*c64
-    c471 = 2*c72
-    c472 = c14*c462
-    c473 = c13*c472
-    c474 = s_a2*(c22 + c473)
+    c471 = c11*c462
+    c472 = c10*c471
+    c473 = s_a2*(c22 + c472)
+    c474 = 2*c72
     c475 = (1/2)*c73
     c476 = (1/2)*c74
-    c477 = c472*s_a2
-    c478 = c17*c477
-    c479 = c17*c464
-    c480 = c17*c467
-    c481 = c22 + c480
-    c482 = c10*c477
-    c483 = c10*c468
-    c484 = c10*c463
-    c485 = s_a2*(c22 + c484)
+    c477 = c14*c463
+    c478 = c22 + c477
+    c479 = c14*c468
+    c480 = c471*s_a2
+    c481 = c14*c480
+    c482 = c18*c467
+    c483 = s_a2*(c22 + c482)
+    c484 = c18*c464
+    c485 = c18*c480
     c486 = c7**(-3/2)
     c487 = c486*c5
-    c488 = c36**(-3/2)
-    c489 = c29*c488
-    c490 = c50**(-3/2)
-    c491 = c43*c490
-    c492 = s_a2*(-X_n13_z*c487 + c11*c14*c462) + s_s*(c26*c489 + c40*c491)
-    c493 = 2*c492
-    c494 = X_n13_y*c493
-    c495 = c18*c472
-    c496 = s_a2*(c3*c487 + c495) + s_s*(c33*c489 + c47*c491)
-    c497 = c466*c496
-    c498 = c15*c462
+    c488 = c15*c471
+    c489 = c36**(-3/2)
+    c490 = c26*c489
+    c491 = c50**(-3/2)
+    c492 = c40*c491
+    c493 = s_a2*(c3*c487 + c488) + s_s*(c30*c490 + c44*c492)
+    c494 = c461*c493
+    c495 = s_a2*(-X_n13_z*c487 + c11*c19*c462) + s_s*(c34*c490 + c48*c492)
+    c496 = 2*c495
+    c497 = X_n13_y*c496
+    c498 = c12*c462
     c499 = -c22 - c8
     c500 = -c37 - c52
-    c501 = s_a2*(c486*c6 + c498 + c499) + s_s*(c30*c488 + c44*c490 + c500)
+    c501 = s_a2*(c486*c6 + c498 + c499) + s_s*(c27*c489 + c41*c491 + c500)
     c502 = 2*c1
     c503 = 2*c23 + c502 + 2*c55
     c504 = 2*c57
     c505 = c504 + 2*c59 + 2*c62
-    c506 = c33*c488
-    c507 = c47*c490
-    c508 = s_a2*(-X_n13_z*c3*c486 + c11*c18*c462) + s_s*(c26*c506 + c40*c507)
-    c509 = -c471*c508
-    c510 = c19*c462
-    c511 = s_a2*(c4*c486 + c499 + c510) + s_s*(c34*c488 + c48*c490 + c500)
+    c506 = c16*c462
+    c507 = s_a2*(c4*c486 + c499 + c506) + s_s*(c31*c489 + c45*c491 + c500)
+    c508 = c30*c489
+    c509 = c44*c491
+    c510 = s_a2*(-X_n13_z*c3*c486 + c15*c19*c462) + s_s*(c34*c508 + c48*c509)
+    c511 = -c474*c510
     c512 = 2*c65
     c513 = c512 + 2*c67 + 2*c70
     c514 = c20*c462
-    c515 = s_a2*(c2*c486 + c499 + c514) + s_s*(c35*c488 + c49*c490 + c500)
-    c516 = c28*s_s
-    c517 = c26*c488
-    c518 = c516*c517
-    c519 = c466*c506
-    c520 = s_s*(c28*c489 + c37)
-    c521 = c32*s_s
-    c522 = c489*c521
-    c523 = c517*c521
-    c524 = c32*c506 + c37
-    c525 = c25*s_s
-    c526 = c489*c525
-    c527 = c25*c26
-    c528 = s_s*(c37 + c488*c527)
-    c529 = c42*s_s
-    c530 = c40*c490
-    c531 = c529*c530
-    c532 = c466*c507
-    c533 = s_s*(c42*c491 + c52)
-    c534 = c46*s_s
-    c535 = c491*c534
-    c536 = c530*c534
-    c537 = c46*c507 + c52
-    c538 = c39*s_s
-    c539 = c491*c538
-    c540 = c39*c40
-    c541 = s_s*(c490*c540 + c52)
+    c515 = s_a2*(c2*c486 + c499 + c514) + s_s*(c35*c489 + c49*c491 + c500)
+    c516 = c25*s_s
+    c517 = c461*c508
+    c518 = c34*c489
+    c519 = c516*c518
+    c520 = s_s*(c25*c490 + c37)
+    c521 = c29*c508 + c37
+    c522 = c29*s_s
+    c523 = c518*c522
+    c524 = c490*c522
+    c525 = c33*c34
+    c526 = s_s*(c37 + c489*c525)
+    c527 = c33*s_s
+    c528 = c490*c527
+    c529 = c39*s_s
+    c530 = c461*c509
+    c531 = c48*c491
+    c532 = c529*c531
+    c533 = s_s*(c39*c492 + c52)
+    c534 = c43*c509 + c52
+    c535 = c43*s_s
+    c536 = c531*c535
+    c537 = c492*c535
+    c538 = c47*c48
+    c539 = s_s*(c491*c538 + c52)
+    c540 = c47*s_s
+    c541 = c492*c540
     c542 = c143**(-1.0)
     c543 = 2*X_n11_z
     c544 = c94**(-3/2)
     c545 = c544*c84
-    c546 = c545*s_a3
-    c547 = c546*c86
-    c548 = (1/2)*c133
-    c549 = 2*c140
-    c550 = c544*c92
-    c551 = c550*s_a3
-    c552 = c551*c86
-    c553 = c544*c87
-    c554 = c553*c86
-    c555 = s_a3*(c554 + c95)
-    c556 = (1/2)*c141
-    c557 = 2*c127
+    c546 = c545*c83
+    c547 = s_a3*(c546 + c95)
+    c548 = 2*c128
+    c549 = c544*c92
+    c550 = c549*s_a3
+    c551 = c550*c83
+    c552 = (1/2)*c134
+    c553 = 2*c140
+    c554 = c544*c88
+    c555 = c554*s_a3
+    c556 = c555*c83
+    c557 = (1/2)*c141
     c558 = (1/2)*c142
-    c559 = c553*s_a3
-    c560 = c559*c83
-    c561 = c551*c83
-    c562 = c545*c83
+    c559 = c550*c87
+    c560 = c545*s_a3
+    c561 = c560*c87
+    c562 = c554*c87
     c563 = c562 + c95
-    c564 = c559*c91
-    c565 = c546*c91
-    c566 = c550*c91
-    c567 = c566 + c95
+    c564 = c549*c91
+    c565 = c564 + c95
+    c566 = c560*c91
+    c567 = c555*c91
     c568 = c80**(-3/2)
-    c569 = c568*c78
-    c570 = c109**(-3/2)
-    c571 = c102*c570
-    c572 = c122**(-3/2)
-    c573 = c116*c572
-    c574 = s_a3*(-X_n11_y*c569 + c544*c84*c87) + s_s*(c114*c573 + c571*c99)
-    c575 = 2*c574
-    c576 = X_n11_z*c575
-    c577 = s_a3*(-X_n11_z*c569 + c544*c87*c92) + s_s*(c107*c571 + c120*c573)
-    c578 = -c557*c577
-    c579 = c544*c88
-    c580 = -c81 - c95
-    c581 = -c111 - c123
-    c582 = s_a3*(c568*c79 + c579 + c580) + s_s*(c103*c570 + c117*c572 + c581)
-    c583 = 2*c128 + 2*c131 + c502
-    c584 = 2*c125 + c504 + 2*c96
-    c585 = c545*c92
-    c586 = c570*c99
-    c587 = c114*c572
-    c588 = s_a3*(X_n11_y*X_n11_z*c568 + c585) + s_s*(c107*c586 + c120*c587)
-    c589 = c549*c588
+    c569 = c544*c85
+    c570 = -c81 - c95
+    c571 = c110**(-3/2)
+    c572 = c123**(-3/2)
+    c573 = -c112 - c124
+    c574 = s_a3*(c568*c79 + c569 + c570) + s_s*(c101*c571 + c116*c572 + c573)
+    c575 = c568*c78
+    c576 = c100*c571
+    c577 = c115*c572
+    c578 = s_a3*(-X_n11_z*c575 + c544*c84*c92) + s_s*(c108*c576 + c121*c577)
+    c579 = 2*c129 + 2*c132 + c502
+    c580 = s_a3*(-X_n11_y*c575 + c544*c84*c88) + s_s*(c104*c576 + c118*c577)
+    c581 = 2*c135 + 2*c138 + c504
+    c582 = -c553*c578
+    c583 = 2*c580
+    c584 = X_n11_z*c583
+    c585 = c554*c92
+    c586 = c104*c571
+    c587 = c118*c572
+    c588 = s_a3*(X_n11_y*X_n11_z*c568 + c585) + s_s*(c108*c586 + c121*c587)
+    c589 = c548*c588
     c590 = c544*c89
-    c591 = s_a3*(c568*c76 + c580 + c590) + s_s*(c104*c570 + c118*c572 + c581)
-    c592 = 2*c135 + 2*c138 + c512
+    c591 = s_a3*(c568*c76 + c570 + c590) + s_s*(c105*c571 + c119*c572 + c573)
+    c592 = 2*c126 + c512 + 2*c97
     c593 = c544*c93
-    c594 = s_a3*(c568*c77 + c580 + c593) + s_s*(c108*c570 + c121*c572 + c581)
-    c595 = c101*s_s
-    c596 = c543*c586
-    c597 = c549*c595
-    c598 = c107*c570
-    c599 = s_s*(c101*c571 + c111)
-    c600 = c98*s_s
-    c601 = c571*c600
-    c602 = c111 + c586*c98
-    c603 = c106*s_s
-    c604 = c571*c603
-    c605 = c106*c107
-    c606 = c111 + c570*c605
-    c607 = c115*s_s
-    c608 = c543*c587
-    c609 = c549*c607
-    c610 = c120*c572
-    c611 = s_s*(c115*c573 + c123)
-    c612 = c113*s_s
-    c613 = c573*c612
-    c614 = c113*c587 + c123
-    c615 = c119*s_s
-    c616 = c573*c615
-    c617 = c119*c120
-    c618 = c123 + c572*c617
+    c594 = s_a3*(c568*c77 + c570 + c593) + s_s*(c109*c571 + c122*c572 + c573)
+    c595 = s_s*(c112 + c576*c99)
+    c596 = c99*s_s
+    c597 = c548*c596
+    c598 = c108*c571
+    c599 = c543*c586
+    c600 = c103*s_s
+    c601 = c576*c600
+    c602 = c103*c586 + c112
+    c603 = c107*c108
+    c604 = c112 + c571*c603
+    c605 = c107*s_s
+    c606 = c576*c605
+    c607 = s_s*(c114*c577 + c124)
+    c608 = c114*s_s
+    c609 = c548*c608
+    c610 = c121*c572
+    c611 = c543*c587
+    c612 = c117*s_s
+    c613 = c577*c612
+    c614 = c117*c587 + c124
+    c615 = c120*c121
+    c616 = c124 + c572*c615
+    c617 = c120*s_s
+    c618 = c577*c617
     c619 = c210**(-1.0)
     c620 = 2*X_n12_z
     c621 = c164**(-3/2)
-    c622 = c158*c621
-    c623 = c622*s_a1
-    c624 = c153*c623
-    c625 = (1/2)*c208
-    c626 = 2*c144
-    c627 = c162*c621
-    c628 = c627*s_a1
-    c629 = c153*c628
-    c630 = c154*c621
-    c631 = c153*c630
-    c632 = s_a1*(c165 + c631)
-    c633 = (1/2)*c200
-    c634 = 2*c207
+    c622 = c154*c621
+    c623 = c153*c622
+    c624 = s_a1*(c165 + c623)
+    c625 = 2*c145
+    c626 = c162*c621
+    c627 = c626*s_a1
+    c628 = c153*c627
+    c629 = (1/2)*c200
+    c630 = 2*c207
+    c631 = c158*c621
+    c632 = c631*s_a1
+    c633 = c153*c632
+    c634 = (1/2)*c208
     c635 = (1/2)*c209
-    c636 = c630*s_a1
-    c637 = c157*c636
-    c638 = c157*c628
-    c639 = c157*c622
+    c636 = c157*c627
+    c637 = c622*s_a1
+    c638 = c157*c637
+    c639 = c157*c631
     c640 = c165 + c639
-    c641 = c161*c636
-    c642 = c161*c627
-    c643 = c165 + c642
-    c644 = c161*c623
+    c641 = c161*c626
+    c642 = c165 + c641
+    c643 = c161*c637
+    c644 = c161*c632
     c645 = c150**(-3/2)
-    c646 = c145*c645
-    c647 = c177**(-3/2)
-    c648 = c169*c647
+    c646 = c155*c621
+    c647 = -c151 - c165
+    c648 = c177**(-3/2)
     c649 = c188**(-3/2)
-    c650 = c180*c649
-    c651 = s_a1*(-X_n12_z*c646 + c154*c162*c621) + s_s*(c175*c648 + c186*c650)
-    c652 = -c634*c651
-    c653 = c158*c630
-    c654 = s_a1*(c148*c646 + c653) + s_s*(c172*c648 + c183*c650)
-    c655 = 2*c654
-    c656 = X_n12_z*c655
-    c657 = c155*c621
-    c658 = -c151 - c165
-    c659 = -c178 - c190
-    c660 = s_a1*(c147*c645 + c657 + c658) + s_s*(c170*c647 + c181*c649 + c659)
-    c661 = 2*c195 + 2*c198 + c502
-    c662 = 2*c202 + 2*c205 + c504
-    c663 = c172*c647
+    c650 = -c178 - c190
+    c651 = s_a1*(c147*c645 + c646 + c647) + s_s*(c170*c648 + c181*c649 + c650)
+    c652 = c146*c645
+    c653 = c169*c648
+    c654 = c180*c649
+    c655 = s_a1*(-X_n12_z*c652 + c154*c162*c621) + s_s*(c175*c653 + c186*c654)
+    c656 = 2*c195 + 2*c198 + c502
+    c657 = c158*c622
+    c658 = s_a1*(c148*c652 + c657) + s_s*(c172*c653 + c183*c654)
+    c659 = 2*c202 + 2*c205 + c504
+    c660 = -c630*c655
+    c661 = 2*c658
+    c662 = X_n12_z*c661
+    c663 = c172*c648
     c664 = c183*c649
     c665 = s_a1*(-X_n12_z*c148*c645 + c158*c162*c621) + s_s*(c175*c663 + c186*c664)
-    c666 = c626*c665
+    c666 = c625*c665
     c667 = c159*c621
-    c668 = s_a1*(c149*c645 + c658 + c667) + s_s*(c173*c647 + c184*c649 + c659)
+    c668 = s_a1*(c149*c645 + c647 + c667) + s_s*(c173*c648 + c184*c649 + c650)
     c669 = 2*c167 + 2*c193 + c512
     c670 = c163*c621
-    c671 = s_a1*(c146*c645 + c658 + c670) + s_s*(c176*c647 + c187*c649 + c659)
-    c672 = c179*s_s
-    c673 = c620*c664
-    c674 = c626*c672
+    c671 = s_a1*(c144*c645 + c647 + c670) + s_s*(c176*c648 + c187*c649 + c650)
+    c672 = s_s*(c179*c654 + c190)
+    c673 = c179*s_s
+    c674 = c625*c673
     c675 = c186*c649
-    c676 = s_s*(c179*c650 + c190)
+    c676 = c620*c664
     c677 = c182*s_s
-    c678 = c650*c677
+    c678 = c654*c677
     c679 = c182*c664 + c190
-    c680 = c185*s_s
-    c681 = c650*c680
-    c682 = c185*c186
-    c683 = c190 + c649*c682
-    c684 = c168*s_s
-    c685 = c620*c663
-    c686 = c626*c684
-    c687 = c175*c647
-    c688 = s_s*(c168*c648 + c178)
+    c680 = c185*c186
+    c681 = c190 + c649*c680
+    c682 = c185*s_s
+    c683 = c654*c682
+    c684 = s_s*(c168*c653 + c178)
+    c685 = c168*s_s
+    c686 = c625*c685
+    c687 = c175*c648
+    c688 = c620*c663
     c689 = c171*s_s
-    c690 = c648*c689
+    c690 = c653*c689
     c691 = c171*c663 + c178
-    c692 = c174*s_s
-    c693 = c648*c692
-    c694 = c174*c175
-    c695 = c178 + c647*c694
-    c696 = 2*c230 + 2*c244 + c502
-    c697 = (1/2)*c255
-    c698 = 2*c258 + 2*c261 + c504
-    c699 = (1/2)*c265
-    c700 = c266**(-1.0)
-    c701 = (1/2)*c264
-    c702 = 2*c249 + 2*c252 + c512
-    c703 = 2*c247
-    c704 = c228**(-3/2)
-    c705 = c225*c704
-    c706 = c705*s_p1
-    c707 = c221*c706
-    c708 = 2*c211
-    c709 = c220*c704
-    c710 = c709*s_p1
-    c711 = c221*c710
-    c712 = c222*c704
-    c713 = c221*c712
-    c714 = c229 + c713
+    c692 = c174*c175
+    c693 = c178 + c648*c692
+    c694 = c174*s_s
+    c695 = c653*c694
+    c696 = c266**(-1.0)
+    c697 = 2*c231 + 2*c245 + c504
+    c698 = (1/2)*c256
+    c699 = 2*c257 + 2*c260 + c502
+    c700 = (1/2)*c265
+    c701 = 2*c250 + 2*c253 + c512
+    c702 = (1/2)*c264
+    c703 = c228**(-3/2)
+    c704 = c220*c703
+    c705 = c219*c704
+    c706 = c229 + c705
+    c707 = c706*s_p1
+    c708 = 2*c248
+    c709 = 2*c211
+    c710 = c223*c703
+    c711 = c710*s_p1
+    c712 = c219*c711
+    c713 = 2*c263
+    c714 = c226*c703
     c715 = c714*s_p1
-    c716 = 2*c256
-    c717 = c712*s_p1
-    c718 = c224*c717
-    c719 = c224*c710
-    c720 = c224*c705
-    c721 = c229 + c720
-    c722 = c721*s_p1
-    c723 = c219*c717
-    c724 = c219*c709
+    c716 = c219*c715
+    c717 = c222*c710
+    c718 = c229 + c717
+    c719 = c704*s_p1
+    c720 = c222*c719
+    c721 = c718*s_p1
+    c722 = c222*c715
+    c723 = c225*c719
+    c724 = c225*c714
     c725 = c229 + c724
-    c726 = c725*s_p1
-    c727 = c219*c706
-    c728 = c234**(-3/2)
-    c729 = c182*c728
-    c730 = c729*s_s
-    c731 = c180*c730
-    c732 = c680*c728
-    c733 = c180*c732
-    c734 = c179*c728
-    c735 = c180*c734 + c235
-    c736 = c735*s_s
-    c737 = c734*s_s
-    c738 = c183*c737
-    c739 = c183*c732
-    c740 = c183*c729 + c235
-    c741 = c740*s_s
-    c742 = c186*c737
-    c743 = c235 + c682*c728
-    c744 = c743*s_s
-    c745 = c186*c730
-    c746 = c239**(-3/2)
-    c747 = c32*c746
-    c748 = c747*s_s
-    c749 = c29*c748
-    c750 = c525*c746
-    c751 = c29*c750
-    c752 = c28*c746
-    c753 = c241 + c29*c752
-    c754 = c753*s_s
-    c755 = c752*s_s
-    c756 = c33*c755
-    c757 = c33*c750
-    c758 = c241 + c33*c747
-    c759 = c758*s_s
-    c760 = c26*c755
-    c761 = c241 + c527*c746
-    c762 = c761*s_s
-    c763 = c26*c748
+    c726 = c225*c711
+    c727 = c725*s_p1
+    c728 = c235**(-3/2)
+    c729 = c179*c728
+    c730 = c180*c729 + c236
+    c731 = c730*s_s
+    c732 = c182*c728
+    c733 = c732*s_s
+    c734 = c180*c733
+    c735 = c682*c728
+    c736 = c180*c735
+    c737 = c183*c732 + c236
+    c738 = c729*s_s
+    c739 = c183*c738
+    c740 = c737*s_s
+    c741 = c183*c735
+    c742 = c186*c738
+    c743 = c236 + c680*c728
+    c744 = c186*c733
+    c745 = c743*s_s
+    c746 = c240**(-3/2)
+    c747 = c25*c746
+    c748 = c242 + c26*c747
+    c749 = c748*s_s
+    c750 = c29*c746
+    c751 = c750*s_s
+    c752 = c26*c751
+    c753 = c527*c746
+    c754 = c26*c753
+    c755 = c242 + c30*c750
+    c756 = c747*s_s
+    c757 = c30*c756
+    c758 = c755*s_s
+    c759 = c30*c753
+    c760 = c34*c756
+    c761 = c242 + c525*c746
+    c762 = c34*c751
+    c763 = c761*s_s
     c764 = c217**(-3/2)
-    c765 = c215*c764
-    c766 = s_p1*(-X_n1b_z*c765 + c220*c222*c704) + s_s*(c185*c734 + c25*c752)
-    c767 = c716*c766
-    c768 = c225*c712
-    c769 = s_p1*(c213*c765 + c768) + s_s*(c182*c734 + c32*c752)
-    c770 = 2*c769
-    c771 = -c247*c770
-    c772 = c223*c704
-    c773 = -c218 - c229
-    c774 = -c235 - c241
-    c775 = s_p1*(c216*c764 + c772 + c773) + s_s*(c231*c728 + c236*c746 + c774)
-    c776 = s_p1*(-X_n1b_z*c213*c764 + c220*c225*c704) + s_s*(c185*c729 + c25*c747)
-    c777 = c708*c776
-    c778 = c226*c704
-    c779 = s_p1*(c214*c764 + c773 + c778) + s_s*(c232*c728 + c237*c746 + c774)
-    c780 = c227*c704
-    c781 = s_p1*(c212*c764 + c773 + c780) + s_s*(c233*c728 + c238*c746 + c774)
-    c782 = 2*c286 + 2*c300 + c502
-    c783 = (1/2)*c311
-    c784 = 2*c314 + 2*c317 + c504
-    c785 = (1/2)*c321
-    c786 = c322**(-1.0)
-    c787 = (1/2)*c320
-    c788 = 2*c305 + 2*c308 + c512
-    c789 = 2*c303
-    c790 = c284**(-3/2)
-    c791 = c281*c790
-    c792 = c791*s_p3
-    c793 = c277*c792
-    c794 = 2*c267
-    c795 = c276*c790
-    c796 = c795*s_p3
-    c797 = c277*c796
-    c798 = c278*c790
-    c799 = c277*c798
-    c800 = c285 + c799
+    c765 = c221*c703
+    c766 = -c218 - c229
+    c767 = -c236 - c242
+    c768 = s_p1*(c216*c764 + c765 + c766) + s_s*(c232*c728 + c237*c746 + c767)
+    c769 = c215*c764
+    c770 = c223*c704
+    c771 = s_p1*(c213*c769 + c770) + s_s*(c182*c729 + c29*c747)
+    c772 = 2*c771
+    c773 = -c263*c772
+    c774 = s_p1*(-X_n1b_z*c769 + c220*c226*c703) + s_s*(c185*c729 + c33*c747)
+    c775 = c708*c774
+    c776 = c224*c703
+    c777 = s_p1*(c214*c764 + c766 + c776) + s_s*(c233*c728 + c238*c746 + c767)
+    c778 = s_p1*(-X_n1b_z*c213*c764 + c223*c226*c703) + s_s*(c185*c732 + c33*c750)
+    c779 = c709*c778
+    c780 = c227*c703
+    c781 = s_p1*(c212*c764 + c766 + c780) + s_s*(c234*c728 + c239*c746 + c767)
+    c782 = c322**(-1.0)
+    c783 = 2*c287 + 2*c301 + c504
+    c784 = (1/2)*c312
+    c785 = 2*c313 + 2*c316 + c502
+    c786 = (1/2)*c321
+    c787 = 2*c306 + 2*c309 + c512
+    c788 = (1/2)*c320
+    c789 = c284**(-3/2)
+    c790 = c276*c789
+    c791 = c275*c790
+    c792 = c285 + c791
+    c793 = c792*s_p3
+    c794 = 2*c304
+    c795 = 2*c267
+    c796 = c279*c789
+    c797 = c796*s_p3
+    c798 = c275*c797
+    c799 = 2*c319
+    c800 = c282*c789
     c801 = c800*s_p3
-    c802 = 2*c312
-    c803 = c798*s_p3
-    c804 = c280*c803
-    c805 = c280*c796
-    c806 = c280*c791
-    c807 = c285 + c806
-    c808 = c807*s_p3
-    c809 = c275*c803
-    c810 = c275*c795
+    c802 = c275*c801
+    c803 = c278*c796
+    c804 = c285 + c803
+    c805 = c790*s_p3
+    c806 = c278*c805
+    c807 = c804*s_p3
+    c808 = c278*c801
+    c809 = c281*c805
+    c810 = c281*c800
     c811 = c285 + c810
-    c812 = c811*s_p3
-    c813 = c275*c792
-    c814 = c290**(-3/2)
-    c815 = c814*c98
-    c816 = c815*s_s
-    c817 = c102*c816
-    c818 = c603*c814
-    c819 = c102*c818
-    c820 = c101*c814
-    c821 = c102*c820 + c291
-    c822 = c821*s_s
-    c823 = c820*s_s
-    c824 = c823*c99
-    c825 = c818*c99
-    c826 = c291 + c815*c99
-    c827 = c826*s_s
-    c828 = c107*c823
-    c829 = c291 + c605*c814
-    c830 = c829*s_s
-    c831 = c107*c816
-    c832 = c295**(-3/2)
-    c833 = c171*c832
-    c834 = c833*s_s
-    c835 = c169*c834
-    c836 = c692*c832
-    c837 = c169*c836
-    c838 = c168*c832
-    c839 = c169*c838 + c297
-    c840 = c839*s_s
-    c841 = c838*s_s
-    c842 = c172*c841
-    c843 = c172*c836
-    c844 = c172*c833 + c297
-    c845 = c844*s_s
-    c846 = c175*c841
-    c847 = c297 + c694*c832
-    c848 = c847*s_s
-    c849 = c175*c834
+    c812 = c281*c797
+    c813 = c811*s_p3
+    c814 = c291**(-3/2)
+    c815 = c814*c99
+    c816 = c100*c815 + c292
+    c817 = c816*s_s
+    c818 = c103*c814
+    c819 = c818*s_s
+    c820 = c100*c819
+    c821 = c605*c814
+    c822 = c100*c821
+    c823 = c104*c818 + c292
+    c824 = c815*s_s
+    c825 = c104*c824
+    c826 = c823*s_s
+    c827 = c104*c821
+    c828 = c108*c824
+    c829 = c292 + c603*c814
+    c830 = c108*c819
+    c831 = c829*s_s
+    c832 = c296**(-3/2)
+    c833 = c168*c832
+    c834 = c169*c833 + c298
+    c835 = c834*s_s
+    c836 = c171*c832
+    c837 = c836*s_s
+    c838 = c169*c837
+    c839 = c694*c832
+    c840 = c169*c839
+    c841 = c172*c836 + c298
+    c842 = c833*s_s
+    c843 = c172*c842
+    c844 = c841*s_s
+    c845 = c172*c839
+    c846 = c175*c842
+    c847 = c298 + c692*c832
+    c848 = c175*c837
+    c849 = c847*s_s
     c850 = c273**(-3/2)
-    c851 = c269*c850
-    c852 = s_p3*(-X_n1a_z*c851 + c276*c278*c790) + s_s*(c106*c820 + c174*c838)
-    c853 = c802*c852
-    c854 = c281*c798
-    c855 = s_p3*(c271*c851 + c854) + s_s*(c171*c838 + c820*c98)
-    c856 = 2*c855
-    c857 = -c303*c856
-    c858 = c279*c790
-    c859 = -c274 - c285
-    c860 = -c291 - c297
-    c861 = s_p3*(c270*c850 + c858 + c859) + s_s*(c287*c814 + c292*c832 + c860)
-    c862 = s_p3*(-X_n1a_z*c271*c850 + c276*c281*c790) + s_s*(c106*c815 + c174*c833)
-    c863 = c794*c862
-    c864 = c282*c790
-    c865 = s_p3*(c272*c850 + c859 + c864) + s_s*(c288*c814 + c293*c832 + c860)
-    c866 = c283*c790
-    c867 = s_p3*(c268*c850 + c859 + c866) + s_s*(c289*c814 + c294*c832 + c860)
+    c851 = c277*c789
+    c852 = -c274 - c285
+    c853 = -c292 - c298
+    c854 = s_p3*(c270*c850 + c851 + c852) + s_s*(c288*c814 + c293*c832 + c853)
+    c855 = c269*c850
+    c856 = c279*c790
+    c857 = s_p3*(c271*c855 + c856) + s_s*(c103*c815 + c171*c833)
+    c858 = 2*c857
+    c859 = -c319*c858
+    c860 = s_p3*(-X_n1a_z*c855 + c276*c282*c789) + s_s*(c107*c815 + c174*c833)
+    c861 = c794*c860
+    c862 = c280*c789
+    c863 = s_p3*(c272*c850 + c852 + c862) + s_s*(c289*c814 + c294*c832 + c853)
+    c864 = s_p3*(-X_n1a_z*c271*c850 + c279*c282*c789) + s_s*(c107*c818 + c174*c836)
+    c865 = c795*c864
+    c866 = c283*c789
+    c867 = s_p3*(c268*c850 + c852 + c866) + s_s*(c290*c814 + c295*c832 + c853)
     c868 = c376**(-1.0)
-    c869 = 2*c358
-    c870 = c339**(-3/2)
-    c871 = c336*c870
-    c872 = c871*s_p2
-    c873 = c332*c872
-    c874 = (1/2)*c365
-    c875 = 2*c366
-    c876 = c333*c870
-    c877 = c332*c876
-    c878 = c340 + c877
-    c879 = c878*s_p2
-    c880 = 2*c323
+    c869 = c339**(-3/2)
+    c870 = c331*c869
+    c871 = c330*c870
+    c872 = c340 + c871
+    c873 = c872*s_p2
+    c874 = 2*c358
+    c875 = 2*c323
+    c876 = c334*c869
+    c877 = c876*s_p2
+    c878 = c330*c877
+    c879 = (1/2)*c366
+    c880 = 2*c373
     c881 = (1/2)*c374
-    c882 = c331*c870
+    c882 = c337*c869
     c883 = c882*s_p2
-    c884 = c332*c883
+    c884 = c330*c883
     c885 = (1/2)*c375
-    c886 = c876*s_p2
-    c887 = c335*c886
-    c888 = c335*c883
-    c889 = c335*c871
-    c890 = c340 + c889
-    c891 = c890*s_p2
-    c892 = c330*c886
-    c893 = c330*c872
-    c894 = c330*c882
-    c895 = c340 + c894
-    c896 = c895*s_p2
-    c897 = 2*c359 + 2*c362 + c504
-    c898 = 2*c341 + 2*c355 + c502
-    c899 = 2*c368 + 2*c371 + c512
+    c886 = c333*c876
+    c887 = c340 + c886
+    c888 = c870*s_p2
+    c889 = c333*c888
+    c890 = c887*s_p2
+    c891 = c333*c883
+    c892 = c336*c888
+    c893 = c336*c882
+    c894 = c340 + c893
+    c895 = c336*c877
+    c896 = c894*s_p2
+    c897 = 2*c341 + 2*c355 + c504
+    c898 = 2*c367 + 2*c370 + c502
+    c899 = 2*c360 + 2*c363 + c512
     c900 = c345**(-3/2)
-    c901 = c113*c900
-    c902 = c901*s_s
-    c903 = c116*c902
-    c904 = c115*c900
-    c905 = c116*c904 + c347
-    c906 = c905*s_s
-    c907 = c615*c900
-    c908 = c116*c907
-    c909 = c904*s_s
-    c910 = c114*c909
-    c911 = c114*c907
-    c912 = c114*c901 + c347
-    c913 = c912*s_s
-    c914 = c120*c909
-    c915 = c120*c902
-    c916 = c347 + c617*c900
-    c917 = c916*s_s
+    c901 = c114*c900
+    c902 = c115*c901 + c347
+    c903 = c902*s_s
+    c904 = c117*c900
+    c905 = c904*s_s
+    c906 = c115*c905
+    c907 = c617*c900
+    c908 = c115*c907
+    c909 = c118*c904 + c347
+    c910 = c901*s_s
+    c911 = c118*c910
+    c912 = c909*s_s
+    c913 = c118*c907
+    c914 = c121*c910
+    c915 = c347 + c615*c900
+    c916 = c121*c905
+    c917 = c915*s_s
     c918 = c352**(-3/2)
-    c919 = c46*c918
-    c920 = c919*s_s
-    c921 = c43*c920
-    c922 = c42*c918
-    c923 = c353 + c43*c922
-    c924 = c923*s_s
-    c925 = c538*c918
-    c926 = c43*c925
-    c927 = c922*s_s
-    c928 = c47*c927
-    c929 = c47*c925
-    c930 = c353 + c47*c919
-    c931 = c930*s_s
-    c932 = c40*c927
-    c933 = c40*c920
-    c934 = c353 + c540*c918
-    c935 = c934*s_s
+    c919 = c39*c918
+    c920 = c353 + c40*c919
+    c921 = c920*s_s
+    c922 = c43*c918
+    c923 = c922*s_s
+    c924 = c40*c923
+    c925 = c540*c918
+    c926 = c40*c925
+    c927 = c353 + c44*c922
+    c928 = c919*s_s
+    c929 = c44*c928
+    c930 = c927*s_s
+    c931 = c44*c925
+    c932 = c48*c928
+    c933 = c353 + c538*c918
+    c934 = c48*c923
+    c935 = c933*s_s
     c936 = c328**(-3/2)
-    c937 = c326*c936
-    c938 = s_p2*(-X_n1c_z*c937 + c331*c333*c870) + s_s*(c119*c904 + c39*c922)
-    c939 = c880*c938
-    c940 = s_p2*(-X_n1c_y*c937 + c333*c336*c870) + s_s*(c113*c904 + c46*c922)
-    c941 = 2*c940
-    c942 = -c358*c941
-    c943 = c334*c870
-    c944 = -c329 - c340
-    c945 = -c347 - c353
-    c946 = s_p2*(c327*c936 + c943 + c944) + s_s*(c342*c900 + c349*c918 + c945)
-    c947 = c331*c871
-    c948 = s_p2*(X_n1c_y*X_n1c_z*c936 + c947) + s_s*(c119*c901 + c39*c919)
-    c949 = c875*c948
-    c950 = c337*c870
-    c951 = s_p2*(c324*c936 + c944 + c950) + s_s*(c343*c900 + c350*c918 + c945)
-    c952 = c338*c870
-    c953 = s_p2*(c325*c936 + c944 + c952) + s_s*(c344*c900 + c351*c918 + c945)
+    c937 = c332*c869
+    c938 = -c329 - c340
+    c939 = -c347 - c353
+    c940 = s_p2*(c327*c936 + c937 + c938) + s_s*(c342*c900 + c349*c918 + c939)
+    c941 = c326*c936
+    c942 = s_p2*(-X_n1c_y*c941 + c331*c334*c869) + s_s*(c117*c901 + c43*c919)
+    c943 = 2*c942
+    c944 = -c373*c943
+    c945 = s_p2*(-X_n1c_z*c941 + c331*c337*c869) + s_s*(c120*c901 + c47*c919)
+    c946 = c874*c945
+    c947 = c335*c869
+    c948 = s_p2*(c324*c936 + c938 + c947) + s_s*(c343*c900 + c350*c918 + c939)
+    c949 = c337*c876
+    c950 = s_p2*(X_n1c_y*X_n1c_z*c936 + c949) + s_s*(c120*c904 + c47*c922)
+    c951 = c875*c950
+    c952 = c338*c869
+    c953 = s_p2*(c325*c936 + c938 + c952) + s_s*(c344*c900 + c351*c918 + c939)
     c954 = c384**(-3/2)
     c955 = -c386
     c956 = c340*s_p2
     c957 = c22*s_a2
     c958 = c955 + c956 + c957
-    c959 = c211*c378*c954*f21 - c473*s_a2 - c877*s_p2 - c958
-    c960 = c256*c378*c954*f21 - c478 - c887
-    c961 = c247*c378*c954*f21 - c482 - c892
+    c959 = c211*c378*c954*f21 - c472*s_a2 - c871*s_p2 - c958
+    c960 = c248*c378*c954*f21 - c481 - c889
+    c961 = c263*c378*c954*f21 - c485 - c892
     c962 = c394**(-3/2)
     c963 = -c396
     c964 = c229*s_p1
     c965 = c165*s_a1
     c966 = c963 + c964 + c965
-    c967 = c267*c388*c962*f22 - c631*s_a1 - c713*s_p1 - c966
-    c968 = c312*c388*c962*f22 - c637 - c718
-    c969 = c303*c388*c962*f22 - c641 - c723
+    c967 = c267*c388*c962*f22 - c623*s_a1 - c705*s_p1 - c966
+    c968 = c304*c388*c962*f22 - c638 - c720
+    c969 = c319*c388*c962*f22 - c643 - c723
     c970 = c404**(-3/2)
     c971 = -c406
     c972 = c285*s_p3
     c973 = c95*s_a3
     c974 = c971 + c972 + c973
-    c975 = c366*c398*c970*f23 - c554*s_a3 - c799*s_p3 - c974
-    c976 = c323*c398*c970*f23 - c560 - c804
-    c977 = c358*c398*c970*f23 - c564 - c809
+    c975 = c323*c398*c970*f23 - c546*s_a3 - c791*s_p3 - c974
+    c976 = c358*c398*c970*f23 - c561 - c806
+    c977 = c373*c398*c970*f23 - c566 - c809
     c978 = -c973
-    c979 = -c579*s_a3 - c978
-    c980 = c553*c84*s_a3
+    c979 = -c569*s_a3 - c978
+    c980 = c545*c88*s_a3
     c981 = -c980
-    c982 = c553*c92*s_a3
+    c982 = c545*c92*s_a3
     c983 = -c982
     c984 = -c965
-    c985 = -c657*s_a1 - c984
-    c986 = c653*s_a1
+    c985 = -c646*s_a1 - c984
+    c986 = c657*s_a1
     c987 = -c986
-    c988 = c162*c630*s_a1
+    c988 = c162*c622*s_a1
     c989 = -c988
     c990 = -c957
     c991 = -c498*s_a2 - c990
-    c992 = c495*s_a2
+    c992 = c488*s_a2
     c993 = -c992
-    c994 = c11*c472*s_a2
+    c994 = c19*c471*s_a2
     c995 = -c994
-    c996 = c772*s_p1
+    c996 = c765*s_p1
     c997 = c954*f21
     c998 = c379*c997 + c955
     c999 = c378*c997
     c1000 = c380*c999
-    c1001 = c768*s_p1
+    c1001 = c770*s_p1
     c1002 = c1000 - c1001
     c1003 = c382*c999
-    c1004 = c220*c712*s_p1
+    c1004 = c226*c704*s_p1
     c1005 = c1003 - c1004
-    c1006 = c858*s_p3
+    c1006 = c851*s_p3
     c1007 = c962*f22
     c1008 = c1007*c389 + c963
     c1009 = c1007*c388
     c1010 = c1009*c390
-    c1011 = c854*s_p3
+    c1011 = c856*s_p3
     c1012 = c1010 - c1011
     c1013 = c1009*c392
-    c1014 = c276*c798*s_p3
+    c1014 = c282*c790*s_p3
     c1015 = c1013 - c1014
-    c1016 = c943*s_p2
+    c1016 = c937*s_p2
     c1017 = c970*f23
     c1018 = c1017*c399 + c971
     c1019 = c1017*c398
     c1020 = c1019*c400
-    c1021 = c336*c876*s_p2
+    c1021 = c334*c870*s_p2
     c1022 = c1020 - c1021
     c1023 = c1019*c402
-    c1024 = c331*c876*s_p2
+    c1024 = c337*c870*s_p2
     c1025 = c1023 - c1024
-    c1026 = c211*c380*c954*f21 - c469 - c873
-    c1027 = c256*c380*c954*f21 - c480*s_a2 - c889*s_p2 - c958
-    c1028 = c247*c380*c954*f21 - c483 - c893
-    c1029 = c267*c390*c962*f22 - c624 - c707
-    c1030 = c312*c390*c962*f22 - c639*s_a1 - c720*s_p1 - c966
-    c1031 = c303*c390*c962*f22 - c644 - c727
-    c1032 = c366*c400*c970*f23 - c547 - c793
-    c1033 = c323*c400*c970*f23 - c562*s_a3 - c806*s_p3 - c974
-    c1034 = c358*c400*c970*f23 - c565 - c813
+    c1026 = c211*c380*c954*f21 - c465 - c878
+    c1027 = c248*c380*c954*f21 - c477*s_a2 - c886*s_p2 - c958
+    c1028 = c263*c380*c954*f21 - c484 - c895
+    c1029 = c267*c390*c962*f22 - c633 - c712
+    c1030 = c304*c390*c962*f22 - c639*s_a1 - c717*s_p1 - c966
+    c1031 = c319*c390*c962*f22 - c644 - c726
+    c1032 = c323*c400*c970*f23 - c556 - c798
+    c1033 = c358*c400*c970*f23 - c562*s_a3 - c803*s_p3 - c974
+    c1034 = c373*c400*c970*f23 - c567 - c812
     c1035 = -c590*s_a3 - c978
     c1036 = c585*s_a3
     c1037 = -c1036
     c1038 = -c667*s_a1 - c984
-    c1039 = c162*c622*s_a1
+    c1039 = c162*c631*s_a1
     c1040 = -c1039
-    c1041 = -c510*s_a2 - c990
-    c1042 = c11*c467*s_a2
+    c1041 = -c506*s_a2 - c990
+    c1042 = c19*c463*s_a2
     c1043 = -c1042
-    c1044 = c778*s_p1
+    c1044 = c776*s_p1
     c1045 = c381*c997 + c955
     c1046 = c380*c382*c997
-    c1047 = c220*c705*s_p1
+    c1047 = c226*c710*s_p1
     c1048 = c1046 - c1047
-    c1049 = c864*s_p3
+    c1049 = c862*s_p3
     c1050 = c1007*c391 + c963
     c1051 = c1007*c390*c392
-    c1052 = c276*c791*s_p3
+    c1052 = c282*c796*s_p3
     c1053 = c1051 - c1052
-    c1054 = c950*s_p2
+    c1054 = c947*s_p2
     c1055 = c1017*c401 + c971
     c1056 = c1017*c400*c402
-    c1057 = c947*s_p2
+    c1057 = c949*s_p2
     c1058 = c1056 - c1057
-    c1059 = c211*c382*c954*f21 - c465 - c884
-    c1060 = c256*c382*c954*f21 - c479 - c888
-    c1061 = c247*c382*c954*f21 - c484*s_a2 - c894*s_p2 - c958
-    c1062 = c267*c392*c962*f22 - c629 - c711
-    c1063 = c312*c392*c962*f22 - c638 - c719
-    c1064 = c303*c392*c962*f22 - c642*s_a1 - c724*s_p1 - c966
-    c1065 = c366*c402*c970*f23 - c552 - c797
-    c1066 = c323*c402*c970*f23 - c561 - c805
-    c1067 = c358*c402*c970*f23 - c566*s_a3 - c810*s_p3 - c974
+    c1059 = c211*c382*c954*f21 - c469 - c884
+    c1060 = c248*c382*c954*f21 - c479 - c891
+    c1061 = c263*c382*c954*f21 - c482*s_a2 - c893*s_p2 - c958
+    c1062 = c267*c392*c962*f22 - c628 - c716
+    c1063 = c304*c392*c962*f22 - c636 - c722
+    c1064 = c319*c392*c962*f22 - c641*s_a1 - c724*s_p1 - c966
+    c1065 = c323*c402*c970*f23 - c551 - c802
+    c1066 = c358*c402*c970*f23 - c559 - c808
+    c1067 = c373*c402*c970*f23 - c564*s_a3 - c810*s_p3 - c974
     c1068 = -c593*s_a3 - c978
     c1069 = -c670*s_a1 - c984
     c1070 = -c514*s_a2 - c990
@@ -8416,27 +8416,27 @@ def _literal_d_batch(a):
     c1077 = -c424
     c1078 = f22/c422**(3/2)
     c1079 = c1078*c267
-    c1080 = c1079*c312
-    c1081 = c1079*c303
-    c1082 = c1078*c312
-    c1083 = c1082*c303
-    c1084 = c1078*c303
+    c1080 = c1079*c304
+    c1081 = c1079*c319
+    c1082 = c1078*c304
+    c1083 = c1082*c319
+    c1084 = c1078*c319
     c1085 = -c432
     c1086 = f21/c430**(3/2)
     c1087 = c1086*c211
-    c1088 = c1087*c256
-    c1089 = c1087*c247
-    c1090 = c1086*c256
-    c1091 = c1090*c247
-    c1092 = c1086*c247
+    c1088 = c1087*c248
+    c1089 = c1087*c263
+    c1090 = c1086*c248
+    c1091 = c1090*c263
+    c1092 = c1086*c263
     c1093 = -c438
     c1094 = f23/c436**(3/2)
-    c1095 = c1094*c366
-    c1096 = c1095*c323
-    c1097 = c1095*c358
-    c1098 = c1094*c323
-    c1099 = c1098*c358
-    c1100 = c1094*c358
+    c1095 = c1094*c323
+    c1096 = c1095*c358
+    c1097 = c1095*c373
+    c1098 = c1094*c358
+    c1099 = c1098*c373
+    c1100 = c1094*c373
     c1101 = c451*c980
     c1102 = c444*c982
     c1103 = c449*c986
@@ -8489,100 +8489,100 @@ def _literal_d_batch(a):
     out[6] = c377*g_x - c408
     out[7] = c377*g_y - c412
     out[8] = c377*g_z - c416
-    out[9] = c267*c424 + c309 + c418
-    out[10] = c312*c424 + c318 + c425
-    out[11] = c301 + c303*c424 + c426
-    out[12] = c211*c432 + c253 + c418
-    out[13] = c256*c432 + c262 + c425
-    out[14] = c245 + c247*c432 + c426
-    out[15] = c366*c438 + c372 + c418
-    out[16] = c323*c438 + c363 + c425
-    out[17] = c356 + c358*c438 + c426
+    out[9] = c267*c424 + c310 + c418
+    out[10] = c302 + c304*c424 + c425
+    out[11] = c317 + c319*c424 + c426
+    out[12] = c211*c432 + c254 + c418
+    out[13] = c246 + c248*c432 + c425
+    out[14] = c261 + c263*c432 + c426
+    out[15] = c323*c438 + c364 + c418
+    out[16] = c356 + c358*c438 + c425
+    out[17] = c371 + c373*c438 + c426
     out[18] = c440*c441 + c442*c443 + c444*c445 - c447*c448 - c449*c450 - c451*c452
     out[19] = -c441*c454 - c443*c455 - c445*c456 + c447*c457 + c449*c458 + c451*c459
     out[20] = -c440*c457 - c442*c458 - c444*c459 + c448*c454 + c450*c455 + c452*c456
-    out[21] = c110 + c189 + c240 + c296 + c346 + c51 - l_s
-    out[22] = c460*(c470*(c461*c465 - c466*c469) + c475*(-c465*c471 + c466*c474) + c476*(2*c13*c18*c462*c72*s_a2 - c461*c474))
-    out[23] = c460*(c470*(c461*c479 - c466*c481*s_a2) + c475*(c466*c478 - c471*c479) + c476*(-c461*c478 + 2*c481*c72*s_a2))
-    out[24] = c460*(c470*(c461*c485 - c466*c483) + c475*(c466*c482 - c471*c485) + c476*(2*c10*c18*c462*c72*s_a2 - c461*c482))
-    out[25] = c460*(c470*(c494 - c497) + c475*(2*X_n13_z*c501 - c493*c72 - c503) + c476*(-c461*c501 + c471*c496 + c505))
-    out[26] = c460*(c470*(c461*c508 - c466*c511 + c503) + c475*(c497 + c509) + c476*(-c461*c496 + 2*c511*c72 - c513))
-    out[27] = c460*(c470*(2*X_n13_y*c515 - c466*c508 - c505) + c475*(c466*c492 - c471*c515 + c513) + c476*(-c494 - c509))
-    out[28] = c460*(c470*(c461*c518 - c516*c519) + c475*(c466*c520 - c471*c518) + c476*(2*c28*c33*c488*c72*s_s - c461*c520))
-    out[29] = c460*(c470*(c461*c523 - c466*c524*s_s) + c475*(c466*c522 - c471*c523) + c476*(-c461*c522 + 2*c524*c72*s_s))
-    out[30] = c460*(c470*(c461*c528 - c519*c525) + c475*(c466*c526 - c471*c528) + c476*(2*c25*c33*c488*c72*s_s - c461*c526))
-    out[31] = c460*(c470*(c461*c531 - c529*c532) + c475*(c466*c533 - c471*c531) + c476*(2*c42*c47*c490*c72*s_s - c461*c533))
-    out[32] = c460*(c470*(c461*c536 - c466*c537*s_s) + c475*(c466*c535 - c471*c536) + c476*(-c461*c535 + 2*c537*c72*s_s))
-    out[33] = c460*(c470*(c461*c541 - c532*c538) + c475*(c466*c539 - c471*c541) + c476*(2*c39*c47*c490*c72*s_s - c461*c539))
-    out[34] = c542*(c548*(2*c127*c544*c86*c92*s_a3 - c543*c547) + c556*(c543*c555 - c549*c552) + c558*(c547*c549 - c555*c557))
-    out[35] = c542*(c548*(2*c127*c544*c83*c92*s_a3 - c543*c563*s_a3) + c556*(c543*c560 - c549*c561) + c558*(2*c140*c563*s_a3 - c557*c560))
-    out[36] = c542*(c548*(2*c127*c567*s_a3 - c543*c565) + c556*(c543*c564 - c549*c567*s_a3) + c558*(2*c140*c544*c84*c91*s_a3 - c557*c564))
-    out[37] = c542*(c548*(-c576 - c578) + c556*(2*X_n11_z*c582 - c549*c577 - c583) + c558*(-2*c127*c582 + c549*c574 + c584))
-    out[38] = c542*(c548*(-c543*c591 + c557*c588 + c583) + c556*(c576 - c589) + c558*(-c127*c575 + 2*c140*c591 - c592))
-    out[39] = c542*(c548*(2*c127*c594 - c543*c588 - c584) + c556*(c543*c577 - c549*c594 + c592) + c558*(c578 + c589))
-    out[40] = c542*(c548*(2*c101*c107*c127*c570*s_s - c595*c596) + c556*(c543*c599 - c597*c598) + c558*(-c557*c599 + c586*c597))
-    out[41] = c542*(c548*(2*c107*c127*c570*c98*s_s - c543*c602*s_s) + c556*(c543*c601 - c549*c598*c600) + c558*(2*c140*c602*s_s - c557*c601))
-    out[42] = c542*(c548*(2*c127*c606*s_s - c596*c603) + c556*(c543*c604 - c549*c606*s_s) + c558*(2*c106*c140*c570*c99*s_s - c557*c604))
-    out[43] = c542*(c548*(2*c115*c120*c127*c572*s_s - c607*c608) + c556*(c543*c611 - c609*c610) + c558*(-c557*c611 + c587*c609))
-    out[44] = c542*(c548*(2*c113*c120*c127*c572*s_s - c543*c614*s_s) + c556*(c543*c613 - c549*c610*c612) + c558*(2*c140*c614*s_s - c557*c613))
-    out[45] = c542*(c548*(2*c127*c618*s_s - c608*c615) + c556*(c543*c616 - c549*c618*s_s) + c558*(2*c114*c119*c140*c572*s_s - c557*c616))
-    out[46] = c619*(c625*(2*c153*c162*c207*c621*s_a1 - c620*c624) + c633*(c620*c632 - c626*c629) + c635*(c624*c626 - c632*c634))
-    out[47] = c619*(c625*(2*c157*c162*c207*c621*s_a1 - c620*c640*s_a1) + c633*(c620*c637 - c626*c638) + c635*(2*c144*c640*s_a1 - c634*c637))
-    out[48] = c619*(c625*(2*c207*c643*s_a1 - c620*c644) + c633*(c620*c641 - c626*c643*s_a1) + c635*(2*c144*c158*c161*c621*s_a1 - c634*c641))
-    out[49] = c619*(c625*(-c652 - c656) + c633*(2*X_n12_z*c660 - c626*c651 - c661) + c635*(-2*c207*c660 + c626*c654 + c662))
-    out[50] = c619*(c625*(-c620*c668 + c634*c665 + c661) + c633*(c656 - c666) + c635*(2*c144*c668 - c207*c655 - c669))
-    out[51] = c619*(c625*(2*c207*c671 - c620*c665 - c662) + c633*(c620*c651 - c626*c671 + c669) + c635*(c652 + c666))
-    out[52] = c619*(c625*(2*c179*c186*c207*c649*s_s - c672*c673) + c633*(c620*c676 - c674*c675) + c635*(-c634*c676 + c664*c674))
-    out[53] = c619*(c625*(2*c182*c186*c207*c649*s_s - c620*c679*s_s) + c633*(c620*c678 - c626*c675*c677) + c635*(2*c144*c679*s_s - c634*c678))
-    out[54] = c619*(c625*(2*c207*c683*s_s - c673*c680) + c633*(c620*c681 - c626*c683*s_s) + c635*(2*c144*c183*c185*c649*s_s - c634*c681))
-    out[55] = c619*(c625*(2*c168*c175*c207*c647*s_s - c684*c685) + c633*(c620*c688 - c686*c687) + c635*(-c634*c688 + c663*c686))
-    out[56] = c619*(c625*(2*c171*c175*c207*c647*s_s - c620*c691*s_s) + c633*(c620*c690 - c626*c687*c689) + c635*(2*c144*c691*s_s - c634*c690))
-    out[57] = c619*(c625*(2*c207*c695*s_s - c685*c692) + c633*(c620*c693 - c626*c695*s_s) + c635*(2*c144*c172*c174*c647*s_s - c634*c693))
-    out[58] = c700*(c696*c697 - c698*c699)
-    out[59] = c700*(-c696*c701 + c699*c702)
-    out[60] = c700*(-c697*c702 + c698*c701)
-    out[61] = c700*(c697*(2*c247*c714*s_p1 - c708*c711) + c699*(c707*c708 - c715*c716) + c701*(2*c220*c221*c256*c704*s_p1 - c703*c707))
-    out[62] = c700*(c697*(c703*c718 - c708*c719) + c699*(2*c211*c721*s_p1 - c716*c718) + c701*(-c703*c722 + c716*c719))
-    out[63] = c700*(c697*(c703*c723 - c708*c726) + c699*(2*c211*c219*c225*c704*s_p1 - c716*c723) + c701*(2*c256*c725*s_p1 - c703*c727))
-    out[64] = c700*(c697*(2*c247*c735*s_s - c708*c733) + c699*(c708*c731 - c716*c736) + c701*(2*c180*c185*c256*c728*s_s - c703*c731))
-    out[65] = c700*(c697*(c703*c738 - c708*c739) + c699*(2*c211*c740*s_s - c716*c738) + c701*(-c703*c741 + c716*c739))
-    out[66] = c700*(c697*(c703*c742 - c708*c744) + c699*(2*c182*c186*c211*c728*s_s - c716*c742) + c701*(2*c256*c743*s_s - c703*c745))
-    out[67] = c700*(c697*(2*c247*c753*s_s - c708*c751) + c699*(c708*c749 - c716*c754) + c701*(2*c25*c256*c29*c746*s_s - c703*c749))
-    out[68] = c700*(c697*(c703*c756 - c708*c757) + c699*(2*c211*c758*s_s - c716*c756) + c701*(-c703*c759 + c716*c757))
-    out[69] = c700*(c697*(c703*c760 - c708*c762) + c699*(2*c211*c26*c32*c746*s_s - c716*c760) + c701*(2*c256*c761*s_s - c703*c763))
-    out[70] = c700*(c697*(2*c247*c775 - c696 - c708*c766) + c699*(c211*c770 + c698 - c716*c775) + c701*(c767 + c771))
-    out[71] = c700*(c697*(-c771 - c777) + c699*(2*c211*c779 - c702 - c716*c769) + c701*(c696 - c703*c779 + c716*c776))
-    out[72] = c700*(c697*(c702 + c703*c766 - c708*c781) + c699*(-c767 + c777) + c701*(2*c256*c781 - c698 - c703*c776))
-    out[73] = c786*(c782*c783 - c784*c785)
-    out[74] = c786*(-c782*c787 + c785*c788)
-    out[75] = c786*(-c783*c788 + c784*c787)
-    out[76] = c786*(c783*(2*c303*c800*s_p3 - c794*c797) + c785*(c793*c794 - c801*c802) + c787*(2*c276*c277*c312*c790*s_p3 - c789*c793))
-    out[77] = c786*(c783*(c789*c804 - c794*c805) + c785*(2*c267*c807*s_p3 - c802*c804) + c787*(-c789*c808 + c802*c805))
-    out[78] = c786*(c783*(c789*c809 - c794*c812) + c785*(2*c267*c275*c281*c790*s_p3 - c802*c809) + c787*(2*c312*c811*s_p3 - c789*c813))
-    out[79] = c786*(c783*(2*c303*c821*s_s - c794*c819) + c785*(c794*c817 - c802*c822) + c787*(2*c102*c106*c312*c814*s_s - c789*c817))
-    out[80] = c786*(c783*(c789*c824 - c794*c825) + c785*(2*c267*c826*s_s - c802*c824) + c787*(-c789*c827 + c802*c825))
-    out[81] = c786*(c783*(c789*c828 - c794*c830) + c785*(2*c107*c267*c814*c98*s_s - c802*c828) + c787*(2*c312*c829*s_s - c789*c831))
-    out[82] = c786*(c783*(2*c303*c839*s_s - c794*c837) + c785*(c794*c835 - c802*c840) + c787*(2*c169*c174*c312*c832*s_s - c789*c835))
-    out[83] = c786*(c783*(c789*c842 - c794*c843) + c785*(2*c267*c844*s_s - c802*c842) + c787*(-c789*c845 + c802*c843))
-    out[84] = c786*(c783*(c789*c846 - c794*c848) + c785*(2*c171*c175*c267*c832*s_s - c802*c846) + c787*(2*c312*c847*s_s - c789*c849))
-    out[85] = c786*(c783*(2*c303*c861 - c782 - c794*c852) + c785*(c267*c856 + c784 - c802*c861) + c787*(c853 + c857))
-    out[86] = c786*(c783*(-c857 - c863) + c785*(2*c267*c865 - c788 - c802*c855) + c787*(c782 - c789*c865 + c802*c862))
-    out[87] = c786*(c783*(c788 + c789*c852 - c794*c867) + c785*(-c853 + c863) + c787*(2*c312*c867 - c784 - c789*c862))
-    out[88] = c868*(c874*(2*c323*c331*c332*c870*s_p2 - c869*c873) + c881*(c873*c875 - c879*c880) + c885*(2*c358*c878*s_p2 - c875*c884))
-    out[89] = c868*(c874*(-c869*c891 + c880*c888) + c881*(2*c366*c890*s_p2 - c880*c887) + c885*(c869*c887 - c875*c888))
-    out[90] = c868*(c874*(2*c323*c895*s_p2 - c869*c893) + c881*(2*c330*c336*c366*c870*s_p2 - c880*c892) + c885*(c869*c892 - c875*c896))
-    out[91] = c868*(-c881*c897 + c885*c898)
-    out[92] = c868*(-c874*c898 + c881*c899)
-    out[93] = c868*(c874*c897 - c885*c899)
-    out[94] = c868*(c874*(2*c116*c119*c323*c900*s_s - c869*c903) + c881*(c875*c903 - c880*c906) + c885*(2*c358*c905*s_s - c875*c908))
-    out[95] = c868*(c874*(-c869*c913 + c880*c911) + c881*(2*c366*c912*s_s - c880*c910) + c885*(c869*c910 - c875*c911))
-    out[96] = c868*(c874*(2*c323*c916*s_s - c869*c915) + c881*(2*c113*c120*c366*c900*s_s - c880*c914) + c885*(c869*c914 - c875*c917))
-    out[97] = c868*(c874*(2*c323*c39*c43*c918*s_s - c869*c921) + c881*(c875*c921 - c880*c924) + c885*(2*c358*c923*s_s - c875*c926))
-    out[98] = c868*(c874*(-c869*c931 + c880*c929) + c881*(2*c366*c930*s_s - c880*c928) + c885*(c869*c928 - c875*c929))
-    out[99] = c868*(c874*(2*c323*c934*s_s - c869*c933) + c881*(2*c366*c40*c46*c918*s_s - c880*c932) + c885*(c869*c932 - c875*c935))
-    out[100] = c868*(c874*(c939 + c942) + c881*(c366*c941 - c880*c946 + c897) + c885*(2*c358*c946 - c875*c938 - c898))
-    out[101] = c868*(c874*(-c869*c951 + c880*c948 + c898) + c881*(2*c366*c951 - c880*c940 - c899) + c885*(-c942 - c949))
-    out[102] = c868*(c874*(2*c323*c953 - c869*c948 - c897) + c881*(-c939 + c949) + c885*(c869*c938 - c875*c953 + c899))
+    out[21] = c111 + c189 + c241 + c297 + c346 + c51 - l_s
+    out[22] = c460*(c470*(-c461*c465 + c466*c469) + c475*(c461*c473 - c469*c474) + c476*(2*c10*c15*c462*c72*s_a2 - c466*c473))
+    out[23] = c460*(c470*(-c461*c478*s_a2 + c466*c479) + c475*(c461*c481 - c474*c479) + c476*(-c466*c481 + 2*c478*c72*s_a2))
+    out[24] = c460*(c470*(-c461*c484 + c466*c483) + c475*(c461*c485 - c474*c483) + c476*(2*c15*c18*c462*c72*s_a2 - c466*c485))
+    out[25] = c460*(c470*(-c494 + c497) + c475*(2*X_n13_z*c501 - c496*c72 - c503) + c476*(-c466*c501 + c474*c493 + c505))
+    out[26] = c460*(c470*(-c461*c507 + c466*c510 + c503) + c475*(c494 + c511) + c476*(-c466*c493 + 2*c507*c72 - c513))
+    out[27] = c460*(c470*(2*X_n13_y*c515 - c461*c510 - c505) + c475*(c461*c495 - c474*c515 + c513) + c476*(-c497 - c511))
+    out[28] = c460*(c470*(c466*c519 - c516*c517) + c475*(c461*c520 - c474*c519) + c476*(2*c25*c30*c489*c72*s_s - c466*c520))
+    out[29] = c460*(c470*(-c461*c521*s_s + c466*c523) + c475*(c461*c524 - c474*c523) + c476*(-c466*c524 + 2*c521*c72*s_s))
+    out[30] = c460*(c470*(c466*c526 - c517*c527) + c475*(c461*c528 - c474*c526) + c476*(2*c30*c33*c489*c72*s_s - c466*c528))
+    out[31] = c460*(c470*(c466*c532 - c529*c530) + c475*(c461*c533 - c474*c532) + c476*(2*c39*c44*c491*c72*s_s - c466*c533))
+    out[32] = c460*(c470*(-c461*c534*s_s + c466*c536) + c475*(c461*c537 - c474*c536) + c476*(-c466*c537 + 2*c534*c72*s_s))
+    out[33] = c460*(c470*(c466*c539 - c530*c540) + c475*(c461*c541 - c474*c539) + c476*(2*c44*c47*c491*c72*s_s - c466*c541))
+    out[34] = c542*(c552*(c543*c547 - c548*c551) + c557*(-c547*c553 + c548*c556) + c558*(2*c140*c544*c83*c92*s_a3 - c543*c556))
+    out[35] = c542*(c552*(c543*c561 - c548*c559) + c557*(2*c128*c563*s_a3 - c553*c561) + c558*(2*c140*c544*c87*c92*s_a3 - c543*c563*s_a3))
+    out[36] = c542*(c552*(c543*c566 - c548*c565*s_a3) + c557*(2*c128*c544*c88*c91*s_a3 - c553*c566) + c558*(2*c140*c565*s_a3 - c543*c567))
+    out[37] = c542*(c552*(2*X_n11_z*c574 - c548*c578 - c579) + c557*(-2*c140*c574 + c548*c580 + c581) + c558*(-c582 - c584))
+    out[38] = c542*(c552*(c584 - c589) + c557*(2*c128*c591 - c140*c583 - c592) + c558*(-c543*c591 + c553*c588 + c579))
+    out[39] = c542*(c552*(c543*c578 - c548*c594 + c592) + c557*(c582 + c589) + c558*(2*c140*c594 - c543*c588 - c581))
+    out[40] = c542*(c552*(c543*c595 - c597*c598) + c557*(-c553*c595 + c586*c597) + c558*(2*c108*c140*c571*c99*s_s - c596*c599))
+    out[41] = c542*(c552*(c543*c601 - c548*c598*c600) + c557*(2*c128*c602*s_s - c553*c601) + c558*(2*c103*c108*c140*c571*s_s - c543*c602*s_s))
+    out[42] = c542*(c552*(c543*c606 - c548*c604*s_s) + c557*(2*c104*c107*c128*c571*s_s - c553*c606) + c558*(2*c140*c604*s_s - c599*c605))
+    out[43] = c542*(c552*(c543*c607 - c609*c610) + c557*(-c553*c607 + c587*c609) + c558*(2*c114*c121*c140*c572*s_s - c608*c611))
+    out[44] = c542*(c552*(c543*c613 - c548*c610*c612) + c557*(2*c128*c614*s_s - c553*c613) + c558*(2*c117*c121*c140*c572*s_s - c543*c614*s_s))
+    out[45] = c542*(c552*(c543*c618 - c548*c616*s_s) + c557*(2*c118*c120*c128*c572*s_s - c553*c618) + c558*(2*c140*c616*s_s - c611*c617))
+    out[46] = c619*(c629*(c620*c624 - c625*c628) + c634*(-c624*c630 + c625*c633) + c635*(2*c153*c162*c207*c621*s_a1 - c620*c633))
+    out[47] = c619*(c629*(c620*c638 - c625*c636) + c634*(2*c145*c640*s_a1 - c630*c638) + c635*(2*c157*c162*c207*c621*s_a1 - c620*c640*s_a1))
+    out[48] = c619*(c629*(c620*c643 - c625*c642*s_a1) + c634*(2*c145*c158*c161*c621*s_a1 - c630*c643) + c635*(2*c207*c642*s_a1 - c620*c644))
+    out[49] = c619*(c629*(2*X_n12_z*c651 - c625*c655 - c656) + c634*(-2*c207*c651 + c625*c658 + c659) + c635*(-c660 - c662))
+    out[50] = c619*(c629*(c662 - c666) + c634*(2*c145*c668 - c207*c661 - c669) + c635*(-c620*c668 + c630*c665 + c656))
+    out[51] = c619*(c629*(c620*c655 - c625*c671 + c669) + c634*(c660 + c666) + c635*(2*c207*c671 - c620*c665 - c659))
+    out[52] = c619*(c629*(c620*c672 - c674*c675) + c634*(-c630*c672 + c664*c674) + c635*(2*c179*c186*c207*c649*s_s - c673*c676))
+    out[53] = c619*(c629*(c620*c678 - c625*c675*c677) + c634*(2*c145*c679*s_s - c630*c678) + c635*(2*c182*c186*c207*c649*s_s - c620*c679*s_s))
+    out[54] = c619*(c629*(c620*c683 - c625*c681*s_s) + c634*(2*c145*c183*c185*c649*s_s - c630*c683) + c635*(2*c207*c681*s_s - c676*c682))
+    out[55] = c619*(c629*(c620*c684 - c686*c687) + c634*(-c630*c684 + c663*c686) + c635*(2*c168*c175*c207*c648*s_s - c685*c688))
+    out[56] = c619*(c629*(c620*c690 - c625*c687*c689) + c634*(2*c145*c691*s_s - c630*c690) + c635*(2*c171*c175*c207*c648*s_s - c620*c691*s_s))
+    out[57] = c619*(c629*(c620*c695 - c625*c693*s_s) + c634*(2*c145*c172*c174*c648*s_s - c630*c695) + c635*(2*c207*c693*s_s - c688*c694))
+    out[58] = c696*(-c697*c698 + c699*c700)
+    out[59] = c696*(c698*c701 - c699*c702)
+    out[60] = c696*(c697*c702 - c700*c701)
+    out[61] = c696*(c698*(-c707*c708 + c709*c712) + c700*(2*c263*c706*s_p1 - c709*c716) + c702*(2*c219*c226*c248*c703*s_p1 - c712*c713))
+    out[62] = c696*(c698*(2*c211*c718*s_p1 - c708*c720) + c700*(-c709*c722 + c713*c720) + c702*(c708*c722 - c713*c721))
+    out[63] = c696*(c698*(2*c211*c223*c225*c703*s_p1 - c708*c723) + c700*(-c709*c727 + c713*c723) + c702*(2*c248*c725*s_p1 - c713*c726))
+    out[64] = c696*(c698*(-c708*c731 + c709*c734) + c700*(2*c263*c730*s_s - c709*c736) + c702*(2*c180*c185*c248*c728*s_s - c713*c734))
+    out[65] = c696*(c698*(2*c211*c737*s_s - c708*c739) + c700*(-c709*c741 + c713*c739) + c702*(c708*c741 - c713*c740))
+    out[66] = c696*(c698*(2*c182*c186*c211*c728*s_s - c708*c742) + c700*(-c709*c745 + c713*c742) + c702*(2*c248*c743*s_s - c713*c744))
+    out[67] = c696*(c698*(-c708*c749 + c709*c752) + c700*(2*c263*c748*s_s - c709*c754) + c702*(2*c248*c26*c33*c746*s_s - c713*c752))
+    out[68] = c696*(c698*(2*c211*c755*s_s - c708*c757) + c700*(-c709*c759 + c713*c757) + c702*(c708*c759 - c713*c758))
+    out[69] = c696*(c698*(2*c211*c29*c34*c746*s_s - c708*c760) + c700*(-c709*c763 + c713*c760) + c702*(2*c248*c761*s_s - c713*c762))
+    out[70] = c696*(c698*(c211*c772 + c697 - c708*c768) + c700*(2*c263*c768 - c699 - c709*c774) + c702*(c773 + c775))
+    out[71] = c696*(c698*(2*c211*c777 - c701 - c708*c771) + c700*(-c773 - c779) + c702*(c699 + c708*c778 - c713*c777))
+    out[72] = c696*(c698*(-c775 + c779) + c700*(c701 - c709*c781 + c713*c774) + c702*(2*c248*c781 - c697 - c713*c778))
+    out[73] = c782*(-c783*c784 + c785*c786)
+    out[74] = c782*(c784*c787 - c785*c788)
+    out[75] = c782*(c783*c788 - c786*c787)
+    out[76] = c782*(c784*(-c793*c794 + c795*c798) + c786*(2*c319*c792*s_p3 - c795*c802) + c788*(2*c275*c282*c304*c789*s_p3 - c798*c799))
+    out[77] = c782*(c784*(2*c267*c804*s_p3 - c794*c806) + c786*(-c795*c808 + c799*c806) + c788*(c794*c808 - c799*c807))
+    out[78] = c782*(c784*(2*c267*c279*c281*c789*s_p3 - c794*c809) + c786*(-c795*c813 + c799*c809) + c788*(2*c304*c811*s_p3 - c799*c812))
+    out[79] = c782*(c784*(-c794*c817 + c795*c820) + c786*(2*c319*c816*s_s - c795*c822) + c788*(2*c100*c107*c304*c814*s_s - c799*c820))
+    out[80] = c782*(c784*(2*c267*c823*s_s - c794*c825) + c786*(-c795*c827 + c799*c825) + c788*(c794*c827 - c799*c826))
+    out[81] = c782*(c784*(2*c103*c108*c267*c814*s_s - c794*c828) + c786*(-c795*c831 + c799*c828) + c788*(2*c304*c829*s_s - c799*c830))
+    out[82] = c782*(c784*(-c794*c835 + c795*c838) + c786*(2*c319*c834*s_s - c795*c840) + c788*(2*c169*c174*c304*c832*s_s - c799*c838))
+    out[83] = c782*(c784*(2*c267*c841*s_s - c794*c843) + c786*(-c795*c845 + c799*c843) + c788*(c794*c845 - c799*c844))
+    out[84] = c782*(c784*(2*c171*c175*c267*c832*s_s - c794*c846) + c786*(-c795*c849 + c799*c846) + c788*(2*c304*c847*s_s - c799*c848))
+    out[85] = c782*(c784*(c267*c858 + c783 - c794*c854) + c786*(2*c319*c854 - c785 - c795*c860) + c788*(c859 + c861))
+    out[86] = c782*(c784*(2*c267*c863 - c787 - c794*c857) + c786*(-c859 - c865) + c788*(c785 + c794*c864 - c799*c863))
+    out[87] = c782*(c784*(-c861 + c865) + c786*(c787 - c795*c867 + c799*c860) + c788*(2*c304*c867 - c783 - c799*c864))
+    out[88] = c868*(c879*(-c873*c874 + c875*c878) + c881*(2*c330*c337*c358*c869*s_p2 - c878*c880) + c885*(2*c373*c872*s_p2 - c875*c884))
+    out[89] = c868*(c879*(2*c323*c887*s_p2 - c874*c889) + c881*(c874*c891 - c880*c890) + c885*(-c875*c891 + c880*c889))
+    out[90] = c868*(c879*(2*c323*c334*c336*c869*s_p2 - c874*c892) + c881*(2*c358*c894*s_p2 - c880*c895) + c885*(-c875*c896 + c880*c892))
+    out[91] = c868*(-c879*c897 + c885*c898)
+    out[92] = c868*(c879*c899 - c881*c898)
+    out[93] = c868*(c881*c897 - c885*c899)
+    out[94] = c868*(c879*(-c874*c903 + c875*c906) + c881*(2*c115*c120*c358*c900*s_s - c880*c906) + c885*(2*c373*c902*s_s - c875*c908))
+    out[95] = c868*(c879*(2*c323*c909*s_s - c874*c911) + c881*(c874*c913 - c880*c912) + c885*(-c875*c913 + c880*c911))
+    out[96] = c868*(c879*(2*c117*c121*c323*c900*s_s - c874*c914) + c881*(2*c358*c915*s_s - c880*c916) + c885*(-c875*c917 + c880*c914))
+    out[97] = c868*(c879*(-c874*c921 + c875*c924) + c881*(2*c358*c40*c47*c918*s_s - c880*c924) + c885*(2*c373*c920*s_s - c875*c926))
+    out[98] = c868*(c879*(2*c323*c927*s_s - c874*c929) + c881*(c874*c931 - c880*c930) + c885*(-c875*c931 + c880*c929))
+    out[99] = c868*(c879*(2*c323*c43*c48*c918*s_s - c874*c932) + c881*(2*c358*c933*s_s - c880*c934) + c885*(-c875*c935 + c880*c932))
+    out[100] = c868*(c879*(c323*c943 - c874*c940 + c897) + c881*(c944 + c946) + c885*(2*c373*c940 - c875*c945 - c898))
+    out[101] = c868*(c879*(2*c323*c948 - c874*c942 - c899) + c881*(c874*c950 - c880*c948 + c898) + c885*(-c944 - c951))
+    out[102] = c868*(c879*(-c946 + c951) + c881*(2*c358*c953 - c880*c950 - c897) + c885*(-c875*c953 + c880*c945 + c899))
     out[103] = c959
     out[104] = c960
     out[105] = c961
@@ -8667,137 +8667,137 @@ def _literal_d_batch(a):
     out[184] = c1077 + c1078*c419
     out[185] = c1080
     out[186] = c1081
-    out[187] = c801
-    out[188] = c804
+    out[187] = c793
+    out[188] = c806
     out[189] = c809
-    out[190] = c822
-    out[191] = c824
+    out[190] = c817
+    out[191] = c825
     out[192] = c828
-    out[193] = c840
-    out[194] = c842
+    out[193] = c835
+    out[194] = c843
     out[195] = c846
-    out[196] = c1079*c388 + c424 + c861
-    out[197] = c1079*c390 + c855
-    out[198] = c1079*c392 + c852
+    out[196] = c1079*c388 + c424 + c854
+    out[197] = c1079*c390 + c857
+    out[198] = c1079*c392 + c860
     out[199] = c1080
     out[200] = c1077 + c1078*c420
     out[201] = c1083
-    out[202] = c793
-    out[203] = c808
-    out[204] = c813
-    out[205] = c817
-    out[206] = c827
-    out[207] = c831
-    out[208] = c835
-    out[209] = c845
-    out[210] = c849
-    out[211] = c1082*c388 + c855
-    out[212] = c1082*c390 + c424 + c865
-    out[213] = c1082*c392 + c862
+    out[202] = c798
+    out[203] = c807
+    out[204] = c812
+    out[205] = c820
+    out[206] = c826
+    out[207] = c830
+    out[208] = c838
+    out[209] = c844
+    out[210] = c848
+    out[211] = c1082*c388 + c857
+    out[212] = c1082*c390 + c424 + c863
+    out[213] = c1082*c392 + c864
     out[214] = c1081
     out[215] = c1083
     out[216] = c1077 + c1078*c421
-    out[217] = c797
-    out[218] = c805
-    out[219] = c812
-    out[220] = c819
-    out[221] = c825
-    out[222] = c830
-    out[223] = c837
-    out[224] = c843
-    out[225] = c848
-    out[226] = c1084*c388 + c852
-    out[227] = c1084*c390 + c862
+    out[217] = c802
+    out[218] = c808
+    out[219] = c813
+    out[220] = c822
+    out[221] = c827
+    out[222] = c831
+    out[223] = c840
+    out[224] = c845
+    out[225] = c849
+    out[226] = c1084*c388 + c860
+    out[227] = c1084*c390 + c864
     out[228] = c1084*c392 + c424 + c867
     out[229] = c1085 + c1086*c427
     out[230] = c1088
     out[231] = c1089
-    out[232] = c715
-    out[233] = c718
+    out[232] = c707
+    out[233] = c720
     out[234] = c723
-    out[235] = c736
-    out[236] = c738
+    out[235] = c731
+    out[236] = c739
     out[237] = c742
-    out[238] = c754
-    out[239] = c756
+    out[238] = c749
+    out[239] = c757
     out[240] = c760
-    out[241] = c1087*c378 + c432 + c775
-    out[242] = c1087*c380 + c769
-    out[243] = c1087*c382 + c766
+    out[241] = c1087*c378 + c432 + c768
+    out[242] = c1087*c380 + c771
+    out[243] = c1087*c382 + c774
     out[244] = c1088
     out[245] = c1085 + c1086*c428
     out[246] = c1091
-    out[247] = c707
-    out[248] = c722
-    out[249] = c727
-    out[250] = c731
-    out[251] = c741
-    out[252] = c745
-    out[253] = c749
-    out[254] = c759
-    out[255] = c763
-    out[256] = c1090*c378 + c769
-    out[257] = c1090*c380 + c432 + c779
-    out[258] = c1090*c382 + c776
+    out[247] = c712
+    out[248] = c721
+    out[249] = c726
+    out[250] = c734
+    out[251] = c740
+    out[252] = c744
+    out[253] = c752
+    out[254] = c758
+    out[255] = c762
+    out[256] = c1090*c378 + c771
+    out[257] = c1090*c380 + c432 + c777
+    out[258] = c1090*c382 + c778
     out[259] = c1089
     out[260] = c1091
     out[261] = c1085 + c1086*c429
-    out[262] = c711
-    out[263] = c719
-    out[264] = c726
-    out[265] = c733
-    out[266] = c739
-    out[267] = c744
-    out[268] = c751
-    out[269] = c757
-    out[270] = c762
-    out[271] = c1092*c378 + c766
-    out[272] = c1092*c380 + c776
+    out[262] = c716
+    out[263] = c722
+    out[264] = c727
+    out[265] = c736
+    out[266] = c741
+    out[267] = c745
+    out[268] = c754
+    out[269] = c759
+    out[270] = c763
+    out[271] = c1092*c378 + c774
+    out[272] = c1092*c380 + c778
     out[273] = c1092*c382 + c432 + c781
-    out[274] = c879
-    out[275] = c887
+    out[274] = c873
+    out[275] = c889
     out[276] = c892
     out[277] = c1093 + c1094*c433
     out[278] = c1096
     out[279] = c1097
-    out[280] = c906
-    out[281] = c910
+    out[280] = c903
+    out[281] = c911
     out[282] = c914
-    out[283] = c924
-    out[284] = c928
+    out[283] = c921
+    out[284] = c929
     out[285] = c932
-    out[286] = c1095*c398 + c438 + c946
-    out[287] = c1095*c400 + c940
-    out[288] = c1095*c402 + c938
-    out[289] = c873
-    out[290] = c891
-    out[291] = c893
+    out[286] = c1095*c398 + c438 + c940
+    out[287] = c1095*c400 + c942
+    out[288] = c1095*c402 + c945
+    out[289] = c878
+    out[290] = c890
+    out[291] = c895
     out[292] = c1096
     out[293] = c1093 + c1094*c434
     out[294] = c1099
-    out[295] = c903
-    out[296] = c913
-    out[297] = c915
-    out[298] = c921
-    out[299] = c931
-    out[300] = c933
-    out[301] = c1098*c398 + c940
-    out[302] = c1098*c400 + c438 + c951
-    out[303] = c1098*c402 + c948
+    out[295] = c906
+    out[296] = c912
+    out[297] = c916
+    out[298] = c924
+    out[299] = c930
+    out[300] = c934
+    out[301] = c1098*c398 + c942
+    out[302] = c1098*c400 + c438 + c948
+    out[303] = c1098*c402 + c950
     out[304] = c884
-    out[305] = c888
+    out[305] = c891
     out[306] = c896
     out[307] = c1097
     out[308] = c1099
     out[309] = c1093 + c1094*c435
     out[310] = c908
-    out[311] = c911
+    out[311] = c913
     out[312] = c917
     out[313] = c926
-    out[314] = c929
+    out[314] = c931
     out[315] = c935
-    out[316] = c1100*c398 + c938
-    out[317] = c1100*c400 + c948
+    out[316] = c1100*c398 + c945
+    out[317] = c1100*c400 + c950
     out[318] = c1100*c402 + c438 + c953
     out[319] = -c1026*c447 + c1059*c440
     out[320] = -c1027*c447 + c1060*c440 - c413
@@ -8886,30 +8886,30 @@ def _literal_d_batch(a):
     out[403] = c1119 - c1120 - c1133
     out[404] = c412
     out[405] = -c408
-    out[406] = c101*c111 + c369
-    out[407] = c111*c98 + c360
-    out[408] = c106*c111 + c348
-    out[409] = c179*c190 + c306
-    out[410] = c182*c190 + c315
-    out[411] = c185*c190 + c298
-    out[412] = c250 + c42*c52
-    out[413] = c259 + c46*c52
-    out[414] = c242 + c39*c52
-    out[415] = c191 + c241*c29
-    out[416] = c203 + c241*c33
-    out[417] = c196 + c241*c26
-    out[418] = c136 + c169*c297
-    out[419] = c112 + c172*c297
-    out[420] = c129 + c175*c297
-    out[421] = c116*c347 + c68
-    out[422] = c114*c347 + c60
-    out[423] = c120*c347 + c53
-    out[424] = c460*(c470*(c461*c54 - c466*c61) + c475*(c466*c69 - c471*c54) + c476*(-c461*c69 + 2*c61*c72))
-    out[425] = c542*(c548*(-c124*c543 + 2*c127*c130) + c556*(-c130*c549 + c137*c543) + c558*(c124*c549 - c137*c557))
-    out[426] = c619*(c625*(2*c197*c207 - c204*c620) + c633*(c192*c620 - c197*c626) + c635*(-c192*c634 + c204*c626))
-    out[427] = c700*(c697*(-c243*c708 + 2*c247*c251) + c699*(-c251*c716 + c260*c708) + c701*(c243*c716 - c260*c703))
-    out[428] = c786*(c783*(-c299*c794 + 2*c303*c307) + c785*(-c307*c802 + c316*c794) + c787*(c299*c802 - c316*c789))
-    out[429] = c868*(c874*(c354*c880 - c361*c869) + c881*(c361*c875 - c370*c880) + c885*(-c354*c875 + 2*c358*c370))
+    out[406] = c112*c99 + c361
+    out[407] = c103*c112 + c348
+    out[408] = c107*c112 + c368
+    out[409] = c179*c190 + c307
+    out[410] = c182*c190 + c299
+    out[411] = c185*c190 + c314
+    out[412] = c251 + c39*c52
+    out[413] = c243 + c43*c52
+    out[414] = c258 + c47*c52
+    out[415] = c191 + c242*c26
+    out[416] = c203 + c242*c30
+    out[417] = c196 + c242*c34
+    out[418] = c113 + c169*c298
+    out[419] = c136 + c172*c298
+    out[420] = c130 + c175*c298
+    out[421] = c115*c347 + c68
+    out[422] = c118*c347 + c60
+    out[423] = c121*c347 + c53
+    out[424] = c460*(c470*(-c461*c61 + c466*c54) + c475*(c461*c69 - c474*c54) + c476*(-c466*c69 + 2*c61*c72))
+    out[425] = c542*(c552*(c125*c543 - c131*c548) + c557*(-c125*c553 + c137*c548) + c558*(2*c131*c140 - c137*c543))
+    out[426] = c619*(c629*(c192*c620 - c197*c625) + c634*(-c192*c630 + c204*c625) + c635*(2*c197*c207 - c204*c620))
+    out[427] = c696*(c698*(c244*c709 - c252*c708) + c700*(2*c252*c263 - c259*c709) + c702*(-c244*c713 + c259*c708))
+    out[428] = c782*(c784*(c300*c795 - c308*c794) + c786*(2*c308*c319 - c315*c795) + c788*(-c300*c799 + c315*c794))
+    out[429] = c868*(c879*(c354*c875 - c362*c874) + c881*(-c354*c880 + c369*c874) + c885*(2*c362*c373 - c369*c875))
     out[430] = c1134
     out[431] = c1135
     out[432] = c1136
@@ -8920,23 +8920,23 @@ def _literal_d_batch(a):
     out[437] = c1141
     out[438] = c1142
     out[439] = c267*c423
-    out[440] = c307
-    out[441] = c312*c423
-    out[442] = c316
-    out[443] = c303*c423
-    out[444] = c299
+    out[440] = c308
+    out[441] = c304*c423
+    out[442] = c300
+    out[443] = c319*c423
+    out[444] = c315
     out[445] = c211*c431
-    out[446] = c251
-    out[447] = c256*c431
-    out[448] = c260
-    out[449] = c247*c431
-    out[450] = c243
-    out[451] = c366*c437
-    out[452] = c370
-    out[453] = c323*c437
-    out[454] = c361
-    out[455] = c358*c437
-    out[456] = c354
+    out[446] = c252
+    out[447] = c248*c431
+    out[448] = c244
+    out[449] = c263*c431
+    out[450] = c259
+    out[451] = c323*c437
+    out[452] = c362
+    out[453] = c358*c437
+    out[454] = c354
+    out[455] = c373*c437
+    out[456] = c369
     out[457] = -c1137*c447 + c382*c385*c440
     out[458] = -c1138*c449 + c392*c395*c442
     out[459] = -c1139*c451 + c402*c405*c444
@@ -8956,143 +8956,143 @@ def _moments(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n2
         c2 = 0.225 - X_n13_y
         c3 = -X_n13_x - 0.1299038106
         c4 = 1/math.sqrt(X_n13_z**2 + c2**2 + c3**2)
-        c5 = -X_n21_z
-        c6 = -X_n13_z - c5
-        c7 = -X_n21_x
-        c8 = -X_n13_x - c7
-        c9 = -X_n21_y
-        c10 = -X_n13_y - c9
+        c5 = -X_n21_x
+        c6 = -X_n13_x - c5
+        c7 = -X_n21_y
+        c8 = -X_n13_y - c7
+        c9 = -X_n21_z
+        c10 = -X_n13_z - c9
         c11 = 1/math.sqrt(c10**2 + c6**2 + c8**2)
-        c12 = -X_n1b_z
-        c13 = X_n13_z + c12
+        c12 = -X_n1b_x
+        c13 = X_n13_x + c12
         c14 = -c13
-        c15 = -X_n1b_x
-        c16 = X_n13_x + c15
+        c15 = -X_n1b_y
+        c16 = X_n13_y + c15
         c17 = -c16
-        c18 = -X_n1b_y
-        c19 = X_n13_y + c18
+        c18 = -X_n1b_z
+        c19 = X_n13_z + c18
         c20 = -c19
         c21 = 1/math.sqrt(c14**2 + c17**2 + c20**2)
-        c22 = -X_n1c_z
-        c23 = X_n13_z + c22
+        c22 = -X_n1c_x
+        c23 = X_n13_x + c22
         c24 = -c23
-        c25 = -X_n1c_x
-        c26 = X_n13_x + c25
+        c25 = -X_n1c_y
+        c26 = X_n13_y + c25
         c27 = -c26
-        c28 = -X_n1c_y
-        c29 = X_n13_y + c28
+        c28 = -X_n1c_z
+        c29 = X_n13_z + c28
         c30 = -c29
         c31 = 1/math.sqrt(c24**2 + c27**2 + c30**2)
-        c32 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c31)
+        c32 = c1 + s_a2*(-X_n13_z*c4 + c10*c11) + s_s*(c20*c21 + c30*c31)
         c33 = c0*g_y
-        c34 = c33 + s_a2*(c10*c11 + c2*c4) + s_s*(c20*c21 + c30*c31)
+        c34 = c33 + s_a2*(c11*c8 + c2*c4) + s_s*(c17*c21 + c27*c31)
         c35 = c0*g_x
-        c36 = c35 + s_a2*(c11*c8 + c3*c4) + s_s*(c17*c21 + c27*c31)
+        c36 = c35 + s_a2*(c11*c6 + c3*c4) + s_s*(c14*c21 + c24*c31)
         c37 = X_n13_x - 0.2598076211
         c38 = 0.2598076211 - X_n11_x
         c39 = 1/math.sqrt(X_n11_y**2 + X_n11_z**2 + c38**2)
-        c40 = -X_n23_y
-        c41 = -X_n11_y - c40
-        c42 = -X_n23_x
-        c43 = -X_n11_x - c42
+        c40 = -X_n23_x
+        c41 = -X_n11_x - c40
+        c42 = -X_n23_y
+        c43 = -X_n11_y - c42
         c44 = -X_n23_z
         c45 = -X_n11_z - c44
         c46 = 1/math.sqrt(c41**2 + c43**2 + c45**2)
-        c47 = -X_n1a_y
-        c48 = X_n11_y + c47
+        c47 = -X_n1a_x
+        c48 = X_n11_x + c47
         c49 = -c48
-        c50 = -X_n1a_x
-        c51 = X_n11_x + c50
+        c50 = -X_n1a_y
+        c51 = X_n11_y + c50
         c52 = -c51
         c53 = -X_n1a_z
         c54 = X_n11_z + c53
         c55 = -c54
         c56 = 1/math.sqrt(c49**2 + c52**2 + c55**2)
-        c57 = X_n11_y + c28
+        c57 = X_n11_x + c22
         c58 = -c57
-        c59 = X_n11_x + c25
+        c59 = X_n11_y + c25
         c60 = -c59
-        c61 = X_n11_z + c22
+        c61 = X_n11_z + c28
         c62 = -c61
         c63 = 1/math.sqrt(c58**2 + c60**2 + c62**2)
-        c64 = c33 + s_a3*(-X_n11_y*c39 + c41*c46) + s_s*(c49*c56 + c58*c63)
+        c64 = c33 + s_a3*(-X_n11_y*c39 + c43*c46) + s_s*(c52*c56 + c60*c63)
         c65 = X_n11_y + 0.225
         c66 = c1 + s_a3*(-X_n11_z*c39 + c45*c46) + s_s*(c55*c56 + c62*c63)
-        c67 = c35 + s_a3*(c38*c39 + c43*c46) + s_s*(c52*c56 + c60*c63)
+        c67 = c35 + s_a3*(c38*c39 + c41*c46) + s_s*(c49*c56 + c58*c63)
         c68 = X_n11_x + 0.1299038106
-        c69 = -X_n12_y - 0.225
-        c70 = X_n12_x + 0.1299038106
-        c71 = -c70
-        c72 = 1/math.sqrt(X_n12_z**2 + c69**2 + c71**2)
-        c73 = -X_n22_y
-        c74 = -X_n12_y - c73
-        c75 = -X_n22_x
-        c76 = -X_n12_x - c75
+        c69 = X_n12_x + 0.1299038106
+        c70 = -c69
+        c71 = -X_n12_y - 0.225
+        c72 = 1/math.sqrt(X_n12_z**2 + c70**2 + c71**2)
+        c73 = -X_n22_x
+        c74 = -X_n12_x - c73
+        c75 = -X_n22_y
+        c76 = -X_n12_y - c75
         c77 = -X_n22_z
         c78 = -X_n12_z - c77
         c79 = 1/math.sqrt(c74**2 + c76**2 + c78**2)
-        c80 = X_n12_y + c47
+        c80 = X_n12_x + c47
         c81 = -c80
-        c82 = X_n12_x + c50
+        c82 = X_n12_y + c50
         c83 = -c82
         c84 = X_n12_z + c53
         c85 = -c84
         c86 = 1/math.sqrt(c81**2 + c83**2 + c85**2)
-        c87 = X_n12_y + c18
+        c87 = X_n12_x + c12
         c88 = -c87
-        c89 = X_n12_x + c15
+        c89 = X_n12_y + c15
         c90 = -c89
-        c91 = X_n12_z + c12
+        c91 = X_n12_z + c18
         c92 = -c91
         c93 = 1/math.sqrt(c88**2 + c90**2 + c92**2)
-        c94 = c33 + s_a1*(c69*c72 + c74*c79) + s_s*(c81*c86 + c88*c93)
+        c94 = c33 + s_a1*(c71*c72 + c76*c79) + s_s*(c83*c86 + c90*c93)
         c95 = X_n12_y - 0.225
         c96 = c1 + s_a1*(-X_n12_z*c72 + c78*c79) + s_s*(c85*c86 + c92*c93)
-        c97 = c35 + s_a1*(c71*c72 + c76*c79) + s_s*(c83*c86 + c90*c93)
-        c98 = X_n1b_y + c9
+        c97 = c35 + s_a1*(c70*c72 + c74*c79) + s_s*(c81*c86 + c88*c93)
+        c98 = X_n1b_y + c7
         c99 = 0.225 - X_n1b_y
         c100 = -X_n1b_x - 0.1299038106
         c101 = 1/math.sqrt(X_n1b_z**2 + c100**2 + c99**2)
-        c102 = -X_n1b_z - c77
-        c103 = -X_n1b_x - c75
-        c104 = -X_n1b_y - c73
+        c102 = -X_n1b_x - c73
+        c103 = -X_n1b_y - c75
+        c104 = -X_n1b_z - c77
         c105 = 1/math.sqrt(c102**2 + c103**2 + c104**2)
         c106 = 1/math.sqrt(c87**2 + c89**2 + c91**2)
         c107 = 1/math.sqrt(c13**2 + c16**2 + c19**2)
-        c108 = c1 + s_p1*(-X_n1b_z*c101 + c102*c105) + s_s*(c106*c91 + c107*c13)
-        c109 = X_n1b_z + c5
-        c110 = c33 + s_p1*(c101*c99 + c104*c105) + s_s*(c106*c87 + c107*c19)
-        c111 = X_n1b_x + c7
-        c112 = c35 + s_p1*(c100*c101 + c103*c105) + s_s*(c106*c89 + c107*c16)
-        c113 = X_n1a_y + c73
+        c108 = c1 + s_p1*(-X_n1b_z*c101 + c104*c105) + s_s*(c106*c91 + c107*c19)
+        c109 = X_n1b_z + c9
+        c110 = c33 + s_p1*(c101*c99 + c103*c105) + s_s*(c106*c89 + c107*c16)
+        c111 = X_n1b_x + c5
+        c112 = c35 + s_p1*(c100*c101 + c102*c105) + s_s*(c106*c87 + c107*c13)
+        c113 = X_n1a_y + c75
         c114 = -X_n1a_x - 0.1299038106
         c115 = -X_n1a_y - 0.225
         c116 = 1/math.sqrt(X_n1a_z**2 + c114**2 + c115**2)
-        c117 = -X_n1a_z - c44
-        c118 = -X_n1a_x - c42
-        c119 = -X_n1a_y - c40
+        c117 = -X_n1a_x - c40
+        c118 = -X_n1a_y - c42
+        c119 = -X_n1a_z - c44
         c120 = 1/math.sqrt(c117**2 + c118**2 + c119**2)
         c121 = 1/math.sqrt(c48**2 + c51**2 + c54**2)
         c122 = 1/math.sqrt(c80**2 + c82**2 + c84**2)
-        c123 = c1 + s_p3*(-X_n1a_z*c116 + c117*c120) + s_s*(c121*c54 + c122*c84)
+        c123 = c1 + s_p3*(-X_n1a_z*c116 + c119*c120) + s_s*(c121*c54 + c122*c84)
         c124 = X_n1a_z + c77
-        c125 = c33 + s_p3*(c115*c116 + c119*c120) + s_s*(c121*c48 + c122*c80)
-        c126 = X_n1a_x + c75
-        c127 = c35 + s_p3*(c114*c116 + c118*c120) + s_s*(c121*c51 + c122*c82)
-        c128 = X_n1c_y + c40
+        c125 = c33 + s_p3*(c115*c116 + c118*c120) + s_s*(c121*c51 + c122*c82)
+        c126 = X_n1a_x + c73
+        c127 = c35 + s_p3*(c114*c116 + c117*c120) + s_s*(c121*c48 + c122*c80)
+        c128 = X_n1c_y + c42
         c129 = 0.2598076211 - X_n1c_x
         c130 = 1/math.sqrt(X_n1c_y**2 + X_n1c_z**2 + c129**2)
-        c131 = -X_n1c_z - c5
-        c132 = -X_n1c_x - c7
-        c133 = -X_n1c_y - c9
+        c131 = -X_n1c_x - c5
+        c132 = -X_n1c_y - c7
+        c133 = -X_n1c_z - c9
         c134 = 1/math.sqrt(c131**2 + c132**2 + c133**2)
         c135 = 1/math.sqrt(c57**2 + c59**2 + c61**2)
         c136 = 1/math.sqrt(c23**2 + c26**2 + c29**2)
-        c137 = c1 + s_p2*(-X_n1c_z*c130 + c131*c134) + s_s*(c135*c61 + c136*c23)
+        c137 = c1 + s_p2*(-X_n1c_z*c130 + c133*c134) + s_s*(c135*c61 + c136*c29)
         c138 = X_n1c_z + c44
-        c139 = c33 + s_p2*(-X_n1c_y*c130 + c133*c134) + s_s*(c135*c57 + c136*c29)
-        c140 = X_n1c_x + c42
-        c141 = c35 + s_p2*(c129*c130 + c132*c134) + s_s*(c135*c59 + c136*c26)
+        c139 = c33 + s_p2*(-X_n1c_y*c130 + c132*c134) + s_s*(c135*c59 + c136*c26)
+        c140 = X_n1c_x + c40
+        c141 = c35 + s_p2*(c129*c130 + c131*c134) + s_s*(c135*c57 + c136*c23)
         return [
             X_n13_y*c32 - X_n13_z*c34,
             X_n13_z*c36 - c32*c37,
@@ -9101,8 +9101,8 @@ def _moments(X_n21_x, X_n21_y, X_n21_z, X_n22_x, X_n22_y, X_n22_z, X_n23_x, X_n2
             X_n11_z*c67 - c66*c68,
             c64*c68 - c65*c67,
             -X_n12_z*c94 + c95*c96,
-            X_n12_z*c97 - c70*c96,
-            c70*c94 - c95*c97,
+            X_n12_z*c97 - c69*c96,
+            c69*c94 - c95*c97,
             c108*c98 - c109*c110,
             -c108*c111 + c109*c112,
             c110*c111 - c112*c98,
@@ -9124,143 +9124,143 @@ def _moments_batch(a):
     c2 = 0.225 - X_n13_y
     c3 = -X_n13_x - 0.1299038106
     c4 = 1/numpy.sqrt(X_n13_z**2 + c2**2 + c3**2)
-    c5 = -X_n21_z
-    c6 = -X_n13_z - c5
-    c7 = -X_n21_x
-    c8 = -X_n13_x - c7
-    c9 = -X_n21_y
-    c10 = -X_n13_y - c9
+    c5 = -X_n21_x
+    c6 = -X_n13_x - c5
+    c7 = -X_n21_y
+    c8 = -X_n13_y - c7
+    c9 = -X_n21_z
+    c10 = -X_n13_z - c9
     c11 = 1/numpy.sqrt(c10**2 + c6**2 + c8**2)
-    c12 = -X_n1b_z
-    c13 = X_n13_z + c12
+    c12 = -X_n1b_x
+    c13 = X_n13_x + c12
     c14 = -c13
-    c15 = -X_n1b_x
-    c16 = X_n13_x + c15
+    c15 = -X_n1b_y
+    c16 = X_n13_y + c15
     c17 = -c16
-    c18 = -X_n1b_y
-    c19 = X_n13_y + c18
+    c18 = -X_n1b_z
+    c19 = X_n13_z + c18
     c20 = -c19
     c21 = 1/numpy.sqrt(c14**2 + c17**2 + c20**2)
-    c22 = -X_n1c_z
-    c23 = X_n13_z + c22
+    c22 = -X_n1c_x
+    c23 = X_n13_x + c22
     c24 = -c23
-    c25 = -X_n1c_x
-    c26 = X_n13_x + c25
+    c25 = -X_n1c_y
+    c26 = X_n13_y + c25
     c27 = -c26
-    c28 = -X_n1c_y
-    c29 = X_n13_y + c28
+    c28 = -X_n1c_z
+    c29 = X_n13_z + c28
     c30 = -c29
     c31 = 1/numpy.sqrt(c24**2 + c27**2 + c30**2)
-    c32 = c1 + s_a2*(-X_n13_z*c4 + c11*c6) + s_s*(c14*c21 + c24*c31)
+    c32 = c1 + s_a2*(-X_n13_z*c4 + c10*c11) + s_s*(c20*c21 + c30*c31)
     c33 = c0*g_y
-    c34 = c33 + s_a2*(c10*c11 + c2*c4) + s_s*(c20*c21 + c30*c31)
+    c34 = c33 + s_a2*(c11*c8 + c2*c4) + s_s*(c17*c21 + c27*c31)
     c35 = c0*g_x
-    c36 = c35 + s_a2*(c11*c8 + c3*c4) + s_s*(c17*c21 + c27*c31)
+    c36 = c35 + s_a2*(c11*c6 + c3*c4) + s_s*(c14*c21 + c24*c31)
     c37 = X_n13_x - 0.2598076211
     c38 = 0.2598076211 - X_n11_x
     c39 = 1/numpy.sqrt(X_n11_y**2 + X_n11_z**2 + c38**2)
-    c40 = -X_n23_y
-    c41 = -X_n11_y - c40
-    c42 = -X_n23_x
-    c43 = -X_n11_x - c42
+    c40 = -X_n23_x
+    c41 = -X_n11_x - c40
+    c42 = -X_n23_y
+    c43 = -X_n11_y - c42
     c44 = -X_n23_z
     c45 = -X_n11_z - c44
     c46 = 1/numpy.sqrt(c41**2 + c43**2 + c45**2)
-    c47 = -X_n1a_y
-    c48 = X_n11_y + c47
+    c47 = -X_n1a_x
+    c48 = X_n11_x + c47
     c49 = -c48
-    c50 = -X_n1a_x
-    c51 = X_n11_x + c50
+    c50 = -X_n1a_y
+    c51 = X_n11_y + c50
     c52 = -c51
     c53 = -X_n1a_z
     c54 = X_n11_z + c53
     c55 = -c54
     c56 = 1/numpy.sqrt(c49**2 + c52**2 + c55**2)
-    c57 = X_n11_y + c28
+    c57 = X_n11_x + c22
     c58 = -c57
-    c59 = X_n11_x + c25
+    c59 = X_n11_y + c25
     c60 = -c59
-    c61 = X_n11_z + c22
+    c61 = X_n11_z + c28
     c62 = -c61
     c63 = 1/numpy.sqrt(c58**2 + c60**2 + c62**2)
-    c64 = c33 + s_a3*(-X_n11_y*c39 + c41*c46) + s_s*(c49*c56 + c58*c63)
+    c64 = c33 + s_a3*(-X_n11_y*c39 + c43*c46) + s_s*(c52*c56 + c60*c63)
     c65 = X_n11_y + 0.225
     c66 = c1 + s_a3*(-X_n11_z*c39 + c45*c46) + s_s*(c55*c56 + c62*c63)
-    c67 = c35 + s_a3*(c38*c39 + c43*c46) + s_s*(c52*c56 + c60*c63)
+    c67 = c35 + s_a3*(c38*c39 + c41*c46) + s_s*(c49*c56 + c58*c63)
     c68 = X_n11_x + 0.1299038106
-    c69 = -X_n12_y - 0.225
-    c70 = X_n12_x + 0.1299038106
-    c71 = -c70
-    c72 = 1/numpy.sqrt(X_n12_z**2 + c69**2 + c71**2)
-    c73 = -X_n22_y
-    c74 = -X_n12_y - c73
-    c75 = -X_n22_x
-    c76 = -X_n12_x - c75
+    c69 = X_n12_x + 0.1299038106
+    c70 = -c69
+    c71 = -X_n12_y - 0.225
+    c72 = 1/numpy.sqrt(X_n12_z**2 + c70**2 + c71**2)
+    c73 = -X_n22_x
+    c74 = -X_n12_x - c73
+    c75 = -X_n22_y
+    c76 = -X_n12_y - c75
     c77 = -X_n22_z
     c78 = -X_n12_z - c77
     c79 = 1/numpy.sqrt(c74**2 + c76**2 + c78**2)
-    c80 = X_n12_y + c47
+    c80 = X_n12_x + c47
     c81 = -c80
-    c82 = X_n12_x + c50
+    c82 = X_n12_y + c50
     c83 = -c82
     c84 = X_n12_z + c53
     c85 = -c84
     c86 = 1/numpy.sqrt(c81**2 + c83**2 + c85**2)
-    c87 = X_n12_y + c18
+    c87 = X_n12_x + c12
     c88 = -c87
-    c89 = X_n12_x + c15
+    c89 = X_n12_y + c15
     c90 = -c89
-    c91 = X_n12_z + c12
+    c91 = X_n12_z + c18
     c92 = -c91
     c93 = 1/numpy.sqrt(c88**2 + c90**2 + c92**2)
-    c94 = c33 + s_a1*(c69*c72 + c74*c79) + s_s*(c81*c86 + c88*c93)
+    c94 = c33 + s_a1*(c71*c72 + c76*c79) + s_s*(c83*c86 + c90*c93)
     c95 = X_n12_y - 0.225
     c96 = c1 + s_a1*(-X_n12_z*c72 + c78*c79) + s_s*(c85*c86 + c92*c93)
-    c97 = c35 + s_a1*(c71*c72 + c76*c79) + s_s*(c83*c86 + c90*c93)
-    c98 = X_n1b_y + c9
+    c97 = c35 + s_a1*(c70*c72 + c74*c79) + s_s*(c81*c86 + c88*c93)
+    c98 = X_n1b_y + c7
     c99 = 0.225 - X_n1b_y
     c100 = -X_n1b_x - 0.1299038106
     c101 = 1/numpy.sqrt(X_n1b_z**2 + c100**2 + c99**2)
-    c102 = -X_n1b_z - c77
-    c103 = -X_n1b_x - c75
-    c104 = -X_n1b_y - c73
+    c102 = -X_n1b_x - c73
+    c103 = -X_n1b_y - c75
+    c104 = -X_n1b_z - c77
     c105 = 1/numpy.sqrt(c102**2 + c103**2 + c104**2)
     c106 = 1/numpy.sqrt(c87**2 + c89**2 + c91**2)
     c107 = 1/numpy.sqrt(c13**2 + c16**2 + c19**2)
-    c108 = c1 + s_p1*(-X_n1b_z*c101 + c102*c105) + s_s*(c106*c91 + c107*c13)
-    c109 = X_n1b_z + c5
-    c110 = c33 + s_p1*(c101*c99 + c104*c105) + s_s*(c106*c87 + c107*c19)
-    c111 = X_n1b_x + c7
-    c112 = c35 + s_p1*(c100*c101 + c103*c105) + s_s*(c106*c89 + c107*c16)
-    c113 = X_n1a_y + c73
+    c108 = c1 + s_p1*(-X_n1b_z*c101 + c104*c105) + s_s*(c106*c91 + c107*c19)
+    c109 = X_n1b_z + c9
+    c110 = c33 + s_p1*(c101*c99 + c103*c105) + s_s*(c106*c89 + c107*c16)
+    c111 = X_n1b_x + c5
+    c112 = c35 + s_p1*(c100*c101 + c102*c105) + s_s*(c106*c87 + c107*c13)
+    c113 = X_n1a_y + c75
     c114 = -X_n1a_x - 0.1299038106
     c115 = -X_n1a_y - 0.225
     c116 = 1/numpy.sqrt(X_n1a_z**2 + c114**2 + c115**2)
-    c117 = -X_n1a_z - c44
-    c118 = -X_n1a_x - c42
-    c119 = -X_n1a_y - c40
+    c117 = -X_n1a_x - c40
+    c118 = -X_n1a_y - c42
+    c119 = -X_n1a_z - c44
     c120 = 1/numpy.sqrt(c117**2 + c118**2 + c119**2)
     c121 = 1/numpy.sqrt(c48**2 + c51**2 + c54**2)
     c122 = 1/numpy.sqrt(c80**2 + c82**2 + c84**2)
-    c123 = c1 + s_p3*(-X_n1a_z*c116 + c117*c120) + s_s*(c121*c54 + c122*c84)
+    c123 = c1 + s_p3*(-X_n1a_z*c116 + c119*c120) + s_s*(c121*c54 + c122*c84)
     c124 = X_n1a_z + c77
-    c125 = c33 + s_p3*(c115*c116 + c119*c120) + s_s*(c121*c48 + c122*c80)
-    c126 = X_n1a_x + c75
-    c127 = c35 + s_p3*(c114*c116 + c118*c120) + s_s*(c121*c51 + c122*c82)
-    c128 = X_n1c_y + c40
+    c125 = c33 + s_p3*(c115*c116 + c118*c120) + s_s*(c121*c51 + c122*c82)
+    c126 = X_n1a_x + c73
+    c127 = c35 + s_p3*(c114*c116 + c117*c120) + s_s*(c121*c48 + c122*c80)
+    c128 = X_n1c_y + c42
     c129 = 0.2598076211 - X_n1c_x
     c130 = 1/numpy.sqrt(X_n1c_y**2 + X_n1c_z**2 + c129**2)
-    c131 = -X_n1c_z - c5
-    c132 = -X_n1c_x - c7
-    c133 = -X_n1c_y - c9
+    c131 = -X_n1c_x - c5
+    c132 = -X_n1c_y - c7
+    c133 = -X_n1c_z - c9
     c134 = 1/numpy.sqrt(c131**2 + c132**2 + c133**2)
     c135 = 1/numpy.sqrt(c57**2 + c59**2 + c61**2)
     c136 = 1/numpy.sqrt(c23**2 + c26**2 + c29**2)
-    c137 = c1 + s_p2*(-X_n1c_z*c130 + c131*c134) + s_s*(c135*c61 + c136*c23)
+    c137 = c1 + s_p2*(-X_n1c_z*c130 + c133*c134) + s_s*(c135*c61 + c136*c29)
     c138 = X_n1c_z + c44
-    c139 = c33 + s_p2*(-X_n1c_y*c130 + c133*c134) + s_s*(c135*c57 + c136*c29)
-    c140 = X_n1c_x + c42
-    c141 = c35 + s_p2*(c129*c130 + c132*c134) + s_s*(c135*c59 + c136*c26)
+    c139 = c33 + s_p2*(-X_n1c_y*c130 + c132*c134) + s_s*(c135*c59 + c136*c26)
+    c140 = X_n1c_x + c40
+    c141 = c35 + s_p2*(c129*c130 + c131*c134) + s_s*(c135*c57 + c136*c23)
     out = numpy.empty((18,) + numpy.shape(a)[1:])
     out[0] = X_n13_y*c32 - X_n13_z*c34
     out[1] = X_n13_z*c36 - c32*c37
@@ -9269,8 +9269,8 @@ def _moments_batch(a):
     out[4] = X_n11_z*c67 - c66*c68
     out[5] = c64*c68 - c65*c67
     out[6] = -X_n12_z*c94 + c95*c96
-    out[7] = X_n12_z*c97 - c70*c96
-    out[8] = c70*c94 - c95*c97
+    out[7] = X_n12_z*c97 - c69*c96
+    out[8] = c69*c94 - c95*c97
     out[9] = c108*c98 - c109*c110
     out[10] = -c108*c111 + c109*c112
     out[11] = c110*c111 - c112*c98

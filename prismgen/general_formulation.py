@@ -31,26 +31,71 @@ class KinematicSpec:
     h_idx: list[int]
     n_n: int
     n_j: int
+    defs: list[tuple[sp.Symbol, sp.Expr]]  # intermediate symbols the exprs use, in order
 
 
 def kinematic_spec(model: SymbolicModel) -> KinematicSpec:
+    """Positions, Jacobians and Hessians of every point, with the chain rule through the
+    plates' rotation matrices.
+
+    A point is linear in its plate's rotation matrix R, and R is a rational function of the
+    plate's three rotation coordinates: differentiating the composed expression with sympy
+    is slow (quotients) and its trees are large. Instead each point is differentiated with
+    R's nine entries as symbols, their first and second derivatives as further symbols
+    (d/dq z = D1, d/dq D1 = D2); the printed code computes those once (`defs`) and the
+    points from them.
+    """
     nq = model.n_q
+    q = model.q
+    d1: dict[tuple[sp.Symbol, int], sp.Symbol] = {}
+    d2: dict[tuple[sp.Symbol, int, int], sp.Symbol] = {}
+    subs: dict[sp.Symbol, sp.Expr] = {}
+    rot_of: dict[sp.Symbol, list[int]] = {}
+    for rot in model.rotations:
+        for z, e in zip(rot.placeholders, rot.exprs):
+            subs[z] = e
+            rot_of[z] = rot.coordinates
+            for a in rot.coordinates:
+                s1 = sp.Symbol(f"D1_{z.name}_{a}", real=True)
+                d1[(z, a)] = s1
+                ea = sp.diff(e, q[a])
+                subs[s1] = ea
+                for b in rot.coordinates:
+                    if (z, min(a, b), max(a, b)) not in d2:
+                        s2 = sp.Symbol(f"D2_{z.name}_{min(a, b)}_{max(a, b)}", real=True)
+                        d2[(z, min(a, b), max(a, b))] = s2
+                        subs[s2] = sp.diff(ea, q[b])
+    d1_of = {s1: (z, a) for (z, a), s1 in d1.items()}
+
+    def total(expr: sp.Expr, a: int) -> sp.Expr:
+        """d expr / d q_a, through the placeholders."""
+        out = sp.diff(expr, q[a])
+        for sym in expr.free_symbols:
+            if sym in rot_of and a in rot_of[sym]:
+                out += sp.diff(expr, sym) * d1[(sym, a)]
+            elif sym in d1_of:
+                z, b = d1_of[sym]
+                if a in rot_of[z]:
+                    out += sp.diff(expr, sym) * d2[(z, min(a, b), max(a, b))]
+        return out
+
     exprs: list[sp.Expr] = []
     n_idx: list[int] = []
     j_vals: list[tuple[sp.Expr, int]] = []
     h_vals: list[tuple[sp.Expr, list[int]]] = []
     for k, point in enumerate(model.points):
+        local = point.local if point.local is not None else point.position
         for i in range(3):
-            e = point.position[i]
+            e = local[i]
             exprs.append(e)
             n_idx.append(k * 3 + i)
             for a_pos, a in enumerate(point.deps):
-                da = sp.diff(e, model.q[a])
+                da = total(e, a)
                 if da == 0:
                     continue
                 j_vals.append((da, (k * 3 + i) * nq + a))
                 for b in point.deps[a_pos:]:
-                    dab = sp.diff(da, model.q[b])
+                    dab = total(da, b)
                     if dab == 0:
                         continue
                     base = (k * 3 + i) * nq * nq
@@ -58,6 +103,7 @@ def kinematic_spec(model: SymbolicModel) -> KinematicSpec:
                     if a != b:
                         targets.append(base + b * nq + a)
                     h_vals.append((dab, targets))
+    defs = list(subs.items())  # R entries first, then their derivatives (in that order)
     n_n = len(exprs)
     j_idx = []
     for e, idx in j_vals:
@@ -71,7 +117,7 @@ def kinematic_spec(model: SymbolicModel) -> KinematicSpec:
         for t in targets:
             h_src.append(len(exprs) - 1 - n_n - n_j)
             h_idx.append(t)
-    return KinematicSpec(exprs, n_idx, j_idx, h_src, h_idx, n_n, n_j)
+    return KinematicSpec(exprs, n_idx, j_idx, h_src, h_idx, n_n, n_j, defs)
 
 
 ASSEMBLY = '''
@@ -496,7 +542,7 @@ def render_body(topology: Topology, model: SymbolicModel | None = None) -> str:
     pos_exprs = spec.exprs[: spec.n_n]
 
     def func(name: str, exprs: list[sp.Expr], batch: bool) -> str:
-        return print_function(name, model.q, exprs, batch)
+        return print_function(name, model.q, exprs, batch, spec.defs)
 
     nodes_n = len(model.node_names)
     n_mass_inputs = len(topology.bars) + len(model.plate_names)

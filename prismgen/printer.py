@@ -21,19 +21,39 @@ class _BatchPrinter(NumPyPrinter):
         return repr(float(expr))
 
 
-def _cse_body(exprs: list[sp.Expr], printer, indent: str = "    ") -> tuple[list[str], list[str]]:
-    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c"), optimizations=None)
+def _cse_body(
+    exprs: list[sp.Expr], printer, indent: str = "    ", prefix: str = "c"
+) -> tuple[list[str], list[str]]:
+    # order="none": keep the input order (deterministic; skips the canonical sort, ~30% faster)
+    replacements, reduced = sp.cse(
+        exprs, symbols=sp.numbered_symbols(prefix), optimizations=None, order="none"
+    )
     lines = [f"{indent}{sym} = {printer.doprint(val)}" for sym, val in replacements]
     return lines, [printer.doprint(e) for e in reduced]
 
 
-def print_function(name: str, args: list[sp.Symbol], exprs: list[sp.Expr], batch: bool) -> str:
+def print_function(
+    name: str,
+    args: list[sp.Symbol],
+    exprs: list[sp.Expr],
+    batch: bool,
+    defs: list[tuple[sp.Symbol, sp.Expr]] = (),
+) -> str:
     """Straight-line code (CSE) for exprs of the symbols args.
 
     Scalar form: `name(*args) -> list` of floats (math). Batched form: `name(a)` with `a` of
     shape (len(args), B...), returning an array of shape (len(exprs), B...) (numpy).
+    `defs` are intermediate symbols (in order, each an expression of args and earlier defs)
+    that `exprs` may use; those that no expression needs are left out.
     """
-    lines, outs = _cse_body(exprs, _BatchPrinter() if batch else _ScalarPrinter())
+    printer = _BatchPrinter() if batch else _ScalarPrinter()
+    defs = _needed(defs, exprs)
+    lines: list[str] = []
+    if defs:  # the intermediates first (their own CSE), then the outputs that use them
+        def_lines, def_outs = _cse_body([e for _, e in defs], printer, prefix="d")
+        lines = def_lines + [f"    {sym} = {out}" for (sym, _), out in zip(defs, def_outs)]
+    main_lines, outs = _cse_body(list(exprs), printer)
+    lines += main_lines
     names = ", ".join(str(a) for a in args)
     if batch:
         head = [f"def {name}(a):"] + ([f"    ({names},) = a"] if args else [])
@@ -50,6 +70,17 @@ def print_function(name: str, args: list[sp.Symbol], exprs: list[sp.Expr], batch
             f"        return [math.nan] * {len(outs)}",
         ]
     return "\n".join(head + lines + tail) + "\n"
+
+
+def _needed(defs, exprs) -> list:
+    """The defs that exprs use, directly or through later defs, in their order."""
+    need: set = set().union(*(e.free_symbols for e in exprs)) if exprs else set()
+    keep = []
+    for sym, expr in reversed(list(defs)):
+        if sym in need:
+            keep.append((sym, expr))
+            need |= expr.free_symbols
+    return keep[::-1]
 
 
 def _fmt_list(values) -> str:

@@ -80,6 +80,18 @@ class Point:
     name: str
     position: sp.Matrix  # 3x1 in q symbols
     deps: list[int] = field(default_factory=list)  # coordinate indices it depends on
+    # the same with each free plate's rotation matrix as placeholder symbols (see
+    # SymbolicModel.rotations): linear in them, so derivatives take the chain rule
+    local: sp.Matrix | None = None
+
+
+@dataclass
+class Rotation:
+    """A free plate's rotation: placeholder symbols, the coordinates, the expressions."""
+
+    placeholders: list[sp.Symbol]  # R[0,0], R[0,1], ... R[2,2]
+    coordinates: list[int]  # indices of rot_x, rot_y, rot_z in q
+    exprs: list[sp.Expr]  # the entries of rotation_mrp(rho / 4), same order
 
 
 @dataclass
@@ -102,6 +114,7 @@ class SymbolicModel:
     point_mass_map: list[list[tuple[int, float]]]  # per point: (input index, weight)
     plate_names: list[str]
     plate_coordinate_index: dict[str, int]
+    rotations: list[Rotation] = field(default_factory=list)
 
     @property
     def n_q(self) -> int:
@@ -202,6 +215,7 @@ def build_model(topology: Topology) -> SymbolicModel:
     frame_deps: dict[str, set[int]] = {}
     plate_com: list[Point] = []
     plate_names: list[str] = []
+    rotations: list[Rotation] = []
     for body in topology.bodies:
         if body.kind == "fixed":
             rot = euler_xyz([sp.Float(a) for a in body.euler_xyz])
@@ -212,7 +226,10 @@ def build_model(topology: Topology) -> SymbolicModel:
             names = [f"{body.name}.{c}" for c in ("x", "y", "z", "rot_x", "rot_y", "rot_z")]
             idx = [qi[n] for n in names]
             origin = sp.Matrix([q[i] for i in idx[:3]])
-            rot = rotation_mrp([q[i] / 4 for i in idx[3:]])
+            ph = [sp.Symbol(f"R_{body.name}_{k}", real=True) for k in range(9)]
+            rot = sp.Matrix(3, 3, ph)
+            full = rotation_mrp([q[i] / 4 for i in idx[3:]])
+            rotations.append(Rotation(ph, idx[3:], [full[k] for k in range(9)]))
             dset = set(idx)
             angle_deps = set(idx[3:])  # a bar jointed on the plate turns with its angles only
             plate_names.append(body.name)
@@ -245,6 +262,11 @@ def build_model(topology: Topology) -> SymbolicModel:
 
     node_names = topology.node_names()
     points = [Point(n, pos[n], sorted(deps[n])) for n in node_names] + plate_com
+    subs = {z: e for rot in rotations for z, e in zip(rot.placeholders, rot.exprs)}
+    for point in points:
+        point.local = point.position
+        if subs:
+            point.position = point.position.xreplace(subs)
     pindex = {p.name: i for i, p in enumerate(points)}
 
     segments: list[tuple[int, int]] = []
@@ -295,4 +317,5 @@ def build_model(topology: Topology) -> SymbolicModel:
         point_mass_map=point_mass_map,
         plate_names=plate_names,
         plate_coordinate_index={pl: qi[f"{pl}.x"] for pl in plate_names},
+        rotations=rotations,
     )
