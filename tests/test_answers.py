@@ -401,3 +401,15 @@ def test_motion_csv_names_the_slack_springs_per_row(tmp_path):
     assert rows[0]["slack"] == "" and rows[2]["slack"] == ""
     assert "v1_1" in rows[1]["slack"].split()
     assert float(rows[1]["v1_1.tension"]) == 0.0
+
+
+def test_a_result_above_the_tolerance_is_never_converged():
+    """A solver phase that claims convergence above the tolerance is not believed."""
+    from prismgen import equilibrium
+    from prismgen import solver as S
+
+    rb = robot("paper_triangular_2stage")
+    good = rb.solve()
+    claim = S.NewtonResult(good.x.copy(), True, 3, 10 * rb.options.tol, "converged")
+    res = equilibrium._result(rb, claim, good.p.copy(), rb.topology)
+    assert not res.converged and "above the tolerance" in res.reason
