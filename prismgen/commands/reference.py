@@ -177,7 +177,8 @@ def cmd_calibrate(args) -> int:
         return 0 if res.converged else 1
     print(
         f"calibration: {'converged' if res.converged else 'NOT converged'} ({res.message}); "
-        f"rms node error {1000 * res.rms_before_m:.2f} -> {1000 * res.rms_after_m:.2f} mm"
+        f"mean node distance {1000 * res.mean_before_m:.2f} -> {1000 * res.mean_after_m:.2f} mm "
+        f"(max {1000 * res.max_after_m:.2f} mm)"
     )
     for k in params:
         ident = "" if res.identifiable[k] else "  (not identifiable)"

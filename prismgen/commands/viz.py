@@ -293,12 +293,27 @@ def run_plot(args) -> int:
             note = f"slack cables: {', '.join(result.slack)}\n{note}"
         tensions = viz.tensions_of(result)
         colour = "firebrick" if status or result.slack or report["collisions"] else "0.3"
+        actuation = viz.describe_actuation(topology, result)
         if measured is not None:
-            fig = viz.plot_overlay(topology, result.nodes, measured, tensions, labels=args.labels)
-            fig.text(0.02, 0.02, note, color=colour, fontsize=9)
+            fig = viz.plot_overlay(
+                topology,
+                result.nodes,
+                measured,
+                tensions,
+                labels=args.labels,
+                actuation=actuation,
+                note=note,
+                note_colour=colour,
+            )
         else:
             fig = viz.plot_posture(
-                topology, result.nodes, tensions, labels=args.labels, note=note, note_colour=colour
+                topology,
+                result.nodes,
+                tensions,
+                labels=args.labels,
+                note=note,
+                note_colour=colour,
+                actuation=actuation,
             )
         _warn(result, status, "picture")
     buf = io.BytesIO()
