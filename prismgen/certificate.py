@@ -151,6 +151,19 @@ class CertificatePlan:
         self.rooted_root = np.array([r[1] for r in self.rooted], dtype=int)
         self.rooted_tip = np.array([r[2] for r in self.rooted], dtype=int)
         self.rooted_body = [r[3] for r in self.rooted]
+        # per plate: a least-squares map from its nodes to its rotation (exact for a rigid
+        # posture); flat plates (all nodes at z = 0 in the plate frame) complete R e_z as
+        # R e_x x R e_y; anything else falls back to an SVD fit
+        self.plate_fits = []
+        for _name, _idx, local, _com, _ in self.plates:
+            centred = local - local.mean(axis=0)
+            rank = np.linalg.matrix_rank(centred, tol=1e-9) if len(local) else 0
+            if rank == 3:
+                self.plate_fits.append((np.linalg.pinv(centred), local.mean(axis=0), False))
+            elif rank == 2 and np.allclose(local[:, 2], local[0, 2], atol=1e-12):
+                self.plate_fits.append((np.linalg.pinv(centred), local.mean(axis=0), True))
+            else:
+                self.plate_fits.append((None, None, (local,)))
 
 
 def _euler_matrix(angles) -> np.ndarray:
@@ -171,14 +184,24 @@ def _fit_rotation(local: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product (np.cross costs more than the arithmetic at these sizes)."""
-    return np.stack(
-        (
-            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
-            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
-            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
-        ),
-        axis=-1,
-    )
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
+def _frame(fit, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A plate's rotation and origin from its reported nodes (see CertificatePlan)."""
+    pinv, mean_local, planar = fit
+    if pinv is None:
+        return _fit_rotation(*planar, world)
+    wc = world.mean(axis=0)
+    rt = pinv @ (world - wc)  # rows: R e_x, R e_y, R e_z (the last 0 for a flat plate)
+    if planar:
+        rt[2] = np.cross(rt[0], rt[1])
+    rot = rt.T
+    return rot, wc - rot @ mean_local
 
 
 def certify(
@@ -226,8 +249,8 @@ def certify(
     # frames of the bodies (free plates fitted to their reported nodes)
     frames = dict(plan.fixed_frames)
     plate_fit = {}
-    for name, idx, local, com, _ in plan.plates:
-        rot, origin = _fit_rotation(local, n[idx])
+    for (name, idx, _local, com, _), fit in zip(plan.plates, plan.plate_fits):
+        rot, origin = _frame(fit, n[idx])
         frames[name] = rot
         plate_fit[name] = origin + rot @ com
 
