@@ -454,9 +454,12 @@ def _minimum_norm_forces(
         return res, "", 0
     # the bar forces of least norm that balance the same loads: one answer for a
     # posture, however Newton reached it (cold or warm)
-    lam0 = res.x[forces]
-    lam, *_ = np.linalg.lstsq(a, a @ lam0 - r[: mod.NQ], rcond=INDETERMINATE_RCOND)
+    # the loads without the bar forces, evaluated as such (not as r - a lambda: with a near
+    # self-stress lambda can be of order MN, and the difference would lose the loads)
     x = res.x.copy()
+    x[forces] = 0.0
+    loads = mod.residual(x, p)[: mod.NQ]
+    lam, *_ = np.linalg.lstsq(a, -loads, rcond=INDETERMINATE_RCOND)
     x[forces] = lam
     norm = float(np.max(np.abs(mod.residual(x, p) * S.row_scale(mod, p))))
     plural = "s" if k > 1 else ""
