@@ -63,6 +63,35 @@ def module_path(
     return directory / f"{safe}__{formulation}.py"
 
 
+def shipped_variant_path(topology: Topology, formulation: str = "general") -> Path | None:
+    """Where a ready-made module for a topology built in memory would ship, or None.
+
+    Variants that a shipped command builds from a shipped topology (the reference case's
+    mirrored wirings) ship in codegen/ under their name and content hash, so an installed
+    package runs them without generating. `ship_module` writes one there.
+    """
+    if topology.source_path is not None:
+        return None
+    try:
+        folder = paths.shipped_dir("codegen")
+    except GeneratedCodeError:
+        return None
+    except Exception:  # no shipped folder at all (a broken install): nothing ships
+        return None
+    safe = re.sub(r"[^A-Za-z0-9_]", "_", topology.name)
+    digest = topology_sha256(topology).removeprefix("memory-")[:12]
+    return folder / f"{safe}__{digest}__{formulation}.py"
+
+
+def ship_module(topology: Topology, formulation: str = "general") -> Path:
+    """Generate a built-in-memory topology's module into the shipped codegen/ (maintainers)."""
+    path = shipped_variant_path(topology, formulation)
+    if path is None:
+        raise GeneratedCodeError(f"{topology.name} comes from a file: use `prismgen generate`")
+    path.write_text(render(topology, formulation))
+    return path
+
+
 def topology_sha256(topology: Topology) -> str:
     """The SHA-256 of the topology file's bytes; for a topology built in memory, of its repr."""
     if topology.source_sha256:
@@ -194,6 +223,10 @@ def load_generated(
     With regenerate=False a missing, stale or edited module raises GeneratedCodeError.
     """
     path = module_path(topology, formulation, directory)
+    shipped = shipped_variant_path(topology, formulation) if directory is None else None
+    if shipped is not None and shipped.exists() and not os.environ.get("PRISMGEN_CODEGEN_DIR"):
+        if check_module_text(shipped.read_text(), topology, formulation) is None:
+            path = shipped  # a variant that ships ready-made (read only, never regenerated)
     key = (str(path), topology_sha256(topology))
     cached = _LOADED.get(key)
     if cached is not None and path.exists():

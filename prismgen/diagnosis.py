@@ -707,3 +707,18 @@ def wiring_study(
         }
         out.append(entry)
     return out
+
+
+def ship_wiring_modules() -> list[str]:
+    """(Re)generate the mirrored wirings' modules into the shipped codegen/ (maintainers: run
+    `python -m prismgen.diagnosis` after a generator change; tests/test_codegen.py checks)."""
+    from prismgen.codegen import ship_module
+    from prismgen.registry import load_any
+
+    paper = load_any("paper_triangular_2stage")
+    return [str(ship_module(topo)) for _, topo in wiring_variants(paper)]
+
+
+if __name__ == "__main__":  # pragma: no cover
+    for written in ship_wiring_modules():
+        print(written)

@@ -223,3 +223,19 @@ def test_degenerate_or_non_finite_input_gives_nan_not_an_exception(generated, mo
     assert np.all(np.isnan(module.residual(x, p)))
     with np.errstate(all="ignore"):
         assert not np.all(np.isfinite(module._residual_numpy(x, p)))  # the NumPy form agrees
+
+
+def test_shipped_wiring_variants_are_current():
+    """The reference's mirrored wirings ship ready-made modules (regenerate them with
+    `python -m prismgen.diagnosis` after a generator change)."""
+    from prismgen.diagnosis import wiring_variants
+
+    paper = load_topology(shipped_topology_paths()[0].parent / "paper_triangular_2stage.yaml")
+    variants = wiring_variants(paper)
+    assert len(variants) == 11
+    for _, topo in variants:
+        path = codegen.shipped_variant_path(topo)
+        assert path is not None and path.exists(), f"missing {path}"
+        assert codegen.check_module_text(path.read_text(), topo, "general") is None, path
+        module = codegen.load_generated(topo, regenerate=False)
+        assert module.__file__ == str(path)
