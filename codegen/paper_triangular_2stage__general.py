@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'd68e3c4d63e01e06a461639fc9267fc1cb3277dd567474ed0686b1af405c4426'
+GENERATOR_SHA256 = 'f6a1e26ad5342de1fb05a16486e4bea773ecd6bf2ac9a8726b6336bc5be2d8fb'
 BODY_SHA256 = '07ecb1efe498d0d861433e3b851ca34da99e9c7d3ceb2885e6c434de77643f62'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'paper'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'a1ef66f66481a0e24eea45dae291579042122bfe9f14f692cd941b08f4afd117'
+GENERATOR_SHA256 = 'f2b9354ad17db9493c38fd95a8ab21ccf6f9cae4b2f5669d787e845e9fc78b99'
 BODY_SHA256 = 'c64636e637397e9723912c9620d5cdb84b631a9b9f96649caf6c9e64d0faadda'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" under the paper's own formulation (CE1-CE6, Yeshmukhametov & Koganezawa 2023).

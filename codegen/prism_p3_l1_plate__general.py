@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '24f9a5ca2eb06eb66067bd85559ce57512bfb2712e825a9b54014b643dfc0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'd68e3c4d63e01e06a461639fc9267fc1cb3277dd567474ed0686b1af405c4426'
+GENERATOR_SHA256 = 'f6a1e26ad5342de1fb05a16486e4bea773ecd6bf2ac9a8726b6336bc5be2d8fb'
 BODY_SHA256 = 'adc79ed6f775e7cf7213c0f2563b306f60133b1df198c7afac3be52669c30ba6'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).

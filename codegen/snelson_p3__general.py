@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '9c2202dd88f79b4880fe53dbe0aa4251a9237e5da0c2b6a83d09d8476d6d8
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'd68e3c4d63e01e06a461639fc9267fc1cb3277dd567474ed0686b1af405c4426'
+GENERATOR_SHA256 = 'f6a1e26ad5342de1fb05a16486e4bea773ecd6bf2ac9a8726b6336bc5be2d8fb'
 BODY_SHA256 = '250c92910ad7d0b1fc03847d7013069b2cd8160a08dbea897ffb4e3221436145'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).

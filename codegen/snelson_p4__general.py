@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'f2ed4ccddfa115d84b4ba7a3140d68de7c798714afa78f8ccaf6986237372
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'd68e3c4d63e01e06a461639fc9267fc1cb3277dd567474ed0686b1af405c4426'
+GENERATOR_SHA256 = 'f6a1e26ad5342de1fb05a16486e4bea773ecd6bf2ac9a8726b6336bc5be2d8fb'
 BODY_SHA256 = 'aa81ac26e961b558ba12fc5fa8990e903b9149e548e676fa4c753d54db319b38'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'ef274abacbaf19452a6360094cf6a9849c324b341c1426d27018566271a9b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'd68e3c4d63e01e06a461639fc9267fc1cb3277dd567474ed0686b1af405c4426'
+GENERATOR_SHA256 = 'f6a1e26ad5342de1fb05a16486e4bea773ecd6bf2ac9a8726b6336bc5be2d8fb'
 BODY_SHA256 = 'ce5d4f1b0f729f99837dc08b223e58cf57eb8eda001ef4a69e1e98ccf65962f9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).

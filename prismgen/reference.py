@@ -800,6 +800,8 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     }
     report["table3_paper_m"] = paperdata.table3()
     clock.lap("motion")
+    report["dynamics"] = dynamics_study(robot)
+    clock.lap("dynamics (MuJoCo)")
     report["figures"] = figures(outdir, robot, general, motions["length"], report)
     clock.lap("figures")
     report["phase_seconds"] = clock.laps
@@ -808,6 +810,24 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     (outdir / "report.json").write_text(json.dumps(_clean(report), indent=2) + "\n")
     (outdir / "report.md").write_text(render_markdown(report))
     return report
+
+
+def dynamics_study(robot: Robot) -> dict:
+    """The servo-driven 35 s motion in MuJoCo beside the quasi-static one (docs/dynamics.md).
+
+    Needs the mujoco extra; without it the report says so and how to add it."""
+    try:
+        import mujoco  # noqa: F401
+    except ImportError:
+        return {
+            "run": False,
+            "note": "mujoco is not installed: pip install 'prismgen[mujoco]' for this section",
+        }
+    from prismgen.dynamics import servo_motion_comparison
+
+    out = servo_motion_comparison(robot=robot)
+    out["run"] = True
+    return out
 
 
 class _Clock:

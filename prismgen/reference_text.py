@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from prismgen import paperdata
 
@@ -385,6 +386,34 @@ def render(r: dict) -> str:
         "averaged.",
         "",
     ]
+
+    # dynamics
+    dyn = r.get("dynamics") or {}
+    L += ["## Dynamics: the servo-driven motion in MuJoCo", ""]
+    if not dyn.get("run"):
+        L += _opening(
+            "a quasi-static model of the motion (Section 4.2)",
+            f"no dynamic run ({dyn.get('note')}).",
+        )
+    else:
+        L += _opening(
+            "a quasi-static model of the motion (Section 4.2)",
+            f"a largest node difference of {_mm(dyn['max_node_difference_m'])} mm between the dynamic "
+            f"and the quasi-static run (at t = {dyn['time_of_max_s']:.2f} s), "
+            f"{_mm(dyn['max_node_difference_second_half_m'])} mm in the second half.",
+        )
+        L += [
+            f"The 35 s trajectory `{Path(dyn['trajectory']).name}` drives the held active lengths "
+            f"(spool radius {1000 * dyn['spool_radius_m']:g} mm) of the MJCF model "
+            "(`prismgen export --format mjcf`; servos of stiffness "
+            f"{dyn['servo_kp_n_per_m']:g} N/m, joint damping {dyn['damping_rate_per_s']:g}/s, time "
+            f"step {dyn['timestep_s']:g} s); {dyn['frames']} frames every {dyn['every_s']:g} s are "
+            "compared with prismgen's quasi-static solves of the same model "
+            f"({dyn['quasi_static_converged']}/{dyn['frames']} converged). The nodes travel "
+            f"{_mm(dyn['quasi_static_node_travel_m'])} mm quasi-statically; the largest tension "
+            f"difference is {dyn['max_tension_difference_n']:.2f} N. {dyn['sentence']}",
+            "",
+        ]
 
     # figures
     L += ["## Figures", ""]
