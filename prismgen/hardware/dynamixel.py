@@ -23,6 +23,7 @@ import logging
 import math
 import os
 import select
+import termios
 import threading
 import time
 from collections.abc import Mapping
@@ -170,7 +171,11 @@ class DynamixelBus(MotorBus):
         with self._lock:
             try:
                 return fn(*args)
-            except (OSError, serial.SerialException) as exc:
+            except (OSError, termios.error, serial.SerialException) as exc:
+                # the SDK marks the port busy for a transaction and does not clear it when
+                # the transaction raises: clear it, or every later write (torque off
+                # included) fails with "Port is in use"
+                self._port.is_using = False
                 raise MotorCommError(
                     f"{what}: motor bus {self.port_name} unplugged / no device ({exc})",
                     unplugged=True,
@@ -193,7 +198,7 @@ class DynamixelBus(MotorBus):
                 with self._lock:
                     try:
                         self._port.clearPort()  # drop a late packet before asking again
-                    except (OSError, serial.SerialException, AttributeError):
+                    except (OSError, termios.error, serial.SerialException, AttributeError):
                         pass
 
     def _write(self, wire: str, name: str, value: int) -> None:
@@ -293,6 +298,10 @@ class DynamixelBus(MotorBus):
 
     def set_torque(self, enabled: bool) -> None:
         errors = []
+        if not enabled and self._port is not None:
+            # a signal or an error may have cut a transaction short and left the SDK's
+            # busy flag set: torque off must still go out
+            self._port.is_using = False
         for wire in self.wires:
             try:
                 if enabled:
