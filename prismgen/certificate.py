@@ -28,6 +28,7 @@ larger than the load scale times 1e-4.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from types import ModuleType
 
@@ -184,7 +185,7 @@ def _fit_rotation(local: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product (np.cross costs more than the arithmetic at these sizes)."""
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out = np.empty(a.shape if a.shape == b.shape else np.broadcast_shapes(a.shape, b.shape))
     out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
     out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
     out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
@@ -199,7 +200,8 @@ def _frame(fit, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     wc = world.mean(axis=0)
     rt = pinv @ (world - wc)  # rows: R e_x, R e_y, R e_z (the last 0 for a flat plate)
     if planar:
-        rt[2] = np.cross(rt[0], rt[1])
+        (a0, a1, a2), (b0, b1, b2) = rt[0].tolist(), rt[1].tolist()
+        rt[2] = (a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0)
     rot = rt.T
     return rot, wc - rot @ mean_local
 
@@ -235,7 +237,13 @@ def certify(
     )
     ftol = FORCE_RTOL * scale
     mtol = ftol * plan.length_ref
-    checks: list[tuple[float, float, str, str]] = []  # (ratio, value, who, what)
+    # failing checks only, as (ratio, who, what); the text is made only for those
+    fails: list[tuple[float, str, str]] = []
+
+    def check(ratio: float, who, what) -> None:
+        if not ratio <= 1.0:  # (nan fails too)
+            fails.append((ratio if ratio == ratio else math.inf, who(), what()))
+
     max_f = max_m = max_l = 0.0
 
     # points of no body: net force
@@ -244,7 +252,7 @@ def certify(
         k = int(np.argmax(res))
         max_f = float(res[k])
         name = plan.node_names[plan.free_points[k]]
-        checks.append((max_f / ftol, max_f, f"node {name}", f"net force {max_f:.3g} N on {name}"))
+        check(max_f / ftol, lambda: f"node {name}", lambda: f"net force {max_f:.3g} N on {name}")
 
     # frames of the bodies (free plates fitted to their reported nodes)
     frames = dict(plan.fixed_frames)
@@ -273,13 +281,10 @@ def certify(
         k = int(np.argmax(free))
         max_m = float(free[k])
         bar = plan.rooted_names[k]
-        checks.append(
-            (
-                max_m / mtol,
-                max_m,
-                f"bar {bar}",
-                f"moment {max_m:.3g} N m about the free axes of {bar}",
-            )
+        check(
+            max_m / mtol,
+            lambda: f"bar {bar}",
+            lambda: f"moment {max_m:.3g} N m about the free axes of {bar}",
         )
         locked = [plan.rooted_names[i] for i in np.flatnonzero(is_locked)]
         force[r_idx] += force[t_idx]  # (roots are body nodes: distinct from every tip)
@@ -293,8 +298,9 @@ def certify(
         m_net = _cross(n[idx] - c, force[idx]).sum(axis=0) + couples.get(name, 0.0)
         fn, mn = float(np.sqrt(f_net @ f_net)), float(np.sqrt(m_net @ m_net))
         max_f, max_m = max(max_f, fn), max(max_m, mn)
-        checks.append((fn / ftol, fn, f"plate {name}", f"net force {fn:.3g} N on plate {name}"))
-        checks.append((mn / mtol, mn, f"plate {name}", f"net moment {mn:.3g} N m on plate {name}"))
+        who = f"plate {name}"
+        check(fn / ftol, lambda w=who: w, lambda f=fn, w=who: f"net force {f:.3g} N on {w}")
+        check(mn / mtol, lambda w=who: w, lambda m=mn, w=who: f"net moment {m:.3g} N m on {w}")
 
     # laws, vectorized over the cables
     pushing: list[str] = []
@@ -310,22 +316,20 @@ def certify(
         k = int(np.argmax(ferr))
         max_f = max(max_f, float(ferr[k]))
         cname = plan.cable_names[k]
-        what = (
-            f"cable {cname}: tension {tensions[k]:.6g} N where its law gives {want[k]:.6g} N"
-            if not wl[k]
-            else ""
+        check(
+            float(ferr[k]) / ftol,
+            lambda: f"cable {cname}",
+            lambda: (
+                f"cable {cname}: tension {tensions[k]:.6g} N where its law gives {want[k]:.6g} N"
+            ),
         )
-        checks.append((float(ferr[k]) / ftol, float(ferr[k]), f"cable {cname}", what))
         k = int(np.argmax(lerr))
         max_l = float(lerr[k])
         cname = plan.cable_names[k]
-        checks.append(
-            (
-                max_l / LENGTH_TOL_M,
-                max_l,
-                f"cable {cname}",
-                f"cable {cname}: length {length[k]:.9g} m, held at {w[k, 6]:.9g} m",
-            )
+        check(
+            max_l / LENGTH_TOL_M,
+            lambda: f"cable {cname}",
+            lambda: f"cable {cname}: length {length[k]:.9g} m, held at {w[k, 6]:.9g} m",
         )
         pushing = [plan.cable_names[c] for c in np.flatnonzero(wl & (tensions < -ftol))]
     if con_len.size:
@@ -333,23 +337,20 @@ def certify(
         k = int(np.argmax(err))
         max_l = max(max_l, float(err[k]))
         bname = plan.con_names[k]
-        checks.append(
-            (
-                float(err[k]) / LENGTH_TOL_M,
-                float(err[k]),
-                f"bar {bname}",
-                f"bar {bname} length off by {err[k]:.3g} m",
-            )
+        check(
+            float(err[k]) / LENGTH_TOL_M,
+            lambda: f"bar {bname}",
+            lambda: f"bar {bname} length off by {err[k]:.3g} m",
         )
-    ratio, _, worst, detail = max(checks, key=lambda c: c[0] if np.isfinite(c[0]) else np.inf)
-    passed = bool(all(np.isfinite(c[0]) and c[0] <= 1.0 for c in checks))
+    passed = not fails
+    _, worst, detail = max(fails, key=lambda c: c[0]) if fails else (0.0, "", "")
     return Certificate(
         passed=passed,
         max_force_residual_n=max_f,
         max_moment_residual_nm=max_m,
         max_length_residual_m=max_l,
-        worst=worst if not passed else "",
-        worst_detail=detail if not passed else "",
+        worst=worst,
+        worst_detail=detail,
         force_tol_n=ftol,
         moment_tol_nm=mtol,
         locked_joints=locked,

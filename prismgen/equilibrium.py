@@ -24,6 +24,7 @@ if TYPE_CHECKING:
 
 from prismgen.certificate import certify
 from prismgen.clearance import bar_collisions
+from prismgen.rotations import euler_of_rotation_parameters
 
 LAW_INPUT_QUANTITY = {"tension": "tension", "length": "length", "spring": "rest_length"}
 # bar-force patterns whose loads are below this fraction of the largest count as self-stress
@@ -367,8 +368,9 @@ def _result(
     pushing = list(cert.pushing) if cert is not None else []
     coords = dict(zip(mod.COORDINATE_NAMES, q.tolist()))
     if mod.PLATE_NAMES:  # the plates' x-y-z Euler angles, derived from their rotations
-        for pl, pose in zip(mod.PLATE_NAMES, mod.plate_pose(q).tolist()):
-            for c, v in zip("xyz", pose[3:]):
+        for pl, col in zip(mod.PLATE_NAMES, robot._rotation_columns):
+            angles = euler_of_rotation_parameters(*q[col : col + 3].tolist())
+            for c, v in zip("xyz", angles):
                 coords[f"{pl}.phi_{c}"] = v
     reason = res.reason
     if res.converged and pushing:

@@ -73,3 +73,20 @@ def mrp_shadow(sigma) -> np.ndarray:
     """The other MRP of the same rotation: -sigma / |sigma|^2 (use it when |sigma| > 1)."""
     s = np.asarray(sigma, dtype=float)
     return -s / float(s @ s)
+
+
+def euler_of_rotation_parameters(rx: float, ry: float, rz: float) -> tuple[float, float, float]:
+    """x-y-z Euler angles of a plate's rotation coordinates rho = 4 sigma (plain floats: the
+    result of every solve needs this, and NumPy's per-call cost is larger than the sums)."""
+    sx, sy, sz = 0.25 * rx, 0.25 * ry, 0.25 * rz
+    ss = sx * sx + sy * sy + sz * sz
+    d = 1.0 / (1.0 + ss) ** 2
+    k = 4.0 * (1.0 - ss)
+    # R = I + (8 S^2 + k S) d with S = [sigma]x; only the five entries Euler angles need
+    r00 = 1.0 + 8.0 * d * (-(sy * sy + sz * sz))
+    r01 = d * (8.0 * sx * sy - k * sz)
+    r02 = d * (8.0 * sx * sz + k * sy)
+    r12 = d * (8.0 * sy * sz - k * sx)
+    r22 = 1.0 + 8.0 * d * (-(sx * sx + sy * sy))
+    b = math.asin(max(-1.0, min(1.0, r02)))
+    return math.atan2(-r12, r22), b, math.atan2(-r01, r00)
