@@ -446,7 +446,7 @@ def _minimum_norm_forces(
     forces of arbitrary size. Keep the minimum-norm forces and say so.
     """
     mod = robot.module
-    r, jac = mod.residual_and_jacobians(res.x, p)
+    jac = res.jac if res.jac is not None else mod.residual_D_unknowns(res.x, p)
     forces = slice(mod.NQ, mod.NQ + mod.NB)
     a = jac[: mod.NQ, forces]  # generalized forces per unit bar force (linear in them)
     sv = np.linalg.svd(a, compute_uv=False)
