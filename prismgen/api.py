@@ -53,8 +53,12 @@ class Robot:
     """A topology with its generated code, ready to solve."""
 
     def __init__(self, topology: Topology, module: ModuleType, formulation: str = "general"):
+        from prismgen import fast
+
         self.topology = topology
-        self.module = module
+        # compiled kernels when numba is installed ($PRISMGEN_BACKEND); the NumPy module
+        # stays at fast.reference(self.module)
+        self.module = fast.select(module)
         self.formulation = formulation
         self.options = S.SolverOptions()
         self._default: S.EquilibriumResult | None = None
