@@ -52,13 +52,19 @@ def parse_set(items: Iterable[str]) -> dict[str, str]:
 class Robot:
     """A topology with its generated code, ready to solve."""
 
-    def __init__(self, topology: Topology, module: ModuleType, formulation: str = "general"):
+    def __init__(
+        self,
+        topology: Topology,
+        module: ModuleType,
+        formulation: str = "general",
+        backend: str | None = None,
+    ):
         from prismgen import fast
 
         self.topology = topology
-        # compiled kernels when numba is installed ($PRISMGEN_BACKEND); the NumPy module
-        # stays at fast.reference(self.module)
-        self.module = fast.select(module)
+        # compiled kernels when numba is installed (backend, else $PRISMGEN_BACKEND: auto,
+        # numpy or numba; see prismgen.fast); the NumPy module stays at fast.reference(...)
+        self.module = fast.select(module, backend)
         self.formulation = formulation
         self.options = S.SolverOptions()
         self._default: S.EquilibriumResult | None = None

@@ -275,3 +275,60 @@ def _inverses(jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             except np.linalg.LinAlgError:
                 pass
         return out, singular
+
+
+def stability_batch(
+    mod, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """solver.stability for many configurations: (stable mask, smallest eigenvalue).
+
+    Rows whose constraints are rank-deficient, or that are not finite, are handed to
+    solver.stability one by one (the same answer, the batched route only when it applies).
+    """
+    x, p = np.atleast_2d(x), np.atleast_2d(p)
+    b = x.shape[0]
+    nq, nb = mod.NQ, mod.NB
+    stable = np.zeros(b, dtype=bool)
+    min_eig = np.full(b, np.nan)
+    if b == 0:
+        return stable, min_eig
+    if jac is None:
+        jac = mod.residual_D_unknowns_batch(x, p)
+    finite = np.all(np.isfinite(jac.reshape(b, -1)), axis=1)
+    w = p[:, mod._CP :].reshape(b, mod.NC, 7)
+    held = w[:, :, 2] > 0.5
+    same = np.all(held == held[:1], axis=1) & finite
+    rows = np.flatnonzero(same)
+    if rows.size:
+        jr = jac[rows]
+        k = jr[:, :nq, :nq]
+        k = 0.5 * (k + np.swapaxes(k, 1, 2))
+        grad_len = np.swapaxes(jr[:, :nq, nq + nb :], 1, 2)  # (R, NC, NQ)
+        ws_k = w[rows, :, 1] * w[rows, :, 4]
+        k = k + np.einsum("rcq,rc,rcs->rqs", grad_len, ws_k, grad_len)
+        c_mat = np.concatenate([jr[:, nq : nq + nb, :nq], grad_len[:, held[rows[0]], :]], axis=1)
+        m = c_mat.shape[1]
+        if m:
+            _u, s, vt = np.linalg.svd(c_mat)
+            full = s[:, -1] > 1e-9 * np.maximum(1.0, s[:, 0])
+            z = np.swapaxes(vt[:, m:, :], 1, 2)  # (R, NQ, NQ - m)
+        else:
+            full = np.ones(rows.size, dtype=bool)
+            z = np.broadcast_to(np.eye(nq), (rows.size, nq, nq))
+        if z.shape[2]:
+            red = np.swapaxes(z, 1, 2) @ k @ z
+            eig = np.linalg.eigvalsh(0.5 * (red + np.swapaxes(red, 1, 2)))
+            scale = np.maximum(1.0, np.abs(eig).max(axis=1))
+            stable[rows] = eig[:, 0] > 1e-9 * scale
+            min_eig[rows] = eig[:, 0]
+        else:
+            stable[rows], min_eig[rows] = True, np.inf
+        rows_left = rows[~full]
+    else:
+        rows_left = np.zeros(0, dtype=np.intp)
+    for i in np.concatenate([np.flatnonzero(~same), rows_left]):
+        if not np.all(np.isfinite(x[i])):
+            continue
+        st = S.stability(mod, x[i], p[i], jac=jac[i] if finite[i] else None)
+        stable[i], min_eig[i] = st.stable, st.min_eigenvalue
+    return stable, min_eig

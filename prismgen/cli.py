@@ -22,6 +22,7 @@ COMMAND_MODULES = (
     "viz",  # plot, export
     "simulate",  # simulate (MuJoCo dynamics)
     "formfind",  # formfind (stable equilibria from poor guesses)
+    "sweep",  # sweep (many designs, locally or on Dask)
 )
 
 from prismgen.errors import (  # noqa: E402,F401

@@ -59,17 +59,19 @@ def numba_version() -> str | None:
     return str(numba.__version__)
 
 
-def backend_choice() -> str:
-    """The backend asked for by $PRISMGEN_BACKEND ("auto" when unset)."""
-    choice = os.environ.get(BACKEND_ENV, "auto").strip().lower() or "auto"
+def backend_choice(choice: str | None = None) -> str:
+    """The backend asked for: `choice`, else $PRISMGEN_BACKEND ("auto" when unset)."""
+    if choice is None:
+        choice = os.environ.get(BACKEND_ENV, "auto")
+    choice = choice.strip().lower() or "auto"
     if choice not in BACKENDS:
         raise PrismgenError(f"${BACKEND_ENV} must be one of {', '.join(BACKENDS)}, got {choice!r}")
     return choice
 
 
-def enabled() -> bool:
-    """True when Robots get compiled kernels."""
-    choice = backend_choice()
+def enabled(choice: str | None = None) -> bool:
+    """True when Robots get compiled kernels (for backend `choice`, else $PRISMGEN_BACKEND)."""
+    choice = backend_choice(choice)
     if choice == "numpy":
         return False
     if numba_version() is None:
@@ -377,18 +379,23 @@ def accelerate(mod: types.ModuleType, scalar: bool = True) -> types.ModuleType:
     return _accelerated(mod, kernels(mod), scalar)
 
 
-def select(mod: types.ModuleType) -> types.ModuleType:
-    """The module Robots use, as $PRISMGEN_BACKEND says (see the module's docstring)."""
-    if getattr(mod, "BACKEND", "numpy") != "numpy" or not supports(mod) or not enabled():
+def select(mod: types.ModuleType, choice: str | None = None) -> types.ModuleType:
+    """The module Robots use for backend `choice` (else $PRISMGEN_BACKEND; see the module's
+    docstring)."""
+    choice = backend_choice(choice)
+    mod_backend = getattr(mod, "BACKEND", "numpy")
+    if choice == "numpy":
+        return reference(mod)
+    if mod_backend != "numpy" or not supports(mod) or not enabled(choice):
         return mod
     try:
-        if backend_choice() == "numba":
+        if choice == "numba":
             return accelerate(mod, scalar=True)
         return accelerate(mod, scalar=compiled_before(mod))
     except PrismgenError:
         raise
     except Exception as exc:  # a kernel that does not build must not stop a solve
-        if backend_choice() == "numba":
+        if choice == "numba":
             raise PrismgenError(f"compiled kernels for {mod.__file__} failed: {exc}") from exc
         log.warning("compiled kernels unavailable for %s (%s): using NumPy", mod.__file__, exc)
         return mod
