@@ -93,6 +93,10 @@ for _name in ("PRISMGEN_CODEGEN_DIR", "PRISMGEN_TOPOLOGIES_DIR", "XDG_CACHE_HOME
 # subprocesses of tests inherit both
 os.environ[paths.CACHE_ENV] = str(SESSION_CACHE_DIR)
 os.environ["HOME"] = str(SESSION_HOME)
+# NumPy kernels unless the caller asks (PRISMGEN_BACKEND=numba runs the suite compiled):
+# compiling each test topology's kernels would cost minutes; tests/test_fast.py compares
+# the compiled kernels with the NumPy ones explicitly
+os.environ.setdefault("PRISMGEN_BACKEND", "numpy")
 _provide_test_plugin(PLUGIN_DIR)
 
 
