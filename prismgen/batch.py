@@ -129,7 +129,7 @@ def _anchors(robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: in
     xa, pa = np.ascontiguousarray(xa[ca]), np.ascontiguousarray(p_batch[idx][ca])
     if not xa.shape[0]:
         return None
-    kernels = getattr(mod, "kernels", None)
+    kernels = mod.get_kernels() if hasattr(mod, "get_kernels") else None
     with np.errstate(all="ignore"):
         if kernels is not None:  # compiled: no LAPACK (its threads would contend with numba's)
             lu, piv, tangent, ok = kernels.anchor_data(xa, pa, cols)

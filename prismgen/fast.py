@@ -51,12 +51,16 @@ _LOCK = threading.Lock()
 
 @functools.cache
 def numba_version() -> str | None:
-    """numba's version, or None when it cannot be imported."""
-    try:
-        import numba
-    except Exception:  # not installed, or broken against this NumPy
+    """numba's version, or None when it is not installed (read from its metadata: importing
+    numba costs a few tenths of a second, paid only when a kernel is first built)."""
+    if importlib.util.find_spec("numba") is None:
         return None
-    return str(numba.__version__)
+    try:
+        from importlib.metadata import version
+
+        return version("numba")
+    except Exception:  # installed without metadata
+        return "unknown"
 
 
 def backend_choice(choice: str | None = None) -> str:
@@ -280,7 +284,7 @@ def compiled_before(mod: types.ModuleType) -> bool:
     )
 
 
-def _accelerated(mod: types.ModuleType, k: types.ModuleType, scalar: bool) -> types.ModuleType:
+def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
     """A module object with the generated module's names, its hot functions compiled
     (the single-configuration ones only with `scalar`)."""
     view = types.ModuleType(mod.__name__ + "__numba", mod.__doc__)
@@ -288,7 +292,23 @@ def _accelerated(mod: types.ModuleType, k: types.ModuleType, scalar: bool) -> ty
     view.__file__ = mod.__file__
     view.BACKEND = "numba" if scalar else "numba-batch"
     view.reference = mod
-    view.kernels = k
+    built: list[types.ModuleType] = []
+
+    def get_kernels() -> types.ModuleType:
+        """The kernel module, written and imported on first use."""
+        if not built:
+            try:
+                built.append(kernels(mod))
+            except PrismgenError:
+                raise
+            except Exception as exc:  # numba missing parts, or broken against this NumPy
+                raise PrismgenError(
+                    f"compiled kernels for {mod.__file__} could not be built "
+                    f"({type(exc).__name__}: {exc}); set {BACKEND_ENV}=numpy to use NumPy"
+                ) from exc
+        return built[0]
+
+    view.get_kernels = get_kernels
     nx, ni = mod.NX, mod.NI
     modes = {False: 0, None: 0, True: 1, "cables": 2}
 
@@ -301,32 +321,34 @@ def _accelerated(mod: types.ModuleType, k: types.ModuleType, scalar: bool) -> ty
         return x, p
 
     def residual(x, p):  # noqa: ANN001, ANN202
-        return k.residual(as_x(x), as_x(p))
+        return get_kernels().residual(as_x(x), as_x(p))
 
     def residual_and_jacobians(x, p, inputs=False):  # noqa: ANN001, ANN202
-        r, jx, jp = k.residual_and_jacobians(as_x(x), as_x(p), modes[inputs])
+        r, jx, jp = get_kernels().residual_and_jacobians(as_x(x), as_x(p), modes[inputs])
         return (r, jx) if not modes[inputs] else (r, jx, jp)
 
     def residual_D_unknowns(x, p):  # noqa: ANN001, ANN202, N802
-        return k.residual_and_jacobians(as_x(x), as_x(p), 0)[1]
+        return get_kernels().residual_and_jacobians(as_x(x), as_x(p), 0)[1]
 
     def residual_D_inputs(x, p):  # noqa: ANN001, ANN202, N802
-        return k.residual_and_jacobians(as_x(x), as_x(p), 1)[2]
+        return get_kernels().residual_and_jacobians(as_x(x), as_x(p), 1)[2]
 
     def residual_batch(x, p):  # noqa: ANN001, ANN202
-        return k.residual_batch(*batch_args(x, p))
+        return get_kernels().residual_batch(*batch_args(x, p))
 
     def residual_D_unknowns_batch(x, p):  # noqa: ANN001, ANN202, N802
-        return k.jacobians_batch(*batch_args(x, p), 0)
+        return get_kernels().jacobians_batch(*batch_args(x, p), 0)
 
     def residual_D_inputs_batch(x, p):  # noqa: ANN001, ANN202, N802
-        return k.jacobians_batch(*batch_args(x, p), 1)
+        return get_kernels().jacobians_batch(*batch_args(x, p), 1)
 
     def cable_lengths(q):  # noqa: ANN001, ANN202
-        return k.cable_lengths(as_x(q))
+        return get_kernels().cable_lengths(as_x(q))
 
     def cable_lengths_batch(q):  # noqa: ANN001, ANN202
-        return k.cable_lengths_batch(np.ascontiguousarray(np.atleast_2d(q), dtype=float))
+        return get_kernels().cable_lengths_batch(
+            np.ascontiguousarray(np.atleast_2d(q), dtype=float)
+        )
 
     def newton_batch(x, p, tol: float, max_iter: int, rate: float, anchors=None):  # noqa: ANN001, ANN202
         """Newton on every row of x (B, NX) at inputs p (B, NI), as
@@ -342,7 +364,7 @@ def _accelerated(mod: types.ModuleType, k: types.ModuleType, scalar: bool) -> ty
         else:
             lu, piv, ax, ap = anchors.lu, anchors.piv, anchors.x, anchors.p
             tan, cols, inv_span = anchors.tangent, anchors.cols, anchors.inv_span
-        norms = k.newton_batch(
+        norms = get_kernels().newton_batch(
             x, p, float(tol), int(max_iter), float(rate), lu, piv, ax, ap, tan, cols, inv_span
         )
         return x, norms
@@ -376,7 +398,7 @@ def accelerate(mod: types.ModuleType, scalar: bool = True) -> types.ModuleType:
         raise PrismgenError("numba cannot be imported: pip install 'prismgen[fast]'")
     if not supports(mod):
         raise PrismgenError(f"no compiled kernels for {mod.__file__} (not the general formulation)")
-    return _accelerated(mod, kernels(mod), scalar)
+    return _accelerated(mod, scalar)
 
 
 def select(mod: types.ModuleType, choice: str | None = None) -> types.ModuleType:
