@@ -35,6 +35,7 @@ def solve_batch(
     p_batch = np.array(np.atleast_2d(p_batch), dtype=float)
     orig = p_batch.copy()
     b = p_batch.shape[0]
+    _compiled(mod, b)  # decides the backend for this batch (prismgen.fast, "auto")
     x0 = np.asarray(x0, dtype=float)
     if x0.ndim == 1 and b >= PREDICTOR_MIN_BATCH:
         x, conv, norm = _anchored_batch(robot, p_batch, x0, tol, max_iter)
@@ -81,10 +82,16 @@ def _newton_batch(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     mod = robot.module
     tol = tol or robot.options.tol
-    if hasattr(mod, "newton_batch"):  # compiled kernels (prismgen.fast): the same iteration
+    if _compiled(mod, x.shape[0]):  # compiled kernels (prismgen.fast): the same iteration
         x, norm = mod.newton_batch(x, p_batch, tol, max_iter, CHORD_RATE, anchors)
         return x, norm < tol, norm
-    return newton_batch_numpy(mod, p_batch, x, tol, max_iter, anchors)
+    return newton_batch_numpy(getattr(mod, "reference", mod), p_batch, x, tol, max_iter, anchors)
+
+
+def _compiled(mod, rows: int) -> bool:  # noqa: ANN001
+    """Whether a batch of `rows` runs on compiled kernels (prismgen.fast's view decides)."""
+    decide = getattr(mod, "compiled_for", None)
+    return bool(decide is not None and decide(rows))
 
 
 ANCHOR_EVERY = 32  # one anchor per this many configurations of a batch from one start
@@ -129,7 +136,8 @@ def _anchors(robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: in
     xa, pa = np.ascontiguousarray(xa[ca]), np.ascontiguousarray(p_batch[idx][ca])
     if not xa.shape[0]:
         return None
-    kernels = mod.get_kernels() if hasattr(mod, "get_kernels") else None
+    kernels = mod.get_kernels() if _compiled(mod, x.shape[0]) else None
+    mod = getattr(mod, "reference", mod) if kernels is None else mod
     with np.errstate(all="ignore"):
         if kernels is not None:  # compiled: no LAPACK (its threads would contend with numba's)
             lu, piv, tangent, ok = kernels.anchor_data(xa, pa, cols)

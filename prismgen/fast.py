@@ -9,11 +9,10 @@ compiles once per machine.
 
 `select(module)` is what `Robot` calls. $PRISMGEN_BACKEND chooses:
 
-- "auto" (the default): with numba installed, the batched functions (residual_batch,
-  the Jacobian batches, the batched Newton step) are compiled kernels, compiled on first
-  use; the single-configuration functions (residual, residual_and_jacobians, ...) are
-  compiled ones once this machine has compiled them (after a batch, or with "numba"),
-  and NumPy's before: a one-off solve is not worth a compilation.
+- "auto" (the default): with numba installed, compiled kernels where this machine has
+  compiled them before (with "numba", or a large batch), and for a batch of
+  AUTO_MIN_BATCH configurations or more; NumPy otherwise: a compilation costs 15-70 s
+  per topology, more than a one-off solve or a small batch takes.
 - "numba": every kernel compiled (an error when numba is missing).
 - "numpy": the generated NumPy module only.
 
@@ -284,6 +283,17 @@ def compiled_before(mod: types.ModuleType) -> bool:
     )
 
 
+AUTO_MIN_BATCH = 100_000  # "auto" compiles for a batch this large (the compilation pays)
+
+
+def _compiled_before_batch(mod: types.ModuleType) -> bool:
+    path = kernel_path(mod)
+    cache = path.parent / "__pycache__"
+    return all(
+        any(cache.glob(f"{path.stem}.{fn}-*.nbi")) for fn in ("newton_batch", "residual_batch")
+    )
+
+
 def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
     """A module object with the generated module's names, its hot functions compiled
     (the single-configuration ones only with `scalar`)."""
@@ -309,6 +319,17 @@ def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
         return built[0]
 
     view.get_kernels = get_kernels
+    ready = [scalar]  # batched kernels in use: always with "numba", else once they pay
+
+    def compiled_for(rows: int) -> bool:
+        """Whether a batch of `rows` configurations uses the compiled kernels: always once
+        this view has used them; in "auto" when the batch has AUTO_MIN_BATCH rows or more, or
+        this machine has compiled the batched kernels before."""
+        if not ready[0] and (rows >= AUTO_MIN_BATCH or _compiled_before_batch(mod)):
+            ready[0] = True
+        return ready[0]
+
+    view.compiled_for = compiled_for
     nx, ni = mod.NX, mod.NI
     modes = {False: 0, None: 0, True: 1, "cables": 2}
 
@@ -334,18 +355,26 @@ def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
         return get_kernels().residual_and_jacobians(as_x(x), as_x(p), 1)[2]
 
     def residual_batch(x, p):  # noqa: ANN001, ANN202
+        if not compiled_for(np.shape(x)[0] if np.ndim(x) == 2 else 1):
+            return mod.residual_batch(x, p)
         return get_kernels().residual_batch(*batch_args(x, p))
 
     def residual_D_unknowns_batch(x, p):  # noqa: ANN001, ANN202, N802
+        if not compiled_for(np.shape(x)[0] if np.ndim(x) == 2 else 1):
+            return mod.residual_D_unknowns_batch(x, p)
         return get_kernels().jacobians_batch(*batch_args(x, p), 0)
 
     def residual_D_inputs_batch(x, p):  # noqa: ANN001, ANN202, N802
+        if not compiled_for(np.shape(x)[0] if np.ndim(x) == 2 else 1):
+            return mod.residual_D_inputs_batch(x, p)
         return get_kernels().jacobians_batch(*batch_args(x, p), 1)
 
     def cable_lengths(q):  # noqa: ANN001, ANN202
         return get_kernels().cable_lengths(as_x(q))
 
     def cable_lengths_batch(q):  # noqa: ANN001, ANN202
+        if not compiled_for(np.shape(q)[0] if np.ndim(q) == 2 else 1):
+            return mod.cable_lengths_batch(q)
         return get_kernels().cable_lengths_batch(
             np.ascontiguousarray(np.atleast_2d(q), dtype=float)
         )
