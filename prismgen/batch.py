@@ -182,7 +182,8 @@ def newton_batch_numpy(
 
     - with `anchors`, a row starts from its nearest anchor's tangent predictor where that
       has a lower scaled residual than its x, and from the anchor's factorization;
-    - a Newton step halves a full step (at most 11 times) until the scaled merit decreases;
+    - a Newton step, capped at MAX_STEP in every coordinate (as the scalar solver's), is
+      halved (at most 11 times) until the scaled merit decreases; chord steps are capped too;
     - after a full step that cut a row's scaled residual to CHORD_RATE or less (and from
       an anchor's factorization), the next steps are chord steps with that factorization
       while each cuts the residual to CHORD_RATE or less; the first that does not is
@@ -237,7 +238,7 @@ def _newton_block(mod, p_batch, x, tol, max_iter, seed):  # noqa: ANN001, ANN202
             ch = np.flatnonzero(active & have)
             if ch.size:  # chord steps
                 dx = -np.einsum("bij,bj->bi", inv[ch], r[ch] / scale[ch])
-                xt = x[ch] + dx
+                xt = x[ch] + _step_cap(mod, dx)[:, None] * dx
                 rt = mod.residual_batch(xt, p_batch[ch]) * scale[ch]
                 nt = np.max(np.abs(rt), axis=1)
                 ok = nt <= CHORD_RATE * norm[ch]
@@ -251,7 +252,7 @@ def _newton_block(mod, p_batch, x, tol, max_iter, seed):  # noqa: ANN001, ANN202
             jac = mod.residual_D_unknowns_batch(x[rows], p_batch[rows])
             inv_rows, singular = _inverses(jac)
             dx = -np.einsum("bij,bj->bi", inv_rows, r[rows] / scale[rows])
-            alpha = np.ones(rows.size)
+            alpha = _step_cap(mod, dx)
             xa, pa, sa, ma = x[rows], p_batch[rows], scale[rows], merit[rows]
             for _h in range(12):
                 xt = xa + alpha[:, None] * dx
@@ -267,6 +268,16 @@ def _newton_block(mod, p_batch, x, tol, max_iter, seed):  # noqa: ANN001, ANN202
             inv[rows] = inv_rows
             x[rows], r[rows], norm[rows], merit[rows] = xt, rt, nt, mt
     return x, norm < tol, norm
+
+
+MAX_STEP = S.SolverOptions.max_step  # the scalar solver's step cap, in every coordinate
+
+
+def _step_cap(mod, dx: np.ndarray) -> np.ndarray:  # noqa: ANN001
+    """Per row, the largest step fraction <= 1 keeping every coordinate within MAX_STEP."""
+    big = np.abs(dx[:, : mod.NQ]).max(axis=1) if mod.NQ else np.zeros(dx.shape[0])
+    with np.errstate(all="ignore"):
+        return np.where(big > MAX_STEP, MAX_STEP / big, 1.0)
 
 
 def _inverses(jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -46,6 +46,7 @@ TEMPLATE = Path(__file__).with_name("kernel_template.py")
 PLACEHOLDER_END = "# ---- end of placeholders ----\n"
 KINEMATICS = (("_values", "values_full"), ("_values_nj", "values_nj"), ("_positions", "positions"))
 _LOCK = threading.Lock()
+MAX_STEP = 0.25  # = prismgen.solver.SolverOptions.max_step (tests check they agree)
 
 
 @functools.cache
@@ -156,6 +157,7 @@ def _tables(mod: types.ModuleType) -> str:
         f"CP = {int(mod._CP)}",
         f"MAXM = {max([len(c) for c in seg_cols] + [1])}",
         "LENGTH_ROW_SCALE = 1.0e3",
+        f"MAX_STEP = {float(MAX_STEP)!r}",
         f"J_ROW = {_int_array(j_idx // nq)}",
         f"J_COL = {_int_array(j_idx % nq)}",
         f"H_ROW = {_int_array(h_idx // (nq * nq))}",

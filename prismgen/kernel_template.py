@@ -29,6 +29,7 @@ prange = range  # numba.prange
 
 NQ = NB = NC = NP = NX = NI = N_N = N_J = NV = NSEG = NSC = NH = NM = CP = MAXM = 0
 LENGTH_ROW_SCALE = 1.0e3
+MAX_STEP = 0.25
 J_ROW = J_COL = H_ROW = H_A = H_B = H_SRC = SEG_A = SEG_B = SEG_CABLE = np.zeros(0, np.intp)
 SEG_PTR = SEG_COLS = MASS_K = MASS_I = np.zeros(0, np.intp)
 MASS_W = CLOSURE_LEN = np.zeros(0)
@@ -427,10 +428,25 @@ def _workspace(nx_total):
 
 
 @_jit
+def _step_cap(dx):
+    """The largest step fraction <= 1 that keeps every coordinate's change within MAX_STEP
+    (solver.SolverOptions.max_step: Newton walks to the equilibrium nearest its start)."""
+    big = 0.0
+    for i in range(NQ):
+        a = abs(dx[i])
+        if a > big:
+            big = a
+    if big > MAX_STEP:
+        return MAX_STEP / big
+    return 1.0
+
+
+@_jit
 def newton1(x, p, tol, max_iter, rate, lu, piv, have_lu, x_alt, work):
     """Newton at one configuration, in place on x, as prismgen.batch.newton_batch_numpy:
 
-    - a Newton step halves a full step (at most 11 times) until the scaled merit decreases;
+    - a Newton step, capped at MAX_STEP in every coordinate, is halved (at most 11 times)
+      until the scaled merit decreases; chord steps are capped the same way;
     - after a full step that cut the scaled residual to `rate` or less, and from a given
       factorization (have_lu: lu, piv of a nearby Jacobian), the next steps are chord
       steps with that factorization while each cuts the residual to `rate` or less; the
@@ -461,8 +477,9 @@ def newton1(x, p, tol, max_iter, rate, lu, piv, have_lu, x_alt, work):
             for i in range(NX):
                 dx[i] = -r[i] / scale[i]
             _lu_apply(lu, piv, dx)
+            cap = _step_cap(dx)
             for i in range(NX):
-                xt[i] = x[i] + dx[i]
+                xt[i] = x[i] + cap * dx[i]
             nt, mt = _scaled_residual(xt, p, scale, vnj, rt, coef, length)
             if nt <= rate * norm:
                 for i in range(NX):
@@ -479,7 +496,7 @@ def newton1(x, p, tol, max_iter, rate, lu, piv, have_lu, x_alt, work):
         for i in range(NX):
             dx[i] = -r[i] / scale[i]
         _lu_apply(lu, piv, dx)
-        alpha = 1.0
+        alpha = _step_cap(dx)
         mt = math.nan
         nt = math.nan
         for _h in range(12):

@@ -20,8 +20,10 @@ gives the same row wherever it runs):
    the top bars' tips) against a force there: vertical, and the softest lateral direction;
 5. the workspace: the top point over a grid of servo positions (every actuated cable's
    held length, or rest length, offset over servo_range_m in `steps` levels; a
-   deterministic sample of max_points when the full grid is larger), counting the points
-   that are converged, stable and where no held cable pushes.
+   deterministic sample of max_points when the full grid is larger), each reached by
+   continuation along the straight servo path from the equilibrium (WORKSPACE_STEPS
+   batched steps), counting the points that are converged, stable and where no held
+   cable pushes.
 
 `run_sweep` writes one JSON per design into DIR/designs/ as it finishes (so a sweep is
 resumable: designs done with the same options are skipped), then DIR/designs.csv in grid
@@ -81,6 +83,7 @@ RESULT_KEYS = (
 )
 CSV_COLUMNS = ("design_id", *GRID_KEYS, *RESULT_KEYS)
 FLOAT_DIGITS = 10  # significant digits in designs.csv (rows agree across machines)
+WORKSPACE_STEPS = 4  # continuation steps from the equilibrium to each servo grid point
 
 
 class SweepSpecError(schema.SchemaError):
@@ -308,8 +311,18 @@ def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> di
     )
     cols = [mod.INPUT_NAMES.index(s) for s in servos]
     p_batch = np.tile(base.p, (offsets.shape[0], 1))
-    p_batch[:, cols] += offsets
-    x, conv, _norm = robot.solve_batch(p_batch, base.x)
+    # continuation along the straight servo path from the equilibrium, each step from the
+    # last: the points stay on its branch (a point whose step fails is not reached)
+    x = np.tile(base.x, (offsets.shape[0], 1))
+    conv = np.ones(offsets.shape[0], dtype=bool)
+    for k in range(1, WORKSPACE_STEPS + 1):
+        p_batch[:, cols] = base.p[cols] + (k / WORKSPACE_STEPS) * offsets
+        rows = np.flatnonzero(conv)
+        if not rows.size:
+            break
+        xk, ck, _norm = robot.solve_batch(p_batch[rows], x[rows])
+        x[rows] = xk
+        conv[rows] = ck
     stable = np.zeros(conv.shape, dtype=bool)
     if conv.any():
         stable[conv], _ = batch.stability_batch(mod, x[conv], p_batch[conv])
@@ -483,6 +496,8 @@ def write_plot(path: Path, rows: list[dict]) -> bool:
         and r.get("converged")
         and r.get("stable")
         and (r.get("workspace_points") or 0) > 0
+        and 0 < r.get("stiffness_z_n_per_m", math.nan) < math.inf
+        and r.get("workspace_volume_m3", 0) > 0
     ]
     if not pts:
         return False
@@ -512,11 +527,15 @@ def write_plot(path: Path, rows: list[dict]) -> bool:
             lw=1,
             label="Pareto front",
         )
-    if all(r["stiffness_z_n_per_m"] > 0 for r in pts):
-        ax.set_xscale("log")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
     ax.set_xlabel("vertical stiffness of the top point (N/m)")
     ax.set_ylabel("workspace volume (cm^3, stable points)")
-    ax.set_title(f"{len(pts)} stable designs with a workspace")
+    ax.set_title(
+        f"{len(pts)} stable designs with a workspace volume "
+        "(rigid ones, infinitely stiff, not shown)",
+        fontsize=10,
+    )
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)

@@ -235,3 +235,9 @@ def test_kernel_files_live_in_the_cache():
     assert path.exists()
     text = path.read_text()
     assert "BODY_SHA256 = " + loaded.module.BODY_SHA256 in text
+
+
+def test_step_cap_is_the_scalar_solvers():
+    from prismgen import solver
+
+    assert fast.MAX_STEP == batch.MAX_STEP == solver.SolverOptions.max_step
