@@ -852,6 +852,7 @@ MY_COMMANDS = (
     "calibrate",
     "plot",
     "export",
+    "sweep",
 )
 
 

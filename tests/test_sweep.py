@@ -3,6 +3,7 @@ failures, local processes and a Dask LocalCluster giving the same designs.csv.""
 
 from __future__ import annotations
 
+import json
 import math
 import os
 from pathlib import Path
@@ -296,9 +297,15 @@ def test_processes_and_dask_give_the_same_table(tmp_path):
     env = {k: "1" for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "NUMBA_NUM_THREADS")}
     saved = {k: os.environ.get(k) for k in env}
     os.environ.update(env)
+    # the workers' own, empty cache: the client's generated modules must reach them
+    worker_cache = tmp_path / "worker-cache"
     try:
         with distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            env={"PRISMGEN_CACHE_DIR": str(worker_cache)},
         ) as cluster:
             on_dask = sweep.run_sweep(
                 spec, tmp_path / "dask", scheduler=cluster.scheduler_address, progress=False
@@ -308,6 +315,14 @@ def test_processes_and_dask_give_the_same_table(tmp_path):
             os.environ.pop(k, None) if v is None else os.environ.__setitem__(k, v)
     assert on_dask.failed == 0 and on_dask.evaluated == 4
     assert _csv(tmp_path / "dask" / "designs.csv") == expected
+    # shipped with the tasks, not generated again there
+    shipped = sorted(p.name for p in (worker_cache / "codegen" / "content").glob("*.py"))
+    assert shipped == sorted(
+        p.name for p in modcache.content_dir().glob("*.py") if p.name in shipped
+    )
+    assert len(shipped) == 4
+    rows = [json.loads(p.read_text()) for p in (tmp_path / "dask" / "designs").glob("*.json")]
+    assert all(r["seconds"]["generate_s"] == 0.0 for r in rows)
     rows = sweep.read_csv_rows(tmp_path / "dask" / "designs.csv")
     assert {r["pattern"] for r in rows} == {"paper", "snelson"}
     assert all(math.isfinite(float(r["min_clearance_m"])) for r in rows)

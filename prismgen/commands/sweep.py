@@ -63,8 +63,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         action="store_true",
         help="evaluate again the designs recorded as failed (default: skip them too)",
     )
-    p.add_argument("--no-plots", action="store_true", help="do not write DIR/pareto.png")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--no-plots", action="store_true", help="do not write DIR/pareto.png (default: write it)"
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress bar (default: one on stderr)")
     p.set_defaults(func=cmd_sweep)
 
 
