@@ -509,15 +509,20 @@ def write_plot(path: Path, rows: list[dict]) -> bool:
     fig, ax = plt.subplots(figsize=(7, 5))
     sides = sorted({r["sides"] for r in pts})
     cmap = plt.get_cmap("viridis", max(2, len(sides)))
+    markers = {"paper": "o", "snelson": "^"}
     for i, s in enumerate(sides):
-        sel = [r for r in pts if r["sides"] == s]
-        ax.scatter(
-            [r["stiffness_z_n_per_m"] for r in sel],
-            [r["workspace_volume_m3"] * 1e6 for r in sel],
-            color=cmap(i),
-            s=18,
-            label=f"P = {s}",
-        )
+        for pattern, marker in markers.items():
+            sel = [r for r in pts if r["sides"] == s and r["pattern"] == pattern]
+            if not sel:
+                continue
+            ax.scatter(
+                [r["stiffness_z_n_per_m"] for r in sel],
+                [r["workspace_volume_m3"] * 1e6 for r in sel],
+                color=cmap(i),
+                marker=marker,
+                s=18,
+                label=f"P = {s}, {pattern}",
+            )
     front = sorted((r for r in pts if r.get("pareto")), key=lambda r: r["stiffness_z_n_per_m"])
     if front:
         ax.plot(
@@ -536,7 +541,7 @@ def write_plot(path: Path, rows: list[dict]) -> bool:
         "(rigid ones, infinitely stiff, not shown)",
         fontsize=10,
     )
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
