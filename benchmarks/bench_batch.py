@@ -43,28 +43,25 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from prismgen import fast  # noqa: E402
+from prismgen import fast, formfind  # noqa: E402
 from prismgen.api import Robot  # noqa: E402
 
-RIG = {
-    "a1.law": "length",
-    "a2.law": "length",
-    "a3.law": "length",
-    "p1.law": "spring",
-    "p2.law": "spring",
-    "p3.law": "spring",
-}
 SERVOS = ("a1.length", "a2.length", "a3.length")
 
 
 def servo_sweep(robot: Robot, rig, n: int, seed: int = 0) -> np.ndarray:
     mod = robot.module
-    p_rig = robot.input_vector(robot.effective_topology(RIG, rig))
+    p_rig = robot.input_vector(robot.effective_topology(rig_laws(robot), rig))
     rng = np.random.default_rng(seed)
     p_batch = np.tile(p_rig, (n, 1))
     for name in SERVOS:
         p_batch[:, mod.INPUT_NAMES.index(name)] += rng.uniform(-0.002, 0.002, n)
     return p_batch
+
+
+def rig_laws(robot: Robot) -> dict[str, str]:
+    """The rig actuation: actives held at their lengths, passives springs."""
+    return formfind.rig_overrides(robot.topology)
 
 
 def median_time(fn, repeats: int) -> float:
@@ -97,7 +94,7 @@ def main(argv: list[str] | None = None) -> int:
     for name, robot in robots.items():
         t = time.perf_counter()
         base = robot.solve()
-        rigs[name] = robot.solve(RIG, guess=base)
+        rigs[name] = robot.solve(rig_laws(robot), guess=base)
         assert rigs[name].converged, rigs[name].reason
         if name == "compiled":  # compile (or load from the cache) before timing
             robot.solve_batch(servo_sweep(robot, rigs[name], 64), rigs[name].x)
@@ -123,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     }
 
     # warm single solve: one servo step from the previous equilibrium
-    over = dict(RIG, **{"a1.length": rig.cables["a1"].length_m + 1e-4})
+    over = dict(rig_laws(loaded), **{"a1.length": rig.cables["a1"].length_m + 1e-4})
     step_p = robots["numpy"].input_vector(robots["numpy"].effective_topology(over, rig))[None]
     n_warm = 300 if args.quick else 2000
     warm, certified = {}, {}

@@ -37,6 +37,7 @@ import numpy as np
 
 from prismgen import paths
 from prismgen.errors import PrismgenError
+from prismgen.safeio import atomic_write_text
 
 log = logging.getLogger(__name__)
 
@@ -253,9 +254,8 @@ def kernels(mod: types.ModuleType) -> types.ModuleType:
             return cached
         if not path.exists():
             path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(kernel_source(mod))
-            os.replace(tmp, path)  # atomic: processes sharing the cache never see half a file
+            # atomic: processes sharing the cache never see half a file
+            atomic_write_text(path, kernel_source(mod), what="kernel file")
         name = f"prismgen_kernels_{path.stem}"
         spec = importlib.util.spec_from_file_location(name, path)
         assert spec and spec.loader
@@ -276,24 +276,19 @@ SCALAR_FUNCTIONS = (
 )
 
 
-def compiled_before(mod: types.ModuleType) -> bool:
-    """True when this machine's cache holds the machine code of the module's scalar kernels."""
+SCALAR_KERNELS = ("residual", "residual_and_jacobians")
+BATCH_KERNELS = ("newton_batch", "residual_batch")
+
+
+def compiled_before(mod: types.ModuleType, functions: tuple[str, ...] = SCALAR_KERNELS) -> bool:
+    """True when this machine's cache holds the machine code of these kernels of the module
+    (by default the single-configuration ones)."""
     path = kernel_path(mod)
     cache = path.parent / "__pycache__"
-    return all(
-        any(cache.glob(f"{path.stem}.{fn}-*.nbi")) for fn in ("residual", "residual_and_jacobians")
-    )
+    return all(any(cache.glob(f"{path.stem}.{fn}-*.nbi")) for fn in functions)
 
 
 AUTO_MIN_BATCH = 100_000  # "auto" compiles for a batch this large (the compilation pays)
-
-
-def _compiled_before_batch(mod: types.ModuleType) -> bool:
-    path = kernel_path(mod)
-    cache = path.parent / "__pycache__"
-    return all(
-        any(cache.glob(f"{path.stem}.{fn}-*.nbi")) for fn in ("newton_batch", "residual_batch")
-    )
 
 
 def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
@@ -321,13 +316,14 @@ def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
         return built[0]
 
     view.get_kernels = get_kernels
-    ready = [scalar]  # batched kernels in use: always with "numba", else once they pay
+    # batched kernels in use: always with "numba"; in "auto" when this machine has compiled
+    # them before (looked up once, here), else from the first batch large enough to pay
+    ready = [scalar or compiled_before(mod, BATCH_KERNELS)]
 
     def compiled_for(rows: int) -> bool:
         """Whether a batch of `rows` configurations uses the compiled kernels: always once
-        this view has used them; in "auto" when the batch has AUTO_MIN_BATCH rows or more, or
-        this machine has compiled the batched kernels before."""
-        if not ready[0] and (rows >= AUTO_MIN_BATCH or _compiled_before_batch(mod)):
+        this view has used them, else when the batch has AUTO_MIN_BATCH rows or more."""
+        if not ready[0] and rows >= AUTO_MIN_BATCH:
             ready[0] = True
         return ready[0]
 

@@ -51,6 +51,17 @@ def positions(q, out):  # the generated _positions
 
 
 @_jit
+def _segment(v, s):
+    """Segment s from the point positions in v: (3 a, 3 b, d = N_a - N_b, |d|)."""
+    a3 = 3 * SEG_A[s]
+    b3 = 3 * SEG_B[s]
+    d0 = v[a3] - v[b3]
+    d1 = v[a3 + 1] - v[b3 + 1]
+    d2 = v[a3 + 2] - v[b3 + 2]
+    return a3, b3, d0, d1, d2, math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+
+
+@_jit
 def _residual_from(x, p, v, r, coef, length):
     """Residual r (NX) from the kinematics values v; leaves the point forces in coef
     (NP*3, the generalized-force coefficients) and the cable lengths in length (NC)."""
@@ -69,12 +80,7 @@ def _residual_from(x, p, v, r, coef, length):
         coef[k3 + 1] -= mk * g1
         coef[k3 + 2] -= mk * g2
     for s in range(NSEG):
-        a3 = 3 * SEG_A[s]
-        b3 = 3 * SEG_B[s]
-        d0 = v[a3] - v[b3]
-        d1 = v[a3 + 1] - v[b3 + 1]
-        d2 = v[a3 + 2] - v[b3 + 2]
-        ls = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        a3, b3, d0, d1, d2, ls = _segment(v, s)
         if s < NSC:
             c = SEG_CABLE[s]
             w = x[t0 + c]
@@ -127,12 +133,7 @@ def _jacobian_from(x, p, v, r, jx, coef, length, j3, gl, gs, grad):
         for q in range(NQ):
             gl[c, q] = 0.0
     for s in range(NSEG):
-        a3 = 3 * SEG_A[s]
-        b3 = 3 * SEG_B[s]
-        d0 = v[a3] - v[b3]
-        d1 = v[a3 + 1] - v[b3 + 1]
-        d2 = v[a3 + 2] - v[b3 + 2]
-        ls = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        a3, b3, d0, d1, d2, ls = _segment(v, s)
         e0 = d0 / ls
         e1 = d1 / ls
         e2 = d2 / ls
@@ -259,12 +260,7 @@ def cable_lengths(q):
     positions(q, v)
     length = np.zeros(NC)
     for s in range(NSC):
-        a3 = 3 * SEG_A[s]
-        b3 = 3 * SEG_B[s]
-        d0 = v[a3] - v[b3]
-        d1 = v[a3 + 1] - v[b3 + 1]
-        d2 = v[a3 + 2] - v[b3 + 2]
-        length[SEG_CABLE[s]] += math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        length[SEG_CABLE[s]] += _segment(v, s)[5]
     return length
 
 
@@ -587,26 +583,3 @@ def anchor_data(XA, PA, cols):
             for i in range(NX):
                 a_tan[a, i, j] = col[i]
     return a_lu, a_piv, a_tan, ok
-
-
-@_jit
-def lu_factor(a):
-    """(lu, piv, ok): _lu_factor of a copy of a (scipy.linalg.lu_factor's layout)."""
-    lu = np.ascontiguousarray(a).copy()
-    piv = np.empty(a.shape[0], np.intp)
-    ok = _lu_factor(lu, piv)
-    return lu, piv, ok
-
-
-@_jit
-def lu_solve(lu, piv, b):
-    """Solve with lu_factor's factors for the columns of b (n, m)."""
-    out = np.empty(b.shape)
-    col = np.empty(b.shape[0])
-    for j in range(b.shape[1]):
-        for i in range(b.shape[0]):
-            col[i] = b[i, j]
-        _lu_apply(lu, piv, col)
-        for i in range(b.shape[0]):
-            out[i, j] = col[i]
-    return out

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import os
 import re
 import threading
 from pathlib import Path
@@ -21,6 +20,7 @@ from types import ModuleType
 
 import prismgen
 from prismgen import codegen, paths
+from prismgen.safeio import atomic_write_text
 from prismgen.topology import Topology
 
 _LOADED: dict[str, ModuleType] = {}
@@ -79,10 +79,7 @@ def load(topology: Topology, formulation: str = "general") -> tuple[ModuleType, 
         text = path.read_text() if path.exists() else None
         if text is None or not _body_ok(text):
             text = codegen.render(topology, formulation)
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.{threading.get_ident()}.tmp")
-            tmp.write_text(text)
-            os.replace(tmp, path)
+            _write(path, text)
             generated = True
         module = codegen._import_file(path, f"prismgen_content_{path.stem}")
         _LOADED[key] = module
@@ -103,8 +100,11 @@ def install(topology: Topology, text: str, formulation: str = "general") -> bool
         return False
     if header.get("GENERATOR_SHA256") != codegen.generator_sha256(formulation):
         return False
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(f".{os.getpid()}.{threading.get_ident()}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    _write(path, text)
     return True
+
+
+def _write(path: Path, text: str) -> None:
+    """Atomically (workers sharing a cache never read half a module)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(path, text, what="generated module")

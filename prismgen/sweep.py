@@ -44,7 +44,7 @@ import math
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -225,11 +225,11 @@ def _points_batch(mod, q: np.ndarray, idx: list[int]) -> np.ndarray:  # noqa: AN
     return pts[:, idx].mean(axis=1)
 
 
-def _stiffness(mod, x: np.ndarray, p: np.ndarray, idx: list[int]) -> tuple[float, float]:  # noqa: ANN001
+def _stiffness(mod, x: np.ndarray, p: np.ndarray, jc: np.ndarray) -> tuple[float, float]:  # noqa: ANN001
     """(vertical, softest lateral) stiffness in N/m of the top point. The residual's force
     rows are minus the generalized forces, so a force f there enters as r(x) - Jc^T f = 0
-    and the compliance is C = Jc [J^-1]_qq Jc^T (positive definite when stable)."""
-    _c, jc = _point_jacobian(mod, x[: mod.NQ], idx)
+    and the compliance is C = Jc [J^-1]_qq Jc^T (positive definite when stable); jc is the
+    top point's Jacobian (3, NQ)."""
     jac = mod.residual_D_unknowns(x, p)
     rhs = np.zeros((mod.NX, 3))
     rhs[: mod.NQ] = jc.T
@@ -338,7 +338,6 @@ def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> di
         workspace_converged=int(conv.sum()),
         workspace_volume_m3=vol,
         workspace_span_m=span,
-        workspace_equilibria=int(offsets.shape[0]),
     )
     return out
 
@@ -403,12 +402,12 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     row["bar_collisions"] = len(formfind._bar_collisions(report))
     label, idx = _top_point(robot, topology)
     row["top_point"] = label
-    c, _j = _point_jacobian(robot.module, base.x[: robot.module.NQ], idx)
+    c, jc = _point_jacobian(robot.module, base.x[: robot.module.NQ], idx)
     row["top_z_m"] = float(c[2])
     if st is not None and st.dof == 0:  # held lengths and bars fix every coordinate: rigid
         kz = klat = math.inf
     else:
-        kz, klat = _stiffness(robot.module, base.x, base.p, idx)
+        kz, klat = _stiffness(robot.module, base.x, base.p, jc)
     row["stiffness_z_n_per_m"], row["stiffness_lateral_n_per_m"] = kz, klat
     if base.slack:
         row["reason"] = f"slack at the equilibrium: {', '.join(base.slack)}"
@@ -761,7 +760,7 @@ def run_sweep(
         "stable": sum(bool(r.get("stable")) for r in rows),
         "seconds": elapsed,
         "designs_per_s": len(todo) / elapsed if elapsed > 0 and todo else None,
-        "workspace_equilibria": sum(int(r.get("workspace_equilibria") or 0) for r in rows),
+        "workspace_equilibria": sum(int(r.get("workspace_samples") or 0) for r in rows),
         "backend": backend,
         "scheduler": scheduler or f"local processes ({workers or os.cpu_count()})",
         "options": options,
@@ -788,10 +787,4 @@ def read_csv_rows(path: str | os.PathLike[str]) -> list[dict[str, str]]:
         return list(csv.DictReader(fh))
 
 
-__all__: Iterable[str] = (
-    "SweepSpec",
-    "designs",
-    "evaluate_design",
-    "load_spec",
-    "run_sweep",
-)
+__all__ = ["SweepSpec", "designs", "evaluate_design", "load_spec", "run_sweep"]

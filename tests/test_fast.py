@@ -12,18 +12,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from prismgen import batch, fast
+from prismgen import batch, fast, formfind, paths
 from prismgen.api import Robot
 from prismgen.errors import PrismgenError
+from prismgen.loader import load_topology
 
-RIG = {
-    "a1.law": "length",
-    "a2.law": "length",
-    "a3.law": "length",
-    "p1.law": "spring",
-    "p2.law": "spring",
-    "p3.law": "spring",
-}
+# the rig actuation of the paper robot: actives held at their lengths, passives springs
+RIG = formfind.rig_overrides(
+    load_topology(paths.shipped_dir("topologies") / "paper_triangular_2stage.yaml")
+)
 # shipped general modules: plates with rotation parameters, universal joints, point bars
 # with length constraints (snelson: springs only)
 TOPOLOGIES = ("paper_triangular_2stage", "snelson_p3", "prism_p3_l1_plate")
@@ -225,8 +222,6 @@ def test_paper_formulation_stays_numpy():
 
 @needs_numba
 def test_kernel_files_live_in_the_cache():
-    from prismgen import paths
-
     loaded = Robot.load("snelson_p3")
     kmod = fast.kernels(fast.reference(loaded.module))
     path = fast.kernel_path(fast.reference(loaded.module))
