@@ -4,7 +4,7 @@ The case is the paper robot's servo sweep: the rig actuation (actives held at th
 lengths, passives springs, the saddle held), 10,000 configurations with the three active
 lengths each offset uniformly within +-2 mm of the rig equilibrium (seeded), solved by
 `Robot.solve_batch` from that equilibrium. Both backends run the same iteration
-(prismgen.batch.newton_batch_numpy and the kernel's newton1); the run checks that they
+(prismgen.statics.batch.newton_batch_numpy and the kernel's newton1); the run checks that they
 converge on the same configurations and agree to 1e-9 (relative) before timing.
 
 Warm single solve: one servo step (a1 +0.1 mm) from the previous equilibrium, the way a
@@ -43,8 +43,9 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from prismgen import fast, formfind  # noqa: E402
 from prismgen.api import Robot  # noqa: E402
+from prismgen.fast import kernels as fast  # noqa: E402
+from prismgen.formfind import finder as formfind
 
 SERVOS = ("a1.length", "a2.length", "a3.length")
 

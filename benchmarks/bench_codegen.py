@@ -30,11 +30,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import median_time, table  # noqa: E402
 
 from prismgen.api import Robot  # noqa: E402
-from prismgen.codegen import generate, load_generated  # noqa: E402
-from prismgen.families import prism  # noqa: E402
-from prismgen.loader import load_topology  # noqa: E402
-from prismgen.paper_robot import PaperRobot  # noqa: E402
-from prismgen.registry import shipped_topology_paths  # noqa: E402
+from prismgen.model.families import prism  # noqa: E402
+from prismgen.model.loader import load_topology  # noqa: E402
+from prismgen.model.registry import shipped_topology_paths  # noqa: E402
+from prismgen.paper.robot import PaperRobot  # noqa: E402
+from prismgen.symbolic.codegen import generate, load_generated  # noqa: E402
 
 PAPER_NAME = "paper_triangular_2stage"
 B = 1000

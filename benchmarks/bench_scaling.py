@@ -3,7 +3,7 @@ L = 1..6 = 120 rows.
 
 Per member: the unknowns of the runtime model (coordinates + constraint multipliers + cable
 tensions) and of the symmetric reduction form-finding solves first; the form-finding time
-(`prism(P, L, pattern)`: the geometric guess, then prismgen.formfind); the code generation
+(`prism(P, L, pattern)`: the geometric guess, then prismgen.formfind.finder); the code generation
 time (sympy -> NumPy module); then the check with the runtime (`Robot.solve` from the
 member's guess, the rig actuation for pattern paper): converged, balance certificate,
 distance between the guess and the solved posture, stability, the closest two bars (surface
@@ -41,9 +41,9 @@ import sympy  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import table  # noqa: E402
 
-from prismgen import formfind  # noqa: E402
-from prismgen.codegen import generate  # noqa: E402
-from prismgen.families import ACTIVE_TENSION_N, prism  # noqa: E402
+from prismgen.formfind import finder as formfind  # noqa: E402
+from prismgen.model.families import ACTIVE_TENSION_N, prism  # noqa: E402
+from prismgen.symbolic.codegen import generate  # noqa: E402
 
 PATTERNS = ("paper", "snelson")
 SIDES = tuple(range(3, 13))
@@ -108,7 +108,7 @@ def member(pattern: str, p: int, ll: int, profile: bool, runtime: bool = True) -
 def _model_only(out: dict, topo) -> dict:  # noqa: ANN001
     """Without code generation: the posture re-checked in the form-finding's node model
     (equilibrium residual, stability under the actuation, clearance), as a RuntimeCheck."""
-    from prismgen.clearance import clearance
+    from prismgen.statics.clearance import clearance
 
     out["name"] = topo.name
     out["NX"] = unknowns(topo)

@@ -202,7 +202,7 @@ def main() -> int:
         f"of the {agreement(mod, ours.x, base.x) * 1e3:.3f} mm the posture moves"
     )
     # the balance certificate, part of every converged result (and of the times below)
-    from prismgen.certificate import certify
+    from prismgen.statics.certificate import certify
 
     q_w, nq, nb = ours.x[: mod.NQ], mod.NQ, mod.NB
     nodes_w = mod.node_positions(q_w)

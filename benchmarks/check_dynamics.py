@@ -28,11 +28,11 @@ import time
 
 import mujoco
 
-from prismgen import dynamics as D
 from prismgen.api import Robot
-from prismgen.mjcf import MjcfOptions
-from prismgen.reference import RIG
-from prismgen.registry import shipped_topology_paths
+from prismgen.model.registry import shipped_topology_paths
+from prismgen.reference.report import RIG
+from prismgen.sim import dynamics as D
+from prismgen.sim.mjcf import MjcfOptions
 
 NODE_TOL_M = 1e-5
 TENSION_TOL_N = 0.01

@@ -17,7 +17,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
 
 from distributed import LocalCluster  # noqa: E402
 
-from prismgen import sweep  # noqa: E402
+from prismgen.sweep import run as sweep  # noqa: E402
 
 
 def main(argv: list[str]) -> int:

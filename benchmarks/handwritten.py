@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from prismgen.topology import Topology
+from prismgen.model.topology import Topology
 
 BOTTOM = ("b11", "b12", "b13")
 TOP = ("b21", "b22", "b23")

@@ -25,8 +25,8 @@ except ImportError:  # run from a checkout without installing
 
 import numpy as np
 
-from prismgen import viz
 from prismgen.api import Robot
+from prismgen.io import plots as viz
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"

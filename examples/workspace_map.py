@@ -24,9 +24,9 @@ except ImportError:  # run from a checkout without installing
 
 import numpy as np
 
-from prismgen import viz
 from prismgen.api import Robot
-from prismgen.clearance import clearance
+from prismgen.io import plots as viz
+from prismgen.statics.clearance import clearance
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"

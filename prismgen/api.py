@@ -5,8 +5,8 @@
     ik = robot.ik(target=(0.0, 0.0, 1.55))
 
 `Robot` is the thin face: it loads, applies --set overrides and builds input vectors and
-guesses; the work lives in a module each: prismgen.equilibrium (solve and results),
-prismgen.ik, prismgen.motion, prismgen.batch. Runs only generated code; sympy is imported
+guesses; the work lives in a module each: prismgen.statics.equilibrium (solve and results),
+prismgen.statics.ik, prismgen.statics.motion, prismgen.statics.batch. Runs only generated code; sympy is imported
 only when a module must be (re)generated.
 """
 
@@ -21,19 +21,19 @@ from types import ModuleType
 
 import numpy as np
 
-from prismgen import batch, equilibrium, ik, motion
-from prismgen import solver as S
-from prismgen.certificate import CertificatePlan
-from prismgen.equilibrium import (  # noqa: F401 - part of the public namespace
+from prismgen.errors import SolverInputError
+from prismgen.model.rotations import mrp_of, rotation_xyz
+from prismgen.model.topology import CABLE_QUANTITIES, LAWS, Topology
+from prismgen.statics import batch, equilibrium, ik, motion
+from prismgen.statics import solver as S
+from prismgen.statics.certificate import CertificatePlan
+from prismgen.statics.equilibrium import (  # noqa: F401 - part of the public namespace
     INDETERMINATE_RCOND,
     LAW_INPUT_QUANTITY,
     _as_float,
     checked_value,
 )
-from prismgen.errors import SolverInputError
-from prismgen.ik import SINGULAR_RATIO  # noqa: F401 - part of the public namespace
-from prismgen.rotations import mrp_of, rotation_xyz
-from prismgen.topology import CABLE_QUANTITIES, LAWS, Topology
+from prismgen.statics.ik import SINGULAR_RATIO  # noqa: F401 - part of the public namespace
 
 GEOMETRY_FIELDS = ("length",)
 
@@ -59,11 +59,11 @@ class Robot:
         formulation: str = "general",
         backend: str | None = None,
     ):
-        from prismgen import fast
+        from prismgen.fast import kernels as fast
 
         self.topology = topology
         # compiled kernels when numba is installed (backend, else $PRISMGEN_BACKEND: auto,
-        # numpy or numba; see prismgen.fast); the NumPy module stays at fast.reference(...)
+        # numpy or numba; see prismgen.fast.kernels); the NumPy module stays at fast.reference(...)
         self.module = fast.select(module, backend)
         self.formulation = formulation
         self.options = S.SolverOptions()
@@ -76,11 +76,11 @@ class Robot:
     def load(
         cls, path_or_name: str | Path, formulation: str = "general", regenerate: bool = True
     ) -> Robot:
-        from prismgen.codegen import load_generated
+        from prismgen.symbolic.codegen import load_generated
 
         topology = _load_topology(path_or_name)
         if formulation != "general":
-            from prismgen.paper_robot import PaperRobot
+            from prismgen.paper.robot import PaperRobot
 
             return PaperRobot.from_topology(topology, regenerate=regenerate)
         return cls(
@@ -89,7 +89,7 @@ class Robot:
 
     @classmethod
     def from_topology(cls, topology: Topology, regenerate: bool = True) -> Robot:
-        from prismgen.codegen import load_generated
+        from prismgen.symbolic.codegen import load_generated
 
         return cls(topology, load_generated(topology, "general", regenerate=regenerate))
 
@@ -399,7 +399,7 @@ class Robot:
     ) -> S.EquilibriumResult:
         """Forward equilibrium for the file's inputs with `overrides` applied.
 
-        The work is done by prismgen.equilibrium.solve.
+        The work is done by prismgen.statics.equilibrium.solve.
         """
         return equilibrium.solve(self, overrides, guess, topology, stability)
 
@@ -471,7 +471,7 @@ class Robot:
     ) -> S.EquilibriumResult:
         """Inputs and posture that put the plate at `target` (the paper's Eqs. 27-29, nonlinear).
 
-        The work is done by prismgen.ik.ik.
+        The work is done by prismgen.statics.ik.ik.
         """
         return ik.ik(self, target, overrides, guess, plate, orientation, free_inputs, first_step)
 
@@ -480,7 +480,7 @@ class Robot:
     ) -> np.ndarray:
         """d outputs / d inputs along the equilibrium manifold (Eq. 26 restricted).
 
-        The work is done by prismgen.ik.sensitivity.
+        The work is done by prismgen.statics.ik.sensitivity.
         """
         return ik.sensitivity(self, result, outputs, inputs)
 
@@ -493,7 +493,7 @@ class Robot:
     ) -> dict[str, float]:
         """The paper's Eq. 29: Delta-inputs for a Delta plate position, at an equilibrium.
 
-        The work is done by prismgen.ik.differential_ik.
+        The work is done by prismgen.statics.ik.differential_ik.
         """
         return ik.differential_ik(self, result, delta_targets, free_inputs, plate)
 
@@ -508,7 +508,7 @@ class Robot:
     ) -> list[S.EquilibriumResult]:
         """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
 
-        The work is done by prismgen.motion.motion.
+        The work is done by prismgen.statics.motion.motion.
         """
         return motion.motion(self, rows, mode, overrides, progress, max_depth)
 
@@ -518,12 +518,12 @@ class Robot:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Newton on many input vectors at once (batched generated code).
 
-        The work is done by prismgen.batch.solve_batch.
+        The work is done by prismgen.statics.batch.solve_batch.
         """
         return batch.solve_batch(self, p_batch, x0, tol, max_iter)
 
 
 def _load_topology(path_or_name: str | Path) -> Topology:
-    from prismgen.registry import load_any
+    from prismgen.model.registry import load_any
 
     return load_any(str(path_or_name))

@@ -27,9 +27,10 @@ from pathlib import Path
 
 import pytest
 
-from prismgen import codegen, paths
-from prismgen.loader import load_topology
-from prismgen.registry import shipped_topology_paths
+from prismgen import paths
+from prismgen.model.loader import load_topology
+from prismgen.model.registry import shipped_topology_paths
+from prismgen.symbolic import codegen
 
 HERE = Path(__file__).resolve().parent
 PLUGIN_SRC = HERE / "plugin_pkg"

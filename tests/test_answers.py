@@ -1,6 +1,6 @@
 """Every answer right or flagged (issue 11): converged results are equilibria.
 
-The check here is written in the test, not taken from prismgen.certificate: virtual work.
+The check here is written in the test, not taken from prismgen.statics.certificate: virtual work.
 From a result's node positions, cable tensions and the constrained bars' forces it builds the
 Lagrangian V(nodes) = weight + sum_c t_c L_c + sum_b lambda_b (|n_a - n_b| - l_b) with the
 reported multipliers fixed, and moves the nodes along every admissible rigid motion (a free
@@ -19,7 +19,7 @@ from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 from prismgen.api import Robot
-from prismgen.registry import shipped_topology_paths
+from prismgen.model.registry import shipped_topology_paths
 
 SHIPPED = {p.stem: p for p in shipped_topology_paths()}
 ROBOTS: dict[str, Robot] = {}
@@ -30,7 +30,7 @@ def robot(name: str) -> Robot:
         if name in SHIPPED:
             ROBOTS[name] = Robot.load(SHIPPED[name])
         else:
-            from prismgen.families import prism
+            from prismgen.model.families import prism
 
             sides, stages, pattern = name.split("-")
             ROBOTS[name] = Robot.from_topology(prism(int(sides), int(stages), pattern))
@@ -153,7 +153,7 @@ def virtual_work_residuals(rb: Robot, res) -> tuple[float, float]:
 
 
 def _fixed_frame(body) -> np.ndarray:
-    from prismgen.rotations import rotation_xyz
+    from prismgen.model.rotations import rotation_xyz
 
     return rotation_xyz(body.euler_xyz)
 
@@ -235,7 +235,7 @@ def test_certificate_fails_on_a_posture_that_is_not_an_equilibrium():
     rb = robot("paper_triangular_2stage")
     good = rb.solve()
     assert good.converged and good.certificate.passed
-    from prismgen.certificate import certify
+    from prismgen.statics.certificate import certify
 
     mod = rb.module
     x = good.x.copy()
@@ -384,7 +384,7 @@ def test_motion_csv_names_the_slack_springs_per_row(tmp_path):
     """Forward motion solves slack springs as slack, and the CSV says which, row by row."""
     import csv
 
-    from prismgen.cli import main
+    from prismgen.cli.app import main
 
     rb = robot("snelson_p3")
     rest = rb.topology.cable("v1_1").rest_length_m
@@ -405,8 +405,8 @@ def test_motion_csv_names_the_slack_springs_per_row(tmp_path):
 
 def test_a_result_above_the_tolerance_is_never_converged():
     """A solver phase that claims convergence above the tolerance is not believed."""
-    from prismgen import equilibrium
-    from prismgen import solver as S
+    from prismgen.statics import equilibrium
+    from prismgen.statics import solver as S
 
     rb = robot("paper_triangular_2stage")
     good = rb.solve()

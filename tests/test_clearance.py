@@ -8,9 +8,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from prismgen.clearance import clearance, segment_distance, segment_distance_sampled, summary
-from prismgen.export import body_node_positions
-from prismgen.topology import Bar, Body, Cable, Topology
+from prismgen.io.export import body_node_positions
+from prismgen.model.topology import Bar, Body, Cable, Topology
+from prismgen.statics.clearance import (
+    clearance,
+    segment_distance,
+    segment_distance_sampled,
+    summary,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
@@ -211,7 +216,7 @@ def _table2_posture(topology: Topology, n1b_x_mm: float = 135.0) -> dict[str, np
 
 @pytest.fixture(scope="module")
 def paper():
-    from prismgen.loader import load_topology
+    from prismgen.model.loader import load_topology
 
     return load_topology(str(PAPER))
 

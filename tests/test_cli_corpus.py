@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from prismgen import cli
-from prismgen import export as X
+from prismgen.cli import app as cli
+from prismgen.io import export as X
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "topologies" / "paper_triangular_2stage.yaml")
@@ -757,7 +757,7 @@ def test_failed_write_leaves_no_partial_file(tmp_path, monkeypatch, capsys):
     def broken(*a, **k):
         raise OSError(28, "No space left on device")
 
-    import prismgen.commands.solve as solve_cmd
+    import prismgen.cli.commands.solve as solve_cmd
 
     monkeypatch.setattr(solve_cmd.json, "dumps", lambda *a, **k: "x" * 100)
     monkeypatch.setattr(os, "fsync", broken)
@@ -768,7 +768,7 @@ def test_failed_write_leaves_no_partial_file(tmp_path, monkeypatch, capsys):
 
 
 def test_csv_reader_line_numbers_bom_crlf_comments(tmp_path):
-    from prismgen import cli_checks as C
+    from prismgen.cli import checks as C
 
     path = tmp_path / "t.csv"
     path.write_bytes(b"\xef\xbb\xbftime,a1.tension\r\n# note\r\n\r\n0,65\r\n1,sixty\r\n")
@@ -859,7 +859,7 @@ MY_COMMANDS = (
 def test_exit_3_for_an_infeasible_posture(tmp_path, monkeypatch, capsys):
     """Converged but infeasible (the result's `feasible` flag) exits 3 and says why; the
     files are still written."""
-    from prismgen.solver import EquilibriumResult
+    from prismgen.statics.solver import EquilibriumResult
 
     monkeypatch.setattr(EquilibriumResult, "feasible", property(lambda self: False))
     (tmp_path / "in.csv").write_text("time,a1.tension,a2.tension,a3.tension\n0,65,65,65\n")
@@ -985,7 +985,7 @@ def test_real_process_prints_one_line(tmp_path, argv):
     env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "cache"))
     env["PRISMGEN_CACHE_DIR"] = str(tmp_path / "cache" / "prismgen")
     proc = subprocess.run(
-        [sys.executable, "-m", "prismgen.cli", *argv],
+        [sys.executable, "-m", "prismgen.cli.app", *argv],
         cwd=tmp_path,
         capture_output=True,
         text=True,

@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from prismgen import codegen, rotations
 from prismgen.api import Robot
 from prismgen.errors import GeneratedCodeError
-from prismgen.loader import load_topology
-from prismgen.registry import shipped_topology_paths
-from prismgen.symbolic import build_model
+from prismgen.model import rotations
+from prismgen.model.loader import load_topology
+from prismgen.model.registry import shipped_topology_paths
+from prismgen.symbolic.derive import build_model, codegen
 
 SHIPPED = shipped_topology_paths()
 IDS = [p.stem for p in SHIPPED]
@@ -227,8 +227,8 @@ def test_degenerate_or_non_finite_input_gives_nan_not_an_exception(generated, mo
 
 def test_shipped_wiring_variants_are_current():
     """The reference's mirrored wirings ship ready-made modules (regenerate them with
-    `python -m prismgen.diagnosis` after a generator change)."""
-    from prismgen.diagnosis import wiring_variants
+    `python -m prismgen.reference.diagnosis` after a generator change)."""
+    from prismgen.reference.diagnosis import wiring_variants
 
     paper = load_topology(shipped_topology_paths()[0].parent / "paper_triangular_2stage.yaml")
     variants = wiring_variants(paper)

@@ -8,9 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from prismgen import diagnosis as D
-from prismgen import paperdata, reference
 from prismgen.api import Robot
+from prismgen.paper import data as paperdata
+from prismgen.reference import diagnosis as D
+from prismgen.reference import report as reference
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from prismgen import export as X
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.io import export as X
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
@@ -27,7 +27,7 @@ TIPS_MM = {  # Table 2's bar tips (n1b with the symmetric reading, as in the top
 
 @pytest.fixture(scope="module")
 def paper():
-    from prismgen.loader import load_topology
+    from prismgen.model.loader import load_topology
 
     return load_topology(str(PAPER))
 
@@ -59,7 +59,7 @@ def check_bounds(bounds, nodes, pad: float) -> None:
 
 
 def test_rotation_matches_the_symbolic_convention():
-    from prismgen.symbolic import euler_xyz
+    from prismgen.symbolic.derive import euler_xyz
 
     angles = (0.3, -0.2, 1.1)
     expected = np.array(euler_xyz(angles).evalf(), dtype=float)

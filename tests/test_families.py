@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from prismgen.errors import PrismgenError
-from prismgen.families import prism, write_prism
-from prismgen.loader import dump_topology, load_topology, load_topology_text, without_source
+from prismgen.model.families import prism, write_prism
+from prismgen.model.loader import dump_topology, load_topology, load_topology_text, without_source
 
 PAPER = Path(__file__).resolve().parent.parent / "topologies" / "paper_triangular_2stage.yaml"
 

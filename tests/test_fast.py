@@ -1,8 +1,8 @@
-"""The compiled kernels (prismgen.fast) against the NumPy modules they are built from.
+"""The compiled kernels (prismgen.fast.kernels) against the NumPy modules they are built from.
 
 Every compiled function is compared with the generated NumPy function it replaces, to
 1e-12 relative to the size of the values; the batched Newton iteration with the NumPy
-reference iteration (prismgen.batch.newton_batch_numpy) on the paper robot's servo sweep,
+reference iteration (prismgen.statics.batch.newton_batch_numpy) on the paper robot's servo sweep,
 plain and seeded by anchors; and the kernel template runs as plain Python too (the same
 code without numba), which checks its logic where numba is missing.
 """
@@ -12,10 +12,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from prismgen import batch, fast, formfind, paths
+from prismgen import paths
 from prismgen.api import Robot
 from prismgen.errors import PrismgenError
-from prismgen.loader import load_topology
+from prismgen.fast import kernels as fast
+from prismgen.formfind import finder as formfind
+from prismgen.model.loader import load_topology
+from prismgen.statics import batch
 
 # the rig actuation of the paper robot: actives held at their lengths, passives springs
 RIG = formfind.rig_overrides(
@@ -212,7 +215,7 @@ def test_backend_choice(monkeypatch):
 
 
 def test_paper_formulation_stays_numpy():
-    from prismgen.paper_robot import PaperRobot
+    from prismgen.paper.robot import PaperRobot
 
     robot = Robot.load("paper_triangular_2stage", formulation="paper")
     assert isinstance(robot, PaperRobot)
@@ -233,6 +236,6 @@ def test_kernel_files_live_in_the_cache():
 
 
 def test_step_cap_is_the_scalar_solvers():
-    from prismgen import solver
+    from prismgen.statics import solver
 
     assert fast.MAX_STEP == batch.MAX_STEP == solver.SolverOptions.max_step

@@ -1,4 +1,4 @@
-"""Form-finding (prismgen.formfind), `prismgen formfind`, and family members that stand
+"""Form-finding (prismgen.formfind.finder), `prismgen formfind`, and family members that stand
 (issue 12). The default run checks the committed members with the node model (no code
 generation) and runs the CLI twice; the slow tests regenerate every committed member and
 confirm it with the runtime solver."""
@@ -13,11 +13,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from prismgen import cli
-from prismgen import formfind as F
-from prismgen.clearance import clearance
-from prismgen.families import prism
-from prismgen.loader import dump_topology, load_topology, without_source
+from prismgen.cli import app as cli
+from prismgen.formfind import finder as F
+from prismgen.model.families import prism
+from prismgen.model.loader import dump_topology, load_topology, without_source
+from prismgen.statics.clearance import clearance
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from prismgen import cli
+from prismgen.cli import app as cli
 
 ROOT = Path(__file__).resolve().parents[1]
 RIG = ROOT / "hardware" / "paper_rig.yaml"

@@ -23,7 +23,7 @@ try:
 except ImportError:
     HAVE_API = False
 
-from prismgen import cli  # noqa: E402
+from prismgen.cli import app as cli  # noqa: E402
 from prismgen.hardware.config import load_rig_config  # noqa: E402
 from prismgen.hardware.rig import open_rig  # noqa: E402
 

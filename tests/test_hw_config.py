@@ -1,5 +1,5 @@
 """Bad rig configs: each is refused before any device opens, with exit 2 and one line that
-names the file, line and column of the bad value (prismgen/schema.py, hardware/config.py).
+names the file, line and column of the bad value (prismgen/model/schema.py, hardware/config.py).
 
 Every case edits the shipped hardware/paper_rig.yaml in one place; the expected line is the
 line of the edit unless the case says otherwise.
@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from prismgen import cli
+from prismgen.cli import app as cli
 from prismgen.hardware.config import load_rig_config
 from prismgen.hardware.errors import RigConfigError
 

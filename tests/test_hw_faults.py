@@ -26,7 +26,7 @@ import pytest
 pytest.importorskip("dynamixel_sdk")
 pytest.importorskip("serial")
 
-from prismgen import cli  # noqa: E402
+from prismgen.cli import app as cli  # noqa: E402
 from prismgen.hardware.config import load_rig_config  # noqa: E402
 from prismgen.hardware.control import Trajectory, run_trajectory  # noqa: E402
 from prismgen.hardware.dynamixel import DynamixelBus  # noqa: E402
@@ -269,7 +269,7 @@ class ExternalRig:
     def run(self, duration: float) -> subprocess.Popen:
         traj = angle_csv(self.tmp / "traj.csv", duration)
         env = dict(os.environ, PYTHONUNBUFFERED="1")
-        cmd = [sys.executable, "-m", "prismgen.cli", "hw", "run", "--config", str(self.config)]
+        cmd = [sys.executable, "-m", "prismgen.cli.app", "hw", "run", "--config", str(self.config)]
         cmd += ["--trajectory", str(traj), "--log", str(self.log)]
         return subprocess.Popen(
             cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env

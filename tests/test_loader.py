@@ -11,16 +11,16 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-import prismgen.cli as cli
+import prismgen.cli.app as cli
 from prismgen.errors import PrismgenError, TopologyError
-from prismgen.loader import (
+from prismgen.model.loader import (
     MAX_BYTES,
     dump_topology,
     load_topology,
     load_topology_text,
     without_source,
 )
-from prismgen.registry import shipped_topology_paths
+from prismgen.model.registry import shipped_topology_paths
 
 HERE = Path(__file__).resolve().parent
 BAD = sorted((HERE / "bad_topologies").glob("*.yaml"))
@@ -298,7 +298,7 @@ def test_cli_subprocess(tmp_path):
     bad = HERE / "bad_topologies" / "bar_length_zero.yaml"
     env = dict(os.environ, PYTHONPATH=str(HERE.parent))
     ok = subprocess.run(
-        [sys.executable, "-m", "prismgen.cli", "validate", str(PAPER)],
+        [sys.executable, "-m", "prismgen.cli.app", "validate", str(PAPER)],
         capture_output=True,
         text=True,
         env=env,
@@ -306,7 +306,7 @@ def test_cli_subprocess(tmp_path):
     assert ok.returncode == 0, ok.stderr
     assert "coordinates  18" in ok.stdout
     res = subprocess.run(
-        [sys.executable, "-m", "prismgen.cli", "validate", str(bad)],
+        [sys.executable, "-m", "prismgen.cli.app", "validate", str(bad)],
         capture_output=True,
         text=True,
         env=env,

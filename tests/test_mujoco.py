@@ -17,13 +17,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from prismgen import cli
-from prismgen import dynamics as D
 from prismgen.api import Robot
-from prismgen.loader import load_topology_text
-from prismgen.mjcf import MjcfOptions, build_mjcf, cable_models, robot_mjcf, rot_x, rot_y
-from prismgen.reference import RIG
-from prismgen.registry import shipped_topology_paths
+from prismgen.cli import app as cli
+from prismgen.model.loader import load_topology_text
+from prismgen.model.registry import shipped_topology_paths
+from prismgen.reference.report import RIG
+from prismgen.sim import dynamics as D
+from prismgen.sim.mjcf import MjcfOptions, build_mjcf, cable_models, robot_mjcf, rot_x, rot_y
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "topologies" / "paper_triangular_2stage.yaml")
@@ -69,7 +69,7 @@ def _unit(v):
 
 def _mixed_posture(topo):
     """Node positions consistent with the mixed topology's bar lengths (not an equilibrium)."""
-    from prismgen.export import body_node_positions
+    from prismgen.io.export import body_node_positions
 
     nodes = body_node_positions(topo.body("base"))
     nodes["t1"] = nodes["n01"] + 1.0 * _unit([0.2, -0.1, 1.0])
@@ -280,7 +280,7 @@ def test_ball_joints_and_bars_on_bar_tips_settle_where_prismgen_says(variant):
     stage's tips) and the one-stage prism with ball joints at the base."""
     import dataclasses
 
-    from prismgen.families import prism
+    from prismgen.model.families import prism
 
     if variant == "snelson_p3_l2":
         topo = prism(3, 2, "snelson")

@@ -17,9 +17,10 @@ from pathlib import Path
 
 import pytest
 
-from prismgen import codegen, paths
+from prismgen import paths
 from prismgen.errors import PrismgenError
-from prismgen.loader import load_topology
+from prismgen.model.loader import load_topology
+from prismgen.symbolic import codegen
 
 ROOT = Path(__file__).resolve().parents[1]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
@@ -68,9 +69,9 @@ def test_wheel_entry_points(wheel):
     text = zipfile.ZipFile(wheel).read("prismgen-0.1.0.dist-info/entry_points.txt").decode()
     for line in (
         "[console_scripts]",
-        "prismgen = prismgen.cli:main",
+        "prismgen = prismgen.cli.app:main",
         "[prismgen.topologies]",
-        "shipped = prismgen.registry:shipped_topologies",
+        "shipped = prismgen.model.registry:shipped_topologies",
         "[prismgen.motor_backends]",
         "dynamixel = prismgen.hardware.dynamixel:DynamixelBus",
         "[prismgen.sensor_backends]",
@@ -85,7 +86,10 @@ from pathlib import Path
 
 site, out = Path(sys.argv[1]), sys.argv[2]
 import prismgen
-from prismgen import cli, codegen, paths, registry
+from prismgen import paths
+from prismgen.cli import app as cli
+from prismgen.symbolic import codegen
+from prismgen.model import registry
 from prismgen.hardware.config import load_rig_config
 
 data = site / "prismgen" / "data"

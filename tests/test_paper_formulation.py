@@ -1,4 +1,4 @@
-"""The paper's own formulation (CE1-CE6, prismgen.paper_formulation) and its generated code.
+"""The paper's own formulation (CE1-CE6, prismgen.symbolic.paper) and its generated code.
 
 Pinned numbers come from the Table 1 inputs of topologies/paper_triangular_2stage.yaml
 (l_s = 1.758 m); see docs/formulation.md, "The paper's formulation (CE1-CE6)".
@@ -13,12 +13,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from prismgen import codegen
-from prismgen import paper_formulation as PF
-from prismgen import paper_robot as PR
 from prismgen.api import Robot
 from prismgen.errors import PrismgenError, SolverInputError
-from prismgen.loader import load_topology
+from prismgen.model.loader import load_topology
+from prismgen.paper import robot as PR
+from prismgen.symbolic import codegen
+from prismgen.symbolic import paper as PF
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"

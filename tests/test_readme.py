@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from prismgen.cli import main
+from prismgen.cli.app import main
 
 ROOT = Path(__file__).resolve().parent.parent
 

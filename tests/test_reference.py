@@ -8,11 +8,12 @@ import math
 import numpy as np
 import pytest
 
-from prismgen import paperdata, reference
 from prismgen.api import Robot
-from prismgen.calibration import calibrate, read_nodes_csv
-from prismgen.cli import main
+from prismgen.cli.app import main
 from prismgen.errors import SolverInputError
+from prismgen.paper import data as paperdata
+from prismgen.reference import report as reference
+from prismgen.statics.calibration import calibrate, read_nodes_csv
 
 
 @pytest.fixture(scope="module")

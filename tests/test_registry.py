@@ -12,10 +12,11 @@ from pathlib import Path
 
 import pytest
 
-import prismgen.cli as cli
-from prismgen import paths, registry
+import prismgen.cli.app as cli
+from prismgen import paths
 from prismgen.errors import PrismgenError
-from prismgen.topology import Topology
+from prismgen.model import registry
+from prismgen.model.topology import Topology
 
 SHIPPED_NAMES = {
     "paper_triangular_2stage",
@@ -96,7 +97,7 @@ def test_shipped_entry_point_declared():
 
 def test_fake_plugins(monkeypatch, caplog):
     """Plugin shapes the registry accepts, without installing anything."""
-    from prismgen.families import prism
+    from prismgen.model.families import prism
 
     class Obj:
         TOPOLOGIES = {"fake_built": prism(3, 1, "snelson", name="fake_built")}
@@ -131,7 +132,7 @@ def test_fake_plugins(monkeypatch, caplog):
 
     fakes = [FakeEP(n) for n in [*objects, "import"]]
     monkeypatch.setattr(registry, "_entry_points", lambda: fakes)
-    with caplog.at_level(logging.WARNING, logger="prismgen.registry"):
+    with caplog.at_level(logging.WARNING, logger="prismgen.model.registry"):
         entries = {e.name: e for e in registry.list_topologies()}
     assert entries["fake_built"].source == "plugin obj"
     assert registry.get_topology("fake_built").name == "fake_built"
@@ -169,7 +170,7 @@ def test_plugin_topology_and_family(tmp_path, capsys):
 
 
 def test_broken_plugin_is_reported_and_others_still_load(capsys, caplog):
-    with caplog.at_level(logging.WARNING, logger="prismgen.registry"):
+    with caplog.at_level(logging.WARNING, logger="prismgen.model.registry"):
         broken = {b.name: b for b in registry.broken_plugins()}
     assert "testplugin_broken" in broken
     assert "broken on purpose" in broken["testplugin_broken"].error

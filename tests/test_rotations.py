@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from prismgen import rotations as R
+from prismgen.model import rotations as R
 
 
 def test_round_trips_and_the_shadow_set():

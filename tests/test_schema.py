@@ -1,4 +1,4 @@
-"""The shared schema layer (prismgen/schema.py): safe reading, positions, validation."""
+"""The shared schema layer (prismgen/model/schema.py): safe reading, positions, validation."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import threading
 import pytest
 from pydantic import BaseModel, Field
 
-from prismgen import schema
 from prismgen.errors import TopologyError
-from prismgen.loader import load_topology
+from prismgen.model import schema
+from prismgen.model.loader import load_topology
 
 
 class Inner(BaseModel):

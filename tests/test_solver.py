@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 from prismgen.api import Robot
-from prismgen.cli import main
-from prismgen.families import prism
-from prismgen.loader import load_topology_text
-from prismgen.registry import shipped_topology_paths
+from prismgen.cli.app import main
+from prismgen.model.families import prism
+from prismgen.model.loader import load_topology_text
+from prismgen.model.registry import shipped_topology_paths
 
 PAPER = "topologies/paper_triangular_2stage.yaml"
 RIG = {
@@ -414,7 +414,7 @@ def test_set_bar_length_regenerates_for_the_changed_geometry(tmp_path, monkeypat
 
 
 def _scaled_norm(robot, res):
-    from prismgen import solver as S
+    from prismgen.statics import solver as S
 
     mod = robot.module
     return float(np.max(np.abs(mod.residual(res.x, res.p) * S.row_scale(mod, res.p))))

@@ -11,8 +11,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from prismgen import batch, cli, families, formfind, modcache, sweep
 from prismgen.api import Robot
+from prismgen.cli import app as cli
+from prismgen.formfind import finder as formfind
+from prismgen.model import families
+from prismgen.statics import batch
+from prismgen.sweep import run as sweep
+from prismgen.symbolic import modcache
 
 SMALL = """\
 family: prism
@@ -192,7 +197,7 @@ def test_designs_that_differ_in_stiffness_share_one_module():
     c = sweep.build_topology(design(bar_length=0.9))
     assert modcache.module_file(c) != modcache.module_file(a)
     # the generated body really does not depend on what the key leaves out
-    from prismgen import general_formulation
+    from prismgen.symbolic import general as general_formulation
 
     assert general_formulation.FORMULATION.render_body(a) == (
         general_formulation.FORMULATION.render_body(b)
@@ -350,7 +355,7 @@ def test_stability_batch_matches_single(evaluated):
         p_batch[:, mod.INPUT_NAMES.index(n)] += rng.uniform(-0.01, 0.01, 30)
     x, conv, _ = robot.solve_batch(p_batch, rig.x)
     stable, min_eig = batch.stability_batch(mod, x[conv], p_batch[conv])
-    from prismgen import solver
+    from prismgen.statics import solver
 
     for i, (xi, pi) in enumerate(zip(x[conv], p_batch[conv])):
         st = solver.stability(mod, xi, pi)

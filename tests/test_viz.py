@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from matplotlib.image import imread
 
-from prismgen import viz
-from prismgen.export import body_node_positions, complete_nodes, load_parts
+from prismgen.io import plots as viz
+from prismgen.io.export import body_node_positions, complete_nodes, load_parts
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
@@ -27,7 +27,7 @@ TIPS_MM = {
 
 @pytest.fixture(scope="module")
 def paper():
-    from prismgen.loader import load_topology
+    from prismgen.model.loader import load_topology
 
     return load_topology(str(PAPER))
 
@@ -115,7 +115,7 @@ def test_wire_legend_swatches_carry_the_tension_colours(paper):
 
 
 def test_describe_actuation(paper):
-    from prismgen.solver import CableState
+    from prismgen.statics.solver import CableState
 
     class R:
         cables = {
@@ -182,7 +182,7 @@ def write_motion_csv(path: Path, topology, frames, converged) -> None:
 
 
 def cli(*argv) -> int:
-    from prismgen.cli import main
+    from prismgen.cli.app import main
 
     return main([str(a) for a in argv])
 

@@ -2,7 +2,7 @@
 # generated with: prismgen new prism --sides 3 --stages 1 --name prism_p3_l1_plate
 name: prism_p3_l1_plate
 metadata:
-  source: "prismgen.families.prism(sides=3, stages=1, pattern='paper', bar_length_m=1.0, radius_m=0.2598076211353316)"
+  source: "prismgen.model.families.prism(sides=3, stages=1, pattern='paper', bar_length_m=1.0, radius_m=0.2598076211353316)"
   notes: "Generated. Masses, tensions and stiffness from Table 1 of Yeshmukhametov & Koganezawa, Robotics 2023, 12, 56. initial_guess is a geometric guess (bar lengths exact), not an equilibrium. See docs/topology-format.md, 'Families'."
 gravity: [0.0, 0.0, -9.80665]
 node_masses:

@@ -2,7 +2,7 @@
 # generated with: prismgen new prism --sides 6 --stages 1 --pattern snelson --name snelson_p6
 name: snelson_p6
 metadata:
-  source: "prismgen.families.prism(sides=6, stages=1, pattern='snelson', bar_length_m=1.0, radius_m=0.2598076211353316)"
+  source: "prismgen.model.families.prism(sides=6, stages=1, pattern='snelson', bar_length_m=1.0, radius_m=0.2598076211353316)"
   notes: "Generated. Masses, tensions and stiffness from Table 1 of Yeshmukhametov & Koganezawa, Robotics 2023, 12, 56. initial_guess is a geometric guess (bar lengths exact), not an equilibrium. See docs/topology-format.md, 'Families'."
 gravity: [0.0, 0.0, -9.80665]
 node_masses:

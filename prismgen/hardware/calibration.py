@@ -19,8 +19,8 @@ from typing import Annotated
 import yaml
 from pydantic import BaseModel, Field, field_validator
 
-from prismgen import schema
 from prismgen.hardware.errors import HardwareConfigError, RigConfigError
+from prismgen.model import schema
 from prismgen.safeio import atomic_write_text
 
 

@@ -3,7 +3,7 @@
 All lengths in m, angles in rad, tensions in N, currents in A, times in s. Relative paths
 in the file (topology, calibration) are resolved against the file's directory.
 
-The sections are pydantic models (`prismgen.schema`): every value is type- and
+The sections are pydantic models (`prismgen.model.schema`): every value is type- and
 range-checked before any device opens, and a bad one is reported as
 `file:line:col: [motors.wires.a1.id] ...`. Checks that span sections (a sensor channel
 for every motor, distinct ids, zero lengths for every active wire) follow the same form.
@@ -18,8 +18,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field, PrivateAttr, field_validator, model_validator
 
-from prismgen import schema
 from prismgen.hardware.errors import RigConfigError
+from prismgen.model import schema
 
 
 def _f(default: float, **bounds) -> Any:

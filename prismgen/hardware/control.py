@@ -506,7 +506,7 @@ class Trajectory:
     def load_csv(cls, path: str | Path) -> Trajectory:
         """Read and check a trajectory CSV (RigConfigError naming file:line, exit 2)."""
         from prismgen.hardware.errors import RigConfigError
-        from prismgen.schema import read_text
+        from prismgen.model.schema import read_text
 
         name = str(path)
         text = read_text(

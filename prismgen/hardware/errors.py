@@ -10,7 +10,7 @@ purpose": torque-off was attempted and `reason` says why; if torque-off itself f
 from __future__ import annotations
 
 from prismgen.errors import EXIT_BAD_INPUT, EXIT_HARDWARE, EXIT_NOT_CONVERGED, PrismgenError
-from prismgen.schema import SchemaError
+from prismgen.model.schema import SchemaError
 
 
 class HardwareError(PrismgenError):

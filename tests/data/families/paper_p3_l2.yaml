@@ -1,6 +1,6 @@
 name: paper_p3_l2
 metadata:
-  source: "prismgen.families.prism(sides=3, stages=2, pattern='paper', bar_length_m=1.0, radius_m=0.2598076211353316)"
+  source: "prismgen.model.families.prism(sides=3, stages=2, pattern='paper', bar_length_m=1.0, radius_m=0.2598076211353316)"
   notes: "Generated. Masses, tensions and stiffness from Table 1 of Yeshmukhametov & Koganezawa, Robotics 2023, 12, 56. See docs/topology-format.md, 'Families'. initial_guess is the form-found equilibrium (symmetric newton; rig actuation: stable, no bar collisions; 3-fold symmetric to 5.8e-13 m)."
 gravity: [0.0, 0.0, -9.80665]
 node_masses:

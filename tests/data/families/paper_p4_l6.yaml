@@ -1,6 +1,6 @@
 name: paper_p4_l6
 metadata:
-  source: "prismgen.families.prism(sides=4, stages=6, pattern='paper', bar_length_m=1.0, radius_m=0.2598076211353316)"
+  source: "prismgen.model.families.prism(sides=4, stages=6, pattern='paper', bar_length_m=1.0, radius_m=0.2598076211353316)"
   notes: "Generated. Masses, tensions and stiffness from Table 1 of Yeshmukhametov & Koganezawa, Robotics 2023, 12, 56. See docs/topology-format.md, 'Families'. initial_guess is the form-found equilibrium (symmetric newton; rig actuation: stable, no bar collisions; 4-fold symmetric to 6.2e-17 m). Prestress scaled by 8 (rule: docs, 'Families')."
 gravity: [0.0, 0.0, -9.80665]
 node_masses:

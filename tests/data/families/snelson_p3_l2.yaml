@@ -1,6 +1,6 @@
 name: snelson_p3_l2
 metadata:
-  source: "prismgen.families.prism(sides=3, stages=2, pattern='snelson', bar_length_m=1.0, radius_m=0.2598076211353316)"
+  source: "prismgen.model.families.prism(sides=3, stages=2, pattern='snelson', bar_length_m=1.0, radius_m=0.2598076211353316)"
   notes: "Generated. Masses, tensions and stiffness from Table 1 of Yeshmukhametov & Koganezawa, Robotics 2023, 12, 56. See docs/topology-format.md, 'Families'. initial_guess is the form-found equilibrium (symmetric descent; own actuation: stable, no bar collisions; 3-fold symmetric to 2.4e-12 m)."
 gravity: [0.0, 0.0, -9.80665]
 node_masses:

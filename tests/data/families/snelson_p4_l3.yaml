@@ -1,6 +1,6 @@
 name: snelson_p4_l3
 metadata:
-  source: "prismgen.families.prism(sides=4, stages=3, pattern='snelson', bar_length_m=1.0, radius_m=0.2598076211353316)"
+  source: "prismgen.model.families.prism(sides=4, stages=3, pattern='snelson', bar_length_m=1.0, radius_m=0.2598076211353316)"
   notes: "Generated. Masses, tensions and stiffness from Table 1 of Yeshmukhametov & Koganezawa, Robotics 2023, 12, 56. See docs/topology-format.md, 'Families'. initial_guess is the form-found equilibrium (symmetric newton; own actuation: stable, no bar collisions; 4-fold symmetric to 6.8e-17 m)."
 gravity: [0.0, 0.0, -9.80665]
 node_masses:

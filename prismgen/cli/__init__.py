@@ -1,0 +1,1 @@
+"""The `prismgen` command line: the parser, one module per command group, and CLI-only input checks."""

@@ -1,0 +1,1 @@
+"""The command groups of `prismgen`: each module defines register(subparsers)."""

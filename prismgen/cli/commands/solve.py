@@ -1,0 +1,458 @@
+"""`prismgen solve`, `prismgen ik`, `prismgen motion`: the solver from the shell.
+
+Exit codes: 0 converged (every motion row), 1 not converged or the target not reached,
+2 bad input, 3 converged but the posture is infeasible (bars collide).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+
+from prismgen.api import Robot, parse_set
+from prismgen.cli import checks as C
+from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
+from prismgen.safeio import atomic_output, atomic_write_text
+from prismgen.statics.solver import EquilibriumResult
+
+FILE_HELP = "topology YAML file or registered topology name (see `prismgen list`)"
+SET_HELP = (
+    "override a value for this run, SI units: a1.tension=70 (N), a1.law=length, "
+    "a1.length=1.6 (m), p1.stiffness=1800 (N/m), n21.mass=0.1 (kg), gravity=0 (m/s^2), "
+    "b11.length=1.2 (m, regenerates the model); repeatable (default: none)"
+)
+BAR_RADIUS = C.number(C.MIN_SIZE_M, 1.0, unit="m")
+
+
+def add_file_and_set(p: argparse.ArgumentParser) -> None:
+    """FILE and --set, as every solving command takes them."""
+    p.add_argument("file", metavar="FILE", help=FILE_HELP)
+    p.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
+    )
+
+
+def add_bar_radius(p: argparse.ArgumentParser, what: str) -> None:
+    p.add_argument(
+        "--bar-radius",
+        type=BAR_RADIUS,
+        default=None,
+        metavar="M",
+        help=f"bar radius for {what}, m, in [1e-5, 1] (default: half the topology's "
+        "bar_diameter_m, 0.01 m unless the file sets it)",
+    )
+
+
+def bar_radius(args, topology) -> float:
+    """--bar-radius, or half the topology's bar diameter."""
+    return args.bar_radius if args.bar_radius is not None else 0.5 * topology.bar_diameter_m
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    add_file_and_set(p)
+    p.add_argument(
+        "--json",
+        metavar="OUT",
+        help="also write the full result as JSON to OUT, '-' for stdout (default: none)",
+    )
+    add_bar_radius(p, "the clearance check")
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "solve",
+        help="forward equilibrium for the file's inputs",
+        description="Solve the equilibrium posture. Exit 0 converged, 1 not converged, "
+        "2 bad input, 3 converged but infeasible (bars collide).",
+    )
+    _common(p)
+    p.add_argument(
+        "--formulation",
+        choices=("general", "paper"),
+        default="general",
+        help="general: the framework's equations for any topology; paper: the paper's "
+        "CE1-CE6 (its triangular 2-stage robot only) (default: general)",
+    )
+    p.set_defaults(func=cmd_solve)
+
+    p = subparsers.add_parser(
+        "ik",
+        help="inputs that put the top plate at a target",
+        description="Inverse kinematics (the paper's Eqs. 27-29, nonlinear). Exit 0 target "
+        "reached, 1 not reached, 2 bad input, 3 reached but infeasible.",
+    )
+    _common(p)
+    p.add_argument(
+        "--target",
+        required=True,
+        metavar="X,Y,Z",
+        help=f"plate centre to reach, m, each within +-{C.MAX_COORDINATE_M:g} (required; "
+        "a negative first value: --target=-0.1,0,1.6)",
+    )
+    p.add_argument(
+        "--orientation",
+        metavar="PX,PY,PZ",
+        help="also target the plate's x-y-z Euler angles, rad, all three, each within +-2 pi "
+        "(default: orientation free)",
+    )
+    p.add_argument("--plate", help="free plate to target (default: the top one)")
+    p.add_argument(
+        "--free-inputs",
+        metavar="A,B,C",
+        help="inputs solved for, one per targeted coordinate (default: the file's inputs "
+        "with the quantity each cable's law controls, e.g. a1.tension,a2.tension,a3.tension)",
+    )
+    p.set_defaults(func=cmd_ik)
+
+    p = subparsers.add_parser(
+        "motion",
+        help="a warm-started sequence of solves, to CSV",
+        description="Solve a motion: rows of inputs (forward) or plate targets (inverse). "
+        "Exit 0 every row converged, 1 some did not, 2 bad input, 3 a row is infeasible.",
+    )
+    add_file_and_set(p)
+    g = p.add_mutually_exclusive_group(required=True)
+    g.add_argument(
+        "--inputs",
+        metavar="CSV",
+        help="forward: columns time (s), then inputs the cables' laws read, SI units "
+        "(a1.tension in N, a1.length in m, ...), masses (kg) or gravity.x|y|z (m/s^2); "
+        "this or --targets is required",
+    )
+    g.add_argument(
+        "--targets",
+        metavar="CSV",
+        help="inverse: columns time (s), then x, y, z of the top plate (m) or other "
+        "coordinate names of the model; this or --inputs is required",
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="OUT.csv",
+        help="CSV to write: time, inputs, plate poses, nodes (m), tensions (N), converged, "
+        "residual_norm (required; replaced atomically)",
+    )
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress bar (default: shown on a terminal)"
+    )
+    p.set_defaults(func=cmd_motion)
+
+
+def _json_out(args):
+    """--json checked before the work: None (none or stdout) or the path."""
+    if args.json in (None, "-"):
+        return None
+    return C.output_file(args.json, "--json", [args.file])
+
+
+def _load(args) -> tuple[Robot, dict]:
+    """The robot for FILE with --set bar lengths applied, and the other overrides."""
+    robot = Robot.load(args.file)
+    return robot.with_geometry(overrides_of(args))
+
+
+def overrides_of(args) -> dict:
+    """--set as a mapping (api.parse_set), a key given twice refused."""
+    return parse_set(C.set_items(args.set))
+
+
+def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
+    out = res.to_json()
+    out["topology"] = robot.topology.name
+    out["formulation"] = robot.formulation
+    from prismgen.statics.clearance import clearance
+
+    radius = 0.5 * robot.topology.bar_diameter_m if bar_radius is None else bar_radius
+    out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=radius)
+    return out
+
+
+def exit_code(results: list[EquilibriumResult]) -> int:
+    """1 if any result did not converge, else 3 if any posture is infeasible, else 0."""
+    if any(not r.converged for r in results):
+        return EXIT_NOT_CONVERGED
+    if any(not getattr(r, "feasible", True) for r in results):
+        return EXIT_INFEASIBLE
+    return EXIT_OK
+
+
+def _emit(robot: Robot, res: EquilibriumResult, args, out) -> int:
+    data = result_json(robot, res, args.bar_radius)
+    if args.json:
+        text = json.dumps(data, indent=2, allow_nan=True)
+        if out is None:
+            print(text)
+        else:
+            atomic_write_text(out, text + "\n", "--json")
+    if args.json != "-":
+        print(summary(res, data))
+        if out is not None:
+            print(f"wrote {out}")
+    code = exit_code([res])
+    if code == EXIT_INFEASIBLE:
+        print(f"prismgen: warning: infeasible posture: {_infeasible(res, data)}", file=sys.stderr)
+    return code
+
+
+def _infeasible(res: EquilibriumResult, data: dict) -> str:
+    """Why a converged posture is infeasible: which bars collide, which cables push."""
+    collisions = getattr(res, "collisions", None)
+    if collisions is None:
+        collisions = (data.get("clearance") or {}).get("collisions") or []
+    pairs = []
+    for c in collisions:
+        pair = c.get("pair", c) if isinstance(c, dict) else c
+        pairs.append("-".join(map(str, pair)) if isinstance(pair, (list, tuple)) else str(pair))
+    why = []
+    if pairs:
+        shown = ", ".join(pairs[:6]) + (f" and {len(pairs) - 6} more" if len(pairs) > 6 else "")
+        why.append(f"bars collide: {shown}")
+    pushing = getattr(res, "pushing", None)
+    if pushing:
+        why.append(f"cables pushing: {', '.join(map(str, pushing))}")
+    return "; ".join(why) or "see the result's feasibility fields"
+
+
+def summary(res: EquilibriumResult, data: dict | None = None) -> str:
+    state = "converged" if res.converged else "NOT converged"
+    lines = [
+        f"{res.task}: {state} after {res.iterations} iterations ({res.method}), "
+        f"residual {res.residual_norm:.3g}: {res.reason}"
+    ]
+    if res.inputs:
+        lines.append("inputs: " + ", ".join(f"{k}={v:.4g}" for k, v in res.inputs.items()))
+    plate = [
+        k
+        for k in res.coordinates
+        if k.endswith(".z") and k.replace(".z", ".phi_z") in res.coordinates
+    ]
+    for k in plate:
+        pl = k[:-2]
+        pos = res.plate_position(pl)
+        lines.append(
+            f"{pl}: x={pos[0]:.4f} y={pos[1]:.4f} z={pos[2]:.4f} m, "
+            f"phi_z={res.coordinates[pl + '.phi_z']:.4f} rad"
+        )
+    lines.append(
+        "cables: " + ", ".join(f"{c} {s.tension_n:.2f} N ({s.law})" for c, s in res.cables.items())
+    )
+    if res.stability:
+        st = res.stability
+        lines.append(
+            f"stability: {'stable' if st.stable else 'UNSTABLE'} "
+            f"(smallest eigenvalue {st.min_eigenvalue:.4g}, {st.dof} free directions) {st.note}"
+        )
+    if res.slack:
+        lines.append("slack cables: " + ", ".join(res.slack))
+    if res.ik:
+        sv = ", ".join(f"{s:.3g}" for s in res.ik.get("singular_values", []))
+        lines.append(
+            f"ik: singular values of d(targets)/d(inputs): [{sv}]"
+            + (" SINGULAR" if res.ik.get("singular") else "")
+        )
+    if data and data.get("clearance"):
+        c = data["clearance"]
+        closest = c.get("closest") or {}
+        if closest:
+            lines.append(
+                f"clearance: closest {closest.get('pair')} "
+                f"{closest.get('distance_m', float('nan')):.4f} m"
+                + (f"; {len(c.get('collisions', []))} collisions" if c.get("collisions") else "")
+            )
+    return "\n".join(lines)
+
+
+def cmd_solve(args) -> int:
+    out = _json_out(args)
+    robot = Robot.load(args.file, formulation=args.formulation)
+    overrides = overrides_of(args)
+    if args.formulation == "general":
+        robot, overrides = robot.with_geometry(overrides)
+    res = robot.solve(overrides=overrides)
+    return _emit(robot, res, args, out)
+
+
+def cmd_ik(args) -> int:
+    out = _json_out(args)
+    target = C.floats(args.target, "--target", 3, bound=C.MAX_COORDINATE_M, unit="m")
+    orientation = (
+        C.floats(args.orientation, "--orientation", 3, bound=C.MAX_ANGLE_RAD, unit="rad")
+        if args.orientation is not None
+        else None
+    )
+    free = C.names(args.free_inputs, "--free-inputs") if args.free_inputs is not None else None
+    robot, overrides = _load(args)
+    plates = list(robot.module.PLATE_NAMES)
+    if args.plate is not None and args.plate not in plates:
+        raise SolverInputError(
+            f"--plate {args.plate!r}: {robot.topology.name} has free plates "
+            f"{', '.join(plates) or '(none)'}"
+        )
+    topo = robot.effective_topology(overrides)
+    n_targets = 6 if orientation else 3  # the plate's position, and its rotation if given
+    if free is not None:
+        for name in free:
+            problem = C.input_problem(topo, name)
+            if problem:
+                raise SolverInputError(f"--free-inputs: {problem}")
+    count = len(free) if free is not None else len(robot.actuated_inputs(topo))
+    if count != n_targets:
+        which = "--free-inputs gives" if free is not None else "the file has"
+        raise SolverInputError(
+            f"{n_targets} targeted coordinates but {which} {count} free inputs: the inverse "
+            "problem needs one free input per target (set --free-inputs A,B,...)"
+        )
+    res = robot.ik(
+        target=target,
+        overrides=overrides,
+        plate=args.plate,
+        orientation=orientation,
+        free_inputs=free,
+    )
+    return _emit(robot, res, args, out)
+
+
+def read_table(path: str) -> tuple[list[float], list[dict[str, float]]]:
+    """A motion CSV: header `time,<columns>`, then numbers (finite; time in s).
+
+    Errors name the file, line and column; see `prismgen.cli.checks.read_csv` for the limits.
+    """
+    table = C.read_csv(path, "motion file", first=("time",))
+    if len(table.header) < 2:
+        raise C.InputFileError(f"{path}:1: the header must name at least one column after time")
+    times, rows = [], []
+    for line, cells in table.rows:
+        vals = [table.number(line, col, cell) for col, cell in zip(table.header, cells)]
+        times.append(vals[0])
+        rows.append(dict(zip(table.header[1:], vals[1:])))
+    return times, rows
+
+
+def check_motion_table(
+    robot: Robot, topo, mode: str, path: str, rows: list[dict[str, float]]
+) -> list[dict[str, float]]:
+    """Refuse columns a motion cannot use and values out of range; prefix bare x, y, z."""
+    columns = list(rows[0])
+    if mode == "forward":
+        for col in columns:
+            problem = C.input_problem(topo, col)
+            if problem:
+                raise SolverInputError(f"{path}:1: column {col!r}: {problem}")
+        bounds = {col: C.input_bounds(col) for col in columns}
+        out = rows
+    else:
+        plate = robot.top_plate()
+        coords = set(robot.module.COORDINATE_NAMES)
+        rename = {col: col if "." in col else f"{plate}.{col}" for col in columns}
+        for col, key in rename.items():
+            if key not in coords:
+                raise SolverInputError(
+                    f"{path}:1: column {col!r} is not a coordinate of {topo.name} "
+                    f"(use x, y, z or {plate}.phi_z, ...)"
+                )
+        if len(set(rename.values())) != len(rename):
+            raise SolverInputError(f"{path}:1: a coordinate is given twice ({', '.join(columns)})")
+        bounds = {}
+        for col, key in rename.items():
+            field = key.rpartition(".")[2]
+            if field.startswith("phi_"):  # an angle
+                bounds[col] = (-C.MAX_ANGLE_RAD, False, C.MAX_ANGLE_RAD, "rad")
+            else:  # a position (m) or a rotation parameter
+                unit = "m" if field in ("x", "y", "z") else ""
+                bounds[col] = (-C.MAX_COORDINATE_M, False, C.MAX_COORDINATE_M, unit)
+        out = [{rename[k]: v for k, v in row.items()} for row in rows]
+    for k, row in enumerate(rows):
+        for col, v in row.items():
+            lo, lo_open, hi, unit = bounds[col]
+            problem = C.check_number(v, lo, hi, lo_open, unit)
+            if problem:
+                raise SolverInputError(f"{path}: data row {k + 1}: column {col!r}: {v:g} {problem}")
+    return out
+
+
+class Progress:
+    """A plain progress bar on stderr (no dependency), only on a terminal or when asked."""
+
+    def __init__(self, total: int, enabled: bool):
+        self.total, self.enabled, self.last = total, enabled, -1
+
+    def __call__(self, done: int, total: int) -> None:
+        if not self.enabled:
+            return
+        pct = int(100 * done / max(total, 1))
+        if pct != self.last:
+            bar = "#" * (pct // 4)
+            sys.stderr.write(f"\r[{bar:<25}] {pct:3d}% {done}/{total}")
+            sys.stderr.flush()
+            self.last = pct
+        if done == total:
+            sys.stderr.write("\n")
+
+
+def motion_header(robot: Robot, input_names: list[str]) -> list[str]:
+    mod = robot.module
+    cols = ["time"] + input_names
+    for pl in mod.PLATE_NAMES:
+        cols += [f"{pl}.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
+    for n in mod.NODE_NAMES:
+        cols += [f"{n}.x", f"{n}.y", f"{n}.z"]
+    cols += [f"{c}.tension" for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
+    # slack: the springs solved slack (zero tension) in that row, space-separated
+    return cols + ["slack", "feasible", "converged", "residual_norm"]
+
+
+def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list[str]) -> list:
+    mod = robot.module
+    inputs = dict(res.inputs)
+    row = [t]
+    for name in input_names:
+        cable, _, qty = name.rpartition(".")
+        if name in inputs:
+            row.append(inputs[name])
+        elif qty == "tension":
+            row.append(res.cables[cable].tension_n)
+        elif qty == "length":
+            row.append(res.cables[cable].length_m)
+        else:
+            row.append(float(res.p[mod.INPUT_NAMES.index(name)]))
+    for pl in mod.PLATE_NAMES:
+        row += [res.coordinates[f"{pl}.{c}"] for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
+    for n in mod.NODE_NAMES:
+        row += [float(v) for v in res.nodes[n]]
+    row += [res.cables[c].tension_n for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
+    return row + [" ".join(res.slack), int(res.feasible), int(res.converged), res.residual_norm]
+
+
+def cmd_motion(args) -> int:
+    path = args.inputs or args.targets
+    out = C.output_file(args.output, "-o", [args.file, path])
+    mode = "forward" if args.inputs else "inverse"
+    times, table = read_table(path)
+    robot, overrides = _load(args)
+    topo = robot.effective_topology(overrides)
+    table = check_motion_table(robot, topo, mode, path, table)
+    if mode == "inverse":
+        input_names = robot.actuated_inputs(topo)
+    else:
+        input_names = list(table[0])
+    progress = Progress(len(table), enabled=not args.quiet and sys.stderr.isatty())
+    results = robot.motion(table, mode, overrides=overrides, progress=progress)
+    with atomic_output(out, "w", "-o", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(motion_header(robot, input_names))
+        for t, res in zip(times, results):
+            w.writerow(motion_row(robot, t, res, input_names))
+    failed = sum(not r.converged for r in results)
+    infeasible = sum(r.converged and not getattr(r, "feasible", True) for r in results)
+    print(
+        f"motion ({mode}): {len(results)} steps, {failed} not converged"
+        + (f", {infeasible} infeasible" if infeasible else "")
+        + f"; wrote {out}"
+    )
+    if failed:
+        first = next(i for i, r in enumerate(results) if not r.converged)
+        print(f"first failure at time {times[first]}: {results[first].reason}", file=sys.stderr)
+    return exit_code(results)

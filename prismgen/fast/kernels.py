@@ -1,0 +1,459 @@
+"""Compiled kernels for generated modules: the optional numba backend (`prismgen[fast]`).
+
+For a general-formulation module, `kernels(module)` writes a kernel file (the module's
+point kinematics rewritten to fill arrays, its tables, and prismgen/fast/template.py's
+assembly and Newton loops) into the cache, keyed by the module's BODY_SHA256 and this
+backend's source, and imports it; numba compiles each function on first use (seconds to
+a minute per topology) and keeps the machine code beside the file, so a topology
+compiles once per machine.
+
+`select(module)` is what `Robot` calls. $PRISMGEN_BACKEND chooses:
+
+- "auto" (the default): with numba installed, compiled kernels where this machine has
+  compiled them before (with "numba", or a large batch), and for a batch of
+  AUTO_MIN_BATCH configurations or more; NumPy otherwise: a compilation costs 15-70 s
+  per topology, more than a one-off solve or a small batch takes.
+- "numba": every kernel compiled (an error when numba is missing).
+- "numpy": the generated NumPy module only.
+
+The view's `reference` is the NumPy module, kept as the reference the tests compare the
+kernels against (to 1e-12).
+"""
+
+from __future__ import annotations
+
+import ast
+import functools
+import hashlib
+import importlib.util
+import logging
+import os
+import sys
+import threading
+import types
+from pathlib import Path
+
+import numpy as np
+
+from prismgen import paths
+from prismgen.errors import PrismgenError
+from prismgen.safeio import atomic_write_text
+
+log = logging.getLogger(__name__)
+
+BACKEND_ENV = "PRISMGEN_BACKEND"
+BACKENDS = ("auto", "numpy", "numba")
+TEMPLATE = Path(__file__).with_name("template.py")
+PLACEHOLDER_END = "# ---- end of placeholders ----\n"
+KINEMATICS = (("_values", "values_full"), ("_values_nj", "values_nj"), ("_positions", "positions"))
+_LOCK = threading.Lock()
+MAX_STEP = 0.25  # = prismgen.statics.solver.SolverOptions.max_step (tests check they agree)
+
+
+@functools.cache
+def numba_version() -> str | None:
+    """numba's version, or None when it is not installed (read from its metadata: importing
+    numba costs a few tenths of a second, paid only when a kernel is first built)."""
+    if importlib.util.find_spec("numba") is None:
+        return None
+    try:
+        from importlib.metadata import version
+
+        return version("numba")
+    except Exception:  # installed without metadata
+        return "unknown"
+
+
+def backend_choice(choice: str | None = None) -> str:
+    """The backend asked for: `choice`, else $PRISMGEN_BACKEND ("auto" when unset)."""
+    if choice is None:
+        choice = os.environ.get(BACKEND_ENV, "auto")
+    choice = choice.strip().lower() or "auto"
+    if choice not in BACKENDS:
+        raise PrismgenError(f"${BACKEND_ENV} must be one of {', '.join(BACKENDS)}, got {choice!r}")
+    return choice
+
+
+def enabled(choice: str | None = None) -> bool:
+    """True when Robots get compiled kernels (for backend `choice`, else $PRISMGEN_BACKEND)."""
+    choice = backend_choice(choice)
+    if choice == "numpy":
+        return False
+    if numba_version() is None:
+        if choice == "numba":
+            raise PrismgenError(
+                f"${BACKEND_ENV}=numba but numba cannot be imported: pip install 'prismgen[fast]'"
+            )
+        return False
+    return True
+
+
+def supports(module: types.ModuleType) -> bool:
+    """Kernels exist for general-formulation modules (the paper formulation stays NumPy)."""
+    return getattr(module, "FORMULATION", None) == "general" and hasattr(module, "_values_nj")
+
+
+# ------------------------------------------------------------------------------ building
+def _function_defs(source: str) -> dict[str, ast.FunctionDef]:
+    tree = ast.parse(source)
+    return {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
+
+
+def _array_filler(fn: ast.FunctionDef, new_name: str) -> str:
+    """Rewrite a generated `def f(q0, ..., qn): try: ...; return [e0, ...]` as
+    `def new_name(q, out): q0 = q[0]; ...; out[0] = e0; ...` (no exception handling:
+    the kernels follow NumPy's rules, inf and nan instead of exceptions)."""
+    body = fn.body
+    if len(body) == 1 and isinstance(body[0], ast.Try):
+        body = body[0].body
+    *assigns, ret = body
+    if not (isinstance(ret, ast.Return) and isinstance(ret.value, ast.List)):
+        raise PrismgenError(f"unexpected generated function {fn.name}: no list returned")
+    lines = [f"def {new_name}(q, out):"]
+    lines += [f"    {a.arg} = q[{i}]" for i, a in enumerate(fn.args.args)]
+    lines += ["    " + ast.unparse(s) for s in assigns]
+    lines += [f"    out[{i}] = {ast.unparse(e)}" for i, e in enumerate(ret.value.elts)]
+    if len(lines) == 1 + len(fn.args.args):
+        lines.append("    pass")
+    return "\n".join(lines) + "\n"
+
+
+def _int_array(values) -> str:  # noqa: ANN001
+    return f"np.array({[int(v) for v in np.asarray(values).ravel()]!r}, dtype=np.intp)"
+
+
+def _tables(mod: types.ModuleType) -> str:
+    """The module's tables as the kernel file's constants (frozen into the machine code)."""
+    nq, np_, nsc = mod.NQ, mod.NP, mod._NSC
+    j_idx = np.asarray(mod._J_IDX)
+    h_idx = np.asarray(mod._H_IDX)
+    h_ab = h_idx % (nq * nq)
+    seg_a, seg_b = np.asarray(mod._SEG_A), np.asarray(mod._SEG_B)
+    # the coordinate columns on which each segment's end points depend
+    j_point = j_idx // (3 * nq)
+    point_cols = [sorted({int(c) for c in j_idx[j_point == k] % nq}) for k in range(np_)]
+    seg_cols = [sorted(set(point_cols[a]) | set(point_cols[b])) for a, b in zip(seg_a, seg_b)]
+    seg_ptr = np.cumsum([0] + [len(c) for c in seg_cols])
+    mass_k, mass_i, mass_w = [], [], []
+    for k, entries in enumerate(mod.POINT_MASS_MAP):
+        for j, w in entries:
+            mass_k.append(k)
+            mass_i.append(j)
+            mass_w.append(float(w))
+    nh_values = int(np.max(mod.H_SRC)) + 1 if len(mod.H_SRC) else 0
+    lines = [
+        f"NQ = {nq}",
+        f"NB = {mod.NB}",
+        f"NC = {mod.NC}",
+        f"NP = {np_}",
+        f"NX = {mod.NX}",
+        f"NI = {mod.NI}",
+        f"N_N = {mod.N_N}",
+        f"N_J = {mod.N_J}",
+        f"NV = {mod.N_N + mod.N_J + nh_values}",
+        f"NSEG = {len(seg_a)}",
+        f"NSC = {nsc}",
+        f"NH = {len(h_idx)}",
+        f"NM = {len(mass_k)}",
+        f"CP = {int(mod._CP)}",
+        f"MAXM = {max([len(c) for c in seg_cols] + [1])}",
+        "LENGTH_ROW_SCALE = 1.0e3",
+        f"MAX_STEP = {float(MAX_STEP)!r}",
+        f"J_ROW = {_int_array(j_idx // nq)}",
+        f"J_COL = {_int_array(j_idx % nq)}",
+        f"H_ROW = {_int_array(h_idx // (nq * nq))}",
+        f"H_A = {_int_array(h_ab // nq)}",
+        f"H_B = {_int_array(h_ab % nq)}",
+        f"H_SRC = {_int_array(np.asarray(mod.H_SRC) + mod.N_N + mod.N_J)}",
+        f"SEG_A = {_int_array(seg_a)}",
+        f"SEG_B = {_int_array(seg_b)}",
+        f"SEG_CABLE = {_int_array(mod._SEG_CABLE)}",
+        f"SEG_PTR = {_int_array(seg_ptr)}",
+        f"SEG_COLS = {_int_array([c for cols in seg_cols for c in cols] or [0])}",
+        f"MASS_K = {_int_array(mass_k or [0])}",
+        f"MASS_I = {_int_array(mass_i or [0])}",
+        f"MASS_W = np.array({mass_w or [0.0]!r})",
+        f"CLOSURE_LEN = np.array({[float(v) for v in mod._CLOSURE_LEN] or [0.0]!r})",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def _template_body() -> str:
+    text = TEMPLATE.read_text()
+    head, sep, body = text.partition(PLACEHOLDER_END)
+    if not sep:
+        raise PrismgenError(f"{TEMPLATE} lacks its placeholder end marker")
+    return body
+
+
+@functools.cache
+def _backend_sha256() -> str:
+    h = hashlib.sha256()
+    h.update(TEMPLATE.read_bytes())
+    h.update(Path(__file__).read_bytes())
+    h.update(str(numba_version()).encode())
+    return h.hexdigest()
+
+
+def kernel_source(mod: types.ModuleType, compiled: bool = True) -> str:
+    """The kernel file's text for a generated module. With compiled=False the decorators
+    are the identity (the same code, run by the Python interpreter)."""
+    text = Path(mod.__file__).read_text()
+    defs = _function_defs(text)
+    missing = [name for name, _ in KINEMATICS if name not in defs]
+    if missing:
+        raise PrismgenError(f"{mod.__file__} lacks {', '.join(missing)}: regenerate it")
+    if compiled:
+        header = (
+            "import math\n\nimport numba\nimport numpy as np\n\n"
+            '_jit = numba.njit(cache=True, error_model="numpy")\n'
+            '_pjit = numba.njit(cache=True, error_model="numpy", parallel=True)\n'
+            "prange = numba.prange\n"
+        )
+    else:
+        header = (
+            "import math\n\nimport numpy as np\n\n\ndef _jit(f):\n    return f\n\n\n"
+            "_pjit = _jit\nprange = range\n"
+        )
+    parts = [
+        f"# Compiled kernels by prismgen.fast.kernels for {Path(mod.__file__).name}\n"
+        f"# BODY_SHA256 = {getattr(mod, 'BODY_SHA256', '?')}\n"
+        f"# BACKEND_SHA256 = {_backend_sha256()}\n",
+        header,
+        _tables(mod),
+    ]
+    for gen_name, new_name in KINEMATICS:
+        parts.append("\n\n@_jit\n" + _array_filler(defs[gen_name], new_name))
+    parts.append(_template_body())
+    return "\n".join(parts)
+
+
+def kernel_dir() -> Path:
+    return paths.user_cache_dir() / "kernels"
+
+
+def kernel_path(mod: types.ModuleType) -> Path:
+    body = (
+        getattr(mod, "BODY_SHA256", None)
+        or hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest()
+    )
+    key = hashlib.sha256((body + _backend_sha256()).encode()).hexdigest()[:20]
+    return kernel_dir() / f"k_{key}.py"
+
+
+_KERNELS: dict[str, types.ModuleType] = {}
+
+
+def kernels(mod: types.ModuleType) -> types.ModuleType:
+    """The compiled-kernel module for a generated module (written and imported once)."""
+    path = kernel_path(mod)
+    key = str(path)
+    with _LOCK:
+        cached = _KERNELS.get(key)
+        if cached is not None:
+            return cached
+        if not path.exists():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            # atomic: processes sharing the cache never see half a file
+            atomic_write_text(path, kernel_source(mod), what="kernel file")
+        name = f"prismgen_kernels_{path.stem}"
+        spec = importlib.util.spec_from_file_location(name, path)
+        assert spec and spec.loader
+        kmod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = kmod  # numba's cache locates functions through their module
+        spec.loader.exec_module(kmod)
+        _KERNELS[key] = kmod
+        return kmod
+
+
+# ------------------------------------------------------------------------------ the view
+SCALAR_FUNCTIONS = (
+    "residual",
+    "residual_and_jacobians",
+    "residual_D_unknowns",
+    "residual_D_inputs",
+    "cable_lengths",
+)
+
+
+SCALAR_KERNELS = ("residual", "residual_and_jacobians")
+BATCH_KERNELS = ("newton_batch", "residual_batch")
+
+
+def compiled_before(mod: types.ModuleType, functions: tuple[str, ...] = SCALAR_KERNELS) -> bool:
+    """True when this machine's cache holds the machine code of these kernels of the module
+    (by default the single-configuration ones)."""
+    path = kernel_path(mod)
+    cache = path.parent / "__pycache__"
+    return all(any(cache.glob(f"{path.stem}.{fn}-*.nbi")) for fn in functions)
+
+
+AUTO_MIN_BATCH = 100_000  # "auto" compiles for a batch this large (the compilation pays)
+
+
+def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
+    """A module object with the generated module's names, its hot functions compiled
+    (the single-configuration ones only with `scalar`)."""
+    view = types.ModuleType(mod.__name__ + "__numba", mod.__doc__)
+    view.__dict__.update({n: v for n, v in mod.__dict__.items() if not n.startswith("__")})
+    view.__file__ = mod.__file__
+    view.BACKEND = "numba" if scalar else "numba-batch"
+    view.reference = mod
+    built: list[types.ModuleType] = []
+
+    def get_kernels() -> types.ModuleType:
+        """The kernel module, written and imported on first use."""
+        if not built:
+            try:
+                built.append(kernels(mod))
+            except PrismgenError:
+                raise
+            except Exception as exc:  # numba missing parts, or broken against this NumPy
+                raise PrismgenError(
+                    f"compiled kernels for {mod.__file__} could not be built "
+                    f"({type(exc).__name__}: {exc}); set {BACKEND_ENV}=numpy to use NumPy"
+                ) from exc
+        return built[0]
+
+    view.get_kernels = get_kernels
+    # batched kernels in use: always with "numba"; in "auto" when this machine has compiled
+    # them before (looked up once, here), else from the first batch large enough to pay
+    ready = [scalar or compiled_before(mod, BATCH_KERNELS)]
+
+    def compiled_for(rows: int) -> bool:
+        """Whether a batch of `rows` configurations uses the compiled kernels: always once
+        this view has used them, else when the batch has AUTO_MIN_BATCH rows or more."""
+        if not ready[0] and rows >= AUTO_MIN_BATCH:
+            ready[0] = True
+        return ready[0]
+
+    view.compiled_for = compiled_for
+    nx, ni = mod.NX, mod.NI
+    modes = {False: 0, None: 0, True: 1, "cables": 2}
+
+    def as_x(x):  # noqa: ANN001, ANN202
+        return np.ascontiguousarray(x, dtype=float)
+
+    def batch_args(x, p):  # noqa: ANN001, ANN202
+        x = np.ascontiguousarray(np.atleast_2d(np.asarray(x, dtype=float)))
+        p = np.ascontiguousarray(np.broadcast_to(np.asarray(p, dtype=float), x.shape[:1] + (ni,)))
+        return x, p
+
+    def residual(x, p):  # noqa: ANN001, ANN202
+        return get_kernels().residual(as_x(x), as_x(p))
+
+    def residual_and_jacobians(x, p, inputs=False):  # noqa: ANN001, ANN202
+        r, jx, jp = get_kernels().residual_and_jacobians(as_x(x), as_x(p), modes[inputs])
+        return (r, jx) if not modes[inputs] else (r, jx, jp)
+
+    def residual_D_unknowns(x, p):  # noqa: ANN001, ANN202, N802
+        return get_kernels().residual_and_jacobians(as_x(x), as_x(p), 0)[1]
+
+    def residual_D_inputs(x, p):  # noqa: ANN001, ANN202, N802
+        return get_kernels().residual_and_jacobians(as_x(x), as_x(p), 1)[2]
+
+    def residual_batch(x, p):  # noqa: ANN001, ANN202
+        if not compiled_for(np.shape(x)[0] if np.ndim(x) == 2 else 1):
+            return mod.residual_batch(x, p)
+        return get_kernels().residual_batch(*batch_args(x, p))
+
+    def residual_D_unknowns_batch(x, p):  # noqa: ANN001, ANN202, N802
+        if not compiled_for(np.shape(x)[0] if np.ndim(x) == 2 else 1):
+            return mod.residual_D_unknowns_batch(x, p)
+        return get_kernels().jacobians_batch(*batch_args(x, p), 0)
+
+    def residual_D_inputs_batch(x, p):  # noqa: ANN001, ANN202, N802
+        if not compiled_for(np.shape(x)[0] if np.ndim(x) == 2 else 1):
+            return mod.residual_D_inputs_batch(x, p)
+        return get_kernels().jacobians_batch(*batch_args(x, p), 1)
+
+    def cable_lengths(q):  # noqa: ANN001, ANN202
+        return get_kernels().cable_lengths(as_x(q))
+
+    def cable_lengths_batch(q):  # noqa: ANN001, ANN202
+        if not compiled_for(np.shape(q)[0] if np.ndim(q) == 2 else 1):
+            return mod.cable_lengths_batch(q)
+        return get_kernels().cable_lengths_batch(
+            np.ascontiguousarray(np.atleast_2d(q), dtype=float)
+        )
+
+    def newton_batch(x, p, tol: float, max_iter: int, rate: float, anchors=None):  # noqa: ANN001, ANN202
+        """Newton on every row of x (B, NX) at inputs p (B, NI), as
+        prismgen.statics.batch.newton_batch_numpy; anchors: prismgen.statics.batch.Anchors (equilibria
+        whose factorized Jacobians and tangent predictors seed the rows). Returns
+        (x, norms)."""
+        x, p = batch_args(x, p)
+        x = x.copy()
+        if anchors is None:
+            lu, piv = np.zeros((0, nx, nx)), np.zeros((0, nx), dtype=np.intp)
+            ax, ap, tan = np.zeros((0, nx)), np.zeros((0, ni)), np.zeros((0, nx, 0))
+            cols, inv_span = np.zeros(0, dtype=np.intp), np.zeros(0)
+        else:
+            lu, piv, ax, ap = anchors.lu, anchors.piv, anchors.x, anchors.p
+            tan, cols, inv_span = anchors.tangent, anchors.cols, anchors.inv_span
+        norms = get_kernels().newton_batch(
+            x, p, float(tol), int(max_iter), float(rate), lu, piv, ax, ap, tan, cols, inv_span
+        )
+        return x, norms
+
+    for fn in (
+        residual,
+        residual_and_jacobians,
+        residual_D_unknowns,
+        residual_D_inputs,
+        cable_lengths,
+        residual_batch,
+        residual_D_unknowns_batch,
+        residual_D_inputs_batch,
+        cable_lengths_batch,
+        newton_batch,
+    ):
+        if fn.__name__ in SCALAR_FUNCTIONS and not scalar:
+            continue
+        fn.__doc__ = (getattr(mod, fn.__name__, None) or fn).__doc__
+        setattr(view, fn.__name__, fn)
+    return view
+
+
+def accelerate(mod: types.ModuleType, scalar: bool = True) -> types.ModuleType:
+    """The compiled view of a generated module (whatever $PRISMGEN_BACKEND says); with
+    scalar=False only the batched functions are compiled ones."""
+    if getattr(mod, "BACKEND", None) == "numba":
+        return mod
+    mod = reference(mod)
+    if numba_version() is None:
+        raise PrismgenError("numba cannot be imported: pip install 'prismgen[fast]'")
+    if not supports(mod):
+        raise PrismgenError(f"no compiled kernels for {mod.__file__} (not the general formulation)")
+    return _accelerated(mod, scalar)
+
+
+def select(mod: types.ModuleType, choice: str | None = None) -> types.ModuleType:
+    """The module Robots use for backend `choice` (else $PRISMGEN_BACKEND; see the module's
+    docstring)."""
+    choice = backend_choice(choice)
+    mod_backend = getattr(mod, "BACKEND", "numpy")
+    if choice == "numpy":
+        return reference(mod)
+    if mod_backend != "numpy" or not supports(mod) or not enabled(choice):
+        return mod
+    try:
+        if choice == "numba":
+            return accelerate(mod, scalar=True)
+        return accelerate(mod, scalar=compiled_before(mod))
+    except PrismgenError:
+        raise
+    except Exception as exc:  # a kernel that does not build must not stop a solve
+        if choice == "numba":
+            raise PrismgenError(f"compiled kernels for {mod.__file__} failed: {exc}") from exc
+        log.warning("compiled kernels unavailable for %s (%s): using NumPy", mod.__file__, exc)
+        return mod
+
+
+def reference(mod: types.ModuleType) -> types.ModuleType:
+    """The NumPy module behind a (possibly accelerated) module."""
+    return getattr(mod, "reference", mod)
+
+
+def backend_name(mod: types.ModuleType) -> str:
+    return getattr(mod, "BACKEND", "numpy")

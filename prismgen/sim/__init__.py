@@ -1,0 +1,1 @@
+"""Dynamics: the MJCF export and the MuJoCo simulation (the mujoco extra)."""

@@ -1,0 +1,353 @@
+"""Many equilibria at once with the batched generated code (`Robot.solve_batch`)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+import scipy.linalg
+
+from prismgen.statics import solver as S
+
+if TYPE_CHECKING:
+    from prismgen.api import Robot
+
+
+PREDICTOR_MIN_BATCH = 8
+CHORD_RATE = 0.25  # a chord step must cut the scaled residual to this fraction or less
+
+
+def solve_batch(
+    robot, p_batch: np.ndarray, x0: np.ndarray, tol: float | None = None, max_iter: int = 30
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Newton on many input vectors at once (batched generated code).
+
+    Returns (x of shape (B, NX), converged mask, scaled residual inf-norms).
+    Steps are damped per configuration by halving until the residual decreases.
+    With one start x0 for a batch of PREDICTOR_MIN_BATCH or more, some configurations
+    (anchors) are solved first; their equilibria, tangents and factorized Jacobians seed
+    the rest (`_anchored_batch`). Convergence is judged on the residual alone in every case.
+    Springs that would push are solved as slack (as in `solve`); the mask of slack
+    springs, shape (B, NC), is left in `robot.last_batch_slack`.
+    """
+    mod = robot.module
+    p_batch = np.array(np.atleast_2d(p_batch), dtype=float)
+    orig = p_batch.copy()
+    b = p_batch.shape[0]
+    _compiled(mod, b)  # decides the backend for this batch (prismgen.fast.kernels, "auto")
+    x0 = np.asarray(x0, dtype=float)
+    if x0.ndim == 1 and b >= PREDICTOR_MIN_BATCH:
+        x, conv, norm = _anchored_batch(robot, p_batch, x0, tol, max_iter)
+    else:
+        x = np.broadcast_to(x0, (b, mod.NX)).copy()
+        x, conv, norm = _newton_batch(robot, p_batch, x, tol, max_iter)
+    # springs as a complementarity problem, as in solve: slack exactly when L <= L0
+    w0 = orig[:, mod._CP :].reshape(b, mod.NC, 7)
+    springs = w0[:, :, 1] > 0.5
+    slack = np.zeros((b, mod.NC), dtype=bool)
+    for _ in range(2 * mod.NC + 2 if springs.any() else 0):
+        t = x[:, mod.NQ + mod.NB :]
+        lengths = mod.cable_lengths_batch(x[:, : mod.NQ])
+        make_slack = conv[:, None] & springs & ~slack & (t < -1e-9)
+        make_taut = conv[:, None] & slack & (lengths > w0[:, :, 5] + 1e-10)
+        change = make_slack | make_taut
+        rows = np.flatnonzero(change.any(axis=1))
+        if not rows.size:
+            break
+        for r, c in zip(*np.nonzero(change)):
+            base = mod._CP + 7 * c
+            if make_slack[r, c]:
+                p_batch[r, base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+            else:
+                p_batch[r, base : base + 7] = orig[r, base : base + 7]
+        slack = (slack | make_slack) & ~make_taut
+        xr, cr, nr = _newton_batch(robot, p_batch[rows], x[rows], tol, max_iter)
+        x[rows], conv[rows], norm[rows] = xr, cr, nr
+    robot.last_batch_slack = slack
+    return x, conv, norm
+
+
+def row_scales(mod, p_batch: np.ndarray) -> np.ndarray:
+    """solver.row_scale for each row of p_batch (rows may hold lengths under different laws)."""
+    s = np.ones((p_batch.shape[0], mod.NX))
+    s[:, mod.NQ : mod.NQ + mod.NB] = S.LENGTH_ROW_SCALE
+    held = p_batch[:, mod._CP + 2 : mod._CP + 7 * mod.NC : 7] > 0.5
+    s[:, mod.NQ + mod.NB :] = np.where(held, S.LENGTH_ROW_SCALE, 1.0)
+    return s
+
+
+def _newton_batch(
+    robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int, anchors=None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    mod = robot.module
+    tol = tol or robot.options.tol
+    if _compiled(mod, x.shape[0]):  # compiled kernels (prismgen.fast.kernels): the same iteration
+        x, norm = mod.newton_batch(x, p_batch, tol, max_iter, CHORD_RATE, anchors)
+        return x, norm < tol, norm
+    return newton_batch_numpy(getattr(mod, "reference", mod), p_batch, x, tol, max_iter, anchors)
+
+
+def _compiled(mod, rows: int) -> bool:  # noqa: ANN001
+    """Whether a batch of `rows` runs on compiled kernels (prismgen.fast.kernels's view decides)."""
+    decide = getattr(mod, "compiled_for", None)
+    return bool(decide is not None and decide(rows))
+
+
+ANCHOR_EVERY = 32  # one anchor per this many configurations of a batch from one start
+MAX_ANCHORS = 256
+
+
+@dataclass
+class Anchors:
+    """Solved configurations of a batch that seed the others (see _anchored_batch)."""
+
+    x: np.ndarray  # (M, NX) equilibria
+    p: np.ndarray  # (M, NI) their inputs
+    lu: np.ndarray  # (M, NX, NX) factorized Jacobians (LAPACK getrf layout)
+    piv: np.ndarray  # (M, NX) their pivots (0-based)
+    tangent: np.ndarray  # (M, NX, d) dx/dp on the varying inputs
+    cols: np.ndarray  # (d,) the inputs that vary across the batch
+    inv_span: np.ndarray  # (d,) 1 / their range (0 where constant): the distance's scale
+
+    def nearest(self, p_batch: np.ndarray) -> np.ndarray:
+        """Index of each row's nearest anchor in the scaled varying inputs (first of equals)."""
+        out = np.empty(p_batch.shape[0], dtype=np.intp)
+        for s in range(0, p_batch.shape[0], NUMPY_CHUNK):
+            u = (p_batch[s : s + NUMPY_CHUNK, None, self.cols] - self.p[None, :, self.cols]) * (
+                self.inv_span
+            )
+            out[s : s + NUMPY_CHUNK] = np.argmin((u * u).sum(axis=2), axis=1)
+        return out
+
+
+def _anchors(robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int):
+    """Anchors for a batch from one start: rows spread evenly through the batch (one per
+    ANCHOR_EVERY, at most MAX_ANCHORS, the first row always), solved by Newton from the
+    start, with their factorized Jacobians and tangents; None if none converged."""
+    mod = robot.module
+    b = p_batch.shape[0]
+    m = min(MAX_ANCHORS, max(1, b // ANCHOR_EVERY))
+    idx = np.unique(np.linspace(0, b - 1, m).round().astype(np.intp))
+    xa, ca, _na = _newton_batch(robot, p_batch[idx], x[idx], tol, max_iter)
+    cols = np.flatnonzero(np.any(p_batch != p_batch[0], axis=0))
+    span = np.ptp(p_batch[:, cols], axis=0)
+    inv_span = np.where(span > 0, 1.0 / np.where(span > 0, span, 1.0), 0.0)
+    xa, pa = np.ascontiguousarray(xa[ca]), np.ascontiguousarray(p_batch[idx][ca])
+    if not xa.shape[0]:
+        return None
+    kernels = mod.get_kernels() if _compiled(mod, x.shape[0]) else None
+    mod = getattr(mod, "reference", mod) if kernels is None else mod
+    with np.errstate(all="ignore"):
+        if kernels is not None:  # compiled: no LAPACK (its threads would contend with numba's)
+            lu, piv, tangent, ok = kernels.anchor_data(xa, pa, cols)
+        else:
+            lu = np.empty((xa.shape[0], mod.NX, mod.NX))
+            piv = np.empty((xa.shape[0], mod.NX), dtype=np.intp)
+            tangent = np.empty((xa.shape[0], mod.NX, cols.size))
+            ok = np.zeros(xa.shape[0], dtype=bool)
+            for a in range(xa.shape[0]):
+                _r, jx, jp = mod.residual_and_jacobians(xa[a], pa[a], True)
+                if not np.all(np.isfinite(jx)):
+                    continue
+                lu[a], piv[a] = scipy.linalg.lu_factor(jx, check_finite=False)
+                ok[a] = bool(np.all(np.diag(lu[a]) != 0.0))
+                if ok[a]:
+                    tangent[a] = -scipy.linalg.lu_solve((lu[a], piv[a]), jp[:, cols])
+    if not ok.any():
+        return None
+    return Anchors(xa[ok], pa[ok], lu[ok], piv[ok], tangent[ok], cols, inv_span)
+
+
+def _anchored_batch(robot: Robot, p_batch: np.ndarray, x0: np.ndarray, tol, max_iter: int):
+    """A batch from one start: anchors (`_anchors`) are solved first; every configuration
+    then starts from its nearest anchor's tangent predictor x_a + dx/dp (p - p_a) where
+    that has a lower residual than x0, with the anchor's factorized Jacobian for its
+    first (chord) steps. Without anchors, plain Newton from x0 for all."""
+    mod = robot.module
+    tol = tol or robot.options.tol
+    x = np.broadcast_to(x0, (p_batch.shape[0], mod.NX)).copy()
+    anchors = _anchors(robot, p_batch, x, tol, max_iter)
+    return _newton_batch(robot, p_batch, x, tol, max_iter, anchors)
+
+
+NUMPY_CHUNK = 1024  # rows per block in the NumPy iteration (it keeps an NX x NX matrix per row)
+
+
+def newton_batch_numpy(
+    mod, p_batch: np.ndarray, x: np.ndarray, tol: float, max_iter: int, anchors=None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The NumPy batched Newton iteration, the reference for the compiled kernels
+    (prismgen/fast/template.py, newton1 and newton_batch), row by row the same steps:
+
+    - with `anchors`, a row starts from its nearest anchor's tangent predictor where that
+      has a lower scaled residual than its x, and from the anchor's factorization;
+    - a Newton step, capped at MAX_STEP in every coordinate (as the scalar solver's), is
+      halved (at most 11 times) until the scaled merit decreases; chord steps are capped too;
+    - after a full step that cut a row's scaled residual to CHORD_RATE or less (and from
+      an anchor's factorization), the next steps are chord steps with that factorization
+      while each cuts the residual to CHORD_RATE or less; the first that does not is
+      discarded for a Newton step from the same point.
+    """
+    x = np.array(x, dtype=float)
+    conv = np.zeros(x.shape[0], dtype=bool)
+    norm = np.zeros(x.shape[0])
+    best = anchor_inv = None
+    if anchors is not None:
+        best = anchors.nearest(p_batch)
+        eye = np.eye(mod.NX)
+        anchor_inv = np.stack(
+            [scipy.linalg.lu_solve((lu, pv), eye) for lu, pv in zip(anchors.lu, anchors.piv)]
+        )
+    for s in range(0, x.shape[0], NUMPY_CHUNK):
+        rows = slice(s, s + NUMPY_CHUNK)
+        seed = None
+        if anchors is not None:
+            a = best[rows]
+            dp = p_batch[rows][:, anchors.cols] - anchors.p[a][:, anchors.cols]
+            pred = anchors.x[a] + np.einsum("bij,bj->bi", anchors.tangent[a], dp)
+            seed = (anchor_inv[a], pred)
+        x[rows], conv[rows], norm[rows] = _newton_block(
+            mod, p_batch[rows], x[rows], tol, max_iter, seed
+        )
+    return x, conv, norm
+
+
+def _newton_block(mod, p_batch, x, tol, max_iter, seed):  # noqa: ANN001, ANN202
+    b = x.shape[0]
+    scale = row_scales(mod, p_batch)
+    inv = np.empty((b, mod.NX, mod.NX))
+    have = np.zeros(b, dtype=bool)
+    with np.errstate(all="ignore"):
+        r = mod.residual_batch(x, p_batch) * scale
+        norm = np.max(np.abs(r), axis=1)
+        merit = np.sum(r**2, axis=1)
+        if seed is not None:  # (row inverses, predicted starts) from the anchors
+            inv[:], pred = seed
+            have[:] = True
+            rp = mod.residual_batch(pred, p_batch) * scale
+            np_ = np.max(np.abs(rp), axis=1)
+            better = np_ < norm  # (nan never is)
+            x[better], r[better], norm[better] = pred[better], rp[better], np_[better]
+            merit[better] = np.sum(rp[better] ** 2, axis=1)
+        for _ in range(max_iter):
+            active = norm >= tol  # (nan is not: a non-finite row stops)
+            if not active.any():
+                break
+            newton = active & ~have
+            ch = np.flatnonzero(active & have)
+            if ch.size:  # chord steps
+                dx = -np.einsum("bij,bj->bi", inv[ch], r[ch] / scale[ch])
+                xt = x[ch] + _step_cap(mod, dx)[:, None] * dx
+                rt = mod.residual_batch(xt, p_batch[ch]) * scale[ch]
+                nt = np.max(np.abs(rt), axis=1)
+                ok = nt <= CHORD_RATE * norm[ch]
+                u = ch[ok]
+                x[u], r[u], norm[u], merit[u] = xt[ok], rt[ok], nt[ok], np.sum(rt[ok] ** 2, axis=1)
+                have[ch[~ok]] = False
+                newton[ch[~ok]] = True
+            rows = np.flatnonzero(newton)
+            if not rows.size:
+                continue
+            jac = mod.residual_D_unknowns_batch(x[rows], p_batch[rows])
+            inv_rows, singular = _inverses(jac)
+            dx = -np.einsum("bij,bj->bi", inv_rows, r[rows] / scale[rows])
+            alpha = _step_cap(mod, dx)
+            xa, pa, sa, ma = x[rows], p_batch[rows], scale[rows], merit[rows]
+            for _h in range(12):
+                xt = xa + alpha[:, None] * dx
+                rt = mod.residual_batch(xt, pa) * sa
+                mt = np.sum(rt**2, axis=1)
+                ok = np.isfinite(mt) & (mt <= ma * (1 - 1e-4 * alpha))
+                if ok.all():
+                    break
+                alpha = np.where(ok, alpha, 0.5 * alpha)
+            nt = np.max(np.abs(rt), axis=1)
+            xt[singular], nt[singular] = xa[singular], np.nan  # a singular row stops where it is
+            have[rows] = (alpha == 1.0) & (nt <= CHORD_RATE * norm[rows])
+            inv[rows] = inv_rows
+            x[rows], r[rows], norm[rows], merit[rows] = xt, rt, nt, mt
+    return x, norm < tol, norm
+
+
+MAX_STEP = S.SolverOptions.max_step  # the scalar solver's step cap, in every coordinate
+
+
+def _step_cap(mod, dx: np.ndarray) -> np.ndarray:  # noqa: ANN001
+    """Per row, the largest step fraction <= 1 keeping every coordinate within MAX_STEP."""
+    big = np.abs(dx[:, : mod.NQ]).max(axis=1) if mod.NQ else np.zeros(dx.shape[0])
+    with np.errstate(all="ignore"):
+        return np.where(big > MAX_STEP, MAX_STEP / big, 1.0)
+
+
+def _inverses(jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Inverses of a stack of matrices, and which were singular (their inverse is nan)."""
+    try:
+        return np.linalg.inv(jac), np.zeros(jac.shape[0], dtype=bool)
+    except np.linalg.LinAlgError:
+        out = np.full_like(jac, np.nan)
+        singular = np.ones(jac.shape[0], dtype=bool)
+        for i, m in enumerate(jac):
+            try:
+                out[i] = np.linalg.inv(m)
+                singular[i] = False
+            except np.linalg.LinAlgError:
+                pass
+        return out, singular
+
+
+def stability_batch(
+    mod, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """solver.stability for many configurations: (stable mask, smallest eigenvalue).
+
+    Rows whose constraints are rank-deficient, or that are not finite, are handed to
+    solver.stability one by one (the same answer, the batched route only when it applies).
+    """
+    x, p = np.atleast_2d(x), np.atleast_2d(p)
+    b = x.shape[0]
+    nq, nb = mod.NQ, mod.NB
+    stable = np.zeros(b, dtype=bool)
+    min_eig = np.full(b, np.nan)
+    if b == 0:
+        return stable, min_eig
+    if jac is None:
+        jac = mod.residual_D_unknowns_batch(x, p)
+    finite = np.all(np.isfinite(jac.reshape(b, -1)), axis=1)
+    w = p[:, mod._CP :].reshape(b, mod.NC, 7)
+    held = w[:, :, 2] > 0.5
+    same = np.all(held == held[:1], axis=1) & finite
+    rows = np.flatnonzero(same)
+    if rows.size:
+        jr = jac[rows]
+        k = jr[:, :nq, :nq]
+        k = 0.5 * (k + np.swapaxes(k, 1, 2))
+        grad_len = np.swapaxes(jr[:, :nq, nq + nb :], 1, 2)  # (R, NC, NQ)
+        ws_k = w[rows, :, 1] * w[rows, :, 4]
+        k = k + np.einsum("rcq,rc,rcs->rqs", grad_len, ws_k, grad_len)
+        c_mat = np.concatenate([jr[:, nq : nq + nb, :nq], grad_len[:, held[rows[0]], :]], axis=1)
+        m = c_mat.shape[1]
+        if m:
+            _u, s, vt = np.linalg.svd(c_mat)
+            full = s[:, -1] > 1e-9 * np.maximum(1.0, s[:, 0])
+            z = np.swapaxes(vt[:, m:, :], 1, 2)  # (R, NQ, NQ - m)
+        else:
+            full = np.ones(rows.size, dtype=bool)
+            z = np.broadcast_to(np.eye(nq), (rows.size, nq, nq))
+        if z.shape[2]:
+            red = np.swapaxes(z, 1, 2) @ k @ z
+            eig = np.linalg.eigvalsh(0.5 * (red + np.swapaxes(red, 1, 2)))
+            scale = np.maximum(1.0, np.abs(eig).max(axis=1))
+            stable[rows] = eig[:, 0] > 1e-9 * scale
+            min_eig[rows] = eig[:, 0]
+        else:
+            stable[rows], min_eig[rows] = True, np.inf
+        rows_left = rows[~full]
+    else:
+        rows_left = np.zeros(0, dtype=np.intp)
+    for i in np.concatenate([np.flatnonzero(~same), rows_left]):
+        if not np.all(np.isfinite(x[i])):
+            continue
+        st = S.stability(mod, x[i], p[i], jac=jac[i] if finite[i] else None)
+        stable[i], min_eig[i] = st.stable, st.min_eigenvalue
+    return stable, min_eig

@@ -1,0 +1,365 @@
+"""Inverse kinematics: chosen inputs become unknowns, targeted coordinates become fixed.
+
+`Robot.ik` is the face; `IKKernel` holds one inverse problem (targets, free inputs) and is
+reused along motions. Springs are handled as a complementarity problem as in `solve`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from prismgen.errors import SolverInputError
+from prismgen.model.topology import Topology
+from prismgen.statics import equilibrium
+from prismgen.statics import solver as S
+
+if TYPE_CHECKING:
+    from prismgen.api import Robot
+
+from scipy.linalg.lapack import dgesv
+
+from prismgen.model.rotations import mrp_of, rotation_xyz
+
+# d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
+# direction that moves the plate 10^4 times less than the best one is not controllable.
+SINGULAR_RATIO = 1e-4
+
+
+def top_plate(robot: Robot) -> str:
+    plates = robot.module.PLATE_NAMES
+    if not plates:
+        raise SolverInputError(f"{robot.topology.name} has no free plate to target")
+    if len(plates) == 1:
+        return plates[0]
+    names = list(robot.module.COORDINATE_NAMES)
+    x0 = robot.initial_x()
+    return max(plates, key=lambda pl: x0[names.index(f"{pl}.z")])
+
+
+def _ik_targets(robot: Robot, target, plate, orientation) -> dict[str, float]:
+    plate = plate or robot.top_plate()
+    if isinstance(target, Mapping):
+        targets = {k if "." in k else f"{plate}.{k}": float(v) for k, v in target.items()}
+    else:
+        vals = list(target)
+        if len(vals) != 3:
+            raise SolverInputError(f"--target needs X,Y,Z (got {len(vals)} numbers)")
+        targets = {f"{plate}.{c}": float(v) for c, v in zip("xyz", vals)}
+    if orientation is not None:
+        angles = list(orientation)
+        if len(angles) != 3 or any(v is None for v in angles):
+            raise SolverInputError("an orientation target needs all three x-y-z Euler angles (rad)")
+        rho = 4.0 * mrp_of(rotation_xyz([float(v) for v in angles]))
+        for c, v in zip("xyz", rho):
+            targets[f"{plate}.rot_{c}"] = float(v)
+    for k in targets:
+        if k not in robot.module.COORDINATE_NAMES:
+            raise SolverInputError(f"IK target {k!r} is not a coordinate of {robot.topology.name}")
+    return targets
+
+
+def ik(
+    robot,
+    target,
+    overrides: Mapping[str, object] | None = None,
+    guess: S.EquilibriumResult | None = None,
+    plate: str | None = None,
+    orientation=None,
+    free_inputs: list[str] | None = None,
+    first_step: float = 0.25,
+) -> S.EquilibriumResult:
+    """Inputs and posture that put the plate at `target` (the paper's Eqs. 27-29, nonlinear).
+
+    The chosen inputs move into the unknowns and the targeted coordinates out; the
+    target is approached by continuation from the guess's pose (first step
+    `first_step` of the way, halving on failure). The result's `ik` dict carries the
+    targets, the free inputs, the singular values of d(targets)/d(inputs) along the
+    equilibrium manifold and whether that map is singular.
+    """
+    topo = robot.effective_topology(overrides, guess)
+    targets = _ik_targets(robot, target, plate, orientation)
+    free_inputs = list(free_inputs or robot.actuated_inputs(topo))
+    if guess is None:
+        guess = robot.solve(topology=topo, stability=False)
+        if not guess.converged:
+            return _ik_fail(
+                robot, guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}"
+            )
+    kernel = IKKernel(robot, topo, list(targets), free_inputs)
+    if kernel.error:
+        raise SolverInputError(kernel.error)
+    return _ik_slack(robot, kernel, guess, np.array(list(targets.values())), first_step)
+
+
+def _ik_slack(robot: Robot, kernel, guess, target: np.ndarray, first_step: float, **kw):
+    """kernel.solve with springs as a complementarity problem (as in solve)."""
+    mod = robot.module
+    res = kernel.solve(guess, target, first_step, **kw)
+    w0 = kernel.p_base[mod._CP :].reshape(mod.NC, 7).copy()
+    orig = kernel.p_base.copy()
+    springs = w0[:, 1] > 0.5
+    if not springs.any():
+        return res
+    slack = np.zeros(mod.NC, dtype=bool)
+    try:
+        for _ in range(2 * mod.NC + 2):
+            if not res.converged:
+                return res
+            t = res.x[mod.NQ + mod.NB :]
+            lengths = mod.cable_lengths(res.x[: mod.NQ])
+            l0 = w0[:, 5]
+            make_slack = springs & ~slack & (t < -1e-9)
+            make_taut = slack & (lengths > l0 + 1e-10)
+            if not (make_slack.any() or make_taut.any()):
+                res.slack = [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
+                return res
+            for c in np.flatnonzero(make_slack | make_taut):
+                base = mod._CP + 7 * c
+                if make_slack[c]:
+                    kernel.p_base[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+                else:
+                    kernel.p_base[base : base + 7] = orig[base : base + 7]
+            slack = (slack | make_slack) & ~make_taut
+            res = kernel.solve(res, target, 1.0, **kw)
+        res = dataclasses.replace(
+            res, converged=False, reason="the set of slack springs did not settle"
+        )
+        return res
+    finally:
+        kernel.p_base[:] = orig
+
+
+def _ik_fail(robot: Robot, guess, targets, free_inputs, reason) -> S.EquilibriumResult:
+    res = dataclasses.replace(guess, converged=False, reason=reason, task="ik")
+    res.ik = {
+        "targets": targets,
+        "free_inputs": free_inputs,
+        "singular_values": [],
+        "singular": None,
+        "note": reason,
+    }
+    return res
+
+
+def sensitivity(
+    robot, result: S.EquilibriumResult, outputs: list[str], inputs: list[str]
+) -> np.ndarray:
+    """d outputs / d inputs along the equilibrium manifold (Eq. 26 restricted)."""
+    mod = robot.module
+    _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
+    ii = [mod.INPUT_NAMES.index(n) for n in inputs]
+    dx = -np.linalg.lstsq(jx, jp[:, ii], rcond=None)[0]
+    oi = [mod.UNKNOWN_NAMES.index(n) for n in outputs]
+    return dx[oi]
+
+
+def _ik_report(robot: Robot, res, targets, free_inputs, sens: np.ndarray | None = None) -> dict:
+    if sens is None:
+        sens = robot.sensitivity(res, list(targets), free_inputs)
+    sv = np.linalg.svd(sens, compute_uv=False) if sens.size else np.array([])
+    singular = bool(sv.size == 0 or sv[-1] <= SINGULAR_RATIO * sv[0])
+    cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
+    note = (
+        "d(targets)/d(inputs) is rank deficient: some target directions cannot be moved by these inputs"
+        if singular
+        else ""
+    )
+    return {
+        "targets": targets,
+        "free_inputs": free_inputs,
+        "achieved": {k: res.coordinates[k] for k in targets},
+        "singular_values": [float(s) for s in sv],
+        "condition_number": cond,
+        "singular": singular,
+        "note": note,
+    }
+
+
+def differential_ik(
+    robot,
+    result: S.EquilibriumResult,
+    delta_targets: Mapping[str, float] | Iterable[float],
+    free_inputs: list[str] | None = None,
+    plate: str | None = None,
+) -> dict[str, float]:
+    """The paper's Eq. 29: Delta-inputs for a Delta plate position, at an equilibrium."""
+    mod = robot.module
+    plate = plate or robot.top_plate()
+    if not isinstance(delta_targets, Mapping):
+        delta_targets = {f"{plate}.{c}": float(v) for c, v in zip("xyz", delta_targets)}
+    free_inputs = list(free_inputs or robot.actuated_inputs(p=result.p))
+    _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
+    tidx = [mod.UNKNOWN_NAMES.index(k) for k in delta_targets]
+    keep = [i for i in range(mod.NX) if i not in tidx]
+    ii = [mod.INPUT_NAMES.index(n) for n in free_inputs]
+    a = np.hstack([jx[:, keep], jp[:, ii]])
+    b = -jx[:, tidx] @ np.array(list(delta_targets.values()))
+    if a.shape[0] != a.shape[1]:
+        raise SolverInputError("Eq. 29 needs as many free inputs as targeted coordinates")
+    sol = np.linalg.solve(a, b)
+    return dict(zip(free_inputs, (float(v) for v in sol[len(keep) :])))
+
+
+class IKKernel:
+    """The inverse problem for fixed targeted coordinates and free inputs, reused per step."""
+
+    def __init__(
+        self, robot: Robot, topo: Topology, target_keys: list[str], free_inputs: list[str]
+    ):
+        mod = robot.module
+        self.robot, self.topo, self.mod = robot, topo, mod
+        self.keys, self.free_inputs = target_keys, free_inputs
+        self.error = ""
+        for name in free_inputs:
+            if name not in mod.INPUT_NAMES:
+                raise SolverInputError(f"IK input {name!r} is not an input of {topo.name}")
+        if len(free_inputs) != len(target_keys):
+            self.error = (
+                f"{len(target_keys)} targets but {len(free_inputs)} free inputs: the inverse problem is "
+                "not square (choose as many free inputs as targeted coordinates)"
+            )
+        self.tidx = np.array([mod.UNKNOWN_NAMES.index(k) for k in target_keys], dtype=int)
+        self.keep = np.array(
+            [i for i in range(mod.NX) if i not in set(self.tidx.tolist())], dtype=int
+        )
+        self.ii = np.array([mod.INPUT_NAMES.index(n) for n in free_inputs], dtype=int)
+        self.p_base = robot.input_vector(topo)
+        # only per-cable inputs free: the gravity and mass columns of d/dp are not needed
+        self.jp_mode = "cables" if all(i >= mod._CP for i in self.ii) else True
+        self.scale = S.row_scale(mod, self.p_base)
+        self.n_geom = self.keep.size - mod.NB - mod.NC
+
+    def solve(
+        self,
+        guess: S.EquilibriumResult,
+        target: np.ndarray,
+        first_step: float,
+        stability: bool = True,
+    ) -> S.EquilibriumResult:
+        mod, keep, tidx, ii = self.mod, self.keep, self.tidx, self.ii
+        p = self.p_base.copy()
+        if guess.p.shape == p.shape:
+            p[ii] = guess.p[ii]
+        for k, name in enumerate(self.free_inputs):  # held lengths start at the guess's lengths
+            if name.endswith(".length"):
+                cable = name.rpartition(".")[0]
+                c = mod.CABLE_NAMES.index(cable)
+                if not (guess.p.shape == p.shape and guess.p[mod._CP + 7 * c + 2] > 0.5):
+                    # (a guess that held this length already has it in p, to 1e-11 m)
+                    p[ii[k]] = guess.cables[cable].length_m
+        state = {"t": target, "last": None}
+
+        def unpack(z):
+            x = np.empty(mod.NX)
+            x[keep] = z[: keep.size]
+            x[tidx] = state["t"]
+            pp = p.copy()
+            pp[ii] = z[keep.size :]
+            return x, pp
+
+        def fun(z):
+            x, pp = unpack(z)
+            r, jx, jp = mod.residual_and_jacobians(x, pp, self.jp_mode)
+            state["last"] = (jx, jp)
+            return r, np.hstack([jx[:, keep], jp[:, ii]])
+
+        def residual(z):
+            return mod.residual(*unpack(z))
+
+        fun_uncounted = fun
+        # one evaluation budget for both: bounded time for hopeless targets
+        fun = S.counted(fun, self.robot.options.max_evaluations)
+        residual = S.counted(residual, self.robot.options.max_evaluations, fun.calls)
+        z = np.concatenate([guess.x[keep], p[ii]])
+        start = guess.x[tidx]
+        a = None
+        if first_step >= 1.0 and guess.ik_jacobians is not None:
+            # predictor: the tangent of the solution path at the guess (Eq. 29 itself); its
+            # matrix also serves Newton's first (chord) step
+            jx, jp = guess.ik_jacobians
+            a = np.hstack([jx[:, keep], jp[:, ii]])
+            try:
+                z = z - _solve(a, jx[:, tidx] @ (target - start))
+            except np.linalg.LinAlgError:
+                a = None
+        frac, step, it_total, nr = 0.0, first_step, 0, None
+        opts = self.robot.options
+        while frac < 1.0 - 1e-12:
+            nxt = min(1.0, frac + step)
+            state["t"] = start + nxt * (target - start)
+            try:
+                with np.errstate(all="ignore"):
+                    nr = S.newton(
+                        fun,
+                        z,
+                        self.scale,
+                        opts,
+                        n_coordinates=self.n_geom,
+                        residual=residual,
+                        jac0=a,
+                    )
+                    a = None  # only for the first attempt
+                    if nr.converged and nr.jac is None and nxt >= 1.0:
+                        # the report and the next step's predictor need the Jacobians at
+                        # the solution itself, not at the last iterate before it
+                        state["t"] = target
+                        fun_uncounted(nr.x)  # (outside the budget: the solve is done)
+            except S.BudgetExceeded as exc:
+                nr = S.NewtonResult(z, False, fun.calls["n"], math.inf, str(exc))
+                break
+            it_total += nr.iterations
+            if nr.converged:
+                z, frac = nr.x, nxt
+                step = min(2 * step, 1.0)
+            else:
+                step *= 0.5
+                if step < 1.0 / 256:
+                    break
+        converged = bool(nr is not None and nr.converged and frac >= 1.0 - 1e-12)
+        if converged:
+            state["t"] = target
+            reason, norm = "converged", nr.residual_norm
+        else:
+            state["t"] = start + frac * (target - start)
+            norm = nr.residual_norm if nr else math.inf
+            reason = (
+                f"target unreachable from this posture: continuation reached {100 * frac:.0f}% of the way "
+                f"({nr.reason if nr else 'no step'})"
+            )
+        x, pp = unpack(z)
+        res = equilibrium._result(
+            self.robot,
+            S.NewtonResult(x, converged, it_total, norm, reason),
+            pp,
+            self.topo,
+            task="ik",
+            stability=stability and converged,
+        )
+        sens = None
+        if converged and state["last"] is not None:
+            jx, jp = state["last"]  # evaluated at the solution (see above)
+            try:
+                sens = -_solve(jx, jp[:, ii])[tidx]
+            except np.linalg.LinAlgError:
+                sens = None
+        res.ik = _ik_report(
+            self.robot, res, dict(zip(self.keys, target.tolist())), self.free_inputs, sens
+        )
+        if converged and state["last"] is not None:
+            res.ik_jacobians = state["last"]
+        if converged and res.ik["singular"]:
+            res.reason = "converged at a singular configuration: " + res.ik["note"]
+        return res
+
+
+def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a^-1 b by LAPACK dgesv (np.linalg.solve's answer, with less overhead per call)."""
+    x, info = dgesv(a, b)[2:]
+    if info != 0:
+        raise np.linalg.LinAlgError("singular matrix")
+    return x

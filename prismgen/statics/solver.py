@@ -1,0 +1,657 @@
+"""One Newton solver for forward equilibrium, inverse kinematics and motions.
+
+Runs only generated code (prismgen.symbolic.codegen); never imports sympy. The unknown
+vector is x = (q, closure multipliers, cable tensions) of the generated module;
+an IK solve moves chosen inputs into the unknowns and fixes chosen coordinates.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from types import ModuleType
+
+import numpy as np
+from scipy.linalg.lapack import dgetrf, dgetrs
+
+LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
+
+
+@dataclass
+class NewtonResult:
+    x: np.ndarray
+    converged: bool
+    iterations: int
+    residual_norm: float
+    reason: str
+    method: str = "newton"
+    jac: np.ndarray | None = None  # unscaled Jacobian at x, when the last evaluation was there
+    # the last evaluated (unscaled) Jacobian, or the jac0 given when none was evaluated:
+    # at x or at an earlier point, possibly of an earlier solve. Every chord step with it
+    # cut the residual to 1/10 or less, so it still predicts well; never used for stability
+    near_jac: np.ndarray | None = None
+
+
+@dataclass
+class SolverOptions:
+    tol: float = 1e-8  # on the scaled residual, infinity norm (N, N m, mm)
+    max_iter: int = 60
+    lm_max_iter: int = 200
+    max_step_halvings: int = 30
+    continuation_steps: int = 8
+    max_continuation_depth: int = 8
+    watchdog_steps: int = 2  # full steps accepted although the merit rose (non-monotone)
+    max_evaluations: int = 4000  # residual+Jacobian evaluations per solve, all phases together
+    max_step: float = 0.25  # largest Newton step, infinity norm of dx (rad, m, N are all O(1) here)
+    # with residual-only trials: after a full step that cut the residual to this fraction or
+    # less, the next steps reuse the Jacobian's factorization while they keep doing so
+    chord_contraction: float = 0.1
+    # a warm start's first (chord) step from jac0: from a scaled residual below this it
+    # usually finishes, so trial points are checked with the residual alone; from above
+    # it, the Jacobian is evaluated at the predicted point at once
+    predictor_check_below: float = 1e-3
+
+
+def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
+    """Scale so that every row reads as a force: closure and held-length rows in mm."""
+    s = np.ones(mod.NX)
+    nq, nb = mod.NQ, mod.NB
+    s[nq : nq + nb] = LENGTH_ROW_SCALE
+    w = p[mod._CP :].reshape(mod.NC, 7)
+    s[nq + nb :] = np.where(w[:, 2] > 0.5, LENGTH_ROW_SCALE, 1.0)
+    return s
+
+
+def newton(
+    fun,
+    x0: np.ndarray,
+    scale: np.ndarray,
+    options: SolverOptions,
+    free: np.ndarray | None = None,
+    n_coordinates: int | None = None,
+    lm_fallback: bool = True,
+    residual=None,
+    jac0: np.ndarray | None = None,
+) -> NewtonResult:
+    """Damped Newton with a backtracking line search, then Levenberg-Marquardt.
+
+    With `residual(x) -> F` given, trial points are checked with the residual alone and
+    the Jacobian is evaluated only where the iteration continues; while a full step cuts
+    the residual to `options.chord_contraction` or less, the next steps reuse its
+    factorization (chord steps) instead of evaluating a new Jacobian. `jac0`, an
+    approximate unscaled Jacobian at x0 (a previous solution's, for a warm start), makes
+    the first step a chord step with it (requires `residual`).
+
+    `fun(x) -> (F, J)` with J square in the free unknowns (`free` mask selects
+    the columns solved for; the rest stay at x0). The step is capped at
+    `options.max_step` in the first `n_coordinates` unknowns (the geometry), so that
+    Newton walks to the equilibrium nearest the guess instead of jumping basins.
+    """
+    x = np.array(x0, dtype=float)
+    cols = slice(None) if free is None else np.flatnonzero(free)
+    n_geom = x.size if n_coordinates is None else n_coordinates
+    scale_col = scale[:, None]
+
+    # the last evaluated Jacobian and where; jac0 counts as one near x0 (a predictor only)
+    last = {"x": None, "jac": jac0}
+
+    def evaluate(xv):
+        f, jac = fun(xv)
+        last["x"], last["jac"] = xv, jac
+        return f * scale, (jac if free is None else jac[:, cols]) * scale_col
+
+    def done(xv, iterations, norm):
+        jac = last["jac"] if last["x"] is xv else None
+        return NewtonResult(xv, True, iterations, norm, "converged", jac=jac, near_jac=last["jac"])
+
+    lu = None  # factorization of the last (scaled) Jacobian, reused for chord steps
+    if jac0 is not None and residual is not None:
+        f, jac = residual(x) * scale, None
+        lu = dgetrf(jac0[:, cols] * scale_col)
+        if lu[2] != 0:
+            f, jac = evaluate(x)
+    else:
+        f, jac = evaluate(x)
+    norm = float(np.abs(f).max())  # nan or inf when any entry is not finite
+    predictor = jac is None and not norm < options.predictor_check_below
+    if not math.isfinite(norm):
+        return NewtonResult(x, False, 0, math.inf, "residual is not finite at the initial guess")
+    merit = None  # 0.5 |f|^2, computed when a line search needs it
+    it = 0
+    reason = ""
+    watchdog = options.watchdog_steps
+    for it in range(1, options.max_iter + 1):
+        if norm < options.tol:
+            return done(x, it - 1, norm)
+        if jac is None:
+            # chord step: the last factorization while Newton contracts fast (modified Newton)
+            dx = dgetrs(lu[0], lu[1], -f)[0]
+            big = float(np.abs(dx[:n_geom]).max()) if n_geom else 0.0
+            if not big <= options.max_step:  # the same cap as Newton steps
+                if math.isfinite(big):
+                    dx *= options.max_step / big
+                else:  # a non-finite step becomes no step: the residual test below fails
+                    dx = np.zeros_like(dx)
+            if free is None:
+                xt = x + dx
+            else:
+                xt = x.copy()
+                xt[cols] += dx
+            if predictor:
+                # from jac0, the step usually lands where Newton continues: evaluate the
+                # Jacobian there at once (one residual fewer than checking first)
+                predictor = False
+                ft, jt = evaluate(xt)
+            else:
+                ft, jt = residual(xt) * scale, None
+            nt = float(np.abs(ft).max())  # nan or inf when any entry is not finite
+            merit = None
+            if nt <= options.chord_contraction * norm and jt is None:
+                x, f, norm = xt, ft, nt
+                continue
+            if nt < norm:  # progress, but slow: keep the point, with a new Jacobian there
+                x, f, norm = xt, ft, nt
+                jac = jt if jt is not None else evaluate(x)[1]
+            else:
+                f, jac = evaluate(x)
+            if norm < options.tol:
+                return done(x, it, norm)
+        if merit is None:
+            merit = 0.5 * float(f @ f)
+        try:
+            if residual is not None:
+                lu = dgetrf(jac)  # (LU, pivots, info); info > 0: exactly singular
+                if lu[2] != 0:
+                    raise np.linalg.LinAlgError("singular")
+                dx = dgetrs(lu[0], lu[1], -f)[0]
+            else:
+                dx = np.linalg.solve(jac, -f)
+        except np.linalg.LinAlgError:
+            reason = "singular Jacobian in Newton"
+            break
+        adx = np.abs(dx)
+        if not math.isfinite(float(adx.max())):
+            reason = "singular Jacobian in Newton"
+            break
+        big = float(adx[:n_geom].max()) if n_geom else 0.0
+        alpha = min(1.0, options.max_step / big) if big > 0 else 1.0
+        accepted = False
+        for _ in range(options.max_step_halvings):
+            if free is None:
+                xt = x + alpha * dx if alpha != 1.0 else x + dx
+            else:
+                xt = x.copy()
+                xt[cols] += alpha * dx
+            if residual is not None:
+                ft, jt = residual(xt) * scale, None
+            else:
+                ft, jt = evaluate(xt)
+            mt = 0.5 * float(ft @ ft)  # nan or inf when any entry is not finite
+            if math.isfinite(mt):
+                if mt <= (1.0 - 1e-4 * alpha) * merit or mt < 0.5 * options.tol**2:
+                    accepted = True
+                    break
+                if alpha == 1.0 and watchdog > 0 and mt < 100.0 * merit:
+                    watchdog -= 1  # a full Newton step may raise the merit once near the answer
+                    accepted = True
+                    break
+            alpha *= 0.5
+        if not accepted:
+            reason = "line search failed in Newton"
+            break
+        norm_before = norm
+        x, f, jac, merit = xt, ft, jt, mt
+        norm = float(np.abs(f).max())
+        if jac is None:
+            if norm < options.tol:
+                return NewtonResult(x, True, it, norm, "converged", near_jac=last["jac"])
+            if alpha == 1.0 and norm <= options.chord_contraction * norm_before:
+                merit = None  # Newton is contracting fast: the next step reuses `lu`
+            else:
+                f, jac = evaluate(x)
+    else:
+        if norm < options.tol:
+            return done(x, it, norm)
+        reason = "Newton reached the iteration limit"
+
+    if norm < options.tol:
+        return done(x, it, norm)
+    if not lm_fallback:
+        return NewtonResult(x, False, it, norm, reason)
+    lm = levenberg_marquardt(evaluate, x, cols, options)
+    lm.iterations += it
+    if not lm.converged:
+        lm.reason = f"{reason}; Levenberg-Marquardt fallback: {lm.reason}"
+    return lm
+
+
+def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonResult:
+    x = x0.copy()
+    f, jac = evaluate(x)
+    merit = 0.5 * float(f @ f)
+    mu = 1e-3
+    for it in range(1, options.lm_max_iter + 1):
+        norm = float(np.abs(f).max())
+        if norm < options.tol:
+            return NewtonResult(x, True, it - 1, norm, "converged", "levenberg-marquardt")
+        jtj = jac.T @ jac
+        g = jac.T @ f
+        d = np.diag(jtj).copy()
+        d[d < 1e-12] = 1e-12
+        improved = False
+        for _ in range(20):
+            try:
+                dx = np.linalg.solve(jtj + mu * np.diag(d), -g)
+            except np.linalg.LinAlgError:
+                mu *= 10
+                continue
+            xt = x.copy()
+            xt[cols] += dx
+            ft, jt = evaluate(xt)
+            if np.all(np.isfinite(ft)):
+                mt = 0.5 * float(ft @ ft)
+                if mt < merit:
+                    x, f, jac, merit = xt, ft, jt, mt
+                    mu = max(mu / 3.0, 1e-12)
+                    improved = True
+                    break
+            mu *= 4.0
+        if not improved:
+            norm = float(np.abs(f).max())
+            return NewtonResult(
+                x,
+                False,
+                it,
+                norm,
+                f"no descent (stalled at scaled residual {norm:.3g}; "
+                "a local minimum of the residual: no equilibrium near the guess)",
+                "levenberg-marquardt",
+            )
+    norm = float(np.abs(f).max())
+    return NewtonResult(
+        x,
+        norm < options.tol,
+        options.lm_max_iter,
+        norm,
+        "converged" if norm < options.tol else "Levenberg-Marquardt reached the iteration limit",
+        "levenberg-marquardt",
+    )
+
+
+def newton_homotopy(
+    fun,
+    x0: np.ndarray,
+    scale: np.ndarray,
+    options: SolverOptions,
+    n_coordinates: int | None = None,
+) -> NewtonResult:
+    """Follow H(x, s) = F(x) - (1 - s) F(x0) from s = 0 (solved by x0) to s = 1.
+
+    The path leaves the guess continuously, so it reaches the equilibrium connected
+    to the guess (keeping its symmetry) rather than whatever a long jump finds.
+    """
+    f0, _ = fun(x0)
+    x = np.array(x0, dtype=float)
+    s, step, total = 0.0, 0.125, 0
+    last = None
+    while s < 1.0 - 1e-12:
+        s_next = min(1.0, s + step)
+        offset = (1.0 - s_next) * f0
+
+        def h(xv, offset=offset):
+            f, jac = fun(xv)
+            return f - offset, jac
+
+        r = newton(h, x, scale, options, n_coordinates=n_coordinates, lm_fallback=False)
+        total += r.iterations
+        if r.converged:
+            x, s, last = r.x, s_next, r
+            step = min(2.0 * step, 0.5)
+        else:
+            step *= 0.5
+            if step < 1.0 / 1024:
+                return NewtonResult(
+                    x,
+                    False,
+                    total,
+                    r.residual_norm,
+                    f"homotopy from the guess stalled at s = {s:.3f} ({r.reason})",
+                    "homotopy",
+                )
+    assert last is not None
+    return NewtonResult(last.x, True, total, last.residual_norm, "converged", "homotopy")
+
+
+class BudgetExceeded(Exception):
+    """Raised by a counted function when a solve used up its evaluation budget."""
+
+
+def counted(fun, budget: int, calls: dict | None = None):
+    """Wrap fun so that it raises BudgetExceeded after `budget` calls (keeps solves bounded).
+
+    Functions wrapped with the same `calls` dict share one budget (a residual and its
+    residual-and-Jacobian count together)."""
+    calls = {"n": 0} if calls is None else calls
+
+    def wrapped(x):
+        calls["n"] += 1
+        if calls["n"] > budget:
+            raise BudgetExceeded(f"gave up after {budget} evaluations")
+        return fun(x)
+
+    wrapped.calls = calls
+    return wrapped
+
+
+def solve_robust(
+    fun,
+    x0: np.ndarray,
+    scale: np.ndarray,
+    options: SolverOptions,
+    n_coordinates: int | None = None,
+    residual=None,
+    jac0: np.ndarray | None = None,
+) -> NewtonResult:
+    """Newton; if it fails, Newton homotopy from the guess; then Levenberg-Marquardt.
+
+    All phases share one budget of `options.max_evaluations`, so a hopeless case ends
+    in bounded time and says which phases failed and why. `residual(x) -> F`, when given,
+    lets the first Newton phase check trial points without a Jacobian and take chord steps;
+    `jac0` (an approximate Jacobian at x0) makes its first step a chord step (see newton).
+    """
+    fun = counted(fun, options.max_evaluations)
+    if residual is not None:
+        residual = counted(residual, options.max_evaluations, fun.calls)
+    first = hom = None
+    with np.errstate(all="ignore"):
+        try:
+            first = newton(
+                fun,
+                x0,
+                scale,
+                options,
+                n_coordinates=n_coordinates,
+                lm_fallback=False,
+                residual=residual,
+                jac0=jac0,
+            )
+            if first.converged:
+                return first
+            hom = newton_homotopy(fun, x0, scale, options, n_coordinates=n_coordinates)
+            if hom.converged:
+                hom.iterations += first.iterations
+                return hom
+            lm = newton(fun, x0, scale, options, n_coordinates=n_coordinates)
+        except BudgetExceeded as exc:
+            done = [r for r in (first, hom) if r is not None]
+            best = min(done, key=lambda r: r.residual_norm) if done else None
+            x = best.x if best is not None else x0
+            norm = best.residual_norm if best is not None else math.inf
+            why = "; ".join(r.reason for r in done)
+            return NewtonResult(
+                x, False, fun.calls["n"], norm, f"{exc} ({why})" if why else str(exc)
+            )
+    lm.iterations += first.iterations + hom.iterations
+    if not lm.converged:
+        lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"
+    return lm
+
+
+def continuation(
+    fun_for,
+    scale_for,
+    x_start: np.ndarray,
+    p_start: np.ndarray,
+    p_end: np.ndarray,
+    options: SolverOptions,
+    n_coordinates: int | None = None,
+) -> NewtonResult:
+    """Step the inputs from a solved point (x_start at p_start) to p_end, halving steps that fail.
+
+    `fun_for(p)` gives the (F, J) function at inputs p, `scale_for(p)` its row scale. Each
+    step is a plain Newton solve from the last point (a step that needs more is halved),
+    and all steps share one evaluation budget.
+    """
+    x = x_start.copy()
+    s, step = 0.0, 1.0 / options.continuation_steps
+    total_it = halvings = 0
+    last = None
+    left = options.max_evaluations
+    while s < 1.0 - 1e-12:
+        s_next = min(1.0, s + step)
+        p = p_start + s_next * (p_end - p_start)
+        fun = counted(fun_for(p), max(left, 0))
+        try:
+            with np.errstate(all="ignore"):
+                r = newton(
+                    fun, x, scale_for(p), options, n_coordinates=n_coordinates, lm_fallback=False
+                )
+        except BudgetExceeded:
+            return NewtonResult(
+                x,
+                False,
+                total_it,
+                math.inf,
+                f"continuation used its {options.max_evaluations} evaluations and stalled at "
+                f"{100 * s:.1f}% of the way to the inputs",
+                "continuation",
+            )
+        left -= fun.calls["n"]
+        total_it += r.iterations
+        if r.converged:
+            x, s, last = r.x, s_next, r
+            step = min(step * 1.5, 1.0 - s) if s < 1 else step
+            continue
+        step *= 0.5
+        halvings += 1
+        if halvings > options.max_continuation_depth * 4 or step < 1e-6:
+            return NewtonResult(
+                x,
+                False,
+                total_it,
+                r.residual_norm,
+                f"continuation stalled at {100 * s:.1f}% of the way to the inputs ({r.reason})",
+                "continuation",
+            )
+    assert last is not None
+    return NewtonResult(
+        last.x, True, total_it, last.residual_norm, "converged", "continuation", jac=last.jac
+    )
+
+
+# ------------------------------------------------------------------ stability
+
+
+@dataclass
+class Stability:
+    stable: bool
+    min_eigenvalue: float
+    eigenvalues: list[float]
+    dof: int  # dimension of the constraint null space
+    note: str = ""
+
+    def to_json(self) -> dict:
+        return {
+            "stable": self.stable,
+            "min_eigenvalue": self.min_eigenvalue,
+            "eigenvalues": self.eigenvalues,
+            "dof": self.dof,
+            "note": self.note,
+        }
+
+
+def stability(
+    mod: ModuleType, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None
+) -> Stability:
+    """Reduced Hessian of the Lagrangian on the null space of the active constraints.
+
+    Constraints: closure bars and length-held cables. Springs add k grad L grad L^T
+    (their tension follows the length); tension-controlled cables add only t Hess L.
+    """
+    nq, nb = mod.NQ, mod.NB
+    if jac is None:
+        jac = mod.residual_D_unknowns(x, p)
+    k = jac[:nq, :nq].copy()
+    k = 0.5 * (k + k.T)
+    w = p[mod._CP :].reshape(mod.NC, 7)
+    grad_len = jac[:nq, nq + nb :].T  # (NC, NQ)
+    ws, stiff, wl = w[:, 1], w[:, 4], w[:, 2]
+    k += (grad_len.T * (ws * stiff)) @ grad_len
+    rows = [jac[nq : nq + nb, :nq]] + [grad_len[c : c + 1] for c in range(mod.NC) if wl[c] > 0.5]
+    c_mat = np.vstack(rows) if rows else np.zeros((0, nq))
+    if c_mat.shape[0]:
+        u, s, vt = np.linalg.svd(c_mat)
+        rank = int(np.sum(s > 1e-9 * max(1.0, s.max() if s.size else 1.0)))
+        z = vt[rank:].T
+    else:
+        z = np.eye(nq)
+    if z.shape[1] == 0:
+        return Stability(True, math.inf, [], 0, "fully constrained: no free motion")
+    red = z.T @ k @ z
+    eig = np.linalg.eigvalsh(0.5 * (red + red.T))
+    scale = max(1.0, float(np.abs(eig).max()))
+    tol = 1e-9 * scale
+    stable = bool(eig[0] > tol)
+    note = ""
+    if abs(eig[0]) <= tol:
+        note = "a zero eigenvalue: a mechanism (first-order flexible) or a neutral direction"
+    elif not stable:
+        note = "a negative eigenvalue: the equilibrium is unstable"
+    return Stability(stable, float(eig[0]), [float(e) for e in eig], int(z.shape[1]), note)
+
+
+# ------------------------------------------------------------ results objects
+
+
+@dataclass
+class CableState:
+    law: str
+    length_m: float
+    tension_n: float
+
+    def to_json(self) -> dict:
+        return {"law": self.law, "length": self.length_m, "tension": self.tension_n}
+
+
+@dataclass
+class BarState:
+    nodes: tuple[str, str]
+    force_n: float  # axial force, positive = compression
+
+    def to_json(self) -> dict:
+        return {"nodes": list(self.nodes), "force": self.force_n}
+
+
+@dataclass
+class EquilibriumResult:
+    """A solve's answer. `converged` False means the posture is NOT an equilibrium."""
+
+    converged: bool
+    iterations: int
+    residual_norm: float
+    reason: str
+    x: np.ndarray
+    p: np.ndarray
+    coordinates: dict[str, float]
+    # () -> (nodes: name -> [x, y, z] m, cables: name -> CableState), run on first access
+    kinematics_fn: Callable[[], tuple[dict[str, np.ndarray], dict[str, CableState]]] | None
+    bars_fn: Callable[[], dict[str, BarState]] | None
+    stability: Stability | None
+    slack: list[str]
+    method: str = "newton"
+    task: str = "solve"
+    inputs: dict[str, float] = field(default_factory=dict)
+    ik: dict | None = None
+    clearance: dict | None = None
+    certificate: object | None = (
+        None  # prismgen.statics.certificate.Certificate, for converged solves
+    )
+    indeterminate: int = 0  # self-stress patterns among the constrained bars (forces not unique)
+    pushing: list[str] = field(default_factory=list)  # held-length cables that would push
+    collisions_fn: Callable[[], list[dict]] | None = field(default=None, repr=False)
+    _collisions: list[dict] | None = field(default=None, repr=False)
+
+    _bars: dict[str, BarState] | None = None
+    _kinematics: tuple | None = field(default=None, repr=False)
+    ik_jacobians: tuple | None = field(default=None, repr=False)  # (J_x, J_p) at the solution
+    jacobian: np.ndarray | None = field(default=None, repr=False)  # d residual / d x at x
+    # d residual / d x at x, or an older one that still made chord steps contract (see
+    # NewtonResult.near_jac): the next warm start's predictor only
+    predictor_jacobian: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def nodes(self) -> dict[str, np.ndarray]:
+        """Every node's position, name -> [x, y, z] in m (computed on first access)."""
+        return self._kinematics_cached()[0]
+
+    @property
+    def cables(self) -> dict[str, CableState]:
+        """Every cable's law, route length and tension (computed on first access)."""
+        return self._kinematics_cached()[1]
+
+    def _kinematics_cached(self) -> tuple:
+        if self._kinematics is None:
+            self._kinematics = self.kinematics_fn() if self.kinematics_fn else ({}, {})
+        return self._kinematics
+
+    @property
+    def bars(self) -> dict[str, BarState]:
+        """Axial bar forces (computed on first access; positive = compression)."""
+        if self._bars is None:
+            self._bars = self.bars_fn() if self.bars_fn else {}
+        return self._bars
+
+    @property
+    def collisions(self) -> list[dict]:
+        """Bar pairs closer than their diameters (computed on first access)."""
+        if self._collisions is None:
+            self._collisions = self.collisions_fn() if self.collisions_fn else []
+        return self._collisions
+
+    @property
+    def feasible(self) -> bool:
+        """A posture the robot can have: no two bars through each other, no cable pushing."""
+        return not self.collisions and not self.pushing
+
+    @property
+    def valid(self) -> bool:
+        """Converged, no cable pushing, stable and feasible."""
+        return bool(
+            self.converged
+            and not self.pushing
+            and self.stability
+            and self.stability.stable
+            and self.feasible
+        )
+
+    def plate_position(self, plate: str) -> np.ndarray:
+        return np.array([self.coordinates[f"{plate}.{c}"] for c in ("x", "y", "z")])
+
+    def to_json(self) -> dict:
+        out = {
+            "task": self.task,
+            "converged": self.converged,
+            "iterations": self.iterations,
+            "residual_norm": self.residual_norm,
+            "reason": self.reason,
+            "method": self.method,
+            "valid": self.valid,
+            "inputs": self.inputs,
+            "coordinates": self.coordinates,
+            "nodes": {k: [float(v) for v in vec] for k, vec in self.nodes.items()},
+            "bars": {k: b.to_json() for k, b in self.bars.items()},
+            "cables": {k: c.to_json() for k, c in self.cables.items()},
+            "stability": self.stability.to_json() if self.stability else None,
+            "slack": self.slack,
+            "pushing": self.pushing,
+            "feasible": self.feasible,
+            "collisions": self.collisions,
+            "indeterminate": self.indeterminate,
+            "certificate": self.certificate.to_json() if self.certificate is not None else None,
+        }
+        if self.ik is not None:
+            out["ik"] = self.ik
+        if self.clearance is not None:
+            out["clearance"] = self.clearance
+        return out

@@ -1,0 +1,792 @@
+"""Design sweeps: many family members, each form-found, generated, checked and mapped.
+
+A spec (YAML) names a family, a grid of its parameters and an optional workspace grid:
+
+    family: prism
+    pattern: paper
+    grid: {sides: [3, 4], stages: [1, 2], bar_length: [0.9, 1.0], stiffness: [1800, 3600]}
+    workspace: {servo_range_m: 0.004, steps: 5}
+
+Per design (`evaluate_design`, a pure function of the design and the options, so that it
+gives the same row wherever it runs):
+
+1. the family member, its spring stiffness set, form-found (prismgen.model.families.settle);
+2. its generated module, cached by structure (prismgen.symbolic.modcache: designs that differ only
+   in numbers the generated code takes as inputs share one module);
+3. the runtime's solve from the form-found posture, under the robot's actuation (the rig's
+   for tension-controlled designs, as prismgen.formfind.finder), with its stability margin (the
+   smallest reduced-Hessian eigenvalue) and the bars' clearance at their diameter;
+4. the stiffness of the top point (the top plate's centre of mass, else the centroid of
+   the top bars' tips) against a force there: vertical, and the softest lateral direction;
+5. the workspace: the top point over a grid of servo positions (every actuated cable's
+   held length, or rest length, offset over servo_range_m in `steps` levels; a
+   deterministic sample of max_points when the full grid is larger), each reached by
+   continuation along the straight servo path from the equilibrium (WORKSPACE_STEPS
+   batched steps), counting the points that are converged, stable and where no held
+   cable pushes.
+
+`run_sweep` writes one JSON per design into DIR/designs/ as it finishes (so a sweep is
+resumable: designs done with the same options are skipped), then DIR/designs.csv in grid
+order, DIR/pareto.png and DIR/sweep.json. A design that fails is recorded with its reason
+and never stops the sweep. Work runs in local processes, or on a Dask cluster
+(`scheduler=ADDRESS`); generated code reaches workers by content: each worker keys its
+own cache by the design's structure, and a module the client already has is shipped with
+the task.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import itertools
+import json
+import math
+import os
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, Field
+
+import prismgen
+from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
+from prismgen.model import schema
+from prismgen.model.schema import STRICT
+
+SPEC_VERSION = 1
+# the columns of designs.csv, in order (the grid parameters come right after design_id)
+GRID_KEYS = ("pattern", "sides", "stages", "bar_length", "radius", "stiffness")
+RESULT_KEYS = (
+    "status",
+    "reason",
+    "converged",
+    "stable",
+    "min_eigenvalue",
+    "min_clearance_m",
+    "min_bar_wire_m",
+    "bar_collisions",
+    "actuation",
+    "top_point",
+    "top_z_m",
+    "stiffness_z_n_per_m",
+    "stiffness_lateral_n_per_m",
+    "workspace_points",
+    "workspace_samples",
+    "workspace_converged",
+    "workspace_volume_m3",
+    "workspace_span_m",
+    "n_unknowns",
+    "pareto",
+)
+CSV_COLUMNS = ("design_id", *GRID_KEYS, *RESULT_KEYS)
+FLOAT_DIGITS = 10  # significant digits in designs.csv (rows agree across machines)
+WORKSPACE_STEPS = 4  # continuation steps from the equilibrium to each servo grid point
+
+
+class SweepSpecError(schema.SchemaError):
+    exit_code = EXIT_BAD_INPUT
+
+
+Sides = Annotated[int, Field(ge=3, le=12)]
+Stages = Annotated[int, Field(ge=1, le=6)]
+Length = Annotated[float, Field(gt=0.0, le=20.0)]
+Stiffness = Annotated[float, Field(gt=0.0, le=1e7)]
+Pattern = Literal["paper", "snelson"]
+
+
+class GridSpec(BaseModel):
+    """Each key a list of values; the designs are every combination."""
+
+    model_config = STRICT
+    sides: list[Sides] = Field(min_length=1)
+    stages: list[Stages] = Field(min_length=1)
+    bar_length: list[Length] = Field(default=[1.0], min_length=1)  # m
+    radius: list[Length] | None = Field(default=None, min_length=1)  # m; family default
+    stiffness: list[Stiffness] | None = Field(default=None, min_length=1)  # N/m
+    pattern: list[Pattern] | None = Field(default=None, min_length=1)
+
+
+class WorkspaceSpec(BaseModel):
+    model_config = STRICT
+    servo_range_m: Annotated[float, Field(gt=0.0, le=0.5)]
+    steps: Annotated[int, Field(ge=2, le=101)] = 5
+    max_points: Annotated[int, Field(ge=1, le=1_000_000)] = 4096
+
+
+class SweepSpec(BaseModel):
+    model_config = STRICT
+    family: Literal["prism"]
+    pattern: Pattern = "paper"
+    grid: GridSpec
+    workspace: WorkspaceSpec | None = None
+    actuation: Literal["auto", "own", "rig"] = "auto"
+
+
+def load_spec(path: str | os.PathLike[str]) -> SweepSpec:
+    """Read and validate a sweep spec; errors name the file, line and key."""
+    spec, _doc = schema.load_model(SweepSpec, path, what="sweep spec", error=SweepSpecError)
+    return spec
+
+
+# ---------------------------------------------------------------------------------- designs
+def _num(v: float) -> str:
+    return format(float(v), ".6g")
+
+
+def design_id(d: dict) -> str:
+    return (
+        f"{d['pattern']}_p{d['sides']}_l{d['stages']}_b{_num(d['bar_length'])}"
+        f"_r{_num(d['radius'])}_k{_num(d['stiffness'])}"
+    )
+
+
+def designs(spec: SweepSpec) -> list[dict]:
+    """Every combination of the grid, in a fixed order (pattern, sides, stages, bar length,
+    radius, stiffness), each with its design_id."""
+    from prismgen.model import families
+
+    g = spec.grid
+    radius = g.radius or [families.DEFAULT_RADIUS_M]
+    stiffness = g.stiffness or [families.SPRING_STIFFNESS_N_PER_M]
+    out, seen = [], set()
+    for combo in itertools.product(
+        g.pattern or [spec.pattern], g.sides, g.stages, g.bar_length, radius, stiffness
+    ):
+        d = dict(zip(GRID_KEYS, combo))
+        d["design_id"] = design_id(d)
+        if d["design_id"] not in seen:  # a value listed twice is one design
+            seen.add(d["design_id"])
+            out.append(d)
+    return out
+
+
+def options_of(spec: SweepSpec) -> dict:
+    """What, besides the design, decides a row (a stored row is reused only if it matches)."""
+    return {
+        "spec_version": SPEC_VERSION,
+        "prismgen": prismgen.__version__,
+        "family": spec.family,
+        "actuation": spec.actuation,
+        "workspace": spec.workspace.model_dump() if spec.workspace else None,
+    }
+
+
+def options_hash(options: dict) -> str:
+    return hashlib.sha256(json.dumps(options, sort_keys=True).encode()).hexdigest()[:16]
+
+
+# ---------------------------------------------------------------------------- one design
+def build_topology(d: dict):  # noqa: ANN201
+    """The family member of design d with its spring stiffness, before form-finding.
+    `stiffness` is the family's base spring stiffness (N/m): the paper pattern's passives;
+    the snelson pattern's springs, which the family scales by the number of stages."""
+    from prismgen.model import families
+
+    top = families.prism(
+        d["sides"],
+        d["stages"],
+        d["pattern"],
+        bar_length_m=d["bar_length"],
+        radius_m=d["radius"],
+        equilibrium=False,
+    )
+    factor = float(d["stiffness"]) / families.SPRING_STIFFNESS_N_PER_M
+    cables = tuple(
+        c.with_value("stiffness", c.stiffness_n_per_m * factor) if c.stiffness_n_per_m else c
+        for c in top.cables
+    )
+    return dataclasses.replace(top, cables=cables)
+
+
+def _top_point(robot, topology) -> tuple[str, list[int]]:  # noqa: ANN001
+    """(label, indices into the module's POINT_NAMES) of the point whose workspace and
+    stiffness are reported: the top plate's centre of mass, else the top bars' tips."""
+    mod = robot.module
+    points = list(mod.POINT_NAMES)
+    if mod.PLATE_NAMES:
+        plate = robot.top_plate()
+        return f"{plate}.com", [points.index(f"{plate}.com")]
+    top = max(b.stage for b in topology.bars)
+    tips = [b.ends[1] for b in topology.bars if b.stage == top]
+    return "centroid of " + "+".join(tips), [points.index(n) for n in tips]
+
+
+def _point_jacobian(mod, q: np.ndarray, idx: list[int]) -> tuple[np.ndarray, np.ndarray]:  # noqa: ANN001
+    """Position (3,) and Jacobian (3, NQ) of the mean of the points idx."""
+    n, j, _h = mod.kinematics(q)
+    return n[idx].mean(axis=0), j[idx].mean(axis=0)
+
+
+def _points_batch(mod, q: np.ndarray, idx: list[int]) -> np.ndarray:  # noqa: ANN001
+    pts = mod._positions_batch(np.ascontiguousarray(q).T).T.reshape(q.shape[0], mod.NP, 3)
+    return pts[:, idx].mean(axis=1)
+
+
+def _stiffness(mod, x: np.ndarray, p: np.ndarray, jc: np.ndarray) -> tuple[float, float]:  # noqa: ANN001
+    """(vertical, softest lateral) stiffness in N/m of the top point. The residual's force
+    rows are minus the generalized forces, so a force f there enters as r(x) - Jc^T f = 0
+    and the compliance is C = Jc [J^-1]_qq Jc^T (positive definite when stable); jc is the
+    top point's Jacobian (3, NQ)."""
+    jac = mod.residual_D_unknowns(x, p)
+    rhs = np.zeros((mod.NX, 3))
+    rhs[: mod.NQ] = jc.T
+    try:
+        dx = np.linalg.solve(jac, rhs)
+    except np.linalg.LinAlgError:
+        return math.nan, math.nan
+    comp = jc @ dx[: mod.NQ]
+    comp = 0.5 * (comp + comp.T)
+    kz = 1.0 / comp[2, 2] if comp[2, 2] != 0 else math.inf
+    lat = np.linalg.eigvalsh(comp[:2, :2])
+    klat = 1.0 / lat[-1] if lat[-1] != 0 else math.inf
+    return float(kz), float(klat)
+
+
+def _servo_inputs(robot, topology, overrides: dict) -> list[str]:  # noqa: ANN001
+    """The input names a servo sets: held lengths under the rig actuation, else the file's
+    inputs that are lengths or rest lengths."""
+    out = []
+    for item in topology.inputs:
+        cable, _, quantity = item.rpartition(".")
+        law = overrides.get(f"{cable}.law", topology.cable(cable).law)
+        if law == "length":
+            out.append(f"{cable}.length")
+        elif quantity in ("length", "rest_length"):
+            out.append(item)
+    return out
+
+
+def _servo_grid(n: int, steps: int, span: float, max_points: int, seed: str) -> np.ndarray:
+    """Offsets (m), shape (points, n): the full grid of `steps` levels over [-span/2, span/2]
+    when it has at most max_points points, else max_points of its points drawn without
+    replacement by a generator seeded from `seed` (the same on every machine)."""
+    levels = np.linspace(-span / 2, span / 2, steps)
+    total = steps**n
+    if total <= max_points:
+        idx = np.arange(total)
+    else:
+        rng = np.random.default_rng(int(hashlib.sha256(seed.encode()).hexdigest()[:16], 16))
+        if total < 2**62:
+            idx = np.sort(rng.choice(total, size=max_points, replace=False))
+        else:  # astronomically many: independent draws per axis (duplicates are rare)
+            return levels[rng.integers(0, steps, size=(max_points, n))]
+    digits = np.empty((idx.size, n), dtype=np.int64)
+    rest = idx.copy()
+    for k in range(n - 1, -1, -1):
+        digits[:, k] = rest % steps
+        rest //= steps
+    return levels[digits]
+
+
+def _hull(points: np.ndarray) -> tuple[float, float]:
+    """(convex-hull volume in m^3, bounding-box diagonal in m) of reached points."""
+    if points.shape[0] == 0:
+        return 0.0, 0.0
+    span = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+    if points.shape[0] < 4:
+        return 0.0, span
+    try:
+        from scipy.spatial import ConvexHull, QhullError
+
+        return float(ConvexHull(points).volume), span
+    except (QhullError, ValueError):  # flat or degenerate: no volume
+        return 0.0, span
+
+
+def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> dict:  # noqa: ANN001
+    from prismgen.statics import batch
+
+    mod = robot.module
+    servos = _servo_inputs(robot, topology, overrides)
+    out = {"workspace_points": 0, "workspace_samples": 0, "workspace_converged": 0}
+    out.update(workspace_volume_m3=0.0, workspace_span_m=0.0, workspace_servos=len(servos))
+    if not servos:
+        out["workspace_note"] = "no servo inputs"
+        return out
+    offsets = _servo_grid(
+        len(servos), ws["steps"], ws["servo_range_m"], ws["max_points"], seed=seed
+    )
+    cols = [mod.INPUT_NAMES.index(s) for s in servos]
+    p_batch = np.tile(base.p, (offsets.shape[0], 1))
+    # continuation along the straight servo path from the equilibrium, each step from the
+    # last: the points stay on its branch (a point whose step fails is not reached)
+    x = np.tile(base.x, (offsets.shape[0], 1))
+    conv = np.ones(offsets.shape[0], dtype=bool)
+    for k in range(1, WORKSPACE_STEPS + 1):
+        p_batch[:, cols] = base.p[cols] + (k / WORKSPACE_STEPS) * offsets
+        rows = np.flatnonzero(conv)
+        if not rows.size:
+            break
+        xk, ck, _norm = robot.solve_batch(p_batch[rows], x[rows])
+        x[rows] = xk
+        conv[rows] = ck
+    stable = np.zeros(conv.shape, dtype=bool)
+    if conv.any():
+        stable[conv], _ = batch.stability_batch(mod, x[conv], p_batch[conv])
+    w = p_batch[:, mod._CP :].reshape(-1, mod.NC, 7)
+    t = x[:, mod.NQ + mod.NB :]
+    pushing = np.any((w[:, :, 2] > 0.5) & (t < -1e-6), axis=1)
+    reached = conv & stable & ~pushing
+    pts = _points_batch(mod, x[reached][:, : mod.NQ], idx) if reached.any() else np.zeros((0, 3))
+    vol, span = _hull(pts)
+    out.update(
+        workspace_points=int(reached.sum()),
+        workspace_samples=int(offsets.shape[0]),
+        workspace_converged=int(conv.sum()),
+        workspace_volume_m3=vol,
+        workspace_span_m=span,
+    )
+    return out
+
+
+def evaluate_design(d: dict, options: dict, backend: str = "numpy", module_text=None) -> dict:  # noqa: ANN001, C901
+    """One design's row (see the module's docstring). Never raises: a failure is a row with
+    status "failed" and its reason."""
+    row: dict[str, Any] = {k: d[k] for k in ("design_id", *GRID_KEYS)}
+    row.update(status="ok", reason="", options_hash=options_hash(options))
+    times: dict[str, float] = {}
+    start = time.perf_counter()
+    try:
+        _evaluate(d, options, backend, module_text, row, times)
+    except PrismgenError as exc:
+        row.update(status="failed", reason=" ".join(str(exc).split()))
+    except Exception as exc:  # a bug, or a design the code cannot handle: recorded, not fatal
+        row.update(status="failed", reason=f"{type(exc).__name__}: {' '.join(str(exc).split())}")
+    times["total_s"] = time.perf_counter() - start
+    row["seconds"] = times
+    return row
+
+
+def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: ANN001
+    from prismgen.api import Robot
+    from prismgen.formfind import finder as formfind
+    from prismgen.model import families
+    from prismgen.statics.clearance import clearance
+    from prismgen.symbolic import modcache
+
+    t = time.perf_counter()
+    top = build_topology(d)
+    ff = families.settle(top, d["sides"], d["stages"], d["pattern"], d["bar_length"], d["radius"])
+    times["formfind_s"] = time.perf_counter() - t
+    topology = ff.topology
+    if not ff.converged:
+        row.update(converged=False, reason=f"form-finding found no equilibrium: {ff.reason}")
+        return
+    t = time.perf_counter()
+    if module_text is not None:
+        modcache.install(topology, module_text)
+    module, generated = modcache.load(topology)
+    times["generate_s"] = time.perf_counter() - t if generated else 0.0
+    row["n_unknowns"] = int(module.NX)
+
+    t = time.perf_counter()
+    robot = Robot(topology, module, backend=backend)
+    act = formfind.resolve_actuation(topology, options["actuation"])
+    row["actuation"] = act
+    res = robot.solve()
+    overrides = formfind.rig_overrides(topology) if act == "rig" else {}
+    base = robot.solve(overrides=overrides, guess=res) if (overrides and res.converged) else res
+    converged = bool(res.converged and base.converged)
+    row["converged"] = converged
+    if not converged:
+        row["reason"] = f"the runtime's solve did not converge: {base.reason}"
+        times["check_s"] = time.perf_counter() - t
+        return
+    st = base.stability
+    row["stable"] = bool(st.stable) if st is not None else None
+    row["min_eigenvalue"] = float(st.min_eigenvalue) if st is not None else math.nan
+    report = clearance(topology, base.nodes, bar_radius_m=formfind.bar_radius(topology))
+    row["min_clearance_m"] = _or_nan(report.get("min_bar_bar_m"))
+    row["min_bar_wire_m"] = _or_nan(report.get("min_bar_wire_m"))
+    row["bar_collisions"] = len(formfind._bar_collisions(report))
+    label, idx = _top_point(robot, topology)
+    row["top_point"] = label
+    c, jc = _point_jacobian(robot.module, base.x[: robot.module.NQ], idx)
+    row["top_z_m"] = float(c[2])
+    if st is not None and st.dof == 0:  # held lengths and bars fix every coordinate: rigid
+        kz = klat = math.inf
+    else:
+        kz, klat = _stiffness(robot.module, base.x, base.p, jc)
+    row["stiffness_z_n_per_m"], row["stiffness_lateral_n_per_m"] = kz, klat
+    if base.slack:
+        row["reason"] = f"slack at the equilibrium: {', '.join(base.slack)}"
+    times["check_s"] = time.perf_counter() - t
+    if options.get("workspace"):
+        t = time.perf_counter()
+        row.update(
+            _workspace(robot, topology, base, overrides, options["workspace"], idx, d["design_id"])
+        )
+        times["workspace_s"] = time.perf_counter() - t
+
+
+def _or_nan(v) -> float:  # noqa: ANN001
+    return math.nan if v is None else float(v)
+
+
+def _task(payload: tuple) -> dict:
+    """What a worker runs (a local process or a Dask worker): one design."""
+    d, options, backend, module_text = payload
+    return evaluate_design(d, options, backend, module_text)
+
+
+# -------------------------------------------------------------------------------- output
+def _fmt(v) -> str:  # noqa: ANN001
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "nan"
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return format(v, f".{FLOAT_DIGITS}g")
+    return str(v)
+
+
+def pareto_front(rows: list[dict]) -> set[str]:
+    """design_ids on the front of workspace volume against vertical stiffness (both larger
+    is better), among converged, stable designs with a workspace."""
+    cand = [
+        r
+        for r in rows
+        if r.get("status") == "ok"
+        and r.get("converged")
+        and r.get("stable")
+        and (r.get("workspace_points") or 0) > 0
+        and math.isfinite(r.get("stiffness_z_n_per_m", math.nan))
+    ]
+    front = set()
+    for r in cand:
+        a, b = r["workspace_volume_m3"], r["stiffness_z_n_per_m"]
+        dominated = any(
+            (o["workspace_volume_m3"] >= a and o["stiffness_z_n_per_m"] >= b)
+            and (o["workspace_volume_m3"] > a or o["stiffness_z_n_per_m"] > b)
+            for o in cand
+        )
+        if not dominated:
+            front.add(r["design_id"])
+    return front
+
+
+def write_csv(path: Path, rows: list[dict]) -> None:
+    from prismgen.safeio import atomic_write_text
+
+    lines = [",".join(CSV_COLUMNS)]
+    for r in rows:
+        cells = []
+        for k in CSV_COLUMNS:
+            text = _fmt(r.get(k))
+            if any(ch in text for ch in ',"\n'):
+                text = '"' + text.replace('"', '""') + '"'
+            cells.append(text)
+        lines.append(",".join(cells))
+    atomic_write_text(path, "\n".join(lines) + "\n", what="designs.csv")
+
+
+def write_plot(path: Path, rows: list[dict]) -> bool:
+    """Workspace volume against vertical stiffness, the Pareto front drawn; False if no
+    design has both."""
+    pts = [
+        r
+        for r in rows
+        if r.get("status") == "ok"
+        and r.get("converged")
+        and r.get("stable")
+        and (r.get("workspace_points") or 0) > 0
+        and 0 < r.get("stiffness_z_n_per_m", math.nan) < math.inf
+        and r.get("workspace_volume_m3", 0) > 0
+    ]
+    if not pts:
+        return False
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 5))
+    sides = sorted({r["sides"] for r in pts})
+    cmap = plt.get_cmap("viridis", max(2, len(sides)))
+    markers = {"paper": "o", "snelson": "^"}
+    for i, s in enumerate(sides):
+        for pattern, marker in markers.items():
+            sel = [r for r in pts if r["sides"] == s and r["pattern"] == pattern]
+            if not sel:
+                continue
+            ax.scatter(
+                [r["stiffness_z_n_per_m"] for r in sel],
+                [r["workspace_volume_m3"] * 1e6 for r in sel],
+                color=cmap(i),
+                marker=marker,
+                s=18,
+                label=f"P = {s}, {pattern}",
+            )
+    front = sorted((r for r in pts if r.get("pareto")), key=lambda r: r["stiffness_z_n_per_m"])
+    if front:
+        ax.plot(
+            [r["stiffness_z_n_per_m"] for r in front],
+            [r["workspace_volume_m3"] * 1e6 for r in front],
+            "k--",
+            lw=1,
+            label="Pareto front",
+        )
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("vertical stiffness of the top point (N/m)")
+    ax.set_ylabel("workspace volume (cm^3, stable points)")
+    ax.set_title(
+        f"{len(pts)} stable designs with a workspace volume "
+        "(rigid ones, infinitely stiff, not shown)",
+        fontsize=10,
+    )
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
+# -------------------------------------------------------------------------------- running
+class Progress:
+    """A progress line on stderr: redrawn in place on a terminal, one line per design else."""
+
+    def __init__(self, total: int, done: int, stream=None, enabled: bool = True) -> None:  # noqa: ANN001
+        self.total, self.done, self.failed = total, done, 0
+        self.stream = stream or sys.stderr
+        self.enabled = enabled
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.start = time.perf_counter()
+        self.new = 0
+
+    def update(self, row: dict) -> None:
+        self.done += 1
+        self.new += 1
+        self.failed += row.get("status") != "ok"
+        if not self.enabled:
+            return
+        rate = (time.perf_counter() - self.start) / self.new
+        left = (self.total - self.done) * rate
+        width = 30
+        fill = int(width * self.done / max(1, self.total))
+        status = row.get("status", "?")
+        if status == "ok" and row.get("converged") is False:
+            status = "no equilibrium"
+        text = (
+            f"[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} designs, "
+            f"{self.failed} failed, ETA {left / 60:.1f} min: {row['design_id']} {status}"
+        )
+        if self.tty:
+            self.stream.write("\r" + text[:150].ljust(150))
+        else:
+            self.stream.write(text + "\n")
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.enabled and self.tty:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+_WORKER_ENV = {  # one thread per process: the processes are the parallelism
+    "OPENBLAS_NUM_THREADS": "1",
+    "OMP_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+    "NUMBA_NUM_THREADS": "1",
+}
+
+
+def _run_local(payloads: list[tuple], workers: int, on_row: Callable[[dict], None]) -> None:
+    if workers <= 1 or len(payloads) <= 1:
+        for pl in payloads:
+            on_row(_task(pl))
+        return
+    import concurrent.futures as cf
+    import multiprocessing
+
+    saved = {k: os.environ.get(k) for k in _WORKER_ENV}
+    os.environ.update(_WORKER_ENV)
+    try:
+        ctx = multiprocessing.get_context("spawn")
+        with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+            futures = {pool.submit(_task, pl): pl for pl in payloads}
+            for fut in cf.as_completed(futures):
+                on_row(_result_or_failure(fut, futures[fut]))
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+def _run_dask(payloads: list[tuple], address: str, on_row: Callable[[dict], None]) -> None:
+    try:
+        from distributed import Client, as_completed
+    except ImportError as exc:
+        raise PrismgenError(
+            "--scheduler needs dask.distributed: pip install 'prismgen[dask]'"
+        ) from exc
+    try:
+        client = Client(address, timeout="20s")
+    except (OSError, TimeoutError) as exc:
+        raise PrismgenError(f"cannot reach the Dask scheduler at {address}: {exc}") from exc
+    try:
+        futures = client.map(_task, payloads, pure=False)
+        by_future = dict(zip(futures, payloads))
+        for fut in as_completed(futures):
+            on_row(_result_or_failure(fut, by_future[fut]))
+    finally:
+        client.close()
+
+
+def _result_or_failure(fut, payload: tuple) -> dict:  # noqa: ANN001
+    try:
+        return fut.result()
+    except Exception as exc:  # the worker died or the task could not run: recorded
+        d, options = payload[0], payload[1]
+        row = {k: d[k] for k in ("design_id", *GRID_KEYS)}
+        row.update(
+            status="failed",
+            reason=f"the worker failed: {type(exc).__name__}: {' '.join(str(exc).split())}",
+            options_hash=options_hash(options),
+            seconds={},
+        )
+        return row
+
+
+def _shippable_text(d: dict) -> str | None:
+    """The generated module the client already has for this design's structure, if any."""
+    from prismgen.symbolic import modcache
+
+    try:
+        path = modcache.module_file(build_topology(d))
+    except Exception:
+        return None
+    return path.read_text() if path.exists() else None
+
+
+@dataclasses.dataclass
+class SweepSummary:
+    designs: int
+    evaluated: int
+    skipped: int
+    failed: int
+    seconds: float
+    csv: Path
+    plot: Path | None
+
+    @property
+    def exit_code(self) -> int:
+        return EXIT_NOT_CONVERGED if self.failed else EXIT_OK
+
+
+def run_sweep(
+    spec_path: str | os.PathLike[str],
+    out_dir: str | os.PathLike[str],
+    scheduler: str | None = None,
+    workers: int | None = None,
+    backend: str = "numpy",
+    retry_failed: bool = False,
+    progress: bool = True,
+    plots: bool = True,
+) -> SweepSummary:
+    """Run (or resume) a sweep; see the module's docstring."""
+    from prismgen.cli.checks import output_folder
+    from prismgen.safeio import atomic_write_text
+
+    if backend not in ("numpy", "numba"):
+        raise PrismgenError(f"backend must be numpy or numba, got {backend!r}")
+    spec = load_spec(spec_path)
+    out = output_folder(out_dir, "sweep output folder")
+    rows_dir = out / "designs"
+    rows_dir.mkdir(parents=True, exist_ok=True)
+    options = options_of(spec)
+    ohash = options_hash(options)
+    all_designs = designs(spec)
+    done: dict[str, dict] = {}
+    for d in all_designs:
+        f = rows_dir / f"{d['design_id']}.json"
+        if f.exists():
+            try:
+                row = json.loads(f.read_text())
+            except (OSError, ValueError):
+                continue  # unreadable: evaluated again
+            if row.get("options_hash") == ohash and not (
+                retry_failed and row.get("status") != "ok"
+            ):
+                done[d["design_id"]] = row
+    todo = [d for d in all_designs if d["design_id"] not in done]
+    start = time.perf_counter()
+    bar = Progress(len(all_designs), len(done), enabled=progress)
+    failed_now = 0
+
+    def on_row(row: dict) -> None:
+        nonlocal failed_now
+        atomic_write_text(
+            rows_dir / f"{row['design_id']}.json",
+            json.dumps(row, indent=1, default=_json_default) + "\n",
+            what="design result",
+        )
+        done[row["design_id"]] = row
+        failed_now += row.get("status") != "ok"
+        bar.update(row)
+
+    ship = scheduler is not None
+    payloads = [(d, options, backend, _shippable_text(d) if ship else None) for d in todo]
+    try:
+        if scheduler:
+            _run_dask(payloads, scheduler, on_row)
+        else:
+            _run_local(payloads, workers or os.cpu_count() or 1, on_row)
+    finally:
+        bar.close()
+    elapsed = time.perf_counter() - start
+    rows = [done[d["design_id"]] for d in all_designs if d["design_id"] in done]
+    front = pareto_front(rows)
+    for r in rows:
+        r["pareto"] = r["design_id"] in front
+    csv_path = out / "designs.csv"
+    write_csv(csv_path, rows)
+    plot = out / "pareto.png" if plots and write_plot(out / "pareto.png", rows) else None
+    failed = sum(r.get("status") != "ok" for r in rows)
+    summary = {
+        "spec": str(spec_path),
+        "designs": len(all_designs),
+        "evaluated_now": len(todo),
+        "skipped": len(all_designs) - len(todo),
+        "failed": failed,
+        "converged": sum(bool(r.get("converged")) for r in rows),
+        "stable": sum(bool(r.get("stable")) for r in rows),
+        "seconds": elapsed,
+        "designs_per_s": len(todo) / elapsed if elapsed > 0 and todo else None,
+        "workspace_equilibria": sum(int(r.get("workspace_samples") or 0) for r in rows),
+        "backend": backend,
+        "scheduler": scheduler or f"local processes ({workers or os.cpu_count()})",
+        "options": options,
+    }
+    atomic_write_text(out / "sweep.json", json.dumps(summary, indent=1) + "\n", what="sweep.json")
+    return SweepSummary(
+        len(all_designs), len(todo), len(all_designs) - len(todo), failed, elapsed, csv_path, plot
+    )
+
+
+def _json_default(v):  # noqa: ANN001, ANN202
+    if isinstance(v, np.generic):
+        return v.item()
+    if isinstance(v, Path):
+        return str(v)
+    raise TypeError(f"not JSON: {type(v).__name__}")
+
+
+def read_csv_rows(path: str | os.PathLike[str]) -> list[dict[str, str]]:
+    """designs.csv back as dicts of strings (for comparing runs)."""
+    import csv
+
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+__all__ = ["SweepSpec", "designs", "evaluate_design", "load_spec", "run_sweep"]
