@@ -11,12 +11,12 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Literal
 
+from prismgen.model.quantities import CABLE_QUANTITIES, LAWS  # noqa: F401 - the rule book
+
 Vec3 = tuple[float, float, float]
 
-LAWS = ("tension", "spring", "length")
 HELD_JOINTS = ("universal", "ball")  # joints that hold a bar end at a node
 DEFAULT_BAR_DIAMETER_M = 0.02
-CABLE_QUANTITIES = ("tension", "stiffness", "rest_length", "length")
 
 
 @dataclass(frozen=True)
