@@ -1,1 +1,3 @@
-"""The `prismgen` command line: the parser, one module per command group, and CLI-only input checks."""
+"""The `prismgen` command line: the parser, one module per command group, and CLI-only input
+checks.
+"""

@@ -1,1 +1,3 @@
-"""Form-finding: stable, collision-free postures from poor guesses, on a node model built from the statics core."""
+"""Form-finding: stable, collision-free postures from poor guesses, on a node model built from the
+statics core.
+"""

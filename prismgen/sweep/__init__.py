@@ -1,1 +1,3 @@
-"""Design sweeps: grids of family members form-found, generated, solved and mapped, locally or on Dask."""
+"""Design sweeps: grids of family members form-found, generated, solved and mapped, locally or on
+Dask.
+"""

@@ -1,1 +1,3 @@
-"""From a topology to generated NumPy code: the sympy derivation, the formulations, the printer, the module spec and the module cache."""
+"""From a topology to generated NumPy code: the sympy derivation, the formulations, the printer,
+the module spec and the module cache.
+"""
