@@ -45,7 +45,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from prismgen.api import Robot  # noqa: E402
 from prismgen.fast import kernels as fast  # noqa: E402
-from prismgen.formfind import finder as formfind
+from prismgen.formfind import finder as formfind  # noqa: E402
 
 SERVOS = ("a1.length", "a2.length", "a3.length")
 

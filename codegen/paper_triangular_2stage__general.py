@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8ccf07db3b28237f374f82de96fed0b97c63be92b0c6abd3ecdadd22a737e40c'
+GENERATOR_SHA256 = 'eee64d3751406650aaf98ae6b0b1f9c65da96488c63283b820c58946d2028048'
 BODY_SHA256 = '07ecb1efe498d0d861433e3b851ca34da99e9c7d3ceb2885e6c434de77643f62'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8ccf07db3b28237f374f82de96fed0b97c63be92b0c6abd3ecdadd22a737e40c'
+GENERATOR_SHA256 = 'eee64d3751406650aaf98ae6b0b1f9c65da96488c63283b820c58946d2028048'
 BODY_SHA256 = '250c92910ad7d0b1fc03847d7013069b2cd8160a08dbea897ffb4e3221436145'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
