@@ -904,6 +904,32 @@ def test_every_option_has_help_with_a_default():
     assert not missing, missing
 
 
+def test_help_imports_only_the_parser():
+    """`prismgen --help` lists every command from the table without importing one: no
+    numpy, scipy or sympy; a command's own module is imported only when it is chosen."""
+    code = (
+        "import contextlib, io, sys\n"
+        "from prismgen.cli.app import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()) as out:\n"
+        "    assert main(['--help']) == 0\n"
+        "assert all(f' {name} ' in out.getvalue() for name in ('validate', 'sweep', 'hw'))\n"
+        "heavy = ('numpy', 'scipy', 'sympy', 'prismgen.cli.commands.solve')\n"
+        "print(sorted(m for m in heavy if m in sys.modules))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"
+
+
+def test_every_command_in_the_table_is_defined():
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    assert list(sub.choices) == list(cli.COMMANDS)
+    for name, choice in sub.choices.items():
+        assert choice.get_default("func") is not None or name == "hw", name
+        assert choice.description, name
+
+
 def test_help_texts_name_units():
     parser = cli.build_parser()
     sub = next(a for a in parser._actions if a.dest == "command").choices

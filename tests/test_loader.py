@@ -133,13 +133,6 @@ def _expect_topology_error(tmp_path: Path, data: bytes, fragment: str) -> Topolo
     return info.value
 
 
-@pytest.fixture(autouse=True)
-def _only_topology_commands(monkeypatch):
-    # The in-process CLI tests exercise this module's commands only, so they do not depend on
-    # the other command groups (codegen, solve, ...) being importable.
-    monkeypatch.setattr(cli, "COMMAND_MODULES", ("topology",))
-
-
 def test_empty_file(tmp_path):
     _expect_topology_error(tmp_path, b"", "empty")
     _expect_topology_error(tmp_path, b"# only a comment\n\n", "empty")

@@ -29,8 +29,7 @@ SHIPPED_NAMES = {
 
 
 @pytest.fixture(autouse=True)
-def _fresh(monkeypatch):
-    monkeypatch.setattr(cli, "COMMAND_MODULES", ("topology",))
+def _fresh():
     registry.refresh()
     yield
     registry.refresh()

@@ -1,1 +1,2 @@
-"""The command groups of `prismgen`: each module defines register(subparsers)."""
+"""The commands of `prismgen`: each module defines configure_<command>(parser) for the
+commands prismgen.cli.app.COMMANDS lists under it, and their cmd_* functions."""

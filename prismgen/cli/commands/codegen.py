@@ -8,15 +8,14 @@ from prismgen.model.registry import load_any
 from prismgen.symbolic import codegen
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser(
-        "generate",
-        help="generate the NumPy module for a topology (reuses a current one)",
-        description="Derive the statics with sympy and write the generated module to "
+def configure_generate(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen generate`."""
+    p.description = (
+        "Derive the statics with sympy and write the generated module to "
         "$PRISMGEN_CODEGEN_DIR if set; else a shipped topology's to the shipped codegen/ and "
         "your own file's to the per-user cache, $PRISMGEN_CACHE_DIR/codegen (default "
         "$XDG_CACHE_HOME/prismgen/codegen, else ~/.cache/prismgen/codegen). Prints the "
-        "module's path.",
+        "module's path."
     )
     p.add_argument(
         "file", metavar="FILE", help="topology YAML file or registered name (see prismgen list)"

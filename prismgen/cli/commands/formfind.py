@@ -21,18 +21,15 @@ SET_HELP = (
 )
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser(
-        "formfind",
-        help="find a stable equilibrium from a poor guess and write it as the file's guess",
-        description=(
-            "Form-find: a P-fold symmetric design is solved in its symmetric subspace (a few "
-            "unknowns), then refined without symmetry; an equilibrium that is unstable under "
-            "the robot's actuation is left by energy descent along its unstable mode; "
-            "continuation in the plates' twist when Newton from the guess fails. The result "
-            "is confirmed with the runtime solver. Exit 0 found, 1 none found or not stable, "
-            "2 bad input, 3 bars collide."
-        ),
+def configure_formfind(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen formfind`."""
+    p.description = (
+        "Form-find: a P-fold symmetric design is solved in its symmetric subspace (a few "
+        "unknowns), then refined without symmetry; an equilibrium that is unstable under "
+        "the robot's actuation is left by energy descent along its unstable mode; "
+        "continuation in the plates' twist when Newton from the guess fails. The result "
+        "is confirmed with the runtime solver. Exit 0 found, 1 none found or not stable, "
+        "2 bad input, 3 bars collide."
     )
     p.add_argument("file", metavar="FILE", help="topology YAML file or registered topology name")
     p.add_argument(

@@ -90,14 +90,11 @@ def _common(p: argparse.ArgumentParser) -> None:
     )
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    hw = subparsers.add_parser(
-        "hw",
-        help="talk to the robot rig (motors, tension sensors)",
-        description=(
-            "Rig commands. Exit 0 done, 1 target not reached, 2 bad input, 3 a posture the rig "
-            "cannot hold, 4 a hardware fault or safety stop (torque off)."
-        ),
+def configure_hw(hw: argparse.ArgumentParser) -> None:
+    """The options of `prismgen hw`."""
+    hw.description = (
+        "Rig commands. Exit 0 done, 1 target not reached, 2 bad input, 3 a posture the rig "
+        "cannot hold, 4 a hardware fault or safety stop (torque off)."
     )
     sub = hw.add_subparsers(dest="hw_command", metavar="HWCOMMAND")
     sub.required = True

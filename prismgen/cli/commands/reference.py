@@ -17,13 +17,12 @@ from prismgen.safeio import atomic_write_text, check_output_path
 REPORT_FILES = ("report.md", "report.json")
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser(
-        "reference",
-        help="run the paper's reference case and write a report",
-        description="Reproduce Section 4 of the paper against Tables 1-3: report.md, "
+def configure_reference(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen reference`."""
+    p.description = (
+        "Reproduce Section 4 of the paper against Tables 1-3: report.md, "
         "report.json, figures. Exit 0 done, 1 the reference solve did not converge, "
-        "2 bad output folder.",
+        "2 bad output folder."
     )
     p.add_argument(
         "--out",
@@ -40,11 +39,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.set_defaults(func=cmd_reference)
 
-    p = subparsers.add_parser(
-        "calibrate",
-        help="fit model parameters to a measured posture (CSV node,x,y,z in m)",
-        description="Nonlinear least squares through the solver; prints fitted values with "
-        "standard errors. Exit 0 converged, 1 not converged, 2 bad input.",
+
+def configure_calibrate(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen calibrate`."""
+    p.description = (
+        "Nonlinear least squares through the solver; prints fitted values with "
+        "standard errors. Exit 0 converged, 1 not converged, 2 bad input."
     )
     p.add_argument("file", metavar="FILE", help="topology YAML file or registered name")
     p.add_argument(

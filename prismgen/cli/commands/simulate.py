@@ -52,20 +52,17 @@ def _nonnegative(hi: float, what: str):
     return parse
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
+def configure_simulate(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen simulate`."""
     from prismgen.sim.mjcf import MjcfOptions
 
     d = MjcfOptions()
-    p = subparsers.add_parser(
-        "simulate",
-        help="dynamics in MuJoCo: settle, or drive the inputs over time",
-        description=(
-            "Simulate the robot in MuJoCo from prismgen's equilibrium (pip install "
-            "'prismgen[mujoco]'). --settle: run to rest, write nodes and tensions like "
-            "`solve --json`. --inputs CSV --duration S: drive the inputs, write a CSV."
-        ),
-        epilog="exit codes: 0 done, 1 did not settle or no starting equilibrium, 2 bad input",
+    p.description = (
+        "Simulate the robot in MuJoCo from prismgen's equilibrium (pip install "
+        "'prismgen[mujoco]'). --settle: run to rest, write nodes and tensions like "
+        "`solve --json`. --inputs CSV --duration S: drive the inputs, write a CSV."
     )
+    p.epilog = "exit codes: 0 done, 1 did not settle or no starting equilibrium, 2 bad input"
     p.add_argument("file", metavar="FILE", help="topology YAML file or shipped topology name")
     p.add_argument(
         "--set",

@@ -60,12 +60,11 @@ def _common(p: argparse.ArgumentParser) -> None:
     add_bar_radius(p, "the clearance check")
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser(
-        "solve",
-        help="forward equilibrium for the file's inputs",
-        description="Solve the equilibrium posture. Exit 0 converged, 1 not converged, "
-        "2 bad input, 3 converged but infeasible (bars collide).",
+def configure_solve(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen solve`."""
+    p.description = (
+        "Solve the equilibrium posture. Exit 0 converged, 1 not converged, "
+        "2 bad input, 3 converged but infeasible (bars collide)."
     )
     _common(p)
     p.add_argument(
@@ -77,11 +76,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.set_defaults(func=cmd_solve)
 
-    p = subparsers.add_parser(
-        "ik",
-        help="inputs that put the top plate at a target",
-        description="Inverse kinematics (the paper's Eqs. 27-29, nonlinear). Exit 0 target "
-        "reached, 1 not reached, 2 bad input, 3 reached but infeasible.",
+
+def configure_ik(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen ik`."""
+    p.description = (
+        "Inverse kinematics (the paper's Eqs. 27-29, nonlinear). Exit 0 target "
+        "reached, 1 not reached, 2 bad input, 3 reached but infeasible."
     )
     _common(p)
     p.add_argument(
@@ -106,11 +106,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.set_defaults(func=cmd_ik)
 
-    p = subparsers.add_parser(
-        "motion",
-        help="a warm-started sequence of solves, to CSV",
-        description="Solve a motion: rows of inputs (forward) or plate targets (inverse). "
-        "Exit 0 every row converged, 1 some did not, 2 bad input, 3 a row is infeasible.",
+
+def configure_motion(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen motion`."""
+    p.description = (
+        "Solve a motion: rows of inputs (forward) or plate targets (inverse). "
+        "Exit 0 every row converged, 1 some did not, 2 bad input, 3 a row is infeasible."
     )
     add_file_and_set(p)
     g = p.add_mutually_exclusive_group(required=True)

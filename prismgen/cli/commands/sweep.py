@@ -14,25 +14,21 @@ import sys
 from prismgen.cli.checks import integer
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser(
-        "sweep",
-        help="evaluate a grid of family designs (form-finding, stability, clearance, "
-        "stiffness, workspace) into DIR/designs.csv",
-        description=(
-            "Evaluate every design of a spec's grid: form-find it, generate its code (cached "
-            "by structure), solve it under its actuation, and record the stability margin, "
-            "the bars' clearance, the top point's stiffness and its workspace over the servo "
-            "grid in DIR/designs.csv (one row per design), with DIR/pareto.png and "
-            "DIR/sweep.json. Resumable: designs already in DIR with the same options are "
-            "skipped. Runs in local processes, or on a Dask cluster with --scheduler."
-        ),
-        epilog=(
-            "spec example:  family: prism  pattern: paper  "
-            "grid: {sides: [3, 4], stages: [1, 2], bar_length: [0.9, 1.0], stiffness: [1800]}  "
-            "workspace: {servo_range_m: 0.004, steps: 5}. Exit codes: 0 all evaluated, "
-            "1 some designs failed, 2 bad input."
-        ),
+def configure_sweep(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen sweep`."""
+    p.description = (
+        "Evaluate every design of a spec's grid: form-find it, generate its code (cached "
+        "by structure), solve it under its actuation, and record the stability margin, "
+        "the bars' clearance, the top point's stiffness and its workspace over the servo "
+        "grid in DIR/designs.csv (one row per design), with DIR/pareto.png and "
+        "DIR/sweep.json. Resumable: designs already in DIR with the same options are "
+        "skipped. Runs in local processes, or on a Dask cluster with --scheduler."
+    )
+    p.epilog = (
+        "spec example:  family: prism  pattern: paper  "
+        "grid: {sides: [3, 4], stages: [1, 2], bar_length: [0.9, 1.0], stiffness: [1800]}  "
+        "workspace: {servo_range_m: 0.004, steps: 5}. Exit codes: 0 all evaluated, "
+        "1 some designs failed, 2 bad input."
     )
     p.add_argument("spec", metavar="SPEC.yaml", help="the sweep spec (YAML)")
     p.add_argument(

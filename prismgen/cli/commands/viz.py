@@ -41,14 +41,11 @@ def _add_common(p: argparse.ArgumentParser, output_help: str) -> None:
     p.add_argument("-o", "--output", required=True, metavar="OUT", help=output_help)
 
 
-def register(subparsers) -> None:
-    plot = subparsers.add_parser(
-        "plot",
-        help="draw a posture, a model-vs-measured overlay, motion paths or the topology",
-        description=(
-            "Draw a PNG (or any format matplotlib writes, by the output's extension). "
-            "--view auto: paths with --motion, overlay with --measured, else the posture."
-        ),
+def configure_plot(plot: argparse.ArgumentParser) -> None:
+    """The options of `prismgen plot`."""
+    plot.description = (
+        "Draw a PNG (or any format matplotlib writes, by the output's extension). "
+        "--view auto: paths with --motion, overlay with --measured, else the posture."
     )
     _add_common(
         plot,
@@ -84,13 +81,12 @@ def register(subparsers) -> None:
     )
     plot.set_defaults(func=run_plot)
 
-    export = subparsers.add_parser(
-        "export",
-        help="write the posture (or each motion frame) as GLB, STL, OBJ or PLY",
-        description=(
-            "Bars as cylinders, wires as thin tubes, plates as thin prisms; one named part per "
-            "element. With --motion, one file per frame: OUT_0000.ext, OUT_0001.ext, ..."
-        ),
+
+def configure_export(export: argparse.ArgumentParser) -> None:
+    """The options of `prismgen export`."""
+    export.description = (
+        "Bars as cylinders, wires as thin tubes, plates as thin prisms; one named part per "
+        "element. With --motion, one file per frame: OUT_0000.ext, OUT_0001.ext, ..."
     )
     from prismgen.io import export as X
 
