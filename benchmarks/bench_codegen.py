@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import median_time, table  # noqa: E402
 
 from prismgen.api import Robot  # noqa: E402
-from prismgen.model.families import prism  # noqa: E402
+from prismgen.formfind.families import prism  # noqa: E402
 from prismgen.model.loader import load_topology  # noqa: E402
 from prismgen.model.registry import shipped_topology_paths  # noqa: E402
 from prismgen.paper.robot import PaperRobot  # noqa: E402

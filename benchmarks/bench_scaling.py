@@ -42,7 +42,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import table  # noqa: E402
 
 from prismgen.formfind import finder as formfind  # noqa: E402
-from prismgen.model.families import ACTIVE_TENSION_N, prism  # noqa: E402
+from prismgen.formfind.families import prism  # noqa: E402
+from prismgen.model import families  # noqa: E402
+from prismgen.model.families import ACTIVE_TENSION_N  # noqa: E402
 from prismgen.symbolic.codegen import generate  # noqa: E402
 
 PATTERNS = ("paper", "snelson")
@@ -214,7 +216,7 @@ def main() -> int:
     errors: list[tuple[str, str]] = []
     interrupted: list[str] = []
     try:
-        generate(prism(3, 1, "snelson", equilibrium=False), force=True)  # sympy's one-off costs
+        generate(families.prism(3, 1, "snelson"), force=True)  # sympy's one-off costs
         for pat, p, ll in members:
             if interrupted:
                 break

@@ -30,7 +30,7 @@ def robot(name: str) -> Robot:
         if name in SHIPPED:
             ROBOTS[name] = Robot.load(SHIPPED[name])
         else:
-            from prismgen.model.families import prism
+            from prismgen.formfind.families import prism
 
             sides, stages, pattern = name.split("-")
             ROBOTS[name] = Robot.from_topology(prism(int(sides), int(stages), pattern))

@@ -10,7 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from prismgen.errors import PrismgenError
-from prismgen.model.families import prism, write_prism
+from prismgen.formfind import families as found
+from prismgen.model.families import prism
 from prismgen.model.loader import dump_topology, load_topology, load_topology_text, without_source
 
 PAPER = Path(__file__).resolve().parent.parent / "topologies" / "paper_triangular_2stage.yaml"
@@ -30,7 +31,7 @@ def _world_nodes(t):
 
 
 def test_paper_pattern_reproduces_the_shipped_paper_robot():
-    gen, ref = prism(3, 2, equilibrium=False), load_topology(PAPER)
+    gen, ref = prism(3, 2), load_topology(PAPER)
     assert [b.name for b in gen.bodies] == [b.name for b in ref.bodies]
     for gb, rb in zip(gen.bodies, ref.bodies, strict=True):
         assert gb.kind == rb.kind and gb.mass_kg == rb.mass_kg
@@ -60,7 +61,7 @@ def test_paper_pattern_reproduces_the_shipped_paper_robot():
 @pytest.mark.parametrize("pattern", ["paper", "snelson"])
 @pytest.mark.parametrize("sides,stages", [(3, 1), (3, 3), (4, 2), (5, 5), (10, 2), (12, 6)])
 def test_guesses_keep_bar_lengths_exact(pattern, sides, stages):
-    t = prism(sides, stages, pattern, bar_length_m=0.8, radius_m=0.2, equilibrium=False)
+    t = prism(sides, stages, pattern, bar_length_m=0.8, radius_m=0.2)
     pos = _world_nodes(t)
     for bar in t.bars:
         assert math.dist(pos[bar.ends[0]], pos[bar.ends[1]]) == pytest.approx(0.8, abs=1e-9)
@@ -77,7 +78,7 @@ def test_guesses_keep_bar_lengths_exact(pattern, sides, stages):
 
 
 def test_names_and_counts_paper_l3():
-    t = prism(3, 3, equilibrium=False)
+    t = prism(3, 3)
     assert [b.name for b in t.bodies] == ["base", "plate1", "plate2"]
     assert list(t.body("plate1").nodes) == ["n21", "n22", "n23", "n2a", "n2b", "n2c"]
     assert list(t.body("plate2").nodes) == ["n31", "n32", "n33"]
@@ -92,27 +93,27 @@ def test_names_and_counts_paper_l3():
 
 
 def test_names_paper_l1_and_l4():
-    t = prism(4, 1, equilibrium=False)
+    t = prism(4, 1)
     assert [c.name for c in t.cables] == ["a1", "a2", "a3", "a4"]
     assert [b.ends for b in t.bars][0] == ("n01", "n12")
     assert t.bodies[1].name == "plate"
-    t4 = prism(3, 4, equilibrium=False)
+    t4 = prism(3, 4)
     assert [b.name for b in t4.bodies] == ["base", "plate1", "plate2"]
     assert "s2" in [c.name for c in t4.cables]
     assert t4.cable("a2_1").route == ("n2b", "n32", "n42")  # module 2 on plate1's upper side
 
 
 def test_names_more_than_nine_sides():
-    t = prism(11, 2, equilibrium=False)
+    t = prism(11, 2)
     assert "n0_11" in t.body("base").nodes and "n1_k" in t.node_names()
     assert t.bars[0].name == "b1_1" and t.bars[0].ends == ("n0_2", "n1_1")
     assert [c.name for c in t.cables][:2] == ["a1", "a2"]
-    s = prism(10, 2, "snelson", equilibrium=False)
+    s = prism(10, 2, "snelson")
     assert s.bars[-1].name == "b2_10" and s.bars[-1].ends == ("n1_10", "n2_10")
 
 
 def test_snelson_wiring():
-    t = prism(4, 2, "snelson", equilibrium=False)
+    t = prism(4, 2, "snelson")
     assert list(t.body("base").nodes) == ["n01", "n02", "n03", "n04"]
     assert t.bar("b21").ends == ("n11", "n21")  # class-2 chain
     assert t.cable("t1_4").route == ("n14", "n11") and t.cable("t1_4").kind == "top"
@@ -148,11 +149,11 @@ def test_bad_arguments(kwargs):
 
 def test_write_prism(tmp_path):
     out = tmp_path / "p.yaml"
-    write_prism(out, 3, 2)
-    assert without_source(load_topology(out)) == prism(3, 2)  # the form-found guess too
+    found.write_prism(out, 3, 2)
+    assert without_source(load_topology(out)) == found.prism(3, 2)  # the form-found guess too
     with pytest.raises(PrismgenError, match="exists"):
-        write_prism(out, 3, 2)
-    write_prism(out, 4, 1, force=True)
+        found.write_prism(out, 3, 2)
+    found.write_prism(out, 4, 1, force=True)
 
 
 @settings(max_examples=30, deadline=None)
@@ -165,7 +166,7 @@ def test_write_prism(tmp_path):
 )
 def test_family_validates_and_round_trips(sides, stages, pattern, bar, radius_frac):
     t = prism(
-        sides, stages, pattern, bar_length_m=bar, radius_m=radius_frac * bar, equilibrium=False
+        sides, stages, pattern, bar_length_m=bar, radius_m=radius_frac * bar
     )
     text = dump_topology(t)
     loaded = load_topology_text(text)

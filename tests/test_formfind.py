@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from prismgen.cli import app as cli
+from prismgen.formfind import families as found
 from prismgen.formfind import finder as F
 from prismgen.model.families import prism
 from prismgen.model.loader import dump_topology, load_topology, without_source
@@ -81,7 +82,7 @@ def test_committed_member_stands(path):
 @pytest.mark.parametrize("path", MEMBERS, ids=[p.stem for p in MEMBERS])
 def test_member_regenerates_and_the_runtime_confirms_it(path, codegen_tmp):
     pattern, p, ll = _member(path)
-    fresh = prism(p, ll, pattern)
+    fresh = found.prism(p, ll, pattern)
     committed = without_source(load_topology(path))
     assert fresh.cables == committed.cables
     for n, v in committed.initial_nodes.items():
@@ -94,7 +95,7 @@ def test_member_regenerates_and_the_runtime_confirms_it(path, codegen_tmp):
 # ----------------------------------------------------------------------------- the model
 def test_node_model_derivatives_match_finite_differences():
     rng = np.random.default_rng(7)
-    for topology in (load_topology(PAPER), prism(3, 3, equilibrium=False)):
+    for topology in (load_topology(PAPER), prism(3, 3)):
         model = F.NodeModel(topology)
         x = model.rebase(model.x_of(F.posture_from_guess(topology)))
         x = x + 0.01 * rng.normal(size=x.size)
@@ -120,16 +121,16 @@ def test_node_model_derivatives_match_finite_differences():
 
 def test_symmetry_detection():
     assert F.detect_symmetry(load_topology(PAPER)).order == 3
-    assert F.detect_symmetry(prism(5, 2, equilibrium=False)).order == 5
-    assert F.detect_symmetry(prism(6, 2, "snelson", equilibrium=False)).order == 6
-    t = prism(4, 2, equilibrium=False)
+    assert F.detect_symmetry(prism(5, 2)).order == 5
+    assert F.detect_symmetry(prism(6, 2, "snelson")).order == 6
+    t = prism(4, 2)
     t = F.apply_overrides(t, {"a1.tension": 70})
     assert F.detect_symmetry(t) is None
 
 
 def test_five_sided_robot_is_symmetric_stable_and_clear():
     """The issue's example: P = 5, L = 2 used to come out turned 3.09 rad with 46 collisions."""
-    res = F.formfind(prism(5, 2, equilibrium=False))
+    res = F.formfind(prism(5, 2))
     assert res.converged and res.stable and res.feasible
     assert res.symmetry_order == 5 and res.symmetry_residual_m < F.SYMMETRY_TOL_M
     twist = res.topology.initial_guess["plate.phi_z"]
@@ -141,7 +142,7 @@ def test_five_sided_robot_is_symmetric_stable_and_clear():
 def test_symmetry_breaking_instability_is_reported():
     """A 6-stage snelson tower at 1800 N/m (not the family's stiffness) sways: the symmetric
     equilibrium is unstable, and the stable posture found is not symmetric, and says so."""
-    t = prism(3, 6, "snelson", equilibrium=False)
+    t = prism(3, 6, "snelson")
     t = F.apply_overrides(t, {f"{c.name}.stiffness": 1800.0 for c in t.cables})
     res = F.formfind(t)
     assert res.converged and res.stable

@@ -280,7 +280,7 @@ def test_ball_joints_and_bars_on_bar_tips_settle_where_prismgen_says(variant):
     stage's tips) and the one-stage prism with ball joints at the base."""
     import dataclasses
 
-    from prismgen.model.families import prism
+    from prismgen.formfind.families import prism
 
     if variant == "snelson_p3_l2":
         topo = prism(3, 2, "snelson")

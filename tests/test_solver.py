@@ -11,7 +11,7 @@ import pytest
 
 from prismgen.api import Robot
 from prismgen.cli.app import main
-from prismgen.model.families import prism
+from prismgen.formfind.families import prism
 from prismgen.model.loader import load_topology_text
 from prismgen.model.registry import shipped_topology_paths
 

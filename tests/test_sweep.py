@@ -14,6 +14,7 @@ import pytest
 from prismgen.api import Robot
 from prismgen.cli import app as cli
 from prismgen.formfind import finder as formfind
+from prismgen.formfind.families import settle
 from prismgen.model import families
 from prismgen.statics import batch
 from prismgen.sweep import run as sweep
@@ -113,7 +114,7 @@ def evaluated():
 
 def _robot_for(d):
     top = sweep.build_topology(d)
-    ff = families.settle(top, d["sides"], d["stages"], d["pattern"], d["bar_length"], d["radius"])
+    ff = settle(top, d["sides"], d["stages"], d["pattern"], d["bar_length"], d["radius"])
     module, _ = modcache.load(ff.topology)
     robot = Robot(ff.topology, module, backend="numpy")
     res = robot.solve()

@@ -1,4 +1,4 @@
-"""Prism robot families: generate a Topology for P sides and L stages.
+"""Prism robot families, their geometry: a Topology for P sides and L stages.
 
 `prism(sides, stages, pattern)` with pattern
 - "paper": the paper's wiring generalised to P sides and stacked in modules of two
@@ -6,20 +6,17 @@
   the paper's names.
 - "snelson": the classic tensegrity prism per stage, stacked as a class-2 tower.
 
-Masses and tensions default to the paper's Table 1. The `initial_guess` of a generated
-topology is its form-found equilibrium (`settle`, prismgen.formfind.finder): P-fold symmetric,
-stable (paper: under the rig actuation) and free of bar collisions for every default
-member; the rules that make it so (plate twist, stacked modules, prestress ladder, snelson
-stiffness x L) are in docs/topology-format.md, "Families". `equilibrium=False` keeps the
-geometric guess (bar lengths exact, nothing else).
+Masses and tensions default to the paper's Table 1. The `initial_guess` here is geometric
+(bar lengths exact, nothing else); prismgen.formfind.families.prism, the shipped family
+`prism`, form-finds it into the member's equilibrium (P-fold symmetric, stable, free of bar
+collisions; the rules, plate twist, stacked modules, prestress ladder, snelson stiffness x L,
+are in docs/topology-format.md, "Families").
 """
 
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
-from pathlib import Path
 
 from prismgen.errors import PrismgenError
 from prismgen.model.topology import Bar, Body, Cable, Topology
@@ -118,82 +115,20 @@ def prism(
     radius_m: float = DEFAULT_RADIUS_M,
     *,
     name: str | None = None,
-    equilibrium: bool = True,
 ) -> Topology:
-    """A prism robot with `sides` = P in 3..12 and `stages` = L in 1..6 bar layers.
-
-    With `equilibrium` (the default) the initial guess is the member's form-found
-    equilibrium (`settle`); without, the geometric guess it starts from.
-    """
+    """A prism robot with `sides` = P in 3..12 and `stages` = L in 1..6 bar layers, with
+    its geometric guess (prismgen.formfind.families.prism form-finds it)."""
     _check_args(sides, stages, pattern, bar_length_m, radius_m)
     l, r = float(bar_length_m), float(radius_m)
     if pattern == "paper":
-        topology = _paper(sides, stages, l, r, name or f"paper_p{sides}_l{stages}")
-    else:
-        topology = _snelson(sides, stages, l, r, name or f"snelson_p{sides}_l{stages}")
-    if equilibrium:
-        res = settle(topology, sides, stages, pattern, l, r)
-        topology = res.topology
-        notes = topology.metadata["notes"].replace(GEOMETRIC_NOTE, "")
-        notes += _equilibrium_note(topology, res)
-        topology = dataclasses.replace(topology, metadata={**topology.metadata, "notes": notes})
-    return topology
+        return _paper(sides, stages, l, r, name or f"paper_p{sides}_l{stages}")
+    return _snelson(sides, stages, l, r, name or f"snelson_p{sides}_l{stages}")
 
 
 GEOMETRIC_NOTE = " initial_guess is a geometric guess (bar lengths exact), not an equilibrium."
 
 
-def _equilibrium_note(topology: Topology, res) -> str:  # noqa: ANN001
-    """What the form-finding did, for the file's notes."""
-    scales = {
-        c.tension_n / {"active": ACTIVE_TENSION_N, "passive": PASSIVE_TENSION_N}[c.kind]
-        for c in topology.cables
-        if c.kind in ("active", "passive") and c.law == "tension"
-    }
-    text = (
-        f" initial_guess is the form-found equilibrium ({', '.join(res.methods)}; "
-        f"{res.actuation} actuation: {'stable' if res.stable else 'NOT stable'}, "
-        f"{'no' if res.feasible else 'WITH'} bar collisions; {res.symmetry_note})."
-    )
-    if len(scales) == 1 and next(iter(scales)) != 1.0:
-        text += f" Prestress scaled by {next(iter(scales)):g} (rule: docs, 'Families')."
-    elif len(scales) > 1:
-        text += " Tensions changed per cable by the form-finding (see changed inputs)."
-    return text
-
-
-def settle(topology: Topology, p: int, L: int, pattern: str, l: float, r: float):  # noqa: N803, ANN201
-    """Form-find a member (prismgen.formfind.finder): a FormFindResult whose topology has the
-    equilibrium as its guess. Paper members of more than one module start from their
-    modules' own equilibria stacked (continuation from a design that works)."""
-    from prismgen.formfind import finder as formfind
-
-    if pattern == "snelson":
-        return formfind.formfind(topology)
-    first = last = None
-    for scale in PRESTRESS_LADDER:
-        if last is None:  # no posture yet: start from the modules' own equilibria
-            trial = _scaled_prestress(topology, scale)
-            if L >= 3:
-                trial = _stacked_guess(trial, p, L, l, r, scale)
-        else:  # continuation in the prestress from the last posture
-            trial = _scaled_prestress(last.topology, scale)
-        res = formfind.formfind(trial, leave_unstable=False, scan=L <= 2 or last is None)
-        first = first or res
-        if res.converged:
-            last = res
-            if res.stable and res.feasible and not res.negative_tensions:
-                return res
-    if last is None:
-        return first
-    # no symmetric posture stands: the nearest stable one at the default prestress
-    return formfind.formfind(_scaled_prestress(last.topology, 1.0))
-
-
-PRESTRESS_LADDER = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 16.0)
-
-
-def _scaled_prestress(topology: Topology, scale: float) -> Topology:
+def scaled_prestress(topology: Topology, scale: float) -> Topology:
     """Active and passive tensions at `scale` times Table 1's (65 N, 90 N)."""
     base = {"active": ACTIVE_TENSION_N, "passive": PASSIVE_TENSION_N}
     cables = tuple(
@@ -203,52 +138,30 @@ def _scaled_prestress(topology: Topology, scale: float) -> Topology:
     return dataclasses.replace(topology, cables=cables)
 
 
-@functools.lru_cache(maxsize=64)
-def _unit_solution(p: int, L: int, l: float, r: float, scale: float = 1.0):  # noqa: N803, ANN202
-    """Equilibrium of the one-module (L = 2) or single-stage (L = 1) paper member, as
-    (plate height, plate twist, {tip index: world position}) or None."""
-    from prismgen.formfind import finder as formfind
-
-    unit = _scaled_prestress(_paper(p, L, l, r, f"unit_p{p}_l{L}"), scale)
-    res = formfind.formfind(unit, leave_unstable=False)
-    if not res.converged:
-        return None
-    g = res.topology.initial_guess
-    tips = {
-        (kind, i): res.topology.initial_nodes[node(1, i, p)]
-        for i in range(1, p + 1)
-        for kind, node in (("M", _num_node), ("U", _let_node))
-        if L == 2
-    }
-    return g["plate.z"], g["plate.phi_z"], tips
-
-
-def _stacked_guess(  # noqa: N803
-    topology: Topology, p: int, L: int, l: float, r: float, scale: float = 1.0
+def stacked_guess(  # noqa: N803
+    topology: Topology, p: int, L: int, module: Topology, single: Topology | None
 ) -> Topology:
-    """Guess for a tall paper member: each module in its lower body's frame as the
-    one-module robot's equilibrium, the final single stage as the single-stage robot's."""
-    module = _unit_solution(p, 2, l, r, scale)
-    single = _unit_solution(p, 1, l, r, scale) if L % 2 else None
-    if module is None or (L % 2 and single is None):
-        return topology
+    """Guess for a tall paper member (L >= 3) from its units' equilibria: each module in its
+    lower body's frame as `module` (the one-module member, L = 2, with its equilibrium as
+    guess), the final single stage (odd L) as `single` (the single-stage member, L = 1)."""
     coords = dict(topology.initial_guess)
     nodes = dict(topology.initial_nodes)
     n_plates = L // 2 + L % 2
+    zm, phim = module.initial_guess["plate.z"], module.initial_guess["plate.phi_z"]
     z0, psi = 0.0, 0.0
     for m in range(1, L // 2 + 1):
         pname = "plate" if n_plates == 1 else f"plate{m}"
-        zm, phim, tips = module
         c, s = math.cos(psi), math.sin(psi)
         for i in range(1, p + 1):
-            for kind, fn in (("M", _num_node), ("U", _let_node)):
-                x, y, z = tips[(kind, i)]
+            for fn in (_num_node, _let_node):
+                x, y, z = module.initial_nodes[fn(1, i, p)]
                 nodes[fn(2 * m - 1, i, p)] = (c * x - s * y, s * x + c * y, z0 + z)
         z0, psi = z0 + zm, psi + phim
         coords[f"{pname}.z"], coords[f"{pname}.phi_z"] = z0, psi
     if single is not None:
         pname = "plate" if n_plates == 1 else f"plate{n_plates}"
-        coords[f"{pname}.z"], coords[f"{pname}.phi_z"] = z0 + single[0], psi + single[1]
+        coords[f"{pname}.z"] = z0 + single.initial_guess["plate.z"]
+        coords[f"{pname}.phi_z"] = psi + single.initial_guess["plate.phi_z"]
     return dataclasses.replace(topology, initial_guess=coords, initial_nodes=nodes)
 
 
@@ -507,16 +420,3 @@ def _snelson(p: int, L: int, l: float, R: float, name: str) -> Topology:  # noqa
         metadata=_metadata(p, L, "snelson", l, R),
         initial_nodes=guess,
     )
-
-
-def write_prism(path: str | Path, *args, force: bool = False, **kwargs) -> Topology:  # noqa: ANN002, ANN003
-    """Generate `prism(*args, **kwargs)` and write it as YAML to `path`."""
-    from prismgen.model.loader import dump_topology
-    from prismgen.safeio import atomic_write_text, check_output_path
-
-    path = check_output_path(path, "output")
-    if path.exists() and not force:
-        raise PrismgenError(f"{path} exists; pass force=True (--force) to overwrite it")
-    topology = prism(*args, **kwargs)
-    atomic_write_text(path, dump_topology(topology))
-    return topology

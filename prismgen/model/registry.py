@@ -32,6 +32,9 @@ log = logging.getLogger(__name__)
 
 GROUP = "prismgen.topologies"
 SHIPPED_VALUE = "prismgen.model.registry:shipped_topologies"
+# The shipped family `prism` form-finds its members: it lives above this layer, in
+# prismgen.formfind, and is reached by name, like a plugin (entry point `shipped_families`).
+SHIPPED_FAMILIES_VALUE = "prismgen.formfind.families"
 SHIPPED_SOURCE = "shipped"
 ENV_DIR = "PRISMGEN_TOPOLOGIES_DIR"
 
@@ -91,9 +94,10 @@ def shipped_topologies() -> dict[str, Path]:
 
 
 def shipped_families() -> dict[str, Callable[..., Topology]]:
-    from prismgen.model.families import prism
-
-    return {"prism": prism}
+    """Entry point `shipped_families`: name -> generator of each shipped family, loaded by
+    name also when prismgen is not installed."""
+    entry = metadata.EntryPoint("shipped_families", SHIPPED_FAMILIES_VALUE, GROUP)
+    return dict(_read_plugin(entry.load())[1])
 
 
 # ---------------------------------------------------------------------------
@@ -150,11 +154,9 @@ def _catalogue() -> _Catalogue:
     except PrismgenError as exc:
         log.warning("%s", exc)
         cat.broken.append(BrokenPlugin("shipped", SHIPPED_VALUE, str(exc)))
-    for name, factory in shipped_families().items():
-        cat.families[name] = FamilyEntry(name, SHIPPED_SOURCE, factory)
     for ep in _entry_points():
-        if ep.value == SHIPPED_VALUE:
-            continue  # already added above, also when prismgen is not installed
+        if ep.value in (SHIPPED_VALUE, SHIPPED_FAMILIES_VALUE):
+            continue  # added above (families: by _families), also when prismgen is not installed
         source = _plugin_source(ep)
         try:
             topologies, families = _read_plugin(ep.load())
@@ -188,9 +190,34 @@ def _catalogue() -> _Catalogue:
     return cat
 
 
+@functools.lru_cache(maxsize=1)
+def _families() -> dict[str, FamilyEntry]:
+    """The shipped families, then the plugins'. Loaded when a family is asked for, not with
+    the topologies: the shipped ones bring the form-finding."""
+    out: dict[str, FamilyEntry] = {}
+    try:
+        shipped = shipped_families()
+    except Exception as exc:  # reported like a broken plugin: the topologies still load
+        message = f"{type(exc).__name__}: {exc}"
+        log.warning("the shipped families (%s) failed to load: %s", SHIPPED_FAMILIES_VALUE, message)
+        _catalogue().broken.append(
+            BrokenPlugin("shipped_families", SHIPPED_FAMILIES_VALUE, message)
+        )
+        shipped = {}
+    for name, factory in shipped.items():
+        out[name] = FamilyEntry(name, SHIPPED_SOURCE, factory)
+    for name, entry in _catalogue().families.items():
+        if name in out:
+            log.warning("%s: family %r is a shipped one; ignored", entry.source, name)
+            continue
+        out[name] = entry
+    return out
+
+
 def refresh() -> None:
     """Forget the cached catalogue (after installing a plugin, in tests)."""
     _catalogue.cache_clear()
+    _families.cache_clear()
 
 
 # ---------------------------------------------------------------------------
@@ -201,15 +228,16 @@ def list_topologies() -> list[TopologyEntry]:
 
 
 def list_families() -> list[FamilyEntry]:
-    return list(_catalogue().families.values())
+    return list(_families().values())
 
 
 def broken_plugins() -> list[BrokenPlugin]:
+    _families()  # a broken shipped family is listed too
     return list(_catalogue().broken)
 
 
 def get_family(name: str) -> FamilyEntry:
-    families = _catalogue().families
+    families = _families()
     if name not in families:
         known = ", ".join(sorted(families)) or "none"
         raise PrismgenError(f"unknown topology family {name!r} (known: {known})")

@@ -10,7 +10,7 @@ A spec (YAML) names a family, a grid of its parameters and an optional workspace
 Per design (`evaluate_design`, a pure function of the design and the options, so that it
 gives the same row wherever it runs):
 
-1. the family member, its spring stiffness set, form-found (prismgen.model.families.settle);
+1. the family member, its spring stiffness set, form-found (prismgen.formfind.families.settle);
 2. its generated module, cached by structure (prismgen.symbolic.modcache: designs that differ only
    in numbers the generated code takes as inputs share one module);
 3. the runtime's solve from the form-found posture, under the robot's actuation (the rig's
@@ -36,11 +36,14 @@ the task.
 
 from __future__ import annotations
 
+import concurrent.futures as cf
+import csv
 import dataclasses
 import hashlib
 import itertools
 import json
 import math
+import multiprocessing
 import os
 import sys
 import time
@@ -50,11 +53,19 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, Field
+from scipy.spatial import ConvexHull, QhullError
 
 import prismgen
+from prismgen.api import Robot
 from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
-from prismgen.model import schema
+from prismgen.formfind import finder as formfind
+from prismgen.formfind.families import settle
+from prismgen.model import families, schema
 from prismgen.model.schema import STRICT
+from prismgen.safeio import atomic_write_text
+from prismgen.statics import batch
+from prismgen.statics.clearance import clearance
+from prismgen.symbolic import modcache
 
 SPEC_VERSION = 1
 # the columns of designs.csv, in order (the grid parameters come right after design_id)
@@ -146,8 +157,6 @@ def design_id(d: dict) -> str:
 def designs(spec: SweepSpec) -> list[dict]:
     """Every combination of the grid, in a fixed order (pattern, sides, stages, bar length,
     radius, stiffness), each with its design_id."""
-    from prismgen.model import families
-
     g = spec.grid
     radius = g.radius or [families.DEFAULT_RADIUS_M]
     stiffness = g.stiffness or [families.SPRING_STIFFNESS_N_PER_M]
@@ -183,15 +192,12 @@ def build_topology(d: dict):  # noqa: ANN201
     """The family member of design d with its spring stiffness, before form-finding.
     `stiffness` is the family's base spring stiffness (N/m): the paper pattern's passives;
     the snelson pattern's springs, which the family scales by the number of stages."""
-    from prismgen.model import families
-
     top = families.prism(
         d["sides"],
         d["stages"],
         d["pattern"],
         bar_length_m=d["bar_length"],
         radius_m=d["radius"],
-        equilibrium=False,
     )
     factor = float(d["stiffness"]) / families.SPRING_STIFFNESS_N_PER_M
     cables = tuple(
@@ -289,16 +295,12 @@ def _hull(points: np.ndarray) -> tuple[float, float]:
     if points.shape[0] < 4:
         return 0.0, span
     try:
-        from scipy.spatial import ConvexHull, QhullError
-
         return float(ConvexHull(points).volume), span
     except (QhullError, ValueError):  # flat or degenerate: no volume
         return 0.0, span
 
 
 def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> dict:  # noqa: ANN001
-    from prismgen.statics import batch
-
     mod = robot.module
     servos = _servo_inputs(robot, topology, overrides)
     out = {"workspace_points": 0, "workspace_samples": 0, "workspace_converged": 0}
@@ -361,15 +363,9 @@ def evaluate_design(d: dict, options: dict, backend: str = "numpy", module_text=
 
 
 def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: ANN001
-    from prismgen.api import Robot
-    from prismgen.formfind import finder as formfind
-    from prismgen.model import families
-    from prismgen.statics.clearance import clearance
-    from prismgen.symbolic import modcache
-
     t = time.perf_counter()
     top = build_topology(d)
-    ff = families.settle(top, d["sides"], d["stages"], d["pattern"], d["bar_length"], d["radius"])
+    ff = settle(top, d["sides"], d["stages"], d["pattern"], d["bar_length"], d["radius"])
     times["formfind_s"] = time.perf_counter() - t
     topology = ff.topology
     if not ff.converged:
@@ -473,8 +469,6 @@ def pareto_front(rows: list[dict]) -> set[str]:
 
 
 def write_csv(path: Path, rows: list[dict]) -> None:
-    from prismgen.safeio import atomic_write_text
-
     lines = [",".join(CSV_COLUMNS)]
     for r in rows:
         cells = []
@@ -603,9 +597,6 @@ def _run_local(payloads: list[tuple], workers: int, on_row: Callable[[dict], Non
         for pl in payloads:
             on_row(_task(pl))
         return
-    import concurrent.futures as cf
-    import multiprocessing
-
     saved = {k: os.environ.get(k) for k in _WORKER_ENV}
     os.environ.update(_WORKER_ENV)
     try:
@@ -659,8 +650,6 @@ def _result_or_failure(fut, payload: tuple) -> dict:  # noqa: ANN001
 
 def _shippable_text(d: dict) -> str | None:
     """The generated module the client already has for this design's structure, if any."""
-    from prismgen.symbolic import modcache
-
     try:
         path = modcache.module_file(build_topology(d))
     except Exception:
@@ -695,7 +684,6 @@ def run_sweep(
 ) -> SweepSummary:
     """Run (or resume) a sweep; see the module's docstring."""
     from prismgen.cli.checks import output_folder
-    from prismgen.safeio import atomic_write_text
 
     if backend not in ("numpy", "numba"):
         raise PrismgenError(f"backend must be numpy or numba, got {backend!r}")
@@ -783,8 +771,6 @@ def _json_default(v):  # noqa: ANN001, ANN202
 
 def read_csv_rows(path: str | os.PathLike[str]) -> list[dict[str, str]]:
     """designs.csv back as dicts of strings (for comparing runs)."""
-    import csv
-
     with open(path, newline="") as fh:
         return list(csv.DictReader(fh))
 

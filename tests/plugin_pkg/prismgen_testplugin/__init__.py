@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from prismgen.model.families import prism
+from prismgen.formfind.families import prism
 
 HERE = Path(__file__).resolve().parent
 
