@@ -21,6 +21,7 @@ from prismgen.hardware.calibration import Calibration, ChannelCalibration
 from prismgen.hardware.config import RigConfig
 from prismgen.hardware.errors import HardwareConfigError
 from prismgen.hardware.interfaces import MotorBus, SpoolTransmission, TensionSensorArray
+from prismgen.hardware.simrig import SolverTensionModel
 
 log = logging.getLogger(__name__)
 
@@ -87,11 +88,11 @@ class Rig:
         return False
 
 
-def _load_model(config: RigConfig):
+def tension_model(config: RigConfig) -> SolverTensionModel | None:
+    """The rig model that turns wire tensions into a posture: the solver on the config's
+    topology, or None when the config names none."""
     if config.topology is None:
         return None
-    from prismgen.hardware.simrig import SolverTensionModel
-
     return SolverTensionModel(
         str(config.topology), active=config.active_wires, actuation=config.actuation
     )
@@ -150,7 +151,7 @@ def open_rig(
     try:
         if emulate:
             if model is None:
-                model = _load_model(config)
+                model = tension_model(config)
                 if model is None:
                     raise HardwareConfigError("--emulate needs 'topology:' in the rig config")
             emulators, transmission = start_emulators(config, model, emulators)
@@ -173,7 +174,7 @@ def open_rig(
                 )
         else:
             if model is None and not config.zero_lengths_m:
-                model = _load_model(config)
+                model = tension_model(config)
             zero = dict(config.zero_lengths_m)
             if not zero and model is not None:
                 log.warning(

@@ -11,7 +11,12 @@ import argparse
 import json
 import sys
 
+from prismgen.api import parse_set
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK
+from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
+from prismgen.model.loader import dump_topology, without_source
+from prismgen.model.registry import load_any
+from prismgen.safeio import atomic_write_text, check_output_path
 
 SET_HELP = (
     "change a value of the design before form-finding, SI units, kept in the output file: "
@@ -71,12 +76,6 @@ def _eigs(values: list[float]) -> str:
 
 
 def cmd_formfind(args: argparse.Namespace) -> int:
-    from prismgen.api import parse_set
-    from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
-    from prismgen.model.loader import dump_topology, without_source
-    from prismgen.model.registry import load_any
-    from prismgen.safeio import atomic_write_text, check_output_path
-
     out = check_output_path(args.output, "-o") if args.output not in (None, "-") else None
     json_out = check_output_path(args.json, "--json") if args.json not in (None, "-") else None
     base = without_source(load_any(args.file))

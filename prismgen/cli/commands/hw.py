@@ -15,6 +15,16 @@ import math
 from pathlib import Path
 
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, PrismgenError
+from prismgen.hardware.config import load_rig_config
+from prismgen.hardware.control import (
+    Trajectory,
+    guarded,
+    posture_calibration,
+    run_trajectory,
+    stop_signals,
+)
+from prismgen.hardware.rig import open_rig, tension_model
+from prismgen.safeio import check_output_path
 
 log = logging.getLogger(__name__)
 
@@ -153,8 +163,6 @@ def configure_hw(hw: argparse.ArgumentParser) -> None:
 
 
 def _config(args):
-    from prismgen.hardware.config import load_rig_config
-
     return load_rig_config(args.config)
 
 
@@ -248,8 +256,6 @@ def _hw(fn):
 
     @functools.wraps(fn)
     def wrapped(args):
-        from prismgen.hardware.control import stop_signals
-
         with stop_signals():
             return fn(args)
 
@@ -257,15 +263,11 @@ def _hw(fn):
 
 
 def _open(cfg, args, **kw):
-    from prismgen.hardware.rig import open_rig
-
     return open_rig(cfg, emulate=args.emulate, **kw)
 
 
 @_hw
 def cmd_ping(args) -> int:
-    from prismgen.hardware.control import guarded
-
     cfg = _config(args)
     with _open(cfg, args) as rig, guarded(rig.bus, "hw ping"):
         for m in rig.bus.ping():
@@ -278,8 +280,6 @@ def cmd_ping(args) -> int:
 
 @_hw
 def cmd_read(args) -> int:
-    from prismgen.hardware.control import guarded
-
     cfg = _config(args)
     with _open(cfg, args) as rig, guarded(rig.bus, "hw read"):
         states = rig.bus.read_states()
@@ -304,16 +304,13 @@ def cmd_read(args) -> int:
 
 @_hw
 def cmd_tension(args) -> int:
-    from prismgen.hardware.control import guarded
-    from prismgen.hardware.rig import _load_model
-
     cfg = _config(args)
     model = None
     if args.ik is not None:
         xyz = parse_xyz(args.ik)
         if cfg.topology is None:
             raise HwUsageError("--ik needs 'topology:' in the rig config")
-        model = _load_model(cfg)
+        model = tension_model(cfg)
         targets = targets_from_ik(model, cfg, xyz)
     else:
         targets = parse_targets(args.target, cfg)
@@ -336,9 +333,6 @@ def cmd_tension(args) -> int:
 
 @_hw
 def cmd_calibrate(args) -> int:
-    from prismgen.hardware.control import guarded
-    from prismgen.safeio import check_output_path
-
     cfg = _config(args)
     out: Path | None
     if args.output is not None:
@@ -394,8 +388,6 @@ def cmd_calibrate(args) -> int:
                 f"\trms residual={ch.rms_residual_n:.3f} N"
             )
         else:
-            from prismgen.hardware.control import posture_calibration
-
             ctl = rig.controller()
             rig.bus.set_torque(True)
             res = posture_calibration(ctl, cfg.control)
@@ -424,9 +416,6 @@ def cmd_calibrate(args) -> int:
 
 @_hw
 def cmd_run(args) -> int:
-    from prismgen.hardware.control import Trajectory, guarded, run_trajectory
-    from prismgen.safeio import check_output_path
-
     cfg = _config(args)
     log_path = check_output_path(args.log, "--log")
     traj = Trajectory.load_csv(args.trajectory)

@@ -10,9 +10,11 @@ import numpy as np
 
 from prismgen.api import Robot
 from prismgen.cli import checks as C
-from prismgen.cli.commands.solve import SET_HELP, _load
+from prismgen.cli.commands.solve import SET_HELP, load_robot
 from prismgen.errors import SolverInputError
+from prismgen.reference import report as reference
 from prismgen.safeio import atomic_write_text, check_output_path
+from prismgen.statics.calibration import calibrate
 
 REPORT_FILES = ("report.md", "report.json")
 
@@ -77,8 +79,6 @@ def configure_calibrate(p: argparse.ArgumentParser) -> None:
 
 
 def cmd_reference(args) -> int:
-    from prismgen.reference import report as reference
-
     out = C.output_folder(args.out, "--out")
     for name in REPORT_FILES:
         if (out / name).exists() or (out / name).is_symlink():
@@ -157,13 +157,11 @@ def check_measured(robot: Robot, measured: dict[str, np.ndarray], start, path: s
 
 
 def cmd_calibrate(args) -> int:
-    from prismgen.statics.calibration import calibrate
-
     inputs = [args.file, args.measured]
     out = None if args.json in (None, "-") else C.output_file(args.json, "--json", inputs)
     params = C.names(args.params, "--params")
     measured = read_measured_csv(args.measured)
-    robot, overrides = _load(args)
+    robot, overrides = load_robot(args)
     check_params(robot, robot.effective_topology(overrides), params)
     check_measured_nodes(robot, measured, args.measured, len(params), args.leave_one_out)
     start = robot.solve(overrides)

@@ -17,13 +17,18 @@ Exit status: 0 done (settled), 1 did not settle (or the start was not an equilib
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import logging
 import math
 import sys
 
+from prismgen.api import Robot, parse_set
+from prismgen.cli.commands.solve import Progress, read_table
 from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
 from prismgen.safeio import atomic_output, atomic_write_text, check_output_path
+from prismgen.sim import dynamics as D
+from prismgen.sim.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf
 
 
 def _positive(lo: float, hi: float, what: str):
@@ -54,8 +59,6 @@ def _nonnegative(hi: float, what: str):
 
 def configure_simulate(p: argparse.ArgumentParser) -> None:
     """The options of `prismgen simulate`."""
-    from prismgen.sim.mjcf import MjcfOptions
-
     d = MjcfOptions()
     p.description = (
         "Simulate the robot in MuJoCo from prismgen's equilibrium (pip install "
@@ -160,8 +163,6 @@ class _Bar:
     """Progress on stderr over simulated time, only on a terminal."""
 
     def __init__(self, enabled: bool):
-        from prismgen.cli.commands.solve import Progress
-
         self.bar = Progress(1000, enabled)
 
     def __call__(self, t: float, total: float) -> None:
@@ -172,10 +173,6 @@ class _Bar:
 
 
 def cmd_simulate(args) -> int:
-    from prismgen.api import Robot, parse_set
-    from prismgen.sim import dynamics as D
-    from prismgen.sim.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf
-
     _check_args(args)
     out_csv = check_output_path(args.output, "-o") if args.output else None
     out_json = check_output_path(args.json, "--json") if args.json and args.json != "-" else None
@@ -191,8 +188,6 @@ def cmd_simulate(args) -> int:
     )
     table = None
     if args.inputs:
-        from prismgen.cli.commands.solve import read_table
-
         table = read_table(args.inputs)
     robot, overrides = Robot.load(args.file).with_geometry(parse_set(args.set))
     topo = robot.effective_topology(overrides)
@@ -251,8 +246,6 @@ def cmd_simulate(args) -> int:
         header += [f"{n}.x", f"{n}.y", f"{n}.z"]
     cables = list(sim.mj.cables)
     header += [f"{c}.tension" for c in cables]
-    import csv
-
     with atomic_output(out_csv, "w", "-o", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(header)

@@ -15,6 +15,7 @@ from prismgen.api import Robot, parse_set
 from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
 from prismgen.safeio import atomic_output, atomic_write_text
+from prismgen.statics.clearance import clearance
 from prismgen.statics.solver import EquilibriumResult
 
 FILE_HELP = "topology YAML file or registered topology name (see `prismgen list`)"
@@ -149,7 +150,7 @@ def _json_out(args):
     return C.output_file(args.json, "--json", [args.file])
 
 
-def _load(args) -> tuple[Robot, dict]:
+def load_robot(args: argparse.Namespace) -> tuple[Robot, dict]:
     """The robot for FILE with --set bar lengths applied, and the other overrides."""
     robot = Robot.load(args.file)
     return robot.with_geometry(overrides_of(args))
@@ -164,8 +165,6 @@ def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None =
     out = res.to_json()
     out["topology"] = robot.topology.name
     out["formulation"] = robot.formulation
-    from prismgen.statics.clearance import clearance
-
     radius = 0.5 * robot.topology.bar_diameter_m if bar_radius is None else bar_radius
     out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=radius)
     return out
@@ -285,7 +284,7 @@ def cmd_ik(args) -> int:
         else None
     )
     free = C.names(args.free_inputs, "--free-inputs") if args.free_inputs is not None else None
-    robot, overrides = _load(args)
+    robot, overrides = load_robot(args)
     plates = list(robot.module.PLATE_NAMES)
     if args.plate is not None and args.plate not in plates:
         raise SolverInputError(
@@ -432,7 +431,7 @@ def cmd_motion(args) -> int:
     out = C.output_file(args.output, "-o", [args.file, path])
     mode = "forward" if args.inputs else "inverse"
     times, table = read_table(path)
-    robot, overrides = _load(args)
+    robot, overrides = load_robot(args)
     topo = robot.effective_topology(overrides)
     table = check_motion_table(robot, topo, mode, path, table)
     if mode == "inverse":

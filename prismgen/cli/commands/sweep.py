@@ -12,6 +12,7 @@ import argparse
 import sys
 
 from prismgen.cli.checks import integer
+from prismgen.sweep.run import run_sweep
 
 
 def configure_sweep(p: argparse.ArgumentParser) -> None:
@@ -67,8 +68,6 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from prismgen.sweep.run import run_sweep
-
     summary = run_sweep(
         args.spec,
         args.output,

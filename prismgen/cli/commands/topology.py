@@ -8,6 +8,15 @@ from pathlib import Path
 
 from prismgen.cli import checks as C
 from prismgen.errors import PrismgenError
+from prismgen.formfind.finder import check_posture
+from prismgen.model.loader import dump_topology, load_topology_text
+from prismgen.model.registry import (
+    broken_plugins,
+    get_family,
+    list_families,
+    list_topologies,
+    load_any,
+)
 from prismgen.model.topology import Topology
 from prismgen.safeio import atomic_write_text, check_output_path
 
@@ -109,8 +118,6 @@ def summary(topology: Topology) -> str:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    from prismgen.model.registry import load_any
-
     print(summary(load_any(args.file)))
     return 0
 
@@ -132,9 +139,6 @@ def _parse_param(text: str) -> tuple[str, object]:
 
 
 def cmd_new(args: argparse.Namespace) -> int:
-    from prismgen.model.loader import dump_topology, load_topology_text
-    from prismgen.model.registry import get_family
-
     out = None if args.output == "-" else check_output_path(args.output, "-o")
     if out is not None and out.exists() and not args.force:
         raise PrismgenError(f"{out} exists; pass --force to overwrite it")
@@ -190,8 +194,6 @@ def _check_member(topology: Topology, force: bool, stream) -> None:  # noqa: ANN
     must converge there, without bar collisions at the bar diameter, and be stable (under
     the rig actuation for the paper pattern). Else exit 1 naming each failed condition,
     unless --force (then a warning)."""
-    from prismgen.formfind.finder import check_posture
-
     check = check_posture(topology)
     problems = check.problems()
     if problems:
@@ -211,8 +213,6 @@ def _check_member(topology: Topology, force: bool, stream) -> None:  # noqa: ANN
 
 
 def cmd_list(args: argparse.Namespace) -> int:
-    from prismgen.model.registry import broken_plugins, list_families, list_topologies
-
     topologies = list_topologies()
     families = list_families()
     width = max([len(e.name) for e in topologies + families] + [8])

@@ -21,9 +21,19 @@ import sys
 from pathlib import Path
 
 from prismgen.cli import checks as C
-from prismgen.cli.commands.solve import add_bar_radius, add_file_and_set, bar_radius, exit_code
+from prismgen.cli.commands.solve import (
+    add_bar_radius,
+    add_file_and_set,
+    bar_radius,
+    exit_code,
+    load_robot,
+)
 from prismgen.errors import SolverInputError
+from prismgen.io import export as X
+from prismgen.model.registry import load_any
 from prismgen.safeio import atomic_write_bytes, check_output_path
+from prismgen.sim.mjcf import run_export_mjcf
+from prismgen.statics.clearance import clearance, summary
 
 VIEWS = ("auto", "posture", "topology", "overlay", "paths")
 PLOT_FORMATS = ("png", "pdf", "svg", "svgz", "eps", "ps", "jpg", "jpeg", "tif", "tiff", "webp")
@@ -88,8 +98,6 @@ def configure_export(export: argparse.ArgumentParser) -> None:
         "Bars as cylinders, wires as thin tubes, plates as thin prisms; one named part per "
         "element. With --motion, one file per frame: OUT_0000.ext, OUT_0001.ext, ..."
     )
-    from prismgen.io import export as X
-
     _add_common(
         export,
         "file to write (required); with --motion, frames OUT_0000.ext, ... beside it "
@@ -135,15 +143,11 @@ def configure_export(export: argparse.ArgumentParser) -> None:
 
 
 def _topology(args):
-    from prismgen.api import _load_topology
-
-    return _load_topology(args.file)
+    return load_any(args.file)
 
 
 def _solve(args):
-    from prismgen.cli.commands.solve import _load
-
-    robot, overrides = _load(args)
+    robot, overrides = load_robot(args)
     result = robot.solve(overrides=overrides)
     return robot, result
 
@@ -165,9 +169,7 @@ def plot_output(text: str, inputs: list) -> tuple[Path, str]:
 
 
 def _motion(args, topology):
-    from prismgen.io.export import read_motion_csv
-
-    motion = read_motion_csv(args.motion, topology)
+    motion = X.read_motion_csv(args.motion, topology)
     keep = [k for k, ok in enumerate(motion.converged) if ok]
     if not keep:
         raise SolverInputError(f"motion file {args.motion}: no converged rows to draw")
@@ -225,8 +227,7 @@ def read_measured(path: str | Path) -> dict[str, list[float]]:
 
 
 def run_plot(args) -> int:
-    from prismgen.io import plots as viz
-    from prismgen.statics.clearance import clearance, summary
+    from prismgen.io import plots as viz  # matplotlib: heavy, and `export` does not draw
 
     out, fmt = plot_output(args.output, [args.file, args.motion, args.measured])
     view = args.view
@@ -331,11 +332,7 @@ def _warn(result, status: int, what: str) -> None:
 
 
 def run_export(args) -> int:
-    from prismgen.io import export as X
-
     if (args.format or Path(args.output).suffix.lstrip(".").lower()) in ("mjcf", "xml"):
-        from prismgen.sim.mjcf import run_export_mjcf  # MuJoCo model (docs/dynamics.md)
-
         return run_export_mjcf(args)
     options = {
         "bar_radius_m": args.bar_radius,
