@@ -26,6 +26,7 @@ from typing import Any
 
 from prismgen import paths
 from prismgen.errors import PrismgenError
+from prismgen.model.loader import load_topology
 from prismgen.model.topology import Topology
 
 log = logging.getLogger(__name__)
@@ -245,8 +246,6 @@ def get_family(name: str) -> FamilyEntry:
 
 
 def _materialise(name: str, value: Any) -> Topology:
-    from prismgen.model.loader import load_topology
-
     if isinstance(value, Topology):
         return value
     if isinstance(value, str | os.PathLike):
@@ -279,8 +278,6 @@ def get_topology(name: str) -> Topology:
 
 def load_any(name_or_path: str | os.PathLike[str]) -> Topology:
     """Load a file if `name_or_path` is (or looks like) a path, else a registered topology."""
-    from prismgen.model.loader import load_topology
-
     text = str(name_or_path)
     looks_like_path = (
         isinstance(name_or_path, os.PathLike)
