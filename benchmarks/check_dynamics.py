@@ -30,7 +30,7 @@ import mujoco
 
 from prismgen.api import Robot
 from prismgen.model.registry import shipped_topology_paths
-from prismgen.reference.report import RIG
+from prismgen.paper.data import RIG
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions
 

@@ -16,7 +16,7 @@ from prismgen.reference import report as reference
 
 @pytest.fixture(scope="module")
 def paper():
-    robot = Robot.load(reference.paper_topology_path())
+    robot = Robot.load(paperdata.paper_topology_path())
     return robot, robot.solve()
 
 
@@ -125,7 +125,7 @@ def test_wiring_variants(paper):
     for _tag, t in variants:
         cab = {c.name: c for c in t.cables}
         # each plate node keeps one active and one passive wire
-        for group in (D.ACTIVE, D.PASSIVE):
+        for group in (paperdata.ACTIVE, paperdata.PASSIVE):
             assert {cab[w].route[-1] for w in group} == plate
         # the saddle still alternates bottom and top tips, each on two segments
         degree: dict[str, int] = {}

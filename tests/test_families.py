@@ -165,9 +165,7 @@ def test_write_prism(tmp_path):
     radius_frac=st.floats(0.05, 0.3),
 )
 def test_family_validates_and_round_trips(sides, stages, pattern, bar, radius_frac):
-    t = prism(
-        sides, stages, pattern, bar_length_m=bar, radius_m=radius_frac * bar
-    )
+    t = prism(sides, stages, pattern, bar_length_m=bar, radius_m=radius_frac * bar)
     text = dump_topology(t)
     loaded = load_topology_text(text)
     assert without_source(loaded) == t

@@ -21,7 +21,7 @@ from prismgen.api import Robot
 from prismgen.cli import app as cli
 from prismgen.model.loader import load_topology_text
 from prismgen.model.registry import shipped_topology_paths
-from prismgen.reference.report import RIG
+from prismgen.paper.data import RIG
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions, build_mjcf, cable_models, robot_mjcf, rot_x, rot_y
 

@@ -13,6 +13,7 @@ from prismgen.cli.app import main
 from prismgen.errors import SolverInputError
 from prismgen.paper import data as paperdata
 from prismgen.reference import report as reference
+from prismgen.reference import text
 from prismgen.statics.calibration import calibrate, read_nodes_csv
 
 
@@ -161,7 +162,7 @@ def test_diagnosis_pinned(report):
     # eleven mirrored wirings; none fits better than the paper's at its best ratio
     assert len(det["wirings"]) == 11
     assert d["mirrored_wiring_best_mean_mm"] > sim["mean_mm"]
-    assert "swapped" in det["conclusion"] and det["conclusion"] == reference.conclusion(r)
+    assert "swapped" in det["conclusion"] and det["conclusion"] == text.conclusion(r)
 
 
 def test_symmetric_floor_pinned(report):
@@ -206,22 +207,24 @@ def test_motion_table3_analogue_pinned(report):
     assert m["forward_converged"] == m["steps"] == 3500
     assert max(m["exact"]["average_node_error_m"].values()) < 1e-9  # a round trip
     noisy = m["noise_1mm"]["median_node_error_m"]
-    assert 0.05 < max(noisy[n] for n in reference.FREE_NODES) < 0.5  # far above Table 3's < 1.1 mm
+    assert (
+        0.05 < max(noisy[n] for n in paperdata.MOVING_NODES) < 0.5
+    )  # far above Table 3's < 1.1 mm
     xy = m["noise_1mm_xy_only"]["median_node_error_m"]
     assert (
-        max(xy[n] for n in reference.FREE_NODES) < 0.005
+        max(xy[n] for n in paperdata.MOVING_NODES) < 0.005
     )  # the height is what the inputs cannot fix
 
 
 def test_calibration_recovers_known_parameters():
-    robot = Robot.load(reference.paper_topology_path())
+    robot = Robot.load(paperdata.paper_topology_path())
     base = robot.solve()
-    rig = robot.solve(reference.RIG, guess=base)
+    rig = robot.solve(paperdata.RIG, guess=base)
     truth = {
         "s.length": 1.752,
         "p1.rest_length": rig.p[robot.module.INPUT_NAMES.index("p1.rest_length")] + 0.004,
     }
-    measured = robot.solve({**reference.RIG, **truth}, guess=rig)
+    measured = robot.solve({**paperdata.RIG, **truth}, guess=rig)
     assert measured.converged
     cal = calibrate(
         robot,
@@ -241,7 +244,7 @@ def test_calibration_recovers_known_parameters():
 
 def test_calibration_with_a_tied_parameter_recovers_it():
     """Actives fixed (the measured scale): one passive tension for three wires, and l_s."""
-    robot = Robot.load(reference.paper_topology_path())
+    robot = Robot.load(paperdata.paper_topology_path())
     base = robot.solve()
     truth = {"p1.tension": 55.0, "p2.tension": 55.0, "p3.tension": 55.0, "s.length": 1.74}
     measured = robot.solve(truth, guess=base)
@@ -276,7 +279,7 @@ def test_calibrate_cli_and_bad_csv(tmp_path, capsys):
     rc = main(
         [
             "calibrate",
-            str(reference.paper_topology_path()),
+            str(paperdata.paper_topology_path()),
             "--measured",
             str(good),
             "--params",
@@ -295,7 +298,7 @@ def test_calibrate_cli_and_bad_csv(tmp_path, capsys):
         main(
             [
                 "calibrate",
-                str(reference.paper_topology_path()),
+                str(paperdata.paper_topology_path()),
                 "--measured",
                 str(bad),
                 "--params",

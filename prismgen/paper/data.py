@@ -9,10 +9,24 @@ import csv
 import functools
 from dataclasses import dataclass
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
+from prismgen.model.registry import shipped_topology_paths
+
+# The paper robot's wires (topologies/paper_triangular_2stage.yaml): the actives, which the
+# rig's motors drive, and the passives, springs on the rig.
+ACTIVE = ("a1", "a2", "a3")
+PASSIVE = ("p1", "p2", "p3")
+# The rig's actuation of the paper robot: actives held at their lengths, passives springs.
+RIG = {**{f"{a}.law": "length" for a in ACTIVE}, **{f"{p}.law": "spring" for p in PASSIVE}}
 NODE_ORDER = ("n01", "n02", "n03", "n11", "n12", "n13", "n1a", "n1b", "n1c", "n21", "n22", "n23")
+
+
+def paper_topology_path() -> Path:
+    """The shipped topology file of the paper's robot."""
+    return next(p for p in shipped_topology_paths() if p.stem == "paper_triangular_2stage")
 
 
 def _rows(name: str) -> list[dict[str, str]]:

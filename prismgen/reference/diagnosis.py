@@ -24,11 +24,11 @@ import numpy as np
 from scipy.optimize import least_squares, minimize, minimize_scalar
 
 from prismgen.api import Robot
+from prismgen.model.registry import load_any
 from prismgen.model.topology import Cable, Topology
 from prismgen.paper import data as paperdata
+from prismgen.paper.data import ACTIVE, PASSIVE
 
-ACTIVE = ("a1", "a2", "a3")
-PASSIVE = ("p1", "p2", "p3")
 SADDLE = "s"
 RESIDUAL_CHECK = 1e-6  # largest |residual| (N, N m, m) accepted as an equilibrium
 WAVE = 3  # scan points per direction per batched call
@@ -712,8 +712,7 @@ def wiring_study(
 def ship_wiring_modules() -> list[str]:
     """(Re)generate the mirrored wirings' modules into the shipped codegen/ (maintainers: run
     `python -m prismgen.reference.diagnosis` after a generator change; tests/test_codegen.py checks)."""
-    from prismgen.model.registry import load_any
-    from prismgen.symbolic.codegen import ship_module
+    from prismgen.symbolic.codegen import ship_module  # sympy: only to regenerate
 
     paper = load_any("paper_triangular_2stage")
     return [str(ship_module(topo)) for _, topo in wiring_variants(paper)]

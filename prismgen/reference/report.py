@@ -17,21 +17,18 @@ import numpy as np
 from scipy.optimize import least_squares, lsq_linear
 
 from prismgen.api import Robot
-from prismgen.model.registry import shipped_topology_paths
 from prismgen.paper import data as paperdata
+from prismgen.paper.data import ACTIVE, PASSIVE, RIG, paper_topology_path
+from prismgen.paper.robot import PaperRobot
+from prismgen.reference import diagnosis as D
+from prismgen.reference.text import STATISTIC, conclusion, render
+from prismgen.sim.dynamics import servo_motion_comparison
 from prismgen.statics.calibration import calibrate
 
-ACTIVE = ("a1", "a2", "a3")
-PASSIVE = ("p1", "p2", "p3")
 CABLES = ACTIVE + PASSIVE + ("s",)
 FREE_NODES = paperdata.MOVING_NODES
-STATISTIC = (
-    "the distance between model and table node; mean and max over the nine moving "
-    "nodes (the base nodes are fixed by the geometry)"
-)
 PASSIVE_TENSION_BOUNDS_N = (0.0, 400.0)
 SADDLE_LENGTH_BOUNDS_M = (1.0, 2.5)
-RIG = {**{f"{a}.law": "length" for a in ACTIVE}, **{f"{p}.law": "spring" for p in PASSIVE}}
 
 # The synthetic counterpart of the 35 s experiment (Section 4.2, Figure 7). The figure's
 # numbers are not in the text, so these are choices, stated in the report.
@@ -43,10 +40,6 @@ MOTION_LENGTH_AMPLITUDE_M = 0.004  # position-driven (the rig's servos)
 NOISE_M = 0.001  # motion-capture noise on the plate position, per axis (1 sigma)
 NOISY_STEP_EVALUATIONS = 150  # evaluation budget per noisy inverse step
 NOISE_EVERY = 10  # the inverse runs use every 10th sample (10 Hz) to keep the report < 1 min
-
-
-def paper_topology_path() -> Path:
-    return next(p for p in shipped_topology_paths() if p.stem == "paper_triangular_2stage")
 
 
 # ----------------------------------------------------------------------- helpers
@@ -227,8 +220,6 @@ def diagnosis_study(robot: Robot, general, tables: dict, t1: dict) -> tuple[dict
 
     Returns (the `diagnosis` entry of report.json, the details behind it).
     """
-    from prismgen.reference import diagnosis as D
-
     t0, c0 = time.perf_counter(), time.process_time()
     a, p = t1["s_a"], t1["s_p"]
     scans = {
@@ -292,8 +283,6 @@ def diagnosis_study(robot: Robot, general, tables: dict, t1: dict) -> tuple[dict
 
 def floor_study(robot: Robot, tables: dict, model_best: dict, general) -> tuple[dict, dict]:
     """The best 3-fold symmetric posture of this kinematics, per column (the floor)."""
-    from prismgen.reference import diagnosis as D
-
     entry, details = {}, {}
     mod = robot.module
     q0 = robot.initial_x()[: mod.NQ]
@@ -322,8 +311,6 @@ SADDLE_LENGTHS_M = np.linspace(1.5, 1.9, 9)
 
 def saddle_length_scan(robot: Robot, general) -> dict:
     """Equilibrium saddle tension for held saddle lengths around l_s (batched)."""
-    from prismgen.reference import diagnosis as D
-
     names = list(robot.module.INPUT_NAMES)
     p0 = robot.input_vector()
     rows = []
@@ -535,7 +522,7 @@ MOTION_ACTUATION = (
 
 def figures(outdir: Path, robot: Robot, general, motion: dict, report: dict) -> dict[str, str]:
     """The report's figures; each says which actuation and which table column it shows."""
-    from prismgen.io import plots as viz
+    from prismgen.io import plots as viz  # matplotlib: heavy
 
     files = {}
     fig = viz.plot_overlay(
@@ -582,7 +569,7 @@ def figures(outdir: Path, robot: Robot, general, motion: dict, report: dict) -> 
 
 def twist_figure(path: Path, report: dict) -> Path:
     """Plate twist and mean node error against the passive/active tension ratio."""
-    from prismgen.io import plots as viz
+    from prismgen.io import plots as viz  # matplotlib: heavy
 
     d = report["diagnosis"]
     det = report["diagnosis_details"]
@@ -658,8 +645,6 @@ def twist_figure(path: Path, report: dict) -> Path:
 
 def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool = True) -> dict:
     """Run the whole reference case; write report.md, report.json and figures to outdir."""
-    from prismgen.paper.robot import PaperRobot
-
     t_start, c_start = time.perf_counter(), time.process_time()
     clock = _Clock()
     outdir = Path(outdir)
@@ -808,7 +793,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     report["seconds"] = time.perf_counter() - t_start
     report["cpu_seconds"] = time.process_time() - c_start
     (outdir / "report.json").write_text(json.dumps(_clean(report), indent=2) + "\n")
-    (outdir / "report.md").write_text(render_markdown(report))
+    (outdir / "report.md").write_text(render(report))
     return report
 
 
@@ -823,8 +808,6 @@ def dynamics_study(robot: Robot) -> dict:
             "run": False,
             "note": "mujoco is not installed: pip install 'prismgen[mujoco]' for this section",
         }
-    from prismgen.sim.dynamics import servo_motion_comparison
-
     out = servo_motion_comparison(robot=robot)
     out["run"] = True
     return out
@@ -861,100 +844,3 @@ def _clean(obj):
     if isinstance(obj, np.ndarray):
         return _clean(obj.tolist())
     return obj
-
-
-def _mm(v: float) -> str:
-    return (
-        "-" if v is None or (isinstance(v, float) and not math.isfinite(v)) else f"{1000 * v:.1f}"
-    )
-
-
-def render_markdown(r: dict) -> str:
-    from prismgen.reference.text import render
-
-    return render(r)
-
-
-def motion_statistic(run: dict) -> dict:
-    """Mean and max over the nine moving nodes of the per-node average error of a run."""
-    v = [run["average_node_error_m"][n] for n in FREE_NODES]
-    ok = [x for x in v if x is not None and math.isfinite(x)]
-    return {
-        "mean_m": float(np.mean(ok)) if ok else float("nan"),
-        "max_m": float(np.max(ok)) if ok else float("nan"),
-    }
-
-
-def conclusion(r: dict) -> str:
-    """The diagnosis in one sentence, from the numbers."""
-    d = r["diagnosis"]
-    det = r["diagnosis_details"]
-    bs, be = d["best"]["simulation"], d["best"]["experiment"]
-    fl = r["symmetric_floor"]
-    s_a, s_p = det["scans"]["passive"]["held_n"], det["scans"]["active"]["held_n"]
-    swap = next(
-        (
-            p
-            for p in det["permutations"]
-            if p["saddle_held"] and p["active_n"] == s_p and p["passive_n"] == s_a
-        ),
-        None,
-    )
-    text = (
-        f"Table 2 is what this model gives for a passive/active tension ratio near "
-        f"{bs['ratio']:.2f} (simulation column, mean {bs['mean_mm']:.1f} mm) or "
-        f"{be['ratio']:.2f} (experiment, {be['mean_mm']:.1f} mm), not Table 1's "
-        f"{det['table1_ratio']:.2f}: the twist changes sign at a ratio of "
-        f"{d['twist_sign_change_ratio']:.2f}"
-    )
-    if swap and swap["converged"]:
-        text += (
-            f", and Table 1's active and passive values swapped (actives {swap['active_n']:g} N, "
-            f"passives {swap['passive_n']:g} N) give {1000 * swap['simulation_mean_m']:.1f} mm"
-        )
-    none = sum(1 for w in det["wirings"] if not w["scan_converged"])
-    better = d["mirrored_wiring_best_mean_mm"] < bs["mean_mm"]
-    text += (
-        f"; {'a mirrored wiring does better' if better else 'no mirrored wiring does better'} "
-        f"(best {d['mirrored_wiring_best_mean_mm']:.1f} mm"
-        + (f"; {none} of {len(det['wirings'])} have no equilibrium along the scan" if none else "")
-        + "), and "
-        f"of what remains the table's own asymmetry accounts for {fl['simulation']['mean_mm']:.1f}"
-        f" mm (simulation) and {fl['experiment']['mean_mm']:.1f} mm (experiment), the floor of "
-        "any model with symmetric inputs."
-    )
-    return text
-
-
-def summary(r: dict) -> str:
-    """The console summary: the same numbers, from the same report entries, as report.md."""
-    g = r["formulations"]["general"]
-    lines = [
-        f"reference case written in {r['seconds']:.1f} s ({r['cpu_seconds']:.1f} s CPU)",
-        f"general formulation: {'converged' if g['converged'] else 'NOT converged'}, plate z "
-        f"{g['plate']['z']:.4f} m, twist {r['diagnosis_details']['model_twist_rad']:.3f} rad, "
-        f"saddle {g['saddle_tension_n']:.1f} N, "
-        f"{'stable' if g['stability']['stable'] else 'unstable'} under tension control",
-        f"node error = {STATISTIC}",
-    ]
-    for col in ("simulation", "experiment"):
-        t2 = g["table2"][col]["as_read"]
-        b = r["diagnosis"]["best"][col]
-        cal = r["calibration"]["scale_fixed"][col]
-        fl = r["symmetric_floor"][col]
-        lines.append(
-            f"Table 2 {col} (n1b as read): Table 1 inputs mean {_mm(t2['mean_m'])} mm (max "
-            f"{_mm(t2['max_m'])}); best ratio {b['ratio']:.3f} mean {b['mean_mm']:.1f} mm (max "
-            f"{b['max_mm']:.1f}); calibrated, actives at 65 N: mean {cal['mean_mm']:.1f} mm "
-            f"(max {cal['max_mm']:.1f}); symmetric floor mean {fl['mean_mm']:.1f} mm (max "
-            f"{fl['max_mm']:.1f})"
-        )
-    m = r["motion"]["length"]
-    ex, no = motion_statistic(m["exact"]), motion_statistic(m["noise_1mm"])
-    lines.append(
-        f"motion (servo-driven), inverse problem from the plate path: mean {_mm(ex['mean_m'])} "
-        f"mm (max {_mm(ex['max_m'])}) exact, mean {_mm(no['mean_m'])} mm (max "
-        f"{_mm(no['max_m'])}) with 1 mm noise"
-    )
-    lines.append("conclusion: " + conclusion(r))
-    return "\n".join(lines)

@@ -1,13 +1,19 @@
-"""report.md for the reference case, rendered from the report dict of prismgen.reference.report."""
+"""The reference case in words, from the report dict of prismgen.reference.report: report.md
+(`render`), the console summary (`summary`), the conclusion and the node-error statistic."""
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
 
+import numpy as np
+
 from prismgen.paper import data as paperdata
 
-FREE = ("n11", "n12", "n13", "n1a", "n1b", "n1c", "n21", "n22", "n23")
+STATISTIC = (
+    "the distance between model and table node; mean and max over the nine moving "
+    "nodes (the base nodes are fixed by the geometry)"
+)
 
 
 def _mm(v) -> str:
@@ -72,8 +78,6 @@ def render(r: dict) -> str:
     ]
 
     # summary
-    from prismgen.reference.report import STATISTIC, conclusion, motion_statistic
-
     L += ["## Summary", ""]
     L += _opening(
         'that the simulated and measured initial postures are "consistently close" (Table 2) and '
@@ -353,7 +357,7 @@ def render(r: dict) -> str:
                 f"{_mm(m['noise_1mm_xy_only']['median_node_error_m'][n])} |"
             )
         st = {k: motion_statistic(m[k]) for k in ("exact", "noise_1mm", "noise_1mm_xy_only")}
-        t3m = [t3[n] for n in FREE]
+        t3m = [t3[n] for n in paperdata.MOVING_NODES]
         for stat in ("mean", "max"):
             agg = sum(t3m) / len(t3m) if stat == "mean" else max(t3m)
             L.append(
@@ -429,8 +433,6 @@ def render(r: dict) -> str:
 
 
 def _diagnosis(r: dict) -> list[str]:
-    from prismgen.reference.report import conclusion
-
     d, det = r["diagnosis"], r["diagnosis_details"]
     bs, be = d["best"]["simulation"], d["best"]["experiment"]
     L = ["## Why Table 2 comes out as it does", ""]
@@ -727,3 +729,88 @@ def _calibration(r: dict) -> list[str]:
         "",
     ]
     return L
+
+
+def motion_statistic(run: dict) -> dict:
+    """Mean and max over the nine moving nodes of the per-node average error of a run."""
+    v = [run["average_node_error_m"][n] for n in paperdata.MOVING_NODES]
+    ok = [x for x in v if x is not None and math.isfinite(x)]
+    return {
+        "mean_m": float(np.mean(ok)) if ok else float("nan"),
+        "max_m": float(np.max(ok)) if ok else float("nan"),
+    }
+
+
+def conclusion(r: dict) -> str:
+    """The diagnosis in one sentence, from the numbers."""
+    d = r["diagnosis"]
+    det = r["diagnosis_details"]
+    bs, be = d["best"]["simulation"], d["best"]["experiment"]
+    fl = r["symmetric_floor"]
+    s_a, s_p = det["scans"]["passive"]["held_n"], det["scans"]["active"]["held_n"]
+    swap = next(
+        (
+            p
+            for p in det["permutations"]
+            if p["saddle_held"] and p["active_n"] == s_p and p["passive_n"] == s_a
+        ),
+        None,
+    )
+    text = (
+        f"Table 2 is what this model gives for a passive/active tension ratio near "
+        f"{bs['ratio']:.2f} (simulation column, mean {bs['mean_mm']:.1f} mm) or "
+        f"{be['ratio']:.2f} (experiment, {be['mean_mm']:.1f} mm), not Table 1's "
+        f"{det['table1_ratio']:.2f}: the twist changes sign at a ratio of "
+        f"{d['twist_sign_change_ratio']:.2f}"
+    )
+    if swap and swap["converged"]:
+        text += (
+            f", and Table 1's active and passive values swapped (actives {swap['active_n']:g} N, "
+            f"passives {swap['passive_n']:g} N) give {1000 * swap['simulation_mean_m']:.1f} mm"
+        )
+    none = sum(1 for w in det["wirings"] if not w["scan_converged"])
+    better = d["mirrored_wiring_best_mean_mm"] < bs["mean_mm"]
+    text += (
+        f"; {'a mirrored wiring does better' if better else 'no mirrored wiring does better'} "
+        f"(best {d['mirrored_wiring_best_mean_mm']:.1f} mm"
+        + (f"; {none} of {len(det['wirings'])} have no equilibrium along the scan" if none else "")
+        + "), and "
+        f"of what remains the table's own asymmetry accounts for {fl['simulation']['mean_mm']:.1f}"
+        f" mm (simulation) and {fl['experiment']['mean_mm']:.1f} mm (experiment), the floor of "
+        "any model with symmetric inputs."
+    )
+    return text
+
+
+def summary(r: dict) -> str:
+    """The console summary: the same numbers, from the same report entries, as report.md."""
+    g = r["formulations"]["general"]
+    lines = [
+        f"reference case written in {r['seconds']:.1f} s ({r['cpu_seconds']:.1f} s CPU)",
+        f"general formulation: {'converged' if g['converged'] else 'NOT converged'}, plate z "
+        f"{g['plate']['z']:.4f} m, twist {r['diagnosis_details']['model_twist_rad']:.3f} rad, "
+        f"saddle {g['saddle_tension_n']:.1f} N, "
+        f"{'stable' if g['stability']['stable'] else 'unstable'} under tension control",
+        f"node error = {STATISTIC}",
+    ]
+    for col in ("simulation", "experiment"):
+        t2 = g["table2"][col]["as_read"]
+        b = r["diagnosis"]["best"][col]
+        cal = r["calibration"]["scale_fixed"][col]
+        fl = r["symmetric_floor"][col]
+        lines.append(
+            f"Table 2 {col} (n1b as read): Table 1 inputs mean {_mm(t2['mean_m'])} mm (max "
+            f"{_mm(t2['max_m'])}); best ratio {b['ratio']:.3f} mean {b['mean_mm']:.1f} mm (max "
+            f"{b['max_mm']:.1f}); calibrated, actives at 65 N: mean {cal['mean_mm']:.1f} mm "
+            f"(max {cal['max_mm']:.1f}); symmetric floor mean {fl['mean_mm']:.1f} mm (max "
+            f"{fl['max_mm']:.1f})"
+        )
+    m = r["motion"]["length"]
+    ex, no = motion_statistic(m["exact"]), motion_statistic(m["noise_1mm"])
+    lines.append(
+        f"motion (servo-driven), inverse problem from the plate path: mean {_mm(ex['mean_m'])} "
+        f"mm (max {_mm(ex['max_m'])}) exact, mean {_mm(no['mean_m'])} mm (max "
+        f"{_mm(no['max_m'])}) with 1 mm noise"
+    )
+    lines.append("conclusion: " + conclusion(r))
+    return "\n".join(lines)

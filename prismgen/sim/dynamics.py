@@ -553,7 +553,7 @@ def servo_motion_comparison(
     hardware/trajectories/paper_sine_35s.csv: motor angles relative to the start posture),
     L = L_zero - direction * r * angle with hardware/paper_rig.yaml's spool radius r and
     directions and L_zero the rig equilibrium's lengths, on the paper robot with the rig
-    actuation (prismgen.reference.report.RIG: actives held, passives springs).
+    actuation (prismgen.paper.data.RIG: actives held, passives springs).
 
     Quasi-static: prismgen at every output time, (a) with the model's statics (the servos as
     springs of their stiffness, the statics MuJoCo has; warm-started frame by frame) and
@@ -570,7 +570,7 @@ def servo_motion_comparison(
 
     from prismgen.api import Robot
     from prismgen.hardware.control import Trajectory
-    from prismgen.reference.report import ACTIVE, RIG, paper_topology_path
+    from prismgen.paper.data import ACTIVE, RIG, paper_topology_path
 
     root = paper_topology_path().parent.parent
     path = trajectory_path or str(root / "hardware" / "trajectories" / "paper_sine_35s.csv")

@@ -13,6 +13,7 @@ from prismgen.cli import checks as C
 from prismgen.cli.commands.solve import SET_HELP, load_robot
 from prismgen.errors import SolverInputError
 from prismgen.reference import report as reference
+from prismgen.reference.text import summary
 from prismgen.safeio import atomic_write_text, check_output_path
 from prismgen.statics.calibration import calibrate
 
@@ -84,7 +85,7 @@ def cmd_reference(args) -> int:
         if (out / name).exists() or (out / name).is_symlink():
             check_output_path(out / name, "--out")
     report = reference.run(out, calibrate_leave_one_out=not args.no_leave_one_out)
-    print(reference.summary(report))
+    print(summary(report))
     print(f"wrote {out / 'report.md'}, report.json and {len(report['figures'])} figures")
     return 0 if report["formulations"]["general"]["converged"] else 1
 
