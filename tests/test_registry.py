@@ -94,6 +94,25 @@ def test_shipped_entry_point_declared():
     assert ep.load() is registry.shipped_topologies
 
 
+def test_the_shipped_family_comes_by_name_from_formfind():
+    """The model layer names the form-found family `prism` and loads it only when a family is
+    asked for; a failure there is a broken entry, and the topologies still load."""
+    from prismgen.formfind import families as found
+
+    assert registry.SHIPPED_FAMILIES_VALUE == found.__name__
+    assert registry.get_family("prism").factory is found.prism
+    assert registry.get_family("prism").source == "shipped"
+
+
+def test_a_broken_shipped_family_is_listed_and_the_topologies_still_load(monkeypatch):
+    monkeypatch.setattr(registry, "SHIPPED_FAMILIES_VALUE", "prismgen_no_such_module")
+    registry.refresh()
+    assert registry.get_topology("snelson_p3").name == "snelson_p3"
+    assert "prism" not in {f.name for f in registry.list_families()}
+    broken = {b.name: b.error for b in registry.broken_plugins()}
+    assert "ModuleNotFoundError" in broken["shipped_families"]
+
+
 def test_fake_plugins(monkeypatch, caplog):
     """Plugin shapes the registry accepts, without installing anything."""
     from prismgen.model.families import prism

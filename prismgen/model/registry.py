@@ -9,6 +9,10 @@ point group ``prismgen.topologies``; each entry point loads either
 - a module/object with ``TOPOLOGIES`` (that mapping) and/or ``FAMILIES``
   (name -> generator callable returning a Topology).
 
+The shipped family `prism` form-finds its members, so it lives in prismgen.formfind, above
+this layer: the registry loads it by name, like a plugin (entry point `shipped_families`),
+when a family is first asked for.
+
 A plugin that fails to load is logged, listed by `broken_plugins()` (and `prismgen list`)
 and does not stop the others.
 """
