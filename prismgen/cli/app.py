@@ -99,7 +99,8 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     verbose = "-v" in argv
     try:
-        args = build_parser({chosen_command(argv)}).parse_args(argv)
+        chosen = chosen_command(argv)
+        args = build_parser(() if chosen is None else (chosen,)).parse_args(argv)
         verbose = args.verbose
         logging.basicConfig(
             level=logging.DEBUG if args.verbose else logging.WARNING,
