@@ -72,6 +72,7 @@ def test_wheel_entry_points(wheel):
         "prismgen = prismgen.cli.app:main",
         "[prismgen.topologies]",
         "shipped = prismgen.model.registry:shipped_topologies",
+        "shipped_families = prismgen.formfind.families",
         "[prismgen.motor_backends]",
         "dynamixel = prismgen.hardware.dynamixel:DynamixelBus",
         "[prismgen.sensor_backends]",
