@@ -6,7 +6,7 @@ its equilibrium.
 member is P-fold symmetric, stable (paper: under the rig actuation) and free of bar
 collisions; the rules that make it so are in docs/topology-format.md, "Families".
 
-The registry reaches `FAMILIES` through the entry point `prism` of the group
+The registry reaches `FAMILIES` through the entry point `shipped_families` of the group
 `prismgen.topologies` (pyproject.toml), as it reaches a plugin's.
 """
 
