@@ -21,7 +21,7 @@ from prismgen.api import Robot
 from prismgen.cli import app as cli
 from prismgen.model.loader import load_topology_text
 from prismgen.model.registry import shipped_topology_paths
-from prismgen.reference.report import RIG
+from prismgen.paper.data import RIG
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions, build_mjcf, cable_models, robot_mjcf, rot_x, rot_y
 
@@ -280,7 +280,7 @@ def test_ball_joints_and_bars_on_bar_tips_settle_where_prismgen_says(variant):
     stage's tips) and the one-stage prism with ball joints at the base."""
     import dataclasses
 
-    from prismgen.model.families import prism
+    from prismgen.formfind.families import prism
 
     if variant == "snelson_p3_l2":
         topo = prism(3, 2, "snelson")

@@ -11,7 +11,12 @@ import argparse
 import json
 import sys
 
+from prismgen.api import parse_set
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK
+from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
+from prismgen.model.loader import dump_topology, without_source
+from prismgen.model.registry import load_any
+from prismgen.safeio import atomic_write_text, check_output_path
 
 SET_HELP = (
     "change a value of the design before form-finding, SI units, kept in the output file: "
@@ -21,18 +26,15 @@ SET_HELP = (
 )
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser(
-        "formfind",
-        help="find a stable equilibrium from a poor guess and write it as the file's guess",
-        description=(
-            "Form-find: a P-fold symmetric design is solved in its symmetric subspace (a few "
-            "unknowns), then refined without symmetry; an equilibrium that is unstable under "
-            "the robot's actuation is left by energy descent along its unstable mode; "
-            "continuation in the plates' twist when Newton from the guess fails. The result "
-            "is confirmed with the runtime solver. Exit 0 found, 1 none found or not stable, "
-            "2 bad input, 3 bars collide."
-        ),
+def configure_formfind(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen formfind`."""
+    p.description = (
+        "Form-find: a P-fold symmetric design is solved in its symmetric subspace (a few "
+        "unknowns), then refined without symmetry; an equilibrium that is unstable under "
+        "the robot's actuation is left by energy descent along its unstable mode; "
+        "continuation in the plates' twist when Newton from the guess fails. The result "
+        "is confirmed with the runtime solver. Exit 0 found, 1 none found or not stable, "
+        "2 bad input, 3 bars collide."
     )
     p.add_argument("file", metavar="FILE", help="topology YAML file or registered topology name")
     p.add_argument(
@@ -74,12 +76,6 @@ def _eigs(values: list[float]) -> str:
 
 
 def cmd_formfind(args: argparse.Namespace) -> int:
-    from prismgen.api import parse_set
-    from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
-    from prismgen.model.loader import dump_topology, without_source
-    from prismgen.model.registry import load_any
-    from prismgen.safeio import atomic_write_text, check_output_path
-
     out = check_output_path(args.output, "-o") if args.output not in (None, "-") else None
     json_out = check_output_path(args.json, "--json") if args.json not in (None, "-") else None
     base = without_source(load_any(args.file))

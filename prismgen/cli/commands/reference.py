@@ -10,20 +10,22 @@ import numpy as np
 
 from prismgen.api import Robot
 from prismgen.cli import checks as C
-from prismgen.cli.commands.solve import SET_HELP, _load
+from prismgen.cli.commands.solve import SET_HELP, load_robot
 from prismgen.errors import SolverInputError
+from prismgen.reference import report as reference
+from prismgen.reference.text import summary
 from prismgen.safeio import atomic_write_text, check_output_path
+from prismgen.statics.calibration import calibrate
 
 REPORT_FILES = ("report.md", "report.json")
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    p = subparsers.add_parser(
-        "reference",
-        help="run the paper's reference case and write a report",
-        description="Reproduce Section 4 of the paper against Tables 1-3: report.md, "
+def configure_reference(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen reference`."""
+    p.description = (
+        "Reproduce Section 4 of the paper against Tables 1-3: report.md, "
         "report.json, figures. Exit 0 done, 1 the reference solve did not converge, "
-        "2 bad output folder.",
+        "2 bad output folder."
     )
     p.add_argument(
         "--out",
@@ -40,11 +42,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.set_defaults(func=cmd_reference)
 
-    p = subparsers.add_parser(
-        "calibrate",
-        help="fit model parameters to a measured posture (CSV node,x,y,z in m)",
-        description="Nonlinear least squares through the solver; prints fitted values with "
-        "standard errors. Exit 0 converged, 1 not converged, 2 bad input.",
+
+def configure_calibrate(p: argparse.ArgumentParser) -> None:
+    """The options of `prismgen calibrate`."""
+    p.description = (
+        "Nonlinear least squares through the solver; prints fitted values with "
+        "standard errors. Exit 0 converged, 1 not converged, 2 bad input."
     )
     p.add_argument("file", metavar="FILE", help="topology YAML file or registered name")
     p.add_argument(
@@ -77,14 +80,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def cmd_reference(args) -> int:
-    from prismgen.reference import report as reference
-
     out = C.output_folder(args.out, "--out")
     for name in REPORT_FILES:
         if (out / name).exists() or (out / name).is_symlink():
             check_output_path(out / name, "--out")
     report = reference.run(out, calibrate_leave_one_out=not args.no_leave_one_out)
-    print(reference.summary(report))
+    print(summary(report))
     print(f"wrote {out / 'report.md'}, report.json and {len(report['figures'])} figures")
     return 0 if report["formulations"]["general"]["converged"] else 1
 
@@ -157,13 +158,11 @@ def check_measured(robot: Robot, measured: dict[str, np.ndarray], start, path: s
 
 
 def cmd_calibrate(args) -> int:
-    from prismgen.statics.calibration import calibrate
-
     inputs = [args.file, args.measured]
     out = None if args.json in (None, "-") else C.output_file(args.json, "--json", inputs)
     params = C.names(args.params, "--params")
     measured = read_measured_csv(args.measured)
-    robot, overrides = _load(args)
+    robot, overrides = load_robot(args)
     check_params(robot, robot.effective_topology(overrides), params)
     check_measured_nodes(robot, measured, args.measured, len(params), args.leave_one_out)
     start = robot.solve(overrides)

@@ -21,9 +21,19 @@ import sys
 from pathlib import Path
 
 from prismgen.cli import checks as C
-from prismgen.cli.commands.solve import add_bar_radius, add_file_and_set, bar_radius, exit_code
+from prismgen.cli.commands.solve import (
+    add_bar_radius,
+    add_file_and_set,
+    bar_radius,
+    exit_code,
+    load_robot,
+)
 from prismgen.errors import SolverInputError
+from prismgen.io import export as X
+from prismgen.model.registry import load_any
 from prismgen.safeio import atomic_write_bytes, check_output_path
+from prismgen.sim.mjcf import run_export_mjcf
+from prismgen.statics.clearance import clearance, summary
 
 VIEWS = ("auto", "posture", "topology", "overlay", "paths")
 PLOT_FORMATS = ("png", "pdf", "svg", "svgz", "eps", "ps", "jpg", "jpeg", "tif", "tiff", "webp")
@@ -41,14 +51,11 @@ def _add_common(p: argparse.ArgumentParser, output_help: str) -> None:
     p.add_argument("-o", "--output", required=True, metavar="OUT", help=output_help)
 
 
-def register(subparsers) -> None:
-    plot = subparsers.add_parser(
-        "plot",
-        help="draw a posture, a model-vs-measured overlay, motion paths or the topology",
-        description=(
-            "Draw a PNG (or any format matplotlib writes, by the output's extension). "
-            "--view auto: paths with --motion, overlay with --measured, else the posture."
-        ),
+def configure_plot(plot: argparse.ArgumentParser) -> None:
+    """The options of `prismgen plot`."""
+    plot.description = (
+        "Draw a PNG (or any format matplotlib writes, by the output's extension). "
+        "--view auto: paths with --motion, overlay with --measured, else the posture."
     )
     _add_common(
         plot,
@@ -84,16 +91,13 @@ def register(subparsers) -> None:
     )
     plot.set_defaults(func=run_plot)
 
-    export = subparsers.add_parser(
-        "export",
-        help="write the posture (or each motion frame) as GLB, STL, OBJ or PLY",
-        description=(
-            "Bars as cylinders, wires as thin tubes, plates as thin prisms; one named part per "
-            "element. With --motion, one file per frame: OUT_0000.ext, OUT_0001.ext, ..."
-        ),
-    )
-    from prismgen.io import export as X
 
+def configure_export(export: argparse.ArgumentParser) -> None:
+    """The options of `prismgen export`."""
+    export.description = (
+        "Bars as cylinders, wires as thin tubes, plates as thin prisms; one named part per "
+        "element. With --motion, one file per frame: OUT_0000.ext, OUT_0001.ext, ..."
+    )
     _add_common(
         export,
         "file to write (required); with --motion, frames OUT_0000.ext, ... beside it "
@@ -139,15 +143,11 @@ def register(subparsers) -> None:
 
 
 def _topology(args):
-    from prismgen.api import _load_topology
-
-    return _load_topology(args.file)
+    return load_any(args.file)
 
 
 def _solve(args):
-    from prismgen.cli.commands.solve import _load
-
-    robot, overrides = _load(args)
+    robot, overrides = load_robot(args)
     result = robot.solve(overrides=overrides)
     return robot, result
 
@@ -169,9 +169,7 @@ def plot_output(text: str, inputs: list) -> tuple[Path, str]:
 
 
 def _motion(args, topology):
-    from prismgen.io.export import read_motion_csv
-
-    motion = read_motion_csv(args.motion, topology)
+    motion = X.read_motion_csv(args.motion, topology)
     keep = [k for k, ok in enumerate(motion.converged) if ok]
     if not keep:
         raise SolverInputError(f"motion file {args.motion}: no converged rows to draw")
@@ -229,8 +227,7 @@ def read_measured(path: str | Path) -> dict[str, list[float]]:
 
 
 def run_plot(args) -> int:
-    from prismgen.io import plots as viz
-    from prismgen.statics.clearance import clearance, summary
+    from prismgen.io import plots as viz  # matplotlib: heavy, and `export` does not draw
 
     out, fmt = plot_output(args.output, [args.file, args.motion, args.measured])
     view = args.view
@@ -335,11 +332,7 @@ def _warn(result, status: int, what: str) -> None:
 
 
 def run_export(args) -> int:
-    from prismgen.io import export as X
-
     if (args.format or Path(args.output).suffix.lstrip(".").lower()) in ("mjcf", "xml"):
-        from prismgen.sim.mjcf import run_export_mjcf  # MuJoCo model (docs/dynamics.md)
-
         return run_export_mjcf(args)
     options = {
         "bar_radius_m": args.bar_radius,
