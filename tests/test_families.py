@@ -84,7 +84,7 @@ def test_names_and_counts_paper_l3():
     assert [c.name for c in t.cables] == [
         "a1_1", "a1_2", "a1_3", "p1_1", "p1_2", "p1_3", "s1", "a3_1", "a3_2", "a3_3",
     ]  # fmt: skip
-    closures = t.closure_bars()
+    closures = t.length_constrained_bars()
     assert [b.name for b in closures] == ["b31", "b32", "b33"]
     assert closures[0].ends == ("n2a", "n32") and closures[0].stage == 3
     assert t.cable("a3_1").route == ("n2a", "n31")

@@ -15,12 +15,22 @@ numba-compiled kernels alike.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
+
+from prismgen.errors import PrismgenError, SolverInputError
 
 # The values a cable may carry, in this order everywhere (input layout, partials).
 CABLE_QUANTITIES = ("tension", "stiffness", "rest_length", "length")
 QUANTITY_UNITS = {"tension": "N", "stiffness": "N/m", "rest_length": "m", "length": "m"}
+# The `Cable` attribute holding each quantity (SI, suffixed by its unit).
+QUANTITY_ATTRIBUTES = {
+    "tension": "tension_n",
+    "stiffness": "stiffness_n_per_m",
+    "rest_length": "rest_length_m",
+    "length": "length_m",
+}
 
 
 @dataclass(frozen=True)
@@ -131,3 +141,96 @@ def law(name: str) -> CableLaw:
 LAW_FIELDS = {name: rec.needs for name, rec in LAW_TABLE.items()}
 LAW_INPUT_QUANTITY = {name: rec.controls for name, rec in LAW_TABLE.items()}
 LAW_WORDS = {name: rec.words for name, rec in LAW_TABLE.items()}
+
+
+# --------------------------------------------------------------------------- bounds
+
+
+@dataclass(frozen=True)
+class Bound:
+    """The values a quantity may take: `low` (excluded when `low_open`) to `high`, in `unit`.
+
+    `below` and `above` say what is wrong with a value past an end ("is negative: a cable
+    cannot push"; None: only the range).
+    """
+
+    low: float | None
+    high: float | None
+    unit: str = ""
+    low_open: bool = False
+    below: str | None = None
+    above: str | None = None
+
+    def text(self) -> str:
+        """The range as words: '>= 0 and <= 1e+05 N'."""
+        parts = []
+        if self.low is not None:
+            parts.append(f"{'>' if self.low_open else '>='} {self.low:g}")
+        if self.high is not None:
+            parts.append(f"<= {self.high:g}")
+        return " and ".join(parts) + (f" {self.unit}" if self.unit else "")
+
+    def problem(self, value: float) -> str | None:
+        """What is wrong with `value`, to follow it in a message ('is not a finite number',
+        'is negative: a cable cannot push; must be >= 0 and <= 100000 N'), or None."""
+        if not math.isfinite(value):
+            return "is not a finite number"
+        low, high = self.low, self.high
+        if low is not None and (value < low or (self.low_open and value == low)):
+            why = self.below
+        elif high is not None and value > high:
+            why = self.above
+        else:
+            return None
+        return f"{why}; must be {self.text()}" if why else f"must be {self.text()}"
+
+
+MAX_COORDINATE_M = 1000.0  # |x|, |y|, |z| of a target, a measured node or a motion frame
+
+_PLAUSIBLE = "is beyond the plausible range"
+_POSITIVE = "is not positive"
+# What a user may give for a model input (--set, a motion CSV's columns, form-finding), by
+# quantity. The highs are plausibility limits, not physics: a robot of this kind (bars of
+# centimetres to metres, wires of a few millimetres) is far inside them, and a value past
+# one is a typo or a unit slip (mm for m, g for kg) that would only surface as a solver
+# failure. A tension of 1e5 N is ten tonnes-force, beyond the breaking load of any wire
+# such a robot uses (a 3 mm steel rope breaks near 5e3 N); a stiffness of 1e8 N/m is a
+# 1 m steel rod of 5 cm^2 section; 100 m is fifty times the largest shipped robot; 1e4 kg
+# is a car; 1000 m/s^2 is a hundred g.
+INPUT_BOUNDS: dict[str, Bound] = {
+    "tension": Bound(0.0, 1e5, "N", below="is negative: a cable cannot push", above=_PLAUSIBLE),
+    "stiffness": Bound(0.0, 1e8, "N/m", True, below=_POSITIVE, above=_PLAUSIBLE),
+    "rest_length": Bound(0.0, 100.0, "m", True, below=_POSITIVE, above=_PLAUSIBLE),
+    "length": Bound(0.0, 100.0, "m", True, below=_POSITIVE, above=_PLAUSIBLE),
+    "mass": Bound(0.0, 1e4, "kg", below="is a negative mass", above=_PLAUSIBLE),
+    "gravity": Bound(-1e3, 1e3, "m/s^2", below=_PLAUSIBLE, above=_PLAUSIBLE),
+}
+
+
+def input_quantity(name: str) -> str | None:
+    """The quantity of an input name ('a1.tension' -> 'tension', 'gravity.z' -> 'gravity',
+    'n21.mass' -> 'mass', 'b11.length' -> 'length'), or None for a name without a bound."""
+    owner, _, field = name.rpartition(".")
+    if name == "gravity" or owner == "gravity":
+        return "gravity"
+    return field if field in INPUT_BOUNDS else None
+
+
+def checked_value(
+    key: str,
+    value: object,
+    quantity: str | None,
+    error: type[PrismgenError] = SolverInputError,
+) -> float:
+    """A --set value (text or number) as a float within INPUT_BOUNDS[quantity] (only finite
+    when `quantity` is None), else `error` (exit 2) naming `--set KEY=VALUE`."""
+    try:
+        v = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise error(f"--set {key}={value!r}: not a number") from None
+    if not math.isfinite(v):
+        raise error(f"--set {key}={value!r}: not a finite number")
+    problem = INPUT_BOUNDS[quantity].problem(v) if quantity is not None else None
+    if problem:
+        raise error(f"--set {key}={value} {problem}")
+    return v

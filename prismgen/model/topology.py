@@ -11,7 +11,11 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Literal
 
-from prismgen.model.quantities import CABLE_QUANTITIES, LAWS  # noqa: F401 - the rule book
+from prismgen.model.quantities import (  # noqa: F401 - the rule book
+    CABLE_QUANTITIES,
+    LAWS,
+    QUANTITY_ATTRIBUTES,
+)
 
 Vec3 = tuple[float, float, float]
 
@@ -94,21 +98,10 @@ class Cable:
         return pairs
 
     def value(self, quantity: str) -> float | None:
-        return {
-            "tension": self.tension_n,
-            "stiffness": self.stiffness_n_per_m,
-            "rest_length": self.rest_length_m,
-            "length": self.length_m,
-        }[quantity]
+        return getattr(self, QUANTITY_ATTRIBUTES[quantity])
 
     def with_value(self, quantity: str, value: float) -> Cable:
-        key = {
-            "tension": "tension_n",
-            "stiffness": "stiffness_n_per_m",
-            "rest_length": "rest_length_m",
-            "length": "length_m",
-        }[quantity]
-        return dataclasses.replace(self, **{key: float(value)})
+        return dataclasses.replace(self, **{QUANTITY_ATTRIBUTES[quantity]: float(value)})
 
 
 @dataclass(frozen=True)
@@ -149,6 +142,12 @@ class Topology:
     def diameter_of(self, bar: Bar) -> float:
         """The bar's diameter (m): its own, else the topology's default."""
         return self.bar_diameter_m if bar.diameter_m is None else bar.diameter_m
+
+    def clearance_radius_m(self) -> float:
+        """The bar radius of the clearance check (m): half the largest bar diameter.
+
+        The check gives every bar this radius, so no bar is drawn thinner than it is."""
+        return 0.5 * max((self.diameter_of(b) for b in self.bars), default=self.bar_diameter_m)
 
     def node_mass(self, node: str) -> float:
         return self.node_masses.get(node, self.default_node_mass_kg)
@@ -223,7 +222,7 @@ class Topology:
             names += [f"{body.name}.phi_{c}" for c in "xyz"]
         return names
 
-    def closure_bars(self) -> list[Bar]:
+    def length_constrained_bars(self) -> list[Bar]:
         """Bars whose length is a constraint: closure, pointed and free bars (in bar order).
 
         Their multipliers are the bars' axial forces."""
@@ -231,6 +230,6 @@ class Topology:
 
     def constraint_names(self) -> list[str]:
         """Holonomic constraints: closure-bar lengths and held cable lengths."""
-        names = [f"{b.name}.length" for b in self.closure_bars()]
+        names = [f"{b.name}.length" for b in self.length_constrained_bars()]
         names += [f"{c.name}.length" for c in self.cables if c.law == "length"]
         return names

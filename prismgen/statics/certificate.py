@@ -98,7 +98,7 @@ class CertificatePlan:
         self.bar_names = [b.name for b in topology.bars]
         self.bar_length = np.array([b.length_m for b in topology.bars])
         # length-constrained bars, in the module's multiplier order
-        closure = {b.name: b for b in topology.closure_bars()}
+        closure = {b.name: b for b in topology.length_constrained_bars()}
         self.con_names = list(mod.CLOSURE_NAMES)
         self.con_a = np.array([ni[closure[n].ends[0]] for n in self.con_names], dtype=int)
         self.con_b = np.array([ni[closure[n].ends[1]] for n in self.con_names], dtype=int)

@@ -275,7 +275,7 @@ def build_model(topology: Topology) -> SymbolicModel:
         for a, b in cable.segments():
             segments.append((pindex[a], pindex[b]))
             segment_cable.append(c)
-    closure = topology.closure_bars()
+    closure = topology.length_constrained_bars()
     closure_segments = [(pindex[b.ends[0]], pindex[b.ends[1]]) for b in closure]
 
     # inputs: gravity, node masses, bar masses, plate masses, per-cable parameters
