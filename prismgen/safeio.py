@@ -1,6 +1,11 @@
-"""Output files, checked before the work starts and written atomically.
+"""Input and output files: inputs read with limits, outputs checked first and written atomically.
 
-Every command that writes a file checks its path first (`check_output_path`), so a bad path
+Inputs (`read_input_text`, `read_csv`): a regular file (or a pipe) bounded in size, UTF-8,
+no NUL bytes, no device files; CSV cells of at most `MAX_CELL_CHARS` characters, no repeated
+column names; every error names the file, line and column (`InputFileError`, exit 2).
+
+Every command that writes a file checks its path first (`check_output_path`; a folder of
+outputs: `output_folder`), so a bad path
 fails in a second with exit 2 instead of after a long solve or a calibration that would then
 be lost. Writes go to a temporary file in the same folder and are renamed over the target
 only when complete (`atomic_output`, `atomic_write_text`, `atomic_write_bytes`): a failure
@@ -14,14 +19,25 @@ leaves no partial file, and the target is never a device, a folder or a symlink'
 from __future__ import annotations
 
 import contextlib
+import csv
+import io
 import os
 import stat
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
-from prismgen.errors import PrismgenError
+from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.model.quantities import Bound
+
+MAX_INPUT_BYTES = 16 * 1024 * 1024  # the largest CSV or JSON input read
+MAX_CELL_CHARS = 256  # a number or a name; nothing longer belongs in one cell
+
+
+class InputFileError(SolverInputError):
+    """An input file that cannot be read as what it should be."""
 
 
 class OutputPathError(PrismgenError):
@@ -63,6 +79,31 @@ def check_output_path(path: str | os.PathLike[str], what: str = "output") -> Pat
         )
     if not os.access(out, os.W_OK):
         raise OutputPathError(f"{what}: {text!r} is not writable")
+    return out
+
+
+def output_folder(path: str | os.PathLike[str], what: str) -> Path:
+    """A folder that exists and is writable, or can be created (its nearest existing
+    ancestor is a writable folder). Refused: a file, a dangling symlink, no permission."""
+    text = os.fspath(path)
+    if not text or "\x00" in text:
+        raise OutputPathError(f"{what}: {text!r} is not a usable folder name")
+    out = Path(text)
+    if out.is_symlink() and not out.exists():
+        raise OutputPathError(f"{what}: {text!r} is a symbolic link to nothing")
+    if out.exists():
+        if not out.is_dir():
+            raise OutputPathError(f"{what}: {text!r} exists and is not a folder")
+        if not os.access(out, os.W_OK | os.X_OK):
+            raise OutputPathError(f"{what}: folder {text!r} is not writable")
+        return out
+    parent = out.absolute().parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise OutputPathError(f"{what}: {str(parent)!r} is not a folder (for {text!r})")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise OutputPathError(f"{what}: cannot create {text!r}: {str(parent)!r} is not writable")
     return out
 
 
@@ -119,3 +160,147 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes, what: str = "o
     with atomic_output(path, "wb", what) as fh:
         fh.write(data)
     return Path(path)
+
+
+# --------------------------------------------------------------------------- input files
+
+
+def read_input_text(
+    path: str | os.PathLike[str], what: str, max_bytes: int = MAX_INPUT_BYTES
+) -> str:
+    """The text of an input file: a regular file (or a pipe) of at most `max_bytes`, UTF-8."""
+    text = os.fspath(path)
+    if not text or "\x00" in text:
+        raise InputFileError(f"{what}: {text!r} is not a usable file name")
+    try:
+        st = os.stat(text)
+    except FileNotFoundError:
+        raise InputFileError(f"{what} {text}: no such file") from None
+    except OSError as exc:
+        raise InputFileError(f"{what} {text}: cannot read it: {exc.strerror}") from None
+    if stat.S_ISDIR(st.st_mode):
+        raise InputFileError(f"{what} {text}: is a folder, not a file")
+    if not (stat.S_ISREG(st.st_mode) or stat.S_ISFIFO(st.st_mode)):
+        raise InputFileError(f"{what} {text}: is a device or socket, not a file")
+    limit = f"{max_bytes / 1024 / 1024:g} MiB"
+    if st.st_size > max_bytes:
+        raise InputFileError(f"{what} {text}: {st.st_size} bytes; the limit is {limit}")
+    try:
+        with open(text, "rb") as fh:
+            raw = fh.read(max_bytes + 1)
+    except OSError as exc:
+        raise InputFileError(f"{what} {text}: cannot read it: {exc.strerror}") from None
+    if len(raw) > max_bytes:
+        raise InputFileError(f"{what} {text}: longer than the limit of {limit}")
+    try:
+        out = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise InputFileError(
+            f"{what} {text}:{line}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
+            f"{exc.start})"
+        ) from None
+    if "\x00" in out:
+        line = out[: out.index("\x00")].count("\n") + 1
+        raise InputFileError(f"{what} {text}:{line}: a NUL byte; this is not a text file")
+    return out
+
+
+@dataclass
+class CsvTable:
+    """A CSV file's header and data rows, with each row's line number."""
+
+    path: str
+    header: list[str]
+    rows: list[tuple[int, list[str]]]
+
+    def where(self, line: int, column: str | None = None) -> str:
+        return f"{self.path}:{line}" + (f": column {column!r}" if column else "")
+
+    def number(
+        self,
+        line: int,
+        column: str,
+        cell: str,
+        lo: float | None = None,
+        hi: float | None = None,
+        lo_open: bool = False,
+        unit: str = "",
+    ) -> float:
+        """A cell as a finite number in range, or an error naming file, line and column."""
+        try:
+            v = parse_number(cell)
+        except ValueError:
+            raise InputFileError(f"{self.where(line, column)}: {cell!r} is not a number") from None
+        problem = Bound(lo, hi, unit, lo_open).problem(v)
+        if problem:
+            raise InputFileError(f"{self.where(line, column)}: {cell!r} {problem}")
+        return v
+
+
+def read_csv(
+    path: str | os.PathLike[str],
+    what: str,
+    first: Sequence[str] | None = None,
+    max_bytes: int = MAX_INPUT_BYTES,
+) -> CsvTable:
+    """A CSV with a header row. Blank lines and lines starting with '#' are skipped.
+
+    Refused: an empty file, no data rows, an empty or repeated column name, a row with
+    a different number of cells than the header, a cell over MAX_CELL_CHARS characters.
+    `first`: the header must start with these names (e.g. ("time",)).
+    """
+    name = os.fspath(path)
+    text = read_input_text(name, what, max_bytes)
+    reader = csv.reader(io.StringIO(text, newline=""))
+    records: list[tuple[int, list[str]]] = []
+    try:
+        start = 1
+        for row in reader:
+            line = start
+            start = reader.line_num + 1
+            if not row or all(not c.strip() for c in row) or row[0].lstrip().startswith("#"):
+                continue
+            for k, cell in enumerate(row):
+                if len(cell) > MAX_CELL_CHARS:
+                    raise InputFileError(
+                        f"{what} {name}:{line}: cell {k + 1} has {len(cell)} characters "
+                        f"(the limit is {MAX_CELL_CHARS})"
+                    )
+            records.append((line, row))
+    except csv.Error as exc:
+        raise InputFileError(f"{what} {name}:{reader.line_num}: not valid CSV: {exc}") from None
+    if not records:
+        raise InputFileError(f"{what} {name}: empty (no header row)")
+    line, header = records[0]
+    header = [h.strip() for h in header]
+    for k, h in enumerate(header):
+        if not h:
+            raise InputFileError(f"{what} {name}:{line}: column {k + 1} has no name")
+        if h in header[:k]:
+            raise InputFileError(
+                f"{what} {name}:{line}: column {h!r} appears twice "
+                f"(columns {header.index(h) + 1} and {k + 1})"
+            )
+    if first and header[: len(first)] != list(first):
+        raise InputFileError(
+            f"{what} {name}:{line}: the header must start with {','.join(first)} "
+            f"(got {','.join(header[: len(first)])!r})"
+        )
+    rows = records[1:]
+    for ln, row in rows:
+        if len(row) != len(header):
+            raise InputFileError(
+                f"{what} {name}:{ln}: {len(row)} values, the header has {len(header)}"
+            )
+    if not rows:
+        raise InputFileError(f"{what} {name}: no data rows after the header")
+    return CsvTable(name, header, rows)
+
+
+def parse_number(text: str) -> float:
+    """float(text), refusing text that only Python reads as a number ('1_000', ' 1 ')."""
+    text = text.strip()
+    if "_" in text or len(text) > MAX_CELL_CHARS:
+        raise ValueError(text)
+    return float(text)

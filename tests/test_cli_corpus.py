@@ -768,7 +768,7 @@ def test_failed_write_leaves_no_partial_file(tmp_path, monkeypatch, capsys):
 
 
 def test_csv_reader_line_numbers_bom_crlf_comments(tmp_path):
-    from prismgen.cli import checks as C
+    from prismgen import safeio as C
 
     path = tmp_path / "t.csv"
     path.write_bytes(b"\xef\xbb\xbftime,a1.tension\r\n# note\r\n\r\n0,65\r\n1,sixty\r\n")

@@ -35,16 +35,15 @@ import numpy as np
 import trimesh
 
 from prismgen.api import rotation_xyz
-from prismgen.cli import checks as C
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.model.quantities import MAX_COORDINATE_M
 from prismgen.model.topology import Body, Topology
-from prismgen.safeio import atomic_write_bytes, check_output_path
+from prismgen.safeio import atomic_write_bytes, check_output_path, parse_number, read_csv
 
 UNITS = {"m": 1.0, "mm": 1000.0}  # file units per metre
 DEFAULT_UNITS = {"glb": "m", "stl": "mm", "obj": "mm", "ply": "mm"}
 FORMATS = tuple(DEFAULT_UNITS)
 UNITS_MARK = "prismgen units"
-DEFAULT_BAR_RADIUS_M = 0.01  # half the default bar diameter (topology.DEFAULT_BAR_DIAMETER_M)
 DEFAULT_WIRE_RADIUS_M = 0.002
 DEFAULT_PLATE_THICKNESS_M = 0.01
 PLY_PART_COMMENT = "prismgen part"
@@ -193,15 +192,6 @@ def posture_meshes(
                 mesh = trimesh.util.concatenate(tubes)
                 parts[f"wire.{cable.name}"] = _coloured(mesh, wire_colour(cable.kind))
     return parts
-
-
-def posture_scene(topology: Topology, nodes: Mapping[str, object], **kwargs) -> trimesh.Scene:
-    """A trimesh Scene with one named node (and geometry) per element."""
-    scene = trimesh.Scene()
-    for name, mesh in posture_meshes(topology, nodes, **kwargs).items():
-        scene.add_geometry(mesh, node_name=name, geom_name=name)
-    scene.metadata["prismgen_topology"] = topology.name
-    return scene
 
 
 # --------------------------------------------------------------------- writing
@@ -429,9 +419,6 @@ class MotionFrames:
     converged: list[bool]
     inputs: list[dict[str, float]] = field(default_factory=list)
 
-    def converged_frames(self) -> list[dict[str, np.ndarray]]:
-        return [f for f, ok in zip(self.frames, self.converged, strict=True) if ok]
-
 
 def _truth(text: str) -> bool:
     return text.strip().lower() in ("1", "true", "yes", "y", "t", "1.0")
@@ -442,11 +429,11 @@ def read_motion_csv(path: str | Path, topology: Topology) -> MotionFrames:
 
     Node columns are matched by the topology's node names; nodes of fixed bodies may be
     absent, and a free plate's nodes are placed from its pose columns when absent. The
-    file is read with `cli_checks.read_csv`'s limits; a row with a non-finite position
+    file is read with `prismgen.safeio.read_csv`'s limits; a row with a non-finite position
     counts as not converged, a finite one beyond MAX_COORDINATE_M is an error.
     """
     path = Path(path)
-    table = C.read_csv(path, "motion file")
+    table = read_csv(path, "motion file")
     header = table.header
     node_names = topology.node_names()
     have = [n for n in node_names if all(f"{n}.{c}" in header for c in "xyz")]
@@ -462,13 +449,13 @@ def read_motion_csv(path: str | Path, topology: Topology) -> MotionFrames:
     bookkeeping = ("time", "converged", "slack", "feasible", "residual_norm")
     input_cols = [h for h in header if h not in known and h not in bookkeeping]
     times, frames, ok, inputs = [], [], [], []
-    lim = C.MAX_COORDINATE_M
+    lim = MAX_COORDINATE_M
     for k, (line, cells) in enumerate(table.rows):
         row = dict(zip(header, cells))
 
         def num(col: str, line: int = line, row: dict = row) -> float:
             try:
-                v = C.parse_number(row[col])
+                v = parse_number(row[col])
             except ValueError:
                 raise SolverInputError(
                     f"motion file {path}, line {line}: column {col!r}: {row[col]!r} is not a number"
@@ -491,7 +478,7 @@ def read_motion_csv(path: str | Path, topology: Topology) -> MotionFrames:
         vals = {}
         for h in input_cols:
             try:
-                vals[h] = C.parse_number(row[h])
+                vals[h] = parse_number(row[h])
             except ValueError:
                 pass
         conv = _truth(row["converged"]) if "converged" in row else True

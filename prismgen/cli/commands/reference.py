@@ -12,7 +12,14 @@ from prismgen.api import Robot
 from prismgen.cli import checks as C
 from prismgen.cli.commands.solve import SET_HELP, _load
 from prismgen.errors import SolverInputError
-from prismgen.safeio import atomic_write_text, check_output_path
+from prismgen.model.quantities import MAX_COORDINATE_M
+from prismgen.safeio import (
+    InputFileError,
+    atomic_write_text,
+    check_output_path,
+    output_folder,
+    read_csv,
+)
 
 REPORT_FILES = ("report.md", "report.json")
 
@@ -79,7 +86,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def cmd_reference(args) -> int:
     from prismgen.reference import report as reference
 
-    out = C.output_folder(args.out, "--out")
+    out = output_folder(args.out, "--out")
     for name in REPORT_FILES:
         if (out / name).exists() or (out / name).is_symlink():
             check_output_path(out / name, "--out")
@@ -92,17 +99,17 @@ def cmd_reference(args) -> int:
 def read_measured_csv(path: str) -> dict[str, np.ndarray]:
     """A measured posture: CSV `node,x,y,z` (m); every coordinate finite and within
     +-MAX_COORDINATE_M; each node once."""
-    table = C.read_csv(path, "--measured", first=("node", "x", "y", "z"))
+    table = read_csv(path, "--measured", first=("node", "x", "y", "z"))
     if len(table.header) != 4:
-        raise C.InputFileError(f"{path}:1: the header must be node,x,y,z (metres)")
+        raise InputFileError(f"{path}:1: the header must be node,x,y,z (metres)")
     out: dict[str, np.ndarray] = {}
-    lim = C.MAX_COORDINATE_M
+    lim = MAX_COORDINATE_M
     for line, (node, *xyz) in table.rows:
         node = node.strip()
         if not node:
-            raise C.InputFileError(f"{path}:{line}: no node name")
+            raise InputFileError(f"{path}:{line}: no node name")
         if node in out:
-            raise C.InputFileError(f"{path}:{line}: node {node!r} is listed twice")
+            raise InputFileError(f"{path}:{line}: node {node!r} is listed twice")
         out[node] = np.array(
             [table.number(line, c, v, -lim, lim, unit="m") for c, v in zip("xyz", xyz)]
         )

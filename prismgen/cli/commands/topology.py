@@ -9,7 +9,7 @@ from pathlib import Path
 from prismgen.cli import checks as C
 from prismgen.errors import PrismgenError
 from prismgen.model.topology import Topology
-from prismgen.safeio import atomic_write_text, check_output_path
+from prismgen.safeio import atomic_write_text, check_output_path, parse_number
 
 LENGTH = C.number(1e-3, 100.0, unit="m")
 
@@ -95,7 +95,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def summary(topology: Topology) -> str:
     coords = len(topology.coordinate_names())
     constraints = len(topology.constraint_names())
-    closures = len(topology.closure_bars())
+    closures = len(topology.length_constrained_bars())
     unknowns = coords + closures + len(topology.cables)
     lines = [
         f"{topology.name}: valid",
@@ -125,7 +125,7 @@ def _parse_param(text: str) -> tuple[str, object]:
     key = key.strip()
     if not sep or not key.isidentifier():
         raise PrismgenError(f"--param {text!r}: expected KEY=VALUE with KEY a keyword name")
-    for convert in (int, C.parse_number):
+    for convert in (int, parse_number):
         try:
             v = convert(value)
         except ValueError:

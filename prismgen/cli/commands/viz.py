@@ -23,7 +23,8 @@ from pathlib import Path
 from prismgen.cli import checks as C
 from prismgen.cli.commands.solve import add_bar_radius, add_file_and_set, bar_radius, exit_code
 from prismgen.errors import SolverInputError
-from prismgen.safeio import atomic_write_bytes, check_output_path
+from prismgen.model.quantities import MAX_COORDINATE_M
+from prismgen.safeio import atomic_write_bytes, check_output_path, read_csv, read_input_text
 
 VIEWS = ("auto", "posture", "topology", "overlay", "paths")
 PLOT_FORMATS = ("png", "pdf", "svg", "svgz", "eps", "ps", "jpg", "jpeg", "tif", "tiff", "webp")
@@ -190,9 +191,9 @@ def read_measured(path: str | Path) -> dict[str, list[float]]:
     """
     path = Path(path)
     what = f"measured file {path}"
-    lim = C.MAX_COORDINATE_M
+    lim = MAX_COORDINATE_M
     if path.suffix.lower() == ".csv":
-        table = C.read_csv(path, "measured file", first=("node", "x", "y", "z"))
+        table = read_csv(path, "measured file", first=("node", "x", "y", "z"))
         data: dict[str, list[float]] = {}
         for line, cells in table.rows:
             node = cells[0].strip()
@@ -202,7 +203,7 @@ def read_measured(path: str | Path) -> dict[str, list[float]]:
                 table.number(line, c, v, -lim, lim, unit="m") for c, v in zip("xyz", cells[1:4])
             ]
         return data
-    text = C.read_input_text(path, "measured file")
+    text = read_input_text(path, "measured file")
     try:
         raw = json.loads(text)
         raw = raw.get("nodes", raw) if isinstance(raw, dict) else raw
