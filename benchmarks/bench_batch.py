@@ -45,7 +45,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from prismgen.api import Robot  # noqa: E402
 from prismgen.fast import kernels as fast  # noqa: E402
-from prismgen.formfind import finder as formfind
+from prismgen.model.overrides import rig_actuation  # noqa: E402
 
 SERVOS = ("a1.length", "a2.length", "a3.length")
 
@@ -62,7 +62,7 @@ def servo_sweep(robot: Robot, rig, n: int, seed: int = 0) -> np.ndarray:
 
 def rig_laws(robot: Robot) -> dict[str, str]:
     """The rig actuation: actives held at their lengths, passives springs."""
-    return formfind.rig_overrides(robot.topology)
+    return rig_actuation(robot.topology)
 
 
 def median_time(fn, repeats: int) -> float:

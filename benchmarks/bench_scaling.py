@@ -59,7 +59,11 @@ def header() -> str:
 
 
 def unknowns(topology) -> int:  # noqa: ANN001
-    return len(topology.coordinate_names()) + len(topology.closure_bars()) + len(topology.cables)
+    return (
+        len(topology.coordinate_names())
+        + len(topology.length_constrained_bars())
+        + len(topology.cables)
+    )
 
 
 def reduced_unknowns(topology) -> int | None:  # noqa: ANN001
@@ -126,7 +130,7 @@ def _model_only(out: dict, topo) -> dict:  # noqa: ANN001
     residual = float(np.abs(model.gradient(x, lam)).max())
     act = formfind.resolve_actuation(topo)
     eig, _ = formfind.stability_at(model, x, lam, act)
-    rep = clearance(topo, model.all_positions(x), bar_radius_m=formfind.bar_radius(topo))
+    rep = clearance(topo, model.all_positions(x))
     bars = [c for c in rep["collisions"] if ":" not in c[0] + c[1]]
     converged = residual < 1e-6
     stable = bool(eig.size == 0 or eig[0] > 0)

@@ -29,13 +29,16 @@ import time
 import mujoco
 
 from prismgen.api import Robot
+from prismgen.model.loader import load_topology
+from prismgen.model.overrides import rig_actuation
 from prismgen.model.registry import shipped_topology_paths
-from prismgen.reference.report import RIG
+from prismgen.reference.report import paper_topology_path
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions
 
 NODE_TOL_M = 1e-5
 TENSION_TOL_N = 0.01
+RIG = rig_actuation(load_topology(paper_topology_path()))  # actives held, passives springs
 
 
 def main() -> int:

@@ -22,31 +22,17 @@ from types import ModuleType
 import numpy as np
 
 from prismgen.errors import SolverInputError
+from prismgen.model.overrides import classify_overrides, with_overrides
+from prismgen.model.quantities import LAW_INPUT_QUANTITY, checked_value
 from prismgen.model.rotations import mrp_of, rotation_xyz
 from prismgen.model.topology import CABLE_QUANTITIES, LAWS, Topology
 from prismgen.statics import batch, equilibrium, ik, motion
 from prismgen.statics import solver as S
 from prismgen.statics.certificate import CertificatePlan
-from prismgen.statics.equilibrium import (  # noqa: F401 - part of the public namespace
-    INDETERMINATE_RCOND,
-    LAW_INPUT_QUANTITY,
-    _as_float,
-    checked_value,
-)
+from prismgen.statics.equilibrium import INDETERMINATE_RCOND  # noqa: F401 - public namespace
 from prismgen.statics.ik import SINGULAR_RATIO  # noqa: F401 - part of the public namespace
 
 GEOMETRY_FIELDS = ("length",)
-
-
-def parse_set(items: Iterable[str]) -> dict[str, str]:
-    """KEY=VALUE strings (the CLI's --set) into a mapping, with clear errors."""
-    out: dict[str, str] = {}
-    for item in items:
-        key, sep, value = item.partition("=")
-        if not sep or not key.strip() or not value.strip():
-            raise SolverInputError(f"--set {item!r}: expected KEY=VALUE, e.g. a1.tension=70")
-        out[key.strip()] = value.strip()
-    return out
 
 
 class Robot:
@@ -131,69 +117,16 @@ class Robot:
         topo = self.topology
         if not overrides:
             return topo
-        cables = {c.name: c for c in topo.cables}
-        laws_set: dict[str, str] = {}
-        masses = dict(topo.node_masses)
-        default_mass = topo.default_node_mass_kg
-        gravity = topo.gravity
-        bars = {b.name: b for b in topo.bars}
-        bodies = {b.name: b for b in topo.bodies}
-        nodes = set(topo.node_names())
-        for key, value in overrides.items():
-            if key == "gravity":
-                if isinstance(value, (tuple, list)):
-                    parts = list(value)
-                else:
-                    parts = str(value).split(",")
-                if len(parts) == 1:
-                    mag = checked_value(key, parts[0], "gravity")
-                    gravity = (0.0, 0.0, -abs(mag)) if mag else (0.0, 0.0, 0.0)
-                elif len(parts) == 3:
-                    gravity = tuple(checked_value(key, v, "gravity") for v in parts)
-                else:
-                    raise SolverInputError(f"--set gravity={value!r}: give one number or x,y,z")
-                continue
-            name, dot, field = key.rpartition(".")
-            if not dot:
+        items = classify_overrides(topo, overrides)
+        for o in items:
+            if o.kind == "bar_length":
                 raise SolverInputError(
-                    f"--set {key}: unknown key (use CABLE.law, CABLE.tension, NODE.mass, gravity, ...)"
-                )
-            if name in cables:
-                if field == "law":
-                    if str(value) not in LAWS:
-                        raise SolverInputError(
-                            f"--set {key}={value}: law must be one of {', '.join(LAWS)}"
-                        )
-                    laws_set[name] = str(value)
-                elif field in CABLE_QUANTITIES:
-                    v = checked_value(key, value, field)
-                    cables[name] = cables[name].with_value(field, v)
-                else:
-                    raise SolverInputError(
-                        f"--set {key}: cable {name} has no field {field!r} "
-                        f"(law, {', '.join(CABLE_QUANTITIES)})"
-                    )
-            elif field == "mass" and (
-                name in nodes or name in bars or name in bodies or name == "node_masses"
-            ):
-                v = checked_value(key, value, "mass")
-                if name in bars:
-                    bars[name] = dataclasses.replace(bars[name], mass_kg=v)
-                elif name in bodies:
-                    bodies[name] = dataclasses.replace(bodies[name], mass_kg=v)
-                else:
-                    masses[name] = v
-            elif name == "node_masses" and field == "default":
-                default_mass = checked_value(key, value, "mass")
-            elif name in bars and field in GEOMETRY_FIELDS:
-                raise SolverInputError(
-                    f"--set {key}: bar lengths are geometry compiled into the generated code; "
+                    f"--set {o.key}: bar lengths are geometry compiled into the generated code; "
                     "apply them with Robot.with_geometry (the CLI's --set does)"
                 )
-            else:
-                raise SolverInputError(
-                    f"--set {key}: no cable, node, bar or plate named {name!r} with field {field!r}"
-                )
+        laws_set = {o.name: o.value for o in items if o.kind == "law"}
+        topo = with_overrides(topo, items)
+        cables = {c.name: c for c in topo.cables}
         if laws_set:
             need_ref = any(
                 (law == "length" and cables[c].length_m is None)
@@ -243,15 +176,7 @@ class Robot:
                         ref = reference or self.default_equilibrium()
                     cab = cab.with_value("tension", max(ref.cables[c].tension_n, 0.0))
                 cables[c] = cab
-        return dataclasses.replace(
-            topo,
-            cables=tuple(cables[c.name] for c in topo.cables),
-            bars=tuple(bars[b.name] for b in topo.bars),
-            bodies=tuple(bodies[b.name] for b in topo.bodies),
-            node_masses=masses,
-            default_node_mass_kg=default_mass,
-            gravity=gravity,
-        )
+        return dataclasses.replace(topo, cables=tuple(cables[c.name] for c in topo.cables))
 
     def input_vector(self, topology: Topology | None = None) -> np.ndarray:
         """The generated module's input vector p for a (possibly overridden) topology."""

@@ -16,14 +16,12 @@ from prismgen import paths
 from prismgen.api import Robot
 from prismgen.errors import PrismgenError
 from prismgen.fast import kernels as fast
-from prismgen.formfind import finder as formfind
 from prismgen.model.loader import load_topology
+from prismgen.model.overrides import rig_actuation
 from prismgen.statics import batch
 
 # the rig actuation of the paper robot: actives held at their lengths, passives springs
-RIG = formfind.rig_overrides(
-    load_topology(paths.shipped_dir("topologies") / "paper_triangular_2stage.yaml")
-)
+RIG = rig_actuation(load_topology(paths.shipped_dir("topologies") / "paper_triangular_2stage.yaml"))
 # shipped general modules: plates with rotation parameters, universal joints, point bars
 # with length constraints (snelson: springs only)
 TOPOLOGIES = ("paper_triangular_2stage", "snelson_p3", "prism_p3_l1_plate")

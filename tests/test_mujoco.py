@@ -19,14 +19,15 @@ import pytest
 
 from prismgen.api import Robot
 from prismgen.cli import app as cli
-from prismgen.model.loader import load_topology_text
+from prismgen.model.loader import load_topology, load_topology_text
+from prismgen.model.overrides import rig_actuation
 from prismgen.model.registry import shipped_topology_paths
-from prismgen.reference.report import RIG
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions, build_mjcf, cable_models, robot_mjcf, rot_x, rot_y
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "topologies" / "paper_triangular_2stage.yaml")
+RIG = rig_actuation(load_topology(PAPER))  # actives held, passives springs
 SHIPPED = sorted(shipped_topology_paths(), key=lambda p: p.stem)
 NODE_TOL_M = 1e-5  # 0.01 mm
 TENSION_TOL_N = 0.01

@@ -11,6 +11,7 @@ import pytest
 from prismgen.api import Robot
 from prismgen.cli.app import main
 from prismgen.errors import SolverInputError
+from prismgen.model.overrides import rig_actuation
 from prismgen.paper import data as paperdata
 from prismgen.reference import report as reference
 from prismgen.statics.calibration import calibrate, read_nodes_csv
@@ -216,12 +217,12 @@ def test_motion_table3_analogue_pinned(report):
 def test_calibration_recovers_known_parameters():
     robot = Robot.load(reference.paper_topology_path())
     base = robot.solve()
-    rig = robot.solve(reference.RIG, guess=base)
+    rig = robot.solve(rig_actuation(robot.topology), guess=base)
     truth = {
         "s.length": 1.752,
         "p1.rest_length": rig.p[robot.module.INPUT_NAMES.index("p1.rest_length")] + 0.004,
     }
-    measured = robot.solve({**reference.RIG, **truth}, guess=rig)
+    measured = robot.solve({**rig_actuation(robot.topology), **truth}, guess=rig)
     assert measured.converged
     cal = calibrate(
         robot,

@@ -13,8 +13,8 @@ import pytest
 
 from prismgen.api import Robot
 from prismgen.cli import app as cli
-from prismgen.formfind import finder as formfind
 from prismgen.model import families
+from prismgen.model.overrides import rig_actuation
 from prismgen.statics import batch
 from prismgen.sweep import run as sweep
 from prismgen.symbolic import modcache
@@ -117,7 +117,7 @@ def _robot_for(d):
     module, _ = modcache.load(ff.topology)
     robot = Robot(ff.topology, module, backend="numpy")
     res = robot.solve()
-    rig = robot.solve(overrides=formfind.rig_overrides(ff.topology), guess=res)
+    rig = robot.solve(overrides=rig_actuation(ff.topology), guess=res)
     return ff.topology, robot, rig
 
 
@@ -145,7 +145,7 @@ def test_vertical_stiffness_matches_a_resolve_with_more_plate_weight(evaluated):
     points = list(mod.POINT_NAMES)
     com = points.index("plate.com")
     dm = 0.01
-    over = {**formfind.rig_overrides(topology), **{k: v for k, v in rig.inputs.items()}}
+    over = {**rig_actuation(topology), **{k: v for k, v in rig.inputs.items()}}
     over["plate.mass"] = topology.body("plate").mass_kg + dm
     heavier = robot.solve(overrides=over, guess=rig)
     assert heavier.converged
@@ -159,7 +159,7 @@ def test_workspace_points_are_equilibria(evaluated):
     """Recount the workspace from single certified solves of the same servo grid."""
     d, row = evaluated
     topology, robot, rig = _robot_for(d)
-    over = formfind.rig_overrides(topology)
+    over = rig_actuation(topology)
     servos = sweep._servo_inputs(robot, topology, over)
     offsets = sweep._servo_grid(len(servos), 3, 0.004, 4096, d["design_id"])
     assert row["workspace_samples"] == len(offsets) == 3 ** len(servos)

@@ -44,6 +44,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError
+from prismgen.model.overrides import classify_overrides, rig_actuation, with_overrides
+from prismgen.model.quantities import LAW_FIELDS
 from prismgen.model.topology import Cable, Topology
 
 ACTUATIONS = ("auto", "own", "rig")
@@ -833,33 +835,19 @@ def resolve_actuation(topology: Topology, actuation: str = "auto") -> str:
 
 
 def rig_cables(topology: Topology, lengths: Mapping[str, float], tensions: Mapping[str, float]):  # noqa: ANN201
-    """The cables under the rig actuation at a posture (lengths, tensions by cable name)."""
-    inputs = {i.rpartition(".")[0] for i in topology.inputs}
+    """The cables under the rig actuation (model.overrides.rig_actuation) at a posture
+    (lengths, tensions by cable name)."""
+    laws = rig_actuation(topology)
     out = {}
     for cab in topology.cables:
-        if cab.law != "tension":
-            continue
-        if cab.name in inputs:
+        law = laws.get(f"{cab.name}.law")
+        if law == "length":
             out[cab.name] = dataclasses.replace(
                 cab, law="length", length_m=float(lengths[cab.name])
             )
-        elif cab.stiffness_n_per_m:
+        elif law == "spring":
             rest = float(lengths[cab.name]) - float(tensions[cab.name]) / cab.stiffness_n_per_m
             out[cab.name] = dataclasses.replace(cab, law="spring", rest_length_m=rest)
-    return out
-
-
-def rig_overrides(topology: Topology) -> dict[str, str]:
-    """The same switch as `--set` overrides for Robot.solve (values from the posture)."""
-    inputs = {i.rpartition(".")[0] for i in topology.inputs}
-    out = {}
-    for cab in topology.cables:
-        if cab.law != "tension":
-            continue
-        if cab.name in inputs:
-            out[f"{cab.name}.law"] = "length"
-        elif cab.stiffness_n_per_m:
-            out[f"{cab.name}.law"] = "spring"
     return out
 
 
@@ -1005,11 +993,6 @@ class FormFindResult:
         }
 
 
-def bar_radius(topology: Topology) -> float:
-    """Radius for the clearance check: half the largest bar diameter."""
-    return 0.5 * max((topology.diameter_of(b) for b in topology.bars), default=0.0)
-
-
 @dataclass
 class _Candidate:
     x: np.ndarray
@@ -1029,7 +1012,7 @@ def _collisions(topology: Topology, model: NodeModel, x: np.ndarray, wires: bool
 
     if not wires:
         topology = dataclasses.replace(topology, cables=())
-    return clearance(topology, model.all_positions(x), bar_radius_m=bar_radius(topology))
+    return clearance(topology, model.all_positions(x))
 
 
 def _bar_collisions(report: dict) -> list[list[str]]:
@@ -1274,84 +1257,16 @@ def _result(
 # --------------------------------------------------------------------------- overrides
 def apply_overrides(topology: Topology, overrides: Mapping[str, object]) -> Topology:
     """`--set` values applied to the topology itself (form-finding changes the design, so
-    the result file keeps them): CABLE.law / .tension / .stiffness / .rest_length / .length,
-    BAR.length, BAR.mass, NODE.mass, PLATE.mass, node_masses.default, gravity."""
-    from prismgen.model.topology import CABLE_QUANTITIES, LAWS
-
-    cables = {c.name: c for c in topology.cables}
-    bars = {b.name: b for b in topology.bars}
-    bodies = {b.name: b for b in topology.bodies}
-    masses = dict(topology.node_masses)
-    default_mass, gravity = topology.default_node_mass_kg, topology.gravity
-    nodes = set(topology.node_names())
-
-    def number(key: str, value: object, positive: bool = False) -> float:
-        try:
-            v = float(value)  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            raise FormFindError(f"--set {key}={value!r}: not a number") from None
-        if not math.isfinite(v) or v < 0 or (positive and v == 0):
-            need = "a positive" if positive else "a non-negative"
-            raise FormFindError(f"--set {key}={value!r}: needs {need} finite number")
-        return v
-
-    for key, value in overrides.items():
-        if key == "gravity":
-            parts = str(value).split(",")
-            try:
-                vals = [float(p) for p in parts]
-            except ValueError:
-                raise FormFindError(f"--set gravity={value!r}: give one number or x,y,z") from None
-            if len(vals) == 1:
-                gravity = (0.0, 0.0, -abs(vals[0]))
-            elif len(vals) == 3 and all(math.isfinite(v) for v in vals):
-                gravity = tuple(vals)  # type: ignore[assignment]
-            else:
-                raise FormFindError(f"--set gravity={value!r}: give one number or x,y,z")
-            continue
-        name, dot, fld = key.rpartition(".")
-        if not dot:
-            raise FormFindError(f"--set {key}: expected NAME.FIELD=VALUE or gravity=VALUE")
-        if name in cables and fld == "law":
-            if str(value) not in LAWS:
-                raise FormFindError(f"--set {key}={value}: law must be one of {', '.join(LAWS)}")
-            cables[name] = dataclasses.replace(cables[name], law=str(value))
-        elif name in cables and fld in CABLE_QUANTITIES:
-            v = number(key, value, positive=fld != "tension")
-            cables[name] = cables[name].with_value(fld, v)
-        elif name in bars and fld in ("length", "mass"):
-            v = number(key, value, positive=fld == "length")
-            bars[name] = dataclasses.replace(
-                bars[name], **{f"{fld}_{'m' if fld == 'length' else 'kg'}": v}
-            )
-        elif name in bodies and fld == "mass" and bodies[name].kind == "free":
-            bodies[name] = dataclasses.replace(bodies[name], mass_kg=number(key, value))
-        elif name in nodes and fld == "mass":
-            masses[name] = number(key, value)
-        elif name == "node_masses" and fld == "default":
-            default_mass = number(key, value)
-        else:
-            raise FormFindError(
-                f"--set {key}: no cable, bar, plate or node named {name!r} with field {fld!r}"
-            )
-    for cab in cables.values():
-        need = {"tension": ("tension_n",), "spring": ("stiffness_n_per_m", "rest_length_m"),
-                "length": ("length_m",)}[cab.law]  # fmt: skip
-        missing = [f for f in need if getattr(cab, f) is None]
+    the result file keeps them): the keys of model.overrides.classify_overrides, bar
+    lengths included; a switched law needs its values in the file or in the same --set."""
+    out = with_overrides(topology, classify_overrides(topology, overrides, FormFindError))
+    for cab in out.cables:
+        missing = [q for q in LAW_FIELDS[cab.law] if cab.value(q) is None]
         if missing:
             raise FormFindError(
-                f"--set: cable {cab.name} with law {cab.law} needs "
-                + ", ".join(f.rsplit("_", 1)[0] for f in missing)
+                f"--set: cable {cab.name} with law {cab.law} needs " + ", ".join(missing)
             )
-    return dataclasses.replace(
-        topology,
-        cables=tuple(cables[c.name] for c in topology.cables),
-        bars=tuple(bars[b.name] for b in topology.bars),
-        bodies=tuple(bodies[b.name] for b in topology.bodies),
-        node_masses=masses,
-        default_node_mass_kg=default_mass,
-        gravity=gravity,
-    )
+    return out
 
 
 # --------------------------------------------------------------------------- runtime check
@@ -1464,7 +1379,7 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
         moved = max(float(np.linalg.norm(np.asarray(res.nodes[n]) - gpos[n])) for n in gpos)
         st = res.stability
         if act == "rig":
-            rig = robot.solve(overrides=rig_overrides(topology), guess=res)
+            rig = robot.solve(overrides=rig_actuation(topology), guess=res)
             st = rig.stability if rig.converged else None
             if not rig.converged:
                 laws += f" (its solve did not converge: {rig.reason})"
@@ -1474,7 +1389,7 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
                 float(st.min_eigenvalue),
                 list(st.eigenvalues[:6]),
             )
-        report = clearance(topology, res.nodes, bar_radius_m=bar_radius(topology))
+        report = clearance(topology, res.nodes)
     return RuntimeCheck(
         converged=bool(res.converged),
         reason=res.reason,

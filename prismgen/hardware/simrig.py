@@ -2,7 +2,7 @@
 
     motor angles (from the servo emulator) -> wire lengths (SpoolTransmission)
     -> the model's equilibrium with the active wires held at those lengths and the
-       passive wires as springs (the rig's actuation, `rig_actuation`)
+       passive wires as springs (the rig's actuation, `passive_overrides`)
     -> wire tensions -> counts on the sensor-board emulator (with noise)
 
 A model that fails (no equilibrium for the commanded lengths) is a fault: the sensor
@@ -27,6 +27,7 @@ import numpy as np
 
 from prismgen.hardware.errors import HardwareConfigError, HardwareError
 from prismgen.hardware.interfaces import SpoolTransmission
+from prismgen.model.overrides import rig_actuation
 
 log = logging.getLogger(__name__)
 
@@ -42,10 +43,12 @@ class ModelError(HardwareError):
     """The statics model could not produce tensions for the commanded lengths."""
 
 
-def rig_actuation(robot, actuation, active: Sequence[str]) -> dict[str, object]:
-    """--set-style overrides that make `robot` the rig as configured (`Actuation`).
+def passive_overrides(robot, actuation, active: Sequence[str]) -> dict[str, object]:  # noqa: ANN001
+    """--set-style overrides that make `robot`'s passive wires the rig's, as configured
+    (`Actuation`).
 
-    Passive wires (cables of kind "passive", and any named in actuation.passives) become
+    Passive wires (the springs of the rig's actuation, prismgen.model.overrides.rig_actuation,
+    with `active` held, and any named in actuation.passives) become
     springs with the configured stiffness (else the topology's), their rest length the
     configured one or the one at which each carries its nominal tension at the nominal
     posture (the file's own equilibrium). `law: tension` keeps an ideal constant tension.
@@ -55,7 +58,8 @@ def rig_actuation(robot, actuation, active: Sequence[str]) -> dict[str, object]:
 
     topo = robot.topology
     names = {c.name for c in topo.cables}
-    passives = [c.name for c in topo.cables if c.kind == "passive" and c.name not in active]
+    rig = rig_actuation(topo, active)
+    passives = [c.name for c in topo.cables if rig.get(f"{c.name}.law") == "spring"]
     for p in actuation.passives:
         if p not in names:
             raise HardwareConfigError(
@@ -107,7 +111,7 @@ class SolverTensionModel:
         if missing:
             raise HardwareConfigError(f"the topology has no cables {missing} for the motors")
         self.actuation = actuation if actuation is not None else Actuation()
-        self.overrides = rig_actuation(self.robot, self.actuation, self.active)
+        self.overrides = passive_overrides(self.robot, self.actuation, self.active)
         self._guess = None
         self.last = None
 

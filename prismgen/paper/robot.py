@@ -13,6 +13,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.model.overrides import parse_gravity
 from prismgen.model.paper_names import (
     BAR_ENDS,
     CABLE_NAMES,
@@ -32,8 +33,11 @@ from prismgen.model.paper_names import (
     UNKNOWN_NAMES,
     _check,
 )
+from prismgen.model.quantities import checked_value, input_quantity
 from prismgen.model.topology import Topology
 from prismgen.statics import solver as S
+
+PAPER_MASSES = ("m_tp", "m_L", "m_n")  # the paper's masses (kg): plate, bar, node
 
 
 def _rot_np(angles) -> np.ndarray:
@@ -112,13 +116,7 @@ class PaperRobot:
         vals = self.default_inputs()
         for key, value in (overrides or {}).items():
             if key == "gravity":
-                parts = list(value) if isinstance(value, (list, tuple)) else str(value).split(",")
-                nums = [_num(key, v) for v in parts]
-                if len(nums) == 1:
-                    nums = [0.0, 0.0, -abs(nums[0])]
-                if len(nums) != 3:
-                    raise SolverInputError(f"--set gravity={value!r}: give one number or x,y,z")
-                for c, v in zip("xyz", nums, strict=True):
+                for c, v in zip("xyz", parse_gravity(key, value), strict=True):
                     vals[f"gravity.{c}"] = v
                 continue
             name = {"plate.mass": "m_tp", "node_masses.default": "m_n"}.get(key, key)
@@ -137,7 +135,9 @@ class PaperRobot:
                     + ", ".join(INPUT_NAMES)
                     + ", gravity)"
                 )
-            vals[name] = _num(key, value)
+            vals[name] = checked_value(
+                key, value, "mass" if name in PAPER_MASSES else input_quantity(name)
+            )
         return np.array([vals[n] for n in INPUT_NAMES])
 
     # -- guesses ---------------------------------------------------------------
@@ -322,16 +322,6 @@ class PaperRobot:
         """|T21|, |T22|, |T23| (Eqs. 11-13) and |T01..03| at a result: CE2 as a check."""
         m = self.module.joint_moments(result.x, result.p)
         return {n: float(np.linalg.norm(m[i])) for i, n in enumerate(MOMENT_NAMES)}
-
-
-def _num(key: str, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise SolverInputError(f"--set {key}={value!r}: not a number") from None
-    if not math.isfinite(v):
-        raise SolverInputError(f"--set {key}={value!r}: not a finite number")
-    return v
 
 
 # ------------------------------------------------------------------ comparison

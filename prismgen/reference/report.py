@@ -17,6 +17,7 @@ import numpy as np
 from scipy.optimize import least_squares, lsq_linear
 
 from prismgen.api import Robot
+from prismgen.model.overrides import rig_actuation
 from prismgen.model.registry import shipped_topology_paths
 from prismgen.paper import data as paperdata
 from prismgen.statics.calibration import calibrate
@@ -31,7 +32,6 @@ STATISTIC = (
 )
 PASSIVE_TENSION_BOUNDS_N = (0.0, 400.0)
 SADDLE_LENGTH_BOUNDS_M = (1.0, 2.5)
-RIG = {**{f"{a}.law": "length" for a in ACTIVE}, **{f"{p}.law": "spring" for p in PASSIVE}}
 
 # The synthetic counterpart of the 35 s experiment (Section 4.2, Figure 7). The figure's
 # numbers are not in the text, so these are choices, stated in the report.
@@ -197,7 +197,7 @@ def stability_study(robot: Robot, base) -> dict:
         "tension actives, constant passives (the paper's model)": {},
         "length-held actives, constant passives": {f"{a}.law": "length" for a in ACTIVE},
         "tension actives, spring passives": {f"{p}.law": "spring" for p in PASSIVE},
-        "length-held actives, spring passives (the rig)": RIG,
+        "length-held actives, spring passives (the rig)": rig_actuation(robot.topology),
     }
     out = {}
     for name, over in cases.items():
@@ -448,7 +448,7 @@ def motion_study(
     robot: Robot, base, mode: str, rng: np.random.Generator, exact_every: int = 1
 ) -> dict:
     """Forward motion, then the paper's validation: plate positions -> inverse problem."""
-    over = RIG if mode == "length" else {}
+    over = rig_actuation(robot.topology) if mode == "length" else {}
     start = robot.solve(over, guess=base) if over else base
     times, rows = motion_rows(mode, start.inputs)
     t0 = time.perf_counter()

@@ -553,7 +553,7 @@ def servo_motion_comparison(
     hardware/trajectories/paper_sine_35s.csv: motor angles relative to the start posture),
     L = L_zero - direction * r * angle with hardware/paper_rig.yaml's spool radius r and
     directions and L_zero the rig equilibrium's lengths, on the paper robot with the rig
-    actuation (prismgen.reference.report.RIG: actives held, passives springs).
+    actuation (prismgen.model.overrides.rig_actuation: actives held, passives springs).
 
     Quasi-static: prismgen at every output time, (a) with the model's statics (the servos as
     springs of their stiffness, the statics MuJoCo has; warm-started frame by frame) and
@@ -570,7 +570,8 @@ def servo_motion_comparison(
 
     from prismgen.api import Robot
     from prismgen.hardware.control import Trajectory
-    from prismgen.reference.report import ACTIVE, RIG, paper_topology_path
+    from prismgen.model.overrides import rig_actuation
+    from prismgen.reference.report import ACTIVE, paper_topology_path
 
     root = paper_topology_path().parent.parent
     path = trajectory_path or str(root / "hardware" / "trajectories" / "paper_sine_35s.csv")
@@ -583,7 +584,8 @@ def servo_motion_comparison(
     base = options or MjcfOptions()
     options = dataclasses.replace(base, damping_rate_per_s=damping_rate_per_s)
     robot = robot or Robot.load(paper_topology_path())
-    topo = robot.effective_topology(RIG)
+    rig_laws = rig_actuation(robot.topology)
+    topo = robot.effective_topology(rig_laws)
     start, posture = model_equilibrium(robot, topo, options)
     if not (start.converged and posture.converged):
         raise SimulationError(f"the rig equilibrium did not converge: {posture.reason}")
@@ -608,7 +610,7 @@ def servo_motion_comparison(
     held = robot.motion(
         [{f"{a}.length": f["inputs"][f"{a}.length"] for a in ACTIVE} for f in frames],
         "forward",
-        overrides=RIG,
+        overrides=rig_laws,
     )
     t = np.array([f["time"] for f in frames])
 

@@ -757,8 +757,9 @@ def run_export_mjcf(args) -> int:
     """`prismgen export FILE --format mjcf -o robot.xml` (called by prismgen.cli.commands.viz)."""
     import sys
 
-    from prismgen.api import Robot, parse_set
+    from prismgen.api import Robot
     from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK
+    from prismgen.model.overrides import parse_set
 
     if getattr(args, "motion", None):
         raise MjcfError("--format mjcf exports one posture (the equilibrium), not --motion frames")

@@ -1,13 +1,14 @@
 """Clearance: how close the bars come to each other and to the wires.
 
-Bars are capsules of radius `bar_radius_m` around their centre segments, wire segments
+Bars are capsules of radius `bar_radius_m` (by default `Topology.clearance_radius_m()`,
+half the largest bar diameter) around their centre segments, wire segments
 capsules of radius `wire_radius_m`. The reported distances are *surface* distances:
 centreline distance minus the radii; zero or negative means the parts touch or overlap.
 
 Pairs that are joined are skipped: two bars sharing a node (a joint), and a bar with a
 wire segment that ends at one of the bar's nodes (the wire is attached there).
 
-    report = clearance(topology, result.nodes, bar_radius_m=0.01)
+    report = clearance(topology, result.nodes)  # bar_radius_m=0.01 to choose it
     report["closest"]  # {"pair": ["b21", "b22"], "kind": "bar-bar", "distance_m": ...}
 """
 
@@ -21,7 +22,6 @@ import numpy as np
 
 from prismgen.model.topology import Topology
 
-DEFAULT_BAR_RADIUS_M = 0.01
 DEFAULT_WIRE_RADIUS_M = 0.001
 NEAR_MARGIN_M = 0.02  # pairs closer than this (surface distance) are listed in "near"
 
@@ -103,7 +103,7 @@ def wire_segments(topology: Topology) -> list[tuple[str, str, str, str]]:
 def clearance(
     topology: Topology,
     nodes: Mapping[str, object],
-    bar_radius_m: float = DEFAULT_BAR_RADIUS_M,
+    bar_radius_m: float | None = None,
     wire_radius_m: float = DEFAULT_WIRE_RADIUS_M,
     near_margin_m: float = NEAR_MARGIN_M,
 ) -> dict:
@@ -114,7 +114,10 @@ def clearance(
     (pairs [a, b] with surface distance <= 0), `near` (every pair closer than
     `near_margin_m`, closest first, with kind, distance_m and centreline_m),
     `bar_radius_m`, `wire_radius_m`. Wire-segment names are "cable:from-to".
+    `bar_radius_m` None: the topology's `clearance_radius_m()` (half its largest diameter).
     """
+    if bar_radius_m is None:
+        bar_radius_m = topology.clearance_radius_m()
     bars = [(bar.name, bar.ends[0], bar.ends[1]) for bar in topology.bars]
     wires = wire_segments(topology)
     needed = dict.fromkeys(n for _, a, b in bars for n in (a, b))

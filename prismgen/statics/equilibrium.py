@@ -9,13 +9,12 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import math
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from prismgen.errors import SolverInputError
+from prismgen.model.quantities import checked_value
 from prismgen.model.topology import CABLE_QUANTITIES, LAWS, Topology
 from prismgen.statics import solver as S
 
@@ -26,45 +25,8 @@ from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.statics.certificate import certify
 from prismgen.statics.clearance import bar_collisions
 
-LAW_INPUT_QUANTITY = {"tension": "tension", "length": "length", "spring": "rest_length"}
 # bar-force patterns whose loads are below this fraction of the largest count as self-stress
 INDETERMINATE_RCOND = 1e-7
-
-
-def _as_float(key: str, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise SolverInputError(f"--set {key}={value!r}: not a number") from None
-    if not math.isfinite(v):
-        raise SolverInputError(f"--set {key}={value!r}: not a finite number")
-    return v
-
-
-# Plausible ranges of --set values (SI): beyond them a robot of this kind does not exist,
-# and the solver would only report a failure that is really bad input.
-OVERRIDE_LIMITS = {
-    "tension": (0.0, 1e5, "N", False),  # (low, high, unit, low excluded)
-    "stiffness": (0.0, 1e8, "N/m", True),
-    "rest_length": (0.0, 100.0, "m", True),
-    "length": (0.0, 100.0, "m", True),
-    "mass": (0.0, 1e4, "kg", False),
-    "gravity": (-1e3, 1e3, "m/s^2", False),
-}
-
-
-def checked_value(key: str, value, kind: str) -> float:
-    """A --set value as a float within OVERRIDE_LIMITS[kind], else a clear error (exit 2)."""
-    v = _as_float(key, value)
-    lo, hi, unit, open_low = OVERRIDE_LIMITS[kind]
-    if v < lo or (open_low and v == lo):
-        why = {"tension": "a cable cannot push", "mass": "a mass cannot be negative"}
-        raise SolverInputError(f"--set {key}={value}: {why.get(kind, 'must be positive')}")
-    if v > hi or v < -hi:
-        raise SolverInputError(
-            f"--set {key}={value}: beyond the plausible range (|value| <= {hi:g} {unit})"
-        )
-    return v
 
 
 def default_equilibrium(robot: Robot) -> S.EquilibriumResult:

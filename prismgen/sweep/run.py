@@ -54,6 +54,7 @@ from pydantic import BaseModel, Field
 import prismgen
 from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
 from prismgen.model import schema
+from prismgen.model.overrides import rig_actuation
 from prismgen.model.schema import STRICT
 
 SPEC_VERSION = 1
@@ -387,7 +388,7 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     act = formfind.resolve_actuation(topology, options["actuation"])
     row["actuation"] = act
     res = robot.solve()
-    overrides = formfind.rig_overrides(topology) if act == "rig" else {}
+    overrides = rig_actuation(topology) if act == "rig" else {}
     base = robot.solve(overrides=overrides, guess=res) if (overrides and res.converged) else res
     converged = bool(res.converged and base.converged)
     row["converged"] = converged
@@ -398,7 +399,7 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     st = base.stability
     row["stable"] = bool(st.stable) if st is not None else None
     row["min_eigenvalue"] = float(st.min_eigenvalue) if st is not None else math.nan
-    report = clearance(topology, base.nodes, bar_radius_m=formfind.bar_radius(topology))
+    report = clearance(topology, base.nodes)
     row["min_clearance_m"] = _or_nan(report.get("min_bar_bar_m"))
     row["min_bar_wire_m"] = _or_nan(report.get("min_bar_wire_m"))
     row["bar_collisions"] = len(formfind._bar_collisions(report))
@@ -694,8 +695,7 @@ def run_sweep(
     plots: bool = True,
 ) -> SweepSummary:
     """Run (or resume) a sweep; see the module's docstring."""
-    from prismgen.cli.checks import output_folder
-    from prismgen.safeio import atomic_write_text
+    from prismgen.safeio import atomic_write_text, output_folder
 
     if backend not in ("numpy", "numba"):
         raise PrismgenError(f"backend must be numpy or numba, got {backend!r}")

@@ -74,9 +74,9 @@ def _eigs(values: list[float]) -> str:
 
 
 def cmd_formfind(args: argparse.Namespace) -> int:
-    from prismgen.api import parse_set
     from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
     from prismgen.model.loader import dump_topology, without_source
+    from prismgen.model.overrides import parse_set
     from prismgen.model.registry import load_any
     from prismgen.safeio import atomic_write_text, check_output_path
 

@@ -175,7 +175,8 @@ class _Bar:
 
 
 def cmd_simulate(args) -> int:
-    from prismgen.api import Robot, parse_set
+    from prismgen.api import Robot
+    from prismgen.model.overrides import parse_set
     from prismgen.sim import dynamics as D
     from prismgen.sim.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf
 

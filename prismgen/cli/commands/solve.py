@@ -11,10 +11,12 @@ import csv
 import json
 import sys
 
-from prismgen.api import Robot, parse_set
+from prismgen.api import Robot
 from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
-from prismgen.safeio import atomic_output, atomic_write_text
+from prismgen.model.overrides import parse_set
+from prismgen.model.quantities import INPUT_BOUNDS, MAX_COORDINATE_M, Bound, input_quantity
+from prismgen.safeio import InputFileError, atomic_output, atomic_write_text, read_csv
 from prismgen.statics.solver import EquilibriumResult
 
 FILE_HELP = "topology YAML file or registered topology name (see `prismgen list`)"
@@ -41,13 +43,13 @@ def add_bar_radius(p: argparse.ArgumentParser, what: str) -> None:
         default=None,
         metavar="M",
         help=f"bar radius for {what}, m, in [1e-5, 1] (default: half the topology's "
-        "bar_diameter_m, 0.01 m unless the file sets it)",
+        "largest bar diameter, 0.01 m unless the file sets one)",
     )
 
 
 def bar_radius(args, topology) -> float:
-    """--bar-radius, or half the topology's bar diameter."""
-    return args.bar_radius if args.bar_radius is not None else 0.5 * topology.bar_diameter_m
+    """--bar-radius, or the topology's clearance radius (half its largest bar diameter)."""
+    return args.bar_radius if args.bar_radius is not None else topology.clearance_radius_m()
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -88,7 +90,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--target",
         required=True,
         metavar="X,Y,Z",
-        help=f"plate centre to reach, m, each within +-{C.MAX_COORDINATE_M:g} (required; "
+        help=f"plate centre to reach, m, each within +-{MAX_COORDINATE_M:g} (required; "
         "a negative first value: --target=-0.1,0,1.6)",
     )
     p.add_argument(
@@ -155,8 +157,8 @@ def _load(args) -> tuple[Robot, dict]:
 
 
 def overrides_of(args) -> dict:
-    """--set as a mapping (api.parse_set), a key given twice refused."""
-    return parse_set(C.set_items(args.set))
+    """--set as a mapping (model.overrides.parse_set: a key given twice is refused)."""
+    return parse_set(args.set)
 
 
 def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
@@ -165,8 +167,7 @@ def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None =
     out["formulation"] = robot.formulation
     from prismgen.statics.clearance import clearance
 
-    radius = 0.5 * robot.topology.bar_diameter_m if bar_radius is None else bar_radius
-    out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=radius)
+    out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=bar_radius)
     return out
 
 
@@ -277,7 +278,7 @@ def cmd_solve(args) -> int:
 
 def cmd_ik(args) -> int:
     out = _json_out(args)
-    target = C.floats(args.target, "--target", 3, bound=C.MAX_COORDINATE_M, unit="m")
+    target = C.floats(args.target, "--target", 3, bound=MAX_COORDINATE_M, unit="m")
     orientation = (
         C.floats(args.orientation, "--orientation", 3, bound=C.MAX_ANGLE_RAD, unit="rad")
         if args.orientation is not None
@@ -318,11 +319,11 @@ def cmd_ik(args) -> int:
 def read_table(path: str) -> tuple[list[float], list[dict[str, float]]]:
     """A motion CSV: header `time,<columns>`, then numbers (finite; time in s).
 
-    Errors name the file, line and column; see `prismgen.cli.checks.read_csv` for the limits.
+    Errors name the file, line and column; see `prismgen.safeio.read_csv` for the limits.
     """
-    table = C.read_csv(path, "motion file", first=("time",))
+    table = read_csv(path, "motion file", first=("time",))
     if len(table.header) < 2:
-        raise C.InputFileError(f"{path}:1: the header must name at least one column after time")
+        raise InputFileError(f"{path}:1: the header must name at least one column after time")
     times, rows = [], []
     for line, cells in table.rows:
         vals = [table.number(line, col, cell) for col, cell in zip(table.header, cells)]
@@ -341,7 +342,7 @@ def check_motion_table(
             problem = C.input_problem(topo, col)
             if problem:
                 raise SolverInputError(f"{path}:1: column {col!r}: {problem}")
-        bounds = {col: C.input_bounds(col) for col in columns}
+        bounds = {col: INPUT_BOUNDS[input_quantity(col)] for col in columns}
         out = rows
     else:
         plate = robot.top_plate()
@@ -359,15 +360,14 @@ def check_motion_table(
         for col, key in rename.items():
             field = key.rpartition(".")[2]
             if field.startswith("phi_"):  # an angle
-                bounds[col] = (-C.MAX_ANGLE_RAD, False, C.MAX_ANGLE_RAD, "rad")
+                bounds[col] = Bound(-C.MAX_ANGLE_RAD, C.MAX_ANGLE_RAD, "rad")
             else:  # a position (m) or a rotation parameter
                 unit = "m" if field in ("x", "y", "z") else ""
-                bounds[col] = (-C.MAX_COORDINATE_M, False, C.MAX_COORDINATE_M, unit)
+                bounds[col] = Bound(-MAX_COORDINATE_M, MAX_COORDINATE_M, unit)
         out = [{rename[k]: v for k, v in row.items()} for row in rows]
     for k, row in enumerate(rows):
         for col, v in row.items():
-            lo, lo_open, hi, unit = bounds[col]
-            problem = C.check_number(v, lo, hi, lo_open, unit)
+            problem = bounds[col].problem(v)
             if problem:
                 raise SolverInputError(f"{path}: data row {k + 1}: column {col!r}: {v:g} {problem}")
     return out
