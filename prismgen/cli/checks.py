@@ -170,7 +170,7 @@ def input_problem(topology, name: str) -> str | None:
             return f"cable {owner} has no input {field!r} ({', '.join(CABLE_QUANTITIES)})"
         if field not in LAW_FIELDS[law]:
             wanted = " and ".join(f"{owner}.{q}" for q in LAW_FIELDS[law])
-            new_law = "spring" if field in ("rest_length", "stiffness") else field
+            new_law = next(n for n, needs in LAW_FIELDS.items() if field in needs)
             return (
                 f"cable {owner} is {LAW_WORDS[law]} (law {law}), so {field} is not an input "
                 f"it reads: give {wanted}, or switch the law with --set {owner}.law={new_law}"

@@ -21,6 +21,7 @@ import networkx as nx
 import yaml
 
 from prismgen.errors import TopologyError
+from prismgen.model.quantities import INPUT_BOUNDS, LAW_FIELDS
 from prismgen.model.schema import read_text
 from prismgen.model.topology import (
     CABLE_QUANTITIES,
@@ -57,11 +58,6 @@ BAR_KEYS = ("ends", "length", "mass", "joints", "zero_direction", "stage", "diam
 CABLE_KEYS = ("route", "closed", "law", "tension", "stiffness", "rest_length", "length", "kind")
 GUESS_KEYS = ("coordinates", "nodes")
 JOINTS = ("universal", "ball", "free")
-LAW_FIELDS = {
-    "tension": ("tension",),
-    "spring": ("stiffness", "rest_length"),
-    "length": ("length",),
-}
 DEFAULT_GRAVITY = (0.0, 0.0, -9.80665)
 
 _YAML = "tag:yaml.org,2002:"
@@ -559,16 +555,15 @@ def _parse_cable(cname: str, entry: _Entry, r: _Reader):  # noqa: ANN202
             )
     law = r.choice(m["law"].value, f"{field}.law", LAWS)
     values: dict[str, float] = {}
-    rules = {
-        "tension": ("N", False, True),
-        "stiffness": ("N/m", True, False),
-        "rest_length": ("m", True, False),
-        "length": ("m", True, False),
-    }
-    for key, (unit, positive, nonneg) in rules.items():
+    for key in CABLE_QUANTITIES:
         if key in m:
+            bound = INPUT_BOUNDS[key]  # the sign rule; files are not held to the --set highs
             values[key] = r.number(
-                m[key].value, f"{field}.{key}", unit, positive=positive, nonnegative=nonneg
+                m[key].value,
+                f"{field}.{key}",
+                bound.unit,
+                positive=bound.low_open,
+                nonnegative=not bound.low_open,
             )
     for key in LAW_FIELDS[law]:
         if key not in values:
