@@ -16,8 +16,14 @@ class PrismgenError(Exception):
     exit_code = EXIT_BAD_INPUT
 
 
-class TopologyError(PrismgenError):
-    """A topology file is malformed. Names the file, line, column and field path."""
+class SchemaError(PrismgenError):
+    """A user file (topology, rig config, sweep spec) is unreadable or malformed.
+
+    Names the file, line, column and field path; the message is always one line:
+    `file:line:col: [field.path] what is wrong`.
+    """
+
+    unnamed = "<input>"  # the file's name in the message when it has none (text, not a file)
 
     def __init__(
         self,
@@ -27,7 +33,7 @@ class TopologyError(PrismgenError):
         column: int | None = None,
         field: str | None = None,
     ) -> None:
-        self.message = message
+        self.message = " ".join(str(message).split())  # always one line
         self.path = path
         self.line = line
         self.column = column
@@ -35,13 +41,19 @@ class TopologyError(PrismgenError):
         super().__init__(self.__str__())
 
     def __str__(self) -> str:
-        where = self.path or "<topology>"
+        where = self.path or self.unnamed
         if self.line is not None:
             where += f":{self.line}"
             if self.column is not None:
                 where += f":{self.column}"
         field = f" [{self.field}]" if self.field else ""
         return f"{where}:{field} {self.message}"
+
+
+class TopologyError(SchemaError):
+    """A topology file is malformed. Names the file, line, column and field path."""
+
+    unnamed = "<topology>"
 
 
 class GeneratedCodeError(PrismgenError):

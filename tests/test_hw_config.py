@@ -244,8 +244,8 @@ CASES = [
         "a: &a [1,1,1,1,1,1,1,1,1,1]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a,*a]\n"
         "c: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b,*b]\nd: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c,*c]\n"
         "e: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: [*e,*e,*e,*e,*e,*e,*e,*e,*e,*e]",
-        "more than 100000 YAML values",
-        None,
+        r"YAML aliases \(\*a\) are not allowed",
+        "b: &b [*a",  # the first alias, refused before any expansion
     ),
 ]
 

@@ -13,14 +13,9 @@ from hypothesis import strategies as st
 
 import prismgen.cli.app as cli
 from prismgen.errors import PrismgenError, TopologyError
-from prismgen.model.loader import (
-    MAX_BYTES,
-    dump_topology,
-    load_topology,
-    load_topology_text,
-    without_source,
-)
+from prismgen.model.loader import dump_topology, load_topology, load_topology_text, without_source
 from prismgen.model.registry import shipped_topology_paths
+from prismgen.model.schema import MAX_BYTES
 
 HERE = Path(__file__).resolve().parent
 BAD = sorted((HERE / "bad_topologies").glob("*.yaml"))
@@ -164,13 +159,13 @@ def test_huge_file_refused_before_parsing(tmp_path):
         fh.write(b"name: x\n")
         fh.seek(50 * 1024 * 1024)
         fh.write(b"\n")
-    with pytest.raises(TopologyError, match="limited to 10 MB"):
+    with pytest.raises(TopologyError, match="limited to 1 MB"):
         load_topology(path)
     assert os.path.getsize(path) > MAX_BYTES
 
 
 def test_huge_text_refused():
-    with pytest.raises(TopologyError, match="limited to 10 MB"):
+    with pytest.raises(TopologyError, match="limited to 1 MB"):
         load_topology_text("#" * (MAX_BYTES + 1))
 
 

@@ -8,7 +8,7 @@ import threading
 import pytest
 from pydantic import BaseModel, Field
 
-from prismgen.errors import TopologyError
+from prismgen.errors import SchemaError, TopologyError
 from prismgen.model import schema
 from prismgen.model.loader import load_topology
 
@@ -48,7 +48,7 @@ def test_positions_of_values_keys_and_list_items():
     ],
 )
 def test_validation_errors_are_one_located_line(text, where, msg):
-    with pytest.raises(schema.SchemaError) as info:
+    with pytest.raises(SchemaError) as info:
         schema.validate(Outer, schema.parse_yaml(text, "f"))
     s = str(info.value)
     assert "\n" not in s
@@ -59,19 +59,19 @@ def test_validation_errors_are_one_located_line(text, where, msg):
 def test_read_text_refuses_what_it_must_not_read(tmp_path):
     fifo = tmp_path / "f.yaml"
     os.mkfifo(fifo)
-    with pytest.raises(schema.SchemaError, match="not a regular file"):
+    with pytest.raises(SchemaError, match="not a regular file"):
         schema.read_text(fifo, "thing")  # would block forever if opened
     dev = tmp_path / "zero.yaml"
     dev.symlink_to("/dev/zero")
-    with pytest.raises(schema.SchemaError, match="not a regular file"):
+    with pytest.raises(SchemaError, match="not a regular file"):
         schema.read_text(dev, "thing")
     big = tmp_path / "big.yaml"
     big.write_bytes(b"x" * 2000)
-    with pytest.raises(schema.SchemaError, match="limited to 1000 bytes"):
+    with pytest.raises(SchemaError, match="limited to 1000 bytes"):
         schema.read_text(big, "thing", max_bytes=1000)
     bad = tmp_path / "bad.yaml"
     bad.write_bytes(b"a: 1\nb: \xff\n")
-    with pytest.raises(schema.SchemaError) as info:
+    with pytest.raises(SchemaError) as info:
         schema.read_text(bad, "thing")
     assert (info.value.line, info.value.column) == (2, 4)
     bom = tmp_path / "bom.yaml"

@@ -9,8 +9,13 @@ purpose": torque-off was attempted and `reason` says why; if torque-off itself f
 
 from __future__ import annotations
 
-from prismgen.errors import EXIT_BAD_INPUT, EXIT_HARDWARE, EXIT_NOT_CONVERGED, PrismgenError
-from prismgen.model.schema import SchemaError
+from prismgen.errors import (
+    EXIT_BAD_INPUT,
+    EXIT_HARDWARE,
+    EXIT_NOT_CONVERGED,
+    PrismgenError,
+    SchemaError,
+)
 
 
 class HardwareError(PrismgenError):

@@ -1,9 +1,10 @@
 """Load, validate and dump topology YAML files (format: docs/topology-format.md).
 
 Every problem is reported as a `TopologyError` naming the file, line, column and the
-field path (e.g. ``cables.a1.route[2]``). The YAML is composed with a SafeLoader-based
-composer that keeps marks, refuses aliases (billion laughs), refuses deep nesting and
-files over 10 MB, and rejects tags other than the plain YAML core types.
+field path (e.g. ``cables.a1.route[2]``). The file is read and composed by the schema layer
+(`prismgen.model.schema.read_text` and `compose_yaml`: the one size limit of user files,
+marks kept, aliases and deep nesting refused); this module rejects tags other than the
+plain YAML core types and validates the node tree.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import yaml
 
 from prismgen.errors import TopologyError
 from prismgen.model.quantities import INPUT_BOUNDS, LAW_FIELDS
-from prismgen.model.schema import read_text
+from prismgen.model.schema import check_size, compose_yaml, read_text
 from prismgen.model.topology import (
     CABLE_QUANTITIES,
     DEFAULT_BAR_DIAMETER_M,
@@ -35,8 +36,6 @@ from prismgen.model.topology import (
 
 log = logging.getLogger(__name__)
 
-MAX_BYTES = 10 * 1024 * 1024
-MAX_DEPTH = 64
 NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 POSITION_TOL_M = 1e-9
 
@@ -65,76 +64,13 @@ _ALLOWED_TAGS = {_YAML + t for t in ("str", "int", "float", "bool", "null", "seq
 
 
 # ---------------------------------------------------------------------------
-# YAML composition with marks
+# Errors at a YAML node
 # ---------------------------------------------------------------------------
-class _Composer(yaml.SafeLoader):
-    """SafeLoader that refuses aliases and deep nesting while composing."""
-
-    def __init__(self, stream: str, path: str) -> None:
-        super().__init__(stream)
-        self._path = path
-        self._depth = 0
-
-    def compose_node(self, parent, index):  # noqa: ANN001 - pyyaml signature
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
-            raise _error(
-                f"YAML aliases (*{event.anchor}) are not allowed in topology files; write the "
-                "value out in full (aliases can expand exponentially: 'billion laughs')",
-                self._path,
-                event.start_mark,
-            )
-        self._depth += 1
-        try:
-            if self._depth > MAX_DEPTH:
-                event = self.peek_event()
-                raise _error(
-                    f"nesting is deeper than {MAX_DEPTH} levels; a topology file never needs that",
-                    self._path,
-                    event.start_mark,
-                )
-            return super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
-
-
 def _error(message: str, path: str, mark: Any = None, field: str | None = None) -> TopologyError:
     line = column = None
     if mark is not None:
         line, column = mark.line + 1, mark.column + 1
     return TopologyError(message, path, line, column, field)
-
-
-def _line_col(text: str, index: int) -> tuple[int, int]:
-    line = text.count("\n", 0, index) + 1
-    column = index - (text.rfind("\n", 0, index) + 1) + 1
-    return line, column
-
-
-def _compose(text: str, path: str) -> yaml.Node | None:
-    loader = _Composer(text, path)
-    try:
-        return loader.get_single_node()
-    except TopologyError:
-        raise
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        what = " ".join(p for p in (exc.context, exc.problem) if p)
-        raise _error(f"YAML syntax error: {what}", path, mark) from None
-    except yaml.reader.ReaderError as exc:
-        line, column = _line_col(text, exc.position)
-        raise TopologyError(
-            f"YAML syntax error: unacceptable character {exc.character!r} ({exc.reason})",
-            path,
-            line,
-            column,
-        ) from None
-    except yaml.YAMLError as exc:
-        raise TopologyError(f"YAML syntax error: {exc}", path) from None
-    except RecursionError:
-        raise TopologyError("nesting too deep to parse", path) from None
-    finally:
-        loader.dispose()
 
 
 # ---------------------------------------------------------------------------
@@ -917,22 +853,17 @@ def load_topology(path: str | os.PathLike[str]) -> Topology:
     """Read, parse and validate a topology YAML file.
 
     The file is read by `prismgen.model.schema.read_text`: a regular file (a device, FIFO or
-    socket is refused unread) of at most MAX_BYTES, UTF-8 text.
+    socket is refused unread) of at most schema.MAX_BYTES, UTF-8 text.
     """
     spath = str(path)
-    text = read_text(spath, "topology file", MAX_BYTES, error=TopologyError)
+    text = read_text(spath, "topology file", error=TopologyError)
     return _load(text, text.encode("utf-8", errors="surrogatepass"), spath)
 
 
 def _load(text: str, raw: bytes, path: str) -> Topology:
-    if len(raw) > MAX_BYTES:
-        raise TopologyError(
-            f"text is {len(raw) / 1e6:.1f} MB; topology files are limited to "
-            f"{MAX_BYTES // (1024 * 1024)} MB (refusing to parse it)",
-            path,
-        )
+    check_size(len(raw), path, "topology file", error=TopologyError)
     try:
-        root = _compose(text, path)
+        root = compose_yaml(text, path, "topology file", TopologyError)
         if root is None:
             raise TopologyError(
                 "the file is empty; expected a mapping with name:, bodies:, bars:, cables:",

@@ -4,8 +4,10 @@
     cfg = validate(RigFile, doc)                       # pydantic v2, positions from the YAML
 
 Reading refuses what is not a regular file (/dev/zero, a FIFO, a tty: nothing is opened
-that could block, reset a board or fill memory), files over a size limit, text that is
-not UTF-8 and duplicate keys; a YAML syntax error becomes one line. Validation runs a
+that could block, reset a board or fill memory), files over the size limit (MAX_BYTES),
+text that is not UTF-8, YAML aliases, deep nesting and duplicate keys; a YAML syntax error
+becomes one line. `compose_yaml` gives the node tree (the topology loader reads it with
+its own marks), `parse_yaml` plain data with positions (for `validate`). Validation runs a
 pydantic model over the plain data and maps the first error's location back to the YAML
 node it came from, so the message reads `file:line:col: [field.path] what is wrong`.
 """
@@ -24,45 +26,20 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from prismgen.errors import PrismgenError
+from prismgen.errors import SchemaError
 
-MAX_BYTES = 1 << 20  # a topology or rig config is a few KiB; 1 MiB is generous
-MAX_NODES = 100_000  # YAML nodes after alias expansion (a "billion laughs" file stops here)
-MAX_DEPTH = 64  # nesting; no config needs more
+# The limits of every user file (topology, rig config, calibration, sweep spec): one set.
+MAX_BYTES = (
+    1 << 20
+)  # the largest shipped topology is 3 KB, a 12-sided robot ~40 KB: 1 MiB is generous
+MAX_NODES = 100_000  # YAML values in one file
+MAX_DEPTH = 64  # nesting; no file needs more
 
 Loc = tuple[str | int, ...]
 M = TypeVar("M", bound=BaseModel)
 
 # Strict: no "1" for 1, no true for 1; no nan/inf; unknown keys are errors.
 STRICT = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False)
-
-
-class SchemaError(PrismgenError):
-    """A user file is unreadable or malformed. Names the file, line, column and field path."""
-
-    def __init__(
-        self,
-        message: str,
-        path: str | None = None,
-        line: int | None = None,
-        column: int | None = None,
-        field: str | None = None,
-    ) -> None:
-        self.message = " ".join(str(message).split())  # always one line
-        self.path = path
-        self.line = line
-        self.column = column
-        self.field = field
-        super().__init__(self.__str__())
-
-    def __str__(self) -> str:
-        where = self.path or "<input>"
-        if self.line is not None:
-            where += f":{self.line}"
-            if self.column is not None:
-                where += f":{self.column}"
-        field = f" [{self.field}]" if self.field else ""
-        return f"{where}:{field} {self.message}"
 
 
 @dataclass
@@ -124,12 +101,7 @@ def read_text(
         raise error(f"is a directory, not a {what}", name)
     if not stat.S_ISREG(st.st_mode):
         raise error(f"is not a regular file (a device, FIFO or socket); {what} not read", name)
-    if st.st_size > max_bytes:
-        raise error(
-            f"file is {st.st_size / 1e6:.1f} MB; a {what} is limited to {_size(max_bytes)} "
-            "(refusing to read it)",
-            name,
-        )
+    check_size(st.st_size, name, what, max_bytes, error)
     try:
         fd = os.open(p, os.O_RDONLY | getattr(os, "O_NOCTTY", 0) | getattr(os, "O_NONBLOCK", 0))
     except OSError as exc:
@@ -156,6 +128,22 @@ def read_text(
     return text.removeprefix("\ufeff")
 
 
+def check_size(
+    nbytes: int,
+    name: str,
+    what: str = "file",
+    max_bytes: int = MAX_BYTES,
+    error: type[SchemaError] = SchemaError,
+) -> None:
+    """Refuse a file or text of `nbytes` over `max_bytes` (the one size limit of user files)."""
+    if nbytes > max_bytes:
+        raise error(
+            f"{nbytes / 1e6:.1f} MB; a {what} is limited to {_size(max_bytes)} "
+            "(refusing to read it)",
+            name,
+        )
+
+
 def _size(n: int) -> str:
     return f"{n >> 20} MB" if n % (1 << 20) == 0 else f"{n} bytes"
 
@@ -164,63 +152,109 @@ def _mark(m) -> tuple[int, int]:
     return m.line + 1, m.column + 1
 
 
-def _yaml_error(exc: yaml.YAMLError, name: str, error: type[SchemaError]) -> SchemaError:
-    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
-    problem = getattr(exc, "problem", None) or str(exc)
-    context = getattr(exc, "context", None)
-    msg = f"YAML syntax error: {problem}" + (f" ({context})" if context else "")
-    if mark is None:
-        return error(msg, name)
-    line, col = _mark(mark)
-    return error(msg, name, line, col)
+class _Composer(yaml.SafeLoader):
+    """SafeLoader that refuses aliases (no "billion laughs") and deep nesting while composing."""
+
+    def __init__(self, stream: str, path: str, what: str, error: type[SchemaError]) -> None:
+        super().__init__(stream)
+        self._path, self._what, self._error = path, what, error
+        self._depth = 0
+
+    def compose_node(self, parent, index):  # noqa: ANN001, ANN201 - pyyaml's signature
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            line, col = _mark(event.start_mark)
+            raise self._error(
+                f"YAML aliases (*{event.anchor}) are not allowed in a {self._what}; write the "
+                "value out in full (aliases can expand exponentially: 'billion laughs')",
+                self._path,
+                line,
+                col,
+            )
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                line, col = _mark(self.peek_event().start_mark)
+                raise self._error(
+                    f"nesting deeper than {MAX_DEPTH} levels; a {self._what} never needs that",
+                    self._path,
+                    line,
+                    col,
+                )
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+def compose_yaml(
+    text: str, name: str = "<input>", what: str = "file", error: type[SchemaError] = SchemaError
+) -> yaml.Node | None:
+    """The YAML node tree of one document (None when empty), with its marks; aliases, deep
+    nesting and syntax errors are refused with a one-line `error` at their line and column."""
+    loader = _Composer(text, name, what, error)
+    try:
+        return loader.get_single_node()
+    except SchemaError:
+        raise
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        problem = " ".join(p for p in (exc.context, exc.problem) if p) or str(exc)
+        line, col = _mark(mark) if mark is not None else (None, None)
+        raise error(f"YAML syntax error: {problem}", name, line, col) from None
+    except yaml.reader.ReaderError as exc:
+        line = text.count("\n", 0, exc.position) + 1
+        col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        raise error(
+            f"YAML syntax error: unacceptable character {exc.character!r} ({exc.reason})",
+            name,
+            line,
+            col,
+        ) from None
+    except yaml.YAMLError as exc:
+        raise error(f"YAML syntax error: {exc}", name) from None
+    except RecursionError:
+        raise error(f"nesting too deep to parse (more than {MAX_DEPTH} levels)", name) from None
+    finally:
+        loader.dispose()
 
 
 def parse_yaml(
     text: str, name: str = "<input>", what: str = "file", error: type[SchemaError] = SchemaError
 ) -> Located:
     """Parse one YAML document into plain data with positions; duplicate keys are errors."""
-    loader = yaml.SafeLoader(text)
+    node = compose_yaml(text, name, what, error)
     doc = Located(None, name)
-    count = [0]
-    try:
-        node = loader.get_single_node()
-        if node is not None:
-            doc.marks[()] = _mark(node.start_mark)
-            doc.data = _build(loader, node, (), doc, count, set(), error)
-    except yaml.YAMLError as exc:
-        raise _yaml_error(exc, name, error) from None
-    except RecursionError:
-        raise error(f"nesting too deep to parse (more than {MAX_DEPTH} levels)", name) from None
-    finally:
-        loader.dispose()
+    if node is not None:
+        doc.marks[()] = _mark(node.start_mark)
+        try:
+            doc.data = _build(_CONSTRUCTOR, node, (), doc, [0], error)
+        except yaml.YAMLError as exc:
+            line, col = _mark(node.start_mark)
+            raise error(f"YAML error: {exc}", name, line, col) from None
     return doc
 
 
-def _build(loader, node, loc: Loc, doc: Located, count, stack: set, error) -> Any:
+_CONSTRUCTOR = yaml.constructor.SafeConstructor()
+
+
+def _build(constructor, node, loc: Loc, doc: Located, count, error) -> Any:  # noqa: ANN001
     count[0] += 1
     if count[0] > MAX_NODES:
         line, col = _mark(node.start_mark)
-        raise error(f"more than {MAX_NODES} YAML values (alias expansion?)", doc.path, line, col)
+        raise error(f"more than {MAX_NODES} YAML values", doc.path, line, col)
     if isinstance(node, yaml.ScalarNode):
-        return loader.construct_object(node, deep=True)
-    if id(node) in stack:
-        line, col = _mark(node.start_mark)
-        raise error("a YAML alias refers to itself", doc.path, line, col)
-    if len(loc) >= MAX_DEPTH:
-        line, col = _mark(node.start_mark)
-        raise error(f"nesting deeper than {MAX_DEPTH} levels", doc.path, line, col)
-    stack = stack | {id(node)}
+        return constructor.construct_object(node, deep=True)
     if isinstance(node, yaml.SequenceNode):
         out = []
         for i, item in enumerate(node.value):
             doc.marks[loc + (i,)] = _mark(item.start_mark)
-            out.append(_build(loader, item, loc + (i,), doc, count, stack, error))
+            out.append(_build(constructor, item, loc + (i,), doc, count, error))
         return out
     if isinstance(node, yaml.MappingNode):
-        loader.flatten_mapping(node)  # merge keys (<<)
+        constructor.flatten_mapping(node)  # merge keys (<<) of inline mappings
         out: dict = {}
         for knode, vnode in node.value:
-            key = loader.construct_object(knode, deep=True)
+            key = constructor.construct_object(knode, deep=True)
             kline, kcol = _mark(knode.start_mark)
             try:
                 hash(key)
@@ -236,9 +270,9 @@ def _build(loader, node, loc: Loc, doc: Located, count, stack: set, error) -> An
                 )
             doc.key_marks[loc + (key,)] = (kline, kcol)
             doc.marks[loc + (key,)] = _mark(vnode.start_mark)
-            out[key] = _build(loader, vnode, loc + (key,), doc, count, stack, error)
+            out[key] = _build(constructor, vnode, loc + (key,), doc, count, error)
         return out
-    return loader.construct_object(node, deep=True)  # pragma: no cover - no other node kinds
+    return constructor.construct_object(node, deep=True)  # pragma: no cover - no other kinds
 
 
 def load_yaml(
@@ -363,9 +397,10 @@ def load_model(
 
 __all__ = [
     "MAX_BYTES",
+    "check_size",
+    "compose_yaml",
     "STRICT",
     "Located",
-    "SchemaError",
     "load_model",
     "load_yaml",
     "parse_yaml",

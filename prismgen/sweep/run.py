@@ -52,7 +52,7 @@ import numpy as np
 from pydantic import BaseModel, Field
 
 import prismgen
-from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
+from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError, SchemaError
 from prismgen.model import schema
 from prismgen.model.overrides import rig_actuation
 from prismgen.model.schema import STRICT
@@ -87,7 +87,7 @@ FLOAT_DIGITS = 10  # significant digits in designs.csv (rows agree across machin
 WORKSPACE_STEPS = 4  # continuation steps from the equilibrium to each servo grid point
 
 
-class SweepSpecError(schema.SchemaError):
+class SweepSpecError(SchemaError):
     exit_code = EXIT_BAD_INPUT
 
 
