@@ -229,7 +229,7 @@ class Topology:
         return [b for b in self.bars if self.bar_kind(b) != "rooted"]
 
     def constraint_names(self) -> list[str]:
-        """Holonomic constraints: closure-bar lengths and held cable lengths."""
+        """Holonomic constraints: length-constrained bars' lengths and held cable lengths."""
         names = [f"{b.name}.length" for b in self.length_constrained_bars()]
         names += [f"{c.name}.length" for c in self.cables if c.law == "length"]
         return names

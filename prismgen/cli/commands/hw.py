@@ -14,6 +14,7 @@ import logging
 import math
 from pathlib import Path
 
+from prismgen.cli.checks import integer
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, PrismgenError
 
 log = logging.getLogger(__name__)
@@ -38,22 +39,6 @@ class InfeasibleTarget(PrismgenError):
     """The IK posture exists but the rig cannot hold it (exit 3)."""
 
     exit_code = EXIT_INFEASIBLE
-
-
-def _integer(lo: int, hi: int):
-    def parse(text: str) -> int:
-        try:
-            v = int(text.strip()) if len(text) <= 32 and "_" not in text else None
-        except ValueError:
-            v = None
-        if v is None:
-            raise argparse.ArgumentTypeError(f"{text!r} is not an integer")
-        if not lo <= v <= hi:
-            raise argparse.ArgumentTypeError(f"{text!r} must be in {lo}..{hi}")
-        return v
-
-    parse.__name__ = "integer"
-    return parse
 
 
 def _number(text: str) -> float | None:
@@ -101,7 +86,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     sub = hw.add_subparsers(dest="hw_command", metavar="HWCOMMAND")
     sub.required = True
-    samples = _integer(1, MAX_SAMPLES)
+    samples = integer(1, MAX_SAMPLES)
 
     p = sub.add_parser("ping", help="ping every motor: wire, id, model number, model, firmware")
     _common(p)

@@ -95,17 +95,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def summary(topology: Topology) -> str:
     coords = len(topology.coordinate_names())
     constraints = len(topology.constraint_names())
-    closures = len(topology.length_constrained_bars())
-    unknowns = coords + closures + len(topology.cables)
+    constrained = len(topology.length_constrained_bars())
+    unknowns = coords + constrained + len(topology.cables)
     lines = [
         f"{topology.name}: valid",
         f"  nodes        {len(topology.node_names())}",
-        f"  bars         {len(topology.bars)} ({closures} closing a loop)",
+        f"  bars         {len(topology.bars)} ({constrained} length-constrained)",
         f"  cables       {len(topology.cables)}",
         f"  bodies       {len(topology.bodies)} ({len(topology.free_plates())} free)",
         f"  coordinates  {coords}",
         f"  constraints  {constraints}",
-        f"  unknowns     {unknowns} (coordinates + closure-bar forces + cable tensions)",
+        f"  unknowns     {unknowns} (coordinates + constrained-bar forces + cable tensions)",
         f"  inputs       {', '.join(topology.inputs) if topology.inputs else '(none)'}",
     ]
     if topology.source_sha256:
