@@ -43,7 +43,7 @@ class ModelError(HardwareError):
     """The statics model could not produce tensions for the commanded lengths."""
 
 
-def passive_overrides(robot, actuation, active: Sequence[str]) -> dict[str, object]:  # noqa: ANN001
+def passive_overrides(robot, actuation, active: Sequence[str]) -> dict[str, object]:
     """--set-style overrides that make `robot`'s passive wires the rig's, as configured
     (`Actuation`).
 
