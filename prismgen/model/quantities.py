@@ -4,8 +4,13 @@ Every other module takes these from here: the loader (which fields a law needs),
 symbolic model and the generated modules' input layout (one selector per law, one value
 per quantity), the statics core (the law's residual and its partials), form-finding (the
 same residual on its node model), the MJCF export (how MuJoCo realises a law) and the CLI
-(bounds and words). A cable law is one `CableLaw` record in `LAW_TABLE`; adding one there
-reaches every one of them (docs/architecture.md, "Adding a cable law").
+(words). A cable law is one `CableLaw` record in `LAW_TABLE`; adding one there reaches
+every one of them (docs/architecture.md, "Adding a cable law").
+
+The values a user may give (`--set`, a motion CSV's columns, form-finding's overrides) are
+bounded by one table, `INPUT_BOUNDS` (a `Bound` per quantity), checked by `checked_value`
+(a --set item) or `Bound.problem` (a number read elsewhere); the `--set` keys themselves
+are read by `prismgen.model.overrides`.
 
 A law is a residual r(t, L; v) = 0 between a cable's tension t (N), its length L along its
 route (m) and its values v (tension, stiffness, rest_length, length; SI). The functions are
