@@ -19,8 +19,6 @@ from prismgen.model.registry import shipped_topology_paths
 # rig's motors drive, and the passives, springs on the rig.
 ACTIVE = ("a1", "a2", "a3")
 PASSIVE = ("p1", "p2", "p3")
-# The rig's actuation of the paper robot: actives held at their lengths, passives springs.
-RIG = {**{f"{a}.law": "length" for a in ACTIVE}, **{f"{p}.law": "spring" for p in PASSIVE}}
 NODE_ORDER = ("n01", "n02", "n03", "n11", "n12", "n13", "n1a", "n1b", "n1c", "n21", "n22", "n23")
 
 

@@ -17,8 +17,9 @@ import numpy as np
 from scipy.optimize import least_squares, lsq_linear
 
 from prismgen.api import Robot
+from prismgen.model.overrides import rig_actuation
 from prismgen.paper import data as paperdata
-from prismgen.paper.data import ACTIVE, PASSIVE, RIG, paper_topology_path
+from prismgen.paper.data import ACTIVE, PASSIVE, paper_topology_path
 from prismgen.paper.robot import PaperRobot
 from prismgen.reference import diagnosis as D
 from prismgen.reference.text import STATISTIC, conclusion, render
@@ -190,7 +191,7 @@ def stability_study(robot: Robot, base) -> dict:
         "tension actives, constant passives (the paper's model)": {},
         "length-held actives, constant passives": {f"{a}.law": "length" for a in ACTIVE},
         "tension actives, spring passives": {f"{p}.law": "spring" for p in PASSIVE},
-        "length-held actives, spring passives (the rig)": RIG,
+        "length-held actives, spring passives (the rig)": rig_actuation(robot.topology),
     }
     out = {}
     for name, over in cases.items():
@@ -435,7 +436,7 @@ def motion_study(
     robot: Robot, base, mode: str, rng: np.random.Generator, exact_every: int = 1
 ) -> dict:
     """Forward motion, then the paper's validation: plate positions -> inverse problem."""
-    over = RIG if mode == "length" else {}
+    over = rig_actuation(robot.topology) if mode == "length" else {}
     start = robot.solve(over, guess=base) if over else base
     times, rows = motion_rows(mode, start.inputs)
     t0 = time.perf_counter()

@@ -57,10 +57,11 @@ from scipy.spatial import ConvexHull, QhullError
 
 import prismgen
 from prismgen.api import Robot
-from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
+from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError, SchemaError
 from prismgen.formfind import finder as formfind
 from prismgen.formfind.families import settle
 from prismgen.model import families, schema
+from prismgen.model.overrides import rig_actuation
 from prismgen.model.schema import STRICT
 from prismgen.safeio import atomic_write_text
 from prismgen.statics import batch
@@ -97,7 +98,7 @@ FLOAT_DIGITS = 10  # significant digits in designs.csv (rows agree across machin
 WORKSPACE_STEPS = 4  # continuation steps from the equilibrium to each servo grid point
 
 
-class SweepSpecError(schema.SchemaError):
+class SweepSpecError(SchemaError):
     exit_code = EXIT_BAD_INPUT
 
 
@@ -383,7 +384,7 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     act = formfind.resolve_actuation(topology, options["actuation"])
     row["actuation"] = act
     res = robot.solve()
-    overrides = formfind.rig_overrides(topology) if act == "rig" else {}
+    overrides = rig_actuation(topology) if act == "rig" else {}
     base = robot.solve(overrides=overrides, guess=res) if (overrides and res.converged) else res
     converged = bool(res.converged and base.converged)
     row["converged"] = converged
@@ -394,7 +395,7 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     st = base.stability
     row["stable"] = bool(st.stable) if st is not None else None
     row["min_eigenvalue"] = float(st.min_eigenvalue) if st is not None else math.nan
-    report = clearance(topology, base.nodes, bar_radius_m=formfind.bar_radius(topology))
+    report = clearance(topology, base.nodes)
     row["min_clearance_m"] = _or_nan(report.get("min_bar_bar_m"))
     row["min_bar_wire_m"] = _or_nan(report.get("min_bar_wire_m"))
     row["bar_collisions"] = len(formfind._bar_collisions(report))
@@ -683,7 +684,7 @@ def run_sweep(
     plots: bool = True,
 ) -> SweepSummary:
     """Run (or resume) a sweep; see the module's docstring."""
-    from prismgen.cli.checks import output_folder
+    from prismgen.safeio import atomic_write_text, output_folder
 
     if backend not in ("numpy", "numba"):
         raise PrismgenError(f"backend must be numpy or numba, got {backend!r}")

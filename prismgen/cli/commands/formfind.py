@@ -11,10 +11,10 @@ import argparse
 import json
 import sys
 
-from prismgen.api import parse_set
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK
 from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
 from prismgen.model.loader import dump_topology, without_source
+from prismgen.model.overrides import parse_set
 from prismgen.model.registry import load_any
 from prismgen.safeio import atomic_write_text, check_output_path
 

@@ -23,9 +23,10 @@ import logging
 import math
 import sys
 
-from prismgen.api import Robot, parse_set
+from prismgen.api import Robot
 from prismgen.cli.commands.solve import Progress, read_table
 from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
+from prismgen.model.overrides import parse_set
 from prismgen.safeio import atomic_output, atomic_write_text, check_output_path
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf

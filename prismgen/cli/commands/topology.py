@@ -18,7 +18,7 @@ from prismgen.model.registry import (
     load_any,
 )
 from prismgen.model.topology import Topology
-from prismgen.safeio import atomic_write_text, check_output_path
+from prismgen.safeio import atomic_write_text, check_output_path, parse_number
 
 LENGTH = C.number(1e-3, 100.0, unit="m")
 
@@ -99,17 +99,17 @@ def configure_list(p: argparse.ArgumentParser) -> None:
 def summary(topology: Topology) -> str:
     coords = len(topology.coordinate_names())
     constraints = len(topology.constraint_names())
-    closures = len(topology.closure_bars())
-    unknowns = coords + closures + len(topology.cables)
+    constrained = len(topology.length_constrained_bars())
+    unknowns = coords + constrained + len(topology.cables)
     lines = [
         f"{topology.name}: valid",
         f"  nodes        {len(topology.node_names())}",
-        f"  bars         {len(topology.bars)} ({closures} closing a loop)",
+        f"  bars         {len(topology.bars)} ({constrained} length-constrained)",
         f"  cables       {len(topology.cables)}",
         f"  bodies       {len(topology.bodies)} ({len(topology.free_plates())} free)",
         f"  coordinates  {coords}",
         f"  constraints  {constraints}",
-        f"  unknowns     {unknowns} (coordinates + closure-bar forces + cable tensions)",
+        f"  unknowns     {unknowns} (coordinates + constrained-bar forces + cable tensions)",
         f"  inputs       {', '.join(topology.inputs) if topology.inputs else '(none)'}",
     ]
     if topology.source_sha256:
@@ -127,7 +127,7 @@ def _parse_param(text: str) -> tuple[str, object]:
     key = key.strip()
     if not sep or not key.isidentifier():
         raise PrismgenError(f"--param {text!r}: expected KEY=VALUE with KEY a keyword name")
-    for convert in (int, C.parse_number):
+    for convert in (int, parse_number):
         try:
             v = convert(value)
         except ValueError:

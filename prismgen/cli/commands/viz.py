@@ -30,8 +30,9 @@ from prismgen.cli.commands.solve import (
 )
 from prismgen.errors import SolverInputError
 from prismgen.io import export as X
+from prismgen.model.quantities import MAX_COORDINATE_M
 from prismgen.model.registry import load_any
-from prismgen.safeio import atomic_write_bytes, check_output_path
+from prismgen.safeio import atomic_write_bytes, check_output_path, read_csv, read_input_text
 from prismgen.sim.mjcf import run_export_mjcf
 from prismgen.statics.clearance import clearance, summary
 
@@ -188,9 +189,9 @@ def read_measured(path: str | Path) -> dict[str, list[float]]:
     """
     path = Path(path)
     what = f"measured file {path}"
-    lim = C.MAX_COORDINATE_M
+    lim = MAX_COORDINATE_M
     if path.suffix.lower() == ".csv":
-        table = C.read_csv(path, "measured file", first=("node", "x", "y", "z"))
+        table = read_csv(path, "measured file", first=("node", "x", "y", "z"))
         data: dict[str, list[float]] = {}
         for line, cells in table.rows:
             node = cells[0].strip()
@@ -200,7 +201,7 @@ def read_measured(path: str | Path) -> dict[str, list[float]]:
                 table.number(line, c, v, -lim, lim, unit="m") for c, v in zip("xyz", cells[1:4])
             ]
         return data
-    text = C.read_input_text(path, "measured file")
+    text = read_input_text(path, "measured file")
     try:
         raw = json.loads(text)
         raw = raw.get("nodes", raw) if isinstance(raw, dict) else raw
