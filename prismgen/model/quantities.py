@@ -48,14 +48,17 @@ class CableLaw:
     `partials` returns (dr/dt, dr/dL, (dr/dtension, dr/dstiffness, dr/drest_length, dr/dlength)).
     `fixed_tension(L, ...)` is the tension the law prescribes at length L, or None where the
     law leaves the tension to the statics (a held length). `mjcf`: how MuJoCo realises it,
-    "force" (a motor pulling with t), "spring" (a tendon spring) or "position" (a servo).
+    a kind and the quantities that give its parameters: ("force", "tension") a motor pulling
+    with that tension; ("spring", k, L0) a tendon spring of stiffness k and rest length L0
+    (a position actuator moving L0 where the cable is an input); ("position", L) a servo
+    holding length L where the cable is an input, else a tendon limit at L.
     """
 
     name: str
     controls: str
     needs: tuple[str, ...]
     words: str
-    mjcf: str
+    mjcf: tuple[str, ...]
     residual: Callable
     partials: Callable
     fixed_tension: Callable
@@ -103,7 +106,7 @@ LAW_TABLE: dict[str, CableLaw] = {
         controls="tension",
         needs=("tension",),
         words="tension-controlled",
-        mjcf="force",
+        mjcf=("force", "tension"),
         residual=_tension_residual,
         partials=_tension_partials,
         fixed_tension=_tension_fixed,
@@ -113,7 +116,7 @@ LAW_TABLE: dict[str, CableLaw] = {
         controls="rest_length",
         needs=("stiffness", "rest_length"),
         words="a spring",
-        mjcf="spring",
+        mjcf=("spring", "stiffness", "rest_length"),
         residual=_spring_residual,
         partials=_spring_partials,
         fixed_tension=_spring_fixed,
@@ -123,7 +126,7 @@ LAW_TABLE: dict[str, CableLaw] = {
         controls="length",
         needs=("length",),
         words="held at a length",
-        mjcf="position",
+        mjcf=("position", "length"),
         residual=_length_residual,
         partials=_length_partials,
         fixed_tension=_length_fixed,

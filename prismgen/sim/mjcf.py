@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError
+from prismgen.model.quantities import law
 from prismgen.model.topology import Bar, Body, Cable, Topology
 
 MIN_MASS_KG = 1e-6  # a moving body needs mass: massless bars get this (noted in the model)
@@ -305,35 +306,33 @@ def _cylinder_inertia(mass: float, length: float, diameter: float) -> np.ndarray
 
 
 def cable_models(topology: Topology, options: MjcfOptions) -> dict[str, CableModel]:
-    """Decide each cable's MuJoCo element from its law and whether it is an input."""
+    """Decide each cable's MuJoCo element from its law's realisation (quantities.LAW_TABLE
+    `mjcf`) and whether it is an input."""
     actuated = {item.rpartition(".")[0] for item in topology.inputs}
     out = {}
     for c in topology.cables:
-        if c.law == "tension":
-            out[c.name] = CableModel(c.name, c.law, "motor", float(c.tension_n or 0.0))
-        elif c.law == "spring":
-            k, l0 = c.stiffness_n_per_m, c.rest_length_m
-            if k is None or l0 is None:
-                raise MjcfError(f"cable {c.name}: law spring needs stiffness and rest_length")
-            kind = "spring_actuator" if c.name in actuated else "spring"
-            ctrl = float(l0) if kind == "spring_actuator" else None
-            out[c.name] = CableModel(c.name, c.law, kind, ctrl, float(k), float(l0))
-        else:
-            if c.length_m is None:
-                raise MjcfError(f"cable {c.name}: law length needs a length")
+        kind, *quantities = law(c.law).mjcf
+        values = [c.value(q) for q in quantities]
+        if any(v is None for v in values):
+            raise MjcfError(f"cable {c.name}: law {c.law} needs {' and '.join(quantities)}")
+        values = [float(v) for v in values]
+        if kind == "force":
+            out[c.name] = CableModel(c.name, c.law, "motor", values[0])
+        elif kind == "spring":
+            k, l0 = values
+            element = "spring_actuator" if c.name in actuated else "spring"
+            ctrl = l0 if element == "spring_actuator" else None
+            out[c.name] = CableModel(c.name, c.law, element, ctrl, k, l0)
+        elif kind == "position":
+            (held,) = values
             if c.name in actuated:
                 out[c.name] = CableModel(
-                    c.name,
-                    c.law,
-                    "servo",
-                    float(c.length_m),
-                    options.servo_kp_n_per_m,
-                    float(c.length_m),
+                    c.name, c.law, "servo", held, options.servo_kp_n_per_m, held
                 )
             else:
-                out[c.name] = CableModel(
-                    c.name, c.law, "inextensible", None, None, float(c.length_m)
-                )
+                out[c.name] = CableModel(c.name, c.law, "inextensible", None, None, held)
+        else:
+            raise MjcfError(f"cable {c.name}: law {c.law} has no MuJoCo realisation {kind!r}")
     return out
 
 
