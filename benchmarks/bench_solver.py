@@ -38,6 +38,7 @@ from common import median_time, side_by_side, table  # noqa: E402
 from handwritten import PaperRobotByHand  # noqa: E402
 
 from prismgen.api import Robot  # noqa: E402
+from prismgen.statics import equilibrium  # noqa: E402
 
 PAPER = Path(__file__).resolve().parent.parent / "topologies" / "paper_triangular_2stage.yaml"
 RIG = {
@@ -208,7 +209,7 @@ def main() -> int:
     nodes_w = mod.node_positions(q_w)
     t_cert = median_time(
         lambda: certify(
-            robot._certificate_plan, nodes_w, ours.x[nq + nb :], ours.x[nq : nq + nb], ours.p
+            robot.system.certificate_plan, nodes_w, ours.x[nq + nb :], ours.x[nq : nq + nb], ours.p
         ),
         2001,
     )
@@ -358,7 +359,7 @@ def main() -> int:
 
     def loop_ours():
         for k in range(n_loop):
-            robot._solve_p(p_batch[k], rig.x)
+            equilibrium.solve_inputs(robot.system, p_batch[k], rig.x)
 
     t_loop_h, agree_h = median_run(loop_hand)
     t_loop_g, agree_g = median_run(loop_gen)

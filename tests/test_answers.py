@@ -241,7 +241,7 @@ def test_certificate_fails_on_a_posture_that_is_not_an_equilibrium():
     x = good.x.copy()
     x[mod.COORDINATE_NAMES.index("plate.rot_z")] += 0.02
     cert = certify(
-        rb._certificate_plan,
+        rb.system.certificate_plan,
         mod.node_positions(x[: mod.NQ]),
         x[mod.NQ + mod.NB :],
         x[mod.NQ : mod.NQ + mod.NB],
@@ -411,5 +411,5 @@ def test_a_result_above_the_tolerance_is_never_converged():
     rb = robot("paper_triangular_2stage")
     good = rb.solve()
     claim = S.NewtonResult(good.x.copy(), True, 3, 10 * rb.options.tol, "converged")
-    res = equilibrium._result(rb, claim, good.p.copy(), rb.topology)
+    res = equilibrium.build_result(rb.system, claim, good.p.copy(), rb.topology)
     assert not res.converged and "above the tolerance" in res.reason

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from prismgen import paths
-from prismgen.api import Robot
+from prismgen.api import Robot, load
 from prismgen.errors import PrismgenError
 from prismgen.fast import kernels as fast
 from prismgen.formfind import finder as formfind
@@ -129,7 +129,7 @@ def test_batched_newton_matches_numpy(servo_sweep):
     assert cr.all() and np.array_equal(cr, nc < 1e-8)
     close(xc, xr)
     # anchored (the batch seeded by solved configurations): same anchors, same iteration
-    anchors = batch._anchors(numpy_robot, p_batch, x0, 1e-8, 30)
+    anchors = batch._anchors(numpy_robot.system, p_batch, x0, 1e-8, 30)
     assert anchors is not None and anchors.x.shape[0] >= 10
     xr, cr, _ = batch.newton_batch_numpy(ref, p_batch, x0, 1e-8, 30, anchors)
     xc, nc = comp.newton_batch(x0, p_batch, 1e-8, 30, batch.CHORD_RATE, anchors)
@@ -217,7 +217,7 @@ def test_backend_choice(monkeypatch):
 def test_paper_formulation_stays_numpy():
     from prismgen.paper.robot import PaperRobot
 
-    robot = Robot.load("paper_triangular_2stage", formulation="paper")
+    robot = load("paper_triangular_2stage", formulation="paper")
     assert isinstance(robot, PaperRobot)
     assert not fast.supports(robot.module)
     assert fast.select(robot.module, "auto") is robot.module

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from prismgen.api import Robot
+from prismgen.api import Robot, load
 from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.model.loader import load_topology
 from prismgen.paper import robot as PR
@@ -251,7 +251,7 @@ def test_result_structure(robot, solved):
 
 
 def test_robot_load_dispatches_to_paper_formulation():
-    r = Robot.load(str(PAPER), formulation="paper", regenerate=False)
+    r = load(str(PAPER), formulation="paper", regenerate=False)
     assert isinstance(r, PR.PaperRobot)
 
 

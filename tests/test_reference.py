@@ -224,7 +224,7 @@ def test_calibration_recovers_known_parameters():
     measured = robot.solve({**reference.RIG, **truth}, guess=rig)
     assert measured.converged
     cal = calibrate(
-        robot,
+        robot.system,
         measured.nodes,
         list(truth),
         rig,
@@ -248,7 +248,7 @@ def test_calibration_with_a_tied_parameter_recovers_it():
     assert measured.converged
     tied = {"p.tension": ["p1.tension", "p2.tension", "p3.tension"]}
     cal = calibrate(
-        robot,
+        robot.system,
         measured.nodes,
         ["p.tension", "s.length"],
         base,
@@ -262,7 +262,12 @@ def test_calibration_with_a_tied_parameter_recovers_it():
     assert cal.to_json()["tied"] == tied
     # a bound that cuts the optimum off is reported
     cut = calibrate(
-        robot, measured.nodes, ["p.tension"], base, bounds={"p.tension": (60.0, 400.0)}, tied=tied
+        robot.system,
+        measured.nodes,
+        ["p.tension"],
+        base,
+        bounds={"p.tension": (60.0, 400.0)},
+        tied=tied,
     )
     assert cut.at_bound == ["p.tension"] and cut.values["p.tension"] == pytest.approx(60.0)
 

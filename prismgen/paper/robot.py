@@ -1,7 +1,7 @@
 """The paper's robot solved with the paper's own equations (CE1-CE6), at run time.
 
 Loads the module that prismgen.symbolic.paper printed (never sympy) and solves it with
-the same solver and result objects as prismgen.api.Robot. `compare` solves both
+the same solver and result objects as the general formulation (prismgen.statics). `compare` solves both
 formulations side by side.
 """
 
@@ -13,6 +13,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.fast import kernels as fast
 from prismgen.model.paper_names import (
     BAR_ENDS,
     CABLE_NAMES,
@@ -33,7 +34,9 @@ from prismgen.model.paper_names import (
     _check,
 )
 from prismgen.model.topology import Topology
+from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
+from prismgen.statics.system import System
 
 
 def _rot_np(angles) -> np.ndarray:
@@ -56,7 +59,8 @@ class PaperRobot:
     """The paper's robot solved with the paper's own equations (CE1-CE6).
 
     Same solver (prismgen.statics.solver.newton, with its Levenberg-Marquardt fallback) and the
-    same result objects as prismgen.api.Robot; `x` of a result is the paper's q.
+    same result objects as prismgen.api.Robot; `x` of a result is the paper's q. A PaperRobot
+    is the `model` of its results (it computes their nodes, cables and bars).
     """
 
     formulation = "paper"
@@ -255,26 +259,68 @@ class PaperRobot:
     def _result(
         self, res: S.NewtonResult, p: np.ndarray, literal: bool = False
     ) -> S.EquilibriumResult:
-        mod, topo = self.module, self.topology
         x = res.x
+        q = x[:18]
+        _, cables = self.posture(x, p)
+        v = dict(zip(INPUT_NAMES, p, strict=True))
+        slack = sorted(c for c, st in cables.items() if st.tension_n < -1e-9)
+        reason = res.reason
+        if res.converged:
+            reason = f"{res.reason}; {STABILITY_NOTE}"
+            if slack:
+                reason = "converged, but cables " + ", ".join(slack) + " are slack (tension <= 0); "
+                reason += STABILITY_NOTE
+        coords = {
+            GENERAL_COORDINATE[n]: float(val) for n, val in zip(COORDINATE_NAMES, q, strict=True)
+        }
+        return S.EquilibriumResult(
+            x=x.copy(),
+            p=p.copy(),
+            converged=res.converged,
+            iterations=res.iterations,
+            residual_norm=res.residual_norm,
+            reason=reason,
+            coordinates=coords,
+            nfev=res.nfev,
+            slack=slack,
+            method=res.method,
+            task="paper-literal" if literal else "paper",
+            inputs={n: float(v[n]) for n in ("a1.tension", "a2.tension", "a3.tension")},
+            model=self,
+            topology=self.topology,
+        )
+
+    # -- a result's lazy views (prismgen.statics.solver.PostureModel) -------------
+    def posture(
+        self, x: np.ndarray, p: np.ndarray
+    ) -> tuple[dict[str, np.ndarray], dict[str, S.CableState]]:
+        """Node positions and cable states at the paper's unknowns x, inputs p."""
+        mod, topo = self.module, self.topology
         q = x[:18]
         arr = mod.node_positions(q)
         nodes = {n: arr[i].copy() for i, n in enumerate(mod.NODE_NAMES)}
         lengths = mod.cable_lengths(q)
-        v = dict(zip(INPUT_NAMES, p, strict=True))
-        tension = {c: v[f"{c}.tension"] for c in ("a1", "a2", "a3", "p1", "p2", "p3")}
-        tension["s"] = float(x[21])
+        tension = _tensions(x, p)
         cables = {
             c: S.CableState(topo.cable(c).law, float(lengths[i]), float(tension[c]))
             for i, c in enumerate(CABLE_NAMES)
         }
+        return nodes, cables
+
+    def bar_forces(
+        self, x: np.ndarray, p: np.ndarray, nodes: dict[str, np.ndarray], topology: Topology
+    ) -> dict[str, S.BarState]:
+        """f21..f23 from the unknowns; the bottom bars' mid-bar axial force from their tips'
+        loads (CE1's forces, Eqs. 7-9); positive = compression."""
+        v = dict(zip(INPUT_NAMES, p, strict=True))
+        tension = _tensions(x, p)
         bars = {}
         g = p[0:3]
         tip_weight = (v["m_n"] + 0.5 * v["m_L"]) * g
         for bname, (root, tip) in BAR_ENDS.items():
             if bname in TOP_BAR_FORCE:
                 force = float(x[UNKNOWN_NAMES.index(TOP_BAR_FORCE[bname])])
-            else:  # mid-bar axial force from the tip's loads (CE1's forces, Eqs. 7-9)
+            else:
                 load = tip_weight.copy()
                 for c, route in ROUTES.items():
                     nxt = route[1:] + (route[:1] if c == "s" else ())
@@ -287,32 +333,11 @@ class PaperRobot:
                 e = nodes[tip] - nodes[root]
                 force = float(-load @ (e / np.linalg.norm(e)))
             bars[bname] = S.BarState((root, tip), force)
-        slack = sorted(c for c, st in cables.items() if st.tension_n < -1e-9)
-        reason = res.reason
-        if res.converged:
-            reason = f"{res.reason}; {STABILITY_NOTE}"
-            if slack:
-                reason = "converged, but cables " + ", ".join(slack) + " are slack (tension <= 0); "
-                reason += STABILITY_NOTE
-        coords = {
-            GENERAL_COORDINATE[n]: float(val) for n, val in zip(COORDINATE_NAMES, q, strict=True)
-        }
-        return S.EquilibriumResult(
-            converged=res.converged,
-            iterations=res.iterations,
-            residual_norm=res.residual_norm,
-            reason=reason,
-            x=x.copy(),
-            p=p.copy(),
-            coordinates=coords,
-            kinematics_fn=lambda: (nodes, cables),
-            bars_fn=lambda: bars,
-            stability=None,
-            slack=slack,
-            method=res.method,
-            task="paper-literal" if literal else "paper",
-            inputs={n: float(v[n]) for n in ("a1.tension", "a2.tension", "a3.tension")},
-        )
+        return bars
+
+    def collisions(self, nodes: dict[str, np.ndarray], topology: Topology) -> list[dict]:
+        """Not checked under the paper's formulation (its results report none)."""
+        return []
 
     def paper_coordinates(self, result: S.EquilibriumResult) -> dict[str, float]:
         """The result's unknowns under the paper's names (Section 3.3)."""
@@ -322,6 +347,14 @@ class PaperRobot:
         """|T21|, |T22|, |T23| (Eqs. 11-13) and |T01..03| at a result: CE2 as a check."""
         m = self.module.joint_moments(result.x, result.p)
         return {n: float(np.linalg.norm(m[i])) for i, n in enumerate(MOMENT_NAMES)}
+
+
+def _tensions(x: np.ndarray, p: np.ndarray) -> dict[str, float]:
+    """Every cable's tension: the given ones from p, the saddle's s_s from x."""
+    v = dict(zip(INPUT_NAMES, p, strict=True))
+    tension = {c: v[f"{c}.tension"] for c in ("a1", "a2", "a3", "p1", "p2", "p3")}
+    tension["s"] = float(x[21])
+    return tension
 
 
 def _num(key: str, value) -> float:
@@ -373,9 +406,10 @@ def compare(topology: Topology, regenerate: bool = True) -> dict:
     (Eqs. 19-21's -(m_n + m_L) g; CE2 then fails), and the literal system c1..c22.
     Node differences are paper minus general, in mm.
     """
-    from prismgen.api import Robot
+    from prismgen.symbolic.codegen import load_generated
 
-    general = Robot.from_topology(topology, regenerate=regenerate).solve()
+    module = fast.select(load_generated(topology, "general", regenerate=regenerate))
+    general = equilibrium.solve(System(topology, module))
     robot = PaperRobot.from_topology(topology, regenerate=regenerate)
     out: dict = {"general": _summary(general), "variants": {}}
     variants = {

@@ -26,6 +26,7 @@ from scipy.optimize import least_squares, minimize, minimize_scalar
 from prismgen.api import Robot
 from prismgen.model.topology import Cable, Topology
 from prismgen.paper import data as paperdata
+from prismgen.statics import equilibrium
 
 ACTIVE = ("a1", "a2", "a3")
 PASSIVE = ("p1", "p2", "p3")
@@ -306,9 +307,11 @@ def scan_equilibria(
                 continue
             j = _nearest_ok(ok, i)
             stats["serial"] += 1
-            res = robot._solve_p(p_rows[i].copy(), (x_start if j is None else xs[j]).copy())
+            res = equilibrium.solve_inputs(
+                robot.system, p_rows[i].copy(), (x_start if j is None else xs[j]).copy()
+            )
             if not res.converged and j is not None:
-                res = robot._continuation(xs[j], p_rows[j], p_rows[i].copy())
+                res = equilibrium.continuation(robot.system, xs[j], p_rows[j], p_rows[i].copy())
             if res.converged and check_equilibria(robot, res.x, p_rows[i])[0] < RESIDUAL_CHECK:
                 xs[i], ok[i] = res.x, True
     finally:
@@ -456,7 +459,7 @@ def refine_best(robot, p0, xs, ok, points, col, table, vary, active_n, passive_n
     def solve(r):
         a, q = tensions(r)
         p = setp(p0, _group({"active": a, "passive": q}))
-        res = robot._solve_p(p, xs[k].copy())
+        res = equilibrium.solve_inputs(robot.system, p, xs[k].copy())
         good = res.converged and check_equilibria(robot, res.x, p)[0] < RESIDUAL_CHECK
         post = posture_of(robot, res.x if good else None, p, good)
         cache[r] = post
@@ -521,7 +524,7 @@ def permutations(
     try:
         for k in range(len(rows)):
             if not good[k]:  # the batch has no LM or homotopy: give the full solver a go
-                res = robot._solve_p(p_rows[k].copy(), base_x.copy())
+                res = equilibrium.solve_inputs(robot.system, p_rows[k].copy(), base_x.copy())
                 ok = res.converged
                 if ok and check_equilibria(robot, res.x, p_rows[k])[0] < RESIDUAL_CHECK:
                     x[k], good[k] = res.x, True
@@ -666,9 +669,9 @@ def wiring_study(
         t1, c1 = time.perf_counter(), time.process_time()
         robot.options = dataclasses.replace(robot.options, max_evaluations=WIRING_EVALUATIONS)
         p = robot.input_vector()
-        res = robot._solve_p(p.copy(), base_x.copy())
+        res = equilibrium.solve_inputs(robot.system, p.copy(), base_x.copy())
         if not res.converged:
-            res = robot._solve_p(p.copy(), robot.initial_x())
+            res = equilibrium.solve_inputs(robot.system, p.copy(), robot.initial_x())
         good = res.converged and check_equilibria(robot, res.x, p)[0] < RESIDUAL_CHECK
         post = posture_of(robot, res.x if good else None, p, good)
         entry = {

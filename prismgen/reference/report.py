@@ -380,7 +380,13 @@ def calibration_study(robot: Robot, general, tables: dict, t1: dict, leave_one_o
         details["fits"][name] = {"parameters": params, "tied": tied or {}, "bounds": bounds}
         for col, table in tables.items():
             cal = calibrate(
-                robot, table, params, general, bounds=bounds, leave_one_out=leave_one_out, tied=tied
+                robot.system,
+                table,
+                params,
+                general,
+                bounds=bounds,
+                leave_one_out=leave_one_out,
+                tied=tied,
             )
             e = cal.to_json()
             e["ratio"] = (
@@ -415,7 +421,9 @@ def calibration_study(robot: Robot, general, tables: dict, t1: dict, leave_one_o
     bounds["s.length"] = b_s
     free = {"parameters": params, "bounds": bounds}
     for col, table in tables.items():
-        cal = calibrate(robot, table, params, general, bounds=bounds, leave_one_out=leave_one_out)
+        cal = calibrate(
+            robot.system, table, params, general, bounds=bounds, leave_one_out=leave_one_out
+        )
         e = cal.to_json()
         e["offsets_n"] = {a: cal.values[f"{a}.tension"] - t1["s_a"] for a in ACTIVE}
         e["unidentifiable_direction"] = describe_direction(cal.weakest_direction)

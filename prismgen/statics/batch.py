@@ -1,25 +1,28 @@
-"""Many equilibria at once with the batched generated code (`Robot.solve_batch`)."""
+"""Many equilibria at once with the batched generated code (`Robot.solve_batch`).
+
+The functions take the statics model value (prismgen.statics.system.System).
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.linalg
 
 from prismgen.statics import solver as S
-
-if TYPE_CHECKING:
-    from prismgen.api import Robot
-
+from prismgen.statics.system import System
 
 PREDICTOR_MIN_BATCH = 8
 CHORD_RATE = 0.25  # a chord step must cut the scaled residual to this fraction or less
 
 
 def solve_batch(
-    robot, p_batch: np.ndarray, x0: np.ndarray, tol: float | None = None, max_iter: int = 30
+    system: System,
+    p_batch: np.ndarray,
+    x0: np.ndarray,
+    tol: float | None = None,
+    max_iter: int = 30,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Newton on many input vectors at once (batched generated code).
 
@@ -29,19 +32,19 @@ def solve_batch(
     (anchors) are solved first; their equilibria, tangents and factorized Jacobians seed
     the rest (`_anchored_batch`). Convergence is judged on the residual alone in every case.
     Springs that would push are solved as slack (as in `solve`); the mask of slack
-    springs, shape (B, NC), is left in `robot.last_batch_slack`.
+    springs, shape (B, NC), is left in `system.last_batch_slack`.
     """
-    mod = robot.module
+    mod = system.module
     p_batch = np.array(np.atleast_2d(p_batch), dtype=float)
     orig = p_batch.copy()
     b = p_batch.shape[0]
     _compiled(mod, b)  # decides the backend for this batch (prismgen.fast.kernels, "auto")
     x0 = np.asarray(x0, dtype=float)
     if x0.ndim == 1 and b >= PREDICTOR_MIN_BATCH:
-        x, conv, norm = _anchored_batch(robot, p_batch, x0, tol, max_iter)
+        x, conv, norm = _anchored_batch(system, p_batch, x0, tol, max_iter)
     else:
         x = np.broadcast_to(x0, (b, mod.NX)).copy()
-        x, conv, norm = _newton_batch(robot, p_batch, x, tol, max_iter)
+        x, conv, norm = _newton_batch(system, p_batch, x, tol, max_iter)
     # springs as a complementarity problem, as in solve: slack exactly when L <= L0
     w0 = orig[:, mod._CP :].reshape(b, mod.NC, 7)
     springs = w0[:, :, 1] > 0.5
@@ -62,9 +65,9 @@ def solve_batch(
             else:
                 p_batch[r, base : base + 7] = orig[r, base : base + 7]
         slack = (slack | make_slack) & ~make_taut
-        xr, cr, nr = _newton_batch(robot, p_batch[rows], x[rows], tol, max_iter)
+        xr, cr, nr = _newton_batch(system, p_batch[rows], x[rows], tol, max_iter)
         x[rows], conv[rows], norm[rows] = xr, cr, nr
-    robot.last_batch_slack = slack
+    system.last_batch_slack = slack
     return x, conv, norm
 
 
@@ -78,10 +81,10 @@ def row_scales(mod, p_batch: np.ndarray) -> np.ndarray:
 
 
 def _newton_batch(
-    robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int, anchors=None
+    system: System, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int, anchors=None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    mod = robot.module
-    tol = tol or robot.options.tol
+    mod = system.module
+    tol = tol or system.options.tol
     if _compiled(mod, x.shape[0]):  # compiled kernels (prismgen.fast.kernels): the same iteration
         x, norm = mod.newton_batch(x, p_batch, tol, max_iter, CHORD_RATE, anchors)
         return x, norm < tol, norm
@@ -121,15 +124,15 @@ class Anchors:
         return out
 
 
-def _anchors(robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int):
+def _anchors(system: System, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int):
     """Anchors for a batch from one start: rows spread evenly through the batch (one per
     ANCHOR_EVERY, at most MAX_ANCHORS, the first row always), solved by Newton from the
     start, with their factorized Jacobians and tangents; None if none converged."""
-    mod = robot.module
+    mod = system.module
     b = p_batch.shape[0]
     m = min(MAX_ANCHORS, max(1, b // ANCHOR_EVERY))
     idx = np.unique(np.linspace(0, b - 1, m).round().astype(np.intp))
-    xa, ca, _na = _newton_batch(robot, p_batch[idx], x[idx], tol, max_iter)
+    xa, ca, _na = _newton_batch(system, p_batch[idx], x[idx], tol, max_iter)
     cols = np.flatnonzero(np.any(p_batch != p_batch[0], axis=0))
     span = np.ptp(p_batch[:, cols], axis=0)
     inv_span = np.where(span > 0, 1.0 / np.where(span > 0, span, 1.0), 0.0)
@@ -159,16 +162,16 @@ def _anchors(robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: in
     return Anchors(xa[ok], pa[ok], lu[ok], piv[ok], tangent[ok], cols, inv_span)
 
 
-def _anchored_batch(robot: Robot, p_batch: np.ndarray, x0: np.ndarray, tol, max_iter: int):
+def _anchored_batch(system: System, p_batch: np.ndarray, x0: np.ndarray, tol, max_iter: int):
     """A batch from one start: anchors (`_anchors`) are solved first; every configuration
     then starts from its nearest anchor's tangent predictor x_a + dx/dp (p - p_a) where
     that has a lower residual than x0, with the anchor's factorized Jacobian for its
     first (chord) steps. Without anchors, plain Newton from x0 for all."""
-    mod = robot.module
-    tol = tol or robot.options.tol
+    mod = system.module
+    tol = tol or system.options.tol
     x = np.broadcast_to(x0, (p_batch.shape[0], mod.NX)).copy()
-    anchors = _anchors(robot, p_batch, x, tol, max_iter)
-    return _newton_batch(robot, p_batch, x, tol, max_iter, anchors)
+    anchors = _anchors(system, p_batch, x, tol, max_iter)
+    return _newton_batch(system, p_batch, x, tol, max_iter, anchors)
 
 
 NUMPY_CHUNK = 1024  # rows per block in the NumPy iteration (it keeps an NX x NX matrix per row)

@@ -16,9 +16,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import least_squares
 
-from prismgen.api import Robot
 from prismgen.errors import SolverInputError
+from prismgen.statics import equilibrium
 from prismgen.statics.solver import EquilibriumResult
+from prismgen.statics.system import System
 
 
 def read_nodes_csv(path: str) -> dict[str, np.ndarray]:
@@ -127,15 +128,15 @@ class CalibrationResult:
 class _Problem:
     def __init__(
         self,
-        robot: Robot,
+        system: System,
         measured: Mapping[str, np.ndarray],
         params: Sequence[str],
         start: EquilibriumResult,
         nodes: Sequence[str],
         tied: Mapping[str, Sequence[str]] | None = None,
     ):
-        mod = robot.module
-        self.robot, self.mod = robot, mod
+        mod = system.module
+        self.system, self.mod = system, mod
         self.params = list(params)
         self.pidx: list[list[int]] = []
         for name in self.params:
@@ -157,11 +158,11 @@ class _Problem:
         p = self.p0.copy()
         for k, idx in enumerate(self.pidx):
             p[idx] = theta[k]
-        res = self.robot._solve_warm(self.last, p)
+        res = equilibrium.solve_warm(self.system, self.last, p)
         self.evaluations += 1
         if not res.converged:
             return None
-        out = self.robot._result(res, p, self.robot.topology, stability=False)
+        out = equilibrium.build_result(self.system, res, p, self.system.topology, stability=False)
         self.last = out
         return out
 
@@ -186,7 +187,7 @@ class _Problem:
 
 
 def calibrate(
-    robot: Robot,
+    system: System,
     measured: Mapping[str, np.ndarray],
     params: Sequence[str],
     start: EquilibriumResult,
@@ -203,8 +204,8 @@ def calibrate(
     identifiable when its standard error exceeds half its value's scale or the fit's
     Jacobian is rank deficient along it, and `at_bound` lists those that end on a bound.
     """
-    mod = robot.module
-    fixed = {n for b in robot.topology.bodies if b.kind == "fixed" for n in b.nodes}
+    mod = system.module
+    fixed = {n for b in system.topology.bodies if b.kind == "fixed" for n in b.nodes}
     nodes = [n for n in (nodes or mod.NODE_NAMES) if n in measured and n not in fixed]
     unknown = [n for n in measured if n not in mod.NODE_NAMES]
     if unknown:
@@ -213,7 +214,7 @@ def calibrate(
         raise SolverInputError(
             f"{len(nodes)} measured free nodes cannot determine {len(params)} parameters"
         )
-    prob = _Problem(robot, measured, params, start, nodes, tied)
+    prob = _Problem(system, measured, params, start, nodes, tied)
     theta0 = np.array([float(np.mean(start.p[idx])) for idx in prob.pidx])
     lo = np.array([(bounds or {}).get(n, (0.0, np.inf))[0] for n in params])
     hi = np.array([(bounds or {}).get(n, (0.0, np.inf))[1] for n in params])
@@ -288,7 +289,7 @@ def calibrate(
             rest = [k for k in nodes if k != node]
             # start from the full fit: same optimum basin, fewer solves
             sub = calibrate(
-                robot,
+                system,
                 measured,
                 params,
                 final if final is not None else start,

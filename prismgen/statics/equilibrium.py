@@ -1,8 +1,10 @@
 """Forward equilibrium: one solve, its warm start, continuation, slack springs and the result.
 
-The functions take the `Robot` (prismgen.api) as first argument; `Robot.solve` is the face.
-A result is built once here (`_result`): the balance certificate (prismgen.statics.certificate), the
-minimum-norm forces of statically indeterminate bars, stability, slack and collisions.
+The functions take the statics model value (prismgen.statics.system.System) as first
+argument; `prismgen.api.Robot.solve` is the face. A result is built once here
+(`build_result`): the balance certificate (prismgen.statics.certificate), the
+minimum-norm forces of statically indeterminate bars, stability, slack; its nodes,
+cables, bars and collisions are lazy views computed by the System.
 """
 
 from __future__ import annotations
@@ -11,27 +13,24 @@ import dataclasses
 import functools
 import math
 from collections.abc import Callable, Mapping
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from prismgen.errors import SolverInputError
-from prismgen.model.topology import CABLE_QUANTITIES, LAWS, Topology
-from prismgen.statics import solver as S
-
-if TYPE_CHECKING:
-    from prismgen.api import Robot
-
+from prismgen.model.quantities import CABLE_QUANTITIES, LAWS
 from prismgen.model.rotations import euler_of_rotation_parameters
+from prismgen.model.topology import Topology
+from prismgen.statics import solver as S
 from prismgen.statics.certificate import certify
-from prismgen.statics.clearance import bar_collisions
+from prismgen.statics.system import System
 
-LAW_INPUT_QUANTITY = {"tension": "tension", "length": "length", "spring": "rest_length"}
+GEOMETRY_FIELDS = ("length",)  # bar fields compiled into the generated code (--set BAR.length)
 # bar-force patterns whose loads are below this fraction of the largest count as self-stress
 INDETERMINATE_RCOND = 1e-7
 
 
-def _as_float(key: str, value) -> float:
+def as_float(key: str, value: object) -> float:
+    """A --set value as a finite float, else a clear error (exit 2)."""
     try:
         v = float(value)
     except (TypeError, ValueError):
@@ -53,9 +52,9 @@ OVERRIDE_LIMITS = {
 }
 
 
-def checked_value(key: str, value, kind: str) -> float:
+def checked_value(key: str, value: object, kind: str) -> float:
     """A --set value as a float within OVERRIDE_LIMITS[kind], else a clear error (exit 2)."""
-    v = _as_float(key, value)
+    v = as_float(key, value)
     lo, hi, unit, open_low = OVERRIDE_LIMITS[kind]
     if v < lo or (open_low and v == lo):
         why = {"tension": "a cable cannot push", "mass": "a mass cannot be negative"}
@@ -67,14 +66,152 @@ def checked_value(key: str, value, kind: str) -> float:
     return v
 
 
-def default_equilibrium(robot: Robot) -> S.EquilibriumResult:
-    if robot._default is None:
-        robot._default = robot.solve()
-    return robot._default
+def default_equilibrium(system: System) -> S.EquilibriumResult:
+    """The equilibrium of the file's own inputs (solved once, then remembered)."""
+    if system.default_result is None:
+        system.default_result = solve(system)
+    return system.default_result
+
+
+def effective_topology(
+    system: System,
+    overrides: Mapping[str, object] | None,
+    reference: S.EquilibriumResult | None = None,
+) -> Topology:
+    """The topology with --set overrides applied (laws, values, masses, gravity).
+
+    A law switched without its value takes it from `reference` (or the file's own
+    equilibrium): `a1.law=length` holds a1 at its current length, `p1.law=spring`
+    sets the rest length that reproduces its current tension.
+    """
+    topo = system.topology
+    if not overrides:
+        return topo
+    cables = {c.name: c for c in topo.cables}
+    laws_set: dict[str, str] = {}
+    masses = dict(topo.node_masses)
+    default_mass = topo.default_node_mass_kg
+    gravity = topo.gravity
+    bars = {b.name: b for b in topo.bars}
+    bodies = {b.name: b for b in topo.bodies}
+    nodes = set(topo.node_names())
+    for key, value in overrides.items():
+        if key == "gravity":
+            if isinstance(value, (tuple, list)):
+                parts = list(value)
+            else:
+                parts = str(value).split(",")
+            if len(parts) == 1:
+                mag = checked_value(key, parts[0], "gravity")
+                gravity = (0.0, 0.0, -abs(mag)) if mag else (0.0, 0.0, 0.0)
+            elif len(parts) == 3:
+                gravity = tuple(checked_value(key, v, "gravity") for v in parts)
+            else:
+                raise SolverInputError(f"--set gravity={value!r}: give one number or x,y,z")
+            continue
+        name, dot, field = key.rpartition(".")
+        if not dot:
+            raise SolverInputError(
+                f"--set {key}: unknown key (use CABLE.law, CABLE.tension, NODE.mass, gravity, ...)"
+            )
+        if name in cables:
+            if field == "law":
+                if str(value) not in LAWS:
+                    raise SolverInputError(
+                        f"--set {key}={value}: law must be one of {', '.join(LAWS)}"
+                    )
+                laws_set[name] = str(value)
+            elif field in CABLE_QUANTITIES:
+                v = checked_value(key, value, field)
+                cables[name] = cables[name].with_value(field, v)
+            else:
+                raise SolverInputError(
+                    f"--set {key}: cable {name} has no field {field!r} "
+                    f"(law, {', '.join(CABLE_QUANTITIES)})"
+                )
+        elif field == "mass" and (
+            name in nodes or name in bars or name in bodies or name == "node_masses"
+        ):
+            v = checked_value(key, value, "mass")
+            if name in bars:
+                bars[name] = dataclasses.replace(bars[name], mass_kg=v)
+            elif name in bodies:
+                bodies[name] = dataclasses.replace(bodies[name], mass_kg=v)
+            else:
+                masses[name] = v
+        elif name == "node_masses" and field == "default":
+            default_mass = checked_value(key, value, "mass")
+        elif name in bars and field in GEOMETRY_FIELDS:
+            raise SolverInputError(
+                f"--set {key}: bar lengths are geometry compiled into the generated code; "
+                "apply them with Robot.with_geometry (the CLI's --set does)"
+            )
+        else:
+            raise SolverInputError(
+                f"--set {key}: no cable, node, bar or plate named {name!r} with field {field!r}"
+            )
+    if laws_set:
+        need_ref = any(
+            (law == "length" and cables[c].length_m is None)
+            or (
+                law == "spring"
+                and (cables[c].rest_length_m is None or cables[c].stiffness_n_per_m is None)
+            )
+            for c, law in laws_set.items()
+        )
+        # values given explicitly in the same --set win; missing ones come from a posture
+        explicit = {
+            k.rpartition(".")[0] for k in overrides if k.endswith((".length", ".rest_length"))
+        }
+        need_ref = need_ref or any(
+            c not in explicit
+            and law in ("length", "spring")
+            and system.topology.cable(c).law != law
+            for c, law in laws_set.items()
+        )
+        ref = reference
+        if need_ref and ref is None:
+            ref = default_equilibrium(system)
+            if not ref.converged:
+                raise SolverInputError(
+                    "cannot take the held value of a switched law from the file's own equilibrium: "
+                    f"it did not converge ({ref.reason}); give the value with --set"
+                )
+        for c, law in laws_set.items():
+            cab = dataclasses.replace(cables[c], law=law)
+            if law == "length" and (
+                c not in explicit
+                and (cab.length_m is None or system.topology.cable(c).law != "length")
+            ):
+                cab = cab.with_value("length", ref.cables[c].length_m)
+            if law == "spring":
+                if cab.stiffness_n_per_m is None:
+                    raise SolverInputError(f"--set {c}.law=spring needs {c}.stiffness")
+                if c not in explicit and (
+                    cab.rest_length_m is None or system.topology.cable(c).law != "spring"
+                ):
+                    st = ref.cables[c]
+                    cab = cab.with_value(
+                        "rest_length", st.length_m - st.tension_n / cab.stiffness_n_per_m
+                    )
+            if law == "tension" and cab.tension_n is None:
+                if ref is None:
+                    ref = reference or default_equilibrium(system)
+                cab = cab.with_value("tension", max(ref.cables[c].tension_n, 0.0))
+            cables[c] = cab
+    return dataclasses.replace(
+        topo,
+        cables=tuple(cables[c.name] for c in topo.cables),
+        bars=tuple(bars[b.name] for b in topo.bars),
+        bodies=tuple(bodies[b.name] for b in topo.bodies),
+        node_masses=masses,
+        default_node_mass_kg=default_mass,
+        gravity=gravity,
+    )
 
 
 def solve(
-    robot,
+    system: System,
     overrides: Mapping[str, object] | None = None,
     guess: S.EquilibriumResult | np.ndarray | None = None,
     topology: Topology | None = None,
@@ -86,44 +223,44 @@ def solve(
     inputs from `guess` (a previous result) when given. Slack springs are re-solved
     as slack (zero tension) and listed in `slack`.
     """
-    fast = topology is None and _fast_inputs(robot, overrides)
+    fast = topology is None and _fast_inputs(system, overrides)
     if fast is not None and fast is not False:
-        topo, p = robot.topology, fast
+        topo, p = system.topology, fast
     else:
         ref = guess if isinstance(guess, S.EquilibriumResult) else None
-        topo = topology or robot.effective_topology(overrides, ref)
-        p = robot.input_vector(topo)
+        topo = topology or effective_topology(system, overrides, ref)
+        p = system.input_vector(topo)
     jac0 = None
     if isinstance(guess, S.EquilibriumResult):
-        x0, jac0 = _warm_start(robot, guess, p)
+        x0, jac0 = _warm_start(system, guess, p)
     elif guess is not None:
         x0 = np.asarray(guess, dtype=float)
     else:
-        x0 = robot.initial_x(topo)
+        x0 = system.initial_x(topo)
     res = None
     if guess is None and topology is None and overrides and _switches_laws(overrides):
         # a law switched to the value it has at the file's own equilibrium: that
         # equilibrium solves the switched problem; start there
-        base = robot.default_equilibrium()
+        base = default_equilibrium(system)
         if base.converged and base.p.shape == p.shape:
-            res = _solve_p(robot, p, base.x.copy())
+            res = solve_inputs(system, p, base.x.copy())
             if not res.converged:
                 res = None
     if res is None:
-        res = _solve_p(robot, p, x0, jac0)
+        res = solve_inputs(system, p, x0, jac0)
     if not res.converged and isinstance(guess, S.EquilibriumResult) and guess.converged:
-        res = _continuation(robot, guess.x, guess.p, p)
+        res = continuation(system, guess.x, guess.p, p)
     elif not res.converged and guess is None and overrides:
         # a cold start for changed inputs: continue from the file's own equilibrium
-        base = robot.default_equilibrium()
+        base = default_equilibrium(system)
         if base.converged and base.p.shape == p.shape:
-            cont = _continuation_laws(robot, base.x, base.p, p)
+            cont = _continuation_laws(system, base.x, base.p, p)
             if cont.converged:
                 res = cont
             else:
                 res.reason += f"; from the file's own equilibrium: {cont.reason}"
-    res, p, slack = _settle_slack(robot, res, p, lambda pp, xx: _solve_p(robot, pp, xx))
-    return _result(robot, res, p, topo, stability=stability, extra_slack=slack)
+    res, p, slack = settle_slack(system, res, p, functools.partial(solve_inputs, system))
+    return build_result(system, res, p, topo, stability=stability, extra_slack=slack)
 
 
 def _switches_laws(overrides: Mapping[str, object]) -> bool:
@@ -131,7 +268,7 @@ def _switches_laws(overrides: Mapping[str, object]) -> bool:
 
 
 def _continuation_laws(
-    robot, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
+    system: System, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
 ) -> S.NewtonResult:
     """Continuation from a solved point to new inputs, laws switched first.
 
@@ -140,8 +277,8 @@ def _continuation_laws(
     start posture, so the start still solves the switched problem; then the values
     move to p_end's.
     """
-    mod = robot.module
-    sel = robot._law_selectors
+    mod = system.module
+    sel = system.law_selectors
     p_mid = p_start.copy()
     p_mid[sel] = p_end[sel]
     w_old = p_start[mod._CP :].reshape(mod.NC, 7)
@@ -160,17 +297,17 @@ def _continuation_laws(
             p_mid[base + 4] = w_new[c, 4]
             p_mid[base + 5] = lengths[c] - t_start[c] / w_new[c, 4]
     x0 = x_start.copy()
-    first = _solve_p(robot, p_mid, x0)
+    first = solve_inputs(system, p_mid, x0)
     if not first.converged:
         first.reason = f"switching the laws at the start posture: {first.reason}"
         return first
     if np.array_equal(p_mid, p_end):
         return first
-    return _continuation(robot, first.x, p_mid, p_end)
+    return continuation(system, first.x, p_mid, p_end)
 
 
-def _settle_slack(
-    robot, res: S.NewtonResult, p: np.ndarray, resolve: Callable
+def settle_slack(
+    system: System, res: S.NewtonResult, p: np.ndarray, resolve: Callable
 ) -> tuple[S.NewtonResult, np.ndarray, list[str]]:
     """Springs as a complementarity problem: slack exactly when L <= L0.
 
@@ -179,7 +316,7 @@ def _settle_slack(
     spring again. Repeats until no spring changes (or gives up, saying so).
     `resolve(p, x0) -> NewtonResult`. Returns the result, its inputs and the slack list.
     """
-    mod = robot.module
+    mod = system.module
     orig = p.copy()
     p = p.copy()
     w0 = orig[mod._CP :].reshape(mod.NC, 7)
@@ -215,15 +352,15 @@ def _settle_slack(
     return res, p, [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
 
 
-def _fast_inputs(robot: Robot, overrides) -> np.ndarray | bool | None:
+def _fast_inputs(
+    system: System, overrides: Mapping[str, object] | None
+) -> np.ndarray | bool | None:
     """p for overrides that only change cable values of the file's laws (no copies)."""
-    if robot._p0 is None:
-        robot._p0 = robot.input_vector(robot.topology)
     if not overrides:
-        return robot._p0.copy()
-    p = robot._p0.copy()
+        return system.base_inputs.copy()
+    p = system.base_inputs.copy()
     for key, value in overrides.items():
-        idx = robot._input_index.get(key)
+        idx = system.input_index.get(key)
         if idx is None or key.endswith(".law") or key.rpartition(".")[2] not in CABLE_QUANTITIES:
             return False
         p[idx] = checked_value(key, value, key.rpartition(".")[2])
@@ -231,7 +368,7 @@ def _fast_inputs(robot: Robot, overrides) -> np.ndarray | bool | None:
 
 
 def _warm_start(
-    robot, guess: S.EquilibriumResult, p: np.ndarray
+    system: System, guess: S.EquilibriumResult, p: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """Start from a previous solution; with its Jacobian when the laws are the same
     (the first Newton step is then a chord step with it: a tangent predictor)."""
@@ -239,11 +376,11 @@ def _warm_start(
     if (
         guess.predictor_jacobian is not None
         and guess.p.shape == p.shape
-        and np.array_equal(guess.p[robot._law_selectors], p[robot._law_selectors])
+        and np.array_equal(guess.p[system.law_selectors], p[system.law_selectors])
     ):
         return x, guess.predictor_jacobian
     # tensions fixed by the new law values start at those values
-    mod = robot.module
+    mod = system.module
     w = p[mod._CP :].reshape(mod.NC, 7)
     t = x[mod.NQ + mod.NB :]
     fixed = w[:, 0] > 0.5
@@ -251,12 +388,14 @@ def _warm_start(
     return x, None
 
 
-def _solve_warm(robot: Robot, guess: S.EquilibriumResult, p: np.ndarray) -> S.NewtonResult:
-    return _solve_p(robot, p, *_warm_start(robot, guess, p))
+def solve_warm(system: System, guess: S.EquilibriumResult, p: np.ndarray) -> S.NewtonResult:
+    """Newton at inputs p from a previous result (with its Jacobian as the predictor when
+    the laws are the same)."""
+    return solve_inputs(system, p, *_warm_start(system, guess, p))
 
 
-def _fun(robot: Robot, p: np.ndarray) -> Callable:
-    mod = robot.module
+def _fun(system: System, p: np.ndarray) -> Callable:
+    mod = system.module
 
     def fun(x):
         return mod.residual_and_jacobians(x, p)
@@ -264,39 +403,40 @@ def _fun(robot: Robot, p: np.ndarray) -> Callable:
     return fun
 
 
-def _solve_p(
-    robot, p: np.ndarray, x0: np.ndarray, jac0: np.ndarray | None = None
+def solve_inputs(
+    system: System, p: np.ndarray, x0: np.ndarray, jac0: np.ndarray | None = None
 ) -> S.NewtonResult:
-    """Newton, then homotopy from the guess, then LM, under one evaluation budget."""
-    mod = robot.module
+    """Newton at inputs p from x0, then homotopy from the guess, then LM, under one
+    evaluation budget (prismgen.statics.solver.solve_robust). No slack springs, no result."""
+    mod = system.module
     return S.solve_robust(
-        _fun(robot, p),
+        _fun(system, p),
         x0,
         S.row_scale(mod, p),
-        robot.options,
+        system.options,
         mod.NQ,
         residual=lambda x: mod.residual(x, p),
         jac0=jac0,
     )
 
 
-def _continuation(
-    robot, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
+def continuation(
+    system: System, x_start: np.ndarray, p_start: np.ndarray, p_end: np.ndarray
 ) -> S.NewtonResult:
     """Step the inputs from a solved point to the target (prismgen.statics.solver.continuation)."""
     return S.continuation(
-        functools.partial(_fun, robot),
-        lambda p: S.row_scale(robot.module, p),
+        functools.partial(_fun, system),
+        functools.partial(S.row_scale, system.module),
         x_start,
         p_start,
         p_end,
-        robot.options,
-        robot.module.NQ,
+        system.options,
+        system.module.NQ,
     )
 
 
-def _result(
-    robot,
+def build_result(
+    system: System,
     res: S.NewtonResult,
     p: np.ndarray,
     topo: Topology,
@@ -304,42 +444,26 @@ def _result(
     extra_slack: list[str] | None = None,
     task: str = "solve",
 ) -> S.EquilibriumResult:
-    mod = robot.module
+    """The EquilibriumResult of a Newton result at inputs p for topology `topo`: rotations
+    made canonical, minimum-norm bar forces, the balance certificate, stability (when
+    asked), the actuated inputs, plate Euler angles and the reason in words."""
+    mod = system.module
     indeterminate, n_selfstress = "", 0
     if res.converged:
-        res = _canonical_rotations(robot, res)
+        res = _canonical_rotations(system, res)
     if res.converged and mod.NB:
-        res, indeterminate, n_selfstress = _minimum_norm_forces(robot, res, p)
-    x = res.x.copy()
-    xk = x.copy()  # the lazy parts below keep their own copy (result.x may be changed)
-    q = xk[: mod.NQ]
-    t = xk[mod.NQ + mod.NB :]
-    laws = _laws(robot, p)
-
-    @functools.cache
-    def kinematics():
-        nodes_arr, lengths = mod.node_positions_and_cable_lengths(q)
-        nodes = dict(zip(mod.NODE_NAMES, nodes_arr))
-        cables = {
-            c: S.CableState(law, length, tension)
-            for c, law, length, tension in zip(mod.CABLE_NAMES, laws, lengths.tolist(), t.tolist())
-        }
-        return nodes, cables
-
-    lam = xk[mod.NQ : mod.NQ + mod.NB]
-    p_copy = p.copy()
-
-    def bars():
-        return _bar_forces(robot, kinematics()[0], t, lam, p_copy, topo)
-
+        res, indeterminate, n_selfstress = _minimum_norm_forces(system, res, p)
+    x = res.x
+    q = x[: mod.NQ]
+    t = x[mod.NQ + mod.NB :]
     cert = None
     converged, reason = res.converged, res.reason
-    if converged and res.residual_norm >= robot.options.tol:
+    if converged and res.residual_norm >= system.options.tol:
         converged = False
-        reason = f"residual {res.residual_norm:.3g} above the tolerance {robot.options.tol:g}"
+        reason = f"residual {res.residual_norm:.3g} above the tolerance {system.options.tol:g}"
     if converged:
         nodes_arr = mod.node_positions(q)
-        cert = certify(robot._certificate_plan, nodes_arr, t, xk[mod.NQ : mod.NQ + mod.NB], p)
+        cert = certify(system.certificate_plan, nodes_arr, t, x[mod.NQ : mod.NQ + mod.NB], p)
         if not cert.passed:
             converged = False
             reason = (
@@ -356,19 +480,22 @@ def _result(
         stab = S.stability(mod, x, p, jac=jac)
     slack = sorted(set(extra_slack or []))
     inputs = {}
-    actuated = robot._actuated_inputs_cached(topo)
-    for name in actuated:
+    held_lengths = None
+    for name in system.actuated_inputs(topo):
         cable, _, qty = name.rpartition(".")
-        i = robot._input_index.get(name)
+        i = system.input_index.get(name)
         inputs[name] = float(p[i]) if i is not None else float("nan")
         if qty == "length" and not res.converged:
             # at an equilibrium the route length equals the held length (to the
             # tolerance); elsewhere report where the wire actually is
-            inputs[name] = kinematics()[1][cable].length_m
+            if held_lengths is None:
+                lengths = mod.node_positions_and_cable_lengths(q)[1]
+                held_lengths = dict(zip(mod.CABLE_NAMES, lengths.tolist()))
+            inputs[name] = held_lengths[cable]
     pushing = list(cert.pushing) if cert is not None else []
     coords = dict(zip(mod.COORDINATE_NAMES, q.tolist()))
     if mod.PLATE_NAMES:  # the plates' x-y-z Euler angles, derived from their rotations
-        for pl, col in zip(mod.PLATE_NAMES, robot._rotation_columns):
+        for pl, col in zip(mod.PLATE_NAMES, system.rotation_columns):
             angles = euler_of_rotation_parameters(*q[col : col + 3].tolist())
             for c, v in zip("xyz", angles):
                 coords[f"{pl}.phi_{c}"] = v
@@ -388,42 +515,37 @@ def _result(
         )
     if indeterminate:
         reason += "; " + indeterminate
-    topo_ref = topo
-
-    def collisions():
-        return bar_collisions(topo_ref, kinematics()[0])
-
     return S.EquilibriumResult(
+        x=x.copy(),
+        p=p.copy(),
         converged=res.converged,
         iterations=res.iterations,
         residual_norm=res.residual_norm,
         reason=reason,
-        x=x,
-        p=p.copy(),
         coordinates=coords,
-        kinematics_fn=kinematics,
-        bars_fn=bars,
+        certificate=cert,
         stability=stab,
+        nfev=res.nfev,
         slack=slack,
         method=res.method,
         task=task,
         inputs=inputs,
-        jacobian=jac,
-        predictor_jacobian=jac if jac is not None else res.near_jac,
-        certificate=cert,
         indeterminate=n_selfstress,
         pushing=pushing,
-        collisions_fn=collisions,
+        model=system,
+        topology=topo,
+        jacobian=jac,
+        predictor_jacobian=jac if jac is not None else res.near_jac,
     )
 
 
-def _canonical_rotations(robot: Robot, res: S.NewtonResult) -> S.NewtonResult:
+def _canonical_rotations(system: System, res: S.NewtonResult) -> S.NewtonResult:
     """Rotation parameters past a half turn (|rho| > 4) to their shadow set (same rotation).
 
     The chart is singular only at a full turn; keeping |rho| <= 4 keeps every stored
     posture (and every warm start from it) far from that.
     """
-    cols = robot._rotation_columns
+    cols = system.rotation_columns
     if not cols or all(float(res.x[i : i + 3] @ res.x[i : i + 3]) <= 16.0 for i in cols):
         return res
     x = res.x.copy()
@@ -436,16 +558,16 @@ def _canonical_rotations(robot: Robot, res: S.NewtonResult) -> S.NewtonResult:
 
 
 def _minimum_norm_forces(
-    robot, res: S.NewtonResult, p: np.ndarray
+    system: System, res: S.NewtonResult, p: np.ndarray
 ) -> tuple[S.NewtonResult, str, int]:
-    """Remove a robot-stress among the loop-closing bars from a converged solution.
+    """Remove a self-stress among the loop-closing bars from a converged solution.
 
     When the closure bars' length constraints are dependent (e.g. four bars between two
     plates), the posture is determined but the bar forces are not: the Jacobian is
     singular along a pattern of bar forces that balances itself. Newton then returns
     forces of arbitrary size. Keep the minimum-norm forces and say so.
     """
-    mod = robot.module
+    mod = system.module
     jac = res.jac if res.jac is not None else mod.residual_D_unknowns(res.x, p)
     forces = slice(mod.NQ, mod.NQ + mod.NB)
     a = jac[: mod.NQ, forces]  # generalized forces per unit bar force (linear in them)
@@ -465,11 +587,11 @@ def _minimum_norm_forces(
     x[forces] = lam
     norm = float(np.max(np.abs(mod.residual(x, p) * S.row_scale(mod, p))))
     plural = "s" if k > 1 else ""
-    if not norm < robot.options.tol:
+    if not norm < system.options.tol:
         return (
             res,
             (
-                f"the bar forces are nearly statically indeterminate ({k} near robot-stress "
+                f"the bar forces are nearly statically indeterminate ({k} near self-stress "
                 f"pattern{plural}): the forces reported are ill-conditioned"
             ),
             k,
@@ -478,60 +600,9 @@ def _minimum_norm_forces(
     return (
         out,
         (
-            f"the bar forces are statically indeterminate ({k} robot-stress pattern{plural}): "
+            f"the bar forces are statically indeterminate ({k} self-stress pattern{plural}): "
             "the minimum-norm forces are reported, and the stability report assumes no such "
             "prestress"
         ),
         k,
     )
-
-
-def _laws(robot: Robot, p: np.ndarray) -> list[str]:
-    w = p[robot.module._CP :].reshape(robot.module.NC, 7)
-    return [LAWS[i] for i in np.argmax(w[:, :3], axis=1).tolist()]
-
-
-def _bar_forces(robot: Robot, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:
-    """Axial force at mid-bar (positive = compression), from node equilibrium."""
-    mod = robot.module
-    g = p[0:3]
-    masses = dict(zip(mod.INPUT_NAMES, p))
-    force = {n: masses[f"{n}.mass"] * g for n in mod.NODE_NAMES}
-    for c, cable in enumerate(topo.cables):
-        for a, b in cable.segments():
-            d = nodes[b] - nodes[a]
-            u = d / max(np.linalg.norm(d), 1e-15)
-            force[a] = force[a] + t[c] * u
-            force[b] = force[b] - t[c] * u
-    out: dict[str, S.BarState] = {}
-    closure = {b: i for i, b in enumerate(mod.CLOSURE_NAMES)}
-    children: dict[str, list] = {}
-    for bar in topo.bars:
-        if topo.bar_kind(bar) == "rooted":
-            children.setdefault(bar.ends[0], []).append(bar)
-    load: dict[str, np.ndarray] = {}
-
-    def tip_load(bar) -> np.ndarray:
-        """External force on the bar through its tip node (incl. bars hanging from it)."""
-        if bar.name in load:
-            return load[bar.name]
-        tip = bar.ends[1]
-        f = force[tip].copy()
-        for child in children.get(tip, []):
-            f = f + tip_load(child) + bar_weight(child)
-        load[bar.name] = f
-        return f
-
-    def bar_weight(bar) -> np.ndarray:
-        return masses[f"{bar.name}.mass"] * g
-
-    for bar in topo.bars:
-        a, b = bar.ends
-        e = nodes[b] - nodes[a]
-        e = e / max(np.linalg.norm(e), 1e-15)
-        if bar.name in closure:
-            f = -float(lam[closure[bar.name]])
-        else:
-            f = -float((tip_load(bar) + 0.5 * bar_weight(bar)) @ e)
-        out[bar.name] = S.BarState((a, b), f)
-    return out

@@ -1,7 +1,16 @@
 """Inverse kinematics: chosen inputs become unknowns, targeted coordinates become fixed.
 
-`Robot.ik` is the face; `IKKernel` holds one inverse problem (targets, free inputs) and is
-reused along motions. Springs are handled as a complementarity problem as in `solve`.
+The functions take the statics model value (prismgen.statics.system.System); `Robot.ik`
+is the face. `IKKernel` holds one inverse problem (targets, free inputs) and is reused
+along motions. Springs are handled as a complementarity problem as in `solve`.
+
+"Free" means three different things in prismgen, never more than one here:
+- free inputs (`free_inputs`, the CLI's --free-inputs): the inputs an IK solve moves into
+  the unknowns, one per targeted coordinate (default: the actuated inputs);
+- free plates (`Body.kind == "free"`, `Topology.free_plates()`): plates with a pose of
+  their own (6 coordinates), as opposed to fixed bodies; the plates IK can target;
+- free bars (`Topology.bar_kind(bar) == "free"`): bars held by cables only, both end
+  points coordinates.
 """
 
 from __future__ import annotations
@@ -9,40 +18,43 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Iterable, Mapping
-from typing import TYPE_CHECKING
 
 import numpy as np
+from scipy.linalg.lapack import dgesv
 
 from prismgen.errors import SolverInputError
+from prismgen.model.rotations import mrp_of, rotation_xyz
 from prismgen.model.topology import Topology
 from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
-
-if TYPE_CHECKING:
-    from prismgen.api import Robot
-
-from scipy.linalg.lapack import dgesv
-
-from prismgen.model.rotations import mrp_of, rotation_xyz
+from prismgen.statics.system import System
 
 # d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
 # direction that moves the plate 10^4 times less than the best one is not controllable.
 SINGULAR_RATIO = 1e-4
 
 
-def top_plate(robot: Robot) -> str:
-    plates = robot.module.PLATE_NAMES
+def top_plate(system: System) -> str:
+    """The free plate an IK targets by default: the only one, else the highest in the guess."""
+    plates = system.module.PLATE_NAMES
     if not plates:
-        raise SolverInputError(f"{robot.topology.name} has no free plate to target")
+        raise SolverInputError(f"{system.topology.name} has no free plate to target")
     if len(plates) == 1:
         return plates[0]
-    names = list(robot.module.COORDINATE_NAMES)
-    x0 = robot.initial_x()
+    names = list(system.module.COORDINATE_NAMES)
+    x0 = system.initial_x()
     return max(plates, key=lambda pl: x0[names.index(f"{pl}.z")])
 
 
-def _ik_targets(robot: Robot, target, plate, orientation) -> dict[str, float]:
-    plate = plate or robot.top_plate()
+def ik_targets(
+    system: System,
+    target: Mapping[str, float] | Iterable[float],
+    plate: str | None = None,
+    orientation: Iterable[float] | None = None,
+) -> dict[str, float]:
+    """Coordinate name -> value of an IK target: X,Y,Z of `plate` (default: the top one)
+    or a mapping by name, and the plate's rotation when `orientation` (x-y-z Euler) is given."""
+    plate = plate or top_plate(system)
     if isinstance(target, Mapping):
         targets = {k if "." in k else f"{plate}.{k}": float(v) for k, v in target.items()}
     else:
@@ -58,18 +70,18 @@ def _ik_targets(robot: Robot, target, plate, orientation) -> dict[str, float]:
         for c, v in zip("xyz", rho):
             targets[f"{plate}.rot_{c}"] = float(v)
     for k in targets:
-        if k not in robot.module.COORDINATE_NAMES:
-            raise SolverInputError(f"IK target {k!r} is not a coordinate of {robot.topology.name}")
+        if k not in system.module.COORDINATE_NAMES:
+            raise SolverInputError(f"IK target {k!r} is not a coordinate of {system.topology.name}")
     return targets
 
 
 def ik(
-    robot,
-    target,
+    system: System,
+    target: Mapping[str, float] | Iterable[float],
     overrides: Mapping[str, object] | None = None,
     guess: S.EquilibriumResult | None = None,
     plate: str | None = None,
-    orientation=None,
+    orientation: Iterable[float] | None = None,
     free_inputs: list[str] | None = None,
     first_step: float = 0.25,
 ) -> S.EquilibriumResult:
@@ -81,60 +93,22 @@ def ik(
     targets, the free inputs, the singular values of d(targets)/d(inputs) along the
     equilibrium manifold and whether that map is singular.
     """
-    topo = robot.effective_topology(overrides, guess)
-    targets = _ik_targets(robot, target, plate, orientation)
-    free_inputs = list(free_inputs or robot.actuated_inputs(topo))
+    topo = equilibrium.effective_topology(system, overrides, guess)
+    targets = ik_targets(system, target, plate, orientation)
+    free_inputs = list(free_inputs or system.actuated_inputs(topo))
     if guess is None:
-        guess = robot.solve(topology=topo, stability=False)
+        guess = equilibrium.solve(system, topology=topo, stability=False)
         if not guess.converged:
-            return _ik_fail(
-                robot, guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}"
-            )
-    kernel = IKKernel(robot, topo, list(targets), free_inputs)
+            return _ik_fail(guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}")
+    kernel = IKKernel(system, topo, list(targets), free_inputs)
     if kernel.error:
         raise SolverInputError(kernel.error)
-    return _ik_slack(robot, kernel, guess, np.array(list(targets.values())), first_step)
+    return kernel.solve_settled(guess, np.array(list(targets.values())), first_step)
 
 
-def _ik_slack(robot: Robot, kernel, guess, target: np.ndarray, first_step: float, **kw):
-    """kernel.solve with springs as a complementarity problem (as in solve)."""
-    mod = robot.module
-    res = kernel.solve(guess, target, first_step, **kw)
-    w0 = kernel.p_base[mod._CP :].reshape(mod.NC, 7).copy()
-    orig = kernel.p_base.copy()
-    springs = w0[:, 1] > 0.5
-    if not springs.any():
-        return res
-    slack = np.zeros(mod.NC, dtype=bool)
-    try:
-        for _ in range(2 * mod.NC + 2):
-            if not res.converged:
-                return res
-            t = res.x[mod.NQ + mod.NB :]
-            lengths = mod.cable_lengths(res.x[: mod.NQ])
-            l0 = w0[:, 5]
-            make_slack = springs & ~slack & (t < -1e-9)
-            make_taut = slack & (lengths > l0 + 1e-10)
-            if not (make_slack.any() or make_taut.any()):
-                res.slack = [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
-                return res
-            for c in np.flatnonzero(make_slack | make_taut):
-                base = mod._CP + 7 * c
-                if make_slack[c]:
-                    kernel.p_base[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
-                else:
-                    kernel.p_base[base : base + 7] = orig[base : base + 7]
-            slack = (slack | make_slack) & ~make_taut
-            res = kernel.solve(res, target, 1.0, **kw)
-        res = dataclasses.replace(
-            res, converged=False, reason="the set of slack springs did not settle"
-        )
-        return res
-    finally:
-        kernel.p_base[:] = orig
-
-
-def _ik_fail(robot: Robot, guess, targets, free_inputs, reason) -> S.EquilibriumResult:
+def _ik_fail(
+    guess: S.EquilibriumResult, targets: dict, free_inputs: list[str], reason: str
+) -> S.EquilibriumResult:
     res = dataclasses.replace(guess, converged=False, reason=reason, task="ik")
     res.ik = {
         "targets": targets,
@@ -147,10 +121,10 @@ def _ik_fail(robot: Robot, guess, targets, free_inputs, reason) -> S.Equilibrium
 
 
 def sensitivity(
-    robot, result: S.EquilibriumResult, outputs: list[str], inputs: list[str]
+    system: System, result: S.EquilibriumResult, outputs: list[str], inputs: list[str]
 ) -> np.ndarray:
     """d outputs / d inputs along the equilibrium manifold (Eq. 26 restricted)."""
-    mod = robot.module
+    mod = system.module
     _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
     ii = [mod.INPUT_NAMES.index(n) for n in inputs]
     dx = -np.linalg.lstsq(jx, jp[:, ii], rcond=None)[0]
@@ -158,9 +132,15 @@ def sensitivity(
     return dx[oi]
 
 
-def _ik_report(robot: Robot, res, targets, free_inputs, sens: np.ndarray | None = None) -> dict:
+def _ik_report(
+    system: System,
+    res: S.EquilibriumResult,
+    targets: dict[str, float],
+    free_inputs: list[str],
+    sens: np.ndarray | None = None,
+) -> dict:
     if sens is None:
-        sens = robot.sensitivity(res, list(targets), free_inputs)
+        sens = sensitivity(system, res, list(targets), free_inputs)
     sv = np.linalg.svd(sens, compute_uv=False) if sens.size else np.array([])
     singular = bool(sv.size == 0 or sv[-1] <= SINGULAR_RATIO * sv[0])
     cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
@@ -181,18 +161,18 @@ def _ik_report(robot: Robot, res, targets, free_inputs, sens: np.ndarray | None 
 
 
 def differential_ik(
-    robot,
+    system: System,
     result: S.EquilibriumResult,
     delta_targets: Mapping[str, float] | Iterable[float],
     free_inputs: list[str] | None = None,
     plate: str | None = None,
 ) -> dict[str, float]:
     """The paper's Eq. 29: Delta-inputs for a Delta plate position, at an equilibrium."""
-    mod = robot.module
-    plate = plate or robot.top_plate()
+    mod = system.module
+    plate = plate or top_plate(system)
     if not isinstance(delta_targets, Mapping):
         delta_targets = {f"{plate}.{c}": float(v) for c, v in zip("xyz", delta_targets)}
-    free_inputs = list(free_inputs or robot.actuated_inputs(p=result.p))
+    free_inputs = list(free_inputs or system.actuated_inputs(p=result.p))
     _, jx, jp = mod.residual_and_jacobians(result.x, result.p, True)
     tidx = [mod.UNKNOWN_NAMES.index(k) for k in delta_targets]
     keep = [i for i in range(mod.NX) if i not in tidx]
@@ -209,10 +189,10 @@ class IKKernel:
     """The inverse problem for fixed targeted coordinates and free inputs, reused per step."""
 
     def __init__(
-        self, robot: Robot, topo: Topology, target_keys: list[str], free_inputs: list[str]
-    ):
-        mod = robot.module
-        self.robot, self.topo, self.mod = robot, topo, mod
+        self, system: System, topo: Topology, target_keys: list[str], free_inputs: list[str]
+    ) -> None:
+        mod = system.module
+        self.system, self.topo, self.mod = system, topo, mod
         self.keys, self.free_inputs = target_keys, free_inputs
         self.error = ""
         for name in free_inputs:
@@ -228,7 +208,7 @@ class IKKernel:
             [i for i in range(mod.NX) if i not in set(self.tidx.tolist())], dtype=int
         )
         self.ii = np.array([mod.INPUT_NAMES.index(n) for n in free_inputs], dtype=int)
-        self.p_base = robot.input_vector(topo)
+        self.p_base = system.input_vector(topo)
         # only per-cable inputs free: the gravity and mass columns of d/dp are not needed
         self.jp_mode = "cables" if all(i >= mod._CP for i in self.ii) else True
         self.scale = S.row_scale(mod, self.p_base)
@@ -273,8 +253,8 @@ class IKKernel:
 
         fun_uncounted = fun
         # one evaluation budget for both: bounded time for hopeless targets
-        fun = S.counted(fun, self.robot.options.max_evaluations)
-        residual = S.counted(residual, self.robot.options.max_evaluations, fun.calls)
+        fun = S.counted(fun, self.system.options.max_evaluations)
+        residual = S.counted(residual, self.system.options.max_evaluations, fun.calls)
         z = np.concatenate([guess.x[keep], p[ii]])
         start = guess.x[tidx]
         a = None
@@ -288,7 +268,7 @@ class IKKernel:
             except np.linalg.LinAlgError:
                 a = None
         frac, step, it_total, nr = 0.0, first_step, 0, None
-        opts = self.robot.options
+        opts = self.system.options
         while frac < 1.0 - 1e-12:
             nxt = min(1.0, frac + step)
             state["t"] = start + nxt * (target - start)
@@ -332,9 +312,9 @@ class IKKernel:
                 f"({nr.reason if nr else 'no step'})"
             )
         x, pp = unpack(z)
-        res = equilibrium._result(
-            self.robot,
-            S.NewtonResult(x, converged, it_total, norm, reason),
+        res = equilibrium.build_result(
+            self.system,
+            S.NewtonResult(x, converged, it_total, norm, reason, nfev=fun.calls["n"]),
             pp,
             self.topo,
             task="ik",
@@ -348,13 +328,55 @@ class IKKernel:
             except np.linalg.LinAlgError:
                 sens = None
         res.ik = _ik_report(
-            self.robot, res, dict(zip(self.keys, target.tolist())), self.free_inputs, sens
+            self.system, res, dict(zip(self.keys, target.tolist())), self.free_inputs, sens
         )
         if converged and state["last"] is not None:
             res.ik_jacobians = state["last"]
         if converged and res.ik["singular"]:
             res.reason = "converged at a singular configuration: " + res.ik["note"]
         return res
+
+    def solve_settled(
+        self,
+        guess: S.EquilibriumResult,
+        target: np.ndarray,
+        first_step: float,
+        stability: bool = True,
+    ) -> S.EquilibriumResult:
+        """`solve` with springs as a complementarity problem (as in equilibrium.solve)."""
+        mod = self.mod
+        res = self.solve(guess, target, first_step, stability)
+        w0 = self.p_base[mod._CP :].reshape(mod.NC, 7).copy()
+        orig = self.p_base.copy()
+        springs = w0[:, 1] > 0.5
+        if not springs.any():
+            return res
+        slack = np.zeros(mod.NC, dtype=bool)
+        try:
+            for _ in range(2 * mod.NC + 2):
+                if not res.converged:
+                    return res
+                t = res.x[mod.NQ + mod.NB :]
+                lengths = mod.cable_lengths(res.x[: mod.NQ])
+                l0 = w0[:, 5]
+                make_slack = springs & ~slack & (t < -1e-9)
+                make_taut = slack & (lengths > l0 + 1e-10)
+                if not (make_slack.any() or make_taut.any()):
+                    res.slack = [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
+                    return res
+                for c in np.flatnonzero(make_slack | make_taut):
+                    base = mod._CP + 7 * c
+                    if make_slack[c]:
+                        self.p_base[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+                    else:
+                        self.p_base[base : base + 7] = orig[base : base + 7]
+                slack = (slack | make_slack) & ~make_taut
+                res = self.solve(res, target, 1.0, stability)
+            return dataclasses.replace(
+                res, converged=False, reason="the set of slack springs did not settle"
+            )
+        finally:
+            self.p_base[:] = orig
 
 
 def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:

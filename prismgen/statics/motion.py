@@ -1,24 +1,25 @@
-"""Motions: warm-started sequences of forward solves or inverse solves (`Robot.motion`)."""
+"""Motions: warm-started sequences of forward solves or inverse solves (`Robot.motion`).
+
+`motion` takes the statics model value (prismgen.statics.system.System).
+"""
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Mapping
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from prismgen.errors import PrismgenError, SolverInputError
-from prismgen.model.topology import CABLE_QUANTITIES, Topology
-from prismgen.statics import solver as S
-
-if TYPE_CHECKING:
-    from prismgen.api import Robot
-
 from prismgen.statics import equilibrium, ik
+from prismgen.statics import solver as S
+from prismgen.statics.system import System
+
+Step = Callable[[S.EquilibriumResult, Mapping[str, float]], S.EquilibriumResult]
 
 
 def motion(
-    robot,
+    system: System,
     rows: list[dict[str, float]],
     mode: str,
     overrides: Mapping[str, object] | None = None,
@@ -32,38 +33,38 @@ def motion(
     A step that still fails is returned with converged False and the motion goes on
     from the last good posture.
     """
-    topo = robot.effective_topology(overrides)
-    prev = robot.solve(topology=topo, stability=False)
+    topo = equilibrium.effective_topology(system, overrides)
+    prev = equilibrium.solve(system, topology=topo, stability=False)
     if not prev.converged:
         raise PrismgenError(f"the motion's starting equilibrium did not converge: {prev.reason}")
     if mode == "forward":
         names = list(rows[0]) if rows else []
         for name in names:
-            if name not in robot.module.INPUT_NAMES:
+            if name not in system.module.INPUT_NAMES:
                 raise SolverInputError(f"motion column {name!r} is not an input of {topo.name}")
-        idx = [robot.module.INPUT_NAMES.index(n) for n in names]
-        base_p = robot.input_vector(topo)
+        idx = [system.module.INPUT_NAMES.index(n) for n in names]
+        base_p = system.input_vector(topo)
+        resolve = functools.partial(equilibrium.solve_inputs, system)
 
-        def step(guess, row):
+        def step(guess: S.EquilibriumResult, row: Mapping[str, float]) -> S.EquilibriumResult:
             p = base_p.copy()
             p[idx] = [row[n] for n in names]
-            res, p, slack = equilibrium._settle_slack(
-                robot,
-                equilibrium._solve_warm(robot, guess, p),
-                p,
-                lambda pp, xx: equilibrium._solve_p(robot, pp, xx),
+            res, p, slack = equilibrium.settle_slack(
+                system, equilibrium.solve_warm(system, guess, p), p, resolve
             )
-            return equilibrium._result(robot, res, p, topo, stability=False, extra_slack=slack)
+            return equilibrium.build_result(
+                system, res, p, topo, stability=False, extra_slack=slack
+            )
     elif mode == "inverse":
-        keys = list(ik._ik_targets(robot, rows[0], None, None)) if rows else []
-        kernel = ik.IKKernel(robot, topo, keys, robot.actuated_inputs(topo))
+        keys = list(ik.ik_targets(system, rows[0])) if rows else []
+        kernel = ik.IKKernel(system, topo, keys, system.actuated_inputs(topo))
         if kernel.error:
             raise SolverInputError(kernel.error)
 
-        def step(guess, row):
-            vals = ik._ik_targets(robot, row, None, None)
+        def step(guess: S.EquilibriumResult, row: Mapping[str, float]) -> S.EquilibriumResult:
+            vals = ik.ik_targets(system, row)
             target = np.array([vals[k] for k in keys])
-            return ik._ik_slack(robot, kernel, guess, target, 1.0, stability=False)
+            return kernel.solve_settled(guess, target, 1.0, stability=False)
     else:
         raise SolverInputError(f"motion mode must be forward or inverse, not {mode!r}")
 
@@ -71,11 +72,11 @@ def motion(
     if mode == "forward":
         prev_row = {n: float(base_p[i]) for n, i in zip(names, idx)}
     else:
-        prev_row = {k: float(prev.x[robot.module.UNKNOWN_NAMES.index(k)]) for k in keys}
-        prev_row = _row_like(rows[0], prev_row, robot) if rows else prev_row
+        prev_row = {k: float(prev.x[system.module.UNKNOWN_NAMES.index(k)]) for k in keys}
+        prev_row = _row_like(rows[0], prev_row, system) if rows else prev_row
     results: list[S.EquilibriumResult] = []
     for k, row in enumerate(rows):
-        res = _motion_step(robot, step, prev, prev_row, row, max_depth)
+        res = _motion_step(step, prev, prev_row, row, max_depth)
         results.append(res)
         if res.converged:
             prev, prev_row = res, row
@@ -84,9 +85,9 @@ def motion(
     return results
 
 
-def _row_like(row: Mapping[str, float], values: dict[str, float], robot) -> dict | None:
+def _row_like(row: Mapping[str, float], values: dict[str, float], system: System) -> dict | None:
     """`values` (by coordinate name) keyed like a targets row (x, y, z or full names)."""
-    plate = ik.top_plate(robot)
+    plate = ik.top_plate(system)
     out = {}
     for key in row:
         full = key if "." in key else f"{plate}.{key}"
@@ -96,26 +97,18 @@ def _row_like(row: Mapping[str, float], values: dict[str, float], robot) -> dict
     return out
 
 
-def _motion_step(robot: Robot, step, prev, prev_row, row, depth):
+def _motion_step(
+    step: Step,
+    prev: S.EquilibriumResult,
+    prev_row: Mapping[str, float] | None,
+    row: Mapping[str, float],
+    depth: int,
+) -> S.EquilibriumResult:
     res = step(prev, row)
     if res.converged or prev_row is None or depth == 0:
         return res
     mid = {k: 0.5 * (prev_row[k] + row[k]) for k in row}
-    half = _motion_step(robot, step, prev, prev_row, mid, depth - 1)
+    half = _motion_step(step, prev, prev_row, mid, depth - 1)
     if not half.converged:
         return res
-    return _motion_step(robot, step, half, mid, row, depth - 1)
-
-
-def _apply_inputs(robot: Robot, topo: Topology, row: Mapping[str, float]) -> Topology:
-    out = topo
-    for name, v in row.items():
-        cable, _, qty = name.rpartition(".")
-        try:
-            cab = out.cable(cable)
-        except StopIteration:
-            raise SolverInputError(f"motion column {name!r}: no cable {cable!r}") from None
-        if qty not in CABLE_QUANTITIES:
-            raise SolverInputError(f"motion column {name!r}: {qty!r} is not a cable quantity")
-        out = out.replace_cable(cab.with_value(qty, v))
-    return out
+    return _motion_step(step, half, mid, row, depth - 1)

@@ -7,13 +7,18 @@ an IK solve moves chosen inputs into the unknowns and fixes chosen coordinates.
 
 from __future__ import annotations
 
+import functools
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from types import ModuleType
+from typing import Protocol
 
 import numpy as np
 from scipy.linalg.lapack import dgetrf, dgetrs
+
+from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK
+from prismgen.model.topology import Topology
+from prismgen.statics.certificate import Certificate
 
 LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
 
@@ -31,6 +36,7 @@ class NewtonResult:
     # at x or at an earlier point, possibly of an earlier solve. Every chord step with it
     # cut the residual to 1/10 or less, so it still predicts well; never used for stability
     near_jac: np.ndarray | None = None
+    nfev: int = 0  # residual evaluations (with or without the Jacobian), counted by solve_robust
 
 
 @dataclass
@@ -377,10 +383,12 @@ def solve_robust(
                 jac0=jac0,
             )
             if first.converged:
+                first.nfev = fun.calls["n"]
                 return first
             hom = newton_homotopy(fun, x0, scale, options, n_coordinates=n_coordinates)
             if hom.converged:
                 hom.iterations += first.iterations
+                hom.nfev = fun.calls["n"]
                 return hom
             lm = newton(fun, x0, scale, options, n_coordinates=n_coordinates)
         except BudgetExceeded as exc:
@@ -390,9 +398,15 @@ def solve_robust(
             norm = best.residual_norm if best is not None else math.inf
             why = "; ".join(r.reason for r in done)
             return NewtonResult(
-                x, False, fun.calls["n"], norm, f"{exc} ({why})" if why else str(exc)
+                x,
+                False,
+                fun.calls["n"],
+                norm,
+                f"{exc} ({why})" if why else str(exc),
+                nfev=fun.calls["n"],
             )
     lm.iterations += first.iterations + hom.iterations
+    lm.nfev = fun.calls["n"]
     if not lm.converged:
         lm.reason = f"Newton: {first.reason}; {hom.reason}; {lm.reason}"
     return lm
@@ -436,6 +450,7 @@ def continuation(
                 f"continuation used its {options.max_evaluations} evaluations and stalled at "
                 f"{100 * s:.1f}% of the way to the inputs",
                 "continuation",
+                nfev=options.max_evaluations,
             )
         left -= fun.calls["n"]
         total_it += r.iterations
@@ -453,10 +468,18 @@ def continuation(
                 r.residual_norm,
                 f"continuation stalled at {100 * s:.1f}% of the way to the inputs ({r.reason})",
                 "continuation",
+                nfev=options.max_evaluations - left,
             )
     assert last is not None
     return NewtonResult(
-        last.x, True, total_it, last.residual_norm, "converged", "continuation", jac=last.jac
+        last.x,
+        True,
+        total_it,
+        last.residual_norm,
+        "converged",
+        "continuation",
+        jac=last.jac,
+        nfev=options.max_evaluations - left,
     )
 
 
@@ -543,71 +566,111 @@ class BarState:
         return {"nodes": list(self.nodes), "force": self.force_n}
 
 
-@dataclass
-class EquilibriumResult:
-    """A solve's answer. `converged` False means the posture is NOT an equilibrium."""
+class PostureModel(Protocol):
+    """What a result's lazy views are computed from: the model that solved it
+    (prismgen.statics.system.System; prismgen.paper.robot.PaperRobot for its own results)."""
 
+    def posture(
+        self, x: np.ndarray, p: np.ndarray
+    ) -> tuple[dict[str, np.ndarray], dict[str, CableState]]: ...
+
+    def bar_forces(
+        self, x: np.ndarray, p: np.ndarray, nodes: dict[str, np.ndarray], topology: Topology
+    ) -> dict[str, BarState]: ...
+
+    def collisions(self, nodes: dict[str, np.ndarray], topology: Topology) -> list[dict]: ...
+
+
+@dataclass(eq=False)
+class EquilibriumResult:
+    """A solve's answer, shaped like scipy.optimize.OptimizeResult.
+
+    `x`, `success` (= `converged`: False means the posture is NOT an equilibrium),
+    `status` (an exit code of prismgen.errors: 0 converged and feasible, 1 not converged,
+    3 converged but infeasible), `message` (= `reason`), `nit` (= `iterations`), `nfev`
+    (residual evaluations of the solver run that returned x). The certificate and the
+    stability report are fields; nodes, cables, bars and collisions are lazy views,
+    computed on first access by `model` (the System that solved it) from the solved x and
+    p (copies kept apart from `x` and `p`, which a caller may change).
+    """
+
+    x: np.ndarray
+    p: np.ndarray
     converged: bool
     iterations: int
     residual_norm: float
     reason: str
-    x: np.ndarray
-    p: np.ndarray
     coordinates: dict[str, float]
-    # () -> (nodes: name -> [x, y, z] m, cables: name -> CableState), run on first access
-    kinematics_fn: Callable[[], tuple[dict[str, np.ndarray], dict[str, CableState]]] | None
-    bars_fn: Callable[[], dict[str, BarState]] | None
-    stability: Stability | None
-    slack: list[str]
+    certificate: Certificate | None = None  # the balance certificate, for converged solves
+    stability: Stability | None = None
+    nfev: int = 0
+    slack: list[str] = field(default_factory=list)
     method: str = "newton"
     task: str = "solve"
     inputs: dict[str, float] = field(default_factory=dict)
     ik: dict | None = None
     clearance: dict | None = None
-    certificate: object | None = (
-        None  # prismgen.statics.certificate.Certificate, for converged solves
-    )
     indeterminate: int = 0  # self-stress patterns among the constrained bars (forces not unique)
     pushing: list[str] = field(default_factory=list)  # held-length cables that would push
-    collisions_fn: Callable[[], list[dict]] | None = field(default=None, repr=False)
-    _collisions: list[dict] | None = field(default=None, repr=False)
-
-    _bars: dict[str, BarState] | None = None
-    _kinematics: tuple | None = field(default=None, repr=False)
+    model: PostureModel | None = field(default=None, repr=False)
+    topology: Topology | None = field(default=None, repr=False)  # the (effective) topology solved
     ik_jacobians: tuple | None = field(default=None, repr=False)  # (J_x, J_p) at the solution
     jacobian: np.ndarray | None = field(default=None, repr=False)  # d residual / d x at x
     # d residual / d x at x, or an older one that still made chord steps contract (see
     # NewtonResult.near_jac): the next warm start's predictor only
     predictor_jacobian: np.ndarray | None = field(default=None, repr=False)
 
+    def __post_init__(self) -> None:
+        self._solved = (self.x.copy(), self.p.copy())  # what the lazy views are computed from
+
+    # -- scipy.optimize.OptimizeResult's names ---------------------------------
+    @property
+    def success(self) -> bool:
+        return self.converged
+
+    @property
+    def message(self) -> str:
+        return self.reason
+
+    @property
+    def nit(self) -> int:
+        return self.iterations
+
+    @property
+    def status(self) -> int:
+        """0 converged and feasible, 1 not converged, 3 converged but infeasible (exit codes)."""
+        if not self.converged:
+            return EXIT_NOT_CONVERGED
+        return EXIT_OK if self.feasible else EXIT_INFEASIBLE
+
+    # -- lazy views ---------------------------------------------------------------
+    @functools.cached_property
+    def _posture(self) -> tuple[dict[str, np.ndarray], dict[str, CableState]]:
+        return self.model.posture(*self._solved) if self.model is not None else ({}, {})
+
     @property
     def nodes(self) -> dict[str, np.ndarray]:
         """Every node's position, name -> [x, y, z] in m (computed on first access)."""
-        return self._kinematics_cached()[0]
+        return self._posture[0]
 
     @property
     def cables(self) -> dict[str, CableState]:
         """Every cable's law, route length and tension (computed on first access)."""
-        return self._kinematics_cached()[1]
+        return self._posture[1]
 
-    def _kinematics_cached(self) -> tuple:
-        if self._kinematics is None:
-            self._kinematics = self.kinematics_fn() if self.kinematics_fn else ({}, {})
-        return self._kinematics
-
-    @property
+    @functools.cached_property
     def bars(self) -> dict[str, BarState]:
         """Axial bar forces (computed on first access; positive = compression)."""
-        if self._bars is None:
-            self._bars = self.bars_fn() if self.bars_fn else {}
-        return self._bars
+        if self.model is None:
+            return {}
+        return self.model.bar_forces(*self._solved, self.nodes, self.topology)
 
-    @property
+    @functools.cached_property
     def collisions(self) -> list[dict]:
         """Bar pairs closer than their diameters (computed on first access)."""
-        if self._collisions is None:
-            self._collisions = self.collisions_fn() if self.collisions_fn else []
-        return self._collisions
+        if self.model is None:
+            return []
+        return self.model.collisions(self.nodes, self.topology)
 
     @property
     def feasible(self) -> bool:
@@ -649,6 +712,8 @@ class EquilibriumResult:
             "collisions": self.collisions,
             "indeterminate": self.indeterminate,
             "certificate": self.certificate.to_json() if self.certificate is not None else None,
+            "status": self.status,
+            "nfev": self.nfev,
         }
         if self.ik is not None:
             out["ik"] = self.ik

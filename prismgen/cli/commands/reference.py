@@ -170,7 +170,7 @@ def cmd_calibrate(args) -> int:
     if not start.converged:
         raise SolverInputError(f"the starting equilibrium did not converge: {start.reason}")
     check_measured(robot, measured, start, args.measured)
-    res = calibrate(robot, measured, params, start, leave_one_out=args.leave_one_out)
+    res = calibrate(robot.system, measured, params, start, leave_one_out=args.leave_one_out)
     text = json.dumps(res.to_json(), indent=2) + "\n"
     if args.json == "-":
         print(text, end="")

@@ -11,7 +11,7 @@ import csv
 import json
 import sys
 
-from prismgen.api import Robot, parse_set
+from prismgen.api import Robot, RobotLike, load, parse_set
 from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
 from prismgen.safeio import atomic_output, atomic_write_text
@@ -159,7 +159,7 @@ def overrides_of(args) -> dict:
     return parse_set(C.set_items(args.set))
 
 
-def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
+def result_json(robot: RobotLike, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
     out = res.to_json()
     out["topology"] = robot.topology.name
     out["formulation"] = robot.formulation
@@ -171,15 +171,16 @@ def result_json(robot: Robot, res: EquilibriumResult, bar_radius: float | None =
 
 
 def exit_code(results: list[EquilibriumResult]) -> int:
-    """1 if any result did not converge, else 3 if any posture is infeasible, else 0."""
-    if any(not r.converged for r in results):
-        return EXIT_NOT_CONVERGED
-    if any(not getattr(r, "feasible", True) for r in results):
-        return EXIT_INFEASIBLE
+    """1 if any result did not converge, else 3 if any posture is infeasible, else 0
+    (each result's `status`)."""
+    codes = {r.status for r in results}
+    for code in (EXIT_NOT_CONVERGED, EXIT_INFEASIBLE):
+        if code in codes:
+            return code
     return EXIT_OK
 
 
-def _emit(robot: Robot, res: EquilibriumResult, args, out) -> int:
+def _emit(robot: RobotLike, res: EquilibriumResult, args, out) -> int:
     data = result_json(robot, res, args.bar_radius)
     if args.json:
         text = json.dumps(data, indent=2, allow_nan=True)
@@ -267,7 +268,7 @@ def summary(res: EquilibriumResult, data: dict | None = None) -> str:
 
 def cmd_solve(args) -> int:
     out = _json_out(args)
-    robot = Robot.load(args.file, formulation=args.formulation)
+    robot = load(args.file, formulation=args.formulation)
     overrides = overrides_of(args)
     if args.formulation == "general":
         robot, overrides = robot.with_geometry(overrides)

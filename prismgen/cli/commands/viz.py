@@ -139,9 +139,9 @@ def register(subparsers) -> None:
 
 
 def _topology(args):
-    from prismgen.api import _load_topology
+    from prismgen.model.registry import load_any
 
-    return _load_topology(args.file)
+    return load_any(str(args.file))
 
 
 def _solve(args):
