@@ -1446,13 +1446,16 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
     converged (and its certificate when the runtime gives one), the guess is the
     equilibrium, stability (under the rig actuation for tension-controlled designs),
     bar collisions at the bar diameter, slack cables."""
-    from prismgen.api import Robot
+    from prismgen.fast import kernels as fast
+    from prismgen.statics import equilibrium
     from prismgen.statics.clearance import clearance
+    from prismgen.statics.system import System
+    from prismgen.symbolic.codegen import load_generated
 
     start = time.perf_counter()
     act = resolve_actuation(topology, actuation)
-    robot = Robot.from_topology(topology)
-    res = robot.solve()
+    system = System(topology, fast.select(load_generated(topology, "general")))
+    res = equilibrium.solve(system)
     guess = NodeModel(topology)
     gx = guess.x_of(posture_from_guess(topology))
     gpos = guess.all_positions(gx)
@@ -1464,7 +1467,7 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
         moved = max(float(np.linalg.norm(np.asarray(res.nodes[n]) - gpos[n])) for n in gpos)
         st = res.stability
         if act == "rig":
-            rig = robot.solve(overrides=rig_overrides(topology), guess=res)
+            rig = equilibrium.solve(system, overrides=rig_overrides(topology), guess=res)
             st = rig.stability if rig.converged else None
             if not rig.converged:
                 laws += f" (its solve did not converge: {rig.reason})"

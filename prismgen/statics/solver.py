@@ -74,7 +74,7 @@ def newton(
     x0: np.ndarray,
     scale: np.ndarray,
     options: SolverOptions,
-    free: np.ndarray | None = None,
+    solved: np.ndarray | None = None,
     n_coordinates: int | None = None,
     lm_fallback: bool = True,
     residual=None,
@@ -89,13 +89,13 @@ def newton(
     approximate unscaled Jacobian at x0 (a previous solution's, for a warm start), makes
     the first step a chord step with it (requires `residual`).
 
-    `fun(x) -> (F, J)` with J square in the free unknowns (`free` mask selects
-    the columns solved for; the rest stay at x0). The step is capped at
+    `fun(x) -> (F, J)` with J square in the unknowns solved for (the `solved` mask selects
+    those columns; the rest stay at x0). The step is capped at
     `options.max_step` in the first `n_coordinates` unknowns (the geometry), so that
     Newton walks to the equilibrium nearest the guess instead of jumping basins.
     """
     x = np.array(x0, dtype=float)
-    cols = slice(None) if free is None else np.flatnonzero(free)
+    cols = slice(None) if solved is None else np.flatnonzero(solved)
     n_geom = x.size if n_coordinates is None else n_coordinates
     scale_col = scale[:, None]
 
@@ -105,7 +105,7 @@ def newton(
     def evaluate(xv):
         f, jac = fun(xv)
         last["x"], last["jac"] = xv, jac
-        return f * scale, (jac if free is None else jac[:, cols]) * scale_col
+        return f * scale, (jac if solved is None else jac[:, cols]) * scale_col
 
     def done(xv, iterations, norm):
         jac = last["jac"] if last["x"] is xv else None
@@ -139,7 +139,7 @@ def newton(
                     dx *= options.max_step / big
                 else:  # a non-finite step becomes no step: the residual test below fails
                     dx = np.zeros_like(dx)
-            if free is None:
+            if solved is None:
                 xt = x + dx
             else:
                 xt = x.copy()
@@ -184,7 +184,7 @@ def newton(
         alpha = min(1.0, options.max_step / big) if big > 0 else 1.0
         accepted = False
         for _ in range(options.max_step_halvings):
-            if free is None:
+            if solved is None:
                 xt = x + alpha * dx if alpha != 1.0 else x + dx
             else:
                 xt = x.copy()
