@@ -345,3 +345,16 @@ def test_cache_detects_edits_and_stale_topology(topology, tmp_path):
     codegen.module_path(topology, "paper", tmp_path).write_text(edited)
     with pytest.raises(PrismgenError, match="edited by hand"):
         codegen.load_generated(topology, "paper", regenerate=False, directory=tmp_path)
+
+
+def test_one_load_for_both_formulations():
+    """api.load returns a Robot or a PaperRobot, both offering RobotLike."""
+    general = load(str(PAPER), regenerate=False)
+    paper = load(str(PAPER), formulation="paper", regenerate=False)
+    assert isinstance(general, Robot) and isinstance(paper, PR.PaperRobot)
+    for robot in (general, paper):
+        for name in ("formulation", "options", "topology", "module", "solve", "top_plate"):
+            assert hasattr(robot, name), (robot, name)
+        assert robot.formulation in ("general", "paper")
+    with pytest.raises(SolverInputError):
+        load(str(PAPER), formulation="nonsense")

@@ -521,3 +521,26 @@ def test_ik_reports_the_sensitivity_at_the_solution(paper, paper_eq, actuation):
             compute_uv=False,
         )
         np.testing.assert_allclose(res.ik["singular_values"], exact, rtol=1e-8)
+
+
+def test_result_has_the_shape_of_scipys_optimize_result(paper, paper_eq):
+    """x, success/converged, an exit-code status, message, nit, nfev; the certificate and
+    stability as fields; no callables among the constructor's fields."""
+    import dataclasses
+
+    from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK
+
+    res = paper_eq
+    assert res.success is res.converged is True
+    assert res.status == EXIT_OK and res.message == res.reason and res.nit == res.iterations
+    assert res.nfev >= res.nit > 0
+    assert res.certificate.passed and res.stability is not None
+    for f in dataclasses.fields(res):
+        assert not callable(getattr(res, f.name)) or f.name == "model", f.name
+    data = res.to_json()
+    assert data["status"] == EXIT_OK and data["nfev"] == res.nfev
+    failed = paper.solve({"s.length": 20})
+    assert not failed.success and failed.status == EXIT_NOT_CONVERGED
+    pushing = dataclasses.replace(res, pushing=["a1"])
+    assert pushing.status == EXIT_INFEASIBLE and not pushing.feasible
+    assert pushing.nodes.keys() == res.nodes.keys()  # the views, computed again by its model

@@ -270,7 +270,7 @@ def cmd_solve(args) -> int:
     out = _json_out(args)
     robot = load(args.file, formulation=args.formulation)
     overrides = overrides_of(args)
-    if args.formulation == "general":
+    if isinstance(robot, Robot):  # (the paper formulation has no geometry overrides)
         robot, overrides = robot.with_geometry(overrides)
     res = robot.solve(overrides=overrides)
     return _emit(robot, res, args, out)
