@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'da4c64f0ea14f996570720ef43a698903944f6364d9f76011b0aac8741802
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8ccf07db3b28237f374f82de96fed0b97c63be92b0c6abd3ecdadd22a737e40c'
+GENERATOR_SHA256 = 'ee6a3ed912a56b0bcdfa6dd359e03bd778fa446b082f153f800b442239c97ccf'
 BODY_SHA256 = '109bac9f036f044a45ad24c367e6fe10fb8b48198fb0d58c820f2cc5be7f8a97'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '4f5aaffff51a0f6cbf41b0a4acd5fb7e58cc68e8dda66974c6124fbee908b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8ccf07db3b28237f374f82de96fed0b97c63be92b0c6abd3ecdadd22a737e40c'
+GENERATOR_SHA256 = 'ee6a3ed912a56b0bcdfa6dd359e03bd778fa446b082f153f800b442239c97ccf'
 BODY_SHA256 = 'aa81ac26e961b558ba12fc5fa8990e903b9149e548e676fa4c753d54db319b38'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).

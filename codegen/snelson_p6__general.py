@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'a6f5898579aacba1126c97bb7728b97cdf0593f94e0170b6801ec2efddf36
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8ccf07db3b28237f374f82de96fed0b97c63be92b0c6abd3ecdadd22a737e40c'
+GENERATOR_SHA256 = 'ee6a3ed912a56b0bcdfa6dd359e03bd778fa446b082f153f800b442239c97ccf'
 BODY_SHA256 = 'ce5d4f1b0f729f99837dc08b223e58cf57eb8eda001ef4a69e1e98ccf65962f9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).

@@ -32,7 +32,7 @@ ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
 PASSIVES = ("p1", "p2", "p3")
 
-TOY_LAW = '''
+TOY_LAW = """
 
 def _compliant_residual(t, length, tension, stiffness, rest_length, held):
     return t - stiffness * (length - held)
@@ -56,7 +56,7 @@ LAW_TABLE["compliant"] = CableLaw(
     partials=_compliant_partials,
     fixed_tension=_compliant_fixed,
 )
-'''
+"""
 
 SCRIPT = r"""
 import json, sys
@@ -122,7 +122,9 @@ def test_toy_cable_law_in_one_place(tmp_path):
 
     # the copy of the package, with the toy law added to LAW_TABLE and nowhere else
     site = tmp_path / "site"
-    shutil.copytree(ROOT / "prismgen", site / "prismgen", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(
+        ROOT / "prismgen", site / "prismgen", ignore=shutil.ignore_patterns("__pycache__")
+    )
     for name in ("topologies", "hardware"):
         (site / name).symlink_to(ROOT / name)
     (site / "codegen").mkdir()  # nothing shipped: the copy generates its own modules
