@@ -21,16 +21,16 @@ from __future__ import annotations
 import contextlib
 import csv
 import io
+import math
 import os
 import stat
 import tempfile
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
 from prismgen.errors import PrismgenError, SolverInputError
-from prismgen.model.quantities import Bound
 
 MAX_INPUT_BYTES = 16 * 1024 * 1024  # the largest CSV or JSON input read
 MAX_CELL_CHARS = 256  # a number or a name; nothing longer belongs in one cell
@@ -222,19 +222,17 @@ class CsvTable:
         line: int,
         column: str,
         cell: str,
-        lo: float | None = None,
-        hi: float | None = None,
-        lo_open: bool = False,
-        unit: str = "",
+        problem: Callable[[float], str | None] | None = None,
     ) -> float:
-        """A cell as a finite number in range, or an error naming file, line and column."""
+        """A cell as a finite number, else an error naming file, line and column; `problem`
+        (e.g. a rule-book `Bound(...).problem`) says what else is wrong with a value."""
         try:
             v = parse_number(cell)
         except ValueError:
             raise InputFileError(f"{self.where(line, column)}: {cell!r} is not a number") from None
-        problem = Bound(lo, hi, unit, lo_open).problem(v)
-        if problem:
-            raise InputFileError(f"{self.where(line, column)}: {cell!r} {problem}")
+        why = "is not a finite number" if not math.isfinite(v) else problem(v) if problem else None
+        if why:
+            raise InputFileError(f"{self.where(line, column)}: {cell!r} {why}")
         return v
 
 

@@ -12,7 +12,7 @@ from prismgen.api import Robot
 from prismgen.cli import checks as C
 from prismgen.cli.commands.solve import SET_HELP, load_robot
 from prismgen.errors import SolverInputError
-from prismgen.model.quantities import MAX_COORDINATE_M
+from prismgen.model.quantities import MAX_COORDINATE_M, Bound
 from prismgen.reference import report as reference
 from prismgen.reference.text import summary
 from prismgen.safeio import (
@@ -113,7 +113,7 @@ def read_measured_csv(path: str) -> dict[str, np.ndarray]:
         if node in out:
             raise InputFileError(f"{path}:{line}: node {node!r} is listed twice")
         out[node] = np.array(
-            [table.number(line, c, v, -lim, lim, unit="m") for c, v in zip("xyz", xyz)]
+            [table.number(line, c, v, Bound(-lim, lim, "m").problem) for c, v in zip("xyz", xyz)]
         )
     return out
 
