@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from prismgen.api import Robot
+from prismgen.model.rotations import rot_z
 from prismgen.paper import data as paperdata
 from prismgen.reference import diagnosis as D
 from prismgen.reference import report as reference
@@ -95,7 +96,7 @@ def test_plate_twist_and_symmetry_map(paper):
     topo = robot.topology
     plate = topo.body("plate")
     for angle in (-0.7, 0.0, 0.41):
-        rot = D._rotz(angle)
+        rot = rot_z(angle)
         nodes = {n: rot @ np.asarray(v) + [0.01, -0.02, 1.6] for n, v in plate.nodes.items()}
         assert D.plate_twist(nodes, topo) == pytest.approx(angle, abs=1e-12)
     sigma = D.symmetry_map(topo)
@@ -105,7 +106,7 @@ def test_plate_twist_and_symmetry_map(paper):
     # the symmetry maps bars onto bars, and the model's own equilibrium onto itself
     ends = {frozenset(b.ends) for b in topo.bars}
     assert {frozenset(sigma[n] for n in e) for e in ends} == ends
-    rot = D._rotz(2 * math.pi / 3)
+    rot = rot_z(2 * math.pi / 3)
     for n, v in base.nodes.items():
         assert np.allclose(rot @ v, base.nodes[sigma[n]], atol=1e-8)
 

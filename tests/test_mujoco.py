@@ -21,9 +21,10 @@ from prismgen.api import Robot
 from prismgen.cli import app as cli
 from prismgen.model.loader import load_topology_text
 from prismgen.model.registry import shipped_topology_paths
+from prismgen.model.rotations import rot_x, rot_y
 from prismgen.reference.report import RIG
 from prismgen.sim import dynamics as D
-from prismgen.sim.mjcf import MjcfOptions, build_mjcf, cable_models, robot_mjcf, rot_x, rot_y
+from prismgen.sim.mjcf import MjcfOptions, build_mjcf, cable_models, robot_mjcf
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "topologies" / "paper_triangular_2stage.yaml")

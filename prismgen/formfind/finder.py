@@ -44,7 +44,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError
+from prismgen.model.rotations import euler_xyz, rot_z, rotation_vector_matrix, rotation_xyz, skew
 from prismgen.model.topology import Cable, Topology
+from prismgen.statics.guess import Posture, guess_posture
+from prismgen.statics.stability import Modes, classify, projected_modes, tangent_basis
 
 ACTUATIONS = ("auto", "own", "rig")
 SYMMETRY_TOL_M = 1e-9
@@ -54,38 +57,6 @@ class FormFindError(PrismgenError):
     """Form-finding cannot start (a topology it cannot model, bad options)."""
 
 
-# --------------------------------------------------------------------------- rotations
-def rot_xyz(a: np.ndarray) -> np.ndarray:
-    """R = Rx(a0) Ry(a1) Rz(a2) (the x-y-z Euler angles of initial_guess phi_x/y/z)."""
-    cx, sx = math.cos(a[0]), math.sin(a[0])
-    cy, sy = math.cos(a[1]), math.sin(a[1])
-    cz, sz = math.cos(a[2]), math.sin(a[2])
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rx @ ry @ rz
-
-
-def euler_xyz_of(r: np.ndarray) -> np.ndarray:
-    """Angles a with rot_xyz(a) = r (a1 in [-pi/2, pi/2])."""
-    ay = math.asin(max(-1.0, min(1.0, r[0, 2])))
-    ax = math.atan2(-r[1, 2], r[2, 2])
-    az = math.atan2(-r[0, 1], r[0, 0])
-    return np.array([ax, ay, az])
-
-
-def _skew(w: np.ndarray) -> np.ndarray:
-    return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
-
-
-def _expm_so3(w: np.ndarray) -> np.ndarray:
-    th = float(np.linalg.norm(w))
-    k = _skew(w)
-    if th < 1e-12:
-        return np.eye(3) + k
-    return np.eye(3) + math.sin(th) / th * k + (1 - math.cos(th)) / th**2 * (k @ k)
-
-
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a x b over the last axis (broadcasting), without np.cross's overhead."""
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
@@ -93,20 +64,7 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
-def rot_z(angle: float) -> np.ndarray:
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 # --------------------------------------------------------------------------- the model
-@dataclass
-class Posture:
-    """Where everything is: world positions of the bar-owned nodes, pose of each free plate."""
-
-    nodes: dict[str, np.ndarray]
-    plates: dict[str, tuple[np.ndarray, np.ndarray]]  # name -> (position, rotation matrix)
-
-
 class NodeModel:
     """Statics of a topology in node coordinates (see the module docstring).
 
@@ -132,7 +90,7 @@ class NodeModel:
         self.local = np.zeros((n_nodes, 3))
         for body in topology.bodies:
             if body.kind == "fixed":
-                r = rot_xyz(np.asarray(body.euler_xyz, dtype=float))
+                r = rotation_xyz(np.asarray(body.euler_xyz, dtype=float))
                 for name, p in body.nodes.items():
                     self.fixed_pos[self.index[name]] = np.asarray(body.position) + r @ p
         for k, name in enumerate(self.free_nodes):
@@ -190,7 +148,7 @@ class NodeModel:
     # -- kinematics -----------------------------------------------------------------
     def plate_pose(self, x: np.ndarray, j: int) -> tuple[np.ndarray, np.ndarray]:
         c = self.plate_col[j]
-        return x[c : c + 3].copy(), _expm_so3(x[c + 3 : c + 6]) @ self.r_ref[j]
+        return x[c : c + 3].copy(), rotation_vector_matrix(x[c + 3 : c + 6]) @ self.r_ref[j]
 
     def rebase(self, x: np.ndarray) -> np.ndarray:
         x = x.copy()
@@ -244,7 +202,7 @@ class NodeModel:
             c = self.plate_col[j]
             for i in np.flatnonzero(self.plate_of == j):
                 d[i, :, c : c + 3] = np.eye(3)
-                d[i, :, c + 3 : c + 6] = -_skew(r @ self.local[i])
+                d[i, :, c + 3 : c + 6] = -skew(r @ self.local[i])
         return d.reshape(n_nodes * 3, self.n)
 
     # -- potential, constraints -------------------------------------------------------
@@ -421,7 +379,7 @@ def _try_symmetry(topology: Topology, order: int) -> Symmetry | None:  # noqa: C
     node_map: dict[str, str] = {}
     for body in topology.bodies:
         if body.kind == "fixed":
-            r = rot_xyz(np.asarray(body.euler_xyz, dtype=float))
+            r = rotation_xyz(np.asarray(body.euler_xyz, dtype=float))
             world = {n: np.asarray(body.position) + r @ p for n, p in body.nodes.items()}
         else:
             if not _close(body.com[:2], (0.0, 0.0)):
@@ -719,25 +677,11 @@ def newton_kkt(
     return Solve(x, lam, ok, max_iter, norm, "converged" if ok else "iteration limit")
 
 
-def reduced_hessian(
-    model: NodeModel, x: np.ndarray, lam: np.ndarray, sub: Subspace
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(eigenvalues, eigenvectors in y, null-space basis Z) of Z^T H Z in the subspace."""
-    jac = model.constraint_jacobian(x)
-    a = jac @ sub.basis  # all constraints, not only the representatives
-    if a.shape[0]:
-        _, s, vt = np.linalg.svd(a)
-        rank = int(np.sum(s > 1e-9 * max(1.0, s.max(initial=0.0))))
-        z = vt[rank:].T
-    else:
-        z = np.eye(sub.basis.shape[1])
-    if z.shape[1] == 0:
-        return np.zeros(0), np.zeros((sub.basis.shape[1], 0)), z
-    h = sub.basis.T @ model.hessian_along(x, lam, sub.basis @ z)
-    red = z.T @ h
-    red = 0.5 * (red + red.T)
-    eig, vec = np.linalg.eigh(red)
-    return eig, z @ vec, z
+def reduced_hessian(model: NodeModel, x: np.ndarray, lam: np.ndarray, sub: Subspace) -> Modes:
+    """Modes of Z^T H Z in the subspace (in y; Z the null space of all the constraints, not
+    only the representatives; H applied along Z's columns only)."""
+    z = tangent_basis(model.constraint_jacobian(x) @ sub.basis, sub.basis.shape[1])
+    return projected_modes(z, sub.basis.T @ model.hessian_along(x, lam, sub.basis @ z))
 
 
 def descend(
@@ -772,7 +716,8 @@ def descend(
     for it in range(1, max_iter + 1):
         lam = _multipliers(model, x, sub)
         grad = sub.basis.T @ model.gradient(x, lam)
-        eig, vec, z = reduced_hessian(model, x, lam, sub)
+        modes = reduced_hessian(model, x, lam, sub)
+        eig, vec, z = modes.eigenvalues, modes.vectors, modes.basis
         gz = z.T @ grad if z.shape[1] else np.zeros(0)
         gnorm = float(np.abs(grad).max(initial=0.0))
         if gnorm < FORCE_TOL and (eig.size == 0 or eig[0] > 0):
@@ -876,65 +821,13 @@ def stability_at(
         other = NodeModel(model.topology, {**{c.name: c for c in model.cables}, **rig})
         other.r_ref = [r.copy() for r in model.r_ref]
         lam2 = _multipliers(other, x, Subspace.full(other))
-        eig, vec, _ = reduced_hessian(other, x, lam2, Subspace.full(other))
-        return eig, vec
-    eig, vec, _ = reduced_hessian(model, x, lam, Subspace.full(model))
-    return eig, vec
+        modes = reduced_hessian(other, x, lam2, Subspace.full(other))
+    else:
+        modes = reduced_hessian(model, x, lam, Subspace.full(model))
+    return modes.eigenvalues, modes.vectors
 
 
 # --------------------------------------------------------------------------- postures in files
-def _mrp_matrix(s: np.ndarray) -> np.ndarray:
-    k = _skew(s)
-    ss = float(s @ s)
-    return np.eye(3) + (8 * k @ k + 4 * (1 - ss) * k) / (1 + ss) ** 2
-
-
-def posture_from_guess(topology: Topology) -> Posture:
-    """The posture a topology's initial_guess describes. Plates: x, y, z and the x-y-z Euler
-    angles phi_* (or rotation parameters mrp_*); bar tips: initial_guess nodes; a tip with no
-    guess is placed along its bar's zero direction (up or down) from its root."""
-    g = topology.initial_guess
-    plates = {}
-    for body in topology.free_plates():
-        t = np.array([g.get(f"{body.name}.{c}", 0.0) for c in "xyz"], dtype=float)
-        mrp = np.array([g.get(f"{body.name}.mrp_{c}", 0.0) for c in "xyz"], dtype=float)
-        eul = np.array([g.get(f"{body.name}.phi_{c}", 0.0) for c in "xyz"], dtype=float)
-        plates[body.name] = (t, rot_xyz(eul) @ _mrp_matrix(mrp))
-    world: dict[str, np.ndarray] = {}
-    for body in topology.bodies:
-        if body.kind == "fixed":
-            r = rot_xyz(np.asarray(body.euler_xyz, dtype=float))
-            for n, p in body.nodes.items():
-                world[n] = np.asarray(body.position) + r @ p
-        else:
-            t, r = plates[body.name]
-            for n, p in body.nodes.items():
-                world[n] = t + r @ np.asarray(p, dtype=float)
-    nodes: dict[str, np.ndarray] = {}
-    pending = list(topology.bars)
-    for _ in range(len(pending) + 1):
-        rest = []
-        for bar in pending:
-            kind = topology.bar_kind(bar)
-            if kind == "closure":
-                continue
-            root, tip = bar.ends
-            if kind == "free" and root not in world:
-                world[root] = np.asarray(topology.initial_nodes.get(root, (0.0, 0.0, 0.0)), float)
-                nodes[root] = world[root]
-            if root not in world:
-                rest.append(bar)
-                continue
-            if tip in topology.initial_nodes:
-                world[tip] = np.asarray(topology.initial_nodes[tip], dtype=float)
-            else:
-                sign = 1.0 if bar.zero_direction == "up" else -1.0
-                world[tip] = world[root] + np.array([0.0, 0.0, sign * bar.length_m])
-            nodes[tip] = world[tip]
-        pending = rest
-    return Posture(nodes, plates)
-
-
 def _round(v: float) -> float:
     return round(float(v), 12) + 0.0
 
@@ -945,7 +838,7 @@ def with_posture(topology: Topology, posture: Posture) -> Topology:
     coords: dict[str, float] = {}
     for body in topology.free_plates():
         t, r = posture.plates[body.name]
-        ang = euler_xyz_of(r)
+        ang = euler_xyz(r)
         for c, v in zip("xyz", t, strict=True):
             if c == "z" or abs(v) > 1e-12:
                 coords[f"{body.name}.{c}"] = _round(v)
@@ -1080,20 +973,13 @@ def _lowest(eig: np.ndarray, k: int = 6) -> list[float]:
     return [float(v) for v in eig[:k]]
 
 
-def _is_stable(eig: np.ndarray) -> bool:
-    if eig.size == 0:
-        return True  # fully constrained: no free motion
-    scale = max(1.0, float(np.abs(eig).max()))
-    return bool(eig[0] > 1e-9 * scale)
-
-
 def _score(topology: Topology, model: NodeModel, cand: _Candidate, act: str, x0: np.ndarray):  # noqa: ANN202
     model.r_ref = [q.copy() for q in cand.r_ref]
     neg = _pushing_cables(model, cand.x, cand.lam)
     report = _collisions(topology, model, cand.x, wires=False)
     eig, _ = stability_at(model, cand.x, cand.lam, act)
     moved = float(np.abs(cand.x - x0).max())
-    key = (bool(neg), len(_bar_collisions(report)), not _is_stable(eig), moved)
+    key = (bool(neg), len(_bar_collisions(report)), not classify(eig)[0], moved)
     return key, neg, report, eig
 
 
@@ -1115,7 +1001,7 @@ def formfind(
     start = time.perf_counter()
     act = resolve_actuation(topology, actuation)
     model = NodeModel(topology)
-    x_guess = model.x_of(posture_from_guess(topology))
+    x_guess = model.x_of(guess_posture(topology))
     refs_guess = [q.copy() for q in model.r_ref]
     methods: list[str] = []
     candidates: list[_Candidate] = []
@@ -1175,7 +1061,7 @@ def formfind(
     methods.append(("symmetric " if sym else "") + best.method)
     changed: dict[str, tuple[float, float]] = {}
     topo = topology
-    if leave_unstable and not _is_stable(eig):
+    if leave_unstable and not classify(eig)[0]:
         # leave the unstable equilibrium along its unstable mode, descending the energy of
         # the robot as it is operated
         _, modes = stability_at(model, x, lam, act)
@@ -1238,7 +1124,7 @@ def _result(
         stable = False
     else:
         eig, modes = stability_at(model, x, lam, act)
-        stable = _is_stable(eig)
+        stable = classify(eig)[0]
         neg = _pushing_cables(model, x, lam)
     residual, note = None, ""
     if sym is not None:
@@ -1454,7 +1340,7 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
     robot = Robot.from_topology(topology)
     res = robot.solve()
     guess = NodeModel(topology)
-    gx = guess.x_of(posture_from_guess(topology))
+    gx = guess.x_of(guess_posture(topology))
     gpos = guess.all_positions(gx)
     moved = math.inf
     stable, min_eig, eigs = None, None, []
@@ -1511,7 +1397,7 @@ def continue_to(
     tension / stiffness, tension = its tension). Returns (x, lam, model) or None."""
     base = start.topology
     model0 = NodeModel(base)
-    x = model0.x_of(posture_from_guess(base))
+    x = model0.x_of(guess_posture(base))
     refs = [q.copy() for q in model0.r_ref]
     lam0 = model0.multipliers(x)
     pos = model0.positions(x)
@@ -1583,7 +1469,7 @@ def formfind_from(
     out = continue_to(res0, target)
     model = NodeModel(target)
     if out is None:
-        x = model.x_of(posture_from_guess(res0.topology))
+        x = model.x_of(guess_posture(res0.topology))
         return _result(target, model, x, None, act, None, [*res0.methods, "continuation"],
                        False, "continuation from the unchanged design did not reach the "
                        "changed one (no equilibrium on the way)", start, {})  # fmt: skip

@@ -34,9 +34,9 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from prismgen.api import rotation_xyz
 from prismgen.cli import checks as C
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Body, Topology
 from prismgen.safeio import atomic_write_bytes, check_output_path
 

@@ -21,6 +21,7 @@ import networkx as nx
 import yaml
 
 from prismgen.errors import TopologyError
+from prismgen.model.rotations import rotation_xyz
 from prismgen.model.schema import read_text
 from prismgen.model.topology import (
     CABLE_QUANTITIES,
@@ -595,25 +596,8 @@ def _parse_cable(cname: str, entry: _Entry, r: _Reader):  # noqa: ANN202
 # ---------------------------------------------------------------------------
 # Cross-reference and structural checks
 # ---------------------------------------------------------------------------
-def _rot_xyz(euler: tuple[float, float, float]):  # noqa: ANN202
-    ax, ay, az = euler
-    cx, sx, cy, sy, cz, sz = (
-        math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay), math.cos(az), math.sin(az)
-    )  # fmt: skip
-    rx = ((1, 0, 0), (0, cx, -sx), (0, sx, cx))
-    ry = ((cy, 0, sy), (0, 1, 0), (-sy, 0, cy))
-    rz = ((cz, -sz, 0), (sz, cz, 0), (0, 0, 1))
-
-    def mul(a, b):  # noqa: ANN001, ANN202
-        return tuple(
-            tuple(sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)) for i in range(3)
-        )
-
-    return mul(mul(rx, ry), rz)
-
-
 def _world(body: Body, p: tuple[float, float, float]) -> tuple[float, ...]:
-    rot = _rot_xyz(body.euler_xyz)
+    rot = rotation_xyz(body.euler_xyz)
     return tuple(body.position[i] + sum(rot[i][k] * p[k] for k in range(3)) for i in range(3))
 
 

@@ -1,8 +1,19 @@
-"""Rotations at run time (NumPy): x-y-z Euler angles and modified Rodrigues parameters.
+"""Rotations at run time (NumPy): the one definition of prismgen's rotation conventions.
 
-Free plates are parametrized by modified Rodrigues parameters (MRP) sigma = n tan(angle/4)
-(docs/formulation.md, "Coordinates"); files and reports speak x-y-z Euler angles
-(R = Rx Ry Rz). These convert between the two.
+Conventions (every module uses these; the symbolic model's sympy forms in
+prismgen/symbolic/derive.py are the same formulas, checked against these in
+tests/test_rotations.py):
+
+- Rotations are active and act on column vectors: a body node p sits at t + R p in the world.
+- **x-y-z Euler angles** (files, reports, fixed bodies' `euler_xyz`, guesses `phi_*`):
+  R = Rx(a_x) Ry(a_y) Rz(a_z), each elementary rotation right-handed about its axis.
+- **Modified Rodrigues parameters** sigma = n tan(angle/4) (free plates' coordinates are
+  rho = 4 sigma, docs/formulation.md, "Coordinates"):
+  R = I + (8 S^2 + 4 (1 - |sigma|^2) S) / (1 + |sigma|^2)^2, S = [sigma]x.
+- **Rotation vectors** w (form-finding's chart): R = exp([w]x) (Rodrigues' formula).
+
+The functions on single rotations take and return plain arrays; `rotation_xyz_batch` and
+`rot_z_batch` take arrays of angles (any leading shape) for vectorised callers.
 """
 
 from __future__ import annotations
@@ -12,21 +23,52 @@ import math
 import numpy as np
 
 
-def rotation_xyz(angles) -> np.ndarray:
+def rot_x(a: float) -> np.ndarray:
+    """Right-handed rotation by `a` (rad) about the x axis."""
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def rot_y(a: float) -> np.ndarray:
+    """Right-handed rotation by `a` (rad) about the y axis."""
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rot_z(a: float) -> np.ndarray:
+    """Right-handed rotation by `a` (rad) about the z axis."""
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def rotation_xyz(angles) -> np.ndarray:  # noqa: ANN001 - any sequence of three numbers
     """R = Rx(a_x) Ry(a_y) Rz(a_z), the x-y-z Euler convention of files and reports."""
     ax, ay, az = (float(a) for a in angles)
-    cx, sx, cy, sy, cz, sz = (
-        math.cos(ax),
-        math.sin(ax),
-        math.cos(ay),
-        math.sin(ay),
-        math.cos(az),
-        math.sin(az),
-    )
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rx @ ry @ rz
+    return rot_x(ax) @ rot_y(ay) @ rot_z(az)
+
+
+def rot_z_batch(angles: np.ndarray) -> np.ndarray:
+    """rot_z of each angle: shape (..., 3, 3)."""
+    a = np.asarray(angles, dtype=float)
+    c, s = np.cos(a), np.sin(a)
+    zero, one = np.zeros_like(a), np.ones_like(a)
+    rows = [[c, -s, zero], [s, c, zero], [zero, zero, one]]
+    return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+
+
+def rotation_xyz_batch(angles: np.ndarray) -> np.ndarray:
+    """rotation_xyz of each row of `angles` (shape (..., 3)): shape (..., 3, 3)."""
+    a = np.asarray(angles, dtype=float)
+    cx, sx = np.cos(a[..., 0]), np.sin(a[..., 0])
+    cy, sy = np.cos(a[..., 1]), np.sin(a[..., 1])
+    cz, sz = np.cos(a[..., 2]), np.sin(a[..., 2])
+    # Rx Ry Rz multiplied out
+    rows = [
+        [cy * cz, -cy * sz, sy],
+        [cx * sz + sx * sy * cz, cx * cz - sx * sy * sz, -sx * cy],
+        [sx * sz - cx * sy * cz, sx * cz + cx * sy * sz, cx * cy],
+    ]
+    return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
 
 
 def euler_xyz(rot: np.ndarray) -> np.ndarray:
@@ -37,12 +79,26 @@ def euler_xyz(rot: np.ndarray) -> np.ndarray:
     return np.array([a, b, c])
 
 
-def mrp_matrix(sigma) -> np.ndarray:
+def skew(w) -> np.ndarray:  # noqa: ANN001 - any sequence of three numbers
+    """[w]x, the matrix with [w]x v = w x v."""
+    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+
+
+def rotation_vector_matrix(w: np.ndarray) -> np.ndarray:
+    """exp([w]x): the rotation by |w| about w / |w| (Rodrigues' formula)."""
+    th = float(np.linalg.norm(w))
+    k = skew(w)
+    if th < 1e-12:
+        return np.eye(3) + k
+    return np.eye(3) + math.sin(th) / th * k + (1 - math.cos(th)) / th**2 * (k @ k)
+
+
+def mrp_matrix(sigma) -> np.ndarray:  # noqa: ANN001 - any sequence of three numbers
     """The rotation matrix of modified Rodrigues parameters (the generated code's formula)."""
     s = np.asarray(sigma, dtype=float)
-    skew = np.array([[0.0, -s[2], s[1]], [s[2], 0.0, -s[0]], [-s[1], s[0], 0.0]])
+    k = skew(s)
     ss = float(s @ s)
-    return np.eye(3) + (8.0 * skew @ skew + 4.0 * (1.0 - ss) * skew) / (1.0 + ss) ** 2
+    return np.eye(3) + (8.0 * k @ k + 4.0 * (1.0 - ss) * k) / (1.0 + ss) ** 2
 
 
 def mrp_of(rot: np.ndarray) -> np.ndarray:
@@ -69,7 +125,7 @@ def mrp_of(rot: np.ndarray) -> np.ndarray:
     return v / (1.0 + w)
 
 
-def mrp_shadow(sigma) -> np.ndarray:
+def mrp_shadow(sigma) -> np.ndarray:  # noqa: ANN001 - any sequence of three numbers
     """The other MRP of the same rotation: -sigma / |sigma|^2 (use it when |sigma| > 1)."""
     s = np.asarray(sigma, dtype=float)
     return -s / float(s @ s)

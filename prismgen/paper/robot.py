@@ -32,18 +32,9 @@ from prismgen.model.paper_names import (
     UNKNOWN_NAMES,
     _check,
 )
+from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Topology
 from prismgen.statics import solver as S
-
-
-def _rot_np(angles) -> np.ndarray:
-    ax, ay, az = angles
-    cx, sx, cy, sy = math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay)
-    cz, sz = math.cos(az), math.sin(az)
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rx @ ry @ rz
 
 
 def _unique(values: list[float], what: str) -> float:
@@ -150,7 +141,7 @@ class PaperRobot:
         for n in ("u_px", "u_py", "u_pz", "phi_px", "phi_py", "phi_pz"):
             x[UNKNOWN_NAMES.index(n)] = guess.get(GENERAL_COORDINATE[n], 0.0)
         u = x[12:15]
-        rp = _rot_np(x[15:18])
+        rp = rotation_xyz(x[15:18])
         for joint, bname in JOINT_BAR.items():
             bar = topo.bar(bname)
             root, tip = bar.ends
@@ -158,7 +149,7 @@ class PaperRobot:
                 continue
             if joint.startswith("0"):
                 base = topo.body("base")
-                parent = _rot_np(base.euler_xyz)
+                parent = rotation_xyz(base.euler_xyz)
                 rpos = np.array(base.position) + parent @ np.array(base.nodes[root])
             else:
                 parent = rp

@@ -24,6 +24,7 @@ import numpy as np
 from scipy.optimize import least_squares, minimize, minimize_scalar
 
 from prismgen.api import Robot
+from prismgen.model.rotations import rot_z
 from prismgen.model.topology import Cable, Topology
 from prismgen.paper import data as paperdata
 
@@ -38,11 +39,6 @@ WIRING_MAX_ITER = 12  # batched Newton iterations per wave for a mirrored wiring
 
 
 # ------------------------------------------------------------------------- geometry
-
-
-def _rotz(angle: float) -> np.ndarray:
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def plate_twist(nodes: Mapping[str, np.ndarray], topology: Topology, plate: str = "plate") -> float:
@@ -61,7 +57,7 @@ def plate_twist(nodes: Mapping[str, np.ndarray], topology: Topology, plate: str 
 def symmetry_map(topology: Topology, order: int = 3) -> dict[str, str]:
     """The node permutation of a rotation by 2 pi / order about z that maps the design
     (base nodes, plate nodes in the plate frame, bars by their held ends) onto itself."""
-    rot = _rotz(2 * math.pi / order)
+    rot = rot_z(2 * math.pi / order)
     out: dict[str, str] = {}
     for body in topology.bodies:
         pos = {n: np.asarray(v, dtype=float) for n, v in body.nodes.items()}
@@ -129,7 +125,7 @@ def symmetric_floor(
         for k in range(3):
             rep_of.setdefault(n, (r, k))
             n = sigma[n]
-    rot = _rotz(2 * math.pi / 3)
+    rot = rot_z(2 * math.pi / 3)
     rots = [np.eye(3), rot, rot @ rot]
     local = {n: np.asarray(v, float) for n, v in plate.nodes.items()}
     zmean = np.mean([table[n][2] for n in plate.nodes])
@@ -138,7 +134,7 @@ def symmetric_floor(
         h, psi = v[0], v[1]
         pos: dict[str, np.ndarray] = {}
         for n in plate.nodes:
-            pos[n] = _rotz(psi) @ local[n] + np.array([0.0, 0.0, h])
+            pos[n] = rot_z(psi) @ local[n] + np.array([0.0, 0.0, h])
         pos.update(fixed)
         for i, (anchor, tip, length) in enumerate(bars):
             pol, az = v[2 + 2 * i], v[3 + 2 * i]

@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError
+from prismgen.model.rotations import rot_x, rot_y, rotation_xyz
 from prismgen.model.topology import Bar, Body, Cable, Topology
 
 MIN_MASS_KG = 1e-6  # a moving body needs mass: massless bars get this (noted in the model)
@@ -134,25 +135,6 @@ def require_mujoco():
 # ----------------------------------------------------------------- rotations
 
 
-def rot_x(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
-
-
-def rot_y(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
-
-
-def rot_z(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
-
-
-def euler_xyz(angles) -> np.ndarray:
-    return rot_x(angles[0]) @ rot_y(angles[1]) @ rot_z(angles[2])
-
-
 def quat_of(rot: np.ndarray) -> np.ndarray:
     """Unit quaternion (w, x, y, z) of a rotation matrix (Shepperd's method)."""
     m = rot
@@ -217,7 +199,7 @@ def plate_frame(
     keys = [f"{body.name}.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
     if not spans and coordinates and all(k in coordinates for k in keys):
         v = [float(coordinates[k]) for k in keys]
-        return _Frame(np.array(v[:3]), euler_xyz(v[3:]))
+        return _Frame(np.array(v[:3]), rotation_xyz(v[3:]))
     return _kabsch(body, nodes)
 
 
@@ -445,7 +427,7 @@ def _build(
     # ---- bodies
     for body in topology.bodies:
         if body.kind == "fixed":
-            frame = _Frame(np.asarray(body.position, float), euler_xyz(body.euler_xyz))
+            frame = _Frame(np.asarray(body.position, float), rotation_xyz(body.euler_xyz))
             el = child(None, body.name, frame)
         else:
             frame = plate_frame(body, nodes, coordinates)

@@ -34,6 +34,7 @@ from types import ModuleType
 
 import numpy as np
 
+from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Topology
 
 FORCE_RTOL = 1e-6
@@ -129,7 +130,7 @@ class CertificatePlan:
                 )
             )
         self.fixed_frames = {
-            b.name: _euler_matrix(b.euler_xyz) for b in topology.bodies if b.kind == "fixed"
+            b.name: rotation_xyz(b.euler_xyz) for b in topology.bodies if b.kind == "fixed"
         }
         self.length_ref = max(1.0, float(self.bar_length.max()) if self.bar_length.size else 1.0)
         nn = len(names)
@@ -165,12 +166,6 @@ class CertificatePlan:
                 self.plate_fits.append((np.linalg.pinv(centred), local.mean(axis=0), True))
             else:
                 self.plate_fits.append((None, None, (local,)))
-
-
-def _euler_matrix(angles) -> np.ndarray:
-    from prismgen.model.rotations import rotation_xyz
-
-    return rotation_xyz(angles)
 
 
 def _fit_rotation(local: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
