@@ -15,7 +15,7 @@ from prismgen.api import Robot
 from prismgen.cli import app as cli
 from prismgen.formfind import finder as formfind
 from prismgen.model import families
-from prismgen.statics import batch
+from prismgen.statics.stability import module_stability_batch
 from prismgen.sweep import run as sweep
 from prismgen.symbolic import modcache
 
@@ -354,7 +354,7 @@ def test_stability_batch_matches_single(evaluated):
     for n in names:
         p_batch[:, mod.INPUT_NAMES.index(n)] += rng.uniform(-0.01, 0.01, 30)
     x, conv, _ = robot.solve_batch(p_batch, rig.x)
-    stable, min_eig = batch.stability_batch(mod, x[conv], p_batch[conv])
+    stable, min_eig = module_stability_batch(mod, x[conv], p_batch[conv])
     from prismgen.statics import solver
 
     for i, (xi, pi) in enumerate(zip(x[conv], p_batch[conv])):

@@ -27,6 +27,7 @@ from prismgen.sim.mjcf import (
     robot_mjcf,
     servo_springs,
 )
+from prismgen.statics.stability import module_modes, unstable_modes
 
 SETTLE_VELOCITY = 1e-7  # m/s and rad/s: every joint velocity below this ...
 SETTLE_HOLD_S = 0.2  # ... for this long counts as settled
@@ -428,35 +429,19 @@ def natural_frequencies(
 # ------------------------------------------------------------- instability
 
 
-def reduced_hessian_modes(robot, result) -> dict:
+def reduced_hessian_modes(robot, result) -> dict:  # noqa: ANN001
     """Eigenvalues and eigenvectors of prismgen's stability matrix at `result`, the
     eigenvectors as node displacements (m per unit of the coordinate-space eigenvector).
 
-    The same reduced Hessian as prismgen.statics.solver.stability (which reports eigenvalues only):
-    the Lagrangian's Hessian plus k grad L grad L^T for springs, on the null space of the
-    closure-bar and held-length constraints. The eigenvalues are returned so that a
-    caller can check them against result.stability.
+    The reduced Hessian of prismgen.statics.stability.module_modes (the one behind
+    result.stability); the eigenvalues are returned so that a caller can check them
+    against result.stability.
     """
     mod = robot.module
     x, p = result.x, result.p
-    nq, nb = mod.NQ, mod.NB
-    jac = mod.residual_D_unknowns(x, p)
-    k = jac[:nq, :nq].copy()
-    k = 0.5 * (k + k.T)
-    w = p[mod._CP :].reshape(mod.NC, 7)
-    grad_len = jac[:nq, nq + nb :].T
-    k += (grad_len.T * (w[:, 1] * w[:, 4])) @ grad_len
-    rows = [jac[nq : nq + nb, :nq]] + [grad_len[c : c + 1] for c in range(mod.NC) if w[c, 2] > 0.5]
-    c_mat = np.vstack(rows) if rows else np.zeros((0, nq))
-    if c_mat.shape[0]:
-        _, s, vt = np.linalg.svd(c_mat)
-        rank = int(np.sum(s > 1e-9 * max(1.0, s.max() if s.size else 1.0)))
-        z = vt[rank:].T
-    else:
-        z = np.eye(nq)
-    red = z.T @ k @ z
-    eig, vec = np.linalg.eigh(0.5 * (red + red.T))
-    dq = z @ vec  # coordinate-space eigenvectors
+    nq = mod.NQ
+    modes = module_modes(mod, x, p)
+    eig, dq = modes.eigenvalues, modes.vectors  # coordinate-space eigenvectors
     q = x[:nq]
     h = 1e-7
     base = mod.node_positions(q)
@@ -491,9 +476,7 @@ def instability_directions(
     if not result.converged or result.stability is None:
         raise SimulationError(f"no equilibrium to release: {result.reason}")
     modes = reduced_hessian_modes(robot, result)
-    neg = np.flatnonzero(
-        modes["eigenvalues"] < -1e-9 * max(1.0, np.abs(modes["eigenvalues"]).max())
-    )
+    neg = unstable_modes(modes["eigenvalues"])
     sim = Simulation.from_mjcf(robot_mjcf(robot, result, options, topology=topo))
     start = sim.node_array()
     sim.perturb_nodes(kick_m, np.random.default_rng(seed))

@@ -15,6 +15,8 @@ from types import ModuleType
 import numpy as np
 from scipy.linalg.lapack import dgetrf, dgetrs
 
+from prismgen.statics.stability import classify, module_modes
+
 LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
 
 
@@ -484,41 +486,14 @@ class Stability:
 def stability(
     mod: ModuleType, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None
 ) -> Stability:
-    """Reduced Hessian of the Lagrangian on the null space of the active constraints.
-
-    Constraints: closure bars and length-held cables. Springs add k grad L grad L^T
-    (their tension follows the length); tension-controlled cables add only t Hess L.
-    """
-    nq, nb = mod.NQ, mod.NB
-    if jac is None:
-        jac = mod.residual_D_unknowns(x, p)
-    k = jac[:nq, :nq].copy()
-    k = 0.5 * (k + k.T)
-    w = p[mod._CP :].reshape(mod.NC, 7)
-    grad_len = jac[:nq, nq + nb :].T  # (NC, NQ)
-    ws, stiff, wl = w[:, 1], w[:, 4], w[:, 2]
-    k += (grad_len.T * (ws * stiff)) @ grad_len
-    rows = [jac[nq : nq + nb, :nq]] + [grad_len[c : c + 1] for c in range(mod.NC) if wl[c] > 0.5]
-    c_mat = np.vstack(rows) if rows else np.zeros((0, nq))
-    if c_mat.shape[0]:
-        u, s, vt = np.linalg.svd(c_mat)
-        rank = int(np.sum(s > 1e-9 * max(1.0, s.max() if s.size else 1.0)))
-        z = vt[rank:].T
-    else:
-        z = np.eye(nq)
-    if z.shape[1] == 0:
-        return Stability(True, math.inf, [], 0, "fully constrained: no free motion")
-    red = z.T @ k @ z
-    eig = np.linalg.eigvalsh(0.5 * (red + red.T))
-    scale = max(1.0, float(np.abs(eig).max()))
-    tol = 1e-9 * scale
-    stable = bool(eig[0] > tol)
-    note = ""
-    if abs(eig[0]) <= tol:
-        note = "a zero eigenvalue: a mechanism (first-order flexible) or a neutral direction"
-    elif not stable:
-        note = "a negative eigenvalue: the equilibrium is unstable"
-    return Stability(stable, float(eig[0]), [float(e) for e in eig], int(z.shape[1]), note)
+    """Reduced Hessian of the Lagrangian on the null space of the active constraints
+    (prismgen.statics.stability.module_modes: closure bars and length-held cables are the
+    constraints; springs add k grad L grad L^T, tension-controlled cables only t Hess L)."""
+    eig = module_modes(mod, x, p, jac).eigenvalues
+    stable, note = classify(eig)
+    if not eig.size:
+        return Stability(stable, math.inf, [], 0, note)
+    return Stability(stable, float(eig[0]), [float(e) for e in eig], int(eig.size), note)
 
 
 # ------------------------------------------------------------ results objects

@@ -297,7 +297,7 @@ def _hull(points: np.ndarray) -> tuple[float, float]:
 
 
 def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> dict:  # noqa: ANN001
-    from prismgen.statics import batch
+    from prismgen.statics.stability import module_stability_batch
 
     mod = robot.module
     servos = _servo_inputs(robot, topology, overrides)
@@ -325,7 +325,7 @@ def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> di
         conv[rows] = ck
     stable = np.zeros(conv.shape, dtype=bool)
     if conv.any():
-        stable[conv], _ = batch.stability_batch(mod, x[conv], p_batch[conv])
+        stable[conv], _ = module_stability_batch(mod, x[conv], p_batch[conv])
     w = p_batch[:, mod._CP :].reshape(-1, mod.NC, 7)
     t = x[:, mod.NQ + mod.NB :]
     pushing = np.any((w[:, :, 2] > 0.5) & (t < -1e-6), axis=1)
