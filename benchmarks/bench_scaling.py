@@ -43,6 +43,7 @@ from common import table  # noqa: E402
 
 from prismgen.formfind import finder as formfind  # noqa: E402
 from prismgen.model.families import ACTIVE_TENSION_N, prism  # noqa: E402
+from prismgen.statics.guess import guess_posture  # noqa: E402
 from prismgen.symbolic.codegen import generate  # noqa: E402
 
 PATTERNS = ("paper", "snelson")
@@ -121,7 +122,7 @@ def _model_only(out: dict, topo) -> dict:  # noqa: ANN001
     )
     t0 = time.perf_counter()
     model = formfind.NodeModel(topo)
-    x = model.x_of(formfind.posture_from_guess(topo))
+    x = model.x_of(guess_posture(topo))
     lam = model.multipliers(x)
     residual = float(np.abs(model.gradient(x, lam)).max())
     act = formfind.resolve_actuation(topo)

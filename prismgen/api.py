@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import math
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from types import ModuleType
@@ -22,7 +21,6 @@ from types import ModuleType
 import numpy as np
 
 from prismgen.errors import SolverInputError
-from prismgen.model.rotations import mrp_of, rotation_xyz
 from prismgen.model.topology import CABLE_QUANTITIES, LAWS, Topology
 from prismgen.statics import batch, equilibrium, ik, motion
 from prismgen.statics import solver as S
@@ -33,6 +31,7 @@ from prismgen.statics.equilibrium import (  # noqa: F401 - part of the public na
     _as_float,
     checked_value,
 )
+from prismgen.statics.guess import guess_coordinates
 from prismgen.statics.ik import SINGULAR_RATIO  # noqa: F401 - part of the public namespace
 
 GEOMETRY_FIELDS = ("length",)
@@ -309,62 +308,7 @@ class Robot:
         their zero direction from the root.
         """
         topo = topology or self.topology
-        mod = self.module
-        q = np.zeros(mod.NQ)
-        col = {n: i for i, n in enumerate(mod.COORDINATE_NAMES)}
-        guess = topo.initial_guess
-        for key, v in guess.items():
-            if key in col:
-                q[col[key]] = v
-        for body in topo.free_plates():
-            angles = [guess.get(f"{body.name}.phi_{c}", 0.0) for c in "xyz"]
-            if any(angles):
-                rho = 4.0 * mrp_of(rotation_xyz(angles))
-                for c, v in zip("xyz", rho):
-                    q[col[f"{body.name}.rot_{c}"]] = v
-        node_index = {n: i for i, n in enumerate(mod.NODE_NAMES)}
-        body_of = topo.body_of_node()
-        pending = [b for b in topo.bars if topo.bar_kind(b) != "closure"]
-        for _ in range(len(pending) + 1):  # roots on other bars' tips are placed first
-            if not pending:
-                break
-            pos = mod.node_positions(q)
-            for bar in list(pending):
-                kind = topo.bar_kind(bar)
-                root, tip = bar.ends
-                sign = 1.0 if bar.zero_direction == "up" else -1.0
-                if kind == "free":
-                    axis = sign * np.array([0.0, 0.0, bar.length_m])
-                    r0 = topo.initial_nodes.get(root)
-                    if r0 is None:
-                        t0 = topo.initial_nodes.get(tip)
-                        r0 = np.zeros(3) if t0 is None else np.asarray(t0) - axis
-                    for c, v in zip("xyz", r0):
-                        q[col[f"{root}.{c}"]] = v
-                    pos = mod.node_positions(q)
-                if kind in ("pointed", "free"):
-                    t0 = topo.initial_nodes.get(tip)
-                    if t0 is None:
-                        if root not in body_of and any(root == b.ends[1] for b in pending):
-                            continue  # its root is a tip still to be placed
-                        t0 = pos[node_index[root]] + sign * np.array([0, 0, bar.length_m])
-                    for c, v in zip("xyz", t0):
-                        q[col[f"{tip}.{c}"]] = v
-                    pending.remove(bar)
-                    continue
-                pending.remove(bar)
-                if tip not in topo.initial_nodes or f"{bar.name}.theta_x" in guess:
-                    continue
-                d = np.asarray(topo.initial_nodes[tip], dtype=float) - pos[node_index[root]]
-                d /= max(np.linalg.norm(d), 1e-12)
-                b = topo.body(body_of[root])
-                if b.kind == "free":
-                    frame = mod.plate_pose(q)[mod.PLATE_NAMES.index(b.name)][3:]
-                else:
-                    frame = b.euler_xyz
-                v = sign * (rotation_xyz(frame).T @ d)
-                q[col[f"{bar.name}.theta_y"]] = math.asin(max(-1.0, min(1.0, v[0])))
-                q[col[f"{bar.name}.theta_x"]] = math.atan2(-v[1], v[2])
+        q = guess_coordinates(topo, self.module.COORDINATE_NAMES)  # prismgen.statics.guess
         return self.multipliers_for(q, self.input_vector(topo))
 
     def multipliers_for(self, q: np.ndarray, p: np.ndarray) -> np.ndarray:

@@ -18,6 +18,7 @@ from prismgen.formfind import finder as F
 from prismgen.model.families import prism
 from prismgen.model.loader import dump_topology, load_topology, without_source
 from prismgen.statics.clearance import clearance
+from prismgen.statics.guess import guess_posture
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
@@ -38,7 +39,7 @@ def codegen_tmp(tmp_path, monkeypatch):
 def _equilibrium_check(topology):
     """Independent of formfind's own search: the guess balances in the node model."""
     model = F.NodeModel(topology)
-    x = model.x_of(F.posture_from_guess(topology))
+    x = model.x_of(guess_posture(topology))
     lam = model.multipliers(x)
     forces = float(np.abs(model.gradient(x, lam)).max())
     lengths = float(np.abs(model.constraints(x)).max())
@@ -96,7 +97,7 @@ def test_node_model_derivatives_match_finite_differences():
     rng = np.random.default_rng(7)
     for topology in (load_topology(PAPER), prism(3, 3, equilibrium=False)):
         model = F.NodeModel(topology)
-        x = model.rebase(model.x_of(F.posture_from_guess(topology)))
+        x = model.rebase(model.x_of(guess_posture(topology)))
         x = x + 0.01 * rng.normal(size=x.size)
         x = model.rebase(x)
         lam = rng.normal(size=model.m)
@@ -174,7 +175,7 @@ def test_formfind_recovers_the_paper_equilibrium_from_vertical_bars(codegen_tmp,
     # reference: Newton in the node model from the shipped file's own guess (Table 2),
     # no symmetry, no formfind search
     model = F.NodeModel(shipped)
-    ref = F.newton_kkt(model, model.x_of(F.posture_from_guess(shipped)), F.Subspace.full(model))
+    ref = F.newton_kkt(model, model.x_of(guess_posture(shipped)), F.Subspace.full(model))
     assert ref.converged
     ref_nodes = model.all_positions(ref.x)
     found = load_topology(out)
@@ -229,3 +230,33 @@ def test_every_shipped_topology_stands_up_from_vertical_bars(path):
     assert res.symmetry_order >= 3 and res.symmetry_residual_m < F.SYMMETRY_TOL_M
     _, _, _, forces, lengths = _equilibrium_check(res.topology)
     assert forces < 1e-6 and lengths < 1e-9
+
+
+# ----------------------------------------------------------------------------- one start
+def test_a_file_is_form_found_from_the_start_it_is_solved_from():
+    """rot_* plate guesses, theta_* joint guesses and guessed tips are read once
+    (prismgen.statics.guess): Robot.initial_x and form-finding start at the same posture."""
+    from prismgen.api import Robot
+
+    robot = Robot.load(PAPER)
+    mod = robot.module
+    base = load_topology(PAPER)
+    guess = {k: v for k, v in base.initial_guess.items() if ".phi_" not in k}
+    guess.update({"plate.rot_x": 0.04, "plate.rot_y": -0.03, "plate.rot_z": 1.7})
+    guess.update({"b11.theta_x": 0.2, "b11.theta_y": -0.1, "b22.theta_y": 0.15})
+    nodes = {n: v for n, v in base.initial_nodes.items() if n != "n1b"}
+    variants = {
+        "rot and theta": dataclasses.replace(base, initial_guess=guess, initial_nodes=nodes),
+        "the file's own": base,
+    }
+    for what, topo in variants.items():
+        q = robot.initial_x(topo)[: mod.NQ]
+        solve_start = dict(zip(mod.NODE_NAMES, mod.node_positions(q).reshape(-1, 3), strict=True))
+        model = F.NodeModel(topo)
+        ff_start = model.all_positions(model.x_of(guess_posture(topo)))
+        for n, p in solve_start.items():
+            np.testing.assert_allclose(ff_start[n], p, atol=1e-12, err_msg=f"{what}: {n}")
+    # the guesses were read, not ignored: the plate turned by about 1.7 / 2 rad (rho = 4 sigma)
+    q = robot.initial_x(variants["rot and theta"])[: mod.NQ]
+    assert q[list(mod.COORDINATE_NAMES).index("plate.rot_z")] == pytest.approx(1.7)
+    assert q[list(mod.COORDINATE_NAMES).index("b11.theta_x")] == pytest.approx(0.2)
