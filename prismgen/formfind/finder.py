@@ -44,9 +44,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError
-from prismgen.model.rotations import euler_xyz, rot_z, rotation_vector_matrix, rotation_xyz, skew
+from prismgen.model.masses import lumped_masses
+from prismgen.model.quantities import law
+from prismgen.model.rotations import euler_xyz, rot_z, rotation_vector_matrix, rotation_xyz
 from prismgen.model.topology import Cable, Topology
 from prismgen.statics.guess import Posture, guess_posture
+from prismgen.statics.slack import SLACK_LAWS, cannot_push
 from prismgen.statics.stability import Modes, classify, projected_modes, tangent_basis
 
 ACTUATIONS = ("auto", "own", "rig")
@@ -102,16 +105,12 @@ class NodeModel:
                 i = self.index[name]
                 self.kind[i], self.plate_of[i], self.local[i] = 2, j, p
         self.r_ref = [np.eye(3) for _ in self.plates]
-        self._d_free: np.ndarray | None = None
-        # masses: nodes (plus half of each bar), plates at their centres of mass
+        # masses where the statics core lumps them (prismgen.model.masses)
         g = np.asarray(topology.gravity, dtype=float)
         self.g = g
-        m = np.array([topology.node_mass(n) for n in self.node_names], dtype=float)
-        for bar in topology.bars:
-            for end in bar.ends:
-                m[self.index[end]] += 0.5 * bar.mass_kg
-        self.mass = m
-        self.plate_mass = np.array([b.mass_kg for b in self.plates])
+        lumped = lumped_masses(topology)
+        self.mass = np.array([lumped[n] for n in self.node_names], dtype=float)
+        self.plate_mass = np.array([lumped[f"{b.name}.com"] for b in self.plates])
         self.plate_com = np.array([b.com for b in self.plates], dtype=float).reshape(-1, 3)
         # bars and cable segments as index arrays
         self.bar_i = np.array([self.index[b.ends[0]] for b in topology.bars], dtype=int)
@@ -128,17 +127,23 @@ class NodeModel:
 
     # -- laws ---------------------------------------------------------------------
     def set_laws(self, cables: list[Cable]) -> None:
+        """The cables' laws (prismgen.model.quantities.LAW_TABLE): a law that prescribes
+        the tension at a length gives it (springs slack rather than pushing,
+        prismgen.statics.slack); a law that does not (a held length) is a constraint."""
         self.cables = list(cables)
-        nc = len(self.cables)
-        self.w_t = np.array([c.law == "tension" for c in self.cables], dtype=float)
-        self.w_s = np.array([c.law == "spring" for c in self.cables], dtype=float)
-        self.held = [c for c, cab in enumerate(self.cables) if cab.law == "length"]
-        self.t_given = np.array([c.tension_n or 0.0 for c in self.cables])
-        self.k = np.array([c.stiffness_n_per_m or 0.0 for c in self.cables])
-        self.rest = np.array([c.rest_length_m or 0.0 for c in self.cables])
-        self.held_len = np.array([self.cables[c].length_m for c in self.held], dtype=float)
+        values = [
+            [c.tension_n, c.stiffness_n_per_m, c.rest_length_m, c.length_m] for c in self.cables
+        ]
+        self.values = np.array(values, dtype=float).reshape(-1, 4)  # CABLE_QUANTITIES order
+        self.values = np.nan_to_num(self.values)  # a quantity a law does not read: 0
+        names = [c.law for c in self.cables]
+        self.law_rows = {n: np.flatnonzero([m == n for m in names]) for n in dict.fromkeys(names)}
+        held = {n for n in self.law_rows if law(n).fixed_tension(0.0, 0.0, 0.0, 0.0, 0.0) is None}
+        self.held = [c for c, n in enumerate(names) if n in held]
+        self.may_slack = np.array([n in SLACK_LAWS for n in names], dtype=bool)
+        self.rest = self.values[:, 2]
+        self.held_len = self.values[self.held, 3]
         self.m = len(self.bar_len) + len(self.held)
-        assert nc == len(self.cables)
 
     def constraint_names(self) -> list[str]:
         return [f"{b.name}.length" for b in self.topology.bars] + [
@@ -188,45 +193,39 @@ class NodeModel:
             out[c + 3 : c + 6] = mom  # d/dw of exp([w]x) R_ref at small w: moments
         return out
 
-    def jacobian_positions(self, x: np.ndarray) -> np.ndarray:
-        """d (node positions, flattened N*3) / dx at x (w = 0 assumed for the plates)."""
-        n_nodes = len(self.node_names)
-        if self._d_free is None:
-            d = np.zeros((n_nodes, 3, self.n))
-            for i in np.flatnonzero(self.kind == 1):
-                d[i, :, self.col[i] : self.col[i] + 3] = np.eye(3)
-            self._d_free = d
-        d = self._d_free.copy()
-        for j in range(len(self.plates)):
-            _, r = self.plate_pose(x, j)
-            c = self.plate_col[j]
-            for i in np.flatnonzero(self.plate_of == j):
-                d[i, :, c : c + 3] = np.eye(3)
-                d[i, :, c + 3 : c + 6] = -skew(r @ self.local[i])
-        return d.reshape(n_nodes * 3, self.n)
-
     # -- potential, constraints -------------------------------------------------------
     def cable_lengths(self, pos: np.ndarray) -> np.ndarray:
         d = pos[self.seg_j] - pos[self.seg_i]
         return np.bincount(self.seg_c, np.linalg.norm(d, axis=1), len(self.cables))
 
+    def _law_tensions(self, lengths: np.ndarray) -> np.ndarray:
+        """Tensions the laws prescribe at these lengths (0 for held lengths)."""
+        t = np.zeros(len(self.cables))
+        for name, rows in self.law_rows.items():
+            fixed = law(name).fixed_tension(lengths[rows], *self.values[rows].T)
+            if fixed is not None:
+                t[rows] = fixed
+        return cannot_push(t, self.may_slack)
+
     def tensions(self, pos: np.ndarray, lam: np.ndarray | None = None) -> np.ndarray:
-        lengths = self.cable_lengths(pos)
-        t = self.w_t * self.t_given + self.w_s * self.k * np.maximum(lengths - self.rest, 0.0)
+        t = self._law_tensions(self.cable_lengths(pos))
         if lam is not None and self.held:
             t[self.held] = lam[len(self.bar_len) :]
         return t
 
     def potential(self, x: np.ndarray) -> float:
+        """Gravity plus each cable's energy, the integral of its prescribed tension over
+        its length from its rest length (exact by the trapezoid rule for tensions affine in
+        the length on each side of the rest length, as every law of LAW_TABLE's is; up to
+        a constant per cable, which no comparison of potentials sees)."""
         pos = self.positions(x)
         v = -float(self.mass @ (pos @ self.g))
         for j in range(len(self.plates)):
             t, r = self.plate_pose(x, j)
             v -= self.plate_mass[j] * float(self.g @ (t + r @ self.plate_com[j]))
         lengths = self.cable_lengths(pos)
-        v += float(np.sum(self.w_t * self.t_given * lengths))
-        stretch = np.maximum(lengths - self.rest, 0.0)
-        v += float(np.sum(self.w_s * 0.5 * self.k * stretch**2))
+        at_rest = self._law_tensions(self.rest)
+        v += float(np.sum(0.5 * (at_rest + self._law_tensions(lengths)) * (lengths - self.rest)))
         return v
 
     def _length_grads(self, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -35,6 +35,7 @@ from prismgen.model.paper_names import (
 from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Topology
 from prismgen.statics import solver as S
+from prismgen.statics.guess import joint_angles_toward
 
 
 def _unique(values: list[float], what: str) -> float:
@@ -154,11 +155,10 @@ class PaperRobot:
             else:
                 parent = rp
                 rpos = u + rp @ np.array(topo.body("plate").nodes[root])
-            d = np.asarray(topo.initial_nodes[tip], dtype=float) - rpos
-            v = parent.T @ (d / max(np.linalg.norm(d), 1e-12))
-            v = v if bar.zero_direction == "up" else -v
-            x[UNKNOWN_NAMES.index(f"theta_{joint}y")] = math.asin(max(-1.0, min(1.0, v[0])))
-            x[UNKNOWN_NAMES.index(f"theta_{joint}x")] = math.atan2(-v[1], v[2])
+            sign = 1.0 if bar.zero_direction == "up" else -1.0
+            tx, ty = joint_angles_toward(parent, rpos, topo.initial_nodes[tip], sign)
+            x[UNKNOWN_NAMES.index(f"theta_{joint}y")] = ty
+            x[UNKNOWN_NAMES.index(f"theta_{joint}x")] = tx
         x[18:21] = self.eq16(p)
         x[21] = 120.0  # Table 1's saddle tension
         return x

@@ -9,6 +9,7 @@ import numpy as np
 import scipy.linalg
 
 from prismgen.statics import solver as S
+from prismgen.statics.slack import switches
 
 if TYPE_CHECKING:
     from prismgen.api import Robot
@@ -49,8 +50,9 @@ def solve_batch(
     for _ in range(2 * mod.NC + 2 if springs.any() else 0):
         t = x[:, mod.NQ + mod.NB :]
         lengths = mod.cable_lengths_batch(x[:, : mod.NQ])
-        make_slack = conv[:, None] & springs & ~slack & (t < -1e-9)
-        make_taut = conv[:, None] & slack & (lengths > w0[:, :, 5] + 1e-10)
+        make_slack, make_taut = switches(springs, slack, t, lengths, w0[:, :, 5])
+        make_slack &= conv[:, None]
+        make_taut &= conv[:, None]
         change = make_slack | make_taut
         rows = np.flatnonzero(change.any(axis=1))
         if not rows.size:
