@@ -18,7 +18,7 @@ from prismgen.errors import PrismgenError
 from prismgen.fast import kernels as fast
 from prismgen.formfind import finder as formfind
 from prismgen.model.loader import load_topology
-from prismgen.statics import batch
+from prismgen.statics import batch, newton, solver
 
 # the rig actuation of the paper robot: actives held at their lengths, passives springs
 RIG = formfind.rig_overrides(
@@ -148,7 +148,7 @@ def test_solve_batch_same_answers_on_both_backends(servo_sweep):
     assert np.array_equal(numpy_robot.last_batch_slack, compiled_robot.last_batch_slack)
     # every batched answer is an equilibrium by the NumPy residual (an independent check
     # of the compiled iteration's convergence test)
-    scale = batch.row_scales(numpy_robot.module, p_batch)
+    scale = solver.row_scale(numpy_robot.module, p_batch)
     res = numpy_robot.module.residual_batch(xc, p_batch) * scale
     assert float(np.abs(res).max()) < 1e-8
     # and matches a single certified solve of a few of them
@@ -236,6 +236,4 @@ def test_kernel_files_live_in_the_cache():
 
 
 def test_step_cap_is_the_scalar_solvers():
-    from prismgen.statics import solver
-
-    assert fast.MAX_STEP == batch.MAX_STEP == solver.SolverOptions.max_step
+    assert fast.MAX_STEP == newton.MAX_STEP == solver.SolverOptions().max_step

@@ -49,7 +49,15 @@ from prismgen.model.quantities import law
 from prismgen.model.rotations import euler_xyz, rot_z, rotation_vector_matrix, rotation_xyz
 from prismgen.model.topology import Cable, Topology
 from prismgen.statics.guess import Posture, guess_posture
+from prismgen.statics.newton import (
+    ARMIJO,
+    converged,
+    residual_norm,
+    step_fraction,
+    sufficient_decrease,
+)
 from prismgen.statics.slack import SLACK_LAWS, cannot_push
+from prismgen.statics.solver import LENGTH_ROW_SCALE
 from prismgen.statics.stability import Modes, classify, projected_modes, tangent_basis
 
 ACTUATIONS = ("auto", "own", "rig")
@@ -597,7 +605,7 @@ LENGTH_TOL = 1e-12  # m
 def _kkt_residual(model: NodeModel, x: np.ndarray, lam: np.ndarray, sub: Subspace) -> np.ndarray:
     r = sub.basis.T @ model.gradient(x, lam)
     g = model.constraints(x)[sub.rows]
-    return np.concatenate([r, 1e3 * g])
+    return np.concatenate([r, LENGTH_ROW_SCALE * g])  # rows as forces, lengths in mm
 
 
 def project(
@@ -641,21 +649,20 @@ def newton_kkt(
     lam = sub.spread @ mu
     eq = sub.basis if equations is None else equations
     esub = Subspace(eq, sub.rows, sub.spread)
-    norm = float(np.abs(_kkt_residual(model, x, lam, esub)).max())
+    norm = residual_norm(_kkt_residual(model, x, lam, esub))
     for it in range(1, max_iter + 1):
-        if norm < FORCE_TOL:
+        if converged(norm, FORCE_TOL):
             return Solve(x, lam, True, it - 1, norm, "converged")
         jac_g = model.constraint_jacobian(x)
         a = jac_g[sub.rows] @ sub.basis
         h = eq.T @ model.hessian_along(x, lam, sub.basis)
         b = eq.T @ jac_g.T @ sub.spread
         ny, nm = h.shape[1], b.shape[1]
-        kkt = np.block([[h, b], [1e3 * a, np.zeros((len(sub.rows), nm))]])
+        kkt = np.block([[h, b], [LENGTH_ROW_SCALE * a, np.zeros((len(sub.rows), nm))]])
         f = _kkt_residual(model, x, lam, esub)
         step, *_ = np.linalg.lstsq(kkt, -f, rcond=None)
         dy, dmu = step[:ny], step[ny:]
-        big = float(np.abs(sub.basis @ dy).max(initial=0.0))
-        scale = min(1.0, max_step / big) if big > 0 else 1.0
+        scale = step_fraction(sub.basis @ dy, max_step)
         accepted = False
         saved = [q.copy() for q in model.r_ref]  # rebase moves them: restore on rejection
         for _ in range(30):
@@ -663,8 +670,8 @@ def newton_kkt(
             xn = model.rebase(x + scale * (sub.basis @ dy))
             mun = mu + scale * dmu
             lamn = sub.spread @ mun
-            nn = float(np.abs(_kkt_residual(model, xn, lamn, esub)).max())
-            if math.isfinite(nn) and nn < (1 - 1e-4 * scale) * norm:
+            nn = residual_norm(_kkt_residual(model, xn, lamn, esub))
+            if sufficient_decrease(nn, norm, scale):
                 accepted = True
                 break
             scale *= 0.5
@@ -672,7 +679,7 @@ def newton_kkt(
             model.r_ref = saved
             return Solve(x, lam, False, it, norm, "line search failed (no equilibrium nearby)")
         x, mu, lam, norm = xn, mun, lamn, nn
-    ok = norm < FORCE_TOL
+    ok = converged(norm, FORCE_TOL)
     return Solve(x, lam, ok, max_iter, norm, "converged" if ok else "iteration limit")
 
 
@@ -733,8 +740,7 @@ def descend(
         if np.any(neg) and np.abs(d_modes).max(initial=0.0) < 1e-6:
             d_modes[np.argmin(eig)] = 1e-2
         dy = vec @ d_modes
-        big = float(np.abs(sub.basis @ dy).max(initial=0.0))
-        alpha = min(1.0, max_step / big) if big > 0 else 1.0
+        alpha = step_fraction(sub.basis @ dy, max_step)
         slope = float(grad @ dy)
         accepted = False
         saved = [q.copy() for q in model.r_ref]
@@ -743,7 +749,7 @@ def descend(
             xn, ok = project(model, model.rebase(x + alpha * (sub.basis @ dy)), sub)
             if ok:
                 vn = model.potential(xn)
-                if vn < v + 1e-4 * alpha * min(slope, 0.0) or (vn <= v and gnorm < 1e-6):
+                if vn < v + ARMIJO * alpha * min(slope, 0.0) or (vn <= v and gnorm < 1e-6):
                     accepted = True
                     break
             alpha *= 0.5

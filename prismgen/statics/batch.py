@@ -9,6 +9,7 @@ import numpy as np
 import scipy.linalg
 
 from prismgen.statics import solver as S
+from prismgen.statics.newton import converged, residual_norm, step_fraction, sufficient_decrease
 from prismgen.statics.slack import switches
 
 if TYPE_CHECKING:
@@ -70,15 +71,6 @@ def solve_batch(
     return x, conv, norm
 
 
-def row_scales(mod, p_batch: np.ndarray) -> np.ndarray:
-    """solver.row_scale for each row of p_batch (rows may hold lengths under different laws)."""
-    s = np.ones((p_batch.shape[0], mod.NX))
-    s[:, mod.NQ : mod.NQ + mod.NB] = S.LENGTH_ROW_SCALE
-    held = p_batch[:, mod._CP + 2 : mod._CP + 7 * mod.NC : 7] > 0.5
-    s[:, mod.NQ + mod.NB :] = np.where(held, S.LENGTH_ROW_SCALE, 1.0)
-    return s
-
-
 def _newton_batch(
     robot: Robot, p_batch: np.ndarray, x: np.ndarray, tol, max_iter: int, anchors=None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -86,7 +78,7 @@ def _newton_batch(
     tol = tol or robot.options.tol
     if _compiled(mod, x.shape[0]):  # compiled kernels (prismgen.fast.kernels): the same iteration
         x, norm = mod.newton_batch(x, p_batch, tol, max_iter, CHORD_RATE, anchors)
-        return x, norm < tol, norm
+        return x, converged(norm, tol), norm
     return newton_batch_numpy(getattr(mod, "reference", mod), p_batch, x, tol, max_iter, anchors)
 
 
@@ -184,8 +176,9 @@ def newton_batch_numpy(
 
     - with `anchors`, a row starts from its nearest anchor's tangent predictor where that
       has a lower scaled residual than its x, and from the anchor's factorization;
-    - a Newton step, capped at MAX_STEP in every coordinate (as the scalar solver's), is
-      halved (at most 11 times) until the scaled merit decreases; chord steps are capped too;
+    - a Newton step, capped at statics.newton.MAX_STEP in every coordinate (the scalar
+      solver's rules, statics.newton), is halved (at most 11 times) until the scaled merit
+      decreases by the Armijo rule; chord steps are capped too;
     - after a full step that cut a row's scaled residual to CHORD_RATE or less (and from
       an anchor's factorization), the next steps are chord steps with that factorization
       while each cuts the residual to CHORD_RATE or less; the first that does not is
@@ -217,32 +210,32 @@ def newton_batch_numpy(
 
 def _newton_block(mod, p_batch, x, tol, max_iter, seed):  # noqa: ANN001, ANN202
     b = x.shape[0]
-    scale = row_scales(mod, p_batch)
+    scale = S.row_scale(mod, p_batch)
     inv = np.empty((b, mod.NX, mod.NX))
     have = np.zeros(b, dtype=bool)
     with np.errstate(all="ignore"):
         r = mod.residual_batch(x, p_batch) * scale
-        norm = np.max(np.abs(r), axis=1)
+        norm = residual_norm(r)
         merit = np.sum(r**2, axis=1)
         if seed is not None:  # (row inverses, predicted starts) from the anchors
             inv[:], pred = seed
             have[:] = True
             rp = mod.residual_batch(pred, p_batch) * scale
-            np_ = np.max(np.abs(rp), axis=1)
+            np_ = residual_norm(rp)
             better = np_ < norm  # (nan never is)
             x[better], r[better], norm[better] = pred[better], rp[better], np_[better]
             merit[better] = np.sum(rp[better] ** 2, axis=1)
         for _ in range(max_iter):
-            active = norm >= tol  # (nan is not: a non-finite row stops)
+            active = ~(converged(norm, tol) | np.isnan(norm))  # a nan row stops where it is
             if not active.any():
                 break
             newton = active & ~have
             ch = np.flatnonzero(active & have)
             if ch.size:  # chord steps
                 dx = -np.einsum("bij,bj->bi", inv[ch], r[ch] / scale[ch])
-                xt = x[ch] + _step_cap(mod, dx)[:, None] * dx
+                xt = x[ch] + step_fraction(dx[:, : mod.NQ])[:, None] * dx
                 rt = mod.residual_batch(xt, p_batch[ch]) * scale[ch]
-                nt = np.max(np.abs(rt), axis=1)
+                nt = residual_norm(rt)
                 ok = nt <= CHORD_RATE * norm[ch]
                 u = ch[ok]
                 x[u], r[u], norm[u], merit[u] = xt[ok], rt[ok], nt[ok], np.sum(rt[ok] ** 2, axis=1)
@@ -254,32 +247,22 @@ def _newton_block(mod, p_batch, x, tol, max_iter, seed):  # noqa: ANN001, ANN202
             jac = mod.residual_D_unknowns_batch(x[rows], p_batch[rows])
             inv_rows, singular = _inverses(jac)
             dx = -np.einsum("bij,bj->bi", inv_rows, r[rows] / scale[rows])
-            alpha = _step_cap(mod, dx)
+            alpha = step_fraction(dx[:, : mod.NQ])
             xa, pa, sa, ma = x[rows], p_batch[rows], scale[rows], merit[rows]
             for _h in range(12):
                 xt = xa + alpha[:, None] * dx
                 rt = mod.residual_batch(xt, pa) * sa
                 mt = np.sum(rt**2, axis=1)
-                ok = np.isfinite(mt) & (mt <= ma * (1 - 1e-4 * alpha))
+                ok = sufficient_decrease(mt, ma, alpha)
                 if ok.all():
                     break
                 alpha = np.where(ok, alpha, 0.5 * alpha)
-            nt = np.max(np.abs(rt), axis=1)
+            nt = residual_norm(rt)
             xt[singular], nt[singular] = xa[singular], np.nan  # a singular row stops where it is
             have[rows] = (alpha == 1.0) & (nt <= CHORD_RATE * norm[rows])
             inv[rows] = inv_rows
             x[rows], r[rows], norm[rows], merit[rows] = xt, rt, nt, mt
-    return x, norm < tol, norm
-
-
-MAX_STEP = S.SolverOptions.max_step  # the scalar solver's step cap, in every coordinate
-
-
-def _step_cap(mod, dx: np.ndarray) -> np.ndarray:  # noqa: ANN001
-    """Per row, the largest step fraction <= 1 keeping every coordinate within MAX_STEP."""
-    big = np.abs(dx[:, : mod.NQ]).max(axis=1) if mod.NQ else np.zeros(dx.shape[0])
-    with np.errstate(all="ignore"):
-        return np.where(big > MAX_STEP, MAX_STEP / big, 1.0)
+    return x, converged(norm, tol), norm
 
 
 def _inverses(jac: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

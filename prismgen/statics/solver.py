@@ -15,6 +15,13 @@ from types import ModuleType
 import numpy as np
 from scipy.linalg.lapack import dgetrf, dgetrs
 
+from prismgen.statics.newton import (
+    MAX_STEP,
+    converged,
+    residual_norm,
+    step_fraction,
+    sufficient_decrease,
+)
 from prismgen.statics.stability import classify, module_modes
 
 LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
@@ -45,7 +52,7 @@ class SolverOptions:
     max_continuation_depth: int = 8
     watchdog_steps: int = 2  # full steps accepted although the merit rose (non-monotone)
     max_evaluations: int = 4000  # residual+Jacobian evaluations per solve, all phases together
-    max_step: float = 0.25  # largest Newton step, infinity norm of dx (rad, m, N are all O(1) here)
+    max_step: float = MAX_STEP  # largest Newton step, infinity norm of dx (statics.newton)
     # with residual-only trials: after a full step that cut the residual to this fraction or
     # less, the next steps reuse the Jacobian's factorization while they keep doing so
     chord_contraction: float = 0.1
@@ -56,12 +63,14 @@ class SolverOptions:
 
 
 def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
-    """Scale so that every row reads as a force: closure and held-length rows in mm."""
-    s = np.ones(mod.NX)
+    """Scale so that every row reads as a force: closure and held-length rows in mm.
+
+    p of shape (NI,) or (B, NI) (a batch: rows may hold lengths under different laws)."""
+    s = np.ones((*p.shape[:-1], mod.NX))
     nq, nb = mod.NQ, mod.NB
-    s[nq : nq + nb] = LENGTH_ROW_SCALE
-    w = p[mod._CP :].reshape(mod.NC, 7)
-    s[nq + nb :] = np.where(w[:, 2] > 0.5, LENGTH_ROW_SCALE, 1.0)
+    s[..., nq : nq + nb] = LENGTH_ROW_SCALE
+    held = p[..., mod._CP + 2 : mod._CP + 7 * mod.NC : 7] > 0.5
+    s[..., nq + nb :] = np.where(held, LENGTH_ROW_SCALE, 1.0)
     return s
 
 
@@ -115,7 +124,7 @@ def newton(
             f, jac = evaluate(x)
     else:
         f, jac = evaluate(x)
-    norm = float(np.abs(f).max())  # nan or inf when any entry is not finite
+    norm = residual_norm(f)  # nan or inf when any entry is not finite
     predictor = jac is None and not norm < options.predictor_check_below
     if not math.isfinite(norm):
         return NewtonResult(x, False, 0, math.inf, "residual is not finite at the initial guess")
@@ -124,17 +133,15 @@ def newton(
     reason = ""
     watchdog = options.watchdog_steps
     for it in range(1, options.max_iter + 1):
-        if norm < options.tol:
+        if converged(norm, options.tol):
             return done(x, it - 1, norm)
         if jac is None:
             # chord step: the last factorization while Newton contracts fast (modified Newton)
             dx = dgetrs(lu[0], lu[1], -f)[0]
-            big = float(np.abs(dx[:n_geom]).max()) if n_geom else 0.0
-            if not big <= options.max_step:  # the same cap as Newton steps
-                if math.isfinite(big):
-                    dx *= options.max_step / big
-                else:  # a non-finite step becomes no step: the residual test below fails
-                    dx = np.zeros_like(dx)
+            if np.all(np.isfinite(dx)):
+                dx *= step_fraction(dx[:n_geom], options.max_step)  # as Newton steps
+            else:  # a non-finite step becomes no step: the residual test below fails
+                dx = np.zeros_like(dx)
             if free is None:
                 xt = x + dx
             else:
@@ -147,7 +154,7 @@ def newton(
                 ft, jt = evaluate(xt)
             else:
                 ft, jt = residual(xt) * scale, None
-            nt = float(np.abs(ft).max())  # nan or inf when any entry is not finite
+            nt = residual_norm(ft)  # nan or inf when any entry is not finite
             merit = None
             if nt <= options.chord_contraction * norm and jt is None:
                 x, f, norm = xt, ft, nt
@@ -157,7 +164,7 @@ def newton(
                 jac = jt if jt is not None else evaluate(x)[1]
             else:
                 f, jac = evaluate(x)
-            if norm < options.tol:
+            if converged(norm, options.tol):
                 return done(x, it, norm)
         if merit is None:
             merit = 0.5 * float(f @ f)
@@ -176,8 +183,7 @@ def newton(
         if not math.isfinite(float(adx.max())):
             reason = "singular Jacobian in Newton"
             break
-        big = float(adx[:n_geom].max()) if n_geom else 0.0
-        alpha = min(1.0, options.max_step / big) if big > 0 else 1.0
+        alpha = step_fraction(dx[:n_geom], options.max_step)
         accepted = False
         for _ in range(options.max_step_halvings):
             if free is None:
@@ -191,7 +197,7 @@ def newton(
                 ft, jt = evaluate(xt)
             mt = 0.5 * float(ft @ ft)  # nan or inf when any entry is not finite
             if math.isfinite(mt):
-                if mt <= (1.0 - 1e-4 * alpha) * merit or mt < 0.5 * options.tol**2:
+                if sufficient_decrease(mt, merit, alpha) or mt < 0.5 * options.tol**2:
                     accepted = True
                     break
                 if alpha == 1.0 and watchdog > 0 and mt < 100.0 * merit:
@@ -204,20 +210,20 @@ def newton(
             break
         norm_before = norm
         x, f, jac, merit = xt, ft, jt, mt
-        norm = float(np.abs(f).max())
+        norm = residual_norm(f)
         if jac is None:
-            if norm < options.tol:
+            if converged(norm, options.tol):
                 return NewtonResult(x, True, it, norm, "converged", near_jac=last["jac"])
             if alpha == 1.0 and norm <= options.chord_contraction * norm_before:
                 merit = None  # Newton is contracting fast: the next step reuses `lu`
             else:
                 f, jac = evaluate(x)
     else:
-        if norm < options.tol:
+        if converged(norm, options.tol):
             return done(x, it, norm)
         reason = "Newton reached the iteration limit"
 
-    if norm < options.tol:
+    if converged(norm, options.tol):
         return done(x, it, norm)
     if not lm_fallback:
         return NewtonResult(x, False, it, norm, reason)
@@ -234,8 +240,8 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
     merit = 0.5 * float(f @ f)
     mu = 1e-3
     for it in range(1, options.lm_max_iter + 1):
-        norm = float(np.abs(f).max())
-        if norm < options.tol:
+        norm = residual_norm(f)
+        if converged(norm, options.tol):
             return NewtonResult(x, True, it - 1, norm, "converged", "levenberg-marquardt")
         jtj = jac.T @ jac
         g = jac.T @ f
@@ -260,7 +266,7 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
                     break
             mu *= 4.0
         if not improved:
-            norm = float(np.abs(f).max())
+            norm = residual_norm(f)
             return NewtonResult(
                 x,
                 False,
@@ -270,13 +276,15 @@ def levenberg_marquardt(evaluate, x0, cols, options: SolverOptions) -> NewtonRes
                 "a local minimum of the residual: no equilibrium near the guess)",
                 "levenberg-marquardt",
             )
-    norm = float(np.abs(f).max())
+    norm = residual_norm(f)
     return NewtonResult(
         x,
-        norm < options.tol,
+        converged(norm, options.tol),
         options.lm_max_iter,
         norm,
-        "converged" if norm < options.tol else "Levenberg-Marquardt reached the iteration limit",
+        "converged"
+        if converged(norm, options.tol)
+        else "Levenberg-Marquardt reached the iteration limit",
         "levenberg-marquardt",
     )
 
