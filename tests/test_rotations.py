@@ -79,6 +79,13 @@ def test_batched_forms_match_the_single_ones():
             np.testing.assert_allclose(batch[i, j], R.rotation_xyz(angles[i, j]), atol=1e-14)
     z = R.rot_z_batch(angles[..., 2])
     np.testing.assert_allclose(z[3, 2], R.rot_z(angles[3, 2, 2]), atol=1e-15)
+    sigma = rng.normal(0, 1, (4, 6, 3))
+    mats = R.mrp_matrix_batch(sigma)
+    eul = R.euler_xyz_batch(mats)
+    for i in range(4):
+        for j in range(6):
+            np.testing.assert_allclose(mats[i, j], R.mrp_matrix(sigma[i, j]), atol=1e-14)
+            np.testing.assert_allclose(eul[i, j], R.euler_xyz(mats[i, j]), atol=1e-14)
 
 
 def test_rotation_vectors_and_skew():

@@ -988,6 +988,25 @@ def _score(topology: Topology, model: NodeModel, cand: _Candidate, act: str, x0:
     return key, neg, report, eig
 
 
+def _newton_and_descent(
+    model: NodeModel, x0: np.ndarray, sub: Subspace, refs: list[np.ndarray], act: str
+) -> list[_Candidate]:
+    """Candidates from x0 in the subspace: Newton on the equations (any equilibrium) and,
+    under the file's own laws, energy descent (a stable one); each from the plates'
+    reference rotations `refs`."""
+    out = []
+    model.r_ref = [q.copy() for q in refs]
+    r = newton_kkt(model, x0.copy(), sub, max_iter=80, max_step=0.05)
+    if r.converged:
+        out.append(_Candidate(r.x, r.lam, [q.copy() for q in model.r_ref], "newton"))
+    if act == "own":
+        model.r_ref = [q.copy() for q in refs]
+        d = descend(model, x0.copy(), sub, max_iter=300)
+        if d.converged:
+            out.append(_Candidate(d.x, d.lam, [q.copy() for q in model.r_ref], "descent"))
+    return out
+
+
 def formfind(
     topology: Topology,
     actuation: str = "auto",
@@ -1017,16 +1036,7 @@ def formfind(
         refs = [q.copy() for q in model.r_ref]
         e_mat, reps, k_mat = symmetric_basis(model, sym)
         sub = Subspace(e_mat, reps, k_mat)
-        r = newton_kkt(model, xs.copy(), sub, max_iter=80, max_step=0.05)
-        if r.converged:
-            candidates.append(_Candidate(r.x, r.lam, [q.copy() for q in model.r_ref], "newton"))
-        if act == "own":
-            model.r_ref = [q.copy() for q in refs]
-            d = descend(model, xs.copy(), sub, max_iter=300)
-            if d.converged:
-                candidates.append(
-                    _Candidate(d.x, d.lam, [q.copy() for q in model.r_ref], "descent")
-                )
+        candidates += _newton_and_descent(model, xs, sub, refs, act)
         if (
             scan
             and model.plates
@@ -1041,17 +1051,7 @@ def formfind(
             ]
             candidates += twist_scan(model, xs.copy(), sub, twist_cols)
     else:
-        model.r_ref = [q.copy() for q in refs_guess]
-        r = newton_kkt(model, x_guess.copy(), full, max_iter=80, max_step=0.05)
-        if r.converged:
-            candidates.append(_Candidate(r.x, r.lam, [q.copy() for q in model.r_ref], "newton"))
-        if act == "own":
-            model.r_ref = [q.copy() for q in refs_guess]
-            d = descend(model, x_guess.copy(), full, max_iter=300)
-            if d.converged:
-                candidates.append(
-                    _Candidate(d.x, d.lam, [q.copy() for q in model.r_ref], "descent")
-                )
+        candidates += _newton_and_descent(model, x_guess, full, refs_guess, act)
     if not candidates:
         model.r_ref = refs_guess
         return _result(topology, model, x_guess, None, act, sym, ["none"], False,

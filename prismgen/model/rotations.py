@@ -12,8 +12,8 @@ tests/test_rotations.py):
   R = I + (8 S^2 + 4 (1 - |sigma|^2) S) / (1 + |sigma|^2)^2, S = [sigma]x.
 - **Rotation vectors** w (form-finding's chart): R = exp([w]x) (Rodrigues' formula).
 
-The functions on single rotations take and return plain arrays; `rotation_xyz_batch` and
-`rot_z_batch` take arrays of angles (any leading shape) for vectorised callers.
+The functions on single rotations take and return plain arrays; the `_batch` forms take
+arrays with any leading shape (angles (..., 3), matrices (..., 3, 3)) for vectorised callers.
 """
 
 from __future__ import annotations
@@ -69,6 +69,26 @@ def rotation_xyz_batch(angles: np.ndarray) -> np.ndarray:
         [sx * sz - cx * sy * cz, sx * cz + cx * sy * sz, cx * cy],
     ]
     return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+
+
+def euler_xyz_batch(rot: np.ndarray) -> np.ndarray:
+    """euler_xyz of rotation matrices (..., 3, 3): shape (..., 3)."""
+    rot = np.asarray(rot, dtype=float)
+    b = np.arcsin(np.clip(rot[..., 0, 2], -1.0, 1.0))
+    a = np.arctan2(-rot[..., 1, 2], rot[..., 2, 2])
+    c = np.arctan2(-rot[..., 0, 1], rot[..., 0, 0])
+    return np.stack([a, b, c], axis=-1)
+
+
+def mrp_matrix_batch(sigma: np.ndarray) -> np.ndarray:
+    """mrp_matrix of modified Rodrigues parameters (..., 3): shape (..., 3, 3)."""
+    s = np.asarray(sigma, dtype=float)
+    zero = np.zeros(s.shape[:-1])
+    sx, sy, sz = s[..., 0], s[..., 1], s[..., 2]
+    rows = [[zero, -sz, sy], [sz, zero, -sx], [-sy, sx, zero]]
+    k = np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+    ss = (s * s).sum(axis=-1)[..., None, None]
+    return np.eye(3) + (8.0 * k @ k + 4.0 * (1.0 - ss) * k) / (1.0 + ss) ** 2
 
 
 def euler_xyz(rot: np.ndarray) -> np.ndarray:

@@ -18,6 +18,7 @@ from scipy.optimize import least_squares, lsq_linear
 
 from prismgen.api import Robot
 from prismgen.model.registry import shipped_topology_paths
+from prismgen.model.rotations import rot_z
 from prismgen.paper import data as paperdata
 from prismgen.statics.calibration import calibrate
 
@@ -76,16 +77,12 @@ def compare_nodes(model: dict[str, np.ndarray], table: dict[str, np.ndarray]) ->
 def n1b_symmetry() -> dict:
     """Where the 3-fold symmetry puts n1b, from n1a and n1c, against both readings."""
 
-    def rot(v, ang):
-        c, s = math.cos(ang), math.sin(ang)
-        return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]])
-
     out = {}
     for col in ("simulation", "experiment"):
         t = paperdata.table2().column(col)
         # rotation by -120 deg maps n1a -> n1b -> n1c (the robot's own symmetry)
-        from_a = rot(t["n1a"], -2 * math.pi / 3)
-        from_c = rot(t["n1c"], 2 * math.pi / 3)
+        from_a = rot_z(-2 * math.pi / 3) @ np.asarray(t["n1a"], dtype=float)
+        from_c = rot_z(2 * math.pi / 3) @ np.asarray(t["n1c"], dtype=float)
         pred = 0.5 * (from_a + from_c)
         printed = t["n1b"]
         read = printed * np.array([-1.0, 1.0, 1.0])
