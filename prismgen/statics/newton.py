@@ -30,8 +30,9 @@ ARMIJO = 1e-4  # sufficient decrease: merit <= (1 - ARMIJO * alpha) * merit befo
 def residual_norm(f: np.ndarray) -> float | np.ndarray:
     """Infinity norm of scaled residuals over the last axis (nan or inf when an entry is
     not finite)."""
-    norm = np.abs(f).max(axis=-1, initial=0.0)
-    return float(norm) if f.ndim == 1 else norm
+    if f.ndim == 1:  # one iterate: the cheapest route (every Newton iteration takes it)
+        return float(np.abs(f).max()) if f.size else 0.0
+    return np.abs(f).max(axis=-1, initial=0.0)
 
 
 def converged(norm: float | np.ndarray, tol: float) -> bool | np.ndarray:

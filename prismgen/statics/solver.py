@@ -497,7 +497,7 @@ def stability(
     """Reduced Hessian of the Lagrangian on the null space of the active constraints
     (prismgen.statics.stability.module_modes: closure bars and length-held cables are the
     constraints; springs add k grad L grad L^T, tension-controlled cables only t Hess L)."""
-    eig = module_modes(mod, x, p, jac).eigenvalues
+    eig = module_modes(mod, x, p, jac, vectors=False).eigenvalues
     stable, note = classify(eig)
     if not eig.size:
         return Stability(stable, math.inf, [], 0, note)

@@ -48,19 +48,23 @@ def tangent_basis(c: np.ndarray, n: int) -> np.ndarray:
     return vt[rank:].T
 
 
-def projected_modes(z: np.ndarray, kz: np.ndarray) -> Modes:
-    """Modes of Z^T K Z given Z and K Z (K applied to Z's columns only, when K is costly)."""
+def projected_modes(z: np.ndarray, kz: np.ndarray, vectors: bool = True) -> Modes:
+    """Modes of Z^T K Z given Z and K Z (K applied to Z's columns only, when K is costly).
+    With vectors=False only the eigenvalues (`Modes.vectors` has no columns)."""
     if z.shape[1] == 0:
         return Modes(np.zeros(0), np.zeros((z.shape[0], 0)), z)
     red = z.T @ kz
-    eig, vec = np.linalg.eigh(0.5 * (red + red.T))
+    red = 0.5 * (red + red.T)
+    if not vectors:
+        return Modes(np.linalg.eigvalsh(red), np.zeros((z.shape[0], 0)), z)
+    eig, vec = np.linalg.eigh(red)
     return Modes(eig, z @ vec, z)
 
 
-def reduced_modes(k: np.ndarray, c: np.ndarray) -> Modes:
-    """Modes of the symmetric part of k on the null space of c."""
+def reduced_modes(k: np.ndarray, c: np.ndarray, vectors: bool = True) -> Modes:
+    """Modes of the symmetric part of k on the null space of c (see projected_modes)."""
     z = tangent_basis(c, k.shape[0])
-    return projected_modes(z, k @ z)
+    return projected_modes(z, k @ z, vectors)
 
 
 def classify(eig: np.ndarray) -> tuple[bool, str]:
@@ -108,10 +112,15 @@ def module_stiffness(
 
 
 def module_modes(
-    mod: ModuleType, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None
+    mod: ModuleType,
+    x: np.ndarray,
+    p: np.ndarray,
+    jac: np.ndarray | None = None,
+    vectors: bool = True,
 ) -> Modes:
-    """Modes of a generated module's reduced Hessian at (x, p), in its coordinates q."""
-    return reduced_modes(*module_stiffness(mod, x, p, jac))
+    """Modes of a generated module's reduced Hessian at (x, p), in its coordinates q
+    (eigenvalues only with vectors=False)."""
+    return reduced_modes(*module_stiffness(mod, x, p, jac), vectors)
 
 
 def module_stability_batch(
@@ -164,7 +173,7 @@ def module_stability_batch(
         single += rows[~full].tolist()
     single += np.flatnonzero(~finite & np.all(np.isfinite(x), axis=1)).tolist()
     for i in single:
-        eig = module_modes(mod, x[i], p[i]).eigenvalues
+        eig = module_modes(mod, x[i], p[i], vectors=False).eigenvalues
         stable[i] = classify(eig)[0]
         min_eig[i] = eig[0] if eig.size else np.inf
     return stable, min_eig
