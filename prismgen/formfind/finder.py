@@ -44,9 +44,22 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError
+from prismgen.model.masses import lumped_masses
 from prismgen.model.overrides import classify_overrides, rig_actuation, with_overrides
-from prismgen.model.quantities import LAW_FIELDS
+from prismgen.model.quantities import LAW_FIELDS, law
+from prismgen.model.rotations import euler_xyz, rot_z, rotation_vector_matrix, rotation_xyz
 from prismgen.model.topology import Cable, Topology
+from prismgen.statics.guess import Posture, guess_posture
+from prismgen.statics.newton import (
+    ARMIJO,
+    converged,
+    residual_norm,
+    step_fraction,
+    sufficient_decrease,
+)
+from prismgen.statics.slack import SLACK_LAWS, cannot_push
+from prismgen.statics.solver import LENGTH_ROW_SCALE
+from prismgen.statics.stability import Modes, classify, projected_modes, tangent_basis
 
 ACTUATIONS = ("auto", "own", "rig")
 SYMMETRY_TOL_M = 1e-9
@@ -56,38 +69,6 @@ class FormFindError(PrismgenError):
     """Form-finding cannot start (a topology it cannot model, bad options)."""
 
 
-# --------------------------------------------------------------------------- rotations
-def rot_xyz(a: np.ndarray) -> np.ndarray:
-    """R = Rx(a0) Ry(a1) Rz(a2) (the x-y-z Euler angles of initial_guess phi_x/y/z)."""
-    cx, sx = math.cos(a[0]), math.sin(a[0])
-    cy, sy = math.cos(a[1]), math.sin(a[1])
-    cz, sz = math.cos(a[2]), math.sin(a[2])
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rx @ ry @ rz
-
-
-def euler_xyz_of(r: np.ndarray) -> np.ndarray:
-    """Angles a with rot_xyz(a) = r (a1 in [-pi/2, pi/2])."""
-    ay = math.asin(max(-1.0, min(1.0, r[0, 2])))
-    ax = math.atan2(-r[1, 2], r[2, 2])
-    az = math.atan2(-r[0, 1], r[0, 0])
-    return np.array([ax, ay, az])
-
-
-def _skew(w: np.ndarray) -> np.ndarray:
-    return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
-
-
-def _expm_so3(w: np.ndarray) -> np.ndarray:
-    th = float(np.linalg.norm(w))
-    k = _skew(w)
-    if th < 1e-12:
-        return np.eye(3) + k
-    return np.eye(3) + math.sin(th) / th * k + (1 - math.cos(th)) / th**2 * (k @ k)
-
-
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a x b over the last axis (broadcasting), without np.cross's overhead."""
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
@@ -95,20 +76,7 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
-def rot_z(angle: float) -> np.ndarray:
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 # --------------------------------------------------------------------------- the model
-@dataclass
-class Posture:
-    """Where everything is: world positions of the bar-owned nodes, pose of each free plate."""
-
-    nodes: dict[str, np.ndarray]
-    plates: dict[str, tuple[np.ndarray, np.ndarray]]  # name -> (position, rotation matrix)
-
-
 class NodeModel:
     """Statics of a topology in node coordinates (see the module docstring).
 
@@ -134,7 +102,7 @@ class NodeModel:
         self.local = np.zeros((n_nodes, 3))
         for body in topology.bodies:
             if body.kind == "fixed":
-                r = rot_xyz(np.asarray(body.euler_xyz, dtype=float))
+                r = rotation_xyz(np.asarray(body.euler_xyz, dtype=float))
                 for name, p in body.nodes.items():
                     self.fixed_pos[self.index[name]] = np.asarray(body.position) + r @ p
         for k, name in enumerate(self.free_nodes):
@@ -146,16 +114,12 @@ class NodeModel:
                 i = self.index[name]
                 self.kind[i], self.plate_of[i], self.local[i] = 2, j, p
         self.r_ref = [np.eye(3) for _ in self.plates]
-        self._d_free: np.ndarray | None = None
-        # masses: nodes (plus half of each bar), plates at their centres of mass
+        # masses where the statics core lumps them (prismgen.model.masses)
         g = np.asarray(topology.gravity, dtype=float)
         self.g = g
-        m = np.array([topology.node_mass(n) for n in self.node_names], dtype=float)
-        for bar in topology.bars:
-            for end in bar.ends:
-                m[self.index[end]] += 0.5 * bar.mass_kg
-        self.mass = m
-        self.plate_mass = np.array([b.mass_kg for b in self.plates])
+        lumped = lumped_masses(topology)
+        self.mass = np.array([lumped[n] for n in self.node_names], dtype=float)
+        self.plate_mass = np.array([lumped[f"{b.name}.com"] for b in self.plates])
         self.plate_com = np.array([b.com for b in self.plates], dtype=float).reshape(-1, 3)
         # bars and cable segments as index arrays
         self.bar_i = np.array([self.index[b.ends[0]] for b in topology.bars], dtype=int)
@@ -172,17 +136,23 @@ class NodeModel:
 
     # -- laws ---------------------------------------------------------------------
     def set_laws(self, cables: list[Cable]) -> None:
+        """The cables' laws (prismgen.model.quantities.LAW_TABLE): a law that prescribes
+        the tension at a length gives it (springs slack rather than pushing,
+        prismgen.statics.slack); a law that does not (a held length) is a constraint."""
         self.cables = list(cables)
-        nc = len(self.cables)
-        self.w_t = np.array([c.law == "tension" for c in self.cables], dtype=float)
-        self.w_s = np.array([c.law == "spring" for c in self.cables], dtype=float)
-        self.held = [c for c, cab in enumerate(self.cables) if cab.law == "length"]
-        self.t_given = np.array([c.tension_n or 0.0 for c in self.cables])
-        self.k = np.array([c.stiffness_n_per_m or 0.0 for c in self.cables])
-        self.rest = np.array([c.rest_length_m or 0.0 for c in self.cables])
-        self.held_len = np.array([self.cables[c].length_m for c in self.held], dtype=float)
+        values = [
+            [c.tension_n, c.stiffness_n_per_m, c.rest_length_m, c.length_m] for c in self.cables
+        ]
+        self.values = np.array(values, dtype=float).reshape(-1, 4)  # CABLE_QUANTITIES order
+        self.values = np.nan_to_num(self.values)  # a quantity a law does not read: 0
+        names = [c.law for c in self.cables]
+        self.law_rows = {n: np.flatnonzero([m == n for m in names]) for n in dict.fromkeys(names)}
+        held = {n for n in self.law_rows if law(n).fixed_tension(0.0, 0.0, 0.0, 0.0, 0.0) is None}
+        self.held = [c for c, n in enumerate(names) if n in held]
+        self.may_slack = np.array([n in SLACK_LAWS for n in names], dtype=bool)
+        self.rest = self.values[:, 2]
+        self.held_len = self.values[self.held, 3]
         self.m = len(self.bar_len) + len(self.held)
-        assert nc == len(self.cables)
 
     def constraint_names(self) -> list[str]:
         return [f"{b.name}.length" for b in self.topology.bars] + [
@@ -192,7 +162,7 @@ class NodeModel:
     # -- kinematics -----------------------------------------------------------------
     def plate_pose(self, x: np.ndarray, j: int) -> tuple[np.ndarray, np.ndarray]:
         c = self.plate_col[j]
-        return x[c : c + 3].copy(), _expm_so3(x[c + 3 : c + 6]) @ self.r_ref[j]
+        return x[c : c + 3].copy(), rotation_vector_matrix(x[c + 3 : c + 6]) @ self.r_ref[j]
 
     def rebase(self, x: np.ndarray) -> np.ndarray:
         x = x.copy()
@@ -232,45 +202,39 @@ class NodeModel:
             out[c + 3 : c + 6] = mom  # d/dw of exp([w]x) R_ref at small w: moments
         return out
 
-    def jacobian_positions(self, x: np.ndarray) -> np.ndarray:
-        """d (node positions, flattened N*3) / dx at x (w = 0 assumed for the plates)."""
-        n_nodes = len(self.node_names)
-        if self._d_free is None:
-            d = np.zeros((n_nodes, 3, self.n))
-            for i in np.flatnonzero(self.kind == 1):
-                d[i, :, self.col[i] : self.col[i] + 3] = np.eye(3)
-            self._d_free = d
-        d = self._d_free.copy()
-        for j in range(len(self.plates)):
-            _, r = self.plate_pose(x, j)
-            c = self.plate_col[j]
-            for i in np.flatnonzero(self.plate_of == j):
-                d[i, :, c : c + 3] = np.eye(3)
-                d[i, :, c + 3 : c + 6] = -_skew(r @ self.local[i])
-        return d.reshape(n_nodes * 3, self.n)
-
     # -- potential, constraints -------------------------------------------------------
     def cable_lengths(self, pos: np.ndarray) -> np.ndarray:
         d = pos[self.seg_j] - pos[self.seg_i]
         return np.bincount(self.seg_c, np.linalg.norm(d, axis=1), len(self.cables))
 
+    def _law_tensions(self, lengths: np.ndarray) -> np.ndarray:
+        """Tensions the laws prescribe at these lengths (0 for held lengths)."""
+        t = np.zeros(len(self.cables))
+        for name, rows in self.law_rows.items():
+            fixed = law(name).fixed_tension(lengths[rows], *self.values[rows].T)
+            if fixed is not None:
+                t[rows] = fixed
+        return cannot_push(t, self.may_slack)
+
     def tensions(self, pos: np.ndarray, lam: np.ndarray | None = None) -> np.ndarray:
-        lengths = self.cable_lengths(pos)
-        t = self.w_t * self.t_given + self.w_s * self.k * np.maximum(lengths - self.rest, 0.0)
+        t = self._law_tensions(self.cable_lengths(pos))
         if lam is not None and self.held:
             t[self.held] = lam[len(self.bar_len) :]
         return t
 
     def potential(self, x: np.ndarray) -> float:
+        """Gravity plus each cable's energy, the integral of its prescribed tension over
+        its length from its rest length (exact by the trapezoid rule for tensions affine in
+        the length on each side of the rest length, as every law of LAW_TABLE's is; up to
+        a constant per cable, which no comparison of potentials sees)."""
         pos = self.positions(x)
         v = -float(self.mass @ (pos @ self.g))
         for j in range(len(self.plates)):
             t, r = self.plate_pose(x, j)
             v -= self.plate_mass[j] * float(self.g @ (t + r @ self.plate_com[j]))
         lengths = self.cable_lengths(pos)
-        v += float(np.sum(self.w_t * self.t_given * lengths))
-        stretch = np.maximum(lengths - self.rest, 0.0)
-        v += float(np.sum(self.w_s * 0.5 * self.k * stretch**2))
+        at_rest = self._law_tensions(self.rest)
+        v += float(np.sum(0.5 * (at_rest + self._law_tensions(lengths)) * (lengths - self.rest)))
         return v
 
     def _length_grads(self, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -423,7 +387,7 @@ def _try_symmetry(topology: Topology, order: int) -> Symmetry | None:  # noqa: C
     node_map: dict[str, str] = {}
     for body in topology.bodies:
         if body.kind == "fixed":
-            r = rot_xyz(np.asarray(body.euler_xyz, dtype=float))
+            r = rotation_xyz(np.asarray(body.euler_xyz, dtype=float))
             world = {n: np.asarray(body.position) + r @ p for n, p in body.nodes.items()}
         else:
             if not _close(body.com[:2], (0.0, 0.0)):
@@ -642,7 +606,7 @@ LENGTH_TOL = 1e-12  # m
 def _kkt_residual(model: NodeModel, x: np.ndarray, lam: np.ndarray, sub: Subspace) -> np.ndarray:
     r = sub.basis.T @ model.gradient(x, lam)
     g = model.constraints(x)[sub.rows]
-    return np.concatenate([r, 1e3 * g])
+    return np.concatenate([r, LENGTH_ROW_SCALE * g])  # rows as forces, lengths in mm
 
 
 def project(
@@ -686,21 +650,20 @@ def newton_kkt(
     lam = sub.spread @ mu
     eq = sub.basis if equations is None else equations
     esub = Subspace(eq, sub.rows, sub.spread)
-    norm = float(np.abs(_kkt_residual(model, x, lam, esub)).max())
+    norm = residual_norm(_kkt_residual(model, x, lam, esub))
     for it in range(1, max_iter + 1):
-        if norm < FORCE_TOL:
+        if converged(norm, FORCE_TOL):
             return Solve(x, lam, True, it - 1, norm, "converged")
         jac_g = model.constraint_jacobian(x)
         a = jac_g[sub.rows] @ sub.basis
         h = eq.T @ model.hessian_along(x, lam, sub.basis)
         b = eq.T @ jac_g.T @ sub.spread
         ny, nm = h.shape[1], b.shape[1]
-        kkt = np.block([[h, b], [1e3 * a, np.zeros((len(sub.rows), nm))]])
+        kkt = np.block([[h, b], [LENGTH_ROW_SCALE * a, np.zeros((len(sub.rows), nm))]])
         f = _kkt_residual(model, x, lam, esub)
         step, *_ = np.linalg.lstsq(kkt, -f, rcond=None)
         dy, dmu = step[:ny], step[ny:]
-        big = float(np.abs(sub.basis @ dy).max(initial=0.0))
-        scale = min(1.0, max_step / big) if big > 0 else 1.0
+        scale = step_fraction(sub.basis @ dy, max_step)
         accepted = False
         saved = [q.copy() for q in model.r_ref]  # rebase moves them: restore on rejection
         for _ in range(30):
@@ -708,8 +671,8 @@ def newton_kkt(
             xn = model.rebase(x + scale * (sub.basis @ dy))
             mun = mu + scale * dmu
             lamn = sub.spread @ mun
-            nn = float(np.abs(_kkt_residual(model, xn, lamn, esub)).max())
-            if math.isfinite(nn) and nn < (1 - 1e-4 * scale) * norm:
+            nn = residual_norm(_kkt_residual(model, xn, lamn, esub))
+            if sufficient_decrease(nn, norm, scale):
                 accepted = True
                 break
             scale *= 0.5
@@ -717,29 +680,15 @@ def newton_kkt(
             model.r_ref = saved
             return Solve(x, lam, False, it, norm, "line search failed (no equilibrium nearby)")
         x, mu, lam, norm = xn, mun, lamn, nn
-    ok = norm < FORCE_TOL
+    ok = converged(norm, FORCE_TOL)
     return Solve(x, lam, ok, max_iter, norm, "converged" if ok else "iteration limit")
 
 
-def reduced_hessian(
-    model: NodeModel, x: np.ndarray, lam: np.ndarray, sub: Subspace
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(eigenvalues, eigenvectors in y, null-space basis Z) of Z^T H Z in the subspace."""
-    jac = model.constraint_jacobian(x)
-    a = jac @ sub.basis  # all constraints, not only the representatives
-    if a.shape[0]:
-        _, s, vt = np.linalg.svd(a)
-        rank = int(np.sum(s > 1e-9 * max(1.0, s.max(initial=0.0))))
-        z = vt[rank:].T
-    else:
-        z = np.eye(sub.basis.shape[1])
-    if z.shape[1] == 0:
-        return np.zeros(0), np.zeros((sub.basis.shape[1], 0)), z
-    h = sub.basis.T @ model.hessian_along(x, lam, sub.basis @ z)
-    red = z.T @ h
-    red = 0.5 * (red + red.T)
-    eig, vec = np.linalg.eigh(red)
-    return eig, z @ vec, z
+def reduced_hessian(model: NodeModel, x: np.ndarray, lam: np.ndarray, sub: Subspace) -> Modes:
+    """Modes of Z^T H Z in the subspace (in y; Z the null space of all the constraints, not
+    only the representatives; H applied along Z's columns only)."""
+    z = tangent_basis(model.constraint_jacobian(x) @ sub.basis, sub.basis.shape[1])
+    return projected_modes(z, sub.basis.T @ model.hessian_along(x, lam, sub.basis @ z))
 
 
 def descend(
@@ -774,7 +723,8 @@ def descend(
     for it in range(1, max_iter + 1):
         lam = _multipliers(model, x, sub)
         grad = sub.basis.T @ model.gradient(x, lam)
-        eig, vec, z = reduced_hessian(model, x, lam, sub)
+        modes = reduced_hessian(model, x, lam, sub)
+        eig, vec, z = modes.eigenvalues, modes.vectors, modes.basis
         gz = z.T @ grad if z.shape[1] else np.zeros(0)
         gnorm = float(np.abs(grad).max(initial=0.0))
         if gnorm < FORCE_TOL and (eig.size == 0 or eig[0] > 0):
@@ -791,8 +741,7 @@ def descend(
         if np.any(neg) and np.abs(d_modes).max(initial=0.0) < 1e-6:
             d_modes[np.argmin(eig)] = 1e-2
         dy = vec @ d_modes
-        big = float(np.abs(sub.basis @ dy).max(initial=0.0))
-        alpha = min(1.0, max_step / big) if big > 0 else 1.0
+        alpha = step_fraction(sub.basis @ dy, max_step)
         slope = float(grad @ dy)
         accepted = False
         saved = [q.copy() for q in model.r_ref]
@@ -801,7 +750,7 @@ def descend(
             xn, ok = project(model, model.rebase(x + alpha * (sub.basis @ dy)), sub)
             if ok:
                 vn = model.potential(xn)
-                if vn < v + 1e-4 * alpha * min(slope, 0.0) or (vn <= v and gnorm < 1e-6):
+                if vn < v + ARMIJO * alpha * min(slope, 0.0) or (vn <= v and gnorm < 1e-6):
                     accepted = True
                     break
             alpha *= 0.5
@@ -864,65 +813,13 @@ def stability_at(
         other = NodeModel(model.topology, {**{c.name: c for c in model.cables}, **rig})
         other.r_ref = [r.copy() for r in model.r_ref]
         lam2 = _multipliers(other, x, Subspace.full(other))
-        eig, vec, _ = reduced_hessian(other, x, lam2, Subspace.full(other))
-        return eig, vec
-    eig, vec, _ = reduced_hessian(model, x, lam, Subspace.full(model))
-    return eig, vec
+        modes = reduced_hessian(other, x, lam2, Subspace.full(other))
+    else:
+        modes = reduced_hessian(model, x, lam, Subspace.full(model))
+    return modes.eigenvalues, modes.vectors
 
 
 # --------------------------------------------------------------------------- postures in files
-def _mrp_matrix(s: np.ndarray) -> np.ndarray:
-    k = _skew(s)
-    ss = float(s @ s)
-    return np.eye(3) + (8 * k @ k + 4 * (1 - ss) * k) / (1 + ss) ** 2
-
-
-def posture_from_guess(topology: Topology) -> Posture:
-    """The posture a topology's initial_guess describes. Plates: x, y, z and the x-y-z Euler
-    angles phi_* (or rotation parameters mrp_*); bar tips: initial_guess nodes; a tip with no
-    guess is placed along its bar's zero direction (up or down) from its root."""
-    g = topology.initial_guess
-    plates = {}
-    for body in topology.free_plates():
-        t = np.array([g.get(f"{body.name}.{c}", 0.0) for c in "xyz"], dtype=float)
-        mrp = np.array([g.get(f"{body.name}.mrp_{c}", 0.0) for c in "xyz"], dtype=float)
-        eul = np.array([g.get(f"{body.name}.phi_{c}", 0.0) for c in "xyz"], dtype=float)
-        plates[body.name] = (t, rot_xyz(eul) @ _mrp_matrix(mrp))
-    world: dict[str, np.ndarray] = {}
-    for body in topology.bodies:
-        if body.kind == "fixed":
-            r = rot_xyz(np.asarray(body.euler_xyz, dtype=float))
-            for n, p in body.nodes.items():
-                world[n] = np.asarray(body.position) + r @ p
-        else:
-            t, r = plates[body.name]
-            for n, p in body.nodes.items():
-                world[n] = t + r @ np.asarray(p, dtype=float)
-    nodes: dict[str, np.ndarray] = {}
-    pending = list(topology.bars)
-    for _ in range(len(pending) + 1):
-        rest = []
-        for bar in pending:
-            kind = topology.bar_kind(bar)
-            if kind == "closure":
-                continue
-            root, tip = bar.ends
-            if kind == "free" and root not in world:
-                world[root] = np.asarray(topology.initial_nodes.get(root, (0.0, 0.0, 0.0)), float)
-                nodes[root] = world[root]
-            if root not in world:
-                rest.append(bar)
-                continue
-            if tip in topology.initial_nodes:
-                world[tip] = np.asarray(topology.initial_nodes[tip], dtype=float)
-            else:
-                sign = 1.0 if bar.zero_direction == "up" else -1.0
-                world[tip] = world[root] + np.array([0.0, 0.0, sign * bar.length_m])
-            nodes[tip] = world[tip]
-        pending = rest
-    return Posture(nodes, plates)
-
-
 def _round(v: float) -> float:
     return round(float(v), 12) + 0.0
 
@@ -933,7 +830,7 @@ def with_posture(topology: Topology, posture: Posture) -> Topology:
     coords: dict[str, float] = {}
     for body in topology.free_plates():
         t, r = posture.plates[body.name]
-        ang = euler_xyz_of(r)
+        ang = euler_xyz(r)
         for c, v in zip("xyz", t, strict=True):
             if c == "z" or abs(v) > 1e-12:
                 coords[f"{body.name}.{c}"] = _round(v)
@@ -1063,21 +960,33 @@ def _lowest(eig: np.ndarray, k: int = 6) -> list[float]:
     return [float(v) for v in eig[:k]]
 
 
-def _is_stable(eig: np.ndarray) -> bool:
-    if eig.size == 0:
-        return True  # fully constrained: no free motion
-    scale = max(1.0, float(np.abs(eig).max()))
-    return bool(eig[0] > 1e-9 * scale)
-
-
 def _score(topology: Topology, model: NodeModel, cand: _Candidate, act: str, x0: np.ndarray):  # noqa: ANN202
     model.r_ref = [q.copy() for q in cand.r_ref]
     neg = _pushing_cables(model, cand.x, cand.lam)
     report = _collisions(topology, model, cand.x, wires=False)
     eig, _ = stability_at(model, cand.x, cand.lam, act)
     moved = float(np.abs(cand.x - x0).max())
-    key = (bool(neg), len(_bar_collisions(report)), not _is_stable(eig), moved)
+    key = (bool(neg), len(_bar_collisions(report)), not classify(eig)[0], moved)
     return key, neg, report, eig
+
+
+def _newton_and_descent(
+    model: NodeModel, x0: np.ndarray, sub: Subspace, refs: list[np.ndarray], act: str
+) -> list[_Candidate]:
+    """Candidates from x0 in the subspace: Newton on the equations (any equilibrium) and,
+    under the file's own laws, energy descent (a stable one); each from the plates'
+    reference rotations `refs`."""
+    out = []
+    model.r_ref = [q.copy() for q in refs]
+    r = newton_kkt(model, x0.copy(), sub, max_iter=80, max_step=0.05)
+    if r.converged:
+        out.append(_Candidate(r.x, r.lam, [q.copy() for q in model.r_ref], "newton"))
+    if act == "own":
+        model.r_ref = [q.copy() for q in refs]
+        d = descend(model, x0.copy(), sub, max_iter=300)
+        if d.converged:
+            out.append(_Candidate(d.x, d.lam, [q.copy() for q in model.r_ref], "descent"))
+    return out
 
 
 def formfind(
@@ -1098,7 +1007,7 @@ def formfind(
     start = time.perf_counter()
     act = resolve_actuation(topology, actuation)
     model = NodeModel(topology)
-    x_guess = model.x_of(posture_from_guess(topology))
+    x_guess = model.x_of(guess_posture(topology))
     refs_guess = [q.copy() for q in model.r_ref]
     methods: list[str] = []
     candidates: list[_Candidate] = []
@@ -1109,16 +1018,7 @@ def formfind(
         refs = [q.copy() for q in model.r_ref]
         e_mat, reps, k_mat = symmetric_basis(model, sym)
         sub = Subspace(e_mat, reps, k_mat)
-        r = newton_kkt(model, xs.copy(), sub, max_iter=80, max_step=0.05)
-        if r.converged:
-            candidates.append(_Candidate(r.x, r.lam, [q.copy() for q in model.r_ref], "newton"))
-        if act == "own":
-            model.r_ref = [q.copy() for q in refs]
-            d = descend(model, xs.copy(), sub, max_iter=300)
-            if d.converged:
-                candidates.append(
-                    _Candidate(d.x, d.lam, [q.copy() for q in model.r_ref], "descent")
-                )
+        candidates += _newton_and_descent(model, xs, sub, refs, act)
         if (
             scan
             and model.plates
@@ -1133,17 +1033,7 @@ def formfind(
             ]
             candidates += twist_scan(model, xs.copy(), sub, twist_cols)
     else:
-        model.r_ref = [q.copy() for q in refs_guess]
-        r = newton_kkt(model, x_guess.copy(), full, max_iter=80, max_step=0.05)
-        if r.converged:
-            candidates.append(_Candidate(r.x, r.lam, [q.copy() for q in model.r_ref], "newton"))
-        if act == "own":
-            model.r_ref = [q.copy() for q in refs_guess]
-            d = descend(model, x_guess.copy(), full, max_iter=300)
-            if d.converged:
-                candidates.append(
-                    _Candidate(d.x, d.lam, [q.copy() for q in model.r_ref], "descent")
-                )
+        candidates += _newton_and_descent(model, x_guess, full, refs_guess, act)
     if not candidates:
         model.r_ref = refs_guess
         return _result(topology, model, x_guess, None, act, sym, ["none"], False,
@@ -1158,7 +1048,7 @@ def formfind(
     methods.append(("symmetric " if sym else "") + best.method)
     changed: dict[str, tuple[float, float]] = {}
     topo = topology
-    if leave_unstable and not _is_stable(eig):
+    if leave_unstable and not classify(eig)[0]:
         # leave the unstable equilibrium along its unstable mode, descending the energy of
         # the robot as it is operated
         _, modes = stability_at(model, x, lam, act)
@@ -1221,7 +1111,7 @@ def _result(
         stable = False
     else:
         eig, modes = stability_at(model, x, lam, act)
-        stable = _is_stable(eig)
+        stable = classify(eig)[0]
         neg = _pushing_cables(model, x, lam)
     residual, note = None, ""
     if sym is not None:
@@ -1372,7 +1262,7 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
     system = System(topology, fast.select(load_generated(topology, "general")))
     res = equilibrium.solve(system)
     guess = NodeModel(topology)
-    gx = guess.x_of(posture_from_guess(topology))
+    gx = guess.x_of(guess_posture(topology))
     gpos = guess.all_positions(gx)
     moved = math.inf
     stable, min_eig, eigs = None, None, []
@@ -1429,7 +1319,7 @@ def continue_to(
     tension / stiffness, tension = its tension). Returns (x, lam, model) or None."""
     base = start.topology
     model0 = NodeModel(base)
-    x = model0.x_of(posture_from_guess(base))
+    x = model0.x_of(guess_posture(base))
     refs = [q.copy() for q in model0.r_ref]
     lam0 = model0.multipliers(x)
     pos = model0.positions(x)
@@ -1501,7 +1391,7 @@ def formfind_from(
     out = continue_to(res0, target)
     model = NodeModel(target)
     if out is None:
-        x = model.x_of(posture_from_guess(res0.topology))
+        x = model.x_of(guess_posture(res0.topology))
         return _result(target, model, x, None, act, None, [*res0.methods, "continuation"],
                        False, "continuation from the unchanged design did not reach the "
                        "changed one (no equilibrium on the way)", start, {})  # fmt: skip

@@ -35,22 +35,14 @@ from prismgen.model.paper_names import (
     _check,
 )
 from prismgen.model.quantities import checked_value, input_quantity
+from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Topology
 from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
+from prismgen.statics.guess import joint_angles_toward
 from prismgen.statics.system import System
 
 PAPER_MASSES = ("m_tp", "m_L", "m_n")  # the paper's masses (kg): plate, bar, node
-
-
-def _rot_np(angles) -> np.ndarray:
-    ax, ay, az = angles
-    cx, sx, cy, sy = math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay)
-    cz, sz = math.cos(az), math.sin(az)
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rx @ ry @ rz
 
 
 def _unique(values: list[float], what: str) -> float:
@@ -154,7 +146,7 @@ class PaperRobot:
         for n in ("u_px", "u_py", "u_pz", "phi_px", "phi_py", "phi_pz"):
             x[UNKNOWN_NAMES.index(n)] = guess.get(GENERAL_COORDINATE[n], 0.0)
         u = x[12:15]
-        rp = _rot_np(x[15:18])
+        rp = rotation_xyz(x[15:18])
         for joint, bname in JOINT_BAR.items():
             bar = topo.bar(bname)
             root, tip = bar.ends
@@ -162,16 +154,15 @@ class PaperRobot:
                 continue
             if joint.startswith("0"):
                 base = topo.body("base")
-                parent = _rot_np(base.euler_xyz)
+                parent = rotation_xyz(base.euler_xyz)
                 rpos = np.array(base.position) + parent @ np.array(base.nodes[root])
             else:
                 parent = rp
                 rpos = u + rp @ np.array(topo.body("plate").nodes[root])
-            d = np.asarray(topo.initial_nodes[tip], dtype=float) - rpos
-            v = parent.T @ (d / max(np.linalg.norm(d), 1e-12))
-            v = v if bar.zero_direction == "up" else -v
-            x[UNKNOWN_NAMES.index(f"theta_{joint}y")] = math.asin(max(-1.0, min(1.0, v[0])))
-            x[UNKNOWN_NAMES.index(f"theta_{joint}x")] = math.atan2(-v[1], v[2])
+            sign = 1.0 if bar.zero_direction == "up" else -1.0
+            tx, ty = joint_angles_toward(parent, rpos, topo.initial_nodes[tip], sign)
+            x[UNKNOWN_NAMES.index(f"theta_{joint}y")] = ty
+            x[UNKNOWN_NAMES.index(f"theta_{joint}x")] = tx
         x[18:21] = self.eq16(p)
         x[21] = 120.0  # Table 1's saddle tension
         return x

@@ -64,8 +64,8 @@ from prismgen.model import families, schema
 from prismgen.model.overrides import rig_actuation
 from prismgen.model.schema import STRICT
 from prismgen.safeio import atomic_write_text
-from prismgen.statics import batch
 from prismgen.statics.clearance import clearance
+from prismgen.statics.stability import module_stability_batch
 from prismgen.symbolic import modcache
 
 SPEC_VERSION = 1
@@ -328,7 +328,7 @@ def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> di
         conv[rows] = ck
     stable = np.zeros(conv.shape, dtype=bool)
     if conv.any():
-        stable[conv], _ = batch.stability_batch(mod, x[conv], p_batch[conv])
+        stable[conv], _ = module_stability_batch(mod, x[conv], p_batch[conv])
     w = p_batch[:, mod._CP :].reshape(-1, mod.NC, 7)
     t = x[:, mod.NQ + mod.NB :]
     pushing = np.any((w[:, :, 2] > 0.5) & (t < -1e-6), axis=1)
