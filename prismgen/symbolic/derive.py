@@ -29,16 +29,7 @@ import sympy as sp
 
 from prismgen.errors import PrismgenError
 from prismgen.model.topology import Bar, Topology
-
-CABLE_PARAMS = (
-    "w_tension",
-    "w_spring",
-    "w_length",
-    "tension",
-    "stiffness",
-    "rest_length",
-    "length",
-)
+from prismgen.symbolic.spec import cable_input_names
 
 
 def rot_x(a: sp.Expr) -> sp.Matrix:
@@ -284,7 +275,7 @@ def build_model(topology: Topology) -> SymbolicModel:
     input_names += [f"{b.name}.mass" for b in topology.bars]
     input_names += [f"{pl}.mass" for pl in plate_names]
     for cable in topology.cables:
-        input_names += [f"{cable.name}.{k}" for k in CABLE_PARAMS]
+        input_names += cable_input_names(cable.name)  # its law selectors, then its values
     iidx = {n: i for i, n in enumerate(input_names)}
     point_mass_map: list[list[tuple[int, float]]] = [[] for _ in points]
     for n in node_names:

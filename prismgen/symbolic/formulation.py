@@ -39,6 +39,35 @@ FORMULATION_MODULES = {
     "paper": "prismgen.symbolic.paper",
 }
 
+# name -> the files (relative to the prismgen package) whose digest goes in a module's
+# banner; here, not on the formulation objects, so that checking whether a module is
+# current imports no formulation (and no sympy). Each formulation's `sources` is this entry.
+FORMULATION_SOURCES = {
+    "general": (
+        "model/topology.py",
+        "symbolic/derive.py",
+        "symbolic/printer.py",
+        "symbolic/general.py",
+        "symbolic/runtime.py",
+        "symbolic/spec.py",
+    ),
+    "paper": (
+        "symbolic/paper.py",
+        "model/paper_names.py",
+        "symbolic/printer.py",
+        "symbolic/spec.py",
+    ),
+}
+
+
+def formulation_sources(name: str) -> tuple[str, ...]:
+    """The source files of formulation `name` (GeneratedCodeError for an unknown name)."""
+    try:
+        return FORMULATION_SOURCES[name]
+    except KeyError:
+        known = ", ".join(FORMULATION_MODULES)
+        raise GeneratedCodeError(f"unknown formulation {name!r} (use {known})") from None
+
 
 def get_formulation(name: str) -> Formulation:
     try:

@@ -7,6 +7,10 @@ the *structure*: the topology with those numbers blanked, plus the generator's d
 designs that share a structure share one module, on whatever machine a task runs (each
 machine keys its own cache the same way: a Dask worker elsewhere generates once per
 structure). A module is written atomically and checked against its BODY_SHA256 when read.
+
+One cache policy with prismgen.symbolic.codegen (which caches by path, for files): a
+module is used only when its body is intact (`codegen.body_intact`) and it was written
+by this generator (its digest is part of the key here, checked in the banner there).
 """
 
 from __future__ import annotations
@@ -63,12 +67,6 @@ def module_file(topology: Topology, formulation: str = "general") -> Path:
     return content_dir() / f"{safe}__{structure_key(topology, formulation)[:24]}__{formulation}.py"
 
 
-def _body_ok(text: str) -> bool:
-    header = codegen._read_header(text)
-    body = text.partition(codegen.BODY_MARKER)[2]
-    return bool(header) and hashlib.sha256(body.encode()).hexdigest() == header.get("BODY_SHA256")
-
-
 def load(topology: Topology, formulation: str = "general") -> tuple[ModuleType, bool]:
     """(the generated module for this structure, whether it was generated now)."""
     path = module_file(topology, formulation)
@@ -78,11 +76,11 @@ def load(topology: Topology, formulation: str = "general") -> tuple[ModuleType, 
             return _LOADED[key], False
         generated = False
         text = path.read_text() if path.exists() else None
-        if text is None or not _body_ok(text):
+        if text is None or not codegen.body_intact(text):
             text = codegen.render(topology, formulation)
             _write(path, text)
             generated = True
-        module = codegen._import_file(path, f"prismgen_content_{path.stem}")
+        module = codegen.import_module_file(path, f"prismgen_content_{path.stem}")
         _LOADED[key] = module
         return module, generated
 
@@ -94,8 +92,8 @@ def install(topology: Topology, text: str, formulation: str = "general") -> bool
     path = module_file(topology, formulation)
     if path.exists():
         return False
-    header = codegen._read_header(text)
-    if not _body_ok(text) or header.get("FORMULATION") != formulation:
+    header = codegen.read_header(text)
+    if not codegen.body_intact(text) or header.get("FORMULATION") != formulation:
         return False
     if header.get("PRISMGEN_VERSION") != prismgen.__version__:
         return False

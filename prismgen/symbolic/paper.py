@@ -105,6 +105,8 @@ from prismgen.model.paper_names import (  # noqa: F401 - the names belong to thi
     _check,
 )
 from prismgen.model.topology import Topology
+from prismgen.symbolic.formulation import FORMULATION_SOURCES
+from prismgen.symbolic.spec import layout_literal
 
 # ------------------------------------------------------------------ the model
 
@@ -337,13 +339,6 @@ def _derivative_entries(exprs, symbols):
     return out
 
 
-def render_module(topology: Topology) -> str:
-    """The full text of the generated module for formulation 'paper' (with its banner)."""
-    from prismgen.symbolic.codegen import render
-
-    return render(topology, "paper")
-
-
 def render_body(topology: Topology, model: PaperModel | None = None) -> str:
     """The body of the generated module for formulation 'paper' (codegen adds the banner)."""
     from prismgen.symbolic import printer as C
@@ -396,6 +391,7 @@ def render_body(topology: Topology, model: PaperModel | None = None) -> str:
         f"RES_DP = {C._fmt_list([(i, j) for i, j, _ in dp])}",
         f"LIT_DX = {C._fmt_list([(i, j) for i, j, _ in lx])}",
         f"LIT_DY = {C._fmt_list([(i, j) for i, j, _ in ly])}",
+        f"INPUT_LAYOUT = {input_layout()!r}",
     ]
     parts = [
         _docstring(model),
@@ -427,6 +423,15 @@ def render_body(topology: Topology, model: PaperModel | None = None) -> str:
     body = "\n".join(parts)
     render_body.last_timing = {"derive_s": t_diff, "total_s": time.perf_counter() - t0}
     return body
+
+
+def input_layout() -> dict:
+    """The module's INPUT_LAYOUT (prismgen.symbolic.spec): tensions given, the saddle held
+    at its length; no law selectors (the laws are the formulation's)."""
+    laws = ["length" if c == "s" else "tension" for c in CABLE_NAMES]  # CE6 holds l_s
+    return layout_literal(
+        INPUT_NAMES, CABLE_NAMES, node_mass=["m_n"], body_mass=["m_tp", "m_L"], fixed_laws=laws
+    )
 
 
 def _docstring(model: PaperModel) -> str:
@@ -675,7 +680,7 @@ class PaperFormulation:
     """Formulation "paper": the paper's CE1-CE6 for its triangular two-stage robot."""
 
     name = "paper"
-    sources = ("symbolic/paper.py", "model/paper_names.py", "symbolic/printer.py")
+    sources = FORMULATION_SOURCES["paper"]
 
     def render_body(self, topology: Topology) -> str:
         return render_body(topology)
