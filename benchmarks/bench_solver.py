@@ -38,6 +38,7 @@ from common import median_time, side_by_side, table  # noqa: E402
 from handwritten import PaperRobotByHand  # noqa: E402
 
 from prismgen.api import Robot  # noqa: E402
+from prismgen.symbolic.spec import layout_of  # noqa: E402
 
 PAPER = Path(__file__).resolve().parent.parent / "topologies" / "paper_triangular_2stage.yaml"
 RIG = {
@@ -56,25 +57,26 @@ class Reduced:
 
     def __init__(self, mod, p):
         self.mod, self.p = mod, p
-        w = p[mod._CP :].reshape(mod.NC, 7)
-        self.w = w
-        held = [mod.NQ + mod.NB + c for c in range(mod.NC) if w[c, 2] > 0.5]
+        lay = layout_of(mod)
+        self.values = {q: lay.value(p, q) for q in ("tension", "stiffness", "rest_length")}
+        held = (mod.NQ + mod.NB + np.flatnonzero(lay.has_law(p, "length"))).tolist()
         self.unknown = np.array(list(range(mod.NQ + mod.NB)) + held)
         self.rows = self.unknown  # force rows, closure rows, held-length rows
         self.t_idx = np.arange(mod.NQ + mod.NB, mod.NX)
 
-        self.given = np.flatnonzero(w[:, 0] > 0.5)  # tension law: the given value
-        self.springs = np.flatnonzero(w[:, 1] > 0.5)  # spring law: k (L - L0)
+        self.given = np.flatnonzero(lay.has_law(p, "tension"))  # tension law: the given value
+        self.springs = np.flatnonzero(lay.has_law(p, "spring"))  # spring law: k (L - L0)
 
     def full(self, z):
-        mod, w = self.mod, self.w
+        mod, v = self.mod, self.values
         x = np.zeros(mod.NX)
         x[self.unknown] = z
         t0 = mod.NQ + mod.NB
-        x[t0 + self.given] = w[self.given, 3]
+        x[t0 + self.given] = v["tension"][self.given]
         if self.springs.size:
             lengths = mod.cable_lengths(x[: mod.NQ])[self.springs]
-            x[t0 + self.springs] = w[self.springs, 4] * (lengths - w[self.springs, 5])
+            k, l0 = v["stiffness"][self.springs], v["rest_length"][self.springs]
+            x[t0 + self.springs] = k * (lengths - l0)
         return x
 
     def __call__(self, z):

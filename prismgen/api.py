@@ -34,6 +34,7 @@ from prismgen.statics.equilibrium import (  # noqa: F401 - part of the public na
     checked_value,
 )
 from prismgen.statics.ik import SINGULAR_RATIO  # noqa: F401 - part of the public namespace
+from prismgen.symbolic.spec import layout_of
 
 GEOMETRY_FIELDS = ("length",)
 
@@ -372,13 +373,10 @@ class Robot:
         mod = self.module
         x = np.zeros(mod.NX)
         x[: mod.NQ] = q
-        w = p[mod._CP :].reshape(mod.NC, 7)
-        lengths = mod.cable_lengths(q)
-        t = w[:, 0] * w[:, 3] + w[:, 1] * w[:, 4] * (lengths - w[:, 5])
-        x[mod.NQ + mod.NB :] = t
-        unknown = [mod.NQ + i for i in range(mod.NB)] + [
-            mod.NQ + mod.NB + c for c in range(mod.NC) if w[c, 2] > 0.5
-        ]
+        layout = layout_of(mod)
+        x[mod.NQ + mod.NB :] = layout.prescribed_tensions(p, mod.cable_lengths(q))
+        held = np.flatnonzero(layout.has_law(p, "length"))
+        unknown = [mod.NQ + i for i in range(mod.NB)] + (mod.NQ + mod.NB + held).tolist()
         if unknown:
             r, jx = mod.residual_and_jacobians(x, p)
             a = jx[: mod.NQ][:, unknown]
@@ -412,9 +410,8 @@ class Robot:
 
     @functools.cached_property
     def _law_selectors(self) -> np.ndarray:
-        """Indices in p of every cable's three law selectors (w_t, w_s, w_l)."""
-        mod = self.module
-        return (mod._CP + 7 * np.arange(mod.NC)[:, None] + np.arange(3)).ravel()
+        """Indices in p of every cable's law selectors (one per law)."""
+        return layout_of(self.module).law_selectors
 
     def _solve_p(
         self, p: np.ndarray, x0: np.ndarray, jac0: np.ndarray | None = None

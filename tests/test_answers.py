@@ -20,6 +20,7 @@ from hypothesis import strategies as st
 
 from prismgen.api import Robot
 from prismgen.model.registry import shipped_topology_paths
+from prismgen.symbolic.spec import layout_of
 
 SHIPPED = {p.stem: p for p in shipped_topology_paths()}
 ROBOTS: dict[str, Robot] = {}
@@ -185,7 +186,9 @@ def check_answer(rb: Robot, res) -> None:
     worst, scale = virtual_work_residuals(rb, res)
     assert worst < 1e-5 * scale, f"converged but unbalanced: {worst:.3g} (scale {scale:.3g})"
     mod = rb.module
-    w = res.p[mod._CP :].reshape(mod.NC, 7)
+    layout = layout_of(mod)
+    springs = layout.has_law(res.p, "spring")
+    k, l0 = layout.value(res.p, "stiffness"), layout.value(res.p, "rest_length")
     for c, cable in enumerate(rb.topology.cables):
         state = res.cables[cable.name]
         law = state.law
@@ -193,8 +196,8 @@ def check_answer(rb: Robot, res) -> None:
             assert abs(state.tension_n) < 1e-6, f"slack {cable.name} carries {state.tension_n}"
         if law in ("tension", "spring"):
             assert state.tension_n > -1e-6, f"{cable.name} pushes: {state.tension_n} N"
-        if w[c, 1] > 0.5:  # a taut spring obeys its law
-            assert state.tension_n == pytest.approx(w[c, 4] * (state.length_m - w[c, 5]), abs=1e-5)
+        if springs[c]:  # a taut spring obeys its law
+            assert state.tension_n == pytest.approx(k[c] * (state.length_m - l0[c]), abs=1e-5)
 
 
 def _spring_rest_lengths_ok(rb: Robot, res, overrides) -> None:

@@ -27,6 +27,7 @@ from prismgen.sim.mjcf import (
     robot_mjcf,
     servo_springs,
 )
+from prismgen.symbolic.spec import layout_of
 
 SETTLE_VELOCITY = 1e-7  # m/s and rad/s: every joint velocity below this ...
 SETTLE_HOLD_S = 0.2  # ... for this long counts as settled
@@ -443,10 +444,10 @@ def reduced_hessian_modes(robot, result) -> dict:
     jac = mod.residual_D_unknowns(x, p)
     k = jac[:nq, :nq].copy()
     k = 0.5 * (k + k.T)
-    w = p[mod._CP :].reshape(mod.NC, 7)
+    layout = layout_of(mod)
     grad_len = jac[:nq, nq + nb :].T
-    k += (grad_len.T * (w[:, 1] * w[:, 4])) @ grad_len
-    rows = [jac[nq : nq + nb, :nq]] + [grad_len[c : c + 1] for c in range(mod.NC) if w[c, 2] > 0.5]
+    k += (grad_len.T * (layout.weight(p, "spring") * layout.value(p, "stiffness"))) @ grad_len
+    rows = [jac[nq : nq + nb, :nq]] + [grad_len[np.flatnonzero(layout.has_law(p, "length"))]]
     c_mat = np.vstack(rows) if rows else np.zeros((0, nq))
     if c_mat.shape[0]:
         _, s, vt = np.linalg.svd(c_mat)

@@ -9,6 +9,7 @@ import numpy as np
 import scipy.linalg
 
 from prismgen.statics import solver as S
+from prismgen.symbolic.spec import layout_of
 
 if TYPE_CHECKING:
     from prismgen.api import Robot
@@ -43,24 +44,24 @@ def solve_batch(
         x = np.broadcast_to(x0, (b, mod.NX)).copy()
         x, conv, norm = _newton_batch(robot, p_batch, x, tol, max_iter)
     # springs as a complementarity problem, as in solve: slack exactly when L <= L0
-    w0 = orig[:, mod._CP :].reshape(b, mod.NC, 7)
-    springs = w0[:, :, 1] > 0.5
+    layout = layout_of(mod)
+    springs = layout.has_law(orig, "spring")
+    rest = layout.value(orig, "rest_length")
     slack = np.zeros((b, mod.NC), dtype=bool)
     for _ in range(2 * mod.NC + 2 if springs.any() else 0):
         t = x[:, mod.NQ + mod.NB :]
         lengths = mod.cable_lengths_batch(x[:, : mod.NQ])
         make_slack = conv[:, None] & springs & ~slack & (t < -1e-9)
-        make_taut = conv[:, None] & slack & (lengths > w0[:, :, 5] + 1e-10)
+        make_taut = conv[:, None] & slack & (lengths > rest + 1e-10)
         change = make_slack | make_taut
         rows = np.flatnonzero(change.any(axis=1))
         if not rows.size:
             break
         for r, c in zip(*np.nonzero(change)):
-            base = mod._CP + 7 * c
-            if make_slack[r, c]:
-                p_batch[r, base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+            if make_slack[r, c]:  # a slack spring: zero tension
+                layout.set_tension(p_batch[r], c, 0.0)
             else:
-                p_batch[r, base : base + 7] = orig[r, base : base + 7]
+                layout.copy_cable(p_batch[r], orig[r], c)
         slack = (slack | make_slack) & ~make_taut
         xr, cr, nr = _newton_batch(robot, p_batch[rows], x[rows], tol, max_iter)
         x[rows], conv[rows], norm[rows] = xr, cr, nr
@@ -72,7 +73,7 @@ def row_scales(mod, p_batch: np.ndarray) -> np.ndarray:
     """solver.row_scale for each row of p_batch (rows may hold lengths under different laws)."""
     s = np.ones((p_batch.shape[0], mod.NX))
     s[:, mod.NQ : mod.NQ + mod.NB] = S.LENGTH_ROW_SCALE
-    held = p_batch[:, mod._CP + 2 : mod._CP + 7 * mod.NC : 7] > 0.5
+    held = layout_of(mod).has_law(p_batch, "length")
     s[:, mod.NQ + mod.NB :] = np.where(held, S.LENGTH_ROW_SCALE, 1.0)
     return s
 
@@ -314,8 +315,9 @@ def stability_batch(
     if jac is None:
         jac = mod.residual_D_unknowns_batch(x, p)
     finite = np.all(np.isfinite(jac.reshape(b, -1)), axis=1)
-    w = p[:, mod._CP :].reshape(b, mod.NC, 7)
-    held = w[:, :, 2] > 0.5
+    layout = layout_of(mod)
+    held = layout.has_law(p, "length")
+    spring_k = layout.weight(p, "spring") * layout.value(p, "stiffness")
     same = np.all(held == held[:1], axis=1) & finite
     rows = np.flatnonzero(same)
     if rows.size:
@@ -323,7 +325,7 @@ def stability_batch(
         k = jr[:, :nq, :nq]
         k = 0.5 * (k + np.swapaxes(k, 1, 2))
         grad_len = np.swapaxes(jr[:, :nq, nq + nb :], 1, 2)  # (R, NC, NQ)
-        ws_k = w[rows, :, 1] * w[rows, :, 4]
+        ws_k = spring_k[rows]
         k = k + np.einsum("rcq,rc,rcs->rqs", grad_len, ws_k, grad_len)
         c_mat = np.concatenate([jr[:, nq : nq + nb, :nq], grad_len[:, held[rows[0]], :]], axis=1)
         m = c_mat.shape[1]

@@ -35,6 +35,7 @@ from types import ModuleType
 import numpy as np
 
 from prismgen.model.topology import Topology
+from prismgen.symbolic.spec import layout_of
 
 FORCE_RTOL = 1e-6
 LENGTH_TOL_M = 1e-7
@@ -90,7 +91,7 @@ class CertificatePlan:
         self.seg_c = np.array(seg_c, dtype=int)
         self.n_cables = len(topology.cables)
         self.cable_names = [c.name for c in topology.cables]
-        self.cable_param = mod._CP + 7 * np.arange(self.n_cables)
+        self.layout = layout_of(mod)
         # every bar: ends, half weight at each end
         self.bar_a = np.array([ni[b.ends[0]] for b in topology.bars], dtype=int)
         self.bar_b = np.array([ni[b.ends[1]] for b in topology.bars], dtype=int)
@@ -144,7 +145,6 @@ class CertificatePlan:
         self.bar_half[self.bar_b, np.arange(len(topology.bars))] += 0.5
         self.cable_inc = np.zeros((self.n_cables, len(seg_a)))
         self.cable_inc[self.seg_c, np.arange(len(seg_a))] = 1.0
-        self.cable_cols = self.cable_param[:, None] + np.arange(7)
         self.all_mass_idx = np.concatenate(
             [self.node_mass_idx, self.bar_mass_idx, [pl[4] for pl in self.plates]]
         ).astype(int)
@@ -306,13 +306,15 @@ def certify(
     pushing: list[str] = []
     if plan.n_cables:
         length = plan.cable_inc @ seg_len
-        w = p[plan.cable_cols]  # (NC, 7)
-        wt, ws, wl = w[:, 0] > 0.5, w[:, 1] > 0.5, w[:, 2] > 0.5
-        spring = np.where(length > w[:, 5], w[:, 4] * (length - w[:, 5]), 0.0)
-        want = np.where(wt, w[:, 3], spring)
+        wt, ws, wl = (plan.layout.has_law(p, law) for law in ("tension", "spring", "length"))
+        given, stiffness, rest, held = (
+            plan.layout.value(p, q) for q in ("tension", "stiffness", "rest_length", "length")
+        )
+        spring = np.where(length > rest, stiffness * (length - rest), 0.0)
+        want = np.where(wt, given, spring)
         ferr = np.where(wt | ws, np.abs(tensions - want), 0.0)
         ferr = np.maximum(ferr, np.where(~wl, -tensions, 0.0))  # tension and springs never push
-        lerr = np.where(wl, np.abs(length - w[:, 6]), 0.0)
+        lerr = np.where(wl, np.abs(length - held), 0.0)
         k = int(np.argmax(ferr))
         max_f = max(max_f, float(ferr[k]))
         cname = plan.cable_names[k]
@@ -329,7 +331,7 @@ def certify(
         check(
             max_l / LENGTH_TOL_M,
             lambda: f"cable {cname}",
-            lambda: f"cable {cname}: length {length[k]:.9g} m, held at {w[k, 6]:.9g} m",
+            lambda: f"cable {cname}: length {length[k]:.9g} m, held at {held[k]:.9g} m",
         )
         pushing = [plan.cable_names[c] for c in np.flatnonzero(wl & (tensions < -ftol))]
     if con_len.size:

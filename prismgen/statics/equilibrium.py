@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from prismgen.errors import SolverInputError
-from prismgen.model.topology import CABLE_QUANTITIES, LAWS, Topology
+from prismgen.model.topology import CABLE_QUANTITIES, Topology
 from prismgen.statics import solver as S
 
 if TYPE_CHECKING:
@@ -25,6 +25,7 @@ if TYPE_CHECKING:
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.statics.certificate import certify
 from prismgen.statics.clearance import bar_collisions
+from prismgen.symbolic.spec import layout_of
 
 LAW_INPUT_QUANTITY = {"tension": "tension", "length": "length", "spring": "rest_length"}
 # bar-force patterns whose loads are below this fraction of the largest count as self-stress
@@ -144,21 +145,22 @@ def _continuation_laws(
     sel = robot._law_selectors
     p_mid = p_start.copy()
     p_mid[sel] = p_end[sel]
-    w_old = p_start[mod._CP :].reshape(mod.NC, 7)
-    w_new = p_end[mod._CP :].reshape(mod.NC, 7)
+    layout = layout_of(mod)
+    w_old, w_new = layout.weights(p_start), layout.weights(p_end)
+    new_law = {law: layout.has_law(p_end, law) for law in layout.laws}
+    k_new = layout.value(p_end, "stiffness")
     lengths = mod.cable_lengths(x_start[: mod.NQ])
     t_start = x_start[mod.NQ + mod.NB :]
     for c in range(mod.NC):
-        if np.array_equal(w_old[c, :3], w_new[c, :3]):
+        if np.array_equal(w_old[c], w_new[c]):
             continue
-        base = mod._CP + 7 * c
-        if w_new[c, 0] > 0.5:
-            p_mid[base + 3] = max(float(t_start[c]), 0.0)
-        elif w_new[c, 2] > 0.5:
-            p_mid[base + 6] = lengths[c]
-        elif w_new[c, 1] > 0.5 and w_new[c, 4] > 0:
-            p_mid[base + 4] = w_new[c, 4]
-            p_mid[base + 5] = lengths[c] - t_start[c] / w_new[c, 4]
+        if new_law["tension"][c]:
+            p_mid[layout.value_index(c, "tension")] = max(float(t_start[c]), 0.0)
+        elif new_law["length"][c]:
+            p_mid[layout.value_index(c, "length")] = lengths[c]
+        elif new_law["spring"][c] and k_new[c] > 0:
+            p_mid[layout.value_index(c, "stiffness")] = k_new[c]
+            p_mid[layout.value_index(c, "rest_length")] = lengths[c] - t_start[c] / k_new[c]
     x0 = x_start.copy()
     first = _solve_p(robot, p_mid, x0)
     if not first.converged:
@@ -182,8 +184,9 @@ def _settle_slack(
     mod = robot.module
     orig = p.copy()
     p = p.copy()
-    w0 = orig[mod._CP :].reshape(mod.NC, 7)
-    springs = w0[:, 1] > 0.5
+    layout = layout_of(mod)
+    springs = layout.has_law(orig, "spring")
+    rest = layout.value(orig, "rest_length")
     if not springs.any():
         return res, p, []
     slack = np.zeros(mod.NC, dtype=bool)
@@ -194,15 +197,14 @@ def _settle_slack(
         t = res.x[mod.NQ + mod.NB :]
         lengths = mod.cable_lengths(res.x[: mod.NQ])
         make_slack = springs & ~slack & (t < -tol_t)
-        make_taut = slack & (lengths > w0[:, 5] + tol_l)
+        make_taut = slack & (lengths > rest + tol_l)
         if not (make_slack.any() or make_taut.any()):
             return res, p, [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
         for c in np.flatnonzero(make_slack | make_taut):
-            base = mod._CP + 7 * c
-            if make_slack[c]:
-                p[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+            if make_slack[c]:  # a slack spring: zero tension
+                layout.set_tension(p, c, 0.0)
             else:
-                p[base : base + 7] = orig[base : base + 7]
+                layout.copy_cable(p, orig, c)
         slack = (slack | make_slack) & ~make_taut
         res = resolve(p, res.x)
     else:
@@ -244,10 +246,10 @@ def _warm_start(
         return x, guess.predictor_jacobian
     # tensions fixed by the new law values start at those values
     mod = robot.module
-    w = p[mod._CP :].reshape(mod.NC, 7)
+    layout = layout_of(mod)
     t = x[mod.NQ + mod.NB :]
-    fixed = w[:, 0] > 0.5
-    t[fixed] = w[fixed, 3]
+    fixed = layout.has_law(p, "tension")
+    t[fixed] = layout.value(p, "tension")[fixed]
     return x, None
 
 
@@ -487,8 +489,7 @@ def _minimum_norm_forces(
 
 
 def _laws(robot: Robot, p: np.ndarray) -> list[str]:
-    w = p[robot.module._CP :].reshape(robot.module.NC, 7)
-    return [LAWS[i] for i in np.argmax(w[:, :3], axis=1).tolist()]
+    return layout_of(robot.module).laws_of(p)
 
 
 def _bar_forces(robot: Robot, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:

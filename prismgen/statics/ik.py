@@ -17,6 +17,7 @@ from prismgen.errors import SolverInputError
 from prismgen.model.topology import Topology
 from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
+from prismgen.symbolic.spec import layout_of
 
 if TYPE_CHECKING:
     from prismgen.api import Robot
@@ -100,9 +101,9 @@ def _ik_slack(robot: Robot, kernel, guess, target: np.ndarray, first_step: float
     """kernel.solve with springs as a complementarity problem (as in solve)."""
     mod = robot.module
     res = kernel.solve(guess, target, first_step, **kw)
-    w0 = kernel.p_base[mod._CP :].reshape(mod.NC, 7).copy()
+    layout = layout_of(mod)
     orig = kernel.p_base.copy()
-    springs = w0[:, 1] > 0.5
+    springs = layout.has_law(orig, "spring")
     if not springs.any():
         return res
     slack = np.zeros(mod.NC, dtype=bool)
@@ -112,18 +113,17 @@ def _ik_slack(robot: Robot, kernel, guess, target: np.ndarray, first_step: float
                 return res
             t = res.x[mod.NQ + mod.NB :]
             lengths = mod.cable_lengths(res.x[: mod.NQ])
-            l0 = w0[:, 5]
+            l0 = layout.value(orig, "rest_length")
             make_slack = springs & ~slack & (t < -1e-9)
             make_taut = slack & (lengths > l0 + 1e-10)
             if not (make_slack.any() or make_taut.any()):
                 res.slack = [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
                 return res
             for c in np.flatnonzero(make_slack | make_taut):
-                base = mod._CP + 7 * c
-                if make_slack[c]:
-                    kernel.p_base[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+                if make_slack[c]:  # a slack spring: zero tension
+                    layout.set_tension(kernel.p_base, c, 0.0)
                 else:
-                    kernel.p_base[base : base + 7] = orig[base : base + 7]
+                    layout.copy_cable(kernel.p_base, orig, c)
             slack = (slack | make_slack) & ~make_taut
             res = kernel.solve(res, target, 1.0, **kw)
         res = dataclasses.replace(
@@ -230,7 +230,7 @@ class IKKernel:
         self.ii = np.array([mod.INPUT_NAMES.index(n) for n in free_inputs], dtype=int)
         self.p_base = robot.input_vector(topo)
         # only per-cable inputs free: the gravity and mass columns of d/dp are not needed
-        self.jp_mode = "cables" if all(i >= mod._CP for i in self.ii) else True
+        self.jp_mode = "cables" if layout_of(mod).is_cable_input(self.ii) else True
         self.scale = S.row_scale(mod, self.p_base)
         self.n_geom = self.keep.size - mod.NB - mod.NC
 
@@ -249,7 +249,7 @@ class IKKernel:
             if name.endswith(".length"):
                 cable = name.rpartition(".")[0]
                 c = mod.CABLE_NAMES.index(cable)
-                if not (guess.p.shape == p.shape and guess.p[mod._CP + 7 * c + 2] > 0.5):
+                if not (guess.p.shape == p.shape and layout_of(mod).has_law(guess.p, "length")[c]):
                     # (a guess that held this length already has it in p, to 1e-11 m)
                     p[ii[k]] = guess.cables[cable].length_m
         state = {"t": target, "last": None}

@@ -15,6 +15,8 @@ from types import ModuleType
 import numpy as np
 from scipy.linalg.lapack import dgetrf, dgetrs
 
+from prismgen.symbolic.spec import layout_of
+
 LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
 
 
@@ -58,8 +60,7 @@ def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
     s = np.ones(mod.NX)
     nq, nb = mod.NQ, mod.NB
     s[nq : nq + nb] = LENGTH_ROW_SCALE
-    w = p[mod._CP :].reshape(mod.NC, 7)
-    s[nq + nb :] = np.where(w[:, 2] > 0.5, LENGTH_ROW_SCALE, 1.0)
+    s[nq + nb :] = np.where(layout_of(mod).has_law(p, "length"), LENGTH_ROW_SCALE, 1.0)
     return s
 
 
@@ -494,11 +495,10 @@ def stability(
         jac = mod.residual_D_unknowns(x, p)
     k = jac[:nq, :nq].copy()
     k = 0.5 * (k + k.T)
-    w = p[mod._CP :].reshape(mod.NC, 7)
+    layout = layout_of(mod)
     grad_len = jac[:nq, nq + nb :].T  # (NC, NQ)
-    ws, stiff, wl = w[:, 1], w[:, 4], w[:, 2]
-    k += (grad_len.T * (ws * stiff)) @ grad_len
-    rows = [jac[nq : nq + nb, :nq]] + [grad_len[c : c + 1] for c in range(mod.NC) if wl[c] > 0.5]
+    k += (grad_len.T * (layout.weight(p, "spring") * layout.value(p, "stiffness"))) @ grad_len
+    rows = [jac[nq : nq + nb, :nq]] + [grad_len[np.flatnonzero(layout.has_law(p, "length"))]]
     c_mat = np.vstack(rows) if rows else np.zeros((0, nq))
     if c_mat.shape[0]:
         u, s, vt = np.linalg.svd(c_mat)

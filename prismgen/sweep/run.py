@@ -55,6 +55,7 @@ import prismgen
 from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
 from prismgen.model import schema
 from prismgen.model.schema import STRICT
+from prismgen.symbolic.spec import layout_of
 
 SPEC_VERSION = 1
 # the columns of designs.csv, in order (the grid parameters come right after design_id)
@@ -326,9 +327,8 @@ def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> di
     stable = np.zeros(conv.shape, dtype=bool)
     if conv.any():
         stable[conv], _ = batch.stability_batch(mod, x[conv], p_batch[conv])
-    w = p_batch[:, mod._CP :].reshape(-1, mod.NC, 7)
     t = x[:, mod.NQ + mod.NB :]
-    pushing = np.any((w[:, :, 2] > 0.5) & (t < -1e-6), axis=1)
+    pushing = np.any(layout_of(mod).has_law(p_batch, "length") & (t < -1e-6), axis=1)
     reached = conv & stable & ~pushing
     pts = _points_batch(mod, x[reached][:, : mod.NQ], idx) if reached.any() else np.zeros((0, 3))
     vol, span = _hull(pts)

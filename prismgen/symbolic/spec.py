@@ -198,9 +198,17 @@ class InputLayout:
         out = p[..., np.maximum(self.values, 0)]
         return np.where(self.values >= 0, out, 0.0)
 
+    def weight(self, p: np.ndarray, law: str) -> np.ndarray:
+        """Every cable's selector for `law` at inputs p, shape (..., NC)."""
+        return self.weights(p)[..., self.law_index(law)]
+
+    def value(self, p: np.ndarray, quantity: str) -> np.ndarray:
+        """Every cable's value of `quantity` at inputs p, shape (..., NC)."""
+        return self.cable_values(p)[..., self.quantities.index(quantity)]
+
     def has_law(self, p: np.ndarray, law: str) -> np.ndarray:
         """Which cables obey `law` at inputs p: bool, shape (..., NC)."""
-        return self.weights(p)[..., self.law_index(law)] > SELECTED
+        return self.weight(p, law) > SELECTED
 
     def laws_of(self, p: np.ndarray) -> list[str]:
         """The law each cable's selectors encode at inputs p (one configuration)."""
@@ -228,6 +236,17 @@ class InputLayout:
             raise KeyError(f"cable {self.cables[c]!r} has a fixed law ({self.fixed_laws[c]})")
         p[..., self.selectors[c]] = 0.0
         p[..., self.selector_index(c, law)] = 1.0
+
+    def set_tension(self, p: np.ndarray, cable: int | str, tension: float) -> None:
+        """Make a cable tension-controlled at `tension` in p (in place; a slack spring is
+        set_tension(p, c, 0.0))."""
+        self.set_law(p, cable, "tension")
+        p[..., self.value_index(cable, "tension")] = tension
+
+    def copy_cable(self, p: np.ndarray, source: np.ndarray, cable: int | str) -> None:
+        """Copy one cable's law selectors and values from `source` into p (in place)."""
+        cols = self.cable_inputs(cable)
+        p[..., cols] = source[..., cols]
 
 
 _LAYOUTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
