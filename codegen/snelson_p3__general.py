@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8ccf07db3b28237f374f82de96fed0b97c63be92b0c6abd3ecdadd22a737e40c'
-BODY_SHA256 = '250c92910ad7d0b1fc03847d7013069b2cd8160a08dbea897ffb4e3221436145'
+GENERATOR_SHA256 = '3965d16eb7ce65e423e327b9240278709b3c90f19f9e4bf7188794f2f80a94fe'
+BODY_SHA256 = 'cbbb0d7c4313f73922730ae50a1940bd8088f35ae19517df44f81f0ef8b0c9a6'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
 
@@ -104,6 +104,8 @@ import math
 
 import numpy
 
+from prismgen.symbolic.runtime import GeneralAssembly
+
 COORDINATE_NAMES = ('b11.theta_x', 'b11.theta_y', 'b12.theta_x', 'b12.theta_y', 'b13.theta_x', 'b13.theta_y')
 UNKNOWN_NAMES = ('b11.theta_x', 'b11.theta_y', 'b12.theta_x', 'b12.theta_y', 'b13.theta_x', 'b13.theta_y', 't1_1.tension', 't1_2.tension', 't1_3.tension', 'v1_1.tension', 'v1_2.tension', 'v1_3.tension')
 INPUT_NAMES = ('gravity.x', 'gravity.y', 'gravity.z', 'n01.mass', 'n02.mass', 'n03.mass', 'n11.mass', 'n12.mass', 'n13.mass', 'b11.mass', 'b12.mass', 'b13.mass', 't1_1.w_tension', 't1_1.w_spring', 't1_1.w_length', 't1_1.tension', 't1_1.stiffness', 't1_1.rest_length', 't1_1.length', 't1_2.w_tension', 't1_2.w_spring', 't1_2.w_length', 't1_2.tension', 't1_2.stiffness', 't1_2.rest_length', 't1_2.length', 't1_3.w_tension', 't1_3.w_spring', 't1_3.w_length', 't1_3.tension', 't1_3.stiffness', 't1_3.rest_length', 't1_3.length', 'v1_1.w_tension', 'v1_1.w_spring', 'v1_1.w_length', 'v1_1.tension', 'v1_1.stiffness', 'v1_1.rest_length', 'v1_1.length', 'v1_2.w_tension', 'v1_2.w_spring', 'v1_2.w_length', 'v1_2.tension', 'v1_2.stiffness', 'v1_2.rest_length', 'v1_2.length', 'v1_3.w_tension', 'v1_3.w_spring', 'v1_3.w_length', 'v1_3.tension', 'v1_3.stiffness', 'v1_3.rest_length', 'v1_3.length')
@@ -118,7 +120,7 @@ SEGMENT_CABLE = (0, 1, 2, 3, 4, 5)
 CLOSURE_SEGMENTS = ()
 CLOSURE_LENGTHS = ()
 POINT_MASS_MAP = (((3, 1.0), (9, 0.5)), ((4, 1.0), (10, 0.5)), ((5, 1.0), (11, 0.5)), ((6, 1.0), (9, 0.5)), ((7, 1.0), (10, 0.5)), ((8, 1.0), (11, 0.5)))
-NC_MASS_INPUTS = 3
+INPUT_LAYOUT = {'size': 54, 'gravity': (0, 3), 'node_mass': (3, 4, 5, 6, 7, 8), 'body_mass': (9, 10, 11), 'laws': ('tension', 'spring', 'length'), 'quantities': ('tension', 'stiffness', 'rest_length', 'length'), 'cables': ('t1_1', 't1_2', 't1_3', 'v1_1', 'v1_2', 'v1_3'), 'selectors': ((12, 13, 14), (19, 20, 21), (26, 27, 28), (33, 34, 35), (40, 41, 42), (47, 48, 49)), 'values': ((15, 16, 17, 18), (22, 23, 24, 25), (29, 30, 31, 32), (36, 37, 38, 39), (43, 44, 45, 46), (50, 51, 52, 53)), 'fixed_laws': None}
 N_N = 18
 N_J = 15
 N_IDX = (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17)
@@ -419,352 +421,14 @@ def _values_nj(q0, q1, q2, q3, q4, q5):
     except (ValueError, OverflowError, ZeroDivisionError):
         return [math.nan] * 33
 
-
-
-NQ = len(COORDINATE_NAMES)
-NB = len(CLOSURE_NAMES)
-NC = len(CABLE_NAMES)
-NP = len(POINT_NAMES)
-NX = len(UNKNOWN_NAMES)
-NI = len(INPUT_NAMES)
-_N_IDX = numpy.array(N_IDX, dtype=numpy.intp)
-_J_IDX = numpy.array(J_IDX, dtype=numpy.intp)
-_H_IDX = numpy.array(H_IDX, dtype=numpy.intp)
-_H_SRC = numpy.array(H_SRC, dtype=numpy.intp) + N_N + N_J
-_SEG_A = numpy.array([s[0] for s in SEGMENTS] + [s[0] for s in CLOSURE_SEGMENTS], dtype=numpy.intp)
-_SEG_B = numpy.array([s[1] for s in SEGMENTS] + [s[1] for s in CLOSURE_SEGMENTS], dtype=numpy.intp)
-_NSC = len(SEGMENTS)
-_SEG_CABLE = numpy.array(SEGMENT_CABLE, dtype=numpy.intp)
-_CABLE_INC = numpy.zeros((NC, _NSC))
-_CABLE_INC[_SEG_CABLE, numpy.arange(_NSC)] = 1.0
-_CLOSURE_LEN = numpy.array(CLOSURE_LENGTHS, dtype=float)
-_SEG_SIGN = numpy.zeros((NP, len(_SEG_A)))
-_SEG_SIGN[_SEG_A, numpy.arange(len(_SEG_A))] += 1.0
-_SEG_SIGN[_SEG_B, numpy.arange(len(_SEG_A))] -= 1.0
-_MASS_MAP = numpy.zeros((NP, NI))
-for _k, _entries in enumerate(POINT_MASS_MAP):
-    for _j, _w in _entries:
-        _MASS_MAP[_k, _j] += _w
-_CP = 3 + len(NODE_NAMES) + NC_MASS_INPUTS  # first per-cable input
-_CABLE_PARAM_IDX = _CP + 7 * numpy.arange(NC)
-_NODE_POINTS = numpy.arange(len(NODE_NAMES))
-_BATCH_CHUNK = 256
-
-
-def _split(values):
-    """Positions N, dense Jacobians J and the Hessian value list from the flat values."""
-    lead = values.shape[:-1]
-    n = values[..., :N_N].reshape(lead + (NP, 3))
-    j = numpy.zeros(lead + (NP * 3 * NQ,))
-    j[..., _J_IDX] = values[..., N_N : N_N + N_J]
-    return n, j.reshape(lead + (NP, 3, NQ)), values[..., _H_SRC]
-
-
-def _hessians_dense(hv):
-    lead = hv.shape[:-1]
-    h = numpy.zeros(lead + (NP * 3 * NQ * NQ,))
-    h[..., _H_IDX] = hv
-    return h.reshape(lead + (NP, 3, NQ, NQ))
-
-
-def kinematics(q):
-    """Point positions N (NP, 3), Jacobians J (NP, 3, NQ), Hessians H (NP, 3, NQ, NQ)."""
-    n, j, hv = _split(numpy.array(_values(*numpy.asarray(q, dtype=float).tolist())))
-    return n, j, _hessians_dense(hv)
-
-
-def kinematics_batch(q):
-    """kinematics for q of shape (B, NQ): arrays with a leading batch axis."""
-    q = numpy.asarray(q, dtype=float)
-    n, j, hv = _split(_values_batch(q.T).T)
-    return n, j, _hessians_dense(hv)
-
-
-def node_positions(q):
-    """Node positions, shape (len(NODE_NAMES), 3), in m."""
-    values = _positions(*numpy.asarray(q, dtype=float).tolist())
-    return numpy.array(values).reshape(NP, 3)[: len(NODE_NAMES)]
-
-
-def node_positions_batch(q):
-    q = numpy.asarray(q, dtype=float)
-    vals = _positions_batch(q.T).T
-    return vals.reshape(q.shape[:1] + (NP, 3))[:, : len(NODE_NAMES)]
-
-
-def _lengths(points):
-    d = points[..., _SEG_A, :] - points[..., _SEG_B, :]
-    seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
-    return seg[..., :_NSC] @ _CABLE_INC.T, seg[..., _NSC:] - _CLOSURE_LEN
-
-
-def node_positions_and_cable_lengths(q):
-    """(node_positions(q), cable_lengths(q)) from one kinematics evaluation."""
-    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
-    return pts[: len(NODE_NAMES)], _lengths(pts)[0]
-
-
-def cable_lengths(q):
-    """Length of every cable along its route, in m, order CABLE_NAMES."""
-    pts = numpy.array(_positions(*numpy.asarray(q, dtype=float).tolist())).reshape(NP, 3)
-    return _lengths(pts)[0]
-
-
-def cable_lengths_batch(q):
-    q = numpy.asarray(q, dtype=float)
-    pts = _positions_batch(q.T).T.reshape(q.shape[:1] + (NP, 3))
-    return _lengths(pts)[0]
-
-
-def mrp_matrix(sigma):
-    """Rotation matrices for modified Rodrigues parameters, shape (..., 3) -> (..., 3, 3)."""
-    sigma = numpy.asarray(sigma, dtype=float)
-    sx, sy, sz = sigma[..., 0], sigma[..., 1], sigma[..., 2]
-    zero = numpy.zeros_like(sx)
-    skew = numpy.stack(
-        [
-            numpy.stack([zero, -sz, sy], axis=-1),
-            numpy.stack([sz, zero, -sx], axis=-1),
-            numpy.stack([-sy, sx, zero], axis=-1),
-        ],
-        axis=-2,
-    )
-    ss = (sigma * sigma).sum(axis=-1)[..., None, None]
-    return numpy.eye(3) + (8.0 * skew @ skew + 4.0 * (1.0 - ss) * skew) / (1.0 + ss) ** 2
-
-
-def euler_xyz_of(rot):
-    """x-y-z Euler angles (R = Rx Ry Rz) of rotation matrices (..., 3, 3), in rad."""
-    rot = numpy.asarray(rot, dtype=float)
-    b = numpy.arcsin(numpy.clip(rot[..., 0, 2], -1.0, 1.0))
-    a = numpy.arctan2(-rot[..., 1, 2], rot[..., 2, 2])
-    c = numpy.arctan2(-rot[..., 0, 1], rot[..., 0, 0])
-    return numpy.stack([a, b, c], axis=-1)
-
-
-def plate_pose(q):
-    """Per free plate (PLATE_NAMES): x, y, z (m), phi_x, phi_y, phi_z (rad; x-y-z Euler
-    angles derived from the plate's rotation parameters), shape (..., n, 6)."""
-    q = numpy.asarray(q, dtype=float)
-    if not PLATE_COORD_INDEX:
-        return numpy.zeros(q.shape[:-1] + (0, 6))
-    raw = numpy.stack([q[..., i : i + 6] for i in PLATE_COORD_INDEX], axis=-2)
-    angles = euler_xyz_of(mrp_matrix(0.25 * raw[..., 3:]))
-    return numpy.concatenate([raw[..., :3], angles], axis=-1)
-
-
-plate_pose_batch = plate_pose
-
-_H_ROW = _H_IDX // (NQ * NQ)  # flat point-component index of each Hessian entry
-_H_AB = _H_IDX % (NQ * NQ)  # flat (a, b) index into the NQ x NQ block
-
-
-def _assemble(x, p, values, jac_x, jac_p):
-    """Residual and Jacobians; x, p, values may carry one leading batch axis."""
-    N, J, hv = _split(values)
-    batch = x.ndim == 2
-    lead = x.shape[:-1]
-    lam = x[..., NQ : NQ + NB]
-    t = x[..., NQ + NB :]
-    g = p[..., 0:3]
-    mass = p @ _MASS_MAP.T  # (..., NP) mass lumped at each point
-    cp = p[..., _CP:].reshape(lead + (NC, 7))
-    wt, ws, wl, tt, kk, l0, ll = (cp[..., i] for i in range(7))
-    d = N[..., _SEG_A, :] - N[..., _SEG_B, :]
-    seg = numpy.sqrt(numpy.einsum("...si,...si->...s", d, d))
-    e = d / seg[..., None]
-    length = seg[..., :_NSC] @ _CABLE_INC.T
-    gb = seg[..., _NSC:] - _CLOSURE_LEN
-    # per-segment multiplier: the cable's tension or the closure bar's multiplier
-    w = numpy.concatenate([t[..., _SEG_CABLE], lam], axis=-1)
-    we = w[..., None] * e
-    # generalized-force coefficient per point: signed segment pulls minus weight
-    coef = numpy.einsum("ks,...si->...ki", _SEG_SIGN, we) - mass[..., None] * g[..., None, :]
-    cflat = coef.reshape(lead + (NP * 3,))
-    jflat = J.reshape(lead + (NP * 3, NQ))
-    rq = numpy.einsum("...k,...kq->...q", cflat, jflat)
-    rc = wt * (t - tt) + ws * (t - kk * (length - l0)) + wl * (length - ll)
-    r = numpy.concatenate([rq, gb, rc], axis=-1)
-    if not (jac_x or jac_p):
-        return r
-    G = J[..., _SEG_A, :, :] - J[..., _SEG_B, :, :]
-    grad = numpy.einsum("...si,...siq->...sq", e, G)
-    grad_len = numpy.einsum("cs,...sq->...cq", _CABLE_INC, grad[..., :_NSC, :])
-    grad_clo = grad[..., _NSC:, :]
-    out = [r]
-    rows = numpy.arange(NC) + NQ + NB
-    if jac_x:
-        pg = G - e[..., :, None] * grad[..., None, :]
-        gw = G * (w / seg)[..., None, None]
-        weights = cflat[..., _H_ROW] * hv
-        if batch:
-            kqq = numpy.einsum("bsip,bsiq->bpq", gw, pg)
-            b = x.shape[0]
-            idx = (numpy.arange(b)[:, None] * (NQ * NQ) + _H_AB).ravel()
-            kqq += numpy.bincount(idx, weights.ravel(), b * NQ * NQ).reshape(b, NQ, NQ)
-        else:
-            kqq = numpy.tensordot(gw, pg, axes=([0, 1], [0, 1]))
-            kqq += numpy.bincount(_H_AB, weights, NQ * NQ).reshape(NQ, NQ)
-        jx = numpy.zeros(lead + (NX, NX))
-        jx[..., :NQ, :NQ] = kqq
-        jx[..., :NQ, NQ : NQ + NB] = numpy.swapaxes(grad_clo, -1, -2)
-        jx[..., :NQ, NQ + NB :] = numpy.swapaxes(grad_len, -1, -2)
-        jx[..., NQ : NQ + NB, :NQ] = grad_clo
-        jx[..., NQ + NB :, :NQ] = (wl - ws * kk)[..., None] * grad_len
-        jx[..., rows, rows] = wt + ws
-        out.append(jx)
-    if jac_p:
-        jp = numpy.zeros(lead + (NX, NI))
-        if jac_p != "cables":
-            # gravity columns: d rq / d g_i = -sum_k m_k J_k[i]
-            jp[..., :NQ, 0:3] = -numpy.einsum("...k,...kiq->...qi", mass, J)
-            # mass columns through the lumping map
-            jg = -numpy.einsum("...kiq,...i->...qk", J, g)
-            jp[..., :NQ, :] += jg @ _MASS_MAP
-        base = _CABLE_PARAM_IDX
-        jp[..., rows, base + 0] = t - tt
-        jp[..., rows, base + 1] = t - kk * (length - l0)
-        jp[..., rows, base + 2] = length - ll
-        jp[..., rows, base + 3] = -wt
-        jp[..., rows, base + 4] = -ws * (length - l0)
-        jp[..., rows, base + 5] = ws * kk
-        jp[..., rows, base + 6] = -wl
-        out.append(jp)
-    return tuple(out)
-
-
-def _scalar_values(x):
-    return numpy.array(_values(*x[:NQ].tolist()))
-
-
-_SEG_A_N = _SEG_A[:_NSC]
-_CP_END = _CP + 7 * NC
-
-
-def _residual_numpy(x, p):
-    """residual(x, p) in vectorized NumPy (tests compare the scalar residual with it)."""
-    x = numpy.asarray(x, dtype=float)
-    p = numpy.asarray(p, dtype=float)
-    values = numpy.array(_values_nj(*x[:NQ].tolist()))
-    n = values[:N_N].reshape(NP, 3)
-    j = numpy.zeros(NP * 3 * NQ)
-    j[_J_IDX] = values[N_N:]
-    d = n[_SEG_A] - n[_SEG_B]
-    seg = numpy.sqrt((d * d).sum(axis=1))
-    t = x[NQ + NB :]
-    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
-    coef = _SEG_SIGN @ (d * (w / seg)[:, None]) - numpy.outer(_MASS_MAP @ p, p[0:3])
-    rq = coef.reshape(-1) @ j.reshape(NP * 3, NQ)
-    cp = p[_CP:_CP_END].reshape(NC, 7).T
-    length = _CABLE_INC @ seg[:_NSC]
-    rc = cp[0] * (t - cp[3]) + cp[1] * (t - cp[4] * (length - cp[5])) + cp[2] * (length - cp[6])
-    return numpy.concatenate((rq, seg[_NSC:] - _CLOSURE_LEN, rc))
-
-
-def residual_D_unknowns(x, p):
-    """d residual / d x, shape (NX, NX)."""
-    return _jacobians1(numpy.asarray(x, dtype=float), numpy.asarray(p, dtype=float), False)[1]
-
-
-def residual_D_inputs(x, p):
-    """d residual / d p, shape (NX, NI)."""
-    return _jacobians1(numpy.asarray(x, dtype=float), numpy.asarray(p, dtype=float), True)[2]
-
-
-_ROWS_C = numpy.arange(NC) + NQ + NB
-_SEG_SIGN_T = numpy.ascontiguousarray(_SEG_SIGN.T)  # segment x point: +1 at a, -1 at b
-
-
-def _jacobians1(x, p, jac_p):
-    """_assemble for one configuration with fewer NumPy calls (the solver's hot path)."""
-    values = _scalar_values(x)
-    n = values[:N_N].reshape(NP, 3)
-    jf = numpy.zeros(NP * 3 * NQ)
-    jf[_J_IDX] = values[N_N : N_N + N_J]
-    j3 = jf.reshape(NP, 3, NQ)
-    t = x[NQ + NB :]
-    g = p[0:3]
-    mass = _MASS_MAP @ p
-    wt, ws, wl, tt, kk, l0, ll = p[_CP:_CP_END].reshape(NC, 7).T
-    d = _SEG_SIGN_T @ n
-    seg = numpy.sqrt((d * d).sum(axis=1))
-    e = d / seg[:, None]
-    w = numpy.concatenate((t[_SEG_CABLE], x[NQ : NQ + NB]))
-    cflat = (_SEG_SIGN @ (e * w[:, None]) - numpy.outer(mass, g)).reshape(-1)
-    length = _CABLE_INC @ seg[:_NSC]
-    rc = wt * (t - tt) + ws * (t - kk * (length - l0)) + wl * (length - ll)
-    r = numpy.concatenate((cflat @ jf.reshape(NP * 3, NQ), seg[_NSC:] - _CLOSURE_LEN, rc))
-    G = (_SEG_SIGN_T @ jf.reshape(NP, 3 * NQ)).reshape(-1, 3, NQ)  # J_a - J_b per segment
-    grad = (e[:, :, None] * G).sum(axis=1)
-    ratio = w / seg
-    # sum over segments of (w / l) G^T (I - e e^T) G, then the point Hessians
-    kqq = (G * ratio[:, None, None]).reshape(-1, NQ).T @ G.reshape(-1, NQ)
-    kqq -= (grad * ratio[:, None]).T @ grad
-    kqq += numpy.bincount(_H_AB, cflat[_H_ROW] * values[_H_SRC], NQ * NQ).reshape(NQ, NQ)
-    grad_len = _CABLE_INC @ grad[:_NSC]
-    grad_clo = grad[_NSC:]
-    jx = numpy.zeros((NX, NX))
-    jx[:NQ, :NQ] = kqq
-    jx[:NQ, NQ : NQ + NB] = grad_clo.T
-    jx[:NQ, NQ + NB :] = grad_len.T
-    jx[NQ : NQ + NB, :NQ] = grad_clo
-    jx[NQ + NB :, :NQ] = (wl - ws * kk)[:, None] * grad_len
-    jx[_ROWS_C, _ROWS_C] = wt + ws
-    if not jac_p:
-        return r, jx
-    jp = numpy.zeros((NX, NI))
-    if jac_p != "cables":
-        jp[:NQ, 0:3] = -numpy.tensordot(mass, j3, axes=(0, 0)).T
-        jp[:NQ] -= numpy.tensordot(g, j3, axes=(0, 1)).T @ _MASS_MAP
-    base = _CABLE_PARAM_IDX
-    jp[_ROWS_C, base + 0] = t - tt
-    jp[_ROWS_C, base + 1] = t - kk * (length - l0)
-    jp[_ROWS_C, base + 2] = length - ll
-    jp[_ROWS_C, base + 3] = -wt
-    jp[_ROWS_C, base + 4] = -ws * (length - l0)
-    jp[_ROWS_C, base + 5] = ws * kk
-    jp[_ROWS_C, base + 6] = -wl
-    return r, jx, jp
-
-
-def residual_and_jacobians(x, p, inputs=False):
-    """(residual, d/dx[, d/dp]) sharing one kinematics evaluation (what the solver calls).
-
-    inputs="cables" fills only the per-cable input columns of d/dp (the rest stay zero).
-    """
-    return _jacobians1(numpy.asarray(x, dtype=float), numpy.asarray(p, dtype=float), inputs)
-
-
-def _batched(fn_index, x, p, jac_x, jac_p):
-    x = numpy.atleast_2d(numpy.asarray(x, dtype=float))
-    p = numpy.broadcast_to(numpy.asarray(p, dtype=float), x.shape[:1] + (NI,))
-    parts = []
-    for s in range(0, x.shape[0], _BATCH_CHUNK):
-        xs, ps = x[s : s + _BATCH_CHUNK], p[s : s + _BATCH_CHUNK]
-        res = _assemble(xs, ps, _values_batch(xs[:, :NQ].T).T, jac_x, jac_p)
-        parts.append(res if fn_index is None else res[fn_index])
-    return numpy.concatenate(parts, axis=0)
-
-
-def residual_batch(x, p):
-    """residual for x of shape (B, NX); p of shape (NI,) or (B, NI)."""
-    return _batched(None, x, p, False, False)
-
-
-def residual_D_unknowns_batch(x, p):
-    return _batched(1, x, p, True, False)
-
-
-def residual_D_inputs_batch(x, p):
-    return _batched(1, x, p, False, True)
-
-
 def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
     cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
     """
-    xs = numpy.asarray(x, dtype=float).tolist()
-    ps = numpy.asarray(p, dtype=float).tolist()
+    x = numpy.asarray(x, dtype=float)
+    p = numpy.asarray(p, dtype=float)
+    xs = x.tolist()
+    ps = p.tolist()
     try:
         (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32,) = _values_nj(*xs[:6])
         g0, g1, g2 = ps[0], ps[1], ps[2]
@@ -807,26 +471,36 @@ def residual(x, p):
         c15 = f2 * d2_0 + f5 * d5_0 - f1 * d1_0 - (ps[8] * 1.0 + ps[11] * 0.5) * g0
         c16 = f2 * d2_1 + f5 * d5_1 - f1 * d1_1 - (ps[8] * 1.0 + ps[11] * 0.5) * g1
         c17 = f2 * d2_2 + f5 * d5_2 - f1 * d1_2 - (ps[8] * 1.0 + ps[11] * 0.5) * g2
-        L0 = l0
-        L1 = l1
-        L2 = l2
-        L3 = l3
-        L4 = l4
-        L5 = l5
-        return numpy.array([
+        rc = _law_rows(x[6:], numpy.array([l0, l1, l2, l3, l4, l5]), p)
+        return numpy.concatenate((numpy.array([
             c10 * v19 + c11 * v21,
             c9 * v18 + c10 * v20 + c11 * v22,
             c13 * v24 + c14 * v26,
             c12 * v23 + c13 * v25 + c14 * v27,
             c16 * v29 + c17 * v31,
             c15 * v28 + c16 * v30 + c17 * v32,
-            ps[12] * (xs[6] - ps[15]) + ps[13] * (xs[6] - ps[16] * (L0 - ps[17])) + ps[14] * (L0 - ps[18]),
-            ps[19] * (xs[7] - ps[22]) + ps[20] * (xs[7] - ps[23] * (L1 - ps[24])) + ps[21] * (L1 - ps[25]),
-            ps[26] * (xs[8] - ps[29]) + ps[27] * (xs[8] - ps[30] * (L2 - ps[31])) + ps[28] * (L2 - ps[32]),
-            ps[33] * (xs[9] - ps[36]) + ps[34] * (xs[9] - ps[37] * (L3 - ps[38])) + ps[35] * (L3 - ps[39]),
-            ps[40] * (xs[10] - ps[43]) + ps[41] * (xs[10] - ps[44] * (L4 - ps[45])) + ps[42] * (L4 - ps[46]),
-            ps[47] * (xs[11] - ps[50]) + ps[48] * (xs[11] - ps[51] * (L5 - ps[52])) + ps[49] * (L5 - ps[53]),
-        ])
+        ]), rc))
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
         return numpy.full(NX, numpy.nan)
+
+
+ASSEMBLY = GeneralAssembly(globals())
+NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
+NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
+_law_rows = ASSEMBLY.law_rows
+_residual_numpy = ASSEMBLY.residual_numpy
+kinematics = ASSEMBLY.kinematics
+kinematics_batch = ASSEMBLY.kinematics_batch
+node_positions = ASSEMBLY.node_positions
+node_positions_batch = ASSEMBLY.node_positions_batch
+node_positions_and_cable_lengths = ASSEMBLY.node_positions_and_cable_lengths
+cable_lengths = ASSEMBLY.cable_lengths
+cable_lengths_batch = ASSEMBLY.cable_lengths_batch
+plate_pose = plate_pose_batch = ASSEMBLY.plate_pose
+residual_and_jacobians = ASSEMBLY.residual_and_jacobians
+residual_D_unknowns = ASSEMBLY.residual_D_unknowns
+residual_D_inputs = ASSEMBLY.residual_D_inputs
+residual_batch = ASSEMBLY.residual_batch
+residual_D_unknowns_batch = ASSEMBLY.residual_D_unknowns_batch
+residual_D_inputs_batch = ASSEMBLY.residual_D_inputs_batch

@@ -14,7 +14,8 @@ from prismgen.errors import GeneratedCodeError
 from prismgen.model import rotations
 from prismgen.model.loader import load_topology
 from prismgen.model.registry import shipped_topology_paths
-from prismgen.symbolic.derive import build_model, codegen
+from prismgen.symbolic import codegen
+from prismgen.symbolic.derive import build_model
 
 SHIPPED = shipped_topology_paths()
 IDS = [p.stem for p in SHIPPED]
@@ -43,7 +44,7 @@ def test_shipped_modules_are_current(generated):
     src = path.read_text()
     assert "Do NOT edit by hand" in src
     imports = {ln.split()[1] for ln in src.splitlines() if ln.startswith(("import ", "from "))}
-    assert imports <= {"math", "numpy"}
+    assert imports <= {"math", "numpy", "prismgen.symbolic.runtime"}  # the runtime: no sympy
 
 
 def test_against_sympy(generated):
@@ -219,7 +220,8 @@ def test_degenerate_or_non_finite_input_gives_nan_not_an_exception(generated, mo
         v[3 * b : 3 * b + 3] = v[3 * a : 3 * a + 3]
         return v
 
-    monkeypatch.setattr(module, "_values_nj", coincident)
+    monkeypatch.setattr(module, "_values_nj", coincident)  # the printed scalar residual's
+    monkeypatch.setattr(module.ASSEMBLY, "_values_nj", coincident)  # the runtime's
     assert np.all(np.isnan(module.residual(x, p)))
     with np.errstate(all="ignore"):
         assert not np.all(np.isfinite(module._residual_numpy(x, p)))  # the NumPy form agrees

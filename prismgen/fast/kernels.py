@@ -26,6 +26,7 @@ import ast
 import functools
 import hashlib
 import importlib.util
+import inspect
 import logging
 import os
 import sys
@@ -37,7 +38,9 @@ import numpy as np
 
 from prismgen import paths
 from prismgen.errors import PrismgenError
+from prismgen.model.quantities import CABLE_QUANTITIES, LAW_TABLE, LAWS
 from prismgen.safeio import atomic_write_text
+from prismgen.symbolic.spec import SELECTED, layout_of
 
 log = logging.getLogger(__name__)
 
@@ -122,13 +125,20 @@ def _int_array(values) -> str:  # noqa: ANN001
     return f"np.array({[int(v) for v in np.asarray(values).ravel()]!r}, dtype=np.intp)"
 
 
+def _int_matrix(values) -> str:  # noqa: ANN001
+    rows = np.asarray(values, dtype=np.intp)
+    return f"np.array({rows.tolist()!r}, dtype=np.intp).reshape({rows.shape!r})"
+
+
 def _tables(mod: types.ModuleType) -> str:
     """The module's tables as the kernel file's constants (frozen into the machine code)."""
-    nq, np_, nsc = mod.NQ, mod.NP, mod._NSC
-    j_idx = np.asarray(mod._J_IDX)
-    h_idx = np.asarray(mod._H_IDX)
+    asm = mod.ASSEMBLY  # prismgen.symbolic.runtime.GeneralAssembly
+    layout = layout_of(mod)
+    nq, np_, nsc = mod.NQ, mod.NP, asm.nsc
+    j_idx = np.asarray(asm.j_idx)
+    h_idx = np.asarray(asm.h_idx)
     h_ab = h_idx % (nq * nq)
-    seg_a, seg_b = np.asarray(mod._SEG_A), np.asarray(mod._SEG_B)
+    seg_a, seg_b = np.asarray(asm.seg_a), np.asarray(asm.seg_b)
     # the coordinate columns on which each segment's end points depend
     j_point = j_idx // (3 * nq)
     point_cols = [sorted({int(c) for c in j_idx[j_point == k] % nq}) for k in range(np_)]
@@ -155,7 +165,10 @@ def _tables(mod: types.ModuleType) -> str:
         f"NSC = {nsc}",
         f"NH = {len(h_idx)}",
         f"NM = {len(mass_k)}",
-        f"CP = {int(mod._CP)}",
+        f"G0 = {int(layout.gravity.start)}",
+        f"NL = {len(layout.laws)}",
+        f"HELD_LAW = {layout.law_index('length')}",
+        f"SELECTED = {SELECTED!r}",
         f"MAXM = {max([len(c) for c in seg_cols] + [1])}",
         "LENGTH_ROW_SCALE = 1.0e3",
         f"MAX_STEP = {float(MAX_STEP)!r}",
@@ -167,15 +180,67 @@ def _tables(mod: types.ModuleType) -> str:
         f"H_SRC = {_int_array(np.asarray(mod.H_SRC) + mod.N_N + mod.N_J)}",
         f"SEG_A = {_int_array(seg_a)}",
         f"SEG_B = {_int_array(seg_b)}",
-        f"SEG_CABLE = {_int_array(mod._SEG_CABLE)}",
+        f"SEG_CABLE = {_int_array(asm.seg_cable)}",
+        f"SEL = {_int_matrix(layout.selectors if mod.NC else np.zeros((1, len(LAWS))))}",
+        f"VAL = {_int_matrix(layout.values if mod.NC else np.zeros((1, len(CABLE_QUANTITIES))))}",
         f"SEG_PTR = {_int_array(seg_ptr)}",
         f"SEG_COLS = {_int_array([c for cols in seg_cols for c in cols] or [0])}",
         f"MASS_K = {_int_array(mass_k or [0])}",
         f"MASS_I = {_int_array(mass_i or [0])}",
         f"MASS_W = np.array({mass_w or [0.0]!r})",
-        f"CLOSURE_LEN = np.array({[float(v) for v in mod._CLOSURE_LEN] or [0.0]!r})",
+        f"CLOSURE_LEN = np.array({[float(v) for v in asm.closure_len] or [0.0]!r})",
     ]
     return "\n".join(lines) + "\n"
+
+
+def _law_functions() -> list:
+    """(name, residual, partials) of every law, in layout order."""
+    return [(name, LAW_TABLE[name].residual, LAW_TABLE[name].partials) for name in LAWS]
+
+
+def law_source() -> str:
+    """The cable laws of prismgen.model.quantities.LAW_TABLE in the kernel file: each law's
+    own residual and partials (plain arithmetic, compiled as they are) and `_cable_law`,
+    the weighted sum over the laws that the assembly calls for each cable."""
+    nv = len(CABLE_QUANTITIES)
+    vals = ", ".join(f"v{j}" for j in range(nv))
+    out = []
+    for k, (_name, res, par) in enumerate(_law_functions()):
+        out += [inspect.getsource(res), inspect.getsource(par)]
+        out.append(f"_LAW{k}_R = _jit({res.__name__})\n_LAW{k}_P = _jit({par.__name__})\n")
+    residual = [
+        "@_jit",
+        "def _cable_law_residual(p, c, t, L):",
+        '    """Cable c\'s law row at tension t and length L (sum_k w_k r_k)."""',
+    ]
+    residual += [f"    v{j} = p[VAL[c, {j}]]" for j in range(nv)]
+    residual.append("    r = 0.0")
+    residual += [f"    r += p[SEL[c, {k}]] * _LAW{k}_R(t, L, {vals})" for k in range(len(LAWS))]
+    residual.append("    return r")
+    out.append("\n".join(residual) + "\n")
+    body = [
+        "@_jit",
+        "def _cable_law(p, c, t, L, jp, row, inputs):",
+        '    """Cable c\'s law row at tension t and length L: (r, dr/dt, dr/dL); with inputs',
+        "    its columns of d r / d p go to jp[row] (selectors: each law's residual; values:",
+        '    the weighted partials)."""',
+    ]
+    body += [f"    v{j} = p[VAL[c, {j}]]" for j in range(nv)]
+    body += ["    r = 0.0", "    dt = 0.0", "    dl = 0.0"]
+    for k in range(len(LAWS)):
+        body += [
+            f"    w = p[SEL[c, {k}]]",
+            f"    rk = _LAW{k}_R(t, L, {vals})",
+            f"    pt, pl, pv = _LAW{k}_P(t, L, {vals})",
+            "    r += w * rk",
+            "    dt += w * pt",
+            "    dl += w * pl",
+            "    if inputs:",
+            f"        jp[row, SEL[c, {k}]] = rk",
+        ]
+        body += [f"        jp[row, VAL[c, {j}]] += w * pv[{j}]" for j in range(nv)]
+    body.append("    return r, dt, dl")
+    return "\n\n".join(out) + "\n\n" + "\n".join(body) + "\n"
 
 
 def _template_body() -> str:
@@ -191,6 +256,7 @@ def _backend_sha256() -> str:
     h = hashlib.sha256()
     h.update(TEMPLATE.read_bytes())
     h.update(Path(__file__).read_bytes())
+    h.update(law_source().encode())  # the laws' own code (prismgen.model.quantities)
     h.update(str(numba_version()).encode())
     return h.hexdigest()
 
@@ -224,6 +290,7 @@ def kernel_source(mod: types.ModuleType, compiled: bool = True) -> str:
     ]
     for gen_name, new_name in KINEMATICS:
         parts.append("\n\n@_jit\n" + _array_filler(defs[gen_name], new_name))
+    parts.append("\n\n" + law_source())
     parts.append(_template_body())
     return "\n".join(parts)
 

@@ -2,8 +2,9 @@
 
 prismgen.fast.kernels writes one kernel file per generated module: the topology's tables and its
 point kinematics (the generated `_values`, `_values_nj` and `_positions`, rewritten to
-fill an array), followed by the text of this file below the placeholder block. The
-functions here are the generated module's `_assemble` and the batched Newton step of
+fill an array), the cable laws of prismgen.model.quantities.LAW_TABLE (`_cable_law`,
+kernels.law_source), followed by the text of this file below the placeholder block. The
+functions here are the assembly of prismgen.symbolic.runtime and the batched Newton step of
 prismgen.statics.batch, written as loops over segments, Jacobian entries and configurations so
 that numba compiles them to machine code. They are also plain Python: with the
 placeholders replaced and `_jit` the identity they run uncompiled (tests do this).
@@ -27,10 +28,13 @@ def _jit(f):  # numba.njit(cache=True, error_model="numpy") in a kernel file
 _pjit = _jit  # numba.njit(..., parallel=True)
 prange = range  # numba.prange
 
-NQ = NB = NC = NP = NX = NI = N_N = N_J = NV = NSEG = NSC = NH = NM = CP = MAXM = 0
+NQ = NB = NC = NP = NX = NI = N_N = N_J = NV = NSEG = NSC = NH = NM = MAXM = G0 = NL = 0
+HELD_LAW = 0  # the length law's selector column
+SELECTED = 0.5  # prismgen.symbolic.spec.SELECTED
 LENGTH_ROW_SCALE = 1.0e3
 MAX_STEP = 0.25
 J_ROW = J_COL = H_ROW = H_A = H_B = H_SRC = SEG_A = SEG_B = SEG_CABLE = np.zeros(0, np.intp)
+SEL = VAL = np.zeros((0, 0), np.intp)  # per cable: its law selectors' and values' indices in p
 SEG_PTR = SEG_COLS = MASS_K = MASS_I = np.zeros(0, np.intp)
 MASS_W = CLOSURE_LEN = np.zeros(0)
 
@@ -45,6 +49,14 @@ def values_nj(q, out):  # the generated _values_nj: positions and Jacobians
 
 def positions(q, out):  # the generated _positions
     pass
+
+
+def _cable_law_residual(p, c, t, L):  # prismgen.fast.kernels.law_source: sum_k w_k r_k
+    return 0.0
+
+
+def _cable_law(p, c, t, L, jp, row, inputs):  # (r, dr/dt, dr/dL); d r / d p into jp[row]
+    return 0.0, 0.0, 0.0
 
 
 # ---- end of placeholders ----
@@ -70,9 +82,9 @@ def _residual_from(x, p, v, r, coef, length):
         coef[k] = 0.0
     for c in range(NC):
         length[c] = 0.0
-    g0 = p[0]
-    g1 = p[1]
-    g2 = p[2]
+    g0 = p[G0]
+    g1 = p[G0 + 1]
+    g2 = p[G0 + 2]
     for m in range(NM):  # weights: mass lumped at each point
         k3 = 3 * MASS_K[m]
         mk = MASS_W[m] * p[MASS_I[m]]
@@ -99,15 +111,8 @@ def _residual_from(x, p, v, r, coef, length):
         r[i] = 0.0
     for j in range(N_J):
         r[J_COL[j]] += coef[J_ROW[j]] * v[N_N + j]
-    for c in range(NC):
-        b = CP + 7 * c
-        t = x[t0 + c]
-        L = length[c]
-        r[t0 + c] = (
-            p[b] * (t - p[b + 3])
-            + p[b + 1] * (t - p[b + 4] * (L - p[b + 5]))
-            + p[b + 2] * (L - p[b + 6])
-        )
+    for c in range(NC):  # the cable laws (prismgen.model.quantities.LAW_TABLE)
+        r[t0 + c] = _cable_law_residual(p, c, x[t0 + c], length[c])
 
 
 @_jit
@@ -174,13 +179,12 @@ def _jacobian_from(x, p, v, r, jx, coef, length, j3, gl, gs, grad):
     for h in range(NH):  # point Hessians weighted by the point forces
         jx[H_A[h], H_B[h]] += coef[H_ROW[h]] * v[H_SRC[h]]
     for c in range(NC):
-        b = CP + 7 * c
         row = t0 + c
-        slope = p[b + 2] - p[b + 1] * p[b + 4]
+        _r, slope_t, slope = _cable_law(p, c, x[row], length[c], jx, row, False)
         for q in range(NQ):
             jx[q, row] = gl[c, q]
             jx[row, q] = slope * gl[c, q]
-        jx[row, row] = p[b] + p[b + 1]
+        jx[row, row] = slope_t
 
 
 @_jit
@@ -191,9 +195,9 @@ def _inputs_from(x, p, length, j3, jp, cables_only):
         for j in range(NI):
             jp[i, j] = 0.0
     if not cables_only:
-        g0 = p[0]
-        g1 = p[1]
-        g2 = p[2]
+        g0 = p[G0]
+        g1 = p[G0 + 1]
+        g2 = p[G0 + 2]
         for m in range(NM):
             k3 = 3 * MASS_K[m]
             w = MASS_W[m]
@@ -203,23 +207,14 @@ def _inputs_from(x, p, length, j3, jp, cables_only):
                 a0 = j3[k3, q]
                 a1 = j3[k3 + 1, q]
                 a2 = j3[k3 + 2, q]
-                jp[q, 0] -= mk * a0
-                jp[q, 1] -= mk * a1
-                jp[q, 2] -= mk * a2
+                jp[q, G0] -= mk * a0
+                jp[q, G0 + 1] -= mk * a1
+                jp[q, G0 + 2] -= mk * a2
                 jp[q, col] -= w * (g0 * a0 + g1 * a1 + g2 * a2)
     t0 = NQ + NB
-    for c in range(NC):
-        b = CP + 7 * c
+    for c in range(NC):  # selector columns: each law's residual; values: weighted partials
         row = t0 + c
-        t = x[row]
-        L = length[c]
-        jp[row, b] = t - p[b + 3]
-        jp[row, b + 1] = t - p[b + 4] * (L - p[b + 5])
-        jp[row, b + 2] = L - p[b + 6]
-        jp[row, b + 3] = -p[b]
-        jp[row, b + 4] = -p[b + 1] * (L - p[b + 5])
-        jp[row, b + 5] = p[b + 1] * p[b + 4]
-        jp[row, b + 6] = -p[b + 2]
+        _cable_law(p, c, x[row], length[c], jp, row, True)
 
 
 # --------------------------------------------------------------------------- one configuration
@@ -379,7 +374,7 @@ def _row_scale(p, scale):
     for i in range(NQ, NQ + NB):
         scale[i] = LENGTH_ROW_SCALE
     for c in range(NC):
-        if p[CP + 7 * c + 2] > 0.5:
+        if p[SEL[c, HELD_LAW]] > SELECTED:
             scale[NQ + NB + c] = LENGTH_ROW_SCALE
 
 
