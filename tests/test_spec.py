@@ -120,8 +120,7 @@ def test_law_terms_partials_against_finite_differences():
         vh[:, j] += h
         fd = (runtime.law_terms(t, length, w, vh, False)[0] - r) / h
         np.testing.assert_allclose(np.broadcast_to(dv[j], r.shape), fd, atol=1e-5)
-    for k in range(len(LAWS)):
-        np.testing.assert_allclose(r, sum(w[:, i] * per_law[i] for i in range(len(LAWS))))
+    np.testing.assert_allclose(r, sum(w[:, k] * per_law[k] for k in range(len(LAWS))))
 
 
 def test_loading_a_current_module_imports_no_sympy():

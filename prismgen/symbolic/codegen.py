@@ -32,6 +32,7 @@ from types import ModuleType
 import prismgen
 from prismgen import paths
 from prismgen.errors import GeneratedCodeError
+from prismgen.model.quantities import CABLE_QUANTITIES, LAWS
 from prismgen.model.topology import Topology
 from prismgen.paths import PACKAGE_DIR
 from prismgen.symbolic.formulation import formulation_sources, get_formulation
@@ -107,16 +108,16 @@ def topology_sha256(topology: Topology) -> str:
     return "memory-" + hashlib.sha256(repr(topology).encode()).hexdigest()
 
 
-def generator_sha256(formulation: str) -> str:
-    """Digest of the generator's own source: a changed generator makes old modules stale."""
-    return _generator_sha256(formulation)
-
-
 @functools.cache
-def _generator_sha256(formulation: str) -> str:
+def generator_sha256(formulation: str) -> str:
+    """Digest of the generator's own source: a changed generator makes old modules stale
+    (read once per process; no formulation is imported)."""
     h = hashlib.sha256()
     for name in (*formulation_sources(formulation), "symbolic/codegen.py"):
         h.update((PACKAGE_DIR / name).read_bytes())
+    # the input layout has one selector per law and one value per quantity: a law added to
+    # the rule book makes every module stale (the laws' arithmetic is runtime, not printed)
+    h.update(repr((LAWS, CABLE_QUANTITIES)).encode())
     return h.hexdigest()
 
 

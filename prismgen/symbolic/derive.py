@@ -10,15 +10,16 @@ The general formulation (docs/formulation.md):
   with the bar's length a constraint (its multiplier is the bar's axial force). No chart
   singularity where an orientation is free.
 - unknowns x = (q, lambda for each loop-closing bar, t for every cable);
-- inputs p = (gravity, masses, and per cable: law selectors w_t w_s w_l and the
-  values T, k, L0, l), so that one generated module serves every law.
+- inputs p = (gravity, masses, and per cable: one selector per law and one value per
+  quantity, prismgen.symbolic.spec), so that one generated module serves every law.
 - residual:  grad V_grav + sum_c t_c grad L_c + sum_b lambda_b grad g_b   (n_q rows)
              g_b = |n_i - n_j| - l_b                                       (closure rows)
-             w_t (t - T) + w_s (t - k (L - L0)) + w_l (L - l)              (cable rows)
+             sum_k w_k r_k(t, L; T, k, L0, l)                             (cable rows)
+  with r_k the laws of prismgen.model.quantities.LAW_TABLE (t - T, t - k (L - L0), L - l).
 
 sympy differentiates each kinematic point once (position, Jacobian, Hessian with
 respect to the coordinates it depends on); the chain rule through segment lengths
-is exact and generated as vectorized NumPy (see prismgen.symbolic.codegen).
+is exact and evaluated by prismgen.symbolic.runtime.
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ imports the runtime.
 
     class MyFormulation:
         name = "mine"
-        sources = ("symbolic/my_formulation.py", "symbolic/printer.py")
+        sources = FORMULATION_SOURCES["mine"]  # registered below, with FORMULATION_MODULES
         def render_body(self, topology) -> str: ...
 """
 

@@ -2,11 +2,13 @@
 
 Minimal coordinates and node kinematics come from prismgen.symbolic.derive; this module turns
 them into the printed module: straight-line kinematics (sympy CSE) with first and second
-derivatives, a fixed vectorized assembly (the chain rule through segment lengths) and an
-unrolled scalar residual for the solver's hot path. See docs/formulation.md.
+derivatives, its tables and INPUT_LAYOUT (prismgen.symbolic.spec), and an unrolled scalar
+residual for the solver's hot path. The assembly (the chain rule through segment lengths,
+the cable laws, the batched forms) is not printed: the module binds
+prismgen.symbolic.runtime.GeneralAssembly to its tables (`BINDINGS`). See docs/formulation.md.
 
 It implements the formulation interface of prismgen.symbolic.formulation (`FORMULATION`); it imports
-the printer, never the runtime.
+the printer and the spec, never the statics.
 """
 
 from __future__ import annotations
@@ -128,7 +130,7 @@ BINDINGS = """
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows
+_law_rows = ASSEMBLY.law_rows_scalar
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch
@@ -162,10 +164,8 @@ def scalar_residual_source(model: SymbolicModel, spec: KinematicSpec) -> str:
         '    """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),',
         "    cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.",
         '    """',
-        "    x = numpy.asarray(x, dtype=float)",
-        "    p = numpy.asarray(p, dtype=float)",
-        "    xs = x.tolist()",
-        "    ps = p.tolist()",
+        "    xs = numpy.asarray(x, dtype=float).tolist()",
+        "    ps = numpy.asarray(p, dtype=float).tolist()",
     ]
     names = [f"v{i}" for i in range(n_vals)]
     out.append("    try:")
@@ -206,10 +206,11 @@ def scalar_residual_source(model: SymbolicModel, spec: KinematicSpec) -> str:
         segs_c = [f"l{s}" for s, cc in enumerate(model.segment_cable) if cc == c]
         lengths.append(" + ".join(segs_c) if segs_c else "0.0")
     # the cable rows: the laws of prismgen.model.quantities, summed by the runtime
-    out.append(f"    rc = _law_rows(x[{nq + nb}:], numpy.array([{', '.join(lengths)}]), p)")
-    out.append("    return numpy.concatenate((numpy.array([")
+    out.append(f"    rc = _law_rows(xs[{nq + nb}:], [{', '.join(lengths)}], ps)")
+    out.append("    return numpy.array([")
     out += [f"        {r}," for r in rows]
-    out.append("    ]), rc))")
+    out.append("        *rc,")
+    out.append("    ])")
     out[body_start:] = ["    " + ln for ln in out[body_start:]]
     out += [
         "    except (ValueError, OverflowError, ZeroDivisionError):",

@@ -150,7 +150,18 @@ class GeneralAssembly:
         self.gravity = layout.gravity
         self.sel = layout.selectors  # (NC, n_laws)
         self.val = layout.values  # (NC, n_quantities)
-        self.zero_jp_cols = layout.cable_inputs()
+        # per cable: ((residual, partials, selector index) per law, value indices), for the
+        # single-configuration forms, which loop in floats (fewer calls than NumPy's)
+        self.cable_laws = tuple(
+            (
+                tuple(
+                    (rec.residual, rec.partials, int(si))
+                    for rec, si in zip(_LAW_RECORDS, self.sel[c], strict=True)
+                ),
+                tuple(int(i) for i in self.val[c]),
+            )
+            for c in range(NC)
+        )
 
     # ------------------------------------------------------------------ kinematics
     def split(self, values: numpy.ndarray) -> tuple:
@@ -226,6 +237,57 @@ class GeneralAssembly:
     def law_rows(self, t: numpy.ndarray, length: numpy.ndarray, p: numpy.ndarray):  # noqa: ANN201
         """The cable rows sum_k w_k r_k (..., NC) at tensions t and lengths `length`."""
         return law_terms(t, length, p[..., self.sel], p[..., self.val], False)[0]
+
+    def law_rows_scalar(self, t: list, lengths: list, ps: list) -> list:
+        """law_rows for one configuration, in floats (t, lengths, ps: lists)."""
+        out = []
+        for tc, lc, (laws, vidx) in zip(t, lengths, self.cable_laws):
+            vals = [ps[i] for i in vidx]
+            r = 0.0
+            for res, _par, si in laws:
+                r += ps[si] * res(tc, lc, *vals)
+            out.append(r)
+        return out
+
+    def _law_jacobians1(self, t, length, p, grad_len, jx, jp):  # noqa: ANN001, ANN202
+        """_law_jacobians for one configuration, in floats."""
+        ps = p.tolist()
+        rc, dts, dls = [], [], []
+        cols: list[int] = []
+        entries: list[float] = []
+        rows: list[int] = []
+        for row, tc, lc, (laws, vidx) in zip(
+            self.rows_c.tolist(), t.tolist(), length.tolist(), self.cable_laws
+        ):
+            vals = [ps[i] for i in vidx]
+            r = dt = dl = 0.0
+            dv = [0.0] * len(vidx)
+            for res, par, si in laws:
+                w = ps[si]
+                rk = res(tc, lc, *vals)
+                pt, pl, pv = par(tc, lc, *vals)
+                r += w * rk
+                dt += w * pt
+                dl += w * pl
+                if jp is not None:
+                    rows.append(row)
+                    cols.append(si)
+                    entries.append(rk)
+                    for j, d in enumerate(pv):
+                        dv[j] += w * d
+            rc.append(r)
+            dts.append(dt)
+            dls.append(dl)
+            if jp is not None:
+                rows += [row] * len(vidx)
+                cols += vidx
+                entries += dv
+        rows_c = self.rows_c
+        jx[rows_c, : self.NQ] = numpy.array(dls)[:, None] * grad_len
+        jx[rows_c, rows_c] = dts
+        if jp is not None:
+            jp[rows, cols] = entries
+        return numpy.array(rc)
 
     def _law_jacobians(self, t, length, p, grad_len, jx, jp):  # noqa: ANN001, ANN202
         """The cable rows r, and their columns of jx (t and q) and of jp (when not None)."""
@@ -369,7 +431,7 @@ class GeneralAssembly:
                 j3 = jf.reshape(NP, 3, NQ)
                 jp[:NQ, self.gravity] = -numpy.tensordot(mass, j3, axes=(0, 0)).T
                 jp[:NQ] -= numpy.tensordot(g, j3, axes=(0, 1)).T @ self.mass_map
-        rc = self._law_jacobians(t, length, p, grad_len, jx, jp)
+        rc = self._law_jacobians1(t, length, p, grad_len, jx, jp)
         r = numpy.concatenate((cflat @ jf.reshape(NP * 3, NQ), seg[nsc:] - self.closure_len, rc))
         return (r, jx) if not jac_p else (r, jx, jp)
 
