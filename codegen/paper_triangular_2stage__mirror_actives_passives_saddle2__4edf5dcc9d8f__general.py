@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'memory-4edf5dcc9d8fa351c8b432d386029bc5a8c82e3f496f9aea8d0bcd
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '3965d16eb7ce65e423e327b9240278709b3c90f19f9e4bf7188794f2f80a94fe'
-BODY_SHA256 = 'dad1d14acfafa36af96471e9848db0682a5a8e3b242970eb8c0e779a46235390'
+GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
+BODY_SHA256 = '8aea3cc6ac670c416cd7626e40ed2b2ddf53c039274e77fb7960a15343548afe'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle2" (general formulation).
 
@@ -2192,10 +2192,8 @@ def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
     cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
     """
-    x = numpy.asarray(x, dtype=float)
-    p = numpy.asarray(p, dtype=float)
-    xs = x.tolist()
-    ps = p.tolist()
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
     try:
         (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56, v57, v58, v59, v60, v61, v62, v63, v64, v65, v66, v67, v68, v69, v70, v71, v72, v73, v74, v75, v76, v77, v78, v79, v80, v81, v82, v83, v84, v85, v86, v87, v88, v89, v90, v91, v92, v93, v94, v95, v96, v97, v98, v99, v100, v101, v102, v103, v104, v105, v106, v107, v108, v109, v110, v111, v112, v113, v114, v115, v116, v117, v118, v119, v120, v121, v122, v123, v124, v125, v126, v127, v128, v129, v130, v131, v132, v133, v134, v135, v136, v137, v138, v139, v140, v141, v142, v143, v144, v145, v146,) = _values_nj(*xs[:18])
         g0, g1, g2 = ps[0], ps[1], ps[2]
@@ -2319,8 +2317,8 @@ def residual(x, p):
         c36 = -(ps[21] * 1.0) * g0
         c37 = -(ps[21] * 1.0) * g1
         c38 = -(ps[21] * 1.0) * g2
-        rc = _law_rows(x[18:], numpy.array([l0 + l1, l2 + l3, l4 + l5, l6 + l7, l8 + l9, l10 + l11, l12 + l13 + l14 + l15 + l16 + l17]), p)
-        return numpy.concatenate((numpy.array([
+        rc = _law_rows(xs[18:], [l0 + l1, l2 + l3, l4 + l5, l6 + l7, l8 + l9, l10 + l11, l12 + l13 + l14 + l15 + l16 + l17], ps)
+        return numpy.array([
             c9 * v39 + c12 * v51 + c15 * v63 + c27 * v90 + c30 * v108 + c33 * v126 + c36 * v144,
             c10 * v43 + c13 * v55 + c16 * v67 + c28 * v96 + c31 * v114 + c34 * v132 + c37 * v145,
             c11 * v47 + c14 * v59 + c17 * v71 + c29 * v102 + c32 * v120 + c35 * v138 + c38 * v146,
@@ -2339,7 +2337,8 @@ def residual(x, p):
             c30 * v113 + c31 * v119 + c32 * v125,
             c33 * v130 + c34 * v136 + c35 * v142,
             c33 * v131 + c34 * v137 + c35 * v143,
-        ]), rc))
+            *rc,
+        ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
         return numpy.full(NX, numpy.nan)
@@ -2348,7 +2347,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows
+_law_rows = ASSEMBLY.law_rows_scalar
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'b5a8f45819c98fe80a5a86acf12d94546c234dbe76a215123ff4566e05362
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '3965d16eb7ce65e423e327b9240278709b3c90f19f9e4bf7188794f2f80a94fe'
-BODY_SHA256 = 'a5afa946047e399a2a2d1ac92109a5bf2e6067951ba0d6843dbca86db6be214b'
+GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
+BODY_SHA256 = 'aff4083dc482a0d3625c167e66decd60f882afe22e151ce5f8380a9661faa846'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -1029,10 +1029,8 @@ def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
     cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
     """
-    x = numpy.asarray(x, dtype=float)
-    p = numpy.asarray(p, dtype=float)
-    xs = x.tolist()
-    ps = p.tolist()
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
     try:
         (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56, v57, v58, v59,) = _values_nj(*xs[:6])
         g0, g1, g2 = ps[0], ps[1], ps[2]
@@ -1078,8 +1076,8 @@ def residual(x, p):
         c18 = -(ps[12] * 1.0) * g0
         c19 = -(ps[12] * 1.0) * g1
         c20 = -(ps[12] * 1.0) * g2
-        rc = _law_rows(x[9:], numpy.array([l0, l1, l2]), p)
-        return numpy.concatenate((numpy.array([
+        rc = _law_rows(xs[9:], [l0, l1, l2], ps)
+        return numpy.array([
             c9 * v21 + c12 * v33 + c15 * v45 + c18 * v57,
             c10 * v25 + c13 * v37 + c16 * v49 + c19 * v58,
             c11 * v29 + c14 * v41 + c17 * v53 + c20 * v59,
@@ -1089,7 +1087,8 @@ def residual(x, p):
             l3 - 1.0,
             l4 - 1.0,
             l5 - 1.0,
-        ]), rc))
+            *rc,
+        ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
         return numpy.full(NX, numpy.nan)
@@ -1098,7 +1097,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows
+_law_rows = ASSEMBLY.law_rows_scalar
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

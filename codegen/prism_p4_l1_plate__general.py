@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'da4c64f0ea14f996570720ef43a698903944f6364d9f76011b0aac8741802
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '3965d16eb7ce65e423e327b9240278709b3c90f19f9e4bf7188794f2f80a94fe'
-BODY_SHA256 = '87846b4a1b2315d0dee640ea10335c7302a6610afc2fcb4ccb829b6d568d19f3'
+GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
+BODY_SHA256 = 'bf2e8abf2f315a4d0589b4235d4908282c5f0ce4c6e98ff4e43443f094567adc'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).
 
@@ -1160,10 +1160,8 @@ def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
     cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
     """
-    x = numpy.asarray(x, dtype=float)
-    p = numpy.asarray(p, dtype=float)
-    xs = x.tolist()
-    ps = p.tolist()
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
     try:
         (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56, v57, v58, v59, v60, v61, v62, v63, v64, v65, v66, v67, v68, v69, v70, v71, v72, v73, v74, v75, v76, v77,) = _values_nj(*xs[:6])
         g0, g1, g2 = ps[0], ps[1], ps[2]
@@ -1222,8 +1220,8 @@ def residual(x, p):
         c24 = -(ps[15] * 1.0) * g0
         c25 = -(ps[15] * 1.0) * g1
         c26 = -(ps[15] * 1.0) * g2
-        rc = _law_rows(x[10:], numpy.array([l0, l1, l2, l3]), p)
-        return numpy.concatenate((numpy.array([
+        rc = _law_rows(xs[10:], [l0, l1, l2, l3], ps)
+        return numpy.array([
             c12 * v27 + c15 * v39 + c18 * v51 + c21 * v63 + c24 * v75,
             c13 * v31 + c16 * v43 + c19 * v55 + c22 * v67 + c25 * v76,
             c14 * v35 + c17 * v47 + c20 * v59 + c23 * v71 + c26 * v77,
@@ -1234,7 +1232,8 @@ def residual(x, p):
             l5 - 1.0,
             l6 - 1.0,
             l7 - 1.0,
-        ]), rc))
+            *rc,
+        ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
         return numpy.full(NX, numpy.nan)
@@ -1243,7 +1242,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows
+_law_rows = ASSEMBLY.law_rows_scalar
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '3965d16eb7ce65e423e327b9240278709b3c90f19f9e4bf7188794f2f80a94fe'
-BODY_SHA256 = 'cbbb0d7c4313f73922730ae50a1940bd8088f35ae19517df44f81f0ef8b0c9a6'
+GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
+BODY_SHA256 = '5051ac09566601408f2f8fa2e23c0669bd05a07d2cb1850ef35f1ead42744c68'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
 
@@ -425,10 +425,8 @@ def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
     cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
     """
-    x = numpy.asarray(x, dtype=float)
-    p = numpy.asarray(p, dtype=float)
-    xs = x.tolist()
-    ps = p.tolist()
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
     try:
         (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32,) = _values_nj(*xs[:6])
         g0, g1, g2 = ps[0], ps[1], ps[2]
@@ -471,15 +469,16 @@ def residual(x, p):
         c15 = f2 * d2_0 + f5 * d5_0 - f1 * d1_0 - (ps[8] * 1.0 + ps[11] * 0.5) * g0
         c16 = f2 * d2_1 + f5 * d5_1 - f1 * d1_1 - (ps[8] * 1.0 + ps[11] * 0.5) * g1
         c17 = f2 * d2_2 + f5 * d5_2 - f1 * d1_2 - (ps[8] * 1.0 + ps[11] * 0.5) * g2
-        rc = _law_rows(x[6:], numpy.array([l0, l1, l2, l3, l4, l5]), p)
-        return numpy.concatenate((numpy.array([
+        rc = _law_rows(xs[6:], [l0, l1, l2, l3, l4, l5], ps)
+        return numpy.array([
             c10 * v19 + c11 * v21,
             c9 * v18 + c10 * v20 + c11 * v22,
             c13 * v24 + c14 * v26,
             c12 * v23 + c13 * v25 + c14 * v27,
             c16 * v29 + c17 * v31,
             c15 * v28 + c16 * v30 + c17 * v32,
-        ]), rc))
+            *rc,
+        ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
         return numpy.full(NX, numpy.nan)
@@ -488,7 +487,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows
+_law_rows = ASSEMBLY.law_rows_scalar
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

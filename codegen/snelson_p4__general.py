@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '4f5aaffff51a0f6cbf41b0a4acd5fb7e58cc68e8dda66974c6124fbee908b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '3965d16eb7ce65e423e327b9240278709b3c90f19f9e4bf7188794f2f80a94fe'
-BODY_SHA256 = '9d047ae39e8e7edf33649d3c70f15677fe06e9912cfafd4ca0ea396d3d49adfa'
+GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
+BODY_SHA256 = '11be1a3a5e3f3dcb5caea7d29e3133047e6fe55be3ed547c45d1458542abfb3d'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -537,10 +537,8 @@ def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
     cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
     """
-    x = numpy.asarray(x, dtype=float)
-    p = numpy.asarray(p, dtype=float)
-    xs = x.tolist()
-    ps = p.tolist()
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
     try:
         (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43,) = _values_nj(*xs[:8])
         g0, g1, g2 = ps[0], ps[1], ps[2]
@@ -596,8 +594,8 @@ def residual(x, p):
         c21 = f3 * d3_0 + f7 * d7_0 - f2 * d2_0 - (ps[10] * 1.0 + ps[14] * 0.5) * g0
         c22 = f3 * d3_1 + f7 * d7_1 - f2 * d2_1 - (ps[10] * 1.0 + ps[14] * 0.5) * g1
         c23 = f3 * d3_2 + f7 * d7_2 - f2 * d2_2 - (ps[10] * 1.0 + ps[14] * 0.5) * g2
-        rc = _law_rows(x[8:], numpy.array([l0, l1, l2, l3, l4, l5, l6, l7]), p)
-        return numpy.concatenate((numpy.array([
+        rc = _law_rows(xs[8:], [l0, l1, l2, l3, l4, l5, l6, l7], ps)
+        return numpy.array([
             c13 * v25 + c14 * v27,
             c12 * v24 + c13 * v26 + c14 * v28,
             c16 * v30 + c17 * v32,
@@ -606,7 +604,8 @@ def residual(x, p):
             c18 * v34 + c19 * v36 + c20 * v38,
             c22 * v40 + c23 * v42,
             c21 * v39 + c22 * v41 + c23 * v43,
-        ]), rc))
+            *rc,
+        ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
         return numpy.full(NX, numpy.nan)
@@ -615,7 +614,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows
+_law_rows = ASSEMBLY.law_rows_scalar
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'a6f5898579aacba1126c97bb7728b97cdf0593f94e0170b6801ec2efddf36
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '3965d16eb7ce65e423e327b9240278709b3c90f19f9e4bf7188794f2f80a94fe'
-BODY_SHA256 = '4f7bb091ad81ff6e70a4c02e5ad44aa3edc90fba48a7590d4759d776f1fbe088'
+GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
+BODY_SHA256 = '05ed24eacbd8b633c18223ae8e2820422360709f93d3f78264003f8afa81e70f'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).
 
@@ -757,10 +757,8 @@ def residual(x, p):
     """Equilibrium residual, shape (NX,): rows = generalized forces (NQ), closure (NB),
     cables (NC). Unrolled scalar code; _residual_numpy is the same in NumPy.
     """
-    x = numpy.asarray(x, dtype=float)
-    p = numpy.asarray(p, dtype=float)
-    xs = x.tolist()
-    ps = p.tolist()
+    xs = numpy.asarray(x, dtype=float).tolist()
+    ps = numpy.asarray(p, dtype=float).tolist()
     try:
         (v0, v1, v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18, v19, v20, v21, v22, v23, v24, v25, v26, v27, v28, v29, v30, v31, v32, v33, v34, v35, v36, v37, v38, v39, v40, v41, v42, v43, v44, v45, v46, v47, v48, v49, v50, v51, v52, v53, v54, v55, v56, v57, v58, v59, v60, v61, v62, v63, v64, v65,) = _values_nj(*xs[:12])
         g0, g1, g2 = ps[0], ps[1], ps[2]
@@ -842,8 +840,8 @@ def residual(x, p):
         c33 = f5 * d5_0 + f11 * d11_0 - f4 * d4_0 - (ps[14] * 1.0 + ps[20] * 0.5) * g0
         c34 = f5 * d5_1 + f11 * d11_1 - f4 * d4_1 - (ps[14] * 1.0 + ps[20] * 0.5) * g1
         c35 = f5 * d5_2 + f11 * d11_2 - f4 * d4_2 - (ps[14] * 1.0 + ps[20] * 0.5) * g2
-        rc = _law_rows(x[12:], numpy.array([l0, l1, l2, l3, l4, l5, l6, l7, l8, l9, l10, l11]), p)
-        return numpy.concatenate((numpy.array([
+        rc = _law_rows(xs[12:], [l0, l1, l2, l3, l4, l5, l6, l7, l8, l9, l10, l11], ps)
+        return numpy.array([
             c19 * v37 + c20 * v39,
             c18 * v36 + c19 * v38 + c20 * v40,
             c22 * v42 + c23 * v44,
@@ -856,7 +854,8 @@ def residual(x, p):
             c30 * v56 + c31 * v58 + c32 * v60,
             c34 * v62 + c35 * v64,
             c33 * v61 + c34 * v63 + c35 * v65,
-        ]), rc))
+            *rc,
+        ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
         return numpy.full(NX, numpy.nan)
@@ -865,7 +864,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows
+_law_rows = ASSEMBLY.law_rows_scalar
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch
