@@ -215,7 +215,7 @@ def certify(
 ) -> Certificate:
     """Check a posture: `nodes` (n, 3) in the module's node order, `tensions` per cable,
     `bar_multipliers` (the constrained bars' lambda: tension positive), inputs `p`."""
-    g = p[0:3]
+    g = p[plan.layout.gravity]
     n = nodes
     d = n[plan.seg_b] - n[plan.seg_a]
     seg_len = np.sqrt((d * d).sum(axis=1))

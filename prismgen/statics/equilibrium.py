@@ -495,7 +495,7 @@ def _laws(robot: Robot, p: np.ndarray) -> list[str]:
 def _bar_forces(robot: Robot, nodes, t, lam, p, topo: Topology) -> dict[str, S.BarState]:
     """Axial force at mid-bar (positive = compression), from node equilibrium."""
     mod = robot.module
-    g = p[0:3]
+    g = p[layout_of(mod).gravity]
     masses = dict(zip(mod.INPUT_NAMES, p))
     force = {n: masses[f"{n}.mass"] * g for n in mod.NODE_NAMES}
     for c, cable in enumerate(topo.cables):
