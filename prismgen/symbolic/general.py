@@ -130,7 +130,7 @@ BINDINGS = """
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows_scalar
+_LAW_RESIDUALS = ASSEMBLY.law_residuals
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch
@@ -201,15 +201,20 @@ def scalar_residual_source(model: SymbolicModel, spec: KinematicSpec) -> str:
         rows.append(" + ".join(terms) if terms else "0.0")
     for b, length in enumerate(model.closure_lengths):
         rows.append(f"l{len(model.segments) + b} - {float(length)!r}")
-    lengths = []
+    # the cable rows sum_k w_k r_k: r_k the laws of prismgen.model.quantities.LAW_TABLE,
+    # called through the runtime (_LAW_RESIDUALS, in the layout's law order)
+    layout = input_layout(model)
+    out.append(f"    ({''.join(f'law{k}, ' for k in range(len(layout['laws'])))}) = _LAW_RESIDUALS")
     for c in range(nc):
         segs_c = [f"l{s}" for s, cc in enumerate(model.segment_cable) if cc == c]
-        lengths.append(" + ".join(segs_c) if segs_c else "0.0")
-    # the cable rows: the laws of prismgen.model.quantities, summed by the runtime
-    out.append(f"    rc = _law_rows(xs[{nq + nb}:], [{', '.join(lengths)}], ps)")
+        out.append(f"    L{c} = {' + '.join(segs_c) if segs_c else '0.0'}")
+        args = ", ".join(
+            [f"xs[{nq + nb + c}]", f"L{c}"] + [f"ps[{i}]" for i in layout["values"][c]]
+        )
+        terms = [f"ps[{si}] * law{k}({args})" for k, si in enumerate(layout["selectors"][c])]
+        rows.append(" + ".join(terms))
     out.append("    return numpy.array([")
     out += [f"        {r}," for r in rows]
-    out.append("        *rc,")
     out.append("    ])")
     out[body_start:] = ["    " + ln for ln in out[body_start:]]
     out += [

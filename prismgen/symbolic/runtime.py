@@ -147,9 +147,11 @@ class GeneralAssembly:
         self.h_row = self.h_idx // (NQ * NQ)  # flat point-component index of each entry
         self.h_ab = self.h_idx % (NQ * NQ)  # flat (a, b) index into the NQ x NQ block
         self.rows_c = numpy.arange(NC) + NQ + self.NB
+        self.rows_c_list = self.rows_c.tolist()
         self.gravity = layout.gravity
         self.sel = layout.selectors  # (NC, n_laws)
         self.val = layout.values  # (NC, n_quantities)
+        self.law_residuals = tuple(rec.residual for rec in _LAW_RECORDS)  # the printed residual's
         # per cable: ((residual, partials, selector index) per law, value indices), for the
         # single-configuration forms, which loop in floats (fewer calls than NumPy's)
         self.cable_laws = tuple(
@@ -238,17 +240,6 @@ class GeneralAssembly:
         """The cable rows sum_k w_k r_k (..., NC) at tensions t and lengths `length`."""
         return law_terms(t, length, p[..., self.sel], p[..., self.val], False)[0]
 
-    def law_rows_scalar(self, t: list, lengths: list, ps: list) -> list:
-        """law_rows for one configuration, in floats (t, lengths, ps: lists)."""
-        out = []
-        for tc, lc, (laws, vidx) in zip(t, lengths, self.cable_laws):
-            vals = [ps[i] for i in vidx]
-            r = 0.0
-            for res, _par, si in laws:
-                r += ps[si] * res(tc, lc, *vals)
-            out.append(r)
-        return out
-
     def _law_jacobians1(self, t, length, p, grad_len, jx, jp):  # noqa: ANN001, ANN202
         """_law_jacobians for one configuration, in floats."""
         ps = p.tolist()
@@ -257,13 +248,15 @@ class GeneralAssembly:
         entries: list[float] = []
         rows: list[int] = []
         for row, tc, lc, (laws, vidx) in zip(
-            self.rows_c.tolist(), t.tolist(), length.tolist(), self.cable_laws
+            self.rows_c_list, t.tolist(), length.tolist(), self.cable_laws
         ):
             vals = [ps[i] for i in vidx]
             r = dt = dl = 0.0
             dv = [0.0] * len(vidx)
             for res, par, si in laws:
                 w = ps[si]
+                if not w and jp is None:
+                    continue  # an unselected law adds nothing (nor do its partials)
                 rk = res(tc, lc, *vals)
                 pt, pl, pv = par(tc, lc, *vals)
                 r += w * rk
