@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'memory-03f6b09ac875b14d2a66a623229f2fa17014d6f5f91f08868bb29e
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
-BODY_SHA256 = '860400e8b79b6fa303785eedf43dd28eddd6a028f545a606fedda4cf4ddd531e'
+GENERATOR_SHA256 = 'c34167559072dd087ebee9b82339468de8ef15c50affe7f4111b3acb667544ce'
+BODY_SHA256 = '0b6ae33a5b7ad4633cfb8e3ce478e7b6fc26059ea0eebb397f2436f4d9c3bb41'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_saddle2" (general formulation).
 
@@ -2317,7 +2317,14 @@ def residual(x, p):
         c36 = -(ps[21] * 1.0) * g0
         c37 = -(ps[21] * 1.0) * g1
         c38 = -(ps[21] * 1.0) * g2
-        rc = _law_rows(xs[18:], [l0 + l1, l2 + l3, l4 + l5, l6 + l7, l8 + l9, l10 + l11, l12 + l13 + l14 + l15 + l16 + l17], ps)
+        (law0, law1, law2, ) = _LAW_RESIDUALS
+        L0 = l0 + l1
+        L1 = l2 + l3
+        L2 = l4 + l5
+        L3 = l6 + l7
+        L4 = l8 + l9
+        L5 = l10 + l11
+        L6 = l12 + l13 + l14 + l15 + l16 + l17
         return numpy.array([
             c9 * v39 + c12 * v51 + c15 * v63 + c27 * v90 + c30 * v108 + c33 * v126 + c36 * v144,
             c10 * v43 + c13 * v55 + c16 * v67 + c28 * v96 + c31 * v114 + c34 * v132 + c37 * v145,
@@ -2337,7 +2344,13 @@ def residual(x, p):
             c30 * v113 + c31 * v119 + c32 * v125,
             c33 * v130 + c34 * v136 + c35 * v142,
             c33 * v131 + c34 * v137 + c35 * v143,
-            *rc,
+            ps[22] * law0(xs[18], L0, ps[25], ps[26], ps[27], ps[28]) + ps[23] * law1(xs[18], L0, ps[25], ps[26], ps[27], ps[28]) + ps[24] * law2(xs[18], L0, ps[25], ps[26], ps[27], ps[28]),
+            ps[29] * law0(xs[19], L1, ps[32], ps[33], ps[34], ps[35]) + ps[30] * law1(xs[19], L1, ps[32], ps[33], ps[34], ps[35]) + ps[31] * law2(xs[19], L1, ps[32], ps[33], ps[34], ps[35]),
+            ps[36] * law0(xs[20], L2, ps[39], ps[40], ps[41], ps[42]) + ps[37] * law1(xs[20], L2, ps[39], ps[40], ps[41], ps[42]) + ps[38] * law2(xs[20], L2, ps[39], ps[40], ps[41], ps[42]),
+            ps[43] * law0(xs[21], L3, ps[46], ps[47], ps[48], ps[49]) + ps[44] * law1(xs[21], L3, ps[46], ps[47], ps[48], ps[49]) + ps[45] * law2(xs[21], L3, ps[46], ps[47], ps[48], ps[49]),
+            ps[50] * law0(xs[22], L4, ps[53], ps[54], ps[55], ps[56]) + ps[51] * law1(xs[22], L4, ps[53], ps[54], ps[55], ps[56]) + ps[52] * law2(xs[22], L4, ps[53], ps[54], ps[55], ps[56]),
+            ps[57] * law0(xs[23], L5, ps[60], ps[61], ps[62], ps[63]) + ps[58] * law1(xs[23], L5, ps[60], ps[61], ps[62], ps[63]) + ps[59] * law2(xs[23], L5, ps[60], ps[61], ps[62], ps[63]),
+            ps[64] * law0(xs[24], L6, ps[67], ps[68], ps[69], ps[70]) + ps[65] * law1(xs[24], L6, ps[67], ps[68], ps[69], ps[70]) + ps[66] * law2(xs[24], L6, ps[67], ps[68], ps[69], ps[70]),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
@@ -2347,7 +2360,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows_scalar
+_LAW_RESIDUALS = ASSEMBLY.law_residuals
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'b5a8f45819c98fe80a5a86acf12d94546c234dbe76a215123ff4566e05362
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
-BODY_SHA256 = 'aff4083dc482a0d3625c167e66decd60f882afe22e151ce5f8380a9661faa846'
+GENERATOR_SHA256 = 'c34167559072dd087ebee9b82339468de8ef15c50affe7f4111b3acb667544ce'
+BODY_SHA256 = '283e7c9f2f884e12aa19c62e04a873fd55d7fa089e05e809fcca23392dc2ec58'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -1076,7 +1076,10 @@ def residual(x, p):
         c18 = -(ps[12] * 1.0) * g0
         c19 = -(ps[12] * 1.0) * g1
         c20 = -(ps[12] * 1.0) * g2
-        rc = _law_rows(xs[9:], [l0, l1, l2], ps)
+        (law0, law1, law2, ) = _LAW_RESIDUALS
+        L0 = l0
+        L1 = l1
+        L2 = l2
         return numpy.array([
             c9 * v21 + c12 * v33 + c15 * v45 + c18 * v57,
             c10 * v25 + c13 * v37 + c16 * v49 + c19 * v58,
@@ -1087,7 +1090,9 @@ def residual(x, p):
             l3 - 1.0,
             l4 - 1.0,
             l5 - 1.0,
-            *rc,
+            ps[13] * law0(xs[9], L0, ps[16], ps[17], ps[18], ps[19]) + ps[14] * law1(xs[9], L0, ps[16], ps[17], ps[18], ps[19]) + ps[15] * law2(xs[9], L0, ps[16], ps[17], ps[18], ps[19]),
+            ps[20] * law0(xs[10], L1, ps[23], ps[24], ps[25], ps[26]) + ps[21] * law1(xs[10], L1, ps[23], ps[24], ps[25], ps[26]) + ps[22] * law2(xs[10], L1, ps[23], ps[24], ps[25], ps[26]),
+            ps[27] * law0(xs[11], L2, ps[30], ps[31], ps[32], ps[33]) + ps[28] * law1(xs[11], L2, ps[30], ps[31], ps[32], ps[33]) + ps[29] * law2(xs[11], L2, ps[30], ps[31], ps[32], ps[33]),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
@@ -1097,7 +1102,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows_scalar
+_LAW_RESIDUALS = ASSEMBLY.law_residuals
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'da4c64f0ea14f996570720ef43a698903944f6364d9f76011b0aac8741802
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
-BODY_SHA256 = 'bf2e8abf2f315a4d0589b4235d4908282c5f0ce4c6e98ff4e43443f094567adc'
+GENERATOR_SHA256 = 'c34167559072dd087ebee9b82339468de8ef15c50affe7f4111b3acb667544ce'
+BODY_SHA256 = '5552055da81b860aa30d7074c01aa3c91d159b582a3e68efc2163290f7f05098'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).
 
@@ -1220,7 +1220,11 @@ def residual(x, p):
         c24 = -(ps[15] * 1.0) * g0
         c25 = -(ps[15] * 1.0) * g1
         c26 = -(ps[15] * 1.0) * g2
-        rc = _law_rows(xs[10:], [l0, l1, l2, l3], ps)
+        (law0, law1, law2, ) = _LAW_RESIDUALS
+        L0 = l0
+        L1 = l1
+        L2 = l2
+        L3 = l3
         return numpy.array([
             c12 * v27 + c15 * v39 + c18 * v51 + c21 * v63 + c24 * v75,
             c13 * v31 + c16 * v43 + c19 * v55 + c22 * v67 + c25 * v76,
@@ -1232,7 +1236,10 @@ def residual(x, p):
             l5 - 1.0,
             l6 - 1.0,
             l7 - 1.0,
-            *rc,
+            ps[16] * law0(xs[10], L0, ps[19], ps[20], ps[21], ps[22]) + ps[17] * law1(xs[10], L0, ps[19], ps[20], ps[21], ps[22]) + ps[18] * law2(xs[10], L0, ps[19], ps[20], ps[21], ps[22]),
+            ps[23] * law0(xs[11], L1, ps[26], ps[27], ps[28], ps[29]) + ps[24] * law1(xs[11], L1, ps[26], ps[27], ps[28], ps[29]) + ps[25] * law2(xs[11], L1, ps[26], ps[27], ps[28], ps[29]),
+            ps[30] * law0(xs[12], L2, ps[33], ps[34], ps[35], ps[36]) + ps[31] * law1(xs[12], L2, ps[33], ps[34], ps[35], ps[36]) + ps[32] * law2(xs[12], L2, ps[33], ps[34], ps[35], ps[36]),
+            ps[37] * law0(xs[13], L3, ps[40], ps[41], ps[42], ps[43]) + ps[38] * law1(xs[13], L3, ps[40], ps[41], ps[42], ps[43]) + ps[39] * law2(xs[13], L3, ps[40], ps[41], ps[42], ps[43]),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
@@ -1242,7 +1249,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows_scalar
+_LAW_RESIDUALS = ASSEMBLY.law_residuals
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

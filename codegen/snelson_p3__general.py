@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
-BODY_SHA256 = '5051ac09566601408f2f8fa2e23c0669bd05a07d2cb1850ef35f1ead42744c68'
+GENERATOR_SHA256 = 'c34167559072dd087ebee9b82339468de8ef15c50affe7f4111b3acb667544ce'
+BODY_SHA256 = '2d918d4dae428b63379a0774370e702dcf900afc5d83410fdccab23f771e3b37'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
 
@@ -469,7 +469,13 @@ def residual(x, p):
         c15 = f2 * d2_0 + f5 * d5_0 - f1 * d1_0 - (ps[8] * 1.0 + ps[11] * 0.5) * g0
         c16 = f2 * d2_1 + f5 * d5_1 - f1 * d1_1 - (ps[8] * 1.0 + ps[11] * 0.5) * g1
         c17 = f2 * d2_2 + f5 * d5_2 - f1 * d1_2 - (ps[8] * 1.0 + ps[11] * 0.5) * g2
-        rc = _law_rows(xs[6:], [l0, l1, l2, l3, l4, l5], ps)
+        (law0, law1, law2, ) = _LAW_RESIDUALS
+        L0 = l0
+        L1 = l1
+        L2 = l2
+        L3 = l3
+        L4 = l4
+        L5 = l5
         return numpy.array([
             c10 * v19 + c11 * v21,
             c9 * v18 + c10 * v20 + c11 * v22,
@@ -477,7 +483,12 @@ def residual(x, p):
             c12 * v23 + c13 * v25 + c14 * v27,
             c16 * v29 + c17 * v31,
             c15 * v28 + c16 * v30 + c17 * v32,
-            *rc,
+            ps[12] * law0(xs[6], L0, ps[15], ps[16], ps[17], ps[18]) + ps[13] * law1(xs[6], L0, ps[15], ps[16], ps[17], ps[18]) + ps[14] * law2(xs[6], L0, ps[15], ps[16], ps[17], ps[18]),
+            ps[19] * law0(xs[7], L1, ps[22], ps[23], ps[24], ps[25]) + ps[20] * law1(xs[7], L1, ps[22], ps[23], ps[24], ps[25]) + ps[21] * law2(xs[7], L1, ps[22], ps[23], ps[24], ps[25]),
+            ps[26] * law0(xs[8], L2, ps[29], ps[30], ps[31], ps[32]) + ps[27] * law1(xs[8], L2, ps[29], ps[30], ps[31], ps[32]) + ps[28] * law2(xs[8], L2, ps[29], ps[30], ps[31], ps[32]),
+            ps[33] * law0(xs[9], L3, ps[36], ps[37], ps[38], ps[39]) + ps[34] * law1(xs[9], L3, ps[36], ps[37], ps[38], ps[39]) + ps[35] * law2(xs[9], L3, ps[36], ps[37], ps[38], ps[39]),
+            ps[40] * law0(xs[10], L4, ps[43], ps[44], ps[45], ps[46]) + ps[41] * law1(xs[10], L4, ps[43], ps[44], ps[45], ps[46]) + ps[42] * law2(xs[10], L4, ps[43], ps[44], ps[45], ps[46]),
+            ps[47] * law0(xs[11], L5, ps[50], ps[51], ps[52], ps[53]) + ps[48] * law1(xs[11], L5, ps[50], ps[51], ps[52], ps[53]) + ps[49] * law2(xs[11], L5, ps[50], ps[51], ps[52], ps[53]),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
@@ -487,7 +498,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows_scalar
+_LAW_RESIDUALS = ASSEMBLY.law_residuals
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '4f5aaffff51a0f6cbf41b0a4acd5fb7e58cc68e8dda66974c6124fbee908b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
-BODY_SHA256 = '11be1a3a5e3f3dcb5caea7d29e3133047e6fe55be3ed547c45d1458542abfb3d'
+GENERATOR_SHA256 = 'c34167559072dd087ebee9b82339468de8ef15c50affe7f4111b3acb667544ce'
+BODY_SHA256 = '59246e4d779a9c4ef4a514d353863deebcd135632755e34b637b62e6b1eb62e0'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -594,7 +594,15 @@ def residual(x, p):
         c21 = f3 * d3_0 + f7 * d7_0 - f2 * d2_0 - (ps[10] * 1.0 + ps[14] * 0.5) * g0
         c22 = f3 * d3_1 + f7 * d7_1 - f2 * d2_1 - (ps[10] * 1.0 + ps[14] * 0.5) * g1
         c23 = f3 * d3_2 + f7 * d7_2 - f2 * d2_2 - (ps[10] * 1.0 + ps[14] * 0.5) * g2
-        rc = _law_rows(xs[8:], [l0, l1, l2, l3, l4, l5, l6, l7], ps)
+        (law0, law1, law2, ) = _LAW_RESIDUALS
+        L0 = l0
+        L1 = l1
+        L2 = l2
+        L3 = l3
+        L4 = l4
+        L5 = l5
+        L6 = l6
+        L7 = l7
         return numpy.array([
             c13 * v25 + c14 * v27,
             c12 * v24 + c13 * v26 + c14 * v28,
@@ -604,7 +612,14 @@ def residual(x, p):
             c18 * v34 + c19 * v36 + c20 * v38,
             c22 * v40 + c23 * v42,
             c21 * v39 + c22 * v41 + c23 * v43,
-            *rc,
+            ps[15] * law0(xs[8], L0, ps[18], ps[19], ps[20], ps[21]) + ps[16] * law1(xs[8], L0, ps[18], ps[19], ps[20], ps[21]) + ps[17] * law2(xs[8], L0, ps[18], ps[19], ps[20], ps[21]),
+            ps[22] * law0(xs[9], L1, ps[25], ps[26], ps[27], ps[28]) + ps[23] * law1(xs[9], L1, ps[25], ps[26], ps[27], ps[28]) + ps[24] * law2(xs[9], L1, ps[25], ps[26], ps[27], ps[28]),
+            ps[29] * law0(xs[10], L2, ps[32], ps[33], ps[34], ps[35]) + ps[30] * law1(xs[10], L2, ps[32], ps[33], ps[34], ps[35]) + ps[31] * law2(xs[10], L2, ps[32], ps[33], ps[34], ps[35]),
+            ps[36] * law0(xs[11], L3, ps[39], ps[40], ps[41], ps[42]) + ps[37] * law1(xs[11], L3, ps[39], ps[40], ps[41], ps[42]) + ps[38] * law2(xs[11], L3, ps[39], ps[40], ps[41], ps[42]),
+            ps[43] * law0(xs[12], L4, ps[46], ps[47], ps[48], ps[49]) + ps[44] * law1(xs[12], L4, ps[46], ps[47], ps[48], ps[49]) + ps[45] * law2(xs[12], L4, ps[46], ps[47], ps[48], ps[49]),
+            ps[50] * law0(xs[13], L5, ps[53], ps[54], ps[55], ps[56]) + ps[51] * law1(xs[13], L5, ps[53], ps[54], ps[55], ps[56]) + ps[52] * law2(xs[13], L5, ps[53], ps[54], ps[55], ps[56]),
+            ps[57] * law0(xs[14], L6, ps[60], ps[61], ps[62], ps[63]) + ps[58] * law1(xs[14], L6, ps[60], ps[61], ps[62], ps[63]) + ps[59] * law2(xs[14], L6, ps[60], ps[61], ps[62], ps[63]),
+            ps[64] * law0(xs[15], L7, ps[67], ps[68], ps[69], ps[70]) + ps[65] * law1(xs[15], L7, ps[67], ps[68], ps[69], ps[70]) + ps[66] * law2(xs[15], L7, ps[67], ps[68], ps[69], ps[70]),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
@@ -614,7 +629,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows_scalar
+_LAW_RESIDUALS = ASSEMBLY.law_residuals
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch

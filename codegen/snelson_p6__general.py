@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'a6f5898579aacba1126c97bb7728b97cdf0593f94e0170b6801ec2efddf36
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '92a0d43585a6cde18c5ad1ccd248a3022a5ffc0f75bf731bfbb3a9db38b16b5d'
-BODY_SHA256 = '05ed24eacbd8b633c18223ae8e2820422360709f93d3f78264003f8afa81e70f'
+GENERATOR_SHA256 = 'c34167559072dd087ebee9b82339468de8ef15c50affe7f4111b3acb667544ce'
+BODY_SHA256 = '490591a07d02e028909d84a97191027cd0bdf227ac9645c6307d619e3769c717'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).
 
@@ -840,7 +840,19 @@ def residual(x, p):
         c33 = f5 * d5_0 + f11 * d11_0 - f4 * d4_0 - (ps[14] * 1.0 + ps[20] * 0.5) * g0
         c34 = f5 * d5_1 + f11 * d11_1 - f4 * d4_1 - (ps[14] * 1.0 + ps[20] * 0.5) * g1
         c35 = f5 * d5_2 + f11 * d11_2 - f4 * d4_2 - (ps[14] * 1.0 + ps[20] * 0.5) * g2
-        rc = _law_rows(xs[12:], [l0, l1, l2, l3, l4, l5, l6, l7, l8, l9, l10, l11], ps)
+        (law0, law1, law2, ) = _LAW_RESIDUALS
+        L0 = l0
+        L1 = l1
+        L2 = l2
+        L3 = l3
+        L4 = l4
+        L5 = l5
+        L6 = l6
+        L7 = l7
+        L8 = l8
+        L9 = l9
+        L10 = l10
+        L11 = l11
         return numpy.array([
             c19 * v37 + c20 * v39,
             c18 * v36 + c19 * v38 + c20 * v40,
@@ -854,7 +866,18 @@ def residual(x, p):
             c30 * v56 + c31 * v58 + c32 * v60,
             c34 * v62 + c35 * v64,
             c33 * v61 + c34 * v63 + c35 * v65,
-            *rc,
+            ps[21] * law0(xs[12], L0, ps[24], ps[25], ps[26], ps[27]) + ps[22] * law1(xs[12], L0, ps[24], ps[25], ps[26], ps[27]) + ps[23] * law2(xs[12], L0, ps[24], ps[25], ps[26], ps[27]),
+            ps[28] * law0(xs[13], L1, ps[31], ps[32], ps[33], ps[34]) + ps[29] * law1(xs[13], L1, ps[31], ps[32], ps[33], ps[34]) + ps[30] * law2(xs[13], L1, ps[31], ps[32], ps[33], ps[34]),
+            ps[35] * law0(xs[14], L2, ps[38], ps[39], ps[40], ps[41]) + ps[36] * law1(xs[14], L2, ps[38], ps[39], ps[40], ps[41]) + ps[37] * law2(xs[14], L2, ps[38], ps[39], ps[40], ps[41]),
+            ps[42] * law0(xs[15], L3, ps[45], ps[46], ps[47], ps[48]) + ps[43] * law1(xs[15], L3, ps[45], ps[46], ps[47], ps[48]) + ps[44] * law2(xs[15], L3, ps[45], ps[46], ps[47], ps[48]),
+            ps[49] * law0(xs[16], L4, ps[52], ps[53], ps[54], ps[55]) + ps[50] * law1(xs[16], L4, ps[52], ps[53], ps[54], ps[55]) + ps[51] * law2(xs[16], L4, ps[52], ps[53], ps[54], ps[55]),
+            ps[56] * law0(xs[17], L5, ps[59], ps[60], ps[61], ps[62]) + ps[57] * law1(xs[17], L5, ps[59], ps[60], ps[61], ps[62]) + ps[58] * law2(xs[17], L5, ps[59], ps[60], ps[61], ps[62]),
+            ps[63] * law0(xs[18], L6, ps[66], ps[67], ps[68], ps[69]) + ps[64] * law1(xs[18], L6, ps[66], ps[67], ps[68], ps[69]) + ps[65] * law2(xs[18], L6, ps[66], ps[67], ps[68], ps[69]),
+            ps[70] * law0(xs[19], L7, ps[73], ps[74], ps[75], ps[76]) + ps[71] * law1(xs[19], L7, ps[73], ps[74], ps[75], ps[76]) + ps[72] * law2(xs[19], L7, ps[73], ps[74], ps[75], ps[76]),
+            ps[77] * law0(xs[20], L8, ps[80], ps[81], ps[82], ps[83]) + ps[78] * law1(xs[20], L8, ps[80], ps[81], ps[82], ps[83]) + ps[79] * law2(xs[20], L8, ps[80], ps[81], ps[82], ps[83]),
+            ps[84] * law0(xs[21], L9, ps[87], ps[88], ps[89], ps[90]) + ps[85] * law1(xs[21], L9, ps[87], ps[88], ps[89], ps[90]) + ps[86] * law2(xs[21], L9, ps[87], ps[88], ps[89], ps[90]),
+            ps[91] * law0(xs[22], L10, ps[94], ps[95], ps[96], ps[97]) + ps[92] * law1(xs[22], L10, ps[94], ps[95], ps[96], ps[97]) + ps[93] * law2(xs[22], L10, ps[94], ps[95], ps[96], ps[97]),
+            ps[98] * law0(xs[23], L11, ps[101], ps[102], ps[103], ps[104]) + ps[99] * law1(xs[23], L11, ps[101], ps[102], ps[103], ps[104]) + ps[100] * law2(xs[23], L11, ps[101], ps[102], ps[103], ps[104]),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives
@@ -864,7 +887,7 @@ def residual(x, p):
 ASSEMBLY = GeneralAssembly(globals())
 NQ, NB, NC, NP = ASSEMBLY.NQ, ASSEMBLY.NB, ASSEMBLY.NC, ASSEMBLY.NP
 NX, NI = ASSEMBLY.NX, ASSEMBLY.NI
-_law_rows = ASSEMBLY.law_rows_scalar
+_LAW_RESIDUALS = ASSEMBLY.law_residuals
 _residual_numpy = ASSEMBLY.residual_numpy
 kinematics = ASSEMBLY.kinematics
 kinematics_batch = ASSEMBLY.kinematics_batch
