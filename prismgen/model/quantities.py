@@ -63,6 +63,12 @@ class CableLaw:
     partials: Callable
     fixed_tension: Callable
 
+    @property
+    def prescribes_tension(self) -> bool:
+        """False for a law that holds a length and leaves the tension to the statics (a
+        constraint on the posture); True for one that gives the tension at each length."""
+        return self.fixed_tension(1.0, 0.0, 0.0, 0.0, 0.0) is not None
+
 
 def _tension_residual(t, length, tension, stiffness, rest_length, held):
     return t - tension

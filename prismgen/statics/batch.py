@@ -14,6 +14,7 @@ from prismgen.statics import solver as S
 from prismgen.statics.newton import converged, residual_norm, step_fraction, sufficient_decrease
 from prismgen.statics.slack import switches
 from prismgen.statics.system import System
+from prismgen.symbolic.spec import layout_of
 
 PREDICTOR_MIN_BATCH = 8
 CHORD_RATE = 0.25  # a chord step must cut the scaled residual to this fraction or less
@@ -48,13 +49,14 @@ def solve_batch(
         x = np.broadcast_to(x0, (b, mod.NX)).copy()
         x, conv, norm = _newton_batch(system, p_batch, x, tol, max_iter)
     # springs as a complementarity problem, as in solve: slack exactly when L <= L0
-    w0 = orig[:, mod._CP :].reshape(b, mod.NC, 7)
-    springs = w0[:, :, 1] > 0.5
+    layout = layout_of(mod)
+    springs = layout.has_law(orig, "spring")
+    rest = layout.value(orig, "rest_length")
     slack = np.zeros((b, mod.NC), dtype=bool)
     for _ in range(2 * mod.NC + 2 if springs.any() else 0):
         t = x[:, mod.NQ + mod.NB :]
         lengths = mod.cable_lengths_batch(x[:, : mod.NQ])
-        make_slack, make_taut = switches(springs, slack, t, lengths, w0[:, :, 5])
+        make_slack, make_taut = switches(springs, slack, t, lengths, rest)
         make_slack &= conv[:, None]
         make_taut &= conv[:, None]
         change = make_slack | make_taut
@@ -62,11 +64,10 @@ def solve_batch(
         if not rows.size:
             break
         for r, c in zip(*np.nonzero(change)):
-            base = mod._CP + 7 * c
-            if make_slack[r, c]:
-                p_batch[r, base : base + 4] = (1.0, 0.0, 0.0, 0.0)
+            if make_slack[r, c]:  # a slack spring: zero tension
+                layout.set_tension(p_batch[r], c, 0.0)
             else:
-                p_batch[r, base : base + 7] = orig[r, base : base + 7]
+                layout.copy_cable(p_batch[r], orig[r], c)
         slack = (slack | make_slack) & ~make_taut
         xr, cr, nr = _newton_batch(system, p_batch[rows], x[rows], tol, max_iter)
         x[rows], conv[rows], norm[rows] = xr, cr, nr

@@ -22,7 +22,9 @@ from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.model.topology import Topology
 from prismgen.statics import solver as S
 from prismgen.statics.certificate import certify
+from prismgen.statics.slack import settle_springs
 from prismgen.statics.system import System
+from prismgen.symbolic.spec import layout_of
 
 GEOMETRY_FIELDS = ("length",)  # bar fields compiled into the generated code (--set BAR.length)
 # bar-force patterns whose loads are below this fraction of the largest count as self-stress
@@ -162,7 +164,9 @@ def solve(
                 res = cont
             else:
                 res.reason += f"; from the file's own equilibrium: {cont.reason}"
-    res, p, slack = settle_slack(system, res, p, functools.partial(solve_inputs, system))
+    res, p, slack = settle_springs(
+        system.module, res, p, lambda p_new, last: solve_inputs(system, p_new, last.x)
+    )
     return build_result(system, res, p, topo, stability=stability, extra_slack=slack)
 
 
@@ -184,21 +188,22 @@ def _continuation_laws(
     sel = system.law_selectors
     p_mid = p_start.copy()
     p_mid[sel] = p_end[sel]
-    w_old = p_start[mod._CP :].reshape(mod.NC, 7)
-    w_new = p_end[mod._CP :].reshape(mod.NC, 7)
+    layout = layout_of(mod)
+    w_old, w_new = layout.weights(p_start), layout.weights(p_end)
+    new_law = {law: layout.has_law(p_end, law) for law in layout.laws}
+    k_new = layout.value(p_end, "stiffness")
     lengths = mod.cable_lengths(x_start[: mod.NQ])
     t_start = x_start[mod.NQ + mod.NB :]
     for c in range(mod.NC):
-        if np.array_equal(w_old[c, :3], w_new[c, :3]):
+        if np.array_equal(w_old[c], w_new[c]):
             continue
-        base = mod._CP + 7 * c
-        if w_new[c, 0] > 0.5:
-            p_mid[base + 3] = max(float(t_start[c]), 0.0)
-        elif w_new[c, 2] > 0.5:
-            p_mid[base + 6] = lengths[c]
-        elif w_new[c, 1] > 0.5 and w_new[c, 4] > 0:
-            p_mid[base + 4] = w_new[c, 4]
-            p_mid[base + 5] = lengths[c] - t_start[c] / w_new[c, 4]
+        if new_law["tension"][c]:
+            p_mid[layout.value_index(c, "tension")] = max(float(t_start[c]), 0.0)
+        elif new_law["length"][c]:
+            p_mid[layout.value_index(c, "length")] = lengths[c]
+        elif new_law["spring"][c] and k_new[c] > 0:
+            p_mid[layout.value_index(c, "stiffness")] = k_new[c]
+            p_mid[layout.value_index(c, "rest_length")] = lengths[c] - t_start[c] / k_new[c]
     x0 = x_start.copy()
     first = solve_inputs(system, p_mid, x0)
     if not first.converged:
@@ -207,52 +212,6 @@ def _continuation_laws(
     if np.array_equal(p_mid, p_end):
         return first
     return continuation(system, first.x, p_mid, p_end)
-
-
-def settle_slack(
-    system: System, res: S.NewtonResult, p: np.ndarray, resolve: Callable
-) -> tuple[S.NewtonResult, np.ndarray, list[str]]:
-    """Springs as a complementarity problem: slack exactly when L <= L0.
-
-    A spring with negative tension is made slack (zero tension) and the posture solved
-    again; a slack spring that the new posture stretches past its rest length is made a
-    spring again. Repeats until no spring changes (or gives up, saying so).
-    `resolve(p, x0) -> NewtonResult`. Returns the result, its inputs and the slack list.
-    """
-    mod = system.module
-    orig = p.copy()
-    p = p.copy()
-    w0 = orig[mod._CP :].reshape(mod.NC, 7)
-    springs = w0[:, 1] > 0.5
-    if not springs.any():
-        return res, p, []
-    slack = np.zeros(mod.NC, dtype=bool)
-    tol_t, tol_l = 1e-9, 1e-10
-    for _ in range(2 * mod.NC + 2):
-        if not res.converged:
-            break
-        t = res.x[mod.NQ + mod.NB :]
-        lengths = mod.cable_lengths(res.x[: mod.NQ])
-        make_slack = springs & ~slack & (t < -tol_t)
-        make_taut = slack & (lengths > w0[:, 5] + tol_l)
-        if not (make_slack.any() or make_taut.any()):
-            return res, p, [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
-        for c in np.flatnonzero(make_slack | make_taut):
-            base = mod._CP + 7 * c
-            if make_slack[c]:
-                p[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
-            else:
-                p[base : base + 7] = orig[base : base + 7]
-        slack = (slack | make_slack) & ~make_taut
-        res = resolve(p, res.x)
-    else:
-        res = dataclasses.replace(
-            res,
-            converged=False,
-            reason="the set of slack springs did not settle (a spring keeps switching "
-            "between slack and taut)",
-        )
-    return res, p, [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
 
 
 def _fast_inputs(
@@ -284,10 +243,10 @@ def _warm_start(
         return x, guess.predictor_jacobian
     # tensions fixed by the new law values start at those values
     mod = system.module
-    w = p[mod._CP :].reshape(mod.NC, 7)
+    layout = layout_of(mod)
     t = x[mod.NQ + mod.NB :]
-    fixed = w[:, 0] > 0.5
-    t[fixed] = w[fixed, 3]
+    fixed = layout.has_law(p, "tension")
+    t[fixed] = layout.value(p, "tension")[fixed]
     return x, None
 
 

@@ -27,7 +27,9 @@ from prismgen.model.rotations import mrp_of, rotation_xyz
 from prismgen.model.topology import Topology
 from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
+from prismgen.statics.slack import settle_springs
 from prismgen.statics.system import System
+from prismgen.symbolic.spec import layout_of
 
 # d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
 # direction that moves the plate 10^4 times less than the best one is not controllable.
@@ -210,7 +212,7 @@ class IKKernel:
         self.ii = np.array([mod.INPUT_NAMES.index(n) for n in free_inputs], dtype=int)
         self.p_base = system.input_vector(topo)
         # only per-cable inputs free: the gravity and mass columns of d/dp are not needed
-        self.jp_mode = "cables" if all(i >= mod._CP for i in self.ii) else True
+        self.jp_mode = "cables" if layout_of(mod).is_cable_input(self.ii) else True
         self.scale = S.row_scale(mod, self.p_base)
         self.n_geom = self.keep.size - mod.NB - mod.NC
 
@@ -229,7 +231,7 @@ class IKKernel:
             if name.endswith(".length"):
                 cable = name.rpartition(".")[0]
                 c = mod.CABLE_NAMES.index(cable)
-                if not (guess.p.shape == p.shape and guess.p[mod._CP + 7 * c + 2] > 0.5):
+                if not (guess.p.shape == p.shape and layout_of(mod).has_law(guess.p, "length")[c]):
                     # (a guess that held this length already has it in p, to 1e-11 m)
                     p[ii[k]] = guess.cables[cable].length_m
         state = {"t": target, "last": None}
@@ -344,39 +346,20 @@ class IKKernel:
         stability: bool = True,
     ) -> S.EquilibriumResult:
         """`solve` with springs as a complementarity problem (as in equilibrium.solve)."""
-        mod = self.mod
         res = self.solve(guess, target, first_step, stability)
-        w0 = self.p_base[mod._CP :].reshape(mod.NC, 7).copy()
         orig = self.p_base.copy()
-        springs = w0[:, 1] > 0.5
-        if not springs.any():
-            return res
-        slack = np.zeros(mod.NC, dtype=bool)
+
+        def resolve(p_new: np.ndarray, last: S.EquilibriumResult) -> S.EquilibriumResult:
+            self.p_base[:] = p_new
+            return self.solve(last, target, 1.0, stability)
+
         try:
-            for _ in range(2 * mod.NC + 2):
-                if not res.converged:
-                    return res
-                t = res.x[mod.NQ + mod.NB :]
-                lengths = mod.cable_lengths(res.x[: mod.NQ])
-                l0 = w0[:, 5]
-                make_slack = springs & ~slack & (t < -1e-9)
-                make_taut = slack & (lengths > l0 + 1e-10)
-                if not (make_slack.any() or make_taut.any()):
-                    res.slack = [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]
-                    return res
-                for c in np.flatnonzero(make_slack | make_taut):
-                    base = mod._CP + 7 * c
-                    if make_slack[c]:
-                        self.p_base[base : base + 4] = (1.0, 0.0, 0.0, 0.0)
-                    else:
-                        self.p_base[base : base + 7] = orig[base : base + 7]
-                slack = (slack | make_slack) & ~make_taut
-                res = self.solve(res, target, 1.0, stability)
-            return dataclasses.replace(
-                res, converged=False, reason="the set of slack springs did not settle"
-            )
+            res, _p, slack = settle_springs(self.mod, res, orig, resolve)
         finally:
             self.p_base[:] = orig
+        if res.converged:
+            res.slack = slack
+        return res
 
 
 def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:

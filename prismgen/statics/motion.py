@@ -5,7 +5,6 @@
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable, Mapping
 
 import numpy as np
@@ -13,6 +12,7 @@ import numpy as np
 from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.statics import equilibrium, ik
 from prismgen.statics import solver as S
+from prismgen.statics.slack import settle_springs
 from prismgen.statics.system import System
 
 Step = Callable[[S.EquilibriumResult, Mapping[str, float]], S.EquilibriumResult]
@@ -44,13 +44,15 @@ def motion(
                 raise SolverInputError(f"motion column {name!r} is not an input of {topo.name}")
         idx = [system.module.INPUT_NAMES.index(n) for n in names]
         base_p = system.input_vector(topo)
-        resolve = functools.partial(equilibrium.solve_inputs, system)
+
+        def resolve(p_new: np.ndarray, last: S.NewtonResult) -> S.NewtonResult:
+            return equilibrium.solve_inputs(system, p_new, last.x)
 
         def step(guess: S.EquilibriumResult, row: Mapping[str, float]) -> S.EquilibriumResult:
             p = base_p.copy()
             p[idx] = [row[n] for n in names]
-            res, p, slack = equilibrium.settle_slack(
-                system, equilibrium.solve_warm(system, guess, p), p, resolve
+            res, p, slack = settle_springs(
+                system.module, equilibrium.solve_warm(system, guess, p), p, resolve
             )
             return equilibrium.build_result(
                 system, res, p, topo, stability=False, extra_slack=slack

@@ -27,6 +27,7 @@ from prismgen.statics.newton import (
     sufficient_decrease,
 )
 from prismgen.statics.stability import classify, module_modes
+from prismgen.symbolic.spec import layout_of
 
 LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
 
@@ -74,8 +75,7 @@ def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
     s = np.ones((*p.shape[:-1], mod.NX))
     nq, nb = mod.NQ, mod.NB
     s[..., nq : nq + nb] = LENGTH_ROW_SCALE
-    held = p[..., mod._CP + 2 : mod._CP + 7 * mod.NC : 7] > 0.5
-    s[..., nq + nb :] = np.where(held, LENGTH_ROW_SCALE, 1.0)
+    s[..., nq + nb :] = np.where(layout_of(mod).holds_length(p), LENGTH_ROW_SCALE, 1.0)
     return s
 
 

@@ -26,6 +26,8 @@ from types import ModuleType
 
 import numpy as np
 
+from prismgen.symbolic.spec import layout_of
+
 RANK_TOL = 1e-9  # singular values below this times max(1, the largest) count as zero
 EIG_TOL = 1e-9  # eigenvalues within this times max(1, |largest|) of zero count as zero
 
@@ -89,9 +91,13 @@ def unstable_modes(eig: np.ndarray) -> np.ndarray:
 # ------------------------------------------------------------ generated modules
 
 
-def _cable_values(mod: ModuleType, p: np.ndarray) -> np.ndarray:
-    """Per cable (..., NC, 7): law selectors (tension, spring, length) and values."""
-    return p[..., mod._CP :].reshape(*p.shape[:-1], mod.NC, 7)
+def _law_terms(mod: ModuleType, x: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per cable (..., NC): the stiffness dT/dL its law adds, and whether it holds its length
+    (a constraint row), both from the input layout and the rule book's laws."""
+    layout = layout_of(mod)
+    q, t = x[..., : mod.NQ], x[..., mod.NQ + mod.NB :]
+    lengths = mod.cable_lengths(q) if q.ndim == 1 else mod.cable_lengths_batch(q)
+    return layout.tension_stiffness(p, t, lengths), layout.holds_length(p)
 
 
 def module_stiffness(
@@ -102,12 +108,12 @@ def module_stiffness(
     nq, nb = mod.NQ, mod.NB
     if jac is None:
         jac = mod.residual_D_unknowns(x, p)
-    w = _cable_values(mod, p)
+    stiffness, held = _law_terms(mod, x, p)
     k = jac[:nq, :nq]
     k = 0.5 * (k + k.T)
     grad_len = jac[:nq, nq + nb :].T  # (NC, NQ)
-    k = k + (grad_len.T * (w[:, 1] * w[:, 4])) @ grad_len
-    c = np.vstack([jac[nq : nq + nb, :nq], grad_len[w[:, 2] > 0.5]])
+    k = k + (grad_len.T * stiffness) @ grad_len
+    c = np.vstack([jac[nq : nq + nb, :nq], grad_len[held]])
     return k, c
 
 
@@ -142,8 +148,7 @@ def module_stability_batch(
     if jac is None:
         jac = mod.residual_D_unknowns_batch(x, p)
     finite = np.all(np.isfinite(jac.reshape(b, -1)), axis=1) & np.all(np.isfinite(x), axis=1)
-    w = _cable_values(mod, p)
-    held = w[:, :, 2] > 0.5
+    stiffness, held = _law_terms(mod, np.where(np.isfinite(x), x, 0.0), p)
     single = []
     for pattern in np.unique(held[finite], axis=0):
         rows = np.flatnonzero(finite & np.all(held == pattern, axis=1))
@@ -151,7 +156,7 @@ def module_stability_batch(
         k = jr[:, :nq, :nq]
         k = 0.5 * (k + np.swapaxes(k, 1, 2))
         grad_len = np.swapaxes(jr[:, :nq, nq + nb :], 1, 2)  # (R, NC, NQ)
-        ws_k = w[rows, :, 1] * w[rows, :, 4]
+        ws_k = stiffness[rows]
         k = k + np.einsum("rcq,rc,rcs->rqs", grad_len, ws_k, grad_len)
         c = np.concatenate([jr[:, nq : nq + nb, :nq], grad_len[:, pattern, :]], axis=1)
         m = c.shape[1]

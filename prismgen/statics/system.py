@@ -25,6 +25,7 @@ from prismgen.statics.certificate import CertificatePlan
 from prismgen.statics.clearance import bar_collisions
 from prismgen.statics.guess import guess_coordinates
 from prismgen.statics.solver import BarState, CableState, EquilibriumResult, SolverOptions
+from prismgen.symbolic.spec import layout_of
 
 
 @dataclass(eq=False)
@@ -51,9 +52,8 @@ class System:
 
     @functools.cached_property
     def law_selectors(self) -> np.ndarray:
-        """Indices in p of every cable's three law selectors (w_t, w_s, w_l)."""
-        mod = self.module
-        return (mod._CP + 7 * np.arange(mod.NC)[:, None] + np.arange(3)).ravel()
+        """Indices in p of every cable's law selectors (one per law)."""
+        return layout_of(self.module).law_selectors
 
     @functools.cached_property
     def certificate_plan(self) -> CertificatePlan:
@@ -99,8 +99,7 @@ class System:
 
     def laws(self, p: np.ndarray) -> list[str]:
         """Each cable's law as encoded in an input vector p (its largest selector)."""
-        w = p[self.module._CP :].reshape(self.module.NC, 7)
-        return [LAWS[i] for i in np.argmax(w[:, :3], axis=1).tolist()]
+        return layout_of(self.module).laws_of(p)
 
     def actuated_inputs(
         self, topology: Topology | None = None, p: np.ndarray | None = None
@@ -142,13 +141,10 @@ class System:
         mod = self.module
         x = np.zeros(mod.NX)
         x[: mod.NQ] = q
-        w = p[mod._CP :].reshape(mod.NC, 7)
-        lengths = mod.cable_lengths(q)
-        t = w[:, 0] * w[:, 3] + w[:, 1] * w[:, 4] * (lengths - w[:, 5])
-        x[mod.NQ + mod.NB :] = t
-        unknown = [mod.NQ + i for i in range(mod.NB)] + [
-            mod.NQ + mod.NB + c for c in range(mod.NC) if w[c, 2] > 0.5
-        ]
+        layout = layout_of(mod)
+        x[mod.NQ + mod.NB :] = layout.prescribed_tensions(p, mod.cable_lengths(q))
+        held = np.flatnonzero(layout.has_law(p, "length"))
+        unknown = [mod.NQ + i for i in range(mod.NB)] + (mod.NQ + mod.NB + held).tolist()
         if unknown:
             r, jx = mod.residual_and_jacobians(x, p)
             a = jx[: mod.NQ][:, unknown]

@@ -67,6 +67,7 @@ from prismgen.safeio import atomic_write_text
 from prismgen.statics.clearance import clearance
 from prismgen.statics.stability import module_stability_batch
 from prismgen.symbolic import modcache
+from prismgen.symbolic.spec import layout_of
 
 SPEC_VERSION = 1
 # the columns of designs.csv, in order (the grid parameters come right after design_id)
@@ -329,9 +330,8 @@ def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> di
     stable = np.zeros(conv.shape, dtype=bool)
     if conv.any():
         stable[conv], _ = module_stability_batch(mod, x[conv], p_batch[conv])
-    w = p_batch[:, mod._CP :].reshape(-1, mod.NC, 7)
     t = x[:, mod.NQ + mod.NB :]
-    pushing = np.any((w[:, :, 2] > 0.5) & (t < -1e-6), axis=1)
+    pushing = np.any(layout_of(mod).holds_length(p_batch) & (t < -1e-6), axis=1)
     reached = conv & stable & ~pushing
     pts = _points_batch(mod, x[reached][:, : mod.NQ], idx) if reached.any() else np.zeros((0, 3))
     vol, span = _hull(pts)
