@@ -44,11 +44,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from prismgen.errors import PrismgenError
+from prismgen.fast import kernels as fast
 from prismgen.model.masses import lumped_masses
 from prismgen.model.overrides import classify_overrides, rig_actuation, with_overrides
 from prismgen.model.quantities import LAW_FIELDS, law
 from prismgen.model.rotations import euler_xyz, rot_z, rotation_vector_matrix, rotation_xyz
 from prismgen.model.topology import Cable, Topology
+from prismgen.statics import equilibrium
+from prismgen.statics.clearance import clearance
 from prismgen.statics.guess import Posture, guess_posture
 from prismgen.statics.newton import (
     ARMIJO,
@@ -60,6 +63,8 @@ from prismgen.statics.newton import (
 from prismgen.statics.slack import SLACK_LAWS, cannot_push
 from prismgen.statics.solver import LENGTH_ROW_SCALE
 from prismgen.statics.stability import Modes, classify, projected_modes, tangent_basis
+from prismgen.statics.system import System
+from prismgen.symbolic.codegen import load_generated
 
 ACTUATIONS = ("auto", "own", "rig")
 SYMMETRY_TOL_M = 1e-9
@@ -905,14 +910,13 @@ def _pushing_cables(model: NodeModel, x: np.ndarray, lam: np.ndarray) -> list[st
 
 def _collisions(topology: Topology, model: NodeModel, x: np.ndarray, wires: bool = True) -> dict:
     """Clearance report at x; without `wires`, bars against bars only (faster, for search)."""
-    from prismgen.statics.clearance import clearance
-
     if not wires:
         topology = dataclasses.replace(topology, cables=())
     return clearance(topology, model.all_positions(x))
 
 
-def _bar_collisions(report: dict) -> list[list[str]]:
+def bar_collisions_of(report: dict) -> list[list[str]]:
+    """The bar-against-bar pairs of a clearance report (its wire pairs left out)."""
     return [p for p in report["collisions"] if not any(":" in s for s in p)]
 
 
@@ -966,7 +970,7 @@ def _score(topology: Topology, model: NodeModel, cand: _Candidate, act: str, x0:
     report = _collisions(topology, model, cand.x, wires=False)
     eig, _ = stability_at(model, cand.x, cand.lam, act)
     moved = float(np.abs(cand.x - x0).max())
-    key = (bool(neg), len(_bar_collisions(report)), not classify(eig)[0], moved)
+    key = (bool(neg), len(bar_collisions_of(report)), not classify(eig)[0], moved)
     return key, neg, report, eig
 
 
@@ -1134,7 +1138,7 @@ def _result(
         stable=stable,
         eigenvalues=_lowest(eig),
         clearance=report,
-        feasible=not _bar_collisions(report),
+        feasible=not bar_collisions_of(report),
         symmetry_order=sym.order if sym else 1,
         symmetry_residual_m=residual,
         symmetry_note=note,
@@ -1251,11 +1255,6 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
     converged (and its certificate when the runtime gives one), the guess is the
     equilibrium, stability (under the rig actuation for tension-controlled designs),
     bar collisions at the bar diameter, slack cables."""
-    from prismgen.fast import kernels as fast
-    from prismgen.statics import equilibrium
-    from prismgen.statics.clearance import clearance
-    from prismgen.statics.system import System
-    from prismgen.symbolic.codegen import load_generated
 
     start = time.perf_counter()
     act = resolve_actuation(topology, actuation)
@@ -1292,7 +1291,7 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
         min_eigenvalue=min_eig,
         eigenvalues=eigs,
         stability_laws=laws,
-        bar_collisions=_bar_collisions(report),
+        bar_collisions=bar_collisions_of(report),
         min_bar_bar_m=report.get("min_bar_bar_m"),
         min_bar_wire_m=report.get("min_bar_wire_m"),
         slack=list(res.slack),

@@ -81,7 +81,7 @@ STABILITY_NOTE = (
 )
 
 
-def _check(topology: Topology) -> None:
+def check_paper_robot(topology: Topology) -> None:
     """The paper's formulation is written for the paper's robot: check its structure."""
 
     def fail(msg: str) -> None:

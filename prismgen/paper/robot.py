@@ -32,7 +32,7 @@ from prismgen.model.paper_names import (
     STABILITY_NOTE,
     TOP_BAR_FORCE,
     UNKNOWN_NAMES,
-    _check,
+    check_paper_robot,
 )
 from prismgen.model.quantities import checked_value, input_quantity
 from prismgen.model.rotations import rotation_xyz
@@ -70,7 +70,7 @@ class PaperRobot:
     def from_topology(cls, topology: Topology, regenerate: bool = True) -> PaperRobot:
         from prismgen.symbolic.codegen import load_generated
 
-        _check(topology)
+        check_paper_robot(topology)
         return cls(topology, load_generated(topology, "paper", regenerate=regenerate))
 
     @classmethod

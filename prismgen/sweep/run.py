@@ -398,7 +398,7 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     report = clearance(topology, base.nodes)
     row["min_clearance_m"] = _or_nan(report.get("min_bar_bar_m"))
     row["min_bar_wire_m"] = _or_nan(report.get("min_bar_wire_m"))
-    row["bar_collisions"] = len(formfind._bar_collisions(report))
+    row["bar_collisions"] = len(formfind.bar_collisions_of(report))
     label, idx = _top_point(robot, topology)
     row["top_point"] = label
     c, jc = _point_jacobian(robot.module, base.x[: robot.module.NQ], idx)

@@ -20,7 +20,7 @@ import sympy as sp
 from prismgen.model.topology import Topology
 from prismgen.symbolic.derive import SymbolicModel, build_model
 from prismgen.symbolic.formulation import FORMULATION_SOURCES
-from prismgen.symbolic.printer import _fmt_list, print_function
+from prismgen.symbolic.printer import fmt_list, print_function
 from prismgen.symbolic.spec import layout_literal
 
 
@@ -235,27 +235,27 @@ def render_body(topology: Topology, model: SymbolicModel | None = None) -> str:
         return print_function(name, model.q, exprs, batch, spec.defs)
 
     consts = [
-        f"COORDINATE_NAMES = {_fmt_list(model.coordinate_names)}",
-        f"UNKNOWN_NAMES = {_fmt_list(model.unknown_names)}",
-        f"INPUT_NAMES = {_fmt_list(model.input_names)}",
-        f"NODE_NAMES = {_fmt_list(model.node_names)}",
-        f"POINT_NAMES = {_fmt_list([p.name for p in model.points])}",
-        f"CABLE_NAMES = {_fmt_list(model.cable_names)}",
-        f"CLOSURE_NAMES = {_fmt_list(model.closure_names)}",
-        f"PLATE_NAMES = {_fmt_list(model.plate_names)}",
-        f"PLATE_COORD_INDEX = {_fmt_list([model.plate_coordinate_index[p] for p in model.plate_names])}",
-        f"SEGMENTS = {_fmt_list(model.segments)}",
-        f"SEGMENT_CABLE = {_fmt_list(model.segment_cable)}",
-        f"CLOSURE_SEGMENTS = {_fmt_list(model.closure_segments)}",
-        f"CLOSURE_LENGTHS = {_fmt_list(model.closure_lengths)}",
-        f"POINT_MASS_MAP = {_fmt_list([tuple(m) for m in model.point_mass_map])}",
+        f"COORDINATE_NAMES = {fmt_list(model.coordinate_names)}",
+        f"UNKNOWN_NAMES = {fmt_list(model.unknown_names)}",
+        f"INPUT_NAMES = {fmt_list(model.input_names)}",
+        f"NODE_NAMES = {fmt_list(model.node_names)}",
+        f"POINT_NAMES = {fmt_list([p.name for p in model.points])}",
+        f"CABLE_NAMES = {fmt_list(model.cable_names)}",
+        f"CLOSURE_NAMES = {fmt_list(model.closure_names)}",
+        f"PLATE_NAMES = {fmt_list(model.plate_names)}",
+        f"PLATE_COORD_INDEX = {fmt_list([model.plate_coordinate_index[p] for p in model.plate_names])}",
+        f"SEGMENTS = {fmt_list(model.segments)}",
+        f"SEGMENT_CABLE = {fmt_list(model.segment_cable)}",
+        f"CLOSURE_SEGMENTS = {fmt_list(model.closure_segments)}",
+        f"CLOSURE_LENGTHS = {fmt_list(model.closure_lengths)}",
+        f"POINT_MASS_MAP = {fmt_list([tuple(m) for m in model.point_mass_map])}",
         f"INPUT_LAYOUT = {input_layout(model)!r}",
         f"N_N = {spec.n_n}",
         f"N_J = {spec.n_j}",
-        f"N_IDX = {_fmt_list(spec.n_idx)}",
-        f"J_IDX = {_fmt_list(spec.j_idx)}",
-        f"H_IDX = {_fmt_list(spec.h_idx)}",
-        f"H_SRC = {_fmt_list(spec.h_src)}",
+        f"N_IDX = {fmt_list(spec.n_idx)}",
+        f"J_IDX = {fmt_list(spec.j_idx)}",
+        f"H_IDX = {fmt_list(spec.h_idx)}",
+        f"H_SRC = {fmt_list(spec.h_src)}",
     ]
     doc = _docstring(model)
     body = "\n".join(

@@ -102,7 +102,7 @@ from prismgen.model.paper_names import (  # noqa: F401 - the names belong to thi
     STABILITY_NOTE,
     TOP_BAR_FORCE,
     UNKNOWN_NAMES,
-    _check,
+    check_paper_robot,
 )
 from prismgen.model.topology import Topology
 from prismgen.symbolic.formulation import FORMULATION_SOURCES
@@ -170,7 +170,7 @@ class PaperModel:
 
 
 def build_model(topology: Topology) -> PaperModel:
-    _check(topology)
+    check_paper_robot(topology)
     q = [sp.Symbol(n, real=True) for n in COORDINATE_NAMES]
     y = [sp.Symbol(n, real=True) for n in EXTRA_UNKNOWNS]
     p = [sp.Symbol(n, real=True) for n in INPUT_SYMBOLS]
@@ -369,28 +369,28 @@ def render_body(topology: Topology, model: PaperModel | None = None) -> str:
     t_diff = time.perf_counter() - t0
 
     consts = [
-        f"UNKNOWN_NAMES = {C._fmt_list(list(UNKNOWN_NAMES))}",
-        f"COORDINATE_NAMES = {C._fmt_list(list(COORDINATE_NAMES))}",
+        f"UNKNOWN_NAMES = {C.fmt_list(list(UNKNOWN_NAMES))}",
+        f"COORDINATE_NAMES = {C.fmt_list(list(COORDINATE_NAMES))}",
         "GENERAL_COORDINATE_NAMES = "
-        + C._fmt_list([GENERAL_COORDINATE[n] for n in COORDINATE_NAMES]),
-        f"INPUT_NAMES = {C._fmt_list(list(INPUT_NAMES))}",
-        f"INPUT_SYMBOLS = {C._fmt_list(list(INPUT_SYMBOLS))}",
-        f"RESIDUAL_NAMES = {C._fmt_list(list(RESIDUAL_NAMES))}",
-        f"LITERAL_NAMES = {C._fmt_list(list(LITERAL_NAMES))}",
-        f"MOMENT_NAMES = {C._fmt_list(list(MOMENT_NAMES))}",
-        f"NODE_NAMES = {C._fmt_list(model.node_names)}",
-        f"POINT_NAMES = {C._fmt_list(model.point_names)}",
-        f"CABLE_NAMES = {C._fmt_list(list(CABLE_NAMES))}",
-        f"CABLE_ROUTES = {C._fmt_list([ROUTES[c] for c in CABLE_NAMES])}",
-        f"CABLE_CLOSED = {C._fmt_list([c == 's' for c in CABLE_NAMES])}",
+        + C.fmt_list([GENERAL_COORDINATE[n] for n in COORDINATE_NAMES]),
+        f"INPUT_NAMES = {C.fmt_list(list(INPUT_NAMES))}",
+        f"INPUT_SYMBOLS = {C.fmt_list(list(INPUT_SYMBOLS))}",
+        f"RESIDUAL_NAMES = {C.fmt_list(list(RESIDUAL_NAMES))}",
+        f"LITERAL_NAMES = {C.fmt_list(list(LITERAL_NAMES))}",
+        f"MOMENT_NAMES = {C.fmt_list(list(MOMENT_NAMES))}",
+        f"NODE_NAMES = {C.fmt_list(model.node_names)}",
+        f"POINT_NAMES = {C.fmt_list(model.point_names)}",
+        f"CABLE_NAMES = {C.fmt_list(list(CABLE_NAMES))}",
+        f"CABLE_ROUTES = {C.fmt_list([ROUTES[c] for c in CABLE_NAMES])}",
+        f"CABLE_CLOSED = {C.fmt_list([c == 's' for c in CABLE_NAMES])}",
         f"JOINT_BAR = {JOINT_BAR!r}",
         "PLATE_NAMES = ('plate',)",
-        f"KIN_J = {C._fmt_list([(i, j) for i, j, _ in kin_j])}",
-        f"RES_DX = {C._fmt_list([(i, j) for i, j, _ in dx])}",
-        f"RES_DY = {C._fmt_list([(i, j) for i, j, _ in dy])}",
-        f"RES_DP = {C._fmt_list([(i, j) for i, j, _ in dp])}",
-        f"LIT_DX = {C._fmt_list([(i, j) for i, j, _ in lx])}",
-        f"LIT_DY = {C._fmt_list([(i, j) for i, j, _ in ly])}",
+        f"KIN_J = {C.fmt_list([(i, j) for i, j, _ in kin_j])}",
+        f"RES_DX = {C.fmt_list([(i, j) for i, j, _ in dx])}",
+        f"RES_DY = {C.fmt_list([(i, j) for i, j, _ in dy])}",
+        f"RES_DP = {C.fmt_list([(i, j) for i, j, _ in dp])}",
+        f"LIT_DX = {C.fmt_list([(i, j) for i, j, _ in lx])}",
+        f"LIT_DY = {C.fmt_list([(i, j) for i, j, _ in ly])}",
         f"INPUT_LAYOUT = {input_layout()!r}",
     ]
     parts = [

@@ -83,5 +83,5 @@ def _needed(defs, exprs) -> list:
     return keep[::-1]
 
 
-def _fmt_list(values) -> str:
+def fmt_list(values) -> str:
     return "(" + ", ".join(repr(v) for v in values) + ("," if len(values) == 1 else "") + ")"
