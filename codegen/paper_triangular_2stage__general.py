@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = 'cff960da82e0887cd3ab8aa5840a18b2298e22d223611e4ac92c149b2014d6a7'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).

@@ -32,6 +32,7 @@ from prismgen.statics import batch, equilibrium, ik, motion
 from prismgen.statics import solver as S
 from prismgen.statics.equilibrium import GEOMETRY_FIELDS
 from prismgen.statics.system import System
+from prismgen.symbolic.codegen import load_generated
 
 
 class RobotLike(Protocol):
@@ -107,7 +108,6 @@ class Robot:
 
     @classmethod
     def from_topology(cls, topology: Topology, regenerate: bool = True) -> Robot:
-        from prismgen.symbolic.codegen import load_generated
 
         return cls(topology, load_generated(topology, "general", regenerate=regenerate))
 

@@ -135,3 +135,35 @@ def _private_uses(module: str) -> Iterator[str]:
 def test_no_module_imports_a_private_name_of_another():
     uses = [use for module in MODULES for use in _private_uses(module)]
     assert not uses, "\n".join(uses)
+
+
+# What a function may import inside itself: the optional extras, matplotlib (heavy; a
+# command that draws nothing never loads it) and the standard library's metadata reader.
+LAZY_OK = ("mujoco", "numba", "dask", "distributed", "dynamixel_sdk", "serial", "matplotlib")
+LAZY_PRISMGEN_OK = {"prismgen.io.plots"}  # matplotlib behind it
+
+
+def test_imports_inside_functions_are_only_for_optional_extras():
+    found = []
+    for module, path in MODULES.items():
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for func in ast.walk(tree):
+            if not isinstance(func, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            for node in ast.walk(func):
+                if isinstance(node, ast.Import):
+                    names = [a.name for a in node.names]
+                elif isinstance(node, ast.ImportFrom) and not node.level:
+                    base = node.module or ""
+                    names = [
+                        f"{base}.{a.name}" if base == "prismgen.io" else base for a in node.names
+                    ]
+                else:
+                    continue
+                for name in names:
+                    if name.split(".")[0] in LAZY_OK or name in LAZY_PRISMGEN_OK:
+                        continue
+                    if name == "importlib.metadata":
+                        continue
+                    found.append(f"{_where(module, node.lineno)}: imports {name} inside a function")
+    assert not found, "\n".join(found)

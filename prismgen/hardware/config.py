@@ -18,6 +18,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field, PrivateAttr, field_validator, model_validator
 
+from prismgen.hardware.calibration import Calibration
 from prismgen.hardware.errors import RigConfigError
 from prismgen.model import schema
 
@@ -266,8 +267,6 @@ def _cross_checks(cfg: RigConfig, doc: schema.Located) -> None:
         fail(("topology",), f"topology file {str(cfg.topology)!r} not found")
     cal = cfg.sensors.calibration
     if cal is not None and cal.exists():
-        from prismgen.hardware.calibration import Calibration
-
         Calibration.load(cal)  # a malformed calibration file is bad input, found now
 
 

@@ -40,10 +40,13 @@ from prismgen.hardware.config import ControlConfig, Limits
 from prismgen.hardware.errors import (
     HardwareConfigError,
     HardwareError,
+    RigConfigError,
     SafetyStop,
     TargetNotReached,
 )
 from prismgen.hardware.interfaces import MotorBus, MotorState, TensionSample, TensionSensorArray
+from prismgen.model.schema import read_text
+from prismgen.safeio import check_output_path
 
 log = logging.getLogger(__name__)
 
@@ -210,7 +213,6 @@ class CsvLog:
     """A CSV log that writes and flushes every row, so nothing is lost on exit or error."""
 
     def __init__(self, path: str | Path, columns: list[str], fsync: bool = False) -> None:
-        from prismgen.safeio import check_output_path
 
         self.path = check_output_path(path, "run log")
         self.columns = columns
@@ -505,8 +507,6 @@ class Trajectory:
     @classmethod
     def load_csv(cls, path: str | Path) -> Trajectory:
         """Read and check a trajectory CSV (RigConfigError naming file:line, exit 2)."""
-        from prismgen.hardware.errors import RigConfigError
-        from prismgen.model.schema import read_text
 
         name = str(path)
         text = read_text(

@@ -19,9 +19,11 @@ import numpy as np
 from prismgen.hardware import registry
 from prismgen.hardware.calibration import Calibration, ChannelCalibration
 from prismgen.hardware.config import RigConfig
+from prismgen.hardware.control import TensionController
+from prismgen.hardware.emulators import DynamixelEmulator, SensorBoardEmulator, ServoSpec
 from prismgen.hardware.errors import HardwareConfigError
 from prismgen.hardware.interfaces import MotorBus, SpoolTransmission, TensionSensorArray
-from prismgen.hardware.simrig import SolverTensionModel
+from prismgen.hardware.simrig import SimulatedRig, SolverTensionModel
 
 log = logging.getLogger(__name__)
 
@@ -40,7 +42,6 @@ class Rig:
 
     def controller(self, jacobian: bool | None = None, log_to=None):
         """A TensionController for this rig (model Jacobian if configured and available)."""
-        from prismgen.hardware.control import TensionController
 
         use = self.config.control.use_model_jacobian if jacobian is None else jacobian
         J = self.tension_jacobian() if use else None
@@ -105,8 +106,6 @@ def start_emulators(config: RigConfig, model, started: list | None = None):
     the board and the servo bus. `started` (a list) collects what is running, so a
     caller can stop it if a later step fails.
     """
-    from prismgen.hardware.emulators import DynamixelEmulator, SensorBoardEmulator, ServoSpec
-    from prismgen.hardware.simrig import SimulatedRig
 
     started = [] if started is None else started
     wires = config.motors.motor_wires

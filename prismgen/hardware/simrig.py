@@ -25,6 +25,8 @@ from typing import Protocol
 
 import numpy as np
 
+from prismgen.api import Robot
+from prismgen.hardware.config import Actuation, PassiveSpec
 from prismgen.hardware.errors import HardwareConfigError, HardwareError
 from prismgen.hardware.interfaces import SpoolTransmission
 from prismgen.model.overrides import rig_actuation
@@ -54,7 +56,6 @@ def passive_overrides(robot, actuation, active: Sequence[str]) -> dict[str, obje
     posture (the file's own equilibrium). `law: tension` keeps an ideal constant tension.
     The active wires are not included: callers hold them with `<wire>.law=length`.
     """
-    from prismgen.hardware.config import PassiveSpec
 
     topo = robot.topology
     names = {c.name for c in topo.cables}
@@ -102,8 +103,6 @@ class SolverTensionModel:
     def __init__(
         self, topology: str, active: Sequence[str] = ("a1", "a2", "a3"), actuation=None
     ) -> None:
-        from prismgen.api import Robot  # the solver is an optional collaborator here
-        from prismgen.hardware.config import Actuation
 
         self.robot = Robot.load(str(topology))
         self.active = tuple(active)

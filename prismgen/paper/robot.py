@@ -8,12 +8,14 @@ formulations side by side.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Mapping
 
 import numpy as np
 
 from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.fast import kernels as fast
+from prismgen.model.loader import load_topology
 from prismgen.model.overrides import parse_gravity
 from prismgen.model.paper_names import (
     BAR_ENDS,
@@ -41,6 +43,7 @@ from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
 from prismgen.statics.guess import joint_angles_toward
 from prismgen.statics.system import System
+from prismgen.symbolic.codegen import load_generated
 
 PAPER_MASSES = ("m_tp", "m_L", "m_n")  # the paper's masses (kg): plate, bar, node
 
@@ -68,14 +71,12 @@ class PaperRobot:
 
     @classmethod
     def from_topology(cls, topology: Topology, regenerate: bool = True) -> PaperRobot:
-        from prismgen.symbolic.codegen import load_generated
 
         check_paper_robot(topology)
         return cls(topology, load_generated(topology, "paper", regenerate=regenerate))
 
     @classmethod
     def load(cls, path: str, regenerate: bool = True) -> PaperRobot:
-        from prismgen.model.loader import load_topology
 
         return cls.from_topology(load_topology(str(path)), regenerate=regenerate)
 
@@ -387,7 +388,6 @@ def compare(topology: Topology, regenerate: bool = True) -> dict:
     (Eqs. 19-21's -(m_n + m_L) g; CE2 then fails), and the literal system c1..c22.
     Node differences are paper minus general, in mm.
     """
-    from prismgen.symbolic.codegen import load_generated
 
     module = fast.select(load_generated(topology, "general", regenerate=regenerate))
     general = equilibrium.solve(System(topology, module))
@@ -466,9 +466,5 @@ def format_comparison(result: dict) -> str:
 
 
 if __name__ == "__main__":  # pragma: no cover - `python -m prismgen.paper.robot [FILE]`
-    import sys
-
-    from prismgen.model.loader import load_topology
-
     path = sys.argv[1] if len(sys.argv) > 1 else "topologies/paper_triangular_2stage.yaml"
     print(format_comparison(compare(load_topology(path))))

@@ -30,6 +30,7 @@ from prismgen.model.topology import Cable, Topology
 from prismgen.paper import data as paperdata
 from prismgen.paper.data import ACTIVE, PASSIVE
 from prismgen.statics import equilibrium
+from prismgen.symbolic.codegen import ship_module
 
 SADDLE = "s"
 RESIDUAL_CHECK = 1e-6  # largest |residual| (N, N m, m) accepted as an equilibrium
@@ -711,7 +712,6 @@ def wiring_study(
 def ship_wiring_modules() -> list[str]:
     """(Re)generate the mirrored wirings' modules into the shipped codegen/ (maintainers: run
     `python -m prismgen.reference.diagnosis` after a generator change; tests/test_codegen.py checks)."""
-    from prismgen.symbolic.codegen import ship_module  # sympy: only to regenerate
 
     paper = load_any("paper_triangular_2stage")
     return [str(ship_module(topo)) for _, topo in wiring_variants(paper)]

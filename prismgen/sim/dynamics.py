@@ -17,8 +17,13 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+import yaml
 
+from prismgen.api import Robot
 from prismgen.errors import EXIT_NOT_CONVERGED, PrismgenError, SolverInputError
+from prismgen.hardware.control import Trajectory
+from prismgen.model.overrides import rig_actuation
+from prismgen.paper.data import ACTIVE, paper_topology_path
 from prismgen.sim.mjcf import (
     MjcfModel,
     MjcfOptions,
@@ -549,12 +554,6 @@ def servo_motion_comparison(
     velocity step), the largest tension difference (t > 0: an inextensible wire carries its
     load only after the first step), and a sentence on the paper's quasi-static assumption.
     """
-    import yaml
-
-    from prismgen.api import Robot
-    from prismgen.hardware.control import Trajectory
-    from prismgen.model.overrides import rig_actuation
-    from prismgen.paper.data import ACTIVE, paper_topology_path
 
     root = paper_topology_path().parent.parent
     path = trajectory_path or str(root / "hardware" / "trajectories" / "paper_sine_35s.csv")

@@ -35,16 +35,21 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+import sys
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from prismgen.errors import PrismgenError
+from prismgen.api import Robot
+from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
+from prismgen.io.export import complete_nodes, stage_colour
+from prismgen.model.overrides import parse_set
 from prismgen.model.quantities import law
 from prismgen.model.rotations import rot_x, rot_y, rotation_xyz
 from prismgen.model.topology import Bar, Body, Cable, Topology
+from prismgen.safeio import atomic_write_text, check_output_path
 
 MIN_MASS_KG = 1e-6  # a moving body needs mass: massless bars get this (noted in the model)
 MIN_INERTIA_KG_M2 = 1e-9
@@ -363,7 +368,6 @@ def _build(
     damping: Mapping[str, float] | None,
     comment: str,
 ) -> MjcfModel:
-    from prismgen.io.export import complete_nodes
 
     nodes = complete_nodes(topology, nodes_in)
     notes: list[str] = []
@@ -626,7 +630,6 @@ def _route(cable: Cable) -> list[str]:
 
 
 def _stage_rgba(stage: int) -> str:
-    from prismgen.io.export import stage_colour
 
     r, g, b = stage_colour(stage)
     return f"{r / 255:.3f} {g / 255:.3f} {b / 255:.3f} 1"
@@ -721,7 +724,6 @@ def export_mjcf(
     Returns (the path written, the prismgen result whose posture the model stands in).
     The written file is compiled by MuJoCo before it replaces `path`.
     """
-    from prismgen.safeio import atomic_write_text, check_output_path
 
     out = check_output_path(path, "-o")
     require_mujoco()
@@ -736,11 +738,6 @@ def export_mjcf(
 
 def run_export_mjcf(args) -> int:
     """`prismgen export FILE --format mjcf -o robot.xml` (called by prismgen.cli.commands.viz)."""
-    import sys
-
-    from prismgen.api import Robot
-    from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK
-    from prismgen.model.overrides import parse_set
 
     if getattr(args, "motion", None):
         raise MjcfError("--format mjcf exports one posture (the equilibrium), not --motion frames")

@@ -63,7 +63,7 @@ from prismgen.formfind.families import settle
 from prismgen.model import families, schema
 from prismgen.model.overrides import rig_actuation
 from prismgen.model.schema import STRICT
-from prismgen.safeio import atomic_write_text
+from prismgen.safeio import atomic_write_text, output_folder
 from prismgen.statics.clearance import clearance
 from prismgen.statics.stability import module_stability_batch
 from prismgen.symbolic import modcache
@@ -684,7 +684,6 @@ def run_sweep(
     plots: bool = True,
 ) -> SweepSummary:
     """Run (or resume) a sweep; see the module's docstring."""
-    from prismgen.safeio import atomic_write_text, output_folder
 
     if backend not in ("numpy", "numba"):
         raise PrismgenError(f"backend must be numpy or numba, got {backend!r}")

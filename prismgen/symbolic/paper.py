@@ -105,6 +105,7 @@ from prismgen.model.paper_names import (  # noqa: F401 - the names belong to thi
     check_paper_robot,
 )
 from prismgen.model.topology import Topology
+from prismgen.symbolic import printer as C
 from prismgen.symbolic.formulation import FORMULATION_SOURCES
 from prismgen.symbolic.spec import layout_literal
 
@@ -341,7 +342,6 @@ def _derivative_entries(exprs, symbols):
 
 def render_body(topology: Topology, model: PaperModel | None = None) -> str:
     """The body of the generated module for formulation 'paper' (codegen adds the banner)."""
-    from prismgen.symbolic import printer as C
 
     t0 = time.perf_counter()
     model = model or build_model(topology)
