@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'b5a8f45819c98fe80a5a86acf12d94546c234dbe76a215123ff4566e05362
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '283e7c9f2f884e12aa19c62e04a873fd55d7fa089e05e809fcca23392dc2ec58'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '2d918d4dae428b63379a0774370e702dcf900afc5d83410fdccab23f771e3b37'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '4f5aaffff51a0f6cbf41b0a4acd5fb7e58cc68e8dda66974c6124fbee908b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '59246e4d779a9c4ef4a514d353863deebcd135632755e34b637b62e6b1eb62e0'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).

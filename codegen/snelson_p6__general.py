@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'a6f5898579aacba1126c97bb7728b97cdf0593f94e0170b6801ec2efddf36
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '490591a07d02e028909d84a97191027cd0bdf227ac9645c6307d619e3769c717'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).

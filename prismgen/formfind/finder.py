@@ -503,10 +503,9 @@ def detect_symmetry(topology: Topology) -> Symmetry | None:
     return None
 
 
-def symmetrize(model: NodeModel, sym: Symmetry, x: np.ndarray) -> np.ndarray:
-    """The symmetric posture nearest x: orbit averages, plates upright on the axis."""
-    pos = model.positions(x)
-    out = x.copy()
+def _orbits(model: NodeModel, sym: Symmetry) -> list[list[str]]:
+    """The free nodes in orbits of the symmetry, each from its first node on."""
+    out: list[list[str]] = []
     done: set[str] = set()
     for name in model.free_nodes:
         if name in done:
@@ -515,6 +514,15 @@ def symmetrize(model: NodeModel, sym: Symmetry, x: np.ndarray) -> np.ndarray:
         while sym.node_map[orbit[-1]] != name:
             orbit.append(sym.node_map[orbit[-1]])
         done.update(orbit)
+        out.append(orbit)
+    return out
+
+
+def symmetrize(model: NodeModel, sym: Symmetry, x: np.ndarray) -> np.ndarray:
+    """The symmetric posture nearest x: orbit averages, plates upright on the axis."""
+    pos = model.positions(x)
+    out = x.copy()
+    for orbit in _orbits(model, sym):
         rep = np.mean(
             [rot_z(-k * sym.angle) @ pos[model.index[n]] for k, n in enumerate(orbit)], axis=0
         )
@@ -533,14 +541,7 @@ def symmetric_basis(model: NodeModel, sym: Symmetry) -> tuple[np.ndarray, list[i
     """(E, reps, K): x = x0 + E y spans the fixed-point subspace; `reps` are the constraint
     rows solved (one per orbit); lam = K mu spreads one multiplier per orbit."""
     cols = []
-    done: set[str] = set()
-    for name in model.free_nodes:
-        if name in done:
-            continue
-        orbit = [name]
-        while sym.node_map[orbit[-1]] != name:
-            orbit.append(sym.node_map[orbit[-1]])
-        done.update(orbit)
+    for orbit in _orbits(model, sym):
         for axis in range(3):
             e = np.zeros(model.n)
             for k, n in enumerate(orbit):
