@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-2e2baf172f8e8d512d95e67274ce3e5fc9c8cdfa8a75e7071d93b4
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = 'a2f0682896a6d527618bb5f8a09f0f4c40d329caca7b27ca70b1ccde4f09a107'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives" (general formulation).

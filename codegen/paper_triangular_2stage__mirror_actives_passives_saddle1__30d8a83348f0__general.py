@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-30d8a83348f0de4bdb4a199389d12ea2912307c55378a52b96f3b0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = 'd0d9e157293410ed05671e72d231b5fb3e7d98b583a5513628c10c0f5aaba416'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-4edf5dcc9d8fa351c8b432d386029bc5a8c82e3f496f9aea8d0bcd
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '30c0ad9dadac242886b26d9ab120ad773924068c6061b709c152f2fc9df11881'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle2" (general formulation).

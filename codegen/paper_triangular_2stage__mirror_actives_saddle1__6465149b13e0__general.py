@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-6465149b13e023ce2046cc45321b2f06cfd51614e29ede42ede950
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = 'c281d58ec2a03896ced745702549997bd135151cf6a8c94f9134debfe64ae560'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c1af4710cd35ca54df53cb4385f5fa1a6bbd3aafe971caa4d9de71
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '32c6a155fa88e1f24f38b3165225571dbf0ffd19b01a5cadbab0b1969b5a7e6c'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_saddle2" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-5dc3b4a169cdc0931b2bca8999ad5848f389633b9cee8a225bd29e
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '3389fa1d1495482991d364289cc0bdf61b90de52176b3070bacc3e6af920df3a'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c174f4598ae57c79ccf1f1757bb881a1ec43807dee751d34b54638
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '654eeab3eae3f17c2347a9d20e10e1133d591dc340542d2a6f97fa8378613b70'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-2910bb2d613310dd404de88e4836fe5fdbf64fad3d77c3f69c0b54
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '9cd6c59c7503d0d8ac245939a358f3b14ed256c852e4788cee5c81b8300cc85c'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle2" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-763e6f5fef0bcc4a231494b13ee180e7ddea7c661971ab3bc987dd
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '131a638365ba88fb2ae41cd09a7c9cabac44fdbcf9e468a7495cde8e1190cb72'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_saddle1" (general formulation).

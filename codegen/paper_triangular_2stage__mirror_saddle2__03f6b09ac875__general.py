@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-03f6b09ac875b14d2a66a623229f2fa17014d6f5f91f08868bb29e
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '61a85bcb3cde6601b80d70ca7f9d3283ba9c2c4c4f852962e143aa038c9b3f97'
+GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
 BODY_SHA256 = '0b6ae33a5b7ad4633cfb8e3ce478e7b6fc26059ea0eebb397f2436f4d9c3bb41'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_saddle2" (general formulation).

@@ -25,6 +25,7 @@ import pytest
 
 from prismgen import paths
 from prismgen.api import Robot
+from prismgen.formfind.finder import formfind
 from prismgen.model.loader import dump_topology, load_topology
 from prismgen.model.overrides import rig_actuation
 
@@ -73,15 +74,16 @@ robot = Robot.load(path)
 res = robot.solve()
 lengths = {c: res.cables[c].length_m for c in ("p1", "p2", "p3")}
 tensions = {c: res.cables[c].tension_n for c in ("p1", "p2", "p3")}
-# a batch: the file's inputs and three servo offsets of a1, seeded from the solve
+# a batch: the file's inputs and three larger a1 tensions (toward lower ones the robot with
+# spring passives folds near 63 N: no equilibrium nearby), seeded from the solve
 p0 = robot.input_vector()
 names = list(robot.module.INPUT_NAMES)
 batch = np.tile(p0, (4, 1))
-for i, dt in enumerate((0.0, 2.0, -2.0, 4.0)):
+for i, dt in enumerate((0.0, 1.0, 2.0, 4.0)):
     batch[i, names.index("a1.tension")] += dt
 xb, conv, _ = robot.solve_batch(batch, res.x)
 single = robot.solve({"a1.tension": float(batch[3, names.index("a1.tension")])}, guess=res)
-ff = formfind(topology, actuation="own", scan=False)
+ff = formfind(topology)  # under the rig's actuation (actives held): the toy passives stay
 ff_topology = ff.topology
 ff_robot = Robot.from_topology(ff_topology)
 ff_res = ff_robot.solve()
@@ -101,6 +103,7 @@ json.dump(
         "formfind_solve_converged": bool(ff_res.converged),
         "formfind_tensions": {c: ff_res.cables[c].tension_n for c in ("p1", "p2", "p3")},
         "formfind_lengths": {c: ff_res.cables[c].length_m for c in ("p1", "p2", "p3")},
+        "formfind_nodes": {k: list(map(float, v)) for k, v in ff_topology.initial_nodes.items()},
         "mjcf": xml,
     },
     open(out, "w"),
@@ -118,6 +121,8 @@ def test_toy_cable_law_in_one_place(tmp_path):
     reference = robot.solve(topology=spring_topology)
     assert reference.converged
     rest = {c: spring_topology.cable(c).rest_length_m for c in PASSIVES}
+    formfound = formfind(spring_topology)
+    assert formfound.converged
     stiffness = {c: spring_topology.cable(c).stiffness_n_per_m for c in PASSIVES}
 
     # the copy of the package, with the toy law added to LAW_TABLE and nowhere else
@@ -185,6 +190,11 @@ def test_toy_cable_law_in_one_place(tmp_path):
     for c in PASSIVES:
         assert got["formfind_tensions"][c] == pytest.approx(
             stiffness[c] * (got["formfind_lengths"][c] - rest[c]), abs=1e-6
+        )
+    # ... and found the spring law's posture
+    for node, xyz in got["formfind_nodes"].items():
+        np.testing.assert_allclose(
+            xyz, formfound.topology.initial_nodes[node], atol=1e-7, err_msg=node
         )
     # MJCF: the toy law's realisation, a tendon spring of stiffness k and rest length L_held
     xml = got["mjcf"]

@@ -30,7 +30,7 @@ from prismgen.cli.commands.solve import (
 )
 from prismgen.errors import SolverInputError
 from prismgen.io import export as X
-from prismgen.model.quantities import MAX_COORDINATE_M
+from prismgen.model.quantities import MAX_COORDINATE_M, Bound
 from prismgen.model.registry import load_any
 from prismgen.safeio import atomic_write_bytes, check_output_path, read_csv, read_input_text
 from prismgen.sim.mjcf import run_export_mjcf
@@ -198,7 +198,8 @@ def read_measured(path: str | Path) -> dict[str, list[float]]:
             if node in data:
                 raise SolverInputError(f"{what}:{line}: node {node!r} is listed twice")
             data[node] = [
-                table.number(line, c, v, -lim, lim, unit="m") for c, v in zip("xyz", cells[1:4])
+                table.number(line, c, v, Bound(-lim, lim, "m").problem)
+                for c, v in zip("xyz", cells[1:4])
             ]
         return data
     text = read_input_text(path, "measured file")
