@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'memory-30d8a83348f0de4bdb4a199389d12ea2912307c55378a52b96f3b0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
-BODY_SHA256 = 'd0d9e157293410ed05671e72d231b5fb3e7d98b583a5513628c10c0f5aaba416'
+GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+BODY_SHA256 = 'd31409f4b0a32341138a4d25a6bf4c181d76832d9c81b5eadcf00988f450aa59'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle1" (general formulation).
 
@@ -2344,13 +2344,13 @@ def residual(x, p):
             c30 * v113 + c31 * v119 + c32 * v125,
             c33 * v130 + c34 * v136 + c35 * v142,
             c33 * v131 + c34 * v137 + c35 * v143,
-            ps[22] * law0(xs[18], L0, ps[25], ps[26], ps[27], ps[28]) + ps[23] * law1(xs[18], L0, ps[25], ps[26], ps[27], ps[28]) + ps[24] * law2(xs[18], L0, ps[25], ps[26], ps[27], ps[28]),
-            ps[29] * law0(xs[19], L1, ps[32], ps[33], ps[34], ps[35]) + ps[30] * law1(xs[19], L1, ps[32], ps[33], ps[34], ps[35]) + ps[31] * law2(xs[19], L1, ps[32], ps[33], ps[34], ps[35]),
-            ps[36] * law0(xs[20], L2, ps[39], ps[40], ps[41], ps[42]) + ps[37] * law1(xs[20], L2, ps[39], ps[40], ps[41], ps[42]) + ps[38] * law2(xs[20], L2, ps[39], ps[40], ps[41], ps[42]),
-            ps[43] * law0(xs[21], L3, ps[46], ps[47], ps[48], ps[49]) + ps[44] * law1(xs[21], L3, ps[46], ps[47], ps[48], ps[49]) + ps[45] * law2(xs[21], L3, ps[46], ps[47], ps[48], ps[49]),
-            ps[50] * law0(xs[22], L4, ps[53], ps[54], ps[55], ps[56]) + ps[51] * law1(xs[22], L4, ps[53], ps[54], ps[55], ps[56]) + ps[52] * law2(xs[22], L4, ps[53], ps[54], ps[55], ps[56]),
-            ps[57] * law0(xs[23], L5, ps[60], ps[61], ps[62], ps[63]) + ps[58] * law1(xs[23], L5, ps[60], ps[61], ps[62], ps[63]) + ps[59] * law2(xs[23], L5, ps[60], ps[61], ps[62], ps[63]),
-            ps[64] * law0(xs[24], L6, ps[67], ps[68], ps[69], ps[70]) + ps[65] * law1(xs[24], L6, ps[67], ps[68], ps[69], ps[70]) + ps[66] * law2(xs[24], L6, ps[67], ps[68], ps[69], ps[70]),
+            (ps[22] * law0(xs[18], L0, ps[25], ps[26], ps[27], ps[28]) if ps[22] else 0.0) + (ps[23] * law1(xs[18], L0, ps[25], ps[26], ps[27], ps[28]) if ps[23] else 0.0) + (ps[24] * law2(xs[18], L0, ps[25], ps[26], ps[27], ps[28]) if ps[24] else 0.0),
+            (ps[29] * law0(xs[19], L1, ps[32], ps[33], ps[34], ps[35]) if ps[29] else 0.0) + (ps[30] * law1(xs[19], L1, ps[32], ps[33], ps[34], ps[35]) if ps[30] else 0.0) + (ps[31] * law2(xs[19], L1, ps[32], ps[33], ps[34], ps[35]) if ps[31] else 0.0),
+            (ps[36] * law0(xs[20], L2, ps[39], ps[40], ps[41], ps[42]) if ps[36] else 0.0) + (ps[37] * law1(xs[20], L2, ps[39], ps[40], ps[41], ps[42]) if ps[37] else 0.0) + (ps[38] * law2(xs[20], L2, ps[39], ps[40], ps[41], ps[42]) if ps[38] else 0.0),
+            (ps[43] * law0(xs[21], L3, ps[46], ps[47], ps[48], ps[49]) if ps[43] else 0.0) + (ps[44] * law1(xs[21], L3, ps[46], ps[47], ps[48], ps[49]) if ps[44] else 0.0) + (ps[45] * law2(xs[21], L3, ps[46], ps[47], ps[48], ps[49]) if ps[45] else 0.0),
+            (ps[50] * law0(xs[22], L4, ps[53], ps[54], ps[55], ps[56]) if ps[50] else 0.0) + (ps[51] * law1(xs[22], L4, ps[53], ps[54], ps[55], ps[56]) if ps[51] else 0.0) + (ps[52] * law2(xs[22], L4, ps[53], ps[54], ps[55], ps[56]) if ps[52] else 0.0),
+            (ps[57] * law0(xs[23], L5, ps[60], ps[61], ps[62], ps[63]) if ps[57] else 0.0) + (ps[58] * law1(xs[23], L5, ps[60], ps[61], ps[62], ps[63]) if ps[58] else 0.0) + (ps[59] * law2(xs[23], L5, ps[60], ps[61], ps[62], ps[63]) if ps[59] else 0.0),
+            (ps[64] * law0(xs[24], L6, ps[67], ps[68], ps[69], ps[70]) if ps[64] else 0.0) + (ps[65] * law1(xs[24], L6, ps[67], ps[68], ps[69], ps[70]) if ps[65] else 0.0) + (ps[66] * law2(xs[24], L6, ps[67], ps[68], ps[69], ps[70]) if ps[66] else 0.0),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives

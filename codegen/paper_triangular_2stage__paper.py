@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'paper'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '65fb9d351453151d8744f07bfcb22cd72397c8510bb4d13bc6b838de8c3d3b01'
+GENERATOR_SHA256 = '7cc063c972a35484da6e57c5cb7b7961d17082f468d016522da394e48039cc88'
 BODY_SHA256 = '2a5ffbe9094040b3b165d34635343856d7a40ae63236b23eb04ee46169ca59f9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" under the paper's own formulation (CE1-CE6, Yeshmukhametov & Koganezawa 2023).

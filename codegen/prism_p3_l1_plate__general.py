@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'b5a8f45819c98fe80a5a86acf12d94546c234dbe76a215123ff4566e05362
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
-BODY_SHA256 = '283e7c9f2f884e12aa19c62e04a873fd55d7fa089e05e809fcca23392dc2ec58'
+GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+BODY_SHA256 = 'ededc8a8b0d0a3b62ef71eddd3a3bba6adfc366afd3480e1d021f3a36f0b12c8'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).
 
@@ -1090,9 +1090,9 @@ def residual(x, p):
             l3 - 1.0,
             l4 - 1.0,
             l5 - 1.0,
-            ps[13] * law0(xs[9], L0, ps[16], ps[17], ps[18], ps[19]) + ps[14] * law1(xs[9], L0, ps[16], ps[17], ps[18], ps[19]) + ps[15] * law2(xs[9], L0, ps[16], ps[17], ps[18], ps[19]),
-            ps[20] * law0(xs[10], L1, ps[23], ps[24], ps[25], ps[26]) + ps[21] * law1(xs[10], L1, ps[23], ps[24], ps[25], ps[26]) + ps[22] * law2(xs[10], L1, ps[23], ps[24], ps[25], ps[26]),
-            ps[27] * law0(xs[11], L2, ps[30], ps[31], ps[32], ps[33]) + ps[28] * law1(xs[11], L2, ps[30], ps[31], ps[32], ps[33]) + ps[29] * law2(xs[11], L2, ps[30], ps[31], ps[32], ps[33]),
+            (ps[13] * law0(xs[9], L0, ps[16], ps[17], ps[18], ps[19]) if ps[13] else 0.0) + (ps[14] * law1(xs[9], L0, ps[16], ps[17], ps[18], ps[19]) if ps[14] else 0.0) + (ps[15] * law2(xs[9], L0, ps[16], ps[17], ps[18], ps[19]) if ps[15] else 0.0),
+            (ps[20] * law0(xs[10], L1, ps[23], ps[24], ps[25], ps[26]) if ps[20] else 0.0) + (ps[21] * law1(xs[10], L1, ps[23], ps[24], ps[25], ps[26]) if ps[21] else 0.0) + (ps[22] * law2(xs[10], L1, ps[23], ps[24], ps[25], ps[26]) if ps[22] else 0.0),
+            (ps[27] * law0(xs[11], L2, ps[30], ps[31], ps[32], ps[33]) if ps[27] else 0.0) + (ps[28] * law1(xs[11], L2, ps[30], ps[31], ps[32], ps[33]) if ps[28] else 0.0) + (ps[29] * law2(xs[11], L2, ps[30], ps[31], ps[32], ps[33]) if ps[29] else 0.0),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives

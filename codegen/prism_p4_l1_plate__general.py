@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'da4c64f0ea14f996570720ef43a698903944f6364d9f76011b0aac8741802
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
-BODY_SHA256 = '5552055da81b860aa30d7074c01aa3c91d159b582a3e68efc2163290f7f05098'
+GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+BODY_SHA256 = '1424e0b5f7d50278b279ac9f93da6fec1d5e5e8678f7d26d87417f9026b3a81e'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).
 
@@ -1236,10 +1236,10 @@ def residual(x, p):
             l5 - 1.0,
             l6 - 1.0,
             l7 - 1.0,
-            ps[16] * law0(xs[10], L0, ps[19], ps[20], ps[21], ps[22]) + ps[17] * law1(xs[10], L0, ps[19], ps[20], ps[21], ps[22]) + ps[18] * law2(xs[10], L0, ps[19], ps[20], ps[21], ps[22]),
-            ps[23] * law0(xs[11], L1, ps[26], ps[27], ps[28], ps[29]) + ps[24] * law1(xs[11], L1, ps[26], ps[27], ps[28], ps[29]) + ps[25] * law2(xs[11], L1, ps[26], ps[27], ps[28], ps[29]),
-            ps[30] * law0(xs[12], L2, ps[33], ps[34], ps[35], ps[36]) + ps[31] * law1(xs[12], L2, ps[33], ps[34], ps[35], ps[36]) + ps[32] * law2(xs[12], L2, ps[33], ps[34], ps[35], ps[36]),
-            ps[37] * law0(xs[13], L3, ps[40], ps[41], ps[42], ps[43]) + ps[38] * law1(xs[13], L3, ps[40], ps[41], ps[42], ps[43]) + ps[39] * law2(xs[13], L3, ps[40], ps[41], ps[42], ps[43]),
+            (ps[16] * law0(xs[10], L0, ps[19], ps[20], ps[21], ps[22]) if ps[16] else 0.0) + (ps[17] * law1(xs[10], L0, ps[19], ps[20], ps[21], ps[22]) if ps[17] else 0.0) + (ps[18] * law2(xs[10], L0, ps[19], ps[20], ps[21], ps[22]) if ps[18] else 0.0),
+            (ps[23] * law0(xs[11], L1, ps[26], ps[27], ps[28], ps[29]) if ps[23] else 0.0) + (ps[24] * law1(xs[11], L1, ps[26], ps[27], ps[28], ps[29]) if ps[24] else 0.0) + (ps[25] * law2(xs[11], L1, ps[26], ps[27], ps[28], ps[29]) if ps[25] else 0.0),
+            (ps[30] * law0(xs[12], L2, ps[33], ps[34], ps[35], ps[36]) if ps[30] else 0.0) + (ps[31] * law1(xs[12], L2, ps[33], ps[34], ps[35], ps[36]) if ps[31] else 0.0) + (ps[32] * law2(xs[12], L2, ps[33], ps[34], ps[35], ps[36]) if ps[32] else 0.0),
+            (ps[37] * law0(xs[13], L3, ps[40], ps[41], ps[42], ps[43]) if ps[37] else 0.0) + (ps[38] * law1(xs[13], L3, ps[40], ps[41], ps[42], ps[43]) if ps[38] else 0.0) + (ps[39] * law2(xs[13], L3, ps[40], ps[41], ps[42], ps[43]) if ps[39] else 0.0),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
-BODY_SHA256 = '2d918d4dae428b63379a0774370e702dcf900afc5d83410fdccab23f771e3b37'
+GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+BODY_SHA256 = '42d73772bdae67cb924c576b5f40f88112e399274aeb45b0c6cfd6d3fdc9c33f'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).
 
@@ -483,12 +483,12 @@ def residual(x, p):
             c12 * v23 + c13 * v25 + c14 * v27,
             c16 * v29 + c17 * v31,
             c15 * v28 + c16 * v30 + c17 * v32,
-            ps[12] * law0(xs[6], L0, ps[15], ps[16], ps[17], ps[18]) + ps[13] * law1(xs[6], L0, ps[15], ps[16], ps[17], ps[18]) + ps[14] * law2(xs[6], L0, ps[15], ps[16], ps[17], ps[18]),
-            ps[19] * law0(xs[7], L1, ps[22], ps[23], ps[24], ps[25]) + ps[20] * law1(xs[7], L1, ps[22], ps[23], ps[24], ps[25]) + ps[21] * law2(xs[7], L1, ps[22], ps[23], ps[24], ps[25]),
-            ps[26] * law0(xs[8], L2, ps[29], ps[30], ps[31], ps[32]) + ps[27] * law1(xs[8], L2, ps[29], ps[30], ps[31], ps[32]) + ps[28] * law2(xs[8], L2, ps[29], ps[30], ps[31], ps[32]),
-            ps[33] * law0(xs[9], L3, ps[36], ps[37], ps[38], ps[39]) + ps[34] * law1(xs[9], L3, ps[36], ps[37], ps[38], ps[39]) + ps[35] * law2(xs[9], L3, ps[36], ps[37], ps[38], ps[39]),
-            ps[40] * law0(xs[10], L4, ps[43], ps[44], ps[45], ps[46]) + ps[41] * law1(xs[10], L4, ps[43], ps[44], ps[45], ps[46]) + ps[42] * law2(xs[10], L4, ps[43], ps[44], ps[45], ps[46]),
-            ps[47] * law0(xs[11], L5, ps[50], ps[51], ps[52], ps[53]) + ps[48] * law1(xs[11], L5, ps[50], ps[51], ps[52], ps[53]) + ps[49] * law2(xs[11], L5, ps[50], ps[51], ps[52], ps[53]),
+            (ps[12] * law0(xs[6], L0, ps[15], ps[16], ps[17], ps[18]) if ps[12] else 0.0) + (ps[13] * law1(xs[6], L0, ps[15], ps[16], ps[17], ps[18]) if ps[13] else 0.0) + (ps[14] * law2(xs[6], L0, ps[15], ps[16], ps[17], ps[18]) if ps[14] else 0.0),
+            (ps[19] * law0(xs[7], L1, ps[22], ps[23], ps[24], ps[25]) if ps[19] else 0.0) + (ps[20] * law1(xs[7], L1, ps[22], ps[23], ps[24], ps[25]) if ps[20] else 0.0) + (ps[21] * law2(xs[7], L1, ps[22], ps[23], ps[24], ps[25]) if ps[21] else 0.0),
+            (ps[26] * law0(xs[8], L2, ps[29], ps[30], ps[31], ps[32]) if ps[26] else 0.0) + (ps[27] * law1(xs[8], L2, ps[29], ps[30], ps[31], ps[32]) if ps[27] else 0.0) + (ps[28] * law2(xs[8], L2, ps[29], ps[30], ps[31], ps[32]) if ps[28] else 0.0),
+            (ps[33] * law0(xs[9], L3, ps[36], ps[37], ps[38], ps[39]) if ps[33] else 0.0) + (ps[34] * law1(xs[9], L3, ps[36], ps[37], ps[38], ps[39]) if ps[34] else 0.0) + (ps[35] * law2(xs[9], L3, ps[36], ps[37], ps[38], ps[39]) if ps[35] else 0.0),
+            (ps[40] * law0(xs[10], L4, ps[43], ps[44], ps[45], ps[46]) if ps[40] else 0.0) + (ps[41] * law1(xs[10], L4, ps[43], ps[44], ps[45], ps[46]) if ps[41] else 0.0) + (ps[42] * law2(xs[10], L4, ps[43], ps[44], ps[45], ps[46]) if ps[42] else 0.0),
+            (ps[47] * law0(xs[11], L5, ps[50], ps[51], ps[52], ps[53]) if ps[47] else 0.0) + (ps[48] * law1(xs[11], L5, ps[50], ps[51], ps[52], ps[53]) if ps[48] else 0.0) + (ps[49] * law2(xs[11], L5, ps[50], ps[51], ps[52], ps[53]) if ps[49] else 0.0),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives

@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = '4f5aaffff51a0f6cbf41b0a4acd5fb7e58cc68e8dda66974c6124fbee908b
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
-BODY_SHA256 = '59246e4d779a9c4ef4a514d353863deebcd135632755e34b637b62e6b1eb62e0'
+GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+BODY_SHA256 = 'a23f36fde8b0a4548ea2d40bfaa4318c3f4cefdd44062558505b4f77cc2dd782'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p4" (general formulation).
 
@@ -612,14 +612,14 @@ def residual(x, p):
             c18 * v34 + c19 * v36 + c20 * v38,
             c22 * v40 + c23 * v42,
             c21 * v39 + c22 * v41 + c23 * v43,
-            ps[15] * law0(xs[8], L0, ps[18], ps[19], ps[20], ps[21]) + ps[16] * law1(xs[8], L0, ps[18], ps[19], ps[20], ps[21]) + ps[17] * law2(xs[8], L0, ps[18], ps[19], ps[20], ps[21]),
-            ps[22] * law0(xs[9], L1, ps[25], ps[26], ps[27], ps[28]) + ps[23] * law1(xs[9], L1, ps[25], ps[26], ps[27], ps[28]) + ps[24] * law2(xs[9], L1, ps[25], ps[26], ps[27], ps[28]),
-            ps[29] * law0(xs[10], L2, ps[32], ps[33], ps[34], ps[35]) + ps[30] * law1(xs[10], L2, ps[32], ps[33], ps[34], ps[35]) + ps[31] * law2(xs[10], L2, ps[32], ps[33], ps[34], ps[35]),
-            ps[36] * law0(xs[11], L3, ps[39], ps[40], ps[41], ps[42]) + ps[37] * law1(xs[11], L3, ps[39], ps[40], ps[41], ps[42]) + ps[38] * law2(xs[11], L3, ps[39], ps[40], ps[41], ps[42]),
-            ps[43] * law0(xs[12], L4, ps[46], ps[47], ps[48], ps[49]) + ps[44] * law1(xs[12], L4, ps[46], ps[47], ps[48], ps[49]) + ps[45] * law2(xs[12], L4, ps[46], ps[47], ps[48], ps[49]),
-            ps[50] * law0(xs[13], L5, ps[53], ps[54], ps[55], ps[56]) + ps[51] * law1(xs[13], L5, ps[53], ps[54], ps[55], ps[56]) + ps[52] * law2(xs[13], L5, ps[53], ps[54], ps[55], ps[56]),
-            ps[57] * law0(xs[14], L6, ps[60], ps[61], ps[62], ps[63]) + ps[58] * law1(xs[14], L6, ps[60], ps[61], ps[62], ps[63]) + ps[59] * law2(xs[14], L6, ps[60], ps[61], ps[62], ps[63]),
-            ps[64] * law0(xs[15], L7, ps[67], ps[68], ps[69], ps[70]) + ps[65] * law1(xs[15], L7, ps[67], ps[68], ps[69], ps[70]) + ps[66] * law2(xs[15], L7, ps[67], ps[68], ps[69], ps[70]),
+            (ps[15] * law0(xs[8], L0, ps[18], ps[19], ps[20], ps[21]) if ps[15] else 0.0) + (ps[16] * law1(xs[8], L0, ps[18], ps[19], ps[20], ps[21]) if ps[16] else 0.0) + (ps[17] * law2(xs[8], L0, ps[18], ps[19], ps[20], ps[21]) if ps[17] else 0.0),
+            (ps[22] * law0(xs[9], L1, ps[25], ps[26], ps[27], ps[28]) if ps[22] else 0.0) + (ps[23] * law1(xs[9], L1, ps[25], ps[26], ps[27], ps[28]) if ps[23] else 0.0) + (ps[24] * law2(xs[9], L1, ps[25], ps[26], ps[27], ps[28]) if ps[24] else 0.0),
+            (ps[29] * law0(xs[10], L2, ps[32], ps[33], ps[34], ps[35]) if ps[29] else 0.0) + (ps[30] * law1(xs[10], L2, ps[32], ps[33], ps[34], ps[35]) if ps[30] else 0.0) + (ps[31] * law2(xs[10], L2, ps[32], ps[33], ps[34], ps[35]) if ps[31] else 0.0),
+            (ps[36] * law0(xs[11], L3, ps[39], ps[40], ps[41], ps[42]) if ps[36] else 0.0) + (ps[37] * law1(xs[11], L3, ps[39], ps[40], ps[41], ps[42]) if ps[37] else 0.0) + (ps[38] * law2(xs[11], L3, ps[39], ps[40], ps[41], ps[42]) if ps[38] else 0.0),
+            (ps[43] * law0(xs[12], L4, ps[46], ps[47], ps[48], ps[49]) if ps[43] else 0.0) + (ps[44] * law1(xs[12], L4, ps[46], ps[47], ps[48], ps[49]) if ps[44] else 0.0) + (ps[45] * law2(xs[12], L4, ps[46], ps[47], ps[48], ps[49]) if ps[45] else 0.0),
+            (ps[50] * law0(xs[13], L5, ps[53], ps[54], ps[55], ps[56]) if ps[50] else 0.0) + (ps[51] * law1(xs[13], L5, ps[53], ps[54], ps[55], ps[56]) if ps[51] else 0.0) + (ps[52] * law2(xs[13], L5, ps[53], ps[54], ps[55], ps[56]) if ps[52] else 0.0),
+            (ps[57] * law0(xs[14], L6, ps[60], ps[61], ps[62], ps[63]) if ps[57] else 0.0) + (ps[58] * law1(xs[14], L6, ps[60], ps[61], ps[62], ps[63]) if ps[58] else 0.0) + (ps[59] * law2(xs[14], L6, ps[60], ps[61], ps[62], ps[63]) if ps[59] else 0.0),
+            (ps[64] * law0(xs[15], L7, ps[67], ps[68], ps[69], ps[70]) if ps[64] else 0.0) + (ps[65] * law1(xs[15], L7, ps[67], ps[68], ps[69], ps[70]) if ps[65] else 0.0) + (ps[66] * law2(xs[15], L7, ps[67], ps[68], ps[69], ps[70]) if ps[66] else 0.0),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives

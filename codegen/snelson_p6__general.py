@@ -5,8 +5,8 @@ TOPOLOGY_SHA256 = 'a6f5898579aacba1126c97bb7728b97cdf0593f94e0170b6801ec2efddf36
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '261b165cbb1f976cc958d10d8cade5d37431f96d9913bf04b1774b1b1b5d22f2'
-BODY_SHA256 = '490591a07d02e028909d84a97191027cd0bdf227ac9645c6307d619e3769c717'
+GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+BODY_SHA256 = 'cfa4f09146037114c143a2099fc1f5fe9168cb6fc436d7a643b253ab6652d0c0'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).
 
@@ -866,18 +866,18 @@ def residual(x, p):
             c30 * v56 + c31 * v58 + c32 * v60,
             c34 * v62 + c35 * v64,
             c33 * v61 + c34 * v63 + c35 * v65,
-            ps[21] * law0(xs[12], L0, ps[24], ps[25], ps[26], ps[27]) + ps[22] * law1(xs[12], L0, ps[24], ps[25], ps[26], ps[27]) + ps[23] * law2(xs[12], L0, ps[24], ps[25], ps[26], ps[27]),
-            ps[28] * law0(xs[13], L1, ps[31], ps[32], ps[33], ps[34]) + ps[29] * law1(xs[13], L1, ps[31], ps[32], ps[33], ps[34]) + ps[30] * law2(xs[13], L1, ps[31], ps[32], ps[33], ps[34]),
-            ps[35] * law0(xs[14], L2, ps[38], ps[39], ps[40], ps[41]) + ps[36] * law1(xs[14], L2, ps[38], ps[39], ps[40], ps[41]) + ps[37] * law2(xs[14], L2, ps[38], ps[39], ps[40], ps[41]),
-            ps[42] * law0(xs[15], L3, ps[45], ps[46], ps[47], ps[48]) + ps[43] * law1(xs[15], L3, ps[45], ps[46], ps[47], ps[48]) + ps[44] * law2(xs[15], L3, ps[45], ps[46], ps[47], ps[48]),
-            ps[49] * law0(xs[16], L4, ps[52], ps[53], ps[54], ps[55]) + ps[50] * law1(xs[16], L4, ps[52], ps[53], ps[54], ps[55]) + ps[51] * law2(xs[16], L4, ps[52], ps[53], ps[54], ps[55]),
-            ps[56] * law0(xs[17], L5, ps[59], ps[60], ps[61], ps[62]) + ps[57] * law1(xs[17], L5, ps[59], ps[60], ps[61], ps[62]) + ps[58] * law2(xs[17], L5, ps[59], ps[60], ps[61], ps[62]),
-            ps[63] * law0(xs[18], L6, ps[66], ps[67], ps[68], ps[69]) + ps[64] * law1(xs[18], L6, ps[66], ps[67], ps[68], ps[69]) + ps[65] * law2(xs[18], L6, ps[66], ps[67], ps[68], ps[69]),
-            ps[70] * law0(xs[19], L7, ps[73], ps[74], ps[75], ps[76]) + ps[71] * law1(xs[19], L7, ps[73], ps[74], ps[75], ps[76]) + ps[72] * law2(xs[19], L7, ps[73], ps[74], ps[75], ps[76]),
-            ps[77] * law0(xs[20], L8, ps[80], ps[81], ps[82], ps[83]) + ps[78] * law1(xs[20], L8, ps[80], ps[81], ps[82], ps[83]) + ps[79] * law2(xs[20], L8, ps[80], ps[81], ps[82], ps[83]),
-            ps[84] * law0(xs[21], L9, ps[87], ps[88], ps[89], ps[90]) + ps[85] * law1(xs[21], L9, ps[87], ps[88], ps[89], ps[90]) + ps[86] * law2(xs[21], L9, ps[87], ps[88], ps[89], ps[90]),
-            ps[91] * law0(xs[22], L10, ps[94], ps[95], ps[96], ps[97]) + ps[92] * law1(xs[22], L10, ps[94], ps[95], ps[96], ps[97]) + ps[93] * law2(xs[22], L10, ps[94], ps[95], ps[96], ps[97]),
-            ps[98] * law0(xs[23], L11, ps[101], ps[102], ps[103], ps[104]) + ps[99] * law1(xs[23], L11, ps[101], ps[102], ps[103], ps[104]) + ps[100] * law2(xs[23], L11, ps[101], ps[102], ps[103], ps[104]),
+            (ps[21] * law0(xs[12], L0, ps[24], ps[25], ps[26], ps[27]) if ps[21] else 0.0) + (ps[22] * law1(xs[12], L0, ps[24], ps[25], ps[26], ps[27]) if ps[22] else 0.0) + (ps[23] * law2(xs[12], L0, ps[24], ps[25], ps[26], ps[27]) if ps[23] else 0.0),
+            (ps[28] * law0(xs[13], L1, ps[31], ps[32], ps[33], ps[34]) if ps[28] else 0.0) + (ps[29] * law1(xs[13], L1, ps[31], ps[32], ps[33], ps[34]) if ps[29] else 0.0) + (ps[30] * law2(xs[13], L1, ps[31], ps[32], ps[33], ps[34]) if ps[30] else 0.0),
+            (ps[35] * law0(xs[14], L2, ps[38], ps[39], ps[40], ps[41]) if ps[35] else 0.0) + (ps[36] * law1(xs[14], L2, ps[38], ps[39], ps[40], ps[41]) if ps[36] else 0.0) + (ps[37] * law2(xs[14], L2, ps[38], ps[39], ps[40], ps[41]) if ps[37] else 0.0),
+            (ps[42] * law0(xs[15], L3, ps[45], ps[46], ps[47], ps[48]) if ps[42] else 0.0) + (ps[43] * law1(xs[15], L3, ps[45], ps[46], ps[47], ps[48]) if ps[43] else 0.0) + (ps[44] * law2(xs[15], L3, ps[45], ps[46], ps[47], ps[48]) if ps[44] else 0.0),
+            (ps[49] * law0(xs[16], L4, ps[52], ps[53], ps[54], ps[55]) if ps[49] else 0.0) + (ps[50] * law1(xs[16], L4, ps[52], ps[53], ps[54], ps[55]) if ps[50] else 0.0) + (ps[51] * law2(xs[16], L4, ps[52], ps[53], ps[54], ps[55]) if ps[51] else 0.0),
+            (ps[56] * law0(xs[17], L5, ps[59], ps[60], ps[61], ps[62]) if ps[56] else 0.0) + (ps[57] * law1(xs[17], L5, ps[59], ps[60], ps[61], ps[62]) if ps[57] else 0.0) + (ps[58] * law2(xs[17], L5, ps[59], ps[60], ps[61], ps[62]) if ps[58] else 0.0),
+            (ps[63] * law0(xs[18], L6, ps[66], ps[67], ps[68], ps[69]) if ps[63] else 0.0) + (ps[64] * law1(xs[18], L6, ps[66], ps[67], ps[68], ps[69]) if ps[64] else 0.0) + (ps[65] * law2(xs[18], L6, ps[66], ps[67], ps[68], ps[69]) if ps[65] else 0.0),
+            (ps[70] * law0(xs[19], L7, ps[73], ps[74], ps[75], ps[76]) if ps[70] else 0.0) + (ps[71] * law1(xs[19], L7, ps[73], ps[74], ps[75], ps[76]) if ps[71] else 0.0) + (ps[72] * law2(xs[19], L7, ps[73], ps[74], ps[75], ps[76]) if ps[72] else 0.0),
+            (ps[77] * law0(xs[20], L8, ps[80], ps[81], ps[82], ps[83]) if ps[77] else 0.0) + (ps[78] * law1(xs[20], L8, ps[80], ps[81], ps[82], ps[83]) if ps[78] else 0.0) + (ps[79] * law2(xs[20], L8, ps[80], ps[81], ps[82], ps[83]) if ps[79] else 0.0),
+            (ps[84] * law0(xs[21], L9, ps[87], ps[88], ps[89], ps[90]) if ps[84] else 0.0) + (ps[85] * law1(xs[21], L9, ps[87], ps[88], ps[89], ps[90]) if ps[85] else 0.0) + (ps[86] * law2(xs[21], L9, ps[87], ps[88], ps[89], ps[90]) if ps[86] else 0.0),
+            (ps[91] * law0(xs[22], L10, ps[94], ps[95], ps[96], ps[97]) if ps[91] else 0.0) + (ps[92] * law1(xs[22], L10, ps[94], ps[95], ps[96], ps[97]) if ps[92] else 0.0) + (ps[93] * law2(xs[22], L10, ps[94], ps[95], ps[96], ps[97]) if ps[93] else 0.0),
+            (ps[98] * law0(xs[23], L11, ps[101], ps[102], ps[103], ps[104]) if ps[98] else 0.0) + (ps[99] * law1(xs[23], L11, ps[101], ps[102], ps[103], ps[104]) if ps[99] else 0.0) + (ps[100] * law2(xs[23], L11, ps[101], ps[102], ps[103], ps[104]) if ps[100] else 0.0),
         ])
     except (ValueError, OverflowError, ZeroDivisionError):
         # a zero-length segment or non-finite input: nan, as the NumPy form gives

@@ -34,8 +34,10 @@ from types import ModuleType
 
 import numpy as np
 
+from prismgen.model.quantities import LAW_TABLE
 from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Topology
+from prismgen.statics.slack import SLACK_LAWS
 from prismgen.symbolic.spec import layout_of
 
 FORCE_RTOL = 1e-6
@@ -301,15 +303,33 @@ def certify(
     pushing: list[str] = []
     if plan.n_cables:
         length = plan.cable_inc @ seg_len
-        wt, ws, wl = (plan.layout.has_law(p, law) for law in ("tension", "spring", "length"))
-        given, stiffness, rest, held = (
-            plan.layout.value(p, q) for q in ("tension", "stiffness", "rest_length", "length")
-        )
-        spring = np.where(length > rest, stiffness * (length - rest), 0.0)
-        want = np.where(wt, given, spring)
-        ferr = np.where(wt | ws, np.abs(tensions - want), 0.0)
-        ferr = np.maximum(ferr, np.where(~wl, -tensions, 0.0))  # tension and springs never push
-        lerr = np.where(wl, np.abs(length - held), 0.0)
+        # each cable's law from the rule book: the tension it prescribes at this length (a
+        # spring's clipped at zero: slack, it cannot push), or the length it holds
+        selected = plan.layout.selected(p)
+        values = plan.layout.cable_values(p)
+        columns = [values[:, j] for j in range(values.shape[1])]
+        want = np.zeros(plan.n_cables)
+        prescribed = np.zeros(plan.n_cables, dtype=bool)
+        held = np.zeros(plan.n_cables, dtype=bool)
+        lres = np.zeros(plan.n_cables)  # a held cable's length less the length it holds
+        for k, name in enumerate(plan.layout.laws):
+            obey = selected[:, k]
+            if not obey.any():
+                continue
+            law = LAW_TABLE[name]
+            if law.prescribes_tension:
+                tk = np.asarray(law.fixed_tension(length, *columns), dtype=float)
+                if name in SLACK_LAWS:
+                    tk = np.maximum(tk, 0.0)
+                want = np.where(obey, tk, want)
+                prescribed |= obey
+            else:
+                res = np.asarray(law.residual(tensions, length, *columns), dtype=float)
+                lres = np.where(obey, res, lres)
+                held |= obey
+        ferr = np.where(prescribed, np.abs(tensions - want), 0.0)
+        ferr = np.maximum(ferr, np.where(~held, -tensions, 0.0))  # only held cables may push
+        lerr = np.abs(lres)
         k = int(np.argmax(ferr))
         max_f = max(max_f, float(ferr[k]))
         cname = plan.cable_names[k]
@@ -326,9 +346,9 @@ def certify(
         check(
             max_l / LENGTH_TOL_M,
             lambda: f"cable {cname}",
-            lambda: f"cable {cname}: length {length[k]:.9g} m, held at {held[k]:.9g} m",
+            lambda: f"cable {cname}: length {length[k]:.9g} m, held at {length[k] - lres[k]:.9g} m",
         )
-        pushing = [plan.cable_names[c] for c in np.flatnonzero(wl & (tensions < -ftol))]
+        pushing = [plan.cable_names[c] for c in np.flatnonzero(held & (tensions < -ftol))]
     if con_len.size:
         err = np.abs(con_len - plan.con_len)
         k = int(np.argmax(err))

@@ -91,13 +91,23 @@ def unstable_modes(eig: np.ndarray) -> np.ndarray:
 # ------------------------------------------------------------ generated modules
 
 
-def _law_terms(mod: ModuleType, x: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _law_terms(mod: ModuleType, jac: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per cable (..., NC): the stiffness dT/dL its law adds, and whether it holds its length
-    (a constraint row), both from the input layout and the rule book's laws."""
-    layout = layout_of(mod)
-    q, t = x[..., : mod.NQ], x[..., mod.NQ + mod.NB :]
-    lengths = mod.cable_lengths(q) if q.ndim == 1 else mod.cable_lengths_batch(q)
-    return layout.tension_stiffness(p, t, lengths), layout.holds_length(p)
+    (a constraint row, from the input layout).
+
+    The stiffness is read off the cable rows of the Jacobian, whatever the law: a row
+    r(t, L) has d/dt on its diagonal and (dr/dL) grad L in q, with grad L the cable's column
+    of the force rows; along the law dT/dL = -(dr/dL)/(dr/dt)."""
+    nq, nb = mod.NQ, mod.NB
+    grad_len = jac[..., :nq, nq + nb :]  # (..., NQ, NC): column c is grad L_c
+    rows = jac[..., nq + nb :, :nq]  # (..., NC, NQ): row c is (dr_c/dL_c) grad L_c
+    norm2 = np.einsum("...qc,...qc->...c", grad_len, grad_len)
+    dr_dl = np.einsum("...cq,...qc->...c", rows, grad_len) / np.where(norm2 > 0.0, norm2, 1.0)
+    dr_dt = np.diagonal(jac[..., nq + nb :, nq + nb :], axis1=-2, axis2=-1)
+    held = layout_of(mod).holds_length(p)
+    free = ~held & (dr_dt != 0.0)
+    stiffness = np.where(free, -dr_dl / np.where(free, dr_dt, 1.0), 0.0)
+    return stiffness, held
 
 
 def module_stiffness(
@@ -108,7 +118,7 @@ def module_stiffness(
     nq, nb = mod.NQ, mod.NB
     if jac is None:
         jac = mod.residual_D_unknowns(x, p)
-    stiffness, held = _law_terms(mod, x, p)
+    stiffness, held = _law_terms(mod, jac, p)
     k = jac[:nq, :nq]
     k = 0.5 * (k + k.T)
     grad_len = jac[:nq, nq + nb :].T  # (NC, NQ)
@@ -148,7 +158,7 @@ def module_stability_batch(
     if jac is None:
         jac = mod.residual_D_unknowns_batch(x, p)
     finite = np.all(np.isfinite(jac.reshape(b, -1)), axis=1) & np.all(np.isfinite(x), axis=1)
-    stiffness, held = _law_terms(mod, np.where(np.isfinite(x), x, 0.0), p)
+    stiffness, held = _law_terms(mod, np.where(np.isfinite(jac), jac, 0.0), p)
     single = []
     for pattern in np.unique(held[finite], axis=0):
         rows = np.flatnonzero(finite & np.all(held == pattern, axis=1))

@@ -211,7 +211,11 @@ def scalar_residual_source(model: SymbolicModel, spec: KinematicSpec) -> str:
         args = ", ".join(
             [f"xs[{nq + nb + c}]", f"L{c}"] + [f"ps[{i}]" for i in layout["values"][c]]
         )
-        terms = [f"ps[{si}] * law{k}({args})" for k, si in enumerate(layout["selectors"][c])]
+        # an unselected law adds nothing: its residual is not evaluated
+        terms = [
+            f"(ps[{si}] * law{k}({args}) if ps[{si}] else 0.0)"
+            for k, si in enumerate(layout["selectors"][c])
+        ]
         rows.append(" + ".join(terms))
     out.append("    return numpy.array([")
     out += [f"        {r}," for r in rows]

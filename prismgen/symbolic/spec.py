@@ -206,6 +206,10 @@ class InputLayout:
         """Every cable's value of `quantity` at inputs p, shape (..., NC)."""
         return self.cable_values(p)[..., self.quantities.index(quantity)]
 
+    def selected(self, p: np.ndarray) -> np.ndarray:
+        """Which law each cable obeys at inputs p: bool, shape (..., NC, n_laws)."""
+        return self.weights(p) > SELECTED
+
     def has_law(self, p: np.ndarray, law: str) -> np.ndarray:
         """Which cables obey `law` at inputs p: bool, shape (..., NC)."""
         return self.weight(p, law) > SELECTED
@@ -237,22 +241,6 @@ class InputLayout:
             if not LAW_TABLE[law].prescribes_tension:
                 held |= w[..., k] > SELECTED
         return held
-
-    def tension_stiffness(
-        self, p: np.ndarray, tensions: np.ndarray, lengths: np.ndarray
-    ) -> np.ndarray:
-        """Per cable dT/dL along its law (-(dr/dL)/(dr/dT)) where the law prescribes the
-        tension, 0 where it holds the length: shape (..., NC), in N/m."""
-        w = self.weights(p)
-        v = self.cable_values(p)
-        vals = [v[..., j] for j in range(len(self.quantities))]
-        out = np.zeros(np.broadcast_shapes(w.shape[:-1], np.shape(lengths)))
-        for k, law in enumerate(self.laws):
-            rec = LAW_TABLE[law]
-            if rec.prescribes_tension:
-                dr_dt, dr_dl, _ = rec.partials(tensions, lengths, *vals)
-                out = out + w[..., k] * (-np.asarray(dr_dl) / np.asarray(dr_dt))
-        return out
 
     # ------------------------------------------------------------------ writing p
     def set_law(self, p: np.ndarray, cable: int | str, law: str) -> None:
