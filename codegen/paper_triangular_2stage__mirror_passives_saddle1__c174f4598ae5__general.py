@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c174f4598ae57c79ccf1f1757bb881a1ec43807dee751d34b54638
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
 BODY_SHA256 = '5a51990d84a51a2f601d3f4aef30b5e31b81bd1c9a2c15ab78fa125ac1252820'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-2910bb2d613310dd404de88e4836fe5fdbf64fad3d77c3f69c0b54
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
 BODY_SHA256 = '5b507e2505610c2d1b1db159037d464e1c7df6616a95bac1caa7872958f6d0d3'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle2" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'da4c64f0ea14f996570720ef43a698903944f6364d9f76011b0aac8741802
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
 BODY_SHA256 = '1424e0b5f7d50278b279ac9f93da6fec1d5e5e8678f7d26d87417f9026b3a81e'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '8a360e78b20c03e704749dcf586e8971c21d9c986c30d52e59f0ead84ec5d0e0'
+GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
 BODY_SHA256 = '42d73772bdae67cb924c576b5f40f88112e399274aeb45b0c6cfd6d3fdc9c33f'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).

@@ -40,6 +40,8 @@ from prismgen import paths
 from prismgen.errors import PrismgenError
 from prismgen.model.quantities import CABLE_QUANTITIES, LAW_TABLE, LAWS
 from prismgen.safeio import atomic_write_text
+from prismgen.statics.newton import ARMIJO, MAX_STEP
+from prismgen.statics.solver import LENGTH_ROW_SCALE
 from prismgen.symbolic.spec import SELECTED, layout_of
 
 log = logging.getLogger(__name__)
@@ -50,7 +52,6 @@ TEMPLATE = Path(__file__).with_name("template.py")
 PLACEHOLDER_END = "# ---- end of placeholders ----\n"
 KINEMATICS = (("_values", "values_full"), ("_values_nj", "values_nj"), ("_positions", "positions"))
 _LOCK = threading.Lock()
-MAX_STEP = 0.25  # = prismgen.statics.solver.SolverOptions.max_step (tests check they agree)
 
 
 @functools.cache
@@ -170,8 +171,9 @@ def _tables(mod: types.ModuleType) -> str:
         f"HELD_LAW = {layout.law_index('length')}",
         f"SELECTED = {SELECTED!r}",
         f"MAXM = {max([len(c) for c in seg_cols] + [1])}",
-        "LENGTH_ROW_SCALE = 1.0e3",
+        f"LENGTH_ROW_SCALE = {float(LENGTH_ROW_SCALE)!r}",
         f"MAX_STEP = {float(MAX_STEP)!r}",
+        f"ARMIJO = {float(ARMIJO)!r}",
         f"J_ROW = {_int_array(j_idx // nq)}",
         f"J_COL = {_int_array(j_idx % nq)}",
         f"H_ROW = {_int_array(h_idx // (nq * nq))}",

@@ -31,8 +31,9 @@ prange = range  # numba.prange
 NQ = NB = NC = NP = NX = NI = N_N = N_J = NV = NSEG = NSC = NH = NM = MAXM = G0 = NL = 0
 HELD_LAW = 0  # the length law's selector column
 SELECTED = 0.5  # prismgen.symbolic.spec.SELECTED
-LENGTH_ROW_SCALE = 1.0e3
-MAX_STEP = 0.25
+LENGTH_ROW_SCALE = 1.0e3  # prismgen.statics.solver.LENGTH_ROW_SCALE
+MAX_STEP = 0.25  # prismgen.statics.newton.MAX_STEP
+ARMIJO = 1e-4  # prismgen.statics.newton.ARMIJO
 J_ROW = J_COL = H_ROW = H_A = H_B = H_SRC = SEG_A = SEG_B = SEG_CABLE = np.zeros(0, np.intp)
 SEL = VAL = np.zeros((0, 0), np.intp)  # per cable: its law selectors' and values' indices in p
 SEG_PTR = SEG_COLS = MASS_K = MASS_I = np.zeros(0, np.intp)
@@ -494,7 +495,7 @@ def newton1(x, p, tol, max_iter, rate, lu, piv, have_lu, x_alt, work):
             for i in range(NX):
                 xt[i] = x[i] + alpha * dx[i]
             nt, mt = _scaled_residual(xt, p, scale, vnj, rt, coef, length)
-            if math.isfinite(mt) and mt <= merit * (1.0 - 1e-4 * alpha):
+            if math.isfinite(mt) and mt <= merit * (1.0 - ARMIJO * alpha):
                 break
             alpha *= 0.5
         have_lu = alpha == 1.0 and nt <= rate * norm

@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy
 
 from prismgen.model.quantities import CABLE_QUANTITIES, LAW_TABLE, LAWS
+from prismgen.model.rotations import euler_xyz_batch, mrp_matrix_batch
 from prismgen.symbolic.spec import InputLayout
 
 BATCH_CHUNK = 256  # configurations per block of a batched evaluation (bounds the memory)
@@ -66,34 +67,6 @@ def law_terms(
     if not partials:
         return r, per_law, None, None, None
     return r, per_law, dt, dl, dv
-
-
-def mrp_matrices(sigma: numpy.ndarray) -> numpy.ndarray:
-    """Rotation matrices of modified Rodrigues parameters, shape (..., 3) -> (..., 3, 3)
-    (prismgen.model.rotations.mrp_matrix, broadcast over leading axes)."""
-    sigma = numpy.asarray(sigma, dtype=float)
-    sx, sy, sz = sigma[..., 0], sigma[..., 1], sigma[..., 2]
-    zero = numpy.zeros_like(sx)
-    skew = numpy.stack(
-        [
-            numpy.stack([zero, -sz, sy], axis=-1),
-            numpy.stack([sz, zero, -sx], axis=-1),
-            numpy.stack([-sy, sx, zero], axis=-1),
-        ],
-        axis=-2,
-    )
-    ss = (sigma * sigma).sum(axis=-1)[..., None, None]
-    return numpy.eye(3) + (8.0 * skew @ skew + 4.0 * (1.0 - ss) * skew) / (1.0 + ss) ** 2
-
-
-def euler_xyz_angles(rot: numpy.ndarray) -> numpy.ndarray:
-    """x-y-z Euler angles (R = Rx Ry Rz) of rotation matrices (..., 3, 3), in rad
-    (prismgen.model.rotations.euler_xyz, broadcast over leading axes)."""
-    rot = numpy.asarray(rot, dtype=float)
-    b = numpy.arcsin(numpy.clip(rot[..., 0, 2], -1.0, 1.0))
-    a = numpy.arctan2(-rot[..., 1, 2], rot[..., 2, 2])
-    c = numpy.arctan2(-rot[..., 0, 1], rot[..., 0, 0])
-    return numpy.stack([a, b, c], axis=-1)
 
 
 class GeneralAssembly:
@@ -232,7 +205,7 @@ class GeneralAssembly:
         if not self.plate_coord_index:
             return numpy.zeros(q.shape[:-1] + (0, 6))
         raw = numpy.stack([q[..., i : i + 6] for i in self.plate_coord_index], axis=-2)
-        angles = euler_xyz_angles(mrp_matrices(0.25 * raw[..., 3:]))
+        angles = euler_xyz_batch(mrp_matrix_batch(0.25 * raw[..., 3:]))
         return numpy.concatenate([raw[..., :3], angles], axis=-1)
 
     # ------------------------------------------------------------------ the cable laws
