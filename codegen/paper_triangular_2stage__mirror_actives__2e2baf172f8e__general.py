@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-2e2baf172f8e8d512d95e67274ce3e5fc9c8cdfa8a75e7071d93b4
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = 'c3f3a6aef2babed1c2a4ee673639668836883d48981c9da9ccd09214d631d87f'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-75b8b66739fc66ce9eb70b6aff44d8fac3c417129942cd685e4a54
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '97643bc8caf79b2fc23f6b1e64e75dfa8fe7f43cf82a84b7e1b4946c8ffd72d9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-30d8a83348f0de4bdb4a199389d12ea2912307c55378a52b96f3b0
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = 'd31409f4b0a32341138a4d25a6bf4c181d76832d9c81b5eadcf00988f450aa59'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-4edf5dcc9d8fa351c8b432d386029bc5a8c82e3f496f9aea8d0bcd
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '1409f9bcdb63806f3b482a2b36982b089487cd358d4bbc1d45e60e1b44446059'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle2" (general formulation).

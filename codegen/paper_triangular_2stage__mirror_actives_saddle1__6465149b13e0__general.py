@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-6465149b13e023ce2046cc45321b2f06cfd51614e29ede42ede950
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '31ae0d71e8c5be0aa0110f397f4dab63d5cf56164f9047d98ef79ac53c419925'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c1af4710cd35ca54df53cb4385f5fa1a6bbd3aafe971caa4d9de71
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '47459e510630f5b51f19d73801ea978e8589283e4626a678c99e2f9fc237aebd'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_saddle2" (general formulation).

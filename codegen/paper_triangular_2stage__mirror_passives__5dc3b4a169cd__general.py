@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-5dc3b4a169cdc0931b2bca8999ad5848f389633b9cee8a225bd29e
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '6556216fa70b0c502de2ec9a86faa93ca6d3370757d7b2c897b00ae58c72ccc8'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives" (general formulation).

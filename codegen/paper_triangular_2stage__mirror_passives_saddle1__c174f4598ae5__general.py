@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c174f4598ae57c79ccf1f1757bb881a1ec43807dee751d34b54638
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '5a51990d84a51a2f601d3f4aef30b5e31b81bd1c9a2c15ab78fa125ac1252820'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-2910bb2d613310dd404de88e4836fe5fdbf64fad3d77c3f69c0b54
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '5b507e2505610c2d1b1db159037d464e1c7df6616a95bac1caa7872958f6d0d3'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle2" (general formulation).

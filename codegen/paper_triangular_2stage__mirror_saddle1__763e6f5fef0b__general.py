@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-763e6f5fef0bcc4a231494b13ee180e7ddea7c661971ab3bc987dd
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '5fe610c46235ab639126010ddfc01b97a14eb923ce55169f31b63fb71fac6dc5'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-03f6b09ac875b14d2a66a623229f2fa17014d6f5f91f08868bb29e
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = 'f92b77d842f4cf6a62a1af0bcef8afd45c584dc91230443bc28b3844f3539869'
+GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
 BODY_SHA256 = '6c7a56e0ceff80219c346b7211c88b0b128bd21936a31287e5c9003635df26e0'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_saddle2" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'paper'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '7cc063c972a35484da6e57c5cb7b7961d17082f468d016522da394e48039cc88'
+GENERATOR_SHA256 = 'a878b63b6d0d08ad7fd6601b50a9055f2fe5189e9df553dc7c58f6658bffcce2'
 BODY_SHA256 = '2a5ffbe9094040b3b165d34635343856d7a40ae63236b23eb04ee46169ca59f9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" under the paper's own formulation (CE1-CE6, Yeshmukhametov & Koganezawa 2023).

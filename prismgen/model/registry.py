@@ -40,6 +40,8 @@ SHIPPED_VALUE = "prismgen.model.registry:shipped_topologies"
 # The shipped family `prism` form-finds its members: it lives above this layer, in
 # prismgen.formfind, and is reached by name, like a plugin (entry point `shipped_families`).
 SHIPPED_FAMILIES_VALUE = "prismgen.formfind.families"
+# prismgen's own entry points (pyproject.toml), read directly: never loaded as plugins
+OWN_ENTRY_POINTS = frozenset({SHIPPED_VALUE, SHIPPED_FAMILIES_VALUE})
 SHIPPED_SOURCE = "shipped"
 ENV_DIR = "PRISMGEN_TOPOLOGIES_DIR"
 
@@ -160,7 +162,7 @@ def _catalogue() -> _Catalogue:
         log.warning("%s", exc)
         cat.broken.append(BrokenPlugin("shipped", SHIPPED_VALUE, str(exc)))
     for ep in _entry_points():
-        if ep.value in (SHIPPED_VALUE, SHIPPED_FAMILIES_VALUE):
+        if ep.value in OWN_ENTRY_POINTS:
             continue  # added above (families: by _families), also when prismgen is not installed
         source = _plugin_source(ep)
         try:

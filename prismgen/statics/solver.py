@@ -26,7 +26,7 @@ from prismgen.statics.newton import (
     step_fraction,
     sufficient_decrease,
 )
-from prismgen.statics.stability import classify, module_modes
+from prismgen.statics.stability import classify, module_eigenvalues
 from prismgen.symbolic.spec import layout_of
 
 LENGTH_ROW_SCALE = 1.0e3  # length rows read in mm beside force rows in N (N m for angles)
@@ -519,11 +519,11 @@ def stability(
     """Reduced Hessian of the Lagrangian on the null space of the active constraints
     (prismgen.statics.stability.module_modes: closure bars and length-held cables are the
     constraints; springs add k grad L grad L^T, tension-controlled cables only t Hess L)."""
-    eig = module_modes(mod, x, p, jac, vectors=False).eigenvalues
+    eig = module_eigenvalues(mod, x, p, jac)
     stable, note = classify(eig)
     if not eig.size:
         return Stability(stable, math.inf, [], 0, note)
-    return Stability(stable, float(eig[0]), [float(e) for e in eig], int(eig.size), note)
+    return Stability(stable, float(eig[0]), eig.tolist(), int(eig.size), note)
 
 
 # ------------------------------------------------------------ results objects

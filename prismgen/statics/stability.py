@@ -98,15 +98,20 @@ def _law_terms(mod: ModuleType, jac: np.ndarray, p: np.ndarray) -> tuple[np.ndar
     The stiffness is read off the cable rows of the Jacobian, whatever the law: a row
     r(t, L) has d/dt on its diagonal and (dr/dL) grad L in q, with grad L the cable's column
     of the force rows; along the law dT/dL = -(dr/dL)/(dr/dt)."""
-    nq, nb = mod.NQ, mod.NB
-    grad_len = jac[..., :nq, nq + nb :]  # (..., NQ, NC): column c is grad L_c
-    rows = jac[..., nq + nb :, :nq]  # (..., NC, NQ): row c is (dr_c/dL_c) grad L_c
-    norm2 = np.einsum("...qc,...qc->...c", grad_len, grad_len)
-    dr_dl = np.einsum("...cq,...qc->...c", rows, grad_len) / np.where(norm2 > 0.0, norm2, 1.0)
-    dr_dt = np.diagonal(jac[..., nq + nb :, nq + nb :], axis1=-2, axis2=-1)
+    c0 = mod.NQ + mod.NB
+    grad_len = jac[..., : mod.NQ, c0:]  # (..., NQ, NC): column c is grad L_c
+    if jac.ndim == 2:  # one configuration: the solver's hot path, in fewer NumPy calls
+        dr_dl_norm2 = (jac[c0:, : mod.NQ] * grad_len.T).sum(axis=1)  # (dr/dL) |grad L|^2
+        norm2 = (grad_len * grad_len).sum(axis=0)
+        dr_dt = jac.diagonal()[c0:]
+    else:
+        dr_dl_norm2 = np.einsum("...cq,...qc->...c", jac[..., c0:, : mod.NQ], grad_len)
+        norm2 = np.einsum("...qc,...qc->...c", grad_len, grad_len)
+        dr_dt = np.diagonal(jac[..., c0:, c0:], axis1=-2, axis2=-1)
     held = layout_of(mod).holds_length(p)
-    free = ~held & (dr_dt != 0.0)
-    stiffness = np.where(free, -dr_dl / np.where(free, dr_dt, 1.0), 0.0)
+    free = ~held & (dr_dt != 0.0) & (norm2 > 0.0)
+    stiffness = np.zeros(free.shape)
+    stiffness[free] = -dr_dl_norm2[free] / (norm2[free] * dr_dt[free])
     return stiffness, held
 
 
@@ -125,6 +130,18 @@ def module_stiffness(
     k = k + (grad_len.T * stiffness) @ grad_len
     c = np.vstack([jac[nq : nq + nb, :nq], grad_len[held]])
     return k, c
+
+
+def module_eigenvalues(
+    mod: ModuleType, x: np.ndarray, p: np.ndarray, jac: np.ndarray | None = None
+) -> np.ndarray:
+    """The reduced Hessian's eigenvalues only, ascending (module_modes(..., vectors=False)'s,
+    in fewer steps: what every certified solve computes)."""
+    k, c = module_stiffness(mod, x, p, jac)
+    z = tangent_basis(c, k.shape[0])
+    if not z.shape[1]:
+        return np.zeros(0)
+    return np.linalg.eigvalsh(z.T @ k @ z)
 
 
 def module_modes(

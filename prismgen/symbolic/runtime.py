@@ -216,6 +216,27 @@ class GeneralAssembly:
     def _law_jacobians1(self, t, length, p, grad_len, jx, jp):  # noqa: ANN001, ANN202
         """_law_jacobians for one configuration, in floats."""
         ps = p.tolist()
+        if jp is None:  # the Newton step's case: only the selected laws, no p-columns
+            rc, dts, dls = [], [], []
+            for tc, lc, (laws, vidx) in zip(t.tolist(), length.tolist(), self.cable_laws):
+                r = dt = dl = 0.0
+                vals = None
+                for res, par, si in laws:
+                    w = ps[si]
+                    if w:
+                        if vals is None:
+                            vals = [ps[i] for i in vidx]
+                        pt, pl, _ = par(tc, lc, *vals)
+                        r += w * res(tc, lc, *vals)
+                        dt += w * pt
+                        dl += w * pl
+                rc.append(r)
+                dts.append(dt)
+                dls.append(dl)
+            rows_c = self.rows_c
+            jx[rows_c, : self.NQ] = numpy.array(dls)[:, None] * grad_len
+            jx[rows_c, rows_c] = dts
+            return numpy.array(rc)
         rc, dts, dls = [], [], []
         cols: list[int] = []
         entries: list[float] = []
@@ -226,33 +247,28 @@ class GeneralAssembly:
             vals = [ps[i] for i in vidx]
             r = dt = dl = 0.0
             dv = [0.0] * len(vidx)
-            for res, par, si in laws:
+            for res, par, si in laws:  # every law: its selector's column of d/dp is r_k
                 w = ps[si]
-                if not w and jp is None:
-                    continue  # an unselected law adds nothing (nor do its partials)
                 rk = res(tc, lc, *vals)
                 pt, pl, pv = par(tc, lc, *vals)
                 r += w * rk
                 dt += w * pt
                 dl += w * pl
-                if jp is not None:
-                    rows.append(row)
-                    cols.append(si)
-                    entries.append(rk)
-                    for j, d in enumerate(pv):
-                        dv[j] += w * d
+                rows.append(row)
+                cols.append(si)
+                entries.append(rk)
+                for j, d in enumerate(pv):
+                    dv[j] += w * d
             rc.append(r)
             dts.append(dt)
             dls.append(dl)
-            if jp is not None:
-                rows += [row] * len(vidx)
-                cols += vidx
-                entries += dv
+            rows += [row] * len(vidx)
+            cols += vidx
+            entries += dv
         rows_c = self.rows_c
         jx[rows_c, : self.NQ] = numpy.array(dls)[:, None] * grad_len
         jx[rows_c, rows_c] = dts
-        if jp is not None:
-            jp[rows, cols] = entries
+        jp[rows, cols] = entries
         return numpy.array(rc)
 
     def _law_jacobians(self, t, length, p, grad_len, jx, jp):  # noqa: ANN001, ANN202

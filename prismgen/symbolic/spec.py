@@ -24,6 +24,7 @@ This module imports neither sympy nor scipy.
 
 from __future__ import annotations
 
+import functools
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -232,15 +233,23 @@ class InputLayout:
                 out = out + w[..., k] * t
         return out
 
+    @functools.cached_property
+    def holding_laws(self) -> np.ndarray:
+        """Indices (in `laws`) of the laws that hold a length and leave the tension to the
+        statics (the rule book's laws that prescribe no tension)."""
+        return np.array(
+            [k for k, law in enumerate(self.laws) if not LAW_TABLE[law].prescribes_tension],
+            dtype=np.intp,
+        )
+
     def holds_length(self, p: np.ndarray) -> np.ndarray:
         """Which cables obey a law that holds their length (a constraint, its tension left
         to the statics) at inputs p: bool, shape (..., NC)."""
-        w = self.weights(p)
-        held = np.zeros(w.shape[:-1], dtype=bool)
-        for k, law in enumerate(self.laws):
-            if not LAW_TABLE[law].prescribes_tension:
-                held |= w[..., k] > SELECTED
-        return held
+        cols = self.holding_laws
+        p = np.asarray(p)
+        if self.has_selectors:
+            return (p[..., self.selectors[:, cols]] > SELECTED).any(axis=-1)
+        return (self.weights(p)[..., cols] > SELECTED).any(axis=-1)
 
     # ------------------------------------------------------------------ writing p
     def set_law(self, p: np.ndarray, cable: int | str, law: str) -> None:
