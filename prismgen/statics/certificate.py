@@ -28,6 +28,7 @@ larger than the load scale times 1e-4.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from types import ModuleType
@@ -38,7 +39,7 @@ from prismgen.model.quantities import LAW_TABLE
 from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Topology
 from prismgen.statics.slack import SLACK_LAWS
-from prismgen.symbolic.spec import layout_of
+from prismgen.symbolic.spec import SELECTED, layout_of
 
 FORCE_RTOL = 1e-6
 LENGTH_TOL_M = 1e-7
@@ -159,6 +160,7 @@ class CertificatePlan:
         # posture); flat plates (all nodes at z = 0 in the plate frame) complete R e_z as
         # R e_x x R e_y; anything else falls back to an SVD fit
         self.plate_fits = []
+        self._kernel_constants: dict[str, np.ndarray] = {}
         for _name, _idx, local, _com, _ in self.plates:
             centred = local - local.mean(axis=0)
             rank = np.linalg.matrix_rank(centred, tol=1e-9) if len(local) else 0
@@ -168,6 +170,30 @@ class CertificatePlan:
                 self.plate_fits.append((np.linalg.pinv(centred), local.mean(axis=0), True))
             else:
                 self.plate_fits.append((None, None, (local,)))
+        # per cable: its laws as (record, selector index in p or None when fixed by the
+        # formulation) and its values' indices in p (-1: not an input, read as 0.0)
+        lay = self.layout
+        self.law_rows = []
+        for c in range(self.n_cables):
+            if lay.has_selectors:
+                laws = [
+                    (LAW_TABLE[law], int(lay.selectors[c, k]), law in SLACK_LAWS)
+                    for k, law in enumerate(lay.laws)
+                ]
+            else:
+                law = lay.fixed_laws[c]
+                laws = [(LAW_TABLE[law], None, law in SLACK_LAWS)]
+            self.law_rows.append((laws, [int(i) for i in lay.values[c]]))
+
+    @functools.cached_property
+    def kernel(self):  # noqa: ANN201
+        """The body-by-body balance as straight-line float code for this topology
+        (see _kernel_source), compiled on first use."""
+        source = _kernel_source(self)
+        namespace = {"math": math, "np": np, "_fit_rotation": _fit_rotation}
+        namespace.update(self._kernel_constants)
+        exec(compile(source, f"<certificate kernel of {self.topology.name}>", "exec"), namespace)
+        return namespace["kernel"]
 
 
 def _fit_rotation(local: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -180,27 +206,198 @@ def _fit_rotation(local: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.
     return rot, wc - rot @ lc
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product (np.cross costs more than the arithmetic at these sizes)."""
-    out = np.empty(a.shape if a.shape == b.shape else np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
-    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
-    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-    return out
+def _kernel_source(plan: CertificatePlan) -> str:
+    """Python source of `kernel(nl, tl, ll, ps)` for one topology: straight-line float code
+    (at these sizes NumPy's per-call cost is most of the time).
+
+    nl: node coordinates, flat in the module's node order; tl: tensions per cable; ll: the
+    constrained bars' multipliers; ps: the inputs p as a list. Returns (free, moments,
+    locked, plates, lengths, bar_lengths, load): per free point its net force (N); per
+    universal-jointed bar the moment about its free axes (N m) and whether the joint is at
+    its lock posture; per free plate (net force, net moment); per cable its route length;
+    per constrained bar its length; the sum of |masses| times |g| (N).
+    """
+    names = plan.node_names
+    lines: list[str] = ["def kernel(nl, tl, ll, ps):"]
+
+    def emit(s: str) -> None:
+        lines.append("    " + s)
+
+    def unpack(prefix_list: list[str], source: str) -> None:
+        if prefix_list:
+            emit(
+                "("
+                + ", ".join(prefix_list)
+                + (",) = " if len(prefix_list) == 1 else ") = ")
+                + source
+            )
+
+    unpack([f"n{i}_{k}" for i in range(len(names)) for k in range(3)], "nl")
+    unpack([f"t{c}" for c in range(plan.n_cables)], "tl")
+    unpack([f"lam{j}" for j in range(len(plan.con_names))], "ll")
+    g0 = plan.layout.gravity.start
+    emit(f"g0, g1, g2 = ps[{g0}], ps[{g0 + 1}], ps[{g0 + 2}]")
+
+    plate_of = {}
+    for pi, (_name, idx, _local, _com, _mass) in enumerate(plan.plates):
+        for i in idx.tolist():
+            plate_of[i] = pi
+    tips = {t for _, _, t, _ in plan.rooted}
+    needed = sorted(set(plan.free_points.tolist()) | tips | set(plate_of))
+
+    # weights: the node's own mass and half of every bar that ends there
+    half: dict[int, list[int]] = {}
+    for a, b, m in zip(plan.bar_a.tolist(), plan.bar_b.tolist(), plan.bar_mass_idx.tolist()):
+        if a != b:
+            half.setdefault(a, []).append(m)
+            half.setdefault(b, []).append(m)
+    for i in needed:
+        terms = [f"ps[{int(plan.node_mass_idx[i])}]"]
+        bars = half.get(i, [])
+        if bars:
+            terms.append("0.5 * (" + " + ".join(f"ps[{m}]" for m in bars) + ")")
+        emit(f"w = {' + '.join(terms)}")
+        emit(f"f{i}_0 = w * g0; f{i}_1 = w * g1; f{i}_2 = w * g2")
+    need = set(needed)
+
+    def pull(a: int, b: int, length: str, force: str) -> None:
+        """a pulled toward b and b toward a by `force` along the line a-b of `length`."""
+        if a in need or b in need:
+            emit(f"k = {force} / {length}")
+            for k in range(3):
+                if a in need:
+                    emit(f"f{a}_{k} += k * d{k}")
+                if b in need:
+                    emit(f"f{b}_{k} -= k * d{k}")
+
+    for s, (a, b, c) in enumerate(
+        zip(plan.seg_a.tolist(), plan.seg_b.tolist(), plan.seg_c.tolist())
+    ):
+        emit(f"d0 = n{b}_0 - n{a}_0; d1 = n{b}_1 - n{a}_1; d2 = n{b}_2 - n{a}_2")
+        emit(f"s{s} = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)")
+        pull(a, b, f"s{s}", f"t{c}")
+    for j, (a, b) in enumerate(zip(plan.con_a.tolist(), plan.con_b.tolist())):
+        emit(f"d0 = n{b}_0 - n{a}_0; d1 = n{b}_1 - n{a}_1; d2 = n{b}_2 - n{a}_2")
+        emit(f"b{j} = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)")
+        pull(a, b, f"b{j}", f"lam{j}")
+
+    def norm(v: str) -> str:
+        return f"math.sqrt({v}0 * {v}0 + {v}1 * {v}1 + {v}2 * {v}2)"
+
+    free = [
+        f"math.sqrt(f{i}_0 * f{i}_0 + f{i}_1 * f{i}_1 + f{i}_2 * f{i}_2)"
+        for i in plan.free_points.tolist()
+    ]
+    emit("free = [" + ", ".join(free) + "]")
+
+    # free plates' frames, fitted to their reported nodes: R e_x, R e_y, R e_z as rows r0..r2
+    for pi, ((_name, idx, _local, com, _mass), fit) in enumerate(zip(plan.plates, plan.plate_fits)):
+        pinv, mean_local, planar = fit
+        idx = idx.tolist()
+        if pinv is None:
+            plan._kernel_constants[f"_LOCAL{pi}"] = planar[0]
+            rows = ", ".join(f"(n{i}_0, n{i}_1, n{i}_2)" for i in idx)
+            emit(f"rot, origin = _fit_rotation(_LOCAL{pi}, np.array([{rows}]))")
+            emit(
+                f"(P{pi}r0_0, P{pi}r1_0, P{pi}r2_0), (P{pi}r0_1, P{pi}r1_1, P{pi}r2_1), "
+                f"(P{pi}r0_2, P{pi}r1_2, P{pi}r2_2) = rot.tolist()"
+            )
+            emit(f"P{pi}o0, P{pi}o1, P{pi}o2 = origin.tolist()")
+        else:
+            inv = 1.0 / len(idx)
+            for k in range(3):
+                emit(f"P{pi}w{k} = ({' + '.join(f'n{i}_{k}' for i in idx)}) * {inv!r}")
+            for r in range(2 if planar else 3):
+                for k in range(3):
+                    terms = " + ".join(
+                        f"{float(pinv[r, j])!r} * (n{i}_{k} - P{pi}w{k})" for j, i in enumerate(idx)
+                    )
+                    emit(f"P{pi}r{r}_{k} = {terms}")
+            if planar:  # R e_z = R e_x x R e_y
+                a, b = f"P{pi}r0_", f"P{pi}r1_"
+                emit(f"P{pi}r2_0 = {a}1 * {b}2 - {a}2 * {b}1")
+                emit(f"P{pi}r2_1 = {a}2 * {b}0 - {a}0 * {b}2")
+                emit(f"P{pi}r2_2 = {a}0 * {b}1 - {a}1 * {b}0")
+            ml = [float(v) for v in mean_local]
+            for k in range(3):
+                emit(
+                    f"P{pi}o{k} = P{pi}w{k} - ({' + '.join(f'P{pi}r{r}_{k} * {ml[r]!r}' for r in range(3))})"
+                )
+        cm = [float(v) for v in com]
+        for k in range(3):
+            emit(
+                f"P{pi}c{k} = P{pi}o{k} + {' + '.join(f'P{pi}r{r}_{k} * {cm[r]!r}' for r in range(3))}"
+            )
+        emit(f"P{pi}m0 = P{pi}m1 = P{pi}m2 = 0.0")  # couples of the bars jointed to it
+
+    # universal-jointed bars: moment about the joint of what acts on the tip, its components
+    # along the two free axes; then the tip's load passes to the parent
+    moments, locks = [], []
+    for k, (_bar, r, tip, body) in enumerate(plan.rooted):
+        pi = next((j for j, pl in enumerate(plan.plates) if pl[0] == body), None)
+        if pi is None:
+            ax = [float(v) for v in plan.fixed_frames[body][:, 0]]
+            emit(f"a0, a1, a2 = {ax[0]!r}, {ax[1]!r}, {ax[2]!r}")
+        else:
+            emit(f"a0, a1, a2 = P{pi}r0_0, P{pi}r0_1, P{pi}r0_2")
+        emit(f"e0 = n{tip}_0 - n{r}_0; e1 = n{tip}_1 - n{r}_1; e2 = n{tip}_2 - n{r}_2")
+        emit(f"m0 = e1 * f{tip}_2 - e2 * f{tip}_1")
+        emit(f"m1 = e2 * f{tip}_0 - e0 * f{tip}_2")
+        emit(f"m2 = e0 * f{tip}_1 - e1 * f{tip}_0")
+        emit("c0 = a1 * e2 - a2 * e1; c1 = a2 * e0 - a0 * e2; c2 = a0 * e1 - a1 * e0")
+        emit(f"sn = {norm('c')}")
+        emit(f"lock{k} = sn < {LOCK_SIN!r} * {norm('e')}")
+        emit(
+            f"mr{k} = math.hypot(m0 * a0 + m1 * a1 + m2 * a2, "
+            f"0.0 if lock{k} else (m0 * c0 + m1 * c1 + m2 * c2) / sn)"
+        )
+        moments.append(f"mr{k}")
+        locks.append(f"lock{k}")
+        if r in need:
+            for j in range(3):
+                emit(f"f{r}_{j} += f{tip}_{j}")
+        if pi is not None:
+            emit(f"P{pi}m0 += m0; P{pi}m1 += m1; P{pi}m2 += m2")
+
+    # free plates: net force, and net moment about the centre of mass
+    plates = []
+    for pi, (_name, idx, _local, _com, mass) in enumerate(plan.plates):
+        idx = idx.tolist()
+        for k in range(3):
+            emit(f"F{k} = {' + '.join(f'f{i}_{k}' for i in idx)} + ps[{mass}] * g{k}")
+        for k in range(3):
+            emit(f"M{k} = P{pi}m{k}")
+        for i in idx:
+            emit(f"r0 = n{i}_0 - P{pi}c0; r1 = n{i}_1 - P{pi}c1; r2 = n{i}_2 - P{pi}c2")
+            emit(f"M0 += r1 * f{i}_2 - r2 * f{i}_1")
+            emit(f"M1 += r2 * f{i}_0 - r0 * f{i}_2")
+            emit(f"M2 += r0 * f{i}_1 - r1 * f{i}_0")
+        emit(f"pl{pi} = ({norm('F')}, {norm('M')})")
+        plates.append(f"pl{pi}")
+
+    by_cable: dict[int, list[str]] = {}
+    for s, c in enumerate(plan.seg_c.tolist()):
+        by_cable.setdefault(c, []).append(f"s{s}")
+    lengths = [" + ".join(by_cable.get(c, ["0.0"])) for c in range(plan.n_cables)]
+    masses = " + ".join(f"abs(ps[{int(i)}])" for i in plan.all_mass_idx.tolist()) or "0.0"
+    emit(f"load = ({masses}) * math.sqrt(g0 * g0 + g1 * g1 + g2 * g2)")
+    emit(
+        f"return free, [{', '.join(moments)}], "
+        f"[{', '.join(locks)}], [{', '.join(plates)}], [{', '.join(lengths)}], "
+        f"[{', '.join(f'b{j}' for j in range(len(plan.con_names)))}], load"
+    )
+    return "\n".join(lines) + "\n"
 
 
-def _frame(fit, world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """A plate's rotation and origin from its reported nodes (see CertificatePlan)."""
-    pinv, mean_local, planar = fit
-    if pinv is None:
-        return _fit_rotation(*planar, world)
-    wc = world.mean(axis=0)
-    rt = pinv @ (world - wc)  # rows: R e_x, R e_y, R e_z (the last 0 for a flat plate)
-    if planar:
-        (a0, a1, a2), (b0, b1, b2) = rt[0].tolist(), rt[1].tolist()
-        rt[2] = (a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0)
-    rot = rt.T
-    return rot, wc - rot @ mean_local
+def _worst(values: list[float]) -> int:
+    """Index of the largest value, a nan counting as the largest (the first of them)."""
+    k, best = 0, -math.inf
+    for i, v in enumerate(values):
+        if v != v:
+            return i
+        if v > best:
+            k, best = i, v
+    return k
 
 
 def certify(
@@ -212,26 +409,27 @@ def certify(
 ) -> Certificate:
     """Check a posture: `nodes` (n, 3) in the module's node order, `tensions` per cable,
     `bar_multipliers` (the constrained bars' lambda: tension positive), inputs `p`."""
-    g = p[plan.layout.gravity]
-    n = nodes
-    d = n[plan.seg_b] - n[plan.seg_a]
-    seg_len = np.sqrt((d * d).sum(axis=1))
-    with np.errstate(all="ignore"):
-        pull = (tensions[plan.seg_c] / seg_len)[:, None] * d
-        force = plan.seg_inc @ pull
-        force += np.outer(p[plan.node_mass_idx] + plan.bar_half @ p[plan.bar_mass_idx], g)
-        con_len = np.zeros(0)
-        if plan.con_names:
-            e = n[plan.con_b] - n[plan.con_a]
-            con_len = np.sqrt((e * e).sum(axis=1))
-            force += plan.con_inc @ ((bar_multipliers / con_len)[:, None] * e)
+    tl = np.asarray(tensions, dtype=float).tolist()
+    ps = np.asarray(p, dtype=float).tolist()
+    try:
+        free, moments, locks, plates, length, con_len, load = plan.kernel(
+            np.asarray(nodes, dtype=float).ravel().tolist(),
+            tl,
+            np.asarray(bar_multipliers, dtype=float).tolist(),
+            ps,
+        )
+    except ZeroDivisionError:  # a segment, bar or joint of zero length: no posture
+        return Certificate(
+            passed=False,
+            max_force_residual_n=math.inf,
+            max_moment_residual_nm=math.inf,
+            max_length_residual_m=math.inf,
+            worst="geometry",
+            worst_detail="a cable segment or bar of zero length",
+        )
 
-    # the load scale that sets the tolerances
-    scale = max(
-        1.0,
-        float(np.abs(tensions).max()) if tensions.size else 0.0,
-        float(np.abs(p[plan.all_mass_idx]).sum()) * float(np.sqrt(g @ g)),
-    )
+    # the load scale that sets the tolerances (nan anywhere fails the checks below)
+    scale = max(1.0, max(map(abs, tl)) if tl else 0.0, load)
     ftol = FORCE_RTOL * scale
     mtol = ftol * plan.length_ref
     # failing checks only, as (ratio, who, what); the text is made only for those
@@ -244,118 +442,86 @@ def certify(
     max_f = max_m = max_l = 0.0
 
     # points of no body: net force
-    if plan.free_points.size:
-        res = np.sqrt((force[plan.free_points] ** 2).sum(axis=1))
-        k = int(np.argmax(res))
-        max_f = float(res[k])
-        name = plan.node_names[plan.free_points[k]]
+    if free:
+        k = _worst(free)
+        max_f = free[k]
+        name = plan.node_names[int(plan.free_points[k])]
         check(max_f / ftol, lambda: f"node {name}", lambda: f"net force {max_f:.3g} N on {name}")
 
-    # frames of the bodies (free plates fitted to their reported nodes)
-    frames = dict(plan.fixed_frames)
-    plate_fit = {}
-    for (name, idx, _local, com, _), fit in zip(plan.plates, plan.plate_fits):
-        rot, origin = _frame(fit, n[idx])
-        frames[name] = rot
-        plate_fit[name] = origin + rot @ com
-
-    # universal-jointed bars: moments about the two free axes; pass the load to the parent
+    # universal-jointed bars: moments about the two free axes
     locked: list[str] = []
-    couples: dict[str, np.ndarray] = {}
-    if plan.rooted:
-        r_idx, t_idx = plan.rooted_root, plan.rooted_tip
-        arm = n[t_idx] - n[r_idx]
-        moment = _cross(arm, force[t_idx])
-        a1 = np.stack([frames[b][:, 0] for b in plan.rooted_body])
-        ax2 = _cross(a1, arm)
-        s = np.sqrt((ax2 * ax2).sum(axis=1))
-        lengths = np.sqrt((arm * arm).sum(axis=1))
-        m1 = (moment * a1).sum(axis=1)
-        is_locked = s < LOCK_SIN * lengths
-        with np.errstate(all="ignore"):
-            m2 = np.where(is_locked, 0.0, (moment * ax2).sum(axis=1) / np.where(is_locked, 1, s))
-        free = np.hypot(m1, m2)
-        k = int(np.argmax(free))
-        max_m = float(free[k])
+    if moments:
+        k = _worst(moments)
+        max_m = moments[k]
         bar = plan.rooted_names[k]
         check(
             max_m / mtol,
             lambda: f"bar {bar}",
             lambda: f"moment {max_m:.3g} N m about the free axes of {bar}",
         )
-        locked = [plan.rooted_names[i] for i in np.flatnonzero(is_locked)]
-        force[r_idx] += force[t_idx]  # (roots are body nodes: distinct from every tip)
-        for i, body in enumerate(plan.rooted_body):
-            couples[body] = couples.get(body, 0.0) + moment[i]
+        locked = [plan.rooted_names[i] for i, lk in enumerate(locks) if lk]
 
     # free plates: net force and moment about the centre of mass
-    for name, idx, _local, _com, mass_idx in plan.plates:
-        c = plate_fit[name]
-        f_net = force[idx].sum(axis=0) + p[mass_idx] * g
-        m_net = _cross(n[idx] - c, force[idx]).sum(axis=0) + couples.get(name, 0.0)
-        fn, mn = float(np.sqrt(f_net @ f_net)), float(np.sqrt(m_net @ m_net))
+    for (name, *_), (fn, mn) in zip(plan.plates, plates):
         max_f, max_m = max(max_f, fn), max(max_m, mn)
         who = f"plate {name}"
         check(fn / ftol, lambda w=who: w, lambda f=fn, w=who: f"net force {f:.3g} N on {w}")
         check(mn / mtol, lambda w=who: w, lambda m=mn, w=who: f"net moment {m:.3g} N m on {w}")
 
-    # laws, vectorized over the cables
+    # each cable's law from the rule book: the tension it prescribes at this length (a
+    # spring's clipped at zero: slack, it cannot push), or the length it holds
     pushing: list[str] = []
     if plan.n_cables:
-        length = plan.cable_inc @ seg_len
-        # each cable's law from the rule book: the tension it prescribes at this length (a
-        # spring's clipped at zero: slack, it cannot push), or the length it holds
-        selected = plan.layout.selected(p)
-        values = plan.layout.cable_values(p)
-        columns = [values[:, j] for j in range(values.shape[1])]
-        want = np.zeros(plan.n_cables)
-        prescribed = np.zeros(plan.n_cables, dtype=bool)
-        held = np.zeros(plan.n_cables, dtype=bool)
-        lres = np.zeros(plan.n_cables)  # a held cable's length less the length it holds
-        for k, name in enumerate(plan.layout.laws):
-            obey = selected[:, k]
-            if not obey.any():
-                continue
-            law = LAW_TABLE[name]
-            if law.prescribes_tension:
-                tk = np.asarray(law.fixed_tension(length, *columns), dtype=float)
-                if name in SLACK_LAWS:
-                    tk = np.maximum(tk, 0.0)
-                want = np.where(obey, tk, want)
-                prescribed |= obey
-            else:
-                res = np.asarray(law.residual(tensions, length, *columns), dtype=float)
-                lres = np.where(obey, res, lres)
-                held |= obey
-        ferr = np.where(prescribed, np.abs(tensions - want), 0.0)
-        ferr = np.maximum(ferr, np.where(~held, -tensions, 0.0))  # only held cables may push
-        lerr = np.abs(lres)
-        k = int(np.argmax(ferr))
-        max_f = max(max_f, float(ferr[k]))
+        pz = ps + [0.0]  # a value index of -1 (not an input) reads 0.0
+        ferr, want, lres = [], [], []
+        for c, (laws, vidx) in enumerate(plan.law_rows):
+            vals = [pz[i] for i in vidx]
+            t, lc = tl[c], length[c]
+            wc = res = 0.0
+            prescribed = held = False
+            for law, si, slack in laws:
+                if si is not None and not pz[si] > SELECTED:
+                    continue
+                if law.prescribes_tension:
+                    wc = law.fixed_tension(lc, *vals)
+                    if slack and wc < 0.0:
+                        wc = 0.0
+                    prescribed = True
+                else:
+                    res = law.residual(t, lc, *vals)
+                    held = True
+            e = abs(t - wc) if prescribed else 0.0
+            if not held and not -t <= e:  # only held cables may push (nan fails)
+                e = -t
+            ferr.append(e)
+            want.append(wc)
+            lres.append(res)
+            if held and t < -ftol:
+                pushing.append(plan.cable_names[c])
+        k = _worst(ferr)
+        max_f = max(max_f, ferr[k])
         cname = plan.cable_names[k]
         check(
-            float(ferr[k]) / ftol,
+            ferr[k] / ftol,
             lambda: f"cable {cname}",
-            lambda: (
-                f"cable {cname}: tension {tensions[k]:.6g} N where its law gives {want[k]:.6g} N"
-            ),
+            lambda: f"cable {cname}: tension {tl[k]:.6g} N where its law gives {want[k]:.6g} N",
         )
-        k = int(np.argmax(lerr))
-        max_l = float(lerr[k])
-        cname = plan.cable_names[k]
+        lerr = [abs(r) for r in lres]
+        j = _worst(lerr)
+        max_l = lerr[j]
+        lname = plan.cable_names[j]
         check(
             max_l / LENGTH_TOL_M,
-            lambda: f"cable {cname}",
-            lambda: f"cable {cname}: length {length[k]:.9g} m, held at {length[k] - lres[k]:.9g} m",
+            lambda: f"cable {lname}",
+            lambda: f"cable {lname}: length {length[j]:.9g} m, held at {length[j] - lres[j]:.9g} m",
         )
-        pushing = [plan.cable_names[c] for c in np.flatnonzero(held & (tensions < -ftol))]
-    if con_len.size:
-        err = np.abs(con_len - plan.con_len)
-        k = int(np.argmax(err))
-        max_l = max(max_l, float(err[k]))
+    if con_len:
+        err = [abs(a - b) for a, b in zip(con_len, plan.con_len.tolist())]
+        k = _worst(err)
+        max_l = max(max_l, err[k])
         bname = plan.con_names[k]
         check(
-            float(err[k]) / LENGTH_TOL_M,
+            err[k] / LENGTH_TOL_M,
             lambda: f"bar {bname}",
             lambda: f"bar {bname} length off by {err[k]:.3g} m",
         )
