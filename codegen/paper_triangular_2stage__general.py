@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'c5f4508a2ee09bf93a2497e026d74327b50509893dd6d11159c1ccd876336
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
+GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
 BODY_SHA256 = 'b5acac51dcc924d7ae95c40f71c59de94beb06c0840eabe98f223c8b5b1fb1be'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).

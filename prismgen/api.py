@@ -24,6 +24,7 @@ import numpy as np
 
 from prismgen.errors import SolverInputError
 from prismgen.fast import kernels as fast
+from prismgen.model.overrides import actuation_laws, actuation_name
 from prismgen.model.quantities import checked_value
 from prismgen.model.registry import load_any
 from prismgen.model.topology import Topology
@@ -57,26 +58,52 @@ class RobotLike(Protocol):
 
 
 def load(
-    path_or_name: str | Path, formulation: str = "general", regenerate: bool = True
+    path_or_name: str | Path,
+    formulation: str = "general",
+    regenerate: bool = True,
+    actuation: str = "file",
 ) -> Robot | PaperRobot:
     """A topology file or registered name, with its generated module for `formulation`:
-    "general" (any topology: a Robot) or "paper" (the paper's CE1-CE6: a PaperRobot)."""
+    "general" (any topology: a Robot) or "paper" (the paper's CE1-CE6: a PaperRobot, whose
+    laws are fixed: tension-controlled only). `actuation`: see Robot."""
     if formulation == "general":
-        return Robot.load(path_or_name, regenerate=regenerate)
+        return Robot.load(path_or_name, regenerate=regenerate, actuation=actuation)
     if formulation == "paper":
-        return PaperRobot.from_topology(load_any(str(path_or_name)), regenerate=regenerate)
+        topology = load_any(str(path_or_name))
+        if actuation_laws(topology, actuation):
+            raise SolverInputError(
+                f"--actuation {actuation}: the paper's formulation models the robot "
+                "tension-controlled only (its CE1-CE6 fix the laws); use --formulation general"
+            )
+        return PaperRobot.from_topology(topology, regenerate=regenerate)
     raise SolverInputError(f"formulation must be general or paper, not {formulation!r}")
 
 
 class Robot:
-    """A topology with its generated code, ready to solve (the face of prismgen.statics)."""
+    """A topology with its generated code, ready to solve (the face of prismgen.statics).
+
+    `actuation` says how the robot is driven (model.overrides.actuation_laws): "file" (the
+    topology's own `actuation:`), "tension" (the laws the file writes) or "rig". The
+    robot's `topology` is the design under that actuation; `design` is the file's.
+    """
 
     formulation = "general"
 
-    def __init__(self, topology: Topology, module: ModuleType, backend: str | None = None):
+    def __init__(
+        self,
+        topology: Topology,
+        module: ModuleType,
+        backend: str | None = None,
+        actuation: str = "file",
+    ):
         # compiled kernels when numba is installed (backend, else $PRISMGEN_BACKEND: auto,
         # numpy or numba; see prismgen.fast.kernels); the NumPy module stays at fast.reference(...)
-        self.system = System(topology, fast.select(module, backend))
+        self.design = topology
+        self.actuation_choice = actuation
+        self.actuation = actuation_name(topology, actuation)
+        self.system = equilibrium.actuated(
+            System(topology, fast.select(module, backend)), actuation
+        )
 
     @property
     def topology(self) -> Topology:
@@ -101,15 +128,24 @@ class Robot:
 
     # -- construction ---------------------------------------------------------
     @classmethod
-    def load(cls, path_or_name: str | Path, regenerate: bool = True) -> Robot:
+    def load(
+        cls, path_or_name: str | Path, regenerate: bool = True, actuation: str = "file"
+    ) -> Robot:
         """A topology file or registered name with its general module (`load` also
         offers the paper's formulation)."""
-        return cls.from_topology(load_any(str(path_or_name)), regenerate=regenerate)
+        return cls.from_topology(
+            load_any(str(path_or_name)), regenerate=regenerate, actuation=actuation
+        )
 
     @classmethod
-    def from_topology(cls, topology: Topology, regenerate: bool = True) -> Robot:
-
-        return cls(topology, load_generated(topology, "general", regenerate=regenerate))
+    def from_topology(
+        cls, topology: Topology, regenerate: bool = True, actuation: str = "file"
+    ) -> Robot:
+        return cls(
+            topology,
+            load_generated(topology, "general", regenerate=regenerate),
+            actuation=actuation,
+        )
 
     def with_geometry(self, overrides: Mapping[str, object] | None) -> tuple[Robot, dict]:
         """Apply `--set BAR.length=...` (geometry compiled into the generated code).
@@ -118,7 +154,7 @@ class Robot:
         hash of the changed topology, not of the file) and the remaining overrides.
         """
         rest = dict(overrides or {})
-        bars = {b.name: b for b in self.topology.bars}
+        bars = {b.name: b for b in self.design.bars}
         changed = {}
         for key in list(rest):
             name, _, field = key.rpartition(".")
@@ -128,13 +164,14 @@ class Robot:
         if not changed:
             return self, rest
         topo = dataclasses.replace(
-            self.topology,
-            name=self.topology.name + "__set",
-            bars=tuple(changed.get(b.name, b) for b in self.topology.bars),
+            self.design,
+            name=self.design.name + "__set",
+            bars=tuple(changed.get(b.name, b) for b in self.design.bars),
             source_sha256=None,  # hashed by content: the file no longer describes it
             source_path=None,
         )
-        return Robot.from_topology(topo), rest
+        # the actuation again on the changed design: its held values from its own equilibrium
+        return Robot.from_topology(topo, actuation=self.actuation_choice), rest
 
     # -- inputs and guesses (prismgen.statics.system.System) -----------------------
     def effective_topology(

@@ -46,7 +46,12 @@ import numpy as np
 from prismgen.errors import PrismgenError
 from prismgen.fast import kernels as fast
 from prismgen.model.masses import lumped_masses
-from prismgen.model.overrides import classify_overrides, rig_actuation, with_overrides
+from prismgen.model.overrides import (
+    ACTUATION_CHOICES,
+    actuation_laws,
+    classify_overrides,
+    with_overrides,
+)
 from prismgen.model.quantities import LAW_FIELDS, law
 from prismgen.model.rotations import euler_xyz, rot_z, rotation_vector_matrix, rotation_xyz
 from prismgen.model.topology import Cable, Topology
@@ -66,7 +71,6 @@ from prismgen.statics.stability import Modes, classify, projected_modes, tangent
 from prismgen.statics.system import System
 from prismgen.symbolic.codegen import load_generated
 
-ACTUATIONS = ("auto", "own", "rig")
 SYMMETRY_TOL_M = 1e-9
 
 
@@ -774,25 +778,34 @@ def descend(
 
 
 # --------------------------------------------------------------------------- actuation
-def resolve_actuation(topology: Topology, actuation: str = "auto") -> str:
-    """'own' (the file's laws) or 'rig' (inputs held at their lengths, other tension-law
-    cables with a stiffness as springs). 'auto': rig when an input is a tension-law cable
-    (a tension-controlled design is operated by motors that hold lengths, as the paper's)."""
-    if actuation not in ACTUATIONS:
-        raise FormFindError(f"actuation must be one of {', '.join(ACTUATIONS)}, got {actuation!r}")
-    if actuation != "auto":
-        return actuation
-    for item in topology.inputs:
-        cable = item.rpartition(".")[0]
-        if topology.cable(cable).law == "tension":
-            return "rig"
-    return "own"
+def resolve_actuation(topology: Topology, actuation: str = "file") -> str:
+    """The actuation a `--actuation` choice puts `topology` under, resolved: "tension" when
+    it switches no law (the file's laws), else "rig" or "file" (the file's own cable -> law
+    table); `actuation_laws(topology, result)` gives its laws."""
+    if actuation not in ACTUATION_CHOICES:
+        raise FormFindError(
+            f"actuation must be one of {', '.join(ACTUATION_CHOICES)}, got {actuation!r}"
+        )
+    try:
+        laws = actuation_laws(topology, actuation)
+    except PrismgenError as exc:
+        raise FormFindError(str(exc)) from None
+    if not laws:
+        return "tension"
+    if actuation == "file" and isinstance(topology.actuation, str):
+        return topology.actuation
+    return actuation
 
 
-def rig_cables(topology: Topology, lengths: Mapping[str, float], tensions: Mapping[str, float]):  # noqa: ANN201
-    """The cables under the rig actuation (model.overrides.rig_actuation) at a posture
-    (lengths, tensions by cable name)."""
-    laws = rig_actuation(topology)
+def rig_cables(  # noqa: ANN201
+    topology: Topology,
+    lengths: Mapping[str, float],
+    tensions: Mapping[str, float],
+    actuation: str = "rig",
+):
+    """The cables switched by an actuation (model.overrides.actuation_laws) at a posture
+    (lengths, tensions by cable name): held lengths and spring rest lengths from it."""
+    laws = actuation_laws(topology, actuation)
     out = {}
     for cab in topology.cables:
         law = laws.get(f"{cab.name}.law")
@@ -810,12 +823,12 @@ def stability_at(
     model: NodeModel, x: np.ndarray, lam: np.ndarray, actuation: str
 ) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues (ascending) and modes (in x) of the reduced Hessian at an equilibrium
-    of `model`, under the file's laws ('own') or the rig actuation ('rig')."""
-    if actuation == "rig":
+    of `model`, under an actuation (resolve_actuation: "tension" for the file's laws)."""
+    if actuation != "tension":
         pos = model.positions(x)
         lengths = dict(zip([c.name for c in model.cables], model.cable_lengths(pos), strict=True))
         tens = dict(zip([c.name for c in model.cables], model.tensions(pos, lam), strict=True))
-        rig = rig_cables(model.topology, lengths, tens)
+        rig = rig_cables(model.topology, lengths, tens, actuation)
         other = NodeModel(model.topology, {**{c.name: c for c in model.cables}, **rig})
         other.r_ref = [r.copy() for r in model.r_ref]
         lam2 = _multipliers(other, x, Subspace.full(other))
@@ -986,7 +999,7 @@ def _newton_and_descent(
     r = newton_kkt(model, x0.copy(), sub, max_iter=80, max_step=0.05)
     if r.converged:
         out.append(_Candidate(r.x, r.lam, [q.copy() for q in model.r_ref], "newton"))
-    if act == "own":
+    if act == "tension":
         model.r_ref = [q.copy() for q in refs]
         d = descend(model, x0.copy(), sub, max_iter=300)
         if d.converged:
@@ -996,7 +1009,7 @@ def _newton_and_descent(
 
 def formfind(
     topology: Topology,
-    actuation: str = "auto",
+    actuation: str = "file",
     symmetric: bool = True,
     kick_m: float = 0.01,
     leave_unstable: bool = True,
@@ -1059,12 +1072,12 @@ def formfind(
         _, modes = stability_at(model, x, lam, act)
         mode = modes[:, 0]
         kick = kick_m * mode / max(float(np.abs(mode).max()), 1e-15)
-        if act == "rig":
+        if act != "tension":
             pos = model.positions(x)
             names = [c.name for c in model.cables]
             lengths = dict(zip(names, model.cable_lengths(pos), strict=True))
             tens = dict(zip(names, model.tensions(pos, lam), strict=True))
-            rig = rig_cables(topology, lengths, tens)
+            rig = rig_cables(topology, lengths, tens, act)
             op = NodeModel(topology, {**{c.name: c for c in model.cables}, **rig})
         else:
             op = model
@@ -1251,7 +1264,7 @@ class RuntimeCheck:
         }
 
 
-def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
+def check_posture(topology: Topology, actuation: str = "file") -> RuntimeCheck:
     """Solve the topology from its own guess with the runtime and check what it says:
     converged (and its certificate when the runtime gives one), the guess is the
     equilibrium, stability (under the rig actuation for tension-controlled designs),
@@ -1266,13 +1279,16 @@ def check_posture(topology: Topology, actuation: str = "auto") -> RuntimeCheck:
     gpos = guess.all_positions(gx)
     moved = math.inf
     stable, min_eig, eigs = None, None, []
-    laws = "file's laws" if act == "own" else "rig actuation (inputs held, passives springs)"
+    laws = {
+        "tension": "file's laws",
+        "rig": "rig actuation (inputs held, passives springs)",
+    }.get(act, "file's actuation")
     report = {"collisions": [], "min_bar_bar_m": None, "min_bar_wire_m": None}
     if res.converged:
         moved = max(float(np.linalg.norm(np.asarray(res.nodes[n]) - gpos[n])) for n in gpos)
         st = res.stability
-        if act == "rig":
-            rig = equilibrium.solve(system, overrides=rig_actuation(topology), guess=res)
+        if act != "tension":
+            rig = equilibrium.solve(system, overrides=actuation_laws(topology, act), guess=res)
             st = rig.stability if rig.converged else None
             if not rig.converged:
                 laws += f" (its solve did not converge: {rig.reason})"
@@ -1379,7 +1395,7 @@ def continue_to(
 
 
 def formfind_from(
-    base: Topology, target: Topology, actuation: str = "auto", symmetric: bool = True
+    base: Topology, target: Topology, actuation: str = "file", symmetric: bool = True
 ) -> FormFindResult:
     """Form-find `target` by continuation from `base`'s form-found posture (the same design
     before `--set`): for changes that break the symmetry or move the posture far."""

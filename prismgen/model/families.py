@@ -359,6 +359,7 @@ def _paper(p: int, L: int, l: float, R: float, name: str) -> Topology:  # noqa: 
         inputs=tuple(inputs),
         default_node_mass_kg=NODE_MASS_KG,
         bar_diameter_m=BAR_DIAMETER_M,
+        actuation="rig",  # checked, written and operated as the rig drives it
         metadata=_metadata(p, L, "paper", l, R),
         initial_guess=coords,
         initial_nodes=guess,
@@ -417,6 +418,7 @@ def _snelson(p: int, L: int, l: float, R: float, name: str) -> Topology:  # noqa
         inputs=tuple(inputs),
         default_node_mass_kg=NODE_MASS_KG,
         bar_diameter_m=BAR_DIAMETER_M,
+        actuation="rig",  # checked, written and operated as the rig drives it
         metadata=_metadata(p, L, "snelson", l, R),
         initial_nodes=guess,
     )

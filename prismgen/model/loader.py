@@ -22,6 +22,7 @@ import networkx as nx
 import yaml
 
 from prismgen.errors import TopologyError
+from prismgen.model.overrides import ACTUATIONS
 from prismgen.model.quantities import INPUT_BOUNDS, LAW_FIELDS
 from prismgen.model.rotations import rotation_xyz
 from prismgen.model.schema import check_size, compose_yaml, read_text
@@ -52,6 +53,7 @@ TOP_KEYS = (
     "initial_guess",
     "formulation",
     "bar_diameter_m",
+    "actuation",
 )
 BODY_KEYS = ("kind", "nodes", "mass", "com", "position", "euler_xyz")
 BAR_KEYS = ("ends", "length", "mass", "joints", "zero_direction", "stage", "diameter")
@@ -199,7 +201,11 @@ class _Reader:
         node = self.scalar(node, field, "one of " + "|".join(options))
         value = str(node.value)
         if value not in options:
-            raise self.err(f"{value!r} is not one of {', '.join(options)}", node, field)
+            raise self.err(
+                f"{value!r} is not one of {', '.join(options)}{_suggest(value, options)}",
+                node,
+                field,
+            )
         return value
 
     def boolean(self, node: yaml.Node, field: str) -> bool:
@@ -282,6 +288,7 @@ class _Parsed:
     guess_nodes: dict[str, tuple[tuple[float, float, float], yaml.Node]]
     formulation: str
     bar_diameter_m: float
+    actuation: str | dict[str, tuple[str, yaml.Node, yaml.Node]] = "tension"
 
 
 def _parse(root: yaml.Node, r: _Reader) -> _Parsed:
@@ -365,9 +372,19 @@ def _parse(root: yaml.Node, r: _Reader) -> _Parsed:
     if (node := optional("bar_diameter_m")) is not None:
         bar_diameter = r.number(node, "bar_diameter_m", "m", positive=True)
 
+    actuation: str | dict[str, tuple[str, yaml.Node, yaml.Node]] = "tension"
+    if (node := optional("actuation")) is not None:
+        if isinstance(node, yaml.MappingNode):
+            actuation = {}
+            for cname, entry in r.mapping(node, "actuation", "cable: law entries").items():
+                law = r.choice(entry.value, f"actuation.{cname}", LAWS)
+                actuation[cname] = (law, entry.key, entry.value)
+        else:
+            actuation = r.choice(node, "actuation", ACTUATIONS)
+
     return _Parsed(
         root, name, metadata, gravity, default_mass, node_masses, bodies, bars, cables, inputs,
-        coords, guess_nodes, formulation, bar_diameter,
+        coords, guess_nodes, formulation, bar_diameter, actuation,
     )  # fmt: skip
 
 
@@ -798,6 +815,7 @@ def _check(p: _Parsed, r: _Reader) -> Topology:  # noqa: C901 - one linear list 
         initial_nodes={k: v for k, (v, _) in p.guess_nodes.items()},
         formulation=p.formulation,
         bar_diameter_m=p.bar_diameter_m,
+        actuation=_checked_actuation(p, cables, r),
     )
 
     coordinates = set(topology.guess_coordinate_names())
@@ -923,6 +941,28 @@ def _vec(v: tuple[float, ...]) -> str:
     return "[" + ", ".join(_num(x) for x in v) + "]"
 
 
+def _checked_actuation(p: _Parsed, cables: dict[str, Cable], r: _Reader) -> str | dict[str, str]:
+    """`actuation:` as the Topology holds it; a cable -> law table checked against the
+    cables (each named cable exists and has what its law needs)."""
+    if isinstance(p.actuation, str):
+        return p.actuation
+    out = {}
+    for cname, (law, knode, vnode) in p.actuation.items():
+        field = f"actuation.{cname}"
+        if cname not in cables:
+            raise r.err(f"unknown cable {cname!r}{_suggest(cname, cables)}", knode, field)
+        cab = cables[cname]
+        if law == "spring" and cab.stiffness_n_per_m is None:
+            raise r.err(
+                f"cable {cname!r} has no stiffness: it cannot be a spring (give "
+                f"cables.{cname}.stiffness, N/m)",
+                vnode,
+                field,
+            )
+        out[cname] = law
+    return out
+
+
 def dump_topology(topology: Topology) -> str:
     """YAML text for a topology; `load_topology_text` of it gives back an equal Topology."""
     t = topology
@@ -984,6 +1024,11 @@ def dump_topology(topology: Topology) -> str:
             out.append(f"  {_str(c.name)}: {{{', '.join(fields)}}}")
     if t.inputs:
         out.append(f"inputs: [{', '.join(_str(i) for i in t.inputs)}]")
+    if isinstance(t.actuation, dict):
+        out.append("actuation:")
+        out += [f"  {_str(c)}: {law}" for c, law in t.actuation.items()]
+    elif t.actuation != "tension":
+        out.append(f"actuation: {t.actuation}")
     if t.initial_guess or t.initial_nodes:
         out.append("initial_guess:")
         if t.initial_guess:

@@ -11,6 +11,9 @@ through `classify_overrides`, so a key means one thing and a bad one gets one me
 `rig_actuation` is the rig's actuation of a topology (the motors hold the actuated cables'
 lengths; the other tension-given cables with a stiffness are passive springs) as `--set`
 overrides: the reference report, form-finding, the sweep and the simulated rig use it.
+
+`actuation_laws` is how a topology is driven, as such overrides: the file's `actuation:`
+(`tension`, `rig`, or cable -> law), or the `--actuation` every command takes.
 """
 
 from __future__ import annotations
@@ -170,4 +173,51 @@ def rig_actuation(topology: Topology, active: Sequence[str] | None = None) -> di
             out[f"{cab.name}.law"] = "length"
         elif cab.law == "tension" and cab.stiffness_n_per_m:
             out[f"{cab.name}.law"] = "spring"
+    return out
+
+
+# --actuation: "file" (what the topology says, its `actuation:`), or one of these by name
+ACTUATIONS = ("tension", "rig")
+ACTUATION_CHOICES = ("file", *ACTUATIONS)
+ACTUATION_HELP = (
+    "how the robot is driven: file (the topology's `actuation:`, tension when it has none), "
+    "tension (every cable under the law the file writes for it: the paper's "
+    "tension-controlled model), rig (the rig: servos hold the actuated cables' lengths, the "
+    "passives with a stiffness are springs) (default: file)"
+)
+
+
+def actuation_name(topology: Topology, choice: str = "file") -> str:
+    """The actuation a `--actuation` choice means for `topology`, in words for a summary:
+    "tension", "rig" or "custom" (the file's own cable -> law table)."""
+    act = topology.actuation if choice == "file" else choice
+    return act if isinstance(act, str) else "custom"
+
+
+def actuation_laws(topology: Topology, choice: str = "file") -> dict[str, str]:
+    """The law overrides (`CABLE.law` -> law) that put `topology` under an actuation.
+
+    choice: "file" (the topology's own `actuation:`), "tension" (no override: the laws the
+    file writes) or "rig" (`rig_actuation`). Switched laws take their held values (length,
+    rest length, tension) from the file's own equilibrium, as a `--set CABLE.law=` does.
+    """
+    if choice not in ACTUATION_CHOICES:
+        raise SolverInputError(
+            f"--actuation {choice!r}: must be one of {', '.join(ACTUATION_CHOICES)}"
+        )
+    act = topology.actuation if choice == "file" else choice
+    if isinstance(act, Mapping):
+        laws = {c.name: c.law for c in topology.cables}
+        return {f"{c}.law": law for c, law in act.items() if laws.get(c) != law}
+    if act == "rig":
+        return rig_actuation(topology)
+    if act == "tension":
+        return {}
+    raise SolverInputError(f"{topology.name}: unknown actuation {act!r}")
+
+
+def with_actuation(overrides: Mapping[str, object] | None, laws: Mapping[str, str]) -> dict:
+    """`overrides` on top of an actuation's law overrides: a `--set CABLE.law=` wins."""
+    out: dict[str, object] = dict(laws)
+    out.update(overrides or {})
     return out

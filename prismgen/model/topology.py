@@ -126,6 +126,9 @@ class Topology:
     initial_nodes: dict[str, Vec3] = field(default_factory=dict)
     formulation: str = "general"
     bar_diameter_m: float = DEFAULT_BAR_DIAMETER_M
+    # how the robot is driven (model.overrides.actuation_laws): "tension" (the cables'
+    # laws as written), "rig" (the rig's rule), or cable name -> law
+    actuation: str | dict[str, str] = "tension"
     source_path: str | None = None
     source_sha256: str | None = None
 

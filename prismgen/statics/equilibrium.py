@@ -16,7 +16,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from prismgen.errors import SolverInputError
-from prismgen.model.overrides import classify_overrides, with_overrides
+from prismgen.model.overrides import actuation_laws, classify_overrides, with_overrides
 from prismgen.model.quantities import CABLE_QUANTITIES, checked_value
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.model.topology import Topology
@@ -113,6 +113,18 @@ def effective_topology(
                 cab = cab.with_value("tension", max(ref.cables[c].tension_n, 0.0))
             cables[c] = cab
     return dataclasses.replace(topo, cables=tuple(cables[c.name] for c in topo.cables))
+
+
+def actuated(system: System, choice: str = "file") -> System:
+    """The system driven as `choice` says (model.overrides.actuation_laws): the design's
+    cables under the actuation's laws, each switched law's held value (a servo's length, a
+    spring's rest length) from the design's own equilibrium; the system itself when the
+    actuation switches nothing."""
+    laws = actuation_laws(system.topology, choice)
+    if not laws:
+        return system
+    topo = effective_topology(system, laws)
+    return System(topo, system.module, options=system.options)
 
 
 def solve(
@@ -297,6 +309,50 @@ def continuation(
     )
 
 
+def failure_causes(system: System, x: np.ndarray, p: np.ndarray) -> list[str]:
+    """What a failed solve's last iterate shows, in a roboticist's words: the equations it
+    could not meet (the largest residual rows, as forces in N and lengths in mm), held
+    cables that would have to push, a degenerate geometry."""
+    mod = system.module
+    nq, nb = mod.NQ, mod.NB
+    if not np.all(np.isfinite(x)):
+        return ["the iterate left the model's range (non-finite coordinates or tensions)"]
+    f = mod.residual(x, p)
+    if not np.all(np.isfinite(f)):
+        return ["the geometry degenerated (a cable segment or bar of zero length)"]
+    scaled = np.abs(f * S.row_scale(mod, p))
+    names = list(mod.UNKNOWN_NAMES)
+    layout = layout_of(mod)
+    holds = layout.holds_length(p)
+    laws = layout.laws_of(p)
+    out = []
+    for i in np.argsort(-scaled)[:3].tolist():
+        if not scaled[i] > 10 * system.options.tol:
+            break
+        if i < nq and names[i].endswith((".x", ".y", ".z")):
+            out.append(f"the force balance along {names[i]} is off by {scaled[i]:.3g} N")
+        elif i < nq:  # a rotation parameter or joint angle: a moment
+            out.append(f"the moment balance about {names[i]} is off by {scaled[i]:.3g} N m")
+        elif i < nq + nb:
+            bar = mod.CLOSURE_NAMES[i - nq]
+            out.append(f"bar {bar}'s length is off by {abs(f[i]) * 1e3:.3g} mm")
+        else:
+            c = i - nq - nb
+            cable = mod.CABLE_NAMES[c]
+            if holds[c]:
+                out.append(f"cable {cable}'s held length is off by {abs(f[i]) * 1e3:.3g} mm")
+            else:
+                out.append(f"cable {cable}'s {laws[c]} law is off by {abs(f[i]):.3g} N")
+    t = x[nq + nb :]
+    pushing = [
+        f"{mod.CABLE_NAMES[c]} ({t[c]:.3g} N)"
+        for c in np.flatnonzero(holds & (t < -10 * system.options.tol)).tolist()
+    ]
+    if pushing:
+        out.append("held cables would have to push to keep their lengths: " + ", ".join(pushing))
+    return out
+
+
 def build_result(
     system: System,
     res: S.NewtonResult,
@@ -334,6 +390,12 @@ def build_result(
             )
     if not converged and res.converged:
         res = dataclasses.replace(res, converged=False, reason=reason)
+    if not res.converged and "at the last iterate" not in res.reason:
+        causes = failure_causes(system, x, p)
+        if causes:
+            res = dataclasses.replace(
+                res, reason=f"{res.reason}; at the last iterate: {'; '.join(causes)}"
+            )
     stab = None
     jac = res.jac
     if stability and res.converged:

@@ -16,6 +16,7 @@ along motions. Springs are handled as a complementarity problem as in `solve`.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from collections.abc import Iterable, Mapping
 
@@ -23,6 +24,7 @@ import numpy as np
 from scipy.linalg.lapack import dgesv
 
 from prismgen.errors import SolverInputError
+from prismgen.model.quantities import INPUT_BOUNDS, input_quantity
 from prismgen.model.rotations import mrp_of, rotation_xyz
 from prismgen.model.topology import Topology
 from prismgen.statics import equilibrium
@@ -97,15 +99,165 @@ def ik(
     """
     topo = equilibrium.effective_topology(system, overrides, guess)
     targets = ik_targets(system, target, plate, orientation)
-    free_inputs = list(free_inputs or system.actuated_inputs(topo))
+    chosen = None
+    if free_inputs is None:
+        free_inputs = system.actuated_inputs(topo)
+        if len(free_inputs) != len(targets) and guess is None:
+            guess = equilibrium.solve(system, topology=topo, stability=False)
+        if len(free_inputs) != len(targets) and guess is not None and guess.converged:
+            free_inputs, chosen = choose_inputs(system, guess, targets, free_inputs)
+    free_inputs = list(free_inputs)
     if guess is None:
         guess = equilibrium.solve(system, topology=topo, stability=False)
-        if not guess.converged:
-            return _ik_fail(guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}")
+    if not guess.converged:
+        return _ik_fail(guess, targets, free_inputs, f"no starting equilibrium: {guess.reason}")
+    if len(free_inputs) != len(targets):
+        raise SolverInputError(
+            f"{len(targets)} targeted coordinates but {len(free_inputs)} free inputs: the "
+            "inverse problem needs one free input per target (set --free-inputs A,B,...)"
+        )
     kernel = IKKernel(system, topo, list(targets), free_inputs)
     if kernel.error:
         raise SolverInputError(kernel.error)
-    return kernel.solve_settled(guess, np.array(list(targets.values())), first_step)
+    res = kernel.solve_settled(guess, np.array(list(targets.values())), first_step)
+    if res.ik is not None and chosen is not None:
+        res.ik["chosen"] = chosen
+    if not res.converged:
+        causes = unreachable_causes(system, guess, targets, free_inputs)
+        if causes:
+            res.reason += "; from the start, by the linear estimate: " + "; ".join(causes)
+    return res
+
+
+# at most this many input subsets are compared by choose_inputs (then greedy)
+MAX_SUBSETS = 5000
+
+
+def choose_inputs(
+    system: System,
+    start: S.EquilibriumResult,
+    targets: Mapping[str, float],
+    candidates: list[str],
+) -> tuple[list[str], dict]:
+    """One input per target, the best conditioned among `candidates` at the start: the
+    subset whose d(targets)/d(inputs) (along the equilibrium manifold, SI units) has the
+    largest smallest singular value. Returns the inputs and a record of the choice."""
+    n = len(targets)
+    if len(candidates) < n:
+        raise SolverInputError(
+            f"{n} targeted coordinates but the robot has only {len(candidates)} actuated "
+            f"inputs ({', '.join(candidates)}): the inverse problem needs one per target"
+        )
+    locked = self_stressed_inputs(system, start, candidates)
+    free = [c for c in candidates if c not in locked]
+    if len(free) < n:
+        raise SolverInputError(
+            f"{n} targeted coordinates, but of the actuated inputs only {len(free)} can move "
+            f"on their own ({', '.join(free) or 'none'}): " + _grouped(locked)
+        )
+    sens = sensitivity(system, start, list(targets), free)
+    subsets = list(itertools.islice(itertools.combinations(range(len(free)), n), MAX_SUBSETS))
+
+    def smallest(cols: tuple[int, ...]) -> float:
+        sv = np.linalg.svd(sens[:, list(cols)], compute_uv=False)
+        return float(sv[-1]) if np.all(np.isfinite(sv)) else 0.0
+
+    scores = [smallest(c) for c in subsets]
+    best = int(np.argmax(scores))
+    inputs = [free[i] for i in subsets[best]]
+    ranked = sorted(scores, reverse=True)
+    why = (
+        f"of {len(subsets)} choices of {n} among {', '.join(free)}, the best "
+        f"conditioned at the start: smallest singular value {ranked[0]:.3g} of "
+        "d(target)/d(inputs)"
+    )
+    if locked:
+        why += "; left out: " + _grouped(locked)
+    return inputs, {
+        "inputs": inputs,
+        "smallest_singular_value": ranked[0],
+        "next_best": ranked[1] if len(ranked) > 1 else None,
+        "compared": len(subsets),
+        "left_out": locked,
+        "why": why,
+    }
+
+
+def _grouped(reasons: Mapping[str, str]) -> str:
+    """'a, b: why; c: other' from name -> why."""
+    by: dict[str, list[str]] = {}
+    for name, why in reasons.items():
+        by.setdefault(why, []).append(name)
+    return "; ".join(f"{', '.join(names)} ({why})" for why, names in by.items())
+
+
+def self_stressed_inputs(
+    system: System, start: S.EquilibriumResult, candidates: list[str]
+) -> dict[str, str]:
+    """The candidates a rigid model cannot change alone, with why: held lengths in a
+    self-stress (lengths and bars that are not independent: changing one alone leaves no
+    posture that keeps the others; on the robot the wires would stretch instead)."""
+    mod = system.module
+    _, jx, jp = mod.residual_and_jacobians(start.x, start.p, True)
+    scale = S.row_scale(mod, start.p)
+    u, sv, _ = np.linalg.svd(jx * scale[:, None])
+    if not sv.size:
+        return {}
+    left = u[:, sv <= S.MIN_NORM_RCOND * sv[0]]
+    if not left.shape[1]:
+        return {}
+    out = {}
+    for name in candidates:
+        col = scale * jp[:, mod.INPUT_NAMES.index(name)]
+        if np.linalg.norm(left.T @ col) > 1e-6 * max(float(np.linalg.norm(col)), 1e-300):
+            out[name] = (
+                "tied in a self-stress with other held lengths and bars: the rigid model "
+                "cannot change one alone"
+            )
+    return out
+
+
+def unreachable_causes(
+    system: System, start: S.EquilibriumResult, targets: Mapping[str, float], inputs: list[str]
+) -> list[str]:
+    """What the linearization at the start says about a target IK did not reach: the input
+    changes it needs, inputs past their bounds, cables it would slacken or make push, the
+    direction the inputs cannot move the plate in."""
+    mod = system.module
+    names = list(targets)
+    have = np.array([start.coordinates[k] for k in names])
+    want = np.array([targets[k] for k in names])
+    cables = [f"{c}.tension" for c in mod.CABLE_NAMES]
+    sens = sensitivity(system, start, names + cables, inputs)
+    st, sc = sens[: len(names)], sens[len(names) :]
+    if not np.all(np.isfinite(st)):
+        return ["the start is at a degenerate posture (no finite sensitivity)"]
+    u, sv, vt = np.linalg.svd(st)
+    out = []
+    if sv.size and sv[-1] <= SINGULAR_RATIO * sv[0]:
+        d = ", ".join(f"{k} {v:+.2f}" for k, v in zip(names, u[:, -1]))
+        out.append(f"the inputs cannot move the plate along ({d}) (singular direction)")
+        return out
+    du = np.linalg.solve(st, want - have)
+    p_index = {n: i for i, n in enumerate(mod.INPUT_NAMES)}
+    moves = []
+    for name, d in zip(inputs, du.tolist()):
+        qty = input_quantity(name)
+        now = float(start.p[p_index[name]]) if name in p_index else math.nan
+        unit, shown = ("mm", d * 1e3) if qty in ("length", "rest_length") else ("N", d)
+        moves.append(f"{name} {shown:+.3g} {unit}")
+        bound = INPUT_BOUNDS.get(qty) if qty else None
+        if bound is not None and math.isfinite(now) and bound.problem(now + d):
+            out.append(f"{name} would have to go to {now + d:.4g} ({bound.problem(now + d)})")
+    out.insert(0, "the target needs " + ", ".join(moves))
+    t_now = np.array([start.cables[c].tension_n for c in mod.CABLE_NAMES])
+    t_end = t_now + sc @ du
+    laws = {c: start.cables[c].law for c in mod.CABLE_NAMES}
+    for c, t0, t1 in zip(mod.CABLE_NAMES, t_now.tolist(), t_end.tolist()):
+        if t1 < 0 <= t0:
+            what = "push" if laws[c] == "length" else "go slack"
+            out.append(f"cable {c} would {what} on the way ({t0:.3g} N now, {t1:.3g} N there)")
+    return out
 
 
 def _ik_fail(
@@ -215,6 +367,17 @@ class IKKernel:
         self.jp_mode = "cables" if layout_of(mod).is_cable_input(self.ii) else True
         self.scale = S.row_scale(mod, self.p_base)
         self.n_geom = self.keep.size - mod.NB - mod.NC
+        self.self_stressed: bool | None = None  # found at the first solve (self_stress)
+
+    def self_stress(self, guess: S.EquilibriumResult) -> bool:
+        """Whether the equilibrium's Jacobian is singular along a self-stress (tensions and
+        bar forces that balance themselves, left free by held lengths): then every IK
+        Jacobian is too, whatever the free inputs, and Newton takes least-norm steps."""
+        jx = guess.jacobian
+        if jx is None:
+            jx = self.mod.residual_D_unknowns(guess.x, guess.p)
+        sv = np.linalg.svd(jx * S.row_scale(self.mod, guess.p)[:, None], compute_uv=False)
+        return bool(sv.size and not sv[-1] > S.MIN_NORM_RCOND * sv[0])
 
     def solve(
         self,
@@ -260,7 +423,12 @@ class IKKernel:
         z = np.concatenate([guess.x[keep], p[ii]])
         start = guess.x[tidx]
         a = None
-        if first_step >= 1.0 and guess.ik_jacobians is not None:
+        opts = self.system.options
+        if self.self_stressed is None:
+            self.self_stressed = self.self_stress(guess)
+        if self.self_stressed:
+            opts = dataclasses.replace(opts, min_norm_steps=True)
+        if first_step >= 1.0 and guess.ik_jacobians is not None and not self.self_stressed:
             # predictor: the tangent of the solution path at the guess (Eq. 29 itself); its
             # matrix also serves Newton's first (chord) step
             jx, jp = guess.ik_jacobians
@@ -270,7 +438,6 @@ class IKKernel:
             except np.linalg.LinAlgError:
                 a = None
         frac, step, it_total, nr = 0.0, first_step, 0, None
-        opts = self.system.options
         while frac < 1.0 - 1e-12:
             nxt = min(1.0, frac + step)
             state["t"] = start + nxt * (target - start)

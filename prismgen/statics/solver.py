@@ -48,6 +48,10 @@ class NewtonResult:
     nfev: int = 0  # residual evaluations (with or without the Jacobian), counted by solve_robust
 
 
+# singular values below this fraction of the largest are a null space (min_norm_steps)
+MIN_NORM_RCOND = 1e-10
+
+
 @dataclass
 class SolverOptions:
     tol: float = 1e-8  # on the scaled residual, infinity norm (N, N m, mm)
@@ -62,6 +66,10 @@ class SolverOptions:
     # with residual-only trials: after a full step that cut the residual to this fraction or
     # less, the next steps reuse the Jacobian's factorization while they keep doing so
     chord_contraction: float = 0.1
+    # Newton steps of least norm (an SVD, no chord steps): for a Jacobian that is singular
+    # along a self-stress (held lengths and bars whose tensions the geometry does not fix),
+    # where an LU step would add tensions of any size along it
+    min_norm_steps: bool = False
     # a warm start's first (chord) step from jac0: from a scaled residual below this it
     # usually finishes, so trial points are checked with the residual alone; from above
     # it, the Jacobian is evaluated at the predicted point at once
@@ -122,7 +130,7 @@ def newton(
         return NewtonResult(xv, True, iterations, norm, "converged", jac=jac, near_jac=last["jac"])
 
     lu = None  # factorization of the last (scaled) Jacobian, reused for chord steps
-    if jac0 is not None and residual is not None:
+    if jac0 is not None and residual is not None and not options.min_norm_steps:
         f, jac = residual(x) * scale, None
         lu = dgetrf(jac0[:, cols] * scale_col)
         if lu[2] != 0:
@@ -174,7 +182,10 @@ def newton(
         if merit is None:
             merit = 0.5 * float(f @ f)
         try:
-            if residual is not None:
+            if options.min_norm_steps:
+                dx = np.linalg.lstsq(jac, -f, rcond=MIN_NORM_RCOND)[0]
+                lu = None
+            elif residual is not None:
                 lu = dgetrf(jac)  # (LU, pivots, info); info > 0: exactly singular
                 if lu[2] != 0:
                     raise np.linalg.LinAlgError("singular")
@@ -219,7 +230,7 @@ def newton(
         if jac is None:
             if converged(norm, options.tol):
                 return NewtonResult(x, True, it, norm, "converged", near_jac=last["jac"])
-            if alpha == 1.0 and norm <= options.chord_contraction * norm_before:
+            if lu is not None and alpha == 1.0 and norm <= options.chord_contraction * norm_before:
                 merit = None  # Newton is contracting fast: the next step reuses `lu`
             else:
                 f, jac = evaluate(x)
@@ -620,10 +631,39 @@ class EquilibriumResult:
 
     @property
     def status(self) -> int:
-        """0 converged and feasible, 1 not converged, 3 converged but infeasible (exit codes)."""
+        """The exit code of this answer: 0 a posture the robot can hold, 1 not converged,
+        3 converged but not a posture the robot can hold (`not_holdable`)."""
+        return self.status_allowing(unstable=False)
+
+    def status_allowing(self, unstable: bool) -> int:
+        """`status`, with unstable and singular postures counted as held when `unstable`
+        (the CLI's --allow-unstable, for those who study such postures)."""
         if not self.converged:
             return EXIT_NOT_CONVERGED
-        return EXIT_OK if self.feasible else EXIT_INFEASIBLE
+        return EXIT_INFEASIBLE if self.not_holdable(unstable) else EXIT_OK
+
+    def not_holdable(self, allow_unstable: bool = False) -> list[str]:
+        """Why a converged posture is not one the robot can hold, a phrase each (empty when
+        it can): bars through each other, held cables that would have to push, an unstable
+        equilibrium, a singular configuration where a target was asked."""
+        why = []
+        pairs = ["-".join(map(str, c.get("pair", ()))) for c in self.collisions]
+        if pairs:
+            shown = ", ".join(pairs[:6]) + (f" and {len(pairs) - 6} more" if len(pairs) > 6 else "")
+            why.append(f"bars collide ({shown})")
+        if self.pushing:
+            why.append(f"cables would have to push ({', '.join(self.pushing)})")
+        if not allow_unstable:
+            st = self.stability
+            if st is not None and not st.stable:
+                why.append(f"unstable (smallest eigenvalue {st.min_eigenvalue:.4g})")
+            if self.ik and self.ik.get("singular"):
+                sv = self.ik.get("singular_values") or []
+                why.append(
+                    "at a singular configuration (the inputs cannot move the target "
+                    f"in every direction: singular values {', '.join(f'{v:.3g}' for v in sv)})"
+                )
+        return why
 
     # -- lazy views ---------------------------------------------------------------
     @functools.cached_property

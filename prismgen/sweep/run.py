@@ -57,11 +57,17 @@ from scipy.spatial import ConvexHull, QhullError
 
 import prismgen
 from prismgen.api import Robot
-from prismgen.errors import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError, SchemaError
+from prismgen.errors import (
+    EXIT_BAD_INPUT,
+    EXIT_NOT_CONVERGED,
+    EXIT_OK,
+    PrismgenError,
+    SchemaError,
+    SolverInputError,
+)
 from prismgen.formfind import finder as formfind
 from prismgen.formfind.families import settle
 from prismgen.model import families, schema
-from prismgen.model.overrides import rig_actuation
 from prismgen.model.schema import STRICT
 from prismgen.safeio import atomic_write_text, output_folder
 from prismgen.statics.clearance import clearance
@@ -135,7 +141,7 @@ class SweepSpec(BaseModel):
     pattern: Pattern = "paper"
     grid: GridSpec
     workspace: WorkspaceSpec | None = None
-    actuation: Literal["auto", "own", "rig"] = "auto"
+    actuation: Literal["file", "tension", "rig"] = "file"
 
 
 def load_spec(path: str | os.PathLike[str]) -> SweepSpec:
@@ -380,13 +386,17 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     row["n_unknowns"] = int(module.NX)
 
     t = time.perf_counter()
-    robot = Robot(topology, module, backend=backend)
     act = formfind.resolve_actuation(topology, options["actuation"])
     row["actuation"] = act
-    res = robot.solve()
-    overrides = rig_actuation(topology) if act == "rig" else {}
-    base = robot.solve(overrides=overrides, guess=res) if (overrides and res.converged) else res
-    converged = bool(res.converged and base.converged)
+    try:  # the design under its actuation (held values from its own equilibrium)
+        robot = Robot(topology, module, backend=backend, actuation=options["actuation"])
+    except SolverInputError as exc:
+        row["converged"] = False
+        row["reason"] = f"the runtime's solve did not converge: {exc}"
+        times["check_s"] = time.perf_counter() - t
+        return
+    base = robot.solve()
+    converged = bool(base.converged)
     row["converged"] = converged
     if not converged:
         row["reason"] = f"the runtime's solve did not converge: {base.reason}"
@@ -414,7 +424,7 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     if options.get("workspace"):
         t = time.perf_counter()
         row.update(
-            _workspace(robot, topology, base, overrides, options["workspace"], idx, d["design_id"])
+            _workspace(robot, robot.topology, base, {}, options["workspace"], idx, d["design_id"])
         )
         times["workspace_s"] = time.perf_counter() - t
 

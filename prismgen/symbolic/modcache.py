@@ -48,6 +48,7 @@ def structure_key(topology: Topology, formulation: str = "general") -> str:
         initial_nodes={},
         metadata={},
         bar_diameter_m=0.0,
+        actuation="tension",  # (laws are inputs of the generated code)
         source_path=None,
         source_sha256=None,
     )

@@ -1,7 +1,9 @@
 """`prismgen solve`, `prismgen ik`, `prismgen motion`: the solver from the shell.
 
 Exit codes: 0 converged (every motion row), 1 not converged or the target not reached,
-2 bad input, 3 converged but the posture is infeasible (bars collide).
+2 bad input, 3 converged but not a posture the robot can hold (bars collide, a held cable
+would push, unstable; ik: a singular configuration); --allow-unstable makes unstable and
+singular postures exit 0.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import sys
 from prismgen.api import Robot, RobotLike, load
 from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
-from prismgen.model.overrides import parse_set
+from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP, parse_set
 from prismgen.model.quantities import INPUT_BOUNDS, MAX_COORDINATE_M, Bound, input_quantity
 from prismgen.safeio import InputFileError, atomic_output, atomic_write_text, read_csv
 from prismgen.statics.clearance import clearance
@@ -30,11 +32,17 @@ BAR_RADIUS = C.number(C.MIN_SIZE_M, 1.0, unit="m")
 
 
 def add_file_and_set(p: argparse.ArgumentParser) -> None:
-    """FILE and --set, as every solving command takes them."""
+    """FILE, --set and --actuation, as every solving command takes them."""
     p.add_argument("file", metavar="FILE", help=FILE_HELP)
     p.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
     )
+    add_actuation(p)
+
+
+def add_actuation(p: argparse.ArgumentParser) -> None:
+    """--actuation (model.overrides.ACTUATION_CHOICES), as every command takes it."""
+    p.add_argument("--actuation", choices=ACTUATION_CHOICES, default="file", help=ACTUATION_HELP)
 
 
 def add_bar_radius(p: argparse.ArgumentParser, what: str) -> None:
@@ -53,8 +61,19 @@ def bar_radius(args, topology) -> float:
     return args.bar_radius if args.bar_radius is not None else topology.clearance_radius_m()
 
 
+def add_allow_unstable(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--allow-unstable",
+        action="store_true",
+        help="exit 0 for a converged posture that is unstable or (ik) at a singular "
+        "configuration; without it those exit 3, as colliding bars and pushing cables do "
+        "(default: off)",
+    )
+
+
 def _common(p: argparse.ArgumentParser) -> None:
     add_file_and_set(p)
+    add_allow_unstable(p)
     p.add_argument(
         "--json",
         metavar="OUT",
@@ -67,7 +86,8 @@ def configure_solve(p: argparse.ArgumentParser) -> None:
     """The options of `prismgen solve`."""
     p.description = (
         "Solve the equilibrium posture. Exit 0 converged, 1 not converged, "
-        "2 bad input, 3 converged but infeasible (bars collide)."
+        "2 bad input, 3 converged but not a posture the robot can hold (bars collide, a "
+        "held cable would push, unstable)."
     )
     _common(p)
     p.add_argument(
@@ -84,7 +104,8 @@ def configure_ik(p: argparse.ArgumentParser) -> None:
     """The options of `prismgen ik`."""
     p.description = (
         "Inverse kinematics (the paper's Eqs. 27-29, nonlinear). Exit 0 target "
-        "reached, 1 not reached, 2 bad input, 3 reached but infeasible."
+        "reached, 1 not reached, 2 bad input, 3 reached but not a posture the robot can "
+        "hold (bars collide, a held cable would push, unstable, a singular configuration)."
     )
     _common(p)
     p.add_argument(
@@ -104,8 +125,9 @@ def configure_ik(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--free-inputs",
         metavar="A,B,C",
-        help="inputs solved for, one per targeted coordinate (default: the file's inputs "
-        "with the quantity each cable's law controls, e.g. a1.tension,a2.tension,a3.tension)",
+        help="inputs solved for, one per targeted coordinate (default: the actuated inputs "
+        "with the quantity each cable's law controls, e.g. a1.tension,a2.tension,a3.tension; "
+        "when there are more than targets, the best-conditioned choice at the start, printed)",
     )
     p.set_defaults(func=cmd_ik)
 
@@ -114,7 +136,8 @@ def configure_motion(p: argparse.ArgumentParser) -> None:
     """The options of `prismgen motion`."""
     p.description = (
         "Solve a motion: rows of inputs (forward) or plate targets (inverse). "
-        "Exit 0 every row converged, 1 some did not, 2 bad input, 3 a row is infeasible."
+        "Exit 0 every row converged, 1 some did not, 2 bad input, 3 a row is not a posture "
+        "the robot can hold (bars collide, a held cable would push, unstable)."
     )
     add_file_and_set(p)
     g = p.add_mutually_exclusive_group(required=True)
@@ -142,6 +165,7 @@ def configure_motion(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (default: shown on a terminal)"
     )
+    add_allow_unstable(p)
     p.set_defaults(func=cmd_motion)
 
 
@@ -153,8 +177,9 @@ def _json_out(args):
 
 
 def load_robot(args: argparse.Namespace) -> tuple[Robot, dict]:
-    """The robot for FILE with --set bar lengths applied, and the other overrides."""
-    robot = Robot.load(args.file)
+    """The robot for FILE under --actuation with --set bar lengths applied, and the other
+    overrides."""
+    robot = Robot.load(args.file, actuation=getattr(args, "actuation", "file"))
     return robot.with_geometry(overrides_of(args))
 
 
@@ -166,16 +191,17 @@ def overrides_of(args) -> dict:
 def result_json(robot: RobotLike, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
     out = res.to_json()
     out["topology"] = robot.topology.name
+    out["actuation"] = getattr(robot, "actuation", "tension")
     out["formulation"] = robot.formulation
 
     out["clearance"] = clearance(robot.topology, res.nodes, bar_radius_m=bar_radius)
     return out
 
 
-def exit_code(results: list[EquilibriumResult]) -> int:
-    """1 if any result did not converge, else 3 if any posture is infeasible, else 0
-    (each result's `status`)."""
-    codes = {r.status for r in results}
+def exit_code(results: list[EquilibriumResult], allow_unstable: bool = False) -> int:
+    """1 if any result did not converge, else 3 if any posture is not one the robot can hold
+    (EquilibriumResult.not_holdable), else 0."""
+    codes = {r.status_allowing(allow_unstable) for r in results}
     for code in (EXIT_NOT_CONVERGED, EXIT_INFEASIBLE):
         if code in codes:
             return code
@@ -184,6 +210,8 @@ def exit_code(results: list[EquilibriumResult]) -> int:
 
 def _emit(robot: RobotLike, res: EquilibriumResult, args, out) -> int:
     data = result_json(robot, res, args.bar_radius)
+    allow = getattr(args, "allow_unstable", False)
+    data["not_holdable"] = res.not_holdable(allow) if res.converged else []
     if args.json:
         text = json.dumps(data, indent=2, allow_nan=True)
         if out is None:
@@ -194,37 +222,37 @@ def _emit(robot: RobotLike, res: EquilibriumResult, args, out) -> int:
         print(summary(res, data))
         if out is not None:
             print(f"wrote {out}")
-    code = exit_code([res])
+    code = exit_code([res], allow)
     if code == EXIT_INFEASIBLE:
-        print(f"prismgen: warning: infeasible posture: {_infeasible(res, data)}", file=sys.stderr)
+        print(
+            "prismgen: not a posture the robot can hold: " + "; ".join(data["not_holdable"]),
+            file=sys.stderr,
+        )
     return code
 
 
-def _infeasible(res: EquilibriumResult, data: dict) -> str:
-    """Why a converged posture is infeasible: which bars collide, which cables push."""
-    collisions = getattr(res, "collisions", None)
-    if collisions is None:
-        collisions = (data.get("clearance") or {}).get("collisions") or []
-    pairs = []
-    for c in collisions:
-        pair = c.get("pair", c) if isinstance(c, dict) else c
-        pairs.append("-".join(map(str, pair)) if isinstance(pair, (list, tuple)) else str(pair))
-    why = []
-    if pairs:
-        shown = ", ".join(pairs[:6]) + (f" and {len(pairs) - 6} more" if len(pairs) > 6 else "")
-        why.append(f"bars collide: {shown}")
-    pushing = getattr(res, "pushing", None)
-    if pushing:
-        why.append(f"cables pushing: {', '.join(map(str, pushing))}")
-    return "; ".join(why) or "see the result's feasibility fields"
-
-
 def summary(res: EquilibriumResult, data: dict | None = None) -> str:
+    """The result in a few lines; a failed solve's last iterate is printed under a heading
+    that says it is not an equilibrium."""
     state = "converged" if res.converged else "NOT converged"
-    lines = [
+    head = [
         f"{res.task}: {state} after {res.iterations} iterations ({res.method}), "
         f"residual {res.residual_norm:.3g}: {res.reason}"
     ]
+    if data and data.get("actuation"):
+        head.append(f"actuation: {data['actuation']}")
+    body = _details(res, data)
+    if res.converged:
+        return "\n".join(head + body)
+    return "\n".join(
+        head
+        + ["last iterate, NOT an equilibrium (where the solver stopped, for diagnosis only):"]
+        + ["  " + line for line in body]
+    )
+
+
+def _details(res: EquilibriumResult, data: dict | None) -> list[str]:
+    lines: list[str] = []
     if res.inputs:
         lines.append("inputs: " + ", ".join(f"{k}={v:.4g}" for k, v in res.inputs.items()))
     plate = [
@@ -250,6 +278,9 @@ def summary(res: EquilibriumResult, data: dict | None = None) -> str:
         )
     if res.slack:
         lines.append("slack cables: " + ", ".join(res.slack))
+    if res.ik and res.ik.get("chosen"):
+        ch = res.ik["chosen"]
+        lines.append(f"ik: chose {', '.join(ch['inputs'])}: {ch['why']}")
     if res.ik:
         sv = ", ".join(f"{s:.3g}" for s in res.ik.get("singular_values", []))
         lines.append(
@@ -265,12 +296,12 @@ def summary(res: EquilibriumResult, data: dict | None = None) -> str:
                 f"{closest.get('distance_m', float('nan')):.4f} m"
                 + (f"; {len(c.get('collisions', []))} collisions" if c.get("collisions") else "")
             )
-    return "\n".join(lines)
+    return lines
 
 
 def cmd_solve(args) -> int:
     out = _json_out(args)
-    robot = load(args.file, formulation=args.formulation)
+    robot = load(args.file, formulation=args.formulation, actuation=args.actuation)
     overrides = overrides_of(args)
     if isinstance(robot, Robot):  # (the paper formulation has no geometry overrides)
         robot, overrides = robot.with_geometry(overrides)
@@ -301,12 +332,10 @@ def cmd_ik(args) -> int:
             problem = C.input_problem(topo, name)
             if problem:
                 raise SolverInputError(f"--free-inputs: {problem}")
-    count = len(free) if free is not None else len(robot.actuated_inputs(topo))
-    if count != n_targets:
-        which = "--free-inputs gives" if free is not None else "the file has"
+    if free is not None and len(free) != n_targets:
         raise SolverInputError(
-            f"{n_targets} targeted coordinates but {which} {count} free inputs: the inverse "
-            "problem needs one free input per target (set --free-inputs A,B,...)"
+            f"{n_targets} targeted coordinates but --free-inputs gives {len(free)} inputs: "
+            "the inverse problem needs one free input per target"
         )
     res = robot.ik(
         target=target,
@@ -448,13 +477,13 @@ def cmd_motion(args) -> int:
         for t, res in zip(times, results):
             w.writerow(motion_row(robot, t, res, input_names))
     failed = sum(not r.converged for r in results)
-    infeasible = sum(r.converged and not getattr(r, "feasible", True) for r in results)
+    infeasible = sum(r.converged and bool(r.not_holdable(args.allow_unstable)) for r in results)
     print(
         f"motion ({mode}): {len(results)} steps, {failed} not converged"
-        + (f", {infeasible} infeasible" if infeasible else "")
+        + (f", {infeasible} not a posture the robot can hold" if infeasible else "")
         + f"; wrote {out}"
     )
     if failed:
         first = next(i for i, r in enumerate(results) if not r.converged)
         print(f"first failure at time {times[first]}: {results[first].reason}", file=sys.stderr)
-    return exit_code(results)
+    return exit_code(results, args.allow_unstable)
