@@ -22,8 +22,16 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from prismgen.errors import PrismgenError
+from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP
 from prismgen.model.quantities import CABLE_QUANTITIES, LAW_FIELDS, LAW_WORDS, Bound
 from prismgen.safeio import OutputPathError, check_output_path, parse_number
+
+
+def add_actuation(p: argparse.ArgumentParser) -> None:
+    """--actuation (model.overrides.ACTUATION_CHOICES), as every command that models the
+    robot takes it."""
+    p.add_argument("--actuation", choices=ACTUATION_CHOICES, default="file", help=ACTUATION_HELP)
+
 
 MAX_ANGLE_RAD = 2 * math.pi  # an orientation target: at most one full turn
 MIN_SIZE_M = 1e-5  # the smallest radius or thickness drawn or checked (0.01 mm)

@@ -104,7 +104,9 @@ class SolverTensionModel:
         self, topology: str, active: Sequence[str] = ("a1", "a2", "a3"), actuation=None
     ) -> None:
 
-        self.robot = Robot.load(str(topology))
+        # the design as written: the rig config's `actuation:` (Actuation) drives it, the
+        # motors holding the active wires (the topology's own actuation is not applied twice)
+        self.robot = Robot.load(str(topology), actuation="tension")
         self.active = tuple(active)
         missing = [a for a in self.active if a not in {c.name for c in self.robot.topology.cables}]
         if missing:

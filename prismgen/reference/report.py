@@ -656,7 +656,7 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     path = paper_topology_path()
-    robot = Robot.load(path)
+    robot = Robot.load(path, actuation="tension")  # the paper's model; the rig below
     paper_robot = PaperRobot.load(str(path))
     rng = np.random.default_rng(20230403)
     t1 = paperdata.table1()

@@ -565,7 +565,7 @@ def servo_motion_comparison(
     direction = {w: int(rig["motors"]["wires"][w].get("direction", 1)) for w in ACTIVE}
     base = options or MjcfOptions()
     options = dataclasses.replace(base, damping_rate_per_s=damping_rate_per_s)
-    robot = robot or Robot.load(paper_topology_path())
+    robot = robot or Robot.load(paper_topology_path(), actuation="tension")
     rig_laws = rig_actuation(robot.topology)
     topo = robot.effective_topology(rig_laws)
     start, posture = model_equilibrium(robot, topo, options)

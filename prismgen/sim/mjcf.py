@@ -744,7 +744,7 @@ def run_export_mjcf(args) -> int:
     units = getattr(args, "units", None)
     if units not in (None, "m"):
         raise MjcfError(f"--format mjcf is in metres (MuJoCo's SI units), not --units {units}")
-    robot = Robot.load(args.file)
+    robot = Robot.load(args.file, actuation=getattr(args, "actuation", "file"))
     out, result = export_mjcf(robot, parse_set(args.set), args.output)
     print(out)
     if not result.converged:

@@ -692,12 +692,16 @@ def run_sweep(
     retry_failed: bool = False,
     progress: bool = True,
     plots: bool = True,
+    actuation: str | None = None,
 ) -> SweepSummary:
-    """Run (or resume) a sweep; see the module's docstring."""
+    """Run (or resume) a sweep; see the module's docstring. `actuation` (the CLI's
+    --actuation) replaces the spec's."""
 
     if backend not in ("numpy", "numba"):
         raise PrismgenError(f"backend must be numpy or numba, got {backend!r}")
     spec = load_spec(spec_path)
+    if actuation is not None:
+        spec = spec.model_copy(update={"actuation": actuation})
     out = output_folder(out_dir, "sweep output folder")
     rows_dir = out / "designs"
     rows_dir.mkdir(parents=True, exist_ok=True)

@@ -8,9 +8,11 @@ collide. A file is written only with exit 0, or with --force.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 
+from prismgen.cli.checks import add_actuation
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK
 from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
 from prismgen.model.loader import dump_topology, without_source
@@ -47,14 +49,7 @@ def configure_formfind(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
     )
-    p.add_argument(
-        "--actuation",
-        choices=("auto", "own", "rig"),
-        default="auto",
-        help="stability under: own = the file's laws; rig = inputs held at their lengths, "
-        "other tension-law cables with a stiffness as springs (the paper's rig); auto = rig "
-        "when an input is a tension-law cable, else own (default: auto)",
-    )
+    add_actuation(p)
     p.add_argument(
         "--no-symmetry",
         action="store_true",
@@ -145,7 +140,10 @@ def cmd_formfind(args: argparse.Namespace) -> int:
     elif json_out is not None:
         atomic_write_text(json_out, json.dumps(report, indent=2) + "\n", "--json")
     if args.output is not None and (code == EXIT_OK or args.force):
-        text = dump_topology(res.topology)
+        written = res.topology
+        if args.actuation != "file":  # written with the actuation it was checked under
+            written = dataclasses.replace(written, actuation=args.actuation)
+        text = dump_topology(written)
         if out is None:
             sys.stdout.write(text)
         else:

@@ -24,6 +24,7 @@ import math
 import sys
 
 from prismgen.api import Robot
+from prismgen.cli.checks import add_actuation
 from prismgen.cli.commands.solve import Progress, read_table
 from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
 from prismgen.model.overrides import parse_set
@@ -77,6 +78,7 @@ def configure_simulate(p: argparse.ArgumentParser) -> None:
         help="override a field for this run: a1.law=length, p1.law=spring, a1.tension=70 "
         "(repeatable)",
     )
+    add_actuation(p)
     mode = p.add_mutually_exclusive_group(required=True)
     mode.add_argument("--settle", action="store_true", help="run until the robot is at rest")
     mode.add_argument(
@@ -190,7 +192,9 @@ def cmd_simulate(args) -> int:
     table = None
     if args.inputs:
         table = read_table(args.inputs)
-    robot, overrides = Robot.load(args.file).with_geometry(parse_set(args.set))
+    robot, overrides = Robot.load(args.file, actuation=args.actuation).with_geometry(
+        parse_set(args.set)
+    )
     topo = robot.effective_topology(overrides)
     _, start = model_equilibrium(robot, topo, options)
     if not start.converged:

@@ -16,7 +16,7 @@ import sys
 from prismgen.api import Robot, RobotLike, load
 from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
-from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP, parse_set
+from prismgen.model.overrides import parse_set
 from prismgen.model.quantities import INPUT_BOUNDS, MAX_COORDINATE_M, Bound, input_quantity
 from prismgen.safeio import InputFileError, atomic_output, atomic_write_text, read_csv
 from prismgen.statics.clearance import clearance
@@ -37,12 +37,7 @@ def add_file_and_set(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
     )
-    add_actuation(p)
-
-
-def add_actuation(p: argparse.ArgumentParser) -> None:
-    """--actuation (model.overrides.ACTUATION_CHOICES), as every command takes it."""
-    p.add_argument("--actuation", choices=ACTUATION_CHOICES, default="file", help=ACTUATION_HELP)
+    C.add_actuation(p)
 
 
 def add_bar_radius(p: argparse.ArgumentParser, what: str) -> None:

@@ -12,6 +12,7 @@ import argparse
 import sys
 
 from prismgen.cli.checks import integer
+from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP
 from prismgen.sweep.run import run_sweep
 
 
@@ -64,6 +65,12 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
         "--no-plots", action="store_true", help="do not write DIR/pareto.png (default: write it)"
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar (default: one on stderr)")
+    p.add_argument(
+        "--actuation",
+        choices=ACTUATION_CHOICES,
+        default=None,
+        help=ACTUATION_HELP.replace("(default: file)", "(default: the spec's actuation:, file)"),
+    )
     p.set_defaults(func=cmd_sweep)
 
 
@@ -77,6 +84,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         retry_failed=args.retry_failed,
         progress=not args.quiet,
         plots=not args.no_plots,
+        actuation=args.actuation,
     )
     rate = summary.evaluated / summary.seconds if summary.seconds > 0 else 0.0
     print(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -87,6 +88,7 @@ def configure_new(p: argparse.ArgumentParser) -> None:
         help="prism: skip the check with the runtime solver, which generates the model's code "
         "(default: check)",
     )
+    C.add_actuation(p)
     p.set_defaults(func=cmd_new)
 
 
@@ -111,10 +113,21 @@ def summary(topology: Topology) -> str:
         f"  constraints  {constraints}",
         f"  unknowns     {unknowns} (coordinates + constrained-bar forces + cable tensions)",
         f"  inputs       {', '.join(topology.inputs) if topology.inputs else '(none)'}",
+        f"  actuation    {_actuation_text(topology)}",
     ]
     if topology.source_sha256:
         lines.append(f"  sha256       {topology.source_sha256}")
     return "\n".join(lines)
+
+
+def _actuation_text(topology: Topology) -> str:
+    act = topology.actuation
+    if isinstance(act, dict):
+        return ", ".join(f"{c} {law}" for c, law in act.items())
+    return {
+        "tension": "tension (the cables' laws as written)",
+        "rig": "rig (servos hold the actuated cables' lengths, passives are springs)",
+    }.get(act, act)
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -169,6 +182,8 @@ def cmd_new(args: argparse.Namespace) -> int:
         raise PrismgenError(
             f"family {args.family!r} ({family.source}) failed: {type(exc).__name__}: {exc}"
         ) from exc
+    if args.actuation != "file":  # written with the actuation it is checked under
+        topology = dataclasses.replace(topology, actuation=args.actuation)
     text = dump_topology(topology)
     load_topology_text(text, path=f"<generated {args.family}>")  # what we write must validate
     if args.family == "prism" and family.source == "shipped" and not args.no_check:
