@@ -67,7 +67,7 @@ def test_committed_member_stands(path):
     model, x, lam, forces, lengths = _equilibrium_check(topology)
     assert forces < 1e-6 and lengths < 1e-9
     act = F.resolve_actuation(topology)
-    assert act == ("rig" if pattern == "paper" else "own")
+    assert act == ("rig" if pattern == "paper" else "tension")
     eig, _ = F.stability_at(model, x, lam, act)
     assert eig.size == 0 or eig[0] > 0, eig[:3]
     report = clearance(topology, model.all_positions(x), bar_radius_m=0.01)

@@ -224,6 +224,9 @@ def unreachable_causes(
     changes it needs, inputs past their bounds, cables it would slacken or make push, the
     direction the inputs cannot move the plate in."""
     mod = system.module
+    locked = self_stressed_inputs(system, start, inputs)
+    if locked:
+        return ["the free inputs " + _grouped(locked)]
     names = list(targets)
     have = np.array([start.coordinates[k] for k in names])
     want = np.array([targets[k] for k in names])

@@ -64,6 +64,7 @@ cables:
   a11: {route: [n0_11, n1_11], law: tension, tension: 65.0, kind: active}
   a12: {route: [n0_12, n1_12], law: tension, tension: 65.0, kind: active}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension, a5.tension, a6.tension, a7.tension, a8.tension, a9.tension, a10.tension, a11.tension, a12.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 0.905633091789

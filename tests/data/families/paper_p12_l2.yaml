@@ -89,6 +89,7 @@ cables:
   p12: {route: [n0_2, n1_a, n2_12], law: tension, tension: 90.0, stiffness: 1800.0, kind: passive}
   s: {route: [n1_1, n1_l, n1_12, n1_k, n1_11, n1_j, n1_10, n1_i, n1_9, n1_h, n1_8, n1_g, n1_7, n1_f, n1_6, n1_e, n1_5, n1_d, n1_4, n1_c, n1_3, n1_b, n1_2, n1_a], closed: true, law: length, length: 9.080724839859153, kind: saddle}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension, a5.tension, a6.tension, a7.tension, a8.tension, a9.tension, a10.tension, a11.tension, a12.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 1.496271081125

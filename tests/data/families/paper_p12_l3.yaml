@@ -141,6 +141,7 @@ cables:
   a3_11: {route: [n2_k, n3_11], law: tension, tension: 162.5, kind: active}
   a3_12: {route: [n2_l, n3_12], law: tension, tension: 162.5, kind: active}
 inputs: [a1_1.tension, a1_2.tension, a1_3.tension, a1_4.tension, a1_5.tension, a1_6.tension, a1_7.tension, a1_8.tension, a1_9.tension, a1_10.tension, a1_11.tension, a1_12.tension, a3_1.tension, a3_2.tension, a3_3.tension, a3_4.tension, a3_5.tension, a3_6.tension, a3_7.tension, a3_8.tension, a3_9.tension, a3_10.tension, a3_11.tension, a3_12.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate1.z: 1.501193904581

@@ -243,6 +243,7 @@ cables:
   p3_12: {route: [n4_b, n5_a, n6_12], law: tension, tension: 900.0, stiffness: 1800.0, kind: passive}
   s3: {route: [n5_1, n5_l, n5_12, n5_k, n5_11, n5_j, n5_10, n5_i, n5_9, n5_h, n5_8, n5_g, n5_7, n5_f, n5_6, n5_e, n5_5, n5_d, n5_4, n5_c, n5_3, n5_b, n5_2, n5_a], closed: true, law: length, length: 9.080724839859132, kind: saddle}
 inputs: [a1_1.tension, a1_2.tension, a1_3.tension, a1_4.tension, a1_5.tension, a1_6.tension, a1_7.tension, a1_8.tension, a1_9.tension, a1_10.tension, a1_11.tension, a1_12.tension, a2_1.tension, a2_2.tension, a2_3.tension, a2_4.tension, a2_5.tension, a2_6.tension, a2_7.tension, a2_8.tension, a2_9.tension, a2_10.tension, a2_11.tension, a2_12.tension, a3_1.tension, a3_2.tension, a3_3.tension, a3_4.tension, a3_5.tension, a3_6.tension, a3_7.tension, a3_8.tension, a3_9.tension, a3_10.tension, a3_11.tension, a3_12.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate1.z: 1.508032518921

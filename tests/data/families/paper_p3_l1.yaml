@@ -28,6 +28,7 @@ cables:
   a2: {route: [n02, n12], law: tension, tension: 65.0, kind: active}
   a3: {route: [n03, n13], law: tension, tension: 65.0, kind: active}
 inputs: [a1.tension, a2.tension, a3.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 0.864141957737

@@ -35,6 +35,7 @@ cables:
   p3: {route: [n02, n1a, n23], law: tension, tension: 90.0, stiffness: 1800.0, kind: passive}
   s: {route: [n11, n1c, n13, n1b, n12, n1a], closed: true, law: length, length: 1.7676113266623361, kind: saddle}
 inputs: [a1.tension, a2.tension, a3.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 1.594390847904

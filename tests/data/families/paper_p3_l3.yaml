@@ -51,6 +51,7 @@ cables:
   a3_2: {route: [n2b, n32], law: tension, tension: 130.0, kind: active}
   a3_3: {route: [n2c, n33], law: tension, tension: 130.0, kind: active}
 inputs: [a1_1.tension, a1_2.tension, a1_3.tension, a3_1.tension, a3_2.tension, a3_3.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate1.z: 1.594456371188

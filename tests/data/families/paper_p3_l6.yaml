@@ -81,6 +81,7 @@ cables:
   p3_3: {route: [n4b, n5a, n63], law: tension, tension: 900.0, stiffness: 1800.0, kind: passive}
   s3: {route: [n51, n5c, n53, n5b, n52, n5a], closed: true, law: length, length: 1.7676113266642555, kind: saddle}
 inputs: [a1_1.tension, a1_2.tension, a1_3.tension, a2_1.tension, a2_2.tension, a2_3.tension, a3_1.tension, a3_2.tension, a3_3.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate1.z: 1.595464402162

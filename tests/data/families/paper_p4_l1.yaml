@@ -32,6 +32,7 @@ cables:
   a3: {route: [n03, n13], law: tension, tension: 65.0, kind: active}
   a4: {route: [n04, n14], law: tension, tension: 65.0, kind: active}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 0.875603293228

@@ -41,6 +41,7 @@ cables:
   p4: {route: [n02, n1a, n24], law: tension, tension: 90.0, stiffness: 1800.0, kind: passive}
   s: {route: [n11, n1d, n14, n1c, n13, n1b, n12, n1a], closed: true, law: length, length: 2.5383125434407634, kind: saddle}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 1.54033929209

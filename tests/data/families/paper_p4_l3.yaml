@@ -61,6 +61,7 @@ cables:
   a3_3: {route: [n2c, n33], law: tension, tension: 97.5, kind: active}
   a3_4: {route: [n2d, n34], law: tension, tension: 97.5, kind: active}
 inputs: [a1_1.tension, a1_2.tension, a1_3.tension, a1_4.tension, a3_1.tension, a3_2.tension, a3_3.tension, a3_4.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate1.z: 1.538708445814

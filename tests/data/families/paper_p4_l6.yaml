@@ -99,6 +99,7 @@ cables:
   p3_4: {route: [n4b, n5a, n64], law: tension, tension: 720.0, stiffness: 1800.0, kind: passive}
   s3: {route: [n51, n5d, n54, n5c, n53, n5b, n52, n5a], closed: true, law: length, length: 2.5383125434411102, kind: saddle}
 inputs: [a1_1.tension, a1_2.tension, a1_3.tension, a1_4.tension, a2_1.tension, a2_2.tension, a2_3.tension, a2_4.tension, a3_1.tension, a3_2.tension, a3_3.tension, a3_4.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate1.z: 1.542840593076

@@ -36,6 +36,7 @@ cables:
   a4: {route: [n04, n14], law: tension, tension: 65.0, kind: active}
   a5: {route: [n05, n15], law: tension, tension: 65.0, kind: active}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension, a5.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 0.884062798246

@@ -47,6 +47,7 @@ cables:
   p5: {route: [n02, n1a, n25], law: tension, tension: 90.0, stiffness: 1800.0, kind: passive}
   s: {route: [n11, n1e, n15, n1d, n14, n1c, n13, n1b, n12, n1a], closed: true, law: length, length: 3.3687392894671357, kind: saddle}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension, a5.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 1.484024224688

@@ -71,6 +71,7 @@ cables:
   a3_4: {route: [n2d, n34], law: tension, tension: 97.5, kind: active}
   a3_5: {route: [n2e, n35], law: tension, tension: 97.5, kind: active}
 inputs: [a1_1.tension, a1_2.tension, a1_3.tension, a1_4.tension, a1_5.tension, a3_1.tension, a3_2.tension, a3_3.tension, a3_4.tension, a3_5.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate1.z: 1.479762017221

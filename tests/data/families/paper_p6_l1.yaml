@@ -40,6 +40,7 @@ cables:
   a5: {route: [n05, n15], law: tension, tension: 65.0, kind: active}
   a6: {route: [n06, n16], law: tension, tension: 65.0, kind: active}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension, a5.tension, a6.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 0.890161250629

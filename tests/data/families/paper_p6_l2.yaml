@@ -53,6 +53,7 @@ cables:
   p6: {route: [n02, n1a, n26], law: tension, tension: 90.0, stiffness: 1800.0, kind: passive}
   s: {route: [n11, n1f, n16, n1e, n15, n1d, n14, n1c, n13, n1b, n12, n1a], closed: true, law: length, length: 4.204316293275222, kind: saddle}
 inputs: [a1.tension, a2.tension, a3.tension, a4.tension, a5.tension, a6.tension]
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 1.443793534663

@@ -96,6 +96,7 @@ cables:
   v2_11: {route: [n2_11, n1_10], law: spring, stiffness: 3600.0, rest_length: 0.7715413592323599, kind: vertical}
   v2_12: {route: [n2_12, n1_11], law: spring, stiffness: 3600.0, rest_length: 0.7715413592325754, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v1_5.rest_length, v1_6.rest_length, v1_7.rest_length, v1_8.rest_length, v1_9.rest_length, v1_10.rest_length, v1_11.rest_length, v1_12.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v2_5.rest_length, v2_6.rest_length, v2_7.rest_length, v2_8.rest_length, v2_9.rest_length, v2_10.rest_length, v2_11.rest_length, v2_12.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n1_1: [-0.112806286454, -0.396182847415, 0.839165077494]

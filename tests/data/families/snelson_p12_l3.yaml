@@ -132,6 +132,7 @@ cables:
   v3_11: {route: [n3_11, n2_10], law: spring, stiffness: 5400.0, rest_length: 0.7715413592325753, kind: vertical}
   v3_12: {route: [n3_12, n2_11], law: spring, stiffness: 5400.0, rest_length: 0.7715413592323597, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v1_5.rest_length, v1_6.rest_length, v1_7.rest_length, v1_8.rest_length, v1_9.rest_length, v1_10.rest_length, v1_11.rest_length, v1_12.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v2_5.rest_length, v2_6.rest_length, v2_7.rest_length, v2_8.rest_length, v2_9.rest_length, v2_10.rest_length, v2_11.rest_length, v2_12.rest_length, v3_1.rest_length, v3_2.rest_length, v3_3.rest_length, v3_4.rest_length, v3_5.rest_length, v3_6.rest_length, v3_7.rest_length, v3_8.rest_length, v3_9.rest_length, v3_10.rest_length, v3_11.rest_length, v3_12.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n1_1: [-0.116450543102, -0.407037923373, 0.832315999354]

@@ -33,6 +33,7 @@ cables:
   v2_2: {route: [n22, n11], law: spring, stiffness: 3600.0, rest_length: 0.7002505338981273, kind: vertical}
   v2_3: {route: [n23, n12], law: spring, stiffness: 3600.0, rest_length: 0.7002505338996211, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.230917219771, -0.132652470064, 0.861157623611]

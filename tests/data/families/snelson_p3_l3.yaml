@@ -42,6 +42,7 @@ cables:
   v3_2: {route: [n32, n21], law: spring, stiffness: 5400.0, rest_length: 0.7002505338988307, kind: vertical}
   v3_3: {route: [n33, n22], law: spring, stiffness: 5400.0, rest_length: 0.7002505338997085, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v3_1.rest_length, v3_2.rest_length, v3_3.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.231917606874, -0.133182095651, 0.86050498519]

@@ -69,6 +69,7 @@ cables:
   v6_2: {route: [n62, n51], law: spring, stiffness: 10800.0, rest_length: 0.7002505338988311, kind: vertical}
   v6_3: {route: [n63, n52], law: spring, stiffness: 10800.0, rest_length: 0.7002505338997089, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v3_1.rest_length, v3_2.rest_length, v3_3.rest_length, v4_1.rest_length, v4_2.rest_length, v4_3.rest_length, v5_1.rest_length, v5_2.rest_length, v5_3.rest_length, v6_1.rest_length, v6_2.rest_length, v6_3.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.232030480258, -0.133203942985, 0.860437093338]

@@ -40,6 +40,7 @@ cables:
   v2_3: {route: [n23, n12], law: spring, stiffness: 3600.0, rest_length: 0.7195915148266528, kind: vertical}
   v2_4: {route: [n24, n13], law: spring, stiffness: 3600.0, rest_length: 0.7195915148266528, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.19762441012, -0.196125544412, 0.867346936128]

@@ -52,6 +52,7 @@ cables:
   v3_3: {route: [n33, n22], law: spring, stiffness: 5400.0, rest_length: 0.7195915148274328, kind: vertical}
   v3_4: {route: [n34, n23], law: spring, stiffness: 5400.0, rest_length: 0.7195915148274328, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v3_1.rest_length, v3_2.rest_length, v3_3.rest_length, v3_4.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.198968191616, -0.197356146367, 0.866357492682]

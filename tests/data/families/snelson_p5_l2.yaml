@@ -47,6 +47,7 @@ cables:
   v2_4: {route: [n24, n13], law: spring, stiffness: 3600.0, rest_length: 0.7337783782614472, kind: vertical}
   v2_5: {route: [n25, n14], law: spring, stiffness: 3600.0, rest_length: 0.7337783782613487, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v1_5.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v2_5.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.173062432948, -0.235565351782, 0.870133599695]

@@ -62,6 +62,7 @@ cables:
   v3_4: {route: [n34, n23], law: spring, stiffness: 5400.0, rest_length: 0.7337783782613646, kind: vertical}
   v3_5: {route: [n35, n24], law: spring, stiffness: 5400.0, rest_length: 0.7337783782613485, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v1_5.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v2_5.rest_length, v3_1.rest_length, v3_2.rest_length, v3_3.rest_length, v3_4.rest_length, v3_5.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.174764747017, -0.237697908296, 0.868703954884]

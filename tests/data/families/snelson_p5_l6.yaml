@@ -107,6 +107,7 @@ cables:
   v6_4: {route: [n64, n53], law: spring, stiffness: 10800.0, rest_length: 0.7337783782613482, kind: vertical}
   v6_5: {route: [n65, n54], law: spring, stiffness: 10800.0, rest_length: 0.7337783782614467, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v1_5.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v2_5.rest_length, v3_1.rest_length, v3_2.rest_length, v3_3.rest_length, v3_4.rest_length, v3_5.rest_length, v4_1.rest_length, v4_2.rest_length, v4_3.rest_length, v4_4.rest_length, v4_5.rest_length, v5_1.rest_length, v5_2.rest_length, v5_3.rest_length, v5_4.rest_length, v5_5.rest_length, v6_1.rest_length, v6_2.rest_length, v6_3.rest_length, v6_4.rest_length, v6_5.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.175022922775, -0.237878208963, 0.868525391559]

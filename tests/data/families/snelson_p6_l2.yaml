@@ -54,6 +54,7 @@ cables:
   v2_5: {route: [n25, n14], law: spring, stiffness: 3600.0, rest_length: 0.7440430095090051, kind: vertical}
   v2_6: {route: [n26, n15], law: spring, stiffness: 3600.0, rest_length: 0.744043009509229, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v1_5.rest_length, v1_6.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v2_5.rest_length, v2_6.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.155410009444, -0.265037756001, 0.870258184191]

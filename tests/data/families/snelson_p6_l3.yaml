@@ -72,6 +72,7 @@ cables:
   v3_5: {route: [n35, n24], law: spring, stiffness: 5400.0, rest_length: 0.744043009509229, kind: vertical}
   v3_6: {route: [n36, n25], law: spring, stiffness: 5400.0, rest_length: 0.7440430095097734, kind: vertical}
 inputs: [v1_1.rest_length, v1_2.rest_length, v1_3.rest_length, v1_4.rest_length, v1_5.rest_length, v1_6.rest_length, v2_1.rest_length, v2_2.rest_length, v2_3.rest_length, v2_4.rest_length, v2_5.rest_length, v2_6.rest_length, v3_1.rest_length, v3_2.rest_length, v3_3.rest_length, v3_4.rest_length, v3_5.rest_length, v3_6.rest_length]
+actuation: rig
 initial_guess:
   nodes:
     n11: [-0.157465501985, -0.268247433057, 0.868289384584]
