@@ -11,6 +11,7 @@ from matplotlib.image import imread
 
 from prismgen.io import plots as viz
 from prismgen.io.export import body_node_positions, complete_nodes, load_parts
+from prismgen.model.rotations import rot_z
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "topologies" / "paper_triangular_2stage.yaml"
@@ -143,6 +144,54 @@ def test_paths(paper, tmp_path):
     assert_real_image(viz.save(fig, tmp_path / "paths1.png"))
     with pytest.raises(ValueError):
         viz.plot_paths(paper, [])
+
+
+def test_paths_seen_from_above(paper, tmp_path):
+    """Without the 3-D view: one x-y panel, each path with its start (o) and end (^)."""
+    frames = [posture(paper, dz=0.02 * np.sin(k / 3), dx=0.01 * k) for k in range(8)]
+    fig = viz.plot_paths(paper, frames, three_d=False, title="paths")
+    (ax,) = fig.axes
+    assert ax.name != "3d" and "o start, ^ end" in fig._suptitle.get_text()
+    markers = [line.get_marker() for line in ax.get_lines()]
+    n = len(viz.moving_nodes(paper))
+    assert markers.count("o") == n and markers.count("^") == n
+    ends = [line for line in ax.get_lines() if line.get_marker() == "^"]
+    plate = np.array([f["n21"][:2] for f in frames])
+    end = 1000 * (plate[-1] - plate.mean(axis=0))
+    assert any(np.allclose(line.get_xydata()[0], end) for line in ends)
+    assert {t.get_text().split()[0] for t in ax.get_legend().get_texts()} == set(
+        viz.moving_nodes(paper)
+    )
+    assert_real_image(viz.save(fig, tmp_path / "paths_xy.png"))
+
+
+def test_top_view(paper, tmp_path):
+    """Model and two measured postures from above, with their twists in the legend."""
+    model = posture(paper)
+    turned = complete_nodes(paper, {n: p @ rot_z(0.6).T for n, p in model.items()})
+    columns = {"column A": turned, "column B": posture(paper, dx=0.02)}
+    fig = viz.plot_top_view(
+        paper, model, columns, twists={"model": 0.45, "column A": 1.05}, three_d="column A"
+    )
+    top, three = fig.axes[:2]
+    assert top.name != "3d" and three.name == "3d"
+    labels = [t.get_text() for t in top.get_legend().get_texts()]
+    assert any(t.startswith("model: plate turned 25.8 deg anticlockwise") for t in labels)
+    assert any(t.startswith("column A: plate turned 60.2 deg anticlockwise") for t in labels)
+    assert "column B" in labels and "model -> column A, per node" in labels
+    text = fig._suptitle.get_text().replace("\n", " ")
+    assert "column A: mean" in text and "column B: mean" in text
+    # the plate's node names are written where the nodes are, in mm (the model's in bold)
+    names = [(t.get_text(), t.get_fontweight(), t.xy) for t in top.texts if t.get_text()]
+    assert {n for n, _, _ in names} == set(paper.body("plate").nodes)
+    for n, weight, xy in names:
+        posture_ = model if weight == "bold" else turned
+        assert np.allclose(xy, 1000 * posture_[n][:2])
+    assert_real_image(viz.save(fig, tmp_path / "top.png"))
+    fig = viz.plot_top_view(paper, model, {"column A": turned})
+    assert len(fig.axes) == 1
+    with pytest.raises(ValueError):
+        viz.plot_top_view(paper, model, {str(k): turned for k in range(4)})
 
 
 def test_topology_graph_and_diagram(paper, tmp_path):

@@ -291,25 +291,16 @@ def moving_nodes(topology: Topology) -> list[str]:
     return [n for n in topology.node_names() if n not in fixed]
 
 
-def plot_overlay(
+def _overlay_3d(
+    fig: Figure,
+    ax,
     topology: Topology,
     model: Mapping[str, object],
     measured: Mapping[str, object],
-    tensions: Mapping[str, float] | None = None,
-    labels: bool = False,
-    title: str | None = None,
-    actuation: str | None = None,
-    note: str | None = None,
-    note_colour: str = "0.3",
-) -> Figure:
-    """Model posture (full colour) with a measured one (thick grey) and error vectors.
-
-    `measured` may hold any subset of the nodes; bars are drawn where both ends are
-    measured, and the title gives the mean and max node distance over the measured nodes
-    that move (nodes of fixed bodies do not count).
-    """
-    fig = new_figure()
-    ax = fig.add_subplot(projection="3d")
+    tensions: Mapping[str, float] | None,
+    labels: bool,
+) -> tuple[ScalarMappable | None, list[float]]:
+    """The 3-D panel of an overlay; returns the tension colours and the moving nodes' errors."""
     mappable = draw_posture(ax, topology, model, tensions=tensions, labels=labels)
     pos = complete_nodes(topology, model)
     meas = {k: np.asarray(v, dtype=float).reshape(3) for k, v in measured.items() if k in pos}
@@ -336,6 +327,29 @@ def plot_overlay(
     _legend(ax, topology, extra, tensions=tensions, mappable=mappable)
     if mappable is not None:
         fig.colorbar(mappable, ax=ax, shrink=0.6, pad=0.08, label="wire tension (N)")
+    return mappable, errors
+
+
+def plot_overlay(
+    topology: Topology,
+    model: Mapping[str, object],
+    measured: Mapping[str, object],
+    tensions: Mapping[str, float] | None = None,
+    labels: bool = False,
+    title: str | None = None,
+    actuation: str | None = None,
+    note: str | None = None,
+    note_colour: str = "0.3",
+) -> Figure:
+    """Model posture (full colour) with a measured one (thick grey) and error vectors.
+
+    `measured` may hold any subset of the nodes; bars are drawn where both ends are
+    measured, and the title gives the mean and max node distance over the measured nodes
+    that move (nodes of fixed bodies do not count).
+    """
+    fig = new_figure()
+    ax = fig.add_subplot(projection="3d")
+    _, errors = _overlay_3d(fig, ax, topology, model, measured, tensions, labels)
     stats = ""
     if errors:
         stats = (
@@ -349,6 +363,159 @@ def plot_overlay(
     return fig
 
 
+# the postures of a top view after the model's: (colour, line style, line width, marker)
+TOP_VIEW_STYLES = (
+    ((0.3, 0.3, 0.3, 0.6), "-", 2.4, "X"),
+    ((0.05, 0.05, 0.05, 0.9), (0, (4, 2.5)), 1.3, "P"),
+    ((0.55, 0.2, 0.6, 0.8), (0, (1, 2)), 1.5, "D"),
+)
+TOP_VIEW_MODEL_EDGE = (0.1, 0.1, 0.1)
+
+
+def draw_top_view(
+    ax,
+    topology: Topology,
+    nodes: Mapping[str, object],
+    colour: object | None = None,
+    ls: object = "-",
+    lw: float = 3.0,
+    marker: str = "o",
+    label_bodies: bool = True,
+) -> None:
+    """One posture seen from above (x-y in mm): bars (stage colours unless `colour` is
+    given), each moving body with 3 or more nodes as a tinted polygon with a heavy outline
+    and its node names (with `label_bodies`), so that a rotation about z reads off the
+    picture; fixed bodies as a faint dotted outline; the moving nodes as markers."""
+    pos = complete_nodes(topology, nodes)
+    xy = {n: 1000 * np.asarray(p, dtype=float)[:2] for n, p in pos.items()}
+    edge = colour if colour is not None else TOP_VIEW_MODEL_EDGE
+    for bar in topology.bars:
+        seg = np.array([xy[n] for n in bar.ends])
+        c = colour if colour is not None else _rgb(stage_colour(bar.stage))
+        ax.plot(*seg.T, color=c, ls=ls, lw=lw, solid_capstyle="round", alpha=0.9)
+    for body in topology.bodies:
+        poly = body_polygon(body, pos)
+        if poly is None:
+            continue
+        ring = np.array([xy[n] for n in [*poly[0], poly[0][0]]])
+        if body.kind == "fixed":
+            if colour is None:
+                ax.plot(*ring.T, color="0.6", ls=":", lw=1.0)
+            continue
+        tint = (*_rgb(stage_colour(max(b.stage for b in topology.bars))), 0.22)
+        if colour is not None:
+            tint = (*matplotlib.colors.to_rgb(colour), 0.10)
+        ax.fill(*ring.T, color=tint, lw=0)
+        ax.plot(*ring.T, color=edge, ls=ls, lw=lw + 0.8)
+        if label_bodies:
+            centre = ring[:-1].mean(axis=0)
+            for n in poly[0]:
+                away = xy[n] - centre
+                away = away / max(float(np.linalg.norm(away)), 1e-9)
+                ax.annotate(
+                    n,
+                    xy[n],
+                    xytext=tuple(12 * away),
+                    textcoords="offset points",
+                    ha="center",
+                    va="center",
+                    fontsize=8.5,
+                    color=edge,
+                    fontweight="bold" if colour is None else "normal",
+                )
+    pts = np.array([xy[n] for n in moving_nodes(topology)])
+    ax.plot(*pts.T, ls="none", marker=marker, ms=6 if colour is not None else 4, color=edge)
+
+
+def plot_top_view(
+    topology: Topology,
+    model: Mapping[str, object],
+    columns: Mapping[str, Mapping[str, object]],
+    tensions: Mapping[str, float] | None = None,
+    twists: Mapping[str, float] | None = None,
+    three_d: str | None = None,
+    title: str | None = None,
+    actuation: str | None = None,
+) -> Figure:
+    """The model and up to three measured postures (`columns`, by name) seen from above,
+    with the model-to-first-column error vectors; `twists` (rad about +z, keyed by
+    "model" and the column names) go into the legend. With `three_d` (a column name) a
+    3-D overlay of the model on that column stands beside the top view.
+
+    Every posture must give every moving node. The title gives the mean and max node
+    distance of the moving nodes to each column."""
+    if len(columns) > len(TOP_VIEW_STYLES):
+        raise ValueError(f"plot_top_view draws at most {len(TOP_VIEW_STYLES)} columns")
+    twists = twists or {}
+    fig = new_figure((15.5, 8.0) if three_d else (8.5, 8.0))
+    ax = fig.add_subplot(1, 2, 1) if three_d else fig.add_subplot()
+
+    def angle(key: str) -> str:
+        if key not in twists:
+            return ""
+        t = float(twists[key])
+        turn = "anticlockwise" if t > 0 else "clockwise"
+        return f": plate turned {abs(math.degrees(t)):.1f} deg {turn} ({t:+.3f} rad)"
+
+    handles = [
+        Line2D(
+            [],
+            [],
+            color=TOP_VIEW_MODEL_EDGE,
+            lw=3.8,
+            marker="o",
+            ms=4,
+            label="model" + angle("model"),
+        )
+    ]
+    handles += [
+        Line2D([], [], color=_rgb(stage_colour(s)), lw=3, label=f"model, bars of stage {s}")
+        for s in sorted({b.stage for b in topology.bars})
+    ]
+    draw_top_view(ax, topology, model)
+    pos = complete_nodes(topology, model)
+    moving = moving_nodes(topology)
+    stats = []
+    for k, (name, nodes) in enumerate(columns.items()):
+        colour, ls, lw, marker = TOP_VIEW_STYLES[k]
+        # node names on the model and the first column only: more would overlap
+        draw_top_view(
+            ax, topology, nodes, colour=colour, ls=ls, lw=lw, marker=marker, label_bodies=k == 0
+        )
+        meas = complete_nodes(topology, nodes)
+        d = [float(np.linalg.norm(pos[n] - meas[n])) for n in moving]
+        stats.append(f"{name}: mean {1000 * np.mean(d):.1f} mm, max {1000 * max(d):.1f} mm")
+        handles.append(
+            Line2D([], [], color=colour, ls=ls, lw=lw, marker=marker, label=name + angle(name))
+        )
+        if k == 0:
+            for n in moving:
+                seg = 1000 * np.array([pos[n][:2], meas[n][:2]])
+                ax.annotate(
+                    "",
+                    seg[1],
+                    seg[0],
+                    arrowprops={"arrowstyle": "->", "color": ERROR_COLOUR, "lw": 1.1},
+                )
+            handles.append(
+                Line2D([], [], color=ERROR_COLOUR, lw=1.1, label=f"model -> {name}, per node")
+            )
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.grid(alpha=0.3)
+    ax.set_title("top view, looking down z (anticlockwise = positive twist)", fontsize=10)
+    ax.legend(handles=handles, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.08))
+    if three_d:
+        ax3 = fig.add_subplot(1, 2, 2, projection="3d")
+        _overlay_3d(fig, ax3, topology, model, columns[three_d], tensions, False)
+        ax3.set_title(f"3-D view; measured (grey): {three_d}", fontsize=10)
+    head = title or f"{topology.name}, model vs measured, seen from above"
+    stats_text = "node distance over the moving nodes: " + "; ".join(stats)
+    set_title(fig, head + (f"\n{actuation}" if actuation else "") + "\n" + stats_text)
+    return fig
+
+
 def plot_paths(
     topology: Topology,
     frames: Sequence[Mapping[str, object]],
@@ -357,43 +524,53 @@ def plot_paths(
     title: str | None = None,
     actuation: str | None = None,
     detail: bool = True,
+    three_d: bool = True,
 ) -> Figure:
-    """Paths of nodes over a motion, over faint first and last postures, with a legend.
+    """Paths of nodes over a motion, with a legend; o marks each path's start, ^ its end.
 
-    `nodes` defaults to every node that moves (all but the fixed bodies' nodes). With
-    `detail` a second panel draws each path's x-y excursion about its mean in mm, where
-    millimetre paths are visible (in the 3-D view they are dots). `labels` also writes
-    the node names at the path ends.
+    `nodes` defaults to every node that moves (all but the fixed bodies' nodes). The 3-D
+    view draws the paths over faint first and last postures. With `detail` a panel draws
+    each path's x-y excursion about its mean in mm, where millimetre paths are visible (in
+    the 3-D view they are dots), with an arrow in the direction of travel. `three_d=False`
+    leaves the 3-D view out (then the x-y panel is drawn whatever `detail` says). `labels`
+    also writes the node names at the path ends.
     """
     if not frames:
         raise ValueError("plot_paths needs at least one frame")
     names = list(nodes) if nodes else moving_nodes(topology)
     full = [complete_nodes(topology, f) for f in frames]
-    fig = new_figure((13.0, 7.0) if detail else (8.0, 8.0))
-    ax = fig.add_subplot(1, 2, 1, projection="3d") if detail else fig.add_subplot(projection="3d")
-    draw_posture(ax, topology, full[0], ghost=True)
-    if len(full) > 1:
-        draw_posture(ax, topology, full[-1], ghost=True, bodies=False)
+    paths = {n: np.array([f[n] for f in full]) for n in names}
     cmap = matplotlib.colormaps[PATH_COLOURS]
-    handles = []
-    paths = {}
-    for k, n in enumerate(names):
-        path = np.array([f[n] for f in full])
-        paths[n] = path
-        c = cmap(k % cmap.N)
-        ax.plot(*path.T, color=c, lw=2.0)
-        ax.scatter(*path[0], color=c, marker="o", s=18, depthshade=False)
-        ax.scatter(*path[-1], color=c, marker="^", s=24, depthshade=False)
-        if labels:
-            ax.text(*path[-1], f"  {n}", fontsize=8, color="k")
-        handles.append(Line2D([], [], color=c, lw=2.0, label=n))
-    set_equal_3d(ax, np.vstack([np.array(list(f.values())) for f in full]))
-    ax.legend(handles=handles, loc="upper left", fontsize=8, ncols=2, title="node")
+    detail = detail or not three_d
+    if three_d:
+        fig = new_figure((13.0, 7.0) if detail else (8.0, 8.0))
+        ax = (
+            fig.add_subplot(1, 2, 1, projection="3d")
+            if detail
+            else fig.add_subplot(projection="3d")
+        )
+        draw_posture(ax, topology, full[0], ghost=True)
+        if len(full) > 1:
+            draw_posture(ax, topology, full[-1], ghost=True, bodies=False)
+        handles = []
+        for k, n in enumerate(names):
+            path = paths[n]
+            c = cmap(k % cmap.N)
+            ax.plot(*path.T, color=c, lw=2.0)
+            ax.scatter(*path[0], color=c, marker="o", s=18, depthshade=False)
+            ax.scatter(*path[-1], color=c, marker="^", s=24, depthshade=False)
+            if labels:
+                ax.text(*path[-1], f"  {n}", fontsize=8, color="k")
+            handles.append(Line2D([], [], color=c, lw=2.0, label=n))
+        set_equal_3d(ax, np.vstack([np.array(list(f.values())) for f in full]))
+        ax.legend(handles=handles, loc="upper left", fontsize=8, ncols=2, title="node")
+    else:
+        fig = new_figure((10.0, 7.6))
     travel = max(
         (float(np.max(np.linalg.norm(p - p[0], axis=1))) for p in paths.values()), default=0.0
     )
     if detail:
-        ax2 = fig.add_subplot(1, 2, 2)
+        ax2 = fig.add_subplot(1, 2, 2) if three_d else fig.add_subplot()
         for k, n in enumerate(names):
             d = 1000 * (paths[n][:, :2] - paths[n][:, :2].mean(axis=0))
             c = cmap(k % cmap.N)
@@ -407,13 +584,31 @@ def plot_paths(
                 ls=PATH_DASHES[k % len(PATH_DASHES)],
                 label=f"{n} (z {paths[n][0, 2]:.2f} m)",
             )
-            ax2.plot(*d[0], "o", color=c, ms=4)
+            ax2.plot(*d[0], "o", color=c, ms=5)
+            # the end hollow and larger, so that it shows on a closed path's start
+            ax2.plot(*d[-1], "^", mec=c, mfc="none", mew=1.5, ms=10)
+            if len(d) > 2:
+                k0 = len(d) // 8
+                k1 = min(k0 + 1, len(d) - 1)
+                ax2.annotate(
+                    "",
+                    d[k1],
+                    d[k0],
+                    arrowprops={"arrowstyle": "-|>", "color": c, "lw": 1.2, "mutation_scale": 14},
+                )
+            if labels:
+                ax2.annotate(
+                    n, d[-1], xytext=(6, 6), textcoords="offset points", fontsize=8, color=c
+                )
         ax2.set_aspect("equal", adjustable="datalim")
         ax2.set_xlabel("x about the path's mean (mm)")
         ax2.set_ylabel("y about the path's mean (mm)")
-        ax2.set_title("x-y paths, magnified (o start)", fontsize=10)
+        ax2.set_title(
+            "x-y paths" + (", magnified" if three_d else "") + " (o start, ^ end, arrow: travel)",
+            fontsize=10,
+        )
         ax2.grid(alpha=0.3)
-        ax2.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.02, 0.5))
+        ax2.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.02, 0.5), title="node")
     head = title or f"{topology.name}: node paths over {len(full)} frames"
     head += f" (o start, ^ end; largest excursion {1000 * travel:.1f} mm)"
     set_title(fig, head + (f"\n{actuation}" if actuation else ""))
