@@ -531,13 +531,27 @@ def figures(outdir: Path, robot: Robot, general, motion: dict, report: dict) -> 
     from prismgen.io import plots as viz  # matplotlib: heavy
 
     files = {}
-    fig = viz.plot_overlay(
+    det = report["diagnosis_details"]
+    twists = {"model": det["model_twist_rad"]}
+    columns = {}
+    for col in ("simulation", "experiment"):
+        name = f"Table 2, {col} column (n1b as read)"
+        columns[name] = paperdata.table2_as_read(col)
+        twists[name] = det["table2_twist_rad"][col]
+    fig = viz.plot_top_view(
         robot.topology,
         general.nodes,
-        paperdata.table2_as_read("simulation"),
+        columns,
         tensions=viz.tensions_of(general),
-        title="Figure 6 analogue: the model with Table 1's inputs (grey: Table 2, simulation "
-        "column, n1b as read)",
+        twists=twists,
+        three_d=next(iter(columns)),
+        title="Figure 6 analogue: the model with Table 1's inputs against Table 2's two "
+        "columns; "
+        + (
+            "seen from above, the model's top plate is turned the other way from Table 2's"
+            if all(t * twists["model"] < 0 for t in det["table2_twist_rad"].values())
+            else "seen from above, the plates' turn about z"
+        ),
         actuation="tension-driven, the paper's model: "
         + viz.describe_actuation(robot.topology, general),
     )
@@ -548,9 +562,11 @@ def figures(outdir: Path, robot: Robot, general, motion: dict, report: dict) -> 
     fig = viz.plot_paths(
         robot.topology,
         frames[::10],
-        title="Figure 10 analogue: node paths over the synthetic 35 s motion (no table column: "
-        "the paper prints no numbers for it)",
+        title="Figure 10 analogue: node paths over the synthetic 35 s motion, seen from above; "
+        "one full cycle, so each path ends near its start; no table column: the paper prints "
+        "no numbers for it",
         actuation=MOTION_ACTUATION,
+        three_d=False,
     )
     files["figure10"] = str(viz.save(fig, outdir / "fig10_node_paths.png"))
     t = np.array([tt for tt, r in zip(series["times"], series["forward"]) if r.converged])
