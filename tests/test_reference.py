@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -163,7 +164,51 @@ def test_diagnosis_pinned(report):
     # eleven mirrored wirings; none fits better than the paper's at its best ratio
     assert len(det["wirings"]) == 11
     assert d["mirrored_wiring_best_mean_mm"] > sim["mean_mm"]
-    assert "swapped" in det["conclusion"] and det["conclusion"] == text.conclusion(r)
+    assert "Swapping active and passive" in det["conclusion"]
+    assert det["conclusion"] == text.conclusion(r)
+    assert "swapped" in text.diagnosis_sentence(r)
+
+
+def test_conclusion_for_a_reader_in_a_hurry(report):
+    """At most 40 words at the top of report.md, every number in it read from report.json."""
+    out, _ = report
+    data = json.loads((out / "report.json").read_text())
+    md = (out / "report.md").read_text()
+    words = data["diagnosis_details"]["conclusion"]
+    assert len(words.split()) <= text.CONCLUSION_MAX_WORDS == 40
+    # the first paragraph under the title, before any section
+    first = md.split("\n\n")[1]
+    assert first == f"**In short.** {words}" and md.index(words) < md.index("## Summary")
+    assert md.count(words) == 1
+    # every number in it (but the tables' names), in order, from report.json
+    found = [float(v) for v in re.findall(r"(?<!Table )(?<![\w.])\d+(?:\.\d+)?", words)]
+    det = data["diagnosis_details"]
+    swap = next(
+        p
+        for p in det["permutations"]
+        if p["saddle_held"] and p["active_n"] == 90.0 and p["passive_n"] == 65.0
+    )
+    expected = [
+        abs(math.degrees(det["model_twist_rad"])),
+        abs(math.degrees(det["table2_twist_rad"]["simulation"])),
+        1000 * data["formulations"]["general"]["table2"]["simulation"]["as_read"]["mean_m"],
+        1000 * swap["simulation_mean_m"],
+        data["symmetric_floor"]["simulation"]["mean_mm"],
+    ]
+    assert found == [round(v) for v in expected]
+    # the turns' directions as seen from above (right-handed about +z: positive anticlockwise)
+    model_turn, table_turn = re.findall(r"° (\w+)", words)
+    assert model_turn == ("anticlockwise" if det["model_twist_rad"] > 0 else "clockwise")
+    assert table_turn == (
+        "anticlockwise" if det["table2_twist_rad"]["simulation"] > 0 else "clockwise"
+    )
+    # with Table 1's tensions the plate turns the other way from the table's: the discrepancy
+    assert det["model_twist_rad"] * det["table2_twist_rad"]["simulation"] < 0
+    # without the swapped tensions' equilibrium, the best ratio, in as few words
+    swap["converged"] = False
+    other = text.conclusion(data)
+    assert len(other.split()) <= text.CONCLUSION_MAX_WORDS and "Swapping" not in other
+    assert f"ratio of {data['diagnosis']['best']['simulation']['ratio']:.2f}" in other
 
 
 def test_symmetric_floor_pinned(report):

@@ -70,6 +70,8 @@ def render(r: dict) -> str:
     L += [
         "# The paper's reference case",
         "",
+        f"**In short.** {conclusion(r)}",
+        "",
         "Yeshmukhametov & Koganezawa, *Robotics* 2023, 12, 56: the triangular two-stage robot of "
         "Section 2, solved by prismgen against the paper's Tables 1-3. Every number below is computed "
         f"by `prismgen reference` from the model and from the data files in `prismgen/data/paper/` "
@@ -88,8 +90,6 @@ def render(r: dict) -> str:
     )
     L += [
         f"**Node error**, used throughout: {STATISTIC}. Any other figure is named for what it is.",
-        "",
-        f"**Conclusion.** {conclusion(r)}",
         "",
     ]
     t2s = g["table2"]["simulation"]["as_read"]
@@ -441,7 +441,7 @@ def _diagnosis(r: dict) -> list[str]:
         f"Table 2 at a ratio of {bs['ratio']:.3f} (simulation column, mean {_mmv(bs['mean_mm'])} mm) "
         f"and {be['ratio']:.3f} (experiment, mean {_mmv(be['mean_mm'])} mm).",
     )
-    L += [conclusion(r), ""]
+    L += [diagnosis_sentence(r), ""]
     L += [
         "The ratio is the passive over the active tension. Two scans, tension-driven with the saddle "
         "held at l_s: the passive tension with the actives at Table 1's 65 N, and the active tension "
@@ -741,14 +741,21 @@ def motion_statistic(run: dict) -> dict:
     }
 
 
-def conclusion(r: dict) -> str:
-    """The diagnosis in one sentence, from the numbers."""
-    d = r["diagnosis"]
+CONCLUSION_MAX_WORDS = 40
+
+
+def _turn(rad: float) -> str:
+    """A rotation about +z as seen from above: '22° clockwise'."""
+    deg = math.degrees(rad)
+    return f"{abs(deg):.0f}° {'anticlockwise' if deg > 0 else 'clockwise'}"
+
+
+def swapped_tensions(r: dict) -> dict | None:
+    """The permutation that gives the actives Table 1's passive value and the passives its
+    active value (saddle held at l_s), if the diagnosis ran it."""
     det = r["diagnosis_details"]
-    bs, be = d["best"]["simulation"], d["best"]["experiment"]
-    fl = r["symmetric_floor"]
     s_a, s_p = det["scans"]["passive"]["held_n"], det["scans"]["active"]["held_n"]
-    swap = next(
+    return next(
         (
             p
             for p in det["permutations"]
@@ -756,6 +763,39 @@ def conclusion(r: dict) -> str:
         ),
         None,
     )
+
+
+def conclusion(r: dict) -> str:
+    """The report for a reader in a hurry: at most CONCLUSION_MAX_WORDS plain words, every
+    number from the report (Table 2's simulation column, n1b as read): the plate's turn
+    with Table 1's tensions against the table's, the mean node distance, what comes close
+    (the swapped tensions, else the best tension ratio) and the symmetric floor."""
+    det = r["diagnosis_details"]
+    t1 = r["formulations"]["general"]["table2"]["simulation"]["as_read"]["mean_m"]
+    swap = swapped_tensions(r)
+    text = (
+        f"Seen from above, Table 1's tensions turn the model's plate "
+        f"{_turn(det['model_twist_rad'])}, Table 2's simulated plate "
+        f"{_turn(det['table2_twist_rad']['simulation'])}: mean node distance {1000 * t1:.0f} mm. "
+    )
+    if swap and swap["converged"] and swap["simulation_mean_m"] < t1:
+        text += (
+            f"Swapping active and passive tensions gives {1000 * swap['simulation_mean_m']:.0f} mm"
+        )
+    else:
+        b = r["diagnosis"]["best"]["simulation"]
+        text += f"A passive/active tension ratio of {b['ratio']:.2f} gives {b['mean_mm']:.0f} mm"
+    floor = r["symmetric_floor"]["simulation"]["mean_mm"]
+    return text + f"; Table 2's own asymmetry accounts for {floor:.0f} mm."
+
+
+def diagnosis_sentence(r: dict) -> str:
+    """The diagnosis in one sentence, from the numbers (the diagnosis section's lead)."""
+    d = r["diagnosis"]
+    det = r["diagnosis_details"]
+    bs, be = d["best"]["simulation"], d["best"]["experiment"]
+    fl = r["symmetric_floor"]
+    swap = swapped_tensions(r)
     text = (
         f"Table 2 is what this model gives for a passive/active tension ratio near "
         f"{bs['ratio']:.2f} (simulation column, mean {bs['mean_mm']:.1f} mm) or "
