@@ -9,8 +9,9 @@ name: paper_triangular_2stage
 metadata:
   source: "Yeshmukhametov & Koganezawa, Robotics 2023, 12, 56: Figure 3, Eqs. 3-23, Table 1"
   notes: >-
-    Passive wires are modelled as constant 90 N tensions as in the paper (Section 3.2);
-    switch them to springs with --set p1.law=spring p1.rest_length=... (k_p = 1800 N/m).
+    The cables' laws are the paper's model (Section 3.2: constant 65 N and 90 N tensions);
+    the file's actuation is the rig's (actives held at their lengths there, passives springs
+    of k_p = 1800 N/m); --actuation tension solves the paper's model.
     The saddle length l_s is not printed in the paper; 1.758 m is the saddle route length of
     Table 2's simulated posture (n1b read as x = -135 mm); see docs/reference.md.
 gravity: [0.0, 0.0, -9.80665]
@@ -51,6 +52,11 @@ cables:
     length: 1.758
     kind: saddle
 inputs: [a1.tension, a2.tension, a3.tension]
+# How the robot is driven: as the rig drives it (servos hold the active wires' lengths, the
+# passive wires are springs of k_p = 1800 N/m), at the posture of the tensions above. The
+# paper's own model, every wire tension-controlled (Section 3.2, Table 2's simulation), is
+# --actuation tension; the reference report uses both.
+actuation: rig
 initial_guess:
   coordinates:
     plate.z: 1.6

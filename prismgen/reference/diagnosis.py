@@ -634,6 +634,7 @@ def wiring_variants(topology: Topology) -> list[tuple[str, Topology]]:
             cables=tuple(cables),
             source_sha256=None,
             source_path=None,
+            actuation="tension",  # the paper's model, as Table 2's simulation column
         )
         out.append((tag, topo))
     return out
@@ -662,7 +663,7 @@ def wiring_study(
     out = []
     for tag, topo in wiring_variants(base_robot.topology):
         t0, c0 = time.perf_counter(), time.process_time()
-        robot = Robot.from_topology(topo)  # generated once, then loaded from the cache
+        robot = Robot.from_topology(topo, actuation="tension")  # generated once, then cached
         t1, c1 = time.perf_counter(), time.process_time()
         robot.options = dataclasses.replace(robot.options, max_evaluations=WIRING_EVALUATIONS)
         p = robot.input_vector()

@@ -17,7 +17,7 @@ import numpy as np
 
 from prismgen.errors import SolverInputError
 from prismgen.model.overrides import actuation_laws, classify_overrides, with_overrides
-from prismgen.model.quantities import CABLE_QUANTITIES, checked_value
+from prismgen.model.quantities import LAW_FIELDS, LAW_WORDS, checked_value
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.model.topology import Topology
 from prismgen.statics import solver as S
@@ -112,6 +112,20 @@ def effective_topology(
                     ref = reference or default_equilibrium(system)
                 cab = cab.with_value("tension", max(ref.cables[c].tension_n, 0.0))
             cables[c] = cab
+    for o in items:  # a value the cable's law does not read would be silently ignored
+        if o.kind == "cable" and o.field not in LAW_FIELDS[cables[o.name].law]:
+            law = cables[o.name].law
+            wanted = " and ".join(f"{o.name}.{q}" for q in LAW_FIELDS[law])
+            raise SolverInputError(
+                f"--set {o.key}: cable {o.name} is {LAW_WORDS[law]} (law {law}"
+                + (
+                    f", under the {topo.actuation} actuation"
+                    if isinstance(topo.actuation, str) and topo.actuation != "tension"
+                    else ""
+                )
+                + f"), so its {o.field} is not read: give {wanted}, or switch its law "
+                f"(--set {o.name}.law=..., --actuation tension)"
+            )
     return dataclasses.replace(topo, cables=tuple(cables[c.name] for c in topo.cables))
 
 
@@ -233,9 +247,10 @@ def _fast_inputs(
     if not overrides:
         return system.base_inputs.copy()
     p = system.base_inputs.copy()
+    read = system.read_values
     for key, value in overrides.items():
         idx = system.input_index.get(key)
-        if idx is None or key.endswith(".law") or key.rpartition(".")[2] not in CABLE_QUANTITIES:
+        if idx is None or key not in read:  # (a law, another kind, a value not read)
             return False
         p[idx] = checked_value(key, value, key.rpartition(".")[2])
     return p

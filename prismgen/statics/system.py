@@ -19,7 +19,7 @@ from types import ModuleType
 import numpy as np
 
 from prismgen.errors import SolverInputError
-from prismgen.model.quantities import CABLE_QUANTITIES, LAW_INPUT_QUANTITY, LAWS
+from prismgen.model.quantities import CABLE_QUANTITIES, LAW_FIELDS, LAW_INPUT_QUANTITY, LAWS
 from prismgen.model.topology import Topology
 from prismgen.statics.certificate import CertificatePlan
 from prismgen.statics.clearance import bar_collisions
@@ -54,6 +54,12 @@ class System:
     def law_selectors(self) -> np.ndarray:
         """Indices in p of every cable's law selectors (one per law)."""
         return layout_of(self.module).law_selectors
+
+    @functools.cached_property
+    def read_values(self) -> frozenset[str]:
+        """The cable values `CABLE.QUANTITY` the cables' laws read (what a --set may give
+        without switching a law)."""
+        return frozenset(f"{c.name}.{q}" for c in self.topology.cables for q in LAW_FIELDS[c.law])
 
     @functools.cached_property
     def certificate_plan(self) -> CertificatePlan:
