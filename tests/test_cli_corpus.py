@@ -488,6 +488,23 @@ for v, match in (
     ("p1.stiffness", "tension-controlled"),
 ):
     case(f"calibrate-params-{v or 'empty'}", [*CAL, f"--params={v}"], match=match)
+# calibrate --tie: each group among --params, of one quantity, two or more, in one tie only
+PT = "p1.tension,p2.tension,p3.tension"
+for name, params, ties, match in (
+    ("unknown", PT, ["p1.tension,p9.tension"], "no cable, node, bar or plate 'p9'"),
+    ("internal", PT, ["p1.tension,p2.w_tension"], "internal"),
+    ("not-fitted", "p1.tension,p2.tension", [PT], "'p3.tension' is not among the fitted"),
+    ("twice", PT, ["p1.tension,p2.tension", "p2.tension,p3.tension"], "already tied"),
+    ("one", PT, ["p1.tension"], "at least two"),
+    ("repeated", PT, ["p1.tension,p1.tension"], "twice"),
+    ("empty", PT, [""], "empty"),
+    ("units", "p1.tension,s.length", ["p1.tension,s.length"], "one quantity"),
+):
+    case(
+        f"calibrate-tie-{name}",
+        [*CAL, "--params", params, *(f"--tie={t}" for t in ties)],
+        match=match,
+    )
 for name, match in (
     ("nosuch.csv", "no such file"),
     ("sub", "folder"),

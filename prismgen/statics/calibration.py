@@ -51,6 +51,49 @@ def read_nodes_csv(path: str) -> dict[str, np.ndarray]:
     return out
 
 
+def tie_parameters(
+    params: Sequence[str], ties: Sequence[Sequence[str]]
+) -> tuple[list[str], dict[str, list[str]]]:
+    """The fitted parameters and `calibrate`'s `tied` mapping when each group of `ties`
+    shares one value: a group's members are among `params`, of one quantity (the part after
+    the dot, so one unit), at least two, and no parameter is in two groups. A group is
+    fitted as one parameter named by its members joined with '=' (`p1.tension=p2.tension`),
+    where the first of its members stands in `params`."""
+    where: dict[str, int] = {}
+    for k, group in enumerate(ties):
+        members = list(group)
+        label = ",".join(members)
+        if len(members) < 2:
+            raise SolverInputError(f"tie {label!r}: ties at least two parameters to one value")
+        for m in members:
+            if m not in params:
+                raise SolverInputError(
+                    f"tie {label!r}: {m!r} is not among the fitted parameters "
+                    f"({', '.join(params)}); add it to the parameters"
+                )
+            if m in where:
+                first = ",".join(ties[where[m]]) if where[m] != k else label
+                raise SolverInputError(
+                    f"tie {label!r}: {m!r} is already tied (in {first!r}); "
+                    "a parameter is in one tie at most"
+                )
+            where[m] = k
+        fields = {m.rpartition(".")[2] for m in members}
+        if len(fields) > 1:
+            raise SolverInputError(
+                f"tie {label!r}: tied parameters share one value, so they must be one "
+                f"quantity (got {', '.join(sorted(fields))})"
+            )
+    tied = {"=".join(group): list(group) for group in ties}
+    fitted: list[str] = []
+    for name in params:
+        if name not in where:
+            fitted.append(name)
+        elif "=".join(ties[where[name]]) not in fitted:
+            fitted.append("=".join(ties[where[name]]))
+    return fitted, tied
+
+
 @dataclass
 class CalibrationResult:
     """A fit's values with standard errors, correlations and node errors.

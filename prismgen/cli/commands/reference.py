@@ -22,7 +22,7 @@ from prismgen.safeio import (
     output_folder,
     read_csv,
 )
-from prismgen.statics.calibration import calibrate
+from prismgen.statics.calibration import calibrate, tie_parameters
 
 REPORT_FILES = ("report.md", "report.json")
 
@@ -69,6 +69,14 @@ def configure_calibrate(p: argparse.ArgumentParser) -> None:
         metavar="A,B,...",
         help="inputs to fit (required): cable values their law reads (a1.tension in N, "
         "s.length or p1.rest_length in m, p1.stiffness in N/m) or masses (n21.mass, kg)",
+    )
+    p.add_argument(
+        "--tie",
+        action="append",
+        default=[],
+        metavar="A,B,...",
+        help="fit these parameters (of --params, one quantity) as one shared value, e.g. "
+        "--tie p1.tension,p2.tension,p3.tension; repeatable, one group each (default: none)",
     )
     p.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
@@ -118,7 +126,7 @@ def read_measured_csv(path: str) -> dict[str, np.ndarray]:
     return out
 
 
-def check_params(robot: Robot, topo, params: list[str]) -> None:
+def check_params(robot: Robot, topo, params: list[str], what: str = "--params") -> None:
     """Only cable values their law reads and masses can be fitted."""
     for name in params:
         problem = C.input_problem(topo, name)
@@ -127,7 +135,7 @@ def check_params(robot: Robot, topo, params: list[str]) -> None:
         if problem is None and name not in robot.module.INPUT_NAMES:
             problem = f"{name!r} is not an input of the generated model"
         if problem:
-            raise SolverInputError(f"--params: {problem}")
+            raise SolverInputError(f"{what}: {problem}")
 
 
 def check_measured_nodes(
@@ -169,15 +177,25 @@ def cmd_calibrate(args) -> int:
     inputs = [args.file, args.measured]
     out = None if args.json in (None, "-") else C.output_file(args.json, "--json", inputs)
     params = C.names(args.params, "--params")
+    groups = [C.names(text, "--tie") for text in args.tie]
     measured = read_measured_csv(args.measured)
     robot, overrides = load_robot(args)
-    check_params(robot, robot.effective_topology(overrides), params)
-    check_measured_nodes(robot, measured, args.measured, len(params), args.leave_one_out)
+    topology = robot.effective_topology(overrides)
+    check_params(robot, topology, params)
+    for group in groups:
+        check_params(robot, topology, group, "--tie")
+    try:
+        fitted, tied = tie_parameters(params, groups)
+    except SolverInputError as exc:
+        raise SolverInputError(f"--tie: {exc}") from None
+    check_measured_nodes(robot, measured, args.measured, len(fitted), args.leave_one_out)
     start = robot.solve(overrides)
     if not start.converged:
         raise SolverInputError(f"the starting equilibrium did not converge: {start.reason}")
     check_measured(robot, measured, start, args.measured)
-    res = calibrate(robot.system, measured, params, start, leave_one_out=args.leave_one_out)
+    res = calibrate(
+        robot.system, measured, fitted, start, leave_one_out=args.leave_one_out, tied=tied
+    )
     text = json.dumps(res.to_json(), indent=2) + "\n"
     if args.json == "-":
         print(text, end="")
@@ -187,10 +205,11 @@ def cmd_calibrate(args) -> int:
         f"mean node distance {1000 * res.mean_before_m:.2f} -> {1000 * res.mean_after_m:.2f} mm "
         f"(max {1000 * res.max_after_m:.2f} mm)"
     )
-    for k in params:
+    width = max(20, *(len(k) for k in fitted))
+    for k in fitted:
         ident = "" if res.identifiable[k] else "  (not identifiable)"
         print(
-            f"  {k:20s} {res.nominal[k]:12.5g} -> {res.values[k]:12.5g} "
+            f"  {k:{width}s} {res.nominal[k]:12.5g} -> {res.values[k]:12.5g} "
             f"+- {res.standard_errors[k]:.3g}{ident}"
         )
     if out is not None:
