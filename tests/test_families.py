@@ -172,3 +172,29 @@ def test_family_validates_and_round_trips(sides, stages, pattern, bar, radius_fr
     assert dump_topology(loaded) == text
     nodes = t.node_names()
     assert len(nodes) == len(set(nodes))
+
+
+@pytest.mark.parametrize("pattern", ["paper", "snelson"])
+def test_default_radius_follows_the_bar_length(pattern):
+    """No radius given: the default member's shape, scaled to the bar length."""
+    full = _world_nodes(prism(3, 2, pattern))
+    half = _world_nodes(prism(3, 2, pattern, bar_length_m=0.5))
+    assert half.keys() == full.keys()
+    for name, xyz in full.items():
+        assert half[name] == pytest.approx([0.5 * v for v in xyz], abs=1e-9), name
+    assert prism(3, 2, pattern, bar_length_m=0.5) == prism(
+        3, 2, pattern, bar_length_m=0.5, radius_m=0.5 * 0.45 / math.sqrt(3)
+    )
+
+
+def test_new_prism_with_only_a_bar_length(tmp_path, capsys):
+    from prismgen.cli.app import main
+
+    out = tmp_path / "half.yaml"
+    argv = ["new", "prism", "--sides", "3", "--stages", "2", "--bar-length", "0.5"]
+    assert main([*argv, "-o", str(out)]) == 0, capsys.readouterr().err
+    base = next(b for b in load_topology(out).bodies if b.kind == "fixed")
+    radius = math.hypot(*base.nodes["n01"][:2])
+    assert radius == pytest.approx(0.5 * 0.45 / math.sqrt(3), abs=1e-9)
+    assert main(["new", "prism", "--help"]) == 0
+    assert "0.2598 x the bar length" in " ".join(capsys.readouterr().out.split())

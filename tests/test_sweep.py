@@ -72,6 +72,14 @@ def test_designs_are_the_grid_in_order(tmp_path):
     assert [d["pattern"] for d in mixed] == ["paper", "paper", "snelson", "snelson"]
 
 
+def test_default_radius_follows_each_bar_length(tmp_path):
+    text = "family: prism\ngrid: {sides: [3], stages: [1], bar_length: [0.5, 1.0]}\n"
+    ds = sweep.designs(sweep.load_spec(write(tmp_path, "b.yaml", text)))
+    assert [d["radius"] for d in ds] == pytest.approx(
+        [0.5 * families.DEFAULT_RADIUS_M, families.DEFAULT_RADIUS_M]
+    )
+
+
 @pytest.mark.parametrize(
     "text, where",
     [

@@ -23,7 +23,7 @@ from prismgen.formfind.finder import FormFindResult
 from prismgen.model import families
 from prismgen.model.families import (
     ACTIVE_TENSION_N,
-    DEFAULT_RADIUS_M,
+    DEFAULT_BAR_LENGTH_M,
     GEOMETRIC_NOTE,
     PASSIVE_TENSION_N,
     scaled_prestress,
@@ -40,15 +40,18 @@ def prism(
     sides: int,
     stages: int,
     pattern: str = "paper",
-    bar_length_m: float = 1.0,
-    radius_m: float = DEFAULT_RADIUS_M,
+    bar_length_m: float = DEFAULT_BAR_LENGTH_M,
+    radius_m: float | None = None,
     *,
     name: str | None = None,
 ) -> Topology:
     """The prism member with `sides` = P in 3..12 and `stages` = L in 1..6 bar layers, its
     initial guess its form-found equilibrium (`settle`); prismgen.model.families.prism with
-    the same arguments gives the geometric guess it starts from."""
+    the same arguments gives the geometric guess it starts from. `radius_m` None: the
+    default member's shape scaled to the bar length (`families.default_radius`)."""
     topology = families.prism(sides, stages, pattern, bar_length_m, radius_m, name=name)
+    if radius_m is None:
+        radius_m = families.default_radius(bar_length_m)
     res = settle(topology, sides, stages, pattern, float(bar_length_m), float(radius_m))
     topology = res.topology
     notes = topology.metadata["notes"].replace(GEOMETRIC_NOTE, "")

@@ -28,7 +28,9 @@ ACTIVE_TENSION_N = 65.0
 PASSIVE_TENSION_N = 90.0
 SPRING_STIFFNESS_N_PER_M = 1800.0  # snelson: times L (each stage's springs carry the tower above)
 BAR_DIAMETER_M = 0.02
+DEFAULT_BAR_LENGTH_M = 1.0
 DEFAULT_RADIUS_M = 0.45 / math.sqrt(3)  # circumradius of the paper's 450 mm triangle
+RADIUS_PER_BAR_LENGTH = DEFAULT_RADIUS_M / DEFAULT_BAR_LENGTH_M  # the default member's shape
 
 PATTERNS = ("paper", "snelson")
 SIDES_RANGE = (3, 12)
@@ -107,18 +109,28 @@ def _check_args(
             raise PrismgenError(f"{label} must be a positive number of metres, got {value!r}")
 
 
+def default_radius(bar_length_m: float) -> float:
+    """The node circle radius (m) of a member with bars `bar_length_m` long when none is
+    given: the default member's shape scaled, RADIUS_PER_BAR_LENGTH (0.2598) times the bar
+    length (the paper's 0.2598 m for 1 m bars)."""
+    return RADIUS_PER_BAR_LENGTH * float(bar_length_m)
+
+
 def prism(
     sides: int,
     stages: int,
     pattern: str = "paper",
-    bar_length_m: float = 1.0,
-    radius_m: float = DEFAULT_RADIUS_M,
+    bar_length_m: float = DEFAULT_BAR_LENGTH_M,
+    radius_m: float | None = None,
     *,
     name: str | None = None,
 ) -> Topology:
     """A prism robot with `sides` = P in 3..12 and `stages` = L in 1..6 bar layers, with
-    its geometric guess (prismgen.formfind.families.prism form-finds it)."""
-    _check_args(sides, stages, pattern, bar_length_m, radius_m)
+    its geometric guess (prismgen.formfind.families.prism form-finds it). `radius_m` None:
+    `default_radius(bar_length_m)`."""
+    _check_args(sides, stages, pattern, bar_length_m, 1.0 if radius_m is None else radius_m)
+    if radius_m is None:
+        radius_m = default_radius(bar_length_m)
     l, r = float(bar_length_m), float(radius_m)
     if pattern == "paper":
         return _paper(sides, stages, l, r, name or f"paper_p{sides}_l{stages}")

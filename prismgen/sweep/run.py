@@ -158,15 +158,18 @@ def design_id(d: dict) -> str:
 
 def designs(spec: SweepSpec) -> list[dict]:
     """Every combination of the grid, in a fixed order (pattern, sides, stages, bar length,
-    radius, stiffness), each with its design_id."""
+    radius, stiffness), each with its design_id. No radius given: each bar length's
+    `families.default_radius`."""
     g = spec.grid
-    radius = g.radius or [families.DEFAULT_RADIUS_M]
+    radius = g.radius or [None]
     stiffness = g.stiffness or [families.SPRING_STIFFNESS_N_PER_M]
     out, seen = [], set()
     for combo in itertools.product(
         g.pattern or [spec.pattern], g.sides, g.stages, g.bar_length, radius, stiffness
     ):
         d = dict(zip(GRID_KEYS, combo))
+        if d["radius"] is None:
+            d["radius"] = families.default_radius(d["bar_length"])
         d["design_id"] = design_id(d)
         if d["design_id"] not in seen:  # a value listed twice is one design
             seen.add(d["design_id"])

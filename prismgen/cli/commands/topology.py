@@ -9,6 +9,7 @@ from pathlib import Path
 from prismgen.cli import checks as C
 from prismgen.errors import PrismgenError
 from prismgen.formfind.finder import check_posture
+from prismgen.model.families import DEFAULT_BAR_LENGTH_M, DEFAULT_RADIUS_M, RADIUS_PER_BAR_LENGTH
 from prismgen.model.loader import dump_topology, load_topology_text
 from prismgen.model.registry import (
     broken_plugins,
@@ -51,13 +52,16 @@ def configure_new(p: argparse.ArgumentParser) -> None:
         "--bar-length",
         type=LENGTH,
         metavar="M",
-        help="bar length, m, in [0.001, 100] (default: the family's, 1.0 m for prism)",
+        help=f"bar length, m, in [0.001, 100] (default: the family's, "
+        f"{DEFAULT_BAR_LENGTH_M:g} m for prism)",
     )
     p.add_argument(
         "--radius",
         type=LENGTH,
         metavar="M",
-        help="node circle radius, m, in [0.001, 100] (default: the family's, from the bar length)",
+        help=f"node circle radius, m, in [0.001, 100] (default: the family's; for prism "
+        f"{RADIUS_PER_BAR_LENGTH:.4f} x the bar length, {DEFAULT_RADIUS_M:.4f} m for "
+        f"{DEFAULT_BAR_LENGTH_M:g} m bars)",
     )
     p.add_argument("--name", help="topology name written into the file (default: the family's)")
     p.add_argument(
