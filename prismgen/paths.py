@@ -1,8 +1,9 @@
 """Where prismgen's own files are: the shipped data, and the per-user cache.
 
-The repository keeps the shipped topologies, their generated modules and the rig files in
-its top-level `topologies/`, `codegen/` and `hardware/` folders. A wheel carries the same
-folders as `prismgen/data/<name>/` (pyproject.toml maps them there), so that an installed
+The repository keeps the shipped topologies, their generated modules, the rig files and the
+examples in its top-level `topologies/`, `codegen/`, `hardware/` and `examples/` folders. A
+wheel carries the same folders as `prismgen/data/<name>/` (pyproject.toml maps them there), so
+that an installed
 package finds them without a checkout. The package's copy comes first; a checkout (or an
 editable install, which imports the package from the checkout) falls back to the top level.
 """
@@ -16,7 +17,7 @@ from prismgen.errors import PrismgenError
 
 PACKAGE_DIR = Path(__file__).resolve().parent
 CHECKOUT_DIR = PACKAGE_DIR.parent
-SHIPPED = ("topologies", "codegen", "hardware")
+SHIPPED = ("topologies", "codegen", "hardware", "examples")
 CACHE_ENV = "PRISMGEN_CACHE_DIR"
 
 

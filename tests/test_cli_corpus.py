@@ -870,6 +870,7 @@ MY_COMMANDS = (
     "plot",
     "export",
     "sweep",
+    "examples",
 )
 
 

@@ -105,6 +105,11 @@ for formulation in ("general", "paper"):
 rig = load_rig_config(data / "hardware" / "paper_rig.yaml")
 assert rig.topology.resolve() == (data / "topologies" / "paper_triangular_2stage.yaml").resolve()
 assert cli.main(["list"]) == 0
+# the README's lines that read examples/ work after `prismgen examples examples`
+assert cli.main(["examples", "examples"]) == 0
+from prismgen.sweep import run as sweep
+assert len(sweep.designs(sweep.load_spec("examples/sweep_small.yaml"))) == 8
+assert cli.main(["examples", "examples"]) == 2  # refuses to replace them without --force
 sys.exit(cli.main(["solve", "paper_triangular_2stage", "--json", out]))
 """
 
@@ -126,6 +131,7 @@ def test_unpacked_wheel_finds_its_data_from_any_folder(wheel, tmp_path):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "paper_triangular_2stage" in proc.stdout and str(site) in proc.stdout
     assert json.loads(out.read_text())["converged"] is True
+    assert _tree(elsewhere / "examples") == _tree(ROOT / "examples")
     assert not cache.exists(), "the shipped modules were regenerated"
     assert "regenerating" not in proc.stderr
 
