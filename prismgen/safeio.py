@@ -34,6 +34,11 @@ from prismgen.errors import PrismgenError, SolverInputError
 
 MAX_INPUT_BYTES = 16 * 1024 * 1024  # the largest CSV or JSON input read
 MAX_CELL_CHARS = 256  # a number or a name; nothing longer belongs in one cell
+# A time-series CSV's first column (s): `time`, what prismgen writes (motion, simulate); read
+# also as `t` (the rig's trajectories) or `time_s`. `read_csv(first=(TIME_COLUMN, ...))` and
+# the rig's trajectory reader both ask `is_time_column`.
+TIME_COLUMN = "time"
+TIME_ALIASES = ("t", "time_s")
 
 
 class InputFileError(SolverInputError):
@@ -206,6 +211,16 @@ def read_input_text(
     return out
 
 
+def is_time_column(name: str) -> bool:
+    """Whether a header cell names the time column (s): TIME_COLUMN or one of TIME_ALIASES."""
+    return name.strip() in (TIME_COLUMN, *TIME_ALIASES)
+
+
+def time_column_words() -> str:
+    """How a message names the time column: `time` (or t, time_s)."""
+    return f"{TIME_COLUMN} (or {', '.join(TIME_ALIASES)})"
+
+
 @dataclass
 class CsvTable:
     """A CSV file's header and data rows, with each row's line number."""
@@ -246,7 +261,8 @@ def read_csv(
 
     Refused: an empty file, no data rows, an empty or repeated column name, a row with
     a different number of cells than the header, a cell over MAX_CELL_CHARS characters.
-    `first`: the header must start with these names (e.g. ("time",)).
+    `first`: the header must start with these names (e.g. ("time",)); TIME_COLUMN there
+    also matches its aliases (`is_time_column`), and the table's header then says TIME_COLUMN.
     """
     name = os.fspath(path)
     text = read_input_text(name, what, max_bytes)
@@ -280,11 +296,20 @@ def read_csv(
                 f"{what} {name}:{line}: column {h!r} appears twice "
                 f"(columns {header.index(h) + 1} and {k + 1})"
             )
-    if first and header[: len(first)] != list(first):
-        raise InputFileError(
-            f"{what} {name}:{line}: the header must start with {','.join(first)} "
-            f"(got {','.join(header[: len(first)])!r})"
-        )
+    if first:
+        got = [
+            TIME_COLUMN if want == TIME_COLUMN and is_time_column(h) else h
+            for want, h in zip(first, header)
+        ]
+        if got != list(first):
+            words = [time_column_words() if f == TIME_COLUMN else f for f in first]
+            raise InputFileError(
+                f"{what} {name}:{line}: the header must start with {','.join(words)} "
+                f"(got {','.join(header[: len(first)])!r})"
+            )
+        header[: len(first)] = got
+        if len(set(header)) != len(header):
+            raise InputFileError(f"{what} {name}:{line}: two time columns ({','.join(header)})")
     rows = records[1:]
     for ln, row in rows:
         if len(row) != len(header):

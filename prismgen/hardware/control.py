@@ -46,7 +46,7 @@ from prismgen.hardware.errors import (
 )
 from prismgen.hardware.interfaces import MotorBus, MotorState, TensionSample, TensionSensorArray
 from prismgen.model.schema import read_text
-from prismgen.safeio import check_output_path
+from prismgen.safeio import check_output_path, is_time_column, time_column_words
 
 log = logging.getLogger(__name__)
 
@@ -523,15 +523,16 @@ class Trajectory:
                     rows.append((i, next(csv.reader([ln]))))
                 except csv.Error as exc:
                     fail(i, f"not a CSV line: {exc}")
-        if len(rows) < 2 or rows[0][1][0].strip() != "t":
+        if len(rows) < 2 or not is_time_column(rows[0][1][0]):
             fail(
                 rows[0][0] if rows else None,
-                "trajectory CSV needs a header 't,<wire>.angle,...' or 't,<wire>.tension,...' "
+                f"trajectory CSV needs a header 'time,<wire>.angle,...' or "
+                f"'time,<wire>.tension,...' (the time column in s: {time_column_words()}) "
                 "and at least one row",
             )
         hline, header = rows[0][0], [h.strip() for h in rows[0][1]]
         if len(header) < 2:
-            fail(hline, "no wire columns after 't'")
+            fail(hline, f"no wire columns after {header[0]!r}")
         if len(set(header)) != len(header):
             dup = next(h for h in header if header.count(h) > 1)
             fail(hline, f"column {dup!r} appears twice")

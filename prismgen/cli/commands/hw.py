@@ -138,7 +138,8 @@ def configure_hw(hw: argparse.ArgumentParser) -> None:
         "--trajectory",
         required=True,
         metavar="CSV",
-        help="columns t,<wire>.angle (rad, relative to the start) or t,<wire>.tension (N)",
+        help="columns time (s; also read as t or time_s), then <wire>.angle (rad, relative "
+        "to the start) or <wire>.tension (N)",
     )
     p.add_argument("--log", required=True, metavar="CSV", help="output log, one row per cycle")
     p.set_defaults(func=cmd_run)

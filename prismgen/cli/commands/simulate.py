@@ -82,7 +82,8 @@ def configure_simulate(p: argparse.ArgumentParser) -> None:
     mode.add_argument(
         "--inputs",
         metavar="CSV",
-        help="columns: time (s), then inputs: CABLE.tension, CABLE.length or CABLE.rest_length",
+        help="columns: time (s; also read as t or time_s), then inputs: CABLE.tension, "
+        "CABLE.length or CABLE.rest_length",
     )
     p.add_argument(
         "--duration", type=_positive(0, 1e5, "--duration"), metavar="S", help="seconds (--inputs)"
