@@ -152,7 +152,7 @@ CASES = [
         "spool-missing",
         "  spool_radius_m: 0.02",
         "  spool_diameter_m: 0.04",
-        r"radius_m\] required",
+        r"unknown key 'spool_diameter_m'; did you mean 'spool_radius_m' \(required, not given\)",
         11,
     ),
     (
@@ -208,7 +208,15 @@ CASES = [
         "unknown-motor-key",
         "  torque_off_on_close: true",
         "  torque_of_on_close: true",
-        "unknown key 'torque_of_on_close'",
+        "unknown key 'torque_of_on_close'; did you mean 'torque_off_on_close'\\?",
+        None,
+    ),
+    (
+        "misspelt-required-key",
+        "  spool_radius_m: 0.02",
+        "  spool_radus_m: 0.02",
+        r"\[transmission.spool_radus_m\] unknown key 'spool_radus_m'; did you mean "
+        r"'spool_radius_m' \(required, not given\)\?$",
         None,
     ),
     (
@@ -303,6 +311,30 @@ def test_bad_rig_config(case, tmp_path, capsys):
 
 def test_corpus_size():
     assert len(CASES) >= 40
+
+
+def test_every_problem_of_a_rig_config_is_listed(tmp_path, capsys):
+    """Each with its file:line:col and a did-you-mean for an unknown key, in the file's order."""
+    text = base_text().replace("  spool_radius_m: 0.02", "  spool_radus_m: 0.02")
+    text = text.replace("  baudrate: 115200", "  baudrat: 115200")
+    text = text.replace("  rate_hz: 80 ", "  rate_hz: -80 ")
+    path = tmp_path / "rig.yaml"
+    path.write_text(text)
+    lines = text.split("\n")
+
+    def at(fragment: str) -> str:
+        n = next(i for i, ln in enumerate(lines, 1) if fragment in ln)
+        return f"{path}:{n}:"
+
+    assert cli.main(["hw", "ping", "--config", str(path), "--emulate"]) == 2
+    msg = one_line_error(capsys)
+    first = f"prismgen: error: {at('spool_radus_m')}3: [transmission.spool_radus_m] unknown key"
+    assert msg.startswith(first), msg
+    assert "did you mean 'spool_radius_m' (required, not given)? (problem 1 of 3)" in msg
+    assert f"problem 2 of 3: {at('baudrat:')}3: [sensors.baudrat] unknown key 'baudrat'; " in msg
+    assert "did you mean 'baudrate'?" in msg
+    assert f"problem 3 of 3: {at('rate_hz: -80')}" in msg and "[sensors.rate_hz]" in msg
+    assert "more problem" not in msg
 
 
 def test_spool_radius_true_is_not_one_metre(tmp_path):

@@ -56,6 +56,27 @@ def test_validation_errors_are_one_located_line(text, where, msg):
     assert msg in s, s
 
 
+def test_every_problem_is_listed_at_its_place_with_a_did_you_mean():
+    text = "nme: x\nitems: {a: {k: -1}, b: {kk: 2}}\nvalue: [1]\n"
+    with pytest.raises(SchemaError) as info:
+        schema.validate(Outer, schema.parse_yaml(text, "f"))
+    s = str(info.value)
+    assert "\n" not in s
+    # in the file's order; the misspelt required key is said once, where it was written
+    assert s.startswith("f:1:1: [nme] unknown key 'nme'; did you mean 'name' (required, not given)")
+    assert "(problem 1 of 4)" in s
+    assert "problem 2 of 4: f:2:16: [items.a.k] input should be greater than or equal to 0" in s
+    assert "problem 3 of 4: f:2:25: [items.b.kk] unknown key 'kk'; did you mean 'k' (required" in s
+    assert "problem 4 of 4: f:3:1: [value] unknown key 'value'; did you mean 'values'?" in s
+    assert "[name] required" not in s and "[items.b.k] required" not in s
+    assert (info.value.line, info.value.column, info.value.field) == (1, 1, "nme")
+
+
+def test_suggestion():
+    assert schema.suggestion("spool_radus_m", ["spool_radius_m", "gear"]) == "spool_radius_m"
+    assert schema.suggestion("zzz", ["spool_radius_m"]) is None
+
+
 def test_read_text_refuses_what_it_must_not_read(tmp_path):
     fifo = tmp_path / "f.yaml"
     os.mkfifo(fifo)

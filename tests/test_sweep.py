@@ -104,6 +104,18 @@ def test_bad_specs_exit_2_with_the_place(tmp_path, capsys, text, where):
     assert not (tmp_path / "out" / "designs.csv").exists()
 
 
+def test_every_problem_of_a_spec_is_listed_with_a_did_you_mean(tmp_path, capsys):
+    text = "family: prism\ngrid: {sides: [3], stages: [1], bar_lenght: [1.0]}\nworkspce: {}\n"
+    spec = write(tmp_path, "bad.yaml", text)
+    assert cli.main(["sweep", str(spec), "-o", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err
+    assert err.startswith(f"prismgen: error: {spec}:2:33: [grid.bar_lenght] unknown key ")
+    assert "did you mean 'bar_length'? (problem 1 of 2)" in err
+    assert f"problem 2 of 2: {spec}:3:1: [workspce] unknown key 'workspce'; " in err
+    assert "did you mean 'workspace'?" in err
+
+
 def test_output_folder_that_is_a_file_is_refused(tmp_path, capsys):
     spec = write(tmp_path, "s.yaml", SMALL)
     (tmp_path / "taken").write_text("x")

@@ -9,7 +9,6 @@ plain YAML core types and validates the node tree.
 
 from __future__ import annotations
 
-import difflib
 import hashlib
 import logging
 import math
@@ -24,7 +23,7 @@ import yaml
 from prismgen.errors import TopologyError
 from prismgen.model.quantities import INPUT_BOUNDS, LAW_FIELDS
 from prismgen.model.rotations import rotation_xyz
-from prismgen.model.schema import check_size, compose_yaml, read_text
+from prismgen.model.schema import check_size, compose_yaml, read_text, suggestion
 from prismgen.model.topology import (
     CABLE_QUANTITIES,
     DEFAULT_BAR_DIAMETER_M,
@@ -135,8 +134,8 @@ class _Reader:
     ) -> None:
         for name, entry in entries.items():
             if name not in allowed:
-                hint = difflib.get_close_matches(name, allowed, n=1)
-                extra = f"; did you mean {hint[0]!r}?" if hint else ""
+                hint = suggestion(name, allowed)
+                extra = f"; did you mean {hint!r}?" if hint else ""
                 known = ", ".join(allowed)
                 raise self.err(
                     f"unknown key {name!r}{extra} (allowed: {known})", entry.key, _join(field, name)
@@ -820,8 +819,8 @@ def _check(p: _Parsed, r: _Reader) -> Topology:  # noqa: C901 - one linear list 
 
 
 def _suggest(name: str, options: Any) -> str:
-    hint = difflib.get_close_matches(name, sorted(options), n=1)
-    return f" (did you mean {hint[0]!r}?)" if hint else ""
+    hint = suggestion(name, sorted(options))
+    return f" (did you mean {hint!r}?)" if hint else ""
 
 
 # ---------------------------------------------------------------------------

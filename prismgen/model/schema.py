@@ -14,6 +14,7 @@ node it came from, so the message reads `file:line:col: [field.path] what is wro
 
 from __future__ import annotations
 
+import difflib
 import os
 import re
 import stat
@@ -335,7 +336,36 @@ def _unwrap(tp: Any) -> Any:
             return tp
 
 
-def _describe(err: dict, model: type[BaseModel]) -> tuple[Loc, str, bool]:
+def suggestion(name: str, options: Any) -> str | None:
+    """The option `name` is probably a misspelling of (difflib's closest match), or None.
+    The one did-you-mean of every user file: topology, rig config, calibration, sweep spec."""
+    if not isinstance(name, str):
+        return None
+    hint = difflib.get_close_matches(name, [str(o) for o in options], n=1)
+    return hint[0] if hint else None
+
+
+def _misspelt(err: dict, model: type[BaseModel], missing: frozenset[Loc]) -> Loc | None:
+    """The location of the key an unknown key probably misspells (a missing required key
+    first), or None (not an unknown key, or nothing close)."""
+    loc = tuple(err["loc"])
+    if err["type"] != "extra_forbidden" or not loc:
+        return None
+    m = _model_at(model, loc[:-1])
+    if m is None:
+        return None
+    names = _names(m)
+    near = suggestion(loc[-1], [n for n in names if loc[:-1] + (n,) in missing])
+    near = near or suggestion(loc[-1], names)
+    return None if near is None else loc[:-1] + (near,)
+
+
+def _describe(
+    err: dict, model: type[BaseModel], missing: frozenset[Loc] = frozenset()
+) -> tuple[Loc, str, bool]:
+    """(where, what is wrong, whether the key is meant) of one pydantic error. An unknown key
+    names the key it is probably a misspelling of; `missing` are the locations of required
+    keys not given (an unknown key that misspells one says so)."""
     loc = tuple(err["loc"])
     kind = err["type"]
     key = False
@@ -344,6 +374,10 @@ def _describe(err: dict, model: type[BaseModel]) -> tuple[Loc, str, bool]:
         return loc, f"key {err.get('input')!r}: {err['msg'].lower()}", key
     if kind == "extra_forbidden":
         m = _model_at(model, loc[:-1])
+        near = _misspelt(err, model, missing)
+        if near is not None:
+            needed = " (required, not given)" if near in missing else ""
+            return loc, f"unknown key {loc[-1]!r}; did you mean {near[-1]!r}{needed}?", True
         hint = f"; known: {', '.join(_names(m))}" if m else ""
         return loc, f"unknown key {loc[-1]!r}{hint}", True
     if kind == "missing":
@@ -371,16 +405,49 @@ def validate(
     error: type[SchemaError] = SchemaError,
     context: Mapping[str, Any] | None = None,
 ) -> M:
-    """model.model_validate(doc.data); the first error becomes a SchemaError at its node."""
+    """model.model_validate(doc.data); its errors become one SchemaError at the first one's
+    node whose message lists every problem, each with its file:line:col and field path
+    (`problems`)."""
     data = {} if doc.data is None else doc.data
     try:
         return model.model_validate(data, context=dict(context or {}))
     except ValidationError as exc:
-        errs = exc.errors(include_url=False)
-        loc, msg, key = _describe(errs[0], model)
-        if len(errs) > 1:
-            msg += f" (and {len(errs) - 1} more problem{'s' if len(errs) > 2 else ''})"
-        raise doc.error(loc, msg, error, key=key) from None
+        found = problems(model, doc, exc, error)
+        first = found[0]
+        if len(found) > 1:
+            n = len(found)
+            rest = "".join(f"; problem {k} of {n}: {e}" for k, e in enumerate(found[1:], 2))
+            first = error(
+                f"{first.message} (problem 1 of {n}){rest}",
+                first.path,
+                first.line,
+                first.column,
+                first.field,
+            )
+        raise first from None
+
+
+def problems(
+    model: type[BaseModel],
+    doc: Located,
+    exc: ValidationError,
+    error: type[SchemaError] = SchemaError,
+) -> list[SchemaError]:
+    """Every problem of a failed validation, in the file's order, each at its node: an
+    unknown key with its did-you-mean; a required key that an unknown key misspells is
+    said there, not again as missing."""
+    errs = exc.errors(include_url=False)
+    missing = frozenset(tuple(e["loc"]) for e in errs if e["type"] == "missing")
+    described = [_describe(e, model, missing) for e in errs]
+    meant = {_misspelt(e, model, missing) for e in errs} & missing
+    out, seen = [], set()
+    for (loc, msg, key), e in zip(described, errs):
+        if e["type"] == "missing" and loc in meant or (loc, msg) in seen:
+            continue
+        seen.add((loc, msg))
+        out.append(doc.error(loc, msg, error, key=key))
+    order = {id(e): k for k, e in enumerate(out)}
+    return sorted(out, key=lambda e: (e.line or 0, e.column or 0, order[id(e)]))
 
 
 def load_model(
@@ -404,6 +471,8 @@ __all__ = [
     "load_model",
     "load_yaml",
     "parse_yaml",
+    "problems",
     "read_text",
+    "suggestion",
     "validate",
 ]
