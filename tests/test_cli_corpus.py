@@ -922,6 +922,27 @@ def test_every_option_has_help_with_a_default():
     assert not missing, missing
 
 
+def test_no_developer_notes_in_help():
+    """What a user reads (descriptions, option help, epilogs of every command and hw
+    subcommand) says what a command does, not where its code lives."""
+    import re
+
+    def texts(p, path):
+        yield path, p.description or ""
+        yield path, p.epilog or ""
+        for action in p._actions:
+            yield f"{path} {'/'.join(action.option_strings) or action.dest}", action.help or ""
+            if isinstance(action.choices, dict):
+                for name, child in action.choices.items():
+                    yield from texts(child, f"{path} {name}")
+                for choice in getattr(action, "_choices_actions", []):
+                    yield f"{path} {choice.dest}", choice.help or ""
+
+    note = re.compile(r"prismgen/(cli|commands)|commands/|\.py\b|configure_|developer|\bTODO\b")
+    found = [(w, t) for w, t in texts(cli.build_parser(), "prismgen") if note.search(t)]
+    assert not found, found
+
+
 def test_help_imports_only_the_parser():
     """`prismgen --help` lists every command from the table without importing one: no
     numpy, scipy or sympy; a command's own module is imported only when it is chosen."""

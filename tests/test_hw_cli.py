@@ -214,3 +214,42 @@ def test_bad_trajectory(case, rig, tmp_path, capsys):
 
 def test_corpus_size():
     assert len(CASES) + len(TRAJECTORIES) >= 70
+
+
+def test_every_hw_command_and_option_is_described():
+    """Each hw subcommand has a description; each option a help that gives its unit and,
+    when it takes a value and is not required, its default."""
+    import argparse
+
+    parser = cli.build_parser(("hw",))
+    hw = next(a for a in parser._actions if a.dest == "command").choices["hw"]
+    sub = next(a for a in hw._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(sub.choices) == {"ping", "read", "tension", "calibrate", "run"}
+    missing = []
+    for name, p in sub.choices.items():
+        if not (p.description or "").strip():
+            missing.append(f"hw {name}: no description")
+        for action in p._actions:
+            if action.dest == "help":
+                continue
+            text = " ".join((action.help or "").split())
+            if not text:
+                missing.append(f"hw {name} {action.dest}: no help")
+            elif action.option_strings and not action.required and "default" not in text:
+                if "required" not in text:
+                    missing.append(f"hw {name} {'/'.join(action.option_strings)}: no default")
+    assert not missing, missing
+    units = {
+        ("read", "--samples"): ("1..100000", "80 Hz", "(default: 10)"),
+        ("calibrate", "--samples"): ("1..100000", "(default: 50)"),
+        ("tension", "--tolerance"): ("(0, 1000] N", "control.tolerance_n", "1 N"),
+        ("tension", "--target"): (" N,", "limits"),
+        ("tension", "--ik"): (" m",),
+        ("calibrate", "--loads"): (" N",),
+        ("run", "--trajectory"): ("(s;", "(rad", "(N)"),
+    }
+    for (name, option), words in units.items():
+        action = next(a for a in sub.choices[name]._actions if option in a.option_strings)
+        text = " ".join(action.help.split())
+        for word in words:
+            assert word in text, (name, option, word, text)

@@ -76,72 +76,156 @@ _tolerance.__name__ = "tolerance"
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
-        "--config", required=True, metavar="FILE", help="rig YAML, e.g. hardware/paper_rig.yaml"
+        "--config",
+        required=True,
+        metavar="FILE",
+        help="rig YAML file: motors, sensors, limits, control (required; the paper's rig: "
+        "hardware/paper_rig.yaml)",
     )
     p.add_argument(
         "--emulate",
         action="store_true",
-        help="start the servo and sensor emulators and the simulated rig instead of hardware",
+        help="start the servo and sensor emulators and the simulated rig instead of the "
+        "hardware (default: the real rig on the config's ports)",
     )
+
+
+SAMPLES_HELP = (
+    "tension samples averaged per reading, an integer in 1..{max} (at the sensors' "
+    "sensors.rate_hz, 80 Hz on the paper rig) (default: {default})"
+)
 
 
 def configure_hw(hw: argparse.ArgumentParser) -> None:
     """The options of `prismgen hw`."""
     hw.description = (
-        "Rig commands. Exit 0 done, 1 target not reached, 2 bad input, 3 a posture the rig "
-        "cannot hold, 4 a hardware fault or safety stop (torque off)."
+        "Rig commands, on the real rig or its emulation (--emulate). Every input is checked "
+        "before a device opens. Exit 0 done, 1 target not reached, 2 bad input, 3 a posture "
+        "the rig cannot hold, 4 a hardware fault or safety stop (torque off)."
     )
     sub = hw.add_subparsers(dest="hw_command", metavar="HWCOMMAND")
     sub.required = True
     samples = integer(1, MAX_SAMPLES)
 
     p = sub.add_parser("ping", help="ping every motor: wire, id, model number, model, firmware")
+    p.description = (
+        "Ping every motor of the config and print its wire, id, model number, model and "
+        "firmware version. Exit 0 all answered, 2 bad config, 4 a motor did not answer."
+    )
     _common(p)
     p.set_defaults(func=cmd_ping)
 
     p = sub.add_parser("read", help="print motor states and wire tensions")
+    p.description = (
+        "Print every motor's position (rad), velocity (rad/s), current (A) and hardware "
+        "error bits, and every wire's tension (N, the mean of --samples readings). Moves "
+        "nothing. Exit 0 done, 2 bad input, 4 a hardware fault."
+    )
     _common(p)
     p.add_argument(
-        "--samples", type=samples, default=10, metavar="N", help="average N tension samples"
+        "--samples",
+        type=samples,
+        default=10,
+        metavar="N",
+        help=SAMPLES_HELP.format(max=MAX_SAMPLES, default=10),
     )
     p.set_defaults(func=cmd_read)
 
     p = sub.add_parser("tension", help="drive the motors until the active tensions reach targets")
+    p.description = (
+        "Drive the active wires' motors until their tensions are within --tolerance of the "
+        "targets (given, or from the rig model's IK for a plate position), within the "
+        "config's limits. Exit 0 reached, 1 not reached (or no IK posture), 2 bad input, "
+        "3 the IK posture cannot be held, 4 a hardware fault or safety stop."
+    )
     _common(p)
     g = p.add_mutually_exclusive_group(required=True)
-    g.add_argument("--target", action="append", metavar="WIRE=N", help="tension target, repeatable")
+    g.add_argument(
+        "--target",
+        action="append",
+        metavar="WIRE=N",
+        help="tension target of an active wire in N, within the config's limits.tension_min_n"
+        "..tension_max_n, e.g. a1=70; repeatable, each wire once (this or --ik is required)",
+    )
     g.add_argument(
         "--ik",
         metavar="X,Y,Z",
-        help="targets from the rig model's IK for this plate position (m): actives held at "
-        "their lengths, passives as configured (springs)",
+        help="plate position in m, each within +-100 m: targets from the rig model's IK "
+        "(actives held at their lengths, passives as configured, springs) (this or --target "
+        "is required)",
     )
-    p.add_argument("--tolerance", type=_tolerance, metavar="N", help="stop when within this many N")
+    p.add_argument(
+        "--tolerance",
+        type=_tolerance,
+        metavar="N",
+        help=f"stop when every target is within this many N, a number in (0, "
+        f"{MAX_TOLERANCE_N:g}] N (default: the config's control.tolerance_n, 1 N on the "
+        "paper rig)",
+    )
     p.set_defaults(func=cmd_tension)
 
     p = sub.add_parser("calibrate", help="sensor tare / gain, or the paper's posture calibration")
-    p.add_argument("what", choices=("tare", "gain", "posture"))
+    p.description = (
+        "tare: with the wires slack, store each sensor's mean raw counts as its zero; gain: "
+        "fit one sensor's counts to known loads hung on it (--wire, --loads); posture: the "
+        "paper's posture calibration (condition 2, Eq. 1's sums agree), which prints the wire "
+        "lengths there and writes no file. tare and gain write the calibration file "
+        "(--output, else the config's sensors.calibration; with --emulate only --output). "
+        "Exit 0 done, 1 posture not reached, 2 bad input, 4 a hardware fault."
+    )
+    p.add_argument(
+        "what",
+        choices=("tare", "gain", "posture"),
+        help="tare (zero offsets), gain (counts per N of one sensor) or posture",
+    )
     _common(p)
-    p.add_argument("--samples", type=samples, default=50, metavar="N", help="samples per reading")
-    p.add_argument("--wire", help="gain: the sensor being calibrated")
-    p.add_argument("--loads", metavar="N,N,...", help="gain: known loads in N, e.g. 0,49.03,98.07")
+    p.add_argument(
+        "--samples",
+        type=samples,
+        default=50,
+        metavar="N",
+        help=SAMPLES_HELP.format(max=MAX_SAMPLES, default=50),
+    )
+    p.add_argument(
+        "--wire",
+        help="gain: the wire whose sensor is calibrated, e.g. p2 (required for gain; "
+        "default: none)",
+    )
+    p.add_argument(
+        "--loads",
+        metavar="N,N,...",
+        help=f"gain: the known loads hung on it in N, each in [0, {MAX_LOAD_N:g}] N, at least "
+        "one positive, e.g. 0,49.03,98.07 (required for gain; default: none)",
+    )
     p.add_argument(
         "--output",
         metavar="FILE",
-        help="calibration file to write (default: the config's; with --emulate: none)",
+        help="calibration file to write (default: the config's sensors.calibration; with "
+        "--emulate: none)",
     )
     p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser("run", help="follow a trajectory CSV, logging every cycle to CSV")
+    p.description = (
+        "Follow a trajectory of motor angles or active tensions at the config's "
+        "control.rate_hz, logging every cycle (time, commands, motor states, all tensions) "
+        "to --log as it goes; a stop adds a last row naming why. Exit 0 done, 1 a tension "
+        "could not be tracked, 2 bad input, 4 a hardware fault or safety stop."
+    )
     _common(p)
     p.add_argument(
         "--trajectory",
         required=True,
         metavar="CSV",
         help="columns time (s; also read as t or time_s), then <wire>.angle (rad, relative "
-        "to the start) or <wire>.tension (N)",
+        "to the start) or <wire>.tension (N) (required)",
     )
-    p.add_argument("--log", required=True, metavar="CSV", help="output log, one row per cycle")
+    p.add_argument(
+        "--log",
+        required=True,
+        metavar="CSV",
+        help="log to write, one row per cycle, SI units (rad, rad/s, A, N, s) (required)",
+    )
     p.set_defaults(func=cmd_run)
 
 
