@@ -253,3 +253,22 @@ def test_every_hw_command_and_option_is_described():
         text = " ".join(action.help.split())
         for word in words:
             assert word in text, (name, option, word, text)
+
+
+def test_emulated_run_logs_the_commanded_velocity(tmp_path, capsys):
+    """`hw run --emulate` of a 0.05 rad/s ramp logs about 0.05 rad/s for every motor (not
+    bursts at the emulated servos' 6 rad/s speed limit)."""
+    import csv
+
+    rows = ["time,a1.angle,a2.angle,a3.angle"]
+    rows += [f"{k * 0.05:.2f},{0.0025 * k},{0.0025 * k},{-0.0025 * k}" for k in range(41)]
+    path = tmp_path / "ramp.csv"
+    path.write_text("\n".join(rows) + "\n")
+    log = tmp_path / "log.csv"
+    argv = ["hw", "run", "--config", str(RIG), "--emulate", "--trajectory", str(path)]
+    assert cli.main([*argv, "--log", str(log)]) == 0, capsys.readouterr().err
+    logged = [r for r in csv.DictReader(log.open()) if r["vel_a1"] and float(r["t"]) > 0.3]
+    assert len(logged) > 20
+    for wire, sign in (("a1", 1), ("a2", 1), ("a3", -1)):
+        v = [sign * float(r[f"vel_{wire}"]) for r in logged]
+        assert max(v) < 0.06 and min(v) > 0.04, (wire, min(v), max(v))

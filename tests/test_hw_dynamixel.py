@@ -13,6 +13,10 @@ pytest.importorskip("serial")
 from prismgen.hardware.config import MotorConfig, MotorWire  # noqa: E402
 from prismgen.hardware.dynamixel import DynamixelBus  # noqa: E402
 from prismgen.hardware.emulators import DynamixelEmulator, ServoSpec  # noqa: E402
+from prismgen.hardware.emulators.dynamixel import (  # noqa: E402
+    VELOCITY_WINDOW_S,
+    EmulatedServo,
+)
 from prismgen.hardware.errors import (  # noqa: E402
     MotorCommError,
     MotorDeviceError,
@@ -93,7 +97,8 @@ def test_sync_write_read_negative_and_stuffed_round_trip(rig):
     assert states["a2"].position_rad == pytest.approx(stuffed, abs=1e-9)
     assert states["a1"].position_rad == pytest.approx(-1.25, abs=rad)
     assert emu.servo(1).get("present_position") < 0
-    assert all(s.velocity_rad_s == 0 for s in states.values())
+    time.sleep(VELOCITY_WINDOW_S)  # the measured velocity: the motion's, over its window
+    assert all(s.velocity_rad_s == 0 for s in bus.read_states().values())
 
 
 def test_motion_is_velocity_limited():
@@ -103,16 +108,47 @@ def test_motion_is_velocity_limited():
         bus.set_torque(True)
         t0 = time.monotonic()
         bus.write_goal_positions({"a1": 1.0, "a2": 0.0, "a3": 0.0})
-        mid = bus.read_states()["a1"]
+        first = bus.read_states()["a1"]
         elapsed = time.monotonic() - t0
         # never faster than 2 rad/s (plus one read's worth of slack)
-        assert mid.position_rad <= 2.0 * (elapsed + 0.05)
+        assert first.position_rad <= 2.0 * (elapsed + 0.05)
+        # mid-move (0.5 s in all), a whole velocity window into it: 2 rad/s measured
+        time.sleep(max(0.0, t0 + VELOCITY_WINDOW_S + 0.08 - time.monotonic()))
+        mid = bus.read_states()["a1"]
+        assert mid.position_rad < 1.0
         assert mid.velocity_rad_s == pytest.approx(2.0, rel=0.01)
         wait_until_reached(bus, {"a1": 1.0})
         assert time.monotonic() - t0 >= 0.45
     finally:
         bus.close()
         emu.stop()
+
+
+def test_a_stepped_slow_motion_reads_its_own_velocity_not_the_bursts():
+    """A goal stepped every 50 ms along a 0.05 rad/s ramp is reached each time in a burst
+    at the 6 rad/s speed limit; Present Velocity reads 0.05 rad/s, whatever the phase and
+    jitter of the reads (it read 6 rad/s in the bursts before)."""
+    import random
+
+    clock = [0.0]
+    servo = EmulatedServo(ServoSpec(1), clock=lambda: clock[0])
+    t = servo.table
+    servo._put("move_velocity", t["move_velocity"].from_si(6.0))
+    servo._put("torque_enable", 1)
+    rng = random.Random(1)
+    rate, period, readings = 0.05, 0.05, []
+    for k in range(1, 61):
+        clock[0] = k * period + rng.uniform(-0.004, 0.004)  # the controller's jitter
+        servo.advance()  # as a WRITE does, up to now with the old goal
+        servo._put("goal_position", int(round(rate * k * period / t.rad_per_pulse)))
+        clock[0] += rng.uniform(0.0002, 0.03)  # a read, at any phase of the cycle
+        servo.advance()
+        v = t["present_velocity"].to_si(servo.get("present_velocity"))
+        if clock[0] > VELOCITY_WINDOW_S + period:
+            readings.append(v)
+    assert min(readings) == pytest.approx(rate, rel=0.1)
+    assert max(readings) == pytest.approx(rate, rel=0.1)
+    assert sum(readings) / len(readings) == pytest.approx(rate, rel=0.02)
 
 
 def test_newer_tables_and_device_errors():

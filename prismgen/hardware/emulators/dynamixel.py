@@ -6,7 +6,11 @@ SYNC_WRITE, BULK_READ and REBOOT (clears a hardware error); anything else is ans
 with the instruction error. Incoming packets are checked with CRC-16 and un-stuffed;
 status packets are byte-stuffed. In position modes the present position moves toward
 the goal no faster than the velocity limit (or the move-velocity register when that is
-lower and non-zero); it is advanced from elapsed time on every access.
+lower and non-zero); it is advanced from elapsed time on every access. Present Velocity is
+what the servo measures, its position differentiated over the last VELOCITY_WINDOW_S (a
+filtered encoder velocity, as a real servo's): a goal stepped every control cycle is reached
+in a short burst at the speed limit, and the reading is the motion's velocity, not the
+burst's.
 
 Fault injection (`DynamixelEmulator.faults`): corrupted CRC, dropped bytes, no response
 (timeout), a hardware-error bit, and a disconnected port (`disconnect()`).
@@ -14,6 +18,8 @@ Fault injection (`DynamixelEmulator.faults`): corrupted CRC, dropped bytes, no r
 
 from __future__ import annotations
 
+import collections
+import itertools
 import logging
 import math
 import threading
@@ -33,6 +39,10 @@ from prismgen.hardware.emulators._pty import PtyEndpoint, ThreadedEmulator
 log = logging.getLogger(__name__)
 
 MEMORY_SIZE = 1024
+# Present Velocity is measured over this window (s), a difference of the mean positions of
+# its two halves: exact for a goal stepped at a control rate whose period divides the half
+# (0.1 s: the rigs' 20 Hz, 10, 50, 100 Hz), smooth otherwise.
+VELOCITY_WINDOW_S = 0.2
 
 
 @dataclass
@@ -58,8 +68,13 @@ class EmulatedServo:
         self.mem = bytearray(MEMORY_SIZE)
         self.load_current_a = 0.0  # set by the simulated rig
         self._pos = spec.initial_position_rad / table.rad_per_pulse  # pulses, float
-        self._vel = 0.0  # pulses/s
+        self._vel = 0.0  # pulses/s, the instantaneous speed (Moving)
         self._t = clock()
+        # (time, position in pulses) at every change of speed: the exact path over the
+        # velocity window, piecewise linear
+        self._path: collections.deque[tuple[float, float]] = collections.deque(
+            [(self._t, self._pos)]
+        )
         self._put("model_number", spec.model_number)
         self._put("firmware_version", spec.firmware or table.firmware_default)
         self._put("id", spec.motor_id)
@@ -109,27 +124,62 @@ class EmulatedServo:
 
     def advance(self) -> None:
         now = self.clock()
-        dt = max(0.0, now - self._t)
+        start = self._t
+        dt = max(0.0, now - start)
         self._t = now
         if self.get("torque_enable"):
             goal = float(self.get("goal_position"))
             err = goal - self._pos
-            step = self._speed_limit() * dt
+            speed = self._speed_limit()
+            step = speed * dt
             if abs(err) <= step:
+                if err and speed > 0:  # reached before now: the path stops there
+                    self._path.append((start + abs(err) / speed, goal))
                 self._pos = goal
                 self._vel = 0.0
             else:
                 self._pos += math.copysign(step, err)
-                self._vel = math.copysign(self._speed_limit(), err)
+                self._vel = math.copysign(speed, err)
         else:
             self._vel = 0.0
+        self._path.append((now, self._pos))
+        while len(self._path) > 2 and self._path[1][0] <= now - VELOCITY_WINDOW_S:
+            self._path.popleft()
         self._refresh()
+
+    def measured_velocity(self) -> float:
+        """Pulses/s, what Present Velocity reads: the mean position over the last half of
+        VELOCITY_WINDOW_S less that over the half before, over half the window (a smoothed
+        derivative; for a goal stepped every control cycle it is the stepping's velocity
+        whatever the phase of the steps, exactly when half the window is whole cycles).
+        Before its path begins the servo was where the path begins."""
+        half = VELOCITY_WINDOW_S / 2
+        now = self._t
+        recent = self._mean_position(now - half, now)
+        earlier = self._mean_position(now - 2 * half, now - half)
+        return (recent - earlier) / half
+
+    def _mean_position(self, a: float, b: float) -> float:
+        """The mean of the piecewise-linear path over [a, b] (pulses)."""
+        path = self._path
+        total = 0.0
+        first_t, first_p = path[0]
+        if a < first_t:
+            total += first_p * (min(b, first_t) - a)
+        for (t0, p0), (t1, p1) in itertools.pairwise(path):
+            lo, hi = max(a, t0), min(b, t1)
+            if hi <= lo:
+                continue
+            slope = (p1 - p0) / (t1 - t0)
+            total += (p0 + slope * ((lo + hi) / 2 - t0)) * (hi - lo)
+        return total / (b - a)
 
     def _refresh(self) -> None:
         t = self.table
         self._put("present_position", int(round(self._pos)))
         self._put(
-            "present_velocity", int(round(self._vel * t.rad_per_pulse / t["present_velocity"].unit))
+            "present_velocity",
+            int(round(self.measured_velocity() * t.rad_per_pulse / t["present_velocity"].unit)),
         )
         cur = self.load_current_a if self.get("torque_enable") else 0.0
         self._put("present_current", t["present_current"].from_si(cur))
