@@ -247,21 +247,33 @@ def test_settle_agrees_with_solve(path):
     assert a["tension_difference_n"] < TENSION_TOL_N, a
 
 
-def test_servo_stiffness_is_the_only_difference_to_a_held_length():
-    """A servo of stiffness kp holding L is a spring: its wire settles at L + T / kp, and a
-    stiffer servo comes closer to the perfectly held equilibrium (in proportion)."""
+@pytest.mark.parametrize("kp", [2e5, 1e6])
+def test_compensated_servos_settle_where_solve_holds_the_lengths(kp):
+    """Each servo's keyframe control is its held length less T / kp (the equilibrium's
+    tension), so MuJoCo settles on the paper robot under the rig's actuation within 1 um and
+    1e-3 N of `solve`'s perfectly held equilibrium, whatever the servo stiffness (without
+    the compensation: 0.32 mm and 0.14 N at kp 1e6 N/m)."""
     robot = Robot.load(PAPER)
-    soft = D.settle_agreement(robot, RIG, MjcfOptions(servo_kp_n_per_m=2e5))
-    stiff = D.settle_agreement(robot, RIG)  # 1e6 N/m
-    assert soft["servos"] == ["a1", "a2", "a3"]
-    ratio = soft["held_node_difference_m"] / stiff["held_node_difference_m"]
-    assert 4.0 < ratio < 6.0, (soft, stiff)
+    options = MjcfOptions(servo_kp_n_per_m=kp)
+    agreement = D.settle_agreement(robot, RIG, options)
+    assert agreement["servos"] == ["a1", "a2", "a3"]
+    assert agreement["settled"], agreement
+    assert agreement["held_node_difference_m"] < 1e-6, agreement
+    assert agreement["held_tension_difference_n"] < 1e-3, agreement
+    held = robot.solve(RIG)
+    tensions = {name: c.tension_n for name, c in held.cables.items()}
     topo = robot.effective_topology(RIG)
-    settled = stiff["settled_result"].cables
-    for name, cm in cable_models(topo, MjcfOptions()).items():
+    settled = agreement["settled_result"].cables
+    for name, cm in cable_models(topo, options, tensions).items():
         if cm.kind == "servo":
-            stretch = settled[name]["length"] - cm.ctrl
-            assert stretch == pytest.approx(settled[name]["tension"] / 1e6, rel=1e-4)
+            assert cm.ctrl == pytest.approx(held.cables[name].length_m - tensions[name] / kp)
+            assert settled[name]["length"] == pytest.approx(held.cables[name].length_m, abs=1e-6)
+    # the exported keyframe carries the compensated controls
+    model = robot_mjcf(robot, held, options, topology=topo)
+    key = model.xml.split('<key name="equilibrium" ctrl="', 1)[1].split('"', 1)[0]
+    ctrl = dict(zip(model.actuators, (float(v) for v in key.split())))
+    for name in ("a1", "a2", "a3"):
+        assert ctrl[name] == pytest.approx(held.cables[name].length_m - tensions[name] / kp)
 
 
 @pytest.mark.parametrize("name", ["paper_triangular_2stage", "snelson_p3", "prism_p3_l1_plate"])

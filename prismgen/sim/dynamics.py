@@ -188,7 +188,13 @@ class Simulation:
             v = float(value)
             if not math.isfinite(v) or v < 0 or (v == 0 and not name.endswith(".tension")):
                 raise SimulationError(f"input {name} = {value!r}: not a usable value")
-            self.data.ctrl[self._actuator[cable]] = v
+            self.data.ctrl[self._actuator[cable]] = v - self._offset(name)
+
+    def _offset(self, name: str) -> float:
+        """Input minus control: a servo's length input is held by a control shorter by the
+        stretch its stiffness gives at the exported tension (CableModel.stretch_m)."""
+        cm = self.mj.cables[name.rpartition(".")[0]]
+        return cm.stretch_m if cm.kind == "servo" else 0.0
 
     def perturb_nodes(self, displacement_m: float, rng: np.random.Generator) -> None:
         """Move the joints a small random amount so that the nodes move by about
@@ -301,6 +307,7 @@ class Simulation:
             if low < 0 or (low == 0 and not name.endswith(".tension")):
                 raise SimulationError(f"input {name} reaches {low:g}: not a usable value")
         index = [self._actuator[n.rpartition(".")[0]] for n in names]
+        ctrl -= np.array([self._offset(n) for n in names])
         start = self.time
         frames = [self._frame(start, names)]
         mj_step, model, data = require_mujoco().mj_step, self.model, self.data
@@ -319,7 +326,8 @@ class Simulation:
         return {
             "time": self.time - start,
             "inputs": {
-                n: float(self.data.ctrl[self._actuator[n.rpartition(".")[0]]]) for n in names
+                n: float(self.data.ctrl[self._actuator[n.rpartition(".")[0]]]) + self._offset(n)
+                for n in names
             },
             "nodes": self.nodes(),
             "tensions": self.tensions(),
@@ -353,7 +361,8 @@ def settle_agreement(
         raise SimulationError(
             f"{robot.topology.name}: prismgen's solve did not converge: {held.reason}"
         )
-    springs = servo_springs(topo, options)
+    tensions = {name: c.tension_n for name, c in held.cables.items()}
+    springs = servo_springs(topo, options, tensions=tensions)
     equivalent = held if springs is topo else robot.solve(topology=springs, guess=held)
     if not equivalent.converged:
         raise SimulationError(f"the servo-equivalent solve did not converge: {equivalent.reason}")
@@ -572,6 +581,7 @@ def servo_motion_comparison(
     if not (start.converged and posture.converged):
         raise SimulationError(f"the rig equilibrium did not converge: {posture.reason}")
     zero = {a: start.cables[a].length_m for a in ACTIVE}
+    tensions = {name: c.tension_n for name, c in posture.cables.items()}
 
     def lengths_at(t: float) -> dict[str, float]:
         ang = traj.at(t)
@@ -584,7 +594,9 @@ def servo_motion_comparison(
     equivalent = []
     prev = posture
     for f in frames:
-        springs = servo_springs(topo, options, {a: f["inputs"][f"{a}.length"] for a in ACTIVE})
+        springs = servo_springs(
+            topo, options, {a: f["inputs"][f"{a}.length"] for a in ACTIVE}, tensions
+        )
         res = robot.solve(topology=springs, guess=prev, stability=False)
         equivalent.append(res)
         if res.converged:

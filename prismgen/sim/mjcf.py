@@ -21,7 +21,8 @@ What becomes what (docs/dynamics.md has the reasons):
   `spring` -> tendon stiffness with springlength [0, L0] (slack below L0); an actuated
   spring (its rest length an input) -> a position actuator kp = k, control = L0, pull only;
   `length` -> an actuated (input) cable: a position servo of stiffness `servo_kp`, control =
-  the held length, pull only; a length that is not an input (the paper's saddle): an
+  the held length less the servo's stretch at the posture's tension, L - T / kp (so it pulls
+  T at L: MuJoCo's equilibrium is prismgen's), pull only; a length that is not an input (the paper's saddle): an
   inextensible tendon, a one-sided length limit [0, L];
 - every joint is damped: damping = damping_rate * (the joint's diagonal mass-matrix entry in
   the posture), implicit in the `implicitfast` integrator.
@@ -33,7 +34,6 @@ are set so that the model loads standing in it; keyframe 0, `equilibrium`, adds 
 from __future__ import annotations
 
 import dataclasses
-import logging
 import math
 import sys
 import xml.etree.ElementTree as ET
@@ -105,6 +105,7 @@ class CableModel:
     ctrl: float | None  # the actuator's control in the posture (N or m), None without actuator
     stiffness: float | None = None  # N/m for springs and servos
     rest_length: float | None = None  # m: springs' rest length, servos' and limits' length
+    stretch_m: float = 0.0  # a servo's T / kp at the posture: its control is the length less it
 
 
 @dataclass
@@ -292,9 +293,13 @@ def _cylinder_inertia(mass: float, length: float, diameter: float) -> np.ndarray
 # ----------------------------------------------------------------- cables
 
 
-def cable_models(topology: Topology, options: MjcfOptions) -> dict[str, CableModel]:
+def cable_models(
+    topology: Topology, options: MjcfOptions, tensions: Mapping[str, float] | None = None
+) -> dict[str, CableModel]:
     """Decide each cable's MuJoCo element from its law's realisation (quantities.LAW_TABLE
-    `mjcf`) and whether it is an input."""
+    `mjcf`) and whether it is an input. A servo's control is its held length less its stretch
+    T / kp at the tension `tensions[cable]` (N) of the posture (none without `tensions`), so
+    that it pulls T at the held length."""
     actuated = {item.rpartition(".")[0] for item in topology.inputs}
     out = {}
     for c in topology.cables:
@@ -313,9 +318,9 @@ def cable_models(topology: Topology, options: MjcfOptions) -> dict[str, CableMod
         elif kind == "position":
             (held,) = values
             if c.name in actuated:
-                out[c.name] = CableModel(
-                    c.name, c.law, "servo", held, options.servo_kp_n_per_m, held
-                )
+                kp = options.servo_kp_n_per_m
+                stretch = max(0.0, float((tensions or {}).get(c.name, 0.0))) / kp
+                out[c.name] = CableModel(c.name, c.law, "servo", held - stretch, kp, held, stretch)
             else:
                 out[c.name] = CableModel(c.name, c.law, "inextensible", None, None, held)
         else:
@@ -332,15 +337,18 @@ def build_mjcf(
     coordinates: Mapping[str, float] | None = None,
     options: MjcfOptions | None = None,
     comment: str = "",
+    tensions: Mapping[str, float] | None = None,
 ) -> MjcfModel:
     """The MJCF model of `topology` standing in the posture `nodes` (world positions, m).
 
     `coordinates` (a prismgen result's) give the plates' poses; without them the poses are
-    fitted to the plates' nodes. The joint damping needs the mass matrix in the posture,
-    so the model is compiled once without damping first (this imports mujoco).
+    fitted to the plates' nodes. `tensions` (N, the posture's) set the servos' controls to
+    their held lengths less T / kp, so that the model holds the posture (`cable_models`).
+    The joint damping needs the mass matrix in the posture, so the model is compiled once
+    without damping first (this imports mujoco).
     """
     options = options or MjcfOptions()
-    model = _build(topology, nodes, coordinates, options, None, comment)
+    model = _build(topology, nodes, coordinates, options, None, comment, tensions)
     mujoco = require_mujoco()
     compiled = model.compile()
     data = mujoco.MjData(compiled)
@@ -357,7 +365,7 @@ def build_mjcf(
         adr = compiled.jnt_dofadr[j]
         width = 3 if compiled.jnt_type[j] == mujoco.mjtJoint.mjJNT_BALL else 1
         damping[name] = options.damping_rate_per_s * float(diag[adr : adr + width].max())
-    return _build(topology, nodes, coordinates, options, damping, comment)
+    return _build(topology, nodes, coordinates, options, damping, comment, tensions)
 
 
 def _build(
@@ -367,11 +375,12 @@ def _build(
     options: MjcfOptions,
     damping: Mapping[str, float] | None,
     comment: str,
+    tensions: Mapping[str, float] | None = None,
 ) -> MjcfModel:
 
     nodes = complete_nodes(topology, nodes_in)
     notes: list[str] = []
-    cables = cable_models(topology, options)
+    cables = cable_models(topology, options, tensions)
     owner = _tip_owner(topology)
     body_of = topology.body_of_node()
 
@@ -610,7 +619,8 @@ def _build(
     text = [
         f"prismgen topology {topology.name}",
         f"source {topology.source_path or '-'} sha256 {topology.source_sha256 or '-'}",
-        "qpos0 is the exported posture; keyframe 0 (equilibrium) adds the controls",
+        "qpos0 is the exported posture; keyframe 0 (equilibrium) adds the controls "
+        "(a servo's: its held length less T / kp)",
         "controls: " + ", ".join(f"{n} ({cables[n].kind})" for n in names),
     ]
     if comment:
@@ -662,15 +672,17 @@ def servo_springs(
     topology: Topology,
     options: MjcfOptions | None = None,
     lengths: Mapping[str, float] | None = None,
+    tensions: Mapping[str, float] | None = None,
 ) -> Topology:
     """The topology whose prismgen statics are exactly the MuJoCo model's: every servo-held
     length becomes a spring of the servo's stiffness whose rest length is the servo's
-    control (the held length, or `lengths[cable]`): a servo of stiffness kp holding L is
-    such a spring, stretched by T / kp."""
+    control: the held length (or `lengths[cable]`, a commanded one) less the stretch the
+    model's controls compensate, T / kp at `tensions` (none without): a servo of stiffness
+    kp with control c is such a spring, pulling kp (L - c)."""
     out = topology
-    for cm in cable_models(topology, options or MjcfOptions()).values():
+    for cm in cable_models(topology, options or MjcfOptions(), tensions).values():
         if cm.kind == "servo":
-            rest = cm.ctrl if lengths is None else float(lengths[cm.name])
+            rest = cm.ctrl if lengths is None else float(lengths[cm.name]) - cm.stretch_m
             cable = topology.cable(cm.name)
             out = out.replace_cable(
                 dataclasses.replace(
@@ -681,39 +693,31 @@ def servo_springs(
 
 
 def model_equilibrium(robot, topology: Topology, options: MjcfOptions | None = None):
-    """(prismgen's equilibrium of `topology`, the MuJoCo model's equilibrium).
-
-    They differ only where a servo holds a length: the model's servos stretch by T / kp,
-    so its equilibrium is prismgen's of `servo_springs(topology)`, solved from the first.
-    Without servos both are the same result.
+    """(prismgen's equilibrium of `topology`, the MuJoCo model's equilibrium): one result
+    twice. The model exported in it (`robot_mjcf`) compensates its servos' stiffness (a
+    servo's control is the held length less T / kp), so its equilibrium is prismgen's, the
+    lengths held exactly; `servo_springs(topology, options, tensions=...)` is its statics.
     """
     held = robot.solve(topology=topology)
-    springs = servo_springs(topology, options)
-    if springs is topology or not held.converged:
-        return held, held
-    equivalent = robot.solve(topology=springs, guess=held)
-    if not equivalent.converged:  # (a very stiff servo): within T / kp of the held one
-        logging.getLogger(__name__).warning(
-            "the servo-stretched equilibrium did not converge (%s); the model starts in "
-            "the perfectly held one",
-            equivalent.reason,
-        )
-        return held, held
-    return held, equivalent
+    return held, held
 
 
 def robot_mjcf(
     robot, result, options: MjcfOptions | None = None, topology: Topology | None = None
 ) -> MjcfModel:
     """The MJCF model of `robot` (the effective `topology`: the --set laws and values,
-    default the robot's) standing in the posture of the prismgen `result`."""
+    default the robot's) standing in the posture of the prismgen `result`, its servos'
+    controls compensated for their stiffness at the result's tensions (ctrl = L - T / kp)."""
     topo = topology or robot.topology
     note = (
         "posture: prismgen's equilibrium of this model"
         if result.converged
         else f"posture: a prismgen solve that did NOT converge ({result.reason})"
     )
-    return build_mjcf(topo, result.nodes, result.coordinates, options, comment=note)
+    tensions = {name: c.tension_n for name, c in result.cables.items()}
+    return build_mjcf(
+        topo, result.nodes, result.coordinates, options, comment=note, tensions=tensions
+    )
 
 
 def export_mjcf(
