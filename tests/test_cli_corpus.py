@@ -488,6 +488,23 @@ for v, match in (
     ("p1.stiffness", "tension-controlled"),
 ):
     case(f"calibrate-params-{v or 'empty'}", [*CAL, f"--params={v}"], match=match)
+# calibrate --tie: each group among --params, of one quantity, two or more, in one tie only
+PT = "p1.tension,p2.tension,p3.tension"
+for name, params, ties, match in (
+    ("unknown", PT, ["p1.tension,p9.tension"], "no cable, node, bar or plate 'p9'"),
+    ("internal", PT, ["p1.tension,p2.w_tension"], "internal"),
+    ("not-fitted", "p1.tension,p2.tension", [PT], "'p3.tension' is not among the fitted"),
+    ("twice", PT, ["p1.tension,p2.tension", "p2.tension,p3.tension"], "already tied"),
+    ("one", PT, ["p1.tension"], "at least two"),
+    ("repeated", PT, ["p1.tension,p1.tension"], "twice"),
+    ("empty", PT, [""], "empty"),
+    ("units", "p1.tension,s.length", ["p1.tension,s.length"], "one quantity"),
+):
+    case(
+        f"calibrate-tie-{name}",
+        [*CAL, "--params", params, *(f"--tie={t}" for t in ties)],
+        match=match,
+    )
 for name, match in (
     ("nosuch.csv", "no such file"),
     ("sub", "folder"),
@@ -853,6 +870,7 @@ MY_COMMANDS = (
     "plot",
     "export",
     "sweep",
+    "examples",
 )
 
 
@@ -902,6 +920,27 @@ def test_every_option_has_help_with_a_default():
                     continue
                 missing.append(f"{name} {'/'.join(action.option_strings)}: no default in help")
     assert not missing, missing
+
+
+def test_no_developer_notes_in_help():
+    """What a user reads (descriptions, option help, epilogs of every command and hw
+    subcommand) says what a command does, not where its code lives."""
+    import re
+
+    def texts(p, path):
+        yield path, p.description or ""
+        yield path, p.epilog or ""
+        for action in p._actions:
+            yield f"{path} {'/'.join(action.option_strings) or action.dest}", action.help or ""
+            if isinstance(action.choices, dict):
+                for name, child in action.choices.items():
+                    yield from texts(child, f"{path} {name}")
+                for choice in getattr(action, "_choices_actions", []):
+                    yield f"{path} {choice.dest}", choice.help or ""
+
+    note = re.compile(r"prismgen/(cli|commands)|commands/|\.py\b|configure_|developer|\bTODO\b")
+    found = [(w, t) for w, t in texts(cli.build_parser(), "prismgen") if note.search(t)]
+    assert not found, found
 
 
 def test_help_imports_only_the_parser():

@@ -214,3 +214,61 @@ def test_bad_trajectory(case, rig, tmp_path, capsys):
 
 def test_corpus_size():
     assert len(CASES) + len(TRAJECTORIES) >= 70
+
+
+def test_every_hw_command_and_option_is_described():
+    """Each hw subcommand has a description; each option a help that gives its unit and,
+    when it takes a value and is not required, its default."""
+    import argparse
+
+    parser = cli.build_parser(("hw",))
+    hw = next(a for a in parser._actions if a.dest == "command").choices["hw"]
+    sub = next(a for a in hw._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(sub.choices) == {"ping", "read", "tension", "calibrate", "run"}
+    missing = []
+    for name, p in sub.choices.items():
+        if not (p.description or "").strip():
+            missing.append(f"hw {name}: no description")
+        for action in p._actions:
+            if action.dest == "help":
+                continue
+            text = " ".join((action.help or "").split())
+            if not text:
+                missing.append(f"hw {name} {action.dest}: no help")
+            elif action.option_strings and not action.required and "default" not in text:
+                if "required" not in text:
+                    missing.append(f"hw {name} {'/'.join(action.option_strings)}: no default")
+    assert not missing, missing
+    units = {
+        ("read", "--samples"): ("1..100000", "80 Hz", "(default: 10)"),
+        ("calibrate", "--samples"): ("1..100000", "(default: 50)"),
+        ("tension", "--tolerance"): ("(0, 1000] N", "control.tolerance_n", "1 N"),
+        ("tension", "--target"): (" N,", "limits"),
+        ("tension", "--ik"): (" m",),
+        ("calibrate", "--loads"): (" N",),
+        ("run", "--trajectory"): ("(s;", "(rad", "(N)"),
+    }
+    for (name, option), words in units.items():
+        action = next(a for a in sub.choices[name]._actions if option in a.option_strings)
+        text = " ".join(action.help.split())
+        for word in words:
+            assert word in text, (name, option, word, text)
+
+
+def test_emulated_run_logs_the_commanded_velocity(tmp_path, capsys):
+    """`hw run --emulate` of a 0.05 rad/s ramp logs about 0.05 rad/s for every motor (not
+    bursts at the emulated servos' 6 rad/s speed limit)."""
+    import csv
+
+    rows = ["time,a1.angle,a2.angle,a3.angle"]
+    rows += [f"{k * 0.05:.2f},{0.0025 * k},{0.0025 * k},{-0.0025 * k}" for k in range(41)]
+    path = tmp_path / "ramp.csv"
+    path.write_text("\n".join(rows) + "\n")
+    log = tmp_path / "log.csv"
+    argv = ["hw", "run", "--config", str(RIG), "--emulate", "--trajectory", str(path)]
+    assert cli.main([*argv, "--log", str(log)]) == 0, capsys.readouterr().err
+    logged = [r for r in csv.DictReader(log.open()) if r["vel_a1"] and float(r["t"]) > 0.3]
+    assert len(logged) > 20
+    for wire, sign in (("a1", 1), ("a2", 1), ("a3", -1)):
+        v = [sign * float(r[f"vel_{wire}"]) for r in logged]
+        assert max(v) < 0.06 and min(v) > 0.04, (wire, min(v), max(v))

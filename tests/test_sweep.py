@@ -72,6 +72,14 @@ def test_designs_are_the_grid_in_order(tmp_path):
     assert [d["pattern"] for d in mixed] == ["paper", "paper", "snelson", "snelson"]
 
 
+def test_default_radius_follows_each_bar_length(tmp_path):
+    text = "family: prism\ngrid: {sides: [3], stages: [1], bar_length: [0.5, 1.0]}\n"
+    ds = sweep.designs(sweep.load_spec(write(tmp_path, "b.yaml", text)))
+    assert [d["radius"] for d in ds] == pytest.approx(
+        [0.5 * families.DEFAULT_RADIUS_M, families.DEFAULT_RADIUS_M]
+    )
+
+
 @pytest.mark.parametrize(
     "text, where",
     [
@@ -94,6 +102,18 @@ def test_bad_specs_exit_2_with_the_place(tmp_path, capsys, text, where):
     assert "bad.yaml:" in err and where in err
     assert "Traceback" not in err
     assert not (tmp_path / "out" / "designs.csv").exists()
+
+
+def test_every_problem_of_a_spec_is_listed_with_a_did_you_mean(tmp_path, capsys):
+    text = "family: prism\ngrid: {sides: [3], stages: [1], bar_lenght: [1.0]}\nworkspce: {}\n"
+    spec = write(tmp_path, "bad.yaml", text)
+    assert cli.main(["sweep", str(spec), "-o", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err
+    assert err.startswith(f"prismgen: error: {spec}:2:33: [grid.bar_lenght] unknown key ")
+    assert "did you mean 'bar_length'? (problem 1 of 2)" in err
+    assert f"problem 2 of 2: {spec}:3:1: [workspce] unknown key 'workspce'; " in err
+    assert "did you mean 'workspace'?" in err
 
 
 def test_output_folder_that_is_a_file_is_refused(tmp_path, capsys):
