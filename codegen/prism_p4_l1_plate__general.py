@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'da4c64f0ea14f996570720ef43a698903944f6364d9f76011b0aac8741802
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
+GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
 BODY_SHA256 = '1424e0b5f7d50278b279ac9f93da6fec1d5e5e8678f7d26d87417f9026b3a81e'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p4_l1_plate" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'e617405c53f9619df260964462c5e2543e6b3b0f865d666fb41cd585a7ce1
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
+GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
 BODY_SHA256 = '42d73772bdae67cb924c576b5f40f88112e399274aeb45b0c6cfd6d3fdc9c33f'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p3" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'a6f5898579aacba1126c97bb7728b97cdf0593f94e0170b6801ec2efddf36
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '6d4e4fc76595c32e4813d96dd366c8b29fb546158e2cd41faa38c1878b0a6968'
+GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
 BODY_SHA256 = 'cfa4f09146037114c143a2099fc1f5fe9168cb6fc436d7a643b253ab6652d0c0'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "snelson_p6" (general formulation).

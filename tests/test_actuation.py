@@ -26,6 +26,12 @@ from prismgen.model.overrides import actuation_laws, rig_actuation
 from prismgen.paths import shipped_dir
 
 PAPER = shipped_dir("topologies") / "paper_triangular_2stage.yaml"
+# the paper robot's file without its own `actuation:` line (each test adds one)
+BARE = "".join(
+    line
+    for line in PAPER.read_text().splitlines(keepends=True)
+    if not line.startswith("actuation:")
+)
 
 
 def run(capsys, *argv: str) -> tuple[int, str, str]:
@@ -36,7 +42,8 @@ def run(capsys, *argv: str) -> tuple[int, str, str]:
 
 # ------------------------------------------------------------------------------ format
 def test_actuation_forms_round_trip_and_resolve():
-    text = PAPER.read_text()
+    text = BARE
+    assert "actuation: rig" in PAPER.read_text()  # how the robot is driven
     for extra, laws in (
         ("", {}),
         ("actuation: tension\n", {}),
@@ -62,7 +69,7 @@ def test_actuation_forms_round_trip_and_resolve():
     ],
 )
 def test_actuation_errors_name_the_place(extra, message):
-    text = PAPER.read_text()
+    text = BARE
     line = text.count("\n") + 1
     with pytest.raises(TopologyError) as exc:
         load_topology_text(text + extra, "x.yaml")
@@ -72,8 +79,8 @@ def test_actuation_errors_name_the_place(extra, message):
 
 def test_robot_under_rig_actuation_is_the_rig():
     """The same posture as the file's (values taken from it), held lengths and springs."""
-    tension = Robot.load(PAPER)
-    rig = Robot.load(PAPER, actuation="rig")
+    tension = Robot.load(PAPER, actuation="tension")
+    rig = Robot.load(PAPER)  # the file's own actuation: the rig's
     a, b = tension.solve(), rig.solve()
     assert a.converged and b.converged
     assert {c: s.law for c, s in b.cables.items()} == {
@@ -125,8 +132,7 @@ def test_one_verdict(tmp_path, capsys, sides, stages, pattern):
 
     spec = tmp_path / "spec.yaml"
     spec.write_text(
-        f"family: prism\npattern: {pattern}\n"
-        f"grid: {{sides: [{sides}], stages: [{stages}]}}\n"
+        f"family: prism\npattern: {pattern}\ngrid: {{sides: [{sides}], stages: [{stages}]}}\n"
     )
     code, out, err = run(capsys, "sweep", spec, "-o", tmp_path / "sweep", "--workers", "1",
                          "--quiet", "--no-plots")  # fmt: skip
@@ -169,7 +175,9 @@ def test_unstable_is_not_ok(quad3, capsys):
 
 
 def test_a_failed_solve_reads_as_a_failure(capsys):
-    code, out, err = run(capsys, "solve", PAPER, "--set", "a1.tension=2000")
+    code, out, err = run(
+        capsys, "solve", PAPER, "--actuation", "tension", "--set", "a1.tension=2000"
+    )
     assert code == 1
     head, _, rest = out.partition("last iterate, NOT an equilibrium")
     assert "NOT converged" in head and "at the last iterate:" in head

@@ -691,9 +691,21 @@ case(
 case("reference-out-empty", ["reference", "--out="], match="usable")
 
 
+# commands that take --actuation: the corpus runs the paper robot as the paper models it,
+# tension-controlled (its file's own actuation is the rig's; tests/test_actuation.py)
+ACTUATED = {"solve", "ik", "motion", "plot", "export", "simulate", "calibrate", "formfind"}
+
+
+def paper_model(argv: list[str]) -> list[str]:
+    if len(argv) > 1 and argv[0] in ACTUATED and argv[1] == PAPER and "--actuation" not in argv:
+        return [argv[0], PAPER, "--actuation", "tension", *argv[2:]]
+    return argv
+
+
 def _params():
     out = []
     for id_, argv, code, match, xfail in CASES:
+        argv = paper_model(argv)
         marks = [pytest.mark.xfail(reason=xfail, strict=False)] if xfail else []
         out.append(pytest.param(argv, code, match, id=id_, marks=marks))
     return out
@@ -849,12 +861,13 @@ def test_motion_input_of_a_switched_law_is_accepted(tmp_path, capsys):
     table.write_text("time,a1.length\n0,1.67\n0.1,1.668\n")
     out = tmp_path / "out.csv"
     args = ["motion", PAPER, "--inputs", str(table), "-o", str(out), "--quiet"]
-    assert cli.main(args) == 2
+    assert cli.main([*args, "--actuation", "tension"]) == 2
     assert "tension-controlled" in capsys.readouterr().err
-    rc = cli.main([*args, "--set", "a1.law=length"])
+    rc = cli.main([*args, "--actuation", "tension", "--set", "a1.law=length"])
     assert rc in (0, 1, 3)
     header = out.read_text().splitlines()[0].split(",")
     assert header[:2] == ["time", "a1.length"]
+    assert cli.main(args) in (0, 1, 3)  # the file's own actuation, the rig's, holds a1
 
 
 MY_COMMANDS = (
@@ -884,7 +897,16 @@ def test_exit_3_for_an_infeasible_posture(tmp_path, monkeypatch, capsys):
     for argv, written in (
         (["solve", PAPER, "--json", str(tmp_path / "r.json")], "r.json"),
         (
-            ["motion", PAPER, "--inputs", str(tmp_path / "in.csv"), "-o", str(tmp_path / "m.csv")],
+            [
+                "motion",
+                PAPER,
+                "--actuation",
+                "tension",
+                "--inputs",
+                str(tmp_path / "in.csv"),
+                "-o",
+                str(tmp_path / "m.csv"),
+            ],
             "m.csv",
         ),
         (["plot", PAPER, "-o", str(tmp_path / "p.png")], "p.png"),

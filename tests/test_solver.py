@@ -28,7 +28,9 @@ RIG = {
 
 @pytest.fixture(scope="module")
 def paper():
-    return Robot.load(PAPER)
+    """The paper's model: every wire tension-controlled (the file's own actuation is the
+    rig's; tests/test_actuation.py checks that one)."""
+    return Robot.load(PAPER, actuation="tension")
 
 
 @pytest.fixture(scope="module")
@@ -327,7 +329,7 @@ def test_motion_forward_and_inverse(tmp_path, paper):
         )
     inputs.write_text("\n".join(rows) + "\n")
     out = tmp_path / "out.csv"
-    assert main(["motion", PAPER, "--inputs", str(inputs), "-o", str(out), "--quiet"]) == 0
+    assert main(["motion", PAPER, "--actuation", "tension", "--inputs", str(inputs), "-o", str(out), "--quiet"]) == 0
     lines = out.read_text().splitlines()
     header = lines[0].split(",")
     assert header[:4] == ["time", "a1.tension", "a2.tension", "a3.tension"]
@@ -368,7 +370,7 @@ def test_motion_forward_and_inverse(tmp_path, paper):
 def test_motion_bad_csv_is_a_clear_error(tmp_path, capsys):
     bad = tmp_path / "bad.csv"
     bad.write_text("time,a1.tension\n0,65\n0.1,sixty\n")
-    assert main(["motion", PAPER, "--inputs", str(bad), "-o", str(tmp_path / "o.csv")]) == 2
+    assert main(["motion", PAPER, "--actuation", "tension", "--inputs", str(bad), "-o", str(tmp_path / "o.csv")]) == 2
     assert "bad.csv:3" in capsys.readouterr().err
 
 
@@ -532,13 +534,16 @@ def test_result_has_the_shape_of_scipys_optimize_result(paper, paper_eq):
 
     res = paper_eq
     assert res.success is res.converged is True
-    assert res.status == EXIT_OK and res.message == res.reason and res.nit == res.iterations
+    # the paper's tension-controlled equilibrium is unstable: a posture the robot cannot hold
+    assert res.stability.stable is False and res.status == EXIT_INFEASIBLE
+    assert res.status_allowing(unstable=True) == EXIT_OK
+    assert res.message == res.reason and res.nit == res.iterations
     assert res.nfev >= res.nit > 0
     assert res.certificate.passed and res.stability is not None
     for f in dataclasses.fields(res):
         assert not callable(getattr(res, f.name)) or f.name == "model", f.name
     data = res.to_json()
-    assert data["status"] == EXIT_OK and data["nfev"] == res.nfev
+    assert data["status"] == EXIT_INFEASIBLE and data["nfev"] == res.nfev
     failed = paper.solve({"s.length": 20})
     assert not failed.success and failed.status == EXIT_NOT_CONVERGED
     pushing = dataclasses.replace(res, pushing=["a1"])

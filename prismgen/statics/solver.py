@@ -647,12 +647,15 @@ class EquilibriumResult:
         it can): bars through each other, held cables that would have to push, an unstable
         equilibrium, a singular configuration where a target was asked."""
         why = []
-        pairs = ["-".join(map(str, c.get("pair", ()))) for c in self.collisions]
-        if pairs:
-            shown = ", ".join(pairs[:6]) + (f" and {len(pairs) - 6} more" if len(pairs) > 6 else "")
-            why.append(f"bars collide ({shown})")
-        if self.pushing:
-            why.append(f"cables would have to push ({', '.join(self.pushing)})")
+        if not self.feasible:
+            pairs = ["-".join(map(str, c.get("pair", ()))) for c in self.collisions]
+            if pairs:
+                more = f" and {len(pairs) - 6} more" if len(pairs) > 6 else ""
+                why.append(f"infeasible: bars collide ({', '.join(pairs[:6])}{more})")
+            if self.pushing:
+                why.append(f"infeasible: cables would have to push ({', '.join(self.pushing)})")
+            if not why:
+                why.append("infeasible")
         if not allow_unstable:
             st = self.stability
             if st is not None and not st.stable:

@@ -81,6 +81,7 @@ def configure_calibrate(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
     )
+    C.add_actuation(p)
     p.add_argument(
         "--leave-one-out",
         action="store_true",

@@ -329,7 +329,7 @@ def cmd_ik(args) -> int:
                 raise SolverInputError(f"--free-inputs: {problem}")
     if free is not None and len(free) != n_targets:
         raise SolverInputError(
-            f"{n_targets} targeted coordinates but --free-inputs gives {len(free)} inputs: "
+            f"{n_targets} targeted coordinates but --free-inputs gives {len(free)} free inputs: "
             "the inverse problem needs one free input per target"
         )
     res = robot.ik(
