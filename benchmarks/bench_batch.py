@@ -86,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
     n = 1000 if args.quick else 10000
     repeats = max(1, 3 if args.quick else args.repeats)
 
-    loaded = Robot.load("paper_triangular_2stage")
+    loaded = Robot.load("paper_triangular_2stage", actuation="tension")
     robots = {
         "numpy": Robot(loaded.topology, fast.reference(loaded.module), backend="numpy"),
         "compiled": Robot(loaded.topology, fast.reference(loaded.module), backend="numba"),

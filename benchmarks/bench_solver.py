@@ -141,7 +141,7 @@ def main() -> int:
         f"numpy {np.__version__}  scipy {scipy.__version__}  {platform.machine()}, "
         f"{os.cpu_count()} CPUs{'  (--quick)' if args.quick else ''}"
     )
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")  # the paper's model (the rig: RIG)
     mod = robot.module
     base = robot.solve()
     assert base.converged

@@ -61,7 +61,7 @@ def main() -> int:
     print("-" * len(header))
     failures = 0
     for path in sorted(shipped_topology_paths(), key=lambda p: p.stem):
-        robot = Robot.load(path)
+        robot = Robot.load(path, actuation="tension")
         paper = path.stem == "paper_triangular_2stage"
         over = RIG if paper else {}
         actuation = "rig (held + springs)" if paper else "file's laws"
@@ -90,7 +90,9 @@ def main() -> int:
     )
 
     print()
-    robot = Robot.load(next(p for p in shipped_topology_paths() if p.stem.startswith("paper")))
+    robot = Robot.load(
+        next(p for p in shipped_topology_paths() if p.stem.startswith("paper")), actuation="tension"
+    )
     u = D.instability_directions(robot, options=opts)
     print(
         "paper robot, tension control (the file's laws): unstable eigenvalues "

@@ -51,9 +51,13 @@ def main(argv: list[str] | None = None) -> int:
         f"inputs {', '.join(topo.inputs)} -> {yaml_path}"
     )
 
-    rest = robot.solve()
-    # pull one active wire harder, continuing from the rest posture (like --set a1.tension=70)
-    result = robot.solve(overrides={"a1.tension": 70.0}, guess=rest) if rest.converged else rest
+    rest = robot.solve()  # under the family's actuation, the rig's: servos hold the actives
+    # wind one servo in by 2 mm, continuing from the rest posture (like --set a1.length=...)
+    result = (
+        robot.solve(overrides={"a1.length": rest.cables["a1"].length_m - 0.002}, guess=rest)
+        if rest.converged
+        else rest
+    )
     plate = robot.top_plate()
     print(
         f"solve: {result.reason} in {result.iterations} iterations; "

@@ -44,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
 
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")  # the paper's model: tension inputs
     rest = robot.solve()
     if not rest.converged:
         print(f"no rest equilibrium: {rest.reason}", file=sys.stderr)

@@ -43,7 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
 
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")  # the paper's model: tension inputs
     mod = robot.module
     plate = robot.top_plate()
     rest = robot.solve(stability=False)

@@ -70,7 +70,8 @@ def load(
         return Robot.load(path_or_name, regenerate=regenerate, actuation=actuation)
     if formulation == "paper":
         topology = load_any(str(path_or_name))
-        if actuation_laws(topology, actuation):
+        # the paper's formulation is the tension-controlled model: "file" means it too
+        if actuation != "file" and actuation_laws(topology, actuation):
             raise SolverInputError(
                 f"--actuation {actuation}: the paper's formulation models the robot "
                 "tension-controlled only (its CE1-CE6 fix the laws); use --formulation general"

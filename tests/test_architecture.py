@@ -70,7 +70,7 @@ from prismgen.sim.mjcf import robot_mjcf
 
 path, out = sys.argv[1], sys.argv[2]
 topology = load_topology(path)
-robot = Robot.load(path)
+robot = Robot.load(path, actuation="tension")
 res = robot.solve()
 lengths = {c: res.cables[c].length_m for c in ("p1", "p2", "p3")}
 tensions = {c: res.cables[c].tension_n for c in ("p1", "p2", "p3")}
@@ -83,9 +83,9 @@ for i, dt in enumerate((0.0, 1.0, 2.0, 4.0)):
     batch[i, names.index("a1.tension")] += dt
 xb, conv, _ = robot.solve_batch(batch, res.x)
 single = robot.solve({"a1.tension": float(batch[3, names.index("a1.tension")])}, guess=res)
-ff = formfind(topology)  # under the rig's actuation (actives held): the toy passives stay
+ff = formfind(topology, actuation="rig")  # under the rig's actuation (actives held): the toy passives stay
 ff_topology = ff.topology
-ff_robot = Robot.from_topology(ff_topology)
+ff_robot = Robot.from_topology(ff_topology, actuation="tension")
 ff_res = ff_robot.solve()
 xml = robot_mjcf(robot, res).xml
 json.dump(
@@ -114,14 +114,14 @@ json.dump(
 @pytest.mark.slow
 def test_toy_cable_law_in_one_place(tmp_path):
     # the reference: the same robot with spring passives, solved by this (unmodified) package
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     springs = rig_actuation(robot.topology)
     springs = {k: v for k, v in springs.items() if k.split(".")[0] in PASSIVES}
     spring_topology = robot.effective_topology(springs)
     reference = robot.solve(topology=spring_topology)
     assert reference.converged
     rest = {c: spring_topology.cable(c).rest_length_m for c in PASSIVES}
-    formfound = formfind(spring_topology)
+    formfound = formfind(spring_topology, actuation="rig")
     assert formfound.converged
     stiffness = {c: spring_topology.cable(c).stiffness_n_per_m for c in PASSIVES}
 
@@ -148,7 +148,9 @@ def test_toy_cable_law_in_one_place(tmp_path):
             c = dataclasses.replace(c, law="compliant", tension_n=None)
         cables.append(c)
     text = dump_topology(
-        dataclasses.replace(topology, name="paper_compliant", cables=tuple(cables))
+        dataclasses.replace(
+            topology, name="paper_compliant", cables=tuple(cables), actuation="tension"
+        )
     )
     path = tmp_path / "paper_compliant.yaml"
     path.write_text(text)

@@ -17,7 +17,7 @@ from prismgen.reference import report as reference
 
 @pytest.fixture(scope="module")
 def paper():
-    robot = Robot.load(paperdata.paper_topology_path())
+    robot = Robot.load(paperdata.paper_topology_path(), actuation="tension")
     return robot, robot.solve()
 
 

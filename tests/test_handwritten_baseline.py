@@ -33,7 +33,7 @@ RIG = {
 
 @pytest.fixture(scope="module")
 def robot():
-    return Robot.load(PAPER)
+    return Robot.load(PAPER, actuation="tension")
 
 
 def test_unknowns_are_prismgens_coordinates(robot):

@@ -61,7 +61,9 @@ inputs: [c4.rest_length, c3.length]
 
 
 def _case(path: Path) -> tuple[Robot, dict]:
-    return Robot.load(path), (RIG if path.stem == "paper_triangular_2stage" else {})
+    return Robot.load(path, actuation="tension"), (
+        RIG if path.stem == "paper_triangular_2stage" else {}
+    )
 
 
 def _unit(v):
@@ -136,7 +138,7 @@ def test_export_refuses_motion_and_other_units(tmp_path, capsys):
 
 def test_universal_joint_axes_are_prismgen_coordinates():
     """Hinge values theta_x, theta_y put the tip at root + R_parent Rx Ry (0, 0, +-l)."""
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     res = robot.solve()
     mj = robot_mjcf(robot, res)
     model = mj.compile()
@@ -218,7 +220,7 @@ def test_spring_is_slack_below_its_rest_length_and_never_pushes():
 
 def test_motor_control_is_the_tension():
     """gear -1: control T pulls the tendon with T (the generalized force is -T dL/dq)."""
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     mj = robot_mjcf(robot, robot.solve())
     model = mj.compile()
     data = mujoco.MjData(model)
@@ -253,7 +255,7 @@ def test_compensated_servos_settle_where_solve_holds_the_lengths(kp):
     tension), so MuJoCo settles on the paper robot under the rig's actuation within 1 um and
     1e-3 N of `solve`'s perfectly held equilibrium, whatever the servo stiffness (without
     the compensation: 0.32 mm and 0.14 N at kp 1e6 N/m)."""
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     options = MjcfOptions(servo_kp_n_per_m=kp)
     agreement = D.settle_agreement(robot, RIG, options)
     assert agreement["servos"] == ["a1", "a2", "a3"]
@@ -322,7 +324,7 @@ def test_ball_joints_and_bars_on_bar_tips_settle_where_prismgen_says(variant):
 def test_unstable_equilibrium_leaves_along_the_reported_modes():
     """The paper robot under tension control (the file's own laws) is unstable; released
     from it, MuJoCo moves mostly within the span of the negative-eigenvalue modes."""
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     res = robot.solve()
     assert not res.stability.stable
     r = D.instability_directions(robot, leave_m=2e-3)
@@ -335,7 +337,7 @@ def test_unstable_equilibrium_leaves_along_the_reported_modes():
 
 
 def test_tension_control_does_not_settle_on_the_unstable_equilibrium():
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     sim = D.Simulation.from_robot(robot)
     res = sim.settle(max_time_s=3.0)
     assert not res.converged
@@ -343,7 +345,7 @@ def test_tension_control_does_not_settle_on_the_unstable_equilibrium():
 
 
 def test_contact_when_asked_excludes_bars_that_share_a_node():
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     mj = robot_mjcf(robot, robot.solve(), MjcfOptions(contact=True))
     model = mj.compile()
     data = mujoco.MjData(model)
@@ -377,7 +379,7 @@ def test_simulate_settle_json_has_the_shape_of_solve(tmp_path, capsys):
     assert printed.err == ""  # no progress bar off a terminal
     data = json.loads(out.read_text())
     assert data["converged"] is True
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     held = robot.solve(RIG)
     for node, xyz in data["nodes"].items():
         assert len(xyz) == 3 and np.linalg.norm(np.array(xyz) - held.nodes[node]) < 1e-3
@@ -387,7 +389,7 @@ def test_simulate_settle_json_has_the_shape_of_solve(tmp_path, capsys):
 
 
 def test_simulate_inputs_writes_a_csv_that_follows_the_servo(tmp_path, capsys):
-    robot = Robot.load(PAPER)
+    robot = Robot.load(PAPER, actuation="tension")
     held = robot.solve(RIG)
     length = held.cables["a1"].length_m
     inputs = tmp_path / "in.csv"
@@ -424,7 +426,7 @@ def test_simulate_bad_input_exits_2_with_one_line(extra, needle, tmp_path, capsy
     monkeypatch.chdir(tmp_path)
     (tmp_path / "IN").write_text("time,a1.tension\n0,65\n1,66\n")
     (tmp_path / "BAD").write_text("time,a1.length\n0,1.6\n")  # a1 is tension-controlled
-    assert cli.main(["simulate", PAPER, *extra]) == 2
+    assert cli.main(["simulate", PAPER, "--actuation", "tension", *extra]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("prismgen: error:") and "\n" not in err and needle in err
     assert not (tmp_path / "x.csv").exists()
@@ -474,7 +476,7 @@ def test_natural_frequencies_of_the_rig_show_its_threefold_symmetry():
     """The rig model's lowest modes come in degenerate pairs (the robot's 3-fold symmetry
     makes its E-type modes double); the softest pair is well above the 35 s trajectory's
     0.1 Hz but close enough for inertia to show (docs/dynamics.md)."""
-    f = D.natural_frequencies(Robot.load(PAPER), RIG)
+    f = D.natural_frequencies(Robot.load(PAPER, actuation="tension"), RIG)
     assert f[0] > 0.1
     assert f[1] == pytest.approx(f[0], rel=1e-3)
     assert f[2] > 2 * f[0]

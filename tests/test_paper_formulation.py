@@ -51,7 +51,7 @@ def solved(robot):
 
 @pytest.fixture(scope="module")
 def general(topology):
-    return Robot.from_topology(topology).solve()
+    return Robot.from_topology(topology, actuation="tension").solve()
 
 
 def random_points(robot, n=6, seed=7):
@@ -321,7 +321,9 @@ def test_literal_system(robot, mod, solved):
 
 def test_asymmetric_inputs_agree_with_general_under_its_loads(robot, general, topology):
     """a1 = 70 N: same loads -> same equilibrium; Eq. 15's missing 2.6 N moves it ~4 cm."""
-    gen = Robot.from_topology(topology).solve(overrides={"a1.tension": 70.0}, guess=general)
+    gen = Robot.from_topology(topology, actuation="tension").solve(
+        overrides={"a1.tension": 70.0}, guess=general
+    )
     assert gen.converged
     same = robot.solve(overrides={"a1.tension": 70.0, **PF.GENERAL_LUMPING}, guess=gen)
     assert same.converged

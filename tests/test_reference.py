@@ -263,7 +263,7 @@ def test_motion_table3_analogue_pinned(report):
 
 
 def test_calibration_recovers_known_parameters():
-    robot = Robot.load(paperdata.paper_topology_path())
+    robot = Robot.load(paperdata.paper_topology_path(), actuation="tension")
     base = robot.solve()
     rig = robot.solve(rig_actuation(robot.topology), guess=base)
     truth = {
@@ -290,7 +290,7 @@ def test_calibration_recovers_known_parameters():
 
 def test_calibration_with_a_tied_parameter_recovers_it():
     """Actives fixed (the measured scale): one passive tension for three wires, and l_s."""
-    robot = Robot.load(paperdata.paper_topology_path())
+    robot = Robot.load(paperdata.paper_topology_path(), actuation="tension")
     base = robot.solve()
     truth = {"p1.tension": 55.0, "p2.tension": 55.0, "p3.tension": 55.0, "s.length": 1.74}
     measured = robot.solve(truth, guess=base)

@@ -329,7 +329,22 @@ def test_motion_forward_and_inverse(tmp_path, paper):
         )
     inputs.write_text("\n".join(rows) + "\n")
     out = tmp_path / "out.csv"
-    assert main(["motion", PAPER, "--actuation", "tension", "--inputs", str(inputs), "-o", str(out), "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "motion",
+                PAPER,
+                "--actuation",
+                "tension",
+                "--inputs",
+                str(inputs),
+                "-o",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     lines = out.read_text().splitlines()
     header = lines[0].split(",")
     assert header[:4] == ["time", "a1.tension", "a2.tension", "a3.tension"]
@@ -370,7 +385,21 @@ def test_motion_forward_and_inverse(tmp_path, paper):
 def test_motion_bad_csv_is_a_clear_error(tmp_path, capsys):
     bad = tmp_path / "bad.csv"
     bad.write_text("time,a1.tension\n0,65\n0.1,sixty\n")
-    assert main(["motion", PAPER, "--actuation", "tension", "--inputs", str(bad), "-o", str(tmp_path / "o.csv")]) == 2
+    assert (
+        main(
+            [
+                "motion",
+                PAPER,
+                "--actuation",
+                "tension",
+                "--inputs",
+                str(bad),
+                "-o",
+                str(tmp_path / "o.csv"),
+            ]
+        )
+        == 2
+    )
     assert "bad.csv:3" in capsys.readouterr().err
 
 

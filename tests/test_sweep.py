@@ -51,7 +51,7 @@ OPTIONS = {
     "spec_version": sweep.SPEC_VERSION,
     "prismgen": "x",
     "family": "prism",
-    "actuation": "auto",
+    "actuation": "file",
     "workspace": {"servo_range_m": 0.004, "steps": 3, "max_points": 4096},
 }
 

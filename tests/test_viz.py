@@ -244,11 +244,11 @@ def test_plot_command_posture_and_topology(tmp_path, capsys):
     # with an override: the picture is written whether or not the solve converges (exit 1
     # and a warning when it does not: the picture is then not an equilibrium)
     out = tmp_path / "pulled.png"
-    status = cli("plot", PAPER, "--set", "a1.tension=66", "-o", out)
+    status = cli("plot", PAPER, "--set", "a1.length=1.674", "-o", out)  # a servo 1.3 mm out
     assert status in (0, 1)
     assert_real_image(out)
     assert ("not converge" in capsys.readouterr().err) == (status == 1)
-    assert cli("plot", PAPER, "--set", "a1.tension=lots", "-o", out) == 2
+    assert cli("plot", PAPER, "--set", "a1.length=lots", "-o", out) == 2
     out = tmp_path / "topo.png"
     assert cli("plot", PAPER, "--view", "topology", "-o", out) == 0
     assert_real_image(out)
