@@ -1,9 +1,13 @@
-"""Every command line of the README's "What it does" block runs and exits 0."""
+"""Every command line of the README's "What it does" block runs and exits 0, from an empty
+folder: with this checkout's code (in process), and from a wheel installed with pip."""
 
 from __future__ import annotations
 
+import os
 import re
 import shlex
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -32,9 +36,7 @@ def test_the_readme_block_has_the_commands():
 
 
 def test_every_readme_command_exits_0(tmp_path, monkeypatch, capsys):
-    for name in ("topologies", "examples", "hardware"):
-        (tmp_path / name).symlink_to(ROOT / name)
-    monkeypatch.chdir(tmp_path)
+    monkeypatch.chdir(tmp_path)  # an empty folder: names and `prismgen examples` only
     failures = []
     for command in COMMANDS:  # in order: later lines use what earlier ones wrote
         argv = shlex.split(command)[1:]
@@ -52,3 +54,43 @@ def test_every_readme_command_exits_0(tmp_path, monkeypatch, capsys):
 @pytest.mark.parametrize("name", ["inputs.csv", "targets.csv", "measured_nodes.csv"])
 def test_example_tables_exist(name):
     assert (ROOT / "examples" / name).read_text().count("\n") >= 9
+
+
+@pytest.mark.slow
+def test_every_readme_command_exits_0_from_an_installed_wheel(tmp_path):
+    """The wheel built by hatchling, installed by pip (no dependencies, no index: they are
+    this environment's), each line run by its console script in an empty folder."""
+    builders = pytest.importorskip("hatchling.builders.wheel", reason="needs the test extra")
+    dist = tmp_path / "dist"
+    (wheel,) = builders.WheelBuilder(str(ROOT)).build(directory=str(dist), versions=["standard"])
+    site = tmp_path / "site"
+    subprocess.run(
+        [sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--no-index",
+         "--target", str(site), str(wheel)],
+        check=True, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    work = tmp_path / "work"
+    work.mkdir()
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(site),
+        "PRISMGEN_CACHE_DIR": str(tmp_path / "cache"),
+        "PYTHONDONTWRITEBYTECODE": "1",
+    }
+    where = subprocess.run(
+        [sys.executable, "-c", "import prismgen; print(prismgen.__file__)"],
+        env=env, cwd=work, capture_output=True, text=True, check=True,
+    ).stdout  # fmt: skip
+    assert where.startswith(str(site)), where  # the installed package, not the checkout
+    failures = []
+    for command in COMMANDS:
+        argv = [
+            sys.executable, "-c",
+            "import sys; from prismgen.cli.app import main; sys.exit(main(sys.argv[1:]))",
+            *shlex.split(command)[1:],
+        ]  # fmt: skip
+        done = subprocess.run(argv, env=env, cwd=work, capture_output=True, text=True, timeout=900)
+        if done.returncode != 0:
+            failures.append(f"{command}: exit {done.returncode}: {done.stderr.strip()[-300:]}")
+    assert not failures, "\n".join(failures)
+    assert (work / "examples" / "sweep_small.yaml").is_file()

@@ -21,6 +21,7 @@ from pydantic import BaseModel, Field, PrivateAttr, field_validator, model_valid
 from prismgen.hardware.calibration import Calibration
 from prismgen.hardware.errors import RigConfigError
 from prismgen.model import schema
+from prismgen.paths import shipped_dir
 
 
 def _f(default: float, **bounds) -> Any:
@@ -293,7 +294,19 @@ def rig_config_from_dict(
     return rig_config_from_located(schema.Located(doc, str(path) if path else "<rig config>"), base)
 
 
+def rig_config_path(path_or_name: str | os.PathLike[str]) -> Path:
+    """A rig config file, or the name of a shipped one (`paper_rig`: hardware/paper_rig.yaml
+    of the installed package) when no file of that name exists here."""
+    path = Path(path_or_name)
+    if path.exists() or path.parent != Path(".") or path.suffix:
+        return path
+    shipped = shipped_dir("hardware") / f"{path.name}.yaml"
+    return shipped if shipped.is_file() else path
+
+
 def load_rig_config(path: str | os.PathLike[str]) -> RigConfig:
-    """Read and check a rig config file (RigConfigError, one line, exit 2)."""
+    """Read and check a rig config file, or a shipped one by name (rig_config_path);
+    RigConfigError, one line, exit 2."""
+    path = rig_config_path(path)
     doc = schema.load_yaml(path, "rig config", error=RigConfigError)
-    return rig_config_from_located(doc, Path(path).parent)
+    return rig_config_from_located(doc, path.parent)

@@ -132,13 +132,15 @@ def effective_topology(
 def actuated(system: System, choice: str = "file") -> System:
     """The system driven as `choice` says (model.overrides.actuation_laws): the design's
     cables under the actuation's laws, each switched law's held value (a servo's length, a
-    spring's rest length) from the design's own equilibrium; the system itself when the
-    actuation switches nothing."""
+    spring's rest length) from the design's own equilibrium. Its topology's `actuation` is
+    "tension" (its cables' laws are the actuation's)."""
     laws = actuation_laws(system.topology, choice)
-    if not laws:
+    topo = effective_topology(system, laws) if laws else system.topology
+    # its cables now carry the actuation's laws: as written ("tension"), so that a System
+    # or Robot made from this topology again does not apply an actuation twice
+    if topo.actuation == "tension" and not laws:
         return system
-    topo = effective_topology(system, laws)
-    return System(topo, system.module, options=system.options)
+    return System(dataclasses.replace(topo, actuation="tension"), system.module, system.options)
 
 
 def solve(

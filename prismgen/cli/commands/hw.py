@@ -79,8 +79,8 @@ def _common(p: argparse.ArgumentParser) -> None:
         "--config",
         required=True,
         metavar="FILE",
-        help="rig YAML file: motors, sensors, limits, control (required; the paper's rig: "
-        "hardware/paper_rig.yaml)",
+        help="rig YAML file: motors, sensors, limits, control, or a shipped rig's name "
+        "(required; the paper's rig: paper_rig, the file hardware/paper_rig.yaml)",
     )
     p.add_argument(
         "--emulate",
