@@ -88,8 +88,12 @@ def main(argv: list[str] | None = None) -> int:
 
     loaded = Robot.load("paper_triangular_2stage", actuation="tension")
     robots = {
-        "numpy": Robot(loaded.topology, fast.reference(loaded.module), backend="numpy", actuation="tension"),
-        "compiled": Robot(loaded.topology, fast.reference(loaded.module), backend="numba", actuation="tension"),
+        "numpy": Robot(
+            loaded.topology, fast.reference(loaded.module), backend="numpy", actuation="tension"
+        ),
+        "compiled": Robot(
+            loaded.topology, fast.reference(loaded.module), backend="numba", actuation="tension"
+        ),
     }
     rigs, compile_s = {}, 0.0
     for name, robot in robots.items():

@@ -44,6 +44,8 @@ def test_cli_fits_the_tied_passive_tension_as_one_value(tmp_path, capsys):
     argv = [
         "calibrate",
         PAPER,
+        "--actuation",
+        "tension",  # the paper's model: Table 2's simulated posture is of tension-controlled wires
         "--measured",
         MEASURED,
         "--params",

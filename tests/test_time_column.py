@@ -60,7 +60,8 @@ def test_motion_reads_both(tmp_path, capsys, name):
     path = tmp_path / "in.csv"
     path.write_text(f"{name},a1.tension\n0,65\n1,65.5\n")
     out = tmp_path / "m.csv"
-    assert cli.main(["motion", PAPER, "--inputs", str(path), "-o", str(out)]) in (0, 3)
+    argv = ["motion", PAPER, "--actuation", "tension", "--inputs", str(path), "-o", str(out)]
+    assert cli.main(argv) in (0, 3)
     rows = list(csv.DictReader(out.open()))
     assert [float(r["time"]) for r in rows] == [0.0, 1.0]  # written as `time`
 
@@ -71,7 +72,8 @@ def test_simulate_reads_both(tmp_path, capsys, name):
     path = tmp_path / "in.csv"
     path.write_text(f"{name},a1.tension\n0,65\n0.02,65.5\n")
     out = tmp_path / "out.csv"
-    argv = ["simulate", PAPER, "--inputs", str(path), "--duration", "0.04", "--every", "0.02"]
+    argv = ["simulate", PAPER, "--actuation", "tension", "--inputs", str(path)]
+    argv += ["--duration", "0.04", "--every", "0.02"]
     assert cli.main([*argv, "-o", str(out)]) == 0, capsys.readouterr().err
     rows = list(csv.DictReader(out.open()))
     assert [round(float(r["time"]), 6) for r in rows] == [0.0, 0.02, 0.04]
