@@ -268,12 +268,13 @@ class Robot:
         overrides: Mapping[str, object] | None = None,
         progress: Callable[[int, int], None] | None = None,
         max_depth: int = 4,
+        stability: bool = False,
     ) -> list[S.EquilibriumResult]:
         """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
 
         The work is done by prismgen.statics.motion.motion.
         """
-        return motion.motion(self.system, rows, mode, overrides, progress, max_depth)
+        return motion.motion(self.system, rows, mode, overrides, progress, max_depth, stability)
 
     # -- batched equilibria -------------------------------------------------------
     def solve_batch(

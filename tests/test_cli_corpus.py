@@ -463,7 +463,6 @@ MOTION_TARGETS = {
     "tg_dup.csv": "twice",
     "tg_nan.csv": "finite",
     "tg_far.csv": "<= 1000",
-    "tg_two.csv": "free inputs",
     "tg_nonplate.csv": "not a coordinate",
     "in_nonutf8.csv": "UTF-8",
 }

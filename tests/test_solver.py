@@ -336,6 +336,7 @@ def test_motion_forward_and_inverse(tmp_path, paper):
                 PAPER,
                 "--actuation",
                 "tension",
+                "--allow-unstable",  # the paper's model stands on unstable equilibria
                 "--inputs",
                 str(inputs),
                 "-o",

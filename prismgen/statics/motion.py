@@ -25,8 +25,14 @@ def motion(
     overrides: Mapping[str, object] | None = None,
     progress: Callable[[int, int], None] | None = None,
     max_depth: int = 4,
+    stability: bool = False,
 ) -> list[S.EquilibriumResult]:
     """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
+
+    With `stability` every row's equilibrium gets its stability report (the CLI asks for
+    it: an unstable row is not a posture the robot can hold). An inverse motion of a robot
+    with more actuated inputs than targets moves the inputs `ik.choose_inputs` picks at the
+    start.
 
     Each step is warm-started from the last solved one; a failed step is split in
     halves (up to 2**max_depth substeps) between the previous and the current row.
@@ -55,18 +61,22 @@ def motion(
                 system.module, equilibrium.solve_warm(system, guess, p), p, resolve
             )
             return equilibrium.build_result(
-                system, res, p, topo, stability=False, extra_slack=slack
+                system, res, p, topo, stability=stability, extra_slack=slack
             )
     elif mode == "inverse":
-        keys = list(ik.ik_targets(system, rows[0])) if rows else []
-        kernel = ik.IKKernel(system, topo, keys, system.actuated_inputs(topo))
+        first = ik.ik_targets(system, rows[0]) if rows else {}
+        keys = list(first)
+        free = system.actuated_inputs(topo)
+        if rows and len(free) != len(keys):
+            free, _ = ik.choose_inputs(system, prev, first, free)
+        kernel = ik.IKKernel(system, topo, keys, free)
         if kernel.error:
             raise SolverInputError(kernel.error)
 
         def step(guess: S.EquilibriumResult, row: Mapping[str, float]) -> S.EquilibriumResult:
             vals = ik.ik_targets(system, row)
             target = np.array([vals[k] for k in keys])
-            return kernel.solve_settled(guess, target, 1.0, stability=False)
+            return kernel.solve_settled(guess, target, 1.0, stability=stability)
     else:
         raise SolverInputError(f"motion mode must be forward or inverse, not {mode!r}")
 

@@ -426,8 +426,9 @@ def motion_header(robot: Robot, input_names: list[str]) -> list[str]:
     for n in mod.NODE_NAMES:
         cols += [f"{n}.x", f"{n}.y", f"{n}.z"]
     cols += [f"{c}.tension" for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
-    # slack: the springs solved slack (zero tension) in that row, space-separated
-    return cols + ["slack", "feasible", "converged", "residual_norm"]
+    # slack: the springs solved slack (zero tension) in that row, space-separated; stable:
+    # the row's equilibrium is stable (empty when it did not converge)
+    return cols + ["slack", "feasible", "stable", "converged", "residual_norm"]
 
 
 def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list[str]) -> list:
@@ -449,7 +450,14 @@ def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list
     for n in mod.NODE_NAMES:
         row += [float(v) for v in res.nodes[n]]
     row += [res.cables[c].tension_n for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
-    return row + [" ".join(res.slack), int(res.feasible), int(res.converged), res.residual_norm]
+    stable = "" if res.stability is None else int(res.stability.stable)
+    return row + [
+        " ".join(res.slack),
+        int(res.feasible),
+        stable,
+        int(res.converged),
+        res.residual_norm,
+    ]
 
 
 def cmd_motion(args) -> int:
@@ -465,7 +473,7 @@ def cmd_motion(args) -> int:
     else:
         input_names = list(table[0])
     progress = Progress(len(table), enabled=not args.quiet and sys.stderr.isatty())
-    results = robot.motion(table, mode, overrides=overrides, progress=progress)
+    results = robot.motion(table, mode, overrides=overrides, progress=progress, stability=True)
     with atomic_output(out, "w", "-o", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(motion_header(robot, input_names))
@@ -481,4 +489,11 @@ def cmd_motion(args) -> int:
     if failed:
         first = next(i for i, r in enumerate(results) if not r.converged)
         print(f"first failure at time {times[first]}: {results[first].reason}", file=sys.stderr)
+    elif infeasible:
+        first = next(i for i, r in enumerate(results) if r.not_holdable(args.allow_unstable))
+        why = "; ".join(results[first].not_holdable(args.allow_unstable))
+        print(
+            f"first posture the robot cannot hold at time {times[first]}: {why}",
+            file=sys.stderr,
+        )
     return exit_code(results, args.allow_unstable)
