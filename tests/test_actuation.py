@@ -213,3 +213,22 @@ def test_ik_refuses_inputs_tied_in_a_self_stress(quad3, capsys):
     )  # fmt: skip
     assert code == 1
     assert "tied in a self-stress" in out.splitlines()[0]
+
+
+def test_one_verdict_for_the_shipped_paper_robot(tmp_path, capsys):
+    """The shipped file (the rig's actuation) and its family twin agree: stable, in `solve`,
+    `formfind` and `simulate --settle`; under the paper's tension model all three say not."""
+    pytest.importorskip("mujoco")
+    for actuation, stable in (("file", True), ("tension", False)):
+        act = ["--actuation", actuation]
+        code, _, _ = run(capsys, "solve", PAPER, *act, "--json", tmp_path / "s.json")
+        solved = json.loads((tmp_path / "s.json").read_text())
+        assert solved["stability"]["stable"] is stable and code == (0 if stable else 3)
+        run(capsys, "formfind", PAPER, *act, "--json", tmp_path / "ff.json")
+        ff = json.loads((tmp_path / "ff.json").read_text())
+        assert ff["runtime"]["stable"] is stable, ff["runtime"]
+        code, _, _ = run(
+            capsys, "simulate", PAPER, *act, "--settle", "--max-time", "20",
+            "--json", tmp_path / "settle.json",
+        )  # fmt: skip
+        assert (code == 0) is stable
