@@ -67,7 +67,7 @@ def test_designs_are_the_grid_in_order(tmp_path):
         (2, 3600),
     ]
     assert len({d["design_id"] for d in ds}) == 4
-    assert ds[0]["design_id"] == "paper_p3_l1_b1_r0.259808_k1800"
+    assert ds[0]["design_id"] == "paper_p3_l1_b1_r0.2598076211353316_k1800"
     mixed = sweep.designs(sweep.load_spec(write(tmp_path, "m.yaml", MIXED)))
     assert [d["pattern"] for d in mixed] == ["paper", "paper", "snelson", "snelson"]
 
@@ -359,10 +359,11 @@ def test_unreachable_scheduler_is_bad_input(tmp_path, capsys):
     spec = write(tmp_path, "s.yaml", SMALL)
     rc = cli.main(
         ["sweep", str(spec), "-o", str(tmp_path / "o"), "--scheduler", "tcp://127.0.0.1:9"]
+        + ["--connect-timeout", "2"]
     )
     err = capsys.readouterr().err
-    assert rc != 0 and "Traceback" not in err
-    assert "cannot reach the Dask scheduler at tcp://127.0.0.1:9" in err
+    assert rc == 2 and "Traceback" not in err
+    assert "cannot reach a Dask scheduler at tcp://127.0.0.1:9 within 2 s" in err
 
 
 def test_stability_batch_matches_single(evaluated):

@@ -37,22 +37,27 @@ the task.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import csv
 import dataclasses
 import hashlib
+import ipaddress
 import itertools
 import json
 import math
 import multiprocessing
 import os
+import socket
+import stat
 import sys
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from scipy.spatial import ConvexHull, QhullError
 
 import prismgen
@@ -69,11 +74,16 @@ from prismgen.formfind import finder as formfind
 from prismgen.formfind.families import settle
 from prismgen.model import families, schema
 from prismgen.model.schema import STRICT
-from prismgen.safeio import atomic_write_text, output_folder
+from prismgen.safeio import OutputPathError, atomic_write_text, check_output_path, output_folder
 from prismgen.statics.clearance import clearance
 from prismgen.statics.stability import module_stability_batch
 from prismgen.symbolic import modcache
 from prismgen.symbolic.spec import layout_of
+
+try:  # the folder lock (POSIX); without it a sweep runs unlocked
+    import fcntl
+except ImportError:  # pragma: no cover - not POSIX
+    fcntl = None  # type: ignore[assignment]
 
 SPEC_VERSION = 1
 # the columns of designs.csv, in order (the grid parameters come right after design_id)
@@ -152,10 +162,14 @@ def load_spec(path: str | os.PathLike[str]) -> SweepSpec:
 
 # ---------------------------------------------------------------------------------- designs
 def _num(v: float) -> str:
-    return format(float(v), ".6g")
+    """The shortest text that reads back as exactly v (repr), without a trailing ".0":
+    two distinct values never share an id (1.0 -> "1", 0.2598076211353316 as it is)."""
+    text = repr(float(v))
+    return text[:-2] if text.endswith(".0") else text
 
 
 def design_id(d: dict) -> str:
+    """The design's name (its JSON file's stem): the grid values at full precision."""
     return (
         f"{d['pattern']}_p{d['sides']}_l{d['stages']}_b{_num(d['bar_length'])}"
         f"_r{_num(d['radius'])}_k{_num(d['stiffness'])}"
@@ -196,6 +210,124 @@ def options_of(spec: SweepSpec) -> dict:
 
 def options_hash(options: dict) -> str:
     return hashlib.sha256(json.dumps(options, sort_keys=True).encode()).hexdigest()[:16]
+
+
+# ------------------------------------------------------------------------- stored rows
+MAX_ROW_BYTES = 1_000_000  # a design's JSON is a few kB; anything larger is not one
+GRID_RTOL = 1e-12  # a stored row's grid values must equal the design's to this (relative)
+Count = Annotated[int, Field(ge=0)]
+Number = float | None  # JSON null for "not computed"; NaN and infinities are results
+
+
+class StoredRow(BaseModel):
+    """DIR/designs/<design_id>.json as run_sweep writes it; a file that does not validate
+    is not reused (strict: a number given as text, an unknown key, a wrong status)."""
+
+    model_config = ConfigDict(strict=True, extra="forbid", allow_inf_nan=True)
+    design_id: str = Field(min_length=1, max_length=300)
+    pattern: Pattern
+    sides: Sides
+    stages: Stages
+    bar_length: Length
+    radius: Length
+    stiffness: Stiffness
+    status: Literal["ok", "failed"]
+    reason: Annotated[str, Field(max_length=100_000)]
+    options_hash: str
+    row_hash: str
+    seconds: dict[str, float]
+    converged: bool | None = None
+    stable: bool | None = None
+    actuation: Annotated[str, Field(max_length=200)] | None = None
+    top_point: Annotated[str, Field(max_length=2_000)] | None = None
+    workspace_note: Annotated[str, Field(max_length=2_000)] | None = None
+    min_eigenvalue: Number = None
+    min_clearance_m: Number = None
+    min_bar_wire_m: Number = None
+    top_z_m: Number = None
+    stiffness_z_n_per_m: Number = None
+    stiffness_lateral_n_per_m: Number = None
+    workspace_volume_m3: Number = None
+    workspace_span_m: Number = None
+    bar_collisions: Count | None = None
+    workspace_points: Count | None = None
+    workspace_samples: Count | None = None
+    workspace_converged: Count | None = None
+    workspace_servos: Count | None = None
+    n_unknowns: Count | None = None
+
+
+def row_hash(row: dict) -> str:
+    """A content hash of everything in a stored row but the hash itself (and the Pareto
+    mark, which depends on the other rows): a resume recomputes it, so a row edited by
+    hand, or damaged, is evaluated again. Not a signature: it detects accidents."""
+    body = {k: v for k, v in row.items() if k not in ("row_hash", "pareto")}
+    text = json.dumps(body, sort_keys=True, default=_json_default, allow_nan=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+
+def _kind(value: object) -> str:
+    return {type(None): "null", list: "a list", str: "a string", bool: "a boolean"}.get(
+        type(value), "a number" if isinstance(value, (int, float)) else type(value).__name__
+    )
+
+
+def read_stored_row(path: Path, d: dict) -> tuple[dict | None, str | None]:
+    """(the row stored at path for design d, None) if it is a valid record of d; (None,
+    why) if the file is there but is not one; (None, None) if there is no file. Never
+    blocks (a FIFO or a device is not opened) and never raises."""
+    try:
+        st = path.lstat()
+    except FileNotFoundError:
+        return None, None
+    except OSError as exc:
+        return None, f"cannot inspect it ({exc.strerror})"
+    if stat.S_ISLNK(st.st_mode):
+        return None, "it is a symbolic link, not a design record"
+    if not stat.S_ISREG(st.st_mode):
+        return None, "it is not a regular file (a folder, FIFO, socket or device)"
+    if st.st_size > MAX_ROW_BYTES:
+        return None, f"it has {st.st_size} bytes, more than a design record's {MAX_ROW_BYTES}"
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0))
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):  # replaced since the lstat
+                return None, "it is not a regular file"
+            with os.fdopen(fd, "rb", closefd=False) as fh:
+                data = fh.read(MAX_ROW_BYTES + 1)
+        finally:
+            os.close(fd)
+        obj = json.loads(data.decode("utf-8"))
+    except OSError as exc:
+        return None, f"cannot read it ({exc.strerror})"
+    except UnicodeDecodeError:
+        return None, "it is not UTF-8 text"
+    except RecursionError:
+        return None, "its JSON is nested too deeply"
+    except ValueError as exc:
+        return None, f"it is not valid JSON ({' '.join(str(exc).split())[:120]})"
+    if not isinstance(obj, dict):
+        return None, f"it holds {_kind(obj)}, not a design record"
+    try:
+        rec = StoredRow.model_validate(obj)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = ".".join(str(x) for x in err["loc"]) or "(record)"
+        more = f" (and {exc.error_count() - 1} more)" if exc.error_count() > 1 else ""
+        return None, f"[{loc}] {' '.join(err['msg'].split())[:120]}{more}"
+    if rec.design_id != d["design_id"]:
+        return None, f"it is the record of design {rec.design_id[:120]!r}"
+    for k in GRID_KEYS:
+        mine, theirs = d[k], getattr(rec, k)
+        if isinstance(mine, str) or k in ("sides", "stages"):
+            same = mine == theirs
+        else:
+            same = abs(float(theirs) - float(mine)) <= GRID_RTOL * abs(float(mine))
+        if not same:
+            return None, f"its {k} is {theirs!r}, the design's is {mine!r}"
+    if obj["row_hash"] != row_hash(obj):
+        return None, "its content hash does not match its contents (edited or damaged)"
+    return obj, None
 
 
 # ---------------------------------------------------------------------------- one design
@@ -627,24 +759,172 @@ def _run_local(payloads: list[tuple], workers: int, on_row: Callable[[dict], Non
                 os.environ[k] = v
 
 
-def _run_dask(payloads: list[tuple], address: str, on_row: Callable[[dict], None]) -> None:
+CONNECT_TIMEOUT_S = 20.0  # --connect-timeout: reaching the scheduler, and its first worker
+MAX_PORT = 65535
+
+
+class SchedulerError(PrismgenError):
+    """A --scheduler address that is malformed, or a scheduler that does not answer or has
+    no workers within --connect-timeout: exit 2 (nothing was evaluated)."""
+
+    exit_code = EXIT_BAD_INPUT
+
+
+def check_scheduler(address: str) -> str:
+    """The address if it is tcp://HOST:PORT (HOST a name, an IPv4 address or [IPv6], PORT
+    1..65535, nothing after it), else SchedulerError, before any connection is tried.
+    tls:// needs certificates (a distributed Security), which prismgen does not take."""
+    shown = repr(address) if len(address) <= 80 else repr(address[:80]) + "..."
+
+    def bad(why: str) -> SchedulerError:
+        return SchedulerError(f"--scheduler {shown}: {why}; give tcp://HOST:PORT")
+
+    if not address:
+        raise bad("empty (leave --scheduler out to run in local processes)")
+    if len(address) > 300 or any(ch.isspace() or not ch.isprintable() for ch in address):
+        raise bad("it has spaces, control characters or is too long")
+    scheme, sep, rest = address.partition("://")
+    if not sep:
+        raise bad("no scheme")
+    scheme = scheme.lower()
+    if scheme == "tls":
+        raise bad("tls:// needs TLS certificates, which prismgen sweep does not take")
+    if scheme != "tcp":
+        raise bad(f"the scheme {scheme}:// is not supported (only tcp://)")
+    if any(ch in rest for ch in "/?#@"):
+        raise bad("no path, query, fragment or user part is allowed")
+    if rest.startswith("["):  # [IPv6]:PORT
+        host, close, port = rest[1:].partition("]")
+        if not close or not port.startswith(":"):
+            raise bad("an IPv6 host is written [ADDRESS]:PORT")
+        port = port[1:]
+        try:
+            ipaddress.IPv6Address(host)
+        except ValueError:
+            raise bad(f"{host!r} is not an IPv6 address") from None
+    else:
+        host, colon, port = rest.rpartition(":")
+        if not colon:
+            raise bad("no port")
+        if not host:
+            raise bad("no host")
+        labels = host.split(".")
+        if len(host) > 253 or not all(
+            label and len(label) <= 63 and label.replace("-", "").isalnum() and label.isascii()
+            for label in labels
+        ):
+            raise bad(f"{host!r} is not a host name or an IPv4 address")
+    if not (port.isascii() and port.isdigit()) or not 1 <= int(port) <= MAX_PORT:
+        raise bad(f"the port {port!r} is not a number in 1..{MAX_PORT}")
+    return f"tcp://{rest}"
+
+
+def _run_dask(
+    payloads: list[tuple],
+    address: str,
+    on_row: Callable[[dict], None],
+    connect_timeout_s: float = CONNECT_TIMEOUT_S,
+) -> None:
     try:
         from distributed import Client, as_completed
     except ImportError as exc:
         raise PrismgenError(
             "--scheduler needs dask.distributed: pip install 'prismgen[dask]'"
         ) from exc
+    client = _connect(Client, address, connect_timeout_s)
     try:
-        client = Client(address, timeout="20s")
-    except (OSError, TimeoutError) as exc:
-        raise PrismgenError(f"cannot reach the Dask scheduler at {address}: {exc}") from exc
-    try:
+        try:
+            client.wait_for_workers(1, timeout=connect_timeout_s)
+        except (TimeoutError, OSError) as exc:
+            raise SchedulerError(
+                f"the Dask scheduler at {address} has no workers (waited "
+                f"{connect_timeout_s:g} s, --connect-timeout); start some with "
+                f"`dask worker {address} --nthreads 1`"
+            ) from exc
         futures = client.map(_task, payloads, pure=False)
         by_future = dict(zip(futures, payloads))
         for fut in as_completed(futures):
             on_row(_result_or_failure(fut, by_future[fut]))
     finally:
-        client.close()
+        with contextlib.suppress(Exception):
+            client.close(timeout=min(5.0, connect_timeout_s))
+
+
+def _connect(client_class, address: str, timeout_s: float):  # noqa: ANN001, ANN202
+    """A distributed Client at address within timeout_s, else SchedulerError naming it:
+    a listener that never answers (distributed's own timeout does not bound its handshake,
+    so the client is made in a daemon thread and abandoned after timeout_s), or one that
+    answers with something else than Dask (an echo or HTTP server makes distributed fail
+    in its own ways: any error here is that)."""
+    what = f"cannot reach a Dask scheduler at {address} within {timeout_s:g} s (--connect-timeout)"
+    box: dict[str, Any] = {}
+
+    def make() -> None:
+        try:
+            box["client"] = client_class(address, timeout=f"{timeout_s}s")
+        except BaseException as exc:  # noqa: BLE001 - reported by the caller
+            box["error"] = exc
+
+    thread = threading.Thread(target=make, name="prismgen-dask-connect", daemon=True)
+    thread.start()
+    thread.join(timeout_s + 1.0)
+    if thread.is_alive():
+        raise SchedulerError(f"{what}: no answer")
+    exc = box.get("error")
+    if exc is None:
+        return box["client"]
+    if isinstance(exc, (OSError, TimeoutError)):
+        raise SchedulerError(f"{what}: {_one_line(exc) or type(exc).__name__}") from None
+    if not isinstance(exc, Exception):  # KeyboardInterrupt, SystemExit
+        raise exc
+    raise SchedulerError(
+        f"{what}: it did not answer as a Dask scheduler ({type(exc).__name__}"
+        + (f": {_one_line(exc)}" if _one_line(exc) else "")
+        + ")"
+    ) from None
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())[:200]
+
+
+@contextlib.contextmanager
+def folder_lock(out: Path) -> Iterator[None]:
+    """Hold DIR/.lock (an exclusive flock, the holder's pid and host written in it) while
+    a sweep writes DIR; SweepLockedError (exit 2) if another live process holds it. The
+    system drops the lock when its process ends however it ends, so a stale file is
+    simply taken over."""
+    if fcntl is None:  # pragma: no cover - not POSIX
+        yield
+        return
+    path = out / ".lock"
+    try:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
+    except OSError as exc:
+        raise OutputPathError(f"sweep output folder: cannot open {path}: {exc.strerror}") from None
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            owner = " ".join(os.pread(fd, 200, 0).decode("utf-8", "replace").split())
+            raise SweepLockedError(
+                f"{out} is in use by another sweep ({owner or 'a live process'}, {path}); "
+                "wait for it to finish or give another -o folder"
+            ) from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"pid {os.getpid()} on {socket.gethostname()}\n".encode(), 0)
+        try:
+            yield
+        finally:
+            with contextlib.suppress(OSError):
+                os.ftruncate(fd, 0)
+            fcntl.flock(fd, fcntl.LOCK_UN)
+    finally:
+        os.close(fd)
+
+
+class SweepLockedError(PrismgenError):
+    exit_code = EXIT_BAD_INPUT
 
 
 def _result_or_failure(fut, payload: tuple) -> dict:  # noqa: ANN001
@@ -696,32 +976,67 @@ def run_sweep(
     progress: bool = True,
     plots: bool = True,
     actuation: str | None = None,
+    connect_timeout_s: float = CONNECT_TIMEOUT_S,
+    warn: Callable[[str], None] | None = None,
 ) -> SweepSummary:
     """Run (or resume) a sweep; see the module's docstring. `actuation` (the CLI's
-    --actuation) replaces the spec's."""
+    --actuation) replaces the spec's. `warn` gets one line per stored design file that is
+    not reused (default: printed on stderr)."""
 
+    if warn is None:
+        warn = _warn_stderr
     if backend not in ("numpy", "numba"):
         raise PrismgenError(f"backend must be numpy or numba, got {backend!r}")
+    if scheduler is not None:
+        scheduler = check_scheduler(scheduler)
     spec = load_spec(spec_path)
     if actuation is not None:
         spec = spec.model_copy(update={"actuation": actuation})
     out = output_folder(out_dir, "sweep output folder")
+    out.mkdir(parents=True, exist_ok=True)
+    with folder_lock(out):
+        return _run_locked(
+            spec, spec_path, out, scheduler, workers, backend, retry_failed, progress, plots,
+            connect_timeout_s, warn,
+        )  # fmt: skip
+
+
+def _warn_stderr(message: str) -> None:
+    print(f"prismgen: warning: {message}", file=sys.stderr, flush=True)
+
+
+def _rows_folder(out: Path) -> Path:
+    """DIR/designs, a real folder inside DIR (created), never a symlink."""
     rows_dir = out / "designs"
-    rows_dir.mkdir(parents=True, exist_ok=True)
+    if rows_dir.is_symlink() or (rows_dir.exists() and not rows_dir.is_dir()):
+        raise OutputPathError(
+            f"sweep output folder: {str(rows_dir)!r} must be a folder of its own "
+            "(it is a symbolic link or a file); move it away"
+        )
+    rows_dir.mkdir(exist_ok=True)
+    return rows_dir
+
+
+def _run_locked(  # noqa: ANN202, PLR0913
+    spec, spec_path, out, scheduler, workers, backend, retry_failed, progress, plots,  # noqa: ANN001
+    connect_timeout_s, warn,  # noqa: ANN001
+):  # fmt: skip
+    rows_dir = _rows_folder(out)
+    csv_path = check_output_path(out / "designs.csv", "designs.csv")
+    summary_path = check_output_path(out / "sweep.json", "sweep.json")
+    plot_path = check_output_path(out / "pareto.png", "pareto.png") if plots else None
     options = options_of(spec)
     ohash = options_hash(options)
     all_designs = designs(spec)
     done: dict[str, dict] = {}
     for d in all_designs:
         f = rows_dir / f"{d['design_id']}.json"
-        if f.exists():
-            try:
-                row = json.loads(f.read_text())
-            except (OSError, ValueError):
-                continue  # unreadable: evaluated again
-            if row.get("options_hash") == ohash and not (
-                retry_failed and row.get("status") != "ok"
-            ):
+        row, why = read_stored_row(f, d)
+        if why is not None:
+            warn(f"{f}: {why}; evaluating {d['design_id']} again")
+            continue
+        if row is not None and row["options_hash"] == ohash:
+            if not (retry_failed and row["status"] != "ok"):
                 done[d["design_id"]] = row
     todo = [d for d in all_designs if d["design_id"] not in done]
     start = time.perf_counter()
@@ -730,11 +1045,16 @@ def run_sweep(
 
     def on_row(row: dict) -> None:
         nonlocal failed_now
-        atomic_write_text(
-            rows_dir / f"{row['design_id']}.json",
-            json.dumps(row, indent=1, default=_json_default) + "\n",
-            what="design result",
-        )
+        row["row_hash"] = row_hash(row)
+        path = rows_dir / f"{row['design_id']}.json"
+        try:
+            atomic_write_text(
+                path,
+                json.dumps(row, indent=1, default=_json_default) + "\n",
+                what="design result",
+            )
+        except OutputPathError as exc:  # this design's file only: the others go on
+            warn(f"{exc}; {row['design_id']} is kept in designs.csv only")
         done[row["design_id"]] = row
         failed_now += row.get("status") != "ok"
         bar.update(row)
@@ -743,7 +1063,7 @@ def run_sweep(
     payloads = [(d, options, backend, _shippable_text(d) if ship else None) for d in todo]
     try:
         if scheduler:
-            _run_dask(payloads, scheduler, on_row)
+            _run_dask(payloads, scheduler, on_row, connect_timeout_s)
         else:
             _run_local(payloads, workers or os.cpu_count() or 1, on_row)
     finally:
@@ -753,9 +1073,8 @@ def run_sweep(
     front = pareto_front(rows)
     for r in rows:
         r["pareto"] = r["design_id"] in front
-    csv_path = out / "designs.csv"
     write_csv(csv_path, rows)
-    plot = out / "pareto.png" if plots and write_plot(out / "pareto.png", rows) else None
+    plot = plot_path if plot_path is not None and write_plot(plot_path, rows) else None
     failed = sum(r.get("status") != "ok" for r in rows)
     summary = {
         "spec": str(spec_path),
@@ -772,7 +1091,7 @@ def run_sweep(
         "scheduler": scheduler or f"local processes ({workers or os.cpu_count()})",
         "options": options,
     }
-    atomic_write_text(out / "sweep.json", json.dumps(summary, indent=1) + "\n", what="sweep.json")
+    atomic_write_text(summary_path, json.dumps(summary, indent=1) + "\n", what="sweep.json")
     return SweepSummary(
         len(all_designs), len(todo), len(all_designs) - len(todo), failed, elapsed, csv_path, plot
     )

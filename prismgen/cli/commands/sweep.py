@@ -2,18 +2,36 @@
 
 Exit codes: 0 every design evaluated (designs without an equilibrium, unstable or
 colliding are results, recorded in designs.csv), 1 some designs failed (their reason is
-in designs.csv; rerun with --retry-failed), 2 bad input (the spec, the folder, the
-options).
+in designs.csv; rerun with --retry-failed), 2 bad input (the spec, the folder or one in use
+by another sweep, the options, a --scheduler that is malformed, unreachable within
+--connect-timeout or has no workers).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
+from collections.abc import Callable
 
 from prismgen.cli.checks import integer
 from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP
-from prismgen.sweep.run import run_sweep
+from prismgen.sweep.run import CONNECT_TIMEOUT_S, run_sweep
+
+
+def seconds(lo: float, hi: float, what: str) -> Callable[[str], float]:
+    """An argparse type: a number of seconds in (lo, hi]."""
+
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{what} {text!r} is not a number") from None
+        if not (math.isfinite(v) and lo < v <= hi):
+            raise argparse.ArgumentTypeError(f"{what} {text!r} must be in ({lo:g}, {hi:g}] s")
+        return v
+
+    return parse
 
 
 def configure_sweep(p: argparse.ArgumentParser) -> None:
@@ -41,6 +59,14 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
         metavar="ADDRESS",
         help="run on the Dask distributed cluster at ADDRESS, e.g. tcp://10.0.0.5:8786 "
         "(default: local processes)",
+    )
+    p.add_argument(
+        "--connect-timeout",
+        type=seconds(0.0, 3600.0, "--connect-timeout"),
+        default=CONNECT_TIMEOUT_S,
+        metavar="S",
+        help="seconds to reach the --scheduler and to see its first worker, else exit 2 "
+        f"(default {CONNECT_TIMEOUT_S:g})",
     )
     p.add_argument(
         "--workers",
@@ -85,6 +111,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         progress=not args.quiet,
         plots=not args.no_plots,
         actuation=args.actuation,
+        connect_timeout_s=args.connect_timeout,
     )
     rate = summary.evaluated / summary.seconds if summary.seconds > 0 else 0.0
     print(
