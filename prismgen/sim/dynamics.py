@@ -40,6 +40,12 @@ SETTLE_KICK_M = 1e-6  # a settle starts from the posture moved this much (an uns
 # equilibrium would otherwise sit still in round-off and look settled)
 SETTLE_MAX_S = 60.0  # simulated seconds before a settle gives up
 CHECK_EVERY_S = 0.01  # how often the settle criterion is evaluated
+# Bounds of one settle or run, checked before anything is simulated (SimulationError, exit 2):
+MAX_STEPS = 10_000_000  # MuJoCo steps: about 4 min for the paper robot at ~20 us a step
+MAX_FRAMES = 1_000_000  # output rows of one run (--duration / --every); streamed, not kept
+MIN_TIMESTEP_S = 1e-7  # s; below it the steps of any useful duration exceed MAX_STEPS
+MIN_VELOCITY = 1e-12  # m/s, rad/s: a settled robot's joint velocities are round-off ~1e-11
+CHUNK_STEPS = 100_000  # a run's interpolated inputs are made this many steps at a time
 
 
 class SimulationError(PrismgenError):
@@ -50,6 +56,35 @@ class SimulationDiverged(SimulationError):
     """The integration blew up (too large a time step for the stiffness): exit 1."""
 
     exit_code = EXIT_NOT_CONVERGED
+
+
+def step_count(seconds: float, timestep_s: float, what: str) -> int:
+    """The MuJoCo steps of timestep_s in `seconds`; SimulationError (exit 2) naming the
+    option `what` and the bound when they are more than MAX_STEPS (or not a number)."""
+    if not (math.isfinite(timestep_s) and timestep_s >= MIN_TIMESTEP_S):
+        raise SimulationError(
+            f"--timestep {timestep_s:g} s is below {MIN_TIMESTEP_S:g} s, the smallest allowed"
+        )
+    n = seconds / timestep_s
+    if not (math.isfinite(n) and n <= MAX_STEPS):
+        raise SimulationError(
+            f"{what} {seconds:g} s at --timestep {timestep_s:g} s is {n:.3g} steps, more than "
+            f"the {MAX_STEPS:.0e} allowed: at this time step at most {MAX_STEPS * timestep_s:.4g} s"
+        )
+    return max(1, round(n))
+
+
+def frame_count(duration_s: float, every_s: float, timestep_s: float) -> int:
+    """The output rows of a run; SimulationError (exit 2) when more than MAX_FRAMES."""
+    every = max(1, round(every_s / timestep_s))
+    n = step_count(duration_s, timestep_s, "--duration") // every + 1
+    if n > MAX_FRAMES:
+        raise SimulationError(
+            f"--duration {duration_s:g} s every {every_s:g} s (--every) is {n} output rows, "
+            f"more than the {MAX_FRAMES:.0e} allowed: give a larger --every "
+            f"(at least {duration_s / MAX_FRAMES:.3g} s)"
+        )
+    return n
 
 
 @dataclass
@@ -244,10 +279,16 @@ class Simulation:
         """Step until every joint velocity stays below `velocity` for `hold_s`, starting
         from the present state moved by `kick_m` (largest node move, random direction)."""
         mujoco = require_mujoco()
+        if not (math.isfinite(velocity) and velocity >= MIN_VELOCITY):
+            raise SimulationError(
+                f"--velocity {velocity:g} is below {MIN_VELOCITY:g}, the smallest allowed "
+                "(a settled robot's joint velocities are round-off, about 1e-11)"
+            )
+        dt = self.model.opt.timestep
+        total = step_count(max_time_s, dt, "--max-time")
         if kick_m > 0 and self.model.nv:
             self.perturb_nodes(kick_m, np.random.default_rng(seed))
-        dt = self.model.opt.timestep
-        every = max(1, round(CHECK_EVERY_S / dt))
+        every = max(1, min(round(CHECK_EVERY_S / dt), total))
         start, steps, calm = self.time, 0, 0.0
         vmax = float(np.abs(self.data.qvel).max()) if self.model.nv else 0.0
         converged = False
@@ -278,10 +319,13 @@ class Simulation:
         duration: float,
         every_s: float,
         progress: Callable[[float, float], None] | None = None,
+        on_frame: Callable[[dict], None] | None = None,
     ) -> list[dict]:
         """Drive the inputs, linearly interpolated between rows at `times` (held after the
         last row), for `duration` seconds; one frame {time, inputs, nodes, tensions} every
-        `every_s` seconds, the first at the start."""
+        `every_s` seconds, the first at the start. With `on_frame`, each frame goes there
+        as it is made and the list holds only the last one (memory stays flat). At most
+        MAX_STEPS steps and MAX_FRAMES frames (SimulationError before the first step)."""
         if not rows:
             raise SimulationError("no input rows")
         if not (math.isfinite(duration) and duration > 0):
@@ -297,28 +341,43 @@ class Simulation:
         table = np.array([[float(r[n]) for n in names] for r in rows])
         self.set_inputs(dict(zip(names, table[0])))  # validates the names and values
         dt = self.model.opt.timestep
+        frame_count(duration, every_s, dt)
         out_every = max(1, round(every_s / dt))
-        total = max(1, round(duration / dt))
-        # the inputs at the end of every step (a servo reference moves with time)
-        at = np.arange(1, total + 1) * dt
-        ctrl = np.column_stack([np.interp(at, t, table[:, j]) for j in range(len(names))])
-        for j, name in enumerate(names):
-            low = ctrl[:, j].min()
-            if low < 0 or (low == 0 and not name.endswith(".tension")):
-                raise SimulationError(f"input {name} reaches {low:g}: not a usable value")
+        total = step_count(duration, dt, "--duration")
+
+        def inputs_at(first: int, last: int) -> np.ndarray:
+            """The inputs at the end of steps first..last (a servo reference moves)."""
+            at = np.arange(first, last + 1) * dt
+            return np.column_stack([np.interp(at, t, table[:, j]) for j in range(len(names))])
+
+        for first in range(1, total + 1, CHUNK_STEPS):
+            low = inputs_at(first, min(total, first + CHUNK_STEPS - 1)).min(axis=0)
+            for j, name in enumerate(names):
+                if low[j] < 0 or (low[j] == 0 and not name.endswith(".tension")):
+                    raise SimulationError(f"input {name} reaches {low[j]:g}: not a usable value")
         index = [self._actuator[n.rpartition(".")[0]] for n in names]
-        ctrl -= np.array([self._offset(n) for n in names])
+        offsets = np.array([self._offset(n) for n in names])
         start = self.time
         frames = [self._frame(start, names)]
+        if on_frame is not None:
+            on_frame(frames[0])
         mj_step, model, data = require_mujoco().mj_step, self.model, self.data
-        for k in range(1, total + 1):
-            data.ctrl[index] = ctrl[k - 1]
-            mj_step(model, data)
-            if k % out_every == 0 or k == total:
-                self._check_diverged()
-                frames.append(self._frame(start, names))
-                if progress:
-                    progress(self.time - start, duration)
+        for first in range(1, total + 1, CHUNK_STEPS):
+            last = min(total, first + CHUNK_STEPS - 1)
+            ctrl = inputs_at(first, last) - offsets
+            for k in range(first, last + 1):
+                data.ctrl[index] = ctrl[k - first]
+                mj_step(model, data)
+                if k % out_every == 0 or k == total:
+                    self._check_diverged()
+                    frame = self._frame(start, names)
+                    if on_frame is not None:
+                        on_frame(frame)
+                        frames = [frame]
+                    else:
+                        frames.append(frame)
+                    if progress:
+                        progress(self.time - start, duration)
         return frames
 
     def _frame(self, start: float, names: list[str]) -> dict:

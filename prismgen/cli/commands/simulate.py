@@ -161,6 +161,22 @@ def _check_args(args) -> None:
             )
         if args.velocity is not None or args.max_time is not None:
             raise SolverInputError("--velocity and --max-time are for --settle")
+    _check_bounds(args)
+
+
+def _check_bounds(args) -> None:  # noqa: ANN001
+    """The step count, output rows and velocity tolerance within D's bounds (exit 2 naming
+    the option and the bound), before MuJoCo is loaded or anything simulated."""
+    if args.settle:
+        D.step_count(args.max_time or D.SETTLE_MAX_S, args.timestep, "--max-time")
+        velocity = args.velocity or D.SETTLE_VELOCITY
+        if velocity < D.MIN_VELOCITY:
+            raise SolverInputError(
+                f"--velocity {velocity:g} is below {D.MIN_VELOCITY:g} m/s, the smallest allowed "
+                "(a settled robot's joint velocities are round-off, about 1e-11)"
+            )
+    else:
+        D.frame_count(args.duration, args.every, args.timestep)
 
 
 class _Bar:
@@ -244,23 +260,30 @@ def cmd_simulate(args) -> int:
                 raise SolverInputError(
                     f"{args.inputs}: row {k + 1}, column {name}: {v:g} is not a usable value"
                 )
-    frames = sim.run(times, rows, args.duration, args.every, progress=progress)
-    progress.finish()
     names = list(rows[0])
     header = ["time"] + names
     for n in sim.node_names:
         header += [f"{n}.x", f"{n}.y", f"{n}.z"]
     cables = list(sim.mj.cables)
     header += [f"{c}.tension" for c in cables]
-    with atomic_output(out_csv, "w", "-o", newline="") as fh:
+    count = 0
+    with atomic_output(out_csv, "w", "-o", newline="") as fh:  # rows streamed as they come
         w = csv.writer(fh)
         w.writerow(header)
-        for f in frames:
+
+        def write_frame(f: dict) -> None:
+            nonlocal count
             row = [f"{f['time']:.6f}"] + [repr(f["inputs"][n]) for n in names]
             for n in sim.node_names:
                 row += [repr(float(v)) for v in f["nodes"][n]]
             row += [repr(f["tensions"][c]) for c in cables]
             w.writerow(row)
+            count += 1
+
+        frames = sim.run(
+            times, rows, args.duration, args.every, progress=progress, on_frame=write_frame
+        )
+    progress.finish()
     if args.json:
         last = frames[-1]
         state = {
@@ -273,7 +296,7 @@ def cmd_simulate(args) -> int:
         }
         _write_json(args.json, out_json, _json(robot, start, state, options))
     if args.json != "-":
-        print(f"simulate: {len(frames)} frames over {args.duration:g} s; wrote {out_csv}")
+        print(f"simulate: {count} frames over {args.duration:g} s; wrote {out_csv}")
     return EXIT_OK if start.converged else EXIT_NOT_CONVERGED
 
 
