@@ -4,6 +4,7 @@ each stored design before it trusts it, ids never merge two designs, one sweep p
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import fcntl
 import json
@@ -12,6 +13,7 @@ import shutil
 import socket
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
@@ -422,21 +424,137 @@ def test_a_listener_that_is_no_scheduler_is_bounded(pristine, tmp_path, capsys, 
 
 
 def test_a_scheduler_without_workers_says_so(pristine, tmp_path, capsys):
-    distributed = pytest.importorskip("distributed")
-    with distributed.LocalCluster(
-        n_workers=0, dashboard_address=None, processes=False, protocol="tcp://"
-    ) as c:
+    """A real scheduler (its own process: no state shared with this one) with no worker."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("distributed")
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    address = f"tcp://127.0.0.1:{port}"
+    cmd = [sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1"]
+    cmd += ["--port", str(port), "--no-dashboard"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        end = time.monotonic() + 60
+        while time.monotonic() < end:
+            with socket.socket() as s, contextlib.suppress(OSError):
+                s.connect(("127.0.0.1", port))
+                break
+            time.sleep(0.2)
         start = time.monotonic()
         rc = run_cli(
-            str(pristine[0]),
-            "-o",
-            str(tmp_path / "o"),
-            "--scheduler",
-            c.scheduler_address,
-            "--connect-timeout",
-            "1",
-        )
+            str(pristine[0]), "-o", str(tmp_path / "o"), "--scheduler", address,
+            "--connect-timeout", "3",
+        )  # fmt: skip
         took = time.monotonic() - start
+    finally:
+        proc.terminate()
+        proc.wait(10)
     err = one_line(capsys.readouterr().err)
-    assert rc == 2 and took < 15
-    assert f"the Dask scheduler at {c.scheduler_address} has no workers (waited 1 s" in err
+    assert rc == 2 and took < 20, err
+    assert f"the Dask scheduler at {address} has no workers (waited 3 s" in err
+    assert not (tmp_path / "o" / "designs.csv").exists()
+
+
+# ------------------------------------------------------- Ctrl-C and a dead local worker
+EIGHT = """\
+family: prism
+pattern: paper
+grid: {sides: [3], stages: [1], stiffness: [1000, 1500, 2000, 2500, 3000, 3500, 4000, 4500]}
+workspace: {servo_range_m: 0.004, steps: 3}
+"""
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        text = Path(f"/proc/{pid}/task/{pid}/children").read_text()
+    except OSError:
+        return []
+    return [int(x) for x in text.split()]
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def _wait_for_rows(folder: Path, n: int, timeout: float) -> list[Path]:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        found = sorted(folder.glob("*.json")) if folder.is_dir() else []
+        if len(found) >= n:
+            return found
+        time.sleep(0.05)
+    pytest.fail(f"fewer than {n} designs finished in {timeout} s")
+
+
+def test_ctrl_c_keeps_the_finished_designs_and_exits_promptly(tmp_path):
+    import signal
+    import subprocess
+    import sys
+
+    spec = tmp_path / "eight.yaml"
+    spec.write_text(EIGHT)
+    out = tmp_path / "out"
+    code = "import sys; from prismgen.cli.app import main; sys.exit(main(sys.argv[1:]))"
+    args = ["sweep", str(spec), "-o", str(out), "--workers", "2", "--quiet", "--no-plots"]
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, *args], stderr=subprocess.PIPE, stdout=subprocess.PIPE
+    )
+    try:
+        _wait_for_rows(out / "designs", 1, 120)
+        kids = _children(proc.pid)
+        assert kids  # the workers (and the resource tracker)
+        sent = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        _out, err = proc.communicate(timeout=30)
+        took = time.monotonic() - sent
+    finally:
+        proc.kill()
+    err = err.decode()
+    assert proc.returncode == 130, err
+    assert took < 2.5, took
+    assert "Traceback" not in err and "interrupted" in err
+    stored = {p.stem for p in (out / "designs").glob("*.json")}
+    rows = sweep.read_csv_rows(out / "designs.csv")
+    assert {r["design_id"] for r in rows} == stored and 1 <= len(rows) < 8
+    assert all(r["status"] == "ok" for r in rows)
+    assert json.loads((out / "sweep.json").read_text())["interrupted"] is True
+    time.sleep(0.5)
+    assert [k for k in kids if _alive(k)] == []
+
+
+def test_a_killed_worker_costs_a_retry_not_the_queue(tmp_path):
+    import signal
+
+    spec = tmp_path / "eight.yaml"
+    spec.write_text(EIGHT)
+    out = tmp_path / "out"
+    killed: list[int] = []
+
+    def killer() -> None:
+        _wait_for_rows(out / "designs", 1, 120)
+        import multiprocessing
+
+        kids = [p for p in multiprocessing.active_children() if p.pid]
+        if kids:
+            os.kill(kids[0].pid, signal.SIGKILL)
+            killed.append(kids[0].pid)
+
+    messages: list[str] = []
+    t = threading.Thread(target=killer, daemon=True)
+    t.start()
+    summary = sweep.run_sweep(spec, out, workers=2, progress=False, warn=messages.append)
+    t.join(5)
+    assert killed, "no worker was killed"
+    rows = sweep.read_csv_rows(out / "designs.csv")
+    assert len(rows) == 8 and all(r["status"] == "ok" for r in rows), [
+        (r["design_id"], r["reason"]) for r in rows if r["status"] != "ok"
+    ]
+    assert summary.failed == 0 and summary.evaluated == 8
+    assert any("a sweep worker process died" in m for m in messages)

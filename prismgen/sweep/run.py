@@ -53,6 +53,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -738,7 +739,32 @@ _WORKER_ENV = {  # one thread per process: the processes are the parallelism
 }
 
 
-def _run_local(payloads: list[tuple], workers: int, on_row: Callable[[dict], None]) -> None:
+_STARTED = None  # in a local worker: the queue on which it says which design it starts
+
+
+def _init_worker(started) -> None:  # noqa: ANN001
+    global _STARTED
+    _STARTED = started
+
+
+def _pool_task(payload: tuple) -> dict:
+    """_task in a local worker process, after telling the parent which design it starts
+    (so that a dead worker costs only the designs actually running)."""
+    if _STARTED is not None:
+        _STARTED.put(payload[0]["design_id"])
+    return _task(payload)
+
+
+def _run_local(
+    payloads: list[tuple],
+    workers: int,
+    on_row: Callable[[dict], None],
+    warn: Callable[[str], None] | None = None,
+) -> None:
+    """Every payload's row to on_row, in `workers` spawned processes (1: here). A worker
+    that dies breaks the pool: the designs that had not started run again; those that had
+    are retried once each, one at a time, and recorded as failed if they break it again.
+    KeyboardInterrupt cancels the queued designs and ends the workers at once."""
     if workers <= 1 or len(payloads) <= 1:
         for pl in payloads:
             on_row(_task(pl))
@@ -747,16 +773,84 @@ def _run_local(payloads: list[tuple], workers: int, on_row: Callable[[dict], Non
     os.environ.update(_WORKER_ENV)
     try:
         ctx = multiprocessing.get_context("spawn")
-        with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            futures = {pool.submit(_task, pl): pl for pl in payloads}
-            for fut in cf.as_completed(futures):
-                on_row(_result_or_failure(fut, futures[fut]))
+        tries: dict[str, int] = {}
+        pending, suspects = list(payloads), []
+        while pending or suspects:
+            alone = bool(suspects)  # a retried design runs alone: if it breaks, it did
+            batch = suspects if alone else pending
+            if alone:
+                suspects = []
+            else:
+                pending = []
+            started, waiting, progressed = _pool_round(ctx, batch, 1 if alone else workers, on_row)
+            if (started or waiting) and warn is not None:
+                running = ", ".join(pl[0]["design_id"] for pl in started) or "none"
+                warn(
+                    f"a sweep worker process died (designs running: {running}); those are "
+                    f"retried once, alone, and {len(waiting)} not started run again"
+                )
+            for pl in started:
+                did = pl[0]["design_id"]
+                tries[did] = tries.get(did, 0) + 1
+                if tries[did] >= 2:
+                    on_row(_failure_row(pl, "its worker process died, twice (BrokenProcessPool)"))
+                else:
+                    suspects.append(pl)
+            if alone:
+                suspects += waiting
+            else:
+                pending += waiting
+            if not progressed and not started:  # the pool breaks before any design starts
+                for pl in suspects + pending:
+                    on_row(_failure_row(pl, "no worker process could start (BrokenProcessPool)"))
+                return
     finally:
         for k, v in saved.items():
             if v is None:
                 os.environ.pop(k, None)
             else:
                 os.environ[k] = v
+
+
+def _pool_round(ctx, batch: list[tuple], workers: int, on_row) -> tuple[list, list, bool]:  # noqa: ANN001
+    """One process pool over batch; (the payloads running when the pool broke, those that
+    had not started, whether any row was given to on_row)."""
+    started_q = ctx.SimpleQueue()
+    before = set(multiprocessing.active_children())
+    pool = cf.ProcessPoolExecutor(
+        max_workers=min(workers, len(batch)),
+        mp_context=ctx,
+        initializer=_init_worker,
+        initargs=(started_q,),
+    )
+    broken: list[tuple] = []
+    progressed = finished = False
+    try:
+        futures = {pool.submit(_pool_task, pl): pl for pl in batch}
+        for fut in cf.as_completed(futures):
+            if isinstance(fut.exception(), BrokenProcessPool):
+                broken.append(futures[fut])
+                continue
+            on_row(_result_or_failure(fut, futures[fut]))
+            progressed = True
+        finished = True
+    finally:
+        if finished:
+            pool.shutdown(wait=True)
+        else:  # interrupted (Ctrl-C) or on_row failed: nothing more is waited for
+            pool.shutdown(wait=False, cancel_futures=True)
+            mine = [p for p in multiprocessing.active_children() if p not in before]
+            for p in mine:
+                p.terminate()
+            for p in mine:
+                p.join(1.0)
+    ran: set[str] = set()
+    while not started_q.empty():
+        ran.add(started_q.get())
+    started = [pl for pl in broken if pl[0]["design_id"] in ran]
+    waiting = [pl for pl in broken if pl[0]["design_id"] not in ran]
+    started_q.close()
+    return started, waiting, progressed
 
 
 CONNECT_TIMEOUT_S = 20.0  # --connect-timeout: reaching the scheduler, and its first worker
@@ -931,15 +1025,16 @@ def _result_or_failure(fut, payload: tuple) -> dict:  # noqa: ANN001
     try:
         return fut.result()
     except Exception as exc:  # the worker died or the task could not run: recorded
-        d, options = payload[0], payload[1]
-        row = {k: d[k] for k in ("design_id", *GRID_KEYS)}
-        row.update(
-            status="failed",
-            reason=f"the worker failed: {type(exc).__name__}: {' '.join(str(exc).split())}",
-            options_hash=options_hash(options),
-            seconds={},
+        return _failure_row(
+            payload, f"the worker failed: {type(exc).__name__}: {' '.join(str(exc).split())}"
         )
-        return row
+
+
+def _failure_row(payload: tuple, reason: str) -> dict:
+    d, options = payload[0], payload[1]
+    row = {k: d[k] for k in ("design_id", *GRID_KEYS)}
+    row.update(status="failed", reason=reason, options_hash=options_hash(options), seconds={})
+    return row
 
 
 def _shippable_text(d: dict) -> str | None:
@@ -1041,10 +1136,11 @@ def _run_locked(  # noqa: ANN202, PLR0913
     todo = [d for d in all_designs if d["design_id"] not in done]
     start = time.perf_counter()
     bar = Progress(len(all_designs), len(done), enabled=progress)
-    failed_now = 0
+    failed_now = evaluated_now = 0
 
     def on_row(row: dict) -> None:
-        nonlocal failed_now
+        nonlocal failed_now, evaluated_now
+        evaluated_now += 1
         row["row_hash"] = row_hash(row)
         path = rows_dir / f"{row['design_id']}.json"
         try:
@@ -1061,11 +1157,14 @@ def _run_locked(  # noqa: ANN202, PLR0913
 
     ship = scheduler is not None
     payloads = [(d, options, backend, _shippable_text(d) if ship else None) for d in todo]
+    interrupted = False
     try:
         if scheduler:
             _run_dask(payloads, scheduler, on_row, connect_timeout_s)
         else:
-            _run_local(payloads, workers or os.cpu_count() or 1, on_row)
+            _run_local(payloads, workers or os.cpu_count() or 1, on_row, warn)
+    except KeyboardInterrupt:  # the finished designs are kept: designs.csv of those
+        interrupted = True
     finally:
         bar.close()
     elapsed = time.perf_counter() - start
@@ -1079,22 +1178,31 @@ def _run_locked(  # noqa: ANN202, PLR0913
     summary = {
         "spec": str(spec_path),
         "designs": len(all_designs),
-        "evaluated_now": len(todo),
+        "evaluated_now": evaluated_now,
         "skipped": len(all_designs) - len(todo),
         "failed": failed,
         "converged": sum(bool(r.get("converged")) for r in rows),
         "stable": sum(bool(r.get("stable")) for r in rows),
         "seconds": elapsed,
-        "designs_per_s": len(todo) / elapsed if elapsed > 0 and todo else None,
+        "designs_per_s": evaluated_now / elapsed if elapsed > 0 and evaluated_now else None,
         "workspace_equilibria": sum(int(r.get("workspace_samples") or 0) for r in rows),
         "backend": backend,
         "scheduler": scheduler or f"local processes ({workers or os.cpu_count()})",
         "options": options,
     }
+    if interrupted:
+        summary["interrupted"] = True
     atomic_write_text(summary_path, json.dumps(summary, indent=1) + "\n", what="sweep.json")
+    if interrupted:
+        warn(
+            f"interrupted: designs.csv has the {len(rows)} of {len(all_designs)} designs done; "
+            "the same command resumes"
+        )
+        raise KeyboardInterrupt
     return SweepSummary(
-        len(all_designs), len(todo), len(all_designs) - len(todo), failed, elapsed, csv_path, plot
-    )
+        len(all_designs), evaluated_now, len(all_designs) - len(todo), failed, elapsed, csv_path,
+        plot,
+    )  # fmt: skip
 
 
 def _json_default(v):  # noqa: ANN001, ANN202
