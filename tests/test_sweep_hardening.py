@@ -558,3 +558,52 @@ def test_a_killed_worker_costs_a_retry_not_the_queue(tmp_path):
     ]
     assert summary.failed == 0 and summary.evaluated == 8
     assert any("a sweep worker process died" in m for m in messages)
+
+
+@pytest.mark.parametrize("sig", ["SIGTERM", "SIGKILL"])
+def test_workers_end_with_the_sweep(tmp_path, sig):
+    import signal
+    import subprocess
+    import sys
+
+    spec = tmp_path / "eight.yaml"
+    spec.write_text(EIGHT)
+    out = tmp_path / "out"
+    code = "import sys; from prismgen.cli.app import main; sys.exit(main(sys.argv[1:]))"
+    args = ["sweep", str(spec), "-o", str(out), "--workers", "2", "--quiet", "--no-plots"]
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, *args],
+        stderr=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+    )
+    try:
+        _wait_for_rows(out / "designs", 1, 120)
+        kids = _children(proc.pid)
+        assert len(kids) >= 2  # two workers (and the resource tracker)
+        proc.send_signal(getattr(signal, sig))
+        proc.wait(10)
+    finally:
+        proc.kill()
+    end = time.monotonic() + 5
+    while time.monotonic() < end and any(_alive(k) for k in kids):
+        time.sleep(0.1)
+    assert [k for k in kids if _alive(k)] == []
+    # what was finished is kept, and a resume completes the table
+    kept = {p.stem for p in (out / "designs").glob("*.json")}
+    assert kept
+    with open(out / ".lock", "a+") as fh:  # the dead sweep's lock is free
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+
+
+def test_a_users_own_designs_csv_is_not_replaced_without_force(pristine, tmp_path, capsys):
+    spec = pristine[0]
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "designs.csv").write_text("my,own\n1,2\n")
+    assert run_cli(str(spec), "-o", str(out)) == 2
+    err = one_line(capsys.readouterr().err)
+    assert "is not a sweep's designs.csv" in err and "--force" in err
+    assert (out / "designs.csv").read_text() == "my,own\n1,2\n"
+    assert not (out / "designs").exists() or not list((out / "designs").iterdir())
+    assert run_cli(str(spec), "-o", str(out), "--force") == 0
+    assert (out / "designs.csv").read_text() == pristine[2]

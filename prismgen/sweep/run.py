@@ -742,9 +742,22 @@ _WORKER_ENV = {  # one thread per process: the processes are the parallelism
 _STARTED = None  # in a local worker: the queue on which it says which design it starts
 
 
+PARENT_CHECK_S = 0.5  # how often a local worker checks that the sweep's process is alive
+
+
 def _init_worker(started) -> None:  # noqa: ANN001
+    """A local worker's start: the queue to report on, and a watch that ends this worker
+    when the sweep's process is gone (SIGKILL or SIGTERM leave no cleanup to it)."""
     global _STARTED
     _STARTED = started
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_CHECK_S)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="prismgen-parent-watch", daemon=True).start()
 
 
 def _pool_task(payload: tuple) -> dict:
@@ -1073,10 +1086,12 @@ def run_sweep(
     actuation: str | None = None,
     connect_timeout_s: float = CONNECT_TIMEOUT_S,
     warn: Callable[[str], None] | None = None,
+    force: bool = False,
 ) -> SweepSummary:
     """Run (or resume) a sweep; see the module's docstring. `actuation` (the CLI's
     --actuation) replaces the spec's. `warn` gets one line per stored design file that is
-    not reused (default: printed on stderr)."""
+    not reused (default: printed on stderr). An existing DIR/designs.csv that a sweep did
+    not write is refused unless `force`."""
 
     if warn is None:
         warn = _warn_stderr
@@ -1092,12 +1107,24 @@ def run_sweep(
     with folder_lock(out):
         return _run_locked(
             spec, spec_path, out, scheduler, workers, backend, retry_failed, progress, plots,
-            connect_timeout_s, warn,
+            connect_timeout_s, warn, force,
         )  # fmt: skip
 
 
 def _warn_stderr(message: str) -> None:
     print(f"prismgen: warning: {message}", file=sys.stderr, flush=True)
+
+
+def _written_by_a_sweep(path: Path) -> bool:
+    """True if there is no file at path or its first line is designs.csv's header."""
+    if not path.exists():
+        return True
+    try:
+        with open(path, "rb") as fh:
+            first = fh.readline(8192)
+    except OSError:
+        return False
+    return first.rstrip(b"\r\n") == ",".join(CSV_COLUMNS).encode()
 
 
 def _rows_folder(out: Path) -> Path:
@@ -1114,10 +1141,15 @@ def _rows_folder(out: Path) -> Path:
 
 def _run_locked(  # noqa: ANN202, PLR0913
     spec, spec_path, out, scheduler, workers, backend, retry_failed, progress, plots,  # noqa: ANN001
-    connect_timeout_s, warn,  # noqa: ANN001
+    connect_timeout_s, warn, force,  # noqa: ANN001
 ):  # fmt: skip
     rows_dir = _rows_folder(out)
     csv_path = check_output_path(out / "designs.csv", "designs.csv")
+    if not force and not _written_by_a_sweep(csv_path):
+        raise OutputPathError(
+            f"{csv_path} exists and is not a sweep's designs.csv (its first line is not the "
+            "sweep's header); move it away, or give --force to replace it"
+        )
     summary_path = check_output_path(out / "sweep.json", "sweep.json")
     plot_path = check_output_path(out / "pareto.png", "pareto.png") if plots else None
     options = options_of(spec)

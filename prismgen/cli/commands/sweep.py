@@ -92,6 +92,11 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar (default: one on stderr)")
     p.add_argument(
+        "--force",
+        action="store_true",
+        help="replace a DIR/designs.csv that a sweep did not write (default: refuse, exit 2)",
+    )
+    p.add_argument(
         "--actuation",
         choices=ACTUATION_CHOICES,
         default=None,
@@ -112,6 +117,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         plots=not args.no_plots,
         actuation=args.actuation,
         connect_timeout_s=args.connect_timeout,
+        force=args.force,
     )
     rate = summary.evaluated / summary.seconds if summary.seconds > 0 else 0.0
     print(
