@@ -607,3 +607,15 @@ def test_a_users_own_designs_csv_is_not_replaced_without_force(pristine, tmp_pat
     assert not (out / "designs").exists() or not list((out / "designs").iterdir())
     assert run_cli(str(spec), "-o", str(out), "--force") == 0
     assert (out / "designs.csv").read_text() == pristine[2]
+
+
+def test_a_radius_too_large_for_the_bar_is_bad_input(tmp_path, capsys):
+    spec = tmp_path / "wide.yaml"
+    spec.write_text(
+        "family: prism\ngrid: {sides: [3], stages: [1], bar_length: [1.0], radius: [0.3, 0.6]}\n"
+    )
+    assert run_cli(str(spec), "-o", str(tmp_path / "o")) == 2
+    err = one_line(capsys.readouterr().err)
+    assert err.count("\n") == 0 and f"{spec}: [grid] design paper_p3_l1_b1_r0.6_k1800" in err
+    assert "radius too large for the bar length" in err
+    assert not (tmp_path / "o").exists()

@@ -198,6 +198,22 @@ def designs(spec: SweepSpec) -> list[dict]:
     return out
 
 
+def check_geometry(spec: SweepSpec, spec_path: str | os.PathLike[str]) -> None:
+    """Every design of the grid can be built (its family member's geometry: a radius too
+    large for its bar, say), else SweepSpecError naming the design: bad input (exit 2)
+    before anything runs, not a failed design."""
+    for d in designs(spec):
+        try:
+            build_topology(d)
+        except PrismgenError as exc:
+            raise SweepSpecError(
+                f"design {d['design_id']} (bar_length {d['bar_length']:g} m, radius "
+                f"{d['radius']:g} m, sides {d['sides']}, stages {d['stages']}): {exc}",
+                path=os.fspath(spec_path),
+                field="grid",
+            ) from None
+
+
 def options_of(spec: SweepSpec) -> dict:
     """What, besides the design, decides a row (a stored row is reused only if it matches)."""
     return {
@@ -1102,6 +1118,7 @@ def run_sweep(
     spec = load_spec(spec_path)
     if actuation is not None:
         spec = spec.model_copy(update={"actuation": actuation})
+    check_geometry(spec, spec_path)
     out = output_folder(out_dir, "sweep output folder")
     out.mkdir(parents=True, exist_ok=True)
     with folder_lock(out):
