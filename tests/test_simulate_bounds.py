@@ -90,3 +90,21 @@ def test_a_run_streams_in_chunks_and_matches_the_kept_frames(monkeypatch):
         assert a["time"] == b["time"] and a["inputs"] == b["inputs"]
         assert a["tensions"] == b["tensions"]
         assert all((a["nodes"][n] == b["nodes"][n]).all() for n in a["nodes"])
+
+
+@pytest.mark.parametrize(
+    "column, value, needle",
+    [
+        ("a1.tension", "1e6", "1e+06 is beyond the plausible range; must be >= 0 and <= 100000 N"),
+        ("a1.tension", "-1", "-1 is negative: a cable cannot push"),
+    ],
+)
+def test_input_values_have_the_bounds_of_set(column, value, needle, tmp_path, capsys):
+    pytest.importorskip("mujoco")
+    (tmp_path / "in.csv").write_text(f"time,{column}\n0,65\n1,{value}\n")
+    args = ["simulate", PAPER, "--actuation", "tension", "--inputs", str(tmp_path / "in.csv")]
+    rc = cli.main([*args, "--duration", "0.01", "-o", str(tmp_path / "x.csv"), "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and "\n" not in err
+    assert f"in.csv: row 2, column {column}: {needle}" in err
+    assert not (tmp_path / "x.csv").exists()

@@ -28,6 +28,7 @@ from prismgen.cli.checks import add_actuation
 from prismgen.cli.commands.solve import Progress, read_table
 from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
 from prismgen.model.overrides import parse_set
+from prismgen.model.quantities import INPUT_BOUNDS, input_quantity
 from prismgen.safeio import atomic_output, atomic_write_text, check_output_path
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf
@@ -254,11 +255,15 @@ def cmd_simulate(args) -> int:
             f"{args.inputs}: columns {', '.join(unknown)} cannot be driven; this model drives "
             f"{', '.join(sorted(allowed)) or 'nothing'} (switch a cable's law with --set)"
         )
-    for k, row in enumerate(rows):
+    for k, row in enumerate(rows):  # the bounds of --set (quantities.INPUT_BOUNDS)
         for name, v in row.items():
-            if v < 0 or (v == 0 and not name.endswith(".tension")):
+            quantity = input_quantity(name)
+            problem = INPUT_BOUNDS[quantity].problem(v) if quantity else None
+            if problem is None and (v < 0 or (v == 0 and not name.endswith(".tension"))):
+                problem = "is not a usable value"
+            if problem:
                 raise SolverInputError(
-                    f"{args.inputs}: row {k + 1}, column {name}: {v:g} is not a usable value"
+                    f"{args.inputs}: row {k + 1}, column {name}: {v:g} {problem}"
                 )
     names = list(rows[0])
     header = ["time"] + names
