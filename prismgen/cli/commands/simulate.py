@@ -28,6 +28,7 @@ from prismgen.cli.checks import add_actuation
 from prismgen.cli.commands.solve import Progress, read_table
 from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
 from prismgen.model.overrides import parse_set
+from prismgen.model.quantities import INPUT_BOUNDS, input_quantity
 from prismgen.safeio import atomic_output, atomic_write_text, check_output_path
 from prismgen.sim import dynamics as D
 from prismgen.sim.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf
@@ -161,6 +162,22 @@ def _check_args(args) -> None:
             )
         if args.velocity is not None or args.max_time is not None:
             raise SolverInputError("--velocity and --max-time are for --settle")
+    _check_bounds(args)
+
+
+def _check_bounds(args) -> None:  # noqa: ANN001
+    """The step count, output rows and velocity tolerance within D's bounds (exit 2 naming
+    the option and the bound), before MuJoCo is loaded or anything simulated."""
+    if args.settle:
+        D.step_count(args.max_time or D.SETTLE_MAX_S, args.timestep, "--max-time")
+        velocity = args.velocity or D.SETTLE_VELOCITY
+        if velocity < D.MIN_VELOCITY:
+            raise SolverInputError(
+                f"--velocity {velocity:g} is below {D.MIN_VELOCITY:g} m/s, the smallest allowed "
+                "(a settled robot's joint velocities are round-off, about 1e-11)"
+            )
+    else:
+        D.frame_count(args.duration, args.every, args.timestep)
 
 
 class _Bar:
@@ -238,29 +255,40 @@ def cmd_simulate(args) -> int:
             f"{args.inputs}: columns {', '.join(unknown)} cannot be driven; this model drives "
             f"{', '.join(sorted(allowed)) or 'nothing'} (switch a cable's law with --set)"
         )
-    for k, row in enumerate(rows):
+    for k, row in enumerate(rows):  # the bounds of --set (quantities.INPUT_BOUNDS)
         for name, v in row.items():
-            if v < 0 or (v == 0 and not name.endswith(".tension")):
+            quantity = input_quantity(name)
+            problem = INPUT_BOUNDS[quantity].problem(v) if quantity else None
+            if problem is None and (v < 0 or (v == 0 and not name.endswith(".tension"))):
+                problem = "is not a usable value"
+            if problem:
                 raise SolverInputError(
-                    f"{args.inputs}: row {k + 1}, column {name}: {v:g} is not a usable value"
+                    f"{args.inputs}: row {k + 1}, column {name}: {v:g} {problem}"
                 )
-    frames = sim.run(times, rows, args.duration, args.every, progress=progress)
-    progress.finish()
     names = list(rows[0])
     header = ["time"] + names
     for n in sim.node_names:
         header += [f"{n}.x", f"{n}.y", f"{n}.z"]
     cables = list(sim.mj.cables)
     header += [f"{c}.tension" for c in cables]
-    with atomic_output(out_csv, "w", "-o", newline="") as fh:
+    count = 0
+    with atomic_output(out_csv, "w", "-o", newline="") as fh:  # rows streamed as they come
         w = csv.writer(fh)
         w.writerow(header)
-        for f in frames:
+
+        def write_frame(f: dict) -> None:
+            nonlocal count
             row = [f"{f['time']:.6f}"] + [repr(f["inputs"][n]) for n in names]
             for n in sim.node_names:
                 row += [repr(float(v)) for v in f["nodes"][n]]
             row += [repr(f["tensions"][c]) for c in cables]
             w.writerow(row)
+            count += 1
+
+        frames = sim.run(
+            times, rows, args.duration, args.every, progress=progress, on_frame=write_frame
+        )
+    progress.finish()
     if args.json:
         last = frames[-1]
         state = {
@@ -273,7 +301,7 @@ def cmd_simulate(args) -> int:
         }
         _write_json(args.json, out_json, _json(robot, start, state, options))
     if args.json != "-":
-        print(f"simulate: {len(frames)} frames over {args.duration:g} s; wrote {out_csv}")
+        print(f"simulate: {count} frames over {args.duration:g} s; wrote {out_csv}")
     return EXIT_OK if start.converged else EXIT_NOT_CONVERGED
 
 
