@@ -354,7 +354,7 @@ def test_processes_and_dask_give_the_same_table(tmp_path):
     assert all(math.isfinite(float(r["min_clearance_m"])) for r in rows)
 
 
-def test_unreachable_scheduler_is_bad_input(tmp_path, capsys):
+def test_unreachable_scheduler_exits_1(tmp_path, capsys):
     pytest.importorskip("distributed")
     spec = write(tmp_path, "s.yaml", SMALL)
     rc = cli.main(
@@ -362,7 +362,7 @@ def test_unreachable_scheduler_is_bad_input(tmp_path, capsys):
         + ["--connect-timeout", "2"]
     )
     err = capsys.readouterr().err
-    assert rc == 2 and "Traceback" not in err
+    assert rc == 1 and "Traceback" not in err
     assert "cannot reach a Dask scheduler at tcp://127.0.0.1:9 within 2 s" in err
 
 

@@ -416,7 +416,7 @@ def test_a_listener_that_is_no_scheduler_is_bounded(pristine, tmp_path, capsys, 
         srv.close()
     took = time.monotonic() - start
     err = one_line(capsys.readouterr().err)
-    assert rc == 2 and took < 10
+    assert rc == 1 and took < 10  # it ran: unreachable (2 is for a malformed address)
     assert err.count("\n") == 0
     assert f"cannot reach a Dask scheduler at tcp://127.0.0.1:{port} within 1 s" in err
     assert "AssertionError" not in err or "did not answer as a Dask scheduler" in err
@@ -453,7 +453,7 @@ def test_a_scheduler_without_workers_says_so(pristine, tmp_path, capsys):
         proc.terminate()
         proc.wait(10)
     err = one_line(capsys.readouterr().err)
-    assert rc == 2 and took < 20, err
+    assert rc == 1 and took < 20, err
     assert f"the Dask scheduler at {address} has no workers (waited 3 s" in err
     assert not (tmp_path / "o" / "designs.csv").exists()
 

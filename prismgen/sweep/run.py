@@ -887,10 +887,16 @@ MAX_PORT = 65535
 
 
 class SchedulerError(PrismgenError):
-    """A --scheduler address that is malformed, or a scheduler that does not answer or has
-    no workers within --connect-timeout: exit 2 (nothing was evaluated)."""
+    """A --scheduler address that is malformed: exit 2, before any connection."""
 
     exit_code = EXIT_BAD_INPUT
+
+
+class SchedulerUnreachableError(SchedulerError):
+    """A scheduler that does not answer, answers as something else than Dask, or has no
+    workers within --connect-timeout: exit 1 (it ran, nothing was evaluated)."""
+
+    exit_code = EXIT_NOT_CONVERGED
 
 
 def check_scheduler(address: str) -> str:
@@ -959,7 +965,7 @@ def _run_dask(
         try:
             client.wait_for_workers(1, timeout=connect_timeout_s)
         except (TimeoutError, OSError) as exc:
-            raise SchedulerError(
+            raise SchedulerUnreachableError(
                 f"the Dask scheduler at {address} has no workers (waited "
                 f"{connect_timeout_s:g} s, --connect-timeout); start some with "
                 f"`dask worker {address} --nthreads 1`"
@@ -992,15 +998,15 @@ def _connect(client_class, address: str, timeout_s: float):  # noqa: ANN001, ANN
     thread.start()
     thread.join(timeout_s + 1.0)
     if thread.is_alive():
-        raise SchedulerError(f"{what}: no answer")
+        raise SchedulerUnreachableError(f"{what}: no answer")
     exc = box.get("error")
     if exc is None:
         return box["client"]
     if isinstance(exc, (OSError, TimeoutError)):
-        raise SchedulerError(f"{what}: {_one_line(exc) or type(exc).__name__}") from None
+        raise SchedulerUnreachableError(f"{what}: {_one_line(exc) or type(exc).__name__}") from None
     if not isinstance(exc, Exception):  # KeyboardInterrupt, SystemExit
         raise exc
-    raise SchedulerError(
+    raise SchedulerUnreachableError(
         f"{what}: it did not answer as a Dask scheduler ({type(exc).__name__}"
         + (f": {_one_line(exc)}" if _one_line(exc) else "")
         + ")"

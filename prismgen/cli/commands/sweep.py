@@ -2,9 +2,9 @@
 
 Exit codes: 0 every design evaluated (designs without an equilibrium, unstable or
 colliding are results, recorded in designs.csv), 1 some designs failed (their reason is
-in designs.csv; rerun with --retry-failed), 2 bad input (the spec, the folder or one in use
-by another sweep, the options, a --scheduler that is malformed, unreachable within
---connect-timeout or has no workers).
+in designs.csv; rerun with --retry-failed) or a --scheduler unreachable within
+--connect-timeout or with no workers, 2 bad input (the spec, the folder or one in use by
+another sweep, the options, a malformed --scheduler address).
 """
 
 from __future__ import annotations
@@ -65,7 +65,7 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
         type=seconds(0.0, 3600.0, "--connect-timeout"),
         default=CONNECT_TIMEOUT_S,
         metavar="S",
-        help="seconds to reach the --scheduler and to see its first worker, else exit 2 "
+        help="seconds to reach the --scheduler and to see its first worker, else exit 1 "
         f"(default {CONNECT_TIMEOUT_S:g})",
     )
     p.add_argument(
