@@ -119,3 +119,18 @@ def test_topology_loader_refuses_a_fifo_without_blocking(tmp_path):
             pass
         pytest.fail("load_topology blocked on a FIFO")
     assert out and "not a regular file" in str(out[0])
+
+
+def test_numbers_in_exponent_form_are_numbers_in_every_file():
+    """YAML 1.2 numbers: 1e-6 and 2E5 (no dot) read as floats, in topologies, rig configs and
+    sweep specs alike (one composer); quoted they stay text."""
+    from prismgen.model.loader import load_topology_text
+    from prismgen.model.schema import parse_yaml
+    from prismgen.paths import shipped_dir
+
+    doc = parse_yaml("a: 1e-6\nb: 2E5\nc: -3e+2\nd: '1e5'\ne: 12\n", "x.yaml")
+    assert doc.data == {"a": 1e-6, "b": 2e5, "c": -300.0, "d": "1e5", "e": 12}
+    text = (shipped_dir("topologies") / "paper_triangular_2stage.yaml").read_text()
+    text = text.replace("tension: 65.0, kind: active}", "tension: 65e0, kind: active}", 1)
+    topo = load_topology_text(text, "x.yaml")
+    assert topo.cable("a1").tension_n == 65.0

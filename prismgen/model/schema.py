@@ -187,6 +187,15 @@ class _Composer(yaml.SafeLoader):
             self._depth -= 1
 
 
+# YAML 1.2 reads 1e-6 and 2E5 as numbers; PyYAML's YAML 1.1 resolver wants a dot (1.0e-6)
+# and would make them text: every file prismgen reads takes both
+_Composer.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
 def compose_yaml(
     text: str, name: str = "<input>", what: str = "file", error: type[SchemaError] = SchemaError
 ) -> yaml.Node | None:
