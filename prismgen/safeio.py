@@ -141,6 +141,14 @@ def atomic_output(
         check_output_path(out, what)  # the target may have changed during the work
         os.chmod(tmp_name, 0o666 & ~_umask())
         os.replace(tmp_name, out)
+    except OSError as exc:  # disk full, a quota, an I/O error: name the file, keep the old one
+        with contextlib.suppress(OSError):
+            os.unlink(tmp_name)
+        if isinstance(exc, PrismgenError) or getattr(exc, "filename", None):
+            raise
+        raise OutputPathError(
+            f"{what}: cannot write {os.fspath(out)}: {exc.strerror or exc} (it was left as it was)"
+        ) from None
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp_name)
@@ -266,7 +274,8 @@ def read_csv(
     """
     name = os.fspath(path)
     text = read_input_text(name, what, max_bytes)
-    reader = csv.reader(io.StringIO(text, newline=""))
+    # strict: an unterminated quote or a quote inside a bare cell is an error, not a cell
+    reader = csv.reader(io.StringIO(text, newline=""), strict=True)
     records: list[tuple[int, list[str]]] = []
     try:
         start = 1

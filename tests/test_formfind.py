@@ -201,7 +201,7 @@ def test_new_prism_refuses_a_member_that_does_not_stand(codegen_tmp, capsys):
     out = codegen_tmp / "wide.yaml"
     args = ["new", "prism", "--sides", "12", "--stages", "2", "--pattern", "snelson",
             "--radius", "0.6", "-o", str(out)]  # fmt: skip
-    assert cli.main(args) == 1
+    assert cli.main(args) == 3  # converged, but bars collide: not a posture it can hold
     err = capsys.readouterr().err
     assert "does not stand" in err and "bars collide" in err and "nothing written" in err
     assert not out.exists()

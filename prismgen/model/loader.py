@@ -38,6 +38,7 @@ from prismgen.model.topology import (
 log = logging.getLogger(__name__)
 
 NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+MAX_NAME_CHARS = 100  # a topology's, body's, bar's, cable's or node's name
 POSITION_TOL_M = 1e-9
 
 TOP_KEYS = (
@@ -181,6 +182,13 @@ class _Reader:
     def name(self, node: yaml.Node, field: str, what: str = "a name") -> str:
         node = self.scalar(node, field, what)
         value = str(node.value)
+        if len(value) > MAX_NAME_CHARS:
+            raise self.err(
+                f"a name of {len(value)} characters ({value[:24]!r}...): at most "
+                f"{MAX_NAME_CHARS} (names become file names and column headers)",
+                node,
+                field,
+            )
         if not NAME_RE.match(value):
             raise self.err(
                 f"{value!r} is not a valid name (letters, digits and '_', not starting with a "

@@ -103,6 +103,11 @@ def classify_overrides(
                 out.append(
                     Override(key, "cable", name, field, checked_value(key, value, field, error))
                 )
+            elif field.startswith("w_") and field[2:] in LAWS:
+                raise error(
+                    f"--set {key}: {field} is an internal law selector; switch the law with "
+                    f"--set {name}.law={field[2:]}"
+                )
             else:
                 raise error(
                     f"--set {key}: cable {name} has no field {field!r} "

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from prismgen.cli import checks as C
-from prismgen.errors import PrismgenError
+from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, PrismgenError
 from prismgen.formfind.finder import check_posture
 from prismgen.model.families import DEFAULT_BAR_LENGTH_M, DEFAULT_RADIUS_M, RADIUS_PER_BAR_LENGTH
 from prismgen.model.loader import dump_topology, load_topology_text
@@ -203,22 +203,30 @@ def cmd_new(args: argparse.Namespace) -> int:
 
 
 class MemberDoesNotStand(PrismgenError):
-    """A family member whose equilibrium is not one a robot can stand in (exit 1)."""
+    """A family member with no equilibrium from its guess (exit 1)."""
 
-    exit_code = 1
+    exit_code = EXIT_NOT_CONVERGED
+
+
+class MemberCannotHold(MemberDoesNotStand):
+    """A family member whose equilibrium is not a posture the robot can hold: bars through
+    each other, unstable (exit 3, as every command)."""
+
+    exit_code = EXIT_INFEASIBLE
 
 
 def _check_member(topology: Topology, force: bool, stream) -> None:  # noqa: ANN001
     """Solve the member with the runtime from its guess (its form-found equilibrium): it
     must converge there, without bar collisions at the bar diameter, and be stable (under
-    the rig actuation for the paper pattern). Else exit 1 naming each failed condition,
-    unless --force (then a warning)."""
+    the rig actuation for the paper pattern). Else exit 1 (not converged) or 3 (converged,
+    but colliding or unstable) naming each failed condition, unless --force (a warning)."""
     check = check_posture(topology)
     problems = check.problems()
     if problems:
         message = f"{topology.name} does not stand: " + "; ".join(problems)
         if not force:
-            raise MemberDoesNotStand(message + " (nothing written; --force writes it anyway)")
+            kind = MemberCannotHold if check.converged else MemberDoesNotStand
+            raise kind(message + " (nothing written; --force writes it anyway)")
         print(f"prismgen: warning: {message}", file=sys.stderr)
         return
     eig = check.min_eigenvalue
