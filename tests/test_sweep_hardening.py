@@ -619,3 +619,23 @@ def test_a_radius_too_large_for_the_bar_is_bad_input(tmp_path, capsys):
     assert err.count("\n") == 0 and f"{spec}: [grid] design paper_p3_l1_b1_r0.6_k1800" in err
     assert "radius too large for the bar length" in err
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_a_running_design_shows_its_phases(tmp_path, capsys, monkeypatch, workers):
+    """A long design is visibly alive: its phases (form-finding, code, solve, the workspace
+    map's points) on stderr, from this process and from local workers alike."""
+    from prismgen.sweep import run as R
+
+    monkeypatch.setattr(R, "PHASE_EVERY_S", 0.0)
+    spec = tmp_path / "s.yaml"
+    spec.write_text(
+        "family: prism\npattern: paper\ngrid: {sides: [3], stages: [1], bar_length: [1.0, 0.9]}\n"
+        "workspace: {servo_range_m: 0.002, steps: 3}\n"
+    )
+    import prismgen.cli.app as app
+
+    assert app.main(["sweep", str(spec), "-o", str(tmp_path / "o"), "--workers", workers]) == 0
+    err = capsys.readouterr().err
+    for what in ("form-finding", "solving under its actuation", "workspace: 27 of 27 points"):
+        assert what in err, err[-2000:]

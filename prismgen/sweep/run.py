@@ -482,11 +482,15 @@ def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> di
         rows = np.flatnonzero(conv)
         if not rows.size:
             break
+        _phase(
+            seed, f"workspace: {rows.size} of {offsets.shape[0]} points, step {k}/{WORKSPACE_STEPS}"
+        )
         xk, ck, _norm = robot.solve_batch(p_batch[rows], x[rows])
         x[rows] = xk
         conv[rows] = ck
     stable = np.zeros(conv.shape, dtype=bool)
     if conv.any():
+        _phase(seed, f"workspace: stability of {int(conv.sum())} points")
         stable[conv], _ = module_stability_batch(mod, x[conv], p_batch[conv])
     t = x[:, mod.NQ + mod.NB :]
     pushing = np.any(layout_of(mod).holds_length(p_batch) & (t < -1e-6), axis=1)
@@ -523,6 +527,7 @@ def evaluate_design(d: dict, options: dict, backend: str = "numpy", module_text=
 
 def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: ANN001
     t = time.perf_counter()
+    _phase(d["design_id"], "form-finding")
     top = build_topology(d)
     ff = settle(top, d["sides"], d["stages"], d["pattern"], d["bar_length"], d["radius"])
     times["formfind_s"] = time.perf_counter() - t
@@ -533,11 +538,13 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     t = time.perf_counter()
     if module_text is not None:
         modcache.install(topology, module_text)
+    _phase(d["design_id"], "generating its code (cached by structure)")
     module, generated = modcache.load(topology)
     times["generate_s"] = time.perf_counter() - t if generated else 0.0
     row["n_unknowns"] = int(module.NX)
 
     t = time.perf_counter()
+    _phase(d["design_id"], "solving under its actuation")
     act = formfind.resolve_actuation(topology, options["actuation"])
     row["actuation"] = act
     try:  # the design under its actuation (held values from its own equilibrium)
@@ -717,6 +724,7 @@ class Progress:
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.start = time.perf_counter()
         self.new = 0
+        self._phase_shown: dict[str, float] = {}
 
     def update(self, row: dict) -> None:
         self.done += 1
@@ -741,6 +749,22 @@ class Progress:
             self.stream.write(text + "\n")
         self.stream.flush()
 
+    def phase(self, design_id: str, text: str) -> None:
+        """What a running design is doing (form-finding, its workspace's points, ...)."""
+        if not self.enabled:
+            return
+        now = time.perf_counter()
+        if self.tty:
+            line = f"{self.done}/{self.total} designs; running {design_id}: {text}"
+            self.stream.write("\r" + line[:150].ljust(150))
+        else:
+            last = self._phase_shown.get(design_id)
+            if last is not None and now - last < PHASE_EVERY_S:
+                return
+            self._phase_shown[design_id] = now
+            self.stream.write(f"  {design_id}: {text} ({now - self.start:.0f} s)\n")
+        self.stream.flush()
+
     def close(self) -> None:
         if self.enabled and self.tty:
             self.stream.write("\n")
@@ -756,6 +780,16 @@ _WORKER_ENV = {  # one thread per process: the processes are the parallelism
 
 
 _STARTED = None  # in a local worker: the queue on which it says which design it starts
+# where a design's phase goes (a long design is visibly alive): the progress line in the
+# sweep's own process, the queue to it in a local worker, nowhere on a Dask worker
+_PHASE: Callable[[str, str], None] | None = None
+PHASE_EVERY_S = 10.0  # without a terminal: a design's phase at most this often
+
+
+def _phase(design_id: str, text: str) -> None:
+    if _PHASE is not None:
+        with contextlib.suppress(Exception):  # progress never breaks a design
+            _PHASE(design_id, text)
 
 
 PARENT_CHECK_S = 0.5  # how often a local worker checks that the sweep's process is alive
@@ -764,8 +798,9 @@ PARENT_CHECK_S = 0.5  # how often a local worker checks that the sweep's process
 def _init_worker(started) -> None:  # noqa: ANN001
     """A local worker's start: the queue to report on, and a watch that ends this worker
     when the sweep's process is gone (SIGKILL or SIGTERM leave no cleanup to it)."""
-    global _STARTED
+    global _STARTED, _PHASE
     _STARTED = started
+    _PHASE = lambda design_id, text: started.put(("phase", design_id, text))  # noqa: E731
     parent = os.getppid()
 
     def watch() -> None:
@@ -789,14 +824,21 @@ def _run_local(
     workers: int,
     on_row: Callable[[dict], None],
     warn: Callable[[str], None] | None = None,
+    on_phase: Callable[[str, str], None] | None = None,
 ) -> None:
-    """Every payload's row to on_row, in `workers` spawned processes (1: here). A worker
+    """Every payload's row to on_row, in `workers` spawned processes (1: here), each running
+    design's phases to on_phase. A worker
     that dies breaks the pool: the designs that had not started run again; those that had
     are retried once each, one at a time, and recorded as failed if they break it again.
     KeyboardInterrupt cancels the queued designs and ends the workers at once."""
     if workers <= 1 or len(payloads) <= 1:
-        for pl in payloads:
-            on_row(_task(pl))
+        global _PHASE
+        saved_phase, _PHASE = _PHASE, on_phase
+        try:
+            for pl in payloads:
+                on_row(_task(pl))
+        finally:
+            _PHASE = saved_phase
         return
     saved = {k: os.environ.get(k) for k in _WORKER_ENV}
     os.environ.update(_WORKER_ENV)
@@ -811,7 +853,9 @@ def _run_local(
                 suspects = []
             else:
                 pending = []
-            started, waiting, progressed = _pool_round(ctx, batch, 1 if alone else workers, on_row)
+            started, waiting, progressed = _pool_round(
+                ctx, batch, 1 if alone else workers, on_row, on_phase
+            )
             if (started or waiting) and warn is not None:
                 running = ", ".join(pl[0]["design_id"] for pl in started) or "none"
                 warn(
@@ -841,7 +885,9 @@ def _run_local(
                 os.environ[k] = v
 
 
-def _pool_round(ctx, batch: list[tuple], workers: int, on_row) -> tuple[list, list, bool]:  # noqa: ANN001
+def _pool_round(
+    ctx, batch: list[tuple], workers: int, on_row, on_phase=None
+) -> tuple[list, list, bool]:  # noqa: ANN001
     """One process pool over batch; (the payloads running when the pool broke, those that
     had not started, whether any row was given to on_row)."""
     started_q = ctx.SimpleQueue()
@@ -854,14 +900,28 @@ def _pool_round(ctx, batch: list[tuple], workers: int, on_row) -> tuple[list, li
     )
     broken: list[tuple] = []
     progressed = finished = False
+    ran: set[str] = set()
+
+    def drain() -> None:
+        while not started_q.empty():
+            msg = started_q.get()
+            if isinstance(msg, str):  # a design starts
+                ran.add(msg)
+            elif on_phase is not None:  # ("phase", design_id, text)
+                on_phase(msg[1], msg[2])
+
     try:
         futures = {pool.submit(_pool_task, pl): pl for pl in batch}
-        for fut in cf.as_completed(futures):
-            if isinstance(fut.exception(), BrokenProcessPool):
-                broken.append(futures[fut])
-                continue
-            on_row(_result_or_failure(fut, futures[fut]))
-            progressed = True
+        waiting_for = set(futures)
+        while waiting_for:
+            done, waiting_for = cf.wait(waiting_for, timeout=1.0, return_when=cf.FIRST_COMPLETED)
+            drain()
+            for fut in done:
+                if isinstance(fut.exception(), BrokenProcessPool):
+                    broken.append(futures[fut])
+                    continue
+                on_row(_result_or_failure(fut, futures[fut]))
+                progressed = True
         finished = True
     finally:
         if finished:
@@ -873,9 +933,7 @@ def _pool_round(ctx, batch: list[tuple], workers: int, on_row) -> tuple[list, li
                 p.terminate()
             for p in mine:
                 p.join(1.0)
-    ran: set[str] = set()
-    while not started_q.empty():
-        ran.add(started_q.get())
+    drain()
     started = [pl for pl in broken if pl[0]["design_id"] in ran]
     waiting = [pl for pl in broken if pl[0]["design_id"] not in ran]
     started_q.close()
@@ -1217,7 +1275,7 @@ def _run_locked(  # noqa: ANN202, PLR0913
         if scheduler:
             _run_dask(payloads, scheduler, on_row, connect_timeout_s)
         else:
-            _run_local(payloads, workers or os.cpu_count() or 1, on_row, warn)
+            _run_local(payloads, workers or os.cpu_count() or 1, on_row, warn, bar.phase)
     except KeyboardInterrupt:  # the finished designs are kept: designs.csv of those
         interrupted = True
     finally:
