@@ -16,6 +16,7 @@ import sys
 from prismgen.api import Robot, RobotLike, load
 from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
+from prismgen.io.motion_table import motion_header, motion_row
 from prismgen.model.overrides import parse_set
 from prismgen.model.quantities import INPUT_BOUNDS, MAX_COORDINATE_M, Bound, input_quantity
 from prismgen.safeio import InputFileError, atomic_output, atomic_write_text, read_csv
@@ -416,48 +417,6 @@ class Progress:
             self.last = pct
         if done == total:
             sys.stderr.write("\n")
-
-
-def motion_header(robot: Robot, input_names: list[str]) -> list[str]:
-    mod = robot.module
-    cols = ["time"] + input_names
-    for pl in mod.PLATE_NAMES:
-        cols += [f"{pl}.{c}" for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
-    for n in mod.NODE_NAMES:
-        cols += [f"{n}.x", f"{n}.y", f"{n}.z"]
-    cols += [f"{c}.tension" for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
-    # slack: the springs solved slack (zero tension) in that row, space-separated; stable:
-    # the row's equilibrium is stable (empty when it did not converge)
-    return cols + ["slack", "feasible", "stable", "converged", "residual_norm"]
-
-
-def motion_row(robot: Robot, t: float, res: EquilibriumResult, input_names: list[str]) -> list:
-    mod = robot.module
-    inputs = dict(res.inputs)
-    row = [t]
-    for name in input_names:
-        cable, _, qty = name.rpartition(".")
-        if name in inputs:
-            row.append(inputs[name])
-        elif qty == "tension":
-            row.append(res.cables[cable].tension_n)
-        elif qty == "length":
-            row.append(res.cables[cable].length_m)
-        else:
-            row.append(float(res.p[mod.INPUT_NAMES.index(name)]))
-    for pl in mod.PLATE_NAMES:
-        row += [res.coordinates[f"{pl}.{c}"] for c in ("x", "y", "z", "phi_x", "phi_y", "phi_z")]
-    for n in mod.NODE_NAMES:
-        row += [float(v) for v in res.nodes[n]]
-    row += [res.cables[c].tension_n for c in mod.CABLE_NAMES if f"{c}.tension" not in input_names]
-    stable = "" if res.stability is None else int(res.stability.stable)
-    return row + [
-        " ".join(res.slack),
-        int(res.feasible),
-        stable,
-        int(res.converged),
-        res.residual_norm,
-    ]
 
 
 def cmd_motion(args) -> int:
