@@ -139,8 +139,19 @@ def test_no_module_imports_a_private_name_of_another():
 
 # What a function may import inside itself: the optional extras, matplotlib (heavy; a
 # command that draws nothing never loads it) and the standard library's metadata reader.
-LAZY_OK = ("mujoco", "numba", "dask", "distributed", "dynamixel_sdk", "serial", "matplotlib")
-LAZY_PRISMGEN_OK = {"prismgen.io.plots"}  # matplotlib behind it
+LAZY_OK = (
+    "mujoco",
+    "numba",
+    "dask",
+    "distributed",
+    "dynamixel_sdk",
+    "serial",
+    "matplotlib",
+    "viser",
+    "playwright",
+)
+# matplotlib behind the plots, viser behind the viewer's server
+LAZY_PRISMGEN_OK = {"prismgen.io.plots", "prismgen.view.server"}
 
 
 def test_imports_inside_functions_are_only_for_optional_extras():

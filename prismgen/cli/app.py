@@ -53,6 +53,10 @@ COMMANDS: dict[str, Command] = {
     ),
     "export": Command("viz", "write the posture (or each motion frame) as GLB, STL, OBJ or PLY"),
     "simulate": Command("simulate", "dynamics in MuJoCo: settle, or drive the inputs over time"),
+    "view": Command(
+        "view",
+        "the robot live in a web browser: sliders re-solve it, drag its plate, play a motion",
+    ),
     "formfind": Command(
         "formfind", "find a stable equilibrium from a poor guess and write it as the file's guess"
     ),
