@@ -358,7 +358,10 @@ def colour_pixels(img: np.ndarray, rgb, tol: float = 12.0) -> int:
 @pytest.fixture(scope="module")
 def browser_session(tmp_path_factory):
     if not os.path.exists(CHROMIUM):
-        pytest.skip(f"no Chromium at {CHROMIUM} (apt-get install chromium chromium-driver)")
+        reason = f"no Chromium at {CHROMIUM} (apt-get install chromium chromium-driver)"
+        if os.environ.get("CI"):  # .ci/run installs it: CI must not skip these
+            pytest.fail(reason)
+        pytest.skip(reason)
     sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
     pytest.importorskip("viser", reason="viser (the view extra) is not installed")
     shots = tmp_path_factory.mktemp("view-screenshots")
