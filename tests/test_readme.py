@@ -6,8 +6,12 @@ from __future__ import annotations
 import os
 import re
 import shlex
+import signal
+import socket
 import subprocess
 import sys
+import time
+import urllib.request
 from pathlib import Path
 
 import pytest
@@ -31,6 +35,53 @@ def readme_commands() -> list[str]:
 COMMANDS = readme_commands()
 
 
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def serve_then_stop(argv: list[str], env: dict | None, cwd: Path, timeout_s: float = 120.0) -> int:
+    """A command that serves (`prismgen view`): run it on a free port (its README line's
+    own flags, then --port), wait until the page answers, stop it with Ctrl-C (SIGINT); its
+    exit code. -1 if it never answered."""
+    port = free_port()
+    proc = subprocess.Popen(
+        [*argv, "--port", str(port)], env=env, cwd=cwd,
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    end = time.monotonic() + timeout_s
+    answered = False
+    while time.monotonic() < end and proc.poll() is None:
+        try:
+            with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=2) as r:
+                answered = r.status == 200
+                break
+        except OSError:
+            time.sleep(0.5)
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+    try:
+        code = proc.wait(30)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        code = proc.wait()
+    return code if answered else -1
+
+
+def run_line(command: str, env: dict | None, cwd: Path) -> tuple[int, str]:
+    """One README line in a subprocess (the package on `env`'s path): exit code, stderr."""
+    argv = [
+        sys.executable, "-c",
+        "import sys; from prismgen.cli.app import main; sys.exit(main(sys.argv[1:]))",
+        *shlex.split(command)[1:],
+    ]  # fmt: skip
+    if argv[3] == "view":
+        return serve_then_stop(argv, env, cwd), ""
+    done = subprocess.run(argv, env=env, cwd=cwd, capture_output=True, text=True, timeout=900)
+    return done.returncode, done.stderr
+
+
 def test_the_readme_block_has_the_commands():
     assert len(COMMANDS) >= 12 and all(c.startswith("prismgen ") for c in COMMANDS)
 
@@ -40,6 +91,11 @@ def test_every_readme_command_exits_0(tmp_path, monkeypatch, capsys):
     failures = []
     for command in COMMANDS:  # in order: later lines use what earlier ones wrote
         argv = shlex.split(command)[1:]
+        if argv[0] == "view":  # a server: in a process of its own, stopped with Ctrl-C
+            code, err = run_line(command, None, tmp_path)
+            if code != 0:
+                failures.append(f"{command}: exit {code}: {err[-300:]}")
+            continue
         try:
             code = main(argv)
         except SystemExit as exc:
@@ -84,13 +140,8 @@ def test_every_readme_command_exits_0_from_an_installed_wheel(tmp_path):
     assert where.startswith(str(site)), where  # the installed package, not the checkout
     failures = []
     for command in COMMANDS:
-        argv = [
-            sys.executable, "-c",
-            "import sys; from prismgen.cli.app import main; sys.exit(main(sys.argv[1:]))",
-            *shlex.split(command)[1:],
-        ]  # fmt: skip
-        done = subprocess.run(argv, env=env, cwd=work, capture_output=True, text=True, timeout=900)
-        if done.returncode != 0:
-            failures.append(f"{command}: exit {done.returncode}: {done.stderr.strip()[-300:]}")
+        code, err = run_line(command, env, work)
+        if code != 0:
+            failures.append(f"{command}: exit {code}: {err.strip()[-300:]}")
     assert not failures, "\n".join(failures)
     assert (work / "examples" / "sweep_small.yaml").is_file()
