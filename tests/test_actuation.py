@@ -99,6 +99,7 @@ def test_robot_under_rig_actuation_is_the_rig():
 DESIGNS = [(3, 2, "paper"), (4, 3, "paper"), (6, 2, "paper"), (6, 2, "snelson")]
 
 
+@pytest.mark.slow  # five commands, MuJoCo and a sweep per design
 @pytest.mark.parametrize("sides, stages, pattern", DESIGNS, ids=lambda v: str(v))
 def test_one_verdict(tmp_path, capsys, sides, stages, pattern):
     """`new`, `solve`, `formfind`, `simulate --settle` and `sweep` judge one design alike."""
@@ -215,6 +216,7 @@ def test_ik_refuses_inputs_tied_in_a_self_stress(quad3, capsys):
     assert "tied in a self-stress" in out.splitlines()[0]
 
 
+@pytest.mark.slow
 def test_one_verdict_for_the_shipped_paper_robot(tmp_path, capsys):
     """The shipped file (the rig's actuation) and its family twin agree: stable, in `solve`,
     `formfind` and `simulate --settle`; under the paper's tension model all three say not."""

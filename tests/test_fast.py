@@ -57,6 +57,7 @@ def _points(x, p, n=6, seed=0):
     return xs, ps
 
 
+@pytest.mark.slow  # compiles the kernels (tens of seconds)
 @needs_numba
 def test_scalar_functions_match_numpy(pair):
     ref, comp, x0, p0 = pair
@@ -75,6 +76,7 @@ def test_scalar_functions_match_numpy(pair):
         close(comp.cable_lengths(x[: ref.NQ]), ref.cable_lengths(x[: ref.NQ]))
 
 
+@pytest.mark.slow  # compiles the kernels (tens of seconds)
 @needs_numba
 def test_batched_functions_match_numpy(pair):
     ref, comp, x0, p0 = pair
@@ -116,6 +118,7 @@ def servo_sweep():
     return loaded, robot, rig, p_batch
 
 
+@pytest.mark.slow  # compiles the kernels (tens of seconds)
 @needs_numba
 def test_batched_newton_matches_numpy(servo_sweep):
     loaded, numpy_robot, rig, p_batch = servo_sweep
@@ -135,6 +138,7 @@ def test_batched_newton_matches_numpy(servo_sweep):
     close(xc, xr)
 
 
+@pytest.mark.slow  # compiles the kernels (tens of seconds)
 @needs_numba
 def test_solve_batch_same_answers_on_both_backends(servo_sweep):
     loaded, numpy_robot, rig, p_batch = servo_sweep
