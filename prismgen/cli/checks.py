@@ -23,7 +23,7 @@ from pathlib import Path
 
 from prismgen.errors import PrismgenError
 from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP
-from prismgen.model.quantities import CABLE_QUANTITIES, LAW_FIELDS, LAW_WORDS, Bound
+from prismgen.model.quantities import CABLE_QUANTITIES, Bound, unread_value_problem
 from prismgen.safeio import OutputPathError, check_output_path, parse_number
 
 
@@ -176,14 +176,7 @@ def input_problem(topology, name: str) -> str | None:
             )
         if field not in CABLE_QUANTITIES:
             return f"cable {owner} has no input {field!r} ({', '.join(CABLE_QUANTITIES)})"
-        if field not in LAW_FIELDS[law]:
-            wanted = " and ".join(f"{owner}.{q}" for q in LAW_FIELDS[law])
-            new_law = next(n for n, needs in LAW_FIELDS.items() if field in needs)
-            return (
-                f"cable {owner} is {LAW_WORDS[law]} (law {law}), so {field} is not an input "
-                f"it reads: give {wanted}, or switch the law with --set {owner}.law={new_law}"
-            )
-        return None
+        return unread_value_problem(owner, law, field)
     if field == "mass":
         known = set(topology.node_names()) | {b.name for b in topology.bars}
         known |= {b.name for b in topology.bodies}

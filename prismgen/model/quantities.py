@@ -157,6 +157,20 @@ LAW_INPUT_QUANTITY = {name: rec.controls for name, rec in LAW_TABLE.items()}
 LAW_WORDS = {name: rec.words for name, rec in LAW_TABLE.items()}
 
 
+def unread_value_problem(cable: str, law: str, quantity: str, switch: str = "") -> str | None:
+    """Why a cable under `law` does not read its `quantity` (None when it does): the one
+    message for --set, motion columns and --free-inputs. `switch` adds another way out."""
+    if quantity in LAW_FIELDS[law]:
+        return None
+    wanted = " and ".join(f"{cable}.{q}" for q in LAW_FIELDS[law])
+    new_law = next((n for n, needs in LAW_FIELDS.items() if quantity in needs), None)
+    how = f"--set {cable}.law={new_law}" if new_law else f"--set {cable}.law=..."
+    return (
+        f"cable {cable} is {LAW_WORDS[law]} (law {law}), so {quantity} is not an input it "
+        f"reads: give {wanted}, or switch the law with {how}{switch}"
+    )
+
+
 # --------------------------------------------------------------------------- bounds
 
 

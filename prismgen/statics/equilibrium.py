@@ -17,7 +17,7 @@ import numpy as np
 
 from prismgen.errors import SolverInputError
 from prismgen.model.overrides import actuation_laws, classify_overrides, with_overrides
-from prismgen.model.quantities import LAW_FIELDS, LAW_WORDS, checked_value
+from prismgen.model.quantities import checked_value, unread_value_problem
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.model.topology import Topology
 from prismgen.statics import solver as S
@@ -113,19 +113,12 @@ def effective_topology(
                 cab = cab.with_value("tension", max(ref.cables[c].tension_n, 0.0))
             cables[c] = cab
     for o in items:  # a value the cable's law does not read would be silently ignored
-        if o.kind == "cable" and o.field not in LAW_FIELDS[cables[o.name].law]:
-            law = cables[o.name].law
-            wanted = " and ".join(f"{o.name}.{q}" for q in LAW_FIELDS[law])
-            raise SolverInputError(
-                f"--set {o.key}: cable {o.name} is {LAW_WORDS[law]} (law {law}"
-                + (
-                    f", under the {topo.actuation} actuation"
-                    if isinstance(topo.actuation, str) and topo.actuation != "tension"
-                    else ""
-                )
-                + f"), so its {o.field} is not read: give {wanted}, or switch its law "
-                f"(--set {o.name}.law=..., --actuation tension)"
+        if o.kind == "cable":
+            problem = unread_value_problem(
+                o.name, cables[o.name].law, o.field, " (or --actuation tension: the file's laws)"
             )
+            if problem:
+                raise SolverInputError(f"--set {o.key}: {problem}")
     return dataclasses.replace(topo, cables=tuple(cables[c.name] for c in topo.cables))
 
 

@@ -191,6 +191,15 @@ def _grouped(reasons: Mapping[str, str]) -> str:
     return "; ".join(f"{', '.join(names)} ({why})" for why, names in by.items())
 
 
+def _left_null(jac: np.ndarray) -> np.ndarray:
+    """Columns spanning the left null space of a (row-scaled) Jacobian: its singular values
+    at most MIN_NORM_RCOND of the largest (a self-stress, for the statics' Jacobians)."""
+    u, sv, _ = np.linalg.svd(jac)
+    if not sv.size:
+        return u[:, :0]
+    return u[:, sv <= S.MIN_NORM_RCOND * sv[0]]
+
+
 def self_stressed_inputs(
     system: System, start: S.EquilibriumResult, candidates: list[str]
 ) -> dict[str, str]:
@@ -200,10 +209,7 @@ def self_stressed_inputs(
     mod = system.module
     _, jx, jp = mod.residual_and_jacobians(start.x, start.p, True)
     scale = S.row_scale(mod, start.p)
-    u, sv, _ = np.linalg.svd(jx * scale[:, None])
-    if not sv.size:
-        return {}
-    left = u[:, sv <= S.MIN_NORM_RCOND * sv[0]]
+    left = _left_null(jx * scale[:, None])
     if not left.shape[1]:
         return {}
     out = {}
@@ -379,8 +385,7 @@ class IKKernel:
         jx = guess.jacobian
         if jx is None:
             jx = self.mod.residual_D_unknowns(guess.x, guess.p)
-        sv = np.linalg.svd(jx * S.row_scale(self.mod, guess.p)[:, None], compute_uv=False)
-        return bool(sv.size and not sv[-1] > S.MIN_NORM_RCOND * sv[0])
+        return bool(_left_null(jx * S.row_scale(self.mod, guess.p)[:, None]).shape[1])
 
     def solve(
         self,

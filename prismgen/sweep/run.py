@@ -460,9 +460,9 @@ def _hull(points: np.ndarray) -> tuple[float, float]:
         return 0.0, span
 
 
-def _workspace(robot, topology, base, overrides, ws: dict, idx, seed: str) -> dict:  # noqa: ANN001
+def _workspace(robot, topology, base, ws: dict, idx, seed: str) -> dict:  # noqa: ANN001
     mod = robot.module
-    servos = _servo_inputs(robot, topology, overrides)
+    servos = _servo_inputs(robot, topology, {})  # (its laws are the actuation's already)
     out = {"workspace_points": 0, "workspace_samples": 0, "workspace_converged": 0}
     out.update(workspace_volume_m3=0.0, workspace_span_m=0.0, workspace_servos=len(servos))
     if not servos:
@@ -583,7 +583,7 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
     if options.get("workspace"):
         t = time.perf_counter()
         row.update(
-            _workspace(robot, robot.topology, base, {}, options["workspace"], idx, d["design_id"])
+            _workspace(robot, robot.topology, base, options["workspace"], idx, d["design_id"])
         )
         times["workspace_s"] = time.perf_counter() - t
 
