@@ -519,3 +519,22 @@ def test_browser_ctrl_c_stops_the_server_cleanly(browser_session):
     server = browser_session["server"]
     assert server.stop() == 0
     assert server.find(r"prismgen view: stopped")
+
+
+def test_ctrl_c_while_the_page_is_being_built_is_a_clean_stop(monkeypatch, tmp_path, capsys):
+    """A Ctrl-C that arrives before the server loop (the page already answers while the scene
+    is still being built) stops it the same way: exit 0, not 130."""
+    pytest.importorskip("viser")
+    from prismgen.cli.app import main
+    from prismgen.view import server
+
+    stopped = []
+
+    def interrupted(self):  # noqa: ANN001, ANN202
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(server.ViewServer, "start", interrupted)
+    monkeypatch.setattr(server.ViewServer, "stop", lambda self: stopped.append(True))
+    code = main(["view", "paper_triangular_2stage", "--out-dir", str(tmp_path)])
+    assert code == 0 and stopped
+    assert "stopped" in capsys.readouterr().out

@@ -175,17 +175,20 @@ def cmd_view(args) -> int:
         playback=playback,
     )
     try:
-        port = viewer.start()
-    except OSError as exc:
-        raise SolverInputError(
-            f"cannot listen on {args.host}:{args.port}: {exc.strerror}"
-        ) from None
-    shown = f"[{args.host}]" if ":" in args.host else args.host
-    print(
-        f"prismgen view: {state.topology.name} at http://{shown}:{port}/ (Ctrl-C stops)",
-        flush=True,
-    )
-    print("\n".join("  " + line for line in state.status.lines()), flush=True)
-    viewer.serve_forever()
+        try:
+            port = viewer.start()
+        except OSError as exc:
+            raise SolverInputError(
+                f"cannot listen on {args.host}:{args.port}: {exc.strerror}"
+            ) from None
+        shown = f"[{args.host}]" if ":" in args.host else args.host
+        print(
+            f"prismgen view: {state.topology.name} at http://{shown}:{port}/ (Ctrl-C stops)",
+            flush=True,
+        )
+        print("\n".join("  " + line for line in state.status.lines()), flush=True)
+        viewer.serve_forever()
+    except KeyboardInterrupt:  # Ctrl-C while the page was still being built: a clean stop too
+        viewer.stop()
     print("prismgen view: stopped", flush=True)
     return EXIT_OK
