@@ -68,9 +68,13 @@ def test_tension_controller_reaches_ik_tensions():
         res = rig.controller().run(targets, tolerance_n=TOLERANCE_N)
         assert res.converged, res.reason
         assert all(abs(e) <= TOLERANCE_N for e in res.errors_n.values()), res.errors_n
-        # the model's own tensions (no sensor noise) agree too
+        # the model's own tensions (no sensor noise) agree too, to the tolerance plus five
+        # standard errors of a step's mean (the loop stops on a noisy reading; 3 sigma
+        # failed about once in a few hundred runs)
         truth = rig.simulated.current_tensions()
-        assert all(abs(truth[a] - targets[a]) < TOLERANCE_N + 0.3 for a in targets)
+        std_err = cfg.emulator.noise_n / np.sqrt(cfg.control.samples_per_step)
+        off = {a: round(truth[a] - targets[a], 3) for a in targets}
+        assert all(abs(v) < TOLERANCE_N + 5 * std_err for v in off.values()), off
         # and the plate went where IK put it (a few mm: the differential modes are soft)
         plate = np.mean([model.last.nodes[n] for n in PLATE], axis=0)
         assert np.linalg.norm(plate - np.array(target)) < 0.01

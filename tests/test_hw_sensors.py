@@ -169,3 +169,50 @@ def test_real_sensor_board():
     cfg = SensorConfig(port=os.environ["PRISMGEN_RIG_SENSOR_PORT"], channels=CHANNELS, rate_hz=80)
     with SerialTensionSensors(cfg, calibration=nominal_cal()) as s:
         assert s.latest(max_age_s=0.5, wait_s=2.0).seq >= 0
+
+
+class _LateSamples:
+    """Samples already measured, received in a burst long after: a stand-in for a busy
+    reader thread or full serial buffers. Board clock = host clock - 100 s."""
+
+    def __init__(self, board_ms, arrival_s):
+        from prismgen.hardware.interfaces import TensionSample
+
+        self.samples = [
+            TensionSample(i, ms, t, {}, {"a1": float(i)})
+            for i, (ms, t) in enumerate(zip(board_ms, arrival_s, strict=True))
+        ]
+        self.received = 0
+
+    def latest(self, max_age_s=None):
+        return self.samples[self.received]
+
+    def wait_for_sample(self, after_seq, timeout_s):
+        self.received = after_seq + 1
+        if self.received >= len(self.samples):
+            raise SensorTimeout("no more")
+        return self.samples[self.received]
+
+    def recent_samples(self, n):
+        return self.samples[: self.received + 1][-n:]
+
+
+def test_measured_after_uses_the_board_clock_not_the_arrival_time():
+    from prismgen.hardware.interfaces import TensionSensorArray
+
+    # 12.5 ms period; samples 0-3 arrive 1 ms after they are measured, 4-9 in one burst
+    # at host 100.120 s, then 1 ms late again
+    board_ms = [12.5 * i for i in range(16)]
+    arrival = [100.0 + ms / 1000 + 0.001 for ms in board_ms]
+    for i in range(4, 10):
+        arrival[i] = 100.120
+    fake = _LateSamples([int(ms) for ms in board_ms], arrival)
+    fake.received = 3
+    # the motors settle at host 100.080 s: samples 4-6 (board 50-75 ms) were measured
+    # before it although they arrive after it; sample 7 (87 ms) is the first after
+    got = TensionSensorArray.wait_for_sample_measured_after(fake, 100.080, 1.0)
+    assert got.seq == 7
+    # the offset estimate is the least delayed arrival (1 ms): sample 7 counts as measured
+    # at host 100.088 s, so a later settle time needs sample 8
+    fake.received = 3
+    assert TensionSensorArray.wait_for_sample_measured_after(fake, 100.0885, 1.0).seq == 8

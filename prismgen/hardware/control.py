@@ -328,11 +328,15 @@ class TensionController:
         timeout = self.limits.sensor_timeout_s
         if self.fresh_hook is not None:
             self.fresh_hook()
-        last = self.sensors.latest(max_age_s=timeout).seq
-        s = self.sensors.wait_for_sample(last, timeout)  # may have started before settling
+        self.sensors.latest(max_age_s=timeout)  # the sensors are alive
+        # the first sample measured after this moment, not the first one received after
+        # it: received samples can be several board periods old (serial buffers)
+        s = self.sensors.wait_for_sample_measured_after(time.monotonic(), timeout)
+        s = self.sensors.wait_for_sample(s.seq, timeout)  # one more: a conversion in flight
         sums = dict.fromkeys(s.tensions_n, 0.0)
-        for _ in range(n):
-            s = self.sensors.wait_for_sample(s.seq, timeout)
+        for i in range(n):
+            if i:
+                s = self.sensors.wait_for_sample(s.seq, timeout)
             self.safety.check_sample(s)
             for w, t in s.tensions_n.items():
                 sums[w] += t

@@ -12,8 +12,12 @@ from __future__ import annotations
 
 import abc
 import math
+import time
+from collections import deque
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
+
+from prismgen.hardware.errors import SensorTimeout
 
 
 @dataclass(frozen=True)
@@ -127,6 +131,38 @@ class TensionSensorArray(abc.ABC):
     @abc.abstractmethod
     def wait_for_sample(self, after_seq: int, timeout_s: float) -> TensionSample:
         """The first sample with seq > after_seq; raises SensorTimeout after timeout_s."""
+
+    def wait_for_sample_measured_after(
+        self, t_host: float, timeout_s: float, window: int = 200
+    ) -> TensionSample:
+        """The first sample the board measured after host time `t_host`.
+
+        Samples reach the host late (serial buffers, a busy reader thread), so the newest
+        one received is not the newest one measured: several received after `t_host` can
+        have been measured before it. The board stamps each sample with its own clock;
+        its offset to the host clock is estimated as the smallest (host arrival - board
+        stamp) over the last `window` samples, the least delayed of them. A sample counts
+        as measured after `t_host` when its board stamp, on that estimate, is later.
+        """
+        deadline = time.monotonic() + timeout_s
+        s = self.latest(max_age_s=None)
+        offsets: deque[float] = deque(maxlen=window)
+        for h in self.recent_samples(window):
+            offsets.append(h.t_monotonic - h.board_ms / 1000.0)
+        while True:
+            offsets.append(s.t_monotonic - s.board_ms / 1000.0)
+            if s.board_ms / 1000.0 + min(offsets) > t_host:
+                return s
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise SensorTimeout(
+                    f"no tension sample measured after the motors settled within {timeout_s:g} s"
+                )
+            s = self.wait_for_sample(s.seq, left)
+
+    def recent_samples(self, n: int) -> list[TensionSample]:
+        """Up to the last n samples received, oldest first (none if not kept)."""
+        return []
 
     @abc.abstractmethod
     def set_rate(self, rate_hz: float) -> None: ...

@@ -328,6 +328,10 @@ class SerialTensionSensors(TensionSensorArray):
                     )
                 self._cond.wait(min(left, 0.1))
 
+    def recent_samples(self, n: int) -> list[TensionSample]:
+        with self._cond:
+            return list(self._history)[-n:]
+
     def wait_for_sample(self, after_seq: int, timeout_s: float) -> TensionSample:
         deadline = time.monotonic() + timeout_s
         with self._cond:
