@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = '761ff43840fdf38d229f551a06cf98fe4c8f47ef35ee244f948dbdbc91736
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = 'b5acac51dcc924d7ae95c40f71c59de94beb06c0840eabe98f223c8b5b1fb1be'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage" (general formulation).

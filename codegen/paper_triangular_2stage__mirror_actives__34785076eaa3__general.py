@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-34785076eaa378af8a598a6afcee4b4dd5cfe95ef7759f38c23809
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = 'c3f3a6aef2babed1c2a4ee673639668836883d48981c9da9ccd09214d631d87f'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives" (general formulation).

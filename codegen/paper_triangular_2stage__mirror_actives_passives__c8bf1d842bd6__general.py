@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c8bf1d842bd681dce2d9450a11a1bc60fbed338b2e017e89279faf
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '97643bc8caf79b2fc23f6b1e64e75dfa8fe7f43cf82a84b7e1b4946c8ffd72d9'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-d940204fcbe5634c2ce98830a679d61e84d4dccd0664b1df5976fb
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = 'd31409f4b0a32341138a4d25a6bf4c181d76832d9c81b5eadcf00988f450aa59'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle1" (general formulation).

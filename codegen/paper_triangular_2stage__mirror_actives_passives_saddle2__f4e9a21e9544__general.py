@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-f4e9a21e954499f225c0098da2d21b54ddf63b21dbb1944941866f
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '1409f9bcdb63806f3b482a2b36982b089487cd358d4bbc1d45e60e1b44446059'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_passives_saddle2" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-e2f2c872a4568fe2c9e2ff10acfb782972a5a4ffeaefbd72ef5c99
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '31ae0d71e8c5be0aa0110f397f4dab63d5cf56164f9047d98ef79ac53c419925'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_saddle1" (general formulation).

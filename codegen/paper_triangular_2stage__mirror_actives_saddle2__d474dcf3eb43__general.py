@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-d474dcf3eb435f88e98e6d9062e5d95e0f1964def105b55e6fb0f6
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '47459e510630f5b51f19d73801ea978e8589283e4626a678c99e2f9fc237aebd'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_actives_saddle2" (general formulation).

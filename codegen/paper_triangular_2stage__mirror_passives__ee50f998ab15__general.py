@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-ee50f998ab15aecdd05ac3742cb414203d7adb0b1319949fa46f51
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '6556216fa70b0c502de2ec9a86faa93ca6d3370757d7b2c897b00ae58c72ccc8'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c6c8992ec233c4ea484fe5a52355a9aac45c3070a78b904c2d20a3
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '5a51990d84a51a2f601d3f4aef30b5e31b81bd1c9a2c15ab78fa125ac1252820'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-caead7b3d2380d27e95bcd6af40fb84425400c7d6061673da8c636
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '5b507e2505610c2d1b1db159037d464e1c7df6616a95bac1caa7872958f6d0d3'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_passives_saddle2" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-c94b0f46273217fa04286072ecb1b218441baa88ade054cd27446a
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '5fe610c46235ab639126010ddfc01b97a14eb923ce55169f31b63fb71fac6dc5'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_saddle1" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'memory-336840195ddcc9c2d2783fd3bb4dc2095ce5e46e2a720116f099c3
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = '6c7a56e0ceff80219c346b7211c88b0b128bd21936a31287e5c9003635df26e0'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "paper_triangular_2stage__mirror_saddle2" (general formulation).

@@ -5,7 +5,7 @@ TOPOLOGY_SHA256 = 'b5a8f45819c98fe80a5a86acf12d94546c234dbe76a215123ff4566e05362
 FORMULATION = 'general'
 PRISMGEN_VERSION = '0.1.0'
 SYMPY_VERSION = '1.14.0'
-GENERATOR_SHA256 = '26246c5b069c7c56463bcaf71ed2f1039c811a9f9319ca34ce5d85ffa2bdc540'
+GENERATOR_SHA256 = '68af817a48c745609236d9079c355892fd55a68e15ab39134612e1f5fc146a80'
 BODY_SHA256 = 'ededc8a8b0d0a3b62ef71eddd3a3bba6adfc366afd3480e1d021f3a36f0b12c8'
 # ---- generated body below; its SHA-256 is BODY_SHA256 above ----
 """Generated statics of topology "prism_p3_l1_plate" (general formulation).

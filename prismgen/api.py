@@ -22,14 +22,14 @@ from typing import Protocol
 
 import numpy as np
 
-from prismgen.errors import SolverInputError
+from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.fast import kernels as fast
 from prismgen.model.overrides import actuation_laws, actuation_name
 from prismgen.model.quantities import checked_value
 from prismgen.model.registry import load_any
 from prismgen.model.topology import Topology
 from prismgen.paper.robot import PaperRobot
-from prismgen.statics import batch, equilibrium, ik, motion
+from prismgen.statics import batch, equilibrium, friction, ik, motion
 from prismgen.statics import solver as S
 from prismgen.statics.equilibrium import GEOMETRY_FIELDS
 from prismgen.statics.system import System
@@ -209,12 +209,34 @@ class Robot:
         guess: S.EquilibriumResult | np.ndarray | None = None,
         topology: Topology | None = None,
         stability: bool = True,
+        history: friction.FrictionState | None = None,
     ) -> S.EquilibriumResult:
-        """Forward equilibrium for the file's inputs with `overrides` applied.
+        """Forward equilibrium for the file's inputs with `overrides` applied; with friction
+        at the pulleys, from the cables' state `history` (default: see equilibrium.solve).
 
         The work is done by prismgen.statics.equilibrium.solve.
         """
-        return equilibrium.solve(self.system, overrides, guess, topology, stability)
+        return equilibrium.solve(self.system, overrides, guess, topology, stability, history)
+
+    def friction_band(self, overrides: Mapping[str, object] | None = None):  # noqa: ANN201
+        """The range of the top plate's height and twist that friction at the pulleys allows
+        for these inputs (prismgen.statics.band.Band), around the frictionless equilibrium
+        of the same inputs."""
+        import prismgen.statics.band as band  # noqa: PLC0415 - scipy.optimize, only for this
+
+        topo = self.effective_topology(overrides)
+        if not topo.has_friction:
+            raise SolverInputError(
+                "the friction band needs friction at the pulleys: give --friction MU, "
+                "--set CABLE.mu=MU or a cable's friction: in the file"
+            )
+        start = equilibrium.solve(
+            self.system, topology=equilibrium.frictionless(topo), stability=False
+        )
+        if not start.converged:
+            raise PrismgenError(f"the frictionless equilibrium did not converge: {start.reason}")
+        plan = self.system.friction_plan(topo)
+        return band.band(self.system, plan, start.p, start.x, self.top_plate())
 
     # -- inverse kinematics -----------------------------------------------------
     def top_plate(self) -> str:
@@ -269,12 +291,16 @@ class Robot:
         progress: Callable[[int, int], None] | None = None,
         max_depth: int = 4,
         stability: bool = False,
+        history: friction.FrictionState | None = None,
     ) -> list[S.EquilibriumResult]:
-        """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
+        """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of
+        targets); with friction, from the cables' state `history` (default: frictionless).
 
         The work is done by prismgen.statics.motion.motion.
         """
-        return motion.motion(self.system, rows, mode, overrides, progress, max_depth, stability)
+        return motion.motion(
+            self.system, rows, mode, overrides, progress, max_depth, stability, history
+        )
 
     # -- batched equilibria -------------------------------------------------------
     def solve_batch(

@@ -151,7 +151,8 @@ LAZY_OK = (
     "playwright",
 )
 # matplotlib behind the plots, viser behind the viewer's server
-LAZY_PRISMGEN_OK = {"prismgen.io.plots", "prismgen.view.server"}
+# matplotlib; viser; scipy.optimize (0.26 s of start-up, only for a friction band)
+LAZY_PRISMGEN_OK = {"prismgen.io.plots", "prismgen.view.server", "prismgen.statics.band"}
 
 
 def test_imports_inside_functions_are_only_for_optional_extras():

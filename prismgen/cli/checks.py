@@ -22,6 +22,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from prismgen.errors import PrismgenError
+from prismgen.model.friction import MU_MAX
 from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP
 from prismgen.model.quantities import CABLE_QUANTITIES, Bound, unread_value_problem
 from prismgen.safeio import OutputPathError, check_output_path, parse_number
@@ -31,6 +32,26 @@ def add_actuation(p: argparse.ArgumentParser) -> None:
     """--actuation (model.overrides.ACTUATION_CHOICES), as every command that models the
     robot takes it."""
     p.add_argument("--actuation", choices=ACTUATION_CHOICES, default="file", help=ACTUATION_HELP)
+
+
+def add_friction(p: argparse.ArgumentParser) -> None:
+    """--friction MU (every pulley contact; a --set CABLE.mu wins for its cable), as every
+    command that takes --set takes it."""
+    p.add_argument(
+        "--friction",
+        type=number(0.0, MU_MAX),
+        default=None,
+        metavar="MU",
+        help="friction coefficient at every pulley contact, in [0, 2] (each cable's own model, "
+        "capstan where it has none; --set CABLE.mu=MU for one cable; docs/friction.md) "
+        "(default: the file's, frictionless where it gives none)",
+    )
+
+
+def with_friction(args: argparse.Namespace, overrides: dict) -> dict:
+    """The --set overrides with --friction added (key `friction`, model.overrides)."""
+    mu = getattr(args, "friction", None)
+    return overrides if mu is None else {**overrides, "friction": mu}
 
 
 MAX_ANGLE_RAD = 2 * math.pi  # an orientation target: at most one full turn

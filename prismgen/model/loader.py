@@ -21,6 +21,13 @@ import networkx as nx
 import yaml
 
 from prismgen.errors import TopologyError
+from prismgen.model.friction import (
+    FRICTION_KEYS,
+    FRICTION_MODELS,
+    MU_MAX,
+    Friction,
+    friction_problem,
+)
 from prismgen.model.overrides import ACTUATIONS
 from prismgen.model.quantities import INPUT_BOUNDS, LAW_FIELDS
 from prismgen.model.rotations import rotation_xyz
@@ -54,10 +61,14 @@ TOP_KEYS = (
     "formulation",
     "bar_diameter_m",
     "actuation",
+    "defaults",
 )
+DEFAULTS_KEYS = ("friction",)
 BODY_KEYS = ("kind", "nodes", "mass", "com", "position", "euler_xyz")
 BAR_KEYS = ("ends", "length", "mass", "joints", "zero_direction", "stage", "diameter")
-CABLE_KEYS = ("route", "closed", "law", "tension", "stiffness", "rest_length", "length", "kind")
+CABLE_KEYS = (
+    "route", "closed", "law", "tension", "stiffness", "rest_length", "length", "kind", "friction",
+)  # fmt: skip
 GUESS_KEYS = ("coordinates", "nodes")
 JOINTS = ("universal", "ball", "free")
 DEFAULT_GRAVITY = (0.0, 0.0, -9.80665)
@@ -296,6 +307,36 @@ class _Parsed:
     formulation: str
     bar_diameter_m: float
     actuation: str | dict[str, tuple[str, yaml.Node, yaml.Node]] = "tension"
+    default_friction: Friction | None = None
+
+
+def _has_key(node: yaml.Node, key: str) -> bool:
+    return isinstance(node, yaml.MappingNode) and any(k.value == key for k, _ in node.value)
+
+
+def _parse_friction(node: yaml.Node, field: str, r: _Reader) -> Friction | None:
+    """A friction model mapping ({model: capstan, mu: 0.15}; bearing adds pulley_radius_m
+    and bore_radius_m), or null / `none` for frictionless pulleys."""
+    if r.is_null(node) or (isinstance(node, yaml.ScalarNode) and node.value == "none"):
+        return None
+    m = r.mapping(node, field, "a friction mapping ({model: capstan, mu: 0.15}) or none")
+    r.keys(m, FRICTION_KEYS, ("model", "mu"), field, node)
+    model = r.choice(m["model"].value, f"{field}.model", FRICTION_MODELS)
+    mu = r.number(m["mu"].value, f"{field}.mu", nonnegative=True)
+    if mu > MU_MAX:
+        raise r.err(f"must be <= {MU_MAX:g}, got {mu:g}", m["mu"].value, f"{field}.mu")
+    radii: dict[str, float] = {}
+    for key in ("pulley_radius_m", "bore_radius_m"):
+        if key in m:
+            if model != "bearing":
+                raise r.err(
+                    f"{key} is for model bearing, not {model}", m[key].key, f"{field}.{key}"
+                )
+            radii[key] = r.number(m[key].value, f"{field}.{key}", "m", positive=True)
+    problem = friction_problem(model, mu, radii.get("pulley_radius_m"), radii.get("bore_radius_m"))
+    if problem:
+        raise r.err(problem, node, field)
+    return Friction(model, mu, radii.get("pulley_radius_m"), radii.get("bore_radius_m"))
 
 
 def _parse(root: yaml.Node, r: _Reader) -> _Parsed:
@@ -389,9 +430,21 @@ def _parse(root: yaml.Node, r: _Reader) -> _Parsed:
         else:
             actuation = r.choice(node, "actuation", ACTUATIONS)
 
+    default_friction = None
+    if (node := optional("defaults")) is not None:
+        defaults = r.mapping(node, "defaults")
+        r.keys(defaults, DEFAULTS_KEYS, (), "defaults", node)
+        if "friction" in defaults:
+            default_friction = _parse_friction(defaults["friction"].value, "defaults.friction", r)
+    if default_friction is not None:  # every cable that does not say otherwise
+        cables = [
+            (c if _has_key(e.value, "friction") else replace(c, friction=default_friction), e, i)
+            for c, e, i in cables
+        ]
+
     return _Parsed(
         root, name, metadata, gravity, default_mass, node_masses, bodies, bars, cables, inputs,
-        coords, guess_nodes, formulation, bar_diameter, actuation,
+        coords, guess_nodes, formulation, bar_diameter, actuation, default_friction,
     )  # fmt: skip
 
 
@@ -534,6 +587,9 @@ def _parse_cable(cname: str, entry: _Entry, r: _Reader):  # noqa: ANN202
                 f"{field}.{key}",
             )
     kind = r.text(m["kind"].value, f"{field}.kind") if "kind" in m else "cable"
+    friction = (
+        _parse_friction(m["friction"].value, f"{field}.friction", r) if "friction" in m else None
+    )
     cable = Cable(
         name=cname,
         route=tuple(route),
@@ -544,6 +600,7 @@ def _parse_cable(cname: str, entry: _Entry, r: _Reader):  # noqa: ANN202
         rest_length_m=values.get("rest_length"),
         length_m=values.get("length"),
         kind=kind,
+        friction=friction,
     )
     return cable, entry, items
 
@@ -1028,6 +1085,12 @@ def dump_topology(topology: Topology) -> str:
                 if value is not None:
                     fields.append(f"{key}: {_num(value)}")
             fields.append(f"kind: {_str(c.kind)}")
+            if c.friction is not None:
+                fr = ", ".join(
+                    f"{k}: {_num(v) if k != 'model' else v}"
+                    for k, v in c.friction.to_json().items()
+                )
+                fields.append(f"friction: {{{fr}}}")
             out.append(f"  {_str(c.name)}: {{{', '.join(fields)}}}")
     if t.inputs:
         out.append(f"inputs: [{', '.join(_str(i) for i in t.inputs)}]")

@@ -23,12 +23,13 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.model.friction import Friction
 from prismgen.model.quantities import CABLE_QUANTITIES, LAWS, checked_value
 from prismgen.model.topology import Topology, Vec3
 
 # What a --set key sets: a cable's law or value, a mass (node, bar or plate), the default
 # node mass, gravity, or a bar's length (geometry: compiled into the generated code).
-OVERRIDE_KINDS = ("law", "cable", "mass", "default_mass", "gravity", "bar_length")
+OVERRIDE_KINDS = ("law", "cable", "mass", "default_mass", "gravity", "bar_length", "mu")
 
 
 @dataclass(frozen=True)
@@ -77,7 +78,8 @@ def classify_overrides(
 ) -> list[Override]:
     """Each --set item of `topology` classified and its value checked, in the given order.
 
-    Keys: CABLE.law, CABLE.tension / .stiffness / .rest_length / .length, NODE.mass,
+    Keys: CABLE.law, CABLE.tension / .stiffness / .rest_length / .length, CABLE.mu (friction
+    at its pulleys; `friction` sets it on every cable with a contact), NODE.mass,
     BAR.mass, PLATE.mass, node_masses.default, gravity, BAR.length. Anything else is
     refused with `error` naming the key.
     """
@@ -85,9 +87,16 @@ def classify_overrides(
     bars = {b.name for b in topology.bars}
     massive = set(topology.node_names()) | bars | {b.name for b in topology.bodies}
     out: list[Override] = []
+    own_mu = {k.rpartition(".")[0] for k in overrides if k.endswith(".mu")}
     for key, value in overrides.items():
         if key == "gravity":
             out.append(Override(key, "gravity", "", "", parse_gravity(key, value, error)))
+            continue
+        if key == "friction":  # --friction MU: every contact (a cable's own .mu wins)
+            mu = checked_value("friction", value, "mu", error)
+            for c in topology.cables:
+                if c.contacts() and c.name not in own_mu:
+                    out.append(Override(key, "mu", c.name, "mu", mu))
             continue
         name, dot, field = key.rpartition(".")
         if not dot or not name:
@@ -103,6 +112,13 @@ def classify_overrides(
                 out.append(
                     Override(key, "cable", name, field, checked_value(key, value, field, error))
                 )
+            elif field == "mu":
+                mu = checked_value(key, value, "mu", error)
+                if not any(c.name == name for c in topology.cables if c.contacts()):
+                    raise error(
+                        f"--set {key}: cable {name} has no pulley contact (a two-node route)"
+                    )
+                out.append(Override(key, "mu", name, field, mu))
             elif field.startswith("w_") and field[2:] in LAWS:
                 raise error(
                     f"--set {key}: {field} is an internal law selector; switch the law with "
@@ -111,7 +127,7 @@ def classify_overrides(
             else:
                 raise error(
                     f"--set {key}: cable {name} has no field {field!r} "
-                    f"(law, {', '.join(CABLE_QUANTITIES)})"
+                    f"(law, {', '.join(CABLE_QUANTITIES)}, mu)"
                 )
         elif field == "mass" and name in massive:
             out.append(Override(key, "mass", name, field, checked_value(key, value, "mass", error)))
@@ -153,6 +169,9 @@ def with_overrides(topology: Topology, items: Iterable[Override]) -> Topology:
             gravity = o.value
         elif o.kind == "bar_length":
             bars[o.name] = dataclasses.replace(bars[o.name], length_m=o.value)
+        elif o.kind == "mu":  # the cable's model (capstan where it has none) at this mu
+            fr = cables[o.name].friction or Friction("capstan", 0.0)
+            cables[o.name] = dataclasses.replace(cables[o.name], friction=fr.with_mu(o.value))
     return dataclasses.replace(
         topology,
         cables=tuple(cables[c.name] for c in topology.cables),

@@ -25,6 +25,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from prismgen.errors import PrismgenError, SolverInputError
+from prismgen.model.friction import MU_MAX
 
 # The values a cable may carry, in this order everywhere (input layout, partials).
 CABLE_QUANTITIES = ("tension", "stiffness", "rest_length", "length")
@@ -232,6 +233,8 @@ INPUT_BOUNDS: dict[str, Bound] = {
     "length": Bound(0.0, 100.0, "m", True, below=_POSITIVE, above=_PLAUSIBLE),
     "mass": Bound(0.0, 1e4, "kg", below="is a negative mass", above=_PLAUSIBLE),
     "gravity": Bound(-1e3, 1e3, "m/s^2", below=_PLAUSIBLE, above=_PLAUSIBLE),
+    # a pulley contact's friction coefficient (prismgen.model.friction; dry steel ~0.8)
+    "mu": Bound(0.0, MU_MAX, "", below="is negative", above=_PLAUSIBLE),
 }
 
 

@@ -11,6 +11,7 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Literal
 
+from prismgen.model.friction import Friction
 from prismgen.model.quantities import (  # noqa: F401 - the rule book
     CABLE_QUANTITIES,
     LAWS,
@@ -89,6 +90,21 @@ class Cable:
     rest_length_m: float | None = None
     length_m: float | None = None
     kind: str = "cable"
+    # friction at its contacts (prismgen.model.friction); None: frictionless pulleys. Left
+    # out of the repr: it changes no generated code (module digests of in-memory topologies)
+    friction: Friction | None = field(default=None, repr=False)
+
+    def contacts(self) -> list[tuple[int, int, int]]:
+        """(node index in the route, segment before, segment after) per contact: the inner
+        nodes of an open route, every node of a closed one (segments as in `segments`)."""
+        m = len(self.route) if self.closed else len(self.route) - 1
+        if self.closed:
+            return [(j, (j - 1) % m, j) for j in range(m)]
+        return [(j, j - 1, j) for j in range(1, m)]
+
+    @property
+    def has_friction(self) -> bool:
+        return self.friction is not None and self.friction.active and bool(self.contacts())
 
     def segments(self) -> list[tuple[str, str]]:
         """Consecutive node pairs along the route (closing pair if closed)."""
@@ -131,6 +147,11 @@ class Topology:
     actuation: str | dict[str, str] = "tension"
     source_path: str | None = None
     source_sha256: str | None = None
+
+    @property
+    def has_friction(self) -> bool:
+        """A cable has friction at a pulley contact (prismgen.statics.friction solves it)."""
+        return any(c.has_friction for c in self.cables)
 
     # -- lookups -----------------------------------------------------------
     def body(self, name: str) -> Body:

@@ -189,7 +189,15 @@ class CertificatePlan:
     def kernel(self):  # noqa: ANN201
         """The body-by-body balance as straight-line float code for this topology
         (see _kernel_source), compiled on first use."""
-        source = _kernel_source(self)
+        return self._compiled(False)
+
+    @functools.cached_property
+    def segment_kernel(self):  # noqa: ANN201
+        """`kernel` with a tension per cable segment (friction at the pulleys)."""
+        return self._compiled(True)
+
+    def _compiled(self, per_segment: bool):  # noqa: ANN202
+        source = _kernel_source(self, per_segment)
         namespace = {"math": math, "np": np, "_fit_rotation": _fit_rotation}
         namespace.update(self._kernel_constants)
         exec(compile(source, f"<certificate kernel of {self.topology.name}>", "exec"), namespace)
@@ -206,11 +214,12 @@ def _fit_rotation(local: np.ndarray, world: np.ndarray) -> tuple[np.ndarray, np.
     return rot, wc - rot @ lc
 
 
-def _kernel_source(plan: CertificatePlan) -> str:
+def _kernel_source(plan: CertificatePlan, per_segment: bool = False) -> str:
     """Python source of `kernel(nl, tl, ll, ps)` for one topology: straight-line float code
     (at these sizes NumPy's per-call cost is most of the time).
 
-    nl: node coordinates, flat in the module's node order; tl: tensions per cable; ll: the
+    nl: node coordinates, flat in the module's node order; tl: tensions per cable (per
+    segment, in the plan's segment order, with `per_segment`: friction); ll: the
     constrained bars' multipliers; ps: the inputs p as a list. Returns (free, moments,
     locked, plates, lengths, bar_lengths, load): per free point its net force (N); per
     universal-jointed bar the moment about its free axes (N m) and whether the joint is at
@@ -233,7 +242,10 @@ def _kernel_source(plan: CertificatePlan) -> str:
             )
 
     unpack([f"n{i}_{k}" for i in range(len(names)) for k in range(3)], "nl")
-    unpack([f"t{c}" for c in range(plan.n_cables)], "tl")
+    if per_segment:
+        unpack([f"ts{k}" for k in range(len(plan.seg_c))], "tl")
+    else:
+        unpack([f"t{c}" for c in range(plan.n_cables)], "tl")
     unpack([f"lam{j}" for j in range(len(plan.con_names))], "ll")
     g0 = plan.layout.gravity.start
     emit(f"g0, g1, g2 = ps[{g0}], ps[{g0 + 1}], ps[{g0 + 2}]")
@@ -275,7 +287,7 @@ def _kernel_source(plan: CertificatePlan) -> str:
     ):
         emit(f"d0 = n{b}_0 - n{a}_0; d1 = n{b}_1 - n{a}_1; d2 = n{b}_2 - n{a}_2")
         emit(f"s{s} = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)")
-        pull(a, b, f"s{s}", f"t{c}")
+        pull(a, b, f"s{s}", f"ts{s}" if per_segment else f"t{c}")
     for j, (a, b) in enumerate(zip(plan.con_a.tolist(), plan.con_b.tolist())):
         emit(f"d0 = n{b}_0 - n{a}_0; d1 = n{b}_1 - n{a}_1; d2 = n{b}_2 - n{a}_2")
         emit(f"b{j} = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)")
@@ -406,15 +418,25 @@ def certify(
     tensions: np.ndarray,
     bar_multipliers: np.ndarray,
     p: np.ndarray,
+    segment_tensions: np.ndarray | None = None,
+    contacts: list[tuple[str, float]] | None = None,
 ) -> Certificate:
     """Check a posture: `nodes` (n, 3) in the module's node order, `tensions` per cable,
-    `bar_multipliers` (the constrained bars' lambda: tension positive), inputs `p`."""
+    `bar_multipliers` (the constrained bars' lambda: tension positive), inputs `p`.
+
+    With friction at the pulleys: `segment_tensions` (per segment, the plan's order) pull
+    the nodes instead, each cable's law is checked at its first segment (`tensions`), and
+    `contacts` gives every contact's band excess (N, <= 0 inside its band,
+    prismgen.model.friction.band_excess), checked against the force tolerance."""
     tl = np.asarray(tensions, dtype=float).tolist()
     ps = np.asarray(p, dtype=float).tolist()
+    seg = None if segment_tensions is None else np.asarray(segment_tensions, float).tolist()
     try:
-        free, moments, locks, plates, length, con_len, load = plan.kernel(
+        free, moments, locks, plates, length, con_len, load = (
+            plan.kernel if seg is None else plan.segment_kernel
+        )(
             np.asarray(nodes, dtype=float).ravel().tolist(),
-            tl,
+            tl if seg is None else seg,
             np.asarray(bar_multipliers, dtype=float).tolist(),
             ps,
         )
@@ -429,7 +451,7 @@ def certify(
         )
 
     # the load scale that sets the tolerances (nan anywhere fails the checks below)
-    scale = max(1.0, max(map(abs, tl)) if tl else 0.0, load)
+    scale = max(1.0, max(map(abs, tl)) if tl else 0.0, max(map(abs, seg)) if seg else 0.0, load)
     ftol = FORCE_RTOL * scale
     mtol = ftol * plan.length_ref
     # failing checks only, as (ratio, who, what); the text is made only for those
@@ -514,6 +536,16 @@ def certify(
             max_l / LENGTH_TOL_M,
             lambda: f"cable {lname}",
             lambda: f"cable {lname}: length {length[j]:.9g} m, held at {length[j] - lres[j]:.9g} m",
+        )
+    if contacts:  # friction: every contact inside its band (stick) or on its edge (slip)
+        excess = [e for _, e in contacts]
+        k = _worst(excess)
+        cname, ce = contacts[k]
+        max_f = max(max_f, ce)
+        check(
+            ce / ftol,
+            lambda: cname,
+            lambda: f"{cname}: tensions {ce:.3g} N outside its friction band",
         )
     if con_len:
         err = [abs(a - b) for a, b in zip(con_len, plan.con_len.tolist())]

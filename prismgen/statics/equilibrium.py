@@ -20,6 +20,7 @@ from prismgen.model.overrides import actuation_laws, classify_overrides, with_ov
 from prismgen.model.quantities import checked_value, unread_value_problem
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.model.topology import Topology
+from prismgen.statics import friction
 from prismgen.statics import solver as S
 from prismgen.statics.certificate import certify
 from prismgen.statics.slack import settle_springs
@@ -142,12 +143,17 @@ def solve(
     guess: S.EquilibriumResult | np.ndarray | None = None,
     topology: Topology | None = None,
     stability: bool = True,
+    history: friction.FrictionState | None = None,
 ) -> S.EquilibriumResult:
     """Forward equilibrium for the file's inputs with `overrides` applied.
 
     Newton with line search, Levenberg-Marquardt fallback, then continuation in the
     inputs from `guess` (a previous result) when given. Slack springs are re-solved
     as slack (zero tension) and listed in `slack`.
+
+    With friction at the pulleys (prismgen.statics.friction) the answer depends on the
+    cables' state: `history` (a FrictionState), else a friction `guess`'s, else the
+    frictionless equilibrium of the same inputs (every contact sticking there).
     """
     fast = topology is None and _fast_inputs(system, overrides)
     if fast is not None and fast is not False:
@@ -156,6 +162,18 @@ def solve(
         ref = guess if isinstance(guess, S.EquilibriumResult) else None
         topo = topology or effective_topology(system, overrides, ref)
         p = system.input_vector(topo)
+    if topo.has_friction:
+        carried = history
+        if carried is None and isinstance(guess, S.EquilibriumResult) and guess.friction:
+            carried = guess.friction.state
+        if carried is not None:
+            start = guess if isinstance(guess, S.EquilibriumResult) else None
+            x0 = start.x if start is not None else None
+            if x0 is None or x0.size != system.module.NX:
+                base = solve(system, topology=frictionless(topo), stability=False)
+                x0 = base.x
+            extra0 = start.friction.extra if start is not None and start.friction else None
+            return _solve_friction(system, topo, p, x0, extra0, carried, stability)
     jac0 = None
     if isinstance(guess, S.EquilibriumResult):
         x0, jac0 = _warm_start(system, guess, p)
@@ -185,10 +203,72 @@ def solve(
                 res = cont
             else:
                 res.reason += f"; from the file's own equilibrium: {cont.reason}"
+    p_file = p
     res, p, slack = settle_springs(
         system.module, res, p, lambda p_new, last: solve_inputs(system, p_new, last.x)
     )
+    if topo.has_friction:
+        if not res.converged:  # no frictionless posture to start the cables' state from
+            return build_result(system, res, p, topo, stability=stability, extra_slack=slack)
+        plan = system.friction_plan(topo)
+        state = friction.initial_state(plan, system.module, res.x)
+        return _solve_friction(system, topo, p_file, res.x, None, state, stability)
     return build_result(system, res, p, topo, stability=stability, extra_slack=slack)
+
+
+def frictionless(topo: Topology) -> Topology:
+    """`topo` with frictionless pulleys (the same generated module)."""
+    return dataclasses.replace(
+        topo, cables=tuple(dataclasses.replace(c, friction=None) for c in topo.cables)
+    )
+
+
+def solve_friction_from(
+    system: System,
+    topo: Topology,
+    p: np.ndarray,
+    guess: S.EquilibriumResult,
+    stability: bool = True,
+) -> S.EquilibriumResult:
+    """The friction equilibrium at inputs p from a friction result's posture and state (a
+    motion's next row: the cables carry their state from row to row)."""
+    return _solve_friction(
+        system, topo, p, guess.x, guess.friction.extra, guess.friction.state, stability
+    )
+
+
+def _solve_friction(
+    system: System,
+    topo: Topology,
+    p: np.ndarray,
+    x0: np.ndarray,
+    extra0: np.ndarray | None,
+    state: friction.FrictionState,
+    stability: bool,
+) -> S.EquilibriumResult:
+    """The friction equilibrium at inputs p from the cables' `state` (springs that would
+    push made slack, as without friction), its result with the friction report."""
+    plan = system.friction_plan(topo)
+    last: dict = {}
+
+    def run(p_new: np.ndarray, x_start: np.ndarray, extra_start) -> S.NewtonResult:  # noqa: ANN001
+        sol = friction.solve(system, plan, p_new, state, x_start, extra_start)
+        last["sol"] = sol
+        return sol.res
+
+    first = run(p, x0, extra0)
+    res, p, slack = settle_springs(
+        system.module, first, p, lambda p_new, r: run(p_new, r.x, last["sol"].extra)
+    )
+    return build_result(
+        system,
+        res,
+        p,
+        topo,
+        stability=stability,
+        extra_slack=slack,
+        friction_of=(plan, last["sol"]),
+    )
 
 
 def _switches_laws(overrides: Mapping[str, object]) -> bool:
@@ -371,6 +451,7 @@ def build_result(
     stability: bool = True,
     extra_slack: list[str] | None = None,
     task: str = "solve",
+    friction_of: tuple | None = None,
 ) -> S.EquilibriumResult:
     """The EquilibriumResult of a Newton result at inputs p for topology `topo`: rotations
     made canonical, minimum-norm bar forces, the balance certificate, stability (when
@@ -379,7 +460,7 @@ def build_result(
     indeterminate, n_selfstress = "", 0
     if res.converged:
         res = _canonical_rotations(system, res)
-    if res.converged and mod.NB:
+    if res.converged and mod.NB and friction_of is None:
         res, indeterminate, n_selfstress = _minimum_norm_forces(system, res, p)
     x = res.x
     q = x[: mod.NQ]
@@ -391,7 +472,14 @@ def build_result(
         reason = f"residual {res.residual_norm:.3g} above the tolerance {system.options.tol:g}"
     if converged:
         nodes_arr = mod.node_positions(q)
-        cert = certify(system.certificate_plan, nodes_arr, t, x[mod.NQ : mod.NQ + mod.NB], p)
+        seg_t = contacts = None
+        if friction_of is not None:
+            fplan, fsol = friction_of
+            seg_t = friction.certificate_tensions(fplan, topo, x, fsol.extra)
+            contacts = friction.contact_checks(system, fplan, x, fsol.extra)
+        cert = certify(
+            system.certificate_plan, nodes_arr, t, x[mod.NQ : mod.NQ + mod.NB], p, seg_t, contacts
+        )
         if not cert.passed:
             converged = False
             reason = (
@@ -408,10 +496,18 @@ def build_result(
             )
     stab = None
     jac = res.jac
+    report = None
+    if friction_of is not None:
+        fplan, fsol = friction_of
+        report = friction.report(system, fplan, x, fsol)
+        jac = None  # the module's Jacobian is not the friction problem's
     if stability and res.converged:
-        if jac is None:
-            jac = mod.residual_D_unknowns(x, p)
-        stab = S.stability(mod, x, p, jac=jac)
+        if friction_of is not None:
+            stab = friction.stability(system, fplan, x, p, fsol.extra)
+        else:
+            if jac is None:
+                jac = mod.residual_D_unknowns(x, p)
+            stab = S.stability(mod, x, p, jac=jac)
     slack = sorted(set(extra_slack or []))
     inputs = {}
     held_lengths = None
@@ -470,6 +566,7 @@ def build_result(
         topology=topo,
         jacobian=jac,
         predictor_jacobian=jac if jac is not None else res.near_jac,
+        friction=report,
     )
 
 

@@ -10,7 +10,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from prismgen.errors import PrismgenError, SolverInputError
-from prismgen.statics import equilibrium, ik
+from prismgen.statics import equilibrium, friction, ik
 from prismgen.statics import solver as S
 from prismgen.statics.slack import settle_springs
 from prismgen.statics.system import System
@@ -26,6 +26,7 @@ def motion(
     progress: Callable[[int, int], None] | None = None,
     max_depth: int = 4,
     stability: bool = False,
+    history: friction.FrictionState | None = None,
 ) -> list[S.EquilibriumResult]:
     """Solve a sequence: mode "forward" (rows of input values) or "inverse" (rows of targets).
 
@@ -38,9 +39,18 @@ def motion(
     halves (up to 2**max_depth substeps) between the previous and the current row.
     A step that still fails is returned with converged False and the motion goes on
     from the last good posture.
+
+    With friction at the pulleys (forward motions) the cables carry their state from row
+    to row, so that a loading and unloading run traces a hysteresis loop; it starts from
+    `history` or the frictionless equilibrium of the file's inputs.
     """
     topo = equilibrium.effective_topology(system, overrides)
-    prev = equilibrium.solve(system, topology=topo, stability=False)
+    if topo.has_friction and mode == "inverse":
+        raise SolverInputError(
+            "an inverse motion (--targets) with friction at the pulleys is not supported: the "
+            "inverse solver is frictionless; drive the inputs (--inputs) instead"
+        )
+    prev = equilibrium.solve(system, topology=topo, stability=False, history=history)
     if not prev.converged:
         raise PrismgenError(f"the motion's starting equilibrium did not converge: {prev.reason}")
     if mode == "forward":
@@ -57,6 +67,8 @@ def motion(
         def step(guess: S.EquilibriumResult, row: Mapping[str, float]) -> S.EquilibriumResult:
             p = base_p.copy()
             p[idx] = [row[n] for n in names]
+            if guess.friction is not None:  # the cables' state from the last row
+                return equilibrium.solve_friction_from(system, topo, p, guess, stability)
             res, p, slack = settle_springs(
                 system.module, equilibrium.solve_warm(system, guess, p), p, resolve
             )

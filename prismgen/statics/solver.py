@@ -11,7 +11,7 @@ import functools
 import math
 from dataclasses import dataclass, field
 from types import ModuleType
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 from scipy.linalg.lapack import dgetrf, dgetrs
@@ -568,7 +568,12 @@ class PostureModel(Protocol):
     ) -> tuple[dict[str, np.ndarray], dict[str, CableState]]: ...
 
     def bar_forces(
-        self, x: np.ndarray, p: np.ndarray, nodes: dict[str, np.ndarray], topology: Topology
+        self,
+        x: np.ndarray,
+        p: np.ndarray,
+        nodes: dict[str, np.ndarray],
+        topology: Topology,
+        segment_tensions: dict[str, list[float]] | None = None,
     ) -> dict[str, BarState]: ...
 
     def collisions(self, nodes: dict[str, np.ndarray], topology: Topology) -> list[dict]: ...
@@ -612,6 +617,9 @@ class EquilibriumResult:
     # d residual / d x at x, or an older one that still made chord steps contract (see
     # NewtonResult.near_jac): the next warm start's predictor only
     predictor_jacobian: np.ndarray | None = field(default=None, repr=False)
+    # friction at the pulleys (prismgen.statics.friction.FrictionReport): segment tensions,
+    # the contacts' stick/slip and the state the next solve starts from; None without
+    friction: Any = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         self._solved = (self.x.copy(), self.p.copy())  # what the lazy views are computed from
@@ -688,6 +696,10 @@ class EquilibriumResult:
         """Axial bar forces (computed on first access; positive = compression)."""
         if self.model is None:
             return {}
+        if self.friction is not None:  # each segment pulls with its own tension
+            return self.model.bar_forces(
+                *self._solved, self.nodes, self.topology, self.friction.segment_tensions_n
+            )
         return self.model.bar_forces(*self._solved, self.nodes, self.topology)
 
     @functools.cached_property
@@ -744,4 +756,6 @@ class EquilibriumResult:
             out["ik"] = self.ik
         if self.clearance is not None:
             out["clearance"] = self.clearance
+        if self.friction is not None:
+            out.update(self.friction.to_json())
         return out

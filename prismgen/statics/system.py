@@ -23,6 +23,7 @@ from prismgen.model.quantities import CABLE_QUANTITIES, LAW_FIELDS, LAW_INPUT_QU
 from prismgen.model.topology import Topology
 from prismgen.statics.certificate import CertificatePlan
 from prismgen.statics.clearance import bar_collisions
+from prismgen.statics.friction import FrictionPlan
 from prismgen.statics.guess import guess_coordinates
 from prismgen.statics.solver import BarState, CableState, EquilibriumResult, SolverOptions
 from prismgen.symbolic.spec import layout_of
@@ -43,6 +44,7 @@ class System:
     default_result: EquilibriumResult | None = field(default=None, init=False, repr=False)
     last_batch_slack: np.ndarray | None = field(default=None, init=False, repr=False)
     _actuated: tuple[Topology, tuple[str, ...]] | None = field(default=None, init=False, repr=False)
+    _friction_plans: dict = field(default_factory=dict, init=False, repr=False)
 
     # -- indices, computed once ------------------------------------------------
     @functools.cached_property
@@ -64,6 +66,16 @@ class System:
     @functools.cached_property
     def certificate_plan(self) -> CertificatePlan:
         return CertificatePlan(self.topology, self.module)
+
+    def friction_plan(self, topology: Topology | None = None) -> FrictionPlan:
+        """The friction tables of `topology` (default: this System's), built once each."""
+        topo = topology or self.topology
+        key = id(topo)
+        plan = self._friction_plans.get(key)
+        if plan is None or plan[0] is not topo:
+            plan = (topo, FrictionPlan(topo, self.module))
+            self._friction_plans[key] = plan
+        return plan[1]
 
     @functools.cached_property
     def rotation_columns(self) -> list[int]:
@@ -176,21 +188,30 @@ class System:
         return nodes, cables
 
     def bar_forces(
-        self, x: np.ndarray, p: np.ndarray, nodes: dict[str, np.ndarray], topology: Topology
+        self,
+        x: np.ndarray,
+        p: np.ndarray,
+        nodes: dict[str, np.ndarray],
+        topology: Topology,
+        segment_tensions: dict[str, list[float]] | None = None,
     ) -> dict[str, BarState]:
-        """Axial force at mid-bar (positive = compression), from node equilibrium."""
+        """Axial force at mid-bar (positive = compression), from node equilibrium;
+        `segment_tensions` (cable -> per segment, N) where friction gives them."""
         mod = self.module
         t = x[mod.NQ + mod.NB :]
+        per_seg = segment_tensions or {}
         lam = x[mod.NQ : mod.NQ + mod.NB]
         g = p[0:3]
         masses = dict(zip(mod.INPUT_NAMES, p))
         force = {n: masses[f"{n}.mass"] * g for n in mod.NODE_NAMES}
         for c, cable in enumerate(topology.cables):
-            for a, b in cable.segments():
+            ts = per_seg.get(cable.name)
+            for k, (a, b) in enumerate(cable.segments()):
                 d = nodes[b] - nodes[a]
                 u = d / max(np.linalg.norm(d), 1e-15)
-                force[a] = force[a] + t[c] * u
-                force[b] = force[b] - t[c] * u
+                tk = t[c] if ts is None else ts[k]
+                force[a] = force[a] + tk * u
+                force[b] = force[b] - tk * u
         out: dict[str, BarState] = {}
         closure = {b: i for i, b in enumerate(mod.CLOSURE_NAMES)}
         children: dict[str, list] = {}

@@ -16,6 +16,7 @@ import sys
 from prismgen.api import Robot, RobotLike, load
 from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
+from prismgen.io.friction_state import friction_history
 from prismgen.io.motion_table import motion_header, motion_row
 from prismgen.model.overrides import parse_set
 from prismgen.model.quantities import INPUT_BOUNDS, MAX_COORDINATE_M, Bound, input_quantity
@@ -39,6 +40,17 @@ def add_file_and_set(p: argparse.ArgumentParser) -> None:
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
     )
     C.add_actuation(p)
+    C.add_friction(p)
+
+
+def add_history(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--history",
+        metavar="FILE",
+        help="with friction at the pulleys: the cables' state to start from, a motion CSV "
+        "(its last row) or a JSON state (`solve --json` output or its friction_state) "
+        "(default: the frictionless equilibrium of the same inputs, every contact sticking)",
+    )
 
 
 def add_bar_radius(p: argparse.ArgumentParser, what: str) -> None:
@@ -92,6 +104,14 @@ def configure_solve(p: argparse.ArgumentParser) -> None:
         default="general",
         help="general: the framework's equations for any topology; paper: the paper's "
         "CE1-CE6 (its triangular 2-stage robot only) (default: general)",
+    )
+    add_history(p)
+    p.add_argument(
+        "--friction-band",
+        action="store_true",
+        help="with friction at the pulleys: also find the extremes of the top plate's height "
+        "and twist over every equilibrium friction allows for these inputs (JSON key "
+        "friction_band) (default: off)",
     )
     p.set_defaults(func=cmd_solve)
 
@@ -161,6 +181,7 @@ def configure_motion(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--quiet", action="store_true", help="no progress bar (default: shown on a terminal)"
     )
+    add_history(p)
     add_allow_unstable(p)
     p.set_defaults(func=cmd_motion)
 
@@ -180,8 +201,9 @@ def load_robot(args: argparse.Namespace) -> tuple[Robot, dict]:
 
 
 def overrides_of(args) -> dict:
-    """--set as a mapping (model.overrides.parse_set: a key given twice is refused)."""
-    return parse_set(args.set)
+    """--set as a mapping (model.overrides.parse_set: a key given twice is refused), with
+    --friction (key `friction`) where given."""
+    return C.with_friction(args, parse_set(args.set))
 
 
 def result_json(robot: RobotLike, res: EquilibriumResult, bar_radius: float | None = None) -> dict:
@@ -204,10 +226,12 @@ def exit_code(results: list[EquilibriumResult], allow_unstable: bool = False) ->
     return EXIT_OK
 
 
-def _emit(robot: RobotLike, res: EquilibriumResult, args, out) -> int:
+def _emit(robot: RobotLike, res: EquilibriumResult, args, out, band=None) -> int:  # noqa: ANN001
     data = result_json(robot, res, args.bar_radius)
     allow = getattr(args, "allow_unstable", False)
     data["not_holdable"] = res.not_holdable(allow) if res.converged else []
+    if band is not None:
+        data["friction_band"] = band.to_json()
     if args.json:
         text = json.dumps(data, indent=2, allow_nan=True)
         if out is None:
@@ -219,6 +243,10 @@ def _emit(robot: RobotLike, res: EquilibriumResult, args, out) -> int:
         if out is not None:
             print(f"wrote {out}")
     code = exit_code([res], allow)
+    if band is not None and args.json != "-":
+        print(band_summary(band))
+    if band is not None and not band.converged and code == EXIT_OK:
+        code = EXIT_NOT_CONVERGED
     if code == EXIT_INFEASIBLE:
         print(
             "prismgen: not a posture the robot can hold: " + "; ".join(data["not_holdable"]),
@@ -274,6 +302,12 @@ def _details(res: EquilibriumResult, data: dict | None) -> list[str]:
         )
     if res.slack:
         lines.append("slack cables: " + ", ".join(res.slack))
+    if res.friction is not None:
+        slip = [f"{p.cable}@{p.node}" for p in res.friction.pulleys if p.state == "slip"]
+        lines.append(
+            f"pulleys: {len(res.friction.pulleys)} contacts with friction, "
+            + (f"slipping: {', '.join(slip)}" if slip else "all sticking")
+        )
     if res.ik and res.ik.get("chosen"):
         ch = res.ik["chosen"]
         lines.append(f"ik: chose {', '.join(ch['inputs'])}: {ch['why']}")
@@ -301,8 +335,43 @@ def cmd_solve(args) -> int:
     overrides = overrides_of(args)
     if isinstance(robot, Robot):  # (the paper formulation has no geometry overrides)
         robot, overrides = robot.with_geometry(overrides)
-    res = robot.solve(overrides=overrides)
-    return _emit(robot, res, args, out)
+    elif "friction" in overrides or any(k.endswith(".mu") for k in overrides):
+        raise SolverInputError(
+            "--formulation paper has frictionless pulleys (the paper's CE1-CE6); friction "
+            "is solved by the general formulation"
+        )
+    history = band = None
+    if args.history is not None or args.friction_band:
+        topo = robot.effective_topology(overrides)
+        if not topo.has_friction:
+            flag = "--history" if args.history is not None else "--friction-band"
+            raise SolverInputError(
+                f"{flag} needs friction at the pulleys: give --friction MU, "
+                "--set CABLE.mu=MU or a cable's friction: in the file"
+            )
+        if args.history is not None:
+            history = read_history(args.history, robot, topo)
+    res = robot.solve(overrides=overrides, history=history)
+    if args.friction_band:
+        band = robot.friction_band(overrides)
+    return _emit(robot, res, args, out, band)
+
+
+def band_summary(band) -> str:  # noqa: ANN001
+    """The friction band in two lines (solve --friction-band)."""
+    z, phi = band.ranges["z"], band.ranges["phi_z"]
+    head = "friction band" + ("" if band.converged else " (NOT converged: " + "; ".join(
+        f"{k}: {bp.reason}" for k, bp in band.points.items() if not bp.converged) + ")")  # fmt: skip
+    return (
+        f"{head}: {band.plate} height {z[0]:.4f} to {z[1]:.4f} m "
+        f"(frictionless {band.start['z']:.4f}), twist {phi[0]:.4f} to {phi[1]:.4f} rad "
+        f"(frictionless {band.start['phi_z']:.4f})"
+    )
+
+
+def read_history(path: str, robot: Robot, topo) -> object:  # noqa: ANN001
+    """--history FILE as a FrictionState (prismgen.io.friction_state): errors name the file."""
+    return friction_history(path, robot.system.friction_plan(topo), topo)
 
 
 def cmd_ik(args) -> int:
@@ -431,13 +500,24 @@ def cmd_motion(args) -> int:
         input_names = robot.actuated_inputs(topo)
     else:
         input_names = list(table[0])
+    history = None
+    if args.history is not None:
+        if not topo.has_friction:
+            raise SolverInputError(
+                "--history needs friction at the pulleys: give --friction MU, "
+                "--set CABLE.mu=MU or a cable's friction: in the file"
+            )
+        history = read_history(args.history, robot, topo)
     progress = Progress(len(table), enabled=not args.quiet and sys.stderr.isatty())
-    results = robot.motion(table, mode, overrides=overrides, progress=progress, stability=True)
+    results = robot.motion(
+        table, mode, overrides=overrides, progress=progress, stability=True, history=history
+    )
+    first = next((r for r in results if r.friction is not None), None)
     with atomic_output(out, "w", "-o", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(motion_header(robot, input_names))
+        w.writerow(motion_header(robot, input_names, first))
         for t, res in zip(times, results):
-            w.writerow(motion_row(robot, t, res, input_names))
+            w.writerow(motion_row(robot, t, res, input_names, first))
     failed = sum(not r.converged for r in results)
     infeasible = sum(r.converged and bool(r.not_holdable(args.allow_unstable)) for r in results)
     print(

@@ -1,0 +1,208 @@
+"""The friction band: the extremes of a posture over every equilibrium friction allows.
+
+For given inputs, friction at the pulleys allows a set of equilibria (any cable state whose
+contacts all sit inside their bands). `band_extreme` minimises an objective of the posture
+over that set: the balance and law rows of prismgen.statics.friction as equalities, both
+slip directions' g <= 0 at every contact as inequalities, the segment tensions free. The
+frictionless equilibrium of the same inputs is inside the set (equal tensions), and SLSQP
+starts there. Each answer is re-checked by the balance certificate.
+
+Imported only when a band is asked for (scipy.optimize costs about 0.26 s at start-up).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import minimize
+
+from prismgen.model.friction import contact_terms
+from prismgen.model.rotations import euler_of_rotation_parameters
+from prismgen.statics.friction import (
+    FrictionPlan,
+    Geometry,
+    Problem,
+    certify_posture,
+    contact_vectors,
+)
+
+BAND_BALANCE_TOL = 1e-6  # a band extreme's balance rows (scaled: N, N m, mm)
+BAND_EXCESS_RTOL = 1e-6  # and its contacts' band excess, relative to the load
+
+
+@dataclass
+class BandPoint:
+    """One extreme of the friction band: the equilibrium (module x, extra tensions) that
+    minimises an objective among those friction allows, and whether it was found."""
+
+    value: float
+    x: np.ndarray
+    extra: np.ndarray
+    converged: bool
+    reason: str
+    max_equation_residual: float  # the scaled balance/law rows at the answer
+    max_band_excess_n: float  # the worst contact's excess (<= ~0: inside its band)
+    certificate: object = None  # the balance certificate of the answer (segment tensions)
+
+
+def _band_rows(system, plan: FrictionPlan, xf: np.ndarray):  # noqa: ANN001, ANN202
+    """Both slip directions' g at every contact (<= 0 inside the band) and d g / d xf."""
+    mod = system.module
+    nq, nx, nb = plan.nq, plan.nx, plan.nb
+    x, extra = xf[:nx], xf[nx:]
+    geo = Geometry(plan, mod, x[:nq])
+    tens = plan.segment_tensions(x, extra)
+    c0 = nq + nb
+    g, dg = [], []
+    for fc, t in zip(plan.cables, tens):
+        for k, (_, _, prev, nxt) in enumerate(fc.contacts):
+            up, un, dup, dun = contact_vectors(geo, fc, k)
+            for sign in (1, -1):
+                v, gp, gn, gup, gun = contact_terms(fc.friction, sign, t[prev], t[nxt], up, un)
+                row = np.zeros(nx + plan.n_extra)
+                row[:nq] = np.asarray(gup) @ dup + np.asarray(gun) @ dun
+                for local, d in ((prev, gp), (nxt, gn)):
+                    row[c0 + fc.index if local == 0 else nx + fc.extra0 + local - 1] += d
+                g.append(v)
+                dg.append(row)
+    return np.array(g), np.array(dg)
+
+
+def band_extreme(
+    system,
+    plan: FrictionPlan,
+    p: np.ndarray,
+    objective,
+    x0: np.ndarray,
+    extra0: np.ndarray | None = None,
+    max_iter: int = 300,
+    reach: float = 0.2,
+) -> BandPoint:
+    """Minimise `objective(q) -> float` over the equilibria that friction allows at inputs
+    p: the balance and law rows hold, every contact's tensions inside its band, the segment
+    tensions free (any cable state), no tension negative, every coordinate within `reach`
+    (m or rad) of x0's. SLSQP from x0 (a frictionless equilibrium is inside the band: equal
+    tensions); the objective's gradient in q by central differences."""
+    nq, nx = plan.nq, plan.nx
+    if extra0 is None:
+        t = x0[nq + plan.nb :]
+        extra0 = np.concatenate([np.full(fc.m - 1, t[fc.index]) for fc in plan.cables])
+    prob = Problem(system, plan, p, None, None)  # the balance rows only
+    row_scale = prob.scale
+    # variables scaled to O(1): coordinates as they are, forces in units of the load
+    load = max(1.0, float(np.max(np.abs(x0[nq:]))) if x0.size > nq else 1.0)
+    vs = np.concatenate([np.ones(nq), np.full(nx - nq + plan.n_extra, load)])
+
+    def full(y):  # noqa: ANN001, ANN202
+        return y * vs
+
+    def eq(y):  # noqa: ANN001, ANN202
+        f, _ = prob.fun(full(y))
+        return f[:nx] * row_scale / load
+
+    def eq_jac(y):  # noqa: ANN001, ANN202
+        _, j = prob.fun(full(y))
+        return (j[:nx] * row_scale[:, None] / load) * vs[None, :]
+
+    def ineq(y):  # noqa: ANN001, ANN202
+        return -_band_rows(system, plan, full(y))[0] / load
+
+    def ineq_jac(y):  # noqa: ANN001, ANN202
+        return -_band_rows(system, plan, full(y))[1] / load * vs[None, :]
+
+    h = 1e-7
+
+    def obj(y):  # noqa: ANN001, ANN202
+        return objective(y[:nq])
+
+    def obj_jac(y):  # noqa: ANN001, ANN202
+        grad = np.zeros_like(y)
+        for i in range(nq):
+            d = np.zeros(nq)
+            d[i] = h
+            grad[i] = (objective(y[:nq] + d) - objective(y[:nq] - d)) / (2 * h)
+        return grad
+
+    y0 = np.concatenate([x0, extra0]) / vs
+    # a neighbourhood of the start (the band around this posture, not another branch of
+    # equilibria far away) and wires that do not push
+    bounds = [(v - reach, v + reach) for v in x0[:nq]]
+    bounds += [(None, None)] * plan.nb  # bar forces
+    bounds += [(0.0, None)] * (nx - nq - plan.nb + plan.n_extra)
+    with np.errstate(all="ignore"):
+        out = minimize(
+            obj, y0, jac=obj_jac, method="SLSQP", bounds=bounds,
+            constraints=[{"type": "eq", "fun": eq, "jac": eq_jac},
+                         {"type": "ineq", "fun": ineq, "jac": ineq_jac}],
+            options={"maxiter": max_iter, "ftol": 1e-14},
+        )  # fmt: skip
+    xf = full(out.x)
+    # polish the balance at the answer (the band's edge): Newton on the balance rows with
+    # the contacts on their edges as found
+    eq_res = float(np.max(np.abs(eq(out.x) * load))) if nx else 0.0
+    g = _band_rows(system, plan, xf)[0]
+    worst = float(np.max(g)) if g.size else -math.inf
+    # status 8 (a line search that cannot improve) is SLSQP at its precision at an optimum;
+    # either way the answer counts only where it is an equilibrium inside every band
+    feasible = eq_res < BAND_BALANCE_TOL and worst < BAND_EXCESS_RTOL * load
+    ok = out.status in (0, 8) and feasible
+    reason = "found" if ok else f"SLSQP: {out.message} (balance {eq_res:.3g}, band {worst:.3g} N)"
+    cert = certify_posture(system, plan, xf[:nx], p, xf[nx:])
+    if ok and not cert.passed:
+        ok, reason = False, f"balance certificate failed at {cert.worst}: {cert.worst_detail}"
+    return BandPoint(float(out.fun), xf[:nx], xf[nx:], ok, reason, eq_res, worst, cert)
+
+
+BAND_QUANTITIES = ("z", "phi_z")  # the top plate's height (m) and twist (rad)
+
+
+@dataclass
+class Band:
+    """The extremes of a plate's height and twist over the equilibria friction allows."""
+
+    plate: str
+    ranges: dict[str, tuple[float, float]]  # quantity -> (min, max)
+    points: dict[str, BandPoint]  # "z.min", "z.max", "phi_z.min", "phi_z.max"
+    start: dict[str, float]  # the frictionless equilibrium's values
+
+    @property
+    def converged(self) -> bool:
+        return all(bp.converged for bp in self.points.values())
+
+    def to_json(self) -> dict:
+        return {
+            "plate": self.plate,
+            "converged": self.converged,
+            "frictionless": self.start,
+            **{q: {"min": lo, "max": hi} for q, (lo, hi) in self.ranges.items()},
+            "extremes": {k: {"value": bp.value, "converged": bp.converged, "reason": bp.reason,
+                             "max_band_excess_n": bp.max_band_excess_n,
+                             "certificate": bp.certificate.to_json() if bp.certificate else None}
+                         for k, bp in self.points.items()},
+        }  # fmt: skip
+
+
+def plate_quantity(system, plate: str, quantity: str):  # noqa: ANN001, ANN201
+    """q -> the plate's z (m) or twist phi_z (rad: x-y-z Euler angles of its rotation)."""
+    names = list(system.module.COORDINATE_NAMES)
+    if quantity == "z":
+        iz = names.index(f"{plate}.z")
+        return lambda q: float(q[iz])
+    ir = names.index(f"{plate}.rot_x")
+    return lambda q: float(euler_of_rotation_parameters(*q[ir : ir + 3])[2])
+
+
+def band(system, plan: FrictionPlan, p: np.ndarray, x0: np.ndarray, plate: str) -> Band:  # noqa: ANN001
+    """The band of the plate's height and twist at inputs p (band_extreme four times, from
+    the frictionless equilibrium x0), objectives in mm and mrad."""
+    points, ranges, start = {}, {}, {}
+    for qty in BAND_QUANTITIES:
+        f = plate_quantity(system, plate, qty)
+        start[qty] = f(x0[: plan.nq])
+        lo = band_extreme(system, plan, p, lambda q, f=f: 1e3 * f(q), x0)
+        hi = band_extreme(system, plan, p, lambda q, f=f: -1e3 * f(q), x0)
+        points[f"{qty}.min"], points[f"{qty}.max"] = lo, hi
+        ranges[qty] = (f(lo.x[: plan.nq]), f(hi.x[: plan.nq]))
+    return Band(plate, ranges, points, start)
