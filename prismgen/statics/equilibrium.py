@@ -208,8 +208,15 @@ def solve(
         system.module, res, p, lambda p_new, last: solve_inputs(system, p_new, last.x)
     )
     if topo.has_friction:
-        if not res.converged:  # no frictionless posture to start the cables' state from
-            return build_result(system, res, p, topo, stability=stability, extra_slack=slack)
+        if not res.converged:
+            # no frictionless equilibrium at these inputs (friction may still hold the robot,
+            # e.g. a load held by a counterweight that is off balance): the cables' state is
+            # the file's own frictionless equilibrium's, the robot at rest there before the
+            # inputs changed
+            base = solve(system, topology=frictionless(system.topology), stability=False)
+            if not base.converged:
+                return build_result(system, res, p, topo, stability=stability, extra_slack=slack)
+            res = base
         plan = system.friction_plan(topo)
         state = friction.initial_state(plan, system.module, res.x)
         return _solve_friction(system, topo, p_file, res.x, None, state, stability)
