@@ -144,13 +144,25 @@ def contact_terms(
     )
 
 
+def edge_residual(
+    f: Friction, s: int, t_prev: float, t_next: float, u_prev: tuple, u_next: tuple
+) -> float:
+    """g_s alone (contact_terms' first value, without the partials)."""
+    diff = s * (t_next - t_prev)
+    if f.model == "capstan":
+        low = t_prev if s > 0 else t_next
+        return diff - (math.exp(f.mu * wrap_angle(u_prev, u_next)) - 1.0) * low
+    load = [t_prev * u_prev[i] + t_next * u_next[i] for i in range(3)]
+    return diff - f.bearing_ratio * math.sqrt(sum(v * v for v in load))
+
+
 def band_excess(
     f: Friction, t_prev: float, t_next: float, u_prev: tuple, u_next: tuple
 ) -> tuple[float, int]:
     """(max(g_+, g_-), the direction of the larger): <= 0 inside the band (the contact can
     stick), > 0 by how many newtons it is outside, toward that direction."""
-    gp = contact_terms(f, 1, t_prev, t_next, u_prev, u_next)[0]
-    gm = contact_terms(f, -1, t_prev, t_next, u_prev, u_next)[0]
+    gp = edge_residual(f, 1, t_prev, t_next, u_prev, u_next)
+    gm = edge_residual(f, -1, t_prev, t_next, u_prev, u_next)
     return (gp, 1) if gp >= gm else (gm, -1)
 
 

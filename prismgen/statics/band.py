@@ -22,10 +22,10 @@ from prismgen.model.friction import contact_terms
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.statics.friction import (
     FrictionPlan,
-    Geometry,
     Problem,
     certify_posture,
     contact_vectors,
+    geometry,
 )
 
 BAND_BALANCE_TOL = 1e-6  # a band extreme's balance rows (scaled: N, N m, mm)
@@ -52,7 +52,7 @@ def _band_rows(system, plan: FrictionPlan, xf: np.ndarray):  # noqa: ANN001, ANN
     mod = system.module
     nq, nx, nb = plan.nq, plan.nx, plan.nb
     x, extra = xf[:nx], xf[nx:]
-    geo = Geometry(plan, mod, x[:nq])
+    geo = geometry(plan, mod, x[:nq])
     tens = plan.segment_tensions(x, extra)
     c0 = nq + nb
     g, dg = [], []

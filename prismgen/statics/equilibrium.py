@@ -156,7 +156,18 @@ def solve(
     frictionless equilibrium of the same inputs (every contact sticking there).
     """
     fast = topology is None and _fast_inputs(system, overrides)
-    if fast is not None and fast is not False:
+    fric = None
+    if fast is False and topology is None:
+        # friction keys are the topology's (one per set of them, remembered), the rest
+        # cable values: the fast path for those
+        fric = {k: v for k, v in overrides.items() if k == "friction" or k.endswith(".mu")}
+        if fric and len(fric) < len(overrides):
+            fast = _fast_inputs(system, {k: v for k, v in overrides.items() if k not in fric})
+        elif fric:
+            fast = system.base_inputs.copy()
+    if fast is not None and fast is not False and fric:
+        topo, p = system.friction_topology(fric, effective_topology), fast
+    elif fast is not None and fast is not False:
         topo, p = system.topology, fast
     else:
         ref = guess if isinstance(guess, S.EquilibriumResult) else None
@@ -172,8 +183,10 @@ def solve(
             if x0 is None or x0.size != system.module.NX:
                 base = solve(system, topology=frictionless(topo), stability=False)
                 x0 = base.x
-            extra0 = start.friction.extra if start is not None and start.friction else None
-            return _solve_friction(system, topo, p, x0, extra0, carried, stability)
+            fr = start.friction if start is not None else None
+            extra0 = fr.extra if fr is not None else None
+            jac0 = fr.predictor_jacobian if fr is not None and carried is fr.state else None
+            return _solve_friction(system, topo, p, x0, extra0, carried, stability, jac0)
     jac0 = None
     if isinstance(guess, S.EquilibriumResult):
         x0, jac0 = _warm_start(system, guess, p)
@@ -240,8 +253,9 @@ def solve_friction_from(
     """The friction equilibrium at inputs p from a friction result's posture and state (a
     motion's next row: the cables carry their state from row to row)."""
     return _solve_friction(
-        system, topo, p, guess.x, guess.friction.extra, guess.friction.state, stability
-    )
+        system, topo, p, guess.x, guess.friction.extra, guess.friction.state, stability,
+        guess.friction.predictor_jacobian,
+    )  # fmt: skip
 
 
 def _solve_friction(
@@ -252,18 +266,20 @@ def _solve_friction(
     extra0: np.ndarray | None,
     state: friction.FrictionState,
     stability: bool,
+    jac0: np.ndarray | None = None,
 ) -> S.EquilibriumResult:
     """The friction equilibrium at inputs p from the cables' `state` (springs that would
-    push made slack, as without friction), its result with the friction report."""
+    push made slack, as without friction), its result with the friction report; `jac0`, a
+    previous friction Jacobian, predicts the first step."""
     plan = system.friction_plan(topo)
     last: dict = {}
 
-    def run(p_new: np.ndarray, x_start: np.ndarray, extra_start) -> S.NewtonResult:  # noqa: ANN001
-        sol = friction.solve(system, plan, p_new, state, x_start, extra_start)
+    def run(p_new: np.ndarray, x_start: np.ndarray, extra_start, j0=None) -> S.NewtonResult:  # noqa: ANN001
+        sol = friction.solve(system, plan, p_new, state, x_start, extra_start, jac0=j0)
         last["sol"] = sol
         return sol.res
 
-    first = run(p, x0, extra0)
+    first = run(p, x0, extra0, jac0)
     res, p, slack = settle_springs(
         system.module, first, p, lambda p_new, r: run(p_new, r.x, last["sol"].extra)
     )
@@ -472,7 +488,7 @@ def build_result(
     x = res.x
     q = x[: mod.NQ]
     t = x[mod.NQ + mod.NB :]
-    cert = None
+    cert = report = None
     converged, reason = res.converged, res.reason
     if converged and res.residual_norm >= system.options.tol:
         converged = False
@@ -482,8 +498,9 @@ def build_result(
         seg_t = contacts = None
         if friction_of is not None:
             fplan, fsol = friction_of
+            report = friction.report(system, fplan, x, fsol)
             seg_t = friction.certificate_tensions(fplan, topo, x, fsol.extra)
-            contacts = friction.contact_checks(system, fplan, x, fsol.extra)
+            contacts = friction.contact_checks(system, fplan, x, fsol.extra, report.pulleys)
         cert = certify(
             system.certificate_plan, nodes_arr, t, x[mod.NQ : mod.NQ + mod.NB], p, seg_t, contacts
         )
@@ -503,10 +520,10 @@ def build_result(
             )
     stab = None
     jac = res.jac
-    report = None
     if friction_of is not None:
         fplan, fsol = friction_of
-        report = friction.report(system, fplan, x, fsol)
+        if report is None:
+            report = friction.report(system, fplan, x, fsol)
         jac = None  # the module's Jacobian is not the friction problem's
     if stability and res.converged:
         if friction_of is not None:

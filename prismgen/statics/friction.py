@@ -33,7 +33,13 @@ from types import ModuleType
 import numpy as np
 
 from prismgen.errors import SolverInputError
-from prismgen.model.friction import Friction, band_excess, contact_terms, wrap_angle
+from prismgen.model.friction import (
+    Friction,
+    band_excess,
+    contact_terms,
+    edge_residual,
+    wrap_angle,
+)
 from prismgen.model.topology import Topology
 from prismgen.statics import solver as S
 from prismgen.statics.certificate import certify
@@ -95,16 +101,34 @@ class FrictionPlan:
         self.topology = topology
         self.nq, self.nb, self.nx = mod.NQ, mod.NB, mod.NX
         self.seg_index = np.array([s for fc in self.cables for s in fc.segments], dtype=np.intp)
+        self.seg_pos = {seg: k for k, seg in enumerate(self.seg_index.tolist())}
+        self.last_geometry: tuple | None = None  # (q bytes, Geometry): reused at the same q
+        self.last_contacts: tuple | None = None  # (x and extra bytes, contact_table)
         self.n_contacts = sum(len(fc.contacts) for fc in self.cables)
+        # where each friction segment's tension sits in (module tensions, extra unknowns)
+        nc = len(mod.CABLE_NAMES)
+        src, slices, at = [], [], 0
+        for fc in self.cables:
+            src += [fc.index] + [nc + fc.extra0 + k for k in range(fc.m - 1)]
+            slices.append((at, at + fc.m))
+            at += fc.m
+        self.t_source = np.array(src, dtype=np.intp)
+        self.cable_slices = slices
+        self.t0_source = np.array(
+            [fc.index for fc in self.cables for _ in fc.segments], dtype=np.intp
+        )
 
     def __bool__(self) -> bool:
         return bool(self.cables)
 
     def segment_tensions(self, x: np.ndarray, extra: np.ndarray) -> list[np.ndarray]:
         """Per friction cable, its segments' tensions in route order (N)."""
-        t = x[self.nq + self.nb :]
-        return [np.concatenate(([t[fc.index]], extra[fc.extra0 : fc.extra0 + fc.m - 1]))
-                for fc in self.cables]  # fmt: skip
+        flat = self.all_segment_tensions(x, extra)
+        return [flat[a:b] for a, b in self.cable_slices]
+
+    def all_segment_tensions(self, x: np.ndarray, extra: np.ndarray) -> np.ndarray:
+        """Every friction segment's tension, in seg_index order (N)."""
+        return np.concatenate((x[self.nq + self.nb :], extra))[self.t_source]
 
 
 @dataclass
@@ -150,6 +174,9 @@ class FrictionReport:
     pulleys: list[Pulley]
     extra: np.ndarray = field(repr=False)  # the extra unknowns (segment tensions 1..m-1)
     outer_iterations: int = 0
+    # the friction rows' Jacobian at (or near) the answer, for its modes: the next warm
+    # start's predictor only
+    predictor_jacobian: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def segment_tensions_n(self) -> dict[str, list[float]]:
@@ -167,33 +194,66 @@ class FrictionReport:
 
 
 class Geometry:
-    """Every friction segment's length, direction, gradient and the weighted Hessian."""
+    """Every friction segment's length and direction; with `derivatives`, their gradients
+    in q and d e / d q (the point Hessians, for `weighted_hessian`, made dense on demand)."""
 
-    def __init__(self, plan: FrictionPlan, mod: ModuleType, q: np.ndarray) -> None:
+    def __init__(
+        self, plan: FrictionPlan, mod: ModuleType, q: np.ndarray, derivatives: bool = True
+    ) -> None:
         asm = mod.ASSEMBLY
-        n, j, h = asm.kinematics(q)
+        self.asm = asm
         s = plan.seg_index
         a, b = asm.seg_a[s], asm.seg_b[s]
+        self.derivatives = derivatives
+        if derivatives:
+            n, j, self.hv = asm.split(np.array(asm._values(*q.tolist())))
+        else:
+            n = asm.points(q)
         d = n[a] - n[b]
         self.length = np.sqrt((d * d).sum(axis=1))
         self.e = d / self.length[:, None]
+        self.pos = plan.seg_pos
+        self.ab = (a, b)
+        self._h = None
+        if not derivatives:
+            return
         self.g = j[a] - j[b]  # (S, 3, NQ)
         self.grad = np.einsum("si,siq->sq", self.e, self.g)
-        self.h_ab = (a, b, h)
-        # d e / d q = (I - e e^T) G / l
-        self.de = (self.g - self.e[:, :, None] * self.grad[:, None, :]) / self.length[:, None, None]
-        self.pos = {}  # module segment index -> row here
-        for k, seg in enumerate(s.tolist()):
-            self.pos[seg] = k
+        self._de = None
+
+    @property
+    def de(self) -> np.ndarray:
+        """d e / d q = (I - e e^T) G / l, (S, 3, NQ)."""
+        if self._de is None:
+            self._de = (self.g - self.e[:, :, None] * self.grad[:, None, :]) / self.length[
+                :, None, None
+            ]
+        return self._de
 
     def weighted_hessian(self, w: np.ndarray) -> np.ndarray:
         """sum_s w_s Hess(l_s) (NQ, NQ)."""
-        a, b, h = self.h_ab
+        a, b = self.ab
+        if self._h is None:
+            self._h = self.asm.hessians_dense(self.hv)
+        h = self._h
         r = w / self.length
         k = np.einsum("sip,siq->pq", self.g * r[:, None, None], self.g)
         k -= (self.grad * r[:, None]).T @ self.grad
         k += np.einsum("si,sipq->pq", self.e * w[:, None], h[a] - h[b])
         return k
+
+
+def geometry(
+    plan: FrictionPlan, mod: ModuleType, q: np.ndarray, derivatives: bool = True
+) -> Geometry:
+    """Geometry at q, the last one of this plan reused when q is the same."""
+    key = q.tobytes()
+    last = plan.last_geometry
+    if last is not None and last[0] == key and (last[1].derivatives or not derivatives):
+        return last[1]
+    geo = Geometry(plan, mod, q, derivatives)
+    plan.last_geometry = (key, geo)
+    return geo
 
 
 # ------------------------------------------------------------------ the rows
@@ -227,6 +287,8 @@ def contact_vectors(geo: Geometry, fc: FrictionCable, k: int):  # noqa: ANN202
     """(u_prev, u_next, du_prev/dq, du_next/dq) at contact k of cable fc."""
     _, _, prev, nxt = fc.contacts[k]
     ip, inx = geo.pos[fc.segments[prev]], geo.pos[fc.segments[nxt]]
+    if not geo.derivatives:
+        return geo.e[ip], -geo.e[inx], None, None
     return geo.e[ip], -geo.e[inx], geo.de[ip], -geo.de[inx]
 
 
@@ -254,35 +316,51 @@ class Problem:
         assert self.scale.size == nx + plan.n_extra, "friction rows do not match its unknowns"
 
     def fun(self, xf: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The residual and its Jacobian (square in the module's and the extra unknowns)."""
+        return self._rows(xf, True)
+
+    def residual(self, xf: np.ndarray) -> np.ndarray:
+        """The residual alone (Newton's trial points and chord steps)."""
+        return self._rows(xf, False)[0]
+
+    def _rows(self, xf: np.ndarray, jac: bool):  # noqa: ANN202
         plan, mod = self.plan, self.mod
         nq, nx, ne = plan.nq, plan.nx, plan.n_extra
         x, extra = xf[:nx], xf[nx:]
-        f, jx = mod.residual_and_jacobians(x, self.p)
-        geo = Geometry(plan, mod, x[:nq])
+        geo = geometry(plan, mod, x[:nq])
         ft = np.zeros(nx + ne)
+        jf = None
+        if jac:
+            f, jx = mod.residual_and_jacobians(x, self.p)
+            jf = np.zeros((nx + ne, nx + ne))
+            jf[:nx, :nx] = jx
+        else:
+            f = mod.residual(x, self.p)
         ft[:nx] = f
-        jf = np.zeros((nx + ne, nx + ne))
-        jf[:nx, :nx] = jx
-        tens = plan.segment_tensions(x, extra)
+        flat = plan.all_segment_tensions(x, extra)
+        tens = [flat[a:b] for a, b in plan.cable_slices]
         # the generalized forces with each segment's own tension: + (t_s - t_0) grad l_s
-        w = np.concatenate([t - t[0] for t in tens])  # in geo's order (plan.seg_index)
+        w = flat - x[nq + plan.nb :][plan.t0_source]  # in geo's order (plan.seg_index)
         ft[:nq] += w @ geo.grad
-        jf[:nq, :nq] += geo.weighted_hessian(w)
+        if jac:
+            jf[:nq, :nq] += geo.weighted_hessian(w)
         c0 = nq + plan.nb
         row = nx
         for fc, t in zip(plan.cables, tens):
-            grads = geo.grad[[geo.pos[s] for s in fc.segments]]
-            jf[:nq, c0 + fc.index] -= grads[1:].sum(axis=0)
-            for k in range(1, fc.m):
-                jf[:nq, nx + fc.extra0 + k - 1] += grads[k]
+            rows = [geo.pos[s] for s in fc.segments]
+            grads = geo.grad[rows]
+            if jac:
+                jf[:nq, c0 + fc.index] -= grads[1:].sum(axis=0)
+                jf[:nq, nx + fc.extra0 : nx + fc.extra0 + fc.m - 1] += grads[1:].T
             if self.balance_only:
                 continue
             # spans past the law's keep their stored length
             stored = self.state.segment_lengths_m[fc.name]
-            lengths = geo.length[[geo.pos[s] for s in fc.segments]]
+            lengths = geo.length[rows]
             for span in self.spans[fc.name][1:]:
                 ft[row] = float(lengths[span].sum() - sum(stored[i] for i in span))
-                jf[row, :nq] = grads[span].sum(axis=0)
+                if jac:
+                    jf[row, :nq] = grads[span].sum(axis=0)
                 row += 1
             # slipping contacts at their band's edge
             for k, md in enumerate(self.modes[fc.name]):
@@ -290,6 +368,10 @@ class Problem:
                     continue
                 _, _, prev, nxt = fc.contacts[k]
                 up, un, dup, dun = contact_vectors(geo, fc, k)
+                if not jac:
+                    ft[row] = edge_residual(fc.friction, md, t[prev], t[nxt], up, un)
+                    row += 1
+                    continue
                 g, gp, gn, gup, gun = contact_terms(fc.friction, md, t[prev], t[nxt], up, un)
                 ft[row] = g
                 jf[row, :nq] = np.asarray(gup) @ dup + np.asarray(gun) @ dun
@@ -298,7 +380,7 @@ class Problem:
                     jf[row, col] += dg
                 row += 1
         if self.balance_only:
-            return ft[:nx], jf[:nx]
+            return ft[:nx], (jf[:nx] if jac else None)
         return ft, jf
 
 
@@ -308,7 +390,7 @@ class Problem:
 def initial_state(plan: FrictionPlan, mod: ModuleType, x: np.ndarray) -> FrictionState:
     """Every contact sticking, the segments as they lie at x (a frictionless equilibrium:
     all its segments at the cable's one tension)."""
-    geo = Geometry(plan, mod, x[: plan.nq])
+    geo = geometry(plan, mod, x[: plan.nq], derivatives=False)
     t = x[plan.nq + plan.nb :]
     lengths, modes, tens = {}, {}, {}
     for fc in plan.cables:
@@ -379,6 +461,7 @@ def solve(
     x0: np.ndarray,
     extra0: np.ndarray | None = None,
     max_outer: int | None = None,
+    jac0: np.ndarray | None = None,
 ) -> FrictionSolution:
     """The equilibrium at inputs p from `state` (the active-set iteration above), starting
     at x0 (module unknowns) and extra0 (the other segments' tensions)."""
@@ -388,6 +471,7 @@ def solve(
         t = x0[plan.nq + plan.nb :]
         extra0 = np.concatenate([np.full(fc.m - 1, t[fc.index]) for fc in plan.cables])
     modes = {k: list(v) for k, v in state.modes.items()}
+    modes0 = {k: list(v) for k, v in modes.items()}
     for fc in plan.cables:
         if fc.closed and all(md != 0 for md in modes[fc.name]):
             modes[fc.name][0] = 0  # a loop cannot slip everywhere at once
@@ -396,7 +480,10 @@ def solve(
     max_outer = max_outer or 2 * plan.n_contacts + 6
     for it in range(1, max_outer + 1):
         prob = Problem(system, plan, p, state, modes)
-        res = S.solve_robust(prob.fun, xf, prob.scale, system.options, plan.nq)
+        # a previous Jacobian of the same rows predicts the first step (a warm start)
+        j0 = jac0 if jac0 is not None and jac0.shape[0] == xf.size and modes == modes0 else None
+        res = S.solve_robust(prob.fun, xf, prob.scale, system.options, plan.nq,
+                             residual=prob.residual, jac0=j0)  # fmt: skip
         if not res.converged:
             return _failed(res, nx, modes, state, it, f"friction: {res.reason}")
         xf = res.x
@@ -421,7 +508,7 @@ def solve(
             f"friction: the stick/slip set did not settle in {max_outer} rounds",
         )  # fmt: skip
     x, extra = xf[:nx], xf[nx:]
-    geo = Geometry(plan, mod, x[: plan.nq])
+    geo = geometry(plan, mod, x[: plan.nq], derivatives=False)
     tens = plan.segment_tensions(x, extra)
     new = FrictionState(
         {fc.name: [float(geo.length[geo.pos[s]]) for s in fc.segments] for fc in plan.cables},
@@ -429,8 +516,9 @@ def solve(
         {fc.name: [float(v) for v in t] for fc, t in zip(plan.cables, tens)},
     )
     return FrictionSolution(
-        dataclasses.replace(res, x=x, jac=None, near_jac=None), extra, modes, new, res.jac, it
-    )
+        dataclasses.replace(res, x=x, jac=None, near_jac=None), extra, modes, new,
+        res.jac if res.jac is not None else res.near_jac, it,
+    )  # fmt: skip
 
 
 def _key(modes: dict[str, list[int]]) -> tuple:
@@ -450,24 +538,39 @@ def _failed(res, nx, modes, state, it, reason) -> FrictionSolution:  # noqa: ANN
     return FrictionSolution(out, res.x[nx:], modes, state, None, it, why)
 
 
+def contact_table(plan: FrictionPlan, mod: ModuleType, x: np.ndarray, extra: np.ndarray) -> list:
+    """Per contact in plan order: (u_prev, u_next, t_prev, t_next, band excess, its
+    direction), computed once per posture and tensions (the last one reused)."""
+    key = x.tobytes() + extra.tobytes()
+    if plan.last_contacts is not None and plan.last_contacts[0] == key:
+        return plan.last_contacts[1]
+    geo = geometry(plan, mod, x[: plan.nq], derivatives=False)
+    out = []
+    for fc, t in zip(plan.cables, plan.segment_tensions(x, extra)):
+        for k, (_, _, prev, nxt) in enumerate(fc.contacts):
+            up, un, _, _ = contact_vectors(geo, fc, k)
+            tp, tn = float(t[prev]), float(t[nxt])
+            out.append((up, un, tp, tn, *band_excess(fc.friction, tp, tn, up, un)))
+    plan.last_contacts = (key, out)
+    return out
+
+
 def _switches(system, plan, p, state, modes, xf) -> dict:  # noqa: ANN001
     """Contacts whose mode is wrong at xf: name -> (contact, measure, new mode); one per
     cable (the worst), so that a cable's spans change one contact at a time."""
     mod = system.module
     nx = plan.nx
     x, extra = xf[:nx], xf[nx:]
-    geo = Geometry(plan, mod, x[: plan.nq])
-    tens = plan.segment_tensions(x, extra)
-    scale = max(1.0, max((float(np.max(np.abs(t))) for t in tens), default=1.0))
+    geo = geometry(plan, mod, x[: plan.nq], derivatives=False)
+    table = iter(contact_table(plan, mod, x, extra))
+    scale = max(1.0, float(np.max(np.abs(plan.all_segment_tensions(x, extra)))))
     out = {}
-    for fc, t in zip(plan.cables, tens):
+    for fc in plan.cables:
         u = slips(geo, state, fc, modes[fc.name])
         worst = None
         for k, md in enumerate(modes[fc.name]):
-            _, _, prev, nxt = fc.contacts[k]
-            up, un, _, _ = contact_vectors(geo, fc, k)
+            *_, excess, direction = next(table)
             if md == 0:
-                excess, direction = band_excess(fc.friction, t[prev], t[nxt], up, un)
                 if excess > SWITCH_TOL_REL * scale:
                     cand = (k, excess / scale, direction)
                     if worst is None or cand[1] > worst[1]:
@@ -495,26 +598,27 @@ def describe_modes(modes: dict[str, list[int]]) -> str:
 def pulleys(system, plan: FrictionPlan, x: np.ndarray, extra: np.ndarray,
             modes: dict[str, list[int]]) -> list[Pulley]:  # fmt: skip
     """Every contact at an answer: wrap angle, tensions in and out, stick or slip."""
-    geo = Geometry(plan, system.module, x[: plan.nq])
-    tens = plan.segment_tensions(x, extra)
+    table = iter(contact_table(plan, system.module, x, extra))
     out = []
-    for fc, t in zip(plan.cables, tens):
-        for k, (j, _, prev, nxt) in enumerate(fc.contacts):
-            up, un, _, _ = contact_vectors(geo, fc, k)
+    for fc in plan.cables:
+        for k, (j, _, _, _) in enumerate(fc.contacts):
+            up, un, tp, tn, excess, _ = next(table)
             md = modes[fc.name][k]
-            excess, _ = band_excess(fc.friction, t[prev], t[nxt], up, un)
             out.append(
-                Pulley(fc.name, fc.nodes[j], wrap_angle(up, un), float(t[prev]), float(t[nxt]),
+                Pulley(fc.name, fc.nodes[j], wrap_angle(up, un), tp, tn,
                        SLIP if md else STICK, int(md), float(excess))
             )  # fmt: skip
     return out
 
 
-def contact_checks(system, plan: FrictionPlan, x: np.ndarray, extra: np.ndarray) -> list:  # noqa: ANN001
-    """(name, band excess N) per contact, for the certificate (<= 0: inside the band)."""
-    return [(f"pulley {p.cable}@{p.node}", p.band_excess_n)
-            for p in pulleys(system, plan, x, extra, {fc.name: [0] * len(fc.contacts)
-                                                      for fc in plan.cables})]  # fmt: skip
+def contact_checks(system, plan: FrictionPlan, x: np.ndarray, extra: np.ndarray,
+                   found: list[Pulley] | None = None) -> list:  # fmt: skip
+    """(name, band excess N) per contact, for the certificate (<= 0: inside the band);
+    from `found` (pulleys at this x) when given."""
+    if found is None:
+        found = pulleys(system, plan, x, extra, {fc.name: [0] * len(fc.contacts)
+                                                 for fc in plan.cables})  # fmt: skip
+    return [(f"pulley {p.cable}@{p.node}", p.band_excess_n) for p in found]
 
 
 def certificate_tensions(plan: FrictionPlan, topology: Topology, x: np.ndarray,
@@ -533,7 +637,7 @@ def report(system, plan: FrictionPlan, x: np.ndarray, sol: FrictionSolution) -> 
     """The result's friction part: the new state (at x), the contacts, the extra unknowns."""
     return FrictionReport(
         sol.state, pulleys(system, plan, x, sol.extra, sol.modes), sol.extra.copy(),
-        sol.outer_iterations,
+        sol.outer_iterations, sol.jac,
     )  # fmt: skip
 
 
@@ -545,7 +649,7 @@ def stability(system, plan: FrictionPlan, x: np.ndarray, p: np.ndarray, extra: n
     mod = system.module
     nq = plan.nq
     jac = mod.residual_D_unknowns(x, p) if jac_mod is None else jac_mod.copy()
-    geo = Geometry(plan, mod, x[:nq])
+    geo = geometry(plan, mod, x[:nq])
     tens = plan.segment_tensions(x, extra)
     w = np.concatenate([t - t[0] for t in tens])
     jac[:nq, :nq] = jac[:nq, :nq] + geo.weighted_hessian(w)

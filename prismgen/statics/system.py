@@ -45,6 +45,7 @@ class System:
     last_batch_slack: np.ndarray | None = field(default=None, init=False, repr=False)
     _actuated: tuple[Topology, tuple[str, ...]] | None = field(default=None, init=False, repr=False)
     _friction_plans: dict = field(default_factory=dict, init=False, repr=False)
+    _friction_topologies: dict = field(default_factory=dict, init=False, repr=False)
 
     # -- indices, computed once ------------------------------------------------
     @functools.cached_property
@@ -66,6 +67,16 @@ class System:
     @functools.cached_property
     def certificate_plan(self) -> CertificatePlan:
         return CertificatePlan(self.topology, self.module)
+
+    def friction_topology(self, keys: dict, build) -> Topology:  # noqa: ANN001
+        """The topology with these friction overrides (`build(system, keys)`), made once per
+        distinct set: a motion's or a viewer's every solve reuses it and its plan."""
+        key = tuple(sorted((k, str(v)) for k, v in keys.items()))
+        topo = self._friction_topologies.get(key)
+        if topo is None:
+            topo = build(self, keys)
+            self._friction_topologies[key] = topo
+        return topo
 
     def friction_plan(self, topology: Topology | None = None) -> FrictionPlan:
         """The friction tables of `topology` (default: this System's), built once each."""
