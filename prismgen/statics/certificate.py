@@ -184,6 +184,19 @@ class CertificatePlan:
                 law = lay.fixed_laws[c]
                 laws = [(LAW_TABLE[law], None, law in SLACK_LAWS)]
             self.law_rows.append((laws, [int(i) for i in lay.values[c]]))
+        # the same as plain functions for certify's loop: (fixed_tension or None, residual,
+        # selector index or None, may go slack)
+        self.law_checks = [
+            (
+                [
+                    (law.fixed_tension if law.prescribes_tension else None, law.residual, si, sl)
+                    for law, si, sl in laws
+                ],
+                vidx,
+            )
+            for laws, vidx in self.law_rows
+        ]
+        self.con_len_list = self.con_len.tolist()
 
     @functools.cached_property
     def kernel(self):  # noqa: ANN201
@@ -432,12 +445,12 @@ def certify(
     scale = max(1.0, max(map(abs, tl)) if tl else 0.0, load)
     ftol = FORCE_RTOL * scale
     mtol = ftol * plan.length_ref
-    # failing checks only, as (ratio, who, what); the text is made only for those
+    # failing checks only, as (ratio, who, what); the text is made only for those (a
+    # passing check costs one comparison: this runs after every converged solve)
     fails: list[tuple[float, str, str]] = []
 
-    def check(ratio: float, who, what) -> None:
-        if not ratio <= 1.0:  # (nan fails too)
-            fails.append((ratio if ratio == ratio else math.inf, who(), what()))
+    def fail(ratio: float, who: str, what: str) -> None:
+        fails.append((ratio if ratio == ratio else math.inf, who, what))
 
     max_f = max_m = max_l = 0.0
 
@@ -445,28 +458,28 @@ def certify(
     if free:
         k = _worst(free)
         max_f = free[k]
-        name = plan.node_names[int(plan.free_points[k])]
-        check(max_f / ftol, lambda: f"node {name}", lambda: f"net force {max_f:.3g} N on {name}")
+        if not max_f <= ftol:  # (nan fails too)
+            name = plan.node_names[int(plan.free_points[k])]
+            fail(max_f / ftol, f"node {name}", f"net force {max_f:.3g} N on {name}")
 
     # universal-jointed bars: moments about the two free axes
     locked: list[str] = []
     if moments:
         k = _worst(moments)
         max_m = moments[k]
-        bar = plan.rooted_names[k]
-        check(
-            max_m / mtol,
-            lambda: f"bar {bar}",
-            lambda: f"moment {max_m:.3g} N m about the free axes of {bar}",
-        )
-        locked = [plan.rooted_names[i] for i, lk in enumerate(locks) if lk]
+        if not max_m <= mtol:
+            bar = plan.rooted_names[k]
+            fail(max_m / mtol, f"bar {bar}", f"moment {max_m:.3g} N m about the free axes of {bar}")
+        if any(locks):
+            locked = [plan.rooted_names[i] for i, lk in enumerate(locks) if lk]
 
     # free plates: net force and moment about the centre of mass
     for (name, *_), (fn, mn) in zip(plan.plates, plates):
         max_f, max_m = max(max_f, fn), max(max_m, mn)
-        who = f"plate {name}"
-        check(fn / ftol, lambda w=who: w, lambda f=fn, w=who: f"net force {f:.3g} N on {w}")
-        check(mn / mtol, lambda w=who: w, lambda m=mn, w=who: f"net moment {m:.3g} N m on {w}")
+        if not fn <= ftol:
+            fail(fn / ftol, f"plate {name}", f"net force {fn:.3g} N on plate {name}")
+        if not mn <= mtol:
+            fail(mn / mtol, f"plate {name}", f"net moment {mn:.3g} N m on plate {name}")
 
     # each cable's law from the rule book: the tension it prescribes at this length (a
     # spring's clipped at zero: slack, it cannot push), or the length it holds
@@ -474,21 +487,21 @@ def certify(
     if plan.n_cables:
         pz = ps + [0.0]  # a value index of -1 (not an input) reads 0.0
         ferr, want, lres = [], [], []
-        for c, (laws, vidx) in enumerate(plan.law_rows):
+        for c, (laws, vidx) in enumerate(plan.law_checks):
             vals = [pz[i] for i in vidx]
             t, lc = tl[c], length[c]
             wc = res = 0.0
             prescribed = held = False
-            for law, si, slack in laws:
+            for fixed, resid, si, slack in laws:
                 if si is not None and not pz[si] > SELECTED:
                     continue
-                if law.prescribes_tension:
-                    wc = law.fixed_tension(lc, *vals)
+                if fixed is not None:
+                    wc = fixed(lc, *vals)
                     if slack and wc < 0.0:
                         wc = 0.0
                     prescribed = True
                 else:
-                    res = law.residual(t, lc, *vals)
+                    res = resid(t, lc, *vals)
                     held = True
             e = abs(t - wc) if prescribed else 0.0
             if not held and not -t <= e:  # only held cables may push (nan fails)
@@ -500,31 +513,30 @@ def certify(
                 pushing.append(plan.cable_names[c])
         k = _worst(ferr)
         max_f = max(max_f, ferr[k])
-        cname = plan.cable_names[k]
-        check(
-            ferr[k] / ftol,
-            lambda: f"cable {cname}",
-            lambda: f"cable {cname}: tension {tl[k]:.6g} N where its law gives {want[k]:.6g} N",
-        )
+        if not ferr[k] <= ftol:
+            cname = plan.cable_names[k]
+            fail(
+                ferr[k] / ftol,
+                f"cable {cname}",
+                f"cable {cname}: tension {tl[k]:.6g} N where its law gives {want[k]:.6g} N",
+            )
         lerr = [abs(r) for r in lres]
         j = _worst(lerr)
         max_l = lerr[j]
-        lname = plan.cable_names[j]
-        check(
-            max_l / LENGTH_TOL_M,
-            lambda: f"cable {lname}",
-            lambda: f"cable {lname}: length {length[j]:.9g} m, held at {length[j] - lres[j]:.9g} m",
-        )
+        if not max_l <= LENGTH_TOL_M:
+            lname = plan.cable_names[j]
+            fail(
+                max_l / LENGTH_TOL_M,
+                f"cable {lname}",
+                f"cable {lname}: length {length[j]:.9g} m, held at {length[j] - lres[j]:.9g} m",
+            )
     if con_len:
-        err = [abs(a - b) for a, b in zip(con_len, plan.con_len.tolist())]
+        err = [abs(a - b) for a, b in zip(con_len, plan.con_len_list)]
         k = _worst(err)
         max_l = max(max_l, err[k])
-        bname = plan.con_names[k]
-        check(
-            err[k] / LENGTH_TOL_M,
-            lambda: f"bar {bname}",
-            lambda: f"bar {bname} length off by {err[k]:.3g} m",
-        )
+        if not err[k] <= LENGTH_TOL_M:
+            bname = plan.con_names[k]
+            fail(err[k] / LENGTH_TOL_M, f"bar {bname}", f"bar {bname} length off by {err[k]:.3g} m")
     passed = not fails
     _, worst, detail = max(fails, key=lambda c: c[0]) if fails else (0.0, "", "")
     return Certificate(

@@ -257,10 +257,11 @@ def _warm_start(
     """Start from a previous solution; with its Jacobian when the laws are the same
     (the first Newton step is then a chord step with it: a tangent predictor)."""
     x = guess.x.copy()
+    sel = system.law_selectors
     if (
         guess.predictor_jacobian is not None
         and guess.p.shape == p.shape
-        and np.array_equal(guess.p[system.law_selectors], p[system.law_selectors])
+        and bool((guess.p[sel] == p[sel]).all())
     ):
         return x, guess.predictor_jacobian
     # tensions fixed by the new law values start at those values

@@ -31,7 +31,7 @@ from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
 from prismgen.statics.slack import settle_springs
 from prismgen.statics.system import System
-from prismgen.symbolic.spec import layout_of
+from prismgen.symbolic.spec import SELECTED, layout_of
 
 # d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
 # direction that moves the plate 10^4 times less than the best one is not controllable.
@@ -377,6 +377,19 @@ class IKKernel:
         self.scale = S.row_scale(mod, self.p_base)
         self.n_geom = self.keep.size - mod.NB - mod.NC
         self.self_stressed: bool | None = None  # found at the first solve (self_stress)
+        # free held lengths: (position among the free inputs, cable, its "length" selector
+        # in p), looked up once (solve starts each from the guess's length)
+        lay = layout_of(mod)
+        self.free_lengths = [
+            (k, name.rpartition(".")[0], lay.selector_index(name.rpartition(".")[0], "length"))
+            for k, name in enumerate(free_inputs)
+            if name.endswith(".length") and lay.has_selectors
+        ]
+        self.free_lengths_fixed = [  # (a formulation with fixed laws: no selectors to read)
+            (k, name.rpartition(".")[0])
+            for k, name in enumerate(free_inputs)
+            if name.endswith(".length") and not lay.has_selectors
+        ]
 
     def self_stress(self, guess: S.EquilibriumResult) -> bool:
         """Whether the equilibrium's Jacobian is singular along a self-stress (tensions and
@@ -398,13 +411,15 @@ class IKKernel:
         p = self.p_base.copy()
         if guess.p.shape == p.shape:
             p[ii] = guess.p[ii]
-        for k, name in enumerate(self.free_inputs):  # held lengths start at the guess's lengths
-            if name.endswith(".length"):
-                cable = name.rpartition(".")[0]
-                c = mod.CABLE_NAMES.index(cable)
-                if not (guess.p.shape == p.shape and layout_of(mod).has_law(guess.p, "length")[c]):
-                    # (a guess that held this length already has it in p, to 1e-11 m)
-                    p[ii[k]] = guess.cables[cable].length_m
+        same_inputs = guess.p.shape == p.shape
+        for k, cable, sel in self.free_lengths:  # held lengths start at the guess's lengths
+            if not (same_inputs and guess.p[sel] > SELECTED):
+                # (a guess that held this length already has it in p, to 1e-11 m)
+                p[ii[k]] = guess.cables[cable].length_m
+        for k, cable in self.free_lengths_fixed:
+            c = mod.CABLE_NAMES.index(cable)
+            if not (same_inputs and layout_of(mod).has_law(guess.p, "length")[c]):
+                p[ii[k]] = guess.cables[cable].length_m
         state = {"t": target, "last": None}
 
         def unpack(z):

@@ -56,20 +56,24 @@ def settle_springs(
     Returns the result, the inputs it was solved at and the slack cables' names.
     """
     layout = layout_of(mod)
-    orig = p.copy()
-    p = p.copy()
     springs = np.zeros(mod.NC, dtype=bool)
     for law in SLACK_LAWS & set(layout.laws):
-        springs |= layout.has_law(orig, law)
+        springs |= layout.has_law(p, law)
     if not springs.any():
-        return res, p, []
+        return res, p.copy(), []
+    if res.converged and not (springs & (res.x[mod.NQ + mod.NB :] < -PUSH_TOL_N)).any():
+        # (the loop's first pass: none slack yet, none pushes: nothing switches)
+        return res, p.copy(), []
+    orig = p.copy()
+    p = p.copy()
     rest = layout.value(orig, "rest_length")
     slack = np.zeros(mod.NC, dtype=bool)
     for _ in range(2 * mod.NC + 2):
         if not res.converged:
             break
         t = res.x[mod.NQ + mod.NB :]
-        lengths = mod.cable_lengths(res.x[: mod.NQ])
+        # the lengths matter only to slack springs (make_taut); none slack: skip the kinematics
+        lengths = mod.cable_lengths(res.x[: mod.NQ]) if slack.any() else rest
         make_slack, make_taut = switches(springs, slack, t, lengths, rest)
         if not (make_slack.any() or make_taut.any()):
             return res, p, [mod.CABLE_NAMES[c] for c in np.flatnonzero(slack)]

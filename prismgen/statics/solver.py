@@ -79,12 +79,30 @@ class SolverOptions:
 def row_scale(mod: ModuleType, p: np.ndarray) -> np.ndarray:
     """Scale so that every row reads as a force: closure and held-length rows in mm.
 
-    p of shape (NI,) or (B, NI) (a batch: rows may hold lengths under different laws)."""
+    p of shape (NI,) or (B, NI) (a batch: rows may hold lengths under different laws).
+    For one configuration the answer depends only on the laws its selectors choose: it is
+    remembered per module and selector pattern, and returned read-only."""
+    layout = layout_of(mod)
+    key = None
+    if p.ndim == 1:
+        key = (id(mod), p[layout.selectors[layout.selectors >= 0]].tobytes())
+        hit = _ROW_SCALES.get(key)
+        if hit is not None and hit[0] is mod:
+            return hit[1]
     s = np.ones((*p.shape[:-1], mod.NX))
     nq, nb = mod.NQ, mod.NB
     s[..., nq : nq + nb] = LENGTH_ROW_SCALE
-    s[..., nq + nb :] = np.where(layout_of(mod).holds_length(p), LENGTH_ROW_SCALE, 1.0)
+    s[..., nq + nb :] = np.where(layout.holds_length(p), LENGTH_ROW_SCALE, 1.0)
+    if key is not None:
+        s.flags.writeable = False
+        if len(_ROW_SCALES) > 4096:  # (selector patterns are few; bounded all the same)
+            _ROW_SCALES.clear()
+        _ROW_SCALES[key] = (mod, s)
     return s
+
+
+# row_scale's answers for one configuration: (id(module), selector bytes) -> (module, scale)
+_ROW_SCALES: dict[tuple[int, bytes], tuple[ModuleType, np.ndarray]] = {}
 
 
 def newton(
@@ -151,7 +169,7 @@ def newton(
         if jac is None:
             # chord step: the last factorization while Newton contracts fast (modified Newton)
             dx = dgetrs(lu[0], lu[1], -f)[0]
-            if np.all(np.isfinite(dx)):
+            if np.isfinite(dx).all():
                 dx *= step_fraction(dx[:n_geom], options.max_step)  # as Newton steps
             else:  # a non-finite step becomes no step: the residual test below fails
                 dx = np.zeros_like(dx)
