@@ -21,7 +21,7 @@ import math
 from collections.abc import Iterable, Mapping
 
 import numpy as np
-from scipy.linalg.lapack import dgesv
+from scipy.linalg.lapack import dgesdd, dgesv
 
 from prismgen.errors import SolverInputError
 from prismgen.model.quantities import INPUT_BOUNDS, input_quantity
@@ -304,7 +304,7 @@ def _ik_report(
 ) -> dict:
     if sens is None:
         sens = sensitivity(system, res, list(targets), free_inputs)
-    sv = np.linalg.svd(sens, compute_uv=False) if sens.size else np.array([])
+    sv = _singular_values(sens) if sens.size else np.array([])
     singular = bool(sv.size == 0 or sv[-1] <= SINGULAR_RATIO * sv[0])
     cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
     note = (
@@ -550,6 +550,15 @@ class IKKernel:
         if res.converged:
             res.slack = slack
         return res
+
+
+def _singular_values(a: np.ndarray) -> np.ndarray:
+    """np.linalg.svd(a, compute_uv=False) (the same LAPACK routine, gesdd, with less
+    overhead per call: every IK step reports them); NumPy's when LAPACK reports trouble."""
+    sv, info = dgesdd(a, compute_uv=0)[1::2]
+    if info != 0 or not np.isfinite(sv).all():
+        return np.linalg.svd(a, compute_uv=False)
+    return sv
 
 
 def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
