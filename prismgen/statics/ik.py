@@ -21,7 +21,7 @@ import math
 from collections.abc import Iterable, Mapping
 
 import numpy as np
-from scipy.linalg.lapack import dgesv
+from scipy.linalg.lapack import dgesdd, dgesv
 
 from prismgen.errors import SolverInputError
 from prismgen.model.quantities import INPUT_BOUNDS, input_quantity
@@ -31,7 +31,7 @@ from prismgen.statics import equilibrium
 from prismgen.statics import solver as S
 from prismgen.statics.slack import settle_springs
 from prismgen.statics.system import System
-from prismgen.symbolic.spec import layout_of
+from prismgen.symbolic.spec import SELECTED, layout_of
 
 # d(targets)/d(inputs) counts as singular below this ratio of its singular values: a
 # direction that moves the plate 10^4 times less than the best one is not controllable.
@@ -304,7 +304,7 @@ def _ik_report(
 ) -> dict:
     if sens is None:
         sens = sensitivity(system, res, list(targets), free_inputs)
-    sv = np.linalg.svd(sens, compute_uv=False) if sens.size else np.array([])
+    sv = _singular_values(sens) if sens.size else np.array([])
     singular = bool(sv.size == 0 or sv[-1] <= SINGULAR_RATIO * sv[0])
     cond = float(sv[0] / sv[-1]) if sv.size and sv[-1] > 0 else math.inf
     note = (
@@ -377,6 +377,19 @@ class IKKernel:
         self.scale = S.row_scale(mod, self.p_base)
         self.n_geom = self.keep.size - mod.NB - mod.NC
         self.self_stressed: bool | None = None  # found at the first solve (self_stress)
+        # free held lengths: (position among the free inputs, cable, its "length" selector
+        # in p), looked up once (solve starts each from the guess's length)
+        lay = layout_of(mod)
+        self.free_lengths = [
+            (k, name.rpartition(".")[0], lay.selector_index(name.rpartition(".")[0], "length"))
+            for k, name in enumerate(free_inputs)
+            if name.endswith(".length") and lay.has_selectors
+        ]
+        self.free_lengths_fixed = [  # (a formulation with fixed laws: no selectors to read)
+            (k, name.rpartition(".")[0])
+            for k, name in enumerate(free_inputs)
+            if name.endswith(".length") and not lay.has_selectors
+        ]
 
     def self_stress(self, guess: S.EquilibriumResult) -> bool:
         """Whether the equilibrium's Jacobian is singular along a self-stress (tensions and
@@ -398,13 +411,15 @@ class IKKernel:
         p = self.p_base.copy()
         if guess.p.shape == p.shape:
             p[ii] = guess.p[ii]
-        for k, name in enumerate(self.free_inputs):  # held lengths start at the guess's lengths
-            if name.endswith(".length"):
-                cable = name.rpartition(".")[0]
-                c = mod.CABLE_NAMES.index(cable)
-                if not (guess.p.shape == p.shape and layout_of(mod).has_law(guess.p, "length")[c]):
-                    # (a guess that held this length already has it in p, to 1e-11 m)
-                    p[ii[k]] = guess.cables[cable].length_m
+        same_inputs = guess.p.shape == p.shape
+        for k, cable, sel in self.free_lengths:  # held lengths start at the guess's lengths
+            if not (same_inputs and guess.p[sel] > SELECTED):
+                # (a guess that held this length already has it in p, to 1e-11 m)
+                p[ii[k]] = guess.cables[cable].length_m
+        for k, cable in self.free_lengths_fixed:
+            c = mod.CABLE_NAMES.index(cable)
+            if not (same_inputs and layout_of(mod).has_law(guess.p, "length")[c]):
+                p[ii[k]] = guess.cables[cable].length_m
         state = {"t": target, "last": None}
 
         def unpack(z):
@@ -535,6 +550,15 @@ class IKKernel:
         if res.converged:
             res.slack = slack
         return res
+
+
+def _singular_values(a: np.ndarray) -> np.ndarray:
+    """np.linalg.svd(a, compute_uv=False) (the same LAPACK routine, gesdd, with less
+    overhead per call: every IK step reports them); NumPy's when LAPACK reports trouble."""
+    sv, info = dgesdd(a, compute_uv=0)[1::2]
+    if info != 0 or not np.isfinite(sv).all():
+        return np.linalg.svd(a, compute_uv=False)
+    return sv
 
 
 def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
