@@ -15,6 +15,13 @@ MINPACK's built-in difference step (jac=None) is relative to |x|; at the symmetr
 posture some coordinates are ~1e-17, its Jacobian is wrong and hybr stalls at the guess
 (printed below), which is why both baselines pass approx_fprime as `jac`.
 
+prismgen runs on NumPy (backend "numpy") and, with numba installed, on the compiled kernels
+(backend "numba"), side by side. Targets, each printed with `met` or `MISSED`: a certified
+warm solve at most 0.25 ms on NumPy and 0.1 ms on the kernels, and a 3,500-step IK motion at
+most 1.2 s and 0.5 s (issue 23); a warm solve under 1 ms and at least 20x the hand-written
+baseline, the faster of its two thread settings (issue 4). The whole benchmark runs with
+NumPy's default threads and again, re-executed, with one (benchmarks/common.py).
+
     python benchmarks/bench_solver.py [--quick]
 """
 
@@ -34,10 +41,24 @@ import scipy
 from scipy.optimize import approx_fprime, root
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import median_time, side_by_side, table  # noqa: E402
+from common import (  # noqa: E402
+    VERDICTS,
+    add_threads_child,
+    faster,
+    median_time,
+    numpy_threads,
+    rerun_other_threads,
+    side_by_side,
+    table,
+    target_line,
+    threads_note,
+    verdict_summary,
+    write_child_figures,
+)
 from handwritten import PaperRobotByHand  # noqa: E402
 
 from prismgen.api import Robot  # noqa: E402
+from prismgen.fast import kernels as fast  # noqa: E402
 from prismgen.statics import equilibrium  # noqa: E402
 from prismgen.symbolic.spec import layout_of  # noqa: E402
 
@@ -129,24 +150,55 @@ def median_run(fn, runs: int = 3):
     return statistics.median(times), out
 
 
-def main() -> int:
-    ap = argparse.ArgumentParser()
-    ap.add_argument(
-        "--quick", action="store_true", help="fewer repeats and steps (for CI smoke runs)"
+TARGETS = {  # issue 23 (certified warm solve, IK motion) and issue 4 (warm solve, ratio)
+    "certified_numpy_ms": 0.25,
+    "certified_kernels_ms": 0.1,
+    "warm_ms": 1.0,
+    "warm_ratio": 20.0,
+    "ik_numpy_s": 1.2,
+    "ik_kernels_s": 0.5,
+}
+
+
+def kernel_robot(robot: Robot) -> Robot | None:
+    """The same robot on the compiled kernels (None without numba)."""
+    if fast.numba_version() is None:
+        return None
+    return Robot(robot.topology, fast.reference(robot.module), backend="numba", actuation="tension")
+
+
+def measure(quick: bool) -> tuple[list[str], list[list[object]], dict]:
+    """Every case; returns (notes, table rows, figures)."""
+    reps = 15 if quick else 101
+    loaded = Robot.load(PAPER, actuation="tension")  # the paper's model (the rig: RIG)
+    robot = Robot(
+        loaded.topology, fast.reference(loaded.module), backend="numpy", actuation="tension"
     )
-    args = ap.parse_args()
-    reps = 15 if args.quick else 101
-    print(
-        f"# {time.strftime('%Y-%m-%d %H:%M:%S %Z')}  Python {platform.python_version()}  "
-        f"numpy {np.__version__}  scipy {scipy.__version__}  {platform.machine()}, "
-        f"{os.cpu_count()} CPUs{'  (--quick)' if args.quick else ''}"
-    )
-    robot = Robot.load(PAPER, actuation="tension")  # the paper's model (the rig: RIG)
+    krobot = kernel_robot(robot)
     mod = robot.module
     base = robot.solve()
     assert base.converged
     rows = []
-    notes = []
+    notes = [
+        f"prismgen runs on NumPy (backend numpy) and on the compiled kernels (backend numba, "
+        f"numba {fast.numba_version() or 'not installed'}; compiled or loaded from the cache "
+        f"before timing); NumPy with {numpy_threads()}"
+    ]
+    figs: dict[str, float] = {}
+    nan = float("nan")
+
+    def kern(fn):
+        """A kernel-robot callable (run once first: compiles or loads), or None."""
+        if krobot is None:
+            return None
+        fn()
+        return fn
+
+    def timed(fns: list, n: int) -> list[float]:
+        """side_by_side over the callables that exist (NaN for None)."""
+        present = [f for f in fns if f is not None]
+        times = iter(side_by_side(present, n))
+        return [next(times) if f is not None else nan for f in fns]
 
     # cost of one residual evaluation of each, for the reader
     bl0 = Baselines(robot, base.p, robot.topology)
@@ -223,23 +275,32 @@ def main() -> int:
     inline = PaperRobotByHand(topo_new, inline_cross=True)
     z_warm = hand_z(inline, base.x)
     xi = fd_root(inline, z_warm).x
-    t_ours, t_ours2, t_hand, t_gen, t_inline = side_by_side(
+    kbase = krobot.solve(guess=base.x) if krobot is not None else None
+    k_warm = kern(lambda: krobot.solve(over, guess=kbase, stability=False))
+    k_warm2 = kern(lambda: krobot.solve(over, guess=kbase))
+    t_ours, t_ours2, t_hand, t_gen, t_inline, t_k, t_k2 = timed(
         [
             lambda: robot.solve(over, guess=base, stability=False),
             lambda: robot.solve(over, guess=base),
             lambda: bl.handwritten(base.x),
             lambda: bl.generated(base.x),
             lambda: fd_root(inline, z_warm),
+            k_warm,
+            k_warm2,
         ],
         reps,
     )
+    figs.update(warm_numpy=t_ours, warm_kernels=t_k, warm_hand=t_hand)
     check = f"nodes agree to {max(agreement(mod, ours.x, xh), agreement(mod, ours.x, xg)):.1e} m"
-    rows.append(["warm solve (a1 +0.1 N)", t_ours, t_hand, t_gen, check])
-    rows.append(["warm solve + stability", t_ours2, t_hand, t_gen, check])
+    if krobot is not None:
+        check += f"; kernels to {agreement(mod, ours.x, k_warm().x):.1e} m"
+    rows.append(["warm solve (a1 +0.1 N)", t_ours, t_k, t_hand, t_gen, check])
+    rows.append(["warm solve + stability", t_ours2, t_k2, t_hand, t_gen, check])
     rows.append(
         [
             "warm solve; hand-written cross products",
             t_ours,
+            t_k,
             t_inline,
             t_gen,
             f"np.cross written out in the baseline; nodes agree to {agreement(mod, ours.x, xi):.1e} m",
@@ -253,14 +314,20 @@ def main() -> int:
     xh, ok_h = bl_c.handwritten(x0)
     xg, ok_g = bl_c.generated(x0)
     n_cold = max(5, reps // 5)
-    t_ours, t_hand, t_gen = side_by_side(
-        [robot.solve, lambda: bl_c.handwritten(x0), lambda: bl_c.generated(x0)], n_cold
+    t_ours, t_k, t_hand, t_gen = timed(
+        [
+            robot.solve,
+            kern(krobot.solve) if krobot is not None else None,
+            lambda: bl_c.handwritten(x0),
+            lambda: bl_c.generated(x0),
+        ],
+        n_cold,
     )
     check = (
         f"hand {'ok' if ok_h else 'FAILED'}, gen {'ok' if ok_g else 'FAILED'}; nodes agree to "
         f"{max(agreement(mod, cold.x, xh), agreement(mod, cold.x, xg)):.1e} m"
     )
-    rows.append(["cold solve (Table 2 guess)", t_ours, t_hand, t_gen, check])
+    rows.append(["cold solve (Table 2 guess)", t_ours, t_k, t_hand, t_gen, check])
 
     # warm solve on the rig's actuation (length-held actives, spring passives): one servo step
     rig = robot.solve(RIG, guess=base)
@@ -271,23 +338,29 @@ def main() -> int:
     assert ours_r.converged, ours_r.reason
     xh, ok_h = bl_r.handwritten(rig.x)
     xg, ok_g = bl_r.generated(rig.x)
-    t_ours, t_hand, t_gen = side_by_side(
+    krig = krobot.solve(RIG, guess=rig.x) if krobot is not None else None
+    k_rig = kern(lambda: krobot.solve(over_rig, guess=krig, stability=False))
+    t_ours, t_k, t_hand, t_gen = timed(
         [
             lambda: robot.solve(over_rig, guess=rig, stability=False),
+            k_rig,
             lambda: bl_r.handwritten(rig.x),
             lambda: bl_r.generated(rig.x),
         ],
         reps,
     )
+    figs.update(rig_numpy=t_ours, rig_kernels=t_k, rig_hand=t_hand)
     check = (
         f"hand {'ok' if ok_h else 'FAILED'}, gen {'ok' if ok_g else 'FAILED'}; nodes agree to "
         f"{max(agreement(mod, ours_r.x, xh), agreement(mod, ours_r.x, xg)):.1e} m"
     )
-    rows.append(["warm solve, rig (a1 +0.1 mm)", t_ours, t_hand, t_gen, check])
+    if krobot is not None:
+        check += f"; kernels to {agreement(mod, ours_r.x, k_rig().x):.1e} m"
+    rows.append(["warm solve, rig (a1 +0.1 mm)", t_ours, t_k, t_hand, t_gen, check])
 
     # IK motion: 3,500 steps (35 s at 100 Hz), a 10 mm circle of the plate, rig actuation
     u0 = rig.plate_position("plate")
-    n_steps = 350 if args.quick else 3500
+    n_steps = 350 if quick else 3500
     targets = [
         {
             "x": u0[0] + 0.01 * math.sin(2 * math.pi * k / 700),
@@ -296,16 +369,17 @@ def main() -> int:
         }
         for k in range(n_steps)
     ]
-    runs = []
-    for _ in range(3):  # the median of three whole runs
-        t = time.perf_counter()
-        res = robot.motion(targets, "inverse", overrides=RIG)
-        runs.append(time.perf_counter() - t)
-    t_motion = statistics.median(runs)
+    t_motion, res = median_run(lambda: robot.motion(targets, "inverse", overrides=RIG))
     n_ok = sum(r.converged for r in res)
+    t_kmotion, k_err, k_ok = nan, nan, 0
+    if krobot is not None:
+        krobot.motion(targets[:20], "inverse", overrides=RIG)  # compiles or loads
+        t_kmotion, kres = median_run(lambda: krobot.motion(targets, "inverse", overrides=RIG))
+        k_ok = sum(r.converged for r in kres)
+        k_err = max(agreement(mod, a.x, b.x) for a, b in zip(res, kres))
     topo_rig = robot.effective_topology(RIG, rig)
     p_rig = robot.input_vector(topo_rig)
-    n_base = min(350, n_steps)
+    n_base = 50 if quick else 350
     t_hand_motion, (ok_hand, err_hand) = median_run(
         lambda: _ik_baseline_hand(robot, topo_rig, rig, targets[:n_base], res)
     )
@@ -313,32 +387,34 @@ def main() -> int:
         lambda: _ik_baseline_generated(robot, p_rig, rig, targets[:n_base], res)
     )
     scale = n_steps / n_base
+    figs.update(ik_numpy=t_motion, ik_kernels=t_kmotion, ik_steps=n_steps)
     rows.append(
         [
             f"IK motion {n_steps} steps (total)",
             t_motion,
+            t_kmotion,
             t_hand_motion * scale,
             t_gen_motion * scale,
-            f"{n_ok}/{n_steps} converged; baselines {ok_hand}/{n_base} (hand), "
-            f"{ok_gen}/{n_base} (gen), nodes agree to {max(err_hand, err_gen):.1e} m",
+            f"{n_ok}/{n_steps} converged (kernels {k_ok}, agree to {k_err:.1e} m); baselines "
+            f"{ok_hand}/{n_base} (hand), {ok_gen}/{n_base} (gen), nodes agree to "
+            f"{max(err_hand, err_gen):.1e} m",
         ]
     )
     notes.append(f"IK motion baselines timed on the first {n_base} steps, scaled to {n_steps}")
 
     # 10,000 batched equilibria: a sweep of servo positions (active lengths +-2 mm, rig actuation)
-    n_batch = 1000 if args.quick else 10000
+    n_batch = 1000 if quick else 10000
     rng = np.random.default_rng(0)
     p_batch = np.tile(p_rig, (n_batch, 1))
     names = ("a1.length", "a2.length", "a3.length")
     for name in names:
         p_batch[:, mod.INPUT_NAMES.index(name)] += rng.uniform(-0.002, 0.002, n_batch)
-    runs = []
-    for _ in range(3):
-        t = time.perf_counter()
-        xb, ok, norms = robot.solve_batch(p_batch, rig.x)
-        runs.append(time.perf_counter() - t)
-    t_batch = statistics.median(runs)
-    n_loop = 200
+    t_batch, (xb, ok, norms) = median_run(lambda: robot.solve_batch(p_batch, rig.x))
+    t_kbatch = nan
+    if krobot is not None:
+        krobot.solve_batch(p_batch[:64], rig.x)  # compiles or loads
+        t_kbatch, _ = median_run(lambda: krobot.solve_batch(p_batch, rig.x))
+    n_loop = 40 if quick else 200
     hand = PaperRobotByHand(topo_rig)
     held_idx = [mod.INPUT_NAMES.index(f"{mod.CABLE_NAMES[c]}.length") for c in hand.held]
 
@@ -373,42 +449,166 @@ def main() -> int:
         f"{int(ok.sum())}/{n_batch} converged; baselines agree to 1e-6 m on "
         f"{agree_h}/{n_loop} (hand), {agree_g}/{n_loop} (gen)"
     )
-    rows.append([f"{n_batch} batched equilibria", t_batch, t_loop_h, t_loop_g, check])
+    rows.append([f"{n_batch} batched equilibria", t_batch, t_kbatch, t_loop_h, t_loop_g, check])
     rows.append(
-        [f"{n_batch} equilibria, our scalar loop", t_ours_loop, t_loop_h, t_loop_g, "(from 200)"]
+        [
+            f"{n_batch} equilibria, our scalar loop",
+            t_ours_loop,
+            nan,
+            t_loop_h,
+            t_loop_g,
+            f"(from {n_loop})",
+        ]
     )
     notes.append(f"batched baselines timed on {n_loop} configurations, scaled to {n_batch}")
+    return notes, rows, figs
 
+
+def report(notes: list[str], rows: list[list[object]]) -> str:
     out = []
-    for name, ours_s, hand_s, gen_s, chk in rows:
+    for name, ours_s, kern_s, hand_s, gen_s, chk in rows:
         out.append(
-            [name, ours_s * 1e3, hand_s * 1e3, hand_s / ours_s, gen_s * 1e3, gen_s / ours_s, chk]
-        )
-    for line in notes:
-        print(line)
-    print()
-    print(
-        table(
-            out,
             [
-                "case",
-                "prismgen ms",
-                "hand-written ms",
-                "ratio",
-                "generated ms",
-                "ratio",
-                "check",
-            ],
+                name,
+                ours_s * 1e3,
+                "-" if math.isnan(kern_s) else kern_s * 1e3,
+                hand_s * 1e3,
+                hand_s / ours_s,
+                gen_s * 1e3,
+                gen_s / ours_s,
+                chk,
+            ]
+        )
+    header = [
+        "case",
+        "NumPy ms",
+        "kernels ms",
+        "hand-written ms",
+        "ratio",
+        "generated ms",
+        "ratio",
+        "check",
+    ]
+    return "\n".join(
+        [
+            *notes,
+            "",
+            table(out, header),
+            "",
+            "times are medians over alternating blocks of runs (benchmarks/common.py "
+            "side_by_side); the motion and batch rows: median of 3 whole runs each (the "
+            "baselines on a subset, scaled); ratios: the baseline over prismgen on NumPy, timed "
+            "side by side in this process",
+        ]
+    )
+
+
+def absolute_targets(figs: dict, threads: str) -> list[str]:
+    """The targets on prismgen's own figures, for one thread setting."""
+    k_missing = "not measured (numba not installed)"
+
+    def kv(key: str) -> float | None:
+        v = figs[key]
+        return None if v is None or (isinstance(v, float) and math.isnan(v)) else v
+
+    steps = int(figs["ik_steps"])
+    ik_scale = 3500 / steps
+    ik_label = "IK motion, 3,500 steps" + (
+        "" if steps == 3500 else f" ({steps} steps x {ik_scale:g})"
+    )
+    lines = []
+    for key, label in (("warm", "a1 +0.1 N"), ("rig", "servo step a1 +0.1 mm")):
+        lines.append(
+            target_line(
+                f"certified warm solve ({label}), NumPy, {threads}",
+                figs[f"{key}_numpy"] * 1e3,
+                TARGETS["certified_numpy_ms"],
+                "ms",
+            )
+        )
+        k = kv(f"{key}_kernels")
+        lines.append(
+            target_line(
+                f"certified warm solve ({label}), kernels, {threads}",
+                None if k is None else k * 1e3,
+                TARGETS["certified_kernels_ms"],
+                "ms",
+                unmeasured=k_missing,
+            )
+        )
+    lines.append(
+        target_line(
+            f"warm solve (a1 +0.1 N), NumPy, {threads} (issue 4)",
+            figs["warm_numpy"] * 1e3,
+            TARGETS["warm_ms"],
+            "ms",
         )
     )
-    print()
-    print(
-        "times are medians over alternating blocks of runs (benchmarks/common.py side_by_side);"
-        " the motion and batch rows: median of 3 whole runs each (the baselines on a subset,"
-        " scaled);"
-        " targets: warm solve < 1 ms and >= 20x the hand-written baseline;"
-        " 3,500-step IK motion < 2 s"
+    lines.append(
+        target_line(
+            f"{ik_label}, NumPy, {threads}", figs["ik_numpy"] * ik_scale, TARGETS["ik_numpy_s"], "s"
+        )
     )
+    k = kv("ik_kernels")
+    lines.append(
+        target_line(
+            f"{ik_label}, kernels, {threads}",
+            None if k is None else k * ik_scale,
+            TARGETS["ik_kernels_s"],
+            "s",
+            unmeasured=k_missing,
+        )
+    )
+    return lines
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument(
+        "--quick", action="store_true", help="fewer repeats and steps (for CI smoke runs)"
+    )
+    add_threads_child(ap)
+    args = ap.parse_args()
+    print(
+        f"# {time.strftime('%Y-%m-%d %H:%M:%S %Z')}  Python {platform.python_version()}  "
+        f"numpy {np.__version__}  scipy {scipy.__version__}  {platform.machine()}, "
+        f"{os.cpu_count()} CPUs{'  (--quick)' if args.quick else ''}"
+    )
+    if not args.threads_child:
+        print(threads_note())
+    notes, rows, figs = measure(args.quick)
+    print(report(notes, rows))
+    print()
+    threads = numpy_threads()
+    for line in absolute_targets(figs, threads):
+        print(line)
+    if args.threads_child:
+        write_child_figures(args.threads_child, figs)
+        return 0
+    print()
+    child_text, child = rerun_other_threads(__file__, ["--quick"] if args.quick else [])
+    print(f"-- the same with {child['threads']} (subprocess):")
+    print(child_text.rstrip())
+    print()
+    # the ratio target against the faster baseline of the two thread settings
+    other = child["figures"]
+    hand, which = faster(figs["warm_hand"], other["warm_hand"])
+    setting = (threads, child["threads"])[which]
+    print(
+        f"the hand-written baseline's warm solve: {hand * 1e3:.3f} ms with {setting} (the faster)"
+    )
+    for name, f in ((threads, figs), (child["threads"], other)):
+        print(
+            target_line(
+                f"warm solve (a1 +0.1 N): hand-written baseline / NumPy, {name}",
+                hand / f["warm_numpy"],
+                TARGETS["warm_ratio"],
+                "x",
+                at_least=True,
+                fmt=".1f",
+            )
+        )
+    print(verdict_summary(child["verdicts"] + VERDICTS))
     return 0
 
 

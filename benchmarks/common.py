@@ -115,21 +115,17 @@ def target_line(
             "verdict": verdict,
         }
     )
-    return f"{label:<60} {shown:>12}   {rule:<20} {verdict}"
+    return f"{label:<72} {shown:>10}   {rule:<20} {verdict}"
 
 
 def verdict_summary(verdicts: list[dict] | None = None) -> str:
-    """One line: how many targets were met, missed and not measured."""
+    """One line: how many targets were met, missed and not measured (the lines above say
+    which)."""
     verdicts = VERDICTS if verdicts is None else verdicts
     met = sum(v["verdict"] == MET for v in verdicts)
-    missed = [v["label"] for v in verdicts if v["verdict"] == MISSED]
-    other = len(verdicts) - met - len(missed)
-    text = f"targets: {met} met, {len(missed)} MISSED"
-    if other:
-        text += f", {other} not measured"
-    if missed:
-        text += " (MISSED: " + "; ".join(missed) + ")"
-    return text
+    missed = sum(v["verdict"] == MISSED for v in verdicts)
+    other = len(verdicts) - met - missed
+    return f"targets: {met} met, {missed} MISSED" + (f", {other} not measured" if other else "")
 
 
 # ------------------------------------------------------------------------- NumPy's threads
