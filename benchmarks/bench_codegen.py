@@ -3,7 +3,9 @@
 the evaluation time of the generated functions, one configuration at a time and batched
 (B configurations per call, reported per configuration). The paper robot is also generated
 in the `paper` formulation, and the P = 6, L = 3 member of the `paper` family is generated
-to show that it finishes (issue 3, item 5). Prints medians in tables.
+to show that it finishes (issue 3, item 5: the target, printed with `met` or `MISSED`).
+Prints medians in tables. The evaluation runs with NumPy's default threads and again with
+one, in a re-executed subprocess that loads the modules generated here (benchmarks/common.py).
 
     python benchmarks/bench_codegen.py [--quick]
 """
@@ -27,7 +29,18 @@ import numpy as np  # noqa: E402
 import sympy  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import median_time, table  # noqa: E402
+from common import (  # noqa: E402
+    add_threads_child,
+    median_time,
+    numpy_threads,
+    other_threads,
+    rerun_other_threads,
+    table,
+    target_line,
+    threads_note,
+    verdict_summary,
+    write_child_figures,
+)
 
 from prismgen.api import Robot  # noqa: E402
 from prismgen.formfind.families import prism  # noqa: E402
@@ -116,13 +129,53 @@ def eval_rows(
     return rows
 
 
+EVAL_HEADER = [
+    "topology",
+    "function",
+    "scalar us",
+    "batched us/config",
+    "scalar/batched",
+    "|batch[0]-scalar|",
+]
+
+
+def evaluation(directory: Path, reps: int, reps_batch: int) -> list[list[object]]:
+    """The evaluation rows of every shipped module generated into `directory`."""
+    rows: list[list[object]] = []
+    for path in shipped_topology_paths():
+        topo = load_topology(str(path))
+        for form in ["general"] + (["paper"] if topo.name == PAPER_NAME else []):
+            mod = load_generated(topo, form, regenerate=False, directory=directory)
+            robot = PaperRobot(topo, mod) if form == "paper" else Robot(topo, mod, backend="numpy")
+            x, p, _where = operating_point(robot, mod)
+            rows += eval_rows(f"{path.stem} ({form})", mod, x, p, reps, reps_batch)
+    return rows
+
+
+def eval_table(rows: list[list[object]]) -> str:
+    return (
+        f"Evaluation, NumPy with {numpy_threads()}, median us per configuration (batched: "
+        f"one call on B = {B}, divided by B)\n" + table(rows, EVAL_HEADER)
+    )
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer repeats (for CI smoke runs)")
+    ap.add_argument("--eval-dir", type=Path, help=argparse.SUPPRESS)  # the threads child's
+    add_threads_child(ap)
     args = ap.parse_args()
     reps = 200 if args.quick else 2000
     reps_batch = 5 if args.quick else 31
+    if args.threads_child:  # evaluation only, of the modules the parent generated
+        try:
+            print(eval_table(evaluation(args.eval_dir, reps, reps_batch)))
+        finally:
+            shutil.rmtree(TMP, ignore_errors=True)
+        write_child_figures(args.threads_child, {})
+        return 0
     print(header())
+    print(threads_note())
     print(
         f"generated into {TMP} (removed at exit); scalar medians over {reps} calls, "
         f"batched medians over {reps_batch} calls of B = {B} configurations"
@@ -132,7 +185,6 @@ def main() -> int:
         generate(prism(3, 1, "snelson"), force=True, directory=TMP / "warmup")
 
         gen_rows: list[list[object]] = []
-        ev_rows: list[list[object]] = []
         for path in shipped_topology_paths():
             topo = load_topology(str(path))
             formulations = ["general"] + (["paper"] if topo.name == PAPER_NAME else [])
@@ -141,31 +193,39 @@ def main() -> int:
                 mod = load_generated(topo, form, regenerate=False, directory=TMP)
                 robot = PaperRobot(topo, mod) if form == "paper" else Robot(topo, mod)
                 lines, kib = module_lines(rep.path)
-                x, p, where = operating_point(robot, mod)
+                _x, _p, where = operating_point(robot, mod)
                 gen_rows.append(
                     [path.stem, form, mod.NX, mod.NI, mod.NQ, rep.seconds, lines, kib, where]
                 )
-                ev_rows += eval_rows(f"{path.stem} ({form})", mod, x, p, reps, reps_batch)
                 print(f"  done {path.stem} ({form}): generated in {rep.seconds:.2f} s", flush=True)
+        ev_rows = evaluation(TMP, reps, reps_batch)
+        child_text, _child = rerun_other_threads(
+            __file__, ["--eval-dir", str(TMP)] + (["--quick"] if args.quick else [])
+        )
 
         # issue 3, item 5: the P = 6, L = 3 member of the paper family must finish
         fam = prism(6, 3, "paper")
-        rep = generate(fam, force=True, directory=TMP)
-        mod = load_generated(fam, regenerate=False, directory=TMP)
-        lines, kib = module_lines(rep.path)
-        gen_rows.append(
-            [
-                f"{fam.name} (family)",
-                "general",
-                mod.NX,
-                mod.NI,
-                mod.NQ,
-                rep.seconds,
-                lines,
-                kib,
-                "-",
-            ]
-        )
+        try:
+            rep = generate(fam, force=True, directory=TMP)
+        except Exception as exc:  # a generation that fails is a missed target, not a crash
+            print(f"P = 6, L = 3: generation failed: {type(exc).__name__}: {exc}")
+            rep = None
+        if rep is not None:
+            mod = load_generated(fam, regenerate=False, directory=TMP)
+            lines, kib = module_lines(rep.path)
+            gen_rows.append(
+                [
+                    f"{fam.name} (family)",
+                    "general",
+                    mod.NX,
+                    mod.NI,
+                    mod.NQ,
+                    rep.seconds,
+                    lines,
+                    kib,
+                    "-",
+                ]
+            )
 
         print()
         print("Generation (forced, sympy -> NumPy module; wall time of generate())")
@@ -186,27 +246,22 @@ def main() -> int:
             )
         )
         print()
+        print(eval_table(ev_rows))
+        print()
+        print(f"the same with {other_threads()} (subprocess):")
+        print(child_text.rstrip())
+        print()
+        if rep is not None:
+            print(
+                f"paper family P=6, L=3: generated in {rep.seconds:.2f} s "
+                f"(NX = {mod.NX}, {lines} lines)"
+            )
         print(
-            f"Evaluation, median us per configuration (batched: one call on B = {B}, divided by B)"
-        )
-        print(
-            table(
-                ev_rows,
-                [
-                    "topology",
-                    "function",
-                    "scalar us",
-                    "batched us/config",
-                    "scalar/batched",
-                    "|batch[0]-scalar|",
-                ],
+            target_line(
+                "paper family P = 6, L = 3: generation finishes (issue 3)", rep is not None, True
             )
         )
-        print()
-        print(
-            f"paper family P=6, L=3: generated in {rep.seconds:.2f} s "
-            f"(NX = {mod.NX}, {lines} lines)"
-        )
+        print(verdict_summary())
     finally:
         shutil.rmtree(TMP, ignore_errors=True)
     return 0

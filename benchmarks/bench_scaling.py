@@ -16,6 +16,12 @@ in the background, e.g.
     nohup python benchmarks/bench_scaling.py > benchmarks/results/bench_scaling.txt 2>&1 &
     python benchmarks/bench_scaling.py --quick          # P in 3, 4, 5 and L in 1, 2, 3
     python benchmarks/bench_scaling.py --only paper:12:6 --profile   # cProfile of codegen
+    python benchmarks/bench_scaling.py --pattern snelson             # one pattern's 60
+
+Targets, printed with `met` or `MISSED`: every member meets all conditions, and generation
+for P = 12, L = 6 finishes (issue 12). The check column is timed with NumPy's default threads
+and again, each member re-checked in a re-executed subprocess, with one thread
+(benchmarks/common.py); generation (sympy) and form-finding run once.
 """
 
 from __future__ import annotations
@@ -24,6 +30,7 @@ import argparse
 import cProfile
 import io
 import os
+import pickle
 import platform
 import pstats
 import shutil
@@ -34,12 +41,23 @@ from pathlib import Path
 
 TMP = Path(tempfile.mkdtemp(prefix="prismgen_bench_scaling_"))
 os.environ["PRISMGEN_CODEGEN_DIR"] = str(TMP)  # before prismgen is imported
+os.environ.setdefault("PRISMGEN_BACKEND", "numpy")  # the check column: NumPy unless asked
 
 import numpy as np  # noqa: E402
 import sympy  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import table  # noqa: E402
+from common import (  # noqa: E402
+    add_threads_child,
+    numpy_threads,
+    other_threads,
+    rerun_other_threads,
+    table,
+    target_line,
+    threads_note,
+    verdict_summary,
+    write_child_figures,
+)
 
 from prismgen.formfind import finder as formfind  # noqa: E402
 from prismgen.formfind.families import prism  # noqa: E402
@@ -57,7 +75,8 @@ def header() -> str:
     return (
         f"# {time.strftime('%Y-%m-%d %H:%M:%S %Z')}  Python {platform.python_version()}  "
         f"numpy {np.__version__}  sympy {sympy.__version__}  {platform.machine()}, "
-        f"{os.cpu_count()} CPUs (shared with other jobs: times are wall-clock)"
+        f"{os.cpu_count()} CPUs (shared with other jobs: times are wall-clock); backend "
+        f"{os.environ['PRISMGEN_BACKEND']}"
     )
 
 
@@ -83,6 +102,7 @@ def member(pattern: str, p: int, ll: int, profile: bool, runtime: bool = True) -
     t0 = time.perf_counter()
     topo = prism(p, ll, pattern)
     out["t_formfind"] = time.perf_counter() - t0
+    out["topology"] = topo
     if not runtime:
         return _model_only(out, topo)
     out["name"] = topo.name
@@ -160,6 +180,19 @@ def _model_only(out: dict, topo) -> dict:  # noqa: ANN001
     return out
 
 
+def recheck(path: Path, runtime: bool) -> list[float]:
+    """In the threads child: each member's check again (the modules the parent generated),
+    its seconds."""
+    members = pickle.loads(path.read_bytes())
+    out = []
+    for topo in members:
+        if runtime:
+            out.append(formfind.check_posture(topo).seconds)
+        else:
+            out.append(_model_only({}, topo)["check"].seconds)
+    return out
+
+
 def row(m: dict) -> list[object]:
     c = m["check"]
     cert = c.certificate
@@ -180,6 +213,7 @@ def row(m: dict) -> list[object]:
         f"{m['t_formfind']:.2f}",
         f"{m['t_gen']:.2f}" if m["t_gen"] == m["t_gen"] else "-",
         f"{c.seconds:.2f}",
+        f"{m['check_other_s']:.2f}" if m.get("check_other_s") is not None else "-",
         "yes" if c.converged else "NO",
         cert_text,
         f"{c.moved_m:.0e}" if c.converged else "-",
@@ -202,6 +236,9 @@ def main() -> int:
         "--only", action="append", default=[], metavar="PATTERN:P:L", help="these members only"
     )
     ap.add_argument("--profile", action="store_true", help="cProfile each code generation")
+    ap.add_argument("--pattern", choices=PATTERNS, help="this pattern's members only")
+    ap.add_argument("--recheck", type=Path, help=argparse.SUPPRESS)  # the threads child's
+    add_threads_child(ap)
     ap.add_argument(
         "--no-runtime",
         action="store_true",
@@ -209,12 +246,22 @@ def main() -> int:
         "runtime (certificate and generation time then '-')",
     )
     args = ap.parse_args()
+    if args.threads_child:  # the checks again, with the other thread setting
+        os.environ["PRISMGEN_CODEGEN_DIR"] = str(args.recheck.parent)
+        try:
+            seconds = recheck(args.recheck, not args.no_runtime)
+        finally:
+            shutil.rmtree(TMP, ignore_errors=True)
+        write_child_figures(args.threads_child, {"check_s": seconds})
+        return 0
     if args.only:
         members = [parse_only(t) for t in args.only]
     else:
         sides, stages = ((3, 4, 5), (1, 2, 3)) if args.quick else (SIDES, STAGES)
-        members = [(pat, p, ll) for pat in PATTERNS for p in sides for ll in stages]
+        patterns = (args.pattern,) if args.pattern else PATTERNS
+        members = [(pat, p, ll) for pat in patterns for p in sides for ll in stages]
     print(header())
+    print(threads_note() + " (the check column; generation and form-finding: this process)")
     print("generated into a temporary PRISMGEN_CODEGEN_DIR (removed at exit); one run per member")
     start = time.perf_counter()
     results = []
@@ -243,6 +290,16 @@ def main() -> int:
             )
             if args.profile:
                 print(m["profile"])
+        if results:  # each check again with NumPy's other thread setting
+            members_file = TMP / "members.pkl"
+            members_file.write_bytes(pickle.dumps([m["topology"] for m in results]))
+            argv = ["--recheck", str(members_file)] + (["--no-runtime"] if args.no_runtime else [])
+            try:
+                _text, child = rerun_other_threads(__file__, argv)
+                for m, sec in zip(results, child["figures"]["check_s"]):
+                    m["check_other_s"] = sec
+            except (RuntimeError, KeyboardInterrupt) as exc:
+                print(f"the checks with {other_threads()} did not run: {exc}")
     finally:
         shutil.rmtree(TMP, ignore_errors=True)
 
@@ -253,7 +310,8 @@ def main() -> int:
         "heights and twists, one multiplier per constraint orbit); prestress: tensions as a "
         "multiple of Table 1's (paper) or the springs' stiffness in N/m (snelson); form-find s: "
         "prism(P, L) with its form-finding; gen s: sympy -> NumPy module; check s: runtime "
-        "solve from the guess + rig-actuation stability + clearance; moved: guess to solved "
+        f"solve from the guess + rig-actuation stability + clearance, with NumPy's {numpy_threads()}"
+        f" and ({other_threads()}) again in a subprocess; moved: guess to solved "
         "posture (m); lowest eig: of the reduced Hessian (rig actuation for paper; 'held': "
         "fully constrained); bars mm: closest bar-bar surface distance at 20 mm diameter"
     )
@@ -270,6 +328,7 @@ def main() -> int:
                 "form-find s",
                 "gen s",
                 "check s",
+                f"check s ({other_threads()})",
                 "converged",
                 "certificate",
                 "moved",
@@ -309,6 +368,24 @@ def main() -> int:
         done = {m["name"] for m in results} | {name for name, _ in errors}
         left = [f"{pat}_p{p}_l{ll}" for pat, p, ll in members if f"{pat}_p{p}_l{ll}" not in done]
         print(f"INTERRUPTED at {interrupted[0]}: not run: {', '.join(left)}")
+    ok = n - len(failed) - len(errors)
+    print(
+        target_line(
+            f"members with all conditions (of {n}; issue 12)", ok, n, at_least=True, fmt="d"
+        )
+    )
+    big = next((m for m in results if (m["pattern"], m["P"], m["L"]) == ("paper", 12, 6)), None)
+    asked = ("paper", 12, 6) in members
+    if args.no_runtime:
+        finished, why = None, "not measured (--no-runtime: no code generated)"
+    else:
+        finished, why = (big is not None if asked else None), "not measured (not in this run)"
+    print(
+        target_line(
+            "paper P = 12, L = 6: generation finishes (issue 12)", finished, True, unmeasured=why
+        )
+    )
+    print(verdict_summary())
     print(f"total {time.perf_counter() - start:.0f} s")
     return 0
 

@@ -11,6 +11,7 @@ springs) the table gives:
   node distance and tension difference to prismgen's solve of the model, and after how many
   simulated seconds;
 
+the worst of each over the topologies against its tolerance, with `met` or `MISSED`;
 then the paper robot under the file's own tension control (unstable): how much of the motion
 away from the equilibrium lies in the span of prismgen's unstable modes (and of as many of
 the softest stable ones); then the servo-driven 35 s motion, dynamic vs quasi-static, for a
@@ -25,16 +26,20 @@ import argparse
 import platform
 import sys
 import time
+from pathlib import Path
 
 import mujoco
 
-from prismgen.api import Robot
-from prismgen.model.loader import load_topology
-from prismgen.model.overrides import rig_actuation
-from prismgen.model.registry import shipped_topology_paths
-from prismgen.paper.data import paper_topology_path
-from prismgen.sim import dynamics as D
-from prismgen.sim.mjcf import MjcfOptions
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import target_line, verdict_summary  # noqa: E402
+
+from prismgen.api import Robot  # noqa: E402
+from prismgen.model.loader import load_topology  # noqa: E402
+from prismgen.model.overrides import rig_actuation  # noqa: E402
+from prismgen.model.registry import shipped_topology_paths  # noqa: E402
+from prismgen.paper.data import paper_topology_path  # noqa: E402
+from prismgen.sim import dynamics as D  # noqa: E402
+from prismgen.sim.mjcf import MjcfOptions  # noqa: E402
 
 NODE_TOL_M = 1e-5
 TENSION_TOL_N = 0.01
@@ -60,6 +65,7 @@ def main() -> int:
     print(header)
     print("-" * len(header))
     failures = 0
+    worst = {"settled": True, "node": 0.0, "tension": 0.0, "back_node": 0.0, "back_tension": 0.0}
     for path in sorted(shipped_topology_paths(), key=lambda p: p.stem):
         robot = Robot.load(path, actuation="tension")
         paper = path.stem == "paper_triangular_2stage"
@@ -76,6 +82,11 @@ def main() -> int:
             and p["statics_tension_difference_n"] < TENSION_TOL_N
         )
         failures += not ok
+        worst["settled"] &= bool(a["settled"] and p["settled"])
+        worst["node"] = max(worst["node"], a["node_difference_m"])
+        worst["tension"] = max(worst["tension"], a["tension_difference_n"])
+        worst["back_node"] = max(worst["back_node"], p["statics_node_difference_m"])
+        worst["back_tension"] = max(worst["back_tension"], p["statics_tension_difference_n"])
         print(
             f"{path.stem:<26} {actuation:<22} {str(a['stable']):<6} {a['settle_time_s']:>8.2f} "
             f"{a['node_difference_m'] * 1e3:>9.2e} {a['tension_difference_n']:>9.2e} "
@@ -88,6 +99,30 @@ def main() -> int:
         f"(tolerances: {NODE_TOL_M * 1e3:g} mm, {TENSION_TOL_N:g} N; 'held': the same settled "
         "state against perfectly held lengths)"
     )
+    node_mm, tension_n = NODE_TOL_M * 1e3, TENSION_TOL_N
+    for line in (
+        target_line("every topology settles, released and perturbed", worst["settled"], True),
+        target_line(
+            "settled vs statics, largest node distance", worst["node"] * 1e3, node_mm, "mm"
+        ),
+        target_line(
+            "settled vs statics, largest tension difference", worst["tension"], tension_n, "N"
+        ),
+        target_line(
+            "perturbed and settled again vs statics, node distance",
+            worst["back_node"] * 1e3,
+            node_mm,
+            "mm",
+        ),
+        target_line(
+            "perturbed and settled again vs statics, tension difference",
+            worst["back_tension"],
+            tension_n,
+            "N",
+        ),
+    ):
+        print(line)
+    print(verdict_summary() + " (no timing target: NumPy's threads are not varied here)")
 
     print()
     robot = Robot.load(
