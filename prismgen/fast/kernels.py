@@ -9,10 +9,13 @@ compiles once per machine.
 
 `select(module)` is what `Robot` calls. $PRISMGEN_BACKEND chooses:
 
-- "auto" (the default): with numba installed, compiled kernels where this machine has
-  compiled them before (with "numba", or a large batch), and for a batch of
-  AUTO_MIN_BATCH configurations or more; NumPy otherwise: a compilation costs 15-70 s
-  per topology, more than a one-off solve or a small batch takes.
+- "auto" (the default): with numba installed, every kernel when this machine's cache holds
+  the module's SCALAR_KERNELS (`compiled_before`: a solve with "numba" compiles them); else
+  NumPy for single configurations, and for batches the kernels when the cache holds its
+  BATCH_KERNELS (`solve_batch` alone compiles newton_batch, not residual_batch) or from the
+  view's first batch of AUTO_MIN_BATCH configurations or more on; NumPy otherwise: a
+  compilation costs 15-70 s per topology, more than a one-off solve or a small batch takes.
+  docs/fast.md says the same; tests/test_auto_backend.py checks it on an empty cache.
 - "numba": every kernel compiled (an error when numba is missing).
 - "numpy": the generated NumPy module only.
 
