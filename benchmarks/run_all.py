@@ -303,7 +303,8 @@ def run_job(job: Job, out: Path, quick: bool, commit: tuple[str, bool], echo: bo
     args = tuple(a.replace("{out}", shown) for a in args)
     command = _command_text(job.script, args)
     if job.runner is not None:
-        command = f"benchmarks/run_all.py's sweep job ({job.what})"
+        spec = sweep_spec(quick).relative_to(ROOT)
+        command = f"prismgen sweep {spec} --workers 2, then dask_localcluster.py {spec}"
     stamp = Stamp(job.name, command, *commit, quick)
     stamp.started_utc = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M:%S")
     stamp.load_start = load_average()
@@ -325,11 +326,15 @@ def run_job(job: Job, out: Path, quick: bool, commit: tuple[str, bool], echo: bo
 
 
 # ------------------------------------------------------------------------------ the sweep job
+def sweep_spec(quick: bool) -> Path:
+    return ROOT / "examples" / ("sweep_small.yaml" if quick else "sweep_families.yaml")
+
+
 def run_sweeps(out: Path, quick: bool) -> int:
     """The sweep spec in 2 local processes and on a LocalCluster (2 x 1 thread), each with an
     empty cache; designs.csv, pareto.png and both sweep.json into out/sweep_families/, and
     its README.md (the figures of this run)."""
-    spec = ROOT / "examples" / ("sweep_small.yaml" if quick else "sweep_families.yaml")
+    spec = sweep_spec(quick)
     dest = out / "sweep_families"
     dest.mkdir(parents=True, exist_ok=True)
     runs = {
