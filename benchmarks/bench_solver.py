@@ -157,6 +157,7 @@ TARGETS = {  # issue 23 (certified warm solve, IK motion) and issue 4 (warm solv
     "warm_ratio": 20.0,
     "ik_numpy_s": 1.2,
     "ik_kernels_s": 0.5,
+    "friction_ratio": 3.0,  # issue 22: a warm solve with friction at most 3x the frictionless
 }
 
 
@@ -358,6 +359,33 @@ def measure(quick: bool) -> tuple[list[str], list[list[object]], dict]:
         check += f"; kernels to {agreement(mod, ours_r.x, k_rig().x):.1e} m"
     rows.append(["warm solve, rig (a1 +0.1 mm)", t_ours, t_k, t_hand, t_gen, check])
 
+    # the same servo step with friction at every pulley (capstan mu 0.1; issue 22), warm
+    # from a friction result (the cables' state carried), beside the frictionless one
+    over_fr = dict(over_rig, friction=0.1)
+    fr0 = robot.solve(dict(RIG, friction=0.1), guess=rig, stability=False)
+    fr1 = robot.solve(over_fr, guess=fr0, stability=False)
+    assert fr0.converged and fr1.converged and fr1.certificate.passed, fr1.reason
+    t_plain, t_fric = timed(
+        [
+            lambda: robot.solve(over_rig, guess=rig, stability=False),
+            lambda: robot.solve(over_fr, guess=fr0, stability=False),
+        ],
+        reps,
+    )
+    figs.update(friction_numpy=t_fric, friction_plain=t_plain)
+    slipping = sum(p.state == "slip" for p in fr1.friction.pulleys)
+    rows.append(
+        [
+            "warm solve, rig, friction mu 0.1 (a1 +0.1 mm)",
+            t_fric,
+            nan,
+            nan,
+            nan,
+            f"certified; {len(fr1.friction.pulleys)} contacts, {slipping} slipping; "
+            f"frictionless side by side {t_plain * 1e3:.3f} ms",
+        ]
+    )
+
     # IK motion: 3,500 steps (35 s at 100 Hz), a 10 mm circle of the plate, rig actuation
     u0 = rig.plate_position("plate")
     n_steps = 350 if quick else 3500
@@ -536,6 +564,15 @@ def absolute_targets(figs: dict, threads: str) -> list[str]:
                 unmeasured=k_missing,
             )
         )
+    lines.append(
+        target_line(
+            f"warm solve with friction / frictionless (servo step), NumPy, {threads} (issue 22)",
+            figs["friction_numpy"] / figs["friction_plain"],
+            TARGETS["friction_ratio"],
+            "x",
+            fmt=".2f",
+        )
+    )
     lines.append(
         target_line(
             f"warm solve (a1 +0.1 N), NumPy, {threads} (issue 4)",
