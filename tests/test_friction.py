@@ -315,5 +315,5 @@ def test_cli_refuses_mu_on_a_cable_without_a_contact_and_paper_formulation(capsy
     assert cli.main(["solve", "snelson_p3", "--set", "nope.mu=0.1"]) == 2
     assert cli.main(["solve", PAPER, "--formulation", "paper", "--friction", "0.1"]) == 2
     assert cli.main(["solve", PAPER, "--friction", "3"]) == 2
-    assert cli.main(["ik", PAPER, "--friction", "0.1", "--target", "0,0,1.6"]) in (1, 2)
+    assert cli.main(["ik", PAPER, "--friction", "0.1", "--target", "0,0,1.6"]) == 2
     capsys.readouterr()

@@ -98,6 +98,12 @@ def ik(
     equilibrium manifold and whether that map is singular.
     """
     topo = equilibrium.effective_topology(system, overrides, guess)
+    if topo.has_friction:
+        raise SolverInputError(
+            "inverse kinematics with friction at the pulleys is not supported (the inverse "
+            "solver is frictionless): solve it without --friction, or drive the inputs with "
+            "solve/motion --friction"
+        )
     targets = ik_targets(system, target, plate, orientation)
     chosen = None
     if free_inputs is None:
