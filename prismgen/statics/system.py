@@ -79,14 +79,15 @@ class System:
         return topo
 
     def friction_plan(self, topology: Topology | None = None) -> FrictionPlan:
-        """The friction tables of `topology` (default: this System's), built once each."""
+        """The friction tables of `topology` (default: this System's), built once per set of
+        cables with friction and their models (a plan depends on nothing else)."""
         topo = topology or self.topology
-        key = id(topo)
+        key = tuple((c.name, c.friction) for c in topo.cables if c.has_friction)
         plan = self._friction_plans.get(key)
-        if plan is None or plan[0] is not topo:
-            plan = (topo, FrictionPlan(topo, self.module))
+        if plan is None:
+            plan = FrictionPlan(topo, self.module)
             self._friction_plans[key] = plan
-        return plan[1]
+        return plan
 
     @functools.cached_property
     def rotation_columns(self) -> list[int]:
