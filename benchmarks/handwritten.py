@@ -124,8 +124,16 @@ class PaperRobotByHand:
         pos[self.tip_idx] = pos[self.root_idx] + u
         return pos, u, axis_x, axis_y
 
-    def __call__(self, z: np.ndarray, held_length: np.ndarray | None = None) -> np.ndarray:
-        """Residual at z; `held_length` overrides the held wires' lengths (m)."""
+    def __call__(
+        self,
+        z: np.ndarray,
+        held_length: np.ndarray | None = None,
+        segment_tensions: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """Residual at z; `held_length` overrides the held wires' lengths (m);
+        `segment_tensions` (one per route segment, cable by cable in route order, N) pull
+        the nodes instead of one tension per wire (friction at the pulleys: the paper's
+        balance with each segment's own tension)."""
         pos, u, axis_x, axis_y = self.nodes(z)
         c = z[0:3]
         # cable lengths along their routes, then tensions by each wire's law
@@ -138,7 +146,8 @@ class PaperRobotByHand:
         )
         t[self.held] = z[18:]
         # cable pulls on every node: each segment pulls both its ends towards each other
-        f = (t[self.seg_cable] / seg_length)[:, None] * d
+        ts = t[self.seg_cable] if segment_tensions is None else np.asarray(segment_tensions)
+        f = (ts / seg_length)[:, None] * d
         force = np.zeros_like(pos)
         np.add.at(force, self.seg_a, f)
         np.add.at(force, self.seg_b, -f)

@@ -84,3 +84,24 @@ def test_scipy_root_on_it_finds_prismgens_warm_solution(robot):
     assert sol.success
     assert np.max(np.abs(sol.x[:18] - ours.x[:18])) < 1e-8
     assert np.max(np.abs(sol.x[18:] - ours.x[18:][hand.held])) < 1e-6
+
+
+def test_friction_equilibrium_meets_the_hand_balance_with_segment_tensions(robot):
+    """The paper's own balance (its CE rows written by hand), with each segment's own
+    tension, holds at a friction equilibrium where contacts slip; with one tension per
+    wire (the motor side's) it does not."""
+    rig = robot.solve(RIG)
+    start = robot.solve({**RIG, "friction": 0.1}, guess=rig)
+    res = robot.solve(
+        {**RIG, "friction": 0.1, "a1.length": rig.cables["a1"].length_m - 0.006}, guess=start
+    )
+    assert res.converged and any(p.state == "slip" for p in res.friction.pulleys)
+    hand = PaperRobotByHand(res.topology)
+    mod = robot.module
+    held = [c for c in mod.CABLE_NAMES if res.cables[c].law == "length"]
+    z = np.concatenate([res.x[: mod.NQ], [res.cables[c].tension_n for c in held]])
+    seg = np.concatenate([res.friction.segment_tensions_n[c.name] for c in res.topology.cables])
+    with_segments = hand(z, segment_tensions=seg)
+    assert np.max(np.abs(with_segments[: -len(held)])) < 1e-7  # moments (N m) and forces (N)
+    assert np.max(np.abs(with_segments[-len(held) :])) < 1e-9  # held lengths (m)
+    assert np.max(np.abs(hand(z)[: -len(held)])) > 0.1  # one tension per wire: off balance
