@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from prismgen.errors import SolverInputError
 from prismgen.statics import solver as S
 from prismgen.statics.newton import converged, residual_norm, step_fraction, sufficient_decrease
 from prismgen.statics.slack import switches
@@ -18,6 +19,12 @@ from prismgen.symbolic.spec import layout_of
 
 PREDICTOR_MIN_BATCH = 8
 CHORD_RATE = 0.25  # a chord step must cut the scaled residual to this fraction or less
+BATCH_FRICTION_REFUSAL = (
+    "the batched solver has frictionless pulleys: with friction an equilibrium depends on the "
+    "cables' history (which contacts stick, how much wire lies in each segment), which "
+    "independent batch rows do not have; solve the rows in order with Robot.motion (prismgen "
+    "motion) or one by one with Robot.solve, or give --friction 0"
+)
 
 
 def solve_batch(
@@ -36,7 +43,12 @@ def solve_batch(
     the rest (`_anchored_batch`). Convergence is judged on the residual alone in every case.
     Springs that would push are solved as slack (as in `solve`); the mask of slack
     springs, shape (B, NC), is left in `system.last_batch_slack`.
+
+    Friction at the pulleys is refused (SolverInputError): its equilibrium depends on each
+    row's history (the cables' state), which a batch of independent rows does not have.
     """
+    if system.topology.has_friction:
+        raise SolverInputError(BATCH_FRICTION_REFUSAL)
     mod = system.module
     p_batch = np.array(np.atleast_2d(p_batch), dtype=float)
     orig = p_batch.copy()
