@@ -16,7 +16,9 @@ What becomes what (docs/dynamics.md has the reasons):
   the far end and the node it sits on;
 - bars are capsules of the bar's diameter (mass as a solid cylinder, plus the tip node's mass);
 - a site at every node, named by the node; every cable a spatial tendon through its sites
-  (frictionless pulleys: one tension along the whole path);
+  (one tension along the whole path); friction at its pulleys (prismgen.model.friction) as
+  the tendon's `frictionloss`: the sum of its contacts' band half-widths in the posture
+  (`tendon_frictionloss`; what MuJoCo cannot express is in FRICTION_LIMITS);
 - laws: `tension` -> a motor on the tendon, gear -1, control = the tension (N);
   `spring` -> tendon stiffness with springlength [0, L0] (slack below L0); an actuated
   spring (its rest length an input) -> a position actuator kp = k, control = L0, pull only;
@@ -45,7 +47,7 @@ import numpy as np
 from prismgen.api import Robot
 from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, PrismgenError
 from prismgen.io.export import complete_nodes, stage_colour
-from prismgen.model.overrides import parse_set
+from prismgen.model.friction import band_half_width
 from prismgen.model.quantities import law
 from prismgen.model.rotations import rot_x, rot_y, rotation_xyz
 from prismgen.model.topology import Bar, Body, Cable, Topology
@@ -63,6 +65,18 @@ WIRE_RGBA = {
     "vertical": "0.9 0.55 0.08 1",
 }
 OTHER_WIRE_RGBA = "0.25 0.25 0.25 1"
+# What a tendon's frictionloss cannot say about prismgen's friction at the pulleys
+# (docs/dynamics.md, "Friction at the pulleys"): in the file's comment and its notes.
+FRICTION_LIMITS = (
+    "MuJoCo cannot express: per-segment tensions (a tendon has one tension along its path); "
+    "the capstan's exp(mu theta) growth with the tension and the wrap angle, and the "
+    "bearing's dependence on the axle load (frictionloss is a constant, fixed at the "
+    "exported posture and tension); friction against wire sliding from one segment to the "
+    "next at a constant total length (frictionloss resists only a change of the tendon's "
+    "length, so a held length's cable is free to redistribute); history (which contacts "
+    "stick, how much wire lies in each segment: MuJoCo's dry friction is a velocity "
+    "constraint, soft by solreffriction, with no memory)"
+)
 
 
 class MjcfError(PrismgenError):
@@ -118,6 +132,8 @@ class MjcfModel:
     cables: dict[str, CableModel]
     actuators: list[str]  # actuator names in model order (= cable names)
     notes: list[str] = field(default_factory=list)
+    # cable -> its tendon's frictionloss (N), the cables with friction at their pulleys
+    frictionloss: dict[str, float] = field(default_factory=dict)
 
     def compile(self):
         """The mujoco.MjModel (imports mujoco)."""
@@ -326,6 +342,62 @@ def cable_models(
         else:
             raise MjcfError(f"cable {c.name}: law {c.law} has no MuJoCo realisation {kind!r}")
     return out
+
+
+def tendon_frictionloss(
+    cable: Cable, nodes: Mapping[str, np.ndarray], tension: float
+) -> tuple[float, list[tuple[str, float, float]]]:
+    """A cable's MuJoCo tendon frictionloss (N) in the posture `nodes` at its tension
+    `tension` (N), and per contact (node, wrap angle rad, band half-width N).
+
+    MuJoCo applies one dry-friction force, at most frictionloss, against the rate of change
+    of the tendon's whole length: while the length stays, the tension the tendon pulls with
+    may lie anywhere in [T - frictionloss, T + frictionloss] on every segment. prismgen's
+    contact j lets the tension change across it by its band's half-width h_j
+    (prismgen.model.friction.band_half_width, the other side held at T) before it slips.
+    When an open route's wire slides one way over every contact (the motor reels it in or
+    pays it out), the tension changes from the law's end to the far end by the sum of what
+    each contact holds: frictionloss = sum_j h_j(T), the far segment's band. For the capstan
+    that is T sum_j (exp(mu theta_j) - 1), between the exact thresholds of the two
+    directions, T (1 - exp(-mu sum theta)) <= frictionloss <= T (exp(mu sum theta) - 1) (all
+    equal to first order in mu); for the bearing each pulley's friction moment adds. Closed
+    routes get none (build_mjcf says why)."""
+    route = cable.route
+    n = len(route)
+    t = max(0.0, float(tension))
+    total, parts = 0.0, []
+    for j, _, _ in cable.contacts():
+        here = np.asarray(nodes[route[j]], dtype=float)
+        d_prev = np.asarray(nodes[route[(j - 1) % n]], dtype=float) - here
+        d_next = np.asarray(nodes[route[(j + 1) % n]], dtype=float) - here
+        l_prev, l_next = float(np.linalg.norm(d_prev)), float(np.linalg.norm(d_next))
+        if l_prev <= 0.0 or l_next <= 0.0:
+            raise MjcfError(
+                f"cable {cable.name}: contact {route[j]} coincides with a route neighbour "
+                "in the posture (no wrap angle)"
+            )
+        u_prev, u_next = tuple(d_prev / l_prev), tuple(d_next / l_next)
+        h = band_half_width(cable.friction, t, u_prev, u_next)
+        theta = math.acos(max(-1.0, min(1.0, -float(np.dot(u_prev, u_next)))))
+        parts.append((route[j], theta, h))
+        total += h
+    return total, parts
+
+
+def _posture_tension(
+    cable: Cable, nodes: Mapping[str, np.ndarray], tensions: Mapping[str, float] | None
+) -> float | None:
+    """The cable's tension in the posture (N): `tensions`' where given, else what its law
+    prescribes at the route's length (None for a held length)."""
+    if tensions and cable.name in tensions:
+        return float(tensions[cable.name])
+    length = sum(
+        float(np.linalg.norm(np.asarray(nodes[b], float) - np.asarray(nodes[a], float)))
+        for a, b in cable.segments()
+    )
+    values = (cable.tension_n, cable.stiffness_n_per_m, cable.rest_length_m, cable.length_m)
+    fixed = law(cable.law).fixed_tension(length, *(float(v or 0.0) for v in values))
+    return None if fixed is None else max(0.0, float(fixed))
 
 
 # ----------------------------------------------------------------- the model
@@ -563,10 +635,57 @@ def _build(
 
     # ---- cables
     tendon = ET.SubElement(root, "tendon")
+    frictionloss: dict[str, float] = {}
+    friction_words: list[str] = []
+    for cable in topology.cables:
+        if not cable.has_friction:
+            continue
+        if cable.closed:
+            notes.append(
+                f"cable {cable.name}: friction at its pulleys left out (no frictionloss): a "
+                "closed route has no end to feed wire, so its wire cannot slide one way over "
+                "every contact and a change of its length is a redistribution among its "
+                "segments, which a tendon's frictionloss does not describe"
+            )
+            continue
+        tension = _posture_tension(cable, nodes, tensions)
+        if tension is None:
+            notes.append(
+                f"cable {cable.name}: friction at its pulleys left out (no frictionloss): "
+                "the posture's tension of a held length was not given"
+            )
+            continue
+        loss, parts = tendon_frictionloss(cable, nodes, tension)
+        frictionloss[cable.name] = loss
+        friction_words.append(
+            f"{cable.name} ({cable.friction.words()}, {len(parts)} "
+            + ("contact" if len(parts) == 1 else "contacts")
+            + ", wrap "
+            + ", ".join(f"{node} {theta:.4g} rad" for node, theta, _ in parts)
+            + f"): frictionloss {loss:.6g} N at {tension:.6g} N"
+        )
+    if frictionloss:
+        tendon.append(
+            ET.Comment(
+                " friction at the pulleys: each tendon's frictionloss is the sum of its "
+                "contacts' band half-widths at the exported posture and tension: "
+                + "; ".join(friction_words)
+                + ". "
+                + FRICTION_LIMITS
+                + " (docs/dynamics.md) "
+            )
+        )
+        notes.append(
+            "friction at the pulleys as tendon frictionloss (the sum of each cable's contacts' "
+            "band half-widths at this posture): " + "; ".join(friction_words)
+        )
+        notes.append(FRICTION_LIMITS)
     for cable in topology.cables:
         cm = cables[cable.name]
         attrs = {"name": cable.name, "width": repr(options.wire_width_m)}
         attrs["rgba"] = WIRE_RGBA.get(cable.kind, OTHER_WIRE_RGBA)
+        if cable.name in frictionloss:
+            attrs["frictionloss"] = repr(frictionloss[cable.name])
         if cm.kind == "spring":
             attrs["stiffness"] = repr(cm.stiffness)
             attrs["springlength"] = f"0 {cm.rest_length!r}"
@@ -631,7 +750,7 @@ def _build(
     xml = "<!-- generated by prismgen: docs/dynamics.md -->\n" + ET.tostring(
         root, encoding="unicode"
     )
-    return MjcfModel(xml + "\n", topology, options, cables, names, notes)
+    return MjcfModel(xml + "\n", topology, options, cables, names, notes, frictionloss)
 
 
 def _route(cable: Cable) -> list[str]:
@@ -725,8 +844,8 @@ def export_mjcf(
 ):
     """Solve `robot` with `overrides` and write its MJCF model to `path` (checked first).
 
-    Returns (the path written, the prismgen result whose posture the model stands in).
-    The written file is compiled by MuJoCo before it replaces `path`.
+    Returns (the path written, the prismgen result whose posture the model stands in, the
+    model). The written file is compiled by MuJoCo before it replaces `path`.
     """
 
     out = check_output_path(path, "-o")
@@ -737,11 +856,12 @@ def export_mjcf(
     model = robot_mjcf(robot, result, options, topology=topo)
     model.compile()  # refuse to write a file MuJoCo would not load
     atomic_write_text(out, model.xml, "-o")
-    return out, result
+    return out, result, model
 
 
-def run_export_mjcf(args) -> int:
-    """`prismgen export FILE --format mjcf -o robot.xml` (called by prismgen.cli.commands.viz)."""
+def run_export_mjcf(args, overrides: Mapping[str, object]) -> int:
+    """`prismgen export FILE --format mjcf -o robot.xml` (called by prismgen.cli.commands.viz
+    with the --set and --friction overrides)."""
 
     if getattr(args, "motion", None):
         raise MjcfError("--format mjcf exports one posture (the equilibrium), not --motion frames")
@@ -749,8 +869,11 @@ def run_export_mjcf(args) -> int:
     if units not in (None, "m"):
         raise MjcfError(f"--format mjcf is in metres (MuJoCo's SI units), not --units {units}")
     robot = Robot.load(args.file, actuation=getattr(args, "actuation", "file"))
-    out, result = export_mjcf(robot, parse_set(args.set), args.output)
+    out, result, model = export_mjcf(robot, overrides, args.output)
     print(out)
+    for note in model.notes:  # friction at the pulleys: what the model holds of it, and not
+        if "friction" in note:
+            print(f"prismgen: note: {note}", file=sys.stderr)
     if not result.converged:
         print(
             f"prismgen: warning: the solve did not converge ({result.reason}); the model "

@@ -24,14 +24,20 @@ import math
 import sys
 
 from prismgen.api import Robot
-from prismgen.cli.checks import add_actuation
+from prismgen.cli import checks as C
 from prismgen.cli.commands.solve import Progress, read_table
 from prismgen.errors import EXIT_NOT_CONVERGED, EXIT_OK, SolverInputError
 from prismgen.model.overrides import parse_set
 from prismgen.model.quantities import INPUT_BOUNDS, input_quantity
 from prismgen.safeio import atomic_output, atomic_write_text, check_output_path
 from prismgen.sim import dynamics as D
-from prismgen.sim.mjcf import MjcfOptions, model_equilibrium, require_mujoco, robot_mjcf
+from prismgen.sim.mjcf import (
+    FRICTION_LIMITS,
+    MjcfOptions,
+    model_equilibrium,
+    require_mujoco,
+    robot_mjcf,
+)
 
 
 def _positive(lo: float, hi: float, what: str):
@@ -76,10 +82,11 @@ def configure_simulate(p: argparse.ArgumentParser) -> None:
         default=[],
         metavar="KEY=VALUE",
         dest="set",
-        help="override a field for this run: a1.law=length, p1.law=spring, a1.tension=70 "
-        "(repeatable)",
+        help="override a field for this run: a1.law=length, p1.law=spring, a1.tension=70, "
+        "a1.mu=0.1 (friction at its pulleys, as the tendon's frictionloss) (repeatable)",
     )
-    add_actuation(p)
+    C.add_actuation(p)
+    C.add_friction(p)
     mode = p.add_mutually_exclusive_group(required=True)
     mode.add_argument("--settle", action="store_true", help="run until the robot is at rest")
     mode.add_argument(
@@ -211,7 +218,7 @@ def cmd_simulate(args) -> int:
     if args.inputs:
         table = read_table(args.inputs)
     robot, overrides = Robot.load(args.file, actuation=args.actuation).with_geometry(
-        parse_set(args.set)
+        C.with_friction(args, parse_set(args.set))
     )
     topo = robot.effective_topology(overrides)
     _, start = model_equilibrium(robot, topo, options)
@@ -221,7 +228,15 @@ def cmd_simulate(args) -> int:
             "the simulation starts from that posture",
             file=sys.stderr,
         )
-    sim = D.Simulation.from_mjcf(robot_mjcf(robot, start, options, topology=topo))
+    mj = robot_mjcf(robot, start, options, topology=topo)
+    sim = D.Simulation.from_mjcf(mj)
+    friction = _friction_json(mj)
+    if friction and args.json != "-":
+        print(
+            "friction at the pulleys as tendon frictionloss: "
+            + ", ".join(f"{c} {v:.4g} N" for c, v in friction["frictionloss_n"].items())
+            + " (a constant dry friction on each tendon's length: docs/dynamics.md)"
+        )
     progress = _Bar(not args.quiet and sys.stderr.isatty())
     if args.settle:
         res = sim.settle(
@@ -230,7 +245,7 @@ def cmd_simulate(args) -> int:
             progress=progress,
         )
         progress.finish()
-        data = _json(robot, start, res.to_json(), options)
+        data = _json(robot, start, res.to_json(), options, friction)
         _write_json(args.json, out_json, data)
         if args.json != "-":
             print(
@@ -299,13 +314,21 @@ def cmd_simulate(args) -> int:
             "nodes": {n: [float(v) for v in xyz] for n, xyz in last["nodes"].items()},
             "cables": sim.cable_states(),
         }
-        _write_json(args.json, out_json, _json(robot, start, state, options))
+        _write_json(args.json, out_json, _json(robot, start, state, options, friction))
     if args.json != "-":
         print(f"simulate: {count} frames over {args.duration:g} s; wrote {out_csv}")
     return EXIT_OK if start.converged else EXIT_NOT_CONVERGED
 
 
-def _json(robot, start, state: dict, options) -> dict:
+def _friction_json(mj) -> dict | None:  # noqa: ANN001
+    """The model's friction at the pulleys for the JSON: each tendon's frictionloss (N) and
+    what MuJoCo cannot express (prismgen.sim.mjcf.FRICTION_LIMITS), or None without."""
+    if not mj.frictionloss:
+        return None
+    return {"frictionloss_n": dict(mj.frictionloss), "limits": FRICTION_LIMITS}
+
+
+def _json(robot, start, state: dict, options, friction: dict | None = None) -> dict:
     state["topology"] = robot.topology.name
     state["start"] = {
         "posture": "prismgen's equilibrium of the model (held lengths: servos of stiffness "
@@ -319,6 +342,8 @@ def _json(robot, start, state: dict, options) -> dict:
         "damping_rate_per_s": options.damping_rate_per_s,
         "contact": options.contact,
     }
+    if friction is not None:
+        state["mujoco"]["friction"] = friction
     return state
 
 

@@ -27,6 +27,7 @@ from prismgen.cli.commands.solve import (
     bar_radius,
     exit_code,
     load_robot,
+    overrides_of,
 )
 from prismgen.errors import SolverInputError
 from prismgen.io import export as X
@@ -335,7 +336,7 @@ def _warn(result, status: int, what: str) -> None:
 
 def run_export(args) -> int:
     if (args.format or Path(args.output).suffix.lstrip(".").lower()) in ("mjcf", "xml"):
-        return run_export_mjcf(args)
+        return run_export_mjcf(args, overrides_of(args))
     options = {
         "bar_radius_m": args.bar_radius,
         "wire_radius_m": args.wire_radius,

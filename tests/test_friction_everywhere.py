@@ -1,0 +1,162 @@
+"""Friction at the pulleys everywhere the cable laws go (issue 22, item 7).
+
+- the MJCF export: a tendon's frictionloss is the sum of its contacts' band half-widths at the
+  exported posture (checked against the capstan's and the bearing's closed forms from the
+  posture's own geometry), absent without friction and on a closed route; `export` and
+  `simulate` take --friction and --set CABLE.mu;
+- the batched solver refuses friction;
+- the commands that cannot use friction refuse --friction (exit 2, saying why).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from prismgen.api import Robot
+from prismgen.cli.app import main
+from prismgen.errors import SolverInputError
+from prismgen.model.friction import Friction
+from prismgen.model.topology import Topology
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER = str(ROOT / "topologies" / "paper_triangular_2stage.yaml")
+MU = 0.1
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    return Robot.load(PAPER)
+
+
+def with_friction(topology: Topology, friction: Friction) -> Topology:
+    """Every cable with a contact given `friction`."""
+    return dataclasses.replace(
+        topology,
+        cables=tuple(
+            dataclasses.replace(c, friction=friction) if c.contacts() else c
+            for c in topology.cables
+        ),
+    )
+
+
+def wraps(cable, nodes) -> list[float]:
+    """Each contact's wrap angle, arccos(-u_prev . u_next), from the posture's nodes."""
+    out = []
+    route = list(cable.route)
+    for j in range(1, len(route) - 1):
+        here = np.asarray(nodes[route[j]])
+        u = [np.asarray(nodes[route[k]]) - here for k in (j - 1, j + 1)]
+        u = [v / np.linalg.norm(v) for v in u]
+        out.append(math.acos(-float(u[0] @ u[1])))
+    return out
+
+
+# ------------------------------------------------------------------------------- MJCF
+
+
+def test_mjcf_frictionloss_is_the_capstan_band_at_the_posture(robot):
+    mujoco = pytest.importorskip("mujoco")
+    from prismgen.sim.mjcf import model_equilibrium, robot_mjcf
+
+    topo = robot.effective_topology({"friction": MU})
+    _, res = model_equilibrium(robot, topo)
+    assert res.converged and res.friction is not None
+    mj = robot_mjcf(robot, res, topology=topo)
+    model = mj.compile()
+    for i, cable in enumerate(topo.cables):
+        loss = float(model.tendon_frictionloss[i])
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_TENDON, i)
+        assert name == cable.name
+        if cable.closed or not cable.contacts():  # the saddle loop: none (and a note)
+            assert loss == 0.0 and cable.name not in mj.frictionloss
+            continue
+        t = res.cables[cable.name].tension_n
+        expected = t * sum(math.exp(MU * theta) - 1.0 for theta in wraps(cable, res.nodes))
+        assert expected > 1.0  # the paper robot: about 3 N
+        assert loss == pytest.approx(expected, rel=1e-9)
+        assert mj.frictionloss[cable.name] == pytest.approx(expected, rel=1e-9)
+    assert "closed route" in " ".join(mj.notes)
+    assert "MuJoCo cannot express" in mj.xml and "per-segment tensions" in mj.xml
+
+
+def test_mjcf_frictionloss_of_a_bearing_pulley(robot):
+    pytest.importorskip("mujoco")
+    from prismgen.sim.mjcf import robot_mjcf
+
+    bearing = Friction("bearing", 0.2, pulley_radius_m=0.01, bore_radius_m=0.003)
+    topo = with_friction(robot.topology, bearing)
+    res = robot.solve(topology=topo)
+    assert res.converged
+    mj = robot_mjcf(robot, res, topology=topo)
+    for cable in topo.cables:
+        if cable.closed or not cable.contacts():
+            continue
+        t = res.cables[cable.name].tension_n
+        # the axle load of a pulley with T on both sides: 2 T sin(theta / 2)
+        expected = sum(0.2 * 0.3 * 2 * t * math.sin(th / 2) for th in wraps(cable, res.nodes))
+        assert mj.frictionloss[cable.name] == pytest.approx(expected, rel=1e-9)
+
+
+def test_mjcf_has_no_frictionloss_without_friction(robot):
+    pytest.importorskip("mujoco")
+    from prismgen.sim.mjcf import robot_mjcf
+
+    mj = robot_mjcf(robot, robot.solve())
+    assert "frictionloss" not in mj.xml and not mj.frictionloss
+    assert not np.any(mj.compile().tendon_frictionloss)
+    # mu = 0 is no friction
+    topo = robot.effective_topology({"friction": 0.0})
+    mj0 = robot_mjcf(robot, robot.solve(topology=topo), topology=topo)
+    assert "frictionloss" not in mj0.xml
+
+
+def test_export_mjcf_takes_friction_and_a_cables_mu(tmp_path, capsys):
+    pytest.importorskip("mujoco")
+    out = tmp_path / "robot.xml"
+    argv = ["export", PAPER, "--format", "mjcf", "-o", str(out)]
+    assert main([*argv, "--set", "a1.mu=0.2"]) == 0
+    err = capsys.readouterr().err
+    assert "frictionloss" in err and "MuJoCo cannot express" in err
+    xml = out.read_text()
+    assert xml.count("frictionloss=") == 1 and 'name="a1"' in xml.split("frictionloss=")[0][-200:]
+    assert main([*argv, "--friction", "0.1"]) == 0
+    assert out.read_text().count("frictionloss=") == 6  # actives and passives, not the saddle
+    capsys.readouterr()
+    assert main(argv) == 0
+    assert "frictionloss" not in out.read_text()
+    assert "friction" not in capsys.readouterr().err
+
+
+def test_simulate_settles_with_friction_and_says_so(tmp_path, capsys):
+    pytest.importorskip("mujoco")
+    out = tmp_path / "settle.json"
+    code = main(
+        ["simulate", PAPER, "--friction", "0.1", "--settle", "--json", str(out), "--max-time", "4"]
+    )
+    assert code == 0
+    assert "frictionloss" in capsys.readouterr().out
+    data = json.loads(out.read_text())
+    fr = data["mujoco"]["friction"]
+    assert set(fr["frictionloss_n"]) == {"a1", "a2", "a3", "p1", "p2", "p3"}
+    assert "history" in fr["limits"]
+
+
+# ------------------------------------------------------------------------ batched solver
+
+
+def test_the_batched_solver_refuses_friction(robot):
+    topo = with_friction(robot.design, Friction("capstan", MU))
+    frictional = Robot(topo, robot.module)
+    res = frictional.solve()
+    assert res.converged and res.friction is not None
+    with pytest.raises(SolverInputError, match="history"):
+        frictional.solve_batch(np.tile(res.p, (3, 1)), res.x)
+    # without friction the same rows solve
+    x, conv, _ = robot.solve_batch(np.tile(res.p, (3, 1)), res.x)
+    assert conv.all()
