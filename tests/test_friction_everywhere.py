@@ -160,3 +160,47 @@ def test_the_batched_solver_refuses_friction(robot):
     # without friction the same rows solve
     x, conv, _ = robot.solve_batch(np.tile(res.p, (3, 1)), res.x)
     assert conv.all()
+
+
+# --------------------------------------------------------------- commands that refuse it
+
+
+def friction_file(tmp_path: Path) -> str:
+    """The paper robot with capstan friction at every contact (defaults.friction)."""
+    path = tmp_path / "paper_friction.yaml"
+    path.write_text(Path(PAPER).read_text() + "defaults:\n  friction: {model: capstan, mu: 0.1}\n")
+    return str(path)
+
+
+@pytest.mark.parametrize(
+    ("argv", "named"),
+    [
+        (["formfind", PAPER, "--friction", "0.1"], "formfind --friction 0.1"),
+        (["formfind", PAPER, "--set", "a1.mu=0.2"], "formfind --set a1.mu=0.2"),
+        (["new", "prism", "--sides", "3", "--stages", "1", "--friction", "0.1"], "new prism"),
+    ],
+)
+def test_form_finding_refuses_friction(argv, named, tmp_path, capsys):
+    out = tmp_path / "out.yaml"
+    assert main([*argv, "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert named in err and "frictionless form" in err and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_calibrate_refuses_friction_but_takes_friction_0(tmp_path, capsys):
+    measured = str(ROOT / "examples" / "measured_nodes.csv")
+    argv = ["calibrate", PAPER, "--measured", measured, "--params", "s.length"]
+    for extra, named in (
+        (["--friction", "0.1"], "--friction 0.1"),
+        (["--set", "p1.mu=0.1"], "--set p1.mu=0.1"),
+    ):
+        assert main([*argv, *extra]) == 2
+        err = capsys.readouterr().err
+        assert named in err and "frictionless model" in err
+    path = friction_file(tmp_path)
+    argv[1] = path
+    assert main(argv) == 2
+    assert f"{path} gives friction" in capsys.readouterr().err
+    assert main([*argv, "--friction", "0"]) == 0  # the file's robot with frictionless pulleys
+    assert "calibration: converged" in capsys.readouterr().out

@@ -21,7 +21,7 @@ import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from prismgen.errors import PrismgenError
+from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.model.friction import MU_MAX
 from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP
 from prismgen.model.quantities import CABLE_QUANTITIES, Bound, unread_value_problem
@@ -34,18 +34,46 @@ def add_actuation(p: argparse.ArgumentParser) -> None:
     p.add_argument("--actuation", choices=ACTUATION_CHOICES, default="file", help=ACTUATION_HELP)
 
 
-def add_friction(p: argparse.ArgumentParser) -> None:
+def add_friction(p: argparse.ArgumentParser, refused: str | None = None) -> None:
     """--friction MU (every pulley contact; a --set CABLE.mu wins for its cable), as every
-    command that takes --set takes it."""
+    command that takes --set takes it; `refused`: the help of a command that refuses it
+    (refuse_friction at run time, saying why)."""
     p.add_argument(
         "--friction",
         type=number(0.0, MU_MAX),
         default=None,
         metavar="MU",
-        help="friction coefficient at every pulley contact, in [0, 2] (each cable's own model, "
+        help=refused
+        if refused
+        else "friction coefficient at every pulley contact, in [0, 2] (each cable's own model, "
         "capstan where it has none; --set CABLE.mu=MU for one cable; docs/friction.md) "
         "(default: the file's, frictionless where it gives none)",
     )
+
+
+FORMFIND_FRICTION_WHY = (
+    "form-finding finds the frictionless form (one tension per cable; with friction every "
+    "posture inside the friction band is an equilibrium, so there is no one form to find), "
+    "and that form is an equilibrium with friction too, every contact sticking; give the "
+    "friction to the commands that solve the form (solve, motion, view, simulate: "
+    "--friction MU, --set CABLE.mu=MU) or put it in the file (defaults: {friction: {model: "
+    "capstan, mu: MU}})"
+)
+FORMFIND_FRICTION_HELP = (
+    "refused (exit 2): form-finding finds the frictionless form, an equilibrium with friction "
+    "too (every contact sticking); give --friction to solve, motion, view or simulate "
+    "(default: none)"
+)
+
+
+def refuse_friction(command: str, args: argparse.Namespace, overrides: dict, why: str) -> None:
+    """SolverInputError (exit 2) naming --friction or the --set CABLE.mu keys, if given, and
+    `why` the command cannot use them."""
+    given = [f"--set {k}={v}" for k, v in overrides.items() if str(k).endswith(".mu")]
+    if getattr(args, "friction", None) is not None:
+        given.insert(0, f"--friction {args.friction:g}")
+    if given:
+        raise SolverInputError(f"{command} {', '.join(given)}: {why}")
 
 
 def with_friction(args: argparse.Namespace, overrides: dict) -> dict:

@@ -247,6 +247,11 @@ def calibrate(
     identifiable when its standard error exceeds half its value's scale or the fit's
     Jacobian is rank deficient along it, and `at_bound` lists those that end on a bound.
     """
+    if start.friction is not None:  # its evaluations are frictionless warm solves
+        raise SolverInputError(
+            "calibration fits a frictionless model: start from a solve without friction at "
+            "the pulleys (--friction 0)"
+        )
     mod = system.module
     fixed = {n for b in system.topology.bodies if b.kind == "fixed" for n in b.nodes}
     nodes = [n for n in (nodes or mod.NODE_NAMES) if n in measured and n not in fixed]

@@ -12,7 +12,7 @@ import dataclasses
 import json
 import sys
 
-from prismgen.cli.checks import add_actuation
+from prismgen.cli import checks as C
 from prismgen.errors import EXIT_INFEASIBLE, EXIT_NOT_CONVERGED, EXIT_OK
 from prismgen.formfind.finder import apply_overrides, check_posture, formfind, formfind_from
 from prismgen.model.loader import dump_topology, without_source
@@ -49,7 +49,8 @@ def configure_formfind(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
     )
-    add_actuation(p)
+    C.add_actuation(p)
+    C.add_friction(p, refused=C.FORMFIND_FRICTION_HELP)
     p.add_argument(
         "--no-symmetry",
         action="store_true",
@@ -75,6 +76,7 @@ def cmd_formfind(args: argparse.Namespace) -> int:
     json_out = check_output_path(args.json, "--json") if args.json not in (None, "-") else None
     base = without_source(load_any(args.file))
     overrides = parse_set(args.set)
+    C.refuse_friction("formfind", args, overrides, C.FORMFIND_FRICTION_WHY)
     topology = apply_overrides(base, overrides) if overrides else base
     res = formfind(topology, actuation=args.actuation, symmetric=not args.no_symmetry)
     if overrides and not res.converged:  # continuation from the design before --set
@@ -123,6 +125,11 @@ def cmd_formfind(args: argparse.Namespace) -> int:
         )
         for problem in check.problems():
             lines.append(f"  problem      {problem}")
+    if topology.has_friction:
+        lines.append(
+            "  friction     the file's, at the pulleys: the form found is the frictionless one "
+            "(every contact sticks there); the runtime check holds the contacts"
+        )
     report_stream = sys.stderr if args.output == "-" or args.json == "-" else sys.stdout
     print("\n".join(lines), file=report_stream)
 

@@ -25,6 +25,16 @@ from prismgen.safeio import (
 from prismgen.statics.calibration import calibrate, tie_parameters
 
 REPORT_FILES = ("report.md", "report.json")
+CALIBRATE_FRICTION_WHY = (
+    "the calibration fits a frictionless model: each of its evaluations is a frictionless "
+    "warm solve, and with friction a measured posture is one of a band of equilibria, which "
+    "one set by a history the measurement does not record; give --friction 0 to fit this "
+    "robot with frictionless pulleys"
+)
+CALIBRATE_FRICTION_HELP = (
+    "0 only: frictionless pulleys, also for a file that gives friction (a value above 0 is "
+    "refused, exit 2: the calibration fits a frictionless model) (default: the file's)"
+)
 
 
 def configure_reference(p: argparse.ArgumentParser) -> None:
@@ -82,6 +92,7 @@ def configure_calibrate(p: argparse.ArgumentParser) -> None:
         "--set", action="append", default=[], metavar="KEY=VALUE", dest="set", help=SET_HELP
     )
     C.add_actuation(p)
+    C.add_friction(p, refused=CALIBRATE_FRICTION_HELP)
     p.add_argument(
         "--leave-one-out",
         action="store_true",
@@ -182,6 +193,12 @@ def cmd_calibrate(args) -> int:
     measured = read_measured_csv(args.measured)
     robot, overrides = load_robot(args)
     topology = robot.effective_topology(overrides)
+    if topology.has_friction:  # the file's, a --set CABLE.mu or --friction above 0
+        given = [f"--set {k}={v}" for k, v in overrides.items() if str(k).endswith(".mu") and v]
+        if args.friction:
+            given.insert(0, f"--friction {args.friction:g}")
+        where = ", ".join(given) if given else f"{args.file} gives friction at the pulleys"
+        raise SolverInputError(f"calibrate: {where}: {CALIBRATE_FRICTION_WHY}")
     check_params(robot, topology, params)
     for group in groups:
         check_params(robot, topology, group, "--tie")

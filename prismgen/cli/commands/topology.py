@@ -93,6 +93,7 @@ def configure_new(p: argparse.ArgumentParser) -> None:
         "(default: check)",
     )
     C.add_actuation(p)
+    C.add_friction(p, refused=C.FORMFIND_FRICTION_HELP)
     p.set_defaults(func=cmd_new)
 
 
@@ -156,6 +157,7 @@ def _parse_param(text: str) -> tuple[str, object]:
 
 
 def cmd_new(args: argparse.Namespace) -> int:
+    C.refuse_friction(f"new {args.family}", args, {}, C.FORMFIND_FRICTION_WHY)
     out = None if args.output == "-" else check_output_path(args.output, "-o")
     if out is not None and out.exists() and not args.force:
         raise PrismgenError(f"{out} exists; pass --force to overwrite it")
