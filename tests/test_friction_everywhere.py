@@ -204,3 +204,18 @@ def test_calibrate_refuses_friction_but_takes_friction_0(tmp_path, capsys):
     assert f"{path} gives friction" in capsys.readouterr().err
     assert main([*argv, "--friction", "0"]) == 0  # the file's robot with frictionless pulleys
     assert "calibration: converged" in capsys.readouterr().out
+
+
+# ------------------------------------------------------------------------ plot and export
+
+
+def test_plot_and_export_solve_with_friction(tmp_path, capsys):
+    png = tmp_path / "posture.png"
+    assert main(["plot", PAPER, "--friction", "0.1", "-o", str(png)]) == 0
+    assert png.stat().st_size > 0
+    assert "every contact sticks there" in capsys.readouterr().err
+    assert main(["plot", PAPER, "--friction", "0.1", "--view", "topology", "-o", str(png)]) == 2
+    assert "--friction does not change --view topology" in capsys.readouterr().err
+    glb = tmp_path / "posture.glb"
+    assert main(["export", PAPER, "--set", "a1.mu=0.2", "-o", str(glb)]) == 0
+    assert glb.stat().st_size > 0

@@ -151,7 +151,27 @@ def _topology(args):
 def _solve(args):
     robot, overrides = load_robot(args)
     result = robot.solve(overrides=overrides)
+    if result.friction is not None:
+        slipping = sum(p.state == "slip" for p in result.friction.pulleys)
+        print(
+            "prismgen: note: friction at the pulleys: the posture drawn is the equilibrium "
+            "reached from the frictionless one of the same inputs "
+            + (
+                "(every contact sticks there: the same posture)"
+                if not slipping
+                else f"({slipping} contacts slip)"
+            )
+            + "; solve --friction-band gives the range friction allows",
+            file=sys.stderr,
+        )
     return robot, result
+
+
+def _changes(args) -> str | None:
+    """The option that changes the solved posture (--set or --friction), if given."""
+    if args.set:
+        return "--set"
+    return "--friction" if getattr(args, "friction", None) is not None else None
 
 
 def plot_output(text: str, inputs: list) -> tuple[Path, str]:
@@ -247,9 +267,9 @@ def run_plot(args) -> int:
     ):
         if given is not None and view != used_by:
             raise SolverInputError(f"{option} is drawn by --view {used_by} only, not {view}")
-    if args.set and view in ("topology", "paths"):
+    if _changes(args) and view in ("topology", "paths"):
         raise SolverInputError(
-            f"--set does not change --view {view} (it draws "
+            f"{_changes(args)} does not change --view {view} (it draws "
             + ("the file's topology" if view == "topology" else "the motion file's frames")
             + ")"
         )
@@ -344,8 +364,10 @@ def run_export(args) -> int:
         "wires": not args.no_wires,
     }
     if args.motion:
-        if args.set:
-            raise SolverInputError("--set does not change --motion frames (they are the file's)")
+        if _changes(args):
+            raise SolverInputError(
+                f"{_changes(args)} does not change --motion frames (they are the file's)"
+            )
         fmt = X.format_for(args.output, args.format)
         units = X.units_for(fmt, args.units)
         check_output_path(X.frame_paths(args.output, 1, fmt)[0], "-o")  # the folder
