@@ -219,3 +219,100 @@ def test_plot_and_export_solve_with_friction(tmp_path, capsys):
     glb = tmp_path / "posture.glb"
     assert main(["export", PAPER, "--set", "a1.mu=0.2", "-o", str(glb)]) == 0
     assert glb.stat().st_size > 0
+
+
+# ---------------------------------------------------------------------------- the viewer
+
+
+def plate_distance(a, b, plate: str) -> float:
+    return float(np.linalg.norm(np.asarray(a.plate_position(plate)) - b.plate_position(plate)))
+
+
+def test_view_panel_shows_contacts_and_segment_tensions(robot):
+    from prismgen.view.state import ViewState
+
+    state = ViewState(robot, {"friction": 0.3})
+    lines = state.status.lines()
+    assert "pulleys: 12 contacts with friction, all sticking" in lines
+    assert "a1: 65.00 [n12 stick] 65.00 N" in lines
+    saddle = next(line for line in lines if line.startswith("s: "))
+    assert saddle.count("stick") == 6 and saddle.count("94.29") == 6
+    assert not ViewState(robot).status.friction_lines()  # none without friction
+
+
+def test_view_re_solves_carry_the_contacts_state(robot):
+    """A slider moved out and back: with friction the robot does not come back to where it
+    started (the state carried from solve to solve), without it it does."""
+    from prismgen.view.state import ViewState
+
+    plate = robot.top_plate()
+    for mu, comes_back in ((0.3, False), (0.0, True)):
+        state = ViewState(robot, {"friction": mu})
+        start = state.result
+        a0 = state.inputs["a1.length"]
+        slipped = False
+        for d in (0.01, 0.02, 0.0):
+            res = state.set_input("a1.length", a0 + d)
+            assert res.converged and state.status.good
+            slipped |= any(mode != "stick" for cs in state.status.contacts.values()
+                           for _, mode in cs)  # fmt: skip
+        moved = plate_distance(res, start, plate)
+        if comes_back:
+            assert moved < 1e-8 and res.friction is None
+        else:
+            assert slipped and res.friction is not None
+            assert moved > 1e-4  # the hysteresis: 0.9 mm here
+            assert any("slip" in line for line in state.status.friction_lines())
+
+
+def test_view_refuses_dragging_with_friction(robot):
+    from prismgen.view.state import ViewState
+
+    state = ViewState(robot, {"friction": 0.1})
+    with pytest.raises(SolverInputError, match="frictionless"):
+        state.drag_target((0.0, 0.0, 1.59))
+    assert "refused" in state.status.message
+
+
+def test_view_saves_and_plays_back_the_contacts(robot, tmp_path):
+    from prismgen.view.state import Playback, ViewState
+
+    state = ViewState(robot, {"friction": 0.3})
+    path = tmp_path / "view_motion.csv"
+    state.save_motion_row(path)
+    state.set_input("a1.length", state.inputs["a1.length"] + 0.01)
+    state.save_motion_row(path)
+    header = path.read_text().splitlines()[0].split(",")
+    assert "a1.n12.contact" in header and "s.segment5.tension" in header
+    playback = Playback.from_motion_csv(path, state.topology)
+    assert [c["a3.n11.contact"] for c in playback.contacts] == ["stick", "slip-"]
+    lines = state.show_frame(playback, 1).lines()
+    assert "pulleys: 12 contacts with friction, slipping: a3@n11 slip-" in lines
+    assert any(line.startswith("a3: ") and "[n11 slip-]" in line for line in lines)
+
+
+def test_view_command_and_server_with_friction(robot, monkeypatch, tmp_path, capsys):
+    """`prismgen view --friction` prints the contacts in its panel; the server builds its
+    page with them (the plate's drag off) and logs each solve's slipping contacts."""
+    pytest.importorskip("viser")
+    from prismgen.view import server
+    from prismgen.view.state import ViewState
+
+    monkeypatch.setattr(server.ViewServer, "start", lambda self: 0)
+    monkeypatch.setattr(server.ViewServer, "serve_forever", lambda self: None)
+    assert main(["view", PAPER, "--friction", "0.1", "--out-dir", str(tmp_path)]) == 0
+    assert "pulleys: 12 contacts with friction, all sticking" in capsys.readouterr().out
+    monkeypatch.undo()
+
+    logged: list[str] = []
+    state = ViewState(robot, {"friction": 0.3})
+    viewer = server.ViewServer(state, port=0, out_dir=tmp_path, log=logged.append)
+    viewer.start()
+    try:
+        assert "pulleys: 12 contacts" in server.status_markdown(state.status)
+        assert not hasattr(viewer, "ik_on")  # no drag with friction
+        state.set_input("a1.length", state.inputs["a1.length"] + 0.01)
+        viewer._show()
+        assert "slipping=1" in logged[-1]
+    finally:
+        viewer.stop()

@@ -289,7 +289,13 @@ class ViewServer:
                 handle.on_update(self._slider_callback(name))
                 self.sliders[name] = handle
             gui.add_button("Reset to the file's values").on_click(self._on_reset)
-        if st.plate is not None:
+        if st.plate is not None and st.topology.has_friction:
+            with gui.add_folder("Inverse kinematics"):
+                gui.add_markdown(
+                    "off: friction at the pulleys (the inverse solver is frictionless); move "
+                    "the sliders, each re-solve carries the contacts' state"
+                )
+        elif st.plate is not None:
             with gui.add_folder("Inverse kinematics"):
                 self.ik_on = gui.add_checkbox(
                     "Drag the top plate", False, hint="a handle on the plate"
@@ -474,6 +480,9 @@ class ViewServer:
             extra = f" target={'reached' if s.reached else 'NOT reached'}" + (
                 "" if s.miss_m is None else f" miss_mm={1000 * s.miss_m:.5f}"
             )
+        if s.contacts:  # friction at the pulleys: how many contacts slip
+            slipping = sum(mode != "stick" for cs in s.contacts.values() for _, mode in cs)
+            extra += f" slipping={slipping}"
         self.log(
             f"view: {s.action} {inputs} converged={'yes' if s.converged else 'no'} "
             f"stable={s.stable} drawn={'new' if st.drawn is st.result else 'last-good'}"

@@ -10,6 +10,12 @@ good when it converged and is stable. A posture that did not converge leaves the
 one drawn (`drawn`); a converged one that is unstable is drawn with the last good one beside
 it (`ghost`). `status` is what the panel shows. Inputs are SI inside (m, N); `Slider`
 converts for display (mm, N).
+
+With friction at the pulleys (the file's, --friction or --set CABLE.mu) the guess carries
+the cables' state (which contacts stick, how much wire lies in each segment), so moving a
+slider and back traces the robot's hysteresis; the panel shows each contact's stick or slip
+and every segment's tension. Dragging the plate is refused then: the inverse solver is
+frictionless.
 """
 
 from __future__ import annotations
@@ -29,12 +35,13 @@ from prismgen.api import Robot
 from prismgen.errors import PrismgenError, SolverInputError
 from prismgen.formfind.finder import with_posture
 from prismgen.io.export import read_motion_csv
+from prismgen.io.friction_state import mode_word
 from prismgen.io.motion_table import motion_header, motion_row
 from prismgen.model.loader import dump_topology
 from prismgen.model.quantities import INPUT_BOUNDS, input_quantity
 from prismgen.model.rotations import rotation_xyz
 from prismgen.model.topology import Topology
-from prismgen.safeio import atomic_write_text, check_output_path
+from prismgen.safeio import atomic_write_text, check_output_path, read_csv
 from prismgen.sim.dynamics import Simulation
 from prismgen.statics.guess import Posture
 from prismgen.statics.solver import EquilibriumResult
@@ -109,6 +116,10 @@ class Status:
     target: tuple[float, float, float] | None = None
     miss_m: float | None = None
     message: str = ""  # why the drawn posture is not the one asked for, if it is not
+    # friction at the pulleys: per cable, its segments' tensions (N, route order) and its
+    # contacts in route order as (node, stick | slip+ | slip-); empty without friction
+    segment_tensions: dict[str, list[float]] = field(default_factory=dict)
+    contacts: dict[str, list[tuple[str, str]]] = field(default_factory=dict)
 
     @property
     def good(self) -> bool:
@@ -146,9 +157,41 @@ class Status:
         if self.target is not None:
             miss = "" if self.miss_m is None else f", off by {1000 * self.miss_m:.4f} mm"
             out.append(f"ik target: {yes(self.reached, 'reached', 'NOT reached')}{miss}")
+        out += self.friction_lines()
         out.append(f"solve time: {self.solve_ms:.2f} ms")
         if self.message:
             out.append(self.message)
+        return out
+
+    def friction_lines(self) -> list[str]:
+        """With friction at the pulleys: a summary, then per cable its segments' tensions
+        with its contacts' states between them, in route order (a closed route's first
+        contact last, where the route returns)."""
+        if not self.contacts:
+            return []
+        slipping = [
+            f"{c}@{node} {mode}" for c, cs in self.contacts.items() for node, mode in cs
+            if mode != "stick"
+        ]  # fmt: skip
+        n = sum(len(cs) for cs in self.contacts.values())
+        out = [
+            f"pulleys: {n} contacts with friction, "
+            + (f"slipping: {', '.join(slipping)}" if slipping else "all sticking")
+        ]
+        for cable, contacts in self.contacts.items():
+            ts = self.segment_tensions.get(cable, [])
+            marks = [f"[{node} {mode}]" for node, mode in contacts]
+            if len(ts) != len(marks) and len(ts) != len(marks) + 1:  # tensions not known
+                out.append(f"{cable}: " + " ".join(marks))
+                continue
+            if len(marks) == len(ts):  # closed: contact j before segment j, the first last
+                marks = marks[1:] + marks[:1]
+            parts = []
+            for k, t in enumerate(ts):
+                parts.append(f"{t:.2f}")
+                if k < len(marks):
+                    parts.append(marks[k])
+            out.append(f"{cable}: " + " ".join(parts) + " N")
         return out
 
 
@@ -165,6 +208,7 @@ def status_of(res: EquilibriumResult, action: str, seconds: float, plate: str | 
     st = res.stability
     pos, ang = _pose(res, plate) if res.converged else (None, None)
     cert = getattr(res.certificate, "passed", None) if res.certificate is not None else None
+    segments, contacts = friction_of(res)
     collisions = [
         "-".join(c) if isinstance(c, (tuple, list)) else str(c) for c in (res.collisions or [])
     ]
@@ -183,7 +227,23 @@ def status_of(res: EquilibriumResult, action: str, seconds: float, plate: str | 
         plate_position=pos,
         plate_angles=ang,
         solve_ms=1000.0 * seconds,
+        segment_tensions=segments,
+        contacts=contacts,
     )
+
+
+def friction_of(
+    res: EquilibriumResult,
+) -> tuple[dict[str, list[float]], dict[str, list[tuple[str, str]]]]:
+    """A result's segment tensions (N) and contacts' states per cable, empty without
+    friction (or for a result that did not converge)."""
+    if res.friction is None or not res.converged:
+        return {}, {}
+    contacts: dict[str, list[tuple[str, str]]] = {}
+    for p in res.friction.pulleys:
+        contacts.setdefault(p.cable, []).append((p.node, mode_word(p.state, p.direction)))
+    segments = {c: [float(t) for t in ts] for c, ts in res.friction.segment_tensions_n.items()}
+    return segments, contacts
 
 
 def posture_of(topology: Topology, res: EquilibriumResult) -> Posture:
@@ -206,6 +266,11 @@ class Playback:
     tensions: list[dict[str, float]]
     converged: list[bool]
     inputs: list[dict[str, float]] = field(default_factory=list)
+    # a motion with friction at the pulleys: per frame, each contact's state (column
+    # CABLE.NODE.contact -> stick, slip+ or slip-); empty without
+    contacts: list[dict[str, str]] = field(default_factory=list)
+    # and its segments' tensions (cable -> N in route order, columns CABLE.segmentK.tension)
+    segments: list[dict[str, list[float]]] = field(default_factory=list)
 
     def index_at(self, t: float) -> int:
         """The frame shown at time `t` (s): the last one at or before it."""
@@ -219,13 +284,22 @@ class Playback:
         if not frames.times:
             raise SolverInputError(f"motion file {path}: no rows to play")
         names = [c.name for c in topology.cables]
-        tensions, inputs = [], []
+        tensions, inputs, segments = [], [], []
         for row in frames.inputs:
             tensions.append({c: row[f"{c}.tension"] for c in names if f"{c}.tension" in row})
-            inputs.append(dict(row))
+            inputs.append({k: v for k, v in row.items() if ".segment" not in k})
+            segs: dict[str, list[float]] = {}
+            for c in names:
+                k = 0
+                while f"{c}.segment{k}.tension" in row:
+                    segs.setdefault(c, []).append(row[f"{c}.segment{k}.tension"])
+                    k += 1
+            segments.append(segs)
+        contacts = _contact_columns(path)
         return cls(
-            f"motion {path}", frames.times, frames.frames, tensions, frames.converged, inputs
-        )
+            f"motion {path}", frames.times, frames.frames, tensions, frames.converged, inputs,
+            contacts, segments if contacts else [],
+        )  # fmt: skip
 
     @classmethod
     def from_simulation(
@@ -266,6 +340,15 @@ class Playback:
             [True] * len(frames),
             [dict(f["inputs"]) for f in frames],
         )
+
+
+def _contact_columns(path: str | Path) -> list[dict[str, str]]:
+    """A motion CSV's contact states per row (columns CABLE.NODE.contact), [] without."""
+    table = read_csv(path, "motion file")
+    cols = [k for k, h in enumerate(table.header) if h.endswith(".contact")]
+    if not cols:
+        return []
+    return [{table.header[k]: cells[k].strip() for k in cols} for _, cells in table.rows]
 
 
 class ViewState:
@@ -395,6 +478,13 @@ class ViewState:
         last good posture; the sliders take its inputs when it converged."""
         if self.plate is None:
             raise SolverInputError(f"{self.topology.name} has no free plate to drag")
+        if self.topology.has_friction:
+            why = (
+                "dragging the plate is inverse kinematics, which is frictionless; with friction "
+                "at the pulleys move the sliders (each re-solve carries the contacts' state)"
+            )
+            self.status = dataclasses.replace(self.status, message=f"refused: {why}")
+            raise SolverInputError(why)
         target = tuple(float(v) for v in xyz)
         if len(target) != 3 or not all(math.isfinite(v) for v in target):
             raise SolverInputError(f"a plate target is three finite numbers (m), not {xyz!r}")
@@ -435,7 +525,7 @@ class ViewState:
         res = self._saved()
         out = check_output_path(path, "save")
         names = list(self.sliders)
-        header = motion_header(self.robot, names)
+        header = motion_header(self.robot, names, res)  # (with friction: its columns)
         text, t = "", 0.0
         if out.exists():
             text = out.read_text(encoding="utf-8")
@@ -451,7 +541,7 @@ class ViewState:
         w = csv.writer(buf, lineterminator="\n")
         if not text:
             w.writerow(header)
-        w.writerow(motion_row(self.robot, t, res, names))
+        w.writerow(motion_row(self.robot, t, res, names, res))
         if text and not text.endswith("\n"):
             text += "\n"
         atomic_write_text(out, text + buf.getvalue(), "save")
@@ -498,4 +588,10 @@ class ViewState:
             solve_ms=0.0,
             message=f"playback: {playback.source}, t = {playback.times[k]:.3f} s",
         )
+        if playback.contacts and k < len(playback.contacts):
+            for col, mode in playback.contacts[k].items():
+                cable, node, _ = col.rsplit(".", 2)
+                st.contacts.setdefault(cable, []).append((node, mode or "?"))
+            if k < len(playback.segments):
+                st.segment_tensions = dict(playback.segments[k])
         return st
