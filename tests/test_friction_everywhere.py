@@ -316,3 +316,81 @@ def test_view_command_and_server_with_friction(robot, monkeypatch, tmp_path, cap
         assert "slipping=1" in logged[-1]
     finally:
         viewer.stop()
+
+
+# ---------------------------------------------------------------------------- the sweep
+
+
+def sweep_spec(tmp_path: Path, grid: str, workspace: str = "") -> Path:
+    path = tmp_path / "spec.yaml"
+    path.write_text(f"family: prism\npattern: paper\ngrid: {grid}\n{workspace}")
+    return path
+
+
+def test_sweep_takes_mu_as_a_grid_parameter(tmp_path, capsys):
+    from prismgen.sweep import run as sweep
+
+    spec = sweep.load_spec(sweep_spec(tmp_path, "{sides: [3], stages: [2], mu: [0, 0.1]}"))
+    ds = sweep.designs(spec)
+    assert [d["mu"] for d in ds] == [0.0, 0.1]
+    # mu 0 is the frictionless design of a sweep without mu: the same id, the same record
+    plain = sweep.designs(sweep.load_spec(sweep_spec(tmp_path, "{sides: [3], stages: [2]}")))
+    assert ds[0]["design_id"] == plain[0]["design_id"] == "paper_p3_l2_b1_r0.2598076211353316_k1800"
+    assert ds[1]["design_id"] == plain[0]["design_id"] + "_mu0.1"
+    assert "mu" in sweep.CSV_COLUMNS and "friction_note" in sweep.CSV_COLUMNS
+    for bad in ("[-0.1]", "[3]", "[]"):
+        path = sweep_spec(tmp_path, f"{{sides: [3], stages: [2], mu: {bad}}}")
+        assert main(["sweep", str(path), "-o", str(tmp_path / "out")]) == 2
+        err = capsys.readouterr().err
+        assert "spec.yaml:" in err and "grid.mu" in err and "Traceback" not in err
+
+
+def test_a_designs_friction_band_and_its_frictionless_metrics():
+    from prismgen.model import families
+    from prismgen.sweep import run as sweep
+
+    options = {"spec_version": 1, "prismgen": "x", "family": "prism", "actuation": "file",
+               "workspace": None}  # fmt: skip
+    rows = {}
+    for mu in (0.0, 0.1):
+        d = {"pattern": "paper", "sides": 3, "stages": 2, "bar_length": 1.0,
+             "radius": families.DEFAULT_RADIUS_M, "stiffness": 1800.0, "mu": mu}  # fmt: skip
+        d["design_id"] = sweep.design_id(d)
+        rows[mu] = sweep.evaluate_design(d, options)
+        assert rows[mu]["status"] == "ok", rows[mu]["reason"]
+    plain, friction = rows[0.0], rows[0.1]
+    assert "friction_note" not in plain and plain["mu"] == 0.0
+    assert friction["friction_contacts"] == 12
+    lo, hi, z = (
+        friction["friction_band_z_min_m"],
+        friction["friction_band_z_max_m"],
+        plain["top_z_m"],
+    )
+    assert lo < z - 0.01 and z <= hi + 1e-9  # the frictionless posture is inside the band
+    assert "frictionless design's" in friction["friction_note"]
+    for key in ("stable", "min_eigenvalue", "top_z_m", "stiffness_z_n_per_m"):
+        assert friction[key] == plain[key], key  # the frictionless evaluation, said so
+
+
+def test_a_sweep_from_before_friction_resumes(tmp_path):
+    """A designs.csv and records written before the friction columns: reused as they are
+    (mu 0), the table rewritten with the new columns, nothing evaluated again."""
+    import csv
+
+    from prismgen.sweep import run as sweep
+
+    spec = sweep_spec(tmp_path, "{sides: [3], stages: [1]}")
+    out = tmp_path / "out"
+    assert sweep.run_sweep(spec, out, workers=1, progress=False, plots=False).evaluated == 1
+    record = next((out / "designs").glob("*.json"))
+    row = json.loads(record.read_text())
+    for key in ("mu", "row_hash"):
+        row.pop(key)
+    row["row_hash"] = sweep.row_hash(row)
+    record.write_text(json.dumps(row))
+    (out / "designs.csv").write_text(",".join(sweep.PRE_FRICTION_COLUMNS) + "\n")
+    again = sweep.run_sweep(spec, out, workers=1, progress=False, plots=False)
+    assert (again.evaluated, again.skipped) == (0, 1)
+    with open(out / "designs.csv", newline="") as fh:
+        (line,) = list(csv.DictReader(fh))
+    assert line["mu"] == "0" and line["status"] == "ok"

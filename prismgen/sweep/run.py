@@ -23,7 +23,12 @@ gives the same row wherever it runs):
    deterministic sample of max_points when the full grid is larger), each reached by
    continuation along the straight servo path from the equilibrium (WORKSPACE_STEPS
    batched steps), counting the points that are converged, stable and where no held
-   cable pushes.
+   cable pushes;
+6. with friction at the pulleys (a `mu` of the grid above 0, applied as `--friction MU`:
+   every contact, capstan): the friction band of the top point's height at the design's
+   inputs (prismgen.statics.band.band_extreme, from the frictionless equilibrium). Steps
+   3-5 are the frictionless design's, whatever its mu (the batched solver is frictionless;
+   the row's friction_note says so).
 
 `run_sweep` writes one JSON per design into DIR/designs/ as it finishes (so a sweep is
 resumable: designs done with the same options are skipped), then DIR/designs.csv in grid
@@ -74,6 +79,7 @@ from prismgen.errors import (
 from prismgen.formfind import finder as formfind
 from prismgen.formfind.families import settle
 from prismgen.model import families, schema
+from prismgen.model.friction import MU_MAX
 from prismgen.model.schema import STRICT
 from prismgen.safeio import OutputPathError, atomic_write_text, check_output_path, output_folder
 from prismgen.statics.clearance import clearance
@@ -88,7 +94,7 @@ except ImportError:  # pragma: no cover - not POSIX
 
 SPEC_VERSION = 1
 # the columns of designs.csv, in order (the grid parameters come right after design_id)
-GRID_KEYS = ("pattern", "sides", "stages", "bar_length", "radius", "stiffness")
+GRID_KEYS = ("pattern", "sides", "stages", "bar_length", "radius", "stiffness", "mu")
 RESULT_KEYS = (
     "status",
     "reason",
@@ -108,10 +114,24 @@ RESULT_KEYS = (
     "workspace_converged",
     "workspace_volume_m3",
     "workspace_span_m",
+    "friction_contacts",
+    "friction_band_z_min_m",
+    "friction_band_z_max_m",
+    "friction_note",
     "n_unknowns",
     "pareto",
 )
 CSV_COLUMNS = ("design_id", *GRID_KEYS, *RESULT_KEYS)
+# the columns friction added: a designs.csv of a sweep before them has the others, in order
+FRICTION_COLUMNS = (
+    "mu", "friction_contacts", "friction_band_z_min_m", "friction_band_z_max_m", "friction_note",
+)  # fmt: skip
+PRE_FRICTION_COLUMNS = tuple(c for c in CSV_COLUMNS if c not in FRICTION_COLUMNS)
+# what a row with friction says of its metrics (designs.csv's friction_note)
+FRICTION_NOTE = (
+    "only friction_band_* use friction (the top point's height over the equilibria it allows "
+    "at the design's inputs); stable, stiffness and workspace are the frictionless design's"
+)
 FLOAT_DIGITS = 10  # significant digits in designs.csv (rows agree across machines)
 WORKSPACE_STEPS = 4  # continuation steps from the equilibrium to each servo grid point
 
@@ -125,6 +145,7 @@ Stages = Annotated[int, Field(ge=1, le=6)]
 Length = Annotated[float, Field(gt=0.0, le=20.0)]
 Stiffness = Annotated[float, Field(gt=0.0, le=1e7)]
 Pattern = Literal["paper", "snelson"]
+Mu = Annotated[float, Field(ge=0.0, le=MU_MAX)]
 
 
 class GridSpec(BaseModel):
@@ -137,6 +158,8 @@ class GridSpec(BaseModel):
     radius: list[Length] | None = Field(default=None, min_length=1)  # m; family default
     stiffness: list[Stiffness] | None = Field(default=None, min_length=1)  # N/m
     pattern: list[Pattern] | None = Field(default=None, min_length=1)
+    # friction at every pulley contact (capstan), as --friction MU; default frictionless
+    mu: list[Mu] | None = Field(default=None, min_length=1)
 
 
 class WorkspaceSpec(BaseModel):
@@ -170,24 +193,27 @@ def _num(v: float) -> str:
 
 
 def design_id(d: dict) -> str:
-    """The design's name (its JSON file's stem): the grid values at full precision."""
+    """The design's name (its JSON file's stem): the grid values at full precision (a mu
+    of 0, frictionless, adds nothing: the design of a sweep without mu)."""
+    mu = float(d.get("mu", 0.0))
     return (
         f"{d['pattern']}_p{d['sides']}_l{d['stages']}_b{_num(d['bar_length'])}"
-        f"_r{_num(d['radius'])}_k{_num(d['stiffness'])}"
+        f"_r{_num(d['radius'])}_k{_num(d['stiffness'])}" + (f"_mu{_num(mu)}" if mu else "")
     )
 
 
 def designs(spec: SweepSpec) -> list[dict]:
     """Every combination of the grid, in a fixed order (pattern, sides, stages, bar length,
-    radius, stiffness), each with its design_id. No radius given: each bar length's
-    `families.default_radius`."""
+    radius, stiffness, mu), each with its design_id. No radius given: each bar length's
+    `families.default_radius`; no mu: 0 (frictionless)."""
     g = spec.grid
     radius = g.radius or [None]
     stiffness = g.stiffness or [families.SPRING_STIFFNESS_N_PER_M]
     out, seen = [], set()
     for combo in itertools.product(
-        g.pattern or [spec.pattern], g.sides, g.stages, g.bar_length, radius, stiffness
-    ):
+        g.pattern or [spec.pattern], g.sides, g.stages, g.bar_length, radius, stiffness,
+        g.mu or [0.0],
+    ):  # fmt: skip
         d = dict(zip(GRID_KEYS, combo))
         if d["radius"] is None:
             d["radius"] = families.default_radius(d["bar_length"])
@@ -248,6 +274,7 @@ class StoredRow(BaseModel):
     bar_length: Length
     radius: Length
     stiffness: Stiffness
+    mu: Mu = 0.0  # (a record written before friction has none: frictionless)
     status: Literal["ok", "failed"]
     reason: Annotated[str, Field(max_length=100_000)]
     options_hash: str
@@ -258,6 +285,10 @@ class StoredRow(BaseModel):
     actuation: Annotated[str, Field(max_length=200)] | None = None
     top_point: Annotated[str, Field(max_length=2_000)] | None = None
     workspace_note: Annotated[str, Field(max_length=2_000)] | None = None
+    friction_note: Annotated[str, Field(max_length=2_000)] | None = None
+    friction_band_z_min_m: Number = None
+    friction_band_z_max_m: Number = None
+    friction_contacts: Count | None = None
     min_eigenvalue: Number = None
     min_clearance_m: Number = None
     min_bar_wire_m: Number = None
@@ -335,7 +366,7 @@ def read_stored_row(path: Path, d: dict) -> tuple[dict | None, str | None]:
     if rec.design_id != d["design_id"]:
         return None, f"it is the record of design {rec.design_id[:120]!r}"
     for k in GRID_KEYS:
-        mine, theirs = d[k], getattr(rec, k)
+        mine, theirs = d.get(k, 0.0) if k == "mu" else d[k], getattr(rec, k)
         if isinstance(mine, str) or k in ("sides", "stages"):
             same = mine == theirs
         else:
@@ -344,6 +375,7 @@ def read_stored_row(path: Path, d: dict) -> tuple[dict | None, str | None]:
             return None, f"its {k} is {theirs!r}, the design's is {mine!r}"
     if obj["row_hash"] != row_hash(obj):
         return None, "its content hash does not match its contents (edited or damaged)"
+    obj.setdefault("mu", 0.0)  # a record from before friction: frictionless
     return obj, None
 
 
@@ -510,8 +542,9 @@ def _workspace(robot, topology, base, ws: dict, idx, seed: str) -> dict:  # noqa
 def evaluate_design(d: dict, options: dict, backend: str = "numpy", module_text=None) -> dict:  # noqa: ANN001, C901
     """One design's row (see the module's docstring). Never raises: a failure is a row with
     status "failed" and its reason."""
-    row: dict[str, Any] = {k: d[k] for k in ("design_id", *GRID_KEYS)}
-    row.update(status="ok", reason="", options_hash=options_hash(options))
+    row: dict[str, Any] = {k: d[k] for k in ("design_id", *GRID_KEYS) if k != "mu"}
+    row.update(mu=float(d.get("mu", 0.0)), status="ok", reason="")
+    row["options_hash"] = options_hash(options)
     times: dict[str, float] = {}
     start = time.perf_counter()
     try:
@@ -586,6 +619,43 @@ def _evaluate(d, options, backend, module_text, row, times) -> None:  # noqa: AN
             _workspace(robot, robot.topology, base, options["workspace"], idx, d["design_id"])
         )
         times["workspace_s"] = time.perf_counter() - t
+    if row["mu"] > 0:
+        t = time.perf_counter()
+        _phase(d["design_id"], f"the friction band at mu {row['mu']:g}")
+        row.update(_friction_band(robot, base, idx, row["mu"]))
+        times["friction_s"] = time.perf_counter() - t
+
+
+def _friction_band(robot, base, idx: list[int], mu: float) -> dict:  # noqa: ANN001
+    """The friction band of the top point's height at the design's inputs (mu at every
+    contact, as --friction MU): its extremes over the equilibria friction allows, from the
+    frictionless equilibrium `base` (band.band_extreme, re-checked by the certificate)."""
+    import prismgen.statics.band as band  # noqa: PLC0415 - scipy.optimize, only with friction
+
+    topo = robot.effective_topology({"friction": mu})
+    plan = robot.system.friction_plan(topo)
+    out: dict[str, Any] = {"friction_contacts": plan.n_contacts}
+    if not plan:
+        out["friction_note"] = "no pulley contacts: mu changes nothing"
+        out["friction_band_z_min_m"] = out["friction_band_z_max_m"] = float(
+            _points_batch(robot.module, base.x[None, : robot.module.NQ], idx)[0, 2]
+        )
+        return out
+    mod = robot.module
+
+    def height(q: np.ndarray) -> float:
+        return float(_points_batch(mod, q[None, :], idx)[0, 2])
+
+    lo = band.band_extreme(robot.system, plan, base.p, lambda q: 1e3 * height(q), base.x)
+    hi = band.band_extreme(robot.system, plan, base.p, lambda q: -1e3 * height(q), base.x)
+    note = FRICTION_NOTE
+    failed = [f"{k}: {bp.reason}" for k, bp in (("min", lo), ("max", hi)) if not bp.converged]
+    if failed:
+        note = "friction band NOT found (" + "; ".join(failed) + "); " + note
+    out["friction_band_z_min_m"] = height(lo.x[: mod.NQ]) if lo.converged else math.nan
+    out["friction_band_z_max_m"] = height(hi.x[: mod.NQ]) if hi.converged else math.nan
+    out["friction_note"] = note
+    return out
 
 
 def _or_nan(v) -> float:  # noqa: ANN001
@@ -1125,7 +1195,7 @@ def _result_or_failure(fut, payload: tuple) -> dict:  # noqa: ANN001
 
 def _failure_row(payload: tuple, reason: str) -> dict:
     d, options = payload[0], payload[1]
-    row = {k: d[k] for k in ("design_id", *GRID_KEYS)}
+    row = {k: d.get(k, 0.0) if k == "mu" else d[k] for k in ("design_id", *GRID_KEYS)}
     row.update(status="failed", reason=reason, options_hash=options_hash(options), seconds={})
     return row
 
@@ -1197,7 +1267,8 @@ def _warn_stderr(message: str) -> None:
 
 
 def _written_by_a_sweep(path: Path) -> bool:
-    """True if there is no file at path or its first line is designs.csv's header."""
+    """True if there is no file at path or its first line is designs.csv's header (this
+    version's, or that of a sweep before friction's columns)."""
     if not path.exists():
         return True
     try:
@@ -1205,7 +1276,10 @@ def _written_by_a_sweep(path: Path) -> bool:
             first = fh.readline(8192)
     except OSError:
         return False
-    return first.rstrip(b"\r\n") == ",".join(CSV_COLUMNS).encode()
+    return first.rstrip(b"\r\n") in (
+        ",".join(CSV_COLUMNS).encode(),
+        ",".join(PRE_FRICTION_COLUMNS).encode(),
+    )
 
 
 def _rows_folder(out: Path) -> Path:
@@ -1303,6 +1377,10 @@ def _run_locked(  # noqa: ANN202, PLR0913
         "scheduler": scheduler or f"local processes ({workers or os.cpu_count()})",
         "options": options,
     }
+    if any(d["mu"] > 0 for d in all_designs):
+        summary["friction"] = (
+            "mu > 0: friction at every pulley contact (capstan), as --friction MU; " + FRICTION_NOTE
+        )
     if interrupted:
         summary["interrupted"] = True
     atomic_write_text(summary_path, json.dumps(summary, indent=1) + "\n", what="sweep.json")

@@ -40,13 +40,16 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
         "Evaluate every design of a spec's grid: form-find it, generate its code (cached "
         "by structure), solve it under its actuation, and record the stability margin, "
         "the bars' clearance, the top point's stiffness and its workspace over the servo "
-        "grid in DIR/designs.csv (one row per design), with DIR/pareto.png and "
+        "grid (and, for a grid's mu above 0, friction at every pulley, the friction band "
+        "of the top point's height; the other metrics stay frictionless) in DIR/designs.csv "
+        "(one row per design), with DIR/pareto.png and "
         "DIR/sweep.json. Resumable: designs already in DIR with the same options are "
         "skipped. Runs in local processes, or on a Dask cluster with --scheduler."
     )
     p.epilog = (
         "spec example:  family: prism  pattern: paper  "
-        "grid: {sides: [3, 4], stages: [1, 2], bar_length: [0.9, 1.0], stiffness: [1800]}  "
+        "grid: {sides: [3, 4], stages: [1, 2], bar_length: [0.9, 1.0], stiffness: [1800], "
+        "mu: [0, 0.1]}  "
         "workspace: {servo_range_m: 0.004, steps: 5}. Exit codes: 0 all evaluated, "
         "1 some designs failed, 2 bad input."
     )
