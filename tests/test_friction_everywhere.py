@@ -394,3 +394,23 @@ def test_a_sweep_from_before_friction_resumes(tmp_path):
     with open(out / "designs.csv", newline="") as fh:
         (line,) = list(csv.DictReader(fh))
     assert line["mu"] == "0" and line["status"] == "ok"
+
+
+# ----------------------------------------------------------------------- every command
+
+
+def test_every_command_that_takes_set_takes_friction():
+    from prismgen.cli.app import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    with_set = []
+    for name, p in sub.choices.items():
+        options = {o for a in p._actions for o in a.option_strings}
+        if "--set" in options:
+            with_set.append(name)
+            assert "--friction" in options, name
+    assert {"solve", "ik", "motion", "plot", "export", "simulate", "view", "formfind",
+            "calibrate"} <= set(with_set)  # fmt: skip
+    new = {o for a in sub.choices["new"]._actions for o in a.option_strings}
+    assert "--friction" in new  # refused there, saying why
