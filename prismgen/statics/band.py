@@ -45,6 +45,7 @@ class BandPoint:
     max_equation_residual: float  # the scaled balance/law rows at the answer
     max_band_excess_n: float  # the worst contact's excess (<= ~0: inside its band)
     certificate: object = None  # the balance certificate of the answer (segment tensions)
+    iterations: int = 0  # SLSQP's
 
 
 def _band_rows(system, plan: FrictionPlan, xf: np.ndarray):  # noqa: ANN001, ANN202
@@ -78,13 +79,22 @@ def band_extreme(
     x0: np.ndarray,
     extra0: np.ndarray | None = None,
     max_iter: int = 300,
-    reach: float = 0.2,
+    reach: float | np.ndarray = 0.2,
+    minimax: bool = False,
+    start: tuple[np.ndarray, np.ndarray] | None = None,
+    ftol: float = 1e-14,
 ) -> BandPoint:
     """Minimise `objective(q) -> float` over the equilibria that friction allows at inputs
     p: the balance and law rows hold, every contact's tensions inside its band, the segment
     tensions free (any cable state), no tension negative, every coordinate within `reach`
-    (m or rad) of x0's. SLSQP from x0 (a frictionless equilibrium is inside the band: equal
-    tensions); the objective's gradient in q by central differences."""
+    (m or rad; a number, or one per coordinate) of x0's. SLSQP from x0 (a frictionless
+    equilibrium is inside the band: equal tensions); the objective's gradient in q by
+    central differences.
+
+    minimax: `objective(q)` returns a vector and its largest entry is minimised (an
+    epigraph variable s >= every entry: a smooth problem for a non-smooth max).
+    start: (x, extra) of a point to start from instead of x0 (another band point; the
+    search region stays centred on x0). ftol: SLSQP's stopping tolerance on the objective."""
     nq, nx = plan.nq, plan.nx
     if extra0 is None:
         t = x0[nq + plan.nb :]
@@ -94,53 +104,99 @@ def band_extreme(
     # variables scaled to O(1): coordinates as they are, forces in units of the load
     load = max(1.0, float(np.max(np.abs(x0[nq:]))) if x0.size > nq else 1.0)
     vs = np.concatenate([np.ones(nq), np.full(nx - nq + plan.n_extra, load)])
+    nv = vs.size  # the equilibrium's variables; with minimax one more (the epigraph s)
 
     def full(y):  # noqa: ANN001, ANN202
-        return y * vs
+        return y[:nv] * vs
+
+    # SLSQP asks for a function and its Jacobian at the same point one after the other:
+    # each evaluation (balance rows with their Jacobian, band rows with theirs) done once
+    cache: dict[str, tuple[bytes, object]] = {}
+
+    def once(name, y, compute):  # noqa: ANN001, ANN202
+        key = y[:nv].tobytes()
+        hit = cache.get(name)
+        if hit is None or hit[0] != key:
+            hit = (key, compute(full(y)))
+            cache[name] = hit
+        return hit[1]
+
+    pad = 1 if minimax else 0
 
     def eq(y):  # noqa: ANN001, ANN202
-        f, _ = prob.fun(full(y))
+        f, _ = once("balance", y, prob.fun)
         return f[:nx] * row_scale / load
 
     def eq_jac(y):  # noqa: ANN001, ANN202
-        _, j = prob.fun(full(y))
-        return (j[:nx] * row_scale[:, None] / load) * vs[None, :]
+        _, j = once("balance", y, prob.fun)
+        out = (j[:nx] * row_scale[:, None] / load) * vs[None, :]
+        return np.hstack([out, np.zeros((nx, pad))]) if pad else out
+
+    def rows(xf):  # noqa: ANN001, ANN202
+        return _band_rows(system, plan, xf)
 
     def ineq(y):  # noqa: ANN001, ANN202
-        return -_band_rows(system, plan, full(y))[0] / load
-
-    def ineq_jac(y):  # noqa: ANN001, ANN202
-        return -_band_rows(system, plan, full(y))[1] / load * vs[None, :]
+        g = -once("band", y, rows)[0] / load
+        if not minimax:
+            return g
+        return np.concatenate([g, y[nv] - np.atleast_1d(objective(y[:nq]))])
 
     h = 1e-7
 
+    def terms_jac(q):  # noqa: ANN001, ANN202
+        cols = []
+        for i in range(nq):
+            d = np.zeros(nq)
+            d[i] = h
+            cols.append(
+                (np.atleast_1d(objective(q + d)) - np.atleast_1d(objective(q - d))) / (2 * h)
+            )
+        return np.array(cols).T  # (terms, nq)
+
+    def ineq_jac(y):  # noqa: ANN001, ANN202
+        out = -once("band", y, rows)[1] / load * vs[None, :]
+        if not minimax:
+            return out
+        out = np.hstack([out, np.zeros((out.shape[0], 1))])
+        tj = terms_jac(y[:nq])
+        extra_rows = np.zeros((tj.shape[0], nv + 1))
+        extra_rows[:, :nq] = -tj
+        extra_rows[:, nv] = 1.0
+        return np.vstack([out, extra_rows])
+
     def obj(y):  # noqa: ANN001, ANN202
-        return objective(y[:nq])
+        return float(y[nv]) if minimax else objective(y[:nq])
 
     def obj_jac(y):  # noqa: ANN001, ANN202
         grad = np.zeros_like(y)
+        if minimax:
+            grad[nv] = 1.0
+            return grad
         for i in range(nq):
             d = np.zeros(nq)
             d[i] = h
             grad[i] = (objective(y[:nq] + d) - objective(y[:nq] - d)) / (2 * h)
         return grad
 
-    y0 = np.concatenate([x0, extra0]) / vs
+    xs, es = start if start is not None else (x0, extra0)
+    y0 = np.concatenate([xs, es]) / vs
+    if minimax:
+        y0 = np.append(y0, float(np.max(objective(xs[:nq]))))
     # a neighbourhood of the start (the band around this posture, not another branch of
     # equilibria far away) and wires that do not push
-    bounds = [(v - reach, v + reach) for v in x0[:nq]]
+    r = np.broadcast_to(np.asarray(reach, dtype=float), (nq,))
+    bounds = [(v - dv, v + dv) for v, dv in zip(x0[:nq], r)]
     bounds += [(None, None)] * plan.nb  # bar forces
     bounds += [(0.0, None)] * (nx - nq - plan.nb + plan.n_extra)
+    bounds += [(None, None)] * pad
     with np.errstate(all="ignore"):
         out = minimize(
             obj, y0, jac=obj_jac, method="SLSQP", bounds=bounds,
             constraints=[{"type": "eq", "fun": eq, "jac": eq_jac},
                          {"type": "ineq", "fun": ineq, "jac": ineq_jac}],
-            options={"maxiter": max_iter, "ftol": 1e-14},
+            options={"maxiter": max_iter, "ftol": ftol},
         )  # fmt: skip
     xf = full(out.x)
-    # polish the balance at the answer (the band's edge): Newton on the balance rows with
-    # the contacts on their edges as found
     eq_res = float(np.max(np.abs(eq(out.x) * load))) if nx else 0.0
     g = _band_rows(system, plan, xf)[0]
     worst = float(np.max(g)) if g.size else -math.inf
@@ -152,7 +208,9 @@ def band_extreme(
     cert = certify_posture(system, plan, xf[:nx], p, xf[nx:])
     if ok and not cert.passed:
         ok, reason = False, f"balance certificate failed at {cert.worst}: {cert.worst_detail}"
-    return BandPoint(float(out.fun), xf[:nx], xf[nx:], ok, reason, eq_res, worst, cert)
+    q = xf[:nq]
+    value = float(np.max(objective(q))) if minimax else float(objective(q))
+    return BandPoint(value, xf[:nx], xf[nx:], ok, reason, eq_res, worst, cert, int(out.nit))
 
 
 BAND_QUANTITIES = ("z", "phi_z")  # the top plate's height (m) and twist (rad)
