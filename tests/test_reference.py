@@ -358,3 +358,44 @@ def test_calibrate_cli_and_bad_csv(tmp_path, capsys):
         )
         == 2
     )
+
+
+def test_friction_section_keys_and_words(report):
+    """Issue 22, item 6: the section, the `friction` keys, its CPU budget and its verdict."""
+    out, r = report
+    data = json.loads((out / "report.json").read_text())
+    md = (out / "report.md").read_text()
+    f = data["friction"]
+    assert {"model", "mu_fit", "simulation", "experiment", "hysteresis_mm"} <= set(f)
+    for col in ("simulation", "experiment"):
+        assert set(f[col]) == {"mean_mm", "max_mm", "inside_band"}
+        assert f[col]["max_mm"] >= f[col]["mean_mm"] > 0
+    section = md.split("## Friction at the pulleys", 1)[1].split("\n## ", 1)[0]
+    assert "**Conclusion.**" in section and "paper's own frictionless simulation" in section
+    assert "motor (or spring) side" in section  # where the load cells measure
+    assert data["phase_seconds"]["friction at the pulleys"]["cpu"] <= 30.0
+    assert (out / "fig_friction_hysteresis.png").stat().st_size > 20_000
+    det = data["friction_details"]
+    # the fit: sliding friction at the top of the range; Table 2's simulated twist and height
+    # inside its band, the experiment's height not with its twist
+    assert f["model"] == "capstan" and f["mu_fit"] == pytest.approx(0.3)
+    assert f["simulation"]["inside_band"] is True and f["experiment"]["inside_band"] is False
+    assert f["simulation"]["mean_mm"] == pytest.approx(24.3, abs=1.5)
+    assert f["experiment"]["mean_mm"] == pytest.approx(31.3, abs=1.5)
+    assert f["hysteresis_mm"] < 0.01  # at mu 0.3 every contact sticks over the 4 mm stroke
+    # a real ball bearing: a band a few mrad wide, nowhere near either column
+    bearing = det["verdicts"]["bearing 0.005"]
+    assert min(bearing[c]["mean_mm"] for c in bearing) > 100.0
+    assert not any(bearing[c]["inside_band"] for c in bearing)
+    # every converged band point is one the servos can hold; the load cells read 65 N there
+    for case in det["cases"]:
+        assert case["band_points_held"] and all(case["band_points_held"])
+        cells = case["closest"]["simulation"]["mean"]["load_cells"]
+        assert cells["a1"]["motor_side_n"] == pytest.approx(65.0, abs=1e-6)
+    loops = {(m["model"], m["mu"]): m for m in det["motions"]}
+    assert all(m["converged"] for m in loops.values())
+    assert loops[("capstan", 0.1)]["hysteresis_mm"] == pytest.approx(2.25, abs=0.3)
+    assert "far too small to explain Table 2" in text.friction_conclusion(data)
+    # the verdict follows the numbers: a bearing band that held Table 2 would say so
+    bearing["simulation"]["inside_band"] = True
+    assert "even as built with ball bearings" in text.friction_conclusion(data)

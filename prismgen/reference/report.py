@@ -23,6 +23,7 @@ from prismgen.paper import data as paperdata
 from prismgen.paper.data import ACTIVE, PASSIVE, paper_topology_path
 from prismgen.paper.robot import PaperRobot
 from prismgen.reference import diagnosis as D
+from prismgen.reference import friction as FR
 from prismgen.reference.text import STATISTIC, conclusion, render
 from prismgen.sim.dynamics import servo_motion_comparison
 from prismgen.statics.calibration import calibrate
@@ -42,6 +43,7 @@ MOTION_LENGTH_AMPLITUDE_M = 0.004  # position-driven (the rig's servos)
 NOISE_M = 0.001  # motion-capture noise on the plate position, per axis (1 sigma)
 NOISY_STEP_EVALUATIONS = 150  # evaluation budget per noisy inverse step
 NOISE_EVERY = 10  # the inverse runs use every 10th sample (10 Hz) to keep the report < 1 min
+FRICTION_PHASE = "friction at the pulleys"  # its phase_seconds entry (issue 22: <= 30 s CPU)
 
 
 # ----------------------------------------------------------------------- helpers
@@ -586,7 +588,53 @@ def figures(outdir: Path, robot: Robot, general, motion: dict, report: dict) -> 
         fontsize=10,
     )
     files["figure11"] = str(viz.save(fig, outdir / "fig11_n21_xy.png"))
+    c0 = time.process_time()
+    files["figure_friction"] = str(friction_figure(outdir / "fig_friction_hysteresis.png", report))
+    report["friction_details"]["figure_cpu_s"] = time.process_time() - c0
     return files
+
+
+def friction_figure(path: Path, report: dict) -> Path:
+    """The servo-driven stroke with friction, down and back up (Figure 10/11 analogue): the
+    plate's twist, the loop's width and the load cell's reading against the plate side."""
+    from prismgen.io import plots as viz  # matplotlib: heavy
+
+    det = report["friction_details"]
+    fig = viz.new_figure((14.0, 4.8))
+    axes = [fig.add_subplot(1, 3, k) for k in (1, 2, 3)]
+    motions = det["motions"]
+    n = FR.STROKE_STEPS
+    first = motions[0]
+    short = 1000 * np.array(first["shortening_m"])
+    free = 1000 * np.array(first["plate_twist_frictionless_rad"])
+    axes[0].plot(short[: n + 1], free[: n + 1] - free[0], color="0.5", lw=2.5,
+                 label="frictionless (the same path both ways)")  # fmt: skip
+    for m, c in zip(motions, ("tab:blue", "tab:orange", "tab:green", "tab:red")):
+        label = f"{m['model']} mu {m['mu']:g}"
+        tw = 1000 * np.array(m["plate_twist_rad"])
+        gap = [cell["a1"]["motor_side_n"] - cell["a1"]["plate_side_n"] for cell in m["load_cells"]]
+        for ax, y in ((axes[0], tw - tw[0]), (axes[2], np.array(gap))):
+            ax.plot(short[: n + 1], y[: n + 1], color=c, ls="-", marker="o", ms=3, label=label)
+            ax.plot(short[n:], y[n:], color=c, ls="--", marker="^", ms=3)
+        axes[1].plot(short[: n + 1], m["loop_width_mm"], color=c, marker="o", ms=3,
+                     label=f"{label}: widest {m['hysteresis_mm']:.2f} mm")  # fmt: skip
+    axes[0].set_ylabel("plate twist from its start (mrad)")
+    axes[1].set_ylabel("loop width: largest node distance, down vs up (mm)")
+    axes[2].set_ylabel("a1: load cell (motor side) - plate side (N)")
+    axes[2].axhline(0.0, color="0.5", lw=1.0)
+    for ax in axes:
+        ax.set_xlabel("active wires shortened (mm)")
+        ax.legend(fontsize=7.5)
+        ax.grid(alpha=0.3)
+    viz.set_title(
+        fig,
+        "Friction at the pulleys, servo-driven (rig: active lengths held, passives springs): "
+        f"the three actives shortened together by {1000 * FR.STROKE_M:g} mm and back (solid "
+        "down, dashed up), every contact with friction; no table column (the paper prints no "
+        "numbers for the motion)",
+        fontsize=9.5,
+    )
+    return viz.save(fig, path)
 
 
 def twist_figure(path: Path, report: dict) -> Path:
@@ -809,9 +857,14 @@ def run(outdir: str | Path = "reference-report", calibrate_leave_one_out: bool =
     clock.lap("motion")
     report["dynamics"] = dynamics_study(robot)
     clock.lap("dynamics (MuJoCo)")
+    # friction at the pulleys: the paper's own hypothesis for Table 2 (issue 22)
+    rig = Robot.load(path)  # the file's actuation: the rig
+    report["friction"], report["friction_details"] = FR.study(robot, rig, general, tables)
+    clock.lap(FRICTION_PHASE)
     report["figures"] = figures(outdir, robot, general, motions["length"], report)
     clock.lap("figures")
     report["phase_seconds"] = clock.laps
+    report["friction_details"]["phase_cpu_s"] = clock.laps[FRICTION_PHASE]["cpu"]
     report["seconds"] = time.perf_counter() - t_start
     report["cpu_seconds"] = time.process_time() - c_start
     (outdir / "report.json").write_text(json.dumps(_clean(report), indent=2) + "\n")

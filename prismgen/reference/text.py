@@ -125,8 +125,13 @@ def render(r: dict) -> str:
         f"- Synthetic motion (servo-driven): the inverse problem given the exact plate path recovers the nodes "
         f"(mean {_mm(ms['mean_m'])} mm); with 1 mm of noise on the plate position the node error is mean "
         f"{_mm(mn['mean_m'])} mm (worst node {_mm(mn['max_m'])} mm), far from Table 3's sub-millimetre figures.",
-        "",
     ]
+    if r.get("friction_details"):
+        L.append(
+            "- Friction at the pulleys, the paper's own explanation of Table 2 (rig set by its load "
+            f"cells, every contact): {friction_opening(r)}"
+        )
+    L.append("")
 
     # choices
     sl = r["saddle_length"]
@@ -418,6 +423,8 @@ def render(r: dict) -> str:
             f"difference is {dyn['max_tension_difference_n']:.2f} N. {dyn['sentence']}",
             "",
         ]
+
+    L += _friction(r)
 
     # figures
     L += ["## Figures", ""]
@@ -822,6 +829,356 @@ def diagnosis_sentence(r: dict) -> str:
     return text
 
 
+# the friction section's contact groups (prismgen.reference.friction.GROUPS) in words
+GROUP_WORDS = {
+    "all": "every contact (mid-node pulleys and the saddle's)",
+    "mid": "the mid-node pulleys of the actives and passives only",
+    "saddle": "the saddle loop's six contacts only",
+}
+
+
+def _case(det: dict, model: str, mu: float) -> dict:
+    return next(c for c in det["cases"] if c["model"] == model and c["mu"] == mu)
+
+
+def _yes(v) -> str:
+    return {True: "yes", False: "no", None: "undetermined"}[v]
+
+
+def _range(band: dict, qty: str, digits: int, unit: str) -> str:
+    """A band's reach (certified points) with its ends' convergence in words."""
+    b = band[qty]
+    lo, hi = b["reached"]["min"], b["reached"]["max"]
+    notes = []
+    for end in ("min", "max"):
+        e = b[end]
+        if not e["converged"]:
+            notes.append(f"{end} not converged")
+        elif [c for c in e["at_search_edge"] if c not in ("plate.rot_x", "plate.rot_y")]:
+            notes.append(f"{end} at the search's edge")
+        elif abs(e["value"] - (lo if end == "min" else hi)) > 10**-digits:
+            notes.append(f"{end}: a local extreme")
+    text = f"{lo:.{digits}f}..{hi:.{digits}f}" + (f" {unit}" if unit else "")
+    return text + (f" ({'; '.join(notes)})" if notes else "")
+
+
+def _friction_cases(det: dict) -> tuple[dict, dict, dict]:
+    """(the bearing case, the largest and the smallest capstan mu) of the section."""
+    bear = next(c for c in det["cases"] if c["model"] == "bearing")
+    cap = [c for c in det["cases"] if c["model"] == "capstan"]
+    return bear, max(cap, key=lambda c: c["mu"]), min(cap, key=lambda c: c["mu"])
+
+
+def friction_opening(r: dict) -> str:
+    """The friction section's first line: what friction can reach, in one sentence."""
+    det = r["friction_details"]
+    bear, top, _ = _friction_cases(det)
+    tv = det["verdicts"][f"capstan {top['mu']:g}"]
+    bv = det["verdicts"][f"bearing {bear['mu']:g}"]
+    tw = bear["band"]["twist"]["reached"]
+    reach = [col for col in ("simulation", "experiment") if tv[col]["inside_band"]]
+    head = (
+        f"a band that holds Table 2's {' and '.join(reach)} twist and height together only with "
+        f"sliding friction, capstan mu {top['mu']:g} at every contact"
+        if reach
+        else f"a band that holds neither column's twist and height, up to capstan mu {top['mu']:g}"
+    )
+    return (
+        f"{head} (closest posture: mean {tv['simulation']['mean_mm']:.1f} mm to the simulation "
+        f"column, {tv['experiment']['mean_mm']:.1f} mm to the experiment); with the pulleys' ball "
+        f"bearings (bearing mu {bear['mu']:g}) the band's twist is {1e3 * (tw['max'] - tw['min']):.0f} "
+        f"mrad wide and no posture in it comes closer than "
+        f"{min(bv[c]['mean_mm'] for c in bv):.1f} mm."
+    )
+
+
+def friction_conclusion(r: dict) -> str:
+    """The friction section's conclusion, from its numbers, ending with a plain verdict."""
+    det = r["friction_details"]
+    tab = det["tables"]
+    fl = det["frictionless"]
+    bear, top, low = _friction_cases(det)
+    bv = det["verdicts"][f"bearing {bear['mu']:g}"]
+    tv = det["verdicts"][f"capstan {top['mu']:g}"]
+    b_near = min(bv[c]["mean_mm"] for c in bv)
+    bearing_in = any(bv[c]["inside_band"] for c in bv)
+    text = (
+        f"With the robot's pulleys turning on ball bearings (the bearing model at mu "
+        f"{bear['mu']:g}, {det['assumptions']['pulley_radius_m'] * 1e3:g} mm pulleys on "
+        f"{det['assumptions']['bore_radius_m'] * 1e3:g} mm bores) the band's twist spans only "
+        f"{_range(bear['band'], 'twist', 3, 'rad')} against Table 2's "
+        f"{tab['simulation']['twist_rad']:+.3f} (simulation) and "
+        f"{tab['experiment']['twist_rad']:+.3f} rad (experiment); no posture in it comes "
+        f"closer than a mean of {b_near:.1f} mm to either column (frictionless: "
+        f"{fl['simulation_mean_mm']:.1f} mm). "
+    )
+    sim, exp = tv["simulation"], tv["experiment"]
+    cols = []
+    for col, v in (("simulation", sim), ("experiment", exp)):
+        tg = top["target"].get(col)
+        where = {True: "inside the band", False: "outside it", None: "undetermined"}[
+            v["inside_band"]
+        ]
+        if (
+            v["inside_band"] is False
+            and tg
+            and tg["converged"]
+            and abs(tg["twist_off_rad"]) <= det["assumptions"]["table_twist_tol_rad"]
+        ):
+            where += (
+                f" (the nearest band point has its twist but lies "
+                f"{abs(tg['height_off_m']) * 1e3:.1f} mm "
+                f"{'lower' if tg['height_off_m'] < 0 else 'higher'})"
+            )
+        cols.append(
+            f"the {col} column's twist and height are {where}, closest posture mean "
+            f"{v['mean_mm']:.1f} mm" + (f" (max {v['max_mm']:.1f} mm)" if v["max_mm"] else "")
+        )
+    text += f"With sliding friction at every contact, capstan mu {top['mu']:g}: " + "; ".join(cols)
+    lb = low["band"]["twist"]["reached"]["max"]
+    lv = det["verdicts"][f"capstan {low['mu']:g}"]["experiment"]["mean_mm"]
+    text += (
+        f". At capstan mu {low['mu']:g} the twist reaches only {lb:+.3f} rad and the closest "
+        f"posture stays {lv:.1f} mm (experiment) away. "
+    )
+    mo = {(m["model"], m["mu"]): m for m in det["motions"]}
+    loops = ", ".join(
+        f"{m['hysteresis_mm']:.1f} mm at {m['model']} mu {m['mu']:g}"
+        + (" (every contact sticks)" if not m["slipped"] else "")
+        for m in mo.values()
+    )
+    gap = max(m["max_motor_minus_plate_n"] for m in mo.values())
+    text += (
+        f"In the servo-driven stroke the loop is {loops}; the load cells read within "
+        f"{gap:.1f} N of the plate side. "
+    )
+    # the plain verdict
+    best_exp = r["diagnosis"]["best"]["experiment"]["mean_mm"]
+    groups = {g["group"]: g["closest"]["experiment"]["mean"]["mean_mm"] for g in det["groups"]}
+    if bearing_in:
+        text += "So friction at the pulleys, even as built with ball bearings, can explain Table 2."
+    elif sim["inside_band"] or exp["inside_band"]:
+        text += (
+            f"So the paper's hypothesis holds only if the wires slide over their pulleys with a "
+            f"capstan mu above {low['mu']:g} (at {top['mu']:g}, the top of the realistic range, "
+            "the band holds the simulated posture's twist and height): friction of that size at "
+            "every contact"
+            + (
+                ", above all the saddle's,"
+                if groups.get("saddle", 1e9) < groups.get("mid", 0)
+                else ""
+            )
+            + f" turns the plate to Table 2's twist and brings it to a mean of "
+            f"{exp['mean_mm']:.1f} mm from the experiment, against {best_exp:.1f} mm for the best "
+            "tension ratio without friction; with the pulleys turning on ball bearings, as "
+            "built, friction is far too small to explain Table 2."
+        )
+    else:
+        text += (
+            f"So friction at the pulleys does not explain Table 2, up to capstan mu {top['mu']:g} "
+            "and with ball bearings."
+        )
+    return text
+
+
+def _friction(r: dict) -> list[str]:
+    f, det = r["friction"], r["friction_details"]
+    a = det["assumptions"]
+    tab = det["tables"]
+    fl = det["frictionless"]
+    best = r["diagnosis"]["best"]
+    L = ["## Friction at the pulleys", ""]
+    L += _opening(
+        'that the discrepancies with Table 2 are likely due to "neglected friction terms (which '
+        'are usually very difficult to model)" (Section 4.1)',
+        friction_opening(r),
+    )
+    L += [
+        "Table 2's simulation column is the paper's own frictionless simulation; its experiment "
+        "column is the rig. Both are read with n1b's x negative, as everywhere after the initial "
+        "posture. The robot guides every wire over a pulley at a mid node (3-D printed, ball "
+        "bearings inside): one contact per active and passive wire, and the saddle loop runs over "
+        "all six mid nodes, six contacts. Each contact sticks while its tensions lie inside a band "
+        "and slips at its edge (prismgen.model.friction): `capstan` is a wire sliding on a fixed guide, "
+        "exp(-mu theta) <= T_out/T_in <= exp(mu theta), with the wrap angle theta from the current "
+        "geometry; `bearing` a pulley turning on its bearing, |T_in - T_out| r_p <= mu r_b |load|.",
+        "",
+        "**Where the load cells measure.** The paper installs one tension sensor per wire and does "
+        "not say where on it; we take them at the motor (or spring) side, the route's start, so "
+        "Table 1's 65 N and 90 N are the tensions before the first pulley. prismgen's cable law acts "
+        "at a cable's first segment: exactly that tension.",
+        "",
+        "**Which rig.** The rig's actuation: the servos hold the active lengths, the passives are "
+        "springs. Its posture calibration (Section 2) turns the motors until the sensors read Table "
+        "1's tensions, so for Table 2 the servo lengths and the springs' rest lengths are whatever "
+        "gives those readings: for one posture, the tension law at the first segment. The band is "
+        "then every equilibrium with those readings whose contacts all lie inside their bands (any "
+        "cable state; prismgen.statics.band, SLSQP, every point certified by the balance "
+        "certificate), with the plate within "
+        f"{a['tilt_reach_rad']:g} rad of level (the calibration levels it; Table 2's plates tilt "
+        f"by 0.02-0.04 rad) and every other coordinate within {a['reach']:g} (m or rad) of the "
+        "frictionless posture. Every closest posture below is also checked with the servos "
+        "holding it (the actives at its own lengths, the passives springs, every contact held). "
+        "A second rig, the file's own `actuation: rig` with the servo lengths of the frictionless "
+        "posture, follows the table.",
+        "",
+        f"**Assumptions.** Capstan mu up to {a['capstan_mu_max']:g} (a wire dragging on a plastic "
+        f"or metal guide); a ball bearing's coefficient, referred to its bore, of "
+        f"{a['bearing_mu_range'][0]:g}-{a['bearing_mu_range'][1]:g}, with pulleys of "
+        f"{a['pulley_radius_m'] * 1e3:g} mm radius on bores of {a['bore_radius_m'] * 1e3:g} mm "
+        "radius (the paper gives no dimensions). A table value counts as inside the band within "
+        f"the table's own precision: {a['table_height_tol_m'] * 1e3:g} mm of height, "
+        f"{a['table_twist_tol_rad'] * 1e3:g} mrad of twist (Table 2 is printed in whole mm). Few "
+        "mu values here (each band point costs 0.3-2 s); `benchmarks/friction_band_study.py` runs "
+        "a finer grid of both models (`benchmarks/results/friction_band_study.*`).",
+        "",
+        f"Frictionless (Table 1's inputs): plate height {fl['height_m']:.4f} m, twist "
+        f"{fl['twist_rad']:+.3f} rad, mean node distance {fl['simulation_mean_mm']:.1f} mm "
+        f"(simulation column) and {fl['experiment_mean_mm']:.1f} mm (experiment). Table 2: height "
+        f"{tab['simulation']['height_m']:.4f} m and twist {tab['simulation']['twist_rad']:+.3f} rad "
+        f"(simulation), {tab['experiment']['height_m']:.4f} m and "
+        f"{tab['experiment']['twist_rad']:+.3f} rad (experiment).",
+        "",
+        "| every contact | twist band (rad) | height band (m) | simulation: twist and height inside "
+        "(twist / height alone) | closest, mean / max (mm) | experiment: inside (twist / height) "
+        "| closest, mean / max (mm) | servos hold the converged points | band points converged | CPU (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for c in det["cases"]:
+        v = det["verdicts"][f"{c['model']} {c['mu']:g}"]
+        cells = []
+        for col in ("simulation", "experiment"):
+            e = v[col]
+            cells.append(
+                f"{_yes(e['inside_band'])} ({_yes(e.get('twist_inside'))} / "
+                f"{_yes(e.get('height_inside'))})"
+            )
+            cells.append(f"{e['mean_mm']:.1f} / " + (f"{e['max_mm']:.1f}" if e["max_mm"] else "-"))
+        held = c["band_points_held"]
+        L.append(
+            f"| {c['model']} mu {c['mu']:g} | {_range(c['band'], 'twist', 3, '')} | "
+            f"{_range(c['band'], 'height', 4, '')} | {cells[0]} | {cells[1]} | {cells[2]} | {cells[3]} | "
+            f"{sum(1 for h in held if h)}/{len(held)} stable | "
+            f"{c['band_points_converged']}/{c['band_points']} | {c['cpu_s']:.1f} |"
+        )
+    L += [
+        "",
+        "A band's range is what its certified points reach (the four extremes and the closest "
+        "postures): the band extends at least that far. An extreme that does not converge, ends on "
+        "the search region's edge (other than the plate's tilt limit, part of the band's "
+        "definition) or is passed by another certified point (a local extreme: the band is not "
+        "convex) is marked; a table value beyond such an end is undetermined. Where the ends "
+        "do not decide, the nearest band point to the table's twist and height decides (searched "
+        "from the closest posture). The closest distances minimise the mean and, separately, the "
+        "max of the nine moving nodes' distances (an epigraph variable for the max). Without "
+        f"friction, the best passive/active tension ratio reaches {best['simulation']['mean_mm']:.1f} "
+        f"mm (simulation) and {best['experiment']['mean_mm']:.1f} mm (experiment).",
+        "",
+    ]
+    # groups
+    L += [
+        f"**Which contacts.** Capstan mu {det['groups'][0]['mu']:g} on one group of contacts, the "
+        "others frictionless (experiment column):",
+        "",
+        "| contacts with friction | closest, mean / max (mm) | its twist (rad) | nearest band point "
+        "to the table's twist and height: twist off (rad), height off (mm) |",
+        "|---|---|---|---|",
+    ]
+    for g in det["groups"]:
+        e = g["closest"]["experiment"]["mean"]
+        tg = g["target"].get("experiment")
+        L.append(
+            f"| {GROUP_WORDS[g['group']]} | {e['mean_mm']:.1f} / {e['max_mm']:.1f} | "
+            f"{e['twist_rad']:+.3f} | "
+            + (
+                f"{tg['twist_off_rad']:+.3f}, {tg['height_off_m'] * 1e3:+.1f}"
+                + ("" if tg["converged"] else " (not converged)")
+                if tg
+                else "-"
+            )
+            + " |"
+        )
+    all_exp = _case(det, "capstan", det["groups"][0]["mu"])["closest"]["experiment"]["mean"]
+    L += [
+        "",
+        f"Every contact together: {all_exp['mean_mm']:.1f} mm.",
+        "",
+    ]
+    # servo lengths
+    sv = det["servo_lengths"]
+    cells = {col: sv["closest"][col]["mean"] for col in ("simulation", "experiment")}
+    reads = cells["experiment"]["load_cells"]
+    s_a = r["calibration"]["scale_fixed_details"]["active_tension_n"]
+    L += [
+        f"**The servo lengths of the frictionless posture** (the file's `actuation: rig`, capstan "
+        f"mu {sv['mu']:g} at every contact): the closest postures are "
+        f"{cells['simulation']['mean_mm']:.1f} mm (simulation) and "
+        f"{cells['experiment']['mean_mm']:.1f} mm (experiment) away, twist "
+        f"{cells['experiment']['twist_rad']:+.3f} rad; there the load cells would read "
+        + ", ".join(f"{w} {reads[w]['motor_side_n']:.0f} N" for w in paperdata.ACTIVE)
+        + f" (Table 1: {s_a:g} N)"
+        + (
+            ": held at these lengths, the band comes closer only with readings the rig did not see."
+            if max(abs(reads[w]["motor_side_n"] - s_a) for w in paperdata.ACTIVE) > 0.1 * s_a
+            else "."
+        ),
+        "",
+    ]
+    # spread
+    sp = det["spread"]
+    L += [
+        f"**The spread between Table 2's columns.** The experiment column lies a mean of "
+        f"{sp['spread_mean_mm']:.1f} mm from the paper's frictionless simulation (node by node). "
+        f"Applied to this model's frictionless posture as a displacement, the band ({f['model']} mu "
+        f"{f['mu_fit']:g}) reproduces it to a mean of {sp['left_mean_mm']:.1f} mm: friction can "
+        f"account for {100 * sp['share']:.0f}% of the spread"
+        + ("" if sp["converged"] else " (the search did not converge)")
+        + ". By quantity: the columns differ by "
+        f"{tab['experiment']['twist_rad'] - tab['simulation']['twist_rad']:+.3f} rad of twist, "
+        "which the band's twist range covers many times over, and by "
+        f"{(tab['experiment']['height_m'] - tab['simulation']['height_m']) * 1e3:+.1f} mm of "
+        "height, which it does not reach together with the experiment's twist (above).",
+        "",
+    ]
+    # motion
+    L += [
+        f"**Hysteresis of the servo-driven motion** (Figure 10/11 analogue; the rig: active "
+        f"lengths held, passives springs, every contact with friction): the three active wires "
+        f"shortened together by {a['stroke_m'] * 1e3:g} mm in {a['stroke_steps']} steps (the "
+        "synthetic motion's amplitude) and lengthened back, the cables' state carried from step "
+        "to step. The loop's width: at each shortening visited both ways, the largest distance of "
+        "a moving node between the two postures.",
+        "",
+        "| model | loop width (mm) | left after the cycle (mm) | n21 travel, x / y (mm; "
+        "frictionless) | load cell - plate side, largest (N) | contacts that slipped |",
+        "|---|---|---|---|---|---|",
+    ]
+    for m in det["motions"]:
+        xy = np.array(m["n21_m"])
+        fr = np.array(m["n21_frictionless_m"])
+        L.append(
+            f"| {m['model']} mu {m['mu']:g} | {m['hysteresis_mm']:.2f} | {m['closing_gap_mm']:.2f} | "
+            f"{1e3 * np.ptp(xy[:, 0]):.1f} / {1e3 * np.ptp(xy[:, 1]):.1f} "
+            f"({1e3 * np.ptp(fr[:, 0]):.1f} / {1e3 * np.ptp(fr[:, 1]):.1f}) | "
+            f"{m['max_motor_minus_plate_n']:.2f} | {', '.join(m['slipped']) or 'none: all stick'} |"
+            + ("" if m["converged"] else " (not every step converged)")
+        )
+    L += [
+        "",
+        "A contact that sticks keeps its segments' lengths: the motion is elastic and the loop "
+        "closes; the loop opens where contacts slip. The load cell reads the motor side; the "
+        "plate is pulled by the last segment.",
+        "",
+        f"**Conclusion.** {friction_conclusion(r)}",
+        "",
+        f"This section took {det.get('phase_cpu_s', det['cpu_s']):.1f} s of CPU "
+        f'(`phase_seconds`: "friction at the pulleys"), its figure '
+        f"{det.get('figure_cpu_s', 0.0):.1f} s more.",
+        "",
+    ]
+    return L
+
+
 def summary(r: dict) -> str:
     """The console summary: the same numbers, from the same report entries, as report.md."""
     g = r["formulations"]["general"]
@@ -852,5 +1209,14 @@ def summary(r: dict) -> str:
         f"mm (max {_mm(ex['max_m'])}) exact, mean {_mm(no['mean_m'])} mm (max "
         f"{_mm(no['max_m'])}) with 1 mm noise"
     )
+    f = r.get("friction")
+    if f:
+        lines.append(
+            f"friction at the pulleys: closest band posture ({f['model']} mu {f['mu_fit']:g}) "
+            f"mean {f['simulation']['mean_mm']:.1f} mm (simulation), "
+            f"{f['experiment']['mean_mm']:.1f} mm (experiment); inside the band: simulation "
+            f"{_yes(f['simulation']['inside_band'])}, experiment "
+            f"{_yes(f['experiment']['inside_band'])}; loop {f['hysteresis_mm']:.2f} mm"
+        )
     lines.append("conclusion: " + conclusion(r))
     return "\n".join(lines)
