@@ -876,7 +876,8 @@ def friction_opening(r: dict) -> str:
     tv = det["verdicts"][f"capstan {top['mu']:g}"]
     bv = det["verdicts"][f"bearing {bear['mu']:g}"]
     tw = bear["band"]["twist"]["reached"]
-    reach = [col for col in ("simulation", "experiment") if tv[col]["inside_band"]]
+    words = {"simulation": "simulated", "experiment": "measured"}
+    reach = [words[col] for col in ("simulation", "experiment") if tv[col]["inside_band"]]
     head = (
         f"a band that holds Table 2's {' and '.join(reach)} twist and height together only with "
         f"sliding friction, capstan mu {top['mu']:g} at every contact"
@@ -1118,7 +1119,8 @@ def _friction(r: dict) -> list[str]:
         + ", ".join(f"{w} {reads[w]['motor_side_n']:.0f} N" for w in paperdata.ACTIVE)
         + f" (Table 1: {s_a:g} N)"
         + (
-            ": held at these lengths, the band comes closer only with readings the rig did not see."
+            ": held at these lengths, the band gets that close only with readings the rig did "
+            "not see."
             if max(abs(reads[w]["motor_side_n"] - s_a) for w in paperdata.ACTIVE) > 0.1 * s_a
             else "."
         ),
