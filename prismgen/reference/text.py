@@ -1000,7 +1000,7 @@ def _friction(r: dict) -> list[str]:
         "posture. The robot guides every wire over a pulley at a mid node (3-D printed, ball "
         "bearings inside): one contact per active and passive wire, and the saddle loop runs over "
         "all six mid nodes, six contacts. Each contact sticks while its tensions lie inside a band "
-        "and slips at its edge (prismgen.model.friction): `capstan` is a wire sliding on a fixed guide, "
+        "and slips at its edge (docs/friction.md): `capstan` is a wire sliding on a fixed guide, "
         "exp(-mu theta) <= T_out/T_in <= exp(mu theta), with the wrap angle theta from the current "
         "geometry; `bearing` a pulley turning on its bearing, |T_in - T_out| r_p <= mu r_b |load|.",
         "",
