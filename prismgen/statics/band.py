@@ -12,8 +12,9 @@ Imported only when a band is asked for (scipy.optimize costs about 0.26 s at sta
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import minimize
@@ -224,6 +225,8 @@ class Band:
     ranges: dict[str, tuple[float, float]]  # quantity -> (min, max)
     points: dict[str, BandPoint]  # "z.min", "z.max", "phi_z.min", "phi_z.max"
     start: dict[str, float]  # the frictionless equilibrium's values
+    # per extreme: the answer is at the search region's edge (the band reaches further)
+    search_limit: dict[str, bool] = field(default_factory=dict)
 
     @property
     def converged(self) -> bool:
@@ -236,6 +239,7 @@ class Band:
             "frictionless": self.start,
             **{q: {"min": lo, "max": hi} for q, (lo, hi) in self.ranges.items()},
             "extremes": {k: {"value": bp.value, "converged": bp.converged, "reason": bp.reason,
+                             "at_search_limit": self.search_limit.get(k, False),
                              "max_band_excess_n": bp.max_band_excess_n,
                              "certificate": bp.certificate.to_json() if bp.certificate else None}
                          for k, bp in self.points.items()},
@@ -252,15 +256,52 @@ def plate_quantity(system, plate: str, quantity: str):  # noqa: ANN001, ANN201
     return lambda q: float(euler_of_rotation_parameters(*q[ir : ir + 3])[2])
 
 
+CONTINUATION_LEVELS = (0.5, 1.0)  # mu as these fractions of the file's, each from the last
+
+
+def _scaled_plan(system, plan: FrictionPlan, level: float) -> FrictionPlan:  # noqa: ANN001
+    """The plan with every contact's mu times `level` (same cables, same order)."""
+    topo = plan.topology
+    cables = tuple(
+        dataclasses.replace(c, friction=c.friction.with_mu(c.friction.mu * level))
+        if c.has_friction else c
+        for c in topo.cables
+    )  # fmt: skip
+    return system.friction_plan(dataclasses.replace(topo, cables=cables))
+
+
+def at_search_limit(point: BandPoint, x0: np.ndarray, nq: int, reach: float = 0.2) -> bool:
+    """The answer has a coordinate at the search region's edge: the band reaches further."""
+    return bool(np.any(np.abs(point.x[:nq] - x0[:nq]) >= reach * (1 - 1e-6)))
+
+
 def band(system, plan: FrictionPlan, p: np.ndarray, x0: np.ndarray, plate: str) -> Band:  # noqa: ANN001
-    """The band of the plate's height and twist at inputs p (band_extreme four times, from
-    the frictionless equilibrium x0), objectives in mm and mrad."""
-    points, ranges, start = {}, {}, {}
+    """The band of the plate's height and twist at inputs p, objectives in mm and mrad.
+
+    Each extreme is the better of two local searches (band_extreme): one from the
+    frictionless equilibrium x0 at the full mu, one continued in mu (half of it, then all
+    of it, each from the last answer: a band point at a smaller mu is inside the band at a
+    larger one, so the continued search never ends short of the smaller mu's extreme)."""
+    points, ranges, start, limits = {}, {}, {}, {}
+    plans = [_scaled_plan(system, plan, lv) if lv != 1.0 else plan for lv in CONTINUATION_LEVELS]
     for qty in BAND_QUANTITIES:
         f = plate_quantity(system, plate, qty)
         start[qty] = f(x0[: plan.nq])
-        lo = band_extreme(system, plan, p, lambda q, f=f: 1e3 * f(q), x0)
-        hi = band_extreme(system, plan, p, lambda q, f=f: -1e3 * f(q), x0)
-        points[f"{qty}.min"], points[f"{qty}.max"] = lo, hi
-        ranges[qty] = (f(lo.x[: plan.nq]), f(hi.x[: plan.nq]))
-    return Band(plate, ranges, points, start)
+        for side, sign in (("min", 1.0), ("max", -1.0)):
+            obj = lambda q, f=f, sign=sign: sign * 1e3 * f(q)  # noqa: E731
+            best = band_extreme(system, plan, p, obj, x0)
+            prev = None
+            for lp in plans:
+                st = None if prev is None or not prev.converged else (prev.x, prev.extra)
+                prev = band_extreme(system, lp, p, obj, x0, start=st)
+            if prev.converged and (not best.converged or prev.value < best.value):
+                best = prev
+            points[f"{qty}.{side}"] = best
+            limits[f"{qty}.{side}"] = at_search_limit(best, x0, plan.nq)
+        ranges[qty] = (
+            f(points[f"{qty}.min"].x[: plan.nq]),
+            f(points[f"{qty}.max"].x[: plan.nq]),
+        )
+    out = Band(plate, ranges, points, start)
+    out.search_limit = limits
+    return out

@@ -362,10 +362,17 @@ def band_summary(band) -> str:  # noqa: ANN001
     z, phi = band.ranges["z"], band.ranges["phi_z"]
     head = "friction band" + ("" if band.converged else " (NOT converged: " + "; ".join(
         f"{k}: {bp.reason}" for k, bp in band.points.items() if not bp.converged) + ")")  # fmt: skip
+    edge = [k for k, v in band.search_limit.items() if v]
     return (
         f"{head}: {band.plate} height {z[0]:.4f} to {z[1]:.4f} m "
         f"(frictionless {band.start['z']:.4f}), twist {phi[0]:.4f} to {phi[1]:.4f} rad "
         f"(frictionless {band.start['phi_z']:.4f})"
+        + (
+            f"; at the search region's edge (0.2 m or rad from the frictionless posture; "
+            f"the band reaches further): {', '.join(edge)}"
+            if edge
+            else ""
+        )
     )
 
 
