@@ -160,6 +160,21 @@ JOBS: tuple[Job, ...] = (
         "paper P 7, 8, 12 at L 3 by the runtime",
     ),
     Job(
+        "friction_band",
+        "friction_band_study.py",
+        ("--out", "{out}"),
+        (),
+        ("--quick",),
+        (
+            "friction_band_study.txt",
+            "friction_band_study.json",
+            "friction_band_study.csv",
+            "friction_band_study.png",
+        ),
+        2,
+        "the paper robot's friction band over a mu grid, both models (issue 22)",
+    ),
+    Job(
         "sweep",
         "dask_localcluster.py",
         (),
