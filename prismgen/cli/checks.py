@@ -143,6 +143,22 @@ def number(
     return parse
 
 
+def in_open_closed(lo: float, hi: float, what: str, unit: str = "") -> Callable[[str], float]:
+    """An argparse type: a finite float in (lo, hi], its errors naming the option `what`."""
+    suffix = f" {unit}" if unit else ""
+
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{what} {text!r} is not a number") from None
+        if not (math.isfinite(v) and lo < v <= hi):
+            raise argparse.ArgumentTypeError(f"{what} {text!r} must be in ({lo:g}, {hi:g}]{suffix}")
+        return v
+
+    return parse
+
+
 def integer(lo: int, hi: int) -> Callable[[str], int]:
     """An argparse type: an integer in lo..hi."""
 

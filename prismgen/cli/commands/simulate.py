@@ -40,17 +40,8 @@ from prismgen.sim.mjcf import (
 )
 
 
-def _positive(lo: float, hi: float, what: str):
-    def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{what} {text!r} is not a number") from None
-        if not (math.isfinite(v) and lo < v <= hi):
-            raise argparse.ArgumentTypeError(f"{what} {text!r} must be in ({lo:g}, {hi:g}]")
-        return v
-
-    return parse
+def _positive(lo: float, hi: float, what: str):  # noqa: ANN202
+    return C.in_open_closed(lo, hi, what)
 
 
 def _nonnegative(hi: float, what: str):

@@ -10,28 +10,17 @@ another sweep, the options, a malformed --scheduler address).
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from collections.abc import Callable
 
-from prismgen.cli.checks import integer
+from prismgen.cli.checks import in_open_closed, integer
 from prismgen.model.overrides import ACTUATION_CHOICES, ACTUATION_HELP
 from prismgen.sweep.run import CONNECT_TIMEOUT_S, run_sweep
 
 
 def seconds(lo: float, hi: float, what: str) -> Callable[[str], float]:
     """An argparse type: a number of seconds in (lo, hi]."""
-
-    def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{what} {text!r} is not a number") from None
-        if not (math.isfinite(v) and lo < v <= hi):
-            raise argparse.ArgumentTypeError(f"{what} {text!r} must be in ({lo:g}, {hi:g}] s")
-        return v
-
-    return parse
+    return in_open_closed(lo, hi, what, "s")
 
 
 def configure_sweep(p: argparse.ArgumentParser) -> None:
