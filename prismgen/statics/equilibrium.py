@@ -17,7 +17,7 @@ import numpy as np
 
 from prismgen.errors import SolverInputError
 from prismgen.model.overrides import actuation_laws, classify_overrides, with_overrides
-from prismgen.model.quantities import checked_value, unread_value_problem
+from prismgen.model.quantities import LAW_FIELDS, checked_value, unread_value_problem
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.model.topology import Topology
 from prismgen.statics import friction
@@ -51,9 +51,20 @@ def effective_topology(
     equilibrium): `a1.law=length` holds a1 at its current length, `p1.law=spring`
     sets the rest length that reproduces its current tension.
     """
+    return _effective_topology(system, overrides, reference)[0]
+
+
+def _effective_topology(
+    system: System,
+    overrides: Mapping[str, object] | None,
+    reference: S.EquilibriumResult | None = None,
+) -> tuple[Topology, bool]:
+    """effective_topology, and the result a held value was taken from (`reference` or the
+    file's own equilibrium), None when every value came from the overrides and the file."""
     topo = system.topology
     if not overrides:
-        return topo
+        return topo, None
+    used_reference = False
     items = classify_overrides(topo, overrides)
     for o in items:
         if o.kind == "bar_length":
@@ -98,6 +109,7 @@ def effective_topology(
                 and (cab.length_m is None or system.topology.cable(c).law != "length")
             ):
                 cab = cab.with_value("length", ref.cables[c].length_m)
+                used_reference = True
             if law == "spring":
                 if cab.stiffness_n_per_m is None:
                     raise SolverInputError(f"--set {c}.law=spring needs {c}.stiffness")
@@ -108,10 +120,12 @@ def effective_topology(
                     cab = cab.with_value(
                         "rest_length", st.length_m - st.tension_n / cab.stiffness_n_per_m
                     )
+                    used_reference = True
             if law == "tension" and cab.tension_n is None:
                 if ref is None:
                     ref = reference or default_equilibrium(system)
                 cab = cab.with_value("tension", max(ref.cables[c].tension_n, 0.0))
+                used_reference = True
             cables[c] = cab
     for o in items:  # a value the cable's law does not read would be silently ignored
         if o.kind == "cable":
@@ -120,7 +134,10 @@ def effective_topology(
             )
             if problem:
                 raise SolverInputError(f"--set {o.key}: {problem}")
-    return dataclasses.replace(topo, cables=tuple(cables[c.name] for c in topo.cables))
+    return (
+        dataclasses.replace(topo, cables=tuple(cables[c.name] for c in topo.cables)),
+        ref if used_reference else None,
+    )
 
 
 def actuated(system: System, choice: str = "file") -> System:
@@ -165,10 +182,17 @@ def solve(
             fast = _fast_inputs(system, {k: v for k, v in overrides.items() if k not in fric})
         elif fric:
             fast = system.base_inputs.copy()
+    switched = None
+    if fast is False and topology is None and not fric:
+        switched = _switched_inputs(
+            system, overrides, guess if isinstance(guess, S.EquilibriumResult) else None
+        )
     if fast is not None and fast is not False and fric:
         topo, p = system.friction_topology(fric, effective_topology), fast
     elif fast is not None and fast is not False:
         topo, p = system.topology, fast
+    elif switched is not None:
+        topo, p = switched
     else:
         ref = guess if isinstance(guess, S.EquilibriumResult) else None
         topo = topology or effective_topology(system, overrides, ref)
@@ -352,6 +376,56 @@ def _fast_inputs(
             return False
         p[idx] = checked_value(key, value, key.rpartition(".")[2])
     return p
+
+
+SWITCHED_MEMO_SIZE = 64  # law-switch patterns remembered per System
+
+
+def _switched_inputs(
+    system: System,
+    overrides: Mapping[str, object],
+    reference: S.EquilibriumResult | None,
+) -> tuple[Topology, np.ndarray] | None:
+    """(topology, p) for overrides that switch cable laws and set cable values (a servo
+    loop's `a1.law=length, a1.length=...` at every step), None for any other kind.
+
+    The topology depends only on the laws, on which values are given (not on the values)
+    and on the posture the other held values come from (the same result object): it is
+    built once per such pattern and remembered; each call then writes its values into a
+    copy of that topology's p, checked as effective_topology checks them.
+    """
+    laws, values = [], []
+    for key, value in overrides.items():
+        if key.endswith(".law"):
+            laws.append((key, str(value)))
+        else:
+            values.append(key)
+    if not laws:
+        return None
+    memo_key = (tuple(sorted(laws)), tuple(sorted(values)))
+    memo = system.switched_topologies
+    hit = memo.get(memo_key)
+    if hit is not None and (
+        hit[2] is None
+        or hit[2] is reference
+        or (reference is None and hit[2] is system.default_result)
+    ):
+        topo, base, _ = hit
+        p = base.copy()
+        index = system.input_index
+        for key in values:
+            p[index[key]] = checked_value(key, overrides[key], key.rpartition(".")[2])
+        return topo, p
+    topo, source = _effective_topology(system, overrides, reference)
+    p = system.input_vector(topo)
+    read = {f"{c.name}.{q}" for c in topo.cables for q in LAW_FIELDS[c.law]}
+    if all(k in system.input_index and k in read for k in values):
+        if len(memo) >= SWITCHED_MEMO_SIZE:
+            memo.clear()
+        base = p.copy()
+        base.flags.writeable = False
+        memo[memo_key] = (topo, base, source)  # (source: kept alive, compared by identity)
+    return topo, p
 
 
 def _warm_start(

@@ -46,6 +46,8 @@ class System:
     _actuated: tuple[Topology, tuple[str, ...]] | None = field(default=None, init=False, repr=False)
     _friction_plans: dict = field(default_factory=dict, init=False, repr=False)
     _friction_topologies: dict = field(default_factory=dict, init=False, repr=False)
+    # equilibrium._switched_inputs: (laws switched, values given) -> (topology, its p)
+    switched_topologies: dict = field(default_factory=dict, init=False, repr=False)
 
     # -- indices, computed once ------------------------------------------------
     @functools.cached_property
