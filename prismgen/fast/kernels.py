@@ -32,6 +32,7 @@ import importlib.util
 import inspect
 import logging
 import os
+import struct
 import sys
 import threading
 import types
@@ -42,7 +43,7 @@ import numpy as np
 from prismgen import paths
 from prismgen.errors import PrismgenError
 from prismgen.model.quantities import CABLE_QUANTITIES, LAW_TABLE, LAWS
-from prismgen.safeio import atomic_write_text
+from prismgen.safeio import atomic_write_bytes, atomic_write_text
 from prismgen.statics.newton import ARMIJO, MAX_STEP
 from prismgen.statics.solver import LENGTH_ROW_SCALE
 from prismgen.symbolic.spec import SELECTED, layout_of
@@ -123,6 +124,244 @@ def _array_filler(fn: ast.FunctionDef, new_name: str) -> str:
     if len(lines) == 1 + len(fn.args.args):
         lines.append("    pass")
     return "\n".join(lines) + "\n"
+
+
+# The kinematics (straight-line code of thousands of lines) are not numba functions: numba's
+# typing and lowering cost about a millisecond per operation (20 s for P = 8, L = 3), and
+# an njit callee is linked into every function that calls it, where LLVM optimizes and
+# emits it again at every level of calls. They are translated to LLVM IR here (the
+# generated code is arithmetic, math.sin and math.cos only), compiled once by llvmlite
+# (numba's own LLVM) into an object file cached beside the kernel file, and called by
+# symbol from the kernels (numba.types.ExternalFunction). A function the translator does not
+# know falls back to a numba cfunc called the same way. `_data` is an array's data pointer
+# (C-contiguous arrays only).
+_POINTER_SOURCE = """
+_KINEMATICS_SIG = numba.types.void(
+    numba.types.CPointer(numba.types.float64), numba.types.CPointer(numba.types.float64)
+)
+
+
+@intrinsic
+def _data(typingctx, arr):
+    if not (isinstance(arr, numba.types.Array) and arr.layout == "C"):
+        return None
+
+    def codegen(context, builder, signature, args):
+        return context.make_array(arr)(context, builder, args[0]).data
+
+    return numba.types.CPointer(arr.dtype)(arr), codegen
+"""
+NATIVE_MARK = "# kinematics: native (prismgen.fast.kernels.native_ir)\n"
+NATIVE_OPT = 1  # LLVM level of the kinematics: as fast as 3 on them, a third of the compile
+
+
+def _symbol(stem: str, new_name: str) -> str:
+    return f"prismgen_{stem}_{new_name}"
+
+
+def _external_kinematics(new_name: str, symbol: str) -> str:
+    """The kernel file's `new_name(q, out)`: a call of the native kinematics `symbol`."""
+    return (
+        f"\n\n_{new_name}_x = numba.types.ExternalFunction({symbol!r}, _KINEMATICS_SIG)\n"
+        f"\n\n@_jit\ndef {new_name}(q, out):\n    _{new_name}_x(_data(q), _data(out))\n"
+    )
+
+
+def _cfunc_kinematics(fn: ast.FunctionDef, new_name: str, symbol: str) -> str:
+    """The fallback: the generated code as a numba cfunc on pointers (compiled when the
+    kernel file is imported), registered as `symbol` and called like the native code."""
+    return (
+        '\n\n@numba.cfunc(_KINEMATICS_SIG, cache=True, error_model="numpy")\n'
+        + _array_filler(fn, f"_{new_name}_c")
+        + f"\n\nadd_symbol({symbol!r}, _{new_name}_c.address)\n"
+        + _external_kinematics(new_name, symbol)
+    )
+
+
+def _double(value: float) -> str:
+    """An LLVM double constant, exactly (its bits in hexadecimal)."""
+    bits = struct.unpack("<Q", struct.pack("<d", float(value)))[0]
+    return f"0x{bits:016X}"
+
+
+class _Unsupported(Exception):
+    pass
+
+
+class _IRWriter:
+    """One generated kinematics function as LLVM IR, operation by operation in Python's
+    order, with numba's meanings: numbers are doubles (the generated integers are small),
+    x ** k for an integer constant k is numba's unrolled squaring (1 / that when k < 0),
+    math.sin and math.cos the llvm.sin and llvm.cos intrinsics numba calls; no fast-math,
+    so LLVM keeps every rounding."""
+
+    OPS = {ast.Add: "fadd", ast.Sub: "fsub", ast.Mult: "fmul", ast.Div: "fdiv"}
+    CALLS = ("sin", "cos")
+
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+        self.count = 0
+
+    def _new(self, text: str) -> str:
+        self.count += 1
+        name = f"%t{self.count}"
+        self.lines.append(f"  {name} = {text}")
+        return name
+
+    def _mul(self, a: str, b: str) -> str:
+        return self._new(f"fmul double {a}, {b}")
+
+    def _int_constant(self, node: ast.expr) -> int | None:
+        sign = 1
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            sign, node = -1, node.operand
+        if isinstance(node, ast.Constant) and type(node.value) is int:
+            return sign * node.value
+        return None
+
+    def expr(self, node: ast.expr, env: dict[str, str]) -> str:
+        if isinstance(node, ast.Constant) and type(node.value) in (int, float):
+            return _double(node.value)
+        if isinstance(node, ast.Name) and node.id in env:
+            return env[node.id]
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            if isinstance(node.operand, ast.Constant) and type(node.operand.value) in (int, float):
+                return _double(-node.operand.value)
+            return self._new(f"fneg double {self.expr(node.operand, env)}")
+        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow):
+            k = self._int_constant(node.right)
+            if k is None or abs(k) > 64:
+                raise _Unsupported(ast.unparse(node))
+            val, res, invert, k = self.expr(node.left, env), None, k < 0, abs(k)
+            while k:  # numba.cpython.numbers.static_power_impl
+                if k & 1:
+                    res = val if res is None else self._mul(res, val)
+                k >>= 1
+                if k:
+                    val = self._mul(val, val)
+            res = _double(1.0) if res is None else res
+            return self._new(f"fdiv double {_double(1.0)}, {res}") if invert else res
+        if isinstance(node, ast.BinOp) and type(node.op) in self.OPS:
+            a = self.expr(node.left, env)
+            b = self.expr(node.right, env)
+            return self._new(f"{self.OPS[type(node.op)]} double {a}, {b}")
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Attribute)
+            and isinstance(node.func.value, ast.Name)
+            and node.func.value.id == "math"
+            and node.func.attr in self.CALLS
+            and len(node.args) == 1
+            and not node.keywords
+        ):
+            a = self.expr(node.args[0], env)
+            return self._new(f"call double @llvm.{node.func.attr}.f64(double {a})")
+        raise _Unsupported(ast.unparse(node))
+
+    def function(self, fn: ast.FunctionDef, symbol: str) -> str:
+        body = fn.body
+        if len(body) == 1 and isinstance(body[0], ast.Try):
+            body = body[0].body
+        *assigns, ret = body
+        if not (isinstance(ret, ast.Return) and isinstance(ret.value, ast.List)):
+            raise _Unsupported(f"{fn.name}: no list returned")
+        env: dict[str, str] = {}
+        for i, a in enumerate(fn.args.args):
+            self.lines.append(f"  %pq{i} = getelementptr inbounds double, ptr %q, i64 {i}")
+            self.lines.append(f"  %q{i} = load double, ptr %pq{i}")
+            env[a.arg] = f"%q{i}"
+        for stmt in assigns:
+            if not (
+                isinstance(stmt, ast.Assign)
+                and len(stmt.targets) == 1
+                and isinstance(stmt.targets[0], ast.Name)
+            ):
+                raise _Unsupported(ast.unparse(stmt))
+            env[stmt.targets[0].id] = self.expr(stmt.value, env)
+        for i, elt in enumerate(ret.value.elts):
+            value = self.expr(elt, env)
+            self.lines.append(f"  %po{i} = getelementptr inbounds double, ptr %out, i64 {i}")
+            self.lines.append(f"  store double {value}, ptr %po{i}")
+        text = "\n".join(self.lines)
+        self.lines = []
+        return f"define void @{symbol}(ptr %q, ptr %out) {{\nentry:\n{text}\n  ret void\n}}\n"
+
+
+def native_ir(defs: dict[str, ast.FunctionDef], stem: str) -> str | None:
+    """The LLVM IR module of the kinematics (symbols named after the kernel file), or None
+    when the generated code holds something the translator does not know."""
+    writer = _IRWriter()
+    parts = [f"declare double @llvm.{f}.f64(double)\n" for f in _IRWriter.CALLS]
+    try:
+        for gen_name, new_name in KINEMATICS:
+            parts.append(writer.function(defs[gen_name], _symbol(stem, new_name)))
+    except _Unsupported as exc:
+        log.info("kinematics of %s compiled by numba (not translated: %s)", stem, exc)
+        return None
+    return "\n".join(parts)
+
+
+@functools.cache
+def _target_machine():  # noqa: ANN202
+    import llvmlite
+    import llvmlite.binding as llvm
+
+    llvm.initialize_native_target()
+    llvm.initialize_native_asmprinter()
+    cpu, features = llvm.get_host_cpu_name(), llvm.get_host_cpu_features().flatten()
+    tm = llvm.Target.from_default_triple().create_target_machine(
+        cpu=cpu, features=features, opt=NATIVE_OPT, reloc="pic", codemodel="default"
+    )
+    key = hashlib.sha256(f"{llvmlite.__version__} {tm.triple} {cpu} {features}".encode())
+    return tm, key.hexdigest()[:12]
+
+
+def native_object(ir: str) -> bytes:
+    """The kinematics' IR compiled to an object file for this machine's CPU."""
+    import llvmlite.binding as llvm
+
+    tm, _key = _target_machine()
+    module = llvm.parse_assembly(ir)
+    module.triple = tm.triple
+    module.data_layout = str(tm.target_data)
+    module.verify()
+    builder = llvm.create_pass_builder(tm, llvm.create_pipeline_tuning_options(NATIVE_OPT))
+    builder.getModulePassManager().run(module, builder)
+    return tm.emit_object(module)
+
+
+_ENGINES: dict[str, object] = {}  # the loaded kinematics (their machine code lives there)
+
+
+def _load_native(mod: types.ModuleType, path: Path) -> bool:
+    """Build (once per machine) and load the kernel file's native kinematics, their symbols
+    registered for the kernels; False when they are not translatable (numba compiles them)."""
+    import llvmlite.binding as llvm
+
+    stem = path.stem
+    if stem in _ENGINES:
+        return True
+    tm, cpu_key = _target_machine()
+    obj_path = path.with_name(f"{stem}.{cpu_key}.o")
+    if obj_path.exists():
+        data = obj_path.read_bytes()
+    else:
+        ir = native_ir(_function_defs(Path(mod.__file__).read_text()), stem)
+        if ir is None:
+            return False
+        data = native_object(ir)
+        atomic_write_bytes(obj_path, data, what="kinematics object")
+    engine = llvm.create_mcjit_compiler(llvm.parse_assembly(""), tm)
+    engine.add_object_file(llvm.ObjectFileRef.from_data(data))
+    engine.finalize_object()
+    for _gen, new_name in KINEMATICS:
+        symbol = _symbol(stem, new_name)
+        address = engine.get_function_address(symbol)
+        if not address:
+            raise PrismgenError(f"{obj_path} lacks {symbol}: delete it to rebuild it")
+        llvm.add_symbol(symbol, address)
+    _ENGINES[stem] = engine
+    return True
 
 
 def _int_array(values) -> str:  # noqa: ANN001
@@ -225,26 +464,37 @@ def law_source() -> str:
     out.append("\n".join(residual) + "\n")
     body = [
         "@_jit",
-        "def _cable_law(p, c, t, L, jp, row, inputs):",
-        '    """Cable c\'s law row at tension t and length L: (r, dr/dt, dr/dL); with inputs',
-        "    its columns of d r / d p go to jp[row] (selectors: each law's residual; values:",
-        '    the weighted partials)."""',
+        "def _cable_law(p, c, t, L):",
+        '    """Cable c\'s law row at tension t and length L: (r, dr/dt, dr/dL)."""',
     ]
     body += [f"    v{j} = p[VAL[c, {j}]]" for j in range(nv)]
     body += ["    r = 0.0", "    dt = 0.0", "    dl = 0.0"]
     for k in range(len(LAWS)):
         body += [
             f"    w = p[SEL[c, {k}]]",
-            f"    rk = _LAW{k}_R(t, L, {vals})",
             f"    pt, pl, pv = _LAW{k}_P(t, L, {vals})",
-            "    r += w * rk",
+            f"    r += w * _LAW{k}_R(t, L, {vals})",
             "    dt += w * pt",
             "    dl += w * pl",
-            "    if inputs:",
-            f"        jp[row, SEL[c, {k}]] = rk",
         ]
-        body += [f"        jp[row, VAL[c, {j}]] += w * pv[{j}]" for j in range(nv)]
     body.append("    return r, dt, dl")
+    # its own function (no flag): a constant flag would compile the laws twice
+    body += [
+        "",
+        "",
+        "@_jit",
+        "def _cable_law_inputs(p, c, t, L, jp, row):",
+        '    """Cable c\'s columns of d r / d p at tension t and length L into jp[row]',
+        '    (selectors: each law\'s residual; values: the weighted partials)."""',
+    ]
+    body += [f"    v{j} = p[VAL[c, {j}]]" for j in range(nv)]
+    for k in range(len(LAWS)):
+        body += [
+            f"    w = p[SEL[c, {k}]]",
+            f"    jp[row, SEL[c, {k}]] = _LAW{k}_R(t, L, {vals})",
+            f"    pt, pl, pv = _LAW{k}_P(t, L, {vals})",
+        ]
+        body += [f"    jp[row, VAL[c, {j}]] += w * pv[{j}]" for j in range(nv)]
     return "\n\n".join(out) + "\n\n" + "\n".join(body) + "\n"
 
 
@@ -276,25 +526,29 @@ def kernel_source(mod: types.ModuleType, compiled: bool = True) -> str:
         raise PrismgenError(f"{mod.__file__} lacks {', '.join(missing)}: regenerate it")
     if compiled:
         header = (
-            "import math\n\nimport numba\nimport numpy as np\n\n"
-            '_jit = numba.njit(cache=True, error_model="numpy")\n'
-            '_pjit = numba.njit(cache=True, error_model="numpy", parallel=True)\n'
-            "prange = numba.prange\n"
+            "import math\n\nimport numba\nimport numpy as np\n"
+            "from llvmlite.binding import add_symbol\n"
+            "from numba.extending import intrinsic\n\n"
+            '_jit = numba.njit(cache=True, error_model="numpy", nogil=True)\n' + _POINTER_SOURCE
         )
     else:
-        header = (
-            "import math\n\nimport numpy as np\n\n\ndef _jit(f):\n    return f\n\n\n"
-            "_pjit = _jit\nprange = range\n"
-        )
+        header = "import math\n\nimport numpy as np\n\n\ndef _jit(f):\n    return f\n"
+    stem = kernel_path(mod).stem
+    native = compiled and native_ir(defs, stem) is not None
     parts = [
         f"# Compiled kernels by prismgen.fast.kernels for {Path(mod.__file__).name}\n"
         f"# BODY_SHA256 = {getattr(mod, 'BODY_SHA256', '?')}\n"
-        f"# BACKEND_SHA256 = {_backend_sha256()}\n",
+        f"# BACKEND_SHA256 = {_backend_sha256()}\n" + (NATIVE_MARK if native else ""),
         header,
         _tables(mod),
     ]
     for gen_name, new_name in KINEMATICS:
-        parts.append("\n\n@_jit\n" + _array_filler(defs[gen_name], new_name))
+        if native:
+            parts.append(_external_kinematics(new_name, _symbol(stem, new_name)))
+        elif compiled:
+            parts.append(_cfunc_kinematics(defs[gen_name], new_name, _symbol(stem, new_name)))
+        else:
+            parts.append("\n\n@_jit\n" + _array_filler(defs[gen_name], new_name))
     parts.append("\n\n" + law_source())
     parts.append(_template_body())
     return "\n".join(parts)
@@ -328,14 +582,79 @@ def kernels(mod: types.ModuleType) -> types.ModuleType:
             path.parent.mkdir(parents=True, exist_ok=True)
             # atomic: processes sharing the cache never see half a file
             atomic_write_text(path, kernel_source(mod), what="kernel file")
+        if NATIVE_MARK in path.read_text():
+            _load_native(mod, path)  # before the kernels that call them are compiled or loaded
         name = f"prismgen_kernels_{path.stem}"
         spec = importlib.util.spec_from_file_location(name, path)
         assert spec and spec.loader
         kmod = importlib.util.module_from_spec(spec)
         sys.modules[name] = kmod  # numba's cache locates functions through their module
         spec.loader.exec_module(kmod)
+        for fn, row_args in ROW_KERNELS.items():
+            setattr(kmod, fn, _by_rows(getattr(kmod, fn), row_args))
         _KERNELS[key] = kmod
         return kmod
+
+
+# The batched kernels and how many of their leading arguments are indexed by row. They are
+# serial numba functions that release the GIL; kernels() wraps each so that a batch of
+# PARALLEL_MIN_ROWS or more is split into contiguous row ranges run on a pool of
+# $NUMBA_NUM_THREADS threads (default: one per CPU), the results put back in row order.
+# numba's parallel=True (parfor) did the same with prange but cost more compile time than
+# all the rest of the kernels.
+ROW_KERNELS = {
+    "residual_batch": 2,
+    "jacobians_batch": 2,
+    "cable_lengths_batch": 1,
+    "newton_batch": 2,
+    "anchor_data": 2,
+}
+PARALLEL_MIN_ROWS = 64
+_POOL: list = []
+
+
+def row_threads() -> int:
+    """Threads the batched kernels use: $NUMBA_NUM_THREADS, else one per CPU."""
+    import numba
+
+    return max(1, int(numba.config.NUMBA_NUM_THREADS))
+
+
+def _pool():  # noqa: ANN202
+    from concurrent.futures import ThreadPoolExecutor
+
+    with _LOCK:
+        if not _POOL:
+            _POOL.append(
+                ThreadPoolExecutor(max_workers=row_threads(), thread_name_prefix="prismgen-kernel")
+            )
+        return _POOL[0]
+
+
+def _by_rows(kernel, row_args: int):  # noqa: ANN001, ANN202
+    """`kernel` run on row ranges in parallel (see ROW_KERNELS); the numba function itself
+    is the wrapper's `rows`."""
+
+    @functools.wraps(kernel, updated=())
+    def run(*args):  # noqa: ANN002, ANN202
+        rows = args[0].shape[0]
+        threads = row_threads()
+        if threads == 1 or rows < PARALLEL_MIN_ROWS:
+            return kernel(*args)
+        n = min(4 * threads, rows // (PARALLEL_MIN_ROWS // 2))
+        bounds = [rows * i // n for i in range(n + 1)]
+        rest = args[row_args:]
+        parts = [
+            _pool().submit(kernel, *(a[lo:hi] for a in args[:row_args]), *rest)
+            for lo, hi in zip(bounds[:-1], bounds[1:])
+        ]
+        parts = [f.result() for f in parts]
+        if isinstance(parts[0], tuple):
+            return tuple(np.concatenate(z) for z in zip(*parts))
+        return np.concatenate(parts)
+
+    run.rows = kernel
+    return run
 
 
 # ------------------------------------------------------------------------------ the view
@@ -403,12 +722,16 @@ def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
     nx, ni = mod.NX, mod.NI
     modes = {False: 0, None: 0, True: 1, "cables": 2}
 
+    # the kernels get C-contiguous writable float arrays: a read-only one (np.broadcast_to's
+    # view) would compile every kernel it reaches a second time
     def as_x(x):  # noqa: ANN001, ANN202
-        return np.ascontiguousarray(x, dtype=float)
+        return np.require(x, float, "CW")
 
     def batch_args(x, p):  # noqa: ANN001, ANN202
-        x = np.ascontiguousarray(np.atleast_2d(np.asarray(x, dtype=float)))
-        p = np.ascontiguousarray(np.broadcast_to(np.asarray(p, dtype=float), x.shape[:1] + (ni,)))
+        x = np.require(np.atleast_2d(np.asarray(x, dtype=float)), float, "CW")
+        p = np.require(
+            np.broadcast_to(np.asarray(p, dtype=float), x.shape[:1] + (ni,)), float, "CW"
+        )
         return x, p
 
     def residual(x, p):  # noqa: ANN001, ANN202
@@ -445,9 +768,7 @@ def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
     def cable_lengths_batch(q):  # noqa: ANN001, ANN202
         if not compiled_for(np.shape(q)[0] if np.ndim(q) == 2 else 1):
             return mod.cable_lengths_batch(q)
-        return get_kernels().cable_lengths_batch(
-            np.ascontiguousarray(np.atleast_2d(q), dtype=float)
-        )
+        return get_kernels().cable_lengths_batch(np.require(np.atleast_2d(q), float, "CW"))
 
     def newton_batch(x, p, tol: float, max_iter: int, rate: float, anchors=None):  # noqa: ANN001, ANN202
         """Newton on every row of x (B, NX) at inputs p (B, NI), as

@@ -21,12 +21,9 @@ import math
 import numpy as np
 
 
-def _jit(f):  # numba.njit(cache=True, error_model="numpy") in a kernel file
+def _jit(f):  # numba.njit(cache=True, error_model="numpy", nogil=True) in a kernel file
     return f
 
-
-_pjit = _jit  # numba.njit(..., parallel=True)
-prange = range  # numba.prange
 
 NQ = NB = NC = NP = NX = NI = N_N = N_J = NV = NSEG = NSC = NH = NM = MAXM = G0 = NL = 0
 HELD_LAW = 0  # the length law's selector column
@@ -56,8 +53,12 @@ def _cable_law_residual(p, c, t, L):  # prismgen.fast.kernels.law_source: sum_k 
     return 0.0
 
 
-def _cable_law(p, c, t, L, jp, row, inputs):  # (r, dr/dt, dr/dL); d r / d p into jp[row]
+def _cable_law(p, c, t, L):  # (r, dr/dt, dr/dL)
     return 0.0, 0.0, 0.0
+
+
+def _cable_law_inputs(p, c, t, L, jp, row):  # cable c's columns of d r / d p into jp[row]
+    pass
 
 
 # ---- end of placeholders ----
@@ -181,7 +182,7 @@ def _jacobian_from(x, p, v, r, jx, coef, length, j3, gl, gs, grad):
         jx[H_A[h], H_B[h]] += coef[H_ROW[h]] * v[H_SRC[h]]
     for c in range(NC):
         row = t0 + c
-        _r, slope_t, slope = _cable_law(p, c, x[row], length[c], jx, row, False)
+        _r, slope_t, slope = _cable_law(p, c, x[row], length[c])
         for q in range(NQ):
             jx[q, row] = gl[c, q]
             jx[row, q] = slope * gl[c, q]
@@ -215,7 +216,7 @@ def _inputs_from(x, p, length, j3, jp, cables_only):
     t0 = NQ + NB
     for c in range(NC):  # selector columns: each law's residual; values: weighted partials
         row = t0 + c
-        _cable_law(p, c, x[row], length[c], jp, row, True)
+        _cable_law_inputs(p, c, x[row], length[c], jp, row)
 
 
 # --------------------------------------------------------------------------- one configuration
@@ -251,37 +252,45 @@ def residual_and_jacobians(x, p, inputs):
 
 
 @_jit
-def cable_lengths(q):
-    v = np.empty(NP * 3)
+def _cable_lengths_into(q, v, length):
     positions(q, v)
-    length = np.zeros(NC)
+    for c in range(NC):
+        length[c] = 0.0
     for s in range(NSC):
         length[SEG_CABLE[s]] += _segment(v, s)[5]
+
+
+@_jit
+def cable_lengths(q):
+    length = np.empty(NC)
+    _cable_lengths_into(q, np.empty(NP * 3), length)
     return length
 
 
 # --------------------------------------------------------------------------- batches
-@_pjit
+@_jit
 def residual_batch(X, P):
     B = X.shape[0]
     R = np.empty((B, NX))
-    for b in prange(B):
+    for b in range(B):
         v = np.empty(N_N + N_J)
         values_nj(X[b], v)
         _residual_from(X[b], P[b], v, R[b], np.empty(NP * 3), np.empty(NC))
     return R
 
 
-@_pjit
+@_jit
 def jacobians_batch(X, P, inputs):
     """d r / d x (inputs 0) or d r / d p (inputs 1) for each configuration."""
     B = X.shape[0]
     out = np.empty((B, NX, NI if inputs else NX))
-    for b in prange(B):
+    for b in range(B):
         v = np.empty(NV)
         values_full(X[b], v)
         r = np.empty(NX)
-        jx = np.empty((NX, NX))
+        # written in place: an array assignment out[b] = jx would compile numba's shape
+        # checks and their error messages (seconds)
+        jx = np.empty((NX, NX)) if inputs else out[b]
         length = np.empty(NC)
         j3 = np.empty((NP * 3, NQ))
         _jacobian_from(
@@ -298,18 +307,16 @@ def jacobians_batch(X, P, inputs):
             np.empty(MAXM),
         )
         if inputs:
-            _inputs_from(X[b], P[b], length, j3, out[b], False)
-        else:
-            out[b] = jx
+            _inputs_from(X[b], P[b], length, j3, out[b], inputs == 2)
     return out
 
 
-@_pjit
+@_jit
 def cable_lengths_batch(Q):
     B = Q.shape[0]
     out = np.empty((B, NC))
-    for b in prange(B):
-        out[b] = cable_lengths(Q[b])
+    for b in range(B):
+        _cable_lengths_into(Q[b], np.empty(NP * 3), out[b])
     return out
 
 
@@ -510,7 +517,7 @@ def newton1(x, p, tol, max_iter, rate, lu, piv, have_lu, x_alt, work):
 BLOCK = 32  # configurations per block of newton_batch (work arrays are per block)
 
 
-@_pjit
+@_jit
 def newton_batch(X, P, tol, max_iter, rate, a_lu, a_piv, a_x, a_p, a_tan, cols, inv_span):
     """newton1 on every row of X (in place). With anchors (a_x.shape[0] > 0: equilibria
     a_x at inputs a_p, their factorized Jacobians a_lu, a_piv and tangents a_tan =
@@ -524,7 +531,7 @@ def newton_batch(X, P, tol, max_iter, rate, a_lu, a_piv, a_x, a_p, a_tan, cols, 
     seeded = n_anchor > 0
     norms = np.empty(B)
     n_blocks = (B + BLOCK - 1) // BLOCK
-    for blk in prange(n_blocks):
+    for blk in range(n_blocks):
         work = _workspace(X.shape[1])
         lu = np.empty((NX, NX))
         piv = np.empty(NX, np.intp)
@@ -554,7 +561,7 @@ def newton_batch(X, P, tol, max_iter, rate, a_lu, a_piv, a_x, a_p, a_tan, cols, 
     return norms
 
 
-@_pjit
+@_jit
 def anchor_data(XA, PA, cols):
     """For equilibria XA at inputs PA: factorized Jacobians (lu, piv), whether each is
     regular, and tangents dx/dp[:, cols] = -J^-1 dr/dp[:, cols]."""
@@ -564,8 +571,9 @@ def anchor_data(XA, PA, cols):
     a_piv = np.empty((M, NX), np.intp)
     a_tan = np.empty((M, NX, nv))
     ok = np.empty(M, np.bool_)
-    for a in prange(M):
-        r, jx, jp = residual_and_jacobians(XA[a], PA[a], 1)
+    for a in range(M):
+        # np.intp(1), not 1: a constant would compile residual_and_jacobians a second time
+        r, jx, jp = residual_and_jacobians(XA[a], PA[a], np.intp(1))
         for i in range(NX):
             for j in range(NX):
                 a_lu[a, i, j] = jx[i, j]
