@@ -250,7 +250,7 @@ def compile_child(case: str, out: str) -> int:
     robot = Robot(topo, ref, backend="numpy", actuation="tension")
     x, p = robot.initial_x(), robot.input_vector()
     xb, pb = np.tile(x, (4, 1)), np.tile(p, (4, 1))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     view = fast.accelerate(ref)  # every function compiled
     view.residual(x, p)
     view.residual_and_jacobians(x, p, True)
@@ -260,8 +260,8 @@ def compile_child(case: str, out: str) -> int:
     view.cable_lengths_batch(xb[:, : ref.NQ])
     view.newton_batch(xb, pb, 1e-8, 30, CHORD_RATE, None)
     view.get_kernels().anchor_data(xb, pb, np.array([0], dtype=np.intp))
-    seconds = time.perf_counter() - t0
-    Path(out).write_text(json.dumps({"seconds": seconds, "NX": ref.NX}) + "\n")
+    seconds, cpu = time.perf_counter() - t0, time.process_time() - c0
+    Path(out).write_text(json.dumps({"seconds": seconds, "cpu_s": cpu, "NX": ref.NX}) + "\n")
     return 0
 
 
@@ -284,6 +284,7 @@ def compile_times(cases: list[str]) -> dict[str, dict]:
                     raise RuntimeError(f"compiling {case} failed:\n{proc.stderr[-4000:]}")
                 runs.append(json.loads(path.read_text()))
             out[case] = {"compile_s": runs[0]["seconds"], "load_s": runs[1]["seconds"]}
+            out[case]["compile_cpu_s"] = runs[0]["cpu_s"]  # CPU time: less sensitive to load
             out[case]["NX"] = runs[0]["NX"]
     return out
 
@@ -364,11 +365,12 @@ def main(argv: list[str] | None = None) -> int:
         print("compiling the kernels from an empty cache (fresh process), then loading them:")
         for case, c in compile_fig.items():
             print(
-                f"  {COMPILE_CASES[case]} (NX = {c['NX']}): compile {c['compile_s']:.1f} s, "
-                f"load from the cache {c['load_s']:.2f} s"
+                f"  {COMPILE_CASES[case]} (NX = {c['NX']}): compile {c['compile_s']:.1f} s "
+                f"({c['compile_cpu_s']:.1f} s CPU), load from the cache {c['load_s']:.2f} s"
             )
             result[f"compile_s_{case}"] = c["compile_s"]
             result[f"cache_load_s_{case}"] = c["load_s"]
+            result[f"compile_cpu_s_{case}"] = c["compile_cpu_s"]
     why = "not measured (--no-compile)" if args.no_compile else "not measured (--quick)"
     for case, label in COMPILE_CASES.items():
         c = compile_fig.get(case)

@@ -105,8 +105,9 @@ def test_docs_give_the_threshold():
 @pytest.mark.slow
 @needs_numba
 def test_what_fills_the_cache(tmp_path, monkeypatch):
-    """Compiles for real: a solve_batch compiles newton_batch, not what "auto" looks for; a
-    solve with "numba" compiles the single-configuration kernels, then "auto" is "numba"."""
+    """Compiles for real: a solve_batch compiles newton_batch (BATCH_KERNELS), from then on
+    "auto" Robots batch on the kernels; a solve with "numba" compiles the
+    single-configuration kernels, then "auto" is "numba"."""
     monkeypatch.setenv("PRISMGEN_CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.setenv(fast.BACKEND_ENV, "auto")
     loaded = Robot.load("snelson_p3")
@@ -114,10 +115,14 @@ def test_what_fills_the_cache(tmp_path, monkeypatch):
     base = loaded.solve(stability=False)
     compiled = Robot(loaded.topology, ref, backend="numba")
     assert compiled.solve_batch(_sweep(compiled, base, 64), base.x)[1].all()
-    assert fast.compiled_before(ref, ("newton_batch",))
-    assert not fast.compiled_before(ref, fast.BATCH_KERNELS)  # residual_batch not compiled
+    assert fast.compiled_before(ref, fast.BATCH_KERNELS)
+    assert not fast.compiled_before(ref, ("residual_batch",))  # solve_batch does not use it
     assert not fast.compiled_before(ref)  # residual not compiled
-    assert fast.backend_name(Robot.load("snelson_p3").module) == "numba-batch"
+    later = Robot.load("snelson_p3")
+    assert fast.backend_name(later.module) == "numba-batch"
+    assert later.module.compiled_for(1)  # auto remembers: batches use the kernels
+    assert later.module.residual is ref.residual  # single configurations stay NumPy's
+    assert later.solve_batch(_sweep(later, base, 4), base.x)[1].all()
     assert compiled.solve(stability=False).converged
     assert fast.compiled_before(ref)
     assert fast.backend_name(Robot.load("snelson_p3").module) == "numba"

@@ -239,3 +239,48 @@ def test_kernel_files_live_in_the_cache():
 
 def test_step_cap_is_the_scalar_solvers():
     assert fast.MAX_STEP == newton.MAX_STEP == solver.SolverOptions().max_step
+
+
+@needs_numba
+def test_native_kinematics_match_the_generated_code(tmp_path, monkeypatch):
+    """The kinematics compiled from LLVM IR (kernels.native_ir) against the generated Python
+    functions they are translated from (Python's float arithmetic and libm's sin, cos)."""
+    import ast
+    import math
+    from pathlib import Path
+
+    monkeypatch.setenv("PRISMGEN_CACHE_DIR", str(tmp_path))
+    ref = fast.reference(Robot.load("paper_triangular_2stage").module)
+    kmod = fast.kernels(ref)
+    assert fast.NATIVE_MARK in Path(kmod.__file__).read_text()
+    tree = ast.parse(Path(ref.__file__).read_text())
+    namespace = {"math": math}
+    exec(compile(tree, ref.__file__, "exec"), namespace)
+    rng = np.random.default_rng(1)
+    for gen_name, new_name in fast.KINEMATICS:
+        for _ in range(5):
+            q = rng.uniform(-1.0, 1.0, ref.NQ)
+            want = np.array(namespace[gen_name](*q), dtype=float)
+            got = np.full(want.size, np.nan)
+            getattr(kmod, new_name)(q, got)
+            close(got, want, rtol=1e-14)
+
+
+@pytest.mark.slow  # compiles the kernels of snelson_p3 (seconds)
+@needs_numba
+def test_kinematics_fall_back_to_numba(tmp_path, monkeypatch):
+    """Code the IR translator does not know is compiled by numba (a cfunc), same values."""
+    monkeypatch.setenv("PRISMGEN_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(fast, "native_ir", lambda defs, stem: None)
+    monkeypatch.setattr(fast, "_KERNELS", {})
+    robot = Robot.load("snelson_p3")
+    ref = fast.reference(robot.module)
+    res = robot.solve()
+    view = fast.accelerate(ref)
+    for x, p in zip(*_points(res.x, res.p, n=3)):
+        close(view.residual(x, p), ref.residual(x, p))
+        for a, b in zip(
+            view.residual_and_jacobians(x, p, True), ref.residual_and_jacobians(x, p, True)
+        ):
+            close(a, b)
+    assert fast.NATIVE_MARK not in fast.kernel_path(ref).read_text()

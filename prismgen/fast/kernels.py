@@ -3,18 +3,19 @@
 For a general-formulation module, `kernels(module)` writes a kernel file (the module's
 point kinematics rewritten to fill arrays, its tables, and prismgen/fast/template.py's
 assembly and Newton loops) into the cache, keyed by the module's BODY_SHA256 and this
-backend's source, and imports it; numba compiles each function on first use (seconds to
-a minute per topology) and keeps the machine code beside the file, so a topology
-compiles once per machine.
+backend's source, and imports it. The point kinematics are compiled to an object file
+beside it by llvmlite (native_ir); numba compiles each kernel on first use and keeps the
+machine code beside the file (about 10 s for the paper robot, 20-30 s for P = 8, L = 3
+on an idle 2-core machine), so a topology compiles once per machine.
 
 `select(module)` is what `Robot` calls. $PRISMGEN_BACKEND chooses:
 
 - "auto" (the default): with numba installed, every kernel when this machine's cache holds
   the module's SCALAR_KERNELS (`compiled_before`: a solve with "numba" compiles them); else
   NumPy for single configurations, and for batches the kernels when the cache holds its
-  BATCH_KERNELS (`solve_batch` alone compiles newton_batch, not residual_batch) or from the
-  view's first batch of AUTO_MIN_BATCH configurations or more on; NumPy otherwise: a
-  compilation costs 15-70 s per topology, more than a one-off solve or a small batch takes.
+  BATCH_KERNELS (newton_batch, what a `solve_batch` compiles) or from the view's first
+  batch of AUTO_MIN_BATCH configurations or more on; NumPy otherwise: a compilation costs
+  seconds to tens of seconds per topology, more than a one-off solve or a small batch takes.
   docs/fast.md says the same; tests/test_auto_backend.py checks it on an empty cache.
 - "numba": every kernel compiled (an error when numba is missing).
 - "numpy": the generated NumPy module only.
@@ -668,7 +669,9 @@ SCALAR_FUNCTIONS = (
 
 
 SCALAR_KERNELS = ("residual", "residual_and_jacobians")
-BATCH_KERNELS = ("newton_batch", "residual_batch")
+# what a solve_batch compiles (it does not call residual_batch): a large batch under "auto"
+# compiles it, and later Robots of the module use the batched kernels from then on
+BATCH_KERNELS = ("newton_batch",)
 
 
 def compiled_before(mod: types.ModuleType, functions: tuple[str, ...] = SCALAR_KERNELS) -> bool:
@@ -723,16 +726,15 @@ def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
     modes = {False: 0, None: 0, True: 1, "cables": 2}
 
     # the kernels get C-contiguous writable float arrays: a read-only one (np.broadcast_to's
-    # view) would compile every kernel it reaches a second time
+    # view) would compile every kernel it reaches a second time (np.require is ten times
+    # slower than this on a single configuration)
     def as_x(x):  # noqa: ANN001, ANN202
-        return np.require(x, float, "CW")
+        x = np.ascontiguousarray(x, dtype=float)
+        return x if x.flags.writeable else x.copy()
 
     def batch_args(x, p):  # noqa: ANN001, ANN202
-        x = np.require(np.atleast_2d(np.asarray(x, dtype=float)), float, "CW")
-        p = np.require(
-            np.broadcast_to(np.asarray(p, dtype=float), x.shape[:1] + (ni,)), float, "CW"
-        )
-        return x, p
+        x = as_x(np.atleast_2d(x))
+        return x, as_x(np.broadcast_to(np.asarray(p, dtype=float), x.shape[:1] + (ni,)))
 
     def residual(x, p):  # noqa: ANN001, ANN202
         return get_kernels().residual(as_x(x), as_x(p))
@@ -768,7 +770,7 @@ def _accelerated(mod: types.ModuleType, scalar: bool) -> types.ModuleType:
     def cable_lengths_batch(q):  # noqa: ANN001, ANN202
         if not compiled_for(np.shape(q)[0] if np.ndim(q) == 2 else 1):
             return mod.cable_lengths_batch(q)
-        return get_kernels().cable_lengths_batch(np.require(np.atleast_2d(q), float, "CW"))
+        return get_kernels().cable_lengths_batch(as_x(np.atleast_2d(q)))
 
     def newton_batch(x, p, tol: float, max_iter: int, rate: float, anchors=None):  # noqa: ANN001, ANN202
         """Newton on every row of x (B, NX) at inputs p (B, NI), as
