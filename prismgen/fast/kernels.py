@@ -5,8 +5,8 @@ point kinematics rewritten to fill arrays, its tables, and prismgen/fast/templat
 assembly and Newton loops) into the cache, keyed by the module's BODY_SHA256 and this
 backend's source, and imports it. The point kinematics are compiled to an object file
 beside it by llvmlite (native_ir); numba compiles each kernel on first use and keeps the
-machine code beside the file (about 10 s for the paper robot, 20-30 s for P = 8, L = 3
-on an idle 2-core machine), so a topology compiles once per machine.
+machine code beside the file (16-23 s for the paper robot, 30-38 s for P = 8, L = 3 on a
+busy 2-core machine; docs/fast.md), so a topology compiles once per machine.
 
 `select(module)` is what `Robot` calls. $PRISMGEN_BACKEND chooses:
 
