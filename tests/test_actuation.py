@@ -155,6 +155,11 @@ def test_one_verdict(tmp_path, capsys, sides, stages, pattern):
 
 
 # -------------------------------------------------------------------------- verdicts
+# the tests of quad3 (formfound and generated once) run in one xdist worker (--dist
+# loadgroup, pyproject.toml)
+uses_quad3 = pytest.mark.xdist_group("test_actuation-quad3")
+
+
 @pytest.fixture(scope="module")
 def quad3(tmp_path_factory) -> Path:
     """The 4x3 paper-pattern design, as `new prism` writes it."""
@@ -163,6 +168,7 @@ def quad3(tmp_path_factory) -> Path:
     return path
 
 
+@uses_quad3
 def test_unstable_is_not_ok(quad3, capsys):
     """Under the file's tension laws the 4x3 design is unstable: exit 3, one-line reason."""
     code, out, err = run(capsys, "solve", quad3, "--actuation", "tension")
@@ -185,6 +191,7 @@ def test_a_failed_solve_reads_as_a_failure(capsys):
     assert "cables:" in rest and "cables:" not in head
 
 
+@uses_quad3
 def test_ik_chooses_its_inputs_and_reaches_2cm_off_centre(quad3, capsys, tmp_path):
     out_json = tmp_path / "ik.json"
     code, out, err = run(capsys, "ik", quad3, "--target", "0.02,0,2.4148", "--json", out_json)
@@ -199,6 +206,7 @@ def test_ik_chooses_its_inputs_and_reaches_2cm_off_centre(quad3, capsys, tmp_pat
     assert abs(res["coordinates"]["plate2.x"] - 0.02) < 1e-9
 
 
+@uses_quad3
 def test_ik_that_cannot_reach_says_why(quad3, capsys):
     code, out, err = run(capsys, "ik", quad3, "--target", "0.3,0,2.4")
     assert code == 1
@@ -207,6 +215,7 @@ def test_ik_that_cannot_reach_says_why(quad3, capsys):
     assert "would push on the way" in first or "would go slack on the way" in first
 
 
+@uses_quad3
 def test_ik_refuses_inputs_tied_in_a_self_stress(quad3, capsys):
     code, out, err = run(
         capsys, "ik", quad3, "--target", "0.002,0,2.4148",

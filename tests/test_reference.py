@@ -18,6 +18,10 @@ from prismgen.reference import report as reference
 from prismgen.reference import text
 from prismgen.statics.calibration import calibrate, read_nodes_csv
 
+# the report (the whole reference case, tens of seconds) is built once: one xdist worker
+# runs this file's tests (--dist loadgroup, pyproject.toml)
+pytestmark = pytest.mark.xdist_group("test_reference-report")
+
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):

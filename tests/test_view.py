@@ -355,6 +355,11 @@ def colour_pixels(img: np.ndarray, rgb, tol: float = 12.0) -> int:
     return int((np.linalg.norm(img - np.asarray(rgb), axis=-1) <= tol).sum())
 
 
+# the browser tests share one server and one page, in this order (the last one stops the
+# server): one xdist worker runs them all (--dist loadgroup, pyproject.toml)
+in_the_browser = pytest.mark.xdist_group("test_view-browser")
+
+
 @pytest.fixture(scope="module")
 def browser_session(tmp_path_factory):
     if not os.path.exists(CHROMIUM):
@@ -414,6 +419,7 @@ def cable_colours(robot) -> dict[str, tuple[int, int, int]]:
     return {c: screen_colour(scale.colour(t)) for c, t in tensions_of(res).items()}
 
 
+@in_the_browser
 def test_browser_page_loads_locally_and_shows_the_robot(browser_session, robot):
     hosts = {
         urlparse(u).hostname or urlparse(u.removeprefix("blob:")).hostname
@@ -431,6 +437,7 @@ def test_browser_page_loads_locally_and_shows_the_robot(browser_session, robot):
     assert "converged: yes" in text and "stable: yes" in text and "certificate: passed" in text
 
 
+@in_the_browser
 def test_browser_a_slider_moved_in_the_page_re_solves(browser_session):
     page, server = browser_session["page"], browser_session["server"]
     before_text, before = status_text(page), shot(browser_session, "2-before-slider")
@@ -459,6 +466,7 @@ def test_browser_a_slider_moved_in_the_page_re_solves(browser_session):
     assert moved > 50, moved  # the robot moved on screen
 
 
+@in_the_browser
 def test_browser_an_input_without_equilibrium_keeps_the_posture(browser_session, robot):
     page, server = browser_session["page"], browser_session["server"]
     mark = len(server.lines)
@@ -477,6 +485,7 @@ def test_browser_an_input_without_equilibrium_keeps_the_posture(browser_session,
     server.wait_for(r"view: input .*converged=yes", mark + 1)
 
 
+@in_the_browser
 def test_browser_a_1_cm_plate_target_is_reached(browser_session):
     page, server = browser_session["page"], browser_session["server"]
     mark = len(server.lines)
@@ -493,6 +502,7 @@ def test_browser_a_1_cm_plate_target_is_reached(browser_session):
     shot(browser_session, "5-ik-1cm")
 
 
+@in_the_browser
 def test_browser_save_buttons_write_files_that_load_back(browser_session):
     page, server, out = browser_session["page"], browser_session["server"], browser_session["out"]
     mark = len(server.lines)
@@ -515,6 +525,7 @@ def test_browser_save_buttons_write_files_that_load_back(browser_session):
     )
 
 
+@in_the_browser
 def test_browser_ctrl_c_stops_the_server_cleanly(browser_session):
     server = browser_session["server"]
     assert server.stop() == 0
