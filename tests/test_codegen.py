@@ -52,7 +52,10 @@ def test_against_sympy(generated):
     rng = np.random.default_rng(1)
     xs = model.unknown_symbols()
     ps = model.input_symbols()
-    residual = sp.lambdify([xs, ps], model.residual_exprs(), "numpy")
+    # cse=True: sympy's own CSE (canonical order) prints the reference ~4x faster than the
+    # bare expressions; the generator's CSE (order="none", with intermediate defs) and its
+    # printer are still a different path to the same values
+    residual = sp.lambdify([xs, ps], model.residual_exprs(), "numpy", cse=True)
     positions = sp.lambdify([model.q], [list(pt.position) for pt in model.points], "numpy")
     lengths = sp.lambdify([model.q], model.cable_length_exprs(), "numpy")
     for _ in range(3):

@@ -74,10 +74,12 @@ def random_points(robot, n=6, seed=7):
 @pytest.fixture(scope="module")
 def lambdified(model):
     args = model.x_symbols + list(model.p)
+    # cse=True: sympy's own CSE (canonical order) prints these ~4x faster than the bare
+    # expressions; the generated module's CSE (order="none") and printer are a different path
     return {
-        "rows": sp.lambdify(args, model.full(model.rows), "numpy"),
-        "literal": sp.lambdify(args, model.full(model.literal_rows), "numpy"),
-        "moments": sp.lambdify(args, model.full(model.moments), "numpy"),
+        "rows": sp.lambdify(args, model.full(model.rows), "numpy", cse=True),
+        "literal": sp.lambdify(args, model.full(model.literal_rows), "numpy", cse=True),
+        "moments": sp.lambdify(args, model.full(model.moments), "numpy", cse=True),
         "nodes": sp.lambdify(model.q, [e for m in model.node_exprs for e in m], "numpy"),
     }
 
