@@ -163,6 +163,7 @@ def test_solve_batch_same_answers_on_both_backends(servo_sweep):
         np.testing.assert_allclose(one.x[: loaded.module.NQ], xc[k, : loaded.module.NQ], atol=1e-8)
 
 
+@pytest.mark.slow  # compiles the kernels (tens of seconds)
 @needs_numba
 def test_robot_solve_and_ik_agree_on_both_backends():
     loaded = Robot.load("paper_triangular_2stage")

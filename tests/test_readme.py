@@ -86,6 +86,7 @@ def test_the_readme_block_has_the_commands():
     assert len(COMMANDS) >= 12 and all(c.startswith("prismgen ") for c in COMMANDS)
 
 
+@pytest.mark.slow  # every line end to end (a sweep, form-finding, generating, a server)
 def test_every_readme_command_exits_0(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)  # an empty folder: names and `prismgen examples` only
     failures = []

@@ -62,12 +62,21 @@ def test_an_unterminated_quote_in_a_csv_is_refused(tmp_path, capsys):
     assert "q.csv:2: not valid CSV" in err and not out.exists()
 
 
-def test_new_prism_with_colliding_bars_exits_3(tmp_path, capsys):
+@pytest.mark.parametrize(
+    "stages",
+    [
+        1,
+        # form-finding two stages on a 1 mm circle takes tens of seconds: in the slow step
+        pytest.param(2, marks=pytest.mark.slow),
+    ],
+)
+def test_new_prism_with_colliding_bars_exits_3(stages, tmp_path, capsys):
     """Converged but not a posture the robot can hold (bars through each other): 3, as the
     README's exit-code table says; nothing written without --force."""
     out = tmp_path / "n.yaml"
     code = main(
-        ["new", "prism", "--sides", "3", "--stages", "2", "--radius", "0.001", "-o", str(out)]
+        ["new", "prism", "--sides", "3", "--stages", str(stages), "--radius", "0.001"]
+        + ["-o", str(out)]
     )
     err = capsys.readouterr().err
     assert code == 3, err
