@@ -156,8 +156,9 @@ def test_one_verdict(tmp_path, capsys, sides, stages, pattern):
 
 # -------------------------------------------------------------------------- verdicts
 # the tests of quad3 (formfound and generated once) run in one xdist worker (--dist
-# loadgroup, pyproject.toml)
-uses_quad3 = pytest.mark.xdist_group("test_actuation-quad3")
+# loadgroup, pyproject.toml), with tests/test_certificate.py's 4x3 paper member (the same
+# generated module, found in the session's cache by whichever runs second)
+uses_quad3 = pytest.mark.xdist_group("paper_p4_l3")
 
 
 @pytest.fixture(scope="module")

@@ -266,7 +266,16 @@ def _same(a: Certificate, b: Certificate) -> None:
     assert a.pushing == b.pushing
 
 
-@pytest.mark.parametrize("name, make", ROBOTS, ids=[n for n, _ in ROBOTS])
+# the 4x3 paper member's module (seconds to generate) is the one tests/test_actuation.py's
+# quad3 generates: one xdist worker runs both (--dist loadgroup, pyproject.toml), and the
+# second finds it in the session's cache
+SHARES_A_MODULE = {"4-3-paper": pytest.mark.xdist_group("paper_p4_l3")}
+
+
+@pytest.mark.parametrize(
+    "name, make",
+    [pytest.param(n, m, id=n, marks=SHARES_A_MODULE.get(n, ())) for n, m in ROBOTS],
+)
 def test_kernel_agrees_with_the_numpy_oracle(name, make):
     rb = make()
     res = rb.solve()
