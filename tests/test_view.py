@@ -355,9 +355,13 @@ def colour_pixels(img: np.ndarray, rgb, tol: float = 12.0) -> int:
     return int((np.linalg.norm(img - np.asarray(rgb), axis=-1) <= tol).sum())
 
 
-# the browser tests share one server and one page, in this order (the last one stops the
-# server): one xdist worker runs them all (--dist loadgroup, pyproject.toml)
-in_the_browser = pytest.mark.xdist_group("test_view-browser")
+def in_the_browser(test):
+    """A browser test: slow (a server, Chromium rendering WebGL in software on every core while
+    the page is open: a minute and a half of a worker; CI's second step runs them, with the
+    browser .ci/run installs), and in one xdist group: they share one server and one page, in
+    this order (the last one stops the server), so one worker runs them all (--dist
+    loadgroup, pyproject.toml)."""
+    return pytest.mark.slow(pytest.mark.xdist_group("test_view-browser")(test))
 
 
 @pytest.fixture(scope="module")
