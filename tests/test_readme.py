@@ -1,5 +1,6 @@
 """Every command line of the README's "What it does" block runs and exits 0, from an empty
-folder: with this checkout's code (in process), and from a wheel installed with pip."""
+folder: with this checkout's code (in process), and from a wheel installed with pip (both
+marked slow: `-m slow`, CI's second step)."""
 
 from __future__ import annotations
 

@@ -8,6 +8,7 @@ no request leaves the machine, the canvas shows the robot in its cable colours, 
 in the page re-solves it, an input with no equilibrium says so and keeps the posture, a 1 cm
 plate target is reached within 0.1 mm, Save writes files that load back and Ctrl-C exits 0.
 The screenshots are kept in a temporary folder (printed; $PRISMGEN_VIEW_SHOTS copies them).
+The browser tests are marked slow (`-m slow`, CI's second step).
 """
 
 from __future__ import annotations
