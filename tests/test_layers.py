@@ -142,6 +142,7 @@ def test_no_module_imports_a_private_name_of_another():
 LAZY_OK = (
     "mujoco",
     "numba",
+    "llvmlite",  # numba's own LLVM binding (the fast extra): the kernels' native kinematics
     "dask",
     "distributed",
     "dynamixel_sdk",

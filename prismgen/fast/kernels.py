@@ -37,6 +37,7 @@ import struct
 import sys
 import threading
 import types
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -622,8 +623,6 @@ def row_threads() -> int:
 
 
 def _pool():  # noqa: ANN202
-    from concurrent.futures import ThreadPoolExecutor
-
     with _LOCK:
         if not _POOL:
             _POOL.append(
