@@ -17,14 +17,14 @@ import numpy as np
 
 from prismgen.errors import SolverInputError
 from prismgen.model.overrides import actuation_laws, classify_overrides, with_overrides
-from prismgen.model.quantities import LAW_FIELDS, checked_value, unread_value_problem
+from prismgen.model.quantities import checked_value, unread_value_problem
 from prismgen.model.rotations import euler_of_rotation_parameters
 from prismgen.model.topology import Topology
 from prismgen.statics import friction
 from prismgen.statics import solver as S
 from prismgen.statics.certificate import certify
 from prismgen.statics.slack import settle_springs
-from prismgen.statics.system import System
+from prismgen.statics.system import System, read_values_of
 from prismgen.symbolic.spec import layout_of
 
 GEOMETRY_FIELDS = ("length",)  # bar fields compiled into the generated code (--set BAR.length)
@@ -374,8 +374,13 @@ def _fast_inputs(
         idx = system.input_index.get(key)
         if idx is None or key not in read:  # (a law, another kind, a value not read)
             return False
-        p[idx] = checked_value(key, value, key.rpartition(".")[2])
+        p[idx] = _cable_value(key, value)
     return p
+
+
+def _cable_value(key: str, value: object) -> float:
+    """A --set CABLE.QUANTITY value, checked against its quantity's bounds."""
+    return checked_value(key, value, key.rpartition(".")[2])
 
 
 SWITCHED_MEMO_SIZE = 64  # law-switch patterns remembered per System
@@ -414,11 +419,11 @@ def _switched_inputs(
         p = base.copy()
         index = system.input_index
         for key in values:
-            p[index[key]] = checked_value(key, overrides[key], key.rpartition(".")[2])
+            p[index[key]] = _cable_value(key, overrides[key])
         return topo, p
     topo, source = _effective_topology(system, overrides, reference)
     p = system.input_vector(topo)
-    read = {f"{c.name}.{q}" for c in topo.cables for q in LAW_FIELDS[c.law]}
+    read = read_values_of(topo)
     if all(k in system.input_index and k in read for k in values):
         if len(memo) >= SWITCHED_MEMO_SIZE:
             memo.clear()

@@ -29,6 +29,11 @@ from prismgen.statics.solver import BarState, CableState, EquilibriumResult, Sol
 from prismgen.symbolic.spec import layout_of
 
 
+def read_values_of(topology: Topology) -> frozenset[str]:
+    """The cable values `CABLE.QUANTITY` that the cables' laws in `topology` read."""
+    return frozenset(f"{c.name}.{q}" for c in topology.cables for q in LAW_FIELDS[c.law])
+
+
 @dataclass(eq=False)
 class System:
     """A topology and its generated module (NumPy, or prismgen.fast's compiled view), with
@@ -64,7 +69,7 @@ class System:
     def read_values(self) -> frozenset[str]:
         """The cable values `CABLE.QUANTITY` the cables' laws read (what a --set may give
         without switching a law)."""
-        return frozenset(f"{c.name}.{q}" for c in self.topology.cables for q in LAW_FIELDS[c.law])
+        return read_values_of(self.topology)
 
     @functools.cached_property
     def certificate_plan(self) -> CertificatePlan:
